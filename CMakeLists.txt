@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.22)
+project(arborist_vp VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ARBORIST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(ARBORIST_WORKLOAD_DATA "${CMAKE_SOURCE_DIR}/../shared/workloads" CACHE PATH
+    "Folder with the real workload data (Moving AI, RTRBench, OctoMap); optional")
+
+# The project's own code: warnings on and clean. No FMA contraction anywhere: the golden
+# planners and the virtual chip must round every operation the same way.
+add_library(arborist_warnings INTERFACE)
+target_compile_options(arborist_warnings INTERFACE -Wall -Wextra -ffp-contract=off)
+if(ARBORIST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED)
+find_package(octomap REQUIRED)
+find_package(SystemCLanguage CONFIG REQUIRED)
+
+enable_testing()
+
+add_subdirectory(workloads)
+add_subdirectory(host)
+add_subdirectory(vp)
+add_subdirectory(tests)

@@ -1,0 +1,14 @@
+# Maps, scenarios, samplers, edge-validity semantics and file formats. Knows nothing of the
+# planners or of SystemC.
+add_library(arborist_workloads
+  src/validator.cpp
+  src/grid_map.cpp
+  src/movingai.cpp
+  src/generators.cpp
+  src/sampling.cpp
+  src/workload.cpp
+  src/grid_workload.cpp
+)
+target_include_directories(arborist_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(arborist_workloads PUBLIC Eigen3::Eigen PRIVATE arborist_warnings ${OCTOMAP_LIBRARIES})
+target_include_directories(arborist_workloads SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -1,0 +1,121 @@
+#include "arborist/workloads/sampling.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "arborist/workloads/error.hpp"
+#include "arborist/workloads/rng.hpp"
+
+namespace arborist {
+
+double to_float_grid(double v) { return static_cast<double>(static_cast<float>(v)); }
+
+SampleSet sample_free(const StateValidator& v, size_t n, uint64_t seed) {
+  const Space& s = v.space();
+  SampleSet out;
+  out.dims = s.dims;
+  out.coords.reserve(n * s.dims);
+  Rng rng(seed);
+  std::vector<double> q(s.dims);
+  // Enough attempts for a free fraction of 0.1%, and never an endless loop.
+  const size_t max_attempts = 1000 * n + 1000000;
+  size_t attempts = 0;
+  while (out.size() < n) {
+    if (++attempts > max_attempts)
+      throw InputError("sampler", "found only " + std::to_string(out.size()) + " free samples of " + std::to_string(n) +
+                                      " in " + std::to_string(max_attempts) + " draws: the free space is too small");
+    for (int d = 0; d < s.dims; ++d) {
+      q[d] = to_float_grid(rng.uniform(s.lo[d], s.hi[d]));
+      if (q[d] >= s.hi[d]) q[d] = std::nextafter(static_cast<float>(s.hi[d]), -INFINITY);
+    }
+    if (v.valid(q.data())) out.coords.insert(out.coords.end(), q.begin(), q.end());
+  }
+  return out;
+}
+
+double estimate_free_volume(const StateValidator& v, size_t probes) {
+  const Space& s = v.space();
+  Rng rng(0x5eed5eedULL);
+  std::vector<double> q(s.dims);
+  size_t free = 0;
+  for (size_t i = 0; i < probes; ++i) {
+    for (int d = 0; d < s.dims; ++d) q[d] = rng.uniform(s.lo[d], s.hi[d]);
+    free += v.valid(q.data()) ? 1 : 0;
+  }
+  return s.volume() * static_cast<double>(free) / static_cast<double>(probes);
+}
+
+double fmt_radius(int dims, size_t n, double free_volume, double eta) {
+  const double d = dims;
+  const double zeta = std::pow(M_PI, d / 2.0) / std::tgamma(d / 2.0 + 1.0);
+  const double nn = static_cast<double>(n);
+  return (1.0 + eta) * 2.0 * std::pow(1.0 / d, 1.0 / d) * std::pow(free_volume / zeta, 1.0 / d) *
+         std::pow(std::log(nn) / nn, 1.0 / d);
+}
+
+void write_samples(const std::string& path, const SampleSet& s, const std::string& comment) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw InputError(path, "cannot open for writing");
+  if (!comment.empty()) std::fprintf(f, "# %s\n", comment.c_str());
+  for (size_t i = 0; i < s.size(); ++i) {
+    for (int d = 0; d < s.dims; ++d) std::fprintf(f, d ? " %.17g" : "%.17g", s[i][d]);
+    std::fputc('\n', f);
+  }
+  if (std::fclose(f) != 0) throw InputError(path, "write failed");
+}
+
+namespace {
+bool parse_number(const std::string& tok, double& out) {
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(tok.c_str(), &end);
+  return !tok.empty() && *end == '\0' && errno == 0 && std::isfinite(out);
+}
+}  // namespace
+
+SampleSet read_samples(const std::string& path, int dims) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open the sample file");
+  SampleSet s;
+  s.dims = dims;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string tok;
+    int count = 0;
+    while (ls >> tok) {
+      double v;
+      if (!parse_number(tok, v))
+        throw InputError(path, "line " + std::to_string(lineno) + ": '" + tok + "' is not a finite number");
+      if (++count <= dims) s.coords.push_back(v);
+    }
+    if (count != dims)
+      throw InputError(path, "line " + std::to_string(lineno) + " has " + std::to_string(count) +
+                                 " coordinates, the workload has " + std::to_string(dims) + " dimensions");
+  }
+  if (s.size() == 0) throw InputError(path, "no samples in the file");
+  return s;
+}
+
+std::vector<double> parse_point(const std::string& flag, const std::string& text, int dims) {
+  std::vector<double> p;
+  std::stringstream ss(text);
+  std::string tok;
+  while (std::getline(ss, tok, ',')) {
+    double v;
+    if (!parse_number(tok, v)) throw InputError(flag + " " + text, "'" + tok + "' is not a finite number");
+    p.push_back(v);
+  }
+  if (static_cast<int>(p.size()) != dims)
+    throw InputError(flag + " " + text, "expected " + std::to_string(dims) + " comma-separated coordinates, got " + std::to_string(p.size()));
+  return p;
+}
+
+}  // namespace arborist

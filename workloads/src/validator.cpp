@@ -1,0 +1,75 @@
+#include "arborist/workloads/validator.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <vector>
+
+#include "arborist/workloads/error.hpp"
+
+namespace arborist {
+
+EdgeMode EdgeMode::parse(const std::string& text) {
+  EdgeMode m;
+  if (text == "traversal") {
+    m.kind = Kind::Traversal;
+    return m;
+  }
+  const std::string prefix = "discrete:";
+  if (text.compare(0, prefix.size(), prefix) == 0) {
+    const std::string num = text.substr(prefix.size());
+    char* end = nullptr;
+    const double res = std::strtod(num.c_str(), &end);
+    if (num.empty() || *end != '\0' || !(res > 0.0) || !std::isfinite(res))
+      throw InputError("--edge-check " + text, "the resolution must be a positive number");
+    m.kind = Kind::Discrete;
+    m.resolution = res;
+    return m;
+  }
+  throw InputError("--edge-check " + text, "expected 'traversal' or 'discrete:RES'");
+}
+
+std::string EdgeMode::str() const {
+  if (kind == Kind::Traversal) return "traversal";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "discrete:%.17g", resolution);
+  return buf;
+}
+
+bool StateValidator::edge_valid(const double* a, const double* b, const EdgeMode& mode) const {
+  if (!valid(a) || !valid(b)) return false;
+  if (mode.kind == EdgeMode::Kind::Discrete) return discrete_valid(a, b, mode.resolution);
+  return traversal_valid(a, b);
+}
+
+void StateValidator::interpolate(const double* a, const double* b, double t, double* out) const {
+  const Space& s = space();
+  for (int d = 0; d < s.dims; ++d) {
+    double delta = b[d] - a[d];
+    if (s.wrap[d]) {
+      const double p = s.extent(d);
+      if (delta > p / 2) delta -= p;
+      else if (delta < -p / 2) delta += p;
+      double v = a[d] + delta * t;
+      if (v < s.lo[d]) v += p;
+      else if (v >= s.hi[d]) v -= p;
+      out[d] = v;
+    } else {
+      out[d] = a[d] + delta * t;
+    }
+  }
+}
+
+bool StateValidator::discrete_valid(const double* a, const double* b, double res) const {
+  const Space& s = space();
+  Metric<double> metric(s);
+  const double len = metric.dist(a, b);
+  const long n = std::max(1L, static_cast<long>(std::ceil(len / res)));
+  std::vector<double> q(s.dims);
+  for (long k = 1; k < n; ++k) {
+    interpolate(a, b, static_cast<double>(k) / static_cast<double>(n), q.data());
+    if (!valid(q.data())) return false;
+  }
+  return true;
+}
+
+}  // namespace arborist
