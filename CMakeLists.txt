@@ -31,5 +31,4 @@ enable_testing()
 
 add_subdirectory(workloads)
 add_subdirectory(host)
-add_subdirectory(vp)
 add_subdirectory(tests)

@@ -2,6 +2,7 @@
 add_library(arborist_host
   src/kdtree.cpp
   src/roadmap.cpp
+  src/worker_pool.cpp
   src/fmt.cpp
   src/arborist.cpp
   src/bfmt.cpp

@@ -8,6 +8,12 @@ add_library(arborist_workloads
   src/sampling.cpp
   src/workload.cpp
   src/grid_workload.cpp
+  src/voxel_map.cpp
+  src/rtrbench.cpp
+  src/octomap_loader.cpp
+  src/arm.cpp
+  src/voxel_workload.cpp
+  src/arm_workload.cpp
 )
 target_include_directories(arborist_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arborist_workloads PUBLIC Eigen3::Eigen PRIVATE arborist_warnings ${OCTOMAP_LIBRARIES})

@@ -1,7 +1,6 @@
 #include "arborist/host/roadmap.hpp"
 
 #include <chrono>
-#include <thread>
 
 #include "arborist/workloads/error.hpp"
 
@@ -55,24 +54,18 @@ const std::vector<Neighbour<T>>& Roadmap<T>::neighbours(uint32_t i) {
 }
 
 template <class T>
-void Roadmap<T>::prefetch(const std::vector<uint32_t>& ids, int threads) {
+void Roadmap<T>::prefetch(const std::vector<uint32_t>& ids, WorkerPool* pool) {
   std::vector<uint32_t> todo;
   for (uint32_t i : ids)
     if (!ready_[i]) todo.push_back(i);
-  if (threads <= 1 || todo.size() < 2) {
+  if (!pool || pool->threads() == 1 || todo.size() < 2) {
     for (uint32_t i : todo) neighbours(i);
     return;
   }
-  const int nt = std::min<int>(threads, static_cast<int>(todo.size()));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < nt; ++t)
-    pool.emplace_back([&, t] {
-      for (size_t k = t; k < todo.size(); k += nt) {
-        nbrs_[todo[k]].clear();
-        tree_->radius_search(point(todo[k]), r2_, todo[k], nbrs_[todo[k]]);
-      }
-    });
-  for (auto& th : pool) th.join();
+  pool->run(todo.size(), [&](size_t k) {
+    nbrs_[todo[k]].clear();
+    tree_->radius_search(point(todo[k]), r2_, todo[k], nbrs_[todo[k]]);
+  });
   for (uint32_t i : todo) {
     ready_[i] = 1;
     ++queries_;

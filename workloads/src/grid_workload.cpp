@@ -25,8 +25,10 @@ Workload make_grid_workload(const WorkloadSpec& spec, const WorkloadOptions& opt
     start = {5.5, 5.5};
     goal = {map.width - 5.5, map.height - 5.5};
     if (spec.name == "2d-maze") {
+      // Centres of the first and the last maze cell (corridor 31, pitch 32, from (1, 1)).
+      const int cells = (map.width - 1) / 32;
       start = {16.5, 16.5};
-      goal = {map.width - 17.5, map.height - 17.5};
+      goal = {1 + (cells - 1) * 32 + 15.5, 1 + (cells - 1) * 32 + 15.5};
     }
   } else {
     map = load_movingai_map(opt.map_path);

@@ -57,6 +57,8 @@ struct PlanResult {
   bool success = false;
   double path_cost = 0.0;               // sum of the path's edge costs, in the planner's format
   std::vector<uint32_t> path;           // node ids, start to goal
+  int path_iteration = 0;               // anytime planners: the batch whose node set `path` indexes
+                                        // (0: the problem's start, samples, goal)
   std::vector<std::vector<double>> waypoints;
   Counters counters;
   double build_ms = 0.0, search_ms = 0.0;  // build: KD-tree construction (the front end adds sampling)

@@ -10,6 +10,7 @@
 
 #include "arborist/host/kdtree.hpp"
 #include "arborist/host/plan_types.hpp"
+#include "arborist/host/worker_pool.hpp"
 
 namespace arborist {
 
@@ -36,8 +37,11 @@ class Roadmap {
   // The r-neighbourhood of node i (without i), computed on first use.
   const std::vector<Neighbour<T>>& neighbours(uint32_t i);
   bool has_neighbours(uint32_t i) const { return ready_[i]; }
-  // Computes the missing neighbourhoods of `ids` (distinct) on up to `threads` threads.
-  void prefetch(const std::vector<uint32_t>& ids, int threads);
+  // The cached neighbourhood (must have been computed): safe to read from several threads.
+  const std::vector<Neighbour<T>>& neighbours_ready(uint32_t i) const { return nbrs_[i]; }
+  const Space& space() const { return prob_.validator->space(); }
+  // Computes the missing neighbourhoods of `ids` (distinct), on the pool's threads if given.
+  void prefetch(const std::vector<uint32_t>& ids, WorkerPool* pool);
 
   // Edge validity under the problem's edge mode (thread-safe, counted).
   bool edge_valid(uint32_t a, uint32_t b) const;

@@ -1,0 +1,84 @@
+#include "arborist/host/plan_svg.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "arborist/workloads/grid_map.hpp"
+
+namespace arborist {
+
+namespace {
+const char* kTreeColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                              "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
+
+std::string f3(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+// Obstacles of a grid as one rectangle per horizontal run of blocked cells.
+void draw_grid(std::ostringstream& o, const GridMap& m) {
+  o << "<g fill=\"#404040\" shape-rendering=\"crispEdges\">\n";
+  for (int y = 0; y < m.height; ++y) {
+    int x = 0;
+    while (x < m.width) {
+      if (!m.blocked[static_cast<size_t>(y) * m.width + x]) {
+        ++x;
+        continue;
+      }
+      int x1 = x;
+      while (x1 < m.width && m.blocked[static_cast<size_t>(y) * m.width + x1]) ++x1;
+      o << "<rect x=\"" << x << "\" y=\"" << y << "\" width=\"" << (x1 - x) << "\" height=\"1\"/>\n";
+      x = x1;
+    }
+  }
+  o << "</g>\n";
+}
+}  // namespace
+
+std::string plan_svg(const Workload& w, const PlanProblem& p, const PlanResult& r) {
+  const Space& s = w.validator->space();
+  // Draw the first two axes; 3D scenes are seen from above.
+  const double x0 = s.lo[0], y0 = s.lo[1], wx = s.extent(0), wy = s.extent(1);
+  const double scale = 1024.0 / std::max(wx, wy);
+  const size_t n = p.samples.size() + 2;
+  auto pt = [&](size_t id) -> const double* {
+    if (id == 0) return p.start.data();
+    if (id == n - 1) return p.goal.data();
+    return p.samples[id - 1];
+  };
+  const double stroke = std::max(wx, wy) / 1024.0;
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << f3(wx * scale) << "\" height=\"" << f3(wy * scale)
+    << "\" viewBox=\"" << f3(x0) << " " << f3(y0) << " " << f3(wx) << " " << f3(wy) << "\">\n";
+  o << "<title>" << w.spec.name << " " << r.planner << (r.success ? " cost " + f3(r.path_cost) : " no path") << "</title>\n";
+  o << "<rect x=\"" << f3(x0) << "\" y=\"" << f3(y0) << "\" width=\"" << f3(wx) << "\" height=\"" << f3(wy)
+    << "\" fill=\"white\"/>\n";
+  if (auto* g = dynamic_cast<const GridValidator*>(w.validator.get())) draw_grid(o, g->map());
+  // The trees: every node's edge to its parent, coloured by the node's tree.
+  const bool planar = s.dims <= 3 && !s.any_wrap();
+  if (planar) {
+    o << "<g stroke-width=\"" << f3(stroke) << "\" fill=\"none\">\n";
+    for (size_t i = 0; i < r.parent.size() && i < n; ++i) {
+      if (r.parent[i] < 0) continue;
+      const int tree = i < r.owner.size() ? r.owner[i] : 0;
+      const double* a = pt(i);
+      const double* b = pt(static_cast<size_t>(r.parent[i]));
+      o << "<line x1=\"" << f3(a[0]) << "\" y1=\"" << f3(a[1]) << "\" x2=\"" << f3(b[0]) << "\" y2=\"" << f3(b[1])
+        << "\" stroke=\"" << kTreeColours[(tree < 0 ? 0 : tree) % 10] << "\"/>\n";
+    }
+    o << "</g>\n";
+    if (r.success) {
+      o << "<polyline fill=\"none\" stroke=\"#e00000\" stroke-width=\"" << f3(4 * stroke) << "\" points=\"";
+      for (const auto& wp : r.waypoints) o << f3(wp[0]) << "," << f3(wp[1]) << " ";
+      o << "\"/>\n";
+    }
+    o << "<circle cx=\"" << f3(p.start[0]) << "\" cy=\"" << f3(p.start[1]) << "\" r=\"" << f3(8 * stroke) << "\" fill=\"#00a000\"/>\n";
+    o << "<circle cx=\"" << f3(p.goal[0]) << "\" cy=\"" << f3(p.goal[1]) << "\" r=\"" << f3(8 * stroke) << "\" fill=\"#e00000\"/>\n";
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace arborist

@@ -1,0 +1,59 @@
+# The test suite. Each executable runs in its own process (gtest_discover_tests runs every
+# test case as its own ctest entry).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(arborist_test name)
+  cmake_parse_arguments(T "SC_MAIN" "TIMEOUT;ENV" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # SystemC programs start in sc_main (the test file defines it); the others use gtest's main.
+  if(T_SC_MAIN)
+    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest arborist_warnings)
+  else()
+    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main arborist_warnings)
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set(props TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+  if(T_ENV)
+    list(APPEND props ENVIRONMENT "${T_ENV}")
+  endif()
+  gtest_discover_tests(${name} PROPERTIES ${props} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+arborist_test(kdtree_test SOURCES unit/kdtree_test.cpp LIBS arborist_host LABELS unit)
+arborist_test(workloads_2d_test SOURCES unit/workloads_2d_test.cpp LIBS arborist_workloads LABELS unit)
+arborist_test(workloads_3d_arm_test SOURCES workloads_3d_arm_test.cpp LIBS arborist_workloads LABELS unit)
+arborist_test(planner_properties_test SOURCES unit/planner_properties_test.cpp LIBS arborist_host LABELS planner)
+arborist_test(bfmt_iafmt_test SOURCES bfmt_iafmt_test.cpp LIBS arborist_host LABELS planner)
+arborist_test(systemc_smoke_test SOURCES unit/systemc_smoke_test.cpp LIBS SystemC::systemc LABELS unit SC_MAIN)
+
+# The quality suite runs its cases in one process: the summary test reads their tallies.
+add_executable(arborist_quality_test quality/arborist_quality_test.cpp)
+target_include_directories(arborist_quality_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(arborist_quality_test PRIVATE arborist_host GTest::gtest_main arborist_warnings)
+add_test(NAME arborist_quality COMMAND arborist_quality_test)
+set_tests_properties(arborist_quality PROPERTIES TIMEOUT 1200 LABELS quality)
+
+# Tests on the real workload data, registered only where the data is.
+if(EXISTS "${ARBORIST_WORKLOAD_DATA}/boston_city/Boston_0_1024.map")
+  message(STATUS "real workload data: ${ARBORIST_WORKLOAD_DATA}")
+  set(ARBORIST_DATA_ENV "ARBORIST_WORKLOAD_DATA=${ARBORIST_WORKLOAD_DATA}")
+  arborist_test(real_data_3d_arm_test SOURCES real_data_3d_arm_test.cpp LIBS arborist_workloads LABELS real-data
+                ENV "${ARBORIST_DATA_ENV}")
+  arborist_test(real_data_2d_test SOURCES real/real_data_2d_test.cpp LIBS arborist_host LABELS real-data
+                ENV "${ARBORIST_DATA_ENV}")
+else()
+  message(STATUS "real workload data not found at ${ARBORIST_WORKLOAD_DATA}: the real-data tests are not registered "
+                 "(set -DARBORIST_WORKLOAD_DATA=DIR to point at it)")
+endif()
+
+add_subdirectory(cli)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ompl/CMakeLists.txt)
+  add_subdirectory(ompl)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

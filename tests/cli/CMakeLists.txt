@@ -1,0 +1,39 @@
+# The `arborist` front end, run as a user runs it: bad input gives a clear message that names
+# it and a non-zero exit; an unreachable goal is a "no path" result; results are byte-identical.
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(ARB $<TARGET_FILE:arborist>)
+
+function(cli_test name rc regex)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${rc} ${regex} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120)
+endfunction()
+
+cli_test(help 0 "usage:" ${ARB} --help)
+cli_test(no_command 2 "usage:" ${ARB})
+cli_test(unknown_option 2 "--frobnicate: unknown option" ${ARB} plan --frobnicate)
+cli_test(unknown_workload 2 "--workload 9d-moon: unknown workload" ${ARB} plan --workload 9d-moon)
+cli_test(unknown_planner 2 "--planner rrt: unknown planner" ${ARB} plan --planner rrt)
+cli_test(missing_map 2 "/no/such.map: cannot open" ${ARB} plan --map /no/such.map)
+cli_test(truncated_map 2 "truncated.map: truncated: 8 rows announced, 2 found" ${ARB} plan --map ${DATA}/truncated.map)
+cli_test(malformed_map 2 "malformed.map: malformed header" ${ARB} plan --map ${DATA}/malformed.map)
+cli_test(start_blocked 2 "--start 3.5,2.5: lies in an obstacle" ${ARB} plan --map ${DATA}/walled.map --start 3.5,2.5 --samples 50)
+cli_test(start_outside 2 "--start -5,3: lies outside the map" ${ARB} plan --start -5,3 --samples 50)
+cli_test(goal_wrong_arity 2 "--goal 1,2,3: expected 2 comma-separated coordinates" ${ARB} plan --goal 1,2,3)
+cli_test(zero_samples 2 "N = 0" ${ARB} plan --samples 0)
+cli_test(negative_beta 2 "--beta -0.5: must be non-negative" ${ARB} plan --beta -0.5 --samples 50)
+cli_test(bad_precision 2 "--precision half: expected float64 or float32" ${ARB} plan --precision half --samples 50)
+cli_test(bad_edge_check 2 "--edge-check discrete:x: the resolution must be a positive number" ${ARB} plan --edge-check discrete:x)
+cli_test(samples_wrong_dimension 2 "samples_3d.txt: line 1 has 3 coordinates, the workload has 2 dimensions"
+         ${ARB} plan --samples-in ${DATA}/samples_3d.txt)
+cli_test(unreachable_goal_is_no_path 0 "no path between start and goal"
+         ${ARB} plan --map ${DATA}/walled.map --start 0.5,0.5 --goal 3.5,3.5 --samples 40 --radius 3)
+foreach(p fmt arborist naive-split bfmt iafmt iabfmt)
+  cli_test(plan_${p} 0 "path cost" ${ARB} plan --workload 2d-maze --planner ${p} --samples 3000 --seed 2)
+endforeach()
+cli_test(compare_fmt 0 "FMT\\* cost" ${ARB} plan --workload 2d-city --samples 4000 --compare-fmt)
+
+add_test(NAME cli.deterministic_json
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_json.sh ${CMAKE_CURRENT_BINARY_DIR}/det
+                 ${ARB} plan --workload 2d-city --planner arborist --samples 5000 --seed 4 --threads 2)
+set_tests_properties(cli.deterministic_json PROPERTIES LABELS cli TIMEOUT 120)
