@@ -57,8 +57,10 @@ struct ArmModel {
 
 class ArmValidator : public StateValidator {
  public:
-  // RTRBench's default epsilon (run_all.sh uses 0.21 instead).
-  static constexpr double kDefaultJointStep = M_PI / 20.0;
+  // One degree. Between two checked configurations the arm's tip then moves at most
+  // dof * L * step (0.9 cells for 5 DoF): RTRBench's pi/20 lets it jump about 8 cells, and a
+  // finer re-check finds collisions between the checked configurations.
+  static constexpr double kDefaultJointStep = M_PI / 180.0;
 
   // joint_step: the largest per-joint move between two checked configurations of an edge.
   explicit ArmValidator(ArmModel model, double joint_step = kDefaultJointStep);

@@ -1,0 +1,295 @@
+// planner_bench: the golden planners side by side with OMPL's FMT*, on the same samples.
+//
+// For each workload: the samples are drawn once (sample_free, N = the workload's, --seed), the
+// radius is fmt_radius(d, N, mu(X_free)) and the edge check the workload's default; then every
+// planner runs --repeat times on that one problem and the table shows the run with the median
+// total: its build time (our planners: the KD-tree; OMPL: setup, replaying the samples through
+// FMT::sampleFree with its validity test, and the GNAT nearest-neighbour structure), its search
+// time (our planners: PlanResult::search_ms; OMPL: from its first goal query to the end of
+// solve()) and their sum, and the
+// ratio of the total to OMPL's FMT* (collision-check cache off: the same work as ours, see
+// tests/ompl/ompl_fmt_bridge.hpp). "ompl-fmt+cc" is OMPL with its cache on (its default).
+//
+// A plain program, not a test: it prints a markdown table and exits 0 (2 on bad flags).
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "arborist/host/planners.hpp"
+#include "arborist/workloads/sampling.hpp"
+#include "arborist/workloads/workload.hpp"
+
+#ifdef ARBORIST_BENCH_OMPL
+#include "ompl_fmt_bridge.hpp"
+#endif
+
+namespace {
+
+using namespace arborist;
+
+struct Flags {
+  std::vector<std::string> workloads;
+  int repeat = 3;
+  uint64_t seed = 1;
+  size_t samples = 0;  // 0: the workload's N
+  std::string edge;    // empty: the workload's default
+};
+
+[[noreturn]] void usage_error(const std::string& msg) {
+  std::fprintf(stderr, "planner_bench: %s\n", msg.c_str());
+  std::fprintf(stderr, "usage: planner_bench [--workload NAME|all]... [--repeat N] [--seed N] [--samples N] [--edge-check MODE]\n"
+                       "       (planner_bench --help for details)\n");
+  std::exit(2);
+}
+
+void print_help() {
+  std::printf(
+      "usage: planner_bench [options]\n"
+      "  --workload NAME   workload to run (repeatable; 'all' = every workload; default all):\n"
+      "                   ");
+  for (const auto& s : workload_specs()) std::printf(" %s", s.name.c_str());
+  std::printf(
+      "\n"
+      "  --repeat N        runs per planner, the median is shown (default 3)\n"
+      "  --seed N          sample seed (default 1)\n"
+      "  --samples N       number of samples (default: the workload's N)\n"
+      "  --edge-check MODE traversal | discrete:RES (default: the workload's)\n"
+      "Planners: fmt, arborist with 1/2/4 threads, bfmt, iafmt, iabfmt, and OMPL's FMT*\n"
+      "(ompl-fmt: collision-check cache off, the reference of the ratio column; ompl-fmt+cc: on).\n");
+}
+
+unsigned long long parse_count(const std::string& flag, const std::string& text, unsigned long long lo,
+                               unsigned long long hi) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+    usage_error(flag + " " + text + ": expected a non-negative integer");
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (errno != 0 || *end != '\0' || v < lo || v > hi)
+    usage_error(flag + " " + text + ": out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+Flags parse_flags(int argc, char** argv) {
+  Flags f;
+  bool all = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const std::string& flag) -> std::string {
+      if (i + 1 >= argc) usage_error(flag + ": missing value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      print_help();
+      std::exit(0);
+    } else if (a == "--workload") {
+      const std::string w = value(a);
+      if (w == "all") {
+        all = true;
+        continue;
+      }
+      bool known = false;
+      for (const auto& s : workload_specs()) known = known || s.name == w;
+      if (!known) {
+        std::string names;
+        for (const auto& s : workload_specs()) names += " " + s.name;
+        usage_error("--workload " + w + ": unknown workload (known:" + names + ", or all)");
+      }
+      if (std::find(f.workloads.begin(), f.workloads.end(), w) == f.workloads.end()) f.workloads.push_back(w);
+    } else if (a == "--repeat") {
+      f.repeat = static_cast<int>(parse_count(a, value(a), 1, 1000));
+    } else if (a == "--seed") {
+      f.seed = parse_count(a, value(a), 0, ~0ULL);
+    } else if (a == "--samples") {
+      f.samples = static_cast<size_t>(parse_count(a, value(a), 1, 100000000));
+    } else if (a == "--edge-check") {
+      f.edge = value(a);
+      try {
+        EdgeMode::parse(f.edge);
+      } catch (const std::exception& e) {
+        usage_error(e.what());
+      }
+    } else {
+      usage_error("unknown flag '" + a + "'");
+    }
+  }
+  if (all || f.workloads.empty()) {
+    f.workloads.clear();
+    for (const auto& s : workload_specs()) f.workloads.push_back(s.name);
+  }
+  return f;
+}
+
+struct Row {
+  std::string planner;
+  bool ran = false;
+  std::string error;
+  bool success = false;
+  double cost = 0.0;
+  double build = NAN, search = NAN, total = NAN;
+  std::vector<uint32_t> path;
+};
+
+struct Timing {
+  bool success;
+  double cost, build, search;
+  std::vector<uint32_t> path;
+};
+
+// Runs `repeat` times and keeps the run with the median total (the lower middle one for an
+// even count), so build + search = total in every row.
+Row measure(const std::string& label, int repeat, const std::function<Timing()>& run) {
+  Row row;
+  row.planner = label;
+  std::vector<Timing> runs;
+  try {
+    for (int k = 0; k < repeat; ++k) runs.push_back(run());
+    row.ran = true;
+  } catch (const std::exception& e) {
+    row.error = e.what();
+    return row;
+  }
+  std::sort(runs.begin(), runs.end(),
+            [](const Timing& a, const Timing& b) { return a.build + a.search < b.build + b.search; });
+  const Timing& m = runs[(runs.size() - 1) / 2];
+  row.success = m.success;
+  row.cost = m.cost;
+  row.path = m.path;
+  row.build = m.build;
+  row.search = m.search;
+  row.total = m.build + m.search;
+  return row;
+}
+
+std::string fmt_ms(double v) {
+  if (std::isnan(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '|') c = ' ';
+  return s.size() > 90 ? s.substr(0, 87) + "..." : s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Flags flags = parse_flags(argc, argv);
+#ifdef ARBORIST_BENCH_OMPL
+  omplbridge::quiet_ompl();
+  const bool have_ompl = true;
+#else
+  const bool have_ompl = false;
+#endif
+
+  std::printf("# planner_bench: seed %llu, median of %d run(s)%s\n\n", static_cast<unsigned long long>(flags.seed),
+              flags.repeat, have_ompl ? "" : " (built without OMPL: no OMPL rows)");
+  std::printf("| workload | planner | success | cost | build ms | search ms | total ms | / OMPL FMT* |\n");
+  std::printf("|---|---|---|---|---:|---:|---:|---:|\n");
+
+  double city_ratio = NAN;
+  std::vector<std::string> notes;
+  for (const std::string& name : flags.workloads) {
+    const WorkloadSpec& spec = find_workload_spec(name);
+    Workload w;
+    PlanProblem prob;
+    try {
+      w = load_workload(name, WorkloadOptions{});
+      prob.validator = w.validator;
+      prob.edge = flags.edge.empty() ? w.edge : EdgeMode::parse(flags.edge);
+      prob.start = w.start;
+      prob.goal = w.goal;
+      const size_t n = flags.samples ? flags.samples : spec.samples;
+      prob.samples = sample_free(*w.validator, n, flags.seed);
+      prob.radius = fmt_radius(w.dims(), n, w.free_volume);
+    } catch (const std::exception& e) {
+      std::printf("| %s | - | not available: %s | | | | | |\n", name.c_str(), one_line(e.what()).c_str());
+      std::fflush(stdout);
+      continue;
+    }
+    notes.push_back(name + ": " + w.source + ", " + std::to_string(prob.samples.size()) + " samples, radius " +
+                    std::to_string(prob.radius) + ", edge check " + prob.edge.str());
+
+    std::vector<Row> rows;
+    auto ours = [&](const std::string& planner, int threads) {
+      PlannerOptions opt;
+      opt.precision = Precision::Float64;
+      opt.threads = threads;
+      opt.beta = spec.beta;
+      opt.max_trees = spec.max_tree;
+      opt.seed = flags.seed;
+      const std::string label = planner == "arborist" ? planner + " (" + std::to_string(threads) + "T)" : planner;
+      rows.push_back(measure(label, flags.repeat, [&] {
+        const PlanResult r = plan(planner, prob, opt);
+        return Timing{r.success, r.path_cost, r.build_ms, r.search_ms, r.path};
+      }));
+    };
+    ours("fmt", 1);
+    for (int t : {1, 2, 4}) ours("arborist", t);
+    ours("bfmt", 1);
+    ours("iafmt", 1);
+    ours("iabfmt", 1);
+
+    double ompl_total = NAN;
+#ifdef ARBORIST_BENCH_OMPL
+    for (bool cc : {false, true}) {
+      omplbridge::OmplFmtOptions oo;
+      oo.cache_cc = cc;
+      Row row = measure(cc ? "ompl-fmt+cc" : "ompl-fmt", flags.repeat, [&] {
+        const omplbridge::OmplFmtResult r = omplbridge::run_ompl_fmt(prob, oo);
+        if (!r.radius_aimed || r.radius_used != prob.radius)
+          throw std::runtime_error("OMPL's radius could not be set to ours exactly");
+        return Timing{r.solved, r.path_cost, r.build_ms, r.search_ms, r.path};
+      });
+      if (!cc && row.ran) ompl_total = row.total;
+      rows.push_back(row);
+    }
+#endif
+
+    const Row* fmt_row = &rows.front();
+    for (const Row& r : rows) {
+      if (!r.ran) {
+        std::printf("| %s | %s | not available: %s | | | | | |\n", name.c_str(), r.planner.c_str(), one_line(r.error).c_str());
+        continue;
+      }
+      char cost[32] = "-";
+      if (r.success) std::snprintf(cost, sizeof cost, "%.4f", r.cost);
+      std::string ratio = "-";
+      if (!std::isnan(ompl_total) && ompl_total > 0) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.3f", r.total / ompl_total);
+        ratio = buf;
+      }
+      std::printf("| %s | %s | %s | %s | %s | %s | %s | %s |\n", name.c_str(), r.planner.c_str(), r.success ? "yes" : "no",
+                  cost, fmt_ms(r.build).c_str(), fmt_ms(r.search).c_str(), fmt_ms(r.total).c_str(), ratio.c_str());
+    }
+    std::fflush(stdout);
+    for (const Row& r : rows)
+      if (r.planner == "ompl-fmt" && r.ran && fmt_row->ran)
+        notes.push_back(name + ": OMPL FMT* path " +
+                        (r.success == fmt_row->success && r.path == fmt_row->path ? "identical to" : "DIFFERS from") +
+                        " our FMT* path");
+    if (name == "2d-city" && fmt_row->ran && !std::isnan(ompl_total) && ompl_total > 0)
+      city_ratio = fmt_row->total / ompl_total;
+  }
+
+  std::printf("\n");
+  for (const auto& n : notes) std::printf("- %s\n", n.c_str());
+  if (std::isnan(city_ratio))
+    std::printf("\nour FMT* / OMPL FMT* on 2d-city: not measured\n");
+  else
+    std::printf("\nour FMT* / OMPL FMT* on 2d-city: %.3f (total time; target <= 0.3: %s)\n", city_ratio,
+                city_ratio <= 0.3 ? "met" : "NOT met");
+  return 0;
+}

@@ -1,0 +1,46 @@
+# Equivalence of our FMT* with OMPL's ompl::geometric::FMT (Debian: libompl-dev 1.5).
+# OMPL ships a plain config file (omplConfig.cmake: OMPL_INCLUDE_DIRS, OMPL_LIBRARIES, no
+# imported target); wrap it in an interface target. Without OMPL these tests are left out.
+if(NOT TARGET arborist_ompl_iface)
+  find_package(ompl QUIET)
+  if(OMPL_FOUND)
+    # Debian's config also lists the unversioned Boost .so files of the -dev packages, which
+    # need not be installed; libompl.so pulls in its own dependencies, so keep what exists.
+    set(_arborist_ompl_libs)
+    foreach(_l IN LISTS OMPL_LIBRARIES)
+      if(IS_ABSOLUTE "${_l}" AND EXISTS "${_l}")
+        list(APPEND _arborist_ompl_libs "${_l}")
+      endif()
+    endforeach()
+    add_library(arborist_ompl_iface INTERFACE)
+    target_include_directories(arborist_ompl_iface SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+    target_link_libraries(arborist_ompl_iface INTERFACE ${_arborist_ompl_libs})
+  endif()
+endif()
+if(NOT TARGET arborist_ompl_iface)
+  message(STATUS "OMPL not found: the OMPL equivalence tests are not built")
+  return()
+endif()
+message(STATUS "OMPL ${OMPL_VERSION}: building the OMPL equivalence tests")
+
+if(NOT TARGET GTest::gtest_main)
+  find_package(GTest REQUIRED)
+endif()
+include(GoogleTest)
+
+foreach(t ompl_fmt_equivalence_test ompl_fmt_real_data_test)
+  add_executable(${t} ${t}.cpp)
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${t} PRIVATE arborist_host arborist_ompl_iface GTest::gtest_main arborist_warnings)
+endforeach()
+
+gtest_discover_tests(ompl_fmt_equivalence_test PROPERTIES LABELS ompl DISCOVERY_TIMEOUT 60)
+
+# The real Moving AI maps: only when the data folder exists. The test reads the folder from
+# the environment (and skips if a map is missing).
+if(DEFINED ARBORIST_WORKLOAD_DATA AND EXISTS "${ARBORIST_WORKLOAD_DATA}")
+  get_filename_component(_arborist_data "${ARBORIST_WORKLOAD_DATA}" ABSOLUTE)
+  gtest_discover_tests(ompl_fmt_real_data_test
+    PROPERTIES LABELS ompl ENVIRONMENT "ARBORIST_WORKLOAD_DATA=${_arborist_data}"
+    DISCOVERY_TIMEOUT 60)
+endif()
