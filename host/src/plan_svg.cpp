@@ -3,7 +3,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include "arborist/workloads/arm.hpp"
 #include "arborist/workloads/grid_map.hpp"
+#include "arborist/workloads/voxel_map.hpp"
 
 namespace arborist {
 
@@ -35,9 +37,50 @@ void draw_grid(std::ostringstream& o, const GridMap& m) {
   }
   o << "</g>\n";
 }
+// A voxel scene seen from above: each column shaded by how many of its voxels are blocked.
+void draw_voxels(std::ostringstream& o, const VoxelMap& m) {
+  o << "<g shape-rendering=\"crispEdges\">\n";
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i) {
+      int n = 0;
+      for (int k = 0; k < m.nz; ++k) n += m.is_blocked(i, j, k) ? 1 : 0;
+      if (n == 0) continue;
+      const int grey = 200 - 160 * n / m.nz;
+      const auto c = m.centre(i, j, 0);
+      o << "<rect x=\"" << f3(c[0] - m.res / 2) << "\" y=\"" << f3(c[1] - m.res / 2) << "\" width=\"" << f3(m.res)
+        << "\" height=\"" << f3(m.res) << "\" fill=\"rgb(" << grey << "," << grey << "," << grey << ")\"/>\n";
+    }
+  o << "</g>\n";
+}
+
+// An arm workload: its 2D map, and the arm drawn at every waypoint of the path (start green,
+// goal red), since a path in joint space means little drawn as a line.
+std::string arm_svg(const ArmValidator& v, const PlanProblem& p, const PlanResult& r, const std::string& title) {
+  const ArmModel& a = v.model();
+  const GridMap& m = a.map;
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"800\" height=\"800\" viewBox=\"0 0 " << m.width << " "
+    << m.height << "\">\n<title>" << title << "</title>\n";
+  o << "<rect width=\"" << m.width << "\" height=\"" << m.height << "\" fill=\"white\"/>\n";
+  draw_grid(o, m);
+  auto pose = [&](const double* q, const char* colour, double width) {
+    const Eigen::Matrix2Xd j = a.forward_kinematics(q);
+    o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << f3(width) << "\" points=\"";
+    for (int c = 0; c < j.cols(); ++c) o << f3(j(0, c)) << "," << f3(j(1, c)) << " ";
+    o << "\"/>\n";
+  };
+  if (r.success)
+    for (size_t k = 1; k + 1 < r.waypoints.size(); ++k) pose(r.waypoints[k].data(), "#6baed6", 0.3);
+  pose(p.start.data(), "#00a000", 0.5);
+  pose(p.goal.data(), "#e00000", 0.5);
+  o << "</svg>\n";
+  return o.str();
+}
 }  // namespace
 
 std::string plan_svg(const Workload& w, const PlanProblem& p, const PlanResult& r) {
+  const std::string title = w.spec.name + " " + r.planner + (r.success ? " cost " + f3(r.path_cost) : " no path");
+  if (auto* arm = dynamic_cast<const ArmValidator*>(w.validator.get())) return arm_svg(*arm, p, r, title);
   const Space& s = w.validator->space();
   // Draw the first two axes; 3D scenes are seen from above.
   const double x0 = s.lo[0], y0 = s.lo[1], wx = s.extent(0), wy = s.extent(1);
@@ -52,10 +95,11 @@ std::string plan_svg(const Workload& w, const PlanProblem& p, const PlanResult& 
   std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << f3(wx * scale) << "\" height=\"" << f3(wy * scale)
     << "\" viewBox=\"" << f3(x0) << " " << f3(y0) << " " << f3(wx) << " " << f3(wy) << "\">\n";
-  o << "<title>" << w.spec.name << " " << r.planner << (r.success ? " cost " + f3(r.path_cost) : " no path") << "</title>\n";
+  o << "<title>" << title << "</title>\n";
   o << "<rect x=\"" << f3(x0) << "\" y=\"" << f3(y0) << "\" width=\"" << f3(wx) << "\" height=\"" << f3(wy)
     << "\" fill=\"white\"/>\n";
   if (auto* g = dynamic_cast<const GridValidator*>(w.validator.get())) draw_grid(o, g->map());
+  if (auto* v = dynamic_cast<const VoxelValidator*>(w.validator.get())) draw_voxels(o, v->map());
   // The trees: every node's edge to its parent, coloured by the node's tree.
   const bool planar = s.dims <= 3 && !s.any_wrap();
   if (planar) {
