@@ -48,3 +48,19 @@ TEST_P(RealMap, ArboristAgainstFmtOnThreeSeeds) {
 INSTANTIATE_TEST_SUITE_P(Maps, RealMap,
                          ::testing::Values(std::make_pair("2d-city", "boston_city/Boston_0_1024.map"),
                                            std::make_pair("2d-maze", "maze512/maze512-32-9.map")));
+
+// The worst case found (seeds 1-70 on maze512-32-9): seed 39, where Arborist lands 0.0116%
+// above FMT*. A node on the path is claimed by a tree before the parent FMT*'s order would
+// give it is open; overriding only replaces a label by a strictly lower one, so the slightly
+// higher label stays (docs/planners.md). Kept as a regression: it must stay within 0.5%.
+TEST(RealDataRegression, WorstCaseMaze512Seed39) {
+  auto c = test::make_case("2d-maze", 39, 0, test::data_dir() + "/maze512/maze512-32-9.map");
+  const PlanResult f = plan("fmt", c.problem, c.options);
+  const PlanResult a = plan("arborist", c.problem, c.options);
+  ASSERT_TRUE(f.success);
+  ASSERT_TRUE(a.success);
+  const double rel = (a.path_cost - f.path_cost) / f.path_cost;
+  std::printf("maze512-32-9 seed 39: fmt %.9f arborist %.9f (%+.4f%%)\n", f.path_cost, a.path_cost, 100 * rel);
+  EXPECT_GT(rel, 0.0) << "the known higher case changed: re-run the seed sweep and update docs/planners.md";
+  EXPECT_LE(rel, 0.005);
+}
