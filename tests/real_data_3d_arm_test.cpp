@@ -33,9 +33,10 @@ std::string data_file(const std::string& rel) {
   return std::filesystem::exists(path) ? path : "";
 }
 
+// These tests are registered only where the build found the data, so a missing file fails.
 #define REQUIRE_DATA(var, rel)                                              \
   const std::string var = data_file(rel);                                   \
-  if (var.empty()) GTEST_SKIP() << rel << " not found (set ARBORIST_WORKLOAD_DATA)"
+  ASSERT_FALSE(var.empty()) << rel << " not found (set ARBORIST_WORKLOAD_DATA)"
 
 TEST(RealData, FreiburgVoxelMap) {
   REQUIRE_DATA(path, "rtrbench_freiburg3d/freiburg.map");

@@ -16,6 +16,10 @@ PlanResult run_fmt(Roadmap<T>& rm, const PlannerOptions& opt);
 template <class T>
 void extract_path(const Roadmap<T>& rm, const std::vector<int32_t>& parent, uint32_t goal, PlanResult& out);
 
+// Given out.path, fills waypoints and path_cost (summed start to goal in T).
+template <class T>
+void fill_path_geometry(const Roadmap<T>& rm, PlanResult& out);
+
 // Copies the roadmap's counters into the result.
 template <class T>
 void collect_roadmap_counters(const Roadmap<T>& rm, PlanResult& out);
