@@ -243,18 +243,21 @@ int main(int argc, char** argv) {
 
     double ompl_total = NAN;
 #ifdef ARBORIST_BENCH_OMPL
+    std::string radius_method;
     for (bool cc : {false, true}) {
       omplbridge::OmplFmtOptions oo;
       oo.cache_cc = cc;
       Row row = measure(cc ? "ompl-fmt+cc" : "ompl-fmt", flags.repeat, [&] {
         const omplbridge::OmplFmtResult r = omplbridge::run_ompl_fmt(prob, oo);
-        if (!r.radius_aimed || r.radius_used != prob.radius)
+        if (r.radius_used != prob.radius)  // set by the multiplier or the fallback hook
           throw std::runtime_error("OMPL's radius could not be set to ours exactly");
+        radius_method = r.radius_method;
         return Timing{r.solved, r.path_cost, r.build_ms, r.search_ms, r.path};
       });
       if (!cc && row.ran) ompl_total = row.total;
       rows.push_back(row);
     }
+    if (!radius_method.empty()) notes.push_back(name + ": OMPL's radius set to ours exactly by the " + radius_method);
 #endif
 
     const Row* fmt_row = &rows.front();

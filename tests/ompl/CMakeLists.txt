@@ -34,13 +34,19 @@ foreach(t ompl_fmt_equivalence_test ompl_fmt_real_data_test)
   target_link_libraries(${t} PRIVATE arborist_host arborist_ompl_iface GTest::gtest_main arborist_warnings)
 endforeach()
 
-gtest_discover_tests(ompl_fmt_equivalence_test PROPERTIES LABELS ompl DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(ompl_fmt_equivalence_test PROPERTIES TIMEOUT 300 LABELS ompl DISCOVERY_TIMEOUT 60)
 
 # The real Moving AI maps: only when the data folder exists. The test reads the folder from
-# the environment (and skips if a map is missing).
+# the environment (and skips if a map is missing). Labels ompl and real-data: a list value does
+# not survive gtest_discover_tests's PROPERTIES, so a ctest include file run after the
+# discovered tests sets them.
 if(DEFINED ARBORIST_WORKLOAD_DATA AND EXISTS "${ARBORIST_WORKLOAD_DATA}")
   get_filename_component(_arborist_data "${ARBORIST_WORKLOAD_DATA}" ABSOLUTE)
-  gtest_discover_tests(ompl_fmt_real_data_test
-    PROPERTIES LABELS ompl ENVIRONMENT "ARBORIST_WORKLOAD_DATA=${_arborist_data}"
+  gtest_discover_tests(ompl_fmt_real_data_test TEST_LIST ompl_fmt_real_data_tests
+    PROPERTIES TIMEOUT 300 ENVIRONMENT "ARBORIST_WORKLOAD_DATA=${_arborist_data}"
     DISCOVERY_TIMEOUT 60)
+  set(_labels_file "${CMAKE_CURRENT_BINARY_DIR}/ompl_fmt_real_data_labels.cmake")
+  file(WRITE "${_labels_file}"
+       "if(ompl_fmt_real_data_tests)\n  set_tests_properties(\${ompl_fmt_real_data_tests} PROPERTIES LABELS \"ompl;real-data\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_labels_file}")
 endif()

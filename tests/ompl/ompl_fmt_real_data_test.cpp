@@ -62,7 +62,8 @@ class OmplFmtRealData : public ::testing::TestWithParam<Case> {};
 TEST_P(OmplFmtRealData, SamePathTreeAndChecks) {
   const Case& c = GetParam();
   const std::string path = map_path(c.workload);
-  if (path.empty()) GTEST_SKIP() << "ARBORIST_WORKLOAD_DATA unset or " << maps().at(c.workload) << " missing";
+  // Registered only where the build found the data: a missing map is a failure.
+  ASSERT_FALSE(path.empty()) << "ARBORIST_WORKLOAD_DATA unset or " << maps().at(c.workload) << " missing";
   const Workload& w = real(c.workload, path);
   omplbridge::check_fmt_equivalence(c.workload + " " + std::filesystem::path(path).filename().string(), w, c.n, c.seed,
                                     c.edge, c.must_solve);
