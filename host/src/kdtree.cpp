@@ -12,6 +12,10 @@ KdTree<T>::KdTree(const T* points, uint32_t n, const Metric<T>& metric, uint32_t
   for (uint32_t i = 0; i < n; ++i) order_[i] = i;
   nodes_.reserve(2 * (n / bucket_size_ + 1));
   if (n > 0) build(0, n, 0);
+  const int D = metric_.dims;
+  bucket_.resize(static_cast<size_t>(n) * D);
+  for (uint32_t i = 0; i < n; ++i)
+    for (int d = 0; d < D; ++d) bucket_[static_cast<size_t>(i) * D + d] = pts_[static_cast<size_t>(order_[i]) * D + d];
 }
 
 // Points are ordered by (coordinate, id): a strict total order, so the split is exact and
@@ -56,18 +60,18 @@ int32_t KdTree<T>::build(uint32_t begin, uint32_t end, int depth) {
   const int D = metric_.dims;
   const int32_t idx = static_cast<int32_t>(nodes_.size());
   nodes_.emplace_back();
+  nodes_[idx].begin = begin;
+  nodes_[idx].end = end;
+  box_.resize(static_cast<size_t>(idx + 1) * 2 * D);
   {
-    Node& nd = nodes_[idx];
-    nd.begin = begin;
-    nd.end = end;
-    nd.lo.assign(D, pts_[static_cast<size_t>(order_[begin]) * D]);
-    nd.hi = nd.lo;
-    for (int d = 0; d < D; ++d) nd.lo[d] = nd.hi[d] = pts_[static_cast<size_t>(order_[begin]) * D + d];
+    T* lo = &box_[static_cast<size_t>(idx) * 2 * D];
+    T* hi = lo + D;
+    for (int d = 0; d < D; ++d) lo[d] = hi[d] = pts_[static_cast<size_t>(order_[begin]) * D + d];
     for (uint32_t i = begin; i < end; ++i)
       for (int d = 0; d < D; ++d) {
         const T v = pts_[static_cast<size_t>(order_[i]) * D + d];
-        nd.lo[d] = std::min(nd.lo[d], v);
-        nd.hi[d] = std::max(nd.hi[d], v);
+        lo[d] = std::min(lo[d], v);
+        hi[d] = std::max(hi[d], v);
       }
   }
   if (end - begin <= bucket_size_) return idx;
@@ -89,14 +93,17 @@ int32_t KdTree<T>::build(uint32_t begin, uint32_t end, int depth) {
 // as the metric (each monotone), so it never exceeds the distance the bucket scan computes.
 // On periodic axes the bound is scaled down slightly to stay safe under rounding.
 template <class T>
-T KdTree<T>::box_lower_bound(const Node& nd, const T* q) const {
+T KdTree<T>::box_lower_bound(int32_t node, const T* q) const {
+  const int D = metric_.dims;
+  const T* lo = &box_[static_cast<size_t>(node) * 2 * D];
+  const T* hi = lo + D;
   T s = T(0);
-  for (int d = 0; d < metric_.dims; ++d) {
+  for (int d = 0; d < D; ++d) {
     T diff = T(0);
-    if (q[d] < nd.lo[d]) diff = nd.lo[d] - q[d];
-    else if (q[d] > nd.hi[d]) diff = q[d] - nd.hi[d];
+    if (q[d] < lo[d]) diff = lo[d] - q[d];
+    else if (q[d] > hi[d]) diff = q[d] - hi[d];
     if (metric_.wrap[d] && diff > T(0)) {
-      diff = std::min(metric_.axis_diff(d, q[d], nd.lo[d]), metric_.axis_diff(d, q[d], nd.hi[d])) * T(0.999);
+      diff = std::min(metric_.axis_diff(d, q[d], lo[d]), metric_.axis_diff(d, q[d], hi[d])) * T(0.999);
     }
     s = s + diff * diff;
   }
@@ -111,18 +118,35 @@ void KdTree<T>::radius_search(const T* q, T r2, uint32_t exclude, std::vector<Ne
   int sp = 0;
   stack[sp++] = 0;
   while (sp > 0) {
-    const Node& nd = nodes_[stack[--sp]];
-    if (box_lower_bound(nd, q) > r2) continue;
+    const int32_t ni = stack[--sp];
+    const Node& nd = nodes_[ni];
     if (nd.leaf()) {
+      if (box_lower_bound(ni, q) > r2) continue;
       for (uint32_t i = nd.begin; i < nd.end; ++i) {
+        const T* p = &bucket_[static_cast<size_t>(i) * D];
+        // The sum only grows, so a partial sum above r2 already rejects the point.
+        T d2 = T(0);
+        int d = 0;
+        for (; d < D && !(d2 > r2); ++d) {
+          const T diff = metric_.axis_diff(d, q[d], p[d]);
+          d2 = d2 + diff * diff;
+        }
+        if (d < D || d2 > r2) continue;
         const uint32_t id = order_[i];
-        if (id == exclude) continue;
-        const T d2 = metric_.dist2(q, pts_ + static_cast<size_t>(id) * D);
-        if (d2 <= r2) out.push_back({id, std::sqrt(d2)});
+        if (id != exclude) out.push_back({id, std::sqrt(d2)});
       }
     } else {
-      stack[sp++] = nd.right;  // left subtree first
-      stack[sp++] = nd.left;
+      // The near child always; the far one only if the split plane lies within r (on a
+      // periodic axis the far side may be near the other way round: the box test decides).
+      const T diff = q[nd.dim] - nd.split;
+      const bool far_ok = metric_.wrap[nd.dim] || diff * diff <= r2;
+      if (diff < T(0)) {
+        if (far_ok) stack[sp++] = nd.right;
+        stack[sp++] = nd.left;
+      } else {
+        stack[sp++] = nd.right;
+        if (far_ok) stack[sp++] = nd.left;
+      }
     }
   }
 }

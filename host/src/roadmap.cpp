@@ -38,8 +38,10 @@ Roadmap<T>::Roadmap(const PlanProblem& p, uint32_t bucket_size)
 
 template <class T>
 void Roadmap<T>::compute(uint32_t i) {
-  nbrs_[i].clear();
-  tree_->radius_search(point(i), r2_, i, nbrs_[i]);
+  // Search into a reused scratch list, then keep an exactly sized copy: one allocation per node.
+  scratch_.clear();
+  tree_->radius_search(point(i), r2_, i, scratch_);
+  nbrs_[i].assign(scratch_.begin(), scratch_.end());
   ready_[i] = 1;
 }
 

@@ -23,7 +23,6 @@ class KdTree {
     int32_t dim = -1;               // split axis (depth mod D)
     T split = T(0);                 // median coordinate: left < (split, id) <= right
     uint32_t begin = 0, end = 0;    // range of order() under this node
-    std::vector<T> lo, hi;          // bounding box of the node's points (for pruning)
     bool leaf() const { return left < 0; }
   };
 
@@ -42,7 +41,7 @@ class KdTree {
   int32_t build(uint32_t begin, uint32_t end, int depth);
   void select_median(uint32_t begin, uint32_t end, uint32_t k, int dim);
   bool key_less(uint32_t a, uint32_t b, int dim) const;
-  T box_lower_bound(const Node& nd, const T* q) const;
+  T box_lower_bound(int32_t node, const T* q) const;
 
   const T* pts_;
   uint32_t n_;
@@ -50,6 +49,8 @@ class KdTree {
   uint32_t bucket_size_;
   std::vector<uint32_t> order_;
   std::vector<Node> nodes_;
+  std::vector<T> box_;     // per node: the bounding box of its points, lo[D] then hi[D] (pruning)
+  std::vector<T> bucket_;  // the points in order() order, so a bucket scan reads contiguous memory
 };
 
 extern template class KdTree<float>;

@@ -64,6 +64,7 @@ class Roadmap {
   double build_ms_ = 0.0;
   std::vector<std::vector<Neighbour<T>>> nbrs_;
   std::vector<uint8_t> ready_;
+  std::vector<Neighbour<T>> scratch_;
   uint64_t queries_ = 0, returned_ = 0;
   mutable std::atomic<uint64_t> checks_{0};
 };

@@ -7,6 +7,7 @@
 #include <functional>
 #include <mutex>
 #include <thread>
+#include <cstdint>
 #include <vector>
 
 namespace arborist {
@@ -27,15 +28,16 @@ class WorkerPool {
   void work();
   void drain();
 
+  const int spins_;
   std::vector<std::thread> workers_;
   std::mutex m_;
   std::condition_variable wake_, done_;
   const std::function<void(size_t)>* fn_ = nullptr;
   size_t n_ = 0;
   std::atomic<size_t> next_{0};
-  size_t busy_ = 0;
-  uint64_t generation_ = 0;
-  bool stop_ = false;
+  std::atomic<int> busy_{0};
+  std::atomic<uint64_t> generation_{0};
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace arborist
