@@ -47,7 +47,8 @@ TEST_P(RealMap, ArboristAgainstFmtOnThreeSeeds) {
 
 INSTANTIATE_TEST_SUITE_P(Maps, RealMap,
                          ::testing::Values(std::make_pair("2d-city", "boston_city/Boston_0_1024.map"),
-                                           std::make_pair("2d-maze", "maze512/maze512-32-9.map")));
+                                           std::make_pair("2d-maze", "maze512/maze512-32-9.map")),
+                         [](const auto& info) { return std::string(info.param.first[3] == 'c' ? "boston" : "maze512_32_9"); });
 
 // The worst case found (seeds 1-70 on maze512-32-9): seed 39, where Arborist lands 0.0116%
 // above FMT*. A node on the path is claimed by a tree before the parent FMT*'s order would
