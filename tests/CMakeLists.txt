@@ -51,5 +51,24 @@ else()
 endif()
 
 add_subdirectory(cli)
+# OMPL (a test-only dependency) for the equivalence tests and the benchmark. Debian's
+# omplConfig.cmake sets OMPL_INCLUDE_DIRS / OMPL_LIBRARIES without an imported target.
+if(NOT TARGET arborist_ompl_iface)
+  find_package(ompl QUIET)
+  if(OMPL_FOUND)
+    # Debian's config also lists the unversioned Boost .so files of the -dev packages, which
+    # need not be installed; libompl.so pulls in its own dependencies, so keep what exists.
+    set(_arborist_ompl_libs)
+    foreach(_l IN LISTS OMPL_LIBRARIES)
+      if(IS_ABSOLUTE "${_l}" AND EXISTS "${_l}")
+        list(APPEND _arborist_ompl_libs "${_l}")
+      endif()
+    endforeach()
+    add_library(arborist_ompl_iface INTERFACE)
+    target_include_directories(arborist_ompl_iface SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+    target_link_libraries(arborist_ompl_iface INTERFACE ${_arborist_ompl_libs})
+  endif()
+endif()
+
 add_subdirectory(ompl)
 add_subdirectory(bench)

@@ -1,22 +1,6 @@
 # Equivalence of our FMT* with OMPL's ompl::geometric::FMT (Debian: libompl-dev 1.5).
 # OMPL ships a plain config file (omplConfig.cmake: OMPL_INCLUDE_DIRS, OMPL_LIBRARIES, no
-# imported target); wrap it in an interface target. Without OMPL these tests are left out.
-if(NOT TARGET arborist_ompl_iface)
-  find_package(ompl QUIET)
-  if(OMPL_FOUND)
-    # Debian's config also lists the unversioned Boost .so files of the -dev packages, which
-    # need not be installed; libompl.so pulls in its own dependencies, so keep what exists.
-    set(_arborist_ompl_libs)
-    foreach(_l IN LISTS OMPL_LIBRARIES)
-      if(IS_ABSOLUTE "${_l}" AND EXISTS "${_l}")
-        list(APPEND _arborist_ompl_libs "${_l}")
-      endif()
-    endforeach()
-    add_library(arborist_ompl_iface INTERFACE)
-    target_include_directories(arborist_ompl_iface SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
-    target_link_libraries(arborist_ompl_iface INTERFACE ${_arborist_ompl_libs})
-  endif()
-endif()
+# imported target): tests/CMakeLists.txt wraps it in arborist_ompl_iface. Without OMPL these tests are left out.
 if(NOT TARGET arborist_ompl_iface)
   message(STATUS "OMPL not found: the OMPL equivalence tests are not built")
   return()
