@@ -18,7 +18,9 @@ void expect_valid_path(const test::Case& c, const PlanResult& r) {
   ASSERT_TRUE(r.success) << r.planner;
   ASSERT_GE(r.waypoints.size(), 2u);
   EXPECT_EQ(r.path.front(), 0u);
-  if (r.path_iteration == 0) EXPECT_EQ(r.path.back(), c.problem.samples.size() + 1);
+  if (r.path_iteration == 0) {
+    EXPECT_EQ(r.path.back(), c.problem.samples.size() + 1);
+  }
   EXPECT_EQ(r.waypoints.front(), c.problem.start);
   EXPECT_EQ(r.waypoints.back(), c.problem.goal);
   EdgeMode fine;

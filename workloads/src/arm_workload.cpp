@@ -105,11 +105,8 @@ Workload make_arm_workload(const WorkloadSpec& spec, const WorkloadOptions& opt)
   char buf[96];
   std::snprintf(buf, sizeof buf, ", %d links of %g cells", dof, link);
   w.source += buf;
-  w.start = checked_point(*v, start, "start");
-  w.goal = checked_point(*v, goal, "goal");
   w.free_volume = estimate_free_volume(*v);
-  w.validator = v;
-  w.edge = EdgeMode{EdgeMode::Kind::Traversal, v->joint_step()};
+  attach(w, v, start, goal, EdgeMode{EdgeMode::Kind::Traversal, v->joint_step()});
   return w;
 }
 

@@ -50,10 +50,7 @@ Workload make_grid_workload(const WorkloadSpec& spec, const WorkloadOptions& opt
   }
   w.free_volume = static_cast<double>(map.free_cells());
   auto v = std::make_shared<GridValidator>(std::move(map));
-  w.start = checked_point(*v, start, "start");
-  w.goal = checked_point(*v, goal, "goal");
-  w.validator = v;
-  w.edge = EdgeMode{};
+  attach(w, v, start, goal);
   return w;
 }
 

@@ -112,10 +112,7 @@ Workload make_voxel_workload(const WorkloadSpec& spec, const WorkloadOptions& op
   }
   w.free_volume = static_cast<double>(map.free_voxels()) * map.res * map.res * map.res;
   auto v = std::make_shared<VoxelValidator>(std::move(map));
-  w.start = checked_point(*v, start, "start");
-  w.goal = checked_point(*v, goal, "goal");
-  w.validator = v;
-  w.edge = EdgeMode{};
+  attach(w, v, start, goal);
   return w;
 }
 

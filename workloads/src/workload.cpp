@@ -44,4 +44,12 @@ std::vector<double> checked_point(const StateValidator& v, std::vector<double> p
   return p;
 }
 
+void attach(Workload& w, std::shared_ptr<const StateValidator> v, const std::vector<double>& start,
+            const std::vector<double>& goal, EdgeMode edge) {
+  w.start = checked_point(*v, start, "start");
+  w.goal = checked_point(*v, goal, "goal");
+  w.validator = std::move(v);
+  w.edge = edge;
+}
+
 }  // namespace arborist
