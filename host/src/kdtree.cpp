@@ -8,6 +8,7 @@ namespace arborist {
 template <class T>
 KdTree<T>::KdTree(const T* points, uint32_t n, const Metric<T>& metric, uint32_t bucket_size)
     : pts_(points), n_(n), metric_(metric), bucket_size_(std::max<uint32_t>(1, bucket_size)) {
+  for (unsigned char w : metric_.wrap) any_wrap_ = any_wrap_ || w;
   order_.resize(n);
   for (uint32_t i = 0; i < n; ++i) order_[i] = i;
   nodes_.reserve(2 * (n / bucket_size_ + 1));
@@ -113,7 +114,18 @@ T KdTree<T>::box_lower_bound(int32_t node, const T* q) const {
 template <class T>
 void KdTree<T>::radius_search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out) const {
   if (nodes_.empty()) return;
-  const int D = metric_.dims;
+  if (any_wrap_) return search<0, true>(q, r2, exclude, out);
+  switch (metric_.dims) {
+    case 2: return search<2, false>(q, r2, exclude, out);
+    case 3: return search<3, false>(q, r2, exclude, out);
+    default: return search<0, false>(q, r2, exclude, out);
+  }
+}
+
+template <class T>
+template <int DC, bool WRAP>
+void KdTree<T>::search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out) const {
+  const int D = DC ? DC : metric_.dims;
   int32_t stack[128];
   int sp = 0;
   stack[sp++] = 0;
@@ -121,17 +133,27 @@ void KdTree<T>::radius_search(const T* q, T r2, uint32_t exclude, std::vector<Ne
     const int32_t ni = stack[--sp];
     const Node& nd = nodes_[ni];
     if (nd.leaf()) {
-      if (box_lower_bound(ni, q) > r2) continue;
+      if (WRAP) {
+        if (box_lower_bound(ni, q) > r2) continue;
+      } else {
+        const T* lo = &box_[static_cast<size_t>(ni) * 2 * D];
+        const T* hi = lo + D;
+        T s = T(0);
+        for (int d = 0; d < D; ++d) {
+          const T diff = q[d] < lo[d] ? lo[d] - q[d] : (q[d] > hi[d] ? q[d] - hi[d] : T(0));
+          s = s + diff * diff;
+        }
+        if (s > r2) continue;
+      }
       for (uint32_t i = nd.begin; i < nd.end; ++i) {
         const T* p = &bucket_[static_cast<size_t>(i) * D];
-        // The sum only grows, so a partial sum above r2 already rejects the point.
         T d2 = T(0);
-        int d = 0;
-        for (; d < D && !(d2 > r2); ++d) {
-          const T diff = metric_.axis_diff(d, q[d], p[d]);
+        for (int d = 0; d < D; ++d) {
+          // |a - b| squared equals (a - b) squared exactly, so the plain form is the metric's.
+          const T diff = WRAP ? metric_.axis_diff(d, q[d], p[d]) : q[d] - p[d];
           d2 = d2 + diff * diff;
         }
-        if (d < D || d2 > r2) continue;
+        if (d2 > r2) continue;
         const uint32_t id = order_[i];
         if (id != exclude) out.push_back({id, std::sqrt(d2)});
       }
@@ -139,7 +161,7 @@ void KdTree<T>::radius_search(const T* q, T r2, uint32_t exclude, std::vector<Ne
       // The near child always; the far one only if the split plane lies within r (on a
       // periodic axis the far side may be near the other way round: the box test decides).
       const T diff = q[nd.dim] - nd.split;
-      const bool far_ok = metric_.wrap[nd.dim] || diff * diff <= r2;
+      const bool far_ok = (WRAP && metric_.wrap[nd.dim]) || diff * diff <= r2;
       if (diff < T(0)) {
         if (far_ok) stack[sp++] = nd.right;
         stack[sp++] = nd.left;

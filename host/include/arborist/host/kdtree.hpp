@@ -42,11 +42,16 @@ class KdTree {
   void select_median(uint32_t begin, uint32_t end, uint32_t k, int dim);
   bool key_less(uint32_t a, uint32_t b, int dim) const;
   T box_lower_bound(int32_t node, const T* q) const;
+  // The search, specialised on the dimension (0: any) and on periodic axes: the hot loop of
+  // every planner. Every variant performs the same IEEE operations as Metric<T>::dist2.
+  template <int DC, bool WRAP>
+  void search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out) const;
 
   const T* pts_;
   uint32_t n_;
   Metric<T> metric_;
   uint32_t bucket_size_;
+  bool any_wrap_ = false;
   std::vector<uint32_t> order_;
   std::vector<Node> nodes_;
   std::vector<T> box_;     // per node: the bounding box of its points, lo[D] then hi[D] (pruning)
