@@ -258,6 +258,23 @@ int main(int argc, char** argv) {
       rows.push_back(row);
     }
     if (!radius_method.empty()) notes.push_back(name + ": OMPL's radius set to ours exactly by the " + radius_method);
+    // Head to head: our FMT* and OMPL's alternately, so both see the same machine load; the
+    // ratio of each pair, then the median pair. This is the figure the 0.3 target is read from.
+    if (name == "2d-city" && !std::isnan(ompl_total)) {
+      std::vector<double> ratios;
+      PlannerOptions opt;
+      for (int k = 0; k < std::max(7, flags.repeat); ++k) {
+        const PlanResult r = plan("fmt", prob, opt);
+        const omplbridge::OmplFmtResult o = omplbridge::run_ompl_fmt(prob, omplbridge::OmplFmtOptions{});
+        ratios.push_back((r.build_ms + r.search_ms) / (o.build_ms + o.search_ms));
+      }
+      std::sort(ratios.begin(), ratios.end());
+      city_ratio = ratios[ratios.size() / 2];
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "2d-city head to head: our FMT* / OMPL FMT* over %zu alternating pairs: median %.3f (min %.3f, max %.3f)",
+                    ratios.size(), city_ratio, ratios.front(), ratios.back());
+      notes.push_back(buf);
+    }
 #endif
 
     const Row* fmt_row = &rows.front();
@@ -283,7 +300,7 @@ int main(int argc, char** argv) {
         notes.push_back(name + ": OMPL FMT* path " +
                         (r.success == fmt_row->success && r.path == fmt_row->path ? "identical to" : "DIFFERS from") +
                         " our FMT* path");
-    if (name == "2d-city" && fmt_row->ran && !std::isnan(ompl_total) && ompl_total > 0)
+    if (name == "2d-city" && std::isnan(city_ratio) && fmt_row->ran && !std::isnan(ompl_total) && ompl_total > 0)
       city_ratio = fmt_row->total / ompl_total;
   }
 
@@ -292,7 +309,7 @@ int main(int argc, char** argv) {
   if (std::isnan(city_ratio))
     std::printf("\nour FMT* / OMPL FMT* on 2d-city: not measured\n");
   else
-    std::printf("\nour FMT* / OMPL FMT* on 2d-city: %.3f (total time; target <= 0.3: %s)\n", city_ratio,
+    std::printf("\nour FMT* / OMPL FMT* on 2d-city: %.3f (total time, median alternating pair; target <= 0.3: %s)\n", city_ratio,
                 city_ratio <= 0.3 ? "met" : "NOT met");
   return 0;
 }
