@@ -31,4 +31,8 @@ enable_testing()
 
 add_subdirectory(workloads)
 add_subdirectory(host)
+add_subdirectory(vp)
+# The firmware is cross-compiled for the RV32 host core by its own CMake project.
+include(firmware/ExternalFirmware.cmake)
+arborist_add_firmware()
 add_subdirectory(tests)

@@ -16,6 +16,8 @@ function(arborist_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  # One label per test here (gtest_discover_tests splits list-valued properties); a folder adds
+  # its own with set_property(DIRECTORY PROPERTY LABELS ...).
   set(props TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
   if(T_ENV)
     list(APPEND props ENVIRONMENT "${T_ENV}")
@@ -51,6 +53,10 @@ else()
 endif()
 
 add_subdirectory(cli)
+add_subdirectory(vp/platform)
+add_subdirectory(vp/core)
+add_subdirectory(vp/debug)
+add_subdirectory(vp/soc)
 # OMPL (a test-only dependency) for the equivalence tests and the benchmark. Debian's
 # omplConfig.cmake sets OMPL_INCLUDE_DIRS / OMPL_LIBRARIES without an imported target.
 if(NOT TARGET arborist_ompl_iface)

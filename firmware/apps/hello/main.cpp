@@ -1,0 +1,7 @@
+// hello: printf over the UART, exit code 0.
+#include <stdio.h>
+
+int main() {
+  printf("hello from arborist firmware\n");
+  return 0;
+}

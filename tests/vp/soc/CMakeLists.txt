@@ -1,0 +1,46 @@
+# The platform as a user runs it: firmware images built by the normal build, run on
+# `arborist-vp`; exit codes, UART output, bad input, speed switches that must not change
+# timing, and a gdb-multiarch session.
+set_property(DIRECTORY PROPERTY LABELS vp)
+set(EXPECT ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh)
+set(VP $<TARGET_FILE:arborist-vp>)
+get_property(FW_DIR GLOBAL PROPERTY ARBORIST_FIRMWARE_DIR)
+set(FW ${FW_DIR})
+
+function(vp_test name rc regex)
+  add_test(NAME vp.${name} COMMAND ${EXPECT} ${rc} ${regex} ${ARGN})
+  set_tests_properties(vp.${name} PROPERTIES LABELS "vp" TIMEOUT 120)
+endfunction()
+
+vp_test(help 0 "usage:" ${VP} --help)
+vp_test(params 0 "platform.ram.size +67108864" ${VP} params)
+vp_test(hello 0 "hello from arborist firmware" ${VP} run --firmware ${FW}/hello/hello.elf)
+vp_test(fail_exit_code 3 "exit code 3" ${VP} run --firmware ${FW}/fail/fail.elf)
+vp_test(timer_irq_wfi 0 "exit code 0" ${VP} run --firmware ${FW}/timer_irq/timer_irq.elf)
+vp_test(ecall_from_user 0 "exit code 0" ${VP} run --firmware ${FW}/ecall_user/ecall_user.elf)
+vp_test(semihosting 0 "hello" ${VP} run --firmware ${FW}/semihost_hello/semihost_hello.elf)
+vp_test(loop_checksum 0 "exit code 0" ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf)
+vp_test(illegal_without_handler 3 "illegal instruction 0x[0-9a-f]+ at pc 0x8" ${VP} run --firmware ${FW}/illegal/illegal.elf)
+vp_test(max_instructions 4 "stopped after 1000 instructions" ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-instructions 1000)
+vp_test(max_time 5 "--max-time" ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-time 20us)
+vp_test(missing_elf 2 "/no/such.elf" ${VP} run --firmware /no/such.elf)
+vp_test(not_riscv_elf 2 "ELF64" ${VP} run --firmware $<TARGET_FILE:arborist>)
+vp_test(truncated_elf 2 "truncated" sh -c "head -c 300 ${FW}/hello/hello.elf > ${CMAKE_CURRENT_BINARY_DIR}/truncated.elf && ${VP} run --firmware ${CMAKE_CURRENT_BINARY_DIR}/truncated.elf")
+vp_test(image_outside_memory 2 "does not fit" ${VP} run --firmware ${FW}/hello/hello.elf --set platform.ram.size=8K)
+vp_test(unknown_parameter 2 "unknown parameter 'core.nope'" ${VP} run --firmware ${FW}/hello/hello.elf --set core.nope=1)
+vp_test(bad_parameter_value 2 "not a valid value for core.quantum_ns" ${VP} run --firmware ${FW}/hello/hello.elf --set core.quantum_ns=soon)
+vp_test(config_file 0 "hello from arborist firmware" sh -c "printf 'core.dmi = false  # slow path\\nplatform.ram.read_latency = 2\\n' > ${CMAKE_CURRENT_BINARY_DIR}/vp.cfg && ${VP} run --firmware ${FW}/hello/hello.elf --config ${CMAKE_CURRENT_BINARY_DIR}/vp.cfg")
+vp_test(vcd_trace 0 "mtip" sh -c "${VP} run --firmware ${FW}/timer_irq/timer_irq.elf --trace ${CMAKE_CURRENT_BINARY_DIR}/t.vcd >/dev/null && grep -m3 -E 'mtip|wfi' ${CMAKE_CURRENT_BINARY_DIR}/t.vcd")
+
+# DMI and the quantum change the speed, never the simulated time or the cycle counts.
+foreach(app timer_irq hello)
+  add_test(NAME vp.dmi_quantum_invariance.${app}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_timing.sh ${VP} ${FW}/${app}/${app}.elf
+                   "core.dmi=true core.quantum_ns=1000" "core.dmi=false core.quantum_ns=1000"
+                   "core.dmi=true core.quantum_ns=1" "core.dmi=false core.quantum_ns=1"
+                   "core.dmi=true core.quantum_ns=100000")
+  set_tests_properties(vp.dmi_quantum_invariance.${app} PROPERTIES LABELS "vp" TIMEOUT 300)
+endforeach()
+
+add_test(NAME vp.gdb_session COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_session.sh ${VP} ${FW}/gdb_target/gdb_target.elf)
+set_tests_properties(vp.gdb_session PROPERTIES LABELS "vp" TIMEOUT 120)

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# gdb_session.sh VP ELF: starts the VP with --gdb on a free loopback port and drives a session
+# with gdb-multiarch in batch mode: connect, break at main, continue, read a register, step,
+# kill. Passes when gdb stops in main, reads pc there, steps, and the VP ends after the kill.
+set -u
+vp="$1"; elf="$2"
+dir="$(mktemp -d)"; trap 'rm -rf "$dir"; kill "$vpid" 2>/dev/null' EXIT
+timeout -k 2 60 "$vp" run --firmware "$elf" --gdb 0 >"$dir/vp.out" 2>"$dir/vp.err" &
+vpid=$!
+port=""
+for _ in $(seq 1 100); do
+  port="$(grep -oE 'listening on 127\.0\.0\.1:[0-9]+' "$dir/vp.err" | grep -oE '[0-9]+$' || true)"
+  [ -n "$port" ] && break
+  sleep 0.1
+done
+[ -n "$port" ] || { echo "FAIL: the VP did not start its gdb server"; cat "$dir/vp.err"; exit 1; }
+timeout -k 2 40 gdb-multiarch -nx -batch \
+  -ex 'set architecture riscv:rv32' -ex "target remote 127.0.0.1:$port" \
+  -ex 'break main' -ex 'continue' -ex 'info registers pc' -ex 'stepi' -ex 'info registers pc' -ex 'kill' \
+  "$elf" >"$dir/gdb.out" 2>&1
+cat "$dir/gdb.out"
+wait "$vpid"; vprc=$?
+echo "VP exit code $vprc"; cat "$dir/vp.err"
+grep -q "Breakpoint 1, main" "$dir/gdb.out" || grep -qE "Breakpoint 1, .*main" "$dir/gdb.out" || { echo "FAIL: no stop at main"; exit 1; }
+[ "$(grep -cE '^pc +0x' "$dir/gdb.out")" -ge 2 ] || { echo "FAIL: pc not read twice"; exit 1; }
+pcs="$(grep -E '^pc +0x' "$dir/gdb.out" | awk '{print $2}' | sort -u | wc -l)"
+[ "$pcs" -ge 2 ] || { echo "FAIL: stepi did not move pc"; exit 1; }
+[ "$vprc" -ne 124 ] || { echo "FAIL: the VP did not end after kill"; exit 1; }
+echo "ok: gdb session"

@@ -1,0 +1,25 @@
+# The virtual chip. One folder per subsystem: the register map (one source for VP and
+# firmware), memory, platform peripherals, the host core, the ELF loader, the debugger link,
+# and the SoC top that joins them (the accelerator's blocks follow in the next stage).
+add_subdirectory(regmap)
+add_subdirectory(memory)
+add_subdirectory(platform)
+add_subdirectory(core)
+add_subdirectory(loader)
+add_subdirectory(debug)
+
+add_library(arborist_vp_soc
+  soc/src/params.cpp
+  soc/src/core_runner.cpp
+  soc/src/gdb_bridge.cpp
+  soc/src/accel_reg_block.cpp
+  soc/src/arborist_soc.cpp
+)
+target_include_directories(arborist_vp_soc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/soc/include)
+target_link_libraries(arborist_vp_soc
+  PUBLIC arborist_vp_core arborist_vp_memory arborist_vp_platform arborist_vp_debug arborist_vp_loader
+         arborist_regmap arborist_workloads SystemC::systemc
+  PRIVATE arborist_warnings)
+
+add_executable(arborist-vp apps/arborist_vp_main.cpp)
+target_link_libraries(arborist-vp PRIVATE arborist_vp_soc arborist_warnings)

@@ -1,0 +1,173 @@
+// `arborist-vp`: the virtual chip's front end.
+//   arborist-vp run --firmware FILE.elf [--set key=value ...] [--config FILE] [--max-instructions N]
+//                   [--max-time T] [--trace FILE.vcd] [--gdb PORT]
+//   arborist-vp params
+// The run exits with the firmware's exit code (tohost or semihosting SYS_EXIT). Exit codes of
+// the VP itself: 2 bad input, 3 the core faulted (e.g. an illegal instruction with no trap
+// handler), 4 --max-instructions reached, 5 --max-time reached, 6 the core sleeps and nothing
+// can wake it.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+#include "arborist/vp/loader/elf_loader.hpp"
+#include "arborist/vp/soc/arborist_soc.hpp"
+#include "arborist/vp/soc/gdb_bridge.hpp"
+#include "arborist/workloads/error.hpp"
+
+using namespace arborist;
+using namespace arborist::vp;
+
+namespace {
+
+const char* kUsage = R"(usage:
+  arborist-vp run --firmware FILE.elf [options]   run a firmware image on the platform
+  arborist-vp params                              list every platform parameter and its default
+
+run options:
+  --set NAME=VALUE        override a parameter (repeatable; see arborist-vp params)
+  --config FILE           parameters from a file: NAME = VALUE lines, # comments
+  --max-instructions N    stop after N retired instructions (exit code 4)
+  --max-time T            stop at simulated time T, e.g. 10ms, 500us, 2s (exit code 5)
+  --trace FILE.vcd        write a VCD of the platform's signals
+  --gdb PORT              wait for gdb-multiarch on 127.0.0.1:PORT (0: any free port)
+  --quiet                 no run summary on stderr
+)";
+
+sc_core::sc_time parse_time(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  const std::string unit(end);
+  double scale = 0;
+  if (unit == "s") scale = 1;
+  else if (unit == "ms") scale = 1e-3;
+  else if (unit == "us") scale = 1e-6;
+  else if (unit == "ns") scale = 1e-9;
+  if (text.empty() || end == text.c_str() || scale == 0 || !(v > 0))
+    throw InputError("--max-time " + text, "expected a positive time with a unit: s, ms, us or ns");
+  return sc_core::sc_time(v * scale, sc_core::SC_SEC);
+}
+
+uint64_t parse_count(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || text[0] == '-' || v == 0) throw InputError(flag + " " + text, "expected a positive integer");
+  return v;
+}
+
+int run(int argc, char** argv) {
+  ParamSet params;
+  declare_platform_params(params);
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string cmd = argv[1];
+  if (cmd == "params") {
+    std::fputs(params.listing().c_str(), stdout);
+    return 0;
+  }
+  if (cmd != "run") throw InputError(cmd, "unknown command (run, params)");
+
+  std::string firmware, trace;
+  uint64_t max_instructions = 0;
+  sc_core::sc_time max_time = sc_core::SC_ZERO_TIME;
+  int gdb_port = -1;
+  bool quiet = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw InputError(a, "needs a value");
+      return argv[++i];
+    };
+    if (a == "--firmware") firmware = value();
+    else if (a == "--set") params.set_assignment(value(), "--set");
+    else if (a == "--config") params.load_file(value());
+    else if (a == "--max-instructions") max_instructions = parse_count(a, value());
+    else if (a == "--max-time") max_time = parse_time(value());
+    else if (a == "--trace") trace = value();
+    else if (a == "--gdb") {
+      const std::string v = value();
+      gdb_port = v == "0" ? 0 : static_cast<int>(parse_count(a, v));
+      if (gdb_port > 65535) throw InputError(a + " " + v, "not a TCP port");
+    }
+    else if (a == "--quiet") quiet = true;
+    else throw InputError(a, "unknown option (see arborist-vp --help)");
+  }
+  if (firmware.empty()) throw InputError("run", "--firmware FILE.elf is required");
+
+  const ElfImage image = load_elf(firmware);  // refuses a missing, truncated or non-RISC-V file
+  ArboristSoc soc("soc", params);
+  place_elf(image, {{soc.ram_base(), static_cast<uint32_t>(soc.ram.size()), soc.ram.data(), "ram"}});
+  CoreRunner& cpu = *soc.cpu;
+  cpu.core().reset(image.entry);
+  if (auto th = image.symbol("tohost")) cpu.set_tohost(*th);
+  cpu.set_limits(max_instructions, max_time);
+  std::unique_ptr<GdbBridge> gdb;
+  if (gdb_port >= 0) gdb = std::make_unique<GdbBridge>(cpu, static_cast<uint16_t>(gdb_port));
+
+  sc_core::sc_trace_file* tf = nullptr;
+  if (!trace.empty()) {
+    std::string base = trace;
+    if (base.size() > 4 && base.substr(base.size() - 4) == ".vcd") base.resize(base.size() - 4);
+    tf = sc_core::sc_create_vcd_trace_file(base.c_str());
+    if (!tf) throw InputError(trace, "cannot create the trace file");
+    sc_core::sc_trace(tf, soc.accel_irq, "accel_irq");
+    sc_core::sc_trace(tf, cpu.mtip_sig, "mtip");
+    sc_core::sc_trace(tf, cpu.msip_sig, "msip");
+    sc_core::sc_trace(tf, cpu.wfi_sig, "wfi");
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  sc_core::sc_start();
+  const double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (tf) sc_core::sc_close_vcd_trace_file(tf);
+  soc.uart->flush();
+
+  int code = 0;
+  switch (cpu.outcome()) {
+    case CoreRunner::Outcome::Exited: code = cpu.exit_code(); break;
+    case CoreRunner::Outcome::Running:
+      code = 6;
+      std::fprintf(stderr, "arborist-vp: the simulation ran out of events: the core sleeps in wfi at pc 0x%08x and nothing can wake it\n",
+                   cpu.core().pc());
+      break;
+    default:
+      code = cpu.exit_code();
+      std::fprintf(stderr, "arborist-vp: %s\n", cpu.message().c_str());
+  }
+  if (!quiet) {
+    const double mips = host_s > 0 ? cpu.core().instret() / host_s / 1e6 : 0.0;
+    std::fprintf(stderr, "arborist-vp: %s, exit code %d; %llu instructions, %llu cycles, simulated %s, host %.3f s (%.1f MIPS)\n",
+                 firmware.c_str(), code, static_cast<unsigned long long>(cpu.core().instret()),
+                 static_cast<unsigned long long>(cpu.core().cycle()), sc_core::sc_time_stamp().to_string().c_str(), host_s, mips);
+  }
+  return code;
+}
+
+}  // namespace
+
+int sc_main(int argc, char** argv) {
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+  // Messages go through sc_report; a warning must not stop the run, an error ends it cleanly.
+  sc_core::sc_report_handler::set_actions(sc_core::SC_ERROR, sc_core::SC_DISPLAY | sc_core::SC_THROW);
+  try {
+    return run(argc, argv);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "arborist-vp: error: %s\n", e.what());
+    return 2;
+  } catch (const sc_core::sc_report& e) {
+    std::fprintf(stderr, "arborist-vp: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "arborist-vp: error: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,151 @@
+#pragma once
+// The one SRAM model of the project: system RAM and, later, every memory inside the
+// accelerator. A loosely-timed TLM-2.0 target whose timing comes from the request stream
+// itself: banks with a fixed number of ports, each port busy for the access latency, so
+// accesses that meet on a bank in the same cycle beyond its ports serialize (a conflict).
+//
+// Timing of b_transport. A request is issued at the initiator's local time
+// t = sc_time_stamp() + delay, is captured at the next clock edge c = ceil(t / period), and
+// touches the banks its bytes map to. On each bank it needs one row access per bank-width row
+// it covers (a single-row access: one), issued back to back through one port, each row busy
+// for the read or write latency. The bank's port that can take it earliest starts it at
+// s >= c; s > c is a conflict (s - c stall cycles). The transaction completes when its last
+// bank does, and b_transport returns delay = completion - sc_time_stamp().
+//
+// Ports keep calendars of busy intervals rather than a single "next free" cycle, so a request
+// may fill a gap left before a later reservation: an initiator that ran ahead of another
+// (temporal decoupling) then does not make the other wait for accesses that are, in
+// simulated time, still in its future. For one initiator, or for initiators whose streams do
+// not really overlap, the timing is therefore independent of the quantum and of the order
+// the requests arrive in; where streams do overlap, the request that arrives first wins the
+// port, as in any loosely-timed model.
+//
+// DMI grants the whole array with the read/write latency of a single row access
+// (latency_cycles * clock_period). The DMI path cannot see bank conflicts or clock rounding
+// and does not update the counters: a platform that needs conflict-exact timing or complete
+// counters for a memory disables DMI on it (set_dmi_enabled(false), which also revokes the
+// pointers already granted). Both paths give the same times when one initiator makes one
+// row access at a time, on this memory's clock edges, and adds the returned delay before
+// its next access (the CPU on system RAM: one bank per port, nobody else in between).
+//
+// Bad configurations throw std::invalid_argument naming the instance and the field (they are
+// parameter errors found at elaboration, before anything could be simulated); bad accesses
+// never throw and answer a TLM error response.
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+namespace arborist::vp {
+
+class MultiBankSram : public sc_core::sc_module {
+ public:
+  struct Config {
+    enum Interleave {
+      Word,   // bank = (address / bank_width_bytes) % banks
+      Block,  // contiguous: bank = address / (size_bytes / banks)
+    };
+    uint64_t size_bytes = 64 * 1024;  // any size that banks * bank_width_bytes divides
+    unsigned banks = 1;
+    unsigned bank_width_bytes = 4;  // bytes of one row of one bank
+    Interleave interleave = Word;
+    unsigned read_latency_cycles = 1;   // >= 1: cycles a port is busy per row read
+    unsigned write_latency_cycles = 1;  // >= 1: cycles a port is busy per row write
+    unsigned ports_per_bank = 1;
+    sc_core::sc_time clock_period = sc_core::sc_time(1, sc_core::SC_NS);
+  };
+
+  // Per bank, for the energy model. Only b_transport counts (not debug, not DMI).
+  struct BankCounters {
+    uint64_t reads = 0;          // row reads (one per bank-width row a read touches)
+    uint64_t writes = 0;         // row writes
+    uint64_t bytes_read = 0;     // payload bytes read from this bank
+    uint64_t bytes_written = 0;  // payload bytes written to this bank (byte-enabled or not)
+    uint64_t conflicts = 0;      // transactions that found every port of the bank busy
+    uint64_t conflict_stall_cycles = 0;  // cycles those transactions waited for a port
+    uint64_t busy_cycles = 0;            // port-cycles the bank spent on accesses
+  };
+
+  static constexpr const char* kMsgType = "arborist/vp/sram";
+
+  tlm_utils::simple_target_socket<MultiBankSram> socket;
+
+  // Throws std::invalid_argument (message: "<instance name>: <what is wrong>") on a bad config.
+  MultiBankSram(sc_core::sc_module_name name, const Config& config);
+
+  // What is wrong with `config`, or an empty string; for parameter checks before construction.
+  static std::string config_error(const Config& config);
+
+  const Config& config() const { return cfg_; }
+  // The backdoor (ELF loader, test benches, result readers): the whole array, zero-initialised.
+  uint8_t* data() { return mem_.get(); }
+  const uint8_t* data() const { return mem_.get(); }
+  uint64_t size() const { return cfg_.size_bytes; }
+  unsigned bank_of(uint64_t offset) const;
+
+  const std::vector<BankCounters>& counters() const { return counters_; }
+  BankCounters total() const;  // summed over the banks
+  uint64_t reads(unsigned bank) const { return counters_.at(bank).reads; }
+  uint64_t writes(unsigned bank) const { return counters_.at(bank).writes; }
+  uint64_t bytes_read(unsigned bank) const { return counters_.at(bank).bytes_read; }
+  uint64_t bytes_written(unsigned bank) const { return counters_.at(bank).bytes_written; }
+  uint64_t conflicts(unsigned bank) const { return counters_.at(bank).conflicts; }
+  uint64_t conflict_stall_cycles(unsigned bank) const { return counters_.at(bank).conflict_stall_cycles; }
+  void reset_counters();
+
+  // DMI is on by default. Turning it off invalidates every pointer granted so far.
+  void set_dmi_enabled(bool enabled);
+  bool dmi_enabled() const { return dmi_enabled_; }
+
+ private:
+  struct FreeDeleter {
+    void operator()(uint8_t* p) const { std::free(p); }
+  };
+  // One port's reservations [start, end) in cycles, disjoint and sorted. A vector: only the
+  // reservations from now on are kept, usually a handful.
+  // Division by a constant, a shift when it is a power of two (the usual case): address
+  // decoding is on the path of every access.
+  struct Divisor {
+    uint64_t d = 1;
+    int shift = 0;  // -1: not a power of two
+    explicit Divisor(uint64_t v = 1);
+    uint64_t div(uint64_t x) const { return shift >= 0 ? x >> shift : x / d; }
+    uint64_t mod(uint64_t x) const { return shift >= 0 ? x & (d - 1) : x % d; }
+  };
+  struct Busy {
+    uint64_t start, end;
+  };
+  using Calendar = std::vector<Busy>;
+
+  void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
+  unsigned transport_dbg(tlm::tlm_generic_payload& trans);
+  bool get_direct_mem_ptr(tlm::tlm_generic_payload& trans, tlm::tlm_dmi& dmi);
+  void end_of_elaboration() override;
+
+  // Adds, per bank, the rows and bytes of the byte range [offset, offset + n) to the scratch.
+  void tally_range(uint64_t offset, uint64_t n, uint64_t times);
+  // The earliest start >= cycle for `length` cycles on one port of `bank`; reserves it.
+  uint64_t reserve(unsigned bank, uint64_t cycle, uint64_t length);
+  void warn_once(const char* what, const std::string& text);
+
+  Config cfg_;
+  Divisor width_, banks_, block_;  // bank_width_bytes, banks, bytes per bank (Block interleave)
+  std::unique_ptr<uint8_t, FreeDeleter> mem_;
+  std::vector<BankCounters> counters_;
+  std::vector<std::vector<Calendar>> calendars_;  // [bank][port]
+  std::vector<uint64_t> pruned_cycle_;            // per bank: the cycle its calendars were pruned at
+  uint64_t now_value_ = 0, now_cycle_ = 0;        // sc_time_stamp() of the last access, in units and cycles
+  // Scratch for one transaction: rows and bytes per bank, and the banks touched.
+  std::vector<uint64_t> rows_, bytes_;
+  std::vector<unsigned> touched_;
+  bool dmi_enabled_ = true;
+  bool elaborated_ = false;
+  bool warned_ = false;
+};
+
+}  // namespace arborist::vp

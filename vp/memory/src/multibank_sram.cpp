@@ -1,0 +1,328 @@
+#include "arborist/vp/memory/multibank_sram.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace arborist::vp {
+
+using sc_core::sc_time;
+
+namespace {
+
+uint64_t ceil_div(uint64_t a, uint64_t b) { return a / b + (a % b != 0); }
+
+std::string hex(uint64_t v) {
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "0x%llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+}  // namespace
+
+std::string MultiBankSram::config_error(const Config& c) {
+  if (c.size_bytes == 0) return "size_bytes is 0";
+  if (c.banks == 0) return "banks is 0";
+  if (c.bank_width_bytes == 0) return "bank_width_bytes is 0";
+  if (c.ports_per_bank == 0) return "ports_per_bank is 0";
+  if (c.read_latency_cycles == 0) return "read_latency_cycles is 0 (an access occupies its port at least one cycle)";
+  if (c.write_latency_cycles == 0) return "write_latency_cycles is 0 (an access occupies its port at least one cycle)";
+  if (c.clock_period == sc_core::SC_ZERO_TIME) return "clock_period is 0";
+  if (c.interleave != Config::Word && c.interleave != Config::Block) return "interleave is neither Word nor Block";
+  const uint64_t stripe = uint64_t(c.banks) * c.bank_width_bytes;
+  if (c.size_bytes % stripe != 0) {
+    return "size_bytes (" + std::to_string(c.size_bytes) + ") is not a multiple of banks * bank_width_bytes (" +
+           std::to_string(c.banks) + " * " + std::to_string(c.bank_width_bytes) + ")";
+  }
+  return {};
+}
+
+namespace {
+
+const MultiBankSram::Config& validated(const MultiBankSram::Config& c, const char* name) {
+  const std::string error = MultiBankSram::config_error(c);
+  if (!error.empty()) throw std::invalid_argument(std::string(name) + ": " + error);
+  return c;
+}
+
+}  // namespace
+
+MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
+    : sc_module(name),
+      socket("socket"),
+      cfg_(validated(config, this->name())),
+      width_(cfg_.bank_width_bytes),
+      banks_(cfg_.banks),
+      block_(cfg_.size_bytes / cfg_.banks),
+      counters_(cfg_.banks),
+      calendars_(cfg_.banks, std::vector<Calendar>(cfg_.ports_per_bank)),
+      pruned_cycle_(cfg_.banks, 0),
+      rows_(cfg_.banks, 0),
+      bytes_(cfg_.banks, 0) {
+  // calloc: large arrays (system RAM) get zero pages lazily instead of being written here.
+  mem_.reset(static_cast<uint8_t*>(std::calloc(cfg_.size_bytes, 1)));
+  if (!mem_) {
+    throw std::invalid_argument(std::string(this->name()) + ": cannot allocate size_bytes (" +
+                                std::to_string(cfg_.size_bytes) + ")");
+  }
+  touched_.reserve(cfg_.banks);
+  socket.register_b_transport(this, &MultiBankSram::b_transport);
+  socket.register_transport_dbg(this, &MultiBankSram::transport_dbg);
+  socket.register_get_direct_mem_ptr(this, &MultiBankSram::get_direct_mem_ptr);
+}
+
+MultiBankSram::Divisor::Divisor(uint64_t v) : d(v), shift(-1) {
+  if (v != 0 && (v & (v - 1)) == 0) {
+    shift = 0;
+    while ((uint64_t(1) << shift) != v) ++shift;
+  }
+}
+
+unsigned MultiBankSram::bank_of(uint64_t offset) const {
+  if (cfg_.interleave == Config::Word) return unsigned(banks_.mod(width_.div(offset)));
+  return unsigned(std::min<uint64_t>(block_.div(offset), cfg_.banks - 1));
+}
+
+MultiBankSram::BankCounters MultiBankSram::total() const {
+  BankCounters t;
+  for (const BankCounters& c : counters_) {
+    t.reads += c.reads;
+    t.writes += c.writes;
+    t.bytes_read += c.bytes_read;
+    t.bytes_written += c.bytes_written;
+    t.conflicts += c.conflicts;
+    t.conflict_stall_cycles += c.conflict_stall_cycles;
+    t.busy_cycles += c.busy_cycles;
+  }
+  return t;
+}
+
+void MultiBankSram::reset_counters() { std::fill(counters_.begin(), counters_.end(), BankCounters{}); }
+
+void MultiBankSram::end_of_elaboration() { elaborated_ = true; }
+
+void MultiBankSram::set_dmi_enabled(bool enabled) {
+  const bool revoke = dmi_enabled_ && !enabled;
+  dmi_enabled_ = enabled;
+  // Before the end of elaboration nobody can hold a pointer (and the port is not bound yet).
+  if (revoke && elaborated_) socket->invalidate_direct_mem_ptr(0, cfg_.size_bytes - 1);
+}
+
+void MultiBankSram::warn_once(const char* what, const std::string& text) {
+  // The initiator sees the error response; one warning tells the user, later ones stay quiet
+  // unless the verbosity asks for them.
+  const std::string msg = std::string(what) + ": " + text;
+  if (!warned_) {
+    warned_ = true;
+    SC_REPORT_WARNING(kMsgType, (std::string(name()) + ": " + msg + " (further bad accesses at SC_DEBUG)").c_str());
+  } else {
+    SC_REPORT_INFO_VERB(kMsgType, (std::string(name()) + ": " + msg).c_str(), sc_core::SC_DEBUG);
+  }
+}
+
+void MultiBankSram::tally_range(uint64_t offset, uint64_t n, uint64_t times) {
+  if (n == 0 || times == 0) return;
+  const uint64_t w = cfg_.bank_width_bytes;
+  const uint64_t first_row = width_.div(offset), last_row = width_.div(offset + n - 1);
+  unsigned b = bank_of(first_row * w);
+  for (uint64_t row = first_row; row <= last_row; ++row) {
+    const uint64_t lo = std::max(offset, row * w), hi = std::min(offset + n, (row + 1) * w);
+    if (rows_[b] == 0) touched_.push_back(b);
+    rows_[b] += times;
+    bytes_[b] += (hi - lo) * times;
+    // The next row's bank, without a division per row.
+    if (cfg_.interleave == Config::Word) {
+      if (++b == cfg_.banks) b = 0;
+    } else if (block_.mod(hi) == 0) {
+      ++b;
+    }
+  }
+}
+
+uint64_t MultiBankSram::reserve(unsigned bank, uint64_t cycle, uint64_t length) {
+  std::vector<Calendar>& ports = calendars_[bank];
+  const auto starts_after = [](uint64_t c, const Busy& b) { return c < b.start; };
+  uint64_t best = UINT64_MAX;
+  size_t best_port = 0;
+  for (size_t p = 0; p < ports.size(); ++p) {
+    const Calendar& cal = ports[p];
+    uint64_t s = cycle;
+    auto it = std::upper_bound(cal.begin(), cal.end(), s, starts_after);
+    if (it != cal.begin() && std::prev(it)->end > s) s = std::prev(it)->end;
+    // Slide past every reservation that the interval [s, s + length) would overlap.
+    while (it != cal.end() && it->start < s + length) {
+      s = std::max(s, it->end);
+      ++it;
+    }
+    if (s < best) {
+      best = s;
+      best_port = p;
+      if (s == cycle) break;  // cannot do better than the requested cycle
+    }
+  }
+  Calendar& cal = ports[best_port];
+  const uint64_t start = best, end = best + length;
+  // Merge with touching neighbours so a back-to-back stream keeps one interval per port.
+  auto next = std::upper_bound(cal.begin(), cal.end(), start, starts_after);
+  const bool joins_prev = next != cal.begin() && std::prev(next)->end == start;
+  const bool joins_next = next != cal.end() && next->start == end;
+  if (joins_prev && joins_next) {
+    std::prev(next)->end = next->end;
+    cal.erase(next);
+  } else if (joins_prev) {
+    std::prev(next)->end = end;
+  } else if (joins_next) {
+    next->start = start;
+  } else {
+    cal.insert(next, Busy{start, end});
+  }
+  return best;
+}
+
+void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay) {
+  const tlm::tlm_command cmd = trans.get_command();
+  const uint64_t addr = trans.get_address();
+  const uint64_t len = trans.get_data_length();
+  const uint64_t sw = trans.get_streaming_width();
+  unsigned char* const ptr = trans.get_data_ptr();
+  const unsigned char* const be = trans.get_byte_enable_ptr();
+  const uint64_t be_len = trans.get_byte_enable_length();
+
+  if (cmd != tlm::TLM_READ_COMMAND && cmd != tlm::TLM_WRITE_COMMAND && cmd != tlm::TLM_IGNORE_COMMAND) {
+    warn_once("unknown command", "command " + std::to_string(int(cmd)));
+    trans.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
+    return;
+  }
+  if (len == 0 || sw == 0) {
+    warn_once("burst error", "data length " + std::to_string(len) + ", streaming width " + std::to_string(sw));
+    trans.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
+    return;
+  }
+  const uint64_t extent = std::min(len, sw);  // the bytes of the array the transaction covers
+  if (addr >= cfg_.size_bytes || extent > cfg_.size_bytes - addr) {
+    warn_once("address error", "access of " + std::to_string(extent) + " bytes at " + hex(addr) +
+                                   " does not fit in the " + std::to_string(cfg_.size_bytes) + " bytes of the array");
+    trans.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return;
+  }
+  if (cmd == tlm::TLM_IGNORE_COMMAND) {  // a valid no-op: no data, no time, no counters
+    trans.set_response_status(tlm::TLM_OK_RESPONSE);
+    return;
+  }
+  if (!ptr) {
+    warn_once("generic error", "no data pointer");
+    trans.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE);
+    return;
+  }
+  if (be && be_len == 0) {
+    warn_once("byte enable error", "byte enable pointer with length 0");
+    trans.set_response_status(tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+    return;
+  }
+
+  // Data. The streaming width repeats the same `extent` bytes; byte enables repeat with be_len.
+  uint8_t* const mem = mem_.get() + addr;
+  const bool is_read = cmd == tlm::TLM_READ_COMMAND;
+  if (!be && extent == len) {
+    if (is_read) std::memcpy(ptr, mem, len);
+    else std::memcpy(mem, ptr, len);
+  } else {
+    for (uint64_t i = 0; i < len; ++i) {
+      if (be && be[i % be_len] != TLM_BYTE_ENABLED) continue;
+      if (is_read) ptr[i] = mem[i % extent];
+      else mem[i % extent] = ptr[i];
+    }
+  }
+
+  // Timing and counters.
+  const uint64_t full_sweeps = len / extent, tail = len % extent;
+  touched_.clear();
+  tally_range(addr, extent, full_sweeps);
+  tally_range(addr, tail, 1);
+
+  const uint64_t period = cfg_.clock_period.value();
+  const sc_time now = sc_core::sc_time_stamp();
+  const uint64_t cycle = ceil_div((now + delay).value(), period);
+  if (now.value() != now_value_) {  // sc_time_stamp() moves once a quantum, not every access
+    now_value_ = now.value();
+    now_cycle_ = now_value_ / period;
+  }
+  const uint64_t latency = is_read ? cfg_.read_latency_cycles : cfg_.write_latency_cycles;
+  uint64_t done = cycle;
+  for (unsigned b : touched_) {
+    // Reservations that ended before the current cycle cannot matter to any later request:
+    // every request is issued at sc_time_stamp() or later.
+    if (pruned_cycle_[b] != now_cycle_) {
+      pruned_cycle_[b] = now_cycle_;
+      for (Calendar& cal : calendars_[b]) {
+        auto live = cal.begin();
+        while (live != cal.end() && live->end <= now_cycle_) ++live;
+        cal.erase(cal.begin(), live);
+      }
+    }
+    const uint64_t length = rows_[b] * latency;
+    const uint64_t start = reserve(b, cycle, length);
+    done = std::max(done, start + length);
+    BankCounters& c = counters_[b];
+    if (is_read) {
+      c.reads += rows_[b];
+      c.bytes_read += bytes_[b];
+    } else {
+      c.writes += rows_[b];
+      c.bytes_written += bytes_[b];
+    }
+    if (start > cycle) {
+      ++c.conflicts;
+      c.conflict_stall_cycles += start - cycle;
+    }
+    c.busy_cycles += length;
+    rows_[b] = bytes_[b] = 0;
+  }
+  delay = sc_time::from_value(done * period) - now;
+  trans.set_dmi_allowed(dmi_enabled_);
+  trans.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+unsigned MultiBankSram::transport_dbg(tlm::tlm_generic_payload& trans) {
+  // Debug access: no time, no counters; byte enables and streaming width are not used.
+  const tlm::tlm_command cmd = trans.get_command();
+  const uint64_t addr = trans.get_address();
+  if (addr >= cfg_.size_bytes || !trans.get_data_ptr()) {
+    trans.set_response_status(addr >= cfg_.size_bytes ? tlm::TLM_ADDRESS_ERROR_RESPONSE
+                                                      : tlm::TLM_GENERIC_ERROR_RESPONSE);
+    return 0;
+  }
+  const uint64_t n = std::min<uint64_t>(trans.get_data_length(), cfg_.size_bytes - addr);
+  if (cmd == tlm::TLM_READ_COMMAND) std::memcpy(trans.get_data_ptr(), mem_.get() + addr, n);
+  else if (cmd == tlm::TLM_WRITE_COMMAND) std::memcpy(mem_.get() + addr, trans.get_data_ptr(), n);
+  else {
+    trans.set_response_status(tlm::TLM_OK_RESPONSE);
+    return 0;
+  }
+  trans.set_response_status(tlm::TLM_OK_RESPONSE);
+  return unsigned(n);
+}
+
+bool MultiBankSram::get_direct_mem_ptr(tlm::tlm_generic_payload& trans, tlm::tlm_dmi& dmi) {
+  const uint64_t addr = trans.get_address();
+  if (addr >= cfg_.size_bytes) {  // no DMI past the end (the router never sends us there)
+    dmi.set_start_address(cfg_.size_bytes);
+    dmi.set_end_address(~sc_dt::uint64(0));
+    dmi.set_granted_access(tlm::tlm_dmi::DMI_ACCESS_NONE);
+    return false;
+  }
+  dmi.set_start_address(0);
+  dmi.set_end_address(cfg_.size_bytes - 1);
+  if (!dmi_enabled_) {
+    dmi.set_granted_access(tlm::tlm_dmi::DMI_ACCESS_NONE);
+    return false;
+  }
+  dmi.set_dmi_ptr(mem_.get());
+  dmi.set_granted_access(tlm::tlm_dmi::DMI_ACCESS_READ_WRITE);
+  dmi.set_read_latency(cfg_.read_latency_cycles * cfg_.clock_period);
+  dmi.set_write_latency(cfg_.write_latency_cycles * cfg_.clock_period);
+  return true;
+}
+
+}  // namespace arborist::vp

@@ -1,0 +1,40 @@
+#pragma once
+// Named counters in the project's hierarchical style ("platform.ram.bank0.reads"), gathered
+// from the modules after a run for printing and for the JSON result. Independent of any
+// parameter machinery: a flat, ordered list of name/value pairs.
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace arborist::vp {
+
+class MultiBankSram;
+class Router;
+
+class CounterList {
+ public:
+  using Entry = std::pair<std::string, uint64_t>;
+
+  void add(std::string name, uint64_t value) { entries_.emplace_back(std::move(name), value); }
+  const std::vector<Entry>& entries() const { return entries_; }
+  std::optional<uint64_t> find(const std::string& name) const;
+
+  // One "name  value" line per counter, values aligned, in insertion order.
+  void print(std::ostream& out) const;
+  // A flat JSON object {"name": value, ...}; names are written as JSON strings.
+  void print_json(std::ostream& out) const;
+
+ private:
+  std::vector<Entry> entries_;
+};
+
+// prefix.{reads,writes,bytes_read,bytes_written,conflicts,conflict_stall_cycles,busy_cycles}
+// summed, then the same per bank as prefix.bank<i>.<name>.
+void add_counters(CounterList& list, const std::string& prefix, const MultiBankSram& sram);
+// prefix.decode_misses and prefix.target<i>.transactions.
+void add_counters(CounterList& list, const std::string& prefix, const Router& router);
+
+}  // namespace arborist::vp

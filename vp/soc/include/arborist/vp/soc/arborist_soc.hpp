@@ -1,0 +1,42 @@
+#pragma once
+// The virtual chip's platform: the RV32IMC host core, the TLM-2.0 bus, system RAM (a
+// multi-bank SRAM model), the CLINT timer, the UART and the accelerator's register block with
+// its interrupt line. The address map is the one of vp/regmap/platform.def, shared with the
+// firmware's HAL and linker script.
+#include <memory>
+#include <string>
+
+#include <systemc>
+
+#include "arborist/vp/memory/multibank_sram.hpp"
+#include "arborist/vp/platform/clint.hpp"
+#include "arborist/vp/platform/router.hpp"
+#include "arborist/vp/platform/uart.hpp"
+#include "arborist/vp/soc/accel_reg_block.hpp"
+#include "arborist/vp/soc/core_runner.hpp"
+#include "arborist/vp/soc/params.hpp"
+
+namespace arborist::vp {
+
+// Declares every platform parameter with its default, unit and description.
+void declare_platform_params(ParamSet& p);
+
+class ArboristSoc : public sc_core::sc_module {
+ public:
+  ArboristSoc(sc_core::sc_module_name name, const ParamSet& params);
+
+  Router bus;
+  MultiBankSram ram;
+  Clint clint;
+  std::unique_ptr<Uart> uart;
+  AccelRegBlock accel;
+  std::unique_ptr<CoreRunner> cpu;
+  sc_core::sc_signal<bool> accel_irq;
+
+  uint32_t ram_base() const { return ram_base_; }
+
+ private:
+  uint32_t ram_base_;
+};
+
+}  // namespace arborist::vp

@@ -1,0 +1,113 @@
+#pragma once
+// The thin SystemC runner of the host core: it steps the plain Rv32Core in one SC_THREAD,
+// turns the core's cycles into simulated time through tlm_quantumkeeper, and is the core's
+// BusPort onto the TLM-2.0 bus (with DMI to RAM when allowed). All timing comes from the
+// core's cycle table and the targets' annotated delays, never from the quantum or from DMI:
+// the local time handed to every transaction is the core's exact cycle position.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/tlm_quantumkeeper.h>
+
+#include "arborist/vp/core/rv32_core.h"
+
+namespace arborist::vp {
+
+class Clint;
+
+class CoreRunner : public sc_core::sc_module, public BusPort, public SemihostIo {
+ public:
+  struct Config {
+    double clock_hz = 500e6;
+    sc_core::sc_time quantum = sc_core::sc_time(1, sc_core::SC_US);
+    bool dmi = true;
+    uint64_t max_instructions = 0;                      // 0: no limit
+    sc_core::sc_time max_time = sc_core::SC_ZERO_TIME;  // zero: no limit
+    uint32_t boot_pc = 0x80000000;
+    uint32_t ram_row_bytes = 4;  // RAM row width: a straddling fetch costs two accesses, also through DMI
+    CycleTable cycles = CycleTable::defaults();
+  };
+  enum class Outcome { Running, Exited, Fault, InstructionLimit, TimeLimit, Killed };
+
+  tlm_utils::simple_initiator_socket<CoreRunner> socket;
+  sc_core::sc_in<bool> external_irq;  // the accelerator's interrupt line (machine external)
+  // Traced signals: the interrupt inputs as the core sees them, and WFI.
+  sc_core::sc_signal<bool> mtip_sig, msip_sig, wfi_sig;
+
+  CoreRunner(sc_core::sc_module_name name, const Config& cfg, Clint& clint);
+
+  Rv32Core& core() { return *core_; }
+  void set_tohost(uint32_t addr) { core_->set_tohost(addr); }
+  void set_limits(uint64_t max_instructions, sc_core::sc_time max_time) {
+    cfg_.max_instructions = max_instructions;
+    cfg_.max_time = max_time;
+  }
+  // A debugger session drives the core instead of the free run (see GdbBridge).
+  void set_debug_session(std::function<void(CoreRunner&)> session) { session_ = std::move(session); }
+
+  Outcome outcome() const { return outcome_; }
+  int exit_code() const { return exit_code_; }
+  const std::string& message() const { return message_; }
+  std::string semihost_output() const { return semihost_out_; }
+  double clock_hz() const { return cfg_.clock_hz; }
+  sc_core::sc_time period() const { return period_; }
+  // Simulated time of the core, including the part not yet synchronised.
+  sc_core::sc_time local_now() const { return sc_core::sc_time_stamp() + qk_.get_local_time(); }
+
+  // One step with all its timing, interrupt sampling and stop checks; false when the run ended.
+  bool step_once();
+  // Steps until the next point where something outside the core can change (a device access,
+  // the CLINT's next timer match, the end of the quantum, a limit): the same instructions, the
+  // same cycles and the same interrupt decisions as step_once() in a loop, with the SystemC
+  // bookkeeping once per burst instead of once per instruction.
+  bool run_burst();
+  void finish(Outcome o, int code, const std::string& msg);
+  StepStatus last_status() const { return last_status_; }
+  // Debug access through the bus (transport_dbg): no timing, no counters.
+  bool debug_access(bool write, uint32_t addr, uint8_t* data, size_t n);
+
+  // BusPort
+  bool read(uint32_t addr, unsigned size, uint32_t& value, uint32_t& wait_cycles) override;
+  bool write(uint32_t addr, unsigned size, uint32_t value, uint32_t& wait_cycles) override;
+  // SemihostIo
+  void write(const std::string& text) override;
+
+ private:
+  void run();
+  bool transport(tlm::tlm_command cmd, uint32_t addr, unsigned size, uint8_t* data, uint32_t& wait_cycles);
+  void try_dmi(uint32_t addr);
+  void sample_interrupts();
+  void sleep_in_wfi();
+  void invalidate_dmi(sc_dt::uint64 start, sc_dt::uint64 end);
+
+  Config cfg_;
+  Clint& clint_;
+  sc_core::sc_time period_;
+  tlm_utils::tlm_quantumkeeper qk_;
+  std::unique_ptr<Rv32Core> core_;
+  void refresh_interrupt_sources();
+
+  uint64_t step_wait_ = 0;   // bus wait cycles already spent inside the current step
+  uint64_t burst_cycles_ = 0;  // cycles of the current burst not yet handed to the quantum keeper
+  // Interrupt sources change only at known points: MTIP when local time reaches the CLINT's
+  // next match, MSIP and mtimecmp on a store to the CLINT, the external line when simulated time
+  // advances (at a sync) or on an access to a device. So the per-step check is one compare.
+  sc_core::sc_time mtip_deadline_ = sc_core::sc_max_time();
+  bool sources_dirty_ = true;
+  bool mtip_ = false, msip_ = false, meip_ = false;
+  bool dmi_valid_ = false;
+  uint32_t dmi_tried_page_ = 0xffffffff;
+  Outcome outcome_ = Outcome::Running;
+  int exit_code_ = 0;
+  std::string message_;
+  std::string semihost_out_;
+  std::function<void(CoreRunner&)> session_;
+  StepStatus last_status_ = StepStatus::Ok;
+};
+
+}  // namespace arborist::vp

@@ -1,0 +1,97 @@
+#include "arborist/vp/soc/arborist_soc.hpp"
+
+#include "arborist/regmap/platform.hpp"
+#include "arborist/workloads/error.hpp"
+
+namespace arborist::vp {
+
+namespace pm = regmap::platform;
+
+void declare_platform_params(ParamSet& p) {
+  p.declare("core.clock_hz", "500000000", "Hz", "host core clock (the platform clock of RAM and peripherals too)");
+  p.declare("core.quantum_ns", "1000", "ns", "TLM temporal-decoupling quantum; changes speed, never simulated time");
+  p.declare("core.dmi", "true", "bool", "direct memory interface to RAM; changes speed, never simulated time");
+  p.declare("core.boot_pc", "0x80000000", "address", "reset pc (overridden by the ELF entry point)");
+  const CycleTable& t = CycleTable::defaults();
+  for (const auto& n : CycleTable::names()) {
+    uint32_t v = 0;
+    t.get(n, v);
+    p.declare("core.cycles." + n, std::to_string(v), "cycles", "cycles of one '" + n + "' instruction");
+  }
+  p.declare("platform.ram.size", std::to_string(pm::RAM_SIZE), "bytes", "system RAM size (at 0x80000000)");
+  p.declare("platform.ram.banks", "1", "count", "RAM banks");
+  p.declare("platform.ram.bank_width", "4", "bytes", "RAM bank width");
+  p.declare("platform.ram.interleave", "word", "text", "address-to-bank interleaving: word or block");
+  p.declare("platform.ram.read_latency", "1", "cycles", "RAM read latency");
+  p.declare("platform.ram.write_latency", "1", "cycles", "RAM write latency");
+  p.declare("platform.ram.ports", "1", "count", "ports per RAM bank");
+  p.declare("platform.clint.timebase_hz", "10000000", "Hz", "mtime tick frequency");
+  p.declare("platform.uart.output", "-", "text", "UART transmit output: - for stdout, or a file path");
+  p.declare("platform.accel.access_cycles", "1", "cycles", "latency of one accelerator register access");
+}
+
+namespace {
+MultiBankSram::Config ram_config(const ParamSet& p) {
+  MultiBankSram::Config c;
+  c.size_bytes = p.get_u64("platform.ram.size");
+  c.banks = static_cast<unsigned>(p.get_u64("platform.ram.banks"));
+  c.bank_width_bytes = static_cast<unsigned>(p.get_u64("platform.ram.bank_width"));
+  const std::string il = p.get("platform.ram.interleave");
+  if (il != "word" && il != "block") throw InputError("platform.ram.interleave=" + il, "expected word or block");
+  c.interleave = il == "word" ? MultiBankSram::Config::Word : MultiBankSram::Config::Block;
+  c.read_latency_cycles = static_cast<unsigned>(p.get_u64("platform.ram.read_latency"));
+  c.write_latency_cycles = static_cast<unsigned>(p.get_u64("platform.ram.write_latency"));
+  c.ports_per_bank = static_cast<unsigned>(p.get_u64("platform.ram.ports"));
+  c.clock_period = sc_core::sc_time(1.0 / p.get_double("core.clock_hz"), sc_core::SC_SEC);
+  const std::string err = MultiBankSram::config_error(c);
+  if (!err.empty()) throw InputError("platform.ram.*", err);
+  if (c.size_bytes > 0x80000000ULL) throw InputError("platform.ram.size", "at most 2 GiB fits above 0x80000000");
+  return c;
+}
+
+CoreRunner::Config core_config(const ParamSet& p) {
+  CoreRunner::Config c;
+  c.clock_hz = p.get_double("core.clock_hz");
+  if (!(c.clock_hz >= 1e3 && c.clock_hz <= 1e11)) throw InputError("core.clock_hz", "must be between 1 kHz and 100 GHz");
+  const double q = p.get_double("core.quantum_ns");
+  if (!(q > 0)) throw InputError("core.quantum_ns", "must be positive");
+  c.quantum = sc_core::sc_time(q, sc_core::SC_NS);
+  c.dmi = p.get_bool("core.dmi");
+  c.boot_pc = static_cast<uint32_t>(p.get_u64("core.boot_pc"));
+  // Two rows of one bank serialize, rows in two banks (word interleaving) overlap: so a fetch that
+  // straddles two rows costs two accesses only when both rows are in the same bank.
+  const bool same_bank_rows = p.get_u64("platform.ram.banks") == 1 || p.get("platform.ram.interleave") == "block";
+  c.ram_row_bytes = same_bank_rows ? static_cast<uint32_t>(p.get_u64("platform.ram.bank_width")) : 0;
+  for (const auto& n : CycleTable::names()) c.cycles.set(n, static_cast<uint32_t>(p.get_u64("core.cycles." + n)));
+  return c;
+}
+}  // namespace
+
+ArboristSoc::ArboristSoc(sc_core::sc_module_name name, const ParamSet& p)
+    : sc_module(name),
+      bus("bus"),
+      ram("ram", ram_config(p)),
+      clint("clint", p.get_double("platform.clint.timebase_hz")),
+      accel("accel", sc_core::sc_time(static_cast<double>(p.get_u64("platform.accel.access_cycles")) / p.get_double("core.clock_hz"),
+                                      sc_core::SC_SEC)),
+      accel_irq("accel_irq"),
+      ram_base_(pm::RAM_BASE) {
+  const std::string out = p.get("platform.uart.output");
+  uart = out == "-" ? std::make_unique<Uart>("uart") : std::make_unique<Uart>("uart", out);
+  cpu = std::make_unique<CoreRunner>("cpu", core_config(p), clint);
+  // Initiators: the core (the accelerator's DMA joins in the next stage).
+  cpu->socket.bind(bus.target_socket);
+  // Targets, in index order.
+  bus.initiator_socket.bind(ram.socket);
+  bus.initiator_socket.bind(clint.socket);
+  bus.initiator_socket.bind(uart->socket);
+  bus.initiator_socket.bind(accel.socket);
+  bus.map(0, pm::RAM_BASE, ram.size());
+  bus.map(1, pm::CLINT_BASE, pm::CLINT_SIZE);
+  bus.map(2, pm::UART_BASE, pm::UART_SIZE);
+  bus.map(3, pm::ACCEL_BASE, pm::ACCEL_SIZE);
+  accel.irq(accel_irq);
+  cpu->external_irq(accel_irq);
+}
+
+}  // namespace arborist::vp
