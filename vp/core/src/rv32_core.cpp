@@ -237,6 +237,7 @@ uint32_t Rv32Core::take_interrupt() {
                                                         : cause::machine_timer_interrupt;
   trap_enter(cause::interrupt_bit | code, 0);
   mcycle_ += table_.trap_entry;
+  elapsed_ += table_.trap_entry;
   return table_.trap_entry;
 }
 
@@ -278,12 +279,14 @@ __attribute__((noinline, cold)) uint32_t Rv32Core::exception(StepResult& r, uint
       r.status = StepStatus::Fault;
       r.message = std::move(m);
       mcycle_ += cycles;
+      elapsed_ += cycles;
       return cycles;
     }
   }
   trap_enter(mcause, mtval);
   cycles += table_.trap_entry;
   mcycle_ += cycles;
+  elapsed_ += cycles;
   return cycles;
 }
 
@@ -292,6 +295,7 @@ inline uint32_t Rv32Core::retire(uint32_t next_pc, uint32_t cycles) {
   pc_ = next_pc;
   ++minstret_;
   mcycle_ += cycles;
+  elapsed_ += cycles;
   return cycles;
 }
 
@@ -536,13 +540,14 @@ __attribute__((always_inline)) inline void Rv32Core::execute(StepResult& r, uint
     wfi_ = false;  // woken: take the interrupt if enabled, else continue after the wfi
   }
   // A WFI that goes to sleep stops the loop (status Wfi), so wfi_ stays false inside it.
+  stop_requested_ = false;
   uint64_t spent = 0;
   for (;;) {
     if (__builtin_expect(pending_ != 0, 0) && (priv_ != Priv::Machine || (mstatus_ & mstatus_bits::mie)))
       spent += take_interrupt();
     else
       spent += execute_one(r);
-    if (kOneStep || r.status != StepStatus::Ok || spent >= budget) break;
+    if (kOneStep || r.status != StepStatus::Ok || spent >= budget || stop_requested_) break;
   }
   r.cycles = spent > UINT32_MAX ? UINT32_MAX : static_cast<uint32_t>(spent);
 }

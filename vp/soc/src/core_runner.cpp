@@ -124,7 +124,7 @@ bool CoreRunner::step_once() {
     if (outcome_ != Outcome::Running) return false;
     sample_interrupts();
   }
-  step_wait_ = 0;
+  burst_base_ = core_->elapsed();
   const StepResult r = core_->step();
   last_status_ = r.status;
   qk_.inc(sc_core::sc_time::from_value(period_.value() * r.cycles));
@@ -160,22 +160,30 @@ bool CoreRunner::run_burst() {
   if (cfg_.max_time != sc_core::SC_ZERO_TIME && cfg_.max_time > now)
     limit = std::min<uint64_t>(limit, ((cfg_.max_time - now).value() + p - 1) / p);
   limit = std::max<uint64_t>(limit, 1);
-  const uint64_t max_instret = cfg_.max_instructions ? cfg_.max_instructions : ~0ULL;
-  burst_cycles_ = 0;
-  while (true) {
-    step_wait_ = 0;
-    const StepResult r = core_->step();
+  burst_base_ = core_->elapsed();
+  uint64_t spent = 0;
+  if (cfg_.max_instructions == 0) {
+    // The core's own loop: it stops at the budget, at anything but Ok, or after a device access
+    // (request_stop from transport), exactly where the step-by-step loop below would.
+    const StepResult r = core_->run(limit);
     last_status_ = r.status;
-    burst_cycles_ += r.cycles;
+    spent = r.cycles;
     if (r.status == StepStatus::Exit) finish(Outcome::Exited, r.exit_code, "");
     else if (r.status == StepStatus::Fault) finish(Outcome::Fault, 3, r.message);
-    else if (core_->instret() >= max_instret)
-      finish(Outcome::InstructionLimit, 4,
-             "stopped after " + std::to_string(core_->instret()) + " instructions (--max-instructions)");
-    if (r.status != StepStatus::Ok || outcome_ != Outcome::Running || sources_dirty_ || burst_cycles_ >= limit) break;
+  } else {
+    while (true) {
+      const StepResult r = core_->step();
+      last_status_ = r.status;
+      spent += r.cycles;
+      if (r.status == StepStatus::Exit) finish(Outcome::Exited, r.exit_code, "");
+      else if (r.status == StepStatus::Fault) finish(Outcome::Fault, 3, r.message);
+      else if (core_->instret() >= cfg_.max_instructions)
+        finish(Outcome::InstructionLimit, 4,
+               "stopped after " + std::to_string(core_->instret()) + " instructions (--max-instructions)");
+      if (r.status != StepStatus::Ok || outcome_ != Outcome::Running || sources_dirty_ || spent >= limit) break;
+    }
   }
-  qk_.inc(sc_core::sc_time::from_value(p * burst_cycles_));
-  burst_cycles_ = 0;
+  qk_.inc(sc_core::sc_time::from_value(p * spent));
   if (outcome_ == Outcome::Running && cfg_.max_time != sc_core::SC_ZERO_TIME && local_now() >= cfg_.max_time)
     finish(Outcome::TimeLimit, 5, "stopped at simulated time " + local_now().to_string() + " (--max-time)");
   if (qk_.need_sync()) {
@@ -197,12 +205,22 @@ bool CoreRunner::transport(tlm::tlm_command cmd, uint32_t addr, unsigned size, u
   trans.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
   // The transaction starts where the core is: the quantum's local time plus what this step
   // has already waited on the bus.
+  // Instructions retired so far in this burst have advanced elapsed(); waits of the current
+  // instruction's earlier accesses are in step_wait_.
+  const uint64_t now_elapsed = core_->elapsed();
+  if (now_elapsed != last_elapsed_) {
+    last_elapsed_ = now_elapsed;
+    step_wait_ = 0;
+  }
   const sc_core::sc_time start =
-      qk_.get_local_time() + sc_core::sc_time::from_value(period_.value() * (burst_cycles_ + step_wait_));
+      qk_.get_local_time() + sc_core::sc_time::from_value(period_.value() * (now_elapsed - burst_base_ + step_wait_));
   sc_core::sc_time delay = start;
   socket->b_transport(trans, delay);
   // A device access (anything but DMI-able memory) may change an interrupt source.
-  if (!trans.is_dmi_allowed()) sources_dirty_ = true;
+  if (!trans.is_dmi_allowed()) {
+    sources_dirty_ = true;
+    core_->request_stop();
+  }
   if (trans.is_response_error()) return false;
   wait_cycles = static_cast<uint32_t>(cycles_of(delay - start, period_));
   step_wait_ += wait_cycles;

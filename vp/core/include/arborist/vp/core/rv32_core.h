@@ -144,7 +144,16 @@ class Rv32Core {
   // mcycle counts the cycles the core has been given (step cycles + idle cycles below).
   uint64_t cycle() const { return mcycle_; }
   // The runner advances mcycle while the core sleeps in WFI.
-  void add_idle_cycles(uint64_t n) { mcycle_ += n; }
+  void add_idle_cycles(uint64_t n) {
+    mcycle_ += n;
+    elapsed_ += n;
+  }
+  // Cycles the core has been given since construction, monotonic (software may write mcycle):
+  // the runner's clock for the position of a bus access inside run().
+  uint64_t elapsed() const { return elapsed_; }
+  // Ends run() after the current instruction: the runner calls it from a BusPort access that may
+  // have changed an interrupt source, so the next instruction sees the new state.
+  void request_stop() { stop_requested_ = true; }
 
   enum class Priv { User = 0, Machine = 3 };
   Priv priv() const { return priv_; }
@@ -188,6 +197,8 @@ class Rv32Core {
   uint32_t mstatus_ = 0, mie_ = 0, mip_ = 0, mtvec_ = 0, mepc_ = 0, mcause_ = 0, mtval_ = 0, mscratch_ = 0,
            mcounteren_ = 0;
   uint64_t mcycle_ = 0, minstret_ = 0;
+  uint64_t elapsed_ = 0;
+  bool stop_requested_ = false;
   uint32_t pending_ = 0;  // mip_ & mie_, kept up to date by set_irq and mie writes
 
   // DMI window.

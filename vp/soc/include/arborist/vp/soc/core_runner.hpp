@@ -93,7 +93,8 @@ class CoreRunner : public sc_core::sc_module, public BusPort, public SemihostIo 
   void refresh_interrupt_sources();
 
   uint64_t step_wait_ = 0;   // bus wait cycles already spent inside the current step
-  uint64_t burst_cycles_ = 0;  // cycles of the current burst not yet handed to the quantum keeper
+  uint64_t burst_base_ = 0;    // core elapsed() at the start of the current step or burst
+  uint64_t last_elapsed_ = 0;  // elapsed() at the last bus access (a new value: a new instruction)
   // Interrupt sources change only at known points: MTIP when local time reaches the CLINT's
   // next match, MSIP and mtimecmp on a store to the CLINT, the external line when simulated time
   // advances (at a sync) or on an access to a device. So the per-step check is one compare.
