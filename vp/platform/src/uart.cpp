@@ -1,3 +1,4 @@
+#include "arborist/vp/platform/device_access.hpp"
 #include "arborist/vp/platform/uart.hpp"
 
 #include <cstdio>
@@ -45,8 +46,6 @@ void Uart::access(tlm::tlm_generic_payload& trans, bool send) {
   const uint64_t addr = trans.get_address();
   const unsigned len = trans.get_data_length();
   unsigned char* const ptr = trans.get_data_ptr();
-  const unsigned char* const be = trans.get_byte_enable_ptr();
-  const unsigned be_len = trans.get_byte_enable_length();
 
   tlm::tlm_response_status status = tlm::TLM_OK_RESPONSE;
   if (cmd != tlm::TLM_READ_COMMAND && cmd != tlm::TLM_WRITE_COMMAND && cmd != tlm::TLM_IGNORE_COMMAND) {
@@ -55,22 +54,11 @@ void Uart::access(tlm::tlm_generic_payload& trans, bool send) {
     status = tlm::TLM_BURST_ERROR_RESPONSE;
   } else if (addr >= kSize || addr % len != 0) {
     status = tlm::TLM_ADDRESS_ERROR_RESPONSE;
-  } else if (be) {
-    for (unsigned i = 0; i < len; ++i) {
-      if (be_len == 0 || be[i % be_len] != TLM_BYTE_ENABLED) status = tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE;
-    }
   }
-  if (status == tlm::TLM_OK_RESPONSE && cmd != tlm::TLM_IGNORE_COMMAND && !ptr) status = tlm::TLM_GENERIC_ERROR_RESPONSE;
+  status = check_device_access(trans, len, status);
   trans.set_response_status(status);
   if (status != tlm::TLM_OK_RESPONSE) {
-    // The initiator sees the error response; one warning tells the user.
-    if (!warned_) {
-      warned_ = true;
-      char buf[200];
-      std::snprintf(buf, sizeof buf, "%s: bad access of %u bytes at offset 0x%llx: %s (further ones not reported)",
-                    name(), len, static_cast<unsigned long long>(addr), trans.get_response_string().c_str());
-      SC_REPORT_WARNING(kMsgType, buf);
-    }
+    warn_bad_access_once(warned_, kMsgType, name(), trans);
     return;
   }
   const uint64_t word = addr & ~uint64_t(3), byte = addr & 3;
