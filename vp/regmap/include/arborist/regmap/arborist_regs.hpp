@@ -229,11 +229,17 @@ constexpr bool parse_enum(const char* name, E& out) {
 // ---- Lookups ------------------------------------------------------------------------------
 
 // The register at a byte offset, or nullptr.
-constexpr const RegisterInfo* find_register(uint32_t offset) {
+// The index of the register at `offset` in kRegisters, kNumRegisters if there is none. (The
+// static checks use indices: GCC does not fold pointer comparisons under -fsanitize=null.)
+constexpr size_t register_index(uint32_t offset) {
   for (size_t i = 0; i < kNumRegisters; ++i) {
-    if (kRegisters[i].offset == offset) return &kRegisters[i];
+    if (kRegisters[i].offset == offset) return i;
   }
-  return nullptr;
+  return kNumRegisters;
+}
+constexpr const RegisterInfo* find_register(uint32_t offset) {
+  const size_t i = register_index(offset);
+  return i < kNumRegisters ? &kRegisters[i] : nullptr;
 }
 constexpr const RegisterInfo* find_register(const char* name) {
   for (size_t i = 0; i < kNumRegisters; ++i) {
@@ -241,7 +247,7 @@ constexpr const RegisterInfo* find_register(const char* name) {
   }
   return nullptr;
 }
-constexpr const RegisterInfo& info(Reg r) { return *find_register(static_cast<uint32_t>(r)); }
+constexpr const RegisterInfo& info(Reg r) { return kRegisters[register_index(static_cast<uint32_t>(r))]; }
 
 // The bits a register defines: the union of its fields, or all 32 bits if it has none. Bits
 // outside are reserved (read 0, writes ignored).
@@ -333,8 +339,8 @@ constexpr bool enum_fits_field() {
 }
 constexpr bool coordinates_contiguous() {
   for (uint32_t d = 0; d < ARBORIST_MAX_DIMS; ++d) {
-    if (find_register(static_cast<uint32_t>(start_reg(d))) == nullptr) return false;
-    if (find_register(static_cast<uint32_t>(goal_reg(d))) == nullptr) return false;
+    if (register_index(static_cast<uint32_t>(start_reg(d))) == kNumRegisters) return false;
+    if (register_index(static_cast<uint32_t>(goal_reg(d))) == kNumRegisters) return false;
     if (!is_float32(info(start_reg(d))) || !is_float32(info(goal_reg(d)))) return false;
   }
   return true;
