@@ -43,11 +43,11 @@ inline constexpr uint16_t minstreth = 0xB82;
 inline constexpr uint16_t mhpmcounter3h = 0xB83;
 // User counters (read-only shadows; U-mode needs the mcounteren bit).
 inline constexpr uint16_t cycle = 0xC00;
-inline constexpr uint16_t time = 0xC01;         // not implemented (illegal): the CLINT has mtime
+inline constexpr uint16_t time = 0xC01;         // absent by design (illegal instruction): mtime lives in the CLINT
 inline constexpr uint16_t instret = 0xC02;
 inline constexpr uint16_t hpmcounter3 = 0xC03;
 inline constexpr uint16_t cycleh = 0xC80;
-inline constexpr uint16_t timeh = 0xC81;        // not implemented (illegal)
+inline constexpr uint16_t timeh = 0xC81;        // absent by design (illegal instruction)
 inline constexpr uint16_t instreth = 0xC82;
 inline constexpr uint16_t hpmcounter3h = 0xC83;
 }  // namespace csr
