@@ -57,6 +57,10 @@ add_subdirectory(vp/platform)
 add_subdirectory(vp/core)
 add_subdirectory(vp/debug)
 add_subdirectory(vp/soc)
+add_subdirectory(vp/kdtree)
+add_subdirectory(vp/pqr)
+add_subdirectory(vp/toolbox)
+add_subdirectory(vp/accel)
 # OMPL (a test-only dependency) for the equivalence tests and the benchmark. Debian's
 # omplConfig.cmake sets OMPL_INCLUDE_DIRS / OMPL_LIBRARIES without an imported target.
 if(NOT TARGET arborist_ompl_iface)

@@ -7,6 +7,12 @@ add_subdirectory(platform)
 add_subdirectory(core)
 add_subdirectory(loader)
 add_subdirectory(debug)
+# The accelerator (the paper's Fig. of the architecture): shared types, the KD-tree subsystem,
+# Parallel-Query Retrieval, the toolbox (tree unit, min-connect, collision).
+add_subdirectory(accel)
+add_subdirectory(kdtree)
+add_subdirectory(pqr)
+add_subdirectory(toolbox)
 
 add_library(arborist_vp_soc
   soc/src/params.cpp

@@ -1,0 +1,48 @@
+#pragma once
+// The accelerator's Point Memory as its blocks see it: one address space of point records
+// (DIMS float32 each, slot-major) whose first `capacity` bytes are the on-chip multi-bank
+// SRAM and whose remainder spills to a region of system RAM that firmware provides
+// (POINT_SPILL_ADDR/BYTES). A spilled access costs what the system bus and RAM charge for it,
+// so a query larger than the on-chip memory runs, slower, and gives the same result.
+//
+// Every block that reads points (the KD-tree constructor, the bucket units, the query
+// identifier, the collision and control units) binds its own initiator socket to `socket`.
+// An access that straddles the capacity is split in two and completes when both parts do.
+#include <cstdint>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/multi_passthrough_target_socket.h>
+#include <tlm_utils/simple_initiator_socket.h>
+
+namespace arborist::vp {
+
+class PointMemory : public sc_core::sc_module {
+ public:
+  tlm_utils::multi_passthrough_target_socket<PointMemory> socket;  // the blocks
+  tlm_utils::simple_initiator_socket<PointMemory> sram;            // the on-chip MultiBankSram
+  tlm_utils::simple_initiator_socket<PointMemory> spill;           // the system bus (spill region)
+
+  PointMemory(sc_core::sc_module_name name, uint64_t capacity_bytes);
+
+  uint64_t capacity() const { return capacity_; }
+  // The spill region: system-bus address and size (0: no spill; accesses past the capacity
+  // then get TLM_ADDRESS_ERROR_RESPONSE).
+  void set_spill(uint64_t base, uint64_t bytes) {
+    spill_base_ = base;
+    spill_bytes_ = bytes;
+  }
+  uint64_t spill_bytes() const { return spill_bytes_; }
+  uint64_t spilled_accesses() const { return spilled_; }
+
+ private:
+  void b_transport(int id, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
+  unsigned transport_dbg(int id, tlm::tlm_generic_payload& trans);
+  bool get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi&) { return false; }
+  tlm::tlm_response_status part(bool on_chip, tlm::tlm_generic_payload& trans, uint64_t addr, unsigned char* ptr,
+                                uint32_t len, sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes);
+
+  uint64_t capacity_, spill_base_ = 0, spill_bytes_ = 0, spilled_ = 0;
+};
+
+}  // namespace arborist::vp

@@ -1,0 +1,70 @@
+#include "arborist/vp/memory/point_memory.hpp"
+
+#include <algorithm>
+
+namespace arborist::vp {
+
+PointMemory::PointMemory(sc_core::sc_module_name name, uint64_t capacity_bytes)
+    : sc_module(name), socket("socket"), sram("sram"), spill("spill"), capacity_(capacity_bytes) {
+  socket.register_b_transport(this, &PointMemory::b_transport);
+  socket.register_transport_dbg(this, &PointMemory::transport_dbg);
+  socket.register_get_direct_mem_ptr(this, &PointMemory::get_direct_mem_ptr);
+}
+
+tlm::tlm_response_status PointMemory::part(bool on_chip, tlm::tlm_generic_payload& trans, uint64_t addr,
+                                           unsigned char* ptr, uint32_t len, sc_core::sc_time& delay, bool debug,
+                                           unsigned* dbg_bytes) {
+  tlm::tlm_generic_payload p;
+  p.set_command(trans.get_command());
+  p.set_data_ptr(ptr);
+  p.set_data_length(len);
+  p.set_streaming_width(len);
+  p.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  if (on_chip) {
+    p.set_address(addr);
+  } else {
+    const uint64_t off = addr - capacity_;
+    if (off >= spill_bytes_ || len > spill_bytes_ - off) return tlm::TLM_ADDRESS_ERROR_RESPONSE;
+    p.set_address(spill_base_ + off);
+    if (!debug) ++spilled_;
+  }
+  auto& s = on_chip ? sram : spill;
+  if (debug) {
+    *dbg_bytes += s->transport_dbg(p);
+    return tlm::TLM_OK_RESPONSE;
+  }
+  s->b_transport(p, delay);
+  return p.get_response_status();
+}
+
+void PointMemory::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
+  const uint64_t addr = trans.get_address();
+  const uint32_t len = trans.get_data_length();
+  if (trans.get_byte_enable_ptr() || trans.get_streaming_width() != len || len == 0) {
+    trans.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
+    return;
+  }
+  unsigned char* ptr = trans.get_data_ptr();
+  const uint64_t split = addr >= capacity_ ? 0 : std::min<uint64_t>(len, capacity_ - addr);
+  tlm::tlm_response_status st = tlm::TLM_OK_RESPONSE;
+  sc_core::sc_time t0 = delay, t1 = delay;
+  if (split > 0) st = part(true, trans, addr, ptr, uint32_t(split), t0, false, nullptr);
+  if (st == tlm::TLM_OK_RESPONSE && split < len)
+    st = part(false, trans, addr + split, ptr + split, uint32_t(len - split), t1, false, nullptr);
+  delay = std::max(t0, t1);
+  trans.set_response_status(st);
+}
+
+unsigned PointMemory::transport_dbg(int, tlm::tlm_generic_payload& trans) {
+  const uint64_t addr = trans.get_address();
+  const uint32_t len = trans.get_data_length();
+  unsigned char* ptr = trans.get_data_ptr();
+  const uint64_t split = addr >= capacity_ ? 0 : std::min<uint64_t>(len, capacity_ - addr);
+  unsigned n = 0;
+  sc_core::sc_time t;
+  if (split > 0) part(true, trans, addr, ptr, uint32_t(split), t, true, &n);
+  if (split < len) part(false, trans, addr + split, ptr + split, uint32_t(len - split), t, true, &n);
+  return n;
+}
+
+}  // namespace arborist::vp
