@@ -18,12 +18,12 @@ add_library(arborist_vp_soc
   soc/src/params.cpp
   soc/src/core_runner.cpp
   soc/src/gdb_bridge.cpp
-  soc/src/accel_reg_block.cpp
   soc/src/arborist_soc.cpp
+  soc/src/accel_params.cpp
 )
 target_include_directories(arborist_vp_soc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/soc/include)
 target_link_libraries(arborist_vp_soc
-  PUBLIC arborist_vp_core arborist_vp_memory arborist_vp_platform arborist_vp_debug arborist_vp_loader
+  PUBLIC arborist_vp_accel arborist_vp_core arborist_vp_memory arborist_vp_platform arborist_vp_debug arborist_vp_loader
          arborist_regmap arborist_workloads SystemC::systemc
   PRIVATE arborist_warnings)
 

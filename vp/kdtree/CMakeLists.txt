@@ -1,1 +1,13 @@
-# (being written)
+# The KD-tree subsystem: the exactly balanced constructor, the search (Top-Tree Units, Bucket
+# Units, top-tree and bucket caches) and the tree and index memories (docs/accel/kdtree.md).
+add_library(arborist_vp_kdtree STATIC
+  src/memory_front.cpp
+  src/line_cache.cpp
+  src/kd_constructor.cpp
+  src/kd_search.cpp
+  src/kd_subsystem.cpp
+)
+target_include_directories(arborist_vp_kdtree PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(arborist_vp_kdtree
+  PUBLIC arborist_vp_accel_if arborist_vp_memory arborist_vp_platform arborist_workloads SystemC::systemc
+  PRIVATE arborist_warnings)

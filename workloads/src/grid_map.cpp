@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "arborist/workloads/traversal.hpp"
+#include "arborist/workloads/collision_semantics.hpp"
 
 namespace arborist {
 
@@ -13,19 +13,15 @@ size_t GridMap::free_cells() const {
 }
 
 GridValidator::GridValidator(GridMap map) : map_(std::move(map)) {
-  space_.dims = 2;
-  space_.lo = {0.0, 0.0};
-  space_.hi = {static_cast<double>(map_.width), static_cast<double>(map_.height)};
-  space_.wrap = {false, false};
+  space_ = grid_space(map_.width, map_.height);
 }
 
 bool GridValidator::valid(const double* q) const {
-  if (!space_.inside(q)) return false;
-  return !map_.is_blocked(static_cast<long>(std::floor(q[0])), static_cast<long>(std::floor(q[1])));
+  return grid_state_valid(space_, q, [&](const Cell2& c) { return map_.is_blocked(c[0], c[1]); });
 }
 
 bool GridValidator::traversal_valid(const double* a, const double* b) const {
-  return traverse_cells<2>(a, b, [&](const std::array<long, 2>& c) { return map_.is_blocked(c[0], c[1]); });
+  return grid_traversal_valid(a, b, [&](const Cell2& c) { return map_.is_blocked(c[0], c[1]); });
 }
 
 }  // namespace arborist

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "arborist/workloads/collision_semantics.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist {
@@ -42,34 +43,11 @@ bool StateValidator::edge_valid(const double* a, const double* b, const EdgeMode
 }
 
 void StateValidator::interpolate(const double* a, const double* b, double t, double* out) const {
-  const Space& s = space();
-  for (int d = 0; d < s.dims; ++d) {
-    double delta = b[d] - a[d];
-    if (s.wrap[d]) {
-      const double p = s.extent(d);
-      if (delta > p / 2) delta -= p;
-      else if (delta < -p / 2) delta += p;
-      double v = a[d] + delta * t;
-      if (v < s.lo[d]) v += p;
-      else if (v >= s.hi[d]) v -= p;
-      out[d] = v;
-    } else {
-      out[d] = a[d] + delta * t;
-    }
-  }
+  interpolate_state(space(), a, b, t, out);
 }
 
 bool StateValidator::discrete_valid(const double* a, const double* b, double res) const {
-  const Space& s = space();
-  Metric<double> metric(s);
-  const double len = metric.dist(a, b);
-  const long n = std::max(1L, static_cast<long>(std::ceil(len / res)));
-  std::vector<double> q(s.dims);
-  for (long k = 1; k < n; ++k) {
-    interpolate(a, b, static_cast<double>(k) / static_cast<double>(n), q.data());
-    if (!valid(q.data())) return false;
-  }
-  return true;
+  return discrete_motion_valid(space(), a, b, res, [&](const double* q) { return valid(q); });
 }
 
 }  // namespace arborist

@@ -1,1 +1,7 @@
-# (being written)
+# The KD-tree subsystem: constructor against the golden KdTree, search against brute force.
+# Every test case runs in its own process (SystemC cannot be reset) and builds its own bench.
+set_property(DIRECTORY PROPERTY LABELS vp)
+arborist_test(vp_kd_constructor_test SOURCES kd_constructor_test.cpp
+              LIBS arborist_vp_kdtree arborist_host LABELS unit SC_MAIN)
+arborist_test(vp_kd_search_test SOURCES kd_search_test.cpp
+              LIBS arborist_vp_kdtree arborist_host LABELS unit SC_MAIN)

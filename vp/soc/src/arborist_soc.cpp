@@ -1,6 +1,7 @@
 #include "arborist/vp/soc/arborist_soc.hpp"
 
 #include "arborist/regmap/platform.hpp"
+#include "arborist/vp/soc/accel_params.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -28,6 +29,7 @@ void declare_platform_params(ParamSet& p) {
   p.declare("platform.clint.timebase_hz", "10000000", "Hz", "mtime tick frequency");
   p.declare("platform.uart.output", "-", "text", "UART transmit output: - for stdout, or a file path");
   p.declare("platform.accel.access_cycles", "1", "cycles", "latency of one accelerator register access");
+  declare_accel_params(p);
 }
 
 namespace {
@@ -72,25 +74,28 @@ ArboristSoc::ArboristSoc(sc_core::sc_module_name name, const ParamSet& p)
       bus("bus"),
       ram("ram", ram_config(p)),
       clint("clint", p.get_double("platform.clint.timebase_hz")),
-      accel("accel", sc_core::sc_time(static_cast<double>(p.get_u64("platform.accel.access_cycles")) / p.get_double("core.clock_hz"),
-                                      sc_core::SC_SEC)),
       accel_irq("accel_irq"),
       ram_base_(pm::RAM_BASE) {
   const std::string out = p.get("platform.uart.output");
   uart = out == "-" ? std::make_unique<Uart>("uart") : std::make_unique<Uart>("uart", out);
   cpu = std::make_unique<CoreRunner>("cpu", core_config(p), clint);
-  // Initiators: the core (the accelerator's DMA joins in the next stage).
+  ArboristAccel::Config ac = accel_config(p, pm::RAM_BASE, ram.size());
+  ac.reg_access_latency = sc_core::sc_time(static_cast<double>(p.get_u64("platform.accel.access_cycles")) / p.get_double("core.clock_hz"),
+                                           sc_core::SC_SEC);
+  accel = std::make_unique<ArboristAccel>("accel", ac);
+  // Initiators: the core and the accelerator's system-bus master (DMA, spill regions).
   cpu->socket.bind(bus.target_socket);
+  accel->bus.bind(bus.target_socket);
   // Targets, in index order.
   bus.initiator_socket.bind(ram.socket);
   bus.initiator_socket.bind(clint.socket);
   bus.initiator_socket.bind(uart->socket);
-  bus.initiator_socket.bind(accel.socket);
+  bus.initiator_socket.bind(accel->regs.socket);
   bus.map(0, pm::RAM_BASE, ram.size());
   bus.map(1, pm::CLINT_BASE, pm::CLINT_SIZE);
   bus.map(2, pm::UART_BASE, pm::UART_SIZE);
   bus.map(3, pm::ACCEL_BASE, pm::ACCEL_SIZE);
-  accel.irq(accel_irq);
+  accel->regs.irq(accel_irq);
   cpu->external_irq(accel_irq);
 }
 

@@ -9,32 +9,14 @@
 #include <cstdlib>
 #include <utility>
 
+#include "arborist/workloads/collision_semantics.hpp"
 #include "arborist/workloads/grid_map.hpp"
 #include "arborist/workloads/validator.hpp"
 
 namespace arborist {
 
-// Visits the cells of RTRBench's integer Bresenham line from cell (x0, y0) to (x1, y1), both
-// included, stopping early (and returning false) when visit(x, y) returns false. The major
-// axis is x unless |dy| > |dx|; at step k along it the minor offset is k * |minor| / |major|
-// rounded to the nearest integer, halves rounded away from the start when the line runs
-// towards +major and towards the start when it runs towards -major (RTRBench's tie rule,
-// kept so that validity matches the benchmark cell for cell).
-template <class Visit>
-bool for_each_bresenham_cell(long x0, long y0, long x1, long y1, Visit&& visit) {
-  const bool y_major = std::labs(y1 - y0) > std::labs(x1 - x0);
-  const long u0 = y_major ? y0 : x0, v0 = y_major ? x0 : y0;
-  const long du = (y_major ? y1 : x1) - u0, dv = (y_major ? x1 : y1) - v0;
-  const long n = std::labs(du), m = std::labs(dv);
-  const long su = du > 0 ? 1 : -1, sv = dv >= 0 ? 1 : -1;
-  for (long k = 0; k <= n; ++k) {
-    // Nearest integer to k * m / n: floor((2km + n) / 2n) rounds halves up, floor((2km + n - 1) / 2n) down.
-    const long off = n == 0 ? 0 : (2 * k * m + n - (du > 0 ? 0 : 1)) / (2 * n);
-    const long u = u0 + su * k, v = v0 + sv * off;
-    if (!(y_major ? visit(v, u) : visit(u, v))) return false;
-  }
-  return true;
-}
+// for_each_bresenham_cell (RTRBench's integer line) and the link and pose rules live in
+// collision_semantics.hpp, shared with the chip's collision units.
 
 struct ArmModel {
   int dof = 0;
@@ -46,6 +28,8 @@ struct ArmModel {
   // RTRBench's placement: the base at (map.width / 2, 0).
   ArmModel(int dof_, double link_length_, GridMap map_);
 
+  // What the shared checks (collision_semantics.hpp) need of the arm and its map.
+  ArmGeometry geometry() const { return {dof, link_length, base.x(), base.y(), map.width, map.height}; }
   // The dof + 1 joint positions p_0 (the base) .. p_dof (the tip), one per column.
   Eigen::Matrix2Xd forward_kinematics(const double* q) const;
   // RTRBench's link rule: both endpoints in [0, width) x [0, height) and every cell of the

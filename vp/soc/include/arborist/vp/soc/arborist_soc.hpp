@@ -12,13 +12,14 @@
 #include "arborist/vp/platform/clint.hpp"
 #include "arborist/vp/platform/router.hpp"
 #include "arborist/vp/platform/uart.hpp"
-#include "arborist/vp/soc/accel_reg_block.hpp"
+#include "arborist/vp/accel/arborist_accel.hpp"
 #include "arborist/vp/soc/core_runner.hpp"
 #include "arborist/vp/soc/params.hpp"
 
 namespace arborist::vp {
 
-// Declares every platform parameter with its default, unit and description.
+// Declares every platform parameter (and the accelerator's accel.*) with its default, unit and
+// description.
 void declare_platform_params(ParamSet& p);
 
 class ArboristSoc : public sc_core::sc_module {
@@ -29,7 +30,7 @@ class ArboristSoc : public sc_core::sc_module {
   MultiBankSram ram;
   Clint clint;
   std::unique_ptr<Uart> uart;
-  AccelRegBlock accel;
+  std::unique_ptr<ArboristAccel> accel;
   std::unique_ptr<CoreRunner> cpu;
   sc_core::sc_signal<bool> accel_irq;
 

@@ -27,8 +27,17 @@ class AccelRegBlock : public sc_core::sc_module {
   // Hardware side: the value of a register, and a write that ignores the access kind.
   uint32_t value(regmap::Reg r) const;
   void set_hw(regmap::Reg r, uint32_t v);
-  // Called with the bits written to a W1S register (CTRL): START, ABORT.
-  void on_command(std::function<void(regmap::Reg, uint32_t bits)> fn) { command_ = std::move(fn); }
+  // Called with the bits written to a W1S register (CTRL): START, ABORT, and the initiator's
+  // local time of the write (so the command takes effect when the write happened, whatever
+  // the quantum).
+  using CommandFn = std::function<void(regmap::Reg, uint32_t bits, const sc_core::sc_time& delay)>;
+  void on_command(CommandFn fn) { command_ = std::move(fn); }
+  // Called after a write to an RW register took effect (e.g. COUNTER_SELECT).
+  using WriteFn = std::function<void(regmap::Reg, uint32_t value)>;
+  void on_write(WriteFn fn) { write_ = std::move(fn); }
+  // Consulted before an RW write: false drops it (configuration registers while BUSY).
+  using AcceptFn = std::function<bool(regmap::Reg)>;
+  void on_accept(AcceptFn fn) { accept_ = std::move(fn); }
 
   uint64_t accesses() const { return accesses_; }
   uint64_t errors() const { return errors_; }
@@ -44,7 +53,9 @@ class AccelRegBlock : public sc_core::sc_module {
   sc_core::sc_time latency_;
   std::vector<uint32_t> values_;
   std::vector<int> by_word_;  // word offset -> register index, -1 where no register is
-  std::function<void(regmap::Reg, uint32_t)> command_;
+  CommandFn command_;
+  WriteFn write_;
+  AcceptFn accept_;
   uint64_t accesses_ = 0, errors_ = 0;
 };
 

@@ -1,4 +1,4 @@
-#include "arborist/vp/soc/accel_reg_block.hpp"
+#include "arborist/vp/accel/accel_reg_block.hpp"
 
 #include <cstring>
 #include <sstream>
@@ -71,11 +71,15 @@ void AccelRegBlock::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_tim
   } else if (trans.is_write()) {
     std::memcpy(&data, trans.get_data_ptr(), 4);
     switch (access) {
-      case Access::RW: values_[idx] = data; break;
+      case Access::RW:
+        if (accept_ && !accept_(static_cast<regmap::Reg>(kRegisters[idx].offset))) break;
+        values_[idx] = data;
+        if (write_) write_(static_cast<regmap::Reg>(kRegisters[idx].offset), data);
+        break;
       case Access::W1C: values_[idx] &= ~data; break;
       case Access::W1S:
       case Access::WO:
-        if (command_ && data) command_(static_cast<regmap::Reg>(kRegisters[idx].offset), data);
+        if (command_ && data) command_(static_cast<regmap::Reg>(kRegisters[idx].offset), data, delay);
         break;
       case Access::RO: break;  // read-only: the write is ignored, as the map documents
     }

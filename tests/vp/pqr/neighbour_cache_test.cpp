@@ -1,0 +1,212 @@
+// The Neighbour Cache: hits and misses, ring wrap-around (lists straddling the ring end read
+// back intact, overwritten lists miss), spills, tag-store eviction, burst timing, disabled.
+// Each TEST runs in its own process (gtest_discover_tests) and builds its own hierarchy.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/pqr/neighbour_cache.hpp"
+#include "pqr_bench.hpp"
+
+namespace {
+
+using arborist::vp::CounterList;
+using arborist::vp::accel::NeighbourEntry;
+using arborist::vp::pqr::NeighbourCache;
+using namespace arborist::vp::pqr::test;
+using sc_core::sc_time;
+using sc_core::SC_ZERO_TIME;
+
+std::vector<NeighbourEntry> make_list(uint32_t first_slot, size_t n) {
+  std::vector<NeighbourEntry> v;
+  for (size_t i = 0; i < n; ++i) v.push_back({first_slot + uint32_t(i), 0.5f + float(first_slot) + 0.25f * float(i)});
+  return v;
+}
+
+void expect_same(const std::vector<NeighbourEntry>& a, const std::vector<NeighbourEntry>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].slot, b[i].slot) << "entry " << i;
+    EXPECT_EQ(std::memcmp(&a[i].cost, &b[i].cost, 4), 0) << "entry " << i;
+  }
+}
+
+// 64 entries (512 B), 4 entries a burst.
+NeighbourCache::Config small_ring(unsigned tags = 16) {
+  NeighbourCache::Config c;
+  c.capacity_bytes = 64 * 8;
+  c.burst_entries = 4;
+  c.tag_entries = tags;
+  return c;
+}
+
+TEST(NeighbourCache, DefaultsArePapers) {
+  NeighbourCache nc("nc");
+  EXPECT_EQ(nc.ring_entries(), 2048u);
+  EXPECT_EQ(nc.sram().size(), 16u * 1024u);
+  EXPECT_EQ(nc.sram().config().banks, nc.config().burst_entries);
+}
+
+TEST(NeighbourCache, HitAndMissCounts) {
+  NeighbourCache nc("nc", small_ring());
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    EXPECT_FALSE(nc.lookup(7, t));
+    const auto l = make_list(100, 10);
+    EXPECT_TRUE(nc.write_list(7, l, t));
+    EXPECT_TRUE(nc.lookup(7, t));
+    EXPECT_FALSE(nc.lookup(8, t));
+    std::vector<NeighbourEntry> got;
+    nc.read_list(7, got, t);
+    expect_same(got, l);
+    // An empty neighbourhood is a list too.
+    EXPECT_TRUE(nc.write_list(8, {}, t));
+    EXPECT_TRUE(nc.lookup(8, t));
+    nc.read_list(8, got, t);
+    EXPECT_TRUE(got.empty());
+  });
+  const auto& c = nc.counters();
+  EXPECT_EQ(c.lookups, 4u);
+  EXPECT_EQ(c.hits, 2u);
+  EXPECT_EQ(c.misses, 2u);
+  EXPECT_EQ(c.lists_written, 2u);
+  EXPECT_EQ(c.entries_written, 10u);
+  EXPECT_EQ(c.entries_read, 10u);
+  EXPECT_EQ(nc.sram().total().writes, 10u);  // one row per entry, ...
+  EXPECT_EQ(nc.sram().total().reads, 10u);
+  CounterList list;
+  nc.add_counters(list, "pqr.nc");
+  EXPECT_EQ(list.find("pqr.nc.hits"), 2u);
+  EXPECT_EQ(list.find("pqr.nc.ring.reads"), 10u);
+  EXPECT_TRUE(list.find("pqr.nc.spills").has_value());
+}
+
+TEST(NeighbourCache, ListsStraddlingTheRingEndReadBackIntact) {
+  NeighbourCache nc("nc", small_ring());
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    // Four lists of 20: the fourth occupies ring positions 60..63 and 0..15.
+    for (uint32_t k = 0; k < 4; ++k) EXPECT_TRUE(nc.write_list(k, make_list(1000 * k, 20), t));
+    EXPECT_EQ(nc.counters().wraps, 1u);
+    // List 0 (positions 0..19) was overwritten: it misses. Lists 1..3 hit and read back intact.
+    EXPECT_FALSE(nc.lookup(0, t));
+    for (uint32_t k = 1; k < 4; ++k) {
+      ASSERT_TRUE(nc.lookup(k, t)) << k;
+      std::vector<NeighbourEntry> got;
+      nc.read_list(k, got, t);
+      expect_same(got, make_list(1000 * k, 20));
+    }
+    // The straddling list really is in the SRAM at both ends of the ring.
+    NeighbourEntry e;
+    std::memcpy(&e, nc.sram().data() + 63 * 8, 8);
+    EXPECT_EQ(e.slot, 3000u + 3u);
+    std::memcpy(&e, nc.sram().data() + 0, 8);
+    EXPECT_EQ(e.slot, 3000u + 4u);
+    // A fifth list of 30 (positions 16..45) overwrites lists 1 (20..39) and 2 (40..59).
+    EXPECT_TRUE(nc.write_list(4, make_list(4000, 30), t));
+    EXPECT_FALSE(nc.lookup(1, t));
+    EXPECT_FALSE(nc.lookup(2, t));
+    EXPECT_TRUE(nc.lookup(3, t));
+    EXPECT_TRUE(nc.lookup(4, t));
+    std::vector<NeighbourEntry> got;
+    nc.read_list(3, got, t);
+    expect_same(got, make_list(3000, 20));
+  });
+  EXPECT_EQ(nc.counters().overwrite_evictions, 3u);
+  EXPECT_EQ(nc.counters().evictions, 3u);
+  EXPECT_EQ(nc.resident_lists(), 2u);
+}
+
+TEST(NeighbourCache, TooLongListSpillsAndAWholeRingListFits) {
+  NeighbourCache nc("nc", small_ring());
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    EXPECT_TRUE(nc.write_list(1, make_list(0, 10), t));
+    const sc_time before = t;
+    EXPECT_FALSE(nc.write_list(1, make_list(500, 65), t));  // longer than the ring
+    EXPECT_EQ(t, before);                                  // the caller streams it through
+    EXPECT_FALSE(nc.lookup(1, t));                          // the old list of 1 is stale: gone
+    EXPECT_TRUE(nc.write_list(2, make_list(700, 64), t));  // exactly the ring: fits
+    ASSERT_TRUE(nc.lookup(2, t));
+    std::vector<NeighbourEntry> got;
+    nc.read_list(2, got, t);
+    expect_same(got, make_list(700, 64));
+  });
+  EXPECT_EQ(nc.counters().spills, 1u);
+  EXPECT_EQ(nc.counters().lists_written, 2u);
+}
+
+TEST(NeighbourCache, FullTagStoreEvictsTheOldestList) {
+  NeighbourCache nc("nc", small_ring(2));
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    for (uint32_t k = 0; k < 3; ++k) EXPECT_TRUE(nc.write_list(k, make_list(10 * k, 5), t));
+    EXPECT_FALSE(nc.lookup(0, t));
+    EXPECT_TRUE(nc.lookup(1, t));
+    EXPECT_TRUE(nc.lookup(2, t));
+    // Rewriting a resident owner replaces its list without evicting another.
+    EXPECT_TRUE(nc.write_list(2, make_list(77, 3), t));
+    EXPECT_TRUE(nc.lookup(1, t));
+    std::vector<NeighbourEntry> got;
+    nc.read_list(2, got, t);
+    expect_same(got, make_list(77, 3));
+  });
+  EXPECT_EQ(nc.counters().tag_evictions, 1u);
+  EXPECT_EQ(nc.counters().rewrites, 1u);
+  EXPECT_EQ(nc.counters().evictions, 1u);
+}
+
+TEST(NeighbourCache, BurstsTakeOneCycleEachIncludingTheSplitAtTheRingEnd) {
+  NeighbourCache nc("nc", small_ring());
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    nc.write_list(0, make_list(0, 60), t);  // 15 bursts
+    EXPECT_EQ(t, ns(2 * 15));
+    t = SC_ZERO_TIME;
+    wait(ns(100));
+    nc.write_list(1, make_list(0, 8), t);  // positions 60..63 | 0..3: two bursts
+    EXPECT_EQ(t, ns(4));
+    EXPECT_TRUE(nc.lookup(1, t));
+    EXPECT_EQ(t, ns(4 + 2));  // tag_lookup_cycles
+    t += ns(1);               // off the clock grid: rounded up to the next edge first
+    std::vector<NeighbourEntry> got;
+    nc.read_list(1, got, t);
+    EXPECT_EQ(t, ns(8 + 4));
+  });
+  EXPECT_EQ(nc.sram().total().conflicts, 0u);
+}
+
+TEST(NeighbourCache, DisabledAlwaysMissesAndCostsNothing) {
+  auto cfg = small_ring();
+  cfg.enabled = false;
+  NeighbourCache nc("nc", cfg);
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    EXPECT_FALSE(nc.write_list(1, make_list(0, 10), t));
+    EXPECT_FALSE(nc.lookup(1, t));
+    EXPECT_EQ(t, SC_ZERO_TIME);
+  });
+  EXPECT_EQ(nc.counters().misses, 1u);
+  EXPECT_EQ(nc.counters().lists_written, 0u);
+  EXPECT_EQ(nc.sram().total().writes, 0u);
+}
+
+TEST(NeighbourCache, BadConfigThrows) {
+  auto cfg = small_ring();
+  cfg.capacity_bytes = 100;
+  EXPECT_THROW(NeighbourCache("bad1", cfg), std::invalid_argument);
+  cfg = small_ring();
+  cfg.tag_entries = 0;
+  EXPECT_THROW(NeighbourCache("bad2", cfg), std::invalid_argument);
+  EXPECT_FALSE(NeighbourCache::config_error(NeighbourCache::Config()).size());
+}
+
+}  // namespace
+
+int sc_main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,81 @@
+#pragma once
+// ArboristAccel: the register block, the DMA, the control unit and the fixed execution
+// substrate (KD-tree subsystem, Parallel-Query Retrieval, tree unit, min-connect and collision
+// units), each block a module, every memory an instance of the multi-bank SRAM model, all
+// joined by TLM-2.0 sockets. The platform binds `bus` (the DMA and the spill traffic) to its
+// router, `regs.socket` into its address map and `regs.irq` to the core.
+#include <memory>
+#include <string>
+
+#include <systemc>
+#include <tlm_utils/multi_passthrough_initiator_socket.h>
+#include <tlm_utils/multi_passthrough_target_socket.h>
+
+#include "arborist/vp/accel/accel_reg_block.hpp"
+#include "arborist/vp/accel/control_unit.hpp"
+#include "arborist/vp/accel/dma.hpp"
+#include "arborist/vp/kdtree/kd_constructor.hpp"
+#include "arborist/vp/kdtree/kd_search.hpp"
+#include "arborist/vp/memory/multibank_sram.hpp"
+#include "arborist/vp/memory/point_memory.hpp"
+#include "arborist/vp/pqr/balance_fifo.hpp"
+#include "arborist/vp/pqr/neighbour_cache.hpp"
+#include "arborist/vp/pqr/query_identifier.hpp"
+#include "arborist/vp/toolbox/collision_detector.hpp"
+#include "arborist/vp/toolbox/min_connect.hpp"
+#include "arborist/vp/toolbox/tree_unit.hpp"
+
+namespace arborist::vp {
+
+class ArboristAccel : public sc_core::sc_module {
+ public:
+  struct Config {
+    accel::Clock clock;
+    sc_core::sc_time reg_access_latency{2, sc_core::SC_NS};
+    uint64_t ram_base = 0x80000000u, ram_size = 0;
+    MultiBankSram::Config point_mem, state_mem, heap_mem, map_mem, kd_index_mem, kd_tree_mem;
+    KdConstructor::Config kd_build;
+    KdSearch::Config kd_search;
+    NeighbourCache::Config ncache;
+    BalanceFifo::Config bfifo;
+    QueryIdentifier::Config qid;
+    TreeUnit::Config tree;
+    MinConnect::Config minconn;
+    CollisionDetector::Config collision;
+    Dma::Config dma;
+    ControlUnit::Config control;
+  };
+
+  // Every multi-bank SRAM of the chip (the system bus side is the platform's).
+  MultiBankSram point_sram, state_mem, heap_mem, map_mem, kd_index_mem, kd_tree_mem;
+  PointMemory points;
+  AccelRegBlock regs;
+  Dma dma;
+  KdConstructor kd_build;
+  KdSearch kd_search;
+  NeighbourCache ncache;
+  BalanceFifo bfifo;
+  QueryIdentifier qid;
+  TreeUnit tree;
+  MinConnect minconn;
+  CollisionDetector collision;
+  ControlUnit control;
+
+  // The accelerator's masters towards the system bus: DMA, point spill, heap spill.
+  tlm_utils::multi_passthrough_initiator_socket<ArboristAccel> bus;
+
+  ArboristAccel(sc_core::sc_module_name name, const Config& cfg);
+
+  // Every block's counters under accel.* (the names of the counter window and the JSON).
+  void add_counters(CounterList& list) const;
+
+ private:
+  // Fans the internal masters into `bus` (one hop, no extra time).
+  tlm_utils::multi_passthrough_target_socket<ArboristAccel> fan_in_;
+  void fan_b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) { bus[0]->b_transport(trans, delay); }
+  unsigned fan_dbg(int, tlm::tlm_generic_payload& trans) { return bus[0]->transport_dbg(trans); }
+  void on_write(regmap::Reg r, uint32_t value);
+  Config cfg_;
+};
+
+}  // namespace arborist::vp

@@ -1,0 +1,136 @@
+#pragma once
+// The control unit: the accelerator's configurable control layer, here running FMT* on the
+// shared execution substrate. It owns the query's life: START (the registers are sampled and
+// checked; a bad value is an error code, never a crash), LOAD (DMA into Point Memory and map
+// memory), BUILD (the KD-tree constructor, the state table), SEARCH (the wavefront loop below),
+// WRITEBACK (path, header and counters to system RAM by DMA), then STATUS and the interrupt.
+//
+// One wavefront step, as the paper's datapath runs it:
+//   tree unit pops z -> Near(z) from the neighbour cache, or a radius query on the TTUs/BUs
+//   (through the Balance FIFO into the cache) -> the query identifier reads the neighbours'
+//   points and states and keeps the unvisited ones -> for each, Near(x) (cache or query, the
+//   queries in parallel on the TTUs) -> the min-connect units pick y* -> the collision units
+//   check (y*, x) -> commits write the state table; z closes, the new nodes enter the heap.
+// Time is loosely timed: every block returns when its part is done; the loop synchronises
+// with the kernel only between wavefront steps, so simulated time does not depend on the
+// quantum.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+#include "arborist/regmap/arborist_regs.hpp"
+#include "arborist/vp/accel/mem_port.hpp"
+#include "arborist/vp/accel/query_config.hpp"
+#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/platform/counter_list.hpp"
+
+namespace arborist::vp {
+
+class AccelRegBlock;
+class Dma;
+class PointMemory;
+class MultiBankSram;
+class TreeUnit;
+class MinConnect;
+namespace kdtree { class KdConstructor; class KdSearch; }
+namespace pqr { class NeighbourCache; class BalanceFifo; class QueryIdentifier; }
+namespace toolbox { class CollisionDetector; }
+using kdtree::KdConstructor;
+using kdtree::KdSearch;
+using pqr::BalanceFifo;
+using pqr::NeighbourCache;
+using pqr::QueryIdentifier;
+using toolbox::CollisionDetector;
+
+class ControlUnit : public sc_core::sc_module {
+ public:
+  struct Blocks {
+    AccelRegBlock* regs;
+    Dma* dma;
+    PointMemory* points;
+    MultiBankSram* point_sram;
+    MultiBankSram* map_mem;
+    MultiBankSram* state_mem;
+    KdConstructor* kd_build;
+    KdSearch* kd_search;
+    NeighbourCache* ncache;
+    BalanceFifo* bfifo;
+    QueryIdentifier* qid;
+    TreeUnit* tree;
+    MinConnect* minconn;
+    CollisionDetector* collision;
+  };
+  struct Config {
+    accel::Clock clock;
+    uint64_t ram_base = 0x80000000u, ram_size = 0;  // the system-RAM window DMA addresses must lie in
+    uint64_t state_mem_bytes = 0, map_mem_bytes = 0;
+    unsigned issue_cycles = 1;   // control-unit cycles to dispatch one step of the loop
+    unsigned commit_cycles = 1;  // per committed node: the state write and heap hand-off
+  };
+
+  // Ports of the control unit itself: Point Memory (z's point, y*'s point, the path's states)
+  // and the state table (reading the path back).
+  accel::MemPort point_port;
+  accel::MemPort state_port;
+  accel::MemPort map_port;    // the DMA's write side into map memory
+  accel::MemPort pointw_port; // the DMA's write side into Point Memory
+
+  ControlUnit(sc_core::sc_module_name name, const Config& cfg, const Blocks& b);
+
+  // The register block's CTRL hook: START / ABORT written at the initiator's local time.
+  void command(regmap::Reg r, uint32_t bits, const sc_core::sc_time& delay);
+  bool busy() const { return busy_; }
+
+  // Every block's counters, in the counter window's order (valid after a query).
+  const CounterList& counters() const { return snapshot_; }
+  // Query results for the front end (also in registers and RAM).
+  struct Summary {
+    bool done = false, found = false;
+    uint32_t error = 0;
+    std::string message;  // what the error was about, empty when none
+    std::vector<uint32_t> path_ids;
+    float path_cost = 0.0f;
+    uint64_t cycles = 0, build_cycles = 0, search_cycles = 0, dma_cycles = 0, expansions = 0;
+  };
+  const Summary& summary() const { return sum_; }
+  void collect_counters(CounterList& list) const;
+  // Who gathers every block's counters for the snapshot (the accelerator top).
+  void on_collect(std::function<void(CounterList&)> fn) { collect_ = std::move(fn); }
+
+ private:
+  void thread();
+  // Each returns the error code (NONE = 0) and fills sum_.message.
+  uint32_t sample_and_check();
+  uint32_t load(sc_core::sc_time& t);
+  uint32_t build(sc_core::sc_time& t);
+  uint32_t search(sc_core::sc_time& t);
+  uint32_t writeback(sc_core::sc_time& t);
+  uint32_t error(regmap::ErrorCode code, const std::string& what, int reg_offset = -1);
+  bool in_ram(uint64_t addr, uint64_t bytes) const;
+  // Near(s): from the neighbour cache, or a radius query whose list enters the cache through
+  // the Balance FIFO. `q` is s's point. Returns false on a bus error.
+  bool near(accel::Slot s, const float* q, std::vector<accel::NeighbourEntry>& out, sc_core::sc_time& t);
+  bool read_point(accel::Slot s, float* q, sc_core::sc_time& t);
+  void finish(uint32_t code, const sc_core::sc_time& t);
+  void sync(sc_core::sc_time& t);
+
+  Config cfg_;
+  Blocks b_;
+  QueryConfig q_;
+  sc_core::sc_event start_ev_;
+  bool busy_ = false, abort_ = false, start_while_busy_ = false;
+  uint32_t error_reg_ = 0;
+  accel::Slot start_slot_ = 0, goal_slot_ = 0;
+  uint64_t start_cycle_ = 0;
+  Summary sum_;
+  CounterList snapshot_;
+  uint64_t neighbour_queries_ = 0, neighbours_returned_ = 0, collision_checks_ = 0, spills_ = 0, expansions_ = 0,
+           valid_queries_ = 0, near_hits_ = 0, syncs_ = 0;
+  std::vector<accel::NeighbourEntry> scratch_, balanced_;
+  std::function<void(CounterList&)> collect_;
+};
+
+}  // namespace arborist::vp

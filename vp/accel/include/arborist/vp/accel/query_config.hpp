@@ -1,0 +1,26 @@
+#pragma once
+// A query's configuration as the control unit sampled it from the registers at START.
+#include <array>
+#include <cstdint>
+
+namespace arborist::vp {
+
+struct QueryConfig {
+  uint32_t variant = 0, num_trees = 1, dims = 0, num_samples = 0;
+  float radius = 0.0f;
+  std::array<float, 7> start{}, goal{};
+  uint64_t samples_addr = 0, map_addr = 0, map_bytes = 0;
+  uint32_t map_kind = 0, map_dim[3] = {0, 0, 1};
+  float map_res = 1.0f, map_origin[3] = {0, 0, 0};
+  float arm_link_length = 10.0f, arm_base_x = 0.0f, arm_base_y = 0.0f;
+  uint32_t edge_mode = 0;
+  float edge_res = 0.0f;
+  uint64_t result_addr = 0, result_bytes = 0;
+  uint64_t point_spill_addr = 0, point_spill_bytes = 0;
+  uint64_t heap_spill_addr = 0, heap_spill_bytes = 0;
+  uint64_t counters_addr = 0, counters_bytes = 0;
+
+  uint32_t nodes() const { return num_samples + 2; }  // start, samples, goal
+};
+
+}  // namespace arborist::vp

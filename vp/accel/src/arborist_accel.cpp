@@ -1,0 +1,124 @@
+#include "arborist/vp/accel/arborist_accel.hpp"
+
+namespace arborist::vp {
+
+namespace rm = regmap;
+
+namespace {
+ControlUnit::Config control_config(const ArboristAccel::Config& c) {
+  ControlUnit::Config k = c.control;
+  k.clock = c.clock;
+  k.ram_base = c.ram_base;
+  k.ram_size = c.ram_size;
+  k.state_mem_bytes = c.state_mem.size_bytes;
+  k.map_mem_bytes = c.map_mem.size_bytes;
+  return k;
+}
+}  // namespace
+
+ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
+    : sc_module(name),
+      point_sram("point_sram", cfg.point_mem),
+      state_mem("state_mem", cfg.state_mem),
+      heap_mem("heap_mem", cfg.heap_mem),
+      map_mem("map_mem", cfg.map_mem),
+      kd_index_mem("kd_index_mem", cfg.kd_index_mem),
+      kd_tree_mem("kd_tree_mem", cfg.kd_tree_mem),
+      points("points", cfg.point_mem.size_bytes),
+      regs("regs", cfg.reg_access_latency),
+      dma("dma", cfg.dma),
+      kd_build("kd_build", cfg.kd_build),
+      kd_search("kd_search", cfg.kd_search),
+      ncache("ncache", cfg.ncache),
+      bfifo("bfifo", cfg.bfifo),
+      qid("qid", cfg.qid),
+      tree("tree", cfg.tree),
+      minconn("minconn", cfg.minconn),
+      collision("collision", cfg.collision),
+      control("control", control_config(cfg),
+              ControlUnit::Blocks{&regs, &dma, &points, &point_sram, &map_mem, &state_mem, &kd_build, &kd_search, &ncache,
+                                  &bfifo, &qid, &tree, &minconn, &collision}),
+      bus("bus"),
+      fan_in_("fan_in"),
+      cfg_(cfg) {
+  fan_in_.register_b_transport(this, &ArboristAccel::fan_b_transport);
+  fan_in_.register_transport_dbg(this, &ArboristAccel::fan_dbg);
+  // Point Memory: every reader has its own port into the front, which splits on-chip / spill.
+  points.sram.bind(point_sram.socket);
+  points.spill.bind(fan_in_);
+  kd_build.point_port.socket.bind(points.socket);
+  kd_search.bucket_cache.backing.socket.bind(points.socket);
+  qid.points.socket.bind(points.socket);
+  control.point_port.socket.bind(points.socket);
+  control.pointw_port.socket.bind(points.socket);
+  // KD-tree memories.
+  kd_build.index_port.socket.bind(kd_index_mem.socket);
+  kd_build.tree_port.socket.bind(kd_tree_mem.socket);
+  kd_search.top_cache.backing.socket.bind(kd_tree_mem.socket);
+  // State table: the tree unit writes, the query identifier and min-connect read.
+  tree.state_port.socket.bind(state_mem.socket);
+  tree.heap_port.socket.bind(heap_mem.socket);
+  tree.spill_port.socket.bind(fan_in_);
+  tree.index_port.socket.bind(kd_index_mem.socket);
+  qid.states.socket.bind(state_mem.socket);
+  minconn.state_port.socket.bind(state_mem.socket);
+  control.state_port.socket.bind(state_mem.socket);
+  // Map memory: the DMA writes it (through the control unit's port), the collision units read.
+  control.map_port.socket.bind(map_mem.socket);
+  collision.map_port.socket.bind(map_mem.socket);
+  dma.bus.socket.bind(fan_in_);
+
+  kd_build.set_capacities(cfg.kd_index_mem.size_bytes, cfg.kd_tree_mem.size_bytes);
+  regs.set_hw(rm::Reg::POINT_MEM_BYTES, static_cast<uint32_t>(cfg.point_mem.size_bytes));
+  regs.set_hw(rm::Reg::MAP_MEM_BYTES, static_cast<uint32_t>(cfg.map_mem.size_bytes));
+  regs.set_hw(rm::Reg::CAPS, rm::make<rm::field::CAPS_MAX_TREES>(1) | rm::make<rm::field::CAPS_MAX_DIMS>(rm::ARBORIST_MAX_DIMS) |
+                                 rm::make<rm::field::CAPS_MAX_LOOKAHEAD>(0));
+  regs.on_command([this](rm::Reg r, uint32_t bits, const sc_core::sc_time& d) { control.command(r, bits, d); });
+  regs.on_write([this](rm::Reg r, uint32_t v) { on_write(r, v); });
+  // Configuration registers (VARIANT .. COUNTERS_BYTES) are frozen while a query runs.
+  regs.on_accept([this](rm::Reg r) {
+    const uint32_t o = rm::offset_of(r);
+    const bool config = o >= rm::offset_of(rm::Reg::VARIANT) && o <= rm::offset_of(rm::Reg::COUNTERS_BYTES);
+    if (config && control.busy()) {
+      SC_REPORT_WARNING("arborist/vp/accel_regs", "configuration register written while BUSY: the write is dropped");
+      return false;
+    }
+    return true;
+  });
+  control.on_collect([this](CounterList& l) { add_counters(l); });
+}
+
+void ArboristAccel::on_write(rm::Reg r, uint32_t v) {
+  if (r != rm::Reg::COUNTER_SELECT) return;
+  const auto& e = control.counters().entries();
+  const uint64_t value = v < e.size() ? e[v].second : 0;
+  regs.set_hw(rm::Reg::COUNTER_VALUE_LO, static_cast<uint32_t>(value));
+  regs.set_hw(rm::Reg::COUNTER_VALUE_HI, static_cast<uint32_t>(value >> 32));
+}
+
+void ArboristAccel::add_counters(CounterList& l) const {
+  const ControlUnit::Summary& s = control.summary();
+  l.add("accel.cycles", s.cycles);
+  l.add("accel.build_cycles", s.build_cycles);
+  l.add("accel.search_cycles", s.search_cycles);
+  l.add("accel.dma_cycles", s.dma_cycles);
+  control.collect_counters(l);
+  dma.add_counters(l, "accel.dma");
+  kd_build.add_counters(l, "accel.kd.build");
+  kd_search.add_counters(l, "accel.kd.search");
+  ncache.add_counters(l, "accel.pqr.ncache");
+  bfifo.add_counters(l, "accel.pqr.bfifo");
+  qid.add_counters(l, "accel.pqr.qid");
+  tree.add_counters(l, "accel.tree");
+  minconn.add_counters(l, "accel.minconn");
+  collision.add_counters(l, "accel.cd");
+  l.add("accel.points.spilled_accesses", points.spilled_accesses());
+  vp::add_counters(l, "accel.mem.point", point_sram);
+  vp::add_counters(l, "accel.mem.state", state_mem);
+  vp::add_counters(l, "accel.mem.heap", heap_mem);
+  vp::add_counters(l, "accel.mem.map", map_mem);
+  vp::add_counters(l, "accel.mem.kd_index", kd_index_mem);
+  vp::add_counters(l, "accel.mem.kd_tree", kd_tree_mem);
+}
+
+}  // namespace arborist::vp

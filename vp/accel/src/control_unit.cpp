@@ -1,0 +1,517 @@
+#include "arborist/vp/accel/control_unit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+#include "arborist/vp/accel/dma.hpp"
+#include "arborist/vp/kdtree/kd_constructor.hpp"
+#include "arborist/vp/kdtree/kd_search.hpp"
+#include "arborist/vp/memory/multibank_sram.hpp"
+#include "arborist/vp/memory/point_memory.hpp"
+#include "arborist/vp/pqr/balance_fifo.hpp"
+#include "arborist/vp/pqr/neighbour_cache.hpp"
+#include "arborist/vp/pqr/query_identifier.hpp"
+#include "arborist/vp/accel/accel_reg_block.hpp"
+#include "arborist/vp/toolbox/collision_detector.hpp"
+#include "arborist/vp/toolbox/min_connect.hpp"
+#include "arborist/vp/toolbox/tree_unit.hpp"
+#include "arborist/workloads/space.hpp"
+
+namespace arborist::vp {
+
+namespace rm = regmap;
+using accel::NeighbourEntry;
+using accel::NodeSet;
+using accel::NodeState;
+using accel::Slot;
+using rm::ErrorCode;
+using rm::Reg;
+using sc_core::sc_time;
+using pqr::ValidQuery;
+using toolbox::MapGeometry;
+
+namespace {
+constexpr const char* kMsg = "arborist/vp/control";
+constexpr uint32_t E(ErrorCode c) { return static_cast<uint32_t>(c); }
+float f32(uint32_t bits) {
+  float f;
+  std::memcpy(&f, &bits, 4);
+  return f;
+}
+uint32_t bits_of(float f) {
+  uint32_t b;
+  std::memcpy(&b, &f, 4);
+  return b;
+}
+bool ok(tlm::tlm_response_status s) { return s == tlm::TLM_OK_RESPONSE; }
+std::string reg_name(Reg r) {
+  for (const auto& ri : rm::kRegisters)
+    if (ri.offset == rm::offset_of(r)) return ri.name;
+  return "?";
+}
+}  // namespace
+
+ControlUnit::ControlUnit(sc_core::sc_module_name name, const Config& cfg, const Blocks& b)
+    : sc_module(name),
+      point_port("point_port"),
+      state_port("state_port"),
+      map_port("map_port"),
+      pointw_port("pointw_port"),
+      cfg_(cfg),
+      b_(b) {
+  SC_HAS_PROCESS(ControlUnit);
+  SC_THREAD(thread);
+}
+
+void ControlUnit::command(Reg r, uint32_t bits, const sc_time& delay) {
+  if (r != Reg::CTRL) return;
+  AccelRegBlock& regs = *b_.regs;
+  if (bits & rm::field::CTRL_ABORT::mask) {
+    if (busy_) abort_ = true;
+    return;  // START and ABORT together: ABORT wins
+  }
+  if (!(bits & rm::field::CTRL_START::mask)) return;
+  if (busy_) {
+    start_while_busy_ = true;
+    regs.set_hw(Reg::ERROR_CODE, E(ErrorCode::START_WHILE_BUSY));
+    regs.set_hw(Reg::IRQ_STATUS, regs.value(Reg::IRQ_STATUS) | rm::field::IRQ_STATUS_ERROR::mask);
+    SC_REPORT_WARNING(kMsg, "START written while a query is running: ignored (ERROR_CODE START_WHILE_BUSY)");
+    return;
+  }
+  busy_ = true;
+  abort_ = start_while_busy_ = false;
+  regs.set_hw(Reg::STATUS, rm::make<rm::field::STATUS_BUSY>(1) |
+                               rm::make<rm::field::STATUS_STATE>(static_cast<uint32_t>(rm::State::LOAD)));
+  for (Reg c : {Reg::ERROR_CODE, Reg::ERROR_REG, Reg::PATH_POINTS, Reg::PATH_COST, Reg::RESULT_LENGTH,
+                Reg::PATH_ITERATION, Reg::CYCLES_LO, Reg::CYCLES_HI, Reg::BUILD_CYCLES_LO, Reg::BUILD_CYCLES_HI,
+                Reg::SEARCH_CYCLES_LO, Reg::SEARCH_CYCLES_HI, Reg::DMA_CYCLES_LO, Reg::DMA_CYCLES_HI, Reg::EXPANSIONS,
+                Reg::NEIGHBOUR_QUERIES, Reg::NEIGHBOURS_RETURNED, Reg::COLLISION_CHECKS, Reg::BANK_CONFLICTS,
+                Reg::NEIGHBOUR_CACHE_SPILLS, Reg::MAX_TREES_ACTIVE})
+    regs.set_hw(c, 0);
+  start_ev_.notify(delay);
+}
+
+bool ControlUnit::in_ram(uint64_t addr, uint64_t bytes) const {
+  return addr >= cfg_.ram_base && bytes <= cfg_.ram_size && addr - cfg_.ram_base <= cfg_.ram_size - bytes;
+}
+
+uint32_t ControlUnit::error(ErrorCode code, const std::string& what, int reg_offset) {
+  std::string text = std::string(rm::to_string(code)) + ": " + what;
+  sum_.message = text;
+  error_reg_ = reg_offset >= 0 ? (rm::make<rm::field::ERROR_REG_OFFSET>(uint32_t(reg_offset)) |
+                                  rm::make<rm::field::ERROR_REG_VALID>(1))
+                               : 0;
+  SC_REPORT_WARNING(kMsg, text.c_str());
+  return E(code);
+}
+
+// Samples the configuration registers and checks them, in the order the register map lists
+// the errors; nothing has touched a memory yet.
+uint32_t ControlUnit::sample_and_check() {
+  const AccelRegBlock& r = *b_.regs;
+  QueryConfig& q = q_;
+  q = QueryConfig{};
+  q.variant = rm::get<rm::field::VARIANT_VARIANT>(r.value(Reg::VARIANT));
+  q.num_trees = rm::get<rm::field::NUM_TREES_COUNT>(r.value(Reg::NUM_TREES));
+  q.dims = rm::get<rm::field::DIMS_COUNT>(r.value(Reg::DIMS));
+  q.num_samples = r.value(Reg::NUM_SAMPLES);
+  q.radius = f32(r.value(Reg::RADIUS));
+  for (int d = 0; d < 7; ++d) {
+    q.start[d] = f32(r.value(static_cast<Reg>(rm::offset_of(Reg::START0) + 4 * d)));
+    q.goal[d] = f32(r.value(static_cast<Reg>(rm::offset_of(Reg::GOAL0) + 4 * d)));
+  }
+  q.samples_addr = r.value(Reg::SAMPLES_ADDR);
+  q.map_addr = r.value(Reg::MAP_ADDR);
+  q.map_bytes = r.value(Reg::MAP_BYTES);
+  q.map_kind = rm::get<rm::field::MAP_KIND_KIND>(r.value(Reg::MAP_KIND));
+  q.map_dim[0] = r.value(Reg::MAP_DIM0);
+  q.map_dim[1] = r.value(Reg::MAP_DIM1);
+  q.map_dim[2] = r.value(Reg::MAP_DIM2);
+  q.map_res = f32(r.value(Reg::MAP_RES));
+  q.map_origin[0] = f32(r.value(Reg::MAP_ORIGIN0));
+  q.map_origin[1] = f32(r.value(Reg::MAP_ORIGIN1));
+  q.map_origin[2] = f32(r.value(Reg::MAP_ORIGIN2));
+  q.arm_link_length = f32(r.value(Reg::ARM_LINK_LENGTH));
+  q.arm_base_x = f32(r.value(Reg::ARM_BASE_X));
+  q.arm_base_y = f32(r.value(Reg::ARM_BASE_Y));
+  q.edge_mode = rm::get<rm::field::EDGE_MODE_MODE>(r.value(Reg::EDGE_MODE));
+  q.edge_res = f32(r.value(Reg::EDGE_RES));
+  q.result_addr = r.value(Reg::RESULT_ADDR);
+  q.result_bytes = r.value(Reg::RESULT_BYTES);
+  q.point_spill_addr = r.value(Reg::POINT_SPILL_ADDR);
+  q.point_spill_bytes = r.value(Reg::POINT_SPILL_BYTES);
+  q.heap_spill_addr = r.value(Reg::HEAP_SPILL_ADDR);
+  q.heap_spill_bytes = r.value(Reg::HEAP_SPILL_BYTES);
+  q.counters_addr = r.value(Reg::COUNTERS_ADDR);
+  q.counters_bytes = r.value(Reg::COUNTERS_BYTES);
+
+  const auto off = [](Reg x) { return static_cast<int>(rm::offset_of(x)); };
+  if (q.variant > static_cast<uint32_t>(rm::Variant::IABFMT))
+    return error(ErrorCode::BAD_VARIANT, "VARIANT " + std::to_string(q.variant) + " is not a Variant", off(Reg::VARIANT));
+  if (q.variant != static_cast<uint32_t>(rm::Variant::FMT))
+    return error(ErrorCode::BAD_VARIANT,
+                 std::string("VARIANT ") + rm::to_string(static_cast<rm::Variant>(q.variant)) +
+                     " is not implemented by this version of the control layer (FMT only)",
+                 off(Reg::VARIANT));
+  if (q.num_samples == 0) return error(ErrorCode::ZERO_SAMPLES, "NUM_SAMPLES is 0", off(Reg::NUM_SAMPLES));
+  if (q.dims < rm::ARBORIST_MIN_DIMS || q.dims > rm::ARBORIST_MAX_DIMS)
+    return error(ErrorCode::DIMS_OUT_OF_RANGE, "DIMS " + std::to_string(q.dims) + " is outside 2..7", off(Reg::DIMS));
+  const auto kind = static_cast<rm::MapKind>(q.map_kind);
+  if (kind != rm::MapKind::GRID2D && kind != rm::MapKind::VOXEL3D && kind != rm::MapKind::ARM)
+    return error(ErrorCode::BAD_MAP, "MAP_KIND " + std::to_string(q.map_kind) + " names no map", off(Reg::MAP_KIND));
+  if ((kind == rm::MapKind::GRID2D && q.dims != 2) || (kind == rm::MapKind::VOXEL3D && q.dims != 3))
+    return error(ErrorCode::DIMS_OUT_OF_RANGE,
+                 "DIMS " + std::to_string(q.dims) + " does not match MAP_KIND " + rm::to_string(kind), off(Reg::DIMS));
+  if (!(std::isfinite(q.radius) && q.radius > 0.0f))
+    return error(ErrorCode::BAD_CONFIG, "RADIUS must be a finite float32 > 0", off(Reg::RADIUS));
+  for (int d = 0; d < 3; ++d)
+    if (q.map_dim[d] == 0) return error(ErrorCode::BAD_MAP, "MAP_DIM" + std::to_string(d) + " is 0", off(Reg::MAP_DIM0) + 4 * d);
+  const uint64_t cells = uint64_t(q.map_dim[0]) * q.map_dim[1] * q.map_dim[2];
+  if (q.map_bytes < cells)
+    return error(ErrorCode::BAD_MAP, "MAP_BYTES " + std::to_string(q.map_bytes) + " is smaller than the map's " +
+                                         std::to_string(cells) + " cells", off(Reg::MAP_BYTES));
+  if (kind == rm::MapKind::VOXEL3D && !(std::isfinite(q.map_res) && q.map_res > 0.0f))
+    return error(ErrorCode::BAD_CONFIG, "MAP_RES must be a finite float32 > 0", off(Reg::MAP_RES));
+  if (q.map_bytes > cfg_.map_mem_bytes)
+    return error(ErrorCode::CAPACITY_MAP_MEMORY, "MAP_BYTES " + std::to_string(q.map_bytes) + " exceed the " +
+                                                     std::to_string(cfg_.map_mem_bytes) + " bytes of map memory",
+                 off(Reg::MAP_BYTES));
+  if (q.result_bytes < rm::ARBORIST_RESULT_HEADER_BYTES)
+    return error(ErrorCode::BAD_CONFIG, "RESULT_BYTES is smaller than the result header", off(Reg::RESULT_BYTES));
+  const uint64_t sample_bytes = uint64_t(q.num_samples) * q.dims * 4;
+  struct Range { Reg reg; uint64_t addr, bytes; unsigned align; };
+  const Range ranges[] = {
+      {Reg::SAMPLES_ADDR, q.samples_addr, sample_bytes, 4},   {Reg::MAP_ADDR, q.map_addr, q.map_bytes, 1},
+      {Reg::RESULT_ADDR, q.result_addr, q.result_bytes, 4},   {Reg::POINT_SPILL_ADDR, q.point_spill_addr, q.point_spill_bytes, 4},
+      {Reg::HEAP_SPILL_ADDR, q.heap_spill_addr, q.heap_spill_bytes, 8}, {Reg::COUNTERS_ADDR, q.counters_addr, q.counters_bytes, 8},
+  };
+  for (const Range& x : ranges) {
+    const bool optional = x.reg == Reg::POINT_SPILL_ADDR || x.reg == Reg::HEAP_SPILL_ADDR || x.reg == Reg::COUNTERS_ADDR;
+    if (optional && (x.addr == 0 || x.bytes == 0)) continue;
+    if (!in_ram(x.addr, x.bytes)) {
+      std::ostringstream m;
+      m << reg_name(x.reg) << " 0x" << std::hex << x.addr << " + " << std::dec << x.bytes << " bytes leaves system RAM";
+      return error(ErrorCode::ADDRESS_OUT_OF_RANGE, m.str(), off(x.reg));
+    }
+    if (x.addr % x.align != 0)
+      return error(ErrorCode::ADDRESS_MISALIGNED, reg_name(x.reg) + " is not " + std::to_string(x.align) + "-aligned", off(x.reg));
+  }
+  const uint64_t point_bytes = uint64_t(q.nodes()) * q.dims * 4;
+  const uint64_t spill = q.point_spill_addr ? q.point_spill_bytes : 0;
+  if (point_bytes > b_.points->capacity() + spill)
+    return error(ErrorCode::CAPACITY_POINT_MEMORY,
+                 std::to_string(point_bytes) + " bytes of points exceed Point Memory (" + std::to_string(b_.points->capacity()) +
+                     ") plus the spill region (" + std::to_string(spill) + ")",
+                 off(Reg::POINT_SPILL_BYTES));
+  if (uint64_t(q.nodes()) * accel::kNodeStateBytes > cfg_.state_mem_bytes)
+    return error(ErrorCode::CAPACITY_STATE_TABLE, std::to_string(q.nodes()) + " nodes exceed the node state table (" +
+                                                      std::to_string(cfg_.state_mem_bytes / accel::kNodeStateBytes) + " entries)",
+                 off(Reg::NUM_SAMPLES));
+  return 0;
+}
+
+void ControlUnit::sync(sc_time& t) {
+  // Only between wavefront steps: every access after this point is issued at or after now.
+  if (t >= tlm::tlm_global_quantum::instance().get()) {
+    ++syncs_;
+    wait(t);
+    t = sc_core::SC_ZERO_TIME;
+  }
+}
+
+bool ControlUnit::read_point(Slot s, float* q, sc_time& t) {
+  return ok(point_port.read(uint64_t(s) * q_.dims * 4, q, q_.dims * 4, t));
+}
+
+bool ControlUnit::near(Slot s, const float* q, std::vector<NeighbourEntry>& out, sc_time& t) {
+  out.clear();
+  if (b_.ncache->lookup(s, t)) {
+    ++near_hits_;
+    b_.ncache->read_list(s, out, t);
+    return true;
+  }
+  ++neighbour_queries_;
+  scratch_.clear();
+  b_.kd_search->radius_search(q, s, scratch_, t);
+  neighbours_returned_ += scratch_.size();
+  b_.bfifo->balance(scratch_, out, t);
+  if (!b_.ncache->write_list(s, out, t)) ++spills_;
+  return true;
+}
+
+uint32_t ControlUnit::load(sc_time& t) {
+  const QueryConfig& q = q_;
+  const uint32_t rec = q.dims * 4;
+  b_.points->set_spill(q.point_spill_addr ? q.point_spill_addr : 0, q.point_spill_addr ? q.point_spill_bytes : 0);
+  // Start and goal come inline from the registers; the samples by DMA in between.
+  if (!ok(pointw_port.write(0, q.start.data(), rec, t)) ||
+      !b_.dma->copy_in(q.samples_addr, pointw_port, rec, uint64_t(q.num_samples) * rec, t) ||
+      !ok(pointw_port.write(uint64_t(q.nodes() - 1) * rec, q.goal.data(), rec, t)))
+    return error(ErrorCode::BUS_ERROR, "DMA of the samples into Point Memory got an error response");
+  if (!b_.dma->copy_in(q.map_addr, map_port, 0, q.map_bytes, t))
+    return error(ErrorCode::BUS_ERROR, "DMA of the map into map memory got an error response");
+  return 0;
+}
+
+uint32_t ControlUnit::build(sc_time& t) {
+  const QueryConfig& q = q_;
+  const uint32_t n = q.nodes();
+  Space space;
+  space.dims = int(q.dims);
+  const bool arm = q.map_kind == static_cast<uint32_t>(rm::MapKind::ARM);
+  for (uint32_t d = 0; d < q.dims; ++d) {
+    // Only the period of a joint axis enters the datapath (2 pi rounded to float32).
+    space.lo.push_back(0.0);
+    space.hi.push_back(arm ? 2.0 * M_PI : 1.0);
+    space.wrap.push_back(arm);
+  }
+  const Metric<float> metric(space);
+  KdConstructor::Result kr;
+  if (b_.kd_build->build(n, int(q.dims), kr, t) != KdConstructor::Status::Ok)
+    return error(ErrorCode::CAPACITY_KD_MEMORY,
+                 "the KD-tree of " + std::to_string(n) + " points does not fit the KD index or tree memory");
+  start_slot_ = kr.start_slot;
+  goal_slot_ = kr.goal_slot;
+  if (b_.tree->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) != TreeUnit::Status::Ok)
+    return error(ErrorCode::BUS_ERROR, "initialising the node state table got an error response");
+  b_.kd_search->set_tree(n, kr.nodes, int(q.dims));
+  b_.kd_search->configure(int(q.dims), metric, q.radius);
+  b_.ncache->invalidate_all();
+  b_.bfifo->set_dims(q.dims);
+  b_.minconn->begin();
+  MapGeometry g;
+  g.kind = static_cast<rm::MapKind>(q.map_kind);
+  g.dims = int(q.dims);
+  for (int d = 0; d < 3; ++d) {
+    g.dim[d] = q.map_dim[d];
+    g.origin[d] = q.map_origin[d];
+  }
+  g.res = q.map_res;
+  g.link_length = q.arm_link_length;
+  g.base_x = q.arm_base_x;
+  g.base_y = q.arm_base_y;
+  g.edge_mode = static_cast<rm::EdgeMode>(q.edge_mode);
+  g.edge_res = q.edge_res;
+  b_.collision->configure(g);
+  if (!b_.collision->state_valid(q.start.data(), t)) return error(ErrorCode::START_INVALID, "the start state is outside the space or in collision");
+  if (!b_.collision->state_valid(q.goal.data(), t)) return error(ErrorCode::GOAL_INVALID, "the goal state is outside the space or in collision");
+  return 0;
+}
+
+uint32_t ControlUnit::search(sc_time& t) {
+  TreeUnit& tree = *b_.tree;
+  const auto bus = [this] { return error(ErrorCode::BUS_ERROR, "an on-chip memory access got an error response"); };
+  NodeState st{};
+  if (tree.read_state(start_slot_, st, t) != TreeUnit::Status::Ok) return bus();
+  st.g = 0.0f;
+  st.flags = static_cast<uint32_t>(NodeSet::Open);
+  if (tree.write_state(start_slot_, st, t) != TreeUnit::Status::Ok || tree.push(0.0f, start_slot_, t) != TreeUnit::Status::Ok)
+    return bus();
+  std::vector<NeighbourEntry> near_z, near_x;
+  std::vector<ValidQuery> valid;
+  struct Fresh { Slot slot; float g; Slot parent; };
+  std::vector<Fresh> fresh;
+  float qz[7], py[7];
+  for (;;) {
+    if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");
+    if (tree.empty()) break;  // no path: a result, not an error
+    t += cfg_.clock.cycles(cfg_.issue_cycles);
+    const Slot z = tree.top(t);
+    if (z == goal_slot_) {
+      sum_.found = true;
+      break;
+    }
+    ++expansions_;
+    if (!read_point(z, qz, t) || !near(z, qz, near_z, t)) return bus();
+    valid.clear();
+    b_.qid->identify(near_z, int(q_.dims), valid, t);
+    valid_queries_ += valid.size();
+    // Every valid x proceeds in parallel from here: its own neighbourhood (cache or TTUs),
+    // a min-connect unit, a collision unit; the step ends when the last one has.
+    const sc_time issue = t;
+    sc_time end = t;
+    fresh.clear();
+    for (const auto& v : valid) {
+      sc_time tx = issue;
+      if (!near(v.slot, v.point.data(), near_x, tx)) return bus();
+      const MinConnect::Choice ch = b_.minconn->find(near_x, tx);
+      if (!ch.ok) return bus();
+      if (ch.parent != accel::kNoSlot) {
+        if (!read_point(ch.parent, py, tx)) return bus();
+        ++collision_checks_;
+        if (b_.collision->edge_valid(py, v.point.data(), tx)) {
+          if (tree.read_state(v.slot, st, tx) != TreeUnit::Status::Ok) return bus();
+          st.g = ch.cost;
+          st.parent = ch.parent;
+          st.flags = static_cast<uint32_t>(NodeSet::New);
+          if (tree.write_state(v.slot, st, tx) != TreeUnit::Status::Ok) return bus();
+          fresh.push_back({v.slot, ch.cost, ch.parent});
+        }
+      }
+      end = std::max(end, tx);
+    }
+    t = end;
+    // z leaves the open set, the new nodes enter it.
+    if (tree.pop(t) != TreeUnit::Status::Ok) return bus();
+    if (tree.read_state(z, st, t) != TreeUnit::Status::Ok) return bus();
+    st.flags = (st.flags & ~3u) | static_cast<uint32_t>(NodeSet::Closed);
+    if (tree.write_state(z, st, t) != TreeUnit::Status::Ok) return bus();
+    for (const Fresh& f : fresh) {
+      t += cfg_.clock.cycles(cfg_.commit_cycles);
+      if (tree.read_state(f.slot, st, t) != TreeUnit::Status::Ok) return bus();
+      st.flags = (st.flags & ~3u) | static_cast<uint32_t>(NodeSet::Open);
+      if (tree.write_state(f.slot, st, t) != TreeUnit::Status::Ok) return bus();
+      const TreeUnit::Status ps = tree.push(f.g, f.slot, t);
+      if (ps == TreeUnit::Status::HeapFull)
+        return error(ErrorCode::CAPACITY_HEAP, "the open set outgrew the heap SRAM and its spill region (HEAP_SPILL_BYTES)");
+      if (ps != TreeUnit::Status::Ok) return bus();
+    }
+    sync(t);
+  }
+  return 0;
+}
+
+uint32_t ControlUnit::writeback(sc_time& t) {
+  const QueryConfig& q = q_;
+  std::vector<Slot> slots;
+  NodeState st{};
+  if (sum_.found) {
+    for (Slot s = goal_slot_; s != accel::kNoSlot;) {
+      if (b_.tree->read_state(s, st, t) != TreeUnit::Status::Ok)
+        return error(ErrorCode::BUS_ERROR, "reading the path back got an error response");
+      if (s == goal_slot_) sum_.path_cost = st.g;
+      slots.push_back(s);
+      sum_.path_ids.push_back(st.id);
+      if (slots.size() > q.nodes()) return error(ErrorCode::BUS_ERROR, "the parent chain does not end (state table corrupt)");
+      s = st.parent;
+    }
+    std::reverse(slots.begin(), slots.end());
+    std::reverse(sum_.path_ids.begin(), sum_.path_ids.end());
+  }
+  const uint32_t points = static_cast<uint32_t>(slots.size());
+  const uint64_t body = uint64_t(points) * 4 + uint64_t(points) * q.dims * 4;
+  const bool overflow = rm::ARBORIST_RESULT_HEADER_BYTES + body > q.result_bytes;
+  uint32_t header[4] = {(sum_.found ? 1u : 0u) | (overflow ? 2u : 0u), points, bits_of(sum_.path_cost), 0};
+  std::vector<uint8_t> out(sizeof header);
+  std::memcpy(out.data(), header, sizeof header);
+  if (!overflow) {
+    out.resize(rm::ARBORIST_RESULT_HEADER_BYTES + body);
+    std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES, sum_.path_ids.data(), points * 4);
+    float p[7];
+    for (uint32_t k = 0; k < points; ++k) {
+      if (!read_point(slots[k], p, t)) return error(ErrorCode::BUS_ERROR, "reading a path state got an error response");
+      std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES + points * 4 + uint64_t(k) * q.dims * 4, p, q.dims * 4);
+    }
+  }
+  if (!b_.dma->write_out(q.result_addr, out.data(), out.size(), t))
+    return error(ErrorCode::BUS_ERROR, "DMA of the result to RESULT_ADDR got an error response");
+  b_.regs->set_hw(Reg::RESULT_LENGTH, static_cast<uint32_t>(out.size()));
+  if (overflow)
+    return error(ErrorCode::RESULT_OVERFLOW, "the path of " + std::to_string(points) + " states needs " +
+                                                 std::to_string(rm::ARBORIST_RESULT_HEADER_BYTES + body) + " bytes, RESULT_BYTES is " +
+                                                 std::to_string(q.result_bytes),
+                 static_cast<int>(rm::offset_of(Reg::RESULT_BYTES)));
+  return 0;
+}
+
+void ControlUnit::collect_counters(CounterList& list) const {
+  list.add("accel.control.expansions", expansions_);
+  list.add("accel.control.neighbour_queries", neighbour_queries_);
+  list.add("accel.control.neighbour_cache_hits", near_hits_);
+  list.add("accel.control.neighbours_returned", neighbours_returned_);
+  list.add("accel.control.valid_queries", valid_queries_);
+  list.add("accel.control.collision_checks", collision_checks_);
+  list.add("accel.control.neighbour_cache_spills", spills_);
+  list.add("accel.control.kernel_syncs", syncs_);
+}
+
+void ControlUnit::finish(uint32_t code, const sc_time& t) {
+  wait(t);  // the end of the query is at the accelerator's local time
+  AccelRegBlock& r = *b_.regs;
+  const uint64_t end_cycle = cfg_.clock.cycle_of(sc_core::sc_time_stamp());
+  sum_.cycles = end_cycle - start_cycle_;
+  sum_.error = code;
+  sum_.done = code == 0;
+  sum_.expansions = expansions_;
+  const bool found = code == 0 && sum_.found;
+  r.set_hw(Reg::STATUS, rm::make<rm::field::STATUS_DONE>(code == 0) | rm::make<rm::field::STATUS_ERROR>(code != 0) |
+                            rm::make<rm::field::STATUS_FOUND>(found) |
+                            rm::make<rm::field::STATUS_STATE>(static_cast<uint32_t>(code == 0 ? rm::State::DONE : rm::State::ERROR)));
+  r.set_hw(Reg::ERROR_CODE, code != 0 ? code : (start_while_busy_ ? E(ErrorCode::START_WHILE_BUSY) : 0));
+  r.set_hw(Reg::ERROR_REG, code != 0 ? error_reg_ : 0);
+  r.set_hw(Reg::PATH_POINTS, found ? static_cast<uint32_t>(sum_.path_ids.size()) : 0);
+  r.set_hw(Reg::PATH_COST, found ? bits_of(sum_.path_cost) : 0);
+  const auto set64 = [&](Reg lo, Reg hi, uint64_t v) {
+    r.set_hw(lo, static_cast<uint32_t>(v));
+    r.set_hw(hi, static_cast<uint32_t>(v >> 32));
+  };
+  set64(Reg::CYCLES_LO, Reg::CYCLES_HI, sum_.cycles);
+  set64(Reg::BUILD_CYCLES_LO, Reg::BUILD_CYCLES_HI, sum_.build_cycles);
+  set64(Reg::SEARCH_CYCLES_LO, Reg::SEARCH_CYCLES_HI, sum_.search_cycles);
+  set64(Reg::DMA_CYCLES_LO, Reg::DMA_CYCLES_HI, sum_.dma_cycles);
+  r.set_hw(Reg::EXPANSIONS, static_cast<uint32_t>(expansions_));
+  r.set_hw(Reg::NEIGHBOUR_QUERIES, static_cast<uint32_t>(neighbour_queries_));
+  r.set_hw(Reg::NEIGHBOURS_RETURNED, static_cast<uint32_t>(neighbours_returned_));
+  r.set_hw(Reg::COLLISION_CHECKS, static_cast<uint32_t>(collision_checks_));
+  r.set_hw(Reg::BANK_CONFLICTS, static_cast<uint32_t>(b_.point_sram->total().conflicts));
+  r.set_hw(Reg::NEIGHBOUR_CACHE_SPILLS, static_cast<uint32_t>(spills_));
+  r.set_hw(Reg::MAX_TREES_ACTIVE, code == 0 ? 1 : 0);
+  r.set_hw(Reg::COUNTER_COUNT, static_cast<uint32_t>(snapshot_.entries().size()));
+  r.set_hw(Reg::IRQ_STATUS, r.value(Reg::IRQ_STATUS) | (code == 0 ? rm::field::IRQ_STATUS_DONE::mask : rm::field::IRQ_STATUS_ERROR::mask));
+  busy_ = false;
+  if (code != 0) SC_REPORT_INFO_VERB(kMsg, ("query failed: " + sum_.message).c_str(), sc_core::SC_MEDIUM);
+}
+
+void ControlUnit::thread() {
+  for (;;) {
+    wait(start_ev_);
+    sum_ = Summary{};
+    expansions_ = neighbour_queries_ = neighbours_returned_ = collision_checks_ = spills_ = valid_queries_ = near_hits_ = 0;
+    start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp());
+    sc_time t = sc_core::SC_ZERO_TIME;
+    const auto cycles_at = [&](const sc_time& local) { return cfg_.clock.cycle_of(sc_core::sc_time_stamp() + local); };
+    const auto set_state = [&](rm::State s) {
+      b_.regs->set_hw(Reg::STATUS, rm::set<rm::field::STATUS_STATE>(b_.regs->value(Reg::STATUS), static_cast<uint32_t>(s)));
+    };
+    uint32_t code = sample_and_check();
+    uint64_t c0 = cycles_at(t);
+    if (!code) code = load(t);
+    uint64_t c1 = cycles_at(t);
+    sum_.dma_cycles += c1 - c0;
+    if (!code) {
+      set_state(rm::State::BUILD);
+      code = build(t);
+    }
+    uint64_t c2 = cycles_at(t);
+    sum_.build_cycles = c2 - c1;
+    if (!code) {
+      set_state(rm::State::SEARCH);
+      code = search(t);
+    }
+    uint64_t c3 = cycles_at(t);
+    sum_.search_cycles = c3 - c2;
+    if (!code || code == E(ErrorCode::ABORTED)) {
+      // An aborted query writes nothing; a failed one only what it got to.
+    }
+    if (!code) {
+      set_state(rm::State::WRITEBACK);
+      code = writeback(t);
+    }
+    sum_.dma_cycles += cycles_at(t) - c3;
+    snapshot_ = CounterList{};
+    if (collect_) collect_(snapshot_);
+    if (code != E(ErrorCode::ABORTED) && q_.counters_addr && q_.counters_bytes) {
+      std::vector<uint64_t> v;
+      for (const auto& e : snapshot_.entries()) v.push_back(e.second);
+      const uint64_t bytes = std::min<uint64_t>(v.size() * 8, q_.counters_bytes / 8 * 8);
+      if (!b_.dma->write_out(q_.counters_addr, v.data(), bytes, t) && !code)
+        code = error(ErrorCode::BUS_ERROR, "DMA of the counters to COUNTERS_ADDR got an error response");
+    }
+    finish(code, t);
+  }
+}
+
+}  // namespace arborist::vp

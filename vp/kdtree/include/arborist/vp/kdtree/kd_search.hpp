@@ -1,0 +1,105 @@
+#pragma once
+// KD-tree radius search (docs/accel/kdtree.md): Top-Tree Units (query-level parallelism) walk
+// the top tree through the top-tree cache and hand every bucket they cannot prune to a Bucket
+// Unit (node-level parallelism), which streams the bucket's points through the bucket cache and
+// tests them with the exact float metric.
+//
+// Loosely timed, one call per query: the caller issues a query at its local time t; the query
+// takes the TTU that is free first (waiting for it is a TTU stall), each of its buckets takes
+// the BU that is free first when the TTU dispatches it (waiting is a BU stall; the TTU does not
+// wait, the dispatch queue holds the bucket). Units keep a free time each. On return t is when
+// the query's last neighbour is out. Timing knobs change cycles only, never results.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/kdtree/kd_layout.hpp"
+#include "arborist/vp/kdtree/line_cache.hpp"
+#include "arborist/workloads/space.hpp"
+
+namespace arborist::vp {
+class CounterList;
+}
+
+namespace arborist::vp::kdtree {
+
+class KdSearch : public sc_core::sc_module {
+ public:
+  struct Config {
+    unsigned ttus = 64;               // Top-Tree Units
+    unsigned bus = 64;                // Bucket Units
+    unsigned dims_per_cycle = 4;      // coordinates the distance/bound datapath handles per cycle
+    unsigned bu_point_ii = 1;         // cycles per datapath beat of a BU: a point costs ceil(D/dims_per_cycle) beats
+    unsigned bu_pipeline_cycles = 4;  // BU pipeline depth: last point in -> last neighbour out
+    unsigned ttu_node_cycles = 1;     // TTU control cycles per node (stack, child select), plus the bound's beats
+    unsigned dispatch_cycles = 1;     // TTU -> BU hand-over of a bucket
+    unsigned line_issue_interval = 1; // cycles between the bucket-cache line requests of a BU
+    LineCache::Config top_cache = top_cache_default();
+    LineCache::Config bucket_cache = bucket_cache_default();
+    accel::Clock clock;  // 2 ns (500 MHz)
+
+    static LineCache::Config top_cache_default() {
+      LineCache::Config c;
+      c.size_bytes = 2048;
+      return c;
+    }
+    static LineCache::Config bucket_cache_default() {
+      LineCache::Config c;
+      c.size_bytes = 1024;
+      return c;
+    }
+  };
+  static constexpr const char* kMsgType = "arborist/vp/kdtree";
+
+  LineCache top_cache;     // bind top_cache.backing.socket to the tree memory
+  LineCache bucket_cache;  // bind bucket_cache.backing.socket to Point Memory
+
+  // Throws std::invalid_argument on a bad configuration (elaboration-time parameter error).
+  KdSearch(sc_core::sc_module_name name, const Config& config);
+
+  // The tree the constructor built (its done registers): point count and node records.
+  void set_tree(uint32_t points, uint32_t nodes, int dims);
+  // At query start: D, the metric's periodic axes, the radius (r2 = radius * radius in float).
+  // False (and nothing changes) if dims is outside 1..kMaxDims or the metric does not match.
+  bool configure(int dims, const Metric<float>& metric, float radius);
+
+  // Appends every slot s != exclude with dist2(q, p_s) <= r2, cost sqrtf(dist2).
+  void radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
+                     sc_core::sc_time& t);
+
+  const Config& config() const { return cfg_; }
+  uint64_t queries() const { return queries_; }
+  // prefix.{queries,nodes_visited,nodes_pruned,buckets_scanned,points_tested,neighbours,errors},
+  // prefix.ttu.{busy_cycles,stall_cycles}, prefix.bu.{busy_cycles,stall_cycles},
+  // prefix.top_cache.*, prefix.bucket_cache.* (hits, misses, fill_bytes, sram.*)
+  void add_counters(CounterList& list, const std::string& prefix) const;
+
+ private:
+  float lower_bound(const float* lo, const float* hi, const float* q) const;
+  sc_core::sc_time scan_bucket(uint32_t begin, uint32_t end, const float* q, accel::Slot exclude,
+                               std::vector<accel::NeighbourEntry>& out, const sc_core::sc_time& t);
+  sc_core::sc_time cycles(uint64_t n) const { return cfg_.clock.cycles(n); }
+  uint64_t to_cycles(const sc_core::sc_time& t) const { return t.value() / cfg_.clock.period.value(); }
+  void error(const std::string& what);
+
+  Config cfg_;
+  int D_ = 0;
+  unsigned beats_ = 1;  // ceil(D / dims_per_cycle)
+  Metric<float> metric_;
+  bool any_wrap_ = false;
+  float r2_ = 0.0f;
+  uint32_t points_ = 0, nodes_ = 0;
+  std::vector<sc_core::sc_time> ttu_free_, bu_free_;
+  std::vector<uint8_t> node_buf_;
+  std::vector<float> pts_;
+  std::vector<uint32_t> stack_;
+  bool warned_ = false;
+  uint64_t queries_ = 0, visited_ = 0, pruned_ = 0, buckets_ = 0, tested_ = 0, neighbours_ = 0, errors_ = 0;
+  sc_core::sc_time ttu_busy_, ttu_stall_, bu_busy_, bu_stall_;
+};
+
+}  // namespace arborist::vp::kdtree

@@ -1,0 +1,58 @@
+#pragma once
+// The KD-tree subsystem as the accelerator instantiates it: the tree memory and the index
+// memory (MultiBankSrams, each behind a many-initiator front), the constructor and the search.
+// Point Memory is outside: bind_point_memory() connects the constructor and the bucket cache
+// to it. Later blocks that need slot -> id bind their own port to index_front.socket.
+#include <string>
+
+#include <systemc>
+
+#include "arborist/vp/kdtree/kd_constructor.hpp"
+#include "arborist/vp/kdtree/kd_search.hpp"
+#include "arborist/vp/kdtree/memory_front.hpp"
+#include "arborist/vp/memory/multibank_sram.hpp"
+#include "arborist/vp/memory/point_memory.hpp"
+
+namespace arborist::vp::kdtree {
+
+class KdSubsystem : public sc_core::sc_module {
+ public:
+  struct Config {
+    KdConstructor::Config constructor;
+    KdSearch::Config search;
+    MultiBankSram::Config tree_memory = tree_memory_default();    // 128 KiB, 8 banks x 16 B
+    MultiBankSram::Config index_memory = index_memory_default();  // 128 KiB, 8 banks x 16 B
+
+    static MultiBankSram::Config tree_memory_default() {
+      MultiBankSram::Config c;
+      c.size_bytes = 128 * 1024;
+      c.banks = 8;
+      c.bank_width_bytes = 16;
+      c.clock_period = sc_core::sc_time(2, sc_core::SC_NS);
+      return c;
+    }
+    static MultiBankSram::Config index_memory_default() {
+      MultiBankSram::Config c = tree_memory_default();
+      c.size_bytes = 128 * 1024;
+      return c;
+    }
+  };
+
+  MultiBankSram tree_memory;
+  MultiBankSram index_memory;
+  MemoryFront tree_front;
+  MemoryFront index_front;
+  KdConstructor constructor;
+  KdSearch search;
+
+  KdSubsystem(sc_core::sc_module_name name, const Config& config);
+
+  void bind_point_memory(PointMemory& pm);
+  // Builds the tree (KdConstructor::build) and, on success, hands it to the search.
+  KdConstructor::Status build(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t);
+
+  // constructor.*, search.*, tree_memory.*, index_memory.* under prefix.
+  void add_counters(CounterList& list, const std::string& prefix) const;
+};
+
+}  // namespace arborist::vp::kdtree

@@ -1,0 +1,77 @@
+#pragma once
+// A read-only, set-associative line cache: the top-tree cache (in front of the tree memory)
+// and the bucket cache (in front of Point Memory). The tags and LRU state are C++; the data
+// array is a MultiBankSram, so hits pay its latency and bank conflicts. A hit reads the line's
+// bytes from the data array; a miss reads the whole line from the backing memory through
+// `backing` (the requester gets the data when that read completes: critical-word forwarding)
+// and writes it into the data array at that time (the fill occupies the array's banks).
+//
+// Loosely timed: the tags change in the order the requests arrive, which is the order the
+// search issues them (queries one after the other, each at its own local time).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+#include "arborist/vp/accel/mem_port.hpp"
+#include "arborist/vp/memory/multibank_sram.hpp"
+
+namespace arborist::vp {
+class CounterList;
+}
+
+namespace arborist::vp::kdtree {
+
+class LineCache : public sc_core::sc_module {
+ public:
+  struct Config {
+    uint32_t size_bytes = 2048;      // data capacity in bytes (sets * ways * line_bytes)
+    uint32_t line_bytes = 64;        // bytes per line (a power of two)
+    uint32_t ways = 2;               // associativity (1: direct mapped)
+    unsigned banks = 4;              // banks of the data array
+    unsigned bank_width_bytes = 16;  // bytes per row of one data-array bank
+    unsigned read_latency_cycles = 1;
+    unsigned write_latency_cycles = 1;
+    unsigned ports_per_bank = 1;
+    unsigned tag_cycles = 1;  // cycles of the tag lookup before the data access
+    sc_core::sc_time clock_period = sc_core::sc_time(2, sc_core::SC_NS);
+  };
+  static constexpr const char* kMsgType = "arborist/vp/kdtree";
+
+  accel::MemPort backing;  // bind to the backing memory (tree memory front / Point Memory)
+
+  // Throws std::invalid_argument on a bad configuration (an elaboration-time parameter error).
+  LineCache(sc_core::sc_module_name name, const Config& config);
+  static std::string config_error(const Config& config);
+
+  // Reads `bytes` at backing address `address` into `dst`, line by line, starting at local
+  // time t; on return t is when the last byte arrived. False on a backing error response.
+  bool read(uint64_t address, void* dst, uint32_t bytes, sc_core::sc_time& t);
+  // Bytes of the backing memory the fills may read: a line past it is filled only up to it.
+  void set_backing_limit(uint64_t bytes) { limit_ = bytes; }
+  void invalidate();  // drops every line (after a rebuild changed the backing memory)
+
+  uint64_t hits() const { return hits_; }
+  uint64_t misses() const { return misses_; }
+  const Config& config() const { return cfg_; }
+  const MultiBankSram& array() const { return *sram_; }
+  // prefix.{hits,misses,fill_bytes} and the data array as prefix.sram.*
+  void add_counters(CounterList& list, const std::string& prefix) const;
+
+ private:
+  bool read_line(uint64_t line, uint32_t offset, uint8_t* dst, uint32_t bytes, sc_core::sc_time& t);
+
+  Config cfg_;
+  uint32_t sets_ = 0;
+  std::unique_ptr<MultiBankSram> sram_;
+  accel::MemPort array_;            // to the data array
+  std::vector<uint64_t> tag_;       // [set * ways + way]: line number + 1 (0: invalid)
+  std::vector<uint64_t> last_use_;  // [set * ways + way]: LRU stamps
+  std::vector<uint8_t> fill_;
+  uint64_t stamp_ = 0, limit_ = UINT64_MAX;
+  uint64_t hits_ = 0, misses_ = 0, fill_bytes_ = 0;
+};
+
+}  // namespace arborist::vp::kdtree

@@ -1,0 +1,231 @@
+#include "arborist/vp/kdtree/kd_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "arborist/vp/platform/counter_list.hpp"
+
+namespace arborist::vp::kdtree {
+
+using sc_core::sc_time;
+
+namespace {
+std::string check(const KdSearch::Config& c) {
+  if (c.ttus == 0) return "ttus must be at least 1";
+  if (c.bus == 0) return "bus must be at least 1";
+  if (c.dims_per_cycle == 0) return "dims_per_cycle must be at least 1";
+  if (c.bu_point_ii == 0) return "bu_point_ii must be at least 1";
+  if (c.clock.period == sc_core::SC_ZERO_TIME) return "clock period must be positive";
+  return "";
+}
+
+size_t earliest(const std::vector<sc_time>& free) {
+  size_t u = 0;
+  for (size_t i = 1; i < free.size(); ++i)
+    if (free[i] < free[u]) u = i;
+  return u;
+}
+}  // namespace
+
+KdSearch::KdSearch(sc_core::sc_module_name name, const Config& config)
+    : sc_module(name),
+      top_cache("top_cache", config.top_cache),
+      bucket_cache("bucket_cache", config.bucket_cache),
+      cfg_(config) {
+  const std::string err = check(cfg_);
+  if (!err.empty()) throw std::invalid_argument(std::string(this->name()) + ": " + err);
+  ttu_free_.assign(cfg_.ttus, sc_core::SC_ZERO_TIME);
+  bu_free_.assign(cfg_.bus, sc_core::SC_ZERO_TIME);
+  node_buf_.resize(node_stride(kMaxDims));
+  stack_.reserve(256);
+}
+
+void KdSearch::error(const std::string& what) {
+  ++errors_;
+  const std::string msg = std::string(name()) + ": " + what;
+  if (!warned_) {
+    warned_ = true;
+    SC_REPORT_WARNING(kMsgType, (msg + " (further errors at SC_DEBUG)").c_str());
+  } else {
+    SC_REPORT_INFO_VERB(kMsgType, msg.c_str(), sc_core::SC_DEBUG);
+  }
+}
+
+void KdSearch::set_tree(uint32_t points, uint32_t nodes, int dims) {
+  points_ = points;
+  nodes_ = nodes;
+  if (dims >= kMinDims && dims <= kMaxDims) {
+    bucket_cache.set_backing_limit(point_address(points, dims));
+    top_cache.set_backing_limit(node_address(std::max<uint32_t>(nodes, 1), dims));
+  }
+  top_cache.invalidate();
+  bucket_cache.invalidate();
+}
+
+bool KdSearch::configure(int dims, const Metric<float>& metric, float radius) {
+  if (dims < kMinDims || dims > kMaxDims || metric.dims != dims || int(metric.wrap.size()) != dims ||
+      int(metric.period.size()) != dims || int(metric.half_period.size()) != dims) {
+    SC_REPORT_WARNING(kMsgType, (std::string(name()) + ": configure: D = " + std::to_string(dims) +
+                                 " is outside 1.." + std::to_string(kMaxDims) + " or does not match the metric")
+                                    .c_str());
+    return false;
+  }
+  D_ = dims;
+  metric_ = metric;
+  any_wrap_ = false;
+  for (unsigned char w : metric_.wrap) any_wrap_ = any_wrap_ || w;
+  r2_ = radius * radius;
+  beats_ = (unsigned(dims) + cfg_.dims_per_cycle - 1) / cfg_.dims_per_cycle;
+  return true;
+}
+
+// A lower bound of dist2(q, p) over the box [lo, hi], from the same monotone IEEE operations
+// as the metric; on a periodic axis the circular distance to the nearer box face, scaled by
+// 0.999 to stay safe under rounding (the golden's bound).
+float KdSearch::lower_bound(const float* lo, const float* hi, const float* q) const {
+  float s = 0.0f;
+  for (int d = 0; d < D_; ++d) {
+    float diff = 0.0f;
+    if (q[d] < lo[d]) diff = lo[d] - q[d];
+    else if (q[d] > hi[d]) diff = q[d] - hi[d];
+    if (metric_.wrap[d] && diff > 0.0f)
+      diff = std::min(metric_.axis_diff(d, q[d], lo[d]), metric_.axis_diff(d, q[d], hi[d])) * 0.999f;
+    s = s + diff * diff;
+  }
+  return s;
+}
+
+void KdSearch::radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
+                             sc_time& t) {
+  ++queries_;
+  if (D_ == 0) {
+    error("radius_search before configure");
+    return;
+  }
+  if (points_ == 0) return;
+  const size_t u = earliest(ttu_free_);
+  const sc_time start = std::max(t, ttu_free_[u]);
+  ttu_stall_ += start - t;
+  sc_time tt = start, qdone = start;
+  const uint32_t rec_bytes = uint32_t(sizeof(NodeHead)) + 8u * uint32_t(D_);
+  stack_.clear();
+  stack_.push_back(0);
+  while (!stack_.empty()) {
+    const uint32_t ni = stack_.back();
+    stack_.pop_back();
+    if (ni >= std::max<uint32_t>(nodes_, 1)) {
+      error("node " + std::to_string(ni) + " outside the tree");
+      break;
+    }
+    if (!top_cache.read(node_address(ni, D_), node_buf_.data(), rec_bytes, tt)) {
+      error("top-tree cache: the tree memory answered an error");
+      break;
+    }
+    ++visited_;
+    tt += cycles(cfg_.ttu_node_cycles + beats_);
+    NodeHead h;
+    std::memcpy(&h, node_buf_.data(), sizeof h);
+    float box[2 * kMaxDims];
+    std::memcpy(box, node_buf_.data() + sizeof h, 8u * uint32_t(D_));
+    if (lower_bound(box, box + D_, q) > r2_) {
+      ++pruned_;
+      continue;
+    }
+    if (h.left == kNoNode) {
+      if (h.end > h.begin) {
+        tt += cycles(cfg_.dispatch_cycles);
+        qdone = std::max(qdone, scan_bucket(h.begin, h.end, q, exclude, out, tt));
+      }
+      continue;
+    }
+    if (h.dim >= uint32_t(D_)) {
+      error("node " + std::to_string(ni) + " has split axis " + std::to_string(h.dim));
+      break;
+    }
+    // The near child first; the far one only if the split plane lies within r (on a periodic
+    // axis the far side may be near the other way round: its box bound decides).
+    const float diff = q[h.dim] - h.split;
+    const bool far_ok = metric_.wrap[h.dim] || diff * diff <= r2_;
+    if (diff < 0.0f) {
+      if (far_ok) stack_.push_back(h.right);
+      stack_.push_back(h.left);
+    } else {
+      stack_.push_back(h.right);
+      if (far_ok) stack_.push_back(h.left);
+    }
+  }
+  ttu_busy_ += tt - start;
+  ttu_free_[u] = tt;
+  t = std::max(tt, qdone);
+}
+
+sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, accel::Slot exclude,
+                              std::vector<accel::NeighbourEntry>& out, const sc_time& t) {
+  const size_t v = earliest(bu_free_);
+  const sc_time s = std::max(t, bu_free_[v]);
+  bu_stall_ += s - t;
+  ++buckets_;
+  const uint32_t cnt = end - begin;
+  const uint64_t rec = uint64_t(D_) * 4;
+  pts_.resize(size_t(cnt) * D_);
+  uint8_t* buf = reinterpret_cast<uint8_t*>(pts_.data());
+  const uint64_t a0 = point_address(begin, D_), a1 = point_address(end, D_);
+  const uint64_t L = bucket_cache.config().line_bytes;
+  sc_time tc = s;
+  uint64_t k = 0, ready = 0;
+  bool ok = true;
+  for (uint64_t c = a0 / L; c <= (a1 - 1) / L; ++c, ++k) {
+    const uint64_t cs = std::max(a0, c * L), ce = std::min(a1, (c + 1) * L);
+    sc_time tl = s + cycles(k * cfg_.line_issue_interval);
+    if (!bucket_cache.read(cs, buf + (cs - a0), uint32_t(ce - cs), tl)) {
+      ok = false;
+      break;
+    }
+    // The points whose last byte came with this line enter the distance datapath.
+    const uint64_t now_ready = (ce - a0) / rec;
+    tc = std::max(tc, tl) + cycles((now_ready - ready) * beats_ * cfg_.bu_point_ii);
+    ready = now_ready;
+  }
+  const sc_time done = tc + cycles(cfg_.bu_pipeline_cycles);
+  bu_busy_ += done - s;
+  bu_free_[v] = done;
+  if (!ok) {
+    error("bucket cache: Point Memory answered an error");
+    return done;
+  }
+  for (uint32_t i = 0; i < cnt; ++i) {
+    const float* p = &pts_[size_t(i) * D_];
+    float d2 = 0.0f;
+    for (int d = 0; d < D_; ++d) {
+      const float diff = metric_.axis_diff(d, q[d], p[d]);
+      d2 = d2 + diff * diff;
+    }
+    ++tested_;
+    const accel::Slot slot = begin + i;
+    if (d2 <= r2_ && slot != exclude) {
+      out.push_back({slot, std::sqrt(d2)});
+      ++neighbours_;
+    }
+  }
+  return done;
+}
+
+void KdSearch::add_counters(CounterList& list, const std::string& prefix) const {
+  list.add(prefix + ".queries", queries_);
+  list.add(prefix + ".nodes_visited", visited_);
+  list.add(prefix + ".nodes_pruned", pruned_);
+  list.add(prefix + ".buckets_scanned", buckets_);
+  list.add(prefix + ".points_tested", tested_);
+  list.add(prefix + ".neighbours", neighbours_);
+  list.add(prefix + ".errors", errors_);
+  list.add(prefix + ".ttu.busy_cycles", to_cycles(ttu_busy_));
+  list.add(prefix + ".ttu.stall_cycles", to_cycles(ttu_stall_));
+  list.add(prefix + ".bu.busy_cycles", to_cycles(bu_busy_));
+  list.add(prefix + ".bu.stall_cycles", to_cycles(bu_stall_));
+  top_cache.add_counters(list, prefix + ".top_cache");
+  bucket_cache.add_counters(list, prefix + ".bucket_cache");
+}
+
+}  // namespace arborist::vp::kdtree

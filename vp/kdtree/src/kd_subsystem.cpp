@@ -1,0 +1,41 @@
+#include "arborist/vp/kdtree/kd_subsystem.hpp"
+
+#include "arborist/vp/platform/counter_list.hpp"
+
+namespace arborist::vp::kdtree {
+
+KdSubsystem::KdSubsystem(sc_core::sc_module_name name, const Config& config)
+    : sc_module(name),
+      tree_memory("tree_memory", config.tree_memory),
+      index_memory("index_memory", config.index_memory),
+      tree_front("tree_front"),
+      index_front("index_front"),
+      constructor("constructor", config.constructor),
+      search("search", config.search) {
+  tree_front.target.bind(tree_memory.socket);
+  index_front.target.bind(index_memory.socket);
+  constructor.tree_port.socket.bind(tree_front.socket);
+  constructor.index_port.socket.bind(index_front.socket);
+  search.top_cache.backing.socket.bind(tree_front.socket);
+  constructor.set_capacities(index_memory.size(), tree_memory.size());
+}
+
+void KdSubsystem::bind_point_memory(PointMemory& pm) {
+  constructor.point_port.socket.bind(pm.socket);
+  search.bucket_cache.backing.socket.bind(pm.socket);
+}
+
+KdConstructor::Status KdSubsystem::build(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t) {
+  const KdConstructor::Status s = constructor.build(n, dims, result, t);
+  search.set_tree(s == KdConstructor::Status::Ok ? n : 0, s == KdConstructor::Status::Ok ? result.nodes : 0, dims);
+  return s;
+}
+
+void KdSubsystem::add_counters(CounterList& list, const std::string& prefix) const {
+  constructor.add_counters(list, prefix + ".constructor");
+  search.add_counters(list, prefix + ".search");
+  vp::add_counters(list, prefix + ".tree_memory", tree_memory);
+  vp::add_counters(list, prefix + ".index_memory", index_memory);
+}
+
+}  // namespace arborist::vp::kdtree

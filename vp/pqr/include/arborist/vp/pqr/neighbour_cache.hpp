@@ -1,0 +1,113 @@
+#pragma once
+// Parallel-Query Retrieval: the Neighbour Cache (docs/accel/pqr.md). A ring buffer of
+// NeighbourEntry (neighbour slot + edge cost, 8 bytes) in its own MultiBankSram, holding the
+// r-neighbourhood lists of recent nodes so that a node expanded again (or looked at by the
+// look-ahead engine) need not be searched in the KD-tree again.
+//
+// Lists are appended at the ring's tail, wrapping around its end; a small fully associative
+// tag store maps the owner (the slot whose neighbourhood the list is) to the list's ring
+// position and length. A list is evicted when the tail overwrites any of its entries or when
+// its tag is the oldest one and the tag store needs room. Every entry really goes through TLM
+// into and out of the ring SRAM, `burst_entries` entries per SRAM access, one access a cycle.
+//
+// Timing: every call takes the caller's local time t (offset from sc_time_stamp()) and
+// returns it updated to the call's completion. Disabled (the baseline without PQR): lookup
+// always misses, write_list writes nothing; neither costs time.
+#include <cstdint>
+#include <list>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <systemc>
+
+#include "arborist/vp/accel/mem_port.hpp"
+#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/memory/multibank_sram.hpp"
+
+namespace arborist::vp {
+class CounterList;
+}
+
+namespace arborist::vp::pqr {
+
+class NeighbourCache : public sc_core::sc_module {
+ public:
+  static constexpr const char* kMsgType = "arborist/vp/pqr";
+
+  struct Config {
+    bool enabled = true;
+    uint64_t capacity_bytes = 16 * 1024;  // ring SRAM size (bytes): 2048 entries of 8 bytes
+    unsigned tag_entries = 64;            // lists the tag store can name at once (>= 1)
+    unsigned burst_entries = 8;           // entries per ring SRAM access (= the SRAM's banks, 8 B wide each)
+    unsigned read_latency_cycles = 1;     // ring SRAM row read latency (cycles)
+    unsigned write_latency_cycles = 1;    // ring SRAM row write latency (cycles)
+    unsigned tag_lookup_cycles = 1;       // tag store match (cycles) charged by lookup
+    accel::Clock clock;                   // the accelerator clock (2 ns, 500 MHz)
+  };
+
+  // What is wrong with `config`, or an empty string.
+  static std::string config_error(const Config& config);
+
+  // Throws std::invalid_argument ("<name>: <what>") on a bad config.
+  NeighbourCache(sc_core::sc_module_name name, const Config& config);
+  explicit NeighbourCache(sc_core::sc_module_name name);  // the default Config
+
+  // Hit: owner's list is resident. Counts a lookup and a hit or a miss.
+  bool lookup(accel::Slot owner, sc_core::sc_time& t);
+  // After a hit: reads the list's entries out of the ring SRAM (wrapping around its end) into
+  // `out` (replaced). A list that is not resident is an error (SC_REPORT_ERROR; out empty).
+  void read_list(accel::Slot owner, std::vector<accel::NeighbourEntry>& out, sc_core::sc_time& t);
+  // Appends `list` at the tail as owner's list (replacing any older list of owner), evicting
+  // the lists it overwrites. A list longer than the whole ring cannot be cached: returns false,
+  // counts a spill, writes nothing and drops any older list of owner (the caller streams the
+  // list through and will search again next time). Disabled: returns false, no cost.
+  bool write_list(accel::Slot owner, const std::vector<accel::NeighbourEntry>& list, sc_core::sc_time& t);
+
+  // Drops every list (the firmware's flush between planning problems); no time.
+  void invalidate_all();
+
+  const Config& config() const { return cfg_; }
+  uint64_t ring_entries() const { return entries_; }
+  size_t resident_lists() const { return tags_.size(); }
+  MultiBankSram& sram() { return ring_; }
+  const MultiBankSram& sram() const { return ring_; }
+
+  struct Counters {
+    uint64_t lookups = 0, hits = 0, misses = 0;
+    uint64_t lists_written = 0, entries_written = 0, lists_read = 0, entries_read = 0;
+    uint64_t evictions = 0;            // lists evicted, both causes
+    uint64_t overwrite_evictions = 0;  // ... because the tail overwrote one of their entries
+    uint64_t tag_evictions = 0;        // ... because the tag store needed room
+    uint64_t rewrites = 0;             // write_list for an owner already resident (old list dropped)
+    uint64_t wraps = 0;                // times the tail wrapped from the ring's end to its start
+    uint64_t spills = 0;               // lists longer than the ring (not cached)
+    uint64_t cycles = 0;               // cycles the calls spent (sum of their durations)
+  };
+  const Counters& counters() const { return c_; }
+  // prefix.{lookups,hits,misses,lists_written,entries_written,lists_read,entries_read,
+  // evictions,overwrite_evictions,tag_evictions,rewrites,wraps,spills,cycles} and the ring
+  // SRAM's under prefix.ring.
+  void add_counters(CounterList& list, const std::string& prefix) const;
+
+ private:
+  struct Tag {
+    accel::Slot owner;
+    uint64_t start;  // absolute (ever-increasing) ring position of the first entry
+    uint64_t length;
+  };
+  void drop(std::list<Tag>::iterator it);
+  // Issues the bursts covering [start, start + n) (absolute positions), one a cycle.
+  void transfer(bool write, uint64_t start, accel::NeighbourEntry* data, uint64_t n, sc_core::sc_time& t);
+
+  Config cfg_;
+  uint64_t entries_;
+  MultiBankSram ring_;
+  accel::MemPort port_;
+  std::list<Tag> tags_;  // oldest first (= ring order)
+  std::unordered_map<accel::Slot, std::list<Tag>::iterator> by_owner_;
+  uint64_t tail_ = 0;  // absolute position of the next entry written
+  Counters c_;
+};
+
+}  // namespace arborist::vp::pqr

@@ -1,0 +1,89 @@
+#pragma once
+// Parallel-Query Retrieval: the Query Identifier (docs/accel/pqr.md). For a neighbour list of
+// a node z (as read from the neighbour cache) it reads every neighbour's point record from
+// the multi-bank Point Memory and its NodeState from the state memory, `width` entries a
+// cycle (baseline: one), and keeps the entries that pass PropagatingPoints as valid queries,
+// with their points, in input order. Bank conflicts come from the real address stream: all
+// reads of a group are issued in the same cycle and the memories serialize what collides.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+#include "arborist/vp/accel/mem_port.hpp"
+#include "arborist/vp/accel/types.hpp"
+
+namespace arborist::vp {
+class CounterList;
+}
+
+namespace arborist::vp::pqr {
+
+constexpr int kMaxDims = 7;
+
+struct ValidQuery {
+  accel::Slot slot;
+  float cost;                            // edge cost from the neighbour list
+  std::array<float, kMaxDims> point;     // the neighbour's point (dims floats, rest 0)
+};
+
+class QueryIdentifier : public sc_core::sc_module {
+ public:
+  static constexpr const char* kMsgType = "arborist/vp/pqr";
+
+  struct Config {
+    bool enabled = true;         // false: the baseline, one entry at a time
+    unsigned width = 32;         // entries (point read + state read each) issued per cycle
+    unsigned check_cycles = 1;   // PropagatingPoints compare and output stage (pipelined: charged once)
+    uint64_t point_base = 0;     // Point Memory byte address of slot 0's record (slot * dims * 4)
+    uint64_t state_base = 0;     // state memory byte address of slot 0's NodeState (slot * 16)
+    accel::Clock clock;
+  };
+
+  // The expanding node z, for the multi-tree rule.
+  struct Origin {
+    uint32_t tree;  // z's owning tree (NodeState::flags bits 7:4)
+    float g;        // g(z)
+  };
+
+  static std::string config_error(const Config& config);
+  QueryIdentifier(sc_core::sc_module_name name, const Config& config);
+  explicit QueryIdentifier(sc_core::sc_module_name name);  // the default Config
+
+  accel::MemPort points;  // bind to PointMemory::socket
+  accel::MemPort states;  // bind to the state memory (a MultiBankSram)
+
+  // Single tree: valid = Unvisited.
+  void identify(const std::vector<accel::NeighbourEntry>& list, int dims, std::vector<ValidQuery>& out,
+                sc_core::sc_time& t);
+  // Multi-tree PropagatingPoints(z): valid = Unvisited, or owned by another tree with g(n) > g(z).
+  void identify(const std::vector<accel::NeighbourEntry>& list, int dims, const Origin& z,
+                std::vector<ValidQuery>& out, sc_core::sc_time& t);
+  static bool propagates(const accel::NodeState& n, const Origin* z);
+
+  const Config& config() const { return cfg_; }
+
+  struct Counters {
+    uint64_t entries = 0;         // entries examined
+    uint64_t valid = 0;           // valid queries output
+    uint64_t point_reads = 0;
+    uint64_t state_reads = 0;
+    uint64_t groups = 0;          // issue cycles (groups of up to `width` entries)
+    uint64_t busy_cycles = 0;     // cycles identify() spent
+    uint64_t stall_cycles = 0;    // per group: cycles beyond its fastest read (conflicts, spill)
+    uint64_t errors = 0;          // reads answered with a TLM error (entry treated as not valid)
+  };
+  const Counters& counters() const { return c_; }
+  // prefix.{entries,valid,point_reads,state_reads,groups,busy_cycles,stall_cycles,errors}.
+  void add_counters(CounterList& list, const std::string& prefix) const;
+
+ private:
+  void run(const std::vector<accel::NeighbourEntry>& list, int dims, const Origin* z, std::vector<ValidQuery>& out,
+           sc_core::sc_time& t);
+  Config cfg_;
+  Counters c_;
+};
+
+}  // namespace arborist::vp::pqr

@@ -1,0 +1,177 @@
+#include "arborist/vp/pqr/balance_fifo.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "arborist/vp/platform/counter_list.hpp"
+#include "timing.hpp"
+
+namespace arborist::vp::pqr {
+
+using accel::NeighbourEntry;
+using accel::Slot;
+using sc_core::sc_time;
+
+namespace {
+
+const BalanceFifo::Config& checked(const char* name, const BalanceFifo::Config& c) {
+  const std::string e = BalanceFifo::config_error(c);
+  if (!e.empty()) throw std::invalid_argument(std::string(name) + ": " + e);
+  return c;
+}
+
+}  // namespace
+
+std::string BalanceFifo::config_error(const Config& c) {
+  if (c.banks == 0) return "banks is 0";
+  if (c.bank_width_bytes == 0) return "bank_width_bytes is 0";
+  if (c.interleave == MultiBankSram::Config::Block && (c.point_memory_bytes == 0 || c.point_memory_bytes % c.banks != 0))
+    return "point_memory_bytes is not a non-zero multiple of banks (Block interleave)";
+  if (c.dims == 0) return "dims is 0";
+  if (c.threshold == 0) return "threshold is 0";
+  if (c.entry_bytes == 0) return "entry_bytes is 0";
+  if (c.in_per_cycle == 0) return "in_per_cycle is 0";
+  if (uint64_t(c.banks) * c.threshold * c.entry_bytes != c.storage_bytes)
+    return "storage_bytes (" + std::to_string(c.storage_bytes) + ") != banks * threshold * entry_bytes (" +
+           std::to_string(uint64_t(c.banks) * c.threshold * c.entry_bytes) + ")";
+  if (c.clock.period == sc_core::SC_ZERO_TIME) return "clock period is 0";
+  return {};
+}
+
+BalanceFifo::BalanceFifo(sc_core::sc_module_name name) : BalanceFifo(name, Config()) {}
+
+BalanceFifo::BalanceFifo(sc_core::sc_module_name name, const Config& config)
+    : sc_module(name), cfg_(checked(name, config)), lane_entries_(cfg_.banks, 0), lanes_(cfg_.banks) {
+  for (auto& l : lanes_) l.reserve(cfg_.threshold);
+  reachable_ = count_reachable();
+}
+
+// Lanes the layout can reach: with word interleave a record starts on a multiple of dims * 4
+// bytes, so e.g. even dims never start a record in an odd bank.
+std::vector<bool> BalanceFifo::reachable_lanes() const {
+  std::vector<bool> r(cfg_.banks, cfg_.interleave == MultiBankSram::Config::Block);
+  if (cfg_.interleave == MultiBankSram::Config::Word)
+    for (uint64_t s = 0; s < uint64_t(cfg_.banks) * cfg_.bank_width_bytes; ++s) r[lane_of(Slot(s))] = true;
+  return r;
+}
+
+unsigned BalanceFifo::count_reachable() const {
+  unsigned n = 0;
+  for (bool b : reachable_lanes()) n += b;
+  return n;
+}
+
+void BalanceFifo::set_dims(unsigned dims) {
+  if (dims == 0) {
+    SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": set_dims(0)").c_str());
+    return;
+  }
+  cfg_.dims = dims;
+  reachable_ = count_reachable();
+}
+
+unsigned BalanceFifo::lane_of(Slot slot) const {
+  const uint64_t addr = cfg_.point_base + uint64_t(slot) * cfg_.dims * 4u;
+  if (cfg_.interleave == MultiBankSram::Config::Block)
+    return unsigned((addr / (cfg_.point_memory_bytes / cfg_.banks)) % cfg_.banks);
+  return unsigned((addr / cfg_.bank_width_bytes) % cfg_.banks);
+}
+
+void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, std::vector<NeighbourEntry>& out, sc_time& t) {
+  out.clear();
+  c_.entries += in.size();
+  if (!cfg_.enabled) {
+    out = in;
+    return;
+  }
+  if (in.empty()) return;
+  out.reserve(in.size());
+  const unsigned L = cfg_.banks, depth = cfg_.threshold;
+  const uint64_t addr_limit = cfg_.entry_bytes >= 8 ? 0 : (uint64_t(1) << (8 * cfg_.entry_bytes));
+  // Each lane is a FIFO: lanes_[l] holds its entries, head_[l] the next one out.
+  std::vector<size_t> head(L, 0);
+  for (auto& l : lanes_) l.clear();
+  auto occupancy = [&](unsigned l) { return lanes_[l].size() - head[l]; };
+
+  size_t i = 0, held = 0;
+  unsigned nonempty = 0;
+  uint64_t cycles = 0;
+  while (i < in.size() || held > 0) {
+    ++cycles;
+    // Accept up to in_per_cycle entries, in order, until one meets a full lane.
+    unsigned accepted = 0;
+    bool stalled = false;
+    while (i < in.size() && accepted < cfg_.in_per_cycle) {
+      const unsigned l = lane_of(in[i].slot);
+      if (occupancy(l) >= depth) {
+        stalled = true;
+        ++c_.full_lane_stalls;
+        break;
+      }
+      if (addr_limit != 0 && in[i].slot >= addr_limit) {
+        ++c_.wide_addresses;
+        if (!warned_wide_) {
+          warned_wide_ = true;
+          SC_REPORT_WARNING(kMsgType, (std::string(name()) + ": slot " + std::to_string(in[i].slot) + " does not fit a " +
+                                       std::to_string(cfg_.entry_bytes) + "-byte Balance FIFO entry")
+                                          .c_str());
+        }
+      }
+      if (head[l] == lanes_[l].size()) {  // empty: rewind the storage
+        lanes_[l].clear();
+        head[l] = 0;
+        ++nonempty;
+      }
+      lanes_[l].push_back(in[i]);
+      c_.peak_lane_occupancy = std::max<uint64_t>(c_.peak_lane_occupancy, occupancy(l));
+      ++lane_entries_[l];
+      ++i;
+      ++accepted;
+      ++held;
+    }
+    // Emit a round when it is complete (every lane the layout can reach has an entry), when
+    // the input stalled on a full lane, or once the input has ended (flush).
+    const unsigned want = cfg_.min_round_lanes == 0 ? reachable_ : std::min(cfg_.min_round_lanes, reachable_);
+    const bool full = nonempty >= want;
+    if (full || stalled || i == in.size()) {
+      unsigned taken = 0;
+      for (unsigned l = 0; l < L; ++l) {
+        if (occupancy(l) == 0) continue;
+        out.push_back(lanes_[l][head[l]++]);
+        if (occupancy(l) == 0) --nonempty;
+        ++taken;
+      }
+      held -= taken;
+      ++c_.rounds;
+      if (full) ++c_.full_rounds;
+      if (stalled && !full) ++c_.pressure_rounds;
+    }
+  }
+  const sc_time begin = t;
+  t = detail::edge_offset(cfg_.clock, t) + cfg_.clock.cycles(cycles);
+  c_.cycles += detail::cycles_between(cfg_.clock, begin, t);
+}
+
+void BalanceFifo::add_counters(CounterList& list, const std::string& prefix) const {
+  const std::vector<bool> reachable = reachable_lanes();
+  uint64_t mx = 0, mn = UINT64_MAX;
+  for (unsigned l = 0; l < cfg_.banks; ++l) {
+    mx = std::max(mx, lane_entries_[l]);
+    if (reachable[l]) mn = std::min(mn, lane_entries_[l]);
+  }
+  if (mn == UINT64_MAX) mn = 0;
+  list.add(prefix + ".entries", c_.entries);
+  list.add(prefix + ".rounds", c_.rounds);
+  list.add(prefix + ".full_rounds", c_.full_rounds);
+  list.add(prefix + ".pressure_rounds", c_.pressure_rounds);
+  list.add(prefix + ".full_lane_stalls", c_.full_lane_stalls);
+  list.add(prefix + ".peak_lane_occupancy", c_.peak_lane_occupancy);
+  list.add(prefix + ".cycles", c_.cycles);
+  list.add(prefix + ".wide_addresses", c_.wide_addresses);
+  list.add(prefix + ".lane_entries_max", mx);
+  list.add(prefix + ".lane_entries_min", mn);
+  list.add(prefix + ".storage_bytes", cfg_.storage_bytes);
+  list.add(prefix + ".side_bytes", uint64_t(cfg_.banks) * cfg_.threshold * sizeof(float));
+}
+
+}  // namespace arborist::vp::pqr

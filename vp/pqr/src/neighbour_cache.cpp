@@ -1,0 +1,180 @@
+#include "arborist/vp/pqr/neighbour_cache.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "arborist/vp/platform/counter_list.hpp"
+#include "timing.hpp"
+
+namespace arborist::vp::pqr {
+
+using accel::NeighbourEntry;
+using accel::Slot;
+using sc_core::sc_time;
+
+namespace {
+
+constexpr uint64_t kEntryBytes = sizeof(NeighbourEntry);
+
+MultiBankSram::Config ring_config(const NeighbourCache::Config& c) {
+  // One bank per entry of a burst, 8 bytes wide, word-interleaved: any run of up to
+  // burst_entries consecutive entries touches each bank at most once (one row access).
+  MultiBankSram::Config s;
+  s.size_bytes = c.capacity_bytes;
+  s.banks = c.burst_entries;
+  s.bank_width_bytes = kEntryBytes;
+  s.interleave = MultiBankSram::Config::Word;
+  s.read_latency_cycles = c.read_latency_cycles;
+  s.write_latency_cycles = c.write_latency_cycles;
+  s.ports_per_bank = 1;
+  s.clock_period = c.clock.period;
+  return s;
+}
+
+const NeighbourCache::Config& checked(const char* name, const NeighbourCache::Config& c) {
+  const std::string e = NeighbourCache::config_error(c);
+  if (!e.empty()) throw std::invalid_argument(std::string(name) + ": " + e);
+  return c;
+}
+
+}  // namespace
+
+std::string NeighbourCache::config_error(const Config& c) {
+  if (c.burst_entries == 0) return "burst_entries is 0";
+  if (c.tag_entries == 0) return "tag_entries is 0";
+  if (c.capacity_bytes == 0 || c.capacity_bytes % (kEntryBytes * c.burst_entries) != 0)
+    return "capacity_bytes (" + std::to_string(c.capacity_bytes) + ") is not a non-zero multiple of 8 * burst_entries";
+  if (c.clock.period == sc_core::SC_ZERO_TIME) return "clock period is 0";
+  const std::string s = MultiBankSram::config_error(ring_config(c));
+  if (!s.empty()) return "ring SRAM: " + s;
+  return {};
+}
+
+NeighbourCache::NeighbourCache(sc_core::sc_module_name name) : NeighbourCache(name, Config()) {}
+
+NeighbourCache::NeighbourCache(sc_core::sc_module_name name, const Config& config)
+    : sc_module(name),
+      cfg_(checked(name, config)),
+      entries_(cfg_.capacity_bytes / kEntryBytes),
+      ring_("ring", ring_config(cfg_)),
+      port_("port") {
+  port_.socket.bind(ring_.socket);
+  ring_.set_dmi_enabled(false);
+}
+
+void NeighbourCache::drop(std::list<Tag>::iterator it) {
+  by_owner_.erase(it->owner);
+  tags_.erase(it);
+}
+
+void NeighbourCache::invalidate_all() {
+  tags_.clear();
+  by_owner_.clear();
+}
+
+bool NeighbourCache::lookup(Slot owner, sc_time& t) {
+  ++c_.lookups;
+  if (!cfg_.enabled) {
+    ++c_.misses;
+    return false;
+  }
+  const sc_time start = t;
+  t = detail::edge_offset(cfg_.clock, t) + cfg_.clock.cycles(cfg_.tag_lookup_cycles);
+  c_.cycles += detail::cycles_between(cfg_.clock, start, t);
+  const bool hit = by_owner_.count(owner) != 0;
+  ++(hit ? c_.hits : c_.misses);
+  return hit;
+}
+
+void NeighbourCache::transfer(bool write, uint64_t start, NeighbourEntry* data, uint64_t n, sc_time& t) {
+  const sc_time begin = t;
+  sc_time issue = detail::edge_offset(cfg_.clock, t), done = issue;
+  uint64_t k = 0;
+  while (k < n) {
+    const uint64_t pos = (start + k) % entries_;
+    const uint64_t len = std::min<uint64_t>({cfg_.burst_entries, n - k, entries_ - pos});
+    sc_time tt = issue;
+    const auto st = write ? port_.write(pos * kEntryBytes, data + k, uint32_t(len * kEntryBytes), tt)
+                          : port_.read(pos * kEntryBytes, data + k, uint32_t(len * kEntryBytes), tt);
+    if (st != tlm::TLM_OK_RESPONSE)
+      SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": ring SRAM access failed at entry " + std::to_string(pos)).c_str());
+    done = std::max(done, tt);
+    issue += cfg_.clock.period;  // one burst a cycle
+    k += len;
+  }
+  t = done;
+  c_.cycles += detail::cycles_between(cfg_.clock, begin, t);
+}
+
+void NeighbourCache::read_list(Slot owner, std::vector<NeighbourEntry>& out, sc_time& t) {
+  out.clear();
+  const auto it = by_owner_.find(owner);
+  if (!cfg_.enabled || it == by_owner_.end()) {
+    SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": read_list of slot " + std::to_string(owner) +
+                               ", whose list is not resident (call lookup first)").c_str());
+    return;
+  }
+  const Tag tag = *it->second;
+  out.resize(tag.length);
+  transfer(false, tag.start, out.data(), tag.length, t);
+  ++c_.lists_read;
+  c_.entries_read += tag.length;
+}
+
+bool NeighbourCache::write_list(Slot owner, const std::vector<NeighbourEntry>& list, sc_time& t) {
+  if (!cfg_.enabled) return false;
+  // Any older list of owner is stale from now on, cached again or not.
+  if (const auto old = by_owner_.find(owner); old != by_owner_.end()) {
+    drop(old->second);
+    ++c_.rewrites;
+  }
+  const uint64_t n = list.size();
+  if (n > entries_) {
+    ++c_.spills;
+    return false;
+  }
+  const uint64_t start = tail_, end = tail_ + n;
+  // Entries at absolute positions [start - N, end - N) are overwritten: the lists starting
+  // there (the oldest ones, at the front) go.
+  while (!tags_.empty() && end > entries_ && tags_.front().start < end - entries_) {
+    drop(tags_.begin());
+    ++c_.evictions;
+    ++c_.overwrite_evictions;
+  }
+  if (tags_.size() >= cfg_.tag_entries) {
+    drop(tags_.begin());
+    ++c_.evictions;
+    ++c_.tag_evictions;
+  }
+  if (n > 0) {
+    std::vector<NeighbourEntry> buf(list);  // the write data the port hands to the SRAM
+    transfer(true, start, buf.data(), n, t);
+  }
+  c_.wraps += end / entries_ - start / entries_;
+  tail_ = end;
+  tags_.push_back(Tag{owner, start, n});
+  by_owner_[owner] = std::prev(tags_.end());
+  ++c_.lists_written;
+  c_.entries_written += n;
+  return true;
+}
+
+void NeighbourCache::add_counters(CounterList& list, const std::string& prefix) const {
+  list.add(prefix + ".lookups", c_.lookups);
+  list.add(prefix + ".hits", c_.hits);
+  list.add(prefix + ".misses", c_.misses);
+  list.add(prefix + ".lists_written", c_.lists_written);
+  list.add(prefix + ".entries_written", c_.entries_written);
+  list.add(prefix + ".lists_read", c_.lists_read);
+  list.add(prefix + ".entries_read", c_.entries_read);
+  list.add(prefix + ".evictions", c_.evictions);
+  list.add(prefix + ".overwrite_evictions", c_.overwrite_evictions);
+  list.add(prefix + ".tag_evictions", c_.tag_evictions);
+  list.add(prefix + ".rewrites", c_.rewrites);
+  list.add(prefix + ".wraps", c_.wraps);
+  list.add(prefix + ".spills", c_.spills);
+  list.add(prefix + ".cycles", c_.cycles);
+  ::arborist::vp::add_counters(list, prefix + ".ring", ring_);
+}
+
+}  // namespace arborist::vp::pqr

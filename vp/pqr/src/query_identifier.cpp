@@ -1,0 +1,115 @@
+#include "arborist/vp/pqr/query_identifier.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "arborist/vp/platform/counter_list.hpp"
+#include "timing.hpp"
+
+namespace arborist::vp::pqr {
+
+using accel::NeighbourEntry;
+using accel::NodeSet;
+using accel::NodeState;
+using sc_core::sc_time;
+
+namespace {
+
+const QueryIdentifier::Config& checked(const char* name, const QueryIdentifier::Config& c) {
+  const std::string e = QueryIdentifier::config_error(c);
+  if (!e.empty()) throw std::invalid_argument(std::string(name) + ": " + e);
+  return c;
+}
+
+}  // namespace
+
+std::string QueryIdentifier::config_error(const Config& c) {
+  if (c.width == 0) return "width is 0";
+  if (c.clock.period == sc_core::SC_ZERO_TIME) return "clock period is 0";
+  return {};
+}
+
+QueryIdentifier::QueryIdentifier(sc_core::sc_module_name name) : QueryIdentifier(name, Config()) {}
+
+QueryIdentifier::QueryIdentifier(sc_core::sc_module_name name, const Config& config)
+    : sc_module(name), points("points"), states("states"), cfg_(checked(name, config)) {}
+
+bool QueryIdentifier::propagates(const NodeState& n, const Origin* z) {
+  if (n.set() == NodeSet::Unvisited) return true;
+  if (z == nullptr) return false;
+  const uint32_t tree = (n.flags >> 4) & 0xFu;
+  return tree != z->tree && n.g > z->g;
+}
+
+void QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, int dims, std::vector<ValidQuery>& out,
+                               sc_time& t) {
+  run(list, dims, nullptr, out, t);
+}
+
+void QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, int dims, const Origin& z,
+                               std::vector<ValidQuery>& out, sc_time& t) {
+  run(list, dims, &z, out, t);
+}
+
+void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, int dims, const Origin* z,
+                          std::vector<ValidQuery>& out, sc_time& t) {
+  out.clear();
+  if (dims < 1 || dims > kMaxDims) {
+    SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": dims " + std::to_string(dims) + " outside 1.." +
+                               std::to_string(kMaxDims)).c_str());
+    return;
+  }
+  if (list.empty()) return;
+  const size_t width = cfg_.enabled ? cfg_.width : 1;
+  const uint32_t record = uint32_t(dims) * 4u;
+  const sc_time begin = t;
+  sc_time issue = detail::edge_offset(cfg_.clock, t);
+  std::vector<ValidQuery> q(width);
+  std::vector<NodeState> st(width);
+  std::vector<bool> ok(width);
+  for (size_t g = 0; g < list.size(); g += width) {
+    const size_t m = std::min(width, list.size() - g);
+    sc_time done = issue, fastest = sc_core::sc_max_time();
+    // The whole group is issued in one cycle; the memories serialize what collides.
+    for (size_t k = 0; k < m; ++k) {
+      const NeighbourEntry& e = list[g + k];
+      q[k].slot = e.slot;
+      q[k].cost = e.cost;
+      q[k].point.fill(0.0f);
+      sc_time tp = issue, ts = issue;
+      const auto rp = points.read(cfg_.point_base + uint64_t(e.slot) * record, q[k].point.data(), record, tp);
+      const auto rs = states.read(cfg_.state_base + uint64_t(e.slot) * accel::kNodeStateBytes, &st[k],
+                                  accel::kNodeStateBytes, ts);
+      ok[k] = rp == tlm::TLM_OK_RESPONSE && rs == tlm::TLM_OK_RESPONSE;
+      if (!ok[k] && c_.errors++ == 0)
+        SC_REPORT_WARNING(kMsgType, (std::string(name()) + ": read of slot " + std::to_string(e.slot) +
+                                     " failed (entry not valid; later failures are only counted)").c_str());
+      done = std::max({done, tp, ts});
+      fastest = std::min({fastest, tp, ts});
+    }
+    c_.point_reads += m;
+    c_.state_reads += m;
+    ++c_.groups;
+    c_.stall_cycles += detail::cycles_between(cfg_.clock, fastest, done);
+    for (size_t k = 0; k < m; ++k)
+      if (ok[k] && propagates(st[k], z)) out.push_back(q[k]);
+    issue = detail::edge_offset(cfg_.clock, done);  // the next group issues when this one's data is back
+  }
+  t = issue + cfg_.clock.cycles(cfg_.check_cycles);  // the compare of the last group
+  c_.entries += list.size();
+  c_.valid += out.size();
+  c_.busy_cycles += detail::cycles_between(cfg_.clock, begin, t);
+}
+
+void QueryIdentifier::add_counters(CounterList& list, const std::string& prefix) const {
+  list.add(prefix + ".entries", c_.entries);
+  list.add(prefix + ".valid", c_.valid);
+  list.add(prefix + ".point_reads", c_.point_reads);
+  list.add(prefix + ".state_reads", c_.state_reads);
+  list.add(prefix + ".groups", c_.groups);
+  list.add(prefix + ".busy_cycles", c_.busy_cycles);
+  list.add(prefix + ".stall_cycles", c_.stall_cycles);
+  list.add(prefix + ".errors", c_.errors);
+}
+
+}  // namespace arborist::vp::pqr

@@ -1,0 +1,168 @@
+#include "arborist/vp/soc/accel_params.hpp"
+
+#include "arborist/workloads/error.hpp"
+
+namespace arborist::vp {
+
+namespace {
+
+struct SramDefaults {
+  uint64_t size;
+  unsigned banks, width, rlat, wlat;
+};
+
+void declare_sram(ParamSet& p, const std::string& n, const std::string& what, SramDefaults d) {
+  p.declare(n + ".size", std::to_string(d.size), "bytes", what + ": capacity");
+  p.declare(n + ".banks", std::to_string(d.banks), "count", what + ": banks");
+  p.declare(n + ".bank_width", std::to_string(d.width), "bytes", what + ": bytes per bank row");
+  p.declare(n + ".read_latency", std::to_string(d.rlat), "cycles", what + ": read latency");
+  p.declare(n + ".write_latency", std::to_string(d.wlat), "cycles", what + ": write latency");
+  p.declare(n + ".ports", "1", "count", what + ": ports per bank");
+}
+
+MultiBankSram::Config sram(const ParamSet& p, const std::string& n, const sc_core::sc_time& period) {
+  MultiBankSram::Config c;
+  c.size_bytes = p.get_u64(n + ".size");
+  c.banks = static_cast<unsigned>(p.get_u64(n + ".banks"));
+  c.bank_width_bytes = static_cast<unsigned>(p.get_u64(n + ".bank_width"));
+  c.read_latency_cycles = static_cast<unsigned>(p.get_u64(n + ".read_latency"));
+  c.write_latency_cycles = static_cast<unsigned>(p.get_u64(n + ".write_latency"));
+  c.ports_per_bank = static_cast<unsigned>(p.get_u64(n + ".ports"));
+  c.interleave = MultiBankSram::Config::Word;
+  c.clock_period = period;
+  const std::string err = MultiBankSram::config_error(c);
+  if (!err.empty()) throw InputError(n + ".*", err);
+  return c;
+}
+
+unsigned u(const ParamSet& p, const std::string& n, unsigned lo = 1) {
+  const uint64_t v = p.get_u64(n);
+  if (v < lo || v > 1u << 24) throw InputError(n + "=" + p.get(n), "out of range (at least " + std::to_string(lo) + ")");
+  return static_cast<unsigned>(v);
+}
+
+}  // namespace
+
+void declare_accel_params(ParamSet& p) {
+  p.declare("accel.clock_hz", "500000000", "Hz", "accelerator clock (the paper's 500 MHz)");
+  declare_sram(p, "accel.point_mem", "multi-bank Point Memory", {256 * 1024, 32, 4, 1, 1});
+  declare_sram(p, "accel.state_mem", "node state table (16 B per node)", {512 * 1024, 32, 4, 1, 1});
+  declare_sram(p, "accel.heap_mem", "tree unit heap SRAM (8 B entries)", {2048, 2, 8, 1, 1});
+  declare_sram(p, "accel.map_mem", "map memory the collision units read", {4 * 1024 * 1024, 8, 8, 1, 1});
+  declare_sram(p, "accel.kd.index_mem", "KD index memory (slot -> id, 4 B per point)", {128 * 1024, 8, 4, 1, 1});
+  declare_sram(p, "accel.kd.tree_mem", "KD top-tree memory", {64 * 1024, 4, 16, 1, 1});
+  p.declare("accel.kd.bucket_size", "32", "points", "KD-tree leaf bucket size");
+  p.declare("accel.kd.build.burst_bytes", "128", "bytes", "constructor streaming burst");
+  p.declare("accel.kd.build.compare_ii", "1", "cycles", "constructor: cycles per key comparison");
+  p.declare("accel.kd.build.pivot_cycles", "4", "cycles", "constructor: median-of-three per pass");
+  p.declare("accel.kd.ttus", "64", "count", "Top-Tree Units");
+  p.declare("accel.kd.bus", "64", "count", "Bucket Units");
+  p.declare("accel.kd.dims_per_cycle", "4", "count", "distance datapath width (time-multiplexed above)");
+  p.declare("accel.kd.bu_point_ii", "1", "cycles", "BU cycles per datapath beat");
+  p.declare("accel.kd.ttu_node_cycles", "1", "cycles", "TTU cycles per top-tree node");
+  p.declare("accel.kd.top_cache.size", "2048", "bytes", "top-tree cache");
+  p.declare("accel.kd.top_cache.line", "64", "bytes", "top-tree cache line");
+  p.declare("accel.kd.top_cache.ways", "2", "count", "top-tree cache associativity");
+  p.declare("accel.kd.bucket_cache.size", "1024", "bytes", "bucket cache");
+  p.declare("accel.kd.bucket_cache.line", "64", "bytes", "bucket cache line");
+  p.declare("accel.kd.bucket_cache.ways", "2", "count", "bucket cache associativity");
+  p.declare("accel.pqr.ncache.enabled", "true", "bool", "PQR neighbour cache (off: every neighbourhood is a new radius query)");
+  p.declare("accel.pqr.ncache.size", "16384", "bytes", "neighbour cache ring (8 B entries)");
+  p.declare("accel.pqr.ncache.tags", "64", "count", "neighbour cache tag store entries");
+  p.declare("accel.pqr.bfifo.enabled", "true", "bool", "PQR Balance FIFO (off: addresses enter the cache in search order)");
+  p.declare("accel.pqr.bfifo.threshold", "8", "entries", "Balance FIFO lane depth");
+  p.declare("accel.pqr.qid.enabled", "true", "bool", "PQR parallel query identifier (off: one neighbour at a time)");
+  p.declare("accel.pqr.qid.width", "32", "count", "query identifier reads issued per cycle");
+  p.declare("accel.tree.compare_cycles", "1", "cycles", "heap comparator");
+  p.declare("accel.minconn.units", "8", "count", "Min-Connect Units");
+  p.declare("accel.cd.units", "8", "count", "Collision Detection Units");
+  p.declare("accel.cd.cell_step_cycles", "1", "cycles", "collision unit: one cell step");
+  p.declare("accel.cd.line_bytes", "8", "bytes", "collision unit line buffer (0: none)");
+  p.declare("accel.dma.burst_bytes", "64", "bytes", "DMA burst");
+}
+
+ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_t ram_size) {
+  ArboristAccel::Config c;
+  const double hz = p.get_double("accel.clock_hz");
+  if (!(hz >= 1e6 && hz <= 1e10)) throw InputError("accel.clock_hz", "must be between 1 MHz and 10 GHz");
+  c.clock.period = sc_core::sc_time(1.0 / hz, sc_core::SC_SEC);
+  const sc_core::sc_time T = c.clock.period;
+  c.reg_access_latency = T;
+  c.ram_base = ram_base;
+  c.ram_size = ram_size;
+  c.point_mem = sram(p, "accel.point_mem", T);
+  c.state_mem = sram(p, "accel.state_mem", T);
+  c.heap_mem = sram(p, "accel.heap_mem", T);
+  c.map_mem = sram(p, "accel.map_mem", T);
+  c.kd_index_mem = sram(p, "accel.kd.index_mem", T);
+  c.kd_tree_mem = sram(p, "accel.kd.tree_mem", T);
+  c.kd_build.bucket_size = u(p, "accel.kd.bucket_size");
+  c.kd_build.burst_bytes = u(p, "accel.kd.build.burst_bytes", 4);
+  c.kd_build.compare_ii = u(p, "accel.kd.build.compare_ii");
+  c.kd_build.pivot_cycles = u(p, "accel.kd.build.pivot_cycles", 0);
+  c.kd_build.clock = c.clock;
+  c.kd_search.ttus = u(p, "accel.kd.ttus");
+  c.kd_search.bus = u(p, "accel.kd.bus");
+  c.kd_search.dims_per_cycle = u(p, "accel.kd.dims_per_cycle");
+  c.kd_search.bu_point_ii = u(p, "accel.kd.bu_point_ii");
+  c.kd_search.ttu_node_cycles = u(p, "accel.kd.ttu_node_cycles");
+  c.kd_search.top_cache.size_bytes = u(p, "accel.kd.top_cache.size");
+  c.kd_search.top_cache.line_bytes = u(p, "accel.kd.top_cache.line");
+  c.kd_search.top_cache.ways = u(p, "accel.kd.top_cache.ways");
+  c.kd_search.top_cache.clock_period = T;
+  c.kd_search.bucket_cache.size_bytes = u(p, "accel.kd.bucket_cache.size");
+  c.kd_search.bucket_cache.line_bytes = u(p, "accel.kd.bucket_cache.line");
+  c.kd_search.bucket_cache.ways = u(p, "accel.kd.bucket_cache.ways");
+  c.kd_search.bucket_cache.clock_period = T;
+  c.kd_search.clock = c.clock;
+  c.ncache.enabled = p.get_bool("accel.pqr.ncache.enabled");
+  c.ncache.capacity_bytes = u(p, "accel.pqr.ncache.size", 8);
+  c.ncache.tag_entries = u(p, "accel.pqr.ncache.tags");
+  c.ncache.clock = c.clock;
+  c.bfifo.enabled = p.get_bool("accel.pqr.bfifo.enabled");
+  c.bfifo.threshold = u(p, "accel.pqr.bfifo.threshold");
+  c.bfifo.banks = c.point_mem.banks;
+  c.bfifo.bank_width_bytes = c.point_mem.bank_width_bytes;
+  c.bfifo.point_memory_bytes = c.point_mem.size_bytes;
+  c.bfifo.storage_bytes = uint64_t(c.bfifo.banks) * c.bfifo.threshold * c.bfifo.entry_bytes;
+  c.bfifo.clock = c.clock;
+  c.qid.enabled = p.get_bool("accel.pqr.qid.enabled");
+  c.qid.width = u(p, "accel.pqr.qid.width");
+  c.qid.clock = c.clock;
+  c.tree.heap_bytes = static_cast<uint32_t>(c.heap_mem.size_bytes);
+  c.tree.compare_cycles = u(p, "accel.tree.compare_cycles", 0);
+  c.tree.clock = c.clock;
+  c.minconn.units = u(p, "accel.minconn.units");
+  c.minconn.clock = c.clock;
+  c.collision.units = u(p, "accel.cd.units");
+  c.collision.cell_step_cycles = u(p, "accel.cd.cell_step_cycles");
+  c.collision.line_bytes = u(p, "accel.cd.line_bytes", 0);
+  c.collision.clock = c.clock;
+  c.dma.burst_bytes = u(p, "accel.dma.burst_bytes", 4);
+  c.dma.clock = c.clock;
+  c.control.clock = c.clock;
+  return c;
+}
+
+const std::vector<Preset>& presets() {
+  static const std::vector<Preset> list = {
+      {"asic-tigris", "FMT*, Tigris-style KD-tree (64 TTUs, 64 BUs), PQR off: no neighbour cache, no Balance FIFO, a serial query identifier",
+       {{"accel.pqr.ncache.enabled", "false"}, {"accel.pqr.bfifo.enabled", "false"}, {"accel.pqr.qid.enabled", "false"}}},
+      {"asic-tigris+pqr", "FMT*, Tigris-style KD-tree plus Parallel-Query Retrieval (neighbour cache, Balance FIFO, parallel query identifier)",
+       {{"accel.pqr.ncache.enabled", "true"}, {"accel.pqr.bfifo.enabled", "true"}, {"accel.pqr.qid.enabled", "true"}}},
+  };
+  return list;
+}
+
+void apply_preset(ParamSet& p, const std::string& name) {
+  for (const Preset& pr : presets())
+    if (pr.name == name) {
+      for (const auto& [k, v] : pr.settings) p.set(k, v, "--preset " + name);
+      return;
+    }
+  std::string names;
+  for (const Preset& pr : presets()) names += (names.empty() ? "" : ", ") + pr.name;
+  throw InputError("--preset " + name, "unknown preset (known: " + names + ")");
+}
+
+}  // namespace arborist::vp

@@ -1,0 +1,66 @@
+#pragma once
+// The Tree Unit: one tree's open-set heap and the node state table (the paper's per-tree heap
+// of 2 KiB SRAM and its state tables). The heap lives in the heap SRAM; when it is full,
+// pushes go to a second-level heap in system RAM (HEAP_SPILL_ADDR), paid for with system-bus
+// accesses, and a pop takes the smaller of the two tops, so the order stays exactly the
+// golden (g, id) order. Without a spill region a full heap is the error CAPACITY_HEAP.
+// The node state table (NodeState per slot) is in the state memory; every block that reads a
+// node's g or set goes through its own port to that memory, this unit owns the writes.
+#include <cstdint>
+
+#include <systemc>
+
+#include "arborist/vp/accel/mem_port.hpp"
+#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/toolbox/sram_heap.hpp"
+
+namespace arborist::vp {
+
+class TreeUnit : public sc_core::sc_module {
+ public:
+  struct Config {
+    uint32_t heap_bytes = 2048;      // the heap SRAM (8-byte entries)
+    unsigned compare_cycles = 1;     // one (g, id) comparison in the sift datapath
+    unsigned init_burst_entries = 8; // state entries written per access when the table is initialised
+    accel::Clock clock;
+  };
+  enum class Status { Ok, HeapFull, BusError };
+
+  accel::MemPort heap_port;   // -> heap SRAM
+  accel::MemPort spill_port;  // -> system bus (heap spill region)
+  accel::MemPort state_port;  // -> state memory
+  accel::MemPort index_port;  // -> KD index memory (slot -> id), read once at initialisation
+
+  TreeUnit(sc_core::sc_module_name name, const Config& cfg);
+
+  // Starts a query over n nodes: an empty heap, the spill region (bytes 0: none) and every
+  // state entry Unvisited with g = +inf and its id from the index memory.
+  Status begin(uint32_t n, uint64_t spill_base, uint64_t spill_bytes, sc_core::sc_time& t);
+
+  bool empty() const { return heap_.empty() && spill_.empty(); }
+  // The open node with the lowest (g, id); defined when !empty(). Ties between the two levels
+  // are resolved by id (a state read, paid in t).
+  accel::Slot top(sc_core::sc_time& t);
+  Status push(float g, accel::Slot s, sc_core::sc_time& t);
+  Status pop(sc_core::sc_time& t);
+
+  Status read_state(accel::Slot s, accel::NodeState& st, sc_core::sc_time& t);
+  Status write_state(accel::Slot s, const accel::NodeState& st, sc_core::sc_time& t);
+
+  void add_counters(CounterList& list, const std::string& prefix) const;
+  uint64_t pushes() const { return pushes_; }
+
+ private:
+  uint32_t id_of(accel::Slot s, sc_core::sc_time& t);
+  bool top_in_spill(sc_core::sc_time& t);
+
+  Config cfg_;
+  SramHeap heap_, spill_;
+  SramHeap::IdOf id_fn_;
+  uint32_t n_ = 0;
+  uint64_t pushes_ = 0, pops_ = 0, spill_pushes_ = 0, spill_pops_ = 0, max_size_ = 0, state_reads_ = 0,
+           state_writes_ = 0, tie_reads_ = 0, busy_cycles_ = 0;
+};
+
+}  // namespace arborist::vp

@@ -1,0 +1,256 @@
+#include "arborist/vp/toolbox/collision_detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/workloads/arm.hpp"
+
+namespace arborist::vp::toolbox {
+
+using sc_core::sc_time;
+
+CollisionDetector::CollisionDetector(sc_core::sc_module_name name, const Config& config)
+    : sc_core::sc_module(name), cfg_(config) {
+  if (cfg_.units == 0) throw std::invalid_argument(std::string(this->name()) + ": units must be at least 1");
+  if (cfg_.line_bytes != 0 && (cfg_.line_bytes & (cfg_.line_bytes - 1)) != 0)
+    throw std::invalid_argument(std::string(this->name()) + ": line_bytes must be 0 or a power of two");
+  if (cfg_.clock.period == sc_core::SC_ZERO_TIME)
+    throw std::invalid_argument(std::string(this->name()) + ": the clock period must not be zero");
+  units_.resize(cfg_.units);
+  for (Unit& u : units_) u.line.assign(std::max(1u, cfg_.line_bytes), 0);
+}
+
+void CollisionDetector::configure(const MapGeometry& g) {
+  geom_ = g;
+  status_ = Status::Ok;
+  error_address_ = 0;
+  for (Unit& u : units_) {
+    u.free_cycle = 0;
+    u.line_tag = ~0ull;
+  }
+  const auto bad = [&](const std::string& what) {
+    status_ = Status::BadMap;
+    SC_REPORT_WARNING(kMsgType, (std::string(name()) + ": bad map geometry: " + what + "; every check answers invalid").c_str());
+  };
+  if (g.dim[0] == 0 || g.dim[1] == 0 || g.dim[2] == 0) return bad("a MAP_DIM is 0");
+  const bool discrete = g.edge_mode == regmap::EdgeMode::DISCRETE;
+  if (g.edge_mode != regmap::EdgeMode::TRAVERSAL && !discrete) return bad("EDGE_MODE is not an EdgeMode");
+  if (discrete && !(g.edge_res > 0.0 && std::isfinite(g.edge_res))) return bad("DISCRETE needs a positive EDGE_RES");
+  switch (g.kind) {
+    case regmap::MapKind::GRID2D:
+      if (g.dims != 2) return bad("a 2D grid has 2 state dimensions");
+      if (g.dim[2] != 1) return bad("a 2D grid has MAP_DIM2 = 1");
+      space_ = grid_space(static_cast<int>(g.dim[0]), static_cast<int>(g.dim[1]));
+      break;
+    case regmap::MapKind::VOXEL3D:
+      if (g.dims != 3) return bad("a voxel map has 3 state dimensions");
+      if (!(g.res > 0.0 && std::isfinite(g.res))) return bad("MAP_RES must be positive");
+      space_ = voxel_space(g.origin, g.res, static_cast<int>(g.dim[0]), static_cast<int>(g.dim[1]),
+                           static_cast<int>(g.dim[2]));
+      break;
+    case regmap::MapKind::ARM:
+      if (g.dims < 1 || g.dims > kMaxDims) return bad("an arm has 1 to " + std::to_string(kMaxDims) + " links");
+      if (g.dim[2] != 1) return bad("an arm map has MAP_DIM2 = 1");
+      space_ = arm_space(g.dims);
+      arm_ = ArmGeometry{g.dims, g.link_length, g.base_x, g.base_y, static_cast<long>(g.dim[0]), static_cast<long>(g.dim[1])};
+      joint_step_ = g.edge_res > 0.0 ? g.edge_res : ArmValidator::kDefaultJointStep;
+      break;
+    default:
+      return bad("MAP_KIND is not GRID2D, VOXEL3D or ARM");
+  }
+}
+
+// ---- Scheduling ---------------------------------------------------------------------------
+
+CollisionDetector::Job CollisionDetector::begin(sc_time& t, uint64_t& start_cycle) {
+  const sc_time now = sc_core::sc_time_stamp();
+  const uint64_t issue = cfg_.clock.cycle_of(now + t);
+  Unit* best = &units_[0];
+  for (Unit& u : units_)
+    if (u.free_cycle < best->free_cycle) best = &u;
+  start_cycle = std::max(issue, best->free_cycle);
+  ctr_.stall_cycles += start_cycle - issue;
+  ++best->checks;
+  Job job{best, cfg_.clock.cycles(start_cycle) - now, 0};
+  spend(job, cfg_.request_cycles);
+  return job;
+}
+
+void CollisionDetector::flush(Job& job) {
+  if (job.pending) job.local += cfg_.clock.cycles(job.pending);
+  job.pending = 0;
+}
+
+void CollisionDetector::finish(Job& job, uint64_t start_cycle, sc_time& t) {
+  spend(job, cfg_.response_cycles);
+  flush(job);
+  const sc_time now = sc_core::sc_time_stamp();
+  const uint64_t end = cfg_.clock.cycle_of(now + job.local);
+  job.unit->free_cycle = end;
+  job.unit->busy_cycles += end - start_cycle;
+  ctr_.busy_cycles += end - start_cycle;
+  t = cfg_.clock.cycles(end) - now;
+}
+
+// ---- The map ------------------------------------------------------------------------------
+
+bool CollisionDetector::blocked(Job& job, long x, long y, long z) {
+  spend(job, cfg_.cell_step_cycles);
+  if (!usable()) return true;
+  if (x < 0 || y < 0 || z < 0 || x >= static_cast<long>(geom_.dim[0]) || y >= static_cast<long>(geom_.dim[1]) ||
+      z >= static_cast<long>(geom_.dim[2])) {
+    ++ctr_.cells_outside;
+    return true;
+  }
+  ++ctr_.cells_read;
+  const uint64_t index = (static_cast<uint64_t>(z) * geom_.dim[1] + static_cast<uint64_t>(y)) * geom_.dim[0] +
+                         static_cast<uint64_t>(x);
+  Unit& u = *job.unit;
+  const uint32_t bytes = cfg_.line_bytes ? cfg_.line_bytes : 1u;
+  const uint64_t row = index & ~static_cast<uint64_t>(bytes - 1);
+  if (cfg_.line_bytes != 0 && u.line_tag == row) {
+    ++ctr_.line_hits;
+    return u.line[index - row] != 0;
+  }
+  flush(job);
+  ++ctr_.map_reads;
+  u.line_tag = ~0ull;
+  const tlm::tlm_response_status rs = map_port.read(row, u.line.data(), bytes, job.local);
+  if (rs != tlm::TLM_OK_RESPONSE) {
+    ++ctr_.map_read_errors;
+    status_ = Status::MapReadError;
+    error_address_ = row;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  ": map read of %u bytes at 0x%llx answered TLM response %d (does the map fit the map memory?); "
+                  "this and every check until the next configure() answer invalid",
+                  bytes, static_cast<unsigned long long>(row), static_cast<int>(rs));
+    SC_REPORT_WARNING(kMsgType, (std::string(name()) + buf).c_str());
+    return true;
+  }
+  u.line_tag = row;
+  return u.line[index - row] != 0;
+}
+
+// ---- The checks (collision_semantics.hpp, as the golden validators) ------------------------
+
+bool CollisionDetector::arm_pose_ok(Job& job, const double* q) {
+  return arm_pose_free(arm_, q, [&](double x0, double y0, double x1, double y1) {
+    spend(job, cfg_.sincos_cycles + cfg_.fk_link_cycles);
+    return arm_link_valid(arm_, x0, y0, x1, y1, [&](const Cell2& c) { return blocked(job, c[0], c[1], 0); });
+  });
+}
+
+// GridValidator / VoxelValidator / ArmValidator::valid.
+bool CollisionDetector::state_ok(Job& job, const double* q) {
+  spend(job, cfg_.state_check_cycles);
+  switch (geom_.kind) {
+    case regmap::MapKind::GRID2D:
+      return grid_state_valid(space_, q, [&](const Cell2& c) { return blocked(job, c[0], c[1], 0); });
+    case regmap::MapKind::VOXEL3D:
+      return voxel_state_valid(space_, geom_.origin, geom_.res, q,
+                               [&](const Cell3& c) { return blocked(job, c[0], c[1], c[2]); });
+    case regmap::MapKind::ARM:
+      return space_.inside(q) && arm_pose_ok(job, q);
+    default:
+      return false;
+  }
+}
+
+// StateValidator::edge_valid with ArmValidator's override: both endpoints valid, then the mode.
+bool CollisionDetector::edge_ok(Job& job, const double* a, const double* b) {
+  if (!state_ok(job, a) || !state_ok(job, b)) return false;
+  if (geom_.edge_mode == regmap::EdgeMode::DISCRETE) {
+    spend(job, cfg_.edge_setup_cycles);
+    return discrete_motion_valid(space_, a, b, geom_.edge_res, [&](const double* q) {
+      spend(job, cfg_.interpolate_cycles);
+      return state_ok(job, q);
+    });
+  }
+  switch (geom_.kind) {
+    case regmap::MapKind::GRID2D:
+      spend(job, cfg_.traversal_setup_cycles);
+      return grid_traversal_valid(a, b, [&](const Cell2& c) { return blocked(job, c[0], c[1], 0); });
+    case regmap::MapKind::VOXEL3D:
+      spend(job, cfg_.traversal_setup_cycles);
+      return voxel_traversal_valid(geom_.origin, geom_.res, a, b,
+                                   [&](const Cell3& c) { return blocked(job, c[0], c[1], c[2]); });
+    case regmap::MapKind::ARM:
+      spend(job, cfg_.edge_setup_cycles);
+      return joint_step_motion_valid(space_, a, b, joint_step_, [&](const double* q) {
+        spend(job, cfg_.interpolate_cycles);
+        return arm_pose_ok(job, q);
+      });
+    default:
+      return false;
+  }
+}
+
+bool CollisionDetector::edge_valid(const float* a, const float* b, sc_time& t) {
+  uint64_t start = 0;
+  Job job = begin(t, start);
+  bool ok = false;
+  if (usable()) {
+    const int n = geom_.dims;
+    double da[kMaxDims], db[kMaxDims];
+    for (int d = 0; d < n; ++d) {
+      da[d] = static_cast<double>(a[d]);
+      db[d] = static_cast<double>(b[d]);
+    }
+    ok = edge_ok(job, da, db) && usable();
+  }
+  finish(job, start, t);
+  ++ctr_.edge_checks;
+  ++(ok ? ctr_.edges_valid : ctr_.edges_invalid);
+  return ok;
+}
+
+bool CollisionDetector::state_valid(const float* q, sc_time& t) {
+  uint64_t start = 0;
+  Job job = begin(t, start);
+  bool ok = false;
+  if (usable()) {
+    double dq[kMaxDims];
+    for (int d = 0; d < geom_.dims; ++d) dq[d] = static_cast<double>(q[d]);
+    ok = state_ok(job, dq) && usable();
+  }
+  finish(job, start, t);
+  ++ctr_.state_checks;
+  ++(ok ? ctr_.states_valid : ctr_.states_invalid);
+  return ok;
+}
+
+// ---- Counters -----------------------------------------------------------------------------
+
+void CollisionDetector::reset_counters() {
+  ctr_ = Counters{};
+  for (Unit& u : units_) u.checks = u.busy_cycles = 0;
+}
+
+void CollisionDetector::add_counters(CounterList& list, const std::string& prefix) const {
+  const std::string p = prefix + ".";
+  list.add(p + "checks", ctr_.edge_checks + ctr_.state_checks);
+  list.add(p + "edge_checks", ctr_.edge_checks);
+  list.add(p + "edges_valid", ctr_.edges_valid);
+  list.add(p + "edges_invalid", ctr_.edges_invalid);
+  list.add(p + "state_checks", ctr_.state_checks);
+  list.add(p + "states_valid", ctr_.states_valid);
+  list.add(p + "states_invalid", ctr_.states_invalid);
+  list.add(p + "cells_read", ctr_.cells_read);
+  list.add(p + "cells_outside", ctr_.cells_outside);
+  list.add(p + "line_hits", ctr_.line_hits);
+  list.add(p + "map_reads", ctr_.map_reads);
+  list.add(p + "map_read_errors", ctr_.map_read_errors);
+  list.add(p + "busy_cycles", ctr_.busy_cycles);
+  list.add(p + "stall_cycles", ctr_.stall_cycles);
+  for (size_t i = 0; i < units_.size(); ++i) {
+    const std::string u = p + "unit" + std::to_string(i) + ".";
+    list.add(u + "checks", units_[i].checks);
+    list.add(u + "busy_cycles", units_[i].busy_cycles);
+  }
+}
+
+}  // namespace arborist::vp::toolbox

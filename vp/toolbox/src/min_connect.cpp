@@ -1,0 +1,65 @@
+#include "arborist/vp/toolbox/min_connect.hpp"
+
+#include <algorithm>
+
+namespace arborist::vp {
+
+using sc_core::sc_time;
+
+MinConnect::MinConnect(sc_core::sc_module_name name, const Config& cfg)
+    : sc_module(name), state_port("state_port"), cfg_(cfg) {
+  begin();
+}
+
+void MinConnect::begin() { free_.assign(std::max(1u, cfg_.units), sc_core::SC_ZERO_TIME); }
+
+MinConnect::Choice MinConnect::find(const std::vector<accel::NeighbourEntry>& near_x, sc_time& t) {
+  ++requests_;
+  const sc_time now = sc_core::sc_time_stamp();
+  const sc_time issue = cfg_.clock.edge(now + t);
+  size_t u = 0;
+  for (size_t k = 1; k < free_.size(); ++k)
+    if (free_[k] < free_[u]) u = k;
+  const sc_time start = std::max(issue, free_[u]);
+  stall_cycles_ += cfg_.clock.cycle_of(start) - cfg_.clock.cycle_of(issue);
+  Choice best;
+  sc_time done = start - now;
+  const sc_time ii = cfg_.clock.cycles(cfg_.ii);
+  sc_time slot_t = start - now;
+  for (const accel::NeighbourEntry& e : near_x) {
+    ++entries_;
+    accel::NodeState st{};
+    sc_time rt = slot_t;
+    if (state_port.read(uint64_t(e.slot) * accel::kNodeStateBytes, &st, sizeof st, rt) != tlm::TLM_OK_RESPONSE) {
+      best.ok = false;
+      break;
+    }
+    done = std::max(done, rt);
+    slot_t += ii;
+    if (st.set() != accel::NodeSet::Open) continue;
+    ++open_candidates_;
+    const float c = st.g + e.cost;
+    if (c < best.cost || (c == best.cost && best.parent != accel::kNoSlot && st.id < best.parent_id)) {
+      best.cost = c;
+      best.parent = e.slot;
+      best.parent_id = st.id;
+    }
+  }
+  done = std::max(done, slot_t) + cfg_.clock.cycles(cfg_.compare_cycles);
+  free_[u] = now + done;
+  busy_cycles_ += cfg_.clock.cycle_of(now + done) - cfg_.clock.cycle_of(start);
+  if (best.parent != accel::kNoSlot) ++found_;
+  t = done;
+  return best;
+}
+
+void MinConnect::add_counters(CounterList& list, const std::string& p) const {
+  list.add(p + ".requests", requests_);
+  list.add(p + ".entries", entries_);
+  list.add(p + ".open_candidates", open_candidates_);
+  list.add(p + ".parents_found", found_);
+  list.add(p + ".busy_cycles", busy_cycles_);
+  list.add(p + ".stall_cycles", stall_cycles_);
+}
+
+}  // namespace arborist::vp

@@ -1,0 +1,124 @@
+#include "arborist/vp/toolbox/tree_unit.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+namespace arborist::vp {
+
+using accel::NodeState;
+using accel::Slot;
+using sc_core::sc_time;
+
+TreeUnit::TreeUnit(sc_core::sc_module_name name, const Config& cfg)
+    : sc_module(name),
+      heap_port("heap_port"),
+      spill_port("spill_port"),
+      state_port("state_port"),
+      index_port("index_port"),
+      cfg_(cfg),
+      heap_(heap_port, "heap"),
+      spill_(spill_port, "heap spill") {
+  id_fn_ = [this](Slot s, sc_time& t) { return id_of(s, t); };
+}
+
+uint32_t TreeUnit::id_of(Slot s, sc_time& t) {
+  ++tie_reads_;
+  NodeState st{};
+  read_state(s, st, t);
+  return st.id;
+}
+
+TreeUnit::Status TreeUnit::begin(uint32_t n, uint64_t spill_base, uint64_t spill_bytes, sc_time& t) {
+  const sc_time t0 = t;
+  n_ = n;
+  heap_.reset(0, cfg_.heap_bytes / sizeof(SramHeap::Entry));
+  spill_.reset(spill_base, static_cast<uint32_t>(std::min<uint64_t>(spill_bytes / sizeof(SramHeap::Entry), UINT32_MAX)));
+  // Initialise the table in bursts: read the ids, write the entries.
+  const uint32_t burst = std::max(1u, cfg_.init_burst_entries);
+  std::vector<uint32_t> ids(burst);
+  std::vector<NodeState> st(burst);
+  for (uint32_t s = 0; s < n; s += burst) {
+    const uint32_t k = std::min(burst, n - s);
+    if (index_port.read(uint64_t(s) * 4, ids.data(), k * 4, t) != tlm::TLM_OK_RESPONSE) return Status::BusError;
+    for (uint32_t i = 0; i < k; ++i) st[i] = NodeState{std::numeric_limits<float>::infinity(), accel::kNoSlot, ids[i], 0};
+    if (state_port.write(uint64_t(s) * accel::kNodeStateBytes, st.data(), k * accel::kNodeStateBytes, t) !=
+        tlm::TLM_OK_RESPONSE)
+      return Status::BusError;
+    state_writes_ += k;
+  }
+  busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
+  return Status::Ok;
+}
+
+bool TreeUnit::top_in_spill(sc_time& t) {
+  if (spill_.empty()) return false;
+  if (heap_.empty()) return true;
+  t += cfg_.clock.cycles(cfg_.compare_cycles);
+  return SramHeap::less(spill_.top(), heap_.top(), id_fn_, t);
+}
+
+Slot TreeUnit::top(sc_time& t) { return top_in_spill(t) ? spill_.top().slot : heap_.top().slot; }
+
+TreeUnit::Status TreeUnit::push(float g, Slot s, sc_time& t) {
+  const sc_time t0 = t;
+  ++pushes_;
+  bool ok;
+  if (!heap_.full()) {
+    ok = heap_.push({g, s}, id_fn_, t);
+  } else if (!spill_.full()) {
+    ++spill_pushes_;
+    ok = spill_.push({g, s}, id_fn_, t);
+  } else {
+    return Status::HeapFull;
+  }
+  max_size_ = std::max<uint64_t>(max_size_, heap_.size() + spill_.size());
+  busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
+  return ok ? Status::Ok : Status::BusError;
+}
+
+TreeUnit::Status TreeUnit::pop(sc_time& t) {
+  const sc_time t0 = t;
+  ++pops_;
+  bool ok;
+  if (top_in_spill(t)) {
+    ++spill_pops_;
+    ok = spill_.pop(id_fn_, t);
+  } else {
+    ok = heap_.pop(id_fn_, t);
+  }
+  busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
+  return ok ? Status::Ok : Status::BusError;
+}
+
+TreeUnit::Status TreeUnit::read_state(Slot s, NodeState& st, sc_time& t) {
+  ++state_reads_;
+  return state_port.read(uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, t) == tlm::TLM_OK_RESPONSE
+             ? Status::Ok
+             : Status::BusError;
+}
+
+TreeUnit::Status TreeUnit::write_state(Slot s, const NodeState& st, sc_time& t) {
+  ++state_writes_;
+  return state_port.write(uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, t) == tlm::TLM_OK_RESPONSE
+             ? Status::Ok
+             : Status::BusError;
+}
+
+void TreeUnit::add_counters(CounterList& list, const std::string& p) const {
+  list.add(p + ".pushes", pushes_);
+  list.add(p + ".pops", pops_);
+  list.add(p + ".spill_pushes", spill_pushes_);
+  list.add(p + ".spill_pops", spill_pops_);
+  list.add(p + ".max_open", max_size_);
+  list.add(p + ".heap_reads", heap_.reads());
+  list.add(p + ".heap_writes", heap_.writes());
+  list.add(p + ".spill_reads", spill_.reads());
+  list.add(p + ".spill_writes", spill_.writes());
+  list.add(p + ".state_reads", state_reads_);
+  list.add(p + ".state_writes", state_writes_);
+  list.add(p + ".tie_id_reads", tie_reads_);
+  list.add(p + ".busy_cycles", busy_cycles_);
+}
+
+}  // namespace arborist::vp
