@@ -16,7 +16,15 @@
 
 #include <systemc>
 
+#include <cmath>
+#include <fstream>
+
+#include "arborist/regmap/arborist_regs.hpp"
 #include "arborist/vp/loader/elf_loader.hpp"
+#include "arborist/vp/soc/accel_params.hpp"
+#include "arborist/vp/soc/plan_loader.hpp"
+#include "arborist/workloads/sampling.hpp"
+#include "arborist/workloads/workload.hpp"
 #include "arborist/vp/soc/arborist_soc.hpp"
 #include "arborist/vp/soc/gdb_bridge.hpp"
 #include "arborist/workloads/error.hpp"
@@ -28,7 +36,9 @@ namespace {
 
 const char* kUsage = R"(usage:
   arborist-vp run --firmware FILE.elf [options]   run a firmware image on the platform
-  arborist-vp params                              list every platform parameter and its default
+  arborist-vp run --workload NAME [options]       plan on the accelerator: the plan firmware programs it
+  arborist-vp params [--preset NAME]              list every parameter and its default (after a preset)
+  arborist-vp presets                             list the presets
 
 run options:
   --set NAME=VALUE        override a parameter (repeatable; see arborist-vp params)
@@ -38,6 +48,16 @@ run options:
   --trace FILE.vcd        write a VCD of the platform's signals
   --gdb PORT              wait for gdb-multiarch on 127.0.0.1:PORT (0: any free port)
   --quiet                 no run summary on stderr
+  --preset NAME           apply a preset before --set/--config (asic-tigris, asic-tigris+pqr)
+
+planning (--workload): the firmware defaults to the plan image of this build
+  --workload NAME         2d-city, 2d-maze, 3d-drone, 5d-arm, 7d-arm (as `arborist plan`)
+  --map FILE              the workload's map file (default: the embedded generator)
+  --seed N                sample seed (default 1)      --samples N   sample count (default: the paper's)
+  --samples-in FILE       samples from a file (as `arborist plan --samples-out` wrote them)
+  --scenario K            Moving AI scenario / arm test index
+  --edge-check MODE       traversal (default) or discrete:RES
+  --json FILE             the result: success, path_cost, path, cycles, latency_ms, counters
 )";
 
 sc_core::sc_time parse_time(const std::string& text) {
@@ -70,16 +90,30 @@ int run(int argc, char** argv) {
   }
   const std::string cmd = argv[1];
   if (cmd == "params") {
+    for (int i = 2; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--preset" && i + 1 < argc) apply_preset(params, argv[++i]);
+      else throw InputError(a, "unknown option of params (--preset NAME)");
+    }
     std::fputs(params.listing().c_str(), stdout);
     return 0;
   }
-  if (cmd != "run") throw InputError(cmd, "unknown command (run, params)");
+  if (cmd == "presets") {
+    for (const Preset& pr : presets()) {
+      std::printf("%s: %s\n", pr.name.c_str(), pr.description.c_str());
+      for (const auto& [k, v] : pr.settings) std::printf("  %s = %s\n", k.c_str(), v.c_str());
+    }
+    return 0;
+  }
+  if (cmd != "run") throw InputError(cmd, "unknown command (run, params, presets)");
 
   std::string firmware, trace;
   uint64_t max_instructions = 0;
   sc_core::sc_time max_time = sc_core::SC_ZERO_TIME;
   int gdb_port = -1;
   bool quiet = false;
+  std::string workload, map_path, samples_in, json_path, edge_check, seed_text = "1", samples_text, scenario_text = "-1";
+  std::vector<std::pair<std::string, std::string>> sets;  // applied after the preset
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -87,8 +121,17 @@ int run(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--firmware") firmware = value();
-    else if (a == "--set") params.set_assignment(value(), "--set");
-    else if (a == "--config") params.load_file(value());
+    else if (a == "--set") sets.emplace_back("set", value());
+    else if (a == "--config") sets.emplace_back("config", value());
+    else if (a == "--preset") apply_preset(params, value());
+    else if (a == "--workload") workload = value();
+    else if (a == "--map") map_path = value();
+    else if (a == "--seed") seed_text = value();
+    else if (a == "--samples") samples_text = value();
+    else if (a == "--samples-in") samples_in = value();
+    else if (a == "--scenario") scenario_text = value();
+    else if (a == "--edge-check") edge_check = value();
+    else if (a == "--json") json_path = value();
     else if (a == "--max-instructions") max_instructions = parse_count(a, value());
     else if (a == "--max-time") max_time = parse_time(value());
     else if (a == "--trace") trace = value();
@@ -100,7 +143,12 @@ int run(int argc, char** argv) {
     else if (a == "--quiet") quiet = true;
     else throw InputError(a, "unknown option (see arborist-vp --help)");
   }
-  if (firmware.empty()) throw InputError("run", "--firmware FILE.elf is required");
+  for (const auto& [kind, v] : sets) {
+    if (kind == "set") params.set_assignment(v, "--set");
+    else params.load_file(v);
+  }
+  if (firmware.empty() && !workload.empty()) firmware = ARBORIST_PLAN_FIRMWARE;
+  if (firmware.empty()) throw InputError("run", "--firmware FILE.elf (or --workload NAME) is required");
 
   const ElfImage image = load_elf(firmware);  // refuses a missing, truncated or non-RISC-V file
   ArboristSoc soc("soc", params);
@@ -108,6 +156,33 @@ int run(int argc, char** argv) {
   CoreRunner& cpu = *soc.cpu;
   cpu.core().reset(image.entry);
   if (auto th = image.symbol("tohost")) cpu.set_tohost(*th);
+  // A planning query: the workload, its samples and the parameter block in RAM.
+  std::unique_ptr<Workload> wl;
+  PlanLayout layout;
+  PlanQuery query;
+  if (!workload.empty()) {
+    WorkloadOptions wo;
+    wo.map_path = map_path;
+    wo.scenario = static_cast<int>(std::stol(scenario_text));
+    wl = std::make_unique<Workload>(load_workload(workload, wo));
+    const int D = wl->dims();
+    query.start = wl->start;
+    query.goal = wl->goal;
+    query.edge = edge_check.empty() ? wl->edge : EdgeMode::parse(edge_check);
+    if (!samples_in.empty()) {
+      query.samples = read_samples(samples_in, D);
+      for (size_t i = 0; i < query.samples.size(); ++i) {
+        for (int d = 0; d < D; ++d) query.samples.coords[i * D + d] = to_float_grid(query.samples.coords[i * D + d]);
+        if (!wl->validator->valid(query.samples[i]))
+          throw InputError(samples_in, "sample " + std::to_string(i + 1) + " lies outside the map or in an obstacle");
+      }
+    } else {
+      const uint64_t n = samples_text.empty() ? wl->spec.samples : parse_count("--samples", samples_text);
+      query.samples = sample_free(*wl->validator, n, std::stoull(seed_text));
+    }
+    query.radius = fmt_radius(D, query.samples.size(), wl->free_volume);
+    layout = place_plan(*wl, query, soc.ram, soc.ram_base());
+  }
   cpu.set_limits(max_instructions, max_time);
   std::unique_ptr<GdbBridge> gdb;
   if (gdb_port >= 0) gdb = std::make_unique<GdbBridge>(cpu, static_cast<uint16_t>(gdb_port));
@@ -141,6 +216,43 @@ int run(int argc, char** argv) {
     default:
       code = cpu.exit_code();
       std::fprintf(stderr, "arborist-vp: %s\n", cpu.message().c_str());
+  }
+  if (wl) {
+    const ControlUnit::Summary& sm = soc.accel->control.summary();
+    const CounterList& names = soc.accel->control.counters();
+    const PlanReadback rb = read_plan_result(layout, soc.ram, names.entries().size());
+    const double hz = params.get_double("accel.clock_hz");
+    const double latency_ms = sm.cycles / hz * 1e3;
+    if (!quiet)
+      std::fprintf(stderr, "arborist-vp: %s: %s, cost %.9g, %u states, %llu accelerator cycles (%.4f ms at %.0f MHz)%s%s\n",
+                   workload.c_str(), rb.found ? "path found" : "no path", rb.cost, rb.points,
+                   static_cast<unsigned long long>(sm.cycles), latency_ms, hz / 1e6, sm.message.empty() ? "" : "; ",
+                   sm.message.c_str());
+    if (!json_path.empty()) {
+      std::ofstream js(json_path);
+      if (!js) throw InputError(json_path, "cannot write the JSON result");
+      char buf[64];
+      js << "{\n  \"success\": " << (rb.found && code == 0 ? "true" : "false") << ",\n";
+      std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(rb.cost));
+      js << "  \"path_cost\": " << buf << ",\n  \"path\": [";
+      for (size_t k = 0; k < rb.path.size(); ++k) js << (k ? ", " : "") << rb.path[k];
+      js << "],\n  \"cycles\": " << sm.cycles << ",\n";
+      std::snprintf(buf, sizeof buf, "%.6f", latency_ms);
+      js << "  \"latency_ms\": " << buf << ",\n";
+      std::snprintf(buf, sizeof buf, "%.6f", sm.build_cycles / hz * 1e3);
+      js << "  \"build\": {\"cycles\": " << sm.build_cycles << ", \"ms\": " << buf << "},\n";
+      std::snprintf(buf, sizeof buf, "%.6f", sm.search_cycles / hz * 1e3);
+      js << "  \"search\": {\"cycles\": " << sm.search_cycles << ", \"ms\": " << buf << "},\n";
+      std::snprintf(buf, sizeof buf, "%.6f", sm.dma_cycles / hz * 1e3);
+      js << "  \"dma\": {\"cycles\": " << sm.dma_cycles << ", \"ms\": " << buf << "},\n";
+      js << "  \"workload\": \"" << workload << "\",\n  \"samples\": " << query.samples.size() << ",\n";
+      js << "  \"error\": \"" << (sm.error ? regmap::to_string(static_cast<regmap::ErrorCode>(sm.error)) : "NONE") << "\",\n";
+      js << "  \"counters\": {";
+      const auto& e = names.entries();
+      for (size_t k = 0; k < e.size(); ++k)
+        js << (k ? ",\n    " : "\n    ") << "\"" << e[k].first << "\": " << (k < rb.counters.size() ? rb.counters[k] : e[k].second);
+      js << "\n  }\n}\n";
+    }
   }
   if (!quiet) {
     const double mips = host_s > 0 ? cpu.core().instret() / host_s / 1e6 : 0.0;

@@ -26,6 +26,7 @@ inline MultiBankSram::Config point_sram_config(uint64_t bytes = 256 * 1024) {
   c.size_bytes = bytes;
   c.banks = 32;
   c.bank_width_bytes = 4;
+  c.read_latency_cycles = 2;  // a large macro: slower than the caches' small arrays
   c.clock_period = sc_core::sc_time(2, sc_core::SC_NS);
   return c;
 }

@@ -162,9 +162,9 @@ TEST(KdConstructor, Build20kPoints2DIsFastAndBursty) {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - h0).count();
     arborist::vp::CounterList c;
     b.kd.add_counters(c, "kd");
-    std::printf("20k 2D build: host %.1f ms, %llu cycles (%s simulated), %llu passes, %llu compares, %llu swaps, "
+    std::printf("20k 2D build: host %.1f ms, %llu cycles, %llu passes, %llu compares, %llu swaps, "
                 "%llu point-port + %llu index-port transactions\n",
-                ms, (unsigned long long)res.cycles, t.to_string().c_str(),
+                ms, (unsigned long long)res.cycles,
                 (unsigned long long)*c.find("kd.constructor.passes"), (unsigned long long)*c.find("kd.constructor.compares"),
                 (unsigned long long)*c.find("kd.constructor.swaps"),
                 (unsigned long long)b.kd.constructor.point_port.transactions(),

@@ -4,6 +4,7 @@
 // Each TEST runs in its own process (gtest_discover_tests) and builds its own hierarchy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 #include <vector>

@@ -105,8 +105,11 @@ void KdSearch::radius_search(const float* q, accel::Slot exclude, std::vector<ac
     return;
   }
   if (points_ == 0) return;
+  // Unit free times are absolute (the caller synchronises between calls, which moves
+  // sc_time_stamp() and rebases t); they are compared in the caller's local frame.
+  const sc_time now = sc_core::sc_time_stamp();
   const size_t u = earliest(ttu_free_);
-  const sc_time start = std::max(t, ttu_free_[u]);
+  const sc_time start = std::max(t, ttu_free_[u] > now ? ttu_free_[u] - now : sc_core::SC_ZERO_TIME);
   ttu_stall_ += start - t;
   sc_time tt = start, qdone = start;
   const uint32_t rec_bytes = uint32_t(sizeof(NodeHead)) + 8u * uint32_t(D_);
@@ -157,14 +160,15 @@ void KdSearch::radius_search(const float* q, accel::Slot exclude, std::vector<ac
     }
   }
   ttu_busy_ += tt - start;
-  ttu_free_[u] = tt;
+  ttu_free_[u] = now + tt;
   t = std::max(tt, qdone);
 }
 
 sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, accel::Slot exclude,
                               std::vector<accel::NeighbourEntry>& out, const sc_time& t) {
+  const sc_time now = sc_core::sc_time_stamp();
   const size_t v = earliest(bu_free_);
-  const sc_time s = std::max(t, bu_free_[v]);
+  const sc_time s = std::max(t, bu_free_[v] > now ? bu_free_[v] - now : sc_core::SC_ZERO_TIME);
   bu_stall_ += s - t;
   ++buckets_;
   const uint32_t cnt = end - begin;
@@ -190,7 +194,7 @@ sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, acce
   }
   const sc_time done = tc + cycles(cfg_.bu_pipeline_cycles);
   bu_busy_ += done - s;
-  bu_free_[v] = done;
+  bu_free_[v] = now + done;
   if (!ok) {
     error("bucket cache: Point Memory answered an error");
     return done;

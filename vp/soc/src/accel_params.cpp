@@ -49,8 +49,8 @@ void declare_accel_params(ParamSet& p) {
   declare_sram(p, "accel.state_mem", "node state table (16 B per node)", {512 * 1024, 32, 4, 1, 1});
   declare_sram(p, "accel.heap_mem", "tree unit heap SRAM (8 B entries)", {2048, 2, 8, 1, 1});
   declare_sram(p, "accel.map_mem", "map memory the collision units read", {4 * 1024 * 1024, 8, 8, 1, 1});
-  declare_sram(p, "accel.kd.index_mem", "KD index memory (slot -> id, 4 B per point)", {128 * 1024, 8, 4, 1, 1});
-  declare_sram(p, "accel.kd.tree_mem", "KD top-tree memory", {64 * 1024, 4, 16, 1, 1});
+  declare_sram(p, "accel.kd.index_mem", "KD index memory (slot -> id, 4 B per point)", {128 * 1024, 8, 16, 2, 2});
+  declare_sram(p, "accel.kd.tree_mem", "KD top-tree memory", {128 * 1024, 8, 16, 2, 2});
   p.declare("accel.kd.bucket_size", "32", "points", "KD-tree leaf bucket size");
   p.declare("accel.kd.build.burst_bytes", "128", "bytes", "constructor streaming burst");
   p.declare("accel.kd.build.compare_ii", "1", "cycles", "constructor: cycles per key comparison");

@@ -16,6 +16,7 @@
 #include "arborist/vp/accel/dma.hpp"
 #include "arborist/vp/kdtree/kd_constructor.hpp"
 #include "arborist/vp/kdtree/kd_search.hpp"
+#include "arborist/vp/kdtree/memory_front.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
 #include "arborist/vp/pqr/balance_fifo.hpp"
@@ -49,6 +50,8 @@ class ArboristAccel : public sc_core::sc_module {
   // Every multi-bank SRAM of the chip (the system bus side is the platform's).
   MultiBankSram point_sram, state_mem, heap_mem, map_mem, kd_index_mem, kd_tree_mem;
   PointMemory points;
+  // Memories read by several blocks: each block has its own port into the memory's front.
+  kdtree::MemoryFront state_front, map_front, kd_index_front, kd_tree_front;
   AccelRegBlock regs;
   Dma dma;
   KdConstructor kd_build;

@@ -20,14 +20,16 @@ class KdSubsystem : public sc_core::sc_module {
   struct Config {
     KdConstructor::Config constructor;
     KdSearch::Config search;
-    MultiBankSram::Config tree_memory = tree_memory_default();    // 128 KiB, 8 banks x 16 B
-    MultiBankSram::Config index_memory = index_memory_default();  // 128 KiB, 8 banks x 16 B
+    MultiBankSram::Config tree_memory = tree_memory_default();    // 128 KiB, 8 banks x 16 B, 2 cycles
+    MultiBankSram::Config index_memory = index_memory_default();  // 128 KiB, 8 banks x 16 B, 2 cycles
 
     static MultiBankSram::Config tree_memory_default() {
       MultiBankSram::Config c;
       c.size_bytes = 128 * 1024;
       c.banks = 8;
       c.bank_width_bytes = 16;
+      c.read_latency_cycles = 2;  // a 128 KiB macro reads slower than the 1-2 KiB cache arrays
+      c.write_latency_cycles = 2;
       c.clock_period = sc_core::sc_time(2, sc_core::SC_NS);
       return c;
     }

@@ -32,7 +32,7 @@ class ArboristSoc : public sc_core::sc_module {
   std::unique_ptr<Uart> uart;
   std::unique_ptr<ArboristAccel> accel;
   std::unique_ptr<CoreRunner> cpu;
-  sc_core::sc_signal<bool> accel_irq;
+  sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS> accel_irq;  // the register block drives it from the CPU (W1C) and the control unit
 
   uint32_t ram_base() const { return ram_base_; }
 

@@ -1,0 +1,109 @@
+// plan: the firmware of a planning query. It reads the plan parameter block the VP's loader
+// left at ARBORIST_PLAN_PARAMS_ADDR, programs the accelerator's control layer, starts the
+// query, sleeps in WFI until the accelerator's interrupt, checks STATUS and ERROR_CODE,
+// prints a summary on the UART and leaves the result where RESULT_ADDR points. Exit code 0:
+// the query completed (path found or not); 1: the accelerator reported an error; 2: the
+// parameter block is missing or of another version.
+#include <stdio.h>
+
+#include "arborist/hal/accel.hpp"
+#include "arborist/hal/irq.hpp"
+#include "arborist/regmap/plan_params.hpp"
+
+using namespace arborist::hal;
+namespace rm = arborist::regmap;
+using rm::Reg;
+
+namespace {
+
+void program(const rm::PlanParams& p) {
+  accel::write(Reg::VARIANT, p.variant);
+  accel::write(Reg::NUM_TREES, p.num_trees);
+  accel::write(Reg::DIMS, p.dims);
+  accel::write(Reg::NUM_SAMPLES, p.num_samples);
+  accel::write(Reg::RADIUS, p.radius);
+  for (uint32_t d = 0; d < 7; ++d) {
+    accel::write(static_cast<Reg>(rm::offset_of(Reg::START0) + 4 * d), p.start[d]);
+    accel::write(static_cast<Reg>(rm::offset_of(Reg::GOAL0) + 4 * d), p.goal[d]);
+  }
+  accel::write(Reg::SAMPLES_ADDR, p.samples_addr);
+  accel::write(Reg::MAP_ADDR, p.map_addr);
+  accel::write(Reg::MAP_BYTES, p.map_bytes);
+  accel::write(Reg::MAP_KIND, p.map_kind);
+  accel::write(Reg::MAP_DIM0, p.map_dim[0]);
+  accel::write(Reg::MAP_DIM1, p.map_dim[1]);
+  accel::write(Reg::MAP_DIM2, p.map_dim[2]);
+  accel::write(Reg::MAP_RES, p.map_res);
+  accel::write(Reg::MAP_ORIGIN0, p.map_origin[0]);
+  accel::write(Reg::MAP_ORIGIN1, p.map_origin[1]);
+  accel::write(Reg::MAP_ORIGIN2, p.map_origin[2]);
+  accel::write(Reg::ARM_LINK_LENGTH, p.arm_link_length);
+  accel::write(Reg::ARM_BASE_X, p.arm_base_x);
+  accel::write(Reg::ARM_BASE_Y, p.arm_base_y);
+  accel::write(Reg::EDGE_MODE, p.edge_mode);
+  accel::write(Reg::EDGE_RES, p.edge_res);
+  accel::write(Reg::RESULT_ADDR, p.result_addr);
+  accel::write(Reg::RESULT_BYTES, p.result_bytes);
+  accel::write(Reg::POINT_SPILL_ADDR, p.point_spill_addr);
+  accel::write(Reg::POINT_SPILL_BYTES, p.point_spill_bytes);
+  accel::write(Reg::HEAP_SPILL_ADDR, p.heap_spill_addr);
+  accel::write(Reg::HEAP_SPILL_BYTES, p.heap_spill_bytes);
+  accel::write(Reg::COUNTERS_ADDR, p.counters_addr);
+  accel::write(Reg::COUNTERS_BYTES, p.counters_bytes);
+}
+
+}  // namespace
+
+int main() {
+  auto* p = reinterpret_cast<volatile rm::PlanParams*>(rm::ARBORIST_PLAN_PARAMS_ADDR);
+  if (p->magic != rm::kPlanParamsMagic || p->version != rm::kPlanParamsVersion) {
+    printf("plan: no plan parameter block at 0x%08lx\n", static_cast<unsigned long>(rm::ARBORIST_PLAN_PARAMS_ADDR));
+    p->fw_status = 2;
+    return 2;
+  }
+  if (accel::read(Reg::ID) != rm::ARBORIST_ACCEL_ID_VALUE) {
+    printf("plan: no ArboristAccel\n");
+    p->fw_status = 2;
+    return 2;
+  }
+  const rm::PlanParams params = *const_cast<const rm::PlanParams*>(p);
+  program(params);
+  accel::write(Reg::IRQ_STATUS, 0xFFFFFFFFu);
+  accel::write(Reg::IRQ_ENABLE, rm::field::IRQ_ENABLE_DONE::mask | rm::field::IRQ_ENABLE_ERROR::mask);
+  // The line wakes WFI with mstatus.MIE clear: no trap handler is needed to sleep on it.
+  irq::enable_external();
+  accel::write(Reg::CTRL, rm::field::CTRL_START::mask);
+  if (params.flags & 2u) accel::write(Reg::CTRL, rm::field::CTRL_START::mask);  // tests: START while busy
+  uint32_t wakeups = 0;
+  for (;;) {
+    const uint32_t st = accel::status();
+    if (!rm::get<rm::field::STATUS_BUSY>(st)) break;
+    if (!(params.flags & 1u)) {
+      irq::wfi();
+      ++wakeups;
+    }
+  }
+  accel::write(Reg::IRQ_STATUS, 0xFFFFFFFFu);
+  const uint32_t st = accel::status();
+  const uint32_t code = accel::read(Reg::ERROR_CODE);
+  p->fw_wakeups = wakeups;
+  p->fw_error = code;
+  if (rm::get<rm::field::STATUS_ERROR>(st)) {
+    printf("plan: error %s (register 0x%03lx)\n", rm::to_string(static_cast<rm::ErrorCode>(code)),
+           static_cast<unsigned long>(rm::get<rm::field::ERROR_REG_OFFSET>(accel::read(Reg::ERROR_REG))));
+    p->fw_status = 1;
+    return 1;
+  }
+  const uint64_t cycles = accel::read64(Reg::CYCLES_LO);
+  const float cost = accel::read_f32(Reg::PATH_COST);
+  const long cost_milli = static_cast<long>(cost * 1000.0f);
+  if (rm::get<rm::field::STATUS_FOUND>(st))
+    printf("plan: path of %lu states, cost %ld.%03ld, %lu expansions, %lu cycles\n",
+           static_cast<unsigned long>(accel::read(Reg::PATH_POINTS)), cost_milli / 1000, cost_milli % 1000,
+           static_cast<unsigned long>(accel::read(Reg::EXPANSIONS)), static_cast<unsigned long>(cycles));
+  else
+    printf("plan: no path, %lu expansions, %lu cycles\n", static_cast<unsigned long>(accel::read(Reg::EXPANSIONS)),
+           static_cast<unsigned long>(cycles));
+  p->fw_status = 0;
+  return 0;
+}

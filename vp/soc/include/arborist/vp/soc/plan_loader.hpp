@@ -1,0 +1,44 @@
+#pragma once
+// What `arborist-vp run --workload` does around the plan firmware: lays a planning query out
+// in system RAM (samples, map, result, spill regions and the parameter block of
+// arborist/regmap/plan_params.hpp), and reads the result back after the run.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "arborist/regmap/plan_params.hpp"
+#include "arborist/workloads/sampling.hpp"
+#include "arborist/workloads/workload.hpp"
+
+namespace arborist::vp {
+
+class MultiBankSram;
+
+struct PlanQuery {
+  std::vector<double> start, goal;
+  SampleSet samples;
+  double radius = 0.0;
+  EdgeMode edge;
+  uint32_t flags = 0;  // PlanParams::flags
+};
+
+struct PlanLayout {
+  regmap::PlanParams params{};
+  uint64_t ram_base = 0;
+};
+
+// Writes everything into RAM through the backdoor; throws InputError naming what does not fit.
+PlanLayout place_plan(const Workload& w, const PlanQuery& q, MultiBankSram& ram, uint64_t ram_base);
+
+struct PlanReadback {
+  bool found = false, overflow = false;
+  uint32_t points = 0;
+  float cost = 0.0f;
+  std::vector<uint32_t> path;
+  std::vector<std::vector<float>> states;
+  std::vector<uint64_t> counters;  // the counter snapshot at COUNTERS_ADDR
+  uint32_t fw_status = 0, fw_error = 0;
+};
+PlanReadback read_plan_result(const PlanLayout& layout, const MultiBankSram& ram, size_t counters);
+
+}  // namespace arborist::vp
