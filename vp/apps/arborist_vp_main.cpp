@@ -114,6 +114,7 @@ int run(int argc, char** argv) {
   bool quiet = false;
   std::string workload, map_path, samples_in, json_path, edge_check, seed_text = "1", samples_text, scenario_text = "-1";
   std::vector<std::pair<std::string, std::string>> sets;  // applied after the preset
+  PlanQuery query;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -132,6 +133,7 @@ int run(int argc, char** argv) {
     else if (a == "--scenario") scenario_text = value();
     else if (a == "--edge-check") edge_check = value();
     else if (a == "--json") json_path = value();
+    else if (a == "--plan-flags") query.flags = static_cast<uint32_t>(std::stoul(value()));
     else if (a == "--max-instructions") max_instructions = parse_count(a, value());
     else if (a == "--max-time") max_time = parse_time(value());
     else if (a == "--trace") trace = value();
@@ -159,7 +161,6 @@ int run(int argc, char** argv) {
   // A planning query: the workload, its samples and the parameter block in RAM.
   std::unique_ptr<Workload> wl;
   PlanLayout layout;
-  PlanQuery query;
   if (!workload.empty()) {
     WorkloadOptions wo;
     wo.map_path = map_path;
@@ -233,7 +234,8 @@ int run(int argc, char** argv) {
       if (!js) throw InputError(json_path, "cannot write the JSON result");
       char buf[64];
       js << "{\n  \"success\": " << (rb.found && code == 0 ? "true" : "false") << ",\n";
-      std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(rb.cost));
+      if (rb.found) std::snprintf(buf, sizeof buf, "%.17g", static_cast<double>(rb.cost));
+      else std::snprintf(buf, sizeof buf, "null");
       js << "  \"path_cost\": " << buf << ",\n  \"path\": [";
       for (size_t k = 0; k < rb.path.size(); ++k) js << (k ? ", " : "") << rb.path[k];
       js << "],\n  \"cycles\": " << sm.cycles << ",\n";
