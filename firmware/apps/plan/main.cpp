@@ -73,7 +73,12 @@ int main() {
   // The line wakes WFI with mstatus.MIE clear: no trap handler is needed to sleep on it.
   irq::enable_external();
   accel::write(Reg::CTRL, rm::field::CTRL_START::mask);
-  if (params.flags & 2u) accel::write(Reg::CTRL, rm::field::CTRL_START::mask);  // tests: START while busy
+  if (params.flags & 2u) {  // tests: START while busy is refused with an error code, the query runs on
+    accel::write(Reg::CTRL, rm::field::CTRL_START::mask);
+    const uint32_t code = accel::read(Reg::ERROR_CODE);
+    printf("plan: second START: %s\n", rm::to_string(static_cast<rm::ErrorCode>(code)));
+    accel::write(Reg::IRQ_STATUS, rm::field::IRQ_STATUS_ERROR::mask);
+  }
   uint32_t wakeups = 0;
   for (;;) {
     const uint32_t st = accel::status();

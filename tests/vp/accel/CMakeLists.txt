@@ -44,7 +44,7 @@ chip_test(sweep.quantum ${SW} --set core.quantum_ns=10)
 # Errors in the status register, reported by the firmware (exit 1) with the code's name.
 add_test(NAME chip.error.map_memory COMMAND ${EXPECT} 1 "CAPACITY_MAP_MEMORY" ${VPX} run --workload 2d-city --samples 500 --set accel.map_mem.size=64K)
 add_test(NAME chip.error.state_table COMMAND ${EXPECT} 1 "CAPACITY_STATE_TABLE" ${VPX} run --workload 2d-city --samples 5000 --set accel.state_mem.size=16K)
-add_test(NAME chip.start_while_busy COMMAND ${EXPECT} 0 "plan: (path of|no path)" ${VPX} run --workload 2d-city --samples 500 --plan-flags 2)
+add_test(NAME chip.start_while_busy COMMAND ${EXPECT} 0 "second START: START_WHILE_BUSY" ${VPX} run --workload 2d-city --samples 500 --plan-flags 2)
 add_test(NAME chip.polling COMMAND ${EXPECT} 0 "plan: (path of|no path)" ${VPX} run --workload 2d-city --samples 500 --plan-flags 1)
 add_test(NAME chip.params_preset COMMAND ${EXPECT} 0 "accel.pqr.ncache.enabled +false" ${VPX} params --preset asic-tigris)
 add_test(NAME chip.unknown_preset COMMAND ${EXPECT} 2 "unknown preset" ${VPX} params --preset nope)
