@@ -431,8 +431,6 @@ void ControlUnit::collect_counters(CounterList& list) const {
 void ControlUnit::finish(uint32_t code, const sc_time& t) {
   wait(t);  // the end of the query is at the accelerator's local time
   AccelRegBlock& r = *b_.regs;
-  const uint64_t end_cycle = cfg_.clock.cycle_of(sc_core::sc_time_stamp());
-  sum_.cycles = end_cycle - start_cycle_;
   sum_.error = code;
   sum_.done = code == 0;
   sum_.expansions = expansions_;
@@ -501,6 +499,9 @@ void ControlUnit::thread() {
       code = writeback(t);
     }
     sum_.dma_cycles += cycles_at(t) - c3;
+    // CYCLES covers START to the result in RAM; the snapshot's own DMA (below) comes after.
+    sum_.cycles = cycles_at(t) - start_cycle_;
+    sum_.expansions = expansions_;
     snapshot_ = CounterList{};
     if (collect_) collect_(snapshot_);
     if (code != E(ErrorCode::ABORTED) && q_.counters_addr && q_.counters_bytes) {

@@ -1,0 +1,186 @@
+// accel_errors: drives the accelerator's control layer through its registers with good and
+// bad configurations, one query each, and checks what the register map promises: a path on a
+// small open map, "no path" (DONE, not an error) when a wall cuts the goal off, a result
+// header in RAM, the counter window, and one defined ERROR_CODE (with ERROR_REG) for every
+// kind of bad input. Exit code 0 when every case behaves as specified, 1 otherwise.
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "arborist/hal/accel.hpp"
+
+using namespace arborist::hal;
+namespace rm = arborist::regmap;
+using rm::ErrorCode;
+using rm::Reg;
+
+namespace {
+
+constexpr uint32_t kW = 16, kH = 16, kN = 56;
+uint8_t g_map[kW * kH];
+float g_samples[kN * 2];
+uint32_t g_result[64 + 3 * (kN + 2)] __attribute__((aligned(8)));
+int g_failures = 0, g_cases = 0;
+
+accel::Query base_query(bool wall) {
+  for (uint32_t y = 0; y < kH; ++y)
+    for (uint32_t x = 0; x < kW; ++x) g_map[y * kW + x] = (wall && x == 8) ? 1 : 0;
+  // Samples on a jittered lattice, all in free cells (x != 8), float-exact.
+  uint32_t k = 0;
+  for (uint32_t j = 0; j < 8 && k < kN; ++j)
+    for (uint32_t i = 0; i < 8 && k < kN; ++i) {
+      const float x = 1.25f + 1.75f * static_cast<float>(i) + 0.125f * static_cast<float>(j % 3);
+      if (x >= 8.0f && x < 9.0f) continue;
+      g_samples[2 * k] = x;
+      g_samples[2 * k + 1] = 1.5f + 1.75f * static_cast<float>(j);
+      ++k;
+    }
+  accel::Query q;
+  q.variant = rm::Variant::FMT;
+  q.num_trees = 1;
+  q.num_samples = k;
+  q.dims = 2;
+  q.radius = 4.0f;
+  q.start[0] = 0.5f;
+  q.start[1] = 0.5f;
+  q.goal[0] = 15.5f;
+  q.goal[1] = 15.5f;
+  q.samples = g_samples;
+  q.map = g_map;
+  q.map_bytes = sizeof g_map;
+  q.map_kind = rm::MapKind::GRID2D;
+  q.map_dim[0] = kW;
+  q.map_dim[1] = kH;
+  q.map_dim[2] = 1;
+  q.result = g_result;
+  q.result_bytes = sizeof g_result;
+  return q;
+}
+
+uint32_t run(const accel::Query& q) {
+  accel::program(q);
+  accel::start();
+  return accel::wait();
+}
+
+void expect(const char* name, bool ok, const char* detail = "") {
+  ++g_cases;
+  if (!ok) ++g_failures;
+  printf("accel_errors: %-34s %s %s\n", name, ok ? "ok" : "FAILED", detail);
+}
+
+void expect_error(const char* name, const accel::Query& q, ErrorCode want, int reg = -1) {
+  const uint32_t st = run(q);
+  const ErrorCode got = accel::error_code();
+  const uint32_t er = accel::read(Reg::ERROR_REG);
+  bool ok = rm::get<rm::field::STATUS_ERROR>(st) && !rm::get<rm::field::STATUS_DONE>(st) && got == want;
+  if (reg >= 0) ok = ok && rm::get<rm::field::ERROR_REG_VALID>(er) && rm::get<rm::field::ERROR_REG_OFFSET>(er) == uint32_t(reg);
+  char buf[96];
+  snprintf(buf, sizeof buf, "(%s, ERROR_REG 0x%03lx)", rm::to_string(got), static_cast<unsigned long>(er & 0xFFF));
+  expect(name, ok, buf);
+  accel::ack_irqs();
+}
+
+}  // namespace
+
+int main() {
+  if (!accel::present()) {
+    printf("accel_errors: no ArboristAccel\n");
+    return 1;
+  }
+  // A path on the open map, its header in RAM and the counter window.
+  {
+    const uint32_t st = run(base_query(false));
+    const uint32_t points = accel::read(Reg::PATH_POINTS);
+    const bool header = (g_result[0] & 1u) && g_result[1] == points && g_result[2] == accel::read(Reg::PATH_COST);
+    const uint32_t* ids = g_result + rm::ARBORIST_RESULT_HEADER_BYTES / 4;
+    const bool ends = points >= 2 && ids[0] == 0 && ids[points - 1] == base_query(false).num_samples + 1;
+    expect("path on an open map", rm::get<rm::field::STATUS_DONE>(st) && rm::get<rm::field::STATUS_FOUND>(st) && header && ends);
+    const uint32_t n = accel::read(Reg::COUNTER_COUNT);
+    accel::write(Reg::COUNTER_SELECT, 0);
+    const uint64_t c0 = accel::read64(Reg::COUNTER_VALUE_LO);
+    accel::write(Reg::COUNTER_SELECT, n);
+    const uint64_t past = accel::read64(Reg::COUNTER_VALUE_LO);
+    expect("counter window", n > 10 && c0 == accel::read64(Reg::CYCLES_LO) && past == 0);
+    accel::ack_irqs();
+  }
+  {
+    const uint32_t st = run(base_query(true));
+    expect("unreachable goal is 'no path'", rm::get<rm::field::STATUS_DONE>(st) && !rm::get<rm::field::STATUS_FOUND>(st) &&
+                                                !rm::get<rm::field::STATUS_ERROR>(st) && accel::read(Reg::PATH_POINTS) == 0);
+    accel::ack_irqs();
+  }
+  accel::Query q = base_query(false);
+  q.num_samples = 0;
+  expect_error("zero samples", q, ErrorCode::ZERO_SAMPLES, rm::offset_of(Reg::NUM_SAMPLES));
+  q = base_query(false);
+  q.dims = 9;
+  expect_error("dims out of range", q, ErrorCode::DIMS_OUT_OF_RANGE, rm::offset_of(Reg::DIMS));
+  q = base_query(false);
+  q.dims = 3;
+  expect_error("dims not the grid's", q, ErrorCode::DIMS_OUT_OF_RANGE, rm::offset_of(Reg::DIMS));
+  q = base_query(false);
+  q.samples = reinterpret_cast<const float*>(0x70000000u);
+  expect_error("samples outside RAM", q, ErrorCode::ADDRESS_OUT_OF_RANGE, rm::offset_of(Reg::SAMPLES_ADDR));
+  q = base_query(false);
+  q.result = reinterpret_cast<void*>(0x83FFFFF0u);
+  expect_error("result past the end of RAM", q, ErrorCode::ADDRESS_OUT_OF_RANGE, rm::offset_of(Reg::RESULT_ADDR));
+  q = base_query(false);
+  q.samples = reinterpret_cast<const float*>(reinterpret_cast<const uint8_t*>(g_samples) + 2);
+  expect_error("misaligned samples", q, ErrorCode::ADDRESS_MISALIGNED, rm::offset_of(Reg::SAMPLES_ADDR));
+  q = base_query(false);
+  q.radius = NAN;
+  expect_error("NaN radius", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::RADIUS));
+  q = base_query(false);
+  q.map_kind = rm::MapKind::NONE;
+  expect_error("no map kind", q, ErrorCode::BAD_MAP, rm::offset_of(Reg::MAP_KIND));
+  q = base_query(false);
+  q.map_bytes = 10;
+  expect_error("map smaller than its cells", q, ErrorCode::BAD_MAP, rm::offset_of(Reg::MAP_BYTES));
+  q = base_query(false);
+  q.variant = static_cast<rm::Variant>(7);
+  expect_error("unknown variant", q, ErrorCode::BAD_VARIANT, rm::offset_of(Reg::VARIANT));
+  q = base_query(false);
+  q.result_bytes = 4;
+  expect_error("result smaller than its header", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::RESULT_BYTES));
+  q = base_query(true);
+  q.start[0] = 8.5f;
+  expect_error("start in an obstacle", q, ErrorCode::START_INVALID);
+  q = base_query(false);
+  q.goal[1] = 16.5f;
+  expect_error("goal outside the map", q, ErrorCode::GOAL_INVALID);
+  q = base_query(false);
+  q.result_bytes = rm::ARBORIST_RESULT_HEADER_BYTES;
+  expect_error("path larger than the result", q, ErrorCode::RESULT_OVERFLOW, rm::offset_of(Reg::RESULT_BYTES));
+  expect("header written on overflow", (g_result[0] & 3u) == 3u && g_result[1] > 0);
+  // START while busy: refused with its code, the running query still completes.
+  {
+    accel::program(base_query(false));
+    accel::start();
+    accel::start();
+    const ErrorCode during = accel::error_code();
+    const uint32_t st = accel::wait();
+    expect("start while busy", during == ErrorCode::START_WHILE_BUSY && rm::get<rm::field::STATUS_DONE>(st) &&
+                                   rm::get<rm::field::STATUS_FOUND>(st));
+    accel::ack_irqs();
+  }
+  // A configuration write while BUSY is dropped.
+  {
+    accel::program(base_query(false));
+    accel::start();
+    accel::write(Reg::NUM_SAMPLES, 3);
+    const uint32_t during = accel::read(Reg::NUM_SAMPLES);
+    accel::wait();
+    expect("config frozen while busy", during == base_query(false).num_samples);
+    accel::ack_irqs();
+  }
+  // After all the errors, a good query still runs.
+  {
+    const uint32_t st = run(base_query(false));
+    expect("recovers after errors", rm::get<rm::field::STATUS_DONE>(st) && rm::get<rm::field::STATUS_FOUND>(st) &&
+                                        accel::error_code() == ErrorCode::NONE);
+    accel::ack_irqs();
+  }
+  printf("accel_errors: %d of %d cases as specified\n", g_cases - g_failures, g_cases);
+  return g_failures == 0 ? 0 : 1;
+}
