@@ -140,43 +140,66 @@ void MultiBankSram::tally_range(uint64_t offset, uint64_t n, uint64_t times) {
   }
 }
 
+uint64_t MultiBankSram::Calendar::first_free(uint64_t c, uint64_t length) const {
+  uint64_t s = c;
+  for (;;) {
+    // The first free cycle from s: skip whole busy words.
+    for (;;) {
+      const uint64_t k = head + ((s - base) >> 6);
+      if (k >= words.size()) return s;  // past the window: all free
+      const uint64_t free_bits = ~words[k] & (~uint64_t(0) << (s & 63));
+      if (free_bits) {
+        s = (s & ~uint64_t(63)) + static_cast<uint64_t>(__builtin_ctzll(free_bits));
+        break;
+      }
+      s = (s | 63) + 1;
+    }
+    // Are the next length - 1 cycles free too?
+    uint64_t e = s + 1;
+    while (e < s + length && !busy(e)) ++e;
+    if (e == s + length) return s;
+    s = e + 1;
+  }
+}
+
+void MultiBankSram::Calendar::set(uint64_t start, uint64_t length) {
+  for (uint64_t c = start; c < start + length; ++c) {
+    const uint64_t k = head + ((c - base) >> 6);
+    if (k >= words.size()) words.resize(k + 1, 0);
+    words[k] |= uint64_t(1) << (c & 63);
+  }
+}
+
+void MultiBankSram::Calendar::prune(uint64_t now_cycle) {
+  if (now_cycle < base + 64) return;
+  const uint64_t drop = (now_cycle - base) >> 6;  // whole words strictly before now's word
+  if (head + drop >= words.size()) {
+    words.clear();
+    head = 0;
+    base = now_cycle & ~uint64_t(63);
+    return;
+  }
+  head += drop;
+  base += drop * 64;
+  if (head > 1024 && head * 2 > words.size()) {  // compact now and then
+    words.erase(words.begin(), words.begin() + static_cast<std::ptrdiff_t>(head));
+    head = 0;
+  }
+}
+
 uint64_t MultiBankSram::reserve(unsigned bank, uint64_t cycle, uint64_t length) {
   std::vector<Calendar>& ports = calendars_[bank];
-  const auto starts_after = [](uint64_t c, const Busy& b) { return c < b.start; };
   uint64_t best = UINT64_MAX;
   size_t best_port = 0;
   for (size_t p = 0; p < ports.size(); ++p) {
-    const Calendar& cal = ports[p];
-    uint64_t s = cycle;
-    auto it = std::upper_bound(cal.begin(), cal.end(), s, starts_after);
-    if (it != cal.begin() && std::prev(it)->end > s) s = std::prev(it)->end;
-    // Slide past every reservation that the interval [s, s + length) would overlap.
-    while (it != cal.end() && it->start < s + length) {
-      s = std::max(s, it->end);
-      ++it;
-    }
+    const uint64_t s = ports[p].first_free(cycle, length);
     if (s < best) {
       best = s;
       best_port = p;
       if (s == cycle) break;  // cannot do better than the requested cycle
     }
   }
-  Calendar& cal = ports[best_port];
-  const uint64_t start = best, end = best + length;
-  // Merge with touching neighbours so a back-to-back stream keeps one interval per port.
-  auto next = std::upper_bound(cal.begin(), cal.end(), start, starts_after);
-  const bool joins_prev = next != cal.begin() && std::prev(next)->end == start;
-  const bool joins_next = next != cal.end() && next->start == end;
-  if (joins_prev && joins_next) {
-    std::prev(next)->end = next->end;
-    cal.erase(next);
-  } else if (joins_prev) {
-    std::prev(next)->end = end;
-  } else if (joins_next) {
-    next->start = start;
-  } else {
-    cal.insert(next, Busy{start, end});
-  }
+  ports[best_port].set(best, length);
   return best;
 }
 
@@ -255,11 +278,7 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
     // every request is issued at sc_time_stamp() or later.
     if (pruned_cycle_[b] != now_cycle_) {
       pruned_cycle_[b] = now_cycle_;
-      for (Calendar& cal : calendars_[b]) {
-        auto live = cal.begin();
-        while (live != cal.end() && live->end <= now_cycle_) ++live;
-        cal.erase(cal.begin(), live);
-      }
+      for (Calendar& cal : calendars_[b]) cal.prune(now_cycle_);
     }
     const uint64_t length = rows_[b] * latency;
     const uint64_t start = reserve(b, cycle, length);

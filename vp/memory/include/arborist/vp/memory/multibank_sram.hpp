@@ -117,10 +117,24 @@ class MultiBankSram : public sc_core::sc_module {
     uint64_t div(uint64_t x) const { return shift >= 0 ? x >> shift : x / d; }
     uint64_t mod(uint64_t x) const { return shift >= 0 ? x & (d - 1) : x % d; }
   };
-  struct Busy {
-    uint64_t start, end;
+  // One port's busy cycles from `base` on, one bit per cycle (a sliding window: bits before
+  // the current cycle are dropped a word at a time). A bitmap rather than a list of intervals:
+  // requests from units that run ahead of each other land in each other's gaps, and finding or
+  // filling a gap is then a few word operations instead of a search and a vector insert.
+  struct Calendar {
+    uint64_t base = 0;            // cycle of bit 0 of words[head]; a multiple of 64
+    size_t head = 0;              // first live word
+    std::vector<uint64_t> words;  // words[head + k] covers cycles base + 64k .. base + 64k + 63
+    bool busy(uint64_t c) const {
+      if (c < base) return true;  // before the window: in the past, never requested
+      const uint64_t k = head + ((c - base) >> 6);
+      return k < words.size() && ((words[k] >> (c & 63)) & 1u);
+    }
+    // The first cycle >= c at which `length` consecutive cycles are free.
+    uint64_t first_free(uint64_t c, uint64_t length) const;
+    void set(uint64_t start, uint64_t length);
+    void prune(uint64_t now_cycle);
   };
-  using Calendar = std::vector<Busy>;
 
   void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
   unsigned transport_dbg(tlm::tlm_generic_payload& trans);
