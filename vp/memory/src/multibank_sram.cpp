@@ -163,10 +163,16 @@ uint64_t MultiBankSram::Calendar::first_free(uint64_t c, uint64_t length) const 
 }
 
 void MultiBankSram::Calendar::set(uint64_t start, uint64_t length) {
-  for (uint64_t c = start; c < start + length; ++c) {
+  const uint64_t last = head + ((start + length - 1 - base) >> 6);
+  if (last >= words.size()) words.resize(last + 1 + 16, 0);  // a little ahead: fewer resizes
+  uint64_t c = start;
+  const uint64_t end = start + length;
+  while (c < end) {
     const uint64_t k = head + ((c - base) >> 6);
-    if (k >= words.size()) words.resize(k + 1, 0);
-    words[k] |= uint64_t(1) << (c & 63);
+    const uint64_t bit = c & 63, n = std::min<uint64_t>(64 - bit, end - c);
+    const uint64_t mask = (n == 64 ? ~uint64_t(0) : ((uint64_t(1) << n) - 1)) << bit;
+    words[k] |= mask;
+    c += n;
   }
 }
 
