@@ -101,7 +101,9 @@ TEST(RealData, Geb079OctoMap) {
   // Near the two ends of the corridor along x.
   EXPECT_LT(w.start[0], 0.0);
   EXPECT_GT(w.goal[0], 25.0);
-  EXPECT_NEAR(w.free_volume, static_cast<double>(m.free_voxels()) * 0.08 * 0.08 * 0.08, 1e-6);
+  // The workload's voxel edge is 0.08 rounded to float32 (the chip's MAP_RES format).
+  const double res = static_cast<double>(0.08f);
+  EXPECT_DOUBLE_EQ(w.free_volume, static_cast<double>(m.free_voxels()) * res * res * res);
 
   // The exact traversal is never contradicted by a fine discrete re-check here either.
   const auto& v = *w.validator;

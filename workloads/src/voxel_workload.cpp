@@ -13,6 +13,7 @@
 #include "arborist/workloads/rtrbench.hpp"
 #include "arborist/workloads/voxel_map.hpp"
 #include "arborist/workloads/workload.hpp"
+#include "arborist/workloads/sampling.hpp"
 
 namespace arborist {
 
@@ -110,6 +111,10 @@ Workload make_voxel_workload(const WorkloadSpec& spec, const WorkloadOptions& op
       throw InputError(opt.map_path, "unknown 3D map format '" + ext + "' (expected .map or .txt: RTRBench voxels, .bt: OctoMap)");
     }
   }
+  // The map's geometry in the datapath's format, like every point: the chip's registers
+  // (MAP_RES, MAP_ORIGIN) carry float32, so both sides check against the same voxel lattice.
+  map.res = to_float_grid(map.res);
+  for (double& o : map.origin) o = to_float_grid(o);
   w.free_volume = static_cast<double>(map.free_voxels()) * map.res * map.res * map.res;
   auto v = std::make_shared<VoxelValidator>(std::move(map));
   attach(w, v, start, goal);

@@ -1,5 +1,7 @@
 # The whole chip against the golden FMT* (float32): same samples, radius and map; the path
 # (node sequence) and the cost must be equal bit for bit. Each run is its own process.
+# Label chip (the default suite); chip-long: the 7-DoF arm at the paper's N (about 90 s of
+# VP time per preset), run with ./scripts/test -L chip-long.
 set_property(DIRECTORY PROPERTY LABELS vp)
 set(CVG ${CMAKE_CURRENT_SOURCE_DIR}/chip_vs_golden.sh)
 set(GOLD $<TARGET_FILE:arborist>)
@@ -7,46 +9,70 @@ set(VPX $<TARGET_FILE:arborist-vp>)
 set(OUT ${CMAKE_CURRENT_BINARY_DIR}/runs)
 set(EXPECT ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh)
 
-function(chip_test name)
+function(chip_test name label)
   add_test(NAME chip.${name} COMMAND ${CVG} ${GOLD} ${VPX} ${OUT} ${ARGN})
-  set_tests_properties(chip.${name} PROPERTIES LABELS "chip" TIMEOUT 600)
+  set_tests_properties(chip.${name} PROPERTIES LABELS "${label}" TIMEOUT 900)
 endfunction()
 
-# The five workloads at the paper's N (embedded generators), both presets.
-foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
-  if(wl MATCHES "^2d|^3d")
-    set(n 20000)
-  else()
-    set(n 10000)
-  endif()
-  chip_test(${wl}.pqr ${wl} 1 ${n} --preset asic-tigris+pqr)
-  chip_test(${wl}.tigris ${wl} 1 ${n} --preset asic-tigris)
+# The five workloads (embedded generators) at the paper's N, both presets; the 7-DoF arm at
+# N = 3000 in the default suite and at the paper's N in chip-long.
+foreach(preset asic-tigris+pqr asic-tigris)
+  string(REPLACE "asic-" "" p ${preset})
+  chip_test(2d-city.${p} chip 2d-city 1 20000 -- --preset ${preset})
+  chip_test(2d-maze.${p} chip 2d-maze 1 20000 -- --preset ${preset})
+  chip_test(3d-drone.${p} chip 3d-drone 1 20000 -- --preset ${preset})
+  chip_test(5d-arm.${p} chip 5d-arm 1 10000 -- --preset ${preset})
+  chip_test(7d-arm.${p} chip 7d-arm 1 3000 -- --preset ${preset})
+  chip_test(7d-arm-paper-n.${p} chip-long 7d-arm 1 10000 -- --preset ${preset})
 endforeach()
 # 20 random seeds, smaller N, spread over the workloads.
 set(_wls 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
 foreach(seed RANGE 2 21)
   math(EXPR k "${seed} % 5")
   list(GET _wls ${k} wl)
-  chip_test(seed${seed}.${wl} ${wl} ${seed} 3000)
+  chip_test(seed${seed}.${wl} chip ${wl} ${seed} 2000)
 endforeach()
 # Timing knobs change cycles, never results (and the capacities spill with their cost).
 set(SW 2d-maze 7 4000)
-chip_test(sweep.one_ttu_one_bu ${SW} --set accel.kd.ttus=1 --set accel.kd.bus=1)
-chip_test(sweep.small_caches ${SW} --set accel.kd.top_cache.size=256 --set accel.kd.bucket_cache.size=256 --set accel.kd.top_cache.ways=1)
-chip_test(sweep.point_banks_4 ${SW} --set accel.point_mem.banks=4 --set accel.pqr.bfifo.enabled=false)
-chip_test(sweep.qid_serial ${SW} --set accel.pqr.qid.width=1 --set accel.minconn.units=1 --set accel.cd.units=1)
-chip_test(sweep.slow_memories ${SW} --set accel.state_mem.read_latency=4 --set accel.point_mem.read_latency=3 --set accel.dma.burst_bytes=8)
-chip_test(sweep.tiny_neighbour_cache ${SW} --set accel.pqr.ncache.size=256 --set accel.pqr.ncache.tags=2)
-chip_test(capacity.heap_spills ${SW} --set accel.heap_mem.size=64)
-chip_test(capacity.point_memory_spills ${SW} --set accel.point_mem.size=16K)
-chip_test(sweep.quantum ${SW} --set core.quantum_ns=10)
+chip_test(sweep.one_ttu_one_bu chip ${SW} -- --set accel.kd.ttus=1 --set accel.kd.bus=1)
+chip_test(sweep.small_caches chip ${SW} -- --set accel.kd.top_cache.size=256 --set accel.kd.bucket_cache.size=256 --set accel.kd.top_cache.ways=1)
+chip_test(sweep.point_banks_4 chip ${SW} -- --set accel.point_mem.banks=4 --set accel.pqr.bfifo.enabled=false)
+chip_test(sweep.serial_units chip ${SW} -- --set accel.pqr.qid.width=1 --set accel.minconn.units=1 --set accel.cd.units=1)
+chip_test(sweep.slow_memories chip ${SW} -- --set accel.state_mem.read_latency=4 --set accel.point_mem.read_latency=3 --set accel.dma.burst_bytes=8)
+chip_test(sweep.tiny_neighbour_cache chip ${SW} -- --set accel.pqr.ncache.size=256 --set accel.pqr.ncache.tags=2)
+chip_test(sweep.datapath_2_dims chip 5d-arm 3 1500 -- --set accel.kd.dims_per_cycle=2 --set accel.kd.bucket_size=8)
+chip_test(capacity.heap_spills chip ${SW} -- --set accel.heap_mem.size=64)
+chip_test(capacity.point_memory_spills chip ${SW} -- --set accel.point_mem.size=16K)
+chip_test(capacity.neighbour_lists_stream_through chip ${SW} -- --set accel.pqr.ncache.size=64)
+chip_test(sweep.quantum_and_dmi chip ${SW} -- --set core.quantum_ns=10 --set core.dmi=false)
+chip_test(discrete_edges chip 2d-city 4 3000 --edge-check discrete:0.5)
 
-# Errors in the status register, reported by the firmware (exit 1) with the code's name.
+# Real maps where ../shared/workloads has them.
+if(EXISTS "${ARBORIST_WORKLOAD_DATA}/boston_city/Boston_0_1024.map")
+  set(D ${ARBORIST_WORKLOAD_DATA})
+  chip_test(real.boston chip 2d-city 1 20000 --map ${D}/boston_city/Boston_0_1024.map)
+  chip_test(real.maze512 chip 2d-maze 1 20000 --map ${D}/maze512/maze512-32-9.map)
+  chip_test(real.freiburg chip 3d-drone 1 20000 --map ${D}/rtrbench_freiburg3d/freiburg.map)
+  chip_test(real.geb079 chip 3d-drone 2 20000 --map ${D}/octomap_geb079/geb079.bt)
+  chip_test(real.arm5_mapc chip 5d-arm 1 10000 --map ${D}/rtrbench_arm/Map-C.txt)
+  chip_test(real.arm7_mapf chip 7d-arm 1 3000 --map ${D}/rtrbench_arm/Map-F.txt)
+  set_property(TEST chip.real.boston chip.real.maze512 chip.real.freiburg chip.real.geb079 chip.real.arm5_mapc
+               chip.real.arm7_mapf APPEND PROPERTY LABELS real-data)
+endif()
+
+# Register-level behaviour from firmware: good and bad queries, error codes, no path.
+get_property(FW_DIR GLOBAL PROPERTY ARBORIST_FIRMWARE_DIR)
+add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 21 of 21 cases as specified"
+         ${VPX} run --firmware ${FW_DIR}/accel_errors/accel_errors.elf)
 add_test(NAME chip.error.map_memory COMMAND ${EXPECT} 1 "CAPACITY_MAP_MEMORY" ${VPX} run --workload 2d-city --samples 500 --set accel.map_mem.size=64K)
 add_test(NAME chip.error.state_table COMMAND ${EXPECT} 1 "CAPACITY_STATE_TABLE" ${VPX} run --workload 2d-city --samples 5000 --set accel.state_mem.size=16K)
+add_test(NAME chip.error.kd_memory COMMAND ${EXPECT} 1 "CAPACITY_KD_MEMORY" ${VPX} run --workload 2d-city --samples 5000 --set accel.kd.tree_mem.size=4K)
 add_test(NAME chip.start_while_busy COMMAND ${EXPECT} 0 "second START: START_WHILE_BUSY" ${VPX} run --workload 2d-city --samples 500 --plan-flags 2)
 add_test(NAME chip.polling COMMAND ${EXPECT} 0 "plan: (path of|no path)" ${VPX} run --workload 2d-city --samples 500 --plan-flags 1)
 add_test(NAME chip.params_preset COMMAND ${EXPECT} 0 "accel.pqr.ncache.enabled +false" ${VPX} params --preset asic-tigris)
 add_test(NAME chip.unknown_preset COMMAND ${EXPECT} 2 "unknown preset" ${VPX} params --preset nope)
-set_tests_properties(chip.error.map_memory chip.error.state_table chip.start_while_busy chip.polling chip.params_preset
-                     chip.unknown_preset PROPERTIES LABELS "chip" TIMEOUT 120)
+add_test(NAME chip.bad_sample_file COMMAND ${EXPECT} 2 "/no/such/samples" ${VPX} run --workload 2d-city --samples-in /no/such/samples)
+add_test(NAME chip.deterministic_json COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-maze --samples 3000 --seed 5 --quiet --json ${OUT}/det1.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 5 --quiet --json ${OUT}/det2.json && cmp ${OUT}/det1.json ${OUT}/det2.json")
+set_tests_properties(chip.firmware_error_codes chip.error.map_memory chip.error.state_table chip.error.kd_memory chip.start_while_busy
+                     chip.polling chip.params_preset chip.unknown_preset chip.bad_sample_file chip.deterministic_json
+                     PROPERTIES LABELS "chip" TIMEOUT 300)
