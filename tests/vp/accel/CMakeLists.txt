@@ -76,3 +76,7 @@ add_test(NAME chip.deterministic_json COMMAND sh -c "mkdir -p ${OUT} && ${VPX} r
 set_tests_properties(chip.firmware_error_codes chip.error.map_memory chip.error.state_table chip.error.kd_memory chip.start_while_busy
                      chip.polling chip.params_preset chip.unknown_preset chip.bad_sample_file chip.deterministic_json
                      PROPERTIES LABELS "chip" TIMEOUT 300)
+# Speed switches never change simulated time: the whole JSON (cycles, every counter) is the
+# same with a 10 ns quantum and no DMI as with the defaults.
+add_test(NAME chip.timing_independent_of_quantum_and_dmi COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-city --samples 3000 --seed 9 --quiet --json ${OUT}/q1.json && ${VPX} run --workload 2d-city --samples 3000 --seed 9 --quiet --set core.quantum_ns=10 --set core.dmi=false --json ${OUT}/q2.json && ${VPX} run --workload 2d-city --samples 3000 --seed 9 --quiet --set core.quantum_ns=100000 --json ${OUT}/q3.json && cmp ${OUT}/q1.json ${OUT}/q2.json && cmp ${OUT}/q1.json ${OUT}/q3.json")
+set_tests_properties(chip.timing_independent_of_quantum_and_dmi PROPERTIES LABELS "chip" TIMEOUT 300)

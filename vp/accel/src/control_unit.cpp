@@ -425,7 +425,6 @@ void ControlUnit::collect_counters(CounterList& list) const {
   list.add("accel.control.valid_queries", valid_queries_);
   list.add("accel.control.collision_checks", collision_checks_);
   list.add("accel.control.neighbour_cache_spills", spills_);
-  list.add("accel.control.kernel_syncs", syncs_);
 }
 
 void ControlUnit::finish(uint32_t code, const sc_time& t) {
