@@ -92,7 +92,14 @@ TEST(Regmap, ResetValuesUseOnlyDefinedBits) {
 
 TEST(Regmap, ReadOnlyCountersAndResultsResetToZero) {
   for (const RegisterInfo& r : kRegisters) {
-    if (r.offset >= offset_of(Reg::PATH_POINTS)) {
+    // Above the results: the second block of data addresses (spill regions, counter snapshot)
+    // and the counter window's index are configuration; everything else there is RO.
+    const bool config = (r.offset >= offset_of(Reg::HEAP_SPILL_ADDR) && r.offset <= offset_of(Reg::COUNTERS_BYTES)) ||
+                        r.offset == offset_of(Reg::COUNTER_SELECT);
+    if (config) {
+      EXPECT_EQ(r.access, Access::RW) << r.name;
+      EXPECT_EQ(r.reset, 0u) << r.name;
+    } else if (r.offset >= offset_of(Reg::PATH_POINTS)) {
       EXPECT_EQ(r.access, Access::RO) << r.name;
       EXPECT_EQ(r.reset, 0u) << r.name;
     }

@@ -25,7 +25,7 @@ TreeUnit::TreeUnit(sc_core::sc_module_name name, const Config& cfg)
 uint32_t TreeUnit::id_of(Slot s, sc_time& t) {
   ++tie_reads_;
   NodeState st{};
-  read_state(s, st, t);
+  if (read_state(s, st, t) != Status::Ok) id_error_ = true;
   return st.id;
 }
 
@@ -63,6 +63,7 @@ Slot TreeUnit::top(sc_time& t) { return top_in_spill(t) ? spill_.top().slot : he
 TreeUnit::Status TreeUnit::push(float g, Slot s, sc_time& t) {
   const sc_time t0 = t;
   ++pushes_;
+  id_error_ = false;
   bool ok;
   if (!heap_.full()) {
     ok = heap_.push({g, s}, id_fn_, t);
@@ -74,12 +75,13 @@ TreeUnit::Status TreeUnit::push(float g, Slot s, sc_time& t) {
   }
   max_size_ = std::max<uint64_t>(max_size_, heap_.size() + spill_.size());
   busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
-  return ok ? Status::Ok : Status::BusError;
+  return ok && !id_error_ ? Status::Ok : Status::BusError;
 }
 
 TreeUnit::Status TreeUnit::pop(sc_time& t) {
   const sc_time t0 = t;
   ++pops_;
+  id_error_ = false;
   bool ok;
   if (top_in_spill(t)) {
     ++spill_pops_;
@@ -88,7 +90,7 @@ TreeUnit::Status TreeUnit::pop(sc_time& t) {
     ok = heap_.pop(id_fn_, t);
   }
   busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
-  return ok ? Status::Ok : Status::BusError;
+  return ok && !id_error_ ? Status::Ok : Status::BusError;
 }
 
 TreeUnit::Status TreeUnit::read_state(Slot s, NodeState& st, sc_time& t) {

@@ -61,6 +61,7 @@ class TreeUnit : public sc_core::sc_module {
   uint32_t n_ = 0;
   uint64_t pushes_ = 0, pops_ = 0, spill_pushes_ = 0, spill_pops_ = 0, max_size_ = 0, state_reads_ = 0,
            state_writes_ = 0, tie_reads_ = 0, busy_cycles_ = 0;
+  bool id_error_ = false;  // an id read for a tie failed: the push or pop is a bus error
 };
 
 }  // namespace arborist::vp
