@@ -247,8 +247,8 @@ TEST(TreeUnit, AllEqualGPopInIdOrder) {
 }
 
 TEST(TreeUnit, HeapFullWithoutSpillAndWhenSpillIsFull) {
-  TreeBench a("a", 64, 64, 4096, 1);  // 8 entries in SRAM
-  TreeBench b("b", 64, 64, 4096, 1);
+  TreeBench a("a", 64, 64, 8192, 1);  // 8 entries in SRAM
+  TreeBench b("b", 64, 64, 8192, 1);
   run_in_thread([&] {
     sc_time t = SC_ZERO_TIME;
     // No spill region: the 9th push is HeapFull; a pop makes room again.
@@ -397,6 +397,27 @@ TEST(TreeUnit, BusErrorsAreReportedNotFatal) {
     ASSERT_EQ(sp.tu.begin(64, 4096, 1024, t), Status::Ok);
     for (Slot k = 0; k < 8; ++k) ASSERT_EQ(sp.tu.push(float(k), k, t), Status::Ok);
     EXPECT_EQ(sp.tu.push(10.0f, 8, t), Status::BusError);
+  });
+}
+
+// An exact tie needs the ids: a state read that fails on the way is a bus error of the push or
+// pop, not a silent id 0.
+TEST(TreeUnit, BusErrorOnATieIdReadIsReported) {
+  TreeBench a("a", 64, 2048, 4096, 1, 32);  // state memories of 32 entries
+  TreeBench b("b", 64, 2048, 4096, 1, 32);
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    // Push: slot 41 ties with slot 5 at the root.
+    ASSERT_EQ(a.tu.begin(32, 0, 0, t), Status::Ok);
+    ASSERT_EQ(a.tu.push(1.0f, 5, t), Status::Ok);
+    ASSERT_EQ(a.tu.push(2.0f, 40, t), Status::Ok);  // no tie: no id read, no error
+    EXPECT_EQ(a.tu.push(1.0f, 41, t), Status::BusError);
+    // Pop: heap [5, 41, 6]; the last entry (6, g 2) sifts down against 41 (g 2).
+    ASSERT_EQ(b.tu.begin(32, 0, 0, t), Status::Ok);
+    ASSERT_EQ(b.tu.push(1.0f, 5, t), Status::Ok);
+    ASSERT_EQ(b.tu.push(2.0f, 41, t), Status::Ok);
+    ASSERT_EQ(b.tu.push(2.0f, 6, t), Status::Ok);
+    EXPECT_EQ(b.tu.pop(t), Status::BusError);
   });
 }
 
