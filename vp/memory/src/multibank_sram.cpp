@@ -141,6 +141,7 @@ void MultiBankSram::tally_range(uint64_t offset, uint64_t n, uint64_t times) {
 }
 
 uint64_t MultiBankSram::Calendar::first_free(uint64_t c, uint64_t length) const {
+  if (length == 1 && !busy(c)) return c;  // the usual case: the port is free right away
   uint64_t s = c;
   for (;;) {
     // The first free cycle from s: skip whole busy words.
@@ -163,6 +164,12 @@ uint64_t MultiBankSram::Calendar::first_free(uint64_t c, uint64_t length) const 
 }
 
 void MultiBankSram::Calendar::set(uint64_t start, uint64_t length) {
+  if (length == 1) {
+    const uint64_t k = head + ((start - base) >> 6);
+    if (k >= words.size()) words.resize(k + 1 + 16, 0);
+    words[k] |= uint64_t(1) << (start & 63);
+    return;
+  }
   const uint64_t last = head + ((start + length - 1 - base) >> 6);
   if (last >= words.size()) words.resize(last + 1 + 16, 0);  // a little ahead: fewer resizes
   uint64_t c = start;
@@ -195,6 +202,11 @@ void MultiBankSram::Calendar::prune(uint64_t now_cycle) {
 
 uint64_t MultiBankSram::reserve(unsigned bank, uint64_t cycle, uint64_t length) {
   std::vector<Calendar>& ports = calendars_[bank];
+  if (ports.size() == 1) {
+    const uint64_t s = ports[0].first_free(cycle, length);
+    ports[0].set(s, length);
+    return s;
+  }
   uint64_t best = UINT64_MAX;
   size_t best_port = 0;
   for (size_t p = 0; p < ports.size(); ++p) {
@@ -265,11 +277,6 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   }
 
   // Timing and counters.
-  const uint64_t full_sweeps = len / extent, tail = len % extent;
-  touched_.clear();
-  tally_range(addr, extent, full_sweeps);
-  tally_range(addr, tail, 1);
-
   const uint64_t period = cfg_.clock_period.value();
   const sc_time now = sc_core::sc_time_stamp();
   const uint64_t cycle = ceil_div((now + delay).value(), period);
@@ -279,30 +286,50 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   }
   const uint64_t latency = is_read ? cfg_.read_latency_cycles : cfg_.write_latency_cycles;
   uint64_t done = cycle;
-  for (unsigned b : touched_) {
+  // One bank's share of the access: `rows` row accesses back to back through one port.
+  const auto account = [&](unsigned b, uint64_t rows, uint64_t bytes) {
     // Reservations that ended before the current cycle cannot matter to any later request:
     // every request is issued at sc_time_stamp() or later.
     if (pruned_cycle_[b] != now_cycle_) {
       pruned_cycle_[b] = now_cycle_;
       for (Calendar& cal : calendars_[b]) cal.prune(now_cycle_);
     }
-    const uint64_t length = rows_[b] * latency;
+    const uint64_t length = rows * latency;
     const uint64_t start = reserve(b, cycle, length);
     done = std::max(done, start + length);
     BankCounters& c = counters_[b];
     if (is_read) {
-      c.reads += rows_[b];
-      c.bytes_read += bytes_[b];
+      c.reads += rows;
+      c.bytes_read += bytes;
     } else {
-      c.writes += rows_[b];
-      c.bytes_written += bytes_[b];
+      c.writes += rows;
+      c.bytes_written += bytes;
     }
     if (start > cycle) {
       ++c.conflicts;
       c.conflict_stall_cycles += start - cycle;
     }
     c.busy_cycles += length;
-    rows_[b] = bytes_[b] = 0;
+  };
+  const uint64_t w = cfg_.bank_width_bytes;
+  const uint64_t first_row = width_.div(addr), last_row = width_.div(addr + extent - 1);
+  if (cfg_.interleave == Config::Word && extent == len && last_row - first_row < cfg_.banks) {
+    // The common case: every row of the access is in a different bank (one row each).
+    unsigned b = unsigned(banks_.mod(first_row));
+    for (uint64_t row = first_row; row <= last_row; ++row) {
+      const uint64_t lo = std::max(addr, row * w), hi = std::min(addr + extent, (row + 1) * w);
+      account(b, 1, hi - lo);
+      if (++b == cfg_.banks) b = 0;
+    }
+  } else {
+    const uint64_t full_sweeps = len / extent, tail = len % extent;
+    touched_.clear();
+    tally_range(addr, extent, full_sweeps);
+    tally_range(addr, tail, 1);
+    for (unsigned b : touched_) {
+      account(b, rows_[b], bytes_[b]);
+      rows_[b] = bytes_[b] = 0;
+    }
   }
   delay = sc_time::from_value(done * period) - now;
   trans.set_dmi_allowed(dmi_enabled_);
