@@ -11,8 +11,6 @@ using sc_core::sc_time;
 
 namespace {
 
-uint64_t ceil_div(uint64_t a, uint64_t b) { return a / b + (a % b != 0); }
-
 std::string hex(uint64_t v) {
   char buf[24];
   std::snprintf(buf, sizeof buf, "0x%llx", static_cast<unsigned long long>(v));
@@ -67,6 +65,7 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
                                 std::to_string(cfg_.size_bytes) + ")");
   }
   touched_.reserve(cfg_.banks);
+  inv_period_ = 1.0 / static_cast<double>(cfg_.clock_period.value());
   socket.register_b_transport(this, &MultiBankSram::b_transport);
   socket.register_transport_dbg(this, &MultiBankSram::transport_dbg);
   socket.register_get_direct_mem_ptr(this, &MultiBankSram::get_direct_mem_ptr);
@@ -279,7 +278,11 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   // Timing and counters.
   const uint64_t period = cfg_.clock_period.value();
   const sc_time now = sc_core::sc_time_stamp();
-  const uint64_t cycle = ceil_div((now + delay).value(), period);
+  // ceil(x / period) without a division on every access: a reciprocal estimate, made exact.
+  const uint64_t x = (now + delay).value();
+  uint64_t cycle = static_cast<uint64_t>(static_cast<double>(x) * inv_period_);
+  while (cycle * period < x) ++cycle;
+  while (cycle > 0 && (cycle - 1) * period >= x) --cycle;
   if (now.value() != now_value_) {  // sc_time_stamp() moves once a quantum, not every access
     now_value_ = now.value();
     now_cycle_ = now_value_ / period;

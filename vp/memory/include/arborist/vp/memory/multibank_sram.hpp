@@ -153,7 +153,8 @@ class MultiBankSram : public sc_core::sc_module {
   std::vector<BankCounters> counters_;
   std::vector<std::vector<Calendar>> calendars_;  // [bank][port]
   std::vector<uint64_t> pruned_cycle_;            // per bank: the cycle its calendars were pruned at
-  uint64_t now_value_ = 0, now_cycle_ = 0;        // sc_time_stamp() of the last access, in units and cycles
+  uint64_t now_value_ = 0, now_cycle_ = 0;
+  double inv_period_ = 1.0;  // 1 / clock period in time units (the cycle of a request, fast)        // sc_time_stamp() of the last access, in units and cycles
   // Scratch for one transaction: rows and bytes per bank, and the banks touched.
   std::vector<uint64_t> rows_, bytes_;
   std::vector<unsigned> touched_;
