@@ -14,8 +14,11 @@ PointMemory::PointMemory(sc_core::sc_module_name name, uint64_t capacity_bytes)
 tlm::tlm_response_status PointMemory::part(bool on_chip, tlm::tlm_generic_payload& trans, uint64_t addr,
                                            unsigned char* ptr, uint32_t len, sc_core::sc_time& delay, bool debug,
                                            unsigned* dbg_bytes) {
-  tlm::tlm_generic_payload p;
+  // One reused payload per side: a payload's construction allocates its extension array.
+  tlm::tlm_generic_payload& p = on_chip ? sram_pl_ : spill_pl_;
   p.set_command(trans.get_command());
+  p.set_byte_enable_ptr(nullptr);
+  p.set_dmi_allowed(false);
   p.set_data_ptr(ptr);
   p.set_data_length(len);
   p.set_streaming_width(len);

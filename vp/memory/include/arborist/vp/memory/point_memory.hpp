@@ -43,6 +43,7 @@ class PointMemory : public sc_core::sc_module {
                                 uint32_t len, sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes);
 
   uint64_t capacity_, spill_base_ = 0, spill_bytes_ = 0, spilled_ = 0;
+  tlm::tlm_generic_payload sram_pl_, spill_pl_;
 };
 
 }  // namespace arborist::vp
