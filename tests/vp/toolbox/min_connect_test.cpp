@@ -55,6 +55,7 @@ constexpr Slot kSlots = 2048;
 // and the min-connect units reading it.
 struct McBench {
   MultiBankSram state_sram;
+  MultiBankSram point_sram;  // bound but unused: the lists carry their costs here
   MinConnect mc;
 
   static MultiBankSram::Config state_config(uint64_t slots) {
@@ -71,8 +72,11 @@ struct McBench {
     return c;
   }
   McBench(const std::string& p, unsigned units, uint64_t slots = kSlots)
-      : state_sram((p + "_state").c_str(), state_config(slots)), mc((p + "_mc").c_str(), mc_config(units)) {
+      : state_sram((p + "_state").c_str(), state_config(slots)),
+        point_sram((p + "_points").c_str(), MultiBankSram::Config{}),
+        mc((p + "_mc").c_str(), mc_config(units)) {
     mc.state_port.socket.bind(state_sram.socket);
+    mc.point_port.socket.bind(point_sram.socket);
     state_sram.set_dmi_enabled(false);
   }
   void set_state(Slot s, const NodeState& st) { std::memcpy(state_sram.data() + uint64_t(s) * kNodeStateBytes, &st, 16); }
@@ -143,7 +147,7 @@ TEST(MinConnect, MatchesBruteForceOnRandomLists) {
     for (const auto& list : lists) {
       const MinConnect::Choice want = reference(list, states);
       sc_time tc = t;
-      const MinConnect::Choice got = b.mc.find(list, tc);
+      const MinConnect::Choice got = b.mc.find(list, nullptr, tc);
       EXPECT_TRUE(got.ok);
       EXPECT_GE(tc, t);
       if (got.parent != want.parent || got.parent_id != want.parent_id ||
@@ -190,22 +194,22 @@ TEST(MinConnect, ExactCostTiesGoToTheLowerId) {
   run_in_thread([&] {
     sc_time t = SC_ZERO_TIME;
     const std::vector<NeighbourEntry> a{{14, 0.5f}, {10, 2.0f}, {11, 1.0f}, {15, 0.1f}, {12, 2.5f}, {13, 2.0f}};
-    auto c = b.mc.find(a, t);
+    auto c = b.mc.find(a, nullptr, t);
     EXPECT_TRUE(c.ok);
     EXPECT_EQ(c.parent, 11u);
     EXPECT_EQ(c.parent_id, 7u);
     EXPECT_EQ(c.cost, 3.0f);
     // The lower id first: it stays.
     const std::vector<NeighbourEntry> b2{{11, 1.0f}, {12, 2.5f}, {10, 2.0f}};
-    c = b.mc.find(b2, t);
+    c = b.mc.find(b2, nullptr, t);
     EXPECT_EQ(c.parent, 11u);
     // Without 11: 12 (id 19) beats 10 (id 30) in either order.
-    c = b.mc.find({{10, 2.0f}, {12, 2.5f}}, t);
+    c = b.mc.find({{10, 2.0f}, {12, 2.5f}}, nullptr, t);
     EXPECT_EQ(c.parent, 12u);
-    c = b.mc.find({{12, 2.5f}, {10, 2.0f}}, t);
+    c = b.mc.find({{12, 2.5f}, {10, 2.0f}}, nullptr, t);
     EXPECT_EQ(c.parent, 12u);
     // A strictly lower cost wins over a lower id.
-    c = b.mc.find({{13, 2.0f}, {10, 1.5f}}, t);
+    c = b.mc.find({{13, 2.0f}, {10, 1.5f}}, nullptr, t);
     EXPECT_EQ(c.parent, 10u);
     EXPECT_EQ(c.cost, 2.5f);
   });
@@ -218,19 +222,19 @@ TEST(MinConnect, NoOpenNeighbourGivesNoParent) {
   b.set_state(3, make_state(NodeSet::Closed, 0.0f, 3));
   run_in_thread([&] {
     sc_time t = SC_ZERO_TIME;
-    auto c = b.mc.find({{1, 1.0f}, {2, 1.0f}, {3, 1.0f}}, t);
+    auto c = b.mc.find({{1, 1.0f}, {2, 1.0f}, {3, 1.0f}}, nullptr, t);
     EXPECT_TRUE(c.ok);
     EXPECT_EQ(c.parent, kNoSlot);
     EXPECT_TRUE(std::isinf(c.cost));
     const sc_time t0 = t;
-    c = b.mc.find({}, t);
+    c = b.mc.find({}, nullptr, t);
     EXPECT_TRUE(c.ok);
     EXPECT_EQ(c.parent, kNoSlot);
     EXPECT_GE(t, t0);
     // A slot beyond the state memory: a bus error, reported in ok.
-    c = b.mc.find({{2, 1.0f}, {Slot(kSlots + 100), 0.0f}}, t);
+    c = b.mc.find({{2, 1.0f}, {Slot(kSlots + 100), 0.0f}}, nullptr, t);
     EXPECT_FALSE(c.ok);
-    c = b.mc.find({{kNoSlot, 0.0f}}, t);
+    c = b.mc.find({{kNoSlot, 0.0f}}, nullptr, t);
     EXPECT_FALSE(c.ok);
   });
   EXPECT_EQ(b.counter("parents_found"), 0u);
@@ -262,8 +266,8 @@ TEST(MinConnect, OneUnitSerialisesEightUnitsOverlap) {
       for (int i = 0; i < kFinds; ++i) {
         const auto& l = lists[round * kFinds + i];
         sc_time t1 = ns(4), t8 = ns(4);
-        c1.push_back(one.mc.find(l, t1));
-        c8.push_back(eight.mc.find(l, t8));
+        c1.push_back(one.mc.find(l, nullptr, t1));
+        c8.push_back(eight.mc.find(l, nullptr, t8));
         d1.push_back(t1);
         d8.push_back(t8);
       }
@@ -310,7 +314,7 @@ TEST(MinConnect, NinthFindWaitsForAUnit) {
   run_in_thread([&] {
     for (int i = 0; i < 9; ++i) {
       sc_time t = SC_ZERO_TIME;
-      const auto c = b.mc.find(l, t);
+      const auto c = b.mc.find(l, nullptr, t);
       EXPECT_EQ(c.parent, 0u);
       done.push_back(t);
     }

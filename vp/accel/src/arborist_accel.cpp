@@ -70,6 +70,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   tree.index_port.socket.bind(kd_index_front.socket);
   qid.states.socket.bind(state_front.socket);
   minconn.state_port.socket.bind(state_front.socket);
+  minconn.point_port.socket.bind(points.socket);
   control.state_port.socket.bind(state_front.socket);
   // Map memory: the DMA writes it (through the control unit's port), the collision units read.
   control.map_port.socket.bind(map_front.socket);

@@ -282,6 +282,7 @@ uint32_t ControlUnit::build(sc_time& t) {
   b_.ncache->invalidate_all();
   b_.bfifo->set_dims(q.dims);
   b_.minconn->begin();
+  b_.minconn->configure(int(q.dims), metric);
   MapGeometry g;
   g.kind = static_cast<rm::MapKind>(q.map_kind);
   g.dims = int(q.dims);
@@ -337,7 +338,7 @@ uint32_t ControlUnit::search(sc_time& t) {
     for (const auto& v : valid) {
       sc_time tx = issue;
       if (!near(v.slot, v.point.data(), near_x, tx)) return bus();
-      const MinConnect::Choice ch = b_.minconn->find(near_x, tx);
+      const MinConnect::Choice ch = b_.minconn->find(near_x, v.point.data(), tx);
       if (!ch.ok) return bus();
       if (ch.parent != accel::kNoSlot) {
         if (!read_point(ch.parent, py, tx)) return bus();

@@ -133,6 +133,9 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   c.tree.compare_cycles = u(p, "accel.tree.compare_cycles", 0);
   c.tree.clock = c.clock;
   c.minconn.units = u(p, "accel.minconn.units");
+  // Without the neighbour cache a list is addresses only: the units recompute the edge costs.
+  c.minconn.costs_in_list = c.ncache.enabled;
+  c.minconn.dims_per_cycle = c.kd_search.dims_per_cycle;
   c.minconn.clock = c.clock;
   c.collision.units = u(p, "accel.cd.units");
   c.collision.cell_step_cycles = u(p, "accel.cd.cell_step_cycles");

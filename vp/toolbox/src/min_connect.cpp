@@ -7,13 +7,13 @@ namespace arborist::vp {
 using sc_core::sc_time;
 
 MinConnect::MinConnect(sc_core::sc_module_name name, const Config& cfg)
-    : sc_module(name), state_port("state_port"), cfg_(cfg) {
+    : sc_module(name), state_port("state_port"), point_port("point_port"), cfg_(cfg) {
   begin();
 }
 
 void MinConnect::begin() { free_.assign(std::max(1u, cfg_.units), sc_core::SC_ZERO_TIME); }
 
-MinConnect::Choice MinConnect::find(const std::vector<accel::NeighbourEntry>& near_x, sc_time& t) {
+MinConnect::Choice MinConnect::find(const std::vector<accel::NeighbourEntry>& near_x, const float* x, sc_time& t) {
   ++requests_;
   const sc_time now = sc_core::sc_time_stamp();
   const sc_time issue = cfg_.clock.edge(now + t);
@@ -38,7 +38,23 @@ MinConnect::Choice MinConnect::find(const std::vector<accel::NeighbourEntry>& ne
     slot_t += ii;
     if (st.set() != accel::NodeSet::Open) continue;
     ++open_candidates_;
-    const float c = st.g + e.cost;
+    float edge = e.cost;
+    if (!cfg_.costs_in_list) {
+      // Fetch y's point and recompute the edge cost (the list holds the address only).
+      float y[8];
+      sc_time pt = rt;
+      ++point_reads_;
+      if (point_port.read(uint64_t(e.slot) * dims_ * 4, y, uint32_t(dims_) * 4, pt) != tlm::TLM_OK_RESPONSE) {
+        best.ok = false;
+        break;
+      }
+      const unsigned beats = (unsigned(dims_) + cfg_.dims_per_cycle - 1) / std::max(1u, cfg_.dims_per_cycle);
+      pt += cfg_.clock.cycles(beats + cfg_.distance_cycles);
+      done = std::max(done, pt);
+      edge = metric_.dist(y, x);
+      ++recomputed_;
+    }
+    const float c = st.g + edge;
     if (c < best.cost || (c == best.cost && best.parent != accel::kNoSlot && st.id < best.parent_id)) {
       best.cost = c;
       best.parent = e.slot;
@@ -58,6 +74,8 @@ void MinConnect::add_counters(CounterList& list, const std::string& p) const {
   list.add(p + ".entries", entries_);
   list.add(p + ".open_candidates", open_candidates_);
   list.add(p + ".parents_found", found_);
+  list.add(p + ".point_reads", point_reads_);
+  list.add(p + ".costs_recomputed", recomputed_);
   list.add(p + ".busy_cycles", busy_cycles_);
   list.add(p + ".stall_cycles", stall_cycles_);
 }

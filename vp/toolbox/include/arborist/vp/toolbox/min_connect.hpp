@@ -1,8 +1,13 @@
 #pragma once
 // The Min-Connect Units: for a node x about to join the tree, the open neighbour y with the
-// lowest g(y) + c(y, x) (float32, ties to the lower id), from x's cached neighbour list and
-// the node state table. `units` of them work on different x in parallel; each streams the
-// list's state reads into its comparator, one per `ii` cycles.
+// lowest g(y) + c(y, x) (float32, ties to the lower id), from x's neighbour list and the node
+// state table. `units` of them work on different x in parallel; each streams the list's state
+// reads into its comparator, one per `ii` cycles.
+//
+// With the PQR neighbour cache the list carries each edge cost (computed once, during the
+// radius search). Without it (the Tigris baseline) a list is addresses only: for every open
+// candidate the unit fetches y's point from Point Memory and recomputes c(y, x) in its own
+// distance datapath (dims_per_cycle wide), the same IEEE operations, hence the same value.
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -12,6 +17,7 @@
 #include "arborist/vp/accel/mem_port.hpp"
 #include "arborist/vp/accel/types.hpp"
 #include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/workloads/space.hpp"
 
 namespace arborist::vp {
 
@@ -21,6 +27,9 @@ class MinConnect : public sc_core::sc_module {
     unsigned units = 8;
     unsigned ii = 1;              // cycles between two state reads issued by one unit
     unsigned compare_cycles = 1;  // the add-compare stage after the last read
+    bool costs_in_list = true;    // false: recompute c(y, x) from Point Memory (no neighbour cache)
+    unsigned dims_per_cycle = 4;  // distance datapath width when recomputing
+    unsigned distance_cycles = 2; // distance pipeline latency (sqrt) after the last beat
     accel::Clock clock;
   };
   struct Choice {
@@ -31,17 +40,26 @@ class MinConnect : public sc_core::sc_module {
   };
 
   accel::MemPort state_port;  // -> state memory
+  accel::MemPort point_port;  // -> Point Memory (only used when costs are not in the list)
 
   MinConnect(sc_core::sc_module_name name, const Config& cfg);
   void begin();  // a new query: all units free
+  void configure(int dims, const Metric<float>& metric) {
+    dims_ = dims;
+    metric_ = metric;
+  }
   // t: when x's list is available (caller's local time); on return, when the choice is out.
-  Choice find(const std::vector<accel::NeighbourEntry>& near_x, sc_core::sc_time& t);
+  // x: x's point (used when the costs are recomputed).
+  Choice find(const std::vector<accel::NeighbourEntry>& near_x, const float* x, sc_core::sc_time& t);
 
   void add_counters(CounterList& list, const std::string& prefix) const;
 
  private:
   Config cfg_;
   std::vector<sc_core::sc_time> free_;  // absolute time each unit is free
+  int dims_ = 0;
+  Metric<float> metric_;
+  uint64_t point_reads_ = 0, recomputed_ = 0;
   uint64_t requests_ = 0, entries_ = 0, open_candidates_ = 0, found_ = 0, busy_cycles_ = 0, stall_cycles_ = 0;
 };
 
