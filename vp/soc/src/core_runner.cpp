@@ -92,6 +92,12 @@ void CoreRunner::sleep_in_wfi() {
     return;
   }
   qk_.sync();
+  // The sync let the kernel run: a line may have risen meanwhile (an sc_signal written by a
+  // device during the core's burst takes its value only in a later delta). Sleeping now would
+  // wait for a change that already happened.
+  refresh_interrupt_sources();
+  sample_interrupts();
+  if (core_->interrupt_pending()) return;
   const sc_core::sc_time now = sc_core::sc_time_stamp();
   sc_core::sc_time wake = sc_core::sc_max_time();
   if (timer) wake = clint_.next_mtip_time();
