@@ -298,7 +298,21 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
       for (Calendar& cal : calendars_[b]) cal.prune(now_cycle_);
     }
     const uint64_t length = rows * latency;
-    const uint64_t start = reserve(b, cycle, length);
+    uint64_t start;
+    if (length == 1 && cfg_.ports_per_bank == 1) {
+      // One cycle on a single-ported bank (most accesses): test and set the bit in place.
+      Calendar& cal = calendars_[b][0];
+      const uint64_t k = cal.head + ((cycle - cal.base) >> 6);
+      const uint64_t bit = uint64_t(1) << (cycle & 63);
+      if (k < cal.words.size() && !(cal.words[k] & bit)) {
+        cal.words[k] |= bit;
+        start = cycle;
+      } else {
+        start = reserve(b, cycle, 1);
+      }
+    } else {
+      start = reserve(b, cycle, length);
+    }
     done = std::max(done, start + length);
     BankCounters& c = counters_[b];
     if (is_read) {
