@@ -55,7 +55,9 @@ struct Bench : sc_core::sc_module {
   void run() { body(*this); }
 
   // Backdoor: the points of ids 0..n-1 into slots 0..n-1.
-  void load(const std::vector<float>& pts) { std::memcpy(point_sram.data(), pts.data(), pts.size() * sizeof(float)); }
+  void load(const std::vector<float>& pts) {
+    if (!pts.empty()) std::memcpy(point_sram.data(), pts.data(), pts.size() * sizeof(float));
+  }
   const float* slot_point(uint32_t slot, int D) const {
     return reinterpret_cast<const float*>(point_sram.data()) + size_t(slot) * D;
   }

@@ -400,7 +400,7 @@ uint32_t ControlUnit::writeback(sc_time& t) {
   std::memcpy(out.data(), header, sizeof header);
   if (!overflow) {
     out.resize(rm::ARBORIST_RESULT_HEADER_BYTES + body);
-    std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES, sum_.path_ids.data(), points * 4);
+    if (points) std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES, sum_.path_ids.data(), points * 4);
     float p[7];
     for (uint32_t k = 0; k < points; ++k) {
       if (!read_point(slots[k], p, t)) return error(ErrorCode::BUS_ERROR, "reading a path state got an error response");

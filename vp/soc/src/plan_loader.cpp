@@ -120,7 +120,7 @@ PlanReadback read_plan_result(const PlanLayout& L, const MultiBankSram& ram, siz
   }
   const size_t n = std::min<size_t>(counters, L.params.counters_bytes / 8);
   r.counters.resize(n);
-  std::memcpy(r.counters.data(), ram.data() + (L.params.counters_addr - L.ram_base), n * 8);
+  if (n) std::memcpy(r.counters.data(), ram.data() + (L.params.counters_addr - L.ram_base), n * 8);
   return r;
 }
 
