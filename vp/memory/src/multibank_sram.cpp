@@ -54,7 +54,7 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
       banks_(cfg_.banks),
       block_(cfg_.size_bytes / cfg_.banks),
       counters_(cfg_.banks),
-      calendars_(cfg_.banks, std::vector<Calendar>(cfg_.ports_per_bank)),
+      calendars_(size_t(cfg_.banks) * cfg_.ports_per_bank),
       pruned_cycle_(cfg_.banks, 0),
       rows_(cfg_.banks, 0),
       bytes_(cfg_.banks, 0) {
@@ -200,15 +200,16 @@ void MultiBankSram::Calendar::prune(uint64_t now_cycle) {
 }
 
 uint64_t MultiBankSram::reserve(unsigned bank, uint64_t cycle, uint64_t length) {
-  std::vector<Calendar>& ports = calendars_[bank];
-  if (ports.size() == 1) {
+  Calendar* ports = &calendars_[size_t(bank) * cfg_.ports_per_bank];
+  const size_t n = cfg_.ports_per_bank;
+  if (n == 1) {
     const uint64_t s = ports[0].first_free(cycle, length);
     ports[0].set(s, length);
     return s;
   }
   uint64_t best = UINT64_MAX;
   size_t best_port = 0;
-  for (size_t p = 0; p < ports.size(); ++p) {
+  for (size_t p = 0; p < n; ++p) {
     const uint64_t s = ports[p].first_free(cycle, length);
     if (s < best) {
       best = s;
@@ -295,13 +296,14 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
     // every request is issued at sc_time_stamp() or later.
     if (pruned_cycle_[b] != now_cycle_) {
       pruned_cycle_[b] = now_cycle_;
-      for (Calendar& cal : calendars_[b]) cal.prune(now_cycle_);
+      Calendar* ports = &calendars_[size_t(b) * cfg_.ports_per_bank];
+      for (unsigned p = 0; p < cfg_.ports_per_bank; ++p) ports[p].prune(now_cycle_);
     }
     const uint64_t length = rows * latency;
     uint64_t start;
     if (length == 1 && cfg_.ports_per_bank == 1) {
       // One cycle on a single-ported bank (most accesses): test and set the bit in place.
-      Calendar& cal = calendars_[b][0];
+      Calendar& cal = calendars_[b];  // one port per bank: index = bank
       const uint64_t k = cal.head + ((cycle - cal.base) >> 6);
       const uint64_t bit = uint64_t(1) << (cycle & 63);
       if (k < cal.words.size() && !(cal.words[k] & bit)) {

@@ -151,7 +151,7 @@ class MultiBankSram : public sc_core::sc_module {
   Divisor width_, banks_, block_;  // bank_width_bytes, banks, bytes per bank (Block interleave)
   std::unique_ptr<uint8_t, FreeDeleter> mem_;
   std::vector<BankCounters> counters_;
-  std::vector<std::vector<Calendar>> calendars_;  // [bank][port]
+  std::vector<Calendar> calendars_;  // [bank * ports_per_bank + port]
   std::vector<uint64_t> pruned_cycle_;            // per bank: the cycle its calendars were pruned at
   uint64_t now_value_ = 0, now_cycle_ = 0;
   double inv_period_ = 1.0;  // 1 / clock period in time units (the cycle of a request, fast)        // sc_time_stamp() of the last access, in units and cycles
