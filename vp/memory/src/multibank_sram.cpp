@@ -140,7 +140,13 @@ void MultiBankSram::tally_range(uint64_t offset, uint64_t n, uint64_t times) {
 }
 
 uint64_t MultiBankSram::Calendar::first_free(uint64_t c, uint64_t length) const {
-  if (length == 1 && !busy(c)) return c;  // the usual case: the port is free right away
+  // The usual case: the port is free right away for the whole access (within one word).
+  if (c >= base && (c & 63) + length <= 64) {
+    const uint64_t k = head + ((c - base) >> 6);
+    if (k >= words.size()) return c;
+    const uint64_t mask = (length == 64 ? ~uint64_t(0) : ((uint64_t(1) << length) - 1)) << (c & 63);
+    if (!(words[k] & mask)) return c;
+  }
   uint64_t s = c;
   for (;;) {
     // The first free cycle from s: skip whole busy words.
@@ -291,7 +297,7 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   const uint64_t latency = is_read ? cfg_.read_latency_cycles : cfg_.write_latency_cycles;
   uint64_t done = cycle;
   // One bank's share of the access: `rows` row accesses back to back through one port.
-  const auto account = [&](unsigned b, uint64_t rows, uint64_t bytes) {
+  const auto account = [&](unsigned b, uint64_t rows, uint64_t bytes) __attribute__((always_inline)) {
     // Reservations that ended before the current cycle cannot matter to any later request:
     // every request is issued at sc_time_stamp() or later.
     if (pruned_cycle_[b] != now_cycle_) {
@@ -350,7 +356,8 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
       rows_[b] = bytes_[b] = 0;
     }
   }
-  delay = sc_time::from_value(done * period) - now;
+  // done * period as a time, without the library's out-of-line from_value (exact below 2^53).
+  delay = cfg_.clock_period * static_cast<double>(done) - now;
   trans.set_dmi_allowed(dmi_enabled_);
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
 }
