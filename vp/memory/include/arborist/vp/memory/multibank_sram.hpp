@@ -152,6 +152,29 @@ class MultiBankSram : public sc_core::sc_module {
   std::unique_ptr<uint8_t, FreeDeleter> mem_;
   std::vector<BankCounters> counters_;
   std::vector<Calendar> calendars_;  // [bank * ports_per_bank + port]
+  // Single-ported memories of at most 64 banks keep one calendar for all banks instead: per
+  // cycle, the mask of banks busy in it. The same reservations as the per-bank bitmaps, but an
+  // access spanning many banks is checked and booked with one word when none of them is busy.
+  struct MaskCalendar {
+    // A ring over cycles [base, base + size): slot c & (size - 1); grows (doubling) when a
+    // reservation lands beyond it, slots are zeroed as `base` moves past them.
+    uint64_t base = 0;
+    std::vector<uint64_t> masks = std::vector<uint64_t>(4096, 0);
+    uint64_t get(uint64_t c) const {
+      return c - base < masks.size() ? masks[c & (masks.size() - 1)] : 0;
+    }
+    uint64_t& at(uint64_t c) {
+      if (c - base >= masks.size()) grow(c);
+      return masks[c & (masks.size() - 1)];
+    }
+    void grow(uint64_t c);
+    void prune(uint64_t now_cycle);
+  };
+  // The earliest s >= cycle at which bank b is free for `length` cycles; books it.
+  uint64_t reserve_masked(unsigned b, uint64_t cycle, uint64_t length);
+  bool mask_mode_ = false;
+  MaskCalendar mask_cal_;
+  uint64_t mask_pruned_ = UINT64_MAX;
   std::vector<uint64_t> pruned_cycle_;            // per bank: the cycle its calendars were pruned at
   uint64_t now_value_ = 0, now_cycle_ = 0;
   double inv_period_ = 1.0;  // 1 / clock period in time units (the cycle of a request, fast)        // sc_time_stamp() of the last access, in units and cycles
