@@ -209,10 +209,11 @@ void MultiBankSram::Calendar::prune(uint64_t now_cycle) {
 void MultiBankSram::MaskCalendar::prune(uint64_t now_cycle) {
   if (now_cycle <= base) return;
   const uint64_t n = masks.size();
-  if (now_cycle - base >= n) {
-    std::fill(masks.begin(), masks.end(), 0);
-  } else {
-    for (uint64_t c = base; c < now_cycle; ++c) masks[c & (n - 1)] = 0;
+  const uint64_t stop = std::min(now_cycle, end);  // only slots that may hold bookings
+  if (stop > base) {
+    if (stop - base >= n) std::fill(masks.begin(), masks.end(), 0);
+    else
+      for (uint64_t c = base; c < stop; ++c) masks[c & (n - 1)] = 0;
   }
   base = now_cycle;
 }

@@ -159,12 +159,14 @@ class MultiBankSram : public sc_core::sc_module {
     // A ring over cycles [base, base + size): slot c & (size - 1); grows (doubling) when a
     // reservation lands beyond it, slots are zeroed as `base` moves past them.
     uint64_t base = 0;
+    uint64_t end = 0;  // one past the latest cycle ever booked: nothing to clear beyond it
     std::vector<uint64_t> masks = std::vector<uint64_t>(4096, 0);
     uint64_t get(uint64_t c) const {
       return c - base < masks.size() ? masks[c & (masks.size() - 1)] : 0;
     }
     uint64_t& at(uint64_t c) {
       if (c - base >= masks.size()) grow(c);
+      if (c >= end) end = c + 1;
       return masks[c & (masks.size() - 1)];
     }
     void grow(uint64_t c);
