@@ -12,10 +12,11 @@
 // s >= c; s > c is a conflict (s - c stall cycles). The transaction completes when its last
 // bank does, and b_transport returns delay = completion - sc_time_stamp().
 //
-// Ports keep calendars of busy intervals rather than a single "next free" cycle, so a request
+// Ports keep calendars of busy cycles rather than a single "next free" cycle, so a request
 // may fill a gap left before a later reservation: an initiator that ran ahead of another
 // (temporal decoupling) then does not make the other wait for accesses that are, in
-// simulated time, still in its future. For one initiator, or for initiators whose streams do
+// simulated time, still in its future. (A single-ported memory of at most 64 banks keeps one
+// ring of per-cycle bank masks; others a sliding bitmap per port. Both book the same cycles.) For one initiator, or for initiators whose streams do
 // not really overlap, the timing is therefore independent of the quantum and of the order
 // the requests arrive in; where streams do overlap, the request that arrives first wins the
 // port, as in any loosely-timed model.
