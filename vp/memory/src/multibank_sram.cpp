@@ -66,7 +66,6 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
   }
   touched_.reserve(cfg_.banks);
   inv_period_ = 1.0 / static_cast<double>(cfg_.clock_period.value());
-  mask_mode_ = cfg_.ports_per_bank == 1 && cfg_.banks <= 64;
   socket.register_b_transport(this, &MultiBankSram::b_transport);
   socket.register_transport_dbg(this, &MultiBankSram::transport_dbg);
   socket.register_get_direct_mem_ptr(this, &MultiBankSram::get_direct_mem_ptr);
@@ -206,45 +205,6 @@ void MultiBankSram::Calendar::prune(uint64_t now_cycle) {
   }
 }
 
-void MultiBankSram::MaskCalendar::prune(uint64_t now_cycle) {
-  if (now_cycle <= base) return;
-  const uint64_t n = masks.size();
-  const uint64_t stop = std::min(now_cycle, end);  // only slots that may hold bookings
-  if (stop > base) {
-    if (stop - base >= n) std::fill(masks.begin(), masks.end(), 0);
-    else
-      for (uint64_t c = base; c < stop; ++c) masks[c & (n - 1)] = 0;
-  }
-  base = now_cycle;
-}
-
-void MultiBankSram::MaskCalendar::grow(uint64_t c) {
-  const uint64_t n = masks.size();
-  uint64_t m = n;
-  while (c - base >= m) m *= 2;
-  std::vector<uint64_t> bigger(m, 0);
-  for (uint64_t k = 0; k < n; ++k) {
-    const uint64_t cyc = base + k;
-    bigger[cyc & (m - 1)] = masks[cyc & (n - 1)];
-  }
-  masks.swap(bigger);
-}
-
-uint64_t MultiBankSram::reserve_masked(unsigned b, uint64_t cycle, uint64_t length) {
-  const uint64_t bit = uint64_t(1) << b;
-  uint64_t s = cycle;
-  for (uint64_t j = 0; j < length;) {
-    if (mask_cal_.get(s + j) & bit) {
-      s = s + j + 1;
-      j = 0;
-    } else {
-      ++j;
-    }
-  }
-  for (uint64_t j = 0; j < length; ++j) mask_cal_.at(s + j) |= bit;
-  return s;
-}
-
 uint64_t MultiBankSram::reserve(unsigned bank, uint64_t cycle, uint64_t length) {
   Calendar* ports = &calendars_[size_t(bank) * cfg_.ports_per_bank];
   const size_t n = cfg_.ports_per_bank;
@@ -338,32 +298,28 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   uint64_t done = cycle;
   // One bank's share of the access: `rows` row accesses back to back through one port.
   const auto account = [&](unsigned b, uint64_t rows, uint64_t bytes) __attribute__((always_inline)) {
+    // Reservations that ended before the current cycle cannot matter to any later request:
+    // every request is issued at sc_time_stamp() or later.
+    if (pruned_cycle_[b] != now_cycle_) {
+      pruned_cycle_[b] = now_cycle_;
+      Calendar* ports = &calendars_[size_t(b) * cfg_.ports_per_bank];
+      for (unsigned p = 0; p < cfg_.ports_per_bank; ++p) ports[p].prune(now_cycle_);
+    }
     const uint64_t length = rows * latency;
     uint64_t start;
-    if (mask_mode_) {
-      start = reserve_masked(b, cycle, length);
-    } else {
-      // Reservations that ended before the current cycle cannot matter to any later request:
-      // every request is issued at sc_time_stamp() or later.
-      if (pruned_cycle_[b] != now_cycle_) {
-        pruned_cycle_[b] = now_cycle_;
-        Calendar* ports = &calendars_[size_t(b) * cfg_.ports_per_bank];
-        for (unsigned p = 0; p < cfg_.ports_per_bank; ++p) ports[p].prune(now_cycle_);
-      }
-      if (length == 1 && cfg_.ports_per_bank == 1) {
-        // One cycle on a single-ported bank: test and set the bit in place.
-        Calendar& cal = calendars_[b];  // one port per bank: index = bank
-        const uint64_t k = cal.head + ((cycle - cal.base) >> 6);
-        const uint64_t bit = uint64_t(1) << (cycle & 63);
-        if (k < cal.words.size() && !(cal.words[k] & bit)) {
-          cal.words[k] |= bit;
-          start = cycle;
-        } else {
-          start = reserve(b, cycle, 1);
-        }
+    if (length == 1 && cfg_.ports_per_bank == 1) {
+      // One cycle on a single-ported bank (most accesses): test and set the bit in place.
+      Calendar& cal = calendars_[b];  // one port per bank: index = bank
+      const uint64_t k = cal.head + ((cycle - cal.base) >> 6);
+      const uint64_t bit = uint64_t(1) << (cycle & 63);
+      if (k < cal.words.size() && !(cal.words[k] & bit)) {
+        cal.words[k] |= bit;
+        start = cycle;
       } else {
-        start = reserve(b, cycle, length);
+        start = reserve(b, cycle, 1);
       }
+    } else {
+      start = reserve(b, cycle, length);
     }
     done = std::max(done, start + length);
     BankCounters& c = counters_[b];
@@ -382,45 +338,8 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   };
   const uint64_t w = cfg_.bank_width_bytes;
   const uint64_t first_row = width_.div(addr), last_row = width_.div(addr + extent - 1);
-  if (mask_mode_ && mask_pruned_ != now_cycle_) {
-    mask_pruned_ = now_cycle_;
-    mask_cal_.prune(now_cycle_);
-  }
-  const bool one_row_per_bank = cfg_.interleave == Config::Word && extent == len && last_row - first_row < cfg_.banks;
-  if (one_row_per_bank && mask_mode_ && latency == 1) {
-    // Every row in its own bank, one cycle each: book them all at once if none is busy.
-    const unsigned b0 = unsigned(banks_.mod(first_row));
-    const uint64_t nrows = last_row - first_row + 1;
-    const auto span = [](unsigned lo, uint64_t n) { return (n >= 64 ? ~uint64_t(0) : ((uint64_t(1) << n) - 1)) << lo; };
-    const uint64_t first_part = std::min<uint64_t>(nrows, cfg_.banks - b0);
-    const uint64_t set_mask = span(b0, first_part) | (nrows > first_part ? span(0, nrows - first_part) : 0);
-    if (!(mask_cal_.get(cycle) & set_mask)) {
-      mask_cal_.at(cycle) |= set_mask;
-      done = cycle + 1;
-      unsigned b = b0;
-      for (uint64_t row = first_row; row <= last_row; ++row) {
-        const uint64_t lo = std::max(addr, row * w), hi = std::min(addr + extent, (row + 1) * w);
-        BankCounters& c = counters_[b];
-        if (is_read) {
-          ++c.reads;
-          c.bytes_read += hi - lo;
-        } else {
-          ++c.writes;
-          c.bytes_written += hi - lo;
-        }
-        ++c.busy_cycles;
-        if (++b == cfg_.banks) b = 0;
-      }
-    } else {
-      unsigned b = b0;
-      for (uint64_t row = first_row; row <= last_row; ++row) {
-        const uint64_t lo = std::max(addr, row * w), hi = std::min(addr + extent, (row + 1) * w);
-        account(b, 1, hi - lo);
-        if (++b == cfg_.banks) b = 0;
-      }
-    }
-  } else if (one_row_per_bank) {
-    // Every row of the access is in a different bank (one row each).
+  if (cfg_.interleave == Config::Word && extent == len && last_row - first_row < cfg_.banks) {
+    // The common case: every row of the access is in a different bank (one row each).
     unsigned b = unsigned(banks_.mod(first_row));
     for (uint64_t row = first_row; row <= last_row; ++row) {
       const uint64_t lo = std::max(addr, row * w), hi = std::min(addr + extent, (row + 1) * w);

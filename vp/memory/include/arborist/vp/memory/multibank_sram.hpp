@@ -12,11 +12,10 @@
 // s >= c; s > c is a conflict (s - c stall cycles). The transaction completes when its last
 // bank does, and b_transport returns delay = completion - sc_time_stamp().
 //
-// Ports keep calendars of busy cycles rather than a single "next free" cycle, so a request
+// Ports keep calendars of busy intervals rather than a single "next free" cycle, so a request
 // may fill a gap left before a later reservation: an initiator that ran ahead of another
 // (temporal decoupling) then does not make the other wait for accesses that are, in
-// simulated time, still in its future. (A single-ported memory of at most 64 banks keeps one
-// ring of per-cycle bank masks; others a sliding bitmap per port. Both book the same cycles.) For one initiator, or for initiators whose streams do
+// simulated time, still in its future. For one initiator, or for initiators whose streams do
 // not really overlap, the timing is therefore independent of the quantum and of the order
 // the requests arrive in; where streams do overlap, the request that arrives first wins the
 // port, as in any loosely-timed model.
@@ -153,31 +152,6 @@ class MultiBankSram : public sc_core::sc_module {
   std::unique_ptr<uint8_t, FreeDeleter> mem_;
   std::vector<BankCounters> counters_;
   std::vector<Calendar> calendars_;  // [bank * ports_per_bank + port]
-  // Single-ported memories of at most 64 banks keep one calendar for all banks instead: per
-  // cycle, the mask of banks busy in it. The same reservations as the per-bank bitmaps, but an
-  // access spanning many banks is checked and booked with one word when none of them is busy.
-  struct MaskCalendar {
-    // A ring over cycles [base, base + size): slot c & (size - 1); grows (doubling) when a
-    // reservation lands beyond it, slots are zeroed as `base` moves past them.
-    uint64_t base = 0;
-    uint64_t end = 0;  // one past the latest cycle ever booked: nothing to clear beyond it
-    std::vector<uint64_t> masks = std::vector<uint64_t>(4096, 0);
-    uint64_t get(uint64_t c) const {
-      return c - base < masks.size() ? masks[c & (masks.size() - 1)] : 0;
-    }
-    uint64_t& at(uint64_t c) {
-      if (c - base >= masks.size()) grow(c);
-      if (c >= end) end = c + 1;
-      return masks[c & (masks.size() - 1)];
-    }
-    void grow(uint64_t c);
-    void prune(uint64_t now_cycle);
-  };
-  // The earliest s >= cycle at which bank b is free for `length` cycles; books it.
-  uint64_t reserve_masked(unsigned b, uint64_t cycle, uint64_t length);
-  bool mask_mode_ = false;
-  MaskCalendar mask_cal_;
-  uint64_t mask_pruned_ = UINT64_MAX;
   std::vector<uint64_t> pruned_cycle_;            // per bank: the cycle its calendars were pruned at
   uint64_t now_value_ = 0, now_cycle_ = 0;
   double inv_period_ = 1.0;  // 1 / clock period in time units (the cycle of a request, fast)        // sc_time_stamp() of the last access, in units and cycles
