@@ -6,6 +6,7 @@
 // the VP itself: 2 bad input, 3 the core faulted (e.g. an illegal instruction with no trap
 // handler), 4 --max-instructions reached, 5 --max-time reached, 6 the core sleeps and nothing
 // can wake it.
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -81,6 +82,16 @@ uint64_t parse_count(const std::string& flag, const std::string& text) {
   return v;
 }
 
+// An integer flag value in [lo, hi]; anything else is bad input naming the flag.
+long long parse_integer(const std::string& flag, const std::string& text, long long lo, long long hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno != 0 || v < lo || v > hi)
+    throw InputError(flag + " " + text, "expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+  return v;
+}
+
 int run(int argc, char** argv) {
   ParamSet params;
   declare_platform_params(params);
@@ -133,7 +144,7 @@ int run(int argc, char** argv) {
     else if (a == "--scenario") scenario_text = value();
     else if (a == "--edge-check") edge_check = value();
     else if (a == "--json") json_path = value();
-    else if (a == "--plan-flags") query.flags = static_cast<uint32_t>(std::stoul(value()));
+    else if (a == "--plan-flags") query.flags = static_cast<uint32_t>(parse_integer(a, value(), 0, 3));
     else if (a == "--max-instructions") max_instructions = parse_count(a, value());
     else if (a == "--max-time") max_time = parse_time(value());
     else if (a == "--trace") trace = value();
@@ -164,7 +175,7 @@ int run(int argc, char** argv) {
   if (!workload.empty()) {
     WorkloadOptions wo;
     wo.map_path = map_path;
-    wo.scenario = static_cast<int>(std::stol(scenario_text));
+    wo.scenario = static_cast<int>(parse_integer("--scenario", scenario_text, -1, 1 << 30));
     wl = std::make_unique<Workload>(load_workload(workload, wo));
     const int D = wl->dims();
     query.start = wl->start;
@@ -179,7 +190,7 @@ int run(int argc, char** argv) {
       }
     } else {
       const uint64_t n = samples_text.empty() ? wl->spec.samples : parse_count("--samples", samples_text);
-      query.samples = sample_free(*wl->validator, n, std::stoull(seed_text));
+      query.samples = sample_free(*wl->validator, n, static_cast<uint64_t>(parse_integer("--seed", seed_text, 0, 1LL << 62)));
     }
     query.radius = fmt_radius(D, query.samples.size(), wl->free_volume);
     layout = place_plan(*wl, query, soc.ram, soc.ram_base());
@@ -249,11 +260,13 @@ int run(int argc, char** argv) {
       js << "  \"dma\": {\"cycles\": " << sm.dma_cycles << ", \"ms\": " << buf << "},\n";
       js << "  \"workload\": \"" << workload << "\",\n  \"samples\": " << query.samples.size() << ",\n";
       js << "  \"error\": \"" << (sm.error ? regmap::to_string(static_cast<regmap::ErrorCode>(sm.error)) : "NONE") << "\",\n";
-      js << "  \"counters\": {";
+      // The counters as the DMA left them in RAM, under the names of the counter window.
+      CounterList from_ram;
       const auto& e = names.entries();
-      for (size_t k = 0; k < e.size(); ++k)
-        js << (k ? ",\n    " : "\n    ") << "\"" << e[k].first << "\": " << (k < rb.counters.size() ? rb.counters[k] : e[k].second);
-      js << "\n  }\n}\n";
+      for (size_t k = 0; k < e.size(); ++k) from_ram.add(e[k].first, k < rb.counters.size() ? rb.counters[k] : e[k].second);
+      js << "  \"counters\": ";
+      from_ram.print_json(js);
+      js << "\n}\n";
     }
   }
   if (!quiet) {

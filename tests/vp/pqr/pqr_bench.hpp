@@ -14,23 +14,12 @@
 #include "arborist/vp/accel/types.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
+#include "../support/run_in_thread.hpp"
 
 namespace arborist::vp::pqr::test {
 
-struct Runner : sc_core::sc_module {
-  std::function<void()> body;
-  SC_HAS_PROCESS(Runner);
-  Runner(sc_core::sc_module_name n, std::function<void()> b) : sc_module(n), body(std::move(b)) { SC_THREAD(run); }
-  void run() { body(); }
-};
-
-// Elaborates, runs `body` in a thread, returns when it is done.
-inline void run_in_thread(std::function<void()> body) {
-  Runner r("runner", std::move(body));
-  sc_core::sc_start();
-}
-
-inline sc_core::sc_time ns(double v) { return sc_core::sc_time(v, sc_core::SC_NS); }
+using arborist::vp::test::ns;
+using arborist::vp::test::run_in_thread;
 
 struct MemoryBench {
   static constexpr uint64_t kPointBytes = 256 * 1024;

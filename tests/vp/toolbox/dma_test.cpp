@@ -13,6 +13,8 @@
 
 #include <systemc>
 
+#include "../support/run_in_thread.hpp"
+
 #include "arborist/vp/accel/dma.hpp"
 #include "arborist/vp/accel/mem_port.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
@@ -27,19 +29,8 @@ using arborist::vp::accel::MemPort;
 using sc_core::sc_time;
 using sc_core::SC_ZERO_TIME;
 
-struct Runner : sc_core::sc_module {
-  std::function<void()> body;
-  SC_HAS_PROCESS(Runner);
-  Runner(sc_core::sc_module_name n, std::function<void()> b) : sc_module(n), body(std::move(b)) { SC_THREAD(run); }
-  void run() { body(); }
-};
-
-void run_in_thread(std::function<void()> body) {
-  Runner r("runner", std::move(body));
-  sc_core::sc_start();
-}
-
-sc_time ns(double v) { return sc_time(v, sc_core::SC_NS); }
+using arborist::vp::test::ns;
+using arborist::vp::test::run_in_thread;
 
 // The destination side: a memory port (the accelerator's block that owns it) inside a module.
 struct Dest : sc_core::sc_module {

@@ -43,17 +43,14 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
               ControlUnit::Blocks{&regs, &dma, &points, &point_sram, &map_mem, &state_mem, &kd_build, &kd_search, &ncache,
                                   &bfifo, &qid, &tree, &minconn, &collision}),
       bus("bus"),
-      fan_in_("fan_in"),
       cfg_(cfg) {
-  fan_in_.register_b_transport(this, &ArboristAccel::fan_b_transport);
-  fan_in_.register_transport_dbg(this, &ArboristAccel::fan_dbg);
   state_front.target.bind(state_mem.socket);
   map_front.target.bind(map_mem.socket);
   kd_index_front.target.bind(kd_index_mem.socket);
   kd_tree_front.target.bind(kd_tree_mem.socket);
   // Point Memory: every reader has its own port into the front, which splits on-chip / spill.
   points.sram.bind(point_sram.socket);
-  points.spill.bind(fan_in_);
+  points.spill.bind(bus.socket);
   kd_build.point_port.socket.bind(points.socket);
   kd_search.bucket_cache.backing.socket.bind(points.socket);
   qid.points.socket.bind(points.socket);
@@ -66,7 +63,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   // State table: the tree unit writes, the query identifier and min-connect read.
   tree.state_port.socket.bind(state_front.socket);
   tree.heap_port.socket.bind(heap_mem.socket);
-  tree.spill_port.socket.bind(fan_in_);
+  tree.spill_port.socket.bind(bus.socket);
   tree.index_port.socket.bind(kd_index_front.socket);
   qid.states.socket.bind(state_front.socket);
   minconn.state_port.socket.bind(state_front.socket);
@@ -75,7 +72,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   // Map memory: the DMA writes it (through the control unit's port), the collision units read.
   control.map_port.socket.bind(map_front.socket);
   collision.map_port.socket.bind(map_front.socket);
-  dma.bus.socket.bind(fan_in_);
+  dma.bus.socket.bind(bus.socket);
 
   kd_build.set_capacities(cfg.kd_index_mem.size_bytes, cfg.kd_tree_mem.size_bytes);
   regs.set_hw(rm::Reg::POINT_MEM_BYTES, static_cast<uint32_t>(cfg.point_mem.size_bytes));

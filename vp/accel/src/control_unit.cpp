@@ -491,9 +491,6 @@ void ControlUnit::thread() {
     }
     uint64_t c3 = cycles_at(t);
     sum_.search_cycles = c3 - c2;
-    if (!code || code == E(ErrorCode::ABORTED)) {
-      // An aborted query writes nothing; a failed one only what it got to.
-    }
     if (!code) {
       set_state(rm::State::WRITEBACK);
       code = writeback(t);

@@ -85,7 +85,7 @@ ArboristSoc::ArboristSoc(sc_core::sc_module_name name, const ParamSet& p)
   accel = std::make_unique<ArboristAccel>("accel", ac);
   // Initiators: the core and the accelerator's system-bus master (DMA, spill regions).
   cpu->socket.bind(bus.target_socket);
-  accel->bus.bind(bus.target_socket);
+  accel->bus.target.bind(bus.target_socket);
   // Targets, in index order.
   bus.initiator_socket.bind(ram.socket);
   bus.initiator_socket.bind(clint.socket);

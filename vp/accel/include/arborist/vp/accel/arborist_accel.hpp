@@ -8,8 +8,6 @@
 #include <string>
 
 #include <systemc>
-#include <tlm_utils/multi_passthrough_initiator_socket.h>
-#include <tlm_utils/multi_passthrough_target_socket.h>
 
 #include "arborist/vp/accel/accel_reg_block.hpp"
 #include "arborist/vp/accel/control_unit.hpp"
@@ -64,8 +62,9 @@ class ArboristAccel : public sc_core::sc_module {
   CollisionDetector collision;
   ControlUnit control;
 
-  // The accelerator's masters towards the system bus: DMA, point spill, heap spill.
-  tlm_utils::multi_passthrough_initiator_socket<ArboristAccel> bus;
+  // The accelerator's masters towards the system bus (DMA, point spill, heap spill) meet in
+  // this fan-in; the platform binds bus.target to its router.
+  kdtree::MemoryFront bus;
 
   ArboristAccel(sc_core::sc_module_name name, const Config& cfg);
 
@@ -73,10 +72,6 @@ class ArboristAccel : public sc_core::sc_module {
   void add_counters(CounterList& list) const;
 
  private:
-  // Fans the internal masters into `bus` (one hop, no extra time).
-  tlm_utils::multi_passthrough_target_socket<ArboristAccel> fan_in_;
-  void fan_b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) { bus[0]->b_transport(trans, delay); }
-  unsigned fan_dbg(int, tlm::tlm_generic_payload& trans) { return bus[0]->transport_dbg(trans); }
   void on_write(regmap::Reg r, uint32_t value);
   Config cfg_;
 };

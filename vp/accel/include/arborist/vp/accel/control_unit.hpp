@@ -129,7 +129,7 @@ class ControlUnit : public sc_core::sc_module {
   CounterList snapshot_;
   uint64_t neighbour_queries_ = 0, neighbours_returned_ = 0, collision_checks_ = 0, spills_ = 0, expansions_ = 0,
            valid_queries_ = 0, near_hits_ = 0, syncs_ = 0;
-  std::vector<accel::NeighbourEntry> scratch_, balanced_;
+  std::vector<accel::NeighbourEntry> scratch_;  // a radius query's list before the Balance FIFO
   std::function<void(CounterList&)> collect_;
 };
 
