@@ -1,7 +1,6 @@
 # The KD-tree subsystem: the exactly balanced constructor, the search (Top-Tree Units, Bucket
 # Units, top-tree and bucket caches) and the tree and index memories (docs/accel/kdtree.md).
 add_library(arborist_vp_kdtree STATIC
-  src/memory_front.cpp
   src/line_cache.cpp
   src/kd_constructor.cpp
   src/kd_search.cpp

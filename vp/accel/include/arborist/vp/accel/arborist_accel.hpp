@@ -14,7 +14,7 @@
 #include "arborist/vp/accel/dma.hpp"
 #include "arborist/vp/kdtree/kd_constructor.hpp"
 #include "arborist/vp/kdtree/kd_search.hpp"
-#include "arborist/vp/kdtree/memory_front.hpp"
+#include "arborist/vp/memory/memory_front.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
 #include "arborist/vp/pqr/balance_fifo.hpp"
@@ -49,7 +49,7 @@ class ArboristAccel : public sc_core::sc_module {
   MultiBankSram point_sram, state_mem, heap_mem, map_mem, kd_index_mem, kd_tree_mem;
   PointMemory points;
   // Memories read by several blocks: each block has its own port into the memory's front.
-  kdtree::MemoryFront state_front, map_front, kd_index_front, kd_tree_front;
+  MemoryFront state_front, map_front, kd_index_front, kd_tree_front;
   AccelRegBlock regs;
   Dma dma;
   KdConstructor kd_build;
@@ -64,7 +64,7 @@ class ArboristAccel : public sc_core::sc_module {
 
   // The accelerator's masters towards the system bus (DMA, point spill, heap spill) meet in
   // this fan-in; the platform binds bus.target to its router.
-  kdtree::MemoryFront bus;
+  MemoryFront bus;
 
   ArboristAccel(sc_core::sc_module_name name, const Config& cfg);
 

@@ -9,7 +9,7 @@
 
 #include "arborist/vp/kdtree/kd_constructor.hpp"
 #include "arborist/vp/kdtree/kd_search.hpp"
-#include "arborist/vp/kdtree/memory_front.hpp"
+#include "arborist/vp/memory/memory_front.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
 

@@ -1,6 +1,6 @@
-#include "arborist/vp/kdtree/memory_front.hpp"
+#include "arborist/vp/memory/memory_front.hpp"
 
-namespace arborist::vp::kdtree {
+namespace arborist::vp {
 
 MemoryFront::MemoryFront(sc_core::sc_module_name name) : sc_module(name), socket("socket"), target("target") {
   socket.register_b_transport(this, &MemoryFront::b_transport);
@@ -13,4 +13,4 @@ void MemoryFront::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc_
 
 unsigned MemoryFront::transport_dbg(int, tlm::tlm_generic_payload& trans) { return target->transport_dbg(trans); }
 
-}  // namespace arborist::vp::kdtree
+}  // namespace arborist::vp
