@@ -466,6 +466,29 @@ TEST(MultiBankSram, AnInitiatorAheadInTimeDoesNotDelayEarlierRequests) {
   EXPECT_EQ(sram.conflict_stall_cycles(0), 2u);
 }
 
+// The port calendars span whatever lead the initiators take: a reservation far in the future
+// (the window grows to it) still meets a later request at the same cycle, and dropping the past
+// as simulated time moves on keeps both. A request beyond the documented lead limit is a broken
+// initiator: a generic error response, and neither data nor counters change.
+TEST(MultiBankSram, FarAheadReservationsAreKeptAndTheLeadLimitAnswersAnError) {
+  MultiBankSram sram("sram", four_banks());
+  const sc_time far = ns(10) * 200000.0;  // 200000 cycles ahead: far past the initial window
+  const sc_time limit = ns(10) * static_cast<double>(MultiBankSram::kMaxLeadCycles + 10);
+  CheckedInitiator cpu("cpu", {
+      Transfer::read(0x00, 4).issue_at(far).expect_delay(ns(20)),
+      Transfer::read(0x10, 4).issue_at(ns(30)).synced().expect_delay(ns(20)).named("simulated time moves to 30 ns"),
+      Transfer::read(0x20, 4).issue_at(far).expect_delay(ns(40)).named("meets the far reservation"),
+      Transfer::read(0x30, 4).issue_at(far + ns(20)).expect_delay(ns(40)).named("and the one after it"),
+      Transfer::write_u(0x04, 4, 0x5A).issue_at(limit).expect(tlm::TLM_GENERIC_ERROR_RESPONSE),
+  }, sram.socket);
+  sc_core::sc_start();
+  expect_clean(cpu);
+  EXPECT_EQ(sram.conflicts(0), 2u);
+  EXPECT_EQ(sram.conflict_stall_cycles(0), 2u + 2u);
+  EXPECT_EQ(sram.total().writes, 0u);
+  EXPECT_EQ(sram.data()[0x04], 0u);
+}
+
 }  // namespace
 
 int sc_main(int argc, char** argv) {

@@ -54,8 +54,7 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
       banks_(cfg_.banks),
       block_(cfg_.size_bytes / cfg_.banks),
       counters_(cfg_.banks),
-      calendars_(size_t(cfg_.banks) * cfg_.ports_per_bank),
-      pruned_cycle_(cfg_.banks, 0),
+      columns_(cfg_.banks * cfg_.ports_per_bank),
       rows_(cfg_.banks, 0),
       bytes_(cfg_.banks, 0) {
   // calloc: large arrays (system RAM) get zero pages lazily instead of being written here.
@@ -65,6 +64,9 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
                                 std::to_string(cfg_.size_bytes) + ")");
   }
   touched_.reserve(cfg_.banks);
+  window_words_ = 16;  // 1024 cycles to begin with; grows to what the initiators ask for
+  ring_mask_ = window_words_ - 1;
+  ring_.assign(window_words_ * columns_, 0);
   inv_period_ = 1.0 / static_cast<double>(cfg_.clock_period.value());
   socket.register_b_transport(this, &MultiBankSram::b_transport);
   socket.register_transport_dbg(this, &MultiBankSram::transport_dbg);
@@ -83,8 +85,15 @@ unsigned MultiBankSram::bank_of(uint64_t offset) const {
   return unsigned(std::min<uint64_t>(block_.div(offset), cfg_.banks - 1));
 }
 
+const std::vector<MultiBankSram::BankCounters>& MultiBankSram::counters() const {
+  // A port is busy latency cycles per row: derived here, not counted on every access.
+  for (BankCounters& c : counters_) c.busy_cycles = c.reads * cfg_.read_latency_cycles + c.writes * cfg_.write_latency_cycles;
+  return counters_;
+}
+
 MultiBankSram::BankCounters MultiBankSram::total() const {
   BankCounters t;
+  counters();
   for (const BankCounters& c : counters_) {
     t.reads += c.reads;
     t.writes += c.writes;
@@ -139,91 +148,80 @@ void MultiBankSram::tally_range(uint64_t offset, uint64_t n, uint64_t times) {
   }
 }
 
-uint64_t MultiBankSram::Calendar::first_free(uint64_t c, uint64_t length) const {
-  // The usual case: the port is free right away for the whole access (within one word).
-  if (c >= base && (c & 63) + length <= 64) {
-    const uint64_t k = head + ((c - base) >> 6);
-    if (k >= words.size()) return c;
-    const uint64_t mask = (length == 64 ? ~uint64_t(0) : ((uint64_t(1) << length) - 1)) << (c & 63);
-    if (!(words[k] & mask)) return c;
-  }
+void MultiBankSram::cal_advance(uint64_t now_cycle) {
+  const uint64_t word = now_cycle >> 6;
+  if (word <= base_word_) return;
+  // The slots of the dropped words become the slots of the words entering the window.
+  const uint64_t n = std::min(word - base_word_, window_words_);
+  for (uint64_t k = base_word_; k < base_word_ + n; ++k) std::fill_n(cal_word(k, 0), columns_, uint64_t(0));
+  base_word_ = word;
+}
+
+void MultiBankSram::cal_reach(uint64_t word) {
+  if (word < base_word_ + window_words_) return;
+  uint64_t w = window_words_;
+  while (word >= base_word_ + w) w *= 2;
+  std::vector<uint64_t> ring(w * columns_, 0);
+  for (uint64_t k = base_word_; k < base_word_ + window_words_; ++k)
+    std::copy_n(cal_word(k, 0), columns_, &ring[(k & (w - 1)) * columns_]);
+  ring_.swap(ring);
+  window_words_ = w;
+  ring_mask_ = w - 1;
+}
+
+uint64_t MultiBankSram::cal_first_free(unsigned column, uint64_t c, uint64_t length) const {
   uint64_t s = c;
   for (;;) {
     // The first free cycle from s: skip whole busy words.
     for (;;) {
-      const uint64_t k = head + ((s - base) >> 6);
-      if (k >= words.size()) return s;  // past the window: all free
-      const uint64_t free_bits = ~words[k] & (~uint64_t(0) << (s & 63));
+      const uint64_t free_bits = ~cal_peek(s >> 6, column) & (~uint64_t(0) << (s & 63));
       if (free_bits) {
         s = (s & ~uint64_t(63)) + static_cast<uint64_t>(__builtin_ctzll(free_bits));
         break;
       }
       s = (s | 63) + 1;
     }
-    // Are the next length - 1 cycles free too?
-    uint64_t e = s + 1;
-    while (e < s + length && !busy(e)) ++e;
-    if (e == s + length) return s;
-    s = e + 1;
+    // The first busy cycle in [s + 1, s + length), a word at a time.
+    const uint64_t end = s + length;
+    uint64_t e = s + 1, busy_at = end;
+    while (e < end) {
+      const uint64_t bit = e & 63, n = std::min<uint64_t>(64 - bit, end - e);
+      const uint64_t mask = (n == 64 ? ~uint64_t(0) : ((uint64_t(1) << n) - 1)) << bit;
+      const uint64_t hit = cal_peek(e >> 6, column) & mask;
+      if (hit) {
+        busy_at = (e & ~uint64_t(63)) + static_cast<uint64_t>(__builtin_ctzll(hit));
+        break;
+      }
+      e += n;
+    }
+    if (busy_at == end) return s;
+    s = busy_at + 1;
   }
 }
 
-void MultiBankSram::Calendar::set(uint64_t start, uint64_t length) {
-  if (length == 1) {
-    const uint64_t k = head + ((start - base) >> 6);
-    if (k >= words.size()) words.resize(k + 1 + 16, 0);
-    words[k] |= uint64_t(1) << (start & 63);
-    return;
-  }
-  const uint64_t last = head + ((start + length - 1 - base) >> 6);
-  if (last >= words.size()) words.resize(last + 1 + 16, 0);  // a little ahead: fewer resizes
-  uint64_t c = start;
+void MultiBankSram::cal_set(unsigned column, uint64_t start, uint64_t length) {
   const uint64_t end = start + length;
-  while (c < end) {
-    const uint64_t k = head + ((c - base) >> 6);
+  cal_reach((end - 1) >> 6);
+  for (uint64_t c = start; c < end;) {
     const uint64_t bit = c & 63, n = std::min<uint64_t>(64 - bit, end - c);
-    const uint64_t mask = (n == 64 ? ~uint64_t(0) : ((uint64_t(1) << n) - 1)) << bit;
-    words[k] |= mask;
+    *cal_word(c >> 6, column) |= (n == 64 ? ~uint64_t(0) : ((uint64_t(1) << n) - 1)) << bit;
     c += n;
   }
 }
 
-void MultiBankSram::Calendar::prune(uint64_t now_cycle) {
-  if (now_cycle < base + 64) return;
-  const uint64_t drop = (now_cycle - base) >> 6;  // whole words strictly before now's word
-  if (head + drop >= words.size()) {
-    words.clear();
-    head = 0;
-    base = now_cycle & ~uint64_t(63);
-    return;
-  }
-  head += drop;
-  base += drop * 64;
-  if (head > 1024 && head * 2 > words.size()) {  // compact now and then
-    words.erase(words.begin(), words.begin() + static_cast<std::ptrdiff_t>(head));
-    head = 0;
-  }
-}
-
 uint64_t MultiBankSram::reserve(unsigned bank, uint64_t cycle, uint64_t length) {
-  Calendar* ports = &calendars_[size_t(bank) * cfg_.ports_per_bank];
-  const size_t n = cfg_.ports_per_bank;
-  if (n == 1) {
-    const uint64_t s = ports[0].first_free(cycle, length);
-    ports[0].set(s, length);
-    return s;
-  }
+  const unsigned first = bank * cfg_.ports_per_bank, n = cfg_.ports_per_bank;
   uint64_t best = UINT64_MAX;
-  size_t best_port = 0;
-  for (size_t p = 0; p < n; ++p) {
-    const uint64_t s = ports[p].first_free(cycle, length);
+  unsigned best_port = 0;
+  for (unsigned p = 0; p < n; ++p) {
+    const uint64_t s = cal_first_free(first + p, cycle, length);
     if (s < best) {
       best = s;
       best_port = p;
       if (s == cycle) break;  // cannot do better than the requested cycle
     }
   }
-  ports[best_port].set(best, length);
+  cal_set(first + best_port, best, length);
   return best;
 }
 
@@ -268,20 +266,7 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
     return;
   }
 
-  // Data. The streaming width repeats the same `extent` bytes; byte enables repeat with be_len.
-  uint8_t* const mem = mem_.get() + addr;
   const bool is_read = cmd == tlm::TLM_READ_COMMAND;
-  if (!be && extent == len) {
-    if (is_read) std::memcpy(ptr, mem, len);
-    else std::memcpy(mem, ptr, len);
-  } else {
-    for (uint64_t i = 0; i < len; ++i) {
-      if (be && be[i % be_len] != TLM_BYTE_ENABLED) continue;
-      if (is_read) ptr[i] = mem[i % extent];
-      else mem[i % extent] = ptr[i];
-    }
-  }
-
   // Timing and counters.
   const uint64_t period = cfg_.clock_period.value();
   const sc_time now = sc_core::sc_time_stamp();
@@ -293,35 +278,35 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   if (now.value() != now_value_) {  // sc_time_stamp() moves once a quantum, not every access
     now_value_ = now.value();
     now_cycle_ = now_value_ / period;
-  }
-  const uint64_t latency = is_read ? cfg_.read_latency_cycles : cfg_.write_latency_cycles;
-  uint64_t done = cycle;
-  // One bank's share of the access: `rows` row accesses back to back through one port.
-  const auto account = [&](unsigned b, uint64_t rows, uint64_t bytes) __attribute__((always_inline)) {
     // Reservations that ended before the current cycle cannot matter to any later request:
     // every request is issued at sc_time_stamp() or later.
-    if (pruned_cycle_[b] != now_cycle_) {
-      pruned_cycle_[b] = now_cycle_;
-      Calendar* ports = &calendars_[size_t(b) * cfg_.ports_per_bank];
-      for (unsigned p = 0; p < cfg_.ports_per_bank; ++p) ports[p].prune(now_cycle_);
+    cal_advance(now_cycle_);
+  }
+  const uint64_t latency = is_read ? cfg_.read_latency_cycles : cfg_.write_latency_cycles;
+  if (cycle - now_cycle_ > kMaxLeadCycles) {
+    // Only a broken initiator is this far ahead of simulated time; the calendar would have to
+    // span all of it.
+    warn_once("timing error", "access at cycle " + std::to_string(cycle) + " is more than " +
+                                  std::to_string(kMaxLeadCycles) + " cycles ahead of the simulation time");
+    trans.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE);
+    return;
+  }
+  // Data. The streaming width repeats the same `extent` bytes; byte enables repeat with be_len.
+  uint8_t* const mem = mem_.get() + addr;
+  if (!be && extent == len) {
+    if (is_read) std::memcpy(ptr, mem, len);
+    else std::memcpy(mem, ptr, len);
+  } else {
+    for (uint64_t i = 0; i < len; ++i) {
+      if (be && be[i % be_len] != TLM_BYTE_ENABLED) continue;
+      if (is_read) ptr[i] = mem[i % extent];
+      else mem[i % extent] = ptr[i];
     }
-    const uint64_t length = rows * latency;
-    uint64_t start;
-    if (length == 1 && cfg_.ports_per_bank == 1) {
-      // One cycle on a single-ported bank (most accesses): test and set the bit in place.
-      Calendar& cal = calendars_[b];  // one port per bank: index = bank
-      const uint64_t k = cal.head + ((cycle - cal.base) >> 6);
-      const uint64_t bit = uint64_t(1) << (cycle & 63);
-      if (k < cal.words.size() && !(cal.words[k] & bit)) {
-        cal.words[k] |= bit;
-        start = cycle;
-      } else {
-        start = reserve(b, cycle, 1);
-      }
-    } else {
-      start = reserve(b, cycle, length);
-    }
-    done = std::max(done, start + length);
+  }
+
+  uint64_t done = cycle;
+  // One bank's share of the access: `rows` row accesses back to back through one port.
+  const auto count = [&](unsigned b, uint64_t rows, uint64_t bytes, uint64_t start) __attribute__((always_inline)) {
     BankCounters& c = counters_[b];
     if (is_read) {
       c.reads += rows;
@@ -334,17 +319,41 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
       ++c.conflicts;
       c.conflict_stall_cycles += start - cycle;
     }
-    c.busy_cycles += length;
   };
   const uint64_t w = cfg_.bank_width_bytes;
   const uint64_t first_row = width_.div(addr), last_row = width_.div(addr + extent - 1);
   if (cfg_.interleave == Config::Word && extent == len && last_row - first_row < cfg_.banks) {
     // The common case: every row of the access is in a different bank (one row each).
     unsigned b = unsigned(banks_.mod(first_row));
-    for (uint64_t row = first_row; row <= last_row; ++row) {
-      const uint64_t lo = std::max(addr, row * w), hi = std::min(addr + extent, (row + 1) * w);
-      account(b, 1, hi - lo);
-      if (++b == cfg_.banks) b = 0;
+    const uint64_t bit = cycle & 63;
+    if (cfg_.ports_per_bank == 1 && bit + latency <= 64) {
+      // Single-ported banks, the whole access in one calendar word: test and set in place.
+      const uint64_t word = cycle >> 6;
+      cal_reach(word);
+      const uint64_t mask = (latency == 64 ? ~uint64_t(0) : ((uint64_t(1) << latency) - 1)) << bit;
+      uint64_t* row_words = cal_word(word, 0);
+      done = cycle + latency;
+      for (uint64_t row = first_row; row <= last_row; ++row) {
+        const uint64_t lo = std::max(addr, row * w), hi = std::min(addr + extent, (row + 1) * w);
+        uint64_t start = cycle;
+        if (!(row_words[b] & mask)) {
+          row_words[b] |= mask;
+        } else {
+          start = reserve(b, cycle, latency);
+          done = std::max(done, start + latency);
+          row_words = cal_word(word, 0);  // reserve may have grown the ring
+        }
+        count(b, 1, hi - lo, start);
+        if (++b == cfg_.banks) b = 0;
+      }
+    } else {
+      for (uint64_t row = first_row; row <= last_row; ++row) {
+        const uint64_t lo = std::max(addr, row * w), hi = std::min(addr + extent, (row + 1) * w);
+        const uint64_t start = reserve(b, cycle, latency);
+        done = std::max(done, start + latency);
+        count(b, 1, hi - lo, start);
+        if (++b == cfg_.banks) b = 0;
+      }
     }
   } else {
     const uint64_t full_sweeps = len / extent, tail = len % extent;
@@ -352,7 +361,9 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
     tally_range(addr, extent, full_sweeps);
     tally_range(addr, tail, 1);
     for (unsigned b : touched_) {
-      account(b, rows_[b], bytes_[b]);
+      const uint64_t start = reserve(b, cycle, rows_[b] * latency);
+      done = std::max(done, start + rows_[b] * latency);
+      count(b, rows_[b], bytes_[b], start);
       rows_[b] = bytes_[b] = 0;
     }
   }

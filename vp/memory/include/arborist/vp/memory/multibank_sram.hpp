@@ -72,6 +72,10 @@ class MultiBankSram : public sc_core::sc_module {
   };
 
   static constexpr const char* kMsgType = "arborist/vp/sram";
+  // An access issued more than this many cycles ahead of sc_time_stamp() gets a generic error
+  // response: only a broken initiator runs that far ahead, and the port calendars would have
+  // to span all of it.
+  static constexpr uint64_t kMaxLeadCycles = uint64_t(1) << 26;
 
   tlm_utils::simple_target_socket<MultiBankSram> socket;
 
@@ -88,7 +92,7 @@ class MultiBankSram : public sc_core::sc_module {
   uint64_t size() const { return cfg_.size_bytes; }
   unsigned bank_of(uint64_t offset) const;
 
-  const std::vector<BankCounters>& counters() const { return counters_; }
+  const std::vector<BankCounters>& counters() const;
   BankCounters total() const;  // summed over the banks
   uint64_t reads(unsigned bank) const { return counters_.at(bank).reads; }
   uint64_t writes(unsigned bank) const { return counters_.at(bank).writes; }
@@ -106,8 +110,6 @@ class MultiBankSram : public sc_core::sc_module {
   struct FreeDeleter {
     void operator()(uint8_t* p) const { std::free(p); }
   };
-  // One port's reservations [start, end) in cycles, disjoint and sorted. A vector: only the
-  // reservations from now on are kept, usually a handful.
   // Division by a constant, a shift when it is a power of two (the usual case): address
   // decoding is on the path of every access.
   struct Divisor {
@@ -117,24 +119,6 @@ class MultiBankSram : public sc_core::sc_module {
     uint64_t div(uint64_t x) const { return shift >= 0 ? x >> shift : x / d; }
     uint64_t mod(uint64_t x) const { return shift >= 0 ? x & (d - 1) : x % d; }
   };
-  // One port's busy cycles from `base` on, one bit per cycle (a sliding window: bits before
-  // the current cycle are dropped a word at a time). A bitmap rather than a list of intervals:
-  // requests from units that run ahead of each other land in each other's gaps, and finding or
-  // filling a gap is then a few word operations instead of a search and a vector insert.
-  struct Calendar {
-    uint64_t base = 0;            // cycle of bit 0 of words[head]; a multiple of 64
-    size_t head = 0;              // first live word
-    std::vector<uint64_t> words;  // words[head + k] covers cycles base + 64k .. base + 64k + 63
-    bool busy(uint64_t c) const {
-      if (c < base) return true;  // before the window: in the past, never requested
-      const uint64_t k = head + ((c - base) >> 6);
-      return k < words.size() && ((words[k] >> (c & 63)) & 1u);
-    }
-    // The first cycle >= c at which `length` consecutive cycles are free.
-    uint64_t first_free(uint64_t c, uint64_t length) const;
-    void set(uint64_t start, uint64_t length);
-    void prune(uint64_t now_cycle);
-  };
 
   void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
   unsigned transport_dbg(tlm::tlm_generic_payload& trans);
@@ -143,6 +127,24 @@ class MultiBankSram : public sc_core::sc_module {
 
   // Adds, per bank, the rows and bytes of the byte range [offset, offset + n) to the scratch.
   void tally_range(uint64_t offset, uint64_t n, uint64_t times);
+
+  // Port calendars: one bit per port per cycle, busy or free, over a window of the cycles from
+  // the current one on. A bitmap rather than a list of intervals: requests from units that run
+  // ahead of each other land in each other's gaps, and finding or filling a gap is then a few
+  // word operations. All ports share one window, stored as a ring of 64-cycle words laid out
+  // [word][port], so the ports of one wide access (consecutive banks, one cycle) are adjacent
+  // words, and dropping the past is one step per memory, not per port.
+  uint64_t* cal_word(uint64_t word, unsigned column) { return &ring_[(word & ring_mask_) * columns_ + column]; }
+  uint64_t cal_peek(uint64_t word, unsigned column) const {
+    return word >= base_word_ + window_words_ ? 0 : ring_[(word & ring_mask_) * columns_ + column];
+  }
+  // Drops the words before the one holding `now_cycle` (they can no longer be requested).
+  void cal_advance(uint64_t now_cycle);
+  // Makes the window reach `word` (grows the ring; the window is never shortened).
+  void cal_reach(uint64_t word);
+  // The first cycle >= c at which `length` consecutive cycles of `column` are free.
+  uint64_t cal_first_free(unsigned column, uint64_t c, uint64_t length) const;
+  void cal_set(unsigned column, uint64_t start, uint64_t length);
   // The earliest start >= cycle for `length` cycles on one port of `bank`; reserves it.
   uint64_t reserve(unsigned bank, uint64_t cycle, uint64_t length);
   void warn_once(const char* what, const std::string& text);
@@ -150,11 +152,13 @@ class MultiBankSram : public sc_core::sc_module {
   Config cfg_;
   Divisor width_, banks_, block_;  // bank_width_bytes, banks, bytes per bank (Block interleave)
   std::unique_ptr<uint8_t, FreeDeleter> mem_;
-  std::vector<BankCounters> counters_;
-  std::vector<Calendar> calendars_;  // [bank * ports_per_bank + port]
-  std::vector<uint64_t> pruned_cycle_;            // per bank: the cycle its calendars were pruned at
-  uint64_t now_value_ = 0, now_cycle_ = 0;
-  double inv_period_ = 1.0;  // 1 / clock period in time units (the cycle of a request, fast)        // sc_time_stamp() of the last access, in units and cycles
+  mutable std::vector<BankCounters> counters_;  // busy_cycles filled in when read (rows * latency)
+  unsigned columns_ = 1;                        // banks * ports_per_bank: calendar columns
+  std::vector<uint64_t> ring_;                  // window_words_ * columns_ calendar words
+  uint64_t window_words_ = 0, ring_mask_ = 0;   // window length in words (a power of two)
+  uint64_t base_word_ = 0;                      // the oldest live word: the current cycle's
+  uint64_t now_value_ = 0, now_cycle_ = 0;      // sc_time_stamp() of the last access, in units and cycles
+  double inv_period_ = 1.0;  // 1 / clock period in time units (the cycle of a request, fast)
   // Scratch for one transaction: rows and bytes per bank, and the banks touched.
   std::vector<uint64_t> rows_, bytes_;
   std::vector<unsigned> touched_;
