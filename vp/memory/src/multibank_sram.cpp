@@ -53,6 +53,12 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
       width_(cfg_.bank_width_bytes),
       banks_(cfg_.banks),
       block_(cfg_.size_bytes / cfg_.banks),
+      rows_read_(cfg_.banks, 0),
+      rows_written_(cfg_.banks, 0),
+      bytes_read_(cfg_.banks, 0),
+      bytes_written_(cfg_.banks, 0),
+      conflicts_(cfg_.banks, 0),
+      stall_cycles_(cfg_.banks, 0),
       counters_(cfg_.banks),
       columns_(cfg_.banks * cfg_.ports_per_bank),
       rows_(cfg_.banks, 0),
@@ -68,9 +74,7 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
   ring_mask_ = window_words_ - 1;
   ring_.assign(window_words_ * columns_, 0);
   inv_period_ = 1.0 / static_cast<double>(cfg_.clock_period.value());
-  socket.register_b_transport(this, &MultiBankSram::b_transport);
-  socket.register_transport_dbg(this, &MultiBankSram::transport_dbg);
-  socket.register_get_direct_mem_ptr(this, &MultiBankSram::get_direct_mem_ptr);
+  socket.bind(*this);
 }
 
 MultiBankSram::Divisor::Divisor(uint64_t v) : d(v), shift(-1) {
@@ -86,8 +90,17 @@ unsigned MultiBankSram::bank_of(uint64_t offset) const {
 }
 
 const std::vector<MultiBankSram::BankCounters>& MultiBankSram::counters() const {
-  // A port is busy latency cycles per row: derived here, not counted on every access.
-  for (BankCounters& c : counters_) c.busy_cycles = c.reads * cfg_.read_latency_cycles + c.writes * cfg_.write_latency_cycles;
+  for (unsigned b = 0; b < cfg_.banks; ++b) {
+    BankCounters& c = counters_[b];
+    c.reads = rows_read_[b];
+    c.writes = rows_written_[b];
+    c.bytes_read = bytes_read_[b];
+    c.bytes_written = bytes_written_[b];
+    c.conflicts = conflicts_[b];
+    c.conflict_stall_cycles = stall_cycles_[b];
+    // A port is busy latency cycles per row: derived here, not counted on every access.
+    c.busy_cycles = c.reads * cfg_.read_latency_cycles + c.writes * cfg_.write_latency_cycles;
+  }
   return counters_;
 }
 
@@ -106,7 +119,10 @@ MultiBankSram::BankCounters MultiBankSram::total() const {
   return t;
 }
 
-void MultiBankSram::reset_counters() { std::fill(counters_.begin(), counters_.end(), BankCounters{}); }
+void MultiBankSram::reset_counters() {
+  for (auto* v : {&rows_read_, &rows_written_, &bytes_read_, &bytes_written_, &conflicts_, &stall_cycles_})
+    std::fill(v->begin(), v->end(), uint64_t(0));
+}
 
 void MultiBankSram::end_of_elaboration() { elaborated_ = true; }
 
@@ -225,6 +241,98 @@ uint64_t MultiBankSram::reserve(unsigned bank, uint64_t cycle, uint64_t length) 
   return best;
 }
 
+uint64_t MultiBankSram::time_access(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle) {
+  const uint64_t latency = is_read ? cfg_.read_latency_cycles : cfg_.write_latency_cycles;
+  uint64_t* const rows = is_read ? rows_read_.data() : rows_written_.data();
+  uint64_t* const bytes = is_read ? bytes_read_.data() : bytes_written_.data();
+  const auto conflict = [&](unsigned b, uint64_t start) {
+    ++conflicts_[b];
+    stall_cycles_[b] += start - cycle;
+  };
+  const uint64_t w = cfg_.bank_width_bytes;
+  const uint64_t first_row = width_.div(addr), last_row = width_.div(addr + extent - 1);
+  const unsigned n_banks = cfg_.banks;
+  if (cfg_.interleave == Config::Word && extent == len && last_row - first_row < n_banks) {
+    // The common case: every row of the access is in a different bank (one row each). Every
+    // row carries w bytes but the first and the last, which may carry part of one.
+    const unsigned first_bank = unsigned(banks_.mod(first_row));
+    const uint64_t n = last_row - first_row + 1;
+    bytes[first_bank] -= addr - first_row * w;
+    bytes[banks_.mod(last_row)] -= (last_row + 1) * w - (addr + extent);
+    uint64_t done = cycle + latency;
+    const uint64_t bit = cycle & 63;
+    if (cfg_.ports_per_bank == 1 && bit + latency <= 64) {
+      // Single-ported banks, the whole access in one calendar word: the banks of the access
+      // are adjacent words of the ring; test and set in place.
+      const uint64_t word = cycle >> 6;
+      if (word >= base_word_ + window_words_) cal_reach(word);
+      const uint64_t mask = (latency == 64 ? ~uint64_t(0) : ((uint64_t(1) << latency) - 1)) << bit;
+      uint64_t* row_words = cal_word(word, 0);
+      unsigned b = first_bank;
+      for (uint64_t r = 0; r < n; ++r) {
+        ++rows[b];
+        bytes[b] += w;
+        if (!(row_words[b] & mask)) {
+          row_words[b] |= mask;
+        } else {
+          // A conflict: the next free run in the same word if there is one, else the search.
+          const uint64_t free_runs = ~row_words[b] & (~uint64_t(0) << bit);
+          uint64_t start;
+          if (latency == 1 && free_runs) {
+            start = (cycle & ~uint64_t(63)) + static_cast<uint64_t>(__builtin_ctzll(free_runs));
+            row_words[b] |= uint64_t(1) << (start & 63);
+          } else {
+            start = reserve(b, cycle, latency);
+            row_words = cal_word(word, 0);  // reserve may have grown the ring
+          }
+          conflict(b, start);
+          done = std::max(done, start + latency);
+        }
+        if (++b == n_banks) b = 0;
+      }
+      return done;
+    }
+    unsigned b = first_bank;
+    for (uint64_t r = 0; r < n; ++r) {
+      ++rows[b];
+      bytes[b] += w;
+      const uint64_t start = reserve(b, cycle, latency);
+      if (start > cycle) conflict(b, start);
+      done = std::max(done, start + latency);
+      if (++b == n_banks) b = 0;
+    }
+    return done;
+  }
+  // Rows repeat on a bank (a wide burst, a streaming width): each bank's rows back to back.
+  uint64_t done = cycle;
+  const uint64_t full_sweeps = len / extent, tail = len % extent;
+  touched_.clear();
+  tally_range(addr, extent, full_sweeps);
+  tally_range(addr, tail, 1);
+  for (unsigned b : touched_) {
+    const uint64_t start = reserve(b, cycle, rows_[b] * latency);
+    done = std::max(done, start + rows_[b] * latency);
+    rows[b] += rows_[b];
+    bytes[b] += bytes_[b];
+    if (start > cycle) conflict(b, start);
+    rows_[b] = bytes_[b] = 0;
+  }
+  return done;
+}
+
+tlm::tlm_sync_enum MultiBankSram::nb_transport_fw(tlm::tlm_generic_payload& trans, tlm::tlm_phase& phase,
+                                                  sc_time& delay) {
+  // Loosely timed only: a BEGIN_REQ completes at once, timed as b_transport times it.
+  if (phase != tlm::BEGIN_REQ) {
+    warn_once("protocol error", "nb_transport_fw in a phase other than BEGIN_REQ");
+    trans.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE);
+    return tlm::TLM_COMPLETED;
+  }
+  b_transport(trans, delay);
+  phase = tlm::BEGIN_RESP;
+  return tlm::TLM_COMPLETED;
+}
+
 void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay) {
   const tlm::tlm_command cmd = trans.get_command();
   const uint64_t addr = trans.get_address();
@@ -282,7 +390,6 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
     // every request is issued at sc_time_stamp() or later.
     cal_advance(now_cycle_);
   }
-  const uint64_t latency = is_read ? cfg_.read_latency_cycles : cfg_.write_latency_cycles;
   if (cycle - now_cycle_ > kMaxLeadCycles) {
     // Only a broken initiator is this far ahead of simulated time; the calendar would have to
     // span all of it.
@@ -304,69 +411,7 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
     }
   }
 
-  uint64_t done = cycle;
-  // One bank's share of the access: `rows` row accesses back to back through one port.
-  const auto count = [&](unsigned b, uint64_t rows, uint64_t bytes, uint64_t start) __attribute__((always_inline)) {
-    BankCounters& c = counters_[b];
-    if (is_read) {
-      c.reads += rows;
-      c.bytes_read += bytes;
-    } else {
-      c.writes += rows;
-      c.bytes_written += bytes;
-    }
-    if (start > cycle) {
-      ++c.conflicts;
-      c.conflict_stall_cycles += start - cycle;
-    }
-  };
-  const uint64_t w = cfg_.bank_width_bytes;
-  const uint64_t first_row = width_.div(addr), last_row = width_.div(addr + extent - 1);
-  if (cfg_.interleave == Config::Word && extent == len && last_row - first_row < cfg_.banks) {
-    // The common case: every row of the access is in a different bank (one row each).
-    unsigned b = unsigned(banks_.mod(first_row));
-    const uint64_t bit = cycle & 63;
-    if (cfg_.ports_per_bank == 1 && bit + latency <= 64) {
-      // Single-ported banks, the whole access in one calendar word: test and set in place.
-      const uint64_t word = cycle >> 6;
-      cal_reach(word);
-      const uint64_t mask = (latency == 64 ? ~uint64_t(0) : ((uint64_t(1) << latency) - 1)) << bit;
-      uint64_t* row_words = cal_word(word, 0);
-      done = cycle + latency;
-      for (uint64_t row = first_row; row <= last_row; ++row) {
-        const uint64_t lo = std::max(addr, row * w), hi = std::min(addr + extent, (row + 1) * w);
-        uint64_t start = cycle;
-        if (!(row_words[b] & mask)) {
-          row_words[b] |= mask;
-        } else {
-          start = reserve(b, cycle, latency);
-          done = std::max(done, start + latency);
-          row_words = cal_word(word, 0);  // reserve may have grown the ring
-        }
-        count(b, 1, hi - lo, start);
-        if (++b == cfg_.banks) b = 0;
-      }
-    } else {
-      for (uint64_t row = first_row; row <= last_row; ++row) {
-        const uint64_t lo = std::max(addr, row * w), hi = std::min(addr + extent, (row + 1) * w);
-        const uint64_t start = reserve(b, cycle, latency);
-        done = std::max(done, start + latency);
-        count(b, 1, hi - lo, start);
-        if (++b == cfg_.banks) b = 0;
-      }
-    }
-  } else {
-    const uint64_t full_sweeps = len / extent, tail = len % extent;
-    touched_.clear();
-    tally_range(addr, extent, full_sweeps);
-    tally_range(addr, tail, 1);
-    for (unsigned b : touched_) {
-      const uint64_t start = reserve(b, cycle, rows_[b] * latency);
-      done = std::max(done, start + rows_[b] * latency);
-      count(b, rows_[b], bytes_[b], start);
-      rows_[b] = bytes_[b] = 0;
-    }
-  }
+  const uint64_t done = time_access(is_read, addr, extent, len, cycle);
   // done * period as a time, without the library's out-of-line from_value (exact below 2^53).
   delay = cfg_.clock_period * static_cast<double>(done) - now;
   trans.set_dmi_allowed(dmi_enabled_);

@@ -39,11 +39,13 @@
 
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 
 namespace arborist::vp {
 
-class MultiBankSram : public sc_core::sc_module {
+// The target implements the forward interface itself (as Accellera's LT examples do) rather
+// than through a simple_target_socket: the socket's callback layer is on the path of every
+// access. nb_transport_fw completes a request at once (TLM_COMPLETED, timed as b_transport).
+class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if<> {
  public:
   struct Config {
     enum Interleave {
@@ -77,7 +79,7 @@ class MultiBankSram : public sc_core::sc_module {
   // to span all of it.
   static constexpr uint64_t kMaxLeadCycles = uint64_t(1) << 26;
 
-  tlm_utils::simple_target_socket<MultiBankSram> socket;
+  tlm::tlm_target_socket<32> socket;
 
   // Throws std::invalid_argument (message: "<instance name>: <what is wrong>") on a bad config.
   MultiBankSram(sc_core::sc_module_name name, const Config& config);
@@ -94,12 +96,12 @@ class MultiBankSram : public sc_core::sc_module {
 
   const std::vector<BankCounters>& counters() const;
   BankCounters total() const;  // summed over the banks
-  uint64_t reads(unsigned bank) const { return counters_.at(bank).reads; }
-  uint64_t writes(unsigned bank) const { return counters_.at(bank).writes; }
-  uint64_t bytes_read(unsigned bank) const { return counters_.at(bank).bytes_read; }
-  uint64_t bytes_written(unsigned bank) const { return counters_.at(bank).bytes_written; }
-  uint64_t conflicts(unsigned bank) const { return counters_.at(bank).conflicts; }
-  uint64_t conflict_stall_cycles(unsigned bank) const { return counters_.at(bank).conflict_stall_cycles; }
+  uint64_t reads(unsigned bank) const { return rows_read_.at(bank); }
+  uint64_t writes(unsigned bank) const { return rows_written_.at(bank); }
+  uint64_t bytes_read(unsigned bank) const { return bytes_read_.at(bank); }
+  uint64_t bytes_written(unsigned bank) const { return bytes_written_.at(bank); }
+  uint64_t conflicts(unsigned bank) const { return conflicts_.at(bank); }
+  uint64_t conflict_stall_cycles(unsigned bank) const { return stall_cycles_.at(bank); }
   void reset_counters();
 
   // DMI is on by default. Turning it off invalidates every pointer granted so far.
@@ -120,9 +122,11 @@ class MultiBankSram : public sc_core::sc_module {
     uint64_t mod(uint64_t x) const { return shift >= 0 ? x & (d - 1) : x % d; }
   };
 
-  void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
-  unsigned transport_dbg(tlm::tlm_generic_payload& trans);
-  bool get_direct_mem_ptr(tlm::tlm_generic_payload& trans, tlm::tlm_dmi& dmi);
+  void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) override;
+  tlm::tlm_sync_enum nb_transport_fw(tlm::tlm_generic_payload& trans, tlm::tlm_phase& phase,
+                                     sc_core::sc_time& delay) override;
+  unsigned transport_dbg(tlm::tlm_generic_payload& trans) override;
+  bool get_direct_mem_ptr(tlm::tlm_generic_payload& trans, tlm::tlm_dmi& dmi) override;
   void end_of_elaboration() override;
 
   // Adds, per bank, the rows and bytes of the byte range [offset, offset + n) to the scratch.
@@ -147,12 +151,16 @@ class MultiBankSram : public sc_core::sc_module {
   void cal_set(unsigned column, uint64_t start, uint64_t length);
   // The earliest start >= cycle for `length` cycles on one port of `bank`; reserves it.
   uint64_t reserve(unsigned bank, uint64_t cycle, uint64_t length);
+  // The timing and counters of a valid access (the data has moved): the completion cycle.
+  uint64_t time_access(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle);
   void warn_once(const char* what, const std::string& text);
 
   Config cfg_;
   Divisor width_, banks_, block_;  // bank_width_bytes, banks, bytes per bank (Block interleave)
   std::unique_ptr<uint8_t, FreeDeleter> mem_;
-  mutable std::vector<BankCounters> counters_;  // busy_cycles filled in when read (rows * latency)
+  // Per-bank counters, one array per field: the access loop touches two of them per row.
+  std::vector<uint64_t> rows_read_, rows_written_, bytes_read_, bytes_written_, conflicts_, stall_cycles_;
+  mutable std::vector<BankCounters> counters_;  // assembled from the arrays when read
   unsigned columns_ = 1;                        // banks * ports_per_bank: calendar columns
   std::vector<uint64_t> ring_;                  // window_words_ * columns_ calendar words
   uint64_t window_words_ = 0, ring_mask_ = 0;   // window length in words (a power of two)
