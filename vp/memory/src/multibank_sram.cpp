@@ -59,6 +59,8 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
       bytes_written_(cfg_.banks, 0),
       conflicts_(cfg_.banks, 0),
       stall_cycles_(cfg_.banks, 0),
+      run_diff_read_(cfg_.banks + 1, 0),
+      run_diff_written_(cfg_.banks + 1, 0),
       counters_(cfg_.banks),
       columns_(cfg_.banks * cfg_.ports_per_bank),
       rows_(cfg_.banks, 0),
@@ -73,7 +75,7 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
   window_words_ = 16;  // 1024 cycles to begin with; grows to what the initiators ask for
   ring_mask_ = window_words_ - 1;
   ring_.assign(window_words_ * columns_, 0);
-  inv_period_ = 1.0 / static_cast<double>(cfg_.clock_period.value());
+  recip_period_ = ~uint64_t(0) / cfg_.clock_period.value();
   socket.bind(*this);
 }
 
@@ -90,12 +92,17 @@ unsigned MultiBankSram::bank_of(uint64_t offset) const {
 }
 
 const std::vector<MultiBankSram::BankCounters>& MultiBankSram::counters() const {
+  // Single-row-per-bank accesses count their rows as a range of banks: a difference array
+  // whose prefix sum is each bank's count of such rows, w bytes each.
+  uint64_t run_read = 0, run_written = 0;
   for (unsigned b = 0; b < cfg_.banks; ++b) {
+    run_read += run_diff_read_[b];
+    run_written += run_diff_written_[b];
     BankCounters& c = counters_[b];
-    c.reads = rows_read_[b];
-    c.writes = rows_written_[b];
-    c.bytes_read = bytes_read_[b];
-    c.bytes_written = bytes_written_[b];
+    c.reads = rows_read_[b] + run_read;
+    c.writes = rows_written_[b] + run_written;
+    c.bytes_read = bytes_read_[b] + run_read * cfg_.bank_width_bytes;
+    c.bytes_written = bytes_written_[b] + run_written * cfg_.bank_width_bytes;
     c.conflicts = conflicts_[b];
     c.conflict_stall_cycles = stall_cycles_[b];
     // A port is busy latency cycles per row: derived here, not counted on every access.
@@ -120,7 +127,8 @@ MultiBankSram::BankCounters MultiBankSram::total() const {
 }
 
 void MultiBankSram::reset_counters() {
-  for (auto* v : {&rows_read_, &rows_written_, &bytes_read_, &bytes_written_, &conflicts_, &stall_cycles_})
+  for (auto* v : {&rows_read_, &rows_written_, &bytes_read_, &bytes_written_, &conflicts_, &stall_cycles_,
+                 &run_diff_read_, &run_diff_written_})
     std::fill(v->begin(), v->end(), uint64_t(0));
 }
 
@@ -254,11 +262,21 @@ uint64_t MultiBankSram::time_access(bool is_read, uint64_t addr, uint64_t extent
   const unsigned n_banks = cfg_.banks;
   if (cfg_.interleave == Config::Word && extent == len && last_row - first_row < n_banks) {
     // The common case: every row of the access is in a different bank (one row each). Every
-    // row carries w bytes but the first and the last, which may carry part of one.
+    // row carries w bytes (counted with the rows) but the first and the last, which may carry
+    // part of one: their shortfall is taken off here.
     const unsigned first_bank = unsigned(banks_.mod(first_row));
     const uint64_t n = last_row - first_row + 1;
     bytes[first_bank] -= addr - first_row * w;
     bytes[banks_.mod(last_row)] -= (last_row + 1) * w - (addr + extent);
+    // The rows of the run are counted as one range, not bank by bank (see counters()).
+    std::vector<uint64_t>& runs = is_read ? run_diff_read_ : run_diff_written_;
+    const uint64_t n1 = std::min<uint64_t>(n, n_banks - first_bank);  // the run before it wraps
+    ++runs[first_bank];
+    --runs[first_bank + n1];
+    if (n1 < n) {
+      ++runs[0];
+      --runs[n - n1];
+    }
     uint64_t done = cycle + latency;
     const uint64_t bit = cycle & 63;
     if (cfg_.ports_per_bank == 1 && bit + latency <= 64) {
@@ -268,10 +286,16 @@ uint64_t MultiBankSram::time_access(bool is_read, uint64_t addr, uint64_t extent
       if (word >= base_word_ + window_words_) cal_reach(word);
       const uint64_t mask = (latency == 64 ? ~uint64_t(0) : ((uint64_t(1) << latency) - 1)) << bit;
       uint64_t* row_words = cal_word(word, 0);
+      uint64_t hits = 0;
+      for (uint64_t i = 0; i < n1; ++i) hits |= row_words[first_bank + i] & mask;
+      for (uint64_t i = 0; i < n - n1; ++i) hits |= row_words[i] & mask;
+      if (!hits) {  // no bank of the access is busy: the usual case
+        for (uint64_t i = 0; i < n1; ++i) row_words[first_bank + i] |= mask;
+        for (uint64_t i = 0; i < n - n1; ++i) row_words[i] |= mask;
+        return done;
+      }
       unsigned b = first_bank;
       for (uint64_t r = 0; r < n; ++r) {
-        ++rows[b];
-        bytes[b] += w;
         if (!(row_words[b] & mask)) {
           row_words[b] |= mask;
         } else {
@@ -294,8 +318,6 @@ uint64_t MultiBankSram::time_access(bool is_read, uint64_t addr, uint64_t extent
     }
     unsigned b = first_bank;
     for (uint64_t r = 0; r < n; ++r) {
-      ++rows[b];
-      bytes[b] += w;
       const uint64_t start = reserve(b, cycle, latency);
       if (start > cycle) conflict(b, start);
       done = std::max(done, start + latency);
@@ -378,11 +400,12 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   // Timing and counters.
   const uint64_t period = cfg_.clock_period.value();
   const sc_time now = sc_core::sc_time_stamp();
-  // ceil(x / period) without a division on every access: a reciprocal estimate, made exact.
+  // ceil(x / period) without a division on every access: floor(x / period) from a fixed-point
+  // reciprocal (it may be one short), made exact, then rounded up.
   const uint64_t x = (now + delay).value();
-  uint64_t cycle = static_cast<uint64_t>(static_cast<double>(x) * inv_period_);
-  while (cycle * period < x) ++cycle;
-  while (cycle > 0 && (cycle - 1) * period >= x) --cycle;
+  uint64_t cycle = static_cast<uint64_t>((static_cast<unsigned __int128>(x) * recip_period_) >> 64);
+  if ((cycle + 1) * period <= x) ++cycle;
+  if (cycle * period < x) ++cycle;
   if (now.value() != now_value_) {  // sc_time_stamp() moves once a quantum, not every access
     now_value_ = now.value();
     now_cycle_ = now_value_ / period;
@@ -412,8 +435,8 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   }
 
   const uint64_t done = time_access(is_read, addr, extent, len, cycle);
-  // done * period as a time, without the library's out-of-line from_value (exact below 2^53).
-  delay = cfg_.clock_period * static_cast<double>(done) - now;
+  // Integer time: done * period, as an offset from sc_time_stamp().
+  delay = sc_time::from_value(done * period - now.value());
   trans.set_dmi_allowed(dmi_enabled_);
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
 }

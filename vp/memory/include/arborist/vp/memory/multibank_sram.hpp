@@ -96,10 +96,10 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
 
   const std::vector<BankCounters>& counters() const;
   BankCounters total() const;  // summed over the banks
-  uint64_t reads(unsigned bank) const { return rows_read_.at(bank); }
-  uint64_t writes(unsigned bank) const { return rows_written_.at(bank); }
-  uint64_t bytes_read(unsigned bank) const { return bytes_read_.at(bank); }
-  uint64_t bytes_written(unsigned bank) const { return bytes_written_.at(bank); }
+  uint64_t reads(unsigned bank) const { return counters().at(bank).reads; }
+  uint64_t writes(unsigned bank) const { return counters().at(bank).writes; }
+  uint64_t bytes_read(unsigned bank) const { return counters().at(bank).bytes_read; }
+  uint64_t bytes_written(unsigned bank) const { return counters().at(bank).bytes_written; }
   uint64_t conflicts(unsigned bank) const { return conflicts_.at(bank); }
   uint64_t conflict_stall_cycles(unsigned bank) const { return stall_cycles_.at(bank); }
   void reset_counters();
@@ -160,13 +160,14 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   std::unique_ptr<uint8_t, FreeDeleter> mem_;
   // Per-bank counters, one array per field: the access loop touches two of them per row.
   std::vector<uint64_t> rows_read_, rows_written_, bytes_read_, bytes_written_, conflicts_, stall_cycles_;
+  std::vector<uint64_t> run_diff_read_, run_diff_written_;  // banks + 1: rows counted as bank ranges
   mutable std::vector<BankCounters> counters_;  // assembled from the arrays when read
   unsigned columns_ = 1;                        // banks * ports_per_bank: calendar columns
   std::vector<uint64_t> ring_;                  // window_words_ * columns_ calendar words
   uint64_t window_words_ = 0, ring_mask_ = 0;   // window length in words (a power of two)
   uint64_t base_word_ = 0;                      // the oldest live word: the current cycle's
   uint64_t now_value_ = 0, now_cycle_ = 0;      // sc_time_stamp() of the last access, in units and cycles
-  double inv_period_ = 1.0;  // 1 / clock period in time units (the cycle of a request, fast)
+  uint64_t recip_period_ = 1;  // floor((2^64 - 1) / clock period): the cycle of a request, fast
   // Scratch for one transaction: rows and bytes per bank, and the banks touched.
   std::vector<uint64_t> rows_, bytes_;
   std::vector<unsigned> touched_;
