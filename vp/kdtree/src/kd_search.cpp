@@ -20,13 +20,6 @@ std::string check(const KdSearch::Config& c) {
   if (c.clock.period == sc_core::SC_ZERO_TIME) return "clock period must be positive";
   return "";
 }
-
-size_t earliest(const std::vector<sc_time>& free) {
-  size_t u = 0;
-  for (size_t i = 1; i < free.size(); ++i)
-    if (free[i] < free[u]) u = i;
-  return u;
-}
 }  // namespace
 
 KdSearch::KdSearch(sc_core::sc_module_name name, const Config& config)
@@ -36,8 +29,8 @@ KdSearch::KdSearch(sc_core::sc_module_name name, const Config& config)
       cfg_(config) {
   const std::string err = check(cfg_);
   if (!err.empty()) throw std::invalid_argument(std::string(this->name()) + ": " + err);
-  ttu_free_.assign(cfg_.ttus, sc_core::SC_ZERO_TIME);
-  bu_free_.assign(cfg_.bus, sc_core::SC_ZERO_TIME);
+  ttus_.reset(cfg_.ttus);
+  bus_.reset(cfg_.bus);
   node_buf_.resize(node_stride(kMaxDims));
   stack_.reserve(256);
 }
@@ -108,8 +101,9 @@ void KdSearch::radius_search(const float* q, accel::Slot exclude, std::vector<ac
   // Unit free times are absolute (the caller synchronises between calls, which moves
   // sc_time_stamp() and rebases t); they are compared in the caller's local frame.
   const sc_time now = sc_core::sc_time_stamp();
-  const size_t u = earliest(ttu_free_);
-  const sc_time start = std::max(t, ttu_free_[u] > now ? ttu_free_[u] - now : sc_core::SC_ZERO_TIME);
+  const size_t u = ttus_.earliest();
+  const sc_time& free_u = ttus_.free_at(u);
+  const sc_time start = std::max(t, free_u > now ? free_u - now : sc_core::SC_ZERO_TIME);
   ttu_stall_ += start - t;
   sc_time tt = start, qdone = start;
   const uint32_t rec_bytes = uint32_t(sizeof(NodeHead)) + 8u * uint32_t(D_);
@@ -160,15 +154,16 @@ void KdSearch::radius_search(const float* q, accel::Slot exclude, std::vector<ac
     }
   }
   ttu_busy_ += tt - start;
-  ttu_free_[u] = now + tt;
+  ttus_.set_free_at(u, now + tt);
   t = std::max(tt, qdone);
 }
 
 sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, accel::Slot exclude,
                               std::vector<accel::NeighbourEntry>& out, const sc_time& t) {
   const sc_time now = sc_core::sc_time_stamp();
-  const size_t v = earliest(bu_free_);
-  const sc_time s = std::max(t, bu_free_[v] > now ? bu_free_[v] - now : sc_core::SC_ZERO_TIME);
+  const size_t v = bus_.earliest();
+  const sc_time& free_v = bus_.free_at(v);
+  const sc_time s = std::max(t, free_v > now ? free_v - now : sc_core::SC_ZERO_TIME);
   bu_stall_ += s - t;
   ++buckets_;
   const uint32_t cnt = end - begin;
@@ -194,7 +189,7 @@ sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, acce
   }
   const sc_time done = tc + cycles(cfg_.bu_pipeline_cycles);
   bu_busy_ += done - s;
-  bu_free_[v] = now + done;
+  bus_.set_free_at(v, now + done);
   if (!ok) {
     error("bucket cache: Point Memory answered an error");
     return done;

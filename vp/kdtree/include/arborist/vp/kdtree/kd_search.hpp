@@ -17,6 +17,7 @@
 #include <systemc>
 
 #include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/accel/unit_pool.hpp"
 #include "arborist/vp/kdtree/kd_layout.hpp"
 #include "arborist/vp/kdtree/line_cache.hpp"
 #include "arborist/workloads/space.hpp"
@@ -93,7 +94,7 @@ class KdSearch : public sc_core::sc_module {
   bool any_wrap_ = false;
   float r2_ = 0.0f;
   uint32_t points_ = 0, nodes_ = 0;
-  std::vector<sc_core::sc_time> ttu_free_, bu_free_;
+  accel::UnitPool ttus_, bus_;  // the units' free times (absolute)
   std::vector<uint8_t> node_buf_;
   std::vector<float> pts_;
   std::vector<uint32_t> stack_;
