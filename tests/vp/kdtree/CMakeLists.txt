@@ -5,4 +5,4 @@ arborist_test(vp_kd_constructor_test SOURCES kd_constructor_test.cpp
               LIBS arborist_vp_kdtree arborist_host LABELS unit SC_MAIN)
 arborist_test(vp_kd_search_test SOURCES kd_search_test.cpp
               LIBS arborist_vp_kdtree arborist_host LABELS unit SC_MAIN)
-arborist_test(vp_unit_pool_test SOURCES unit_pool_test.cpp LIBS arborist_vp_kdtree LABELS unit)
+arborist_test(vp_unit_pool_test SOURCES unit_pool_test.cpp LIBS arborist_vp_kdtree LABELS unit SC_MAIN)

@@ -55,3 +55,8 @@ TEST(UnitPool, AnyUnitMayBeGivenATime) {
 }
 
 }  // namespace
+
+int sc_main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
