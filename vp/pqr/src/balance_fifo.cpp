@@ -41,8 +41,10 @@ std::string BalanceFifo::config_error(const Config& c) {
 BalanceFifo::BalanceFifo(sc_core::sc_module_name name) : BalanceFifo(name, Config()) {}
 
 BalanceFifo::BalanceFifo(sc_core::sc_module_name name, const Config& config)
-    : sc_module(name), cfg_(checked(name, config)), lane_entries_(cfg_.banks, 0), lanes_(cfg_.banks) {
-  for (auto& l : lanes_) l.reserve(cfg_.threshold);
+    : sc_module(name), cfg_(checked(name, config)), lane_entries_(cfg_.banks, 0),
+      ring_(size_t(cfg_.banks) * cfg_.threshold),
+      head_(cfg_.banks, 0),
+      count_(cfg_.banks, 0) {
   reachable_ = count_reachable();
 }
 
@@ -74,7 +76,10 @@ unsigned BalanceFifo::lane_of(Slot slot) const {
   const uint64_t addr = cfg_.point_base + uint64_t(slot) * cfg_.dims * 4u;
   if (cfg_.interleave == MultiBankSram::Config::Block)
     return unsigned((addr / (cfg_.point_memory_bytes / cfg_.banks)) % cfg_.banks);
-  return unsigned((addr / cfg_.bank_width_bytes) % cfg_.banks);
+  const unsigned w = cfg_.bank_width_bytes, b = cfg_.banks;
+  if ((w & (w - 1)) == 0 && (b & (b - 1)) == 0)  // the usual geometry: no divisions per entry
+    return unsigned((addr >> __builtin_ctz(w)) & (b - 1));
+  return unsigned((addr / w) % b);
 }
 
 void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, std::vector<NeighbourEntry>& out, sc_time& t) {
@@ -88,10 +93,10 @@ void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, std::vector<Nei
   out.reserve(in.size());
   const unsigned L = cfg_.banks, depth = cfg_.threshold;
   const uint64_t addr_limit = cfg_.entry_bytes >= 8 ? 0 : (uint64_t(1) << (8 * cfg_.entry_bytes));
-  // Each lane is a FIFO: lanes_[l] holds its entries, head_[l] the next one out.
-  std::vector<size_t> head(L, 0);
-  for (auto& l : lanes_) l.clear();
-  auto occupancy = [&](unsigned l) { return lanes_[l].size() - head[l]; };
+  // Each lane is a FIFO: ring_[l * depth ...] holds its entries, head_[l] the next one out.
+  std::fill(head_.begin(), head_.end(), 0u);
+  std::fill(count_.begin(), count_.end(), 0u);
+  NeighbourEntry* const ring = ring_.data();
 
   size_t i = 0, held = 0;
   unsigned nonempty = 0;
@@ -103,7 +108,7 @@ void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, std::vector<Nei
     bool stalled = false;
     while (i < in.size() && accepted < cfg_.in_per_cycle) {
       const unsigned l = lane_of(in[i].slot);
-      if (occupancy(l) >= depth) {
+      if (count_[l] >= depth) {
         stalled = true;
         ++c_.full_lane_stalls;
         break;
@@ -117,13 +122,12 @@ void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, std::vector<Nei
                                           .c_str());
         }
       }
-      if (head[l] == lanes_[l].size()) {  // empty: rewind the storage
-        lanes_[l].clear();
-        head[l] = 0;
-        ++nonempty;
-      }
-      lanes_[l].push_back(in[i]);
-      c_.peak_lane_occupancy = std::max<uint64_t>(c_.peak_lane_occupancy, occupancy(l));
+      if (count_[l] == 0) ++nonempty;
+      unsigned tail = head_[l] + count_[l];
+      if (tail >= depth) tail -= depth;
+      ring[size_t(l) * depth + tail] = in[i];
+      ++count_[l];
+      c_.peak_lane_occupancy = std::max<uint64_t>(c_.peak_lane_occupancy, count_[l]);
       ++lane_entries_[l];
       ++i;
       ++accepted;
@@ -136,9 +140,10 @@ void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, std::vector<Nei
     if (full || stalled || i == in.size()) {
       unsigned taken = 0;
       for (unsigned l = 0; l < L; ++l) {
-        if (occupancy(l) == 0) continue;
-        out.push_back(lanes_[l][head[l]++]);
-        if (occupancy(l) == 0) --nonempty;
+        if (count_[l] == 0) continue;
+        out.push_back(ring[size_t(l) * depth + head_[l]]);
+        if (++head_[l] == depth) head_[l] = 0;
+        if (--count_[l] == 0) --nonempty;
         ++taken;
       }
       held -= taken;

@@ -88,7 +88,9 @@ class BalanceFifo : public sc_core::sc_module {
   Config cfg_;
   Counters c_;
   std::vector<uint64_t> lane_entries_;
-  std::vector<std::vector<accel::NeighbourEntry>> lanes_;  // scratch, one FIFO per lane
+  // Scratch: one FIFO per lane, a ring of `threshold` entries each (a lane never holds more).
+  std::vector<accel::NeighbourEntry> ring_;
+  std::vector<unsigned> head_, count_;
   std::vector<bool> reachable_lanes() const;
   unsigned count_reachable() const;
   unsigned reachable_ = 0;  // lanes the layout can reach (a complete round has one entry from each)
