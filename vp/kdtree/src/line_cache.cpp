@@ -37,6 +37,8 @@ LineCache::LineCache(sc_core::sc_module_name name, const Config& config)
   const std::string err = config_error(cfg_);
   if (!err.empty()) throw std::invalid_argument(std::string(this->name()) + ": " + err);
   sets_ = cfg_.size_bytes / (cfg_.line_bytes * cfg_.ways);
+  line_shift_ = __builtin_ctzll(cfg_.line_bytes);  // a power of two (checked)
+  tag_time_ = cfg_.clock_period * double(cfg_.tag_cycles);
   sram_ = std::make_unique<MultiBankSram>("array", array_config(cfg_));
   array_.socket.bind(sram_->socket);
   tag_.assign(size_t(sets_) * cfg_.ways, 0);
@@ -49,8 +51,8 @@ void LineCache::invalidate() { std::fill(tag_.begin(), tag_.end(), 0); }
 bool LineCache::read(uint64_t address, void* dst, uint32_t bytes, sc_core::sc_time& t) {
   uint8_t* out = static_cast<uint8_t*>(dst);
   while (bytes > 0) {
-    const uint64_t line = address / cfg_.line_bytes;
-    const uint32_t off = uint32_t(address % cfg_.line_bytes);
+    const uint64_t line = address >> line_shift_;
+    const uint32_t off = uint32_t(address & (cfg_.line_bytes - 1));
     const uint32_t n = std::min<uint32_t>(bytes, cfg_.line_bytes - off);
     if (!read_line(line, off, out, n, t)) return false;
     address += n;
@@ -61,8 +63,8 @@ bool LineCache::read(uint64_t address, void* dst, uint32_t bytes, sc_core::sc_ti
 }
 
 bool LineCache::read_line(uint64_t line, uint32_t off, uint8_t* dst, uint32_t n, sc_core::sc_time& t) {
-  t += cfg_.clock_period * double(cfg_.tag_cycles);
-  const uint32_t set = uint32_t(line % sets_);
+  t += tag_time_;
+  const uint32_t set = pow2(sets_) ? uint32_t(line & (sets_ - 1)) : uint32_t(line % sets_);
   const size_t base = size_t(set) * cfg_.ways;
   size_t way = cfg_.ways;
   for (size_t w = 0; w < cfg_.ways; ++w)

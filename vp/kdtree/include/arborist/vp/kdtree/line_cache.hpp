@@ -65,6 +65,8 @@ class LineCache : public sc_core::sc_module {
 
   Config cfg_;
   uint32_t sets_ = 0;
+  int line_shift_ = 0;                              // log2(line_bytes)
+  sc_core::sc_time tag_time_;                       // tag_cycles of the clock
   std::unique_ptr<MultiBankSram> sram_;
   accel::MemPort array_;            // to the data array
   std::vector<uint64_t> tag_;       // [set * ways + way]: line number + 1 (0: invalid)
