@@ -480,12 +480,14 @@ void ControlUnit::thread() {
     uint64_t c1 = cycles_at(t);
     sum_.dma_cycles += c1 - c0;
     if (!code) {
+      sync(t);  // between phases, as between wavefront steps: the next accesses start from here
       set_state(rm::State::BUILD);
       code = build(t);
     }
     uint64_t c2 = cycles_at(t);
     sum_.build_cycles = c2 - c1;
     if (!code) {
+      sync(t);
       set_state(rm::State::SEARCH);
       code = search(t);
     }

@@ -157,18 +157,33 @@ void MultiBankSram::tally_range(uint64_t offset, uint64_t n, uint64_t times) {
   if (n == 0 || times == 0) return;
   const uint64_t w = cfg_.bank_width_bytes;
   const uint64_t first_row = width_.div(offset), last_row = width_.div(offset + n - 1);
+  const auto add = [&](unsigned b, uint64_t rows, uint64_t bytes) {
+    if (rows_[b] == 0) touched_.push_back(b);
+    rows_[b] += rows * times;
+    bytes_[b] += bytes * times;
+  };
+  if (cfg_.interleave == Config::Word) {
+    // Rows go round the banks: each bank gets rows / banks of them, the first rows % banks
+    // banks from the first one more; w bytes each, less the parts of the first and last row
+    // outside the range. A loop over the banks, not over the rows.
+    const uint64_t rows = last_row - first_row + 1, full = rows / cfg_.banks, rem = rows % cfg_.banks;
+    const unsigned b0 = unsigned(banks_.mod(first_row));
+    const uint64_t k_end = std::min<uint64_t>(rows, cfg_.banks);
+    for (uint64_t k = 0; k < k_end; ++k) {
+      unsigned b = b0 + unsigned(k);
+      if (b >= cfg_.banks) b -= cfg_.banks;
+      const uint64_t r = full + (k < rem);
+      add(b, r, r * w);
+    }
+    bytes_[b0] -= (offset - first_row * w) * times;
+    bytes_[banks_.mod(last_row)] -= ((last_row + 1) * w - (offset + n)) * times;
+    return;
+  }
   unsigned b = bank_of(first_row * w);
   for (uint64_t row = first_row; row <= last_row; ++row) {
     const uint64_t lo = std::max(offset, row * w), hi = std::min(offset + n, (row + 1) * w);
-    if (rows_[b] == 0) touched_.push_back(b);
-    rows_[b] += times;
-    bytes_[b] += (hi - lo) * times;
-    // The next row's bank, without a division per row.
-    if (cfg_.interleave == Config::Word) {
-      if (++b == cfg_.banks) b = 0;
-    } else if (block_.mod(hi) == 0) {
-      ++b;
-    }
+    add(b, 1, hi - lo);
+    if (block_.mod(hi) == 0) ++b;  // the next row's bank, without a division per row
   }
 }
 
