@@ -25,10 +25,6 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       kd_index_mem("kd_index_mem", cfg.kd_index_mem),
       kd_tree_mem("kd_tree_mem", cfg.kd_tree_mem),
       points("points", cfg.point_mem.size_bytes),
-      state_front("state_front"),
-      map_front("map_front"),
-      kd_index_front("kd_index_front"),
-      kd_tree_front("kd_tree_front"),
       regs("regs", cfg.reg_access_latency),
       dma("dma", cfg.dma),
       kd_build("kd_build", cfg.kd_build),
@@ -44,10 +40,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
                                   &bfifo, &qid, &tree, &minconn, &collision}),
       bus("bus"),
       cfg_(cfg) {
-  state_front.target.bind(state_mem.socket);
-  map_front.target.bind(map_mem.socket);
-  kd_index_front.target.bind(kd_index_mem.socket);
-  kd_tree_front.target.bind(kd_tree_mem.socket);
+  // Memories read by several blocks: each block binds its own port to the memory.
   // Point Memory: every reader has its own port into the front, which splits on-chip / spill.
   points.sram.bind(point_sram.socket);
   points.spill.bind(bus.socket);
@@ -57,21 +50,21 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   control.point_port.socket.bind(points.socket);
   control.pointw_port.socket.bind(points.socket);
   // KD-tree memories.
-  kd_build.index_port.socket.bind(kd_index_front.socket);
-  kd_build.tree_port.socket.bind(kd_tree_front.socket);
-  kd_search.top_cache.backing.socket.bind(kd_tree_front.socket);
+  kd_build.index_port.socket.bind(kd_index_mem.socket);
+  kd_build.tree_port.socket.bind(kd_tree_mem.socket);
+  kd_search.top_cache.backing.socket.bind(kd_tree_mem.socket);
   // State table: the tree unit writes, the query identifier and min-connect read.
-  tree.state_port.socket.bind(state_front.socket);
+  tree.state_port.socket.bind(state_mem.socket);
   tree.heap_port.socket.bind(heap_mem.socket);
   tree.spill_port.socket.bind(bus.socket);
-  tree.index_port.socket.bind(kd_index_front.socket);
-  qid.states.socket.bind(state_front.socket);
-  minconn.state_port.socket.bind(state_front.socket);
+  tree.index_port.socket.bind(kd_index_mem.socket);
+  qid.states.socket.bind(state_mem.socket);
+  minconn.state_port.socket.bind(state_mem.socket);
   minconn.point_port.socket.bind(points.socket);
-  control.state_port.socket.bind(state_front.socket);
+  control.state_port.socket.bind(state_mem.socket);
   // Map memory: the DMA writes it (through the control unit's port), the collision units read.
-  control.map_port.socket.bind(map_front.socket);
-  collision.map_port.socket.bind(map_front.socket);
+  control.map_port.socket.bind(map_mem.socket);
+  collision.map_port.socket.bind(map_mem.socket);
   dma.bus.socket.bind(bus.socket);
 
   kd_build.set_capacities(cfg.kd_index_mem.size_bytes, cfg.kd_tree_mem.size_bytes);

@@ -8,15 +8,11 @@ KdSubsystem::KdSubsystem(sc_core::sc_module_name name, const Config& config)
     : sc_module(name),
       tree_memory("tree_memory", config.tree_memory),
       index_memory("index_memory", config.index_memory),
-      tree_front("tree_front"),
-      index_front("index_front"),
       constructor("constructor", config.constructor),
       search("search", config.search) {
-  tree_front.target.bind(tree_memory.socket);
-  index_front.target.bind(index_memory.socket);
-  constructor.tree_port.socket.bind(tree_front.socket);
-  constructor.index_port.socket.bind(index_front.socket);
-  search.top_cache.backing.socket.bind(tree_front.socket);
+  constructor.tree_port.socket.bind(tree_memory.socket);
+  constructor.index_port.socket.bind(index_memory.socket);
+  search.top_cache.backing.socket.bind(tree_memory.socket);
   constructor.set_capacities(index_memory.size(), tree_memory.size());
 }
 

@@ -138,7 +138,8 @@ void MultiBankSram::set_dmi_enabled(bool enabled) {
   const bool revoke = dmi_enabled_ && !enabled;
   dmi_enabled_ = enabled;
   // Before the end of elaboration nobody can hold a pointer (and the port is not bound yet).
-  if (revoke && elaborated_) socket->invalidate_direct_mem_ptr(0, cfg_.size_bytes - 1);
+  if (revoke && elaborated_)
+    for (int i = 0; i < socket.size(); ++i) socket[i]->invalidate_direct_mem_ptr(0, cfg_.size_bytes - 1);
 }
 
 void MultiBankSram::warn_once(const char* what, const std::string& text) {

@@ -48,8 +48,6 @@ class ArboristAccel : public sc_core::sc_module {
   // Every multi-bank SRAM of the chip (the system bus side is the platform's).
   MultiBankSram point_sram, state_mem, heap_mem, map_mem, kd_index_mem, kd_tree_mem;
   PointMemory points;
-  // Memories read by several blocks: each block has its own port into the memory's front.
-  MemoryFront state_front, map_front, kd_index_front, kd_tree_front;
   AccelRegBlock regs;
   Dma dma;
   KdConstructor kd_build;

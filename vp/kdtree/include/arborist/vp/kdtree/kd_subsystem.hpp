@@ -1,15 +1,14 @@
 #pragma once
 // The KD-tree subsystem as the accelerator instantiates it: the tree memory and the index
-// memory (MultiBankSrams, each behind a many-initiator front), the constructor and the search.
-// Point Memory is outside: bind_point_memory() connects the constructor and the bucket cache
-// to it. Later blocks that need slot -> id bind their own port to index_front.socket.
+// memory (MultiBankSrams; every block that uses one binds its own port to it), the constructor
+// and the search. Point Memory is outside: bind_point_memory() connects the constructor and
+// the bucket cache to it. Later blocks that need slot -> id bind a port to index_memory.socket.
 #include <string>
 
 #include <systemc>
 
 #include "arborist/vp/kdtree/kd_constructor.hpp"
 #include "arborist/vp/kdtree/kd_search.hpp"
-#include "arborist/vp/memory/memory_front.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
 
@@ -42,8 +41,6 @@ class KdSubsystem : public sc_core::sc_module {
 
   MultiBankSram tree_memory;
   MultiBankSram index_memory;
-  MemoryFront tree_front;
-  MemoryFront index_front;
   KdConstructor constructor;
   KdSearch search;
 

@@ -1,9 +1,9 @@
 #pragma once
-// A many-initiator front of one target (a MultiBankSram takes a single initiator): the blocks
-// that share a memory (the KD tree and index memories, the state table, map memory) or the
-// accelerator's path to the system bus each bind their own initiator socket to `socket`;
-// every transaction is passed to `target` unchanged, so the memory behind it sees the one
-// merged request stream and charges its bank conflicts.
+// A many-initiator front of one single-initiator path: the accelerator's masters towards the
+// system bus (DMA, point spill, heap spill) each bind their own initiator socket to `socket`;
+// every transaction is passed to `target` unchanged, so what is behind it (the router, then
+// system RAM) sees the one merged request stream. (A MultiBankSram needs no front: any number
+// of initiators bind to its socket.)
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/multi_passthrough_target_socket.h>

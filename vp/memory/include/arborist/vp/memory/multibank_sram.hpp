@@ -45,6 +45,8 @@ namespace arborist::vp {
 // The target implements the forward interface itself (as Accellera's LT examples do) rather
 // than through a simple_target_socket: the socket's callback layer is on the path of every
 // access. nb_transport_fw completes a request at once (TLM_COMPLETED, timed as b_transport).
+// Any number of initiators bind to `socket` directly (the blocks that share a memory): they
+// meet in the one calendar of its ports, which is where their conflicts come from.
 class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if<> {
  public:
   struct Config {
@@ -79,7 +81,7 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   // to span all of it.
   static constexpr uint64_t kMaxLeadCycles = uint64_t(1) << 26;
 
-  tlm::tlm_target_socket<32> socket;
+  tlm::tlm_target_socket<32, tlm::tlm_base_protocol_types, 0> socket;  // 0: any number of initiators
 
   // Throws std::invalid_argument (message: "<instance name>: <what is wrong>") on a bad config.
   MultiBankSram(sc_core::sc_module_name name, const Config& config);
