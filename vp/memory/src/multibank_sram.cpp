@@ -77,6 +77,7 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
   ring_.assign(window_words_ * columns_, 0);
   recip_period_ = ~uint64_t(0) / cfg_.clock_period.value();
   socket.bind(*this);
+  simc_ = sc_core::sc_get_curr_simcontext();
 }
 
 MultiBankSram::Divisor::Divisor(uint64_t v) : d(v), shift(-1) {
@@ -193,7 +194,10 @@ void MultiBankSram::cal_advance(uint64_t now_cycle) {
   if (word <= base_word_) return;
   // The slots of the dropped words become the slots of the words entering the window.
   const uint64_t n = std::min(word - base_word_, window_words_);
-  for (uint64_t k = base_word_; k < base_word_ + n; ++k) std::fill_n(cal_word(k, 0), columns_, uint64_t(0));
+  // Their slots are one or two contiguous runs of the ring.
+  const uint64_t first = base_word_ & ring_mask_, run = std::min(n, window_words_ - first);
+  std::fill_n(&ring_[first * columns_], run * columns_, uint64_t(0));
+  std::fill_n(&ring_[0], (n - run) * columns_, uint64_t(0));
   base_word_ = word;
 }
 
@@ -415,7 +419,7 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   const bool is_read = cmd == tlm::TLM_READ_COMMAND;
   // Timing and counters.
   const uint64_t period = cfg_.clock_period.value();
-  const sc_time now = sc_core::sc_time_stamp();
+  const sc_time now = simc_->time_stamp();  // sc_time_stamp(), inline
   // ceil(x / period) without a division on every access: floor(x / period) from a fixed-point
   // reciprocal (it may be one short), made exact, then rounded up.
   const uint64_t x = (now + delay).value();
@@ -451,8 +455,14 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   }
 
   const uint64_t done = time_access(is_read, addr, extent, len, cycle);
-  // Integer time: done * period, as an offset from sc_time_stamp().
-  delay = sc_time::from_value(done * period - now.value());
+  // The delay grows by done * period - x: a handful of values (latency, rounding, stalls), so
+  // the sc_time of the last one is kept rather than built on every access.
+  const uint64_t inc = done * period - x;
+  if (inc != last_inc_) {
+    last_inc_ = inc;
+    inc_time_ = sc_time::from_value(inc);
+  }
+  delay += inc_time_;
   trans.set_dmi_allowed(dmi_enabled_);
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
 }

@@ -169,6 +169,9 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   uint64_t window_words_ = 0, ring_mask_ = 0;   // window length in words (a power of two)
   uint64_t base_word_ = 0;                      // the oldest live word: the current cycle's
   uint64_t now_value_ = 0, now_cycle_ = 0;      // sc_time_stamp() of the last access, in units and cycles
+  sc_core::sc_simcontext* simc_ = nullptr;     // the kernel this memory was built in
+  uint64_t last_inc_ = 0;                       // the last delay increment, in time units,
+  sc_core::sc_time inc_time_;                   // and as a time
   uint64_t recip_period_ = 1;  // floor((2^64 - 1) / clock period): the cycle of a request, fast
   // Scratch for one transaction: rows and bytes per bank, and the banks touched.
   std::vector<uint64_t> rows_, bytes_;
