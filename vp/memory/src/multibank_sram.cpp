@@ -5,6 +5,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <sys/mman.h>
+
 namespace arborist::vp {
 
 using sc_core::sc_time;
@@ -15,6 +17,13 @@ std::string hex(uint64_t v) {
   char buf[24];
   std::snprintf(buf, sizeof buf, "0x%llx", static_cast<unsigned long long>(v));
   return buf;
+}
+
+// Anonymous zero pages for an array of `bytes`, touched only where the run uses them (huge
+// pages were tried for the large arrays: their faults cost more than they save here).
+uint8_t* map_array(uint64_t bytes) {
+  void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  return p == MAP_FAILED ? nullptr : static_cast<uint8_t*>(p);
 }
 
 }  // namespace
@@ -65,8 +74,7 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
       columns_(cfg_.banks * cfg_.ports_per_bank),
       rows_(cfg_.banks, 0),
       bytes_(cfg_.banks, 0) {
-  // calloc: large arrays (system RAM) get zero pages lazily instead of being written here.
-  mem_.reset(static_cast<uint8_t*>(std::calloc(cfg_.size_bytes, 1)));
+  mem_ = std::unique_ptr<uint8_t, ArrayDeleter>(map_array(cfg_.size_bytes), ArrayDeleter{cfg_.size_bytes});
   if (!mem_) {
     throw std::invalid_argument(std::string(this->name()) + ": cannot allocate size_bytes (" +
                                 std::to_string(cfg_.size_bytes) + ")");
@@ -79,6 +87,9 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
   socket.bind(*this);
   simc_ = sc_core::sc_get_curr_simcontext();
 }
+
+void MultiBankSram::ArrayDeleter::operator()(uint8_t* p) const { munmap(p, bytes); }
+
 
 MultiBankSram::Divisor::Divisor(uint64_t v) : d(v), shift(-1) {
   if (v != 0 && (v & (v - 1)) == 0) {

@@ -111,8 +111,11 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   bool dmi_enabled() const { return dmi_enabled_; }
 
  private:
-  struct FreeDeleter {
-    void operator()(uint8_t* p) const { std::free(p); }
+  // The array: anonymous pages of its own (zero, and only touched when used), so a large
+  // memory costs what the run writes to it, not its size.
+  struct ArrayDeleter {
+    uint64_t bytes;  // no initialiser: the deleter must be default-constructible in this class
+    void operator()(uint8_t* p) const;
   };
   // Division by a constant, a shift when it is a power of two (the usual case): address
   // decoding is on the path of every access.
@@ -159,7 +162,7 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
 
   Config cfg_;
   Divisor width_, banks_, block_;  // bank_width_bytes, banks, bytes per bank (Block interleave)
-  std::unique_ptr<uint8_t, FreeDeleter> mem_;
+  std::unique_ptr<uint8_t, ArrayDeleter> mem_;
   // Per-bank counters, one array per field: the access loop touches two of them per row.
   std::vector<uint64_t> rows_read_, rows_written_, bytes_read_, bytes_written_, conflicts_, stall_cycles_;
   std::vector<uint64_t> run_diff_read_, run_diff_written_;  // banks + 1: rows counted as bank ranges
