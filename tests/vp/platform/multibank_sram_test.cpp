@@ -466,6 +466,32 @@ TEST(MultiBankSram, AnInitiatorAheadInTimeDoesNotDelayEarlierRequests) {
   EXPECT_EQ(sram.conflict_stall_cycles(0), 2u);
 }
 
+// An access whose rows wrap round the banks (bank 3, then 0 and 1) counts each bank once, with
+// the partial first and last rows' bytes; one busy bank in the middle of a wide access delays
+// that bank alone, and the access completes with it.
+TEST(MultiBankSram, AccessesThatWrapRoundTheBanksAndMeetOneBusyBank) {
+  MultiBankSram sram("sram", four_banks());
+  CheckedInitiator cpu("cpu", {
+      Transfer::read(0x0E, 8).expect_delay(ns(20)).named("banks 3, 0, 1: 2 + 4 + 2 bytes"),
+      Transfer::read(0x14, 4).issue_at(ns(100)).synced().expect_delay(ns(20)).named("bank 1 busy until 120 ns"),
+      Transfer::read(0x10, 16).issue_at(ns(100)).expect_delay(ns(40)).named("banks 0-3, bank 1 two cycles late"),
+  }, sram.socket);
+  sc_core::sc_start();
+  expect_clean(cpu);
+  const auto& c = sram.counters();
+  EXPECT_EQ(c[3].reads, 2u);
+  EXPECT_EQ(c[3].bytes_read, 2u + 4u);
+  EXPECT_EQ(c[0].reads, 2u);
+  EXPECT_EQ(c[0].bytes_read, 4u + 4u);
+  EXPECT_EQ(c[1].reads, 3u);
+  EXPECT_EQ(c[1].bytes_read, 2u + 4u + 4u);
+  EXPECT_EQ(c[2].reads, 1u);
+  EXPECT_EQ(c[1].conflicts, 1u);
+  EXPECT_EQ(c[1].conflict_stall_cycles, 2u);
+  EXPECT_EQ(sram.total().conflicts, 1u);
+  EXPECT_EQ(c[1].busy_cycles, 6u);
+}
+
 // The port calendars span whatever lead the initiators take: a reservation far in the future
 // (the window grows to it) still meets a later request at the same cycle, and dropping the past
 // as simulated time moves on keeps both. A request beyond the documented lead limit is a broken
