@@ -72,6 +72,8 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
       run_diff_written_(cfg_.banks + 1, 0),
       counters_(cfg_.banks),
       columns_(cfg_.banks * cfg_.ports_per_bank),
+      run_lo_(columns_, 0),
+      run_hi_(columns_, 0),
       rows_(cfg_.banks, 0),
       bytes_(cfg_.banks, 0) {
   mem_ = std::unique_ptr<uint8_t, ArrayDeleter>(map_array(cfg_.size_bytes), ArrayDeleter{cfg_.size_bytes});
@@ -226,9 +228,11 @@ void MultiBankSram::cal_reach(uint64_t word) {
 
 uint64_t MultiBankSram::cal_first_free(unsigned column, uint64_t c, uint64_t length) const {
   uint64_t s = c;
+  const uint64_t run_lo = run_lo_[column], run_hi = run_hi_[column];
   for (;;) {
-    // The first free cycle from s: skip whole busy words.
+    // The first free cycle from s: skip the known busy run at once, whole busy words else.
     for (;;) {
+      if (s >= run_lo && s < run_hi) s = run_hi;
       const uint64_t free_bits = ~cal_peek(s >> 6, column) & (~uint64_t(0) << (s & 63));
       if (free_bits) {
         s = (s & ~uint64_t(63)) + static_cast<uint64_t>(__builtin_ctzll(free_bits));
@@ -256,6 +260,17 @@ uint64_t MultiBankSram::cal_first_free(unsigned column, uint64_t c, uint64_t len
 
 void MultiBankSram::cal_set(unsigned column, uint64_t start, uint64_t length) {
   const uint64_t end = start + length;
+  // The known busy run grows by what touches it; a later reservation away from it starts a new
+  // one (any busy interval is a valid hint: the bits it covers stay set until they are past).
+  uint64_t& lo = run_lo_[column];
+  uint64_t& hi = run_hi_[column];
+  if (start <= hi && end >= lo) {
+    lo = std::min(lo, start);
+    hi = std::max(hi, end);
+  } else if (start > hi) {
+    lo = start;
+    hi = end;
+  }
   cal_reach((end - 1) >> 6);
   for (uint64_t c = start; c < end;) {
     const uint64_t bit = c & 63, n = std::min<uint64_t>(64 - bit, end - c);

@@ -168,6 +168,9 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   std::vector<uint64_t> run_diff_read_, run_diff_written_;  // banks + 1: rows counted as bank ranges
   mutable std::vector<BankCounters> counters_;  // assembled from the arrays when read
   unsigned columns_ = 1;                        // banks * ports_per_bank: calendar columns
+  // Per port, one interval [run_lo_, run_hi_) known to be busy: conflicts on a bank that is
+  // booked far ahead (units that all want it) jump over it instead of scanning it word by word.
+  std::vector<uint64_t> run_lo_, run_hi_;
   std::vector<uint64_t> ring_;                  // window_words_ * columns_ calendar words
   uint64_t window_words_ = 0, ring_mask_ = 0;   // window length in words (a power of two)
   uint64_t base_word_ = 0;                      // the oldest live word: the current cycle's
