@@ -95,9 +95,9 @@ void run_brute(int D, bool wrap) {
     EXPECT_GT(total, 400u);
     CounterList c;
     b.kd.add_counters(c, "kd");
-    // Pruning works: fewer points tested than a full scan (in 7D on a torus the radius of 30
-    // neighbours is a large part of the period, so pruning is weak there).
-    EXPECT_LT(*c.find("kd.search.points_tested"), uint64_t(800) * n * (D >= 7 ? 9 : 3) / 10);
+    // Pruning works: fewer points tested than a full scan (in 6D and 7D on a torus the radius
+    // of 30 neighbours is a large part of the period, so pruning is weak there).
+    EXPECT_LT(*c.find("kd.search.points_tested"), uint64_t(800) * n * (D >= 6 ? 9 : 3) / 10);
     EXPECT_EQ(*c.find("kd.search.neighbours"), total);
     EXPECT_EQ(*c.find("kd.search.queries"), 800u);
     EXPECT_EQ(*c.find("kd.search.errors"), 0u);
@@ -113,6 +113,9 @@ TEST(KdSearch, BruteForceWrappedD2) { run_brute(2, true); }
 TEST(KdSearch, BruteForceWrappedD3) { run_brute(3, true); }
 TEST(KdSearch, BruteForceWrappedD5) { run_brute(5, true); }
 TEST(KdSearch, BruteForceWrappedD7) { run_brute(7, true); }
+// D without an unrolled datapath loop (the workloads' are 2, 3, 5, 7): the general one.
+TEST(KdSearch, BruteForceD4) { run_brute(4, false); }
+TEST(KdSearch, BruteForceWrappedD6) { run_brute(6, true); }
 
 // The same 2 x 64 parallel queries on two benches with different knobs.
 TEST(KdSearch, TimingKnobsChangeCyclesOnly) {

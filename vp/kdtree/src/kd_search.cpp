@@ -194,21 +194,41 @@ sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, acce
     error("bucket cache: Point Memory answered an error");
     return done;
   }
-  for (uint32_t i = 0; i < cnt; ++i) {
-    const float* p = &pts_[size_t(i) * D_];
+  tested_ += cnt;
+  switch (D_) {  // the workloads' D with the loop unrolled; the same float operations in order
+    case 2: any_wrap_ ? test_points<2, true>(cnt, q, begin, exclude, out) : test_points<2, false>(cnt, q, begin, exclude, out); break;
+    case 3: any_wrap_ ? test_points<3, true>(cnt, q, begin, exclude, out) : test_points<3, false>(cnt, q, begin, exclude, out); break;
+    case 5: any_wrap_ ? test_points<5, true>(cnt, q, begin, exclude, out) : test_points<5, false>(cnt, q, begin, exclude, out); break;
+    case 7: any_wrap_ ? test_points<7, true>(cnt, q, begin, exclude, out) : test_points<7, false>(cnt, q, begin, exclude, out); break;
+    default: test_points<0, true>(cnt, q, begin, exclude, out); break;
+  }
+  return done;
+}
+
+// The bucket's points against the query: dist2 exactly as Metric<float>::dist2 (the same
+// operations in the same order, so the same bits), kept when <= r2 and not the query itself.
+// D = 0: the runtime D_.
+template <int D, bool Wrap>
+void KdSearch::test_points(uint32_t cnt, const float* q, accel::Slot begin, accel::Slot exclude,
+                           std::vector<accel::NeighbourEntry>& out) {
+  const int dims = D > 0 ? D : D_;
+  const float* const period = metric_.period.data();
+  const float* const half = metric_.half_period.data();
+  const unsigned char* const wrap = metric_.wrap.data();
+  const float* p = pts_.data();
+  for (uint32_t i = 0; i < cnt; ++i, p += dims) {
     float d2 = 0.0f;
-    for (int d = 0; d < D_; ++d) {
-      const float diff = metric_.axis_diff(d, q[d], p[d]);
+    for (int d = 0; d < dims; ++d) {
+      float diff = std::fabs(q[d] - p[d]);
+      if (Wrap && wrap[d] && diff > half[d]) diff = period[d] - diff;
       d2 = d2 + diff * diff;
     }
-    ++tested_;
     const accel::Slot slot = begin + i;
     if (d2 <= r2_ && slot != exclude) {
       out.push_back({slot, std::sqrt(d2)});
       ++neighbours_;
     }
   }
-  return done;
 }
 
 void KdSearch::add_counters(CounterList& list, const std::string& prefix) const {

@@ -83,6 +83,9 @@ class KdSearch : public sc_core::sc_module {
   float lower_bound(const float* lo, const float* hi, const float* q) const;
   sc_core::sc_time scan_bucket(uint32_t begin, uint32_t end, const float* q, accel::Slot exclude,
                                std::vector<accel::NeighbourEntry>& out, const sc_core::sc_time& t);
+  template <int D, bool Wrap>
+  void test_points(uint32_t cnt, const float* q, accel::Slot begin, accel::Slot exclude,
+                   std::vector<accel::NeighbourEntry>& out);
   sc_core::sc_time cycles(uint64_t n) const { return cfg_.clock.cycles(n); }
   uint64_t to_cycles(const sc_core::sc_time& t) const { return t.value() / cfg_.clock.period.value(); }
   void error(const std::string& what);
