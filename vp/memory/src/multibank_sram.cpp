@@ -72,8 +72,6 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
       run_diff_written_(cfg_.banks + 1, 0),
       counters_(cfg_.banks),
       columns_(cfg_.banks * cfg_.ports_per_bank),
-      run_lo_(columns_, 0),
-      run_hi_(columns_, 0),
       rows_(cfg_.banks, 0),
       bytes_(cfg_.banks, 0) {
   mem_ = std::unique_ptr<uint8_t, ArrayDeleter>(map_array(cfg_.size_bytes), ArrayDeleter{cfg_.size_bytes});
@@ -82,9 +80,10 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
                                 std::to_string(cfg_.size_bytes) + ")");
   }
   touched_.reserve(cfg_.banks);
-  window_words_ = 16;  // 1024 cycles to begin with; grows to what the initiators ask for
+  window_words_ = 64;  // 4096 cycles to begin with; grows to what the initiators ask for
   ring_mask_ = window_words_ - 1;
   ring_.assign(window_words_ * columns_, 0);
+  full_.assign(window_words_ / 64 * columns_, 0);
   recip_period_ = ~uint64_t(0) / cfg_.clock_period.value();
   socket.bind(*this);
   simc_ = sc_core::sc_get_curr_simcontext();
@@ -211,6 +210,14 @@ void MultiBankSram::cal_advance(uint64_t now_cycle) {
   const uint64_t first = base_word_ & ring_mask_, run = std::min(n, window_words_ - first);
   std::fill_n(&ring_[first * columns_], run * columns_, uint64_t(0));
   std::fill_n(&ring_[0], (n - run) * columns_, uint64_t(0));
+  // And their "known full" marks, a group of 64 words at a time.
+  for (uint64_t k = base_word_; k < base_word_ + n;) {
+    const uint64_t bit = k & 63, m = std::min<uint64_t>(64 - bit, base_word_ + n - k);
+    const uint64_t keep = ~((m == 64 ? ~uint64_t(0) : ((uint64_t(1) << m) - 1)) << bit);
+    uint64_t* g = full_group(k >> 6, 0);
+    for (unsigned c = 0; c < columns_; ++c) g[c] &= keep;
+    k += m;
+  }
   base_word_ = word;
 }
 
@@ -224,21 +231,32 @@ void MultiBankSram::cal_reach(uint64_t word) {
   ring_.swap(ring);
   window_words_ = w;
   ring_mask_ = w - 1;
+  full_.assign(w / 64 * columns_, 0);  // marks are hints: starting again from none is valid
 }
 
-uint64_t MultiBankSram::cal_first_free(unsigned column, uint64_t c, uint64_t length) const {
+uint64_t MultiBankSram::cal_first_free(unsigned column, uint64_t c, uint64_t length) {
   uint64_t s = c;
-  const uint64_t run_lo = run_lo_[column], run_hi = run_hi_[column];
+  const uint64_t end_word = base_word_ + window_words_;
   for (;;) {
-    // The first free cycle from s: skip the known busy run at once, whole busy words else.
+    // The first free cycle from s: skip the words known to be full a group at a time, others
+    // a word at a time (marking the full ones a search meets: a word stays full until past).
     for (;;) {
-      if (s >= run_lo && s < run_hi) s = run_hi;
-      const uint64_t free_bits = ~cal_peek(s >> 6, column) & (~uint64_t(0) << (s & 63));
+      const uint64_t word = s >> 6;
+      if (word >= end_word) return s;  // past the window: all free
+      uint64_t& marks = *full_group(word >> 6, column);
+      const uint64_t ahead = marks >> (word & 63);
+      if (ahead & 1) {
+        s = (word + (~ahead ? static_cast<uint64_t>(__builtin_ctzll(~ahead)) : 64)) << 6;
+        continue;
+      }
+      const uint64_t bits = *cal_word(word, column);
+      const uint64_t free_bits = ~bits & (~uint64_t(0) << (s & 63));
       if (free_bits) {
         s = (s & ~uint64_t(63)) + static_cast<uint64_t>(__builtin_ctzll(free_bits));
         break;
       }
-      s = (s | 63) + 1;
+      if (bits == ~uint64_t(0)) marks |= uint64_t(1) << (word & 63);
+      s = (word + 1) << 6;
     }
     // The first busy cycle in [s + 1, s + length), a word at a time.
     const uint64_t end = s + length;
@@ -260,17 +278,6 @@ uint64_t MultiBankSram::cal_first_free(unsigned column, uint64_t c, uint64_t len
 
 void MultiBankSram::cal_set(unsigned column, uint64_t start, uint64_t length) {
   const uint64_t end = start + length;
-  // The known busy run grows by what touches it; a later reservation away from it starts a new
-  // one (any busy interval is a valid hint: the bits it covers stay set until they are past).
-  uint64_t& lo = run_lo_[column];
-  uint64_t& hi = run_hi_[column];
-  if (start <= hi && end >= lo) {
-    lo = std::min(lo, start);
-    hi = std::max(hi, end);
-  } else if (start > hi) {
-    lo = start;
-    hi = end;
-  }
   cal_reach((end - 1) >> 6);
   for (uint64_t c = start; c < end;) {
     const uint64_t bit = c & 63, n = std::min<uint64_t>(64 - bit, end - c);

@@ -152,7 +152,10 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   // Makes the window reach `word` (grows the ring; the window is never shortened).
   void cal_reach(uint64_t word);
   // The first cycle >= c at which `length` consecutive cycles of `column` are free.
-  uint64_t cal_first_free(unsigned column, uint64_t c, uint64_t length) const;
+  uint64_t cal_first_free(unsigned column, uint64_t c, uint64_t length);
+  uint64_t* full_group(uint64_t group, unsigned column) {
+    return &full_[(group & (ring_mask_ >> 6)) * columns_ + column];
+  }
   void cal_set(unsigned column, uint64_t start, uint64_t length);
   // The earliest start >= cycle for `length` cycles on one port of `bank`; reserves it.
   uint64_t reserve(unsigned bank, uint64_t cycle, uint64_t length);
@@ -168,9 +171,10 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   std::vector<uint64_t> run_diff_read_, run_diff_written_;  // banks + 1: rows counted as bank ranges
   mutable std::vector<BankCounters> counters_;  // assembled from the arrays when read
   unsigned columns_ = 1;                        // banks * ports_per_bank: calendar columns
-  // Per port, one interval [run_lo_, run_hi_) known to be busy: conflicts on a bank that is
-  // booked far ahead (units that all want it) jump over it instead of scanning it word by word.
-  std::vector<uint64_t> run_lo_, run_hi_;
+  // Per port, one bit per calendar word: known to be full (set by the searches that meet one;
+  // a ring of 64-word groups, [group][port]). A conflict on a bank booked far ahead (units that
+  // all want it) then skips 64 words at a time instead of reading each.
+  std::vector<uint64_t> full_;
   std::vector<uint64_t> ring_;                  // window_words_ * columns_ calendar words
   uint64_t window_words_ = 0, ring_mask_ = 0;   // window length in words (a power of two)
   uint64_t base_word_ = 0;                      // the oldest live word: the current cycle's
