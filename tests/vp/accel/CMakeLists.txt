@@ -47,6 +47,20 @@ chip_test(capacity.neighbour_lists_stream_through chip ${SW} -- --set accel.pqr.
 chip_test(sweep.quantum_and_dmi chip ${SW} -- --set core.quantum_ns=10 --set core.dmi=false)
 chip_test(discrete_edges chip 2d-city 4 3000 --edge-check discrete:0.5)
 
+# Golden timing: the whole JSON (cycles, every counter) of a few runs against the recorded one,
+# so a change that moves simulated time by accident shows (timing_golden.sh says how to update).
+set(TG ${CMAKE_CURRENT_SOURCE_DIR}/timing_golden.sh)
+foreach(case "2d-maze.pqr;2d-maze;asic-tigris+pqr" "2d-city.tigris;2d-city;asic-tigris" "3d-drone.pqr;3d-drone;asic-tigris+pqr")
+  list(GET case 0 name)
+  list(GET case 1 wl)
+  list(GET case 2 preset)
+  add_test(NAME chip.timing_golden.${name} COMMAND ${TG} ${VPX} ${OUT} ${name} --workload ${wl} --samples 3000 --seed 3 --preset ${preset})
+  set_tests_properties(chip.timing_golden.${name} PROPERTIES LABELS "chip" TIMEOUT 300)
+endforeach()
+add_test(NAME chip.timing_golden.knobs COMMAND ${TG} ${VPX} ${OUT} knobs --workload 2d-maze --samples 3000 --seed 7
+         --set accel.state_mem.ports=2 --set accel.point_mem.read_latency=3 --set accel.kd.bus=8 --set accel.dma.burst_bytes=8)
+set_tests_properties(chip.timing_golden.knobs PROPERTIES LABELS "chip" TIMEOUT 300)
+
 # Real maps where ../shared/workloads has them.
 if(EXISTS "${ARBORIST_WORKLOAD_DATA}/boston_city/Boston_0_1024.map")
   set(D ${ARBORIST_WORKLOAD_DATA})
