@@ -67,8 +67,6 @@ bool KdSearch::configure(int dims, const Metric<float>& metric, float radius) {
   }
   D_ = dims;
   metric_ = metric;
-  any_wrap_ = false;
-  for (unsigned char w : metric_.wrap) any_wrap_ = any_wrap_ || w;
   r2_ = radius * radius;
   beats_ = (unsigned(dims) + cfg_.dims_per_cycle - 1) / cfg_.dims_per_cycle;
   return true;
@@ -195,32 +193,28 @@ sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, acce
     return done;
   }
   tested_ += cnt;
-  switch (D_) {  // the workloads' D with the loop unrolled; the same float operations in order
-    case 2: any_wrap_ ? test_points<2, true>(cnt, q, begin, exclude, out) : test_points<2, false>(cnt, q, begin, exclude, out); break;
-    case 3: any_wrap_ ? test_points<3, true>(cnt, q, begin, exclude, out) : test_points<3, false>(cnt, q, begin, exclude, out); break;
-    case 5: any_wrap_ ? test_points<5, true>(cnt, q, begin, exclude, out) : test_points<5, false>(cnt, q, begin, exclude, out); break;
-    case 7: any_wrap_ ? test_points<7, true>(cnt, q, begin, exclude, out) : test_points<7, false>(cnt, q, begin, exclude, out); break;
-    default: test_points<0, true>(cnt, q, begin, exclude, out); break;
+  switch (D_) {  // the workloads' D with the loop unrolled
+    case 2: test_points<2>(cnt, q, begin, exclude, out); break;
+    case 3: test_points<3>(cnt, q, begin, exclude, out); break;
+    case 5: test_points<5>(cnt, q, begin, exclude, out); break;
+    case 7: test_points<7>(cnt, q, begin, exclude, out); break;
+    default: test_points<0>(cnt, q, begin, exclude, out); break;
   }
   return done;
 }
 
-// The bucket's points against the query: dist2 exactly as Metric<float>::dist2 (the same
+// The bucket's points against the query: dist2 as Metric<float>::dist2 computes it (the same
 // operations in the same order, so the same bits), kept when <= r2 and not the query itself.
 // D = 0: the runtime D_.
-template <int D, bool Wrap>
+template <int D>
 void KdSearch::test_points(uint32_t cnt, const float* q, accel::Slot begin, accel::Slot exclude,
                            std::vector<accel::NeighbourEntry>& out) {
   const int dims = D > 0 ? D : D_;
-  const float* const period = metric_.period.data();
-  const float* const half = metric_.half_period.data();
-  const unsigned char* const wrap = metric_.wrap.data();
   const float* p = pts_.data();
   for (uint32_t i = 0; i < cnt; ++i, p += dims) {
     float d2 = 0.0f;
     for (int d = 0; d < dims; ++d) {
-      float diff = std::fabs(q[d] - p[d]);
-      if (Wrap && wrap[d] && diff > half[d]) diff = period[d] - diff;
+      const float diff = metric_.axis_diff(d, q[d], p[d]);
       d2 = d2 + diff * diff;
     }
     const accel::Slot slot = begin + i;

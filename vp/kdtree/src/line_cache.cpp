@@ -38,6 +38,7 @@ LineCache::LineCache(sc_core::sc_module_name name, const Config& config)
   if (!err.empty()) throw std::invalid_argument(std::string(this->name()) + ": " + err);
   sets_ = cfg_.size_bytes / (cfg_.line_bytes * cfg_.ways);
   line_shift_ = __builtin_ctzll(cfg_.line_bytes);  // a power of two (checked)
+  set_mask_ = pow2(sets_) ? sets_ - 1 : 0;
   tag_time_ = cfg_.clock_period * double(cfg_.tag_cycles);
   sram_ = std::make_unique<MultiBankSram>("array", array_config(cfg_));
   array_.socket.bind(sram_->socket);
@@ -64,7 +65,7 @@ bool LineCache::read(uint64_t address, void* dst, uint32_t bytes, sc_core::sc_ti
 
 bool LineCache::read_line(uint64_t line, uint32_t off, uint8_t* dst, uint32_t n, sc_core::sc_time& t) {
   t += tag_time_;
-  const uint32_t set = pow2(sets_) ? uint32_t(line & (sets_ - 1)) : uint32_t(line % sets_);
+  const uint32_t set = set_mask_ ? uint32_t(line & set_mask_) : uint32_t(line % sets_);
   const size_t base = size_t(set) * cfg_.ways;
   size_t way = cfg_.ways;
   for (size_t w = 0; w < cfg_.ways; ++w)

@@ -19,6 +19,9 @@ std::string hex(uint64_t v) {
   return buf;
 }
 
+// Bits [at, at + n) of a calendar word (n >= 1, at + n <= 64).
+uint64_t run_mask(uint64_t n, uint64_t at) { return (n == 64 ? ~uint64_t(0) : ((uint64_t(1) << n) - 1)) << at; }
+
 // Anonymous zero pages for an array of `bytes`, touched only where the run uses them (huge
 // pages were tried for the large arrays: their faults cost more than they save here).
 uint8_t* map_array(uint64_t bytes) {
@@ -90,7 +93,6 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
 }
 
 void MultiBankSram::ArrayDeleter::operator()(uint8_t* p) const { munmap(p, bytes); }
-
 
 MultiBankSram::Divisor::Divisor(uint64_t v) : d(v), shift(-1) {
   if (v != 0 && (v & (v - 1)) == 0) {
@@ -213,7 +215,7 @@ void MultiBankSram::cal_advance(uint64_t now_cycle) {
   // And their "known full" marks, a group of 64 words at a time.
   for (uint64_t k = base_word_; k < base_word_ + n;) {
     const uint64_t bit = k & 63, m = std::min<uint64_t>(64 - bit, base_word_ + n - k);
-    const uint64_t keep = ~((m == 64 ? ~uint64_t(0) : ((uint64_t(1) << m) - 1)) << bit);
+    const uint64_t keep = ~run_mask(m, bit);
     uint64_t* g = full_group(k >> 6, 0);
     for (unsigned c = 0; c < columns_; ++c) g[c] &= keep;
     k += m;
@@ -263,8 +265,7 @@ uint64_t MultiBankSram::cal_first_free(unsigned column, uint64_t c, uint64_t len
     uint64_t e = s + 1, busy_at = end;
     while (e < end) {
       const uint64_t bit = e & 63, n = std::min<uint64_t>(64 - bit, end - e);
-      const uint64_t mask = (n == 64 ? ~uint64_t(0) : ((uint64_t(1) << n) - 1)) << bit;
-      const uint64_t hit = cal_peek(e >> 6, column) & mask;
+      const uint64_t hit = cal_peek(e >> 6, column) & run_mask(n, bit);
       if (hit) {
         busy_at = (e & ~uint64_t(63)) + static_cast<uint64_t>(__builtin_ctzll(hit));
         break;
@@ -281,7 +282,7 @@ void MultiBankSram::cal_set(unsigned column, uint64_t start, uint64_t length) {
   cal_reach((end - 1) >> 6);
   for (uint64_t c = start; c < end;) {
     const uint64_t bit = c & 63, n = std::min<uint64_t>(64 - bit, end - c);
-    *cal_word(c >> 6, column) |= (n == 64 ? ~uint64_t(0) : ((uint64_t(1) << n) - 1)) << bit;
+    *cal_word(c >> 6, column) |= run_mask(n, bit);
     c += n;
   }
 }
@@ -337,7 +338,7 @@ uint64_t MultiBankSram::time_access(bool is_read, uint64_t addr, uint64_t extent
       // are adjacent words of the ring; test and set in place.
       const uint64_t word = cycle >> 6;
       if (word >= base_word_ + window_words_) cal_reach(word);
-      const uint64_t mask = (latency == 64 ? ~uint64_t(0) : ((uint64_t(1) << latency) - 1)) << bit;
+      const uint64_t mask = run_mask(latency, bit);
       uint64_t* row_words = cal_word(word, 0);
       uint64_t hits = 0;
       for (uint64_t i = 0; i < n1; ++i) hits |= row_words[first_bank + i] & mask;
@@ -352,16 +353,8 @@ uint64_t MultiBankSram::time_access(bool is_read, uint64_t addr, uint64_t extent
         if (!(row_words[b] & mask)) {
           row_words[b] |= mask;
         } else {
-          // A conflict: the next free run in the same word if there is one, else the search.
-          const uint64_t free_runs = ~row_words[b] & (~uint64_t(0) << bit);
-          uint64_t start;
-          if (latency == 1 && free_runs) {
-            start = (cycle & ~uint64_t(63)) + static_cast<uint64_t>(__builtin_ctzll(free_runs));
-            row_words[b] |= uint64_t(1) << (start & 63);
-          } else {
-            start = reserve(b, cycle, latency);
-            row_words = cal_word(word, 0);  // reserve may have grown the ring
-          }
+          const uint64_t start = reserve(b, cycle, latency);
+          row_words = cal_word(word, 0);  // reserve may have grown the ring
           conflict(b, start);
           done = std::max(done, start + latency);
         }

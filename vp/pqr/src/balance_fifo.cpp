@@ -45,6 +45,9 @@ BalanceFifo::BalanceFifo(sc_core::sc_module_name name, const Config& config)
       ring_(size_t(cfg_.banks) * cfg_.threshold),
       head_(cfg_.banks, 0),
       count_(cfg_.banks, 0) {
+  // The usual geometry (powers of two) decodes a lane without a division per entry.
+  const unsigned w = cfg_.bank_width_bytes, b = cfg_.banks;
+  if ((w & (w - 1)) == 0 && (b & (b - 1)) == 0) width_shift_ = __builtin_ctz(w);
   reachable_ = count_reachable();
 }
 
@@ -76,10 +79,8 @@ unsigned BalanceFifo::lane_of(Slot slot) const {
   const uint64_t addr = cfg_.point_base + uint64_t(slot) * cfg_.dims * 4u;
   if (cfg_.interleave == MultiBankSram::Config::Block)
     return unsigned((addr / (cfg_.point_memory_bytes / cfg_.banks)) % cfg_.banks);
-  const unsigned w = cfg_.bank_width_bytes, b = cfg_.banks;
-  if ((w & (w - 1)) == 0 && (b & (b - 1)) == 0)  // the usual geometry: no divisions per entry
-    return unsigned((addr >> __builtin_ctz(w)) & (b - 1));
-  return unsigned((addr / w) % b);
+  if (width_shift_ >= 0) return unsigned((addr >> width_shift_) & (cfg_.banks - 1));
+  return unsigned((addr / cfg_.bank_width_bytes) % cfg_.banks);
 }
 
 void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, std::vector<NeighbourEntry>& out, sc_time& t) {

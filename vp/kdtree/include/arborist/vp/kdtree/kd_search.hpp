@@ -83,7 +83,7 @@ class KdSearch : public sc_core::sc_module {
   float lower_bound(const float* lo, const float* hi, const float* q) const;
   sc_core::sc_time scan_bucket(uint32_t begin, uint32_t end, const float* q, accel::Slot exclude,
                                std::vector<accel::NeighbourEntry>& out, const sc_core::sc_time& t);
-  template <int D, bool Wrap>
+  template <int D>
   void test_points(uint32_t cnt, const float* q, accel::Slot begin, accel::Slot exclude,
                    std::vector<accel::NeighbourEntry>& out);
   sc_core::sc_time cycles(uint64_t n) const { return cfg_.clock.cycles(n); }
@@ -94,7 +94,6 @@ class KdSearch : public sc_core::sc_module {
   int D_ = 0;
   unsigned beats_ = 1;  // ceil(D / dims_per_cycle)
   Metric<float> metric_;
-  bool any_wrap_ = false;
   float r2_ = 0.0f;
   uint32_t points_ = 0, nodes_ = 0;
   accel::UnitPool ttus_, bus_;  // the units' free times (absolute)

@@ -66,6 +66,7 @@ class LineCache : public sc_core::sc_module {
   Config cfg_;
   uint32_t sets_ = 0;
   int line_shift_ = 0;                              // log2(line_bytes)
+  uint32_t set_mask_ = 0;                           // sets_ - 1 when a power of two, else 0
   sc_core::sc_time tag_time_;                       // tag_cycles of the clock
   std::unique_ptr<MultiBankSram> sram_;
   accel::MemPort array_;            // to the data array

@@ -12,7 +12,7 @@
 // s >= c; s > c is a conflict (s - c stall cycles). The transaction completes when its last
 // bank does, and b_transport returns delay = completion - sc_time_stamp().
 //
-// Ports keep calendars of busy intervals rather than a single "next free" cycle, so a request
+// Ports keep calendars of their busy cycles rather than a single "next free" cycle, so a request
 // may fill a gap left before a later reservation: an initiator that ran ahead of another
 // (temporal decoupling) then does not make the other wait for accesses that are, in
 // simulated time, still in its future. For one initiator, or for initiators whose streams do

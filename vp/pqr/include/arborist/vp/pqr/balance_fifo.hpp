@@ -91,6 +91,7 @@ class BalanceFifo : public sc_core::sc_module {
   // Scratch: one FIFO per lane, a ring of `threshold` entries each (a lane never holds more).
   std::vector<accel::NeighbourEntry> ring_;
   std::vector<unsigned> head_, count_;
+  int width_shift_ = -1;  // log2(bank_width_bytes) when width and banks are powers of two
   std::vector<bool> reachable_lanes() const;
   unsigned count_reachable() const;
   unsigned reachable_ = 0;  // lanes the layout can reach (a complete round has one entry from each)
