@@ -22,13 +22,10 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       state_mem("state_mem", cfg.state_mem),
       heap_mem("heap_mem", cfg.heap_mem),
       map_mem("map_mem", cfg.map_mem),
-      kd_index_mem("kd_index_mem", cfg.kd_index_mem),
-      kd_tree_mem("kd_tree_mem", cfg.kd_tree_mem),
       points("points", cfg.point_mem.size_bytes),
       regs("regs", cfg.reg_access_latency),
       dma("dma", cfg.dma),
-      kd_build("kd_build", cfg.kd_build),
-      kd_search("kd_search", cfg.kd_search),
+      kd("kd", cfg.kd),
       ncache("ncache", cfg.ncache),
       bfifo("bfifo", cfg.bfifo),
       qid("qid", cfg.qid),
@@ -36,7 +33,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       minconn("minconn", cfg.minconn),
       collision("collision", cfg.collision),
       control("control", control_config(cfg),
-              ControlUnit::Blocks{&regs, &dma, &points, &point_sram, &map_mem, &state_mem, &kd_build, &kd_search, &ncache,
+              ControlUnit::Blocks{&regs, &dma, &points, &point_sram, &map_mem, &state_mem, &kd, &ncache,
                                   &bfifo, &qid, &tree, &minconn, &collision}),
       bus("bus"),
       cfg_(cfg) {
@@ -44,20 +41,15 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   // Point Memory: every reader has its own port into the front, which splits on-chip / spill.
   points.sram.bind(point_sram.socket);
   points.spill.bind(bus.socket);
-  kd_build.point_port.socket.bind(points.socket);
-  kd_search.bucket_cache.backing.socket.bind(points.socket);
+  kd.bind_point_memory(points);
   qid.points.socket.bind(points.socket);
   control.point_port.socket.bind(points.socket);
   control.pointw_port.socket.bind(points.socket);
-  // KD-tree memories.
-  kd_build.index_port.socket.bind(kd_index_mem.socket);
-  kd_build.tree_port.socket.bind(kd_tree_mem.socket);
-  kd_search.top_cache.backing.socket.bind(kd_tree_mem.socket);
   // State table: the tree unit writes, the query identifier and min-connect read.
   tree.state_port.socket.bind(state_mem.socket);
   tree.heap_port.socket.bind(heap_mem.socket);
   tree.spill_port.socket.bind(bus.socket);
-  tree.index_port.socket.bind(kd_index_mem.socket);
+  tree.index_port.socket.bind(kd.index_memory.socket);
   qid.states.socket.bind(state_mem.socket);
   minconn.state_port.socket.bind(state_mem.socket);
   minconn.point_port.socket.bind(points.socket);
@@ -67,7 +59,6 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   collision.map_port.socket.bind(map_mem.socket);
   dma.bus.socket.bind(bus.socket);
 
-  kd_build.set_capacities(cfg.kd_index_mem.size_bytes, cfg.kd_tree_mem.size_bytes);
   regs.set_hw(rm::Reg::POINT_MEM_BYTES, static_cast<uint32_t>(cfg.point_mem.size_bytes));
   regs.set_hw(rm::Reg::MAP_MEM_BYTES, static_cast<uint32_t>(cfg.map_mem.size_bytes));
   regs.set_hw(rm::Reg::CAPS, rm::make<rm::field::CAPS_MAX_TREES>(1) | rm::make<rm::field::CAPS_MAX_DIMS>(rm::ARBORIST_MAX_DIMS) |
@@ -103,8 +94,7 @@ void ArboristAccel::add_counters(CounterList& l) const {
   l.add("accel.dma_cycles", s.dma_cycles);
   control.collect_counters(l);
   dma.add_counters(l, "accel.dma");
-  kd_build.add_counters(l, "accel.kd.build");
-  kd_search.add_counters(l, "accel.kd.search");
+  kd.add_counters(l, "accel.kd");
   ncache.add_counters(l, "accel.pqr.ncache");
   bfifo.add_counters(l, "accel.pqr.bfifo");
   qid.add_counters(l, "accel.pqr.qid");
@@ -116,8 +106,7 @@ void ArboristAccel::add_counters(CounterList& l) const {
   vp::add_counters(l, "accel.mem.state", state_mem);
   vp::add_counters(l, "accel.mem.heap", heap_mem);
   vp::add_counters(l, "accel.mem.map", map_mem);
-  vp::add_counters(l, "accel.mem.kd_index", kd_index_mem);
-  vp::add_counters(l, "accel.mem.kd_tree", kd_tree_mem);
+  kd.add_memory_counters(l, "accel.mem.kd_");
 }
 
 }  // namespace arborist::vp

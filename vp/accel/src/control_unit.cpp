@@ -8,7 +8,7 @@
 
 #include "arborist/vp/accel/dma.hpp"
 #include "arborist/vp/kdtree/kd_constructor.hpp"
-#include "arborist/vp/kdtree/kd_search.hpp"
+#include "arborist/vp/kdtree/kd_subsystem.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
 #include "arborist/vp/pqr/balance_fifo.hpp"
@@ -235,7 +235,7 @@ bool ControlUnit::near(Slot s, const float* q, std::vector<NeighbourEntry>& out,
   }
   ++neighbour_queries_;
   scratch_.clear();
-  b_.kd_search->radius_search(q, s, scratch_, t);
+  b_.kd->search.radius_search(q, s, scratch_, t);
   neighbours_returned_ += scratch_.size();
   b_.bfifo->balance(scratch_, out, t);
   if (!b_.ncache->write_list(s, out, t)) ++spills_;
@@ -269,16 +269,15 @@ uint32_t ControlUnit::build(sc_time& t) {
     space.wrap.push_back(arm);
   }
   const Metric<float> metric(space);
-  KdConstructor::Result kr;
-  if (b_.kd_build->build(n, int(q.dims), kr, t) != KdConstructor::Status::Ok)
+  kdtree::KdConstructor::Result kr;
+  if (b_.kd->build(n, int(q.dims), kr, t) != kdtree::KdConstructor::Status::Ok)
     return error(ErrorCode::CAPACITY_KD_MEMORY,
                  "the KD-tree of " + std::to_string(n) + " points does not fit the KD index or tree memory");
   start_slot_ = kr.start_slot;
   goal_slot_ = kr.goal_slot;
   if (b_.tree->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) != TreeUnit::Status::Ok)
     return error(ErrorCode::BUS_ERROR, "initialising the node state table got an error response");
-  b_.kd_search->set_tree(n, kr.nodes, int(q.dims));
-  b_.kd_search->configure(int(q.dims), metric, q.radius);
+  b_.kd->search.configure(int(q.dims), metric, q.radius);
   b_.ncache->invalidate_all();
   b_.bfifo->set_dims(q.dims);
   b_.minconn->begin();

@@ -28,10 +28,13 @@ KdConstructor::Status KdSubsystem::build(uint32_t n, int dims, KdConstructor::Re
 }
 
 void KdSubsystem::add_counters(CounterList& list, const std::string& prefix) const {
-  constructor.add_counters(list, prefix + ".constructor");
+  constructor.add_counters(list, prefix + ".build");
   search.add_counters(list, prefix + ".search");
-  vp::add_counters(list, prefix + ".tree_memory", tree_memory);
-  vp::add_counters(list, prefix + ".index_memory", index_memory);
+}
+
+void KdSubsystem::add_memory_counters(CounterList& list, const std::string& prefix) const {
+  vp::add_counters(list, prefix + "index", index_memory);
+  vp::add_counters(list, prefix + "tree", tree_memory);
 }
 
 }  // namespace arborist::vp::kdtree

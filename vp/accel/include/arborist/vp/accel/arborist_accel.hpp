@@ -12,8 +12,7 @@
 #include "arborist/vp/accel/accel_reg_block.hpp"
 #include "arborist/vp/accel/control_unit.hpp"
 #include "arborist/vp/accel/dma.hpp"
-#include "arborist/vp/kdtree/kd_constructor.hpp"
-#include "arborist/vp/kdtree/kd_search.hpp"
+#include "arborist/vp/kdtree/kd_subsystem.hpp"
 #include "arborist/vp/memory/memory_front.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
@@ -32,9 +31,8 @@ class ArboristAccel : public sc_core::sc_module {
     accel::Clock clock;
     sc_core::sc_time reg_access_latency{2, sc_core::SC_NS};
     uint64_t ram_base = 0x80000000u, ram_size = 0;
-    MultiBankSram::Config point_mem, state_mem, heap_mem, map_mem, kd_index_mem, kd_tree_mem;
-    KdConstructor::Config kd_build;
-    KdSearch::Config kd_search;
+    MultiBankSram::Config point_mem, state_mem, heap_mem, map_mem;
+    kdtree::KdSubsystem::Config kd;  // its tree and index memories, the constructor, the search
     NeighbourCache::Config ncache;
     BalanceFifo::Config bfifo;
     QueryIdentifier::Config qid;
@@ -45,13 +43,13 @@ class ArboristAccel : public sc_core::sc_module {
     ControlUnit::Config control;
   };
 
-  // Every multi-bank SRAM of the chip (the system bus side is the platform's).
-  MultiBankSram point_sram, state_mem, heap_mem, map_mem, kd_index_mem, kd_tree_mem;
+  // The multi-bank SRAMs shared across subsystems (the KD-tree subsystem owns its two; the
+  // system bus side is the platform's).
+  MultiBankSram point_sram, state_mem, heap_mem, map_mem;
   PointMemory points;
   AccelRegBlock regs;
   Dma dma;
-  KdConstructor kd_build;
-  KdSearch kd_search;
+  kdtree::KdSubsystem kd;
   NeighbourCache ncache;
   BalanceFifo bfifo;
   QueryIdentifier qid;

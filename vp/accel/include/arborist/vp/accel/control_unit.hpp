@@ -35,11 +35,9 @@ class PointMemory;
 class MultiBankSram;
 class TreeUnit;
 class MinConnect;
-namespace kdtree { class KdConstructor; class KdSearch; }
+namespace kdtree { class KdSubsystem; }
 namespace pqr { class NeighbourCache; class BalanceFifo; class QueryIdentifier; }
 namespace toolbox { class CollisionDetector; }
-using kdtree::KdConstructor;
-using kdtree::KdSearch;
 using pqr::BalanceFifo;
 using pqr::NeighbourCache;
 using pqr::QueryIdentifier;
@@ -54,8 +52,7 @@ class ControlUnit : public sc_core::sc_module {
     MultiBankSram* point_sram;
     MultiBankSram* map_mem;
     MultiBankSram* state_mem;
-    KdConstructor* kd_build;
-    KdSearch* kd_search;
+    kdtree::KdSubsystem* kd;
     NeighbourCache* ncache;
     BalanceFifo* bfifo;
     QueryIdentifier* qid;

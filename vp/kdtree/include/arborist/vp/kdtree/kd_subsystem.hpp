@@ -50,8 +50,12 @@ class KdSubsystem : public sc_core::sc_module {
   // Builds the tree (KdConstructor::build) and, on success, hands it to the search.
   KdConstructor::Status build(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t);
 
-  // constructor.*, search.*, tree_memory.*, index_memory.* under prefix.
+  // The blocks' counters: prefix.build.* (the constructor, as its parameters are named) and
+  // prefix.search.*.
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // The two memories' counters, as prefix + "index" and prefix + "tree" (the chip lists every
+  // memory together, under accel.mem.*).
+  void add_memory_counters(CounterList& list, const std::string& prefix) const;
 };
 
 }  // namespace arborist::vp::kdtree
