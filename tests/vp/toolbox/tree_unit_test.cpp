@@ -352,6 +352,41 @@ TEST(TreeUnit, BeginInitialisesTheStateTable) {
   EXPECT_EQ(b.counter("state_writes"), n + 1);
 }
 
+TEST(TreeUnit, WriteFieldsChangesOnlyTheEnabledFieldsInOneAccess) {
+  TreeBench b("b", 64, 2048, 4096, 1);
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    ASSERT_EQ(b.tu.begin(64, 0, 0, t), Status::Ok);
+    const uint64_t writes = b.counter("state_writes");
+    const auto sram_reads = [&] {
+      CounterList l;
+      arborist::vp::add_counters(l, "s", b.state_sram);
+      return *l.find("s.reads");
+    };
+    const uint64_t reads = sram_reads();
+    // g, parent and flags of slot 9 (a commit as New): the id stays.
+    ASSERT_EQ(b.tu.write_fields(9, NodeState{2.5f, 3, 0xDEAD, static_cast<uint32_t>(NodeSet::New)},
+                                TreeUnit::kG | TreeUnit::kParent | TreeUnit::kFlags, t),
+              Status::Ok);
+    NodeState s = b.state(9);
+    EXPECT_EQ(s.g, 2.5f);
+    EXPECT_EQ(s.parent, 3u);
+    EXPECT_EQ(s.id, b.ids[9]);
+    EXPECT_EQ(s.set(), NodeSet::New);
+    // Flags alone: g and parent stay.
+    ASSERT_EQ(b.tu.write_fields(9, NodeState{0.0f, kNoSlot, 0, static_cast<uint32_t>(NodeSet::Open)}, TreeUnit::kFlags, t),
+              Status::Ok);
+    s = b.state(9);
+    EXPECT_EQ(s.g, 2.5f);
+    EXPECT_EQ(s.parent, 3u);
+    EXPECT_EQ(s.id, b.ids[9]);
+    EXPECT_EQ(s.set(), NodeSet::Open);
+    EXPECT_EQ(b.counter("state_writes"), writes + 2);  // one access each, no read
+    EXPECT_EQ(sram_reads(), reads);
+    EXPECT_EQ(b.tu.write_fields(kNoSlot, s, TreeUnit::kFlags, t), Status::BusError);
+  });
+}
+
 TEST(TreeUnit, BusErrorsAreReportedNotFatal) {
   // State memory of 32 entries (512 bytes), 100 nodes.
   TreeBench st("st", 100, 2048, 4096, 1, 32);

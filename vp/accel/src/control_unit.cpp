@@ -304,11 +304,12 @@ uint32_t ControlUnit::build(sc_time& t) {
 uint32_t ControlUnit::search(sc_time& t) {
   TreeUnit& tree = *b_.tree;
   const auto bus = [this] { return error(ErrorCode::BUS_ERROR, "an on-chip memory access got an error response"); };
-  NodeState st{};
-  if (tree.read_state(start_slot_, st, t) != TreeUnit::Status::Ok) return bus();
-  st.g = 0.0f;
-  st.flags = static_cast<uint32_t>(NodeSet::Open);
-  if (tree.write_state(start_slot_, st, t) != TreeUnit::Status::Ok || tree.push(0.0f, start_slot_, t) != TreeUnit::Status::Ok)
+  // State writes carry only the fields they change (byte enables): no read-modify-write.
+  // One tree here: a node's flags are its set, owner tree 0.
+  const auto set_flags = [](NodeSet s) { return NodeState{0.0f, accel::kNoSlot, 0, static_cast<uint32_t>(s)}; };
+  NodeState st = set_flags(NodeSet::Open);
+  if (tree.write_fields(start_slot_, st, TreeUnit::kG | TreeUnit::kFlags, t) != TreeUnit::Status::Ok ||
+      tree.push(0.0f, start_slot_, t) != TreeUnit::Status::Ok)
     return bus();
   std::vector<NeighbourEntry> near_z, near_x;
   std::vector<ValidQuery> valid;
@@ -343,11 +344,9 @@ uint32_t ControlUnit::search(sc_time& t) {
         if (!read_point(ch.parent, py, tx)) return bus();
         ++collision_checks_;
         if (b_.collision->edge_valid(py, v.point.data(), tx)) {
-          if (tree.read_state(v.slot, st, tx) != TreeUnit::Status::Ok) return bus();
-          st.g = ch.cost;
-          st.parent = ch.parent;
-          st.flags = static_cast<uint32_t>(NodeSet::New);
-          if (tree.write_state(v.slot, st, tx) != TreeUnit::Status::Ok) return bus();
+          st = NodeState{ch.cost, ch.parent, 0, static_cast<uint32_t>(NodeSet::New)};
+          if (tree.write_fields(v.slot, st, TreeUnit::kG | TreeUnit::kParent | TreeUnit::kFlags, tx) != TreeUnit::Status::Ok)
+            return bus();
           fresh.push_back({v.slot, ch.cost, ch.parent});
         }
       }
@@ -356,14 +355,10 @@ uint32_t ControlUnit::search(sc_time& t) {
     t = end;
     // z leaves the open set, the new nodes enter it.
     if (tree.pop(t) != TreeUnit::Status::Ok) return bus();
-    if (tree.read_state(z, st, t) != TreeUnit::Status::Ok) return bus();
-    st.flags = (st.flags & ~3u) | static_cast<uint32_t>(NodeSet::Closed);
-    if (tree.write_state(z, st, t) != TreeUnit::Status::Ok) return bus();
+    if (tree.write_fields(z, set_flags(NodeSet::Closed), TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
     for (const Fresh& f : fresh) {
       t += cfg_.clock.cycles(cfg_.commit_cycles);
-      if (tree.read_state(f.slot, st, t) != TreeUnit::Status::Ok) return bus();
-      st.flags = (st.flags & ~3u) | static_cast<uint32_t>(NodeSet::Open);
-      if (tree.write_state(f.slot, st, t) != TreeUnit::Status::Ok) return bus();
+      if (tree.write_fields(f.slot, set_flags(NodeSet::Open), TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
       const TreeUnit::Status ps = tree.push(f.g, f.slot, t);
       if (ps == TreeUnit::Status::HeapFull)
         return error(ErrorCode::CAPACITY_HEAP, "the open set outgrew the heap SRAM and its spill region (HEAP_SPILL_BYTES)");

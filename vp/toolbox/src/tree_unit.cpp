@@ -1,6 +1,8 @@
 #include "arborist/vp/toolbox/tree_unit.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -103,6 +105,19 @@ TreeUnit::Status TreeUnit::read_state(Slot s, NodeState& st, sc_time& t) {
 TreeUnit::Status TreeUnit::write_state(Slot s, const NodeState& st, sc_time& t) {
   ++state_writes_;
   return state_port.write(uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, t) == tlm::TLM_OK_RESPONSE
+             ? Status::Ok
+             : Status::BusError;
+}
+
+TreeUnit::Status TreeUnit::write_fields(Slot s, const NodeState& st, unsigned fields, sc_time& t) {
+  static_assert(offsetof(NodeState, g) == 0 && offsetof(NodeState, parent) == 4 && offsetof(NodeState, id) == 8 &&
+                offsetof(NodeState, flags) == 12);
+  unsigned char en[accel::kNodeStateBytes];
+  for (unsigned f = 0; f < 4; ++f)
+    std::memset(en + 4 * f, (fields >> f) & 1u ? TLM_BYTE_ENABLED : TLM_BYTE_DISABLED, 4);
+  ++state_writes_;
+  return state_port.write_enabled(uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, en, sizeof en, t) ==
+                 tlm::TLM_OK_RESPONSE
              ? Status::Ok
              : Status::BusError;
 }

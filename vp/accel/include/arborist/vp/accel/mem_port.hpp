@@ -17,14 +17,17 @@ class MemPort {
   explicit MemPort(const char* name) : socket(name) {}
 
   // Issues a read or write of `bytes` at `address`, at local time `t` (offset from
-  // sc_time_stamp()); on return `t` is when the access completed.
-  tlm::tlm_response_status access(tlm::tlm_command cmd, uint64_t address, void* data, uint32_t bytes, sc_core::sc_time& t) {
+  // sc_time_stamp()); on return `t` is when the access completed. A byte-enable mask (TLM's
+  // convention, repeated every `enable_bytes`) writes only the enabled bytes in one access.
+  tlm::tlm_response_status access(tlm::tlm_command cmd, uint64_t address, void* data, uint32_t bytes, sc_core::sc_time& t,
+                                  const unsigned char* enables = nullptr, uint32_t enable_bytes = 0) {
     pl_.set_command(cmd);
     pl_.set_address(address);
     pl_.set_data_ptr(static_cast<unsigned char*>(data));
     pl_.set_data_length(bytes);
     pl_.set_streaming_width(bytes);
-    pl_.set_byte_enable_ptr(nullptr);
+    pl_.set_byte_enable_ptr(const_cast<unsigned char*>(enables));
+    pl_.set_byte_enable_length(enables ? enable_bytes : 0);
     pl_.set_dmi_allowed(false);
     pl_.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
     socket->b_transport(pl_, t);
@@ -36,6 +39,10 @@ class MemPort {
   }
   tlm::tlm_response_status write(uint64_t address, const void* data, uint32_t bytes, sc_core::sc_time& t) {
     return access(tlm::TLM_WRITE_COMMAND, address, const_cast<void*>(data), bytes, t);
+  }
+  tlm::tlm_response_status write_enabled(uint64_t address, const void* data, uint32_t bytes, const unsigned char* enables,
+                                         uint32_t enable_bytes, sc_core::sc_time& t) {
+    return access(tlm::TLM_WRITE_COMMAND, address, const_cast<void*>(data), bytes, t, enables, enable_bytes);
   }
   // Debug access (no time, no counters): test benches and result readers.
   unsigned debug(tlm::tlm_command cmd, uint64_t address, void* data, uint32_t bytes) {

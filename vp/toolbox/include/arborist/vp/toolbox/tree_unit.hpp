@@ -47,6 +47,10 @@ class TreeUnit : public sc_core::sc_module {
 
   Status read_state(accel::Slot s, accel::NodeState& st, sc_core::sc_time& t);
   Status write_state(accel::Slot s, const accel::NodeState& st, sc_core::sc_time& t);
+  // Writes only some fields of the entry (one access with byte enables): a commit knows the
+  // fields it changes, so it need not read the entry first.
+  enum Field : unsigned { kG = 1, kParent = 2, kId = 4, kFlags = 8 };
+  Status write_fields(accel::Slot s, const accel::NodeState& st, unsigned fields, sc_core::sc_time& t);
 
   void add_counters(CounterList& list, const std::string& prefix) const;
   uint64_t pushes() const { return pushes_; }
