@@ -13,6 +13,7 @@
 #include "arborist/vp/kdtree/kd_subsystem.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
+#include "../support/sram_config.hpp"
 #include "arborist/workloads/space.hpp"
 
 namespace kdtest {
@@ -21,13 +22,10 @@ using arborist::vp::MultiBankSram;
 using arborist::vp::PointMemory;
 using arborist::vp::kdtree::KdSubsystem;
 
+// A large macro: slower than the caches' small arrays. The write latency stays 1.
 inline MultiBankSram::Config point_sram_config(uint64_t bytes = 256 * 1024) {
-  MultiBankSram::Config c;
-  c.size_bytes = bytes;
-  c.banks = 32;
-  c.bank_width_bytes = 4;
-  c.read_latency_cycles = 2;  // a large macro: slower than the caches' small arrays
-  c.clock_period = sc_core::sc_time(2, sc_core::SC_NS);
+  MultiBankSram::Config c = arborist::vp::test::point_memory_config(bytes, 2);
+  c.write_latency_cycles = 1;
   return c;
 }
 

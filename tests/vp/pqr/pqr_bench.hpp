@@ -14,11 +14,13 @@
 #include "arborist/vp/accel/types.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
-#include "../support/run_in_thread.hpp"
+#include "../support/sram_config.hpp"
 
 namespace arborist::vp::pqr::test {
 
 using arborist::vp::test::ns;
+using arborist::vp::test::point_memory_config;
+using arborist::vp::test::state_table_config;
 using arborist::vp::test::run_in_thread;
 
 struct MemoryBench {
@@ -26,22 +28,6 @@ struct MemoryBench {
   MultiBankSram point_sram, state_sram, sysram;
   PointMemory points;
 
-  static MultiBankSram::Config point_config() {
-    MultiBankSram::Config c;
-    c.size_bytes = kPointBytes;
-    c.banks = 32;
-    c.bank_width_bytes = 4;
-    c.clock_period = ns(2);
-    return c;
-  }
-  static MultiBankSram::Config state_config(uint64_t slots) {
-    MultiBankSram::Config c;
-    c.size_bytes = ((slots * 16 + 511) / 512) * 512;
-    c.banks = 32;
-    c.bank_width_bytes = 16;
-    c.clock_period = ns(2);
-    return c;
-  }
   static MultiBankSram::Config sys_config() {
     MultiBankSram::Config c;
     c.size_bytes = 4096;
@@ -49,8 +35,8 @@ struct MemoryBench {
     return c;
   }
   MemoryBench(const std::string& prefix, uint64_t slots)
-      : point_sram((prefix + "_point_sram").c_str(), point_config()),
-        state_sram((prefix + "_state_sram").c_str(), state_config(slots)),
+      : point_sram((prefix + "_point_sram").c_str(), point_memory_config(kPointBytes)),
+        state_sram((prefix + "_state_sram").c_str(), state_table_config(slots)),
         sysram((prefix + "_sysram").c_str(), sys_config()),
         points((prefix + "_points").c_str(), kPointBytes) {
     points.sram.bind(point_sram.socket);

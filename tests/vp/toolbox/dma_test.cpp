@@ -13,7 +13,7 @@
 
 #include <systemc>
 
-#include "../support/run_in_thread.hpp"
+#include "../support/sram_config.hpp"
 
 #include "arborist/vp/accel/dma.hpp"
 #include "arborist/vp/accel/mem_port.hpp"
@@ -45,14 +45,7 @@ struct DmaBench {
   Dest dst;
 
   static MultiBankSram::Config mem(uint64_t bytes, unsigned banks, unsigned latency) {
-    MultiBankSram::Config c;
-    c.size_bytes = bytes;
-    c.banks = banks;
-    c.bank_width_bytes = 4;
-    c.read_latency_cycles = latency;
-    c.write_latency_cycles = latency;
-    c.clock_period = ns(2);
-    return c;
+    return arborist::vp::test::sram_config(bytes, banks, 4, latency);
   }
   static Dma::Config dma_config(uint32_t burst) {
     Dma::Config c;

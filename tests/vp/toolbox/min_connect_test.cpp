@@ -16,7 +16,7 @@
 
 #include <systemc>
 
-#include "../support/run_in_thread.hpp"
+#include "../support/sram_config.hpp"
 
 #include "arborist/vp/accel/types.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
@@ -49,21 +49,13 @@ struct McBench {
   MultiBankSram point_sram;  // bound but unused: the lists carry their costs here
   MinConnect mc;
 
-  static MultiBankSram::Config state_config(uint64_t slots) {
-    MultiBankSram::Config c;
-    c.size_bytes = ((slots * 16 + 511) / 512) * 512;
-    c.banks = 32;
-    c.bank_width_bytes = 16;
-    c.clock_period = ns(2);
-    return c;
-  }
   static MinConnect::Config mc_config(unsigned units) {
     MinConnect::Config c;
     c.units = units;
     return c;
   }
   McBench(const std::string& p, unsigned units, uint64_t slots = kSlots)
-      : state_sram((p + "_state").c_str(), state_config(slots)),
+      : state_sram((p + "_state").c_str(), arborist::vp::test::state_table_config(slots)),
         point_sram((p + "_points").c_str(), MultiBankSram::Config{}),
         mc((p + "_mc").c_str(), mc_config(units)) {
     mc.state_port.socket.bind(state_sram.socket);

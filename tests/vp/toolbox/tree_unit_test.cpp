@@ -19,7 +19,7 @@
 
 #include <systemc>
 
-#include "../support/run_in_thread.hpp"
+#include "../support/sram_config.hpp"
 
 #include "arborist/vp/accel/types.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
@@ -43,17 +43,8 @@ using Status = TreeUnit::Status;
 using arborist::vp::test::ns;
 using arborist::vp::test::run_in_thread;
 
-MultiBankSram::Config sram(uint64_t bytes, unsigned banks, unsigned width, unsigned latency = 1) {
-  MultiBankSram::Config c;
-  c.banks = banks;
-  c.bank_width_bytes = width;
-  const uint64_t row = uint64_t(banks) * width;
-  c.size_bytes = std::max<uint64_t>(row, (bytes + row - 1) / row * row);
-  c.read_latency_cycles = latency;
-  c.write_latency_cycles = latency;
-  c.clock_period = ns(2);
-  return c;
-}
+using arborist::vp::test::sram_config;
+using arborist::vp::test::state_table_config;
 
 // A tree unit with its four memories: heap SRAM, system RAM (spill), state and index memory.
 struct TreeBench {
@@ -70,10 +61,10 @@ struct TreeBench {
   // heap_sram_bytes: the heap SRAM's size (0: heap_bytes); state_slots: the state memory's size in entries.
   TreeBench(const std::string& p, uint32_t slots, uint32_t heap_bytes, uint64_t sys_bytes, unsigned sys_latency,
             uint32_t state_slots = 0, uint64_t heap_sram_bytes = 0, uint32_t seed = 1)
-      : heap_sram((p + "_heap").c_str(), sram(heap_sram_bytes ? heap_sram_bytes : heap_bytes, 2, 8)),
-        sys_sram((p + "_sys").c_str(), sram(sys_bytes, 1, 8, sys_latency)),
-        state_sram((p + "_state").c_str(), sram(uint64_t(state_slots ? state_slots : slots) * 16, 32, 16)),
-        index_sram((p + "_index").c_str(), sram(uint64_t(slots) * 4, 8, 4)),
+      : heap_sram((p + "_heap").c_str(), sram_config(heap_sram_bytes ? heap_sram_bytes : heap_bytes, 2, 8)),
+        sys_sram((p + "_sys").c_str(), sram_config(sys_bytes, 1, 8, sys_latency)),
+        state_sram((p + "_state").c_str(), state_table_config(state_slots ? state_slots : slots)),
+        index_sram((p + "_index").c_str(), sram_config(uint64_t(slots) * 4, 8, 4)),
         tu((p + "_tu").c_str(), unit_config(heap_bytes)) {
     tu.heap_port.socket.bind(heap_sram.socket);
     tu.spill_port.socket.bind(sys_sram.socket);
