@@ -9,8 +9,10 @@ set(VPX $<TARGET_FILE:arborist-vp>)
 set(OUT ${CMAKE_CURRENT_BINARY_DIR}/runs)
 set(EXPECT ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh)
 
+# chip_test(NAME LABEL WORKLOAD SEED N [options...] [CHECKS chip_vs_golden checks...])
 function(chip_test name label)
-  add_test(NAME chip.${name} COMMAND ${CVG} ${GOLD} ${VPX} ${OUT} ${ARGN})
+  cmake_parse_arguments(CT "" "" "CHECKS" ${ARGN})
+  add_test(NAME chip.${name} COMMAND ${CVG} ${CT_CHECKS} ${GOLD} ${VPX} ${OUT} ${CT_UNPARSED_ARGUMENTS})
   set_tests_properties(chip.${name} PROPERTIES LABELS "${label}" TIMEOUT 900)
 endfunction()
 
@@ -18,34 +20,58 @@ endfunction()
 # N = 3000 in the default suite and at the paper's N in chip-long.
 foreach(preset asic-tigris+pqr asic-tigris)
   string(REPLACE "asic-" "" p ${preset})
-  chip_test(2d-city.${p} chip 2d-city 1 20000 -- --preset ${preset})
-  chip_test(2d-maze.${p} chip 2d-maze 1 20000 -- --preset ${preset})
-  chip_test(3d-drone.${p} chip 3d-drone 1 20000 -- --preset ${preset})
-  chip_test(5d-arm.${p} chip 5d-arm 1 10000 -- --preset ${preset})
-  chip_test(7d-arm.${p} chip 7d-arm 1 3000 -- --preset ${preset})
-  chip_test(7d-arm-paper-n.${p} chip-long 7d-arm 1 10000 -- --preset ${preset})
+  chip_test(2d-city.${p} chip 2d-city 1 20000 -- --preset ${preset} CHECKS --expect-path)
+  chip_test(2d-maze.${p} chip 2d-maze 1 20000 -- --preset ${preset} CHECKS --expect-path)
+  chip_test(3d-drone.${p} chip 3d-drone 1 20000 -- --preset ${preset} CHECKS --expect-path)
+  chip_test(5d-arm.${p} chip 5d-arm 1 10000 -- --preset ${preset} CHECKS --expect-path)
+  chip_test(7d-arm.${p} chip 7d-arm 1 3000 -- --preset ${preset} CHECKS --expect-path)
+  chip_test(7d-arm-paper-n.${p} chip-long 7d-arm 1 10000 -- --preset ${preset} CHECKS --expect-path)
 endforeach()
-# 20 random seeds, smaller N, spread over the workloads.
+# 20 random seeds, smaller N, spread over the workloads; each finds a path (the 2D maps need
+# more samples than the others for that).
 set(_wls 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
 foreach(seed RANGE 2 21)
   math(EXPR k "${seed} % 5")
   list(GET _wls ${k} wl)
-  chip_test(seed${seed}.${wl} chip ${wl} ${seed} 2000)
+  set(n 2000)
+  if(k LESS 2)
+    set(n 6000)
+  endif()
+  chip_test(seed${seed}.${wl} chip ${wl} ${seed} ${n} CHECKS --expect-path)
 endforeach()
-# Timing knobs change cycles, never results (and the capacities spill with their cost).
+# Timing knobs change cycles, never results (and the capacities spill with their cost): each
+# case also runs with the defaults and must move cycles, so a knob that is ignored fails.
 set(SW 2d-maze 7 4000)
-chip_test(sweep.one_ttu_one_bu chip ${SW} -- --set accel.kd.ttus=1 --set accel.kd.bus=1)
-chip_test(sweep.small_caches chip ${SW} -- --set accel.kd.top_cache.size=256 --set accel.kd.bucket_cache.size=256 --set accel.kd.top_cache.ways=1)
-chip_test(sweep.point_banks_4 chip ${SW} -- --set accel.point_mem.banks=4 --set accel.pqr.bfifo.enabled=false)
-chip_test(sweep.serial_units chip ${SW} -- --set accel.pqr.qid.width=1 --set accel.minconn.units=1 --set accel.cd.units=1)
-chip_test(sweep.slow_memories chip ${SW} -- --set accel.state_mem.read_latency=4 --set accel.point_mem.read_latency=3 --set accel.dma.burst_bytes=8)
-chip_test(sweep.tiny_neighbour_cache chip ${SW} -- --set accel.pqr.ncache.size=256 --set accel.pqr.ncache.tags=2)
-chip_test(sweep.datapath_2_dims chip 5d-arm 3 1500 -- --set accel.kd.dims_per_cycle=2 --set accel.kd.bucket_size=8)
-chip_test(capacity.heap_spills chip ${SW} -- --set accel.heap_mem.size=64)
-chip_test(capacity.point_memory_spills chip ${SW} -- --set accel.point_mem.size=16K)
-chip_test(capacity.neighbour_lists_stream_through chip ${SW} -- --set accel.pqr.ncache.size=64)
-chip_test(sweep.quantum_and_dmi chip ${SW} -- --set core.quantum_ns=10 --set core.dmi=false)
-chip_test(discrete_edges chip 2d-city 4 3000 --edge-check discrete:0.5)
+set(MOVES CHECKS --expect-path --cycles-differ)
+chip_test(sweep.one_ttu_one_bu chip ${SW} -- --set accel.kd.ttus=1 --set accel.kd.bus=1
+          ${MOVES} --counter-positive accel.kd.search.bu.stall_cycles)
+chip_test(sweep.small_caches chip ${SW} -- --set accel.kd.top_cache.size=256 --set accel.kd.bucket_cache.size=256 --set accel.kd.top_cache.ways=1 ${MOVES})
+chip_test(sweep.point_banks_4 chip ${SW} -- --set accel.point_mem.banks=4 --set accel.pqr.bfifo.enabled=false ${MOVES})
+chip_test(sweep.serial_units chip ${SW} -- --set accel.pqr.qid.width=1 --set accel.minconn.units=1 --set accel.cd.units=1 ${MOVES})
+chip_test(sweep.slow_memories chip ${SW} -- --set accel.state_mem.read_latency=4 --set accel.point_mem.read_latency=3 --set accel.dma.burst_bytes=8 ${MOVES})
+chip_test(sweep.tiny_neighbour_cache chip ${SW} -- --set accel.pqr.ncache.size=256 --set accel.pqr.ncache.tags=2
+          ${MOVES} --counter-positive accel.pqr.ncache.tag_evictions)
+chip_test(sweep.datapath_2_dims chip 5d-arm 3 1500 -- --set accel.kd.dims_per_cycle=2 --set accel.kd.bucket_size=8 ${MOVES})
+# Every block's per-operation latencies and initiation intervals at once.
+chip_test(sweep.operation_latencies chip ${SW} --
+          --set accel.control.issue_cycles=3 --set accel.control.commit_cycles=2 --set accel.dma.setup_cycles=20
+          --set accel.kd.build.issue_interval=2 --set accel.kd.bu_pipeline_cycles=9 --set accel.kd.dispatch_cycles=3
+          --set accel.kd.line_issue_interval=2 --set accel.kd.top_cache.tag_cycles=2 --set accel.kd.bucket_cache.read_latency=2
+          --set accel.kd.bucket_cache.banks=2 --set accel.pqr.ncache.read_latency=3 --set accel.pqr.ncache.tag_cycles=2
+          --set accel.pqr.bfifo.in_per_cycle=2 --set accel.pqr.qid.check_cycles=3 --set accel.tree.init_burst_entries=2
+          --set accel.minconn.ii=2 --set accel.minconn.compare_cycles=3 --set accel.cd.request_cycles=3
+          --set accel.cd.response_cycles=2 --set accel.cd.traversal_setup_cycles=9 --set accel.cd.state_check_cycles=4
+          ${MOVES})
+chip_test(sweep.arm_collision_latencies chip 5d-arm 3 1500 --
+          --set accel.cd.sincos_cycles=9 --set accel.cd.fk_link_cycles=5 --set accel.cd.interpolate_cycles=4
+          --set accel.cd.edge_setup_cycles=12 --set accel.minconn.distance_cycles=6 --set accel.pqr.ncache.enabled=false ${MOVES})
+chip_test(capacity.heap_spills chip ${SW} -- --set accel.heap_mem.size=64 ${MOVES} --counter-positive accel.tree.spill_pushes)
+chip_test(capacity.point_memory_spills chip ${SW} -- --set accel.point_mem.size=16K
+          ${MOVES} --counter-positive accel.points.spilled_accesses)
+chip_test(capacity.neighbour_lists_stream_through chip ${SW} -- --set accel.pqr.ncache.size=64
+          ${MOVES} --counter-positive accel.pqr.ncache.spills)
+chip_test(sweep.quantum_and_dmi chip ${SW} -- --set core.quantum_ns=10 --set core.dmi=false CHECKS --expect-path)
+chip_test(discrete_edges chip 2d-city 5 6000 --edge-check discrete:0.5 CHECKS --expect-path)
 
 # Golden timing: the whole JSON (cycles, every counter) of a few runs against the recorded one,
 # so a change that moves simulated time by accident shows (timing_golden.sh says how to update).
@@ -64,12 +90,12 @@ set_tests_properties(chip.timing_golden.knobs PROPERTIES LABELS "chip" TIMEOUT 3
 # Real maps where ../shared/workloads has them.
 if(EXISTS "${ARBORIST_WORKLOAD_DATA}/boston_city/Boston_0_1024.map")
   set(D ${ARBORIST_WORKLOAD_DATA})
-  chip_test(real.boston chip 2d-city 1 20000 --map ${D}/boston_city/Boston_0_1024.map)
-  chip_test(real.maze512 chip 2d-maze 1 20000 --map ${D}/maze512/maze512-32-9.map)
-  chip_test(real.freiburg chip 3d-drone 1 20000 --map ${D}/rtrbench_freiburg3d/freiburg.map)
-  chip_test(real.geb079 chip 3d-drone 2 20000 --map ${D}/octomap_geb079/geb079.bt)
-  chip_test(real.arm5_mapc chip 5d-arm 1 10000 --map ${D}/rtrbench_arm/Map-C.txt)
-  chip_test(real.arm7_mapf chip 7d-arm 1 3000 --map ${D}/rtrbench_arm/Map-F.txt)
+  chip_test(real.boston chip 2d-city 1 20000 --map ${D}/boston_city/Boston_0_1024.map CHECKS --expect-path)
+  chip_test(real.maze512 chip 2d-maze 1 20000 --map ${D}/maze512/maze512-32-9.map CHECKS --expect-path)
+  chip_test(real.freiburg chip 3d-drone 1 20000 --map ${D}/rtrbench_freiburg3d/freiburg.map CHECKS --expect-path)
+  chip_test(real.geb079 chip 3d-drone 2 20000 --map ${D}/octomap_geb079/geb079.bt CHECKS --expect-path)
+  chip_test(real.arm5_mapc chip 5d-arm 1 10000 --map ${D}/rtrbench_arm/Map-C.txt CHECKS --expect-path)
+  chip_test(real.arm7_mapf chip 7d-arm 1 3000 --map ${D}/rtrbench_arm/Map-F.txt CHECKS --expect-path)
   set_property(TEST chip.real.boston chip.real.maze512 chip.real.freiburg chip.real.geb079 chip.real.arm5_mapc
                chip.real.arm7_mapf APPEND PROPERTY LABELS real-data)
 endif()

@@ -1,15 +1,36 @@
 #!/bin/sh
-# chip_vs_golden.sh ARBORIST ARBORIST_VP OUTDIR WORKLOAD SEED SAMPLES [options for both...] [-- arborist-vp options...]
+# chip_vs_golden.sh [checks...] ARBORIST ARBORIST_VP OUTDIR WORKLOAD SEED SAMPLES [options for both...] [-- arborist-vp options...]
 # Plans the same query with the golden FMT* in float32 and on the virtual chip (the plan
 # firmware programming ArboristAccel) and requires the same node sequence and the same cost,
-# bit for bit (both JSONs print the float32 cost exactly).
+# bit for bit (both JSONs print the float32 cost exactly), and the same amount of work: the
+# chip's expansions and collision checks equal the golden's. (Neighbourhoods are not compared:
+# the golden computes each node's once and keeps it, the chip re-queries what its neighbour
+# cache no longer holds.)
+# Checks, before the positional arguments:
+#   --expect-path        the golden finds a path (so the comparison is of a real path)
+#   --cycles-differ      the arborist-vp options must move cycles: the chip also runs without
+#                        them, and the two cycle counts must differ (a knob that is ignored fails)
+#   --counter-positive C the chip's counter C (e.g. accel.tree.spill_pushes) is above zero
 set -u
+expect_path=0; cycles_differ=0; positive=""
+while :; do
+  case "${1:-}" in
+    --expect-path) expect_path=1; shift ;;
+    --cycles-differ) cycles_differ=1; shift ;;
+    --counter-positive) positive="$positive $2"; shift 2 ;;
+    *) break ;;
+  esac
+done
 golden=$1; vp=$2; out=$3; wl=$4; seed=$5; n=$6; shift 6
 common=""
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do common="$common $1"; shift; done
 [ "${1:-}" = "--" ] && shift
 mkdir -p "$out"
 tag="$out/$wl-$seed-$n-$$"
+fail() { echo "FAIL ($wl seed $seed N $n $common -- $*): $msg"; exit 1; }
+# A counter's value from a JSON ("name": value), empty if absent.
+counter() { grep -o "\"$2\": [0-9]*" "$1" | head -1 | sed 's/.*: //'; }
+
 # shellcheck disable=SC2086
 "$golden" plan --workload "$wl" $common --planner fmt --precision float32 --seed "$seed" --samples "$n" --json "$tag.golden.json" >/dev/null || { echo "golden planner failed"; exit 1; }
 # shellcheck disable=SC2086
@@ -22,6 +43,27 @@ gs=$(grep -o '"success": [a-z]*' "$tag.golden.json"); cs=$(grep -o '"success": [
 if [ "$gp" != "$cp" ] || [ "$gc" != "$cc" ] || [ "$gs" != "$cs" ]; then
   echo "MISMATCH on $wl seed $seed N $n $common -- $*"; echo "golden: $gs $gc"; echo "chip:   $cs $cc"; exit 1
 fi
-cyc=$(grep -o '"cycles": [0-9]*' "$tag.chip.json" | head -1)
-echo "equal: $wl seed $seed N $n $common $gs $gc $cyc -- $*"
+if [ $expect_path -eq 1 ] && [ "$gs" != '"success": true' ]; then msg="the golden planner finds no path: choose N or the seed so that the comparison is of a path"; fail "$@"; fi
+
+# The same work: expansions and collision checks.
+ge=$(counter "$tag.golden.json" expansions); ce=$(counter "$tag.chip.json" accel.control.expansions)
+gk=$(counter "$tag.golden.json" collision_checks); ck=$(counter "$tag.chip.json" accel.control.collision_checks)
+if [ -z "$ge" ] || [ "$ge" != "$ce" ] || [ "$gk" != "$ck" ]; then
+  msg="different work: golden expansions $ge, collision checks $gk; chip $ce, $ck"; fail "$@"
+fi
+
+for c in $positive; do
+  v=$(counter "$tag.chip.json" "$c")
+  if [ -z "$v" ] || [ "$v" -eq 0 ]; then msg="counter $c is ${v:-missing}, expected above zero"; fail "$@"; fi
+done
+
+cyc=$(counter "$tag.chip.json" cycles)
+if [ $cycles_differ -eq 1 ]; then
+  # shellcheck disable=SC2086
+  "$vp" run --workload "$wl" $common --seed "$seed" --samples "$n" --quiet --json "$tag.base.json" >"$tag.base.log" 2>&1 || { echo "baseline run failed"; cat "$tag.base.log"; exit 1; }
+  base=$(counter "$tag.base.json" cycles)
+  if [ "$base" = "$cyc" ]; then msg="cycles $cyc equal the defaults' $base: the options changed nothing"; fail "$@"; fi
+  cyc="$cyc (defaults: $base)"
+fi
+echo "equal: $wl seed $seed N $n $common $gs $gc, $ge expansions, cycles $cyc -- $*"
 rm -f "$tag".*

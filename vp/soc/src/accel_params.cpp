@@ -6,6 +6,10 @@ namespace arborist::vp {
 
 namespace {
 
+using kdtree::KdConstructor;
+using kdtree::KdSearch;
+using kdtree::LineCache;
+
 struct SramDefaults {
   uint64_t size;
   unsigned banks, width, rlat, wlat;
@@ -41,6 +45,40 @@ unsigned u(const ParamSet& p, const std::string& n, unsigned lo = 1) {
   return static_cast<unsigned>(v);
 }
 
+template <class T>
+std::string dflt(T v) { return std::to_string(v); }
+
+// The line caches' data arrays and tag stage: the defaults are LineCache's.
+void declare_cache(ParamSet& p, const std::string& n, const std::string& what, uint32_t size) {
+  const LineCache::Config d;
+  p.declare(n + ".size", dflt(size), "bytes", what);
+  p.declare(n + ".line", dflt(d.line_bytes), "bytes", what + " line");
+  p.declare(n + ".ways", dflt(d.ways), "count", what + " associativity");
+  p.declare(n + ".banks", dflt(d.banks), "count", what + ": data-array banks");
+  p.declare(n + ".bank_width", dflt(d.bank_width_bytes), "bytes", what + ": data-array bytes per bank row");
+  p.declare(n + ".read_latency", dflt(d.read_latency_cycles), "cycles", what + ": data-array read latency");
+  p.declare(n + ".write_latency", dflt(d.write_latency_cycles), "cycles", what + ": data-array write (fill) latency");
+  p.declare(n + ".ports", dflt(d.ports_per_bank), "count", what + ": data-array ports per bank");
+  p.declare(n + ".tag_cycles", dflt(d.tag_cycles), "cycles", what + ": tag lookup before the data access");
+}
+
+LineCache::Config cache(const ParamSet& p, const std::string& n, const sc_core::sc_time& period) {
+  LineCache::Config c;
+  c.size_bytes = u(p, n + ".size");
+  c.line_bytes = u(p, n + ".line");
+  c.ways = u(p, n + ".ways");
+  c.banks = u(p, n + ".banks");
+  c.bank_width_bytes = u(p, n + ".bank_width");
+  c.read_latency_cycles = u(p, n + ".read_latency");
+  c.write_latency_cycles = u(p, n + ".write_latency");
+  c.ports_per_bank = u(p, n + ".ports");
+  c.tag_cycles = u(p, n + ".tag_cycles", 0);
+  c.clock_period = period;
+  const std::string err = LineCache::config_error(c);
+  if (!err.empty()) throw InputError(n + ".*", err);
+  return c;
+}
+
 }  // namespace
 
 void declare_accel_params(ParamSet& p) {
@@ -55,30 +93,62 @@ void declare_accel_params(ParamSet& p) {
   p.declare("accel.kd.build.burst_bytes", "128", "bytes", "constructor streaming burst");
   p.declare("accel.kd.build.compare_ii", "1", "cycles", "constructor: cycles per key comparison");
   p.declare("accel.kd.build.pivot_cycles", "4", "cycles", "constructor: median-of-three per pass");
+  p.declare("accel.kd.build.issue_interval", dflt(KdConstructor::Config{}.issue_interval), "cycles",
+            "constructor: cycles between two bursts it issues");
   p.declare("accel.kd.ttus", "64", "count", "Top-Tree Units");
   p.declare("accel.kd.bus", "64", "count", "Bucket Units");
   p.declare("accel.kd.dims_per_cycle", "4", "count", "distance datapath width (time-multiplexed above)");
   p.declare("accel.kd.bu_point_ii", "1", "cycles", "BU cycles per datapath beat");
   p.declare("accel.kd.ttu_node_cycles", "1", "cycles", "TTU cycles per top-tree node");
-  p.declare("accel.kd.top_cache.size", "2048", "bytes", "top-tree cache");
-  p.declare("accel.kd.top_cache.line", "64", "bytes", "top-tree cache line");
-  p.declare("accel.kd.top_cache.ways", "2", "count", "top-tree cache associativity");
-  p.declare("accel.kd.bucket_cache.size", "1024", "bytes", "bucket cache");
-  p.declare("accel.kd.bucket_cache.line", "64", "bytes", "bucket cache line");
-  p.declare("accel.kd.bucket_cache.ways", "2", "count", "bucket cache associativity");
+  const KdSearch::Config ks;
+  p.declare("accel.kd.bu_pipeline_cycles", dflt(ks.bu_pipeline_cycles), "cycles", "BU pipeline depth: last point in -> last neighbour out");
+  p.declare("accel.kd.dispatch_cycles", dflt(ks.dispatch_cycles), "cycles", "TTU -> BU hand-over of a bucket");
+  p.declare("accel.kd.line_issue_interval", dflt(ks.line_issue_interval), "cycles", "cycles between a BU's bucket-cache line requests");
+  declare_cache(p, "accel.kd.top_cache", "top-tree cache", ks.top_cache.size_bytes);
+  declare_cache(p, "accel.kd.bucket_cache", "bucket cache", ks.bucket_cache.size_bytes);
   p.declare("accel.pqr.ncache.enabled", "true", "bool", "PQR neighbour cache (off: every neighbourhood is a new radius query)");
   p.declare("accel.pqr.ncache.size", "16384", "bytes", "neighbour cache ring (8 B entries)");
   p.declare("accel.pqr.ncache.tags", "64", "count", "neighbour cache tag store entries");
+  const NeighbourCache::Config nc;
+  p.declare("accel.pqr.ncache.burst_entries", dflt(nc.burst_entries), "entries", "neighbour cache: entries per ring access (= ring SRAM banks)");
+  p.declare("accel.pqr.ncache.read_latency", dflt(nc.read_latency_cycles), "cycles", "neighbour cache: ring row read latency");
+  p.declare("accel.pqr.ncache.write_latency", dflt(nc.write_latency_cycles), "cycles", "neighbour cache: ring row write latency");
+  p.declare("accel.pqr.ncache.tag_cycles", dflt(nc.tag_lookup_cycles), "cycles", "neighbour cache: tag store match per lookup");
   p.declare("accel.pqr.bfifo.enabled", "true", "bool", "PQR Balance FIFO (off: addresses enter the cache in search order)");
   p.declare("accel.pqr.bfifo.threshold", "8", "entries", "Balance FIFO lane depth");
+  const BalanceFifo::Config bf;
+  p.declare("accel.pqr.bfifo.in_per_cycle", dflt(bf.in_per_cycle), "entries", "Balance FIFO: entries accepted per cycle");
+  p.declare("accel.pqr.bfifo.min_round_lanes", dflt(bf.min_round_lanes), "count", "Balance FIFO: a drain round goes once this many lanes hold entries (0: every reachable lane)");
   p.declare("accel.pqr.qid.enabled", "true", "bool", "PQR parallel query identifier (off: one neighbour at a time)");
   p.declare("accel.pqr.qid.width", "32", "count", "query identifier reads issued per cycle");
+  p.declare("accel.pqr.qid.check_cycles", dflt(QueryIdentifier::Config{}.check_cycles), "cycles",
+            "query identifier: PropagatingPoints compare and output stage");
   p.declare("accel.tree.compare_cycles", "1", "cycles", "heap comparator");
+  p.declare("accel.tree.init_burst_entries", dflt(TreeUnit::Config{}.init_burst_entries), "entries",
+            "state entries written per access when the table is initialised");
+  const MinConnect::Config mc;
   p.declare("accel.minconn.units", "8", "count", "Min-Connect Units");
+  p.declare("accel.minconn.ii", dflt(mc.ii), "cycles", "min-connect: cycles between two state reads of one unit");
+  p.declare("accel.minconn.compare_cycles", dflt(mc.compare_cycles), "cycles", "min-connect: add-compare stage after the last read");
+  p.declare("accel.minconn.distance_cycles", dflt(mc.distance_cycles), "cycles",
+            "min-connect: distance pipeline (sqrt) after the last beat, when costs are recomputed (no neighbour cache)");
+  const CollisionDetector::Config cd;
   p.declare("accel.cd.units", "8", "count", "Collision Detection Units");
+  p.declare("accel.cd.request_cycles", dflt(cd.request_cycles), "cycles", "collision unit: take a request (endpoints in)");
+  p.declare("accel.cd.response_cycles", dflt(cd.response_cycles), "cycles", "collision unit: the valid bit out");
+  p.declare("accel.cd.state_check_cycles", dflt(cd.state_check_cycles), "cycles", "collision unit: one state's bounds compare and cell index");
+  p.declare("accel.cd.traversal_setup_cycles", dflt(cd.traversal_setup_cycles), "cycles", "collision unit: traversal start (deltas, t_max per axis)");
   p.declare("accel.cd.cell_step_cycles", "1", "cycles", "collision unit: one cell step");
+  p.declare("accel.cd.edge_setup_cycles", dflt(cd.edge_setup_cycles), "cycles", "collision unit: discrete / joint-step count (sqrt, divide)");
+  p.declare("accel.cd.interpolate_cycles", dflt(cd.interpolate_cycles), "cycles", "collision unit: one interpolated state");
+  p.declare("accel.cd.sincos_cycles", dflt(cd.sincos_cycles), "cycles", "collision unit: cos and sin of one joint angle");
+  p.declare("accel.cd.fk_link_cycles", dflt(cd.fk_link_cycles), "cycles", "collision unit: one link's forward kinematics and raster set-up");
   p.declare("accel.cd.line_bytes", "8", "bytes", "collision unit line buffer (0: none)");
   p.declare("accel.dma.burst_bytes", "64", "bytes", "DMA burst");
+  p.declare("accel.dma.setup_cycles", dflt(Dma::Config{}.setup_cycles), "cycles", "DMA descriptor set-up per transfer");
+  const ControlUnit::Config cu;
+  p.declare("accel.control.issue_cycles", dflt(cu.issue_cycles), "cycles", "control unit: dispatch of one wavefront step");
+  p.declare("accel.control.commit_cycles", dflt(cu.commit_cycles), "cycles", "control unit: per committed node (state write, heap hand-off)");
 }
 
 ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_t ram_size) {
@@ -98,6 +168,9 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   c.kd.tree_memory = sram(p, "accel.kd.tree_mem", T);
   c.kd.constructor.bucket_size = u(p, "accel.kd.bucket_size");
   c.kd.constructor.burst_bytes = u(p, "accel.kd.build.burst_bytes", 4);
+  if (c.kd.constructor.burst_bytes % 4 != 0)
+    throw InputError("accel.kd.build.burst_bytes=" + p.get("accel.kd.build.burst_bytes"), "must be a multiple of 4");
+  c.kd.constructor.issue_interval = u(p, "accel.kd.build.issue_interval");
   c.kd.constructor.compare_ii = u(p, "accel.kd.build.compare_ii");
   c.kd.constructor.pivot_cycles = u(p, "accel.kd.build.pivot_cycles", 0);
   c.kd.constructor.clock = c.clock;
@@ -106,21 +179,24 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   c.kd.search.dims_per_cycle = u(p, "accel.kd.dims_per_cycle");
   c.kd.search.bu_point_ii = u(p, "accel.kd.bu_point_ii");
   c.kd.search.ttu_node_cycles = u(p, "accel.kd.ttu_node_cycles");
-  c.kd.search.top_cache.size_bytes = u(p, "accel.kd.top_cache.size");
-  c.kd.search.top_cache.line_bytes = u(p, "accel.kd.top_cache.line");
-  c.kd.search.top_cache.ways = u(p, "accel.kd.top_cache.ways");
-  c.kd.search.top_cache.clock_period = T;
-  c.kd.search.bucket_cache.size_bytes = u(p, "accel.kd.bucket_cache.size");
-  c.kd.search.bucket_cache.line_bytes = u(p, "accel.kd.bucket_cache.line");
-  c.kd.search.bucket_cache.ways = u(p, "accel.kd.bucket_cache.ways");
-  c.kd.search.bucket_cache.clock_period = T;
+  c.kd.search.bu_pipeline_cycles = u(p, "accel.kd.bu_pipeline_cycles", 0);
+  c.kd.search.dispatch_cycles = u(p, "accel.kd.dispatch_cycles", 0);
+  c.kd.search.line_issue_interval = u(p, "accel.kd.line_issue_interval");
+  c.kd.search.top_cache = cache(p, "accel.kd.top_cache", T);
+  c.kd.search.bucket_cache = cache(p, "accel.kd.bucket_cache", T);
   c.kd.search.clock = c.clock;
   c.ncache.enabled = p.get_bool("accel.pqr.ncache.enabled");
   c.ncache.capacity_bytes = u(p, "accel.pqr.ncache.size", 8);
   c.ncache.tag_entries = u(p, "accel.pqr.ncache.tags");
+  c.ncache.burst_entries = u(p, "accel.pqr.ncache.burst_entries");
+  c.ncache.read_latency_cycles = u(p, "accel.pqr.ncache.read_latency");
+  c.ncache.write_latency_cycles = u(p, "accel.pqr.ncache.write_latency");
+  c.ncache.tag_lookup_cycles = u(p, "accel.pqr.ncache.tag_cycles", 0);
   c.ncache.clock = c.clock;
   c.bfifo.enabled = p.get_bool("accel.pqr.bfifo.enabled");
   c.bfifo.threshold = u(p, "accel.pqr.bfifo.threshold");
+  c.bfifo.in_per_cycle = u(p, "accel.pqr.bfifo.in_per_cycle");
+  c.bfifo.min_round_lanes = u(p, "accel.pqr.bfifo.min_round_lanes", 0);
   c.bfifo.banks = c.point_mem.banks;
   c.bfifo.bank_width_bytes = c.point_mem.bank_width_bytes;
   c.bfifo.point_memory_bytes = c.point_mem.size_bytes;
@@ -128,22 +204,46 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   c.bfifo.clock = c.clock;
   c.qid.enabled = p.get_bool("accel.pqr.qid.enabled");
   c.qid.width = u(p, "accel.pqr.qid.width");
+  c.qid.check_cycles = u(p, "accel.pqr.qid.check_cycles", 0);
   c.qid.clock = c.clock;
   c.tree.heap_bytes = static_cast<uint32_t>(c.heap_mem.size_bytes);
   c.tree.compare_cycles = u(p, "accel.tree.compare_cycles", 0);
+  c.tree.init_burst_entries = u(p, "accel.tree.init_burst_entries");
   c.tree.clock = c.clock;
   c.minconn.units = u(p, "accel.minconn.units");
+  c.minconn.ii = u(p, "accel.minconn.ii");
+  c.minconn.compare_cycles = u(p, "accel.minconn.compare_cycles", 0);
+  c.minconn.distance_cycles = u(p, "accel.minconn.distance_cycles", 0);
   // Without the neighbour cache a list is addresses only: the units recompute the edge costs.
   c.minconn.costs_in_list = c.ncache.enabled;
   c.minconn.dims_per_cycle = c.kd.search.dims_per_cycle;
   c.minconn.clock = c.clock;
   c.collision.units = u(p, "accel.cd.units");
   c.collision.cell_step_cycles = u(p, "accel.cd.cell_step_cycles");
+  c.collision.request_cycles = u(p, "accel.cd.request_cycles", 0);
+  c.collision.response_cycles = u(p, "accel.cd.response_cycles", 0);
+  c.collision.state_check_cycles = u(p, "accel.cd.state_check_cycles", 0);
+  c.collision.traversal_setup_cycles = u(p, "accel.cd.traversal_setup_cycles", 0);
+  c.collision.edge_setup_cycles = u(p, "accel.cd.edge_setup_cycles", 0);
+  c.collision.interpolate_cycles = u(p, "accel.cd.interpolate_cycles", 0);
+  c.collision.sincos_cycles = u(p, "accel.cd.sincos_cycles", 0);
+  c.collision.fk_link_cycles = u(p, "accel.cd.fk_link_cycles", 0);
   c.collision.line_bytes = u(p, "accel.cd.line_bytes", 0);
   c.collision.clock = c.clock;
   c.dma.burst_bytes = u(p, "accel.dma.burst_bytes", 4);
+  c.dma.setup_cycles = u(p, "accel.dma.setup_cycles", 0);
   c.dma.clock = c.clock;
+  // The blocks' own consistency rules, reported against the parameters that set them.
+  const std::pair<const char*, std::string> checks[] = {
+      {"accel.pqr.ncache.*", NeighbourCache::config_error(c.ncache)},
+      {"accel.pqr.bfifo.*", BalanceFifo::config_error(c.bfifo)},
+      {"accel.pqr.qid.*", QueryIdentifier::config_error(c.qid)},
+  };
+  for (const auto& [name, err] : checks)
+    if (!err.empty()) throw InputError(name, err);
   c.control.clock = c.clock;
+  c.control.issue_cycles = u(p, "accel.control.issue_cycles", 0);
+  c.control.commit_cycles = u(p, "accel.control.commit_cycles", 0);
   return c;
 }
 
