@@ -150,6 +150,15 @@ int main() {
   q.goal[1] = 16.5f;
   expect_error("goal outside the map", q, ErrorCode::GOAL_INVALID);
   q = base_query(false);
+  g_samples[7] = NAN;
+  expect_error("NaN sample", q, ErrorCode::BAD_SAMPLE, rm::offset_of(Reg::SAMPLES_ADDR));
+  q = base_query(false);
+  g_samples[10] = static_cast<float>(kW);  // x = W: outside [0, W)
+  expect_error("sample outside the map", q, ErrorCode::BAD_SAMPLE, rm::offset_of(Reg::SAMPLES_ADDR));
+  q = base_query(false);
+  q.num_samples = accel::read(Reg::POINT_MEM_BYTES) / 8;  // with start and goal: two records too many, no spill region
+  expect_error("points beyond Point Memory", q, ErrorCode::CAPACITY_POINT_MEMORY, rm::offset_of(Reg::POINT_SPILL_BYTES));
+  q = base_query(false);
   q.result_bytes = rm::ARBORIST_RESULT_HEADER_BYTES;
   expect_error("path larger than the result", q, ErrorCode::RESULT_OVERFLOW, rm::offset_of(Reg::RESULT_BYTES));
   expect("header written on overflow", (g_result[0] & 3u) == 3u && g_result[1] > 0);
@@ -162,6 +171,16 @@ int main() {
     const uint32_t st = accel::wait();
     expect("start while busy", during == ErrorCode::START_WHILE_BUSY && rm::get<rm::field::STATUS_DONE>(st) &&
                                    rm::get<rm::field::STATUS_FOUND>(st));
+    accel::ack_irqs();
+  }
+  // ABORT: the running query ends with ABORTED (an error), the next one runs normally.
+  {
+    accel::program(base_query(false));
+    accel::start();
+    accel::abort();
+    const uint32_t st = accel::wait();
+    expect("abort", rm::get<rm::field::STATUS_ERROR>(st) && !rm::get<rm::field::STATUS_DONE>(st) &&
+                        accel::error_code() == ErrorCode::ABORTED);
     accel::ack_irqs();
   }
   // A configuration write while BUSY is dropped.

@@ -45,9 +45,11 @@ void program(const rm::PlanParams& p) {
   accel::write(Reg::RESULT_ADDR, p.result_addr);
   accel::write(Reg::RESULT_BYTES, p.result_bytes);
   accel::write(Reg::POINT_SPILL_ADDR, p.point_spill_addr);
-  accel::write(Reg::POINT_SPILL_BYTES, p.point_spill_bytes);
+  // Flag bit 2 (tests): no spill regions, so what does not fit on chip is a capacity error.
+  const bool spill = !(p.flags & 4u);
+  accel::write(Reg::POINT_SPILL_BYTES, spill ? p.point_spill_bytes : 0);
   accel::write(Reg::HEAP_SPILL_ADDR, p.heap_spill_addr);
-  accel::write(Reg::HEAP_SPILL_BYTES, p.heap_spill_bytes);
+  accel::write(Reg::HEAP_SPILL_BYTES, spill ? p.heap_spill_bytes : 0);
   accel::write(Reg::COUNTERS_ADDR, p.counters_addr);
   accel::write(Reg::COUNTERS_BYTES, p.counters_bytes);
 }

@@ -102,18 +102,21 @@ endif()
 
 # Register-level behaviour from firmware: good and bad queries, error codes, no path.
 get_property(FW_DIR GLOBAL PROPERTY ARBORIST_FIRMWARE_DIR)
-add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 21 of 21 cases as specified"
+add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 25 of 25 cases as specified"
          ${VPX} run --firmware ${FW_DIR}/accel_errors/accel_errors.elf)
 add_test(NAME chip.error.map_memory COMMAND ${EXPECT} 1 "CAPACITY_MAP_MEMORY" ${VPX} run --workload 2d-city --samples 500 --set accel.map_mem.size=64K)
 add_test(NAME chip.error.state_table COMMAND ${EXPECT} 1 "CAPACITY_STATE_TABLE" ${VPX} run --workload 2d-city --samples 5000 --set accel.state_mem.size=16K)
 add_test(NAME chip.error.kd_memory COMMAND ${EXPECT} 1 "CAPACITY_KD_MEMORY" ${VPX} run --workload 2d-city --samples 5000 --set accel.kd.tree_mem.size=4K)
+add_test(NAME chip.error.point_memory_without_spill COMMAND ${EXPECT} 1 "CAPACITY_POINT_MEMORY" ${VPX} run --workload 2d-city --samples 3000 --plan-flags 4 --set accel.point_mem.size=16K)
+add_test(NAME chip.error.heap_without_spill COMMAND ${EXPECT} 1 "CAPACITY_HEAP" ${VPX} run --workload 2d-maze --seed 7 --samples 4000 --plan-flags 4 --set accel.heap_mem.size=64)
 add_test(NAME chip.start_while_busy COMMAND ${EXPECT} 0 "second START: START_WHILE_BUSY" ${VPX} run --workload 2d-city --samples 500 --plan-flags 2)
 add_test(NAME chip.polling COMMAND ${EXPECT} 0 "plan: (path of|no path)" ${VPX} run --workload 2d-city --samples 500 --plan-flags 1)
 add_test(NAME chip.params_preset COMMAND ${EXPECT} 0 "accel.pqr.ncache.enabled +false" ${VPX} params --preset asic-tigris)
 add_test(NAME chip.unknown_preset COMMAND ${EXPECT} 2 "unknown preset" ${VPX} params --preset nope)
 add_test(NAME chip.bad_sample_file COMMAND ${EXPECT} 2 "/no/such/samples" ${VPX} run --workload 2d-city --samples-in /no/such/samples)
 add_test(NAME chip.deterministic_json COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-maze --samples 3000 --seed 5 --quiet --json ${OUT}/det1.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 5 --quiet --json ${OUT}/det2.json && cmp ${OUT}/det1.json ${OUT}/det2.json")
-set_tests_properties(chip.firmware_error_codes chip.error.map_memory chip.error.state_table chip.error.kd_memory chip.start_while_busy
+set_tests_properties(chip.firmware_error_codes chip.error.map_memory chip.error.state_table chip.error.kd_memory
+                     chip.error.point_memory_without_spill chip.error.heap_without_spill chip.start_while_busy
                      chip.polling chip.params_preset chip.unknown_preset chip.bad_sample_file chip.deterministic_json
                      PROPERTIES LABELS "chip" TIMEOUT 300)
 # Speed switches never change simulated time: the whole JSON (cycles, every counter) is the

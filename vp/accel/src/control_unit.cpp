@@ -235,7 +235,9 @@ bool ControlUnit::near(Slot s, const float* q, std::vector<NeighbourEntry>& out,
   }
   ++neighbour_queries_;
   scratch_.clear();
+  const uint64_t errors = b_.kd->search.errors();
   b_.kd->search.radius_search(q, s, scratch_, t);
+  if (b_.kd->search.errors() != errors) return false;  // a lost neighbour would change the plan
   neighbours_returned_ += scratch_.size();
   b_.bfifo->balance(scratch_, out, t);
   if (!b_.ncache->write_list(s, out, t)) ++spills_;
@@ -256,32 +258,28 @@ uint32_t ControlUnit::load(sc_time& t) {
   return 0;
 }
 
+uint32_t ControlUnit::check_samples() {
+  // The samples as loaded (slot i = id i before the build; slot 0 and N+1 are the start and
+  // goal, checked by the collision units). The comparator sits on the load stream: no cycles.
+  const uint32_t rec = q_.dims * 4;
+  float p[rm::ARBORIST_MAX_DIMS];
+  for (uint32_t i = 1; i <= q_.num_samples; ++i) {
+    if (point_port.debug(tlm::TLM_READ_COMMAND, uint64_t(i) * rec, p, rec) != rec)
+      return error(ErrorCode::BUS_ERROR, "reading the loaded samples back got an error response");
+    if (!b_.collision->inside_space(p))
+      return error(ErrorCode::BAD_SAMPLE,
+                   "sample " + std::to_string(i - 1) + " (at SAMPLES_ADDR + " + std::to_string(uint64_t(i - 1) * rec) +
+                       ") is outside the space or not a number",
+                   static_cast<int>(rm::offset_of(Reg::SAMPLES_ADDR)));
+  }
+  return 0;
+}
+
 uint32_t ControlUnit::build(sc_time& t) {
   const QueryConfig& q = q_;
   const uint32_t n = q.nodes();
-  Space space;
-  space.dims = int(q.dims);
-  const bool arm = q.map_kind == static_cast<uint32_t>(rm::MapKind::ARM);
-  for (uint32_t d = 0; d < q.dims; ++d) {
-    // Only the period of a joint axis enters the datapath (2 pi rounded to float32).
-    space.lo.push_back(0.0);
-    space.hi.push_back(arm ? 2.0 * M_PI : 1.0);
-    space.wrap.push_back(arm);
-  }
-  const Metric<float> metric(space);
-  kdtree::KdConstructor::Result kr;
-  if (b_.kd->build(n, int(q.dims), kr, t) != kdtree::KdConstructor::Status::Ok)
-    return error(ErrorCode::CAPACITY_KD_MEMORY,
-                 "the KD-tree of " + std::to_string(n) + " points does not fit the KD index or tree memory");
-  start_slot_ = kr.start_slot;
-  goal_slot_ = kr.goal_slot;
-  if (b_.tree->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) != TreeUnit::Status::Ok)
-    return error(ErrorCode::BUS_ERROR, "initialising the node state table got an error response");
-  b_.kd->search.configure(int(q.dims), metric, q.radius);
-  b_.ncache->invalidate_all();
-  b_.bfifo->set_dims(q.dims);
-  b_.minconn->begin();
-  b_.minconn->configure(int(q.dims), metric);
+  // The collision units take the map geometry first: its space bounds the samples (the load
+  // stream's comparator, BAD_SAMPLE) and the start/goal checks below.
   MapGeometry g;
   g.kind = static_cast<rm::MapKind>(q.map_kind);
   g.dims = int(q.dims);
@@ -296,6 +294,40 @@ uint32_t ControlUnit::build(sc_time& t) {
   g.edge_mode = static_cast<rm::EdgeMode>(q.edge_mode);
   g.edge_res = q.edge_res;
   b_.collision->configure(g);
+  if (const uint32_t e = check_samples()) return e;
+  Space space;
+  space.dims = int(q.dims);
+  const bool arm = q.map_kind == static_cast<uint32_t>(rm::MapKind::ARM);
+  for (uint32_t d = 0; d < q.dims; ++d) {
+    // Only the period of a joint axis enters the datapath (2 pi rounded to float32).
+    space.lo.push_back(0.0);
+    space.hi.push_back(arm ? 2.0 * M_PI : 1.0);
+    space.wrap.push_back(arm);
+  }
+  const Metric<float> metric(space);
+  kdtree::KdConstructor::Result kr;
+  using KdStatus = kdtree::KdConstructor::Status;
+  switch (b_.kd->build(n, int(q.dims), kr, t)) {
+    case KdStatus::Ok: break;
+    case KdStatus::IndexMemoryTooSmall:
+    case KdStatus::TreeMemoryTooSmall:
+      return error(ErrorCode::CAPACITY_KD_MEMORY,
+                   "the KD-tree of " + std::to_string(n) + " points does not fit the KD index or tree memory");
+    case KdStatus::BadDims:
+    case KdStatus::BadConfig:
+      return error(ErrorCode::BAD_CONFIG, "the KD-tree constructor refused its configuration (bucket size, burst, D)");
+    case KdStatus::MemoryError:
+      return error(ErrorCode::BUS_ERROR, "the KD-tree constructor got an error response from an on-chip memory");
+  }
+  start_slot_ = kr.start_slot;
+  goal_slot_ = kr.goal_slot;
+  if (b_.tree->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) != TreeUnit::Status::Ok)
+    return error(ErrorCode::BUS_ERROR, "initialising the node state table got an error response");
+  b_.kd->search.configure(int(q.dims), metric, q.radius);
+  b_.ncache->invalidate_all();
+  b_.bfifo->set_dims(q.dims);
+  b_.minconn->begin();
+  b_.minconn->configure(int(q.dims), metric);
   if (!b_.collision->state_valid(q.start.data(), t)) return error(ErrorCode::START_INVALID, "the start state is outside the space or in collision");
   if (!b_.collision->state_valid(q.goal.data(), t)) return error(ErrorCode::GOAL_INVALID, "the goal state is outside the space or in collision");
   return 0;
@@ -328,7 +360,9 @@ uint32_t ControlUnit::search(sc_time& t) {
     ++expansions_;
     if (!read_point(z, qz, t) || !near(z, qz, near_z, t)) return bus();
     valid.clear();
+    const uint64_t qid_errors = b_.qid->counters().errors;
     b_.qid->identify(near_z, int(q_.dims), valid, t);
+    if (b_.qid->counters().errors != qid_errors) return bus();
     valid_queries_ += valid.size();
     // Every valid x proceeds in parallel from here: its own neighbourhood (cache or TTUs),
     // a min-connect unit, a collision unit; the step ends when the last one has.

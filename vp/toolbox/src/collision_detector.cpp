@@ -230,6 +230,13 @@ void CollisionDetector::reset_counters() {
   for (Unit& u : units_) u.checks = u.busy_cycles = 0;
 }
 
+bool CollisionDetector::inside_space(const float* q) const {
+  double p[7];
+  const int D = std::min(space_.dims, 7);
+  for (int d = 0; d < D; ++d) p[d] = q[d];
+  return space_.dims <= 7 && space_.inside(p);
+}
+
 void CollisionDetector::add_counters(CounterList& list, const std::string& prefix) const {
   const std::string p = prefix + ".";
   list.add(p + "checks", ctr_.edge_checks + ctr_.state_checks);

@@ -102,6 +102,7 @@ class ControlUnit : public sc_core::sc_module {
   // Each returns the error code (NONE = 0) and fills sum_.message.
   uint32_t sample_and_check();
   uint32_t load(sc_core::sc_time& t);
+  uint32_t check_samples();
   uint32_t build(sc_core::sc_time& t);
   uint32_t search(sc_core::sc_time& t);
   uint32_t writeback(sc_core::sc_time& t);

@@ -74,6 +74,8 @@ class KdSearch : public sc_core::sc_module {
 
   const Config& config() const { return cfg_; }
   uint64_t queries() const { return queries_; }
+  // Memory accesses answered with an error (the query returns what it found before).
+  uint64_t errors() const { return errors_; }
   // prefix.{queries,nodes_visited,nodes_pruned,buckets_scanned,points_tested,neighbours,errors},
   // prefix.ttu.{busy_cycles,stall_cycles}, prefix.bu.{busy_cycles,stall_cycles},
   // prefix.top_cache.*, prefix.bucket_cache.* (hits, misses, fill_bytes, sram.*)

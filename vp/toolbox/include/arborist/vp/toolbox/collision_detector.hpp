@@ -75,6 +75,9 @@ class CollisionDetector : public sc_core::sc_module {
   // valid of the matching validator in the configured edge mode.
   bool edge_valid(const float* a, const float* b, sc_core::sc_time& t);
   bool state_valid(const float* q, sc_core::sc_time& t);
+  // Inside the configured space (every coordinate a number in [lo, hi)): the comparator the
+  // load stream passes through, no map access and no time of its own.
+  bool inside_space(const float* q) const;
 
   Status status() const { return status_; }
   uint64_t error_address() const { return error_address_; }  // MapReadError: the row it failed on
