@@ -156,7 +156,11 @@ int cmd_plan(const Args& a) {
   }
   const double sampling_ms = ms_since(t_sample);
   prob.radius = has("--radius") ? to_real("--radius", get("--radius", "")) : fmt_radius(D, prob.samples.size(), w.free_volume);
-  if (!(prob.radius > 0)) throw InputError("--radius " + get("--radius", ""), "must be positive");
+  if (!(prob.radius > 0)) {
+    if (has("--radius")) throw InputError("--radius " + get("--radius", ""), "must be positive");
+    throw InputError("--samples " + std::to_string(prob.samples.size()),
+                     "the connection radius r_n is 0 for fewer than 2 samples: use at least 2");
+  }
   if (has("--samples-out"))
     write_samples(get("--samples-out", ""), prob.samples,
                   "arborist samples: workload " + name + ", dims " + std::to_string(D) + ", seed " + std::to_string(seed));

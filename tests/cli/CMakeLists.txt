@@ -21,6 +21,8 @@ cli_test(start_blocked 2 "--start 3.5,2.5: lies in an obstacle" ${ARB} plan --ma
 cli_test(start_outside 2 "--start -5,3: lies outside the map" ${ARB} plan --start -5,3 --samples 50)
 cli_test(goal_wrong_arity 2 "--goal 1,2,3: expected 2 comma-separated coordinates" ${ARB} plan --goal 1,2,3)
 cli_test(zero_samples 2 "N = 0" ${ARB} plan --samples 0)
+cli_test(binary_sample_file 2 "binary.samples: line 1: '[?]{4}abc' is not a finite number" ${ARB} plan --samples-in ${DATA}/binary.samples)
+cli_test(one_sample 2 "--samples 1: the connection radius r_n is 0 for fewer than 2 samples" ${ARB} plan --samples 1)
 cli_test(negative_beta 2 "--beta -0.5: must be non-negative" ${ARB} plan --beta -0.5 --samples 50)
 cli_test(bad_precision 2 "--precision half: expected float64 or float32" ${ARB} plan --precision half --samples 50)
 cli_test(bad_edge_check 2 "--edge-check discrete:x: the resolution must be a positive number" ${ARB} plan --edge-check discrete:x)

@@ -195,6 +195,9 @@ int run(int argc, char** argv) {
       query.samples = sample_free(*wl->validator, n, static_cast<uint64_t>(parse_integer("--seed", seed_text, 0, 1LL << 62)));
     }
     query.radius = fmt_radius(D, query.samples.size(), wl->free_volume);
+    if (!(query.radius > 0))
+      throw InputError("--samples " + std::to_string(query.samples.size()),
+                       "the connection radius r_n is 0 for fewer than 2 samples: use at least 2");
     layout = place_plan(*wl, query, soc.ram, soc.ram_base());
   }
   cpu.set_limits(max_instructions, max_time);
@@ -282,8 +285,14 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int sc_main(int argc, char** argv) {
+// SystemC prints its banner in sc_elab_and_sim, before sc_main runs: the switch that silences
+// it has to be set before that, so the tool has its own main.
+int main(int argc, char** argv) {
   setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+  return sc_core::sc_elab_and_sim(argc, argv);
+}
+
+int sc_main(int argc, char** argv) {
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   // Messages go through sc_report; a warning must not stop the run, an error ends it cleanly.
   sc_core::sc_report_handler::set_actions(sc_core::SC_ERROR, sc_core::SC_DISPLAY | sc_core::SC_THROW);
