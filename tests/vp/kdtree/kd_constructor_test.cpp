@@ -205,6 +205,51 @@ TEST(KdConstructor, TimingKnobsChangeCyclesOnly) {
   EXPECT_LT(cyc[0], cyc[1]);
 }
 
+// Bursts in flight: one at a time is slower than four (each waits for the last); with four the
+// memory never sees more than four of the stream waiting, so its conflict stalls stay bounded.
+TEST(KdConstructor, OutstandingBurstsBoundTheQueueAtTheMemory) {
+  KdSubsystem::Config one, four, many;
+  one.constructor.max_outstanding = 1;
+  four.constructor.max_outstanding = 4;
+  many.constructor.max_outstanding = 64;
+  uint64_t cyc[3] = {0, 0, 0}, stalls[3] = {0, 0, 0};
+  std::vector<uint32_t> ids[3];
+  const auto pts = random_points(3000, 2, 11);
+  auto body = [&](int k) {
+    return [&, k](Bench& b) {
+      b.load(pts);
+      KdConstructor::Result res;
+      sc_core::sc_time t = sc_core::SC_ZERO_TIME;
+      ASSERT_EQ(b.kd.build(3000, 2, res, t), Status::Ok);
+      cyc[k] = res.cycles;
+      arborist::vp::CounterList c;
+      b.kd.add_memory_counters(c, "m.");
+      stalls[k] = *c.find("m.index.conflict_stall_cycles");
+      for (uint32_t s = 0; s < 3000; ++s) ids[k].push_back(b.slot_id(s));
+    };
+  };
+  Bench a("a", one, body(0)), b("b", four, body(1)), c("c", many, body(2));
+  sc_core::sc_start();
+  EXPECT_EQ(ids[0], ids[1]);
+  EXPECT_EQ(ids[0], ids[2]);
+  EXPECT_GT(cyc[0], cyc[1]);
+  EXPECT_EQ(stalls[0], 0u);
+  EXPECT_LT(stalls[1], stalls[2]);
+}
+
+TEST(KdConstructor, OutstandingBurstsOutOfRangeIsBadConfig) {
+  KdSubsystem::Config cfg;
+  cfg.constructor.max_outstanding = 0;
+  const auto pts = random_points(100, 2, 3);
+  Bench b("b", cfg, [&](Bench& bb) {
+    bb.load(pts);
+    KdConstructor::Result res;
+    sc_core::sc_time t = sc_core::SC_ZERO_TIME;
+    EXPECT_EQ(bb.kd.build(100, 2, res, t), Status::BadConfig);
+  });
+  sc_core::sc_start();
+}
+
 }  // namespace
 
 int sc_main(int argc, char** argv) {

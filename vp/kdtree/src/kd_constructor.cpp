@@ -34,8 +34,10 @@ KdConstructor::Status KdConstructor::build(uint32_t n, int dims, Result& result,
     return s;
   };
   if (dims < kMinDims || dims > kMaxDims) return fail(Status::BadDims, "D must be 1.." + std::to_string(kMaxDims));
-  if (cfg_.bucket_size == 0 || cfg_.burst_bytes < 4 || cfg_.burst_bytes % 4 != 0 || cfg_.issue_interval == 0)
-    return fail(Status::BadConfig, "bucket_size >= 1, burst_bytes a multiple of 4 and issue_interval >= 1 needed");
+  if (cfg_.bucket_size == 0 || cfg_.burst_bytes < 4 || cfg_.burst_bytes % 4 != 0 || cfg_.issue_interval == 0 ||
+      cfg_.max_outstanding == 0 || cfg_.max_outstanding > kMaxOutstanding)
+    return fail(Status::BadConfig, "bucket_size >= 1, burst_bytes a multiple of 4, issue_interval >= 1 and max_outstanding 1.." +
+                                       std::to_string(kMaxOutstanding) + " needed");
   if (uint64_t(n) * 4 > index_capacity_)
     return fail(Status::IndexMemoryTooSmall, std::to_string(uint64_t(n) * 4) + " bytes of ids, index memory has " +
                                                  std::to_string(index_capacity_));
@@ -186,14 +188,24 @@ bool KdConstructor::stream(accel::MemPort& port, bool write, uint64_t addr, uint
   bool have_first = false;
   first = done = t0;
   uint64_t issued = 0;
+  // Completion times of the bursts in flight: with max_outstanding of them out, the next one
+  // issues when the oldest has completed (back-pressure, not a queue at the memory).
+  const unsigned M = cfg_.max_outstanding;
+  sc_time in_flight[kMaxOutstanding];
+  const sc_time ii = cycles(cfg_.issue_interval);
+  sc_time next_issue = t0;
   for (uint64_t c = c0; c <= c1; ++c) {
     if (dirty && !(*dirty)[c - c0]) continue;
     const uint64_t s = std::max(addr, c * B), e = std::min(addr + bytes, (c + 1) * B);
-    sc_time tt = t0 + cycles(issued * cfg_.issue_interval);
+    sc_time tt = next_issue;
+    if (issued >= M) tt = std::max(tt, in_flight[issued % M]);
+    next_issue = tt + ii;
+    sc_time& slot = in_flight[issued % M];
     ++issued;
     const auto st = write ? port.write(s, data + (s - addr), uint32_t(e - s), tt)
                           : port.read(s, data + (s - addr), uint32_t(e - s), tt);
     if (st != tlm::TLM_OK_RESPONSE) return false;
+    slot = tt;
     if (!have_first || tt < first) first = tt;
     have_first = true;
     done = std::max(done, tt);

@@ -95,6 +95,8 @@ void declare_accel_params(ParamSet& p) {
   p.declare("accel.kd.build.pivot_cycles", "4", "cycles", "constructor: median-of-three per pass");
   p.declare("accel.kd.build.issue_interval", dflt(KdConstructor::Config{}.issue_interval), "cycles",
             "constructor: cycles between two bursts it issues");
+  p.declare("accel.kd.build.max_outstanding", dflt(KdConstructor::Config{}.max_outstanding), "count",
+            "constructor: bursts in flight per stream (1..64)");
   p.declare("accel.kd.ttus", "64", "count", "Top-Tree Units");
   p.declare("accel.kd.bus", "64", "count", "Bucket Units");
   p.declare("accel.kd.dims_per_cycle", "4", "count", "distance datapath width (time-multiplexed above)");
@@ -171,6 +173,10 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   if (c.kd.constructor.burst_bytes % 4 != 0)
     throw InputError("accel.kd.build.burst_bytes=" + p.get("accel.kd.build.burst_bytes"), "must be a multiple of 4");
   c.kd.constructor.issue_interval = u(p, "accel.kd.build.issue_interval");
+  c.kd.constructor.max_outstanding = u(p, "accel.kd.build.max_outstanding");
+  if (c.kd.constructor.max_outstanding > KdConstructor::kMaxOutstanding)
+    throw InputError("accel.kd.build.max_outstanding=" + p.get("accel.kd.build.max_outstanding"),
+                     "out of range (1.." + std::to_string(KdConstructor::kMaxOutstanding) + ")");
   c.kd.constructor.compare_ii = u(p, "accel.kd.build.compare_ii");
   c.kd.constructor.pivot_cycles = u(p, "accel.kd.build.pivot_cycles", 0);
   c.kd.constructor.clock = c.clock;

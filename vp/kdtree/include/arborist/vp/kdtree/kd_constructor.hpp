@@ -36,6 +36,7 @@ class KdConstructor : public sc_core::sc_module {
     uint32_t bucket_size = 32;    // points per leaf bucket, at most (>= 1)
     uint32_t burst_bytes = 128;   // bytes per streaming read/write burst (>= 4, a multiple of 4)
     unsigned issue_interval = 1;  // cycles between two bursts the engine issues
+    unsigned max_outstanding = 4; // bursts in flight per stream: the next waits for the oldest (1..64)
     unsigned pivot_cycles = 4;    // cycles of the median-of-three of a pass
     unsigned compare_ii = 1;      // cycles per key comparison of the partition stage
     accel::Clock clock;           // 2 ns (500 MHz)
@@ -60,6 +61,7 @@ class KdConstructor : public sc_core::sc_module {
     uint64_t cycles = 0;                 // build time in clock cycles
   };
   static constexpr const char* kMsgType = "arborist/vp/kdtree";
+  static constexpr unsigned kMaxOutstanding = 64;
   static const char* status_name(Status s);
 
   accel::MemPort point_port;  // to Point Memory (PointMemory::socket)
