@@ -124,3 +124,16 @@ set_tests_properties(chip.firmware_error_codes chip.error.map_memory chip.error.
 # same with a 10 ns quantum and no DMI as with the defaults.
 add_test(NAME chip.timing_independent_of_quantum_and_dmi COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-city --samples 3000 --seed 9 --quiet --json ${OUT}/q1.json && ${VPX} run --workload 2d-city --samples 3000 --seed 9 --quiet --set core.quantum_ns=10 --set core.dmi=false --json ${OUT}/q2.json && ${VPX} run --workload 2d-city --samples 3000 --seed 9 --quiet --set core.quantum_ns=100000 --json ${OUT}/q3.json && cmp ${OUT}/q1.json ${OUT}/q2.json && cmp ${OUT}/q1.json ${OUT}/q3.json")
 set_tests_properties(chip.timing_independent_of_quantum_and_dmi PROPERTIES LABELS "chip" TIMEOUT 300)
+# The firmware's side too: polling STATUS while the query runs, and the register-level checks
+# (reads while BUSY, START while busy, ABORT) end with the same instructions, cycles and
+# simulated time whatever the quantum and DMI (register accesses while BUSY synchronise).
+set(SAME ${CMAKE_SOURCE_DIR}/tests/vp/soc/same_timing.sh)
+set(SPEED_SETTINGS "core.dmi=true core.quantum_ns=1000" "core.dmi=false core.quantum_ns=1000"
+                   "core.dmi=true core.quantum_ns=10" "core.dmi=false core.quantum_ns=10"
+                   "core.dmi=true core.quantum_ns=100000")
+add_test(NAME chip.polling_timing_independent_of_quantum
+         COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 3000 --seed 9 --plan-flags 1" ${SPEED_SETTINGS})
+add_test(NAME chip.accel_errors_timing_independent_of_quantum
+         COMMAND ${SAME} ${VPX} ${FW_DIR}/accel_errors/accel_errors.elf ${SPEED_SETTINGS})
+set_tests_properties(chip.polling_timing_independent_of_quantum chip.accel_errors_timing_independent_of_quantum
+                     PROPERTIES LABELS "chip" TIMEOUT 300)

@@ -44,6 +44,15 @@ void AccelRegBlock::update_irq() {
 // names the offset (never an assert), so a firmware bug shows as a bus fault.
 void AccelRegBlock::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
   ++accesses_;
+  if (sync_when_ && sync_when_()) {
+    const sc_core::sc_process_handle self = sc_core::sc_get_current_process_handle();
+    if (self.valid() && self.proc_kind() == sc_core::SC_THREAD_PROC_) {
+      ++syncs_;
+      sc_core::wait(delay);
+      sc_core::wait(sc_core::SC_ZERO_TIME);  // what the accelerator did at this very time, first
+      delay = sc_core::SC_ZERO_TIME;
+    }
+  }
   delay += latency_;
   const uint64_t off = trans.get_address();
   const int idx = index_of(off);

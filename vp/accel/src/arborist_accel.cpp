@@ -76,6 +76,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
     return true;
   });
   control.on_collect([this](CounterList& l) { add_counters(l); });
+  regs.sync_when([this] { return control.busy(); });
 }
 
 void ArboristAccel::on_write(rm::Reg r, uint32_t v) {

@@ -83,6 +83,7 @@ void ControlUnit::command(Reg r, uint32_t bits, const sc_time& delay) {
   }
   busy_ = true;
   abort_ = start_while_busy_ = false;
+  if (busy_fn_) busy_fn_(true);
   regs.set_hw(Reg::STATUS, rm::make<rm::field::STATUS_BUSY>(1) |
                                rm::make<rm::field::STATUS_STATE>(static_cast<uint32_t>(rm::State::LOAD)));
   for (Reg c : {Reg::ERROR_CODE, Reg::ERROR_REG, Reg::PATH_POINTS, Reg::PATH_COST, Reg::RESULT_LENGTH,
@@ -488,6 +489,7 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
   r.set_hw(Reg::COUNTER_COUNT, static_cast<uint32_t>(snapshot_.entries().size()));
   r.set_hw(Reg::IRQ_STATUS, r.value(Reg::IRQ_STATUS) | (code == 0 ? rm::field::IRQ_STATUS_DONE::mask : rm::field::IRQ_STATUS_ERROR::mask));
   busy_ = false;
+  if (busy_fn_) busy_fn_(false);
   if (code != 0) SC_REPORT_INFO_VERB(kMsg, ("query failed: " + sum_.message).c_str(), sc_core::SC_MEDIUM);
 }
 

@@ -323,7 +323,9 @@ __attribute__((always_inline)) inline uint32_t Rv32Core::execute_one(StepResult&
   if (off < dmi_fetch_span_) {
     raw = ld32(dmi_base_ + off);
     cycles = (pc & dmi_row_mask_) >= dmi_straddle_from_ ? 2 * dmi_read_wait_ : dmi_read_wait_;
+    dmi_fetch_wait_ = cycles;
   } else {
+    dmi_fetch_wait_ = 0;
     // Temporaries whose addresses go to the bus, so that raw and cycles stay in registers.
     uint32_t word = 0, wait = 0;
     const bool ok = bus_.fetch(pc, word, wait) || fetch_halfwords(pc, word, wait);

@@ -25,7 +25,7 @@ void declare_platform_params(ParamSet& p) {
   p.declare("platform.ram.interleave", "word", "text", "address-to-bank interleaving: word or block");
   p.declare("platform.ram.read_latency", "1", "cycles", "RAM read latency");
   p.declare("platform.ram.write_latency", "1", "cycles", "RAM write latency");
-  p.declare("platform.ram.ports", "1", "count", "ports per RAM bank");
+  p.declare("platform.ram.ports", "2", "count", "ports per RAM bank (2: the core and the accelerator's bus master never wait on each other)");
   p.declare("platform.clint.timebase_hz", "10000000", "Hz", "mtime tick frequency");
   p.declare("platform.uart.output", "-", "text", "UART transmit output: - for stdout, or a file path");
   p.declare("platform.accel.access_cycles", "1", "cycles", "latency of one accelerator register access");
@@ -60,8 +60,9 @@ CoreRunner::Config core_config(const ParamSet& p) {
   c.quantum = sc_core::sc_time(q, sc_core::SC_NS);
   c.dmi = p.get_bool("core.dmi");
   c.boot_pc = static_cast<uint32_t>(p.get_u64("core.boot_pc"));
-  // Two rows of one bank serialize, rows in two banks (word interleaving) overlap: so a fetch that
-  // straddles two rows costs two accesses only when both rows are in the same bank.
+  // Two rows of one bank serialize (one access takes one port), rows in two banks (word
+  // interleaving) overlap: so a fetch that straddles two rows costs two accesses only when both
+  // rows are in the same bank.
   const bool same_bank_rows = p.get_u64("platform.ram.banks") == 1 || p.get("platform.ram.interleave") == "block";
   c.ram_row_bytes = same_bank_rows ? static_cast<uint32_t>(p.get_u64("platform.ram.bank_width")) : 0;
   for (const auto& n : CycleTable::names()) c.cycles.set(n, static_cast<uint32_t>(p.get_u64("core.cycles." + n)));
@@ -86,6 +87,10 @@ ArboristSoc::ArboristSoc(sc_core::sc_module_name name, const ParamSet& p)
   // Initiators: the core and the accelerator's system-bus master (DMA, spill regions).
   cpu->socket.bind(bus.target_socket);
   accel->bus.target.bind(bus.target_socket);
+  // While a query runs, the accelerator is a second initiator on system RAM: the core's direct
+  // pointer would bypass the bank reservations the DMA's accesses meet, so it is withdrawn at
+  // START and granted again once the query has ended (DMI then changes no cycle).
+  accel->control.on_busy([this](bool busy) { ram.set_dmi_enabled(!busy); });
   // Targets, in index order.
   bus.initiator_socket.bind(ram.socket);
   bus.initiator_socket.bind(clint.socket);

@@ -67,6 +67,20 @@ void CoreRunner::refresh_interrupt_sources() {
   }
 }
 
+namespace {
+std::string hex32(uint32_t v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%08x", v);
+  return b;
+}
+}  // namespace
+
+void CoreRunner::settle_sync_debt() {
+  if (sync_debt_ == sc_core::SC_ZERO_TIME) return;
+  qk_.set(qk_.get_local_time() - sync_debt_);  // never negative: the debt is part of the burst's time
+  sync_debt_ = sc_core::SC_ZERO_TIME;
+}
+
 void CoreRunner::sample_interrupts() {
   if (sources_dirty_) refresh_interrupt_sources();
   const bool mtip = local_now() >= mtip_deadline_;
@@ -134,11 +148,13 @@ bool CoreRunner::step_once() {
   const StepResult r = core_->step();
   last_status_ = r.status;
   qk_.inc(sc_core::sc_time::from_value(period_.value() * r.cycles));
+  settle_sync_debt();
   if (r.status == StepStatus::Exit) finish(Outcome::Exited, r.exit_code, "");
   else if (r.status == StepStatus::Fault) finish(Outcome::Fault, 3, r.message);
   if (outcome_ == Outcome::Running && cfg_.max_instructions && core_->instret() >= cfg_.max_instructions)
     finish(Outcome::InstructionLimit, 4,
-           "stopped after " + std::to_string(core_->instret()) + " instructions (--max-instructions)");
+           "stopped after " + std::to_string(core_->instret()) + " instructions at pc " + hex32(core_->pc()) +
+                   " (--max-instructions)");
   if (outcome_ == Outcome::Running && cfg_.max_time != sc_core::SC_ZERO_TIME && local_now() >= cfg_.max_time)
     finish(Outcome::TimeLimit, 5, "stopped at simulated time " + local_now().to_string() + " (--max-time)");
   if (qk_.need_sync()) {
@@ -185,11 +201,13 @@ bool CoreRunner::run_burst() {
       else if (r.status == StepStatus::Fault) finish(Outcome::Fault, 3, r.message);
       else if (core_->instret() >= cfg_.max_instructions)
         finish(Outcome::InstructionLimit, 4,
-               "stopped after " + std::to_string(core_->instret()) + " instructions (--max-instructions)");
+               "stopped after " + std::to_string(core_->instret()) + " instructions at pc " + hex32(core_->pc()) +
+                   " (--max-instructions)");
       if (r.status != StepStatus::Ok || outcome_ != Outcome::Running || sources_dirty_ || spent >= limit) break;
     }
   }
   qk_.inc(sc_core::sc_time::from_value(p * spent));
+  settle_sync_debt();
   if (outcome_ == Outcome::Running && cfg_.max_time != sc_core::SC_ZERO_TIME && local_now() >= cfg_.max_time)
     finish(Outcome::TimeLimit, 5, "stopped at simulated time " + local_now().to_string() + " (--max-time)");
   if (qk_.need_sync()) {
@@ -219,9 +237,19 @@ bool CoreRunner::transport(tlm::tlm_command cmd, uint32_t addr, unsigned size, u
     step_wait_ = 0;
   }
   const sc_core::sc_time start =
-      qk_.get_local_time() + sc_core::sc_time::from_value(period_.value() * (now_elapsed - burst_base_ + step_wait_));
+      qk_.get_local_time() +
+      sc_core::sc_time::from_value(period_.value() * (now_elapsed - burst_base_ + core_->dmi_fetch_wait() + step_wait_)) -
+      sync_debt_;
   sc_core::sc_time delay = start;
+  const sc_core::sc_time kernel = sc_core::sc_time_stamp();
   socket->b_transport(trans, delay);
+  // A target may synchronise (wait) in b_transport: the kernel then moved on and `delay` is
+  // relative to the new time. The burst's local time owes what the kernel advanced.
+  const sc_core::sc_time advanced = sc_core::sc_time_stamp() - kernel;
+  if (advanced != sc_core::SC_ZERO_TIME) {
+    sync_debt_ += advanced;
+    delay += advanced;
+  }
   // A device access (anything but DMI-able memory) may change an interrupt source.
   if (!trans.is_dmi_allowed()) {
     sources_dirty_ = true;

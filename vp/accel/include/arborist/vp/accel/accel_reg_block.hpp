@@ -38,6 +38,13 @@ class AccelRegBlock : public sc_core::sc_module {
   // Consulted before an RW write: false drops it (configuration registers while BUSY).
   using AcceptFn = std::function<bool(regmap::Reg)>;
   void on_accept(AcceptFn fn) { accept_ = std::move(fn); }
+  // While it answers true (a query runs), an access first brings the kernel to the
+  // initiator's local time (and one delta further), so that it sees every change the
+  // accelerator made up to that time and none after: what firmware reads does not depend on
+  // the quantum. The initiator must be a thread (the core is); others are not synchronised.
+  using SyncFn = std::function<bool()>;
+  void sync_when(SyncFn fn) { sync_when_ = std::move(fn); }
+  uint64_t syncs() const { return syncs_; }
 
   uint64_t accesses() const { return accesses_; }
   uint64_t errors() const { return errors_; }
@@ -56,7 +63,8 @@ class AccelRegBlock : public sc_core::sc_module {
   CommandFn command_;
   WriteFn write_;
   AcceptFn accept_;
-  uint64_t accesses_ = 0, errors_ = 0;
+  SyncFn sync_when_;
+  uint64_t accesses_ = 0, errors_ = 0, syncs_ = 0;
 };
 
 }  // namespace arborist::vp

@@ -96,6 +96,9 @@ class ControlUnit : public sc_core::sc_module {
   void collect_counters(CounterList& list) const;
   // Who gathers every block's counters for the snapshot (the accelerator top).
   void on_collect(std::function<void(CounterList&)> fn) { collect_ = std::move(fn); }
+  // Called when a query starts (true: at the START write) and when it ends (false: at the end
+  // of the query's time); the platform withdraws the core's DMI to system RAM in between.
+  void on_busy(std::function<void(bool)> fn) { busy_fn_ = std::move(fn); }
 
  private:
   void thread();
@@ -129,6 +132,7 @@ class ControlUnit : public sc_core::sc_module {
            valid_queries_ = 0, near_hits_ = 0, syncs_ = 0;
   std::vector<accel::NeighbourEntry> scratch_;  // a radius query's list before the Balance FIFO
   std::function<void(CounterList&)> collect_;
+  std::function<void(bool)> busy_fn_;
 };
 
 }  // namespace arborist::vp

@@ -151,6 +151,10 @@ class Rv32Core {
   // Cycles the core has been given since construction, monotonic (software may write mcycle):
   // the runner's clock for the position of a bus access inside run().
   uint64_t elapsed() const { return elapsed_; }
+  // Cycles the current instruction's fetch took through the direct pointer: not in elapsed()
+  // yet and never seen by the bus, so a bus access later in the same instruction starts after
+  // them (a fetch through the bus is timed by the bus itself: 0 then).
+  uint32_t dmi_fetch_wait() const { return dmi_fetch_wait_; }
   // Ends run() after the current instruction: the runner calls it from a BusPort access that may
   // have changed an interrupt source, so the next instruction sees the new state.
   void request_stop() { stop_requested_ = true; }
@@ -205,6 +209,7 @@ class Rv32Core {
   uint8_t* dmi_base_ = nullptr;
   uint32_t dmi_start_ = 0, dmi_size_ = 0, dmi_write_size_ = 0, dmi_fetch_span_ = 0, dmi_read_wait_ = 0,
            dmi_write_wait_ = 0;
+  uint32_t dmi_fetch_wait_ = 0;
   uint32_t dmi_row_mask_ = 0, dmi_straddle_from_ = ~0u;  // pc & mask >= from: the fetch straddles two rows
 
   uint64_t tohost_ = uint64_t{1} << 32;  // out of the 32-bit address range: off

@@ -82,6 +82,7 @@ class CoreRunner : public sc_core::sc_module, public BusPort, public SemihostIo 
   bool transport(tlm::tlm_command cmd, uint32_t addr, unsigned size, uint8_t* data, uint32_t& wait_cycles);
   void try_dmi(uint32_t addr);
   void sample_interrupts();
+  void settle_sync_debt();
   void sleep_in_wfi();
   void invalidate_dmi(sc_dt::uint64 start, sc_dt::uint64 end);
 
@@ -93,6 +94,9 @@ class CoreRunner : public sc_core::sc_module, public BusPort, public SemihostIo 
   void refresh_interrupt_sources();
 
   uint64_t step_wait_ = 0;   // bus wait cycles already spent inside the current step
+  // Kernel time a synchronising target advanced during the current burst: the burst's local
+  // time is that much less once it ends (settle_sync_debt).
+  sc_core::sc_time sync_debt_ = sc_core::SC_ZERO_TIME;
   uint64_t burst_base_ = 0;    // core elapsed() at the start of the current step or burst
   uint64_t last_elapsed_ = 0;  // elapsed() at the last bus access (a new value: a new instruction)
   // Interrupt sources change only at known points: MTIP when local time reaches the CLINT's
