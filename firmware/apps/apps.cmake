@@ -21,5 +21,5 @@ arborist_firmware_image(ecall_user TRAP EXIT 0 OUTPUT "ecall_user: ecall from U-
 arborist_firmware_image(loop_bench EXIT 0 OUTPUT "loop_bench:")
 arborist_firmware_image(gdb_target OPT -Og EXIT 0 OUTPUT "gdb_target: g_counter = 55")
 arborist_firmware_image(accel_probe EXIT 0 OUTPUT "accel_probe: ID=0x41524254")
-arborist_firmware_image(plan EXIT 2 OUTPUT "plan: no plan parameter block")
+arborist_firmware_image(plan TRAP EXIT 2 OUTPUT "plan: no plan parameter block")
 arborist_firmware_image(accel_errors EXIT 0 OUTPUT "accel_errors: 21 of 21 cases as specified")

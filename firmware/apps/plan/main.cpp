@@ -5,9 +5,11 @@
 // the query completed (path found or not); 1: the accelerator reported an error; 2: the
 // parameter block is missing or of another version.
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "arborist/hal/accel.hpp"
 #include "arborist/hal/irq.hpp"
+#include "arborist/hal/trap.hpp"
 #include "arborist/regmap/plan_params.hpp"
 
 using namespace arborist::hal;
@@ -54,6 +56,22 @@ void program(const rm::PlanParams& p) {
   accel::write(Reg::COUNTERS_BYTES, p.counters_bytes);
 }
 
+// Flag bit 3 (tests): the core computes while the query runs and the interrupt handler ends
+// the loop, so the interrupt is taken in the middle of a burst of instructions.
+volatile uint32_t g_irq_seen = 0;
+volatile uint32_t g_spins = 0;
+
+void handler(trap::TrapFrame& f) {
+  if (trap::is_interrupt(f) && trap::code(f) == csr::IRQ_M_EXTERNAL) {
+    accel::write(Reg::IRQ_ENABLE, 0);  // the line is level-sensitive: lower it, STATUS stays
+    g_irq_seen = 1;
+    return;
+  }
+  printf("plan: unexpected trap mcause=0x%08lx mepc=0x%08lx\n", static_cast<unsigned long>(f.mcause),
+         static_cast<unsigned long>(f.mepc));
+  exit(2);
+}
+
 }  // namespace
 
 int main() {
@@ -82,6 +100,13 @@ int main() {
     accel::write(Reg::IRQ_STATUS, rm::field::IRQ_STATUS_ERROR::mask);
   }
   uint32_t wakeups = 0;
+  if (params.flags & 8u) {
+    trap::install(handler);
+    irq::enable();
+    while (!g_irq_seen) g_spins = g_spins + 1;
+    irq::disable();
+    printf("plan: %lu loop iterations before the interrupt\n", static_cast<unsigned long>(g_spins));
+  }
   for (;;) {
     const uint32_t st = accel::status();
     if (!rm::get<rm::field::STATUS_BUSY>(st)) break;

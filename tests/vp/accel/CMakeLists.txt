@@ -133,7 +133,12 @@ set(SPEED_SETTINGS "core.dmi=true core.quantum_ns=1000" "core.dmi=false core.qua
                    "core.dmi=true core.quantum_ns=100000")
 add_test(NAME chip.polling_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 3000 --seed 9 --plan-flags 1" ${SPEED_SETTINGS})
+add_test(NAME chip.interrupt_mid_burst_timing_independent_of_quantum
+         COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 3000 --seed 9 --plan-flags 8" ${SPEED_SETTINGS})
+add_test(NAME chip.interrupt_mid_burst COMMAND ${EXPECT} 0 "plan: [1-9][0-9]* loop iterations before the interrupt"
+         ${VPX} run --workload 2d-maze --samples 2000 --seed 4 --plan-flags 8)
 add_test(NAME chip.accel_errors_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} ${FW_DIR}/accel_errors/accel_errors.elf ${SPEED_SETTINGS})
 set_tests_properties(chip.polling_timing_independent_of_quantum chip.accel_errors_timing_independent_of_quantum
+                     chip.interrupt_mid_burst_timing_independent_of_quantum chip.interrupt_mid_burst
                      PROPERTIES LABELS "chip" TIMEOUT 300)

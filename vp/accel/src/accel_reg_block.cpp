@@ -35,8 +35,12 @@ void AccelRegBlock::set_hw(regmap::Reg r, uint32_t v) {
   update_irq();
 }
 
+bool AccelRegBlock::irq_level() const {
+  return (value(regmap::Reg::IRQ_STATUS) & value(regmap::Reg::IRQ_ENABLE)) != 0;
+}
+
 void AccelRegBlock::update_irq() {
-  const bool level = (value(regmap::Reg::IRQ_STATUS) & value(regmap::Reg::IRQ_ENABLE)) != 0;
+  const bool level = irq_level();
   if (irq.get_interface() && irq.read() != level) irq.write(level);
 }
 

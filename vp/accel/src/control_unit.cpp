@@ -62,6 +62,7 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, const Config& cfg, const 
       pointw_port("pointw_port"),
       cfg_(cfg),
       b_(b) {
+  b_.kd->constructor.set_before_wait([this](const sc_time& at) { next_wake_ = at; });
   SC_HAS_PROCESS(ControlUnit);
   SC_THREAD(thread);
 }
@@ -92,6 +93,7 @@ void ControlUnit::command(Reg r, uint32_t bits, const sc_time& delay) {
                 Reg::NEIGHBOUR_QUERIES, Reg::NEIGHBOURS_RETURNED, Reg::COLLISION_CHECKS, Reg::BANK_CONFLICTS,
                 Reg::NEIGHBOUR_CACHE_SPILLS, Reg::MAX_TREES_ACTIVE})
     regs.set_hw(c, 0);
+  next_wake_ = sc_core::sc_time_stamp() + delay;
   start_ev_.notify(delay);
 }
 
@@ -214,11 +216,16 @@ uint32_t ControlUnit::sample_and_check() {
   return 0;
 }
 
+void ControlUnit::wait_local(const sc_time& t) {
+  next_wake_ = sc_core::sc_time_stamp() + t;
+  wait(t);
+}
+
 void ControlUnit::sync(sc_time& t) {
   // Only between wavefront steps: every access after this point is issued at or after now.
   if (t >= tlm::tlm_global_quantum::instance().get()) {
     ++syncs_;
-    wait(t);
+    wait_local(t);
     t = sc_core::SC_ZERO_TIME;
   }
 }
@@ -458,7 +465,7 @@ void ControlUnit::collect_counters(CounterList& list) const {
 }
 
 void ControlUnit::finish(uint32_t code, const sc_time& t) {
-  wait(t);  // the end of the query is at the accelerator's local time
+  wait_local(t);  // the end of the query is at the accelerator's local time
   AccelRegBlock& r = *b_.regs;
   sum_.error = code;
   sum_.done = code == 0;

@@ -175,6 +175,7 @@ uint32_t KdConstructor::build_node(uint32_t begin, uint32_t end, int depth) {
 void KdConstructor::maybe_sync() {
   if (!can_sync_ || t_ < cfg_.sync_quantum) return;
   const sc_time d = t_;
+  if (before_wait_) before_wait_(sc_core::sc_time_stamp() + d);
   sc_core::wait(d);
   synced_ += d;
   t_ = sc_core::SC_ZERO_TIME;

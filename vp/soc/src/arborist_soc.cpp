@@ -102,6 +102,8 @@ ArboristSoc::ArboristSoc(sc_core::sc_module_name name, const ParamSet& p)
   bus.map(3, pm::ACCEL_BASE, pm::ACCEL_SIZE);
   accel->regs.irq(accel_irq);
   cpu->external_irq(accel_irq);
+  cpu->set_external_horizon([this] { return accel->control.irq_horizon(); });
+  cpu->set_external_level([this] { return accel->regs.irq_level(); });
 }
 
 }  // namespace arborist::vp

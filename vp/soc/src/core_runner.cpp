@@ -55,7 +55,7 @@ void CoreRunner::finish(Outcome o, int code, const std::string& msg) {
 void CoreRunner::refresh_interrupt_sources() {
   sources_dirty_ = false;
   mtip_deadline_ = clint_.next_mtip_time();
-  const bool msip = clint_.msip(), meip = external_irq.read();
+  const bool msip = clint_.msip(), meip = level_ ? level_() : external_irq.read();
   if (msip != msip_) {
     msip_ = msip;
     core_->set_irq(kMsip, msip);
@@ -136,8 +136,26 @@ void CoreRunner::sleep_in_wfi() {
     finish(Outcome::TimeLimit, 5, "stopped at the time limit (--max-time) while sleeping in wfi");
 }
 
+bool CoreRunner::at_horizon() {
+  if (!horizon_) return false;
+  const sc_core::sc_time h = horizon_();
+  if (h == sc_core::sc_max_time() || h > local_now()) return false;
+  sync_now();
+  return true;
+}
+
+void CoreRunner::sync_now() {
+  const sc_core::sc_time h = horizon_ ? horizon_() : sc_core::sc_max_time();
+  qk_.sync();
+  // The line's source resumes at h: if that is this very time, it runs first (one delta), so
+  // what it does now is seen now, in whatever order the kernel wakes the two.
+  if (h != sc_core::sc_max_time() && h <= sc_core::sc_time_stamp()) sc_core::wait(sc_core::SC_ZERO_TIME);
+  sources_dirty_ = true;  // other processes ran: the external line may have changed
+}
+
 bool CoreRunner::step_once() {
   if (outcome_ != Outcome::Running) return false;
+  if (at_horizon()) return true;
   sample_interrupts();
   if (core_->in_wfi() && !core_->interrupt_pending()) {
     sleep_in_wfi();
@@ -157,15 +175,13 @@ bool CoreRunner::step_once() {
                    " (--max-instructions)");
   if (outcome_ == Outcome::Running && cfg_.max_time != sc_core::SC_ZERO_TIME && local_now() >= cfg_.max_time)
     finish(Outcome::TimeLimit, 5, "stopped at simulated time " + local_now().to_string() + " (--max-time)");
-  if (qk_.need_sync()) {
-    qk_.sync();
-    sources_dirty_ = true;  // other processes ran: the external line may have changed
-  }
+  if (qk_.need_sync()) sync_now();
   return outcome_ == Outcome::Running;
 }
 
 bool CoreRunner::run_burst() {
   if (outcome_ != Outcome::Running) return false;
+  if (at_horizon()) return true;
   sample_interrupts();
   if (core_->in_wfi() && !core_->interrupt_pending()) {
     sleep_in_wfi();
@@ -181,6 +197,10 @@ bool CoreRunner::run_burst() {
     limit = std::min<uint64_t>(limit, ((mtip_deadline_ - now).value() + p - 1) / p);
   if (cfg_.max_time != sc_core::SC_ZERO_TIME && cfg_.max_time > now)
     limit = std::min<uint64_t>(limit, ((cfg_.max_time - now).value() + p - 1) / p);
+  if (horizon_) {  // and where the external line may change
+    const sc_core::sc_time h = horizon_();
+    if (h != sc_core::sc_max_time() && h > now) limit = std::min<uint64_t>(limit, ((h - now).value() + p - 1) / p);
+  }
   limit = std::max<uint64_t>(limit, 1);
   burst_base_ = core_->elapsed();
   uint64_t spent = 0;
@@ -210,10 +230,7 @@ bool CoreRunner::run_burst() {
   settle_sync_debt();
   if (outcome_ == Outcome::Running && cfg_.max_time != sc_core::SC_ZERO_TIME && local_now() >= cfg_.max_time)
     finish(Outcome::TimeLimit, 5, "stopped at simulated time " + local_now().to_string() + " (--max-time)");
-  if (qk_.need_sync()) {
-    qk_.sync();
-    sources_dirty_ = true;
-  }
+  if (qk_.need_sync()) sync_now();
   return outcome_ == Outcome::Running;
 }
 

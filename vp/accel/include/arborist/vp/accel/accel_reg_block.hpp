@@ -46,6 +46,8 @@ class AccelRegBlock : public sc_core::sc_module {
   void sync_when(SyncFn fn) { sync_when_ = std::move(fn); }
   uint64_t syncs() const { return syncs_; }
 
+  // The interrupt line's level now: (IRQ_STATUS & IRQ_ENABLE) != 0 (`irq` shows it a delta later).
+  bool irq_level() const;
   uint64_t accesses() const { return accesses_; }
   uint64_t errors() const { return errors_; }
 

@@ -80,6 +80,10 @@ class ControlUnit : public sc_core::sc_module {
   // The register block's CTRL hook: START / ABORT written at the initiator's local time.
   void command(regmap::Reg r, uint32_t bits, const sc_core::sc_time& delay);
   bool busy() const { return busy_; }
+  // The earliest time the interrupt line (and every register the query writes) may change:
+  // while a query runs, when the control thread next resumes; idle, never (only a register
+  // access, which the core sees, starts a query). The core does not run past it unsynchronised.
+  sc_core::sc_time irq_horizon() const { return busy_ ? next_wake_ : sc_core::sc_max_time(); }
 
   // Every block's counters, in the counter window's order (valid after a query).
   const CounterList& counters() const { return snapshot_; }
@@ -133,6 +137,8 @@ class ControlUnit : public sc_core::sc_module {
   std::vector<accel::NeighbourEntry> scratch_;  // a radius query's list before the Balance FIFO
   std::function<void(CounterList&)> collect_;
   std::function<void(bool)> busy_fn_;
+  sc_core::sc_time next_wake_ = sc_core::SC_ZERO_TIME;  // absolute: when the control thread resumes
+  void wait_local(const sc_core::sc_time& t);  // wait(t), with next_wake_ set first
 };
 
 }  // namespace arborist::vp

@@ -15,6 +15,7 @@
 // with the first burst that arrives. Each bucket gets one read pass (its bounding box, and the
 // ids of the start and goal); an inner node's box comes from its first partition pass.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,9 @@ class KdConstructor : public sc_core::sc_module {
     index_capacity_ = index_bytes;
     tree_capacity_ = tree_bytes;
   }
+  // Called with the absolute time the build resumes at, before it synchronises (the control
+  // unit keeps its interrupt horizon with it).
+  void set_before_wait(std::function<void(const sc_core::sc_time&)> fn) { before_wait_ = std::move(fn); }
   // Builds the tree of the n points of D coordinates in Point Memory, starting at local time t;
   // on return t is when the last write completed. Never throws: the status says what failed.
   Status build(uint32_t n, int dims, Result& result, sc_core::sc_time& t);
@@ -111,6 +115,7 @@ class KdConstructor : public sc_core::sc_module {
   int D_ = 0;
   uint32_t n_ = 0, next_node_ = 0;
   bool failed_ = false, can_sync_ = false;
+  std::function<void(const sc_core::sc_time&)> before_wait_;
   sc_core::sc_time synced_;  // time given to wait() during this build
   sc_core::sc_time t_;       // the engine's local time
   sc_core::sc_time t_last_;  // the latest completion of any posted write

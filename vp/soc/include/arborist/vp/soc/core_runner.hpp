@@ -49,6 +49,14 @@ class CoreRunner : public sc_core::sc_module, public BusPort, public SemihostIo 
   }
   // A debugger session drives the core instead of the free run (see GdbBridge).
   void set_debug_session(std::function<void(CoreRunner&)> session) { session_ = std::move(session); }
+  // The external line's source tells the earliest time its level may change (sc_max_time: not
+  // before the core itself writes to it). A burst stops there and the core synchronises, so an
+  // interrupt is taken at the first instruction boundary after it rises, whatever the quantum
+  // (as for MTIP, whose change time the CLINT computes).
+  void set_external_horizon(std::function<sc_core::sc_time()> fn) { horizon_ = std::move(fn); }
+  // The line's level read from its source directly (the bound signal shows a write only a delta
+  // later): the core's own write that lowers it is seen by the very next instruction.
+  void set_external_level(std::function<bool()> fn) { level_ = std::move(fn); }
 
   Outcome outcome() const { return outcome_; }
   int exit_code() const { return exit_code_; }
@@ -112,6 +120,10 @@ class CoreRunner : public sc_core::sc_module, public BusPort, public SemihostIo 
   std::string message_;
   std::string semihost_out_;
   std::function<void(CoreRunner&)> session_;
+  std::function<sc_core::sc_time()> horizon_;
+  std::function<bool()> level_;
+  bool at_horizon();  // the line's source must run first: synchronise and let it
+  void sync_now();    // the quantum keeper's sync, then the line's source if it resumes now
   StepStatus last_status_ = StepStatus::Ok;
 };
 
