@@ -61,7 +61,7 @@ planning (--workload): the firmware defaults to the plan image of this build
   --json FILE             the result: success, path_cost, path, cycles, latency_ms, counters
   --plan-flags BITS       test switches of the plan firmware: 1 poll STATUS instead of WFI,
                           2 write START twice, 4 program no spill regions, 8 compute until
-                          the interrupt handler runs
+                          the interrupt handler runs, 16 ABORT after a delay loop
 )";
 
 sc_core::sc_time parse_time(const std::string& text) {
@@ -147,7 +147,7 @@ int run(int argc, char** argv) {
     else if (a == "--scenario") scenario_text = value();
     else if (a == "--edge-check") edge_check = value();
     else if (a == "--json") json_path = value();
-    else if (a == "--plan-flags") query.flags = static_cast<uint32_t>(parse_integer(a, value(), 0, 15));
+    else if (a == "--plan-flags") query.flags = static_cast<uint32_t>(parse_integer(a, value(), 0, 31));
     else if (a == "--max-instructions") max_instructions = parse_count(a, value());
     else if (a == "--max-time") max_time = parse_time(value());
     else if (a == "--trace") trace = value();

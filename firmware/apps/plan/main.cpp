@@ -100,6 +100,11 @@ int main() {
     accel::write(Reg::IRQ_STATUS, rm::field::IRQ_STATUS_ERROR::mask);
   }
   uint32_t wakeups = 0;
+  if (params.flags & 16u) {  // tests: ABORT after a while, in the middle of the query
+    for (volatile uint32_t i = 0; i < 20000; i = i + 1) {
+    }
+    accel::abort();
+  }
   if (params.flags & 8u) {
     trap::install(handler);
     irq::enable();

@@ -137,8 +137,12 @@ add_test(NAME chip.interrupt_mid_burst_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 3000 --seed 9 --plan-flags 8" ${SPEED_SETTINGS})
 add_test(NAME chip.interrupt_mid_burst COMMAND ${EXPECT} 0 "plan: [1-9][0-9]* loop iterations before the interrupt"
          ${VPX} run --workload 2d-maze --samples 2000 --seed 4 --plan-flags 8)
+add_test(NAME chip.abort_mid_search_timing_independent_of_quantum
+         COMMAND ${SAME} ${VPX} "--workload 2d-maze --samples 4000 --seed 7 --plan-flags 16" ${SPEED_SETTINGS})
+add_test(NAME chip.abort_mid_search COMMAND sh -c "mkdir -p ${OUT} && ${EXPECT} 1 'plan: error ABORTED' ${VPX} run --workload 2d-maze --samples 4000 --seed 7 --plan-flags 16 --quiet --json ${OUT}/ab1.json && ${EXPECT} 1 'plan: error ABORTED' ${VPX} run --workload 2d-maze --samples 4000 --seed 7 --plan-flags 16 --quiet --set core.quantum_ns=100000 --json ${OUT}/ab2.json && grep -q '\"search\": {\"cycles\": [1-9]' ${OUT}/ab1.json && cmp ${OUT}/ab1.json ${OUT}/ab2.json")
 add_test(NAME chip.accel_errors_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} ${FW_DIR}/accel_errors/accel_errors.elf ${SPEED_SETTINGS})
 set_tests_properties(chip.polling_timing_independent_of_quantum chip.accel_errors_timing_independent_of_quantum
                      chip.interrupt_mid_burst_timing_independent_of_quantum chip.interrupt_mid_burst
+                     chip.abort_mid_search_timing_independent_of_quantum chip.abort_mid_search
                      PROPERTIES LABELS "chip" TIMEOUT 300)

@@ -221,9 +221,14 @@ void ControlUnit::wait_local(const sc_time& t) {
   wait(t);
 }
 
+void ControlUnit::sync_exact(sc_time& t) {
+  wait_local(t);
+  t = sc_core::SC_ZERO_TIME;
+}
+
 void ControlUnit::sync(sc_time& t) {
   // Only between wavefront steps: every access after this point is issued at or after now.
-  if (t >= tlm::tlm_global_quantum::instance().get()) {
+  if (t >= cfg_.sync_period) {
     ++syncs_;
     wait_local(t);
     t = sc_core::SC_ZERO_TIME;
@@ -445,7 +450,7 @@ uint32_t ControlUnit::writeback(sc_time& t) {
   }
   if (!b_.dma->write_out(q.result_addr, out.data(), out.size(), t))
     return error(ErrorCode::BUS_ERROR, "DMA of the result to RESULT_ADDR got an error response");
-  b_.regs->set_hw(Reg::RESULT_LENGTH, static_cast<uint32_t>(out.size()));
+  result_length_ = static_cast<uint32_t>(out.size());
   if (overflow)
     return error(ErrorCode::RESULT_OVERFLOW, "the path of " + std::to_string(points) + " states needs " +
                                                  std::to_string(rm::ARBORIST_RESULT_HEADER_BYTES + body) + " bytes, RESULT_BYTES is " +
@@ -467,6 +472,10 @@ void ControlUnit::collect_counters(CounterList& list) const {
 void ControlUnit::finish(uint32_t code, const sc_time& t) {
   wait_local(t);  // the end of the query is at the accelerator's local time
   AccelRegBlock& r = *b_.regs;
+  // What the query leaves in registers appears now, at its end, not when it was computed.
+  snapshot_ = std::move(pending_snapshot_);
+  pending_snapshot_ = CounterList{};
+  r.set_hw(Reg::RESULT_LENGTH, result_length_);
   sum_.error = code;
   sum_.done = code == 0;
   sum_.expansions = expansions_;
@@ -504,6 +513,7 @@ void ControlUnit::thread() {
   for (;;) {
     wait(start_ev_);
     sum_ = Summary{};
+    result_length_ = 0;
     expansions_ = neighbour_queries_ = neighbours_returned_ = collision_checks_ = spills_ = valid_queries_ = near_hits_ = 0;
     start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp());
     sc_time t = sc_core::SC_ZERO_TIME;
@@ -516,21 +526,24 @@ void ControlUnit::thread() {
     if (!code) code = load(t);
     uint64_t c1 = cycles_at(t);
     sum_.dma_cycles += c1 - c0;
+    // Phase boundaries are exact in kernel time: firmware that polls STATUS.STATE sees each
+    // phase begin when it does, whatever the quanta.
     if (!code) {
-      sync(t);  // between phases, as between wavefront steps: the next accesses start from here
+      sync_exact(t);
       set_state(rm::State::BUILD);
       code = build(t);
     }
     uint64_t c2 = cycles_at(t);
     sum_.build_cycles = c2 - c1;
     if (!code) {
-      sync(t);
+      sync_exact(t);
       set_state(rm::State::SEARCH);
       code = search(t);
     }
     uint64_t c3 = cycles_at(t);
     sum_.search_cycles = c3 - c2;
     if (!code) {
+      sync_exact(t);
       set_state(rm::State::WRITEBACK);
       code = writeback(t);
     }
@@ -538,11 +551,11 @@ void ControlUnit::thread() {
     // CYCLES covers START to the result in RAM; the snapshot's own DMA (below) comes after.
     sum_.cycles = cycles_at(t) - start_cycle_;
     sum_.expansions = expansions_;
-    snapshot_ = CounterList{};
-    if (collect_) collect_(snapshot_);
+    pending_snapshot_ = CounterList{};
+    if (collect_) collect_(pending_snapshot_);
     if (code != E(ErrorCode::ABORTED) && q_.counters_addr && q_.counters_bytes) {
       std::vector<uint64_t> v;
-      for (const auto& e : snapshot_.entries()) v.push_back(e.second);
+      for (const auto& e : pending_snapshot_.entries()) v.push_back(e.second);
       const uint64_t bytes = std::min<uint64_t>(v.size() * 8, q_.counters_bytes / 8 * 8);
       if (!b_.dma->write_out(q_.counters_addr, v.data(), bytes, t) && !code)
         code = error(ErrorCode::BUS_ERROR, "DMA of the counters to COUNTERS_ADDR got an error response");

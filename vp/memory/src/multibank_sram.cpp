@@ -157,6 +157,13 @@ void MultiBankSram::set_dmi_enabled(bool enabled) {
     for (int i = 0; i < socket.size(); ++i) socket[i]->invalidate_direct_mem_ptr(0, cfg_.size_bytes - 1);
 }
 
+void MultiBankSram::set_dmi_withdrawn(bool withdrawn) {
+  if (withdrawn == dmi_withdrawn_) return;
+  dmi_withdrawn_ = withdrawn;
+  if (elaborated_ && dmi_enabled_)
+    for (int i = 0; i < socket.size(); ++i) socket[i]->invalidate_direct_mem_ptr(0, cfg_.size_bytes - 1);
+}
+
 void MultiBankSram::warn_once(const char* what, const std::string& text) {
   // The initiator sees the error response; one warning tells the user, later ones stay quiet
   // unless the verbosity asks for them.
@@ -523,7 +530,7 @@ bool MultiBankSram::get_direct_mem_ptr(tlm::tlm_generic_payload& trans, tlm::tlm
   }
   dmi.set_start_address(0);
   dmi.set_end_address(cfg_.size_bytes - 1);
-  if (!dmi_enabled_) {
+  if (!dmi_enabled_ || dmi_withdrawn_) {
     dmi.set_granted_access(tlm::tlm_dmi::DMI_ACCESS_NONE);
     return false;
   }

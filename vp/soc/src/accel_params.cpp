@@ -151,6 +151,8 @@ void declare_accel_params(ParamSet& p) {
   const ControlUnit::Config cu;
   p.declare("accel.control.issue_cycles", dflt(cu.issue_cycles), "cycles", "control unit: dispatch of one wavefront step");
   p.declare("accel.control.commit_cycles", dflt(cu.commit_cycles), "cycles", "control unit: per committed node (state write, heap hand-off)");
+  p.declare("accel.control.sync_ns", dflt(static_cast<uint64_t>(cu.sync_period.to_seconds() * 1e9 + 0.5)), "ns",
+            "control thread: synchronises with the kernel after this much run-ahead (ABORT is seen at the next one; 0: every step)");
 }
 
 ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_t ram_size) {
@@ -250,6 +252,7 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   c.control.clock = c.clock;
   c.control.issue_cycles = u(p, "accel.control.issue_cycles", 0);
   c.control.commit_cycles = u(p, "accel.control.commit_cycles", 0);
+  c.control.sync_period = sc_core::sc_time(static_cast<double>(u(p, "accel.control.sync_ns", 0)), sc_core::SC_NS);
   return c;
 }
 

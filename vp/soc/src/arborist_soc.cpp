@@ -90,7 +90,7 @@ ArboristSoc::ArboristSoc(sc_core::sc_module_name name, const ParamSet& p)
   // While a query runs, the accelerator is a second initiator on system RAM: the core's direct
   // pointer would bypass the bank reservations the DMA's accesses meet, so it is withdrawn at
   // START and granted again once the query has ended (DMI then changes no cycle).
-  accel->control.on_busy([this](bool busy) { ram.set_dmi_enabled(!busy); });
+  accel->control.on_busy([this](bool busy) { ram.set_dmi_withdrawn(busy); });
   // Targets, in index order.
   bus.initiator_socket.bind(ram.socket);
   bus.initiator_socket.bind(clint.socket);

@@ -155,7 +155,7 @@ void CoreRunner::sync_now() {
 
 bool CoreRunner::step_once() {
   if (outcome_ != Outcome::Running) return false;
-  if (at_horizon()) return true;
+  at_horizon();  // synchronise first if the line's source must run; the step still executes
   sample_interrupts();
   if (core_->in_wfi() && !core_->interrupt_pending()) {
     sleep_in_wfi();

@@ -66,6 +66,10 @@ class ControlUnit : public sc_core::sc_module {
     uint64_t state_mem_bytes = 0, map_mem_bytes = 0;
     unsigned issue_cycles = 1;   // control-unit cycles to dispatch one step of the loop
     unsigned commit_cycles = 1;  // per committed node: the state write and heap hand-off
+    // The control thread synchronises with the kernel between wavefront steps once its local
+    // time has run this far ahead: its own period, not the core's quantum, so when it sees an
+    // ABORT (at its first resume after the write) does not depend on core.quantum_ns.
+    sc_core::sc_time sync_period = sc_core::sc_time(1, sc_core::SC_US);
   };
 
   // Ports of the control unit itself: Point Memory (z's point, y*'s point, the path's states)
@@ -139,6 +143,9 @@ class ControlUnit : public sc_core::sc_module {
   std::function<void(bool)> busy_fn_;
   sc_core::sc_time next_wake_ = sc_core::SC_ZERO_TIME;  // absolute: when the control thread resumes
   void wait_local(const sc_core::sc_time& t);  // wait(t), with next_wake_ set first
+  void sync_exact(sc_core::sc_time& t);        // wait to the local time now: a phase boundary firmware sees
+  uint32_t result_length_ = 0;                 // RESULT_LENGTH, set at the end of the query
+  CounterList pending_snapshot_;               // the counter window's next contents, shown at the end
 };
 
 }  // namespace arborist::vp

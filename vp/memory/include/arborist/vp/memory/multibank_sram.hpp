@@ -109,6 +109,10 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   // DMI is on by default. Turning it off invalidates every pointer granted so far.
   void set_dmi_enabled(bool enabled);
   bool dmi_enabled() const { return dmi_enabled_; }
+  // For a while (another initiator is active): grants are refused and held pointers revoked,
+  // but transactions still say DMI is allowed, so an initiator keeps treating this as memory
+  // (not a device) and asks again; lifting it revokes once more, so that initiators re-ask.
+  void set_dmi_withdrawn(bool withdrawn);
 
  private:
   // The array: anonymous pages of its own (zero, and only touched when used), so a large
@@ -187,6 +191,7 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   std::vector<uint64_t> rows_, bytes_;
   std::vector<unsigned> touched_;
   bool dmi_enabled_ = true;
+  bool dmi_withdrawn_ = false;
   bool elaborated_ = false;
   bool warned_ = false;
 };
