@@ -265,7 +265,9 @@ int run(int argc, char** argv) {
       std::snprintf(buf, sizeof buf, "%.6f", sm.dma_cycles / hz * 1e3);
       js << "  \"dma\": {\"cycles\": " << sm.dma_cycles << ", \"ms\": " << buf << "},\n";
       js << "  \"workload\": \"" << workload << "\",\n  \"samples\": " << query.samples.size() << ",\n";
-      js << "  \"error\": \"" << (sm.error ? regmap::to_string(static_cast<regmap::ErrorCode>(sm.error)) : "NONE") << "\",\n";
+      // A run stopped (time or instruction limit, a firmware fault) before its query ended says so.
+      const char* error = sm.error ? regmap::to_string(static_cast<regmap::ErrorCode>(sm.error)) : sm.done ? "NONE" : "UNFINISHED";
+      js << "  \"error\": \"" << error << "\",\n";
       // The counters as the DMA left them in RAM, under the names of the counter window.
       CounterList from_ram;
       const auto& e = names.entries();

@@ -113,6 +113,8 @@ add_test(NAME chip.start_while_busy COMMAND ${EXPECT} 0 "second START: START_WHI
 add_test(NAME chip.polling COMMAND ${EXPECT} 0 "plan: (path of|no path)" ${VPX} run --workload 2d-city --samples 500 --plan-flags 1)
 add_test(NAME chip.params_preset COMMAND ${EXPECT} 0 "accel.pqr.ncache.enabled +false" ${VPX} params --preset asic-tigris)
 add_test(NAME chip.unknown_preset COMMAND ${EXPECT} 2 "unknown preset" ${VPX} params --preset nope)
+add_test(NAME chip.unfinished_query COMMAND sh -c "mkdir -p ${OUT} && ${EXPECT} 5 'time limit' ${VPX} run --workload 2d-city --samples 3000 --max-time 1ms --json ${OUT}/unf.json && grep -q '\"error\": \"UNFINISHED\"' ${OUT}/unf.json")
+set_tests_properties(chip.unfinished_query PROPERTIES LABELS "chip" TIMEOUT 300)
 add_test(NAME chip.one_sample COMMAND ${EXPECT} 2 "--samples 1: the connection radius" ${VPX} run --workload 2d-city --samples 1)
 add_test(NAME chip.bad_sample_file COMMAND ${EXPECT} 2 "/no/such/samples" ${VPX} run --workload 2d-city --samples-in /no/such/samples)
 add_test(NAME chip.deterministic_json COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-maze --samples 3000 --seed 5 --quiet --json ${OUT}/det1.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 5 --quiet --json ${OUT}/det2.json && cmp ${OUT}/det1.json ${OUT}/det2.json")
