@@ -356,10 +356,12 @@ uint32_t ControlUnit::search(sc_time& t) {
   if (tree.write_fields(start_slot_, st, TreeUnit::kG | TreeUnit::kFlags, t) != TreeUnit::Status::Ok ||
       tree.push(0.0f, start_slot_, t) != TreeUnit::Status::Ok)
     return bus();
-  std::vector<NeighbourEntry> near_z, near_x;
-  std::vector<ValidQuery> valid;
-  struct Fresh { Slot slot; float g; Slot parent; };
-  std::vector<Fresh> fresh;
+  // The step's lists are members: reused from step to step, and released with the module even
+  // when the simulation stops in the middle of a query.
+  std::vector<NeighbourEntry>& near_z = near_z_;
+  std::vector<NeighbourEntry>& near_x = near_x_;
+  std::vector<ValidQuery>& valid = valid_;
+  std::vector<Fresh>& fresh = fresh_;
   float qz[7], py[7];
   for (;;) {
     if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");

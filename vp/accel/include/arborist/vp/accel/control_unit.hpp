@@ -26,6 +26,7 @@
 #include "arborist/vp/accel/query_config.hpp"
 #include "arborist/vp/accel/types.hpp"
 #include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/pqr/query_identifier.hpp"
 
 namespace arborist::vp {
 
@@ -139,6 +140,14 @@ class ControlUnit : public sc_core::sc_module {
   uint64_t neighbour_queries_ = 0, neighbours_returned_ = 0, collision_checks_ = 0, spills_ = 0, expansions_ = 0,
            valid_queries_ = 0, near_hits_ = 0, syncs_ = 0;
   std::vector<accel::NeighbourEntry> scratch_;  // a radius query's list before the Balance FIFO
+  struct Fresh {  // a node connected in this step: it enters the open set at the commit
+    accel::Slot slot;
+    float g;
+    accel::Slot parent;
+  };
+  std::vector<accel::NeighbourEntry> near_z_, near_x_;
+  std::vector<pqr::ValidQuery> valid_;
+  std::vector<Fresh> fresh_;
   std::function<void(CounterList&)> collect_;
   std::function<void(bool)> busy_fn_;
   sc_core::sc_time next_wake_ = sc_core::SC_ZERO_TIME;  // absolute: when the control thread resumes
