@@ -530,25 +530,19 @@ void ControlUnit::thread() {
     sum_.dma_cycles += c1 - c0;
     // Phase boundaries are exact in kernel time: firmware that polls STATUS.STATE sees each
     // phase begin when it does, whatever the quanta.
-    if (!code) {
+    const auto phase = [&](rm::State s, uint32_t (ControlUnit::*run)(sc_time&)) {
+      if (code) return;
       sync_exact(t);
-      set_state(rm::State::BUILD);
-      code = build(t);
-    }
+      set_state(s);
+      code = (this->*run)(t);
+    };
+    phase(rm::State::BUILD, &ControlUnit::build);
     uint64_t c2 = cycles_at(t);
     sum_.build_cycles = c2 - c1;
-    if (!code) {
-      sync_exact(t);
-      set_state(rm::State::SEARCH);
-      code = search(t);
-    }
+    phase(rm::State::SEARCH, &ControlUnit::search);
     uint64_t c3 = cycles_at(t);
     sum_.search_cycles = c3 - c2;
-    if (!code) {
-      sync_exact(t);
-      set_state(rm::State::WRITEBACK);
-      code = writeback(t);
-    }
+    phase(rm::State::WRITEBACK, &ControlUnit::writeback);
     sum_.dma_cycles += cycles_at(t) - c3;
     // CYCLES covers START to the result in RAM; the snapshot's own DMA (below) comes after.
     sum_.cycles = cycles_at(t) - start_cycle_;
