@@ -44,3 +44,7 @@ endforeach()
 
 add_test(NAME vp.gdb_session COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_session.sh ${VP} ${FW}/gdb_target/gdb_target.elf)
 set_tests_properties(vp.gdb_session PROPERTIES LABELS "vp" TIMEOUT 120)
+# Single-stepping the firmware while an accelerator query runs.
+add_test(NAME vp.gdb_steps_while_the_accelerator_runs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_busy_step.sh ${VP} ${FW}/plan/plan.elf ${CMAKE_SOURCE_DIR}/firmware/apps/plan/main.cpp)
+set_tests_properties(vp.gdb_steps_while_the_accelerator_runs PROPERTIES LABELS "vp" TIMEOUT 180)
