@@ -15,15 +15,9 @@ line="$(grep -n 'g_spins = g_spins + 1' "$src" | head -1 | cut -d: -f1)"
 # instruction of the line's second block in the line table.
 body="$(riscv64-unknown-elf-objdump -d -l "$elf" | awk -v l="main.cpp:$line (discriminator" 'index($0, l) {f = 1; next} f && /^ *8[0-9a-f]+:/ {sub(":", "", $1); print $1; exit}')"
 [ -n "$body" ] || { echo "FAIL: the loop body of line $line is not in the line table"; exit 1; }
-timeout -k 2 90 "$vp" run --firmware "$elf" --workload 2d-maze --seed 7 --samples 4000 --plan-flags 8 --set core.quantum_ns=100000 --gdb 0 >"$dir/vp.out" 2>"$dir/vp.err" &
-vpid=$!
-port=""
-for _ in $(seq 1 100); do
-  port="$(grep -oE 'listening on 127\.0\.0\.1:[0-9]+' "$dir/vp.err" | grep -oE '[0-9]+$' || true)"
-  [ -n "$port" ] && break
-  sleep 0.1
-done
-[ -n "$port" ] || { echo "FAIL: the VP did not start its gdb server"; cat "$dir/vp.err"; exit 1; }
+# shellcheck source=gdb_start.sh
+. "$(dirname "$0")/gdb_start.sh"
+start_vp_gdb 90 --firmware "$elf" --workload 2d-maze --seed 7 --samples 4000 --plan-flags 8 --set core.quantum_ns=100000
 cat >"$dir/steps.gdb" <<GDB
 set architecture riscv:rv32
 target remote 127.0.0.1:$port

@@ -5,15 +5,9 @@
 set -u
 vp="$1"; elf="$2"
 dir="$(mktemp -d)"; trap 'rm -rf "$dir"; kill "$vpid" 2>/dev/null' EXIT
-timeout -k 2 60 "$vp" run --firmware "$elf" --gdb 0 >"$dir/vp.out" 2>"$dir/vp.err" &
-vpid=$!
-port=""
-for _ in $(seq 1 100); do
-  port="$(grep -oE 'listening on 127\.0\.0\.1:[0-9]+' "$dir/vp.err" | grep -oE '[0-9]+$' || true)"
-  [ -n "$port" ] && break
-  sleep 0.1
-done
-[ -n "$port" ] || { echo "FAIL: the VP did not start its gdb server"; cat "$dir/vp.err"; exit 1; }
+# shellcheck source=gdb_start.sh
+. "$(dirname "$0")/gdb_start.sh"
+start_vp_gdb 60 --firmware "$elf"
 timeout -k 2 40 gdb-multiarch -nx -batch \
   -ex 'set architecture riscv:rv32' -ex "target remote 127.0.0.1:$port" \
   -ex 'break main' -ex 'continue' -ex 'info registers pc' -ex 'stepi' -ex 'info registers pc' -ex 'kill' \

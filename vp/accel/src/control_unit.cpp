@@ -230,8 +230,7 @@ void ControlUnit::sync(sc_time& t) {
   // Only between wavefront steps: every access after this point is issued at or after now.
   if (t >= cfg_.sync_period) {
     ++syncs_;
-    wait_local(t);
-    t = sc_core::SC_ZERO_TIME;
+    sync_exact(t);
   }
 }
 
@@ -248,9 +247,7 @@ bool ControlUnit::near(Slot s, const float* q, std::vector<NeighbourEntry>& out,
   }
   ++neighbour_queries_;
   scratch_.clear();
-  const uint64_t errors = b_.kd->search.errors();
-  b_.kd->search.radius_search(q, s, scratch_, t);
-  if (b_.kd->search.errors() != errors) return false;  // a lost neighbour would change the plan
+  if (!b_.kd->search.radius_search(q, s, scratch_, t)) return false;  // a lost neighbour would change the plan
   neighbours_returned_ += scratch_.size();
   b_.bfifo->balance(scratch_, out, t);
   if (!b_.ncache->write_list(s, out, t)) ++spills_;
@@ -356,12 +353,6 @@ uint32_t ControlUnit::search(sc_time& t) {
   if (tree.write_fields(start_slot_, st, TreeUnit::kG | TreeUnit::kFlags, t) != TreeUnit::Status::Ok ||
       tree.push(0.0f, start_slot_, t) != TreeUnit::Status::Ok)
     return bus();
-  // The step's lists are members: reused from step to step, and released with the module even
-  // when the simulation stops in the middle of a query.
-  std::vector<NeighbourEntry>& near_z = near_z_;
-  std::vector<NeighbourEntry>& near_x = near_x_;
-  std::vector<ValidQuery>& valid = valid_;
-  std::vector<Fresh>& fresh = fresh_;
   float qz[7], py[7];
   for (;;) {
     if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");
@@ -373,21 +364,19 @@ uint32_t ControlUnit::search(sc_time& t) {
       break;
     }
     ++expansions_;
-    if (!read_point(z, qz, t) || !near(z, qz, near_z, t)) return bus();
-    valid.clear();
-    const uint64_t qid_errors = b_.qid->counters().errors;
-    b_.qid->identify(near_z, int(q_.dims), valid, t);
-    if (b_.qid->counters().errors != qid_errors) return bus();
-    valid_queries_ += valid.size();
+    if (!read_point(z, qz, t) || !near(z, qz, near_z_, t)) return bus();
+    valid_.clear();
+    if (!b_.qid->identify(near_z_, int(q_.dims), valid_, t)) return bus();
+    valid_queries_ += valid_.size();
     // Every valid x proceeds in parallel from here: its own neighbourhood (cache or TTUs),
     // a min-connect unit, a collision unit; the step ends when the last one has.
     const sc_time issue = t;
     sc_time end = t;
-    fresh.clear();
-    for (const auto& v : valid) {
+    fresh_.clear();
+    for (const auto& v : valid_) {
       sc_time tx = issue;
-      if (!near(v.slot, v.point.data(), near_x, tx)) return bus();
-      const MinConnect::Choice ch = b_.minconn->find(near_x, v.point.data(), tx);
+      if (!near(v.slot, v.point.data(), near_x_, tx)) return bus();
+      const MinConnect::Choice ch = b_.minconn->find(near_x_, v.point.data(), tx);
       if (!ch.ok) return bus();
       if (ch.parent != accel::kNoSlot) {
         if (!read_point(ch.parent, py, tx)) return bus();
@@ -396,7 +385,7 @@ uint32_t ControlUnit::search(sc_time& t) {
           st = NodeState{ch.cost, ch.parent, 0, static_cast<uint32_t>(NodeSet::New)};
           if (tree.write_fields(v.slot, st, TreeUnit::kG | TreeUnit::kParent | TreeUnit::kFlags, tx) != TreeUnit::Status::Ok)
             return bus();
-          fresh.push_back({v.slot, ch.cost, ch.parent});
+          fresh_.push_back({v.slot, ch.cost, ch.parent});
         }
       }
       end = std::max(end, tx);
@@ -405,7 +394,7 @@ uint32_t ControlUnit::search(sc_time& t) {
     // z leaves the open set, the new nodes enter it.
     if (tree.pop(t) != TreeUnit::Status::Ok) return bus();
     if (tree.write_fields(z, set_flags(NodeSet::Closed), TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
-    for (const Fresh& f : fresh) {
+    for (const Fresh& f : fresh_) {
       t += cfg_.clock.cycles(cfg_.commit_cycles);
       if (tree.write_fields(f.slot, set_flags(NodeSet::Open), TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
       const TreeUnit::Status ps = tree.push(f.g, f.slot, t);

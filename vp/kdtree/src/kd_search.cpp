@@ -88,8 +88,14 @@ float KdSearch::lower_bound(const float* lo, const float* hi, const float* q) co
   return s;
 }
 
-void KdSearch::radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
+bool KdSearch::radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
                              sc_time& t) {
+  const uint64_t errors = errors_;
+  search(q, exclude, out, t);
+  return errors_ == errors;
+}
+
+void KdSearch::search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out, sc_time& t) {
   ++queries_;
   if (D_ == 0) {
     error("radius_search before configure");

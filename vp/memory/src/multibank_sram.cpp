@@ -152,16 +152,19 @@ void MultiBankSram::end_of_elaboration() { elaborated_ = true; }
 void MultiBankSram::set_dmi_enabled(bool enabled) {
   const bool revoke = dmi_enabled_ && !enabled;
   dmi_enabled_ = enabled;
+  if (revoke) revoke_dmi();
+}
+
+void MultiBankSram::revoke_dmi() {
   // Before the end of elaboration nobody can hold a pointer (and the port is not bound yet).
-  if (revoke && elaborated_)
+  if (elaborated_)
     for (int i = 0; i < socket.size(); ++i) socket[i]->invalidate_direct_mem_ptr(0, cfg_.size_bytes - 1);
 }
 
 void MultiBankSram::set_dmi_withdrawn(bool withdrawn) {
   if (withdrawn == dmi_withdrawn_) return;
   dmi_withdrawn_ = withdrawn;
-  if (elaborated_ && dmi_enabled_)
-    for (int i = 0; i < socket.size(); ++i) socket[i]->invalidate_direct_mem_ptr(0, cfg_.size_bytes - 1);
+  if (dmi_enabled_) revoke_dmi();
 }
 
 void MultiBankSram::warn_once(const char* what, const std::string& text) {

@@ -41,14 +41,18 @@ bool QueryIdentifier::propagates(const NodeState& n, const Origin* z) {
   return tree != z->tree && n.g > z->g;
 }
 
-void QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, int dims, std::vector<ValidQuery>& out,
+bool QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, int dims, std::vector<ValidQuery>& out,
                                sc_time& t) {
+  const uint64_t errors = c_.errors;
   run(list, dims, nullptr, out, t);
+  return c_.errors == errors;
 }
 
-void QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, int dims, const Origin& z,
+bool QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, int dims, const Origin& z,
                                std::vector<ValidQuery>& out, sc_time& t) {
+  const uint64_t errors = c_.errors;
   run(list, dims, &z, out, t);
+  return c_.errors == errors;
 }
 
 void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, int dims, const Origin* z,

@@ -100,7 +100,7 @@ void CoreRunner::sleep_in_wfi() {
   const bool timer = mie & (1u << kMtip), external = mie & (1u << kMeip);
   if (!timer && !external) {
     finish(Outcome::Fault, 3,
-           "wfi at pc 0x" + [&] { char b[16]; std::snprintf(b, sizeof b, "%08x", core_->pc()); return std::string(b); }() +
+           "wfi at pc " + hex32(core_->pc()) +
                " with no enabled interrupt that could wake the core (mie = 0x" +
                [&] { char b[16]; std::snprintf(b, sizeof b, "%x", mie); return std::string(b); }() + ")");
     return;
@@ -136,16 +136,14 @@ void CoreRunner::sleep_in_wfi() {
     finish(Outcome::TimeLimit, 5, "stopped at the time limit (--max-time) while sleeping in wfi");
 }
 
-bool CoreRunner::at_horizon() {
-  if (!horizon_) return false;
-  const sc_core::sc_time h = horizon_();
-  if (h == sc_core::sc_max_time() || h > local_now()) return false;
-  sync_now();
-  return true;
+sc_core::sc_time CoreRunner::horizon() const { return horizon_ ? horizon_() : sc_core::sc_max_time(); }
+
+std::string CoreRunner::instruction_limit_message() const {
+  return "stopped after " + std::to_string(core_->instret()) + " instructions at pc " + hex32(core_->pc()) +
+         " (--max-instructions)";
 }
 
-void CoreRunner::sync_now() {
-  const sc_core::sc_time h = horizon_ ? horizon_() : sc_core::sc_max_time();
+void CoreRunner::sync_now(const sc_core::sc_time& h) {
   qk_.sync();
   // The line's source resumes at h: if that is this very time, it runs first (one delta), so
   // what it does now is seen now, in whatever order the kernel wakes the two.
@@ -155,7 +153,8 @@ void CoreRunner::sync_now() {
 
 bool CoreRunner::step_once() {
   if (outcome_ != Outcome::Running) return false;
-  at_horizon();  // synchronise first if the line's source must run; the step still executes
+  // The line's source must run first: synchronise; the step still executes.
+  if (const sc_core::sc_time h = horizon(); h <= local_now()) sync_now(h);
   sample_interrupts();
   if (core_->in_wfi() && !core_->interrupt_pending()) {
     sleep_in_wfi();
@@ -170,18 +169,20 @@ bool CoreRunner::step_once() {
   if (r.status == StepStatus::Exit) finish(Outcome::Exited, r.exit_code, "");
   else if (r.status == StepStatus::Fault) finish(Outcome::Fault, 3, r.message);
   if (outcome_ == Outcome::Running && cfg_.max_instructions && core_->instret() >= cfg_.max_instructions)
-    finish(Outcome::InstructionLimit, 4,
-           "stopped after " + std::to_string(core_->instret()) + " instructions at pc " + hex32(core_->pc()) +
-                   " (--max-instructions)");
+    finish(Outcome::InstructionLimit, 4, instruction_limit_message());
   if (outcome_ == Outcome::Running && cfg_.max_time != sc_core::SC_ZERO_TIME && local_now() >= cfg_.max_time)
     finish(Outcome::TimeLimit, 5, "stopped at simulated time " + local_now().to_string() + " (--max-time)");
-  if (qk_.need_sync()) sync_now();
+  if (qk_.need_sync()) sync_now(horizon());
   return outcome_ == Outcome::Running;
 }
 
 bool CoreRunner::run_burst() {
   if (outcome_ != Outcome::Running) return false;
-  if (at_horizon()) return true;
+  const sc_core::sc_time h = horizon();  // where the external line may change
+  if (h <= local_now()) {  // its source must run first
+    sync_now(h);
+    return true;
+  }
   sample_interrupts();
   if (core_->in_wfi() && !core_->interrupt_pending()) {
     sleep_in_wfi();
@@ -193,14 +194,12 @@ bool CoreRunner::run_burst() {
   const sc_core::sc_time quantum = tlm_utils::tlm_quantumkeeper::get_global_quantum();
   const sc_dt::uint64 p = period_.value();
   uint64_t limit = quantum > qk_.get_local_time() ? (quantum - qk_.get_local_time()).value() / p : 0;
-  if (!mtip_ && mtip_deadline_ != sc_core::sc_max_time() && mtip_deadline_ > now)
-    limit = std::min<uint64_t>(limit, ((mtip_deadline_ - now).value() + p - 1) / p);
-  if (cfg_.max_time != sc_core::SC_ZERO_TIME && cfg_.max_time > now)
-    limit = std::min<uint64_t>(limit, ((cfg_.max_time - now).value() + p - 1) / p);
-  if (horizon_) {  // and where the external line may change
-    const sc_core::sc_time h = horizon_();
-    if (h != sc_core::sc_max_time() && h > now) limit = std::min<uint64_t>(limit, ((h - now).value() + p - 1) / p);
-  }
+  const auto stop_at = [&](const sc_core::sc_time& at) {  // the first cycle boundary at or after `at`
+    if (at != sc_core::sc_max_time() && at > now) limit = std::min<uint64_t>(limit, ((at - now).value() + p - 1) / p);
+  };
+  if (!mtip_) stop_at(mtip_deadline_);
+  if (cfg_.max_time != sc_core::SC_ZERO_TIME) stop_at(cfg_.max_time);
+  stop_at(h);
   limit = std::max<uint64_t>(limit, 1);
   burst_base_ = core_->elapsed();
   uint64_t spent = 0;
@@ -220,9 +219,7 @@ bool CoreRunner::run_burst() {
       if (r.status == StepStatus::Exit) finish(Outcome::Exited, r.exit_code, "");
       else if (r.status == StepStatus::Fault) finish(Outcome::Fault, 3, r.message);
       else if (core_->instret() >= cfg_.max_instructions)
-        finish(Outcome::InstructionLimit, 4,
-               "stopped after " + std::to_string(core_->instret()) + " instructions at pc " + hex32(core_->pc()) +
-                   " (--max-instructions)");
+        finish(Outcome::InstructionLimit, 4, instruction_limit_message());
       if (r.status != StepStatus::Ok || outcome_ != Outcome::Running || sources_dirty_ || spent >= limit) break;
     }
   }
@@ -230,7 +227,7 @@ bool CoreRunner::run_burst() {
   settle_sync_debt();
   if (outcome_ == Outcome::Running && cfg_.max_time != sc_core::SC_ZERO_TIME && local_now() >= cfg_.max_time)
     finish(Outcome::TimeLimit, 5, "stopped at simulated time " + local_now().to_string() + " (--max-time)");
-  if (qk_.need_sync()) sync_now();
+  if (qk_.need_sync()) sync_now(horizon());
   return outcome_ == Outcome::Running;
 }
 

@@ -145,6 +145,8 @@ class ControlUnit : public sc_core::sc_module {
     float g;
     accel::Slot parent;
   };
+  // The wavefront step's lists: reused from step to step, and released with the module even
+  // when the simulation stops in the middle of a query.
   std::vector<accel::NeighbourEntry> near_z_, near_x_;
   std::vector<pqr::ValidQuery> valid_;
   std::vector<Fresh> fresh_;

@@ -68,20 +68,20 @@ class KdSearch : public sc_core::sc_module {
   // False (and nothing changes) if dims is outside 1..kMaxDims or the metric does not match.
   bool configure(int dims, const Metric<float>& metric, float radius);
 
-  // Appends every slot s != exclude with dist2(q, p_s) <= r2, cost sqrtf(dist2).
-  void radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
+  // Appends every slot s != exclude with dist2(q, p_s) <= r2, cost sqrtf(dist2). False when a
+  // memory access answered with an error: the list may then miss neighbours (counted in errors).
+  bool radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
                      sc_core::sc_time& t);
 
   const Config& config() const { return cfg_; }
   uint64_t queries() const { return queries_; }
-  // Memory accesses answered with an error (the query returns what it found before).
-  uint64_t errors() const { return errors_; }
   // prefix.{queries,nodes_visited,nodes_pruned,buckets_scanned,points_tested,neighbours,errors},
   // prefix.ttu.{busy_cycles,stall_cycles}, prefix.bu.{busy_cycles,stall_cycles},
   // prefix.top_cache.*, prefix.bucket_cache.* (hits, misses, fill_bytes, sram.*)
   void add_counters(CounterList& list, const std::string& prefix) const;
 
  private:
+  void search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out, sc_core::sc_time& t);
   float lower_bound(const float* lo, const float* hi, const float* q) const;
   sc_core::sc_time scan_bucket(uint32_t begin, uint32_t end, const float* q, accel::Slot exclude,
                                std::vector<accel::NeighbourEntry>& out, const sc_core::sc_time& t);

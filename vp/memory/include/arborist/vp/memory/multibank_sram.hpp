@@ -192,6 +192,7 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   std::vector<unsigned> touched_;
   bool dmi_enabled_ = true;
   bool dmi_withdrawn_ = false;
+  void revoke_dmi();  // every initiator drops the pointers it holds
   bool elaborated_ = false;
   bool warned_ = false;
 };

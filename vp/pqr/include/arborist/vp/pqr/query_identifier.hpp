@@ -55,11 +55,12 @@ class QueryIdentifier : public sc_core::sc_module {
   accel::MemPort points;  // bind to PointMemory::socket
   accel::MemPort states;  // bind to the state memory (a MultiBankSram)
 
-  // Single tree: valid = Unvisited.
-  void identify(const std::vector<accel::NeighbourEntry>& list, int dims, std::vector<ValidQuery>& out,
+  // Single tree: valid = Unvisited. False when a read answered with an error (that entry is
+  // left out, counted in errors).
+  bool identify(const std::vector<accel::NeighbourEntry>& list, int dims, std::vector<ValidQuery>& out,
                 sc_core::sc_time& t);
   // Multi-tree PropagatingPoints(z): valid = Unvisited, or owned by another tree with g(n) > g(z).
-  void identify(const std::vector<accel::NeighbourEntry>& list, int dims, const Origin& z,
+  bool identify(const std::vector<accel::NeighbourEntry>& list, int dims, const Origin& z,
                 std::vector<ValidQuery>& out, sc_core::sc_time& t);
   static bool propagates(const accel::NodeState& n, const Origin* z);
 

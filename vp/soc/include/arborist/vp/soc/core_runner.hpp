@@ -122,8 +122,11 @@ class CoreRunner : public sc_core::sc_module, public BusPort, public SemihostIo 
   std::function<void(CoreRunner&)> session_;
   std::function<sc_core::sc_time()> horizon_;
   std::function<bool()> level_;
-  bool at_horizon();  // the line's source must run first: synchronise and let it
-  void sync_now();    // the quantum keeper's sync, then the line's source if it resumes now
+  // When the external line may next change (sc_max_time: no source, or not before the core acts).
+  sc_core::sc_time horizon() const;
+  // The quantum keeper's sync, then one delta more if the line's source resumes at h, now.
+  void sync_now(const sc_core::sc_time& h);
+  std::string instruction_limit_message() const;
   StepStatus last_status_ = StepStatus::Ok;
 };
 
