@@ -2,6 +2,7 @@
 # firmware), memory, platform peripherals, the host core, the ELF loader, the debugger link,
 # and the SoC top that joins them (the accelerator's blocks follow in the next stage).
 add_subdirectory(regmap)
+add_subdirectory(common)
 add_subdirectory(memory)
 add_subdirectory(platform)
 add_subdirectory(core)
@@ -9,10 +10,11 @@ add_subdirectory(loader)
 add_subdirectory(debug)
 # The accelerator (the paper's Fig. of the architecture): shared types, the KD-tree subsystem,
 # Parallel-Query Retrieval, the toolbox (tree unit, min-connect, collision).
-add_subdirectory(accel)
 add_subdirectory(kdtree)
 add_subdirectory(pqr)
 add_subdirectory(toolbox)
+add_subdirectory(control)
+add_subdirectory(accel)
 
 add_library(arborist_vp_soc
   soc/src/params.cpp

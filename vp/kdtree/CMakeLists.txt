@@ -8,5 +8,5 @@ add_library(arborist_vp_kdtree STATIC
 )
 target_include_directories(arborist_vp_kdtree PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arborist_vp_kdtree
-  PUBLIC arborist_vp_accel_if arborist_vp_memory arborist_vp_platform arborist_workloads SystemC::systemc
+  PUBLIC arborist_vp_common arborist_vp_memory arborist_vp_platform arborist_workloads SystemC::systemc
   PRIVATE arborist_warnings)

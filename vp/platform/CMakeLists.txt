@@ -3,7 +3,6 @@ add_library(arborist_vp_platform STATIC
   src/router.cpp
   src/clint.cpp
   src/uart.cpp
-  src/counter_list.cpp
 )
 target_include_directories(arborist_vp_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arborist_vp_platform PUBLIC arborist_vp_memory SystemC::systemc PRIVATE arborist_warnings)
+target_link_libraries(arborist_vp_platform PUBLIC arborist_vp_common arborist_vp_memory SystemC::systemc PRIVATE arborist_warnings)

@@ -7,5 +7,5 @@ add_library(arborist_vp_pqr STATIC
 )
 target_include_directories(arborist_vp_pqr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arborist_vp_pqr
-  PUBLIC arborist_vp_accel_if arborist_vp_memory arborist_vp_platform SystemC::systemc
+  PUBLIC arborist_vp_common arborist_vp_memory arborist_vp_platform SystemC::systemc
   PRIVATE arborist_warnings)

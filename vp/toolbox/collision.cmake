@@ -6,5 +6,5 @@ add_library(arborist_vp_collision STATIC
 )
 target_include_directories(arborist_vp_collision PUBLIC ${CMAKE_CURRENT_LIST_DIR}/include)
 target_link_libraries(arborist_vp_collision
-  PUBLIC arborist_vp_accel_if arborist_vp_memory arborist_vp_platform arborist_workloads arborist_regmap SystemC::systemc
+  PUBLIC arborist_vp_common arborist_vp_memory arborist_vp_platform arborist_workloads arborist_regmap SystemC::systemc
   PRIVATE arborist_warnings)

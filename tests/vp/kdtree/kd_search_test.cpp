@@ -10,7 +10,7 @@
 #include <cstring>
 
 #include "arborist/host/kdtree.hpp"
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 #include "kd_bench.hpp"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "arborist/vp/accel/unit_pool.hpp"
+#include "arborist/vp/common/unit_pool.hpp"
 
 namespace {
 

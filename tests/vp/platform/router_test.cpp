@@ -8,7 +8,7 @@
 
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/platform/clint.hpp"
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/platform/router.hpp"
 #include "support/bench.hpp"
 #include "support/recording_target.hpp"

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/pqr/balance_fifo.hpp"
 #include "arborist/vp/pqr/query_identifier.hpp"
 #include "pqr_bench.hpp"

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/pqr/neighbour_cache.hpp"
 #include "pqr_bench.hpp"
 

@@ -11,7 +11,7 @@
 
 #include <systemc>
 
-#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/common/types.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
 #include "../support/sram_config.hpp"

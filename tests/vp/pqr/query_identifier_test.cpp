@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/pqr/balance_fifo.hpp"
 #include "arborist/vp/pqr/neighbour_cache.hpp"
 #include "arborist/vp/pqr/query_identifier.hpp"

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/common/types.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "run_in_thread.hpp"
 

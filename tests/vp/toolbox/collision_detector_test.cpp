@@ -16,7 +16,7 @@
 #include <systemc>
 
 #include "arborist/vp/memory/multibank_sram.hpp"
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/toolbox/collision_detector.hpp"
 #include "arborist/vp/toolbox/map_image.hpp"
 #include "arborist/workloads/arm.hpp"

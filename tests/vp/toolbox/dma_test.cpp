@@ -15,10 +15,10 @@
 
 #include "../support/sram_config.hpp"
 
-#include "arborist/vp/accel/dma.hpp"
-#include "arborist/vp/accel/mem_port.hpp"
+#include "arborist/vp/memory/dma.hpp"
+#include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 
 namespace {
 

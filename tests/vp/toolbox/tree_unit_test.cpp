@@ -21,9 +21,9 @@
 
 #include "../support/sram_config.hpp"
 
-#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/common/types.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/toolbox/tree_unit.hpp"
 
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 
 namespace arborist::vp::kdtree {
 

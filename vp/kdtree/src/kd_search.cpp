@@ -5,7 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 
 namespace arborist::vp::kdtree {
 

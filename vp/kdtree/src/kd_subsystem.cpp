@@ -1,6 +1,6 @@
 #include "arborist/vp/kdtree/kd_subsystem.hpp"
 
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 
 namespace arborist::vp::kdtree {
 

@@ -544,4 +544,23 @@ bool MultiBankSram::get_direct_mem_ptr(tlm::tlm_generic_payload& trans, tlm::tlm
   return true;
 }
 
+namespace {
+
+void add_bank(CounterList& list, const std::string& prefix, const MultiBankSram::BankCounters& c) {
+  list.add(prefix + ".reads", c.reads);
+  list.add(prefix + ".writes", c.writes);
+  list.add(prefix + ".bytes_read", c.bytes_read);
+  list.add(prefix + ".bytes_written", c.bytes_written);
+  list.add(prefix + ".conflicts", c.conflicts);
+  list.add(prefix + ".conflict_stall_cycles", c.conflict_stall_cycles);
+  list.add(prefix + ".busy_cycles", c.busy_cycles);
+}
+
+}  // namespace
+
+void add_counters(CounterList& list, const std::string& prefix, const MultiBankSram& sram) {
+  add_bank(list, prefix, sram.total());
+  for (size_t b = 0; b < sram.counters().size(); ++b) add_bank(list, prefix + ".bank" + std::to_string(b), sram.counters()[b]);
+}
+
 }  // namespace arborist::vp

@@ -188,4 +188,12 @@ void Router::invalidate_direct_mem_ptr(int target, sc_dt::uint64 start, sc_dt::u
   }
 }
 
+void add_counters(CounterList& list, const std::string& prefix, const Router& router) {
+  const Router::Counters c = router.counters();
+  list.add(prefix + ".decode_misses", c.decode_misses);
+  for (size_t t = 0; t < c.transactions.size(); ++t) {
+    list.add(prefix + ".target" + std::to_string(t) + ".transactions", c.transactions[t]);
+  }
+}
+
 }  // namespace arborist::vp

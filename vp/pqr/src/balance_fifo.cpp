@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "arborist/vp/platform/counter_list.hpp"
-#include "timing.hpp"
+#include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/types.hpp"
 
 namespace arborist::vp::pqr {
 
@@ -154,8 +154,8 @@ void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, std::vector<Nei
     }
   }
   const sc_time begin = t;
-  t = detail::edge_offset(cfg_.clock, t) + cfg_.clock.cycles(cycles);
-  c_.cycles += detail::cycles_between(cfg_.clock, begin, t);
+  t = cfg_.clock.edge_offset(t) + cfg_.clock.cycles(cycles);
+  c_.cycles += cfg_.clock.cycles_between(begin, t);
 }
 
 void BalanceFifo::add_counters(CounterList& list, const std::string& prefix) const {

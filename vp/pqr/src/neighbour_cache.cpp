@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "arborist/vp/platform/counter_list.hpp"
-#include "timing.hpp"
+#include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/types.hpp"
 
 namespace arborist::vp::pqr {
 
@@ -79,8 +79,8 @@ bool NeighbourCache::lookup(Slot owner, sc_time& t) {
     return false;
   }
   const sc_time start = t;
-  t = detail::edge_offset(cfg_.clock, t) + cfg_.clock.cycles(cfg_.tag_lookup_cycles);
-  c_.cycles += detail::cycles_between(cfg_.clock, start, t);
+  t = cfg_.clock.edge_offset(t) + cfg_.clock.cycles(cfg_.tag_lookup_cycles);
+  c_.cycles += cfg_.clock.cycles_between(start, t);
   const bool hit = by_owner_.count(owner) != 0;
   ++(hit ? c_.hits : c_.misses);
   return hit;
@@ -88,7 +88,7 @@ bool NeighbourCache::lookup(Slot owner, sc_time& t) {
 
 void NeighbourCache::transfer(bool write, uint64_t start, NeighbourEntry* data, uint64_t n, sc_time& t) {
   const sc_time begin = t;
-  sc_time issue = detail::edge_offset(cfg_.clock, t), done = issue;
+  sc_time issue = cfg_.clock.edge_offset(t), done = issue;
   uint64_t k = 0;
   while (k < n) {
     const uint64_t pos = (start + k) % entries_;
@@ -103,7 +103,7 @@ void NeighbourCache::transfer(bool write, uint64_t start, NeighbourEntry* data, 
     k += len;
   }
   t = done;
-  c_.cycles += detail::cycles_between(cfg_.clock, begin, t);
+  c_.cycles += cfg_.clock.cycles_between(begin, t);
 }
 
 void NeighbourCache::read_list(Slot owner, std::vector<NeighbourEntry>& out, sc_time& t) {

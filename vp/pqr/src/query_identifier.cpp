@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "arborist/vp/platform/counter_list.hpp"
-#include "timing.hpp"
+#include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/types.hpp"
 
 namespace arborist::vp::pqr {
 
@@ -67,7 +67,7 @@ void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, int dims, con
   const size_t width = cfg_.enabled ? cfg_.width : 1;
   const uint32_t record = uint32_t(dims) * 4u;
   const sc_time begin = t;
-  sc_time issue = detail::edge_offset(cfg_.clock, t);
+  sc_time issue = cfg_.clock.edge_offset(t);
   std::vector<ValidQuery> q(width);
   std::vector<NodeState> st(width);
   std::vector<bool> ok(width);
@@ -94,15 +94,15 @@ void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, int dims, con
     c_.point_reads += m;
     c_.state_reads += m;
     ++c_.groups;
-    c_.stall_cycles += detail::cycles_between(cfg_.clock, fastest, done);
+    c_.stall_cycles += cfg_.clock.cycles_between(fastest, done);
     for (size_t k = 0; k < m; ++k)
       if (ok[k] && propagates(st[k], z)) out.push_back(q[k]);
-    issue = detail::edge_offset(cfg_.clock, done);  // the next group issues when this one's data is back
+    issue = cfg_.clock.edge_offset(done);  // the next group issues when this one's data is back
   }
   t = issue + cfg_.clock.cycles(cfg_.check_cycles);  // the compare of the last group
   c_.entries += list.size();
   c_.valid += out.size();
-  c_.busy_cycles += detail::cycles_between(cfg_.clock, begin, t);
+  c_.busy_cycles += cfg_.clock.cycles_between(begin, t);
 }
 
 void QueryIdentifier::add_counters(CounterList& list, const std::string& prefix) const {

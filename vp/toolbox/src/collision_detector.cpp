@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 #include "arborist/workloads/arm.hpp"
 
 namespace arborist::vp::toolbox {

@@ -9,9 +9,9 @@
 
 #include <systemc>
 
-#include "arborist/vp/accel/accel_reg_block.hpp"
-#include "arborist/vp/accel/control_unit.hpp"
-#include "arborist/vp/accel/dma.hpp"
+#include "arborist/vp/control/accel_reg_block.hpp"
+#include "arborist/vp/control/control_unit.hpp"
+#include "arborist/vp/memory/dma.hpp"
 #include "arborist/vp/kdtree/kd_subsystem.hpp"
 #include "arborist/vp/memory/memory_front.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"

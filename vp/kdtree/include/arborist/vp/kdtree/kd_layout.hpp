@@ -8,10 +8,12 @@
 //                Nodes are numbered in the golden builder's order (pre-order, root = 0).
 #include <cstdint>
 
+#include "arborist/vp/common/limits.hpp"
+
 namespace arborist::vp::kdtree {
 
 constexpr int kMinDims = 1;
-constexpr int kMaxDims = 7;  // the layout is defined for D = 1..7 (the workloads: 2..7)
+// The layout is defined for D = 1..kMaxDims (vp/common/limits.hpp; the workloads: 2..7).
 
 constexpr uint32_t kTreeMagic = 0x4B44544Eu;  // "NTDK" read as bytes: a built tree
 constexpr uint32_t kNoNode = 0xFFFFFFFFu;     // a bucket's children

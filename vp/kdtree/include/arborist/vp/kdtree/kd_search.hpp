@@ -16,8 +16,8 @@
 
 #include <systemc>
 
-#include "arborist/vp/accel/types.hpp"
-#include "arborist/vp/accel/unit_pool.hpp"
+#include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/unit_pool.hpp"
 #include "arborist/vp/kdtree/kd_layout.hpp"
 #include "arborist/vp/kdtree/line_cache.hpp"
 #include "arborist/workloads/space.hpp"

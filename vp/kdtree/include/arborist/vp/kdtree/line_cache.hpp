@@ -15,7 +15,7 @@
 
 #include <systemc>
 
-#include "arborist/vp/accel/mem_port.hpp"
+#include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 
 namespace arborist::vp {

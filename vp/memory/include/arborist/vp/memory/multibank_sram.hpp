@@ -39,6 +39,7 @@
 
 #include <systemc>
 #include <tlm>
+#include "arborist/vp/common/counter_list.hpp"
 
 namespace arborist::vp {
 
@@ -196,5 +197,9 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   bool elaborated_ = false;
   bool warned_ = false;
 };
+
+// prefix.{reads,writes,bytes_read,bytes_written,conflicts,conflict_stall_cycles,busy_cycles}
+// summed, then the same per bank as prefix.bank<i>.<name>.
+void add_counters(CounterList& list, const std::string& prefix, const MultiBankSram& sram);
 
 }  // namespace arborist::vp

@@ -24,6 +24,7 @@
 #include <tlm>
 #include <tlm_utils/multi_passthrough_initiator_socket.h>
 #include <tlm_utils/multi_passthrough_target_socket.h>
+#include "arborist/vp/common/counter_list.hpp"
 
 namespace arborist::vp {
 
@@ -78,5 +79,8 @@ class Router : public sc_core::sc_module {
   unsigned bound_targets_ = 0;  // known at the end of elaboration
   bool warned_ = false;
 };
+
+// prefix.decode_misses and prefix.target<i>.transactions.
+void add_counters(CounterList& list, const std::string& prefix, const Router& router);
 
 }  // namespace arborist::vp

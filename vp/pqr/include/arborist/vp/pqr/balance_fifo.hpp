@@ -20,7 +20,7 @@
 
 #include <systemc>
 
-#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/common/types.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 
 namespace arborist::vp {

@@ -21,8 +21,8 @@
 
 #include <systemc>
 
-#include "arborist/vp/accel/mem_port.hpp"
-#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/common/mem_port.hpp"
+#include "arborist/vp/common/types.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 
 namespace arborist::vp {

@@ -12,8 +12,9 @@
 
 #include <systemc>
 
-#include "arborist/vp/accel/mem_port.hpp"
-#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/common/mem_port.hpp"
+#include "arborist/vp/common/limits.hpp"
+#include "arborist/vp/common/types.hpp"
 
 namespace arborist::vp {
 class CounterList;
@@ -21,7 +22,6 @@ class CounterList;
 
 namespace arborist::vp::pqr {
 
-constexpr int kMaxDims = 7;
 
 struct ValidQuery {
   accel::Slot slot;

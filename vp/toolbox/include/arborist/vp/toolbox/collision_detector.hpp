@@ -23,8 +23,8 @@
 
 #include <systemc>
 
-#include "arborist/vp/accel/mem_port.hpp"
-#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/common/mem_port.hpp"
+#include "arborist/vp/common/types.hpp"
 #include "arborist/vp/toolbox/map_image.hpp"
 #include "arborist/workloads/collision_semantics.hpp"
 

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <functional>
 
-#include "arborist/vp/accel/mem_port.hpp"
-#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/common/mem_port.hpp"
+#include "arborist/vp/common/types.hpp"
 
 namespace arborist::vp {
 

@@ -1,4 +1,4 @@
-#include "arborist/vp/accel/dma.hpp"
+#include "arborist/vp/memory/dma.hpp"
 
 #include <algorithm>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Data formats shared by the accelerator's blocks: what a neighbour-cache entry and a node
+// The ground floor (vp/common): data formats shared by the accelerator's blocks: what a neighbour-cache entry and a node
 // state entry are, and how the accelerator's clock turns cycles into time. Everything the
 // blocks exchange is in the datapath's number format: float32 coordinates, edge costs and
 // costs-to-come (docs/accelerator.md, "Number formats").
@@ -48,6 +48,17 @@ struct Clock {
   }
   // The absolute time of the first clock edge at or after t.
   sc_core::sc_time edge(const sc_core::sc_time& t) const { return sc_core::sc_time::from_value(cycle_of(t) * period.value()); }
+  // The local time (offset from sc_time_stamp()) of the first clock edge at or after local time t.
+  sc_core::sc_time edge_offset(const sc_core::sc_time& t) const {
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    return edge(now + t) - now;
+  }
+  // Whole cycles between two local times (b >= a), rounded up.
+  uint64_t cycles_between(const sc_core::sc_time& a, const sc_core::sc_time& b) const {
+    if (b <= a) return 0;
+    const uint64_t p = period.value(), d = (b - a).value();
+    return d / p + (d % p != 0);
+  }
 };
 
 }  // namespace arborist::vp::accel

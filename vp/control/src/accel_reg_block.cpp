@@ -1,4 +1,4 @@
-#include "arborist/vp/accel/accel_reg_block.hpp"
+#include "arborist/vp/control/accel_reg_block.hpp"
 
 #include <cstring>
 #include <sstream>

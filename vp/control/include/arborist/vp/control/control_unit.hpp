@@ -22,10 +22,10 @@
 #include <systemc>
 
 #include "arborist/regmap/arborist_regs.hpp"
-#include "arborist/vp/accel/mem_port.hpp"
-#include "arborist/vp/accel/query_config.hpp"
-#include "arborist/vp/accel/types.hpp"
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/mem_port.hpp"
+#include "arborist/vp/control/query_config.hpp"
+#include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/pqr/query_identifier.hpp"
 
 namespace arborist::vp {

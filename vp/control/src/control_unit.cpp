@@ -1,4 +1,4 @@
-#include "arborist/vp/accel/control_unit.hpp"
+#include "arborist/vp/control/control_unit.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <sstream>
 
-#include "arborist/vp/accel/dma.hpp"
+#include "arborist/vp/memory/dma.hpp"
 #include "arborist/vp/kdtree/kd_constructor.hpp"
 #include "arborist/vp/kdtree/kd_subsystem.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
@@ -14,7 +14,7 @@
 #include "arborist/vp/pqr/balance_fifo.hpp"
 #include "arborist/vp/pqr/neighbour_cache.hpp"
 #include "arborist/vp/pqr/query_identifier.hpp"
-#include "arborist/vp/accel/accel_reg_block.hpp"
+#include "arborist/vp/control/accel_reg_block.hpp"
 #include "arborist/vp/toolbox/collision_detector.hpp"
 #include "arborist/vp/toolbox/min_connect.hpp"
 #include "arborist/vp/toolbox/tree_unit.hpp"

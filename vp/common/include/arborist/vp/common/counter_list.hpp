@@ -11,9 +11,6 @@
 
 namespace arborist::vp {
 
-class MultiBankSram;
-class Router;
-
 class CounterList {
  public:
   using Entry = std::pair<std::string, uint64_t>;
@@ -31,10 +28,5 @@ class CounterList {
   std::vector<Entry> entries_;
 };
 
-// prefix.{reads,writes,bytes_read,bytes_written,conflicts,conflict_stall_cycles,busy_cycles}
-// summed, then the same per bank as prefix.bank<i>.<name>.
-void add_counters(CounterList& list, const std::string& prefix, const MultiBankSram& sram);
-// prefix.decode_misses and prefix.target<i>.transactions.
-void add_counters(CounterList& list, const std::string& prefix, const Router& router);
 
 }  // namespace arborist::vp
