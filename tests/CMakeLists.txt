@@ -60,6 +60,7 @@ add_subdirectory(vp/soc)
 add_subdirectory(vp/kdtree)
 add_subdirectory(vp/pqr)
 add_subdirectory(vp/toolbox)
+add_subdirectory(vp/control)
 add_subdirectory(vp/accel)
 # OMPL (a test-only dependency) for the equivalence tests and the benchmark. Debian's
 # omplConfig.cmake sets OMPL_INCLUDE_DIRS / OMPL_LIBRARIES without an imported target.

@@ -15,6 +15,7 @@
 #include "arborist/vp/pqr/neighbour_cache.hpp"
 #include "arborist/vp/pqr/query_identifier.hpp"
 #include "arborist/vp/control/accel_reg_block.hpp"
+#include "arborist/vp/control/query_decoder.hpp"
 #include "arborist/vp/toolbox/collision_detector.hpp"
 #include "arborist/vp/toolbox/min_connect.hpp"
 #include "arborist/vp/toolbox/tree_unit.hpp"
@@ -36,22 +37,12 @@ using toolbox::MapGeometry;
 namespace {
 constexpr const char* kMsg = "arborist/vp/control";
 constexpr uint32_t E(ErrorCode c) { return static_cast<uint32_t>(c); }
-float f32(uint32_t bits) {
-  float f;
-  std::memcpy(&f, &bits, 4);
-  return f;
-}
 uint32_t bits_of(float f) {
   uint32_t b;
   std::memcpy(&b, &f, 4);
   return b;
 }
 bool ok(tlm::tlm_response_status s) { return s == tlm::TLM_OK_RESPONSE; }
-std::string reg_name(Reg r) {
-  for (const auto& ri : rm::kRegisters)
-    if (ri.offset == rm::offset_of(r)) return ri.name;
-  return "?";
-}
 }  // namespace
 
 ControlUnit::ControlUnit(sc_core::sc_module_name name, const Config& cfg, const Blocks& b)
@@ -97,10 +88,6 @@ void ControlUnit::command(Reg r, uint32_t bits, const sc_time& delay) {
   start_ev_.notify(delay);
 }
 
-bool ControlUnit::in_ram(uint64_t addr, uint64_t bytes) const {
-  return addr >= cfg_.ram_base && bytes <= cfg_.ram_size && addr - cfg_.ram_base <= cfg_.ram_size - bytes;
-}
-
 uint32_t ControlUnit::error(ErrorCode code, const std::string& what, int reg_offset) {
   std::string text = std::string(rm::to_string(code)) + ": " + what;
   sum_.message = text;
@@ -111,109 +98,24 @@ uint32_t ControlUnit::error(ErrorCode code, const std::string& what, int reg_off
   return E(code);
 }
 
-// Samples the configuration registers and checks them, in the order the register map lists
-// the errors; nothing has touched a memory yet.
+// Samples the configuration registers and checks them (the query decoder); nothing has touched
+// a memory yet.
 uint32_t ControlUnit::sample_and_check() {
-  const AccelRegBlock& r = *b_.regs;
-  QueryConfig& q = q_;
-  q = QueryConfig{};
-  q.variant = rm::get<rm::field::VARIANT_VARIANT>(r.value(Reg::VARIANT));
-  q.num_trees = rm::get<rm::field::NUM_TREES_COUNT>(r.value(Reg::NUM_TREES));
-  q.dims = rm::get<rm::field::DIMS_COUNT>(r.value(Reg::DIMS));
-  q.num_samples = r.value(Reg::NUM_SAMPLES);
-  q.radius = f32(r.value(Reg::RADIUS));
-  for (int d = 0; d < 7; ++d) {
-    q.start[d] = f32(r.value(static_cast<Reg>(rm::offset_of(Reg::START0) + 4 * d)));
-    q.goal[d] = f32(r.value(static_cast<Reg>(rm::offset_of(Reg::GOAL0) + 4 * d)));
-  }
-  q.samples_addr = r.value(Reg::SAMPLES_ADDR);
-  q.map_addr = r.value(Reg::MAP_ADDR);
-  q.map_bytes = r.value(Reg::MAP_BYTES);
-  q.map_kind = rm::get<rm::field::MAP_KIND_KIND>(r.value(Reg::MAP_KIND));
-  q.map_dim[0] = r.value(Reg::MAP_DIM0);
-  q.map_dim[1] = r.value(Reg::MAP_DIM1);
-  q.map_dim[2] = r.value(Reg::MAP_DIM2);
-  q.map_res = f32(r.value(Reg::MAP_RES));
-  q.map_origin[0] = f32(r.value(Reg::MAP_ORIGIN0));
-  q.map_origin[1] = f32(r.value(Reg::MAP_ORIGIN1));
-  q.map_origin[2] = f32(r.value(Reg::MAP_ORIGIN2));
-  q.arm_link_length = f32(r.value(Reg::ARM_LINK_LENGTH));
-  q.arm_base_x = f32(r.value(Reg::ARM_BASE_X));
-  q.arm_base_y = f32(r.value(Reg::ARM_BASE_Y));
-  q.edge_mode = rm::get<rm::field::EDGE_MODE_MODE>(r.value(Reg::EDGE_MODE));
-  q.edge_res = f32(r.value(Reg::EDGE_RES));
-  q.result_addr = r.value(Reg::RESULT_ADDR);
-  q.result_bytes = r.value(Reg::RESULT_BYTES);
-  q.point_spill_addr = r.value(Reg::POINT_SPILL_ADDR);
-  q.point_spill_bytes = r.value(Reg::POINT_SPILL_BYTES);
-  q.heap_spill_addr = r.value(Reg::HEAP_SPILL_ADDR);
-  q.heap_spill_bytes = r.value(Reg::HEAP_SPILL_BYTES);
-  q.counters_addr = r.value(Reg::COUNTERS_ADDR);
-  q.counters_bytes = r.value(Reg::COUNTERS_BYTES);
-
-  const auto off = [](Reg x) { return static_cast<int>(rm::offset_of(x)); };
-  if (q.variant > static_cast<uint32_t>(rm::Variant::IABFMT))
-    return error(ErrorCode::BAD_VARIANT, "VARIANT " + std::to_string(q.variant) + " is not a Variant", off(Reg::VARIANT));
-  if (q.variant != static_cast<uint32_t>(rm::Variant::FMT))
-    return error(ErrorCode::BAD_VARIANT,
-                 std::string("VARIANT ") + rm::to_string(static_cast<rm::Variant>(q.variant)) +
-                     " is not implemented by this version of the control layer (FMT only)",
-                 off(Reg::VARIANT));
-  if (q.num_samples == 0) return error(ErrorCode::ZERO_SAMPLES, "NUM_SAMPLES is 0", off(Reg::NUM_SAMPLES));
-  if (q.dims < rm::ARBORIST_MIN_DIMS || q.dims > rm::ARBORIST_MAX_DIMS)
-    return error(ErrorCode::DIMS_OUT_OF_RANGE, "DIMS " + std::to_string(q.dims) + " is outside 2..7", off(Reg::DIMS));
-  const auto kind = static_cast<rm::MapKind>(q.map_kind);
-  if (kind != rm::MapKind::GRID2D && kind != rm::MapKind::VOXEL3D && kind != rm::MapKind::ARM)
-    return error(ErrorCode::BAD_MAP, "MAP_KIND " + std::to_string(q.map_kind) + " names no map", off(Reg::MAP_KIND));
-  if ((kind == rm::MapKind::GRID2D && q.dims != 2) || (kind == rm::MapKind::VOXEL3D && q.dims != 3))
-    return error(ErrorCode::DIMS_OUT_OF_RANGE,
-                 "DIMS " + std::to_string(q.dims) + " does not match MAP_KIND " + rm::to_string(kind), off(Reg::DIMS));
-  if (!(std::isfinite(q.radius) && q.radius > 0.0f))
-    return error(ErrorCode::BAD_CONFIG, "RADIUS must be a finite float32 > 0", off(Reg::RADIUS));
-  for (int d = 0; d < 3; ++d)
-    if (q.map_dim[d] == 0) return error(ErrorCode::BAD_MAP, "MAP_DIM" + std::to_string(d) + " is 0", off(Reg::MAP_DIM0) + 4 * d);
-  const uint64_t cells = uint64_t(q.map_dim[0]) * q.map_dim[1] * q.map_dim[2];
-  if (q.map_bytes < cells)
-    return error(ErrorCode::BAD_MAP, "MAP_BYTES " + std::to_string(q.map_bytes) + " is smaller than the map's " +
-                                         std::to_string(cells) + " cells", off(Reg::MAP_BYTES));
-  if (kind == rm::MapKind::VOXEL3D && !(std::isfinite(q.map_res) && q.map_res > 0.0f))
-    return error(ErrorCode::BAD_CONFIG, "MAP_RES must be a finite float32 > 0", off(Reg::MAP_RES));
-  if (q.map_bytes > cfg_.map_mem_bytes)
-    return error(ErrorCode::CAPACITY_MAP_MEMORY, "MAP_BYTES " + std::to_string(q.map_bytes) + " exceed the " +
-                                                     std::to_string(cfg_.map_mem_bytes) + " bytes of map memory",
-                 off(Reg::MAP_BYTES));
-  if (q.result_bytes < rm::ARBORIST_RESULT_HEADER_BYTES)
-    return error(ErrorCode::BAD_CONFIG, "RESULT_BYTES is smaller than the result header", off(Reg::RESULT_BYTES));
-  const uint64_t sample_bytes = uint64_t(q.num_samples) * q.dims * 4;
-  struct Range { Reg reg; uint64_t addr, bytes; unsigned align; };
-  const Range ranges[] = {
-      {Reg::SAMPLES_ADDR, q.samples_addr, sample_bytes, 4},   {Reg::MAP_ADDR, q.map_addr, q.map_bytes, 1},
-      {Reg::RESULT_ADDR, q.result_addr, q.result_bytes, 4},   {Reg::POINT_SPILL_ADDR, q.point_spill_addr, q.point_spill_bytes, 4},
-      {Reg::HEAP_SPILL_ADDR, q.heap_spill_addr, q.heap_spill_bytes, 8}, {Reg::COUNTERS_ADDR, q.counters_addr, q.counters_bytes, 8},
-  };
-  for (const Range& x : ranges) {
-    const bool optional = x.reg == Reg::POINT_SPILL_ADDR || x.reg == Reg::HEAP_SPILL_ADDR || x.reg == Reg::COUNTERS_ADDR;
-    if (optional && (x.addr == 0 || x.bytes == 0)) continue;
-    if (!in_ram(x.addr, x.bytes)) {
-      std::ostringstream m;
-      m << reg_name(x.reg) << " 0x" << std::hex << x.addr << " + " << std::dec << x.bytes << " bytes leaves system RAM";
-      return error(ErrorCode::ADDRESS_OUT_OF_RANGE, m.str(), off(x.reg));
-    }
-    if (x.addr % x.align != 0)
-      return error(ErrorCode::ADDRESS_MISALIGNED, reg_name(x.reg) + " is not " + std::to_string(x.align) + "-aligned", off(x.reg));
-  }
-  const uint64_t point_bytes = uint64_t(q.nodes()) * q.dims * 4;
-  const uint64_t spill = q.point_spill_addr ? q.point_spill_bytes : 0;
-  if (point_bytes > b_.points->capacity() + spill)
-    return error(ErrorCode::CAPACITY_POINT_MEMORY,
-                 std::to_string(point_bytes) + " bytes of points exceed Point Memory (" + std::to_string(b_.points->capacity()) +
-                     ") plus the spill region (" + std::to_string(spill) + ")",
-                 off(Reg::POINT_SPILL_BYTES));
-  if (uint64_t(q.nodes()) * accel::kNodeStateBytes > cfg_.state_mem_bytes)
-    return error(ErrorCode::CAPACITY_STATE_TABLE, std::to_string(q.nodes()) + " nodes exceed the node state table (" +
-                                                      std::to_string(cfg_.state_mem_bytes / accel::kNodeStateBytes) + " entries)",
-                 off(Reg::NUM_SAMPLES));
-  return 0;
+  DecoderLimits lim;
+  lim.ram_base = cfg_.ram_base;
+  lim.ram_size = cfg_.ram_size;
+  lim.point_mem_bytes = b_.points->capacity();
+  lim.state_mem_bytes = cfg_.state_mem_bytes;
+  lim.map_mem_bytes = cfg_.map_mem_bytes;
+  lim.max_trees = cfg_.max_trees;
+  lim.max_lookahead = 0;
+  lim.max_hist_bins = cfg_.max_hist_bins;
+  lim.variants_mask = cfg_.variants_mask;
+  const AccelRegBlock& regs = *b_.regs;
+  DecodeResult d = decode_query([&regs](Reg r) { return regs.value(r); }, lim);
+  q_ = d.q;
+  if (d.ok()) return 0;
+  return error(d.code, d.message, d.reg_offset);
 }
 
 void ControlUnit::wait_local(const sc_time& t) {

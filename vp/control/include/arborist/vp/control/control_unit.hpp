@@ -65,6 +65,9 @@ class ControlUnit : public sc_core::sc_module {
     accel::Clock clock;
     uint64_t ram_base = 0x80000000u, ram_size = 0;  // the system-RAM window DMA addresses must lie in
     uint64_t state_mem_bytes = 0, map_mem_bytes = 0;
+    uint32_t max_trees = 1;         // Tree Units instantiated (CAPS.MAX_TREES)
+    uint32_t max_hist_bins = 1024;  // the Split Detector's bins per axis
+    uint32_t variants_mask = 1u;    // the variants the control layer runs (bit per regmap::Variant)
     unsigned issue_cycles = 1;   // control-unit cycles to dispatch one step of the loop
     unsigned commit_cycles = 1;  // per committed node: the state write and heap hand-off
     // The control thread synchronises with the kernel between wavefront steps once its local
@@ -119,7 +122,6 @@ class ControlUnit : public sc_core::sc_module {
   uint32_t search(sc_core::sc_time& t);
   uint32_t writeback(sc_core::sc_time& t);
   uint32_t error(regmap::ErrorCode code, const std::string& what, int reg_offset = -1);
-  bool in_ram(uint64_t addr, uint64_t bytes) const;
   // Near(s): from the neighbour cache, or a radius query whose list enters the cache through
   // the Balance FIFO. `q` is s's point. Returns false on a bus error.
   bool near(accel::Slot s, const float* q, std::vector<accel::NeighbourEntry>& out, sc_core::sc_time& t);

@@ -1,5 +1,5 @@
 #pragma once
-// A query's configuration as the control unit sampled it from the registers at START.
+// A query's configuration as the query decoder read it from the registers at START, checked.
 #include <array>
 #include <cstdint>
 
@@ -19,6 +19,12 @@ struct QueryConfig {
   uint64_t point_spill_addr = 0, point_spill_bytes = 0;
   uint64_t heap_spill_addr = 0, heap_spill_bytes = 0;
   uint64_t counters_addr = 0, counters_bytes = 0;
+  // The control layer's algorithmic switches (PLANNER_OPTS, BETA, LOOKAHEAD, ITERATIONS).
+  float beta = 0.75f;
+  uint32_t lookahead = 0, iterations = 0;
+  bool overriding = true, termination_check = true, heuristic = true, parents_all_trees = false;
+  bool split_histogram = false;
+  uint32_t hist_bins = 256;
 
   uint32_t nodes() const { return num_samples + 2; }  // start, samples, goal
 };

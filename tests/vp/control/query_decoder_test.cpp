@@ -1,0 +1,226 @@
+// The query decoder on its own: a valid configuration decodes to its QueryConfig, and every bad
+// value of a configuration register gives its error code naming that register.
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "arborist/vp/control/query_decoder.hpp"
+
+namespace {
+
+using namespace arborist;
+using namespace arborist::vp;
+namespace rm = arborist::regmap;
+using rm::ErrorCode;
+using rm::Reg;
+
+uint32_t bits(float f) {
+  uint32_t b;
+  std::memcpy(&b, &f, 4);
+  return b;
+}
+
+constexpr uint32_t kAll = 0x1Fu;  // every variant enabled
+
+struct Regs {
+  std::map<uint32_t, uint32_t> v;
+  Regs() {
+    for (const auto& r : rm::kRegisters) v[r.offset] = r.reset;
+    set(Reg::VARIANT, 0);
+    set(Reg::DIMS, 2);
+    set(Reg::NUM_SAMPLES, 100);
+    set(Reg::RADIUS, bits(12.5f));
+    set(Reg::START0, bits(1.0f));
+    set(Reg::GOAL0, bits(2.0f));
+    set(Reg::SAMPLES_ADDR, 0x81000000u);
+    set(Reg::MAP_ADDR, 0x81010000u);
+    set(Reg::MAP_BYTES, 64 * 64);
+    set(Reg::MAP_KIND, static_cast<uint32_t>(rm::MapKind::GRID2D));
+    set(Reg::MAP_DIM0, 64);
+    set(Reg::MAP_DIM1, 64);
+    set(Reg::MAP_DIM2, 1);
+    set(Reg::RESULT_ADDR, 0x81020000u);
+    set(Reg::RESULT_BYTES, 4096);
+  }
+  void set(Reg r, uint32_t x) { v[rm::offset_of(r)] = x; }
+  RegisterRead reader() const {
+    return [this](Reg r) { return v.at(rm::offset_of(r)); };
+  }
+};
+
+DecoderLimits limits(uint32_t variants = kAll) {
+  DecoderLimits l;
+  l.ram_base = 0x80000000u;
+  l.ram_size = 64u << 20;
+  l.point_mem_bytes = 256 * 1024;
+  l.state_mem_bytes = 1 << 20;
+  l.map_mem_bytes = 4 << 20;
+  l.max_trees = 8;
+  l.max_lookahead = 0;
+  l.max_hist_bins = 1024;
+  l.variants_mask = variants;
+  return l;
+}
+
+void expect_error(const Regs& r, ErrorCode code, Reg named, const char* text, const DecoderLimits& l = limits()) {
+  const DecodeResult d = decode_query(r.reader(), l);
+  EXPECT_EQ(d.code, code) << d.message;
+  EXPECT_EQ(d.reg_offset, static_cast<int>(rm::offset_of(named))) << d.message;
+  EXPECT_NE(d.message.find(text), std::string::npos) << d.message;
+}
+
+TEST(QueryDecoder, ValidConfigurationDecodes) {
+  Regs r;
+  r.set(Reg::VARIANT, static_cast<uint32_t>(rm::Variant::ARBORIST));
+  r.set(Reg::NUM_TREES, 5);
+  r.set(Reg::BETA, bits(0.5f));
+  r.set(Reg::PLANNER_OPTS, 0x0000061Au);  // termination check, parents from all trees, histogram, 64 bins
+  const DecodeResult d = decode_query(r.reader(), limits());
+  ASSERT_TRUE(d.ok()) << d.message;
+  EXPECT_EQ(d.q.variant, 1u);
+  EXPECT_EQ(d.q.num_trees, 5u);
+  EXPECT_EQ(d.q.beta, 0.5f);
+  EXPECT_FALSE(d.q.overriding);
+  EXPECT_TRUE(d.q.termination_check);
+  EXPECT_FALSE(d.q.heuristic);
+  EXPECT_TRUE(d.q.parents_all_trees);
+  EXPECT_TRUE(d.q.split_histogram);
+  EXPECT_EQ(d.q.hist_bins, 64u);
+  EXPECT_EQ(d.q.radius, 12.5f);
+  EXPECT_EQ(d.q.nodes(), 102u);
+  EXPECT_EQ(d.q.start[0], 1.0f);
+  EXPECT_EQ(d.q.goal[0], 2.0f);
+  EXPECT_TRUE(d.message.empty());
+}
+
+TEST(QueryDecoder, Variants) {
+  Regs r;
+  r.set(Reg::VARIANT, 5);
+  expect_error(r, ErrorCode::BAD_VARIANT, Reg::VARIANT, "VARIANT 5 is not a Variant");
+  r.set(Reg::VARIANT, static_cast<uint32_t>(rm::Variant::BFMT));
+  expect_error(r, ErrorCode::BAD_VARIANT, Reg::VARIANT, "BFMT is not implemented", limits(0x3u));
+  EXPECT_TRUE(decode_query(r.reader(), limits(kAll)).ok());
+}
+
+TEST(QueryDecoder, TreeCount) {
+  Regs r;
+  r.set(Reg::VARIANT, static_cast<uint32_t>(rm::Variant::ARBORIST));
+  r.set(Reg::NUM_TREES, 0);
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::NUM_TREES, "NUM_TREES 0 is outside 1..8");
+  r.set(Reg::NUM_TREES, 9);
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::NUM_TREES, "NUM_TREES 9 is outside 1..8");
+  r.set(Reg::NUM_TREES, 8);
+  EXPECT_TRUE(decode_query(r.reader(), limits()).ok());
+  // FMT runs one tree whatever NUM_TREES says.
+  r.set(Reg::VARIANT, 0);
+  r.set(Reg::NUM_TREES, 0);
+  EXPECT_TRUE(decode_query(r.reader(), limits()).ok());
+}
+
+TEST(QueryDecoder, Beta) {
+  Regs r;
+  r.set(Reg::VARIANT, static_cast<uint32_t>(rm::Variant::ARBORIST));
+  for (float b : {0.0f, -1.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    r.set(Reg::BETA, bits(b));
+    expect_error(r, ErrorCode::BAD_CONFIG, Reg::BETA, "BETA must be a finite float32 > 0");
+  }
+  r.set(Reg::BETA, bits(1e-30f));
+  EXPECT_TRUE(decode_query(r.reader(), limits()).ok());
+}
+
+TEST(QueryDecoder, LookaheadAndHistogramBins) {
+  Regs r;
+  r.set(Reg::LOOKAHEAD, 1);
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::LOOKAHEAD, "LOOKAHEAD 1 exceeds CAPS.MAX_LOOKAHEAD 0");
+  r.set(Reg::LOOKAHEAD, 0);
+  r.set(Reg::VARIANT, static_cast<uint32_t>(rm::Variant::ARBORIST));
+  r.set(Reg::PLANNER_OPTS, 0x00000017u);  // histogram, 2^0 bins
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::PLANNER_OPTS, "gives 1 bins, outside 2..1024");
+  r.set(Reg::PLANNER_OPTS, 0x00000B17u);  // 2^11 bins
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::PLANNER_OPTS, "gives 2048 bins, outside 2..1024");
+  r.set(Reg::PLANNER_OPTS, 0x00000A17u);
+  EXPECT_TRUE(decode_query(r.reader(), limits()).ok());
+  r.set(Reg::PLANNER_OPTS, 0x00000B07u);  // the gap test ignores the bins
+  EXPECT_TRUE(decode_query(r.reader(), limits()).ok());
+}
+
+TEST(QueryDecoder, IterationBudget) {
+  Regs r;
+  r.set(Reg::ITERATIONS, 0);
+  EXPECT_TRUE(decode_query(r.reader(), limits()).ok());  // FMT does not iterate
+  for (auto v : {rm::Variant::IAFMT, rm::Variant::IABFMT}) {
+    r.set(Reg::VARIANT, static_cast<uint32_t>(v));
+    expect_error(r, ErrorCode::BAD_CONFIG, Reg::ITERATIONS, "ITERATIONS is 0 for the iterative variant");
+  }
+}
+
+TEST(QueryDecoder, ProblemRegisters) {
+  {
+    Regs r;
+    r.set(Reg::NUM_SAMPLES, 0);
+    expect_error(r, ErrorCode::ZERO_SAMPLES, Reg::NUM_SAMPLES, "NUM_SAMPLES is 0");
+  }
+  {
+    Regs r;
+    r.set(Reg::DIMS, 8);
+    expect_error(r, ErrorCode::DIMS_OUT_OF_RANGE, Reg::DIMS, "outside 2..7");
+    r.set(Reg::DIMS, 3);
+    expect_error(r, ErrorCode::DIMS_OUT_OF_RANGE, Reg::DIMS, "does not match MAP_KIND");
+  }
+  {
+    Regs r;
+    r.set(Reg::RADIUS, bits(std::numeric_limits<float>::quiet_NaN()));
+    expect_error(r, ErrorCode::BAD_CONFIG, Reg::RADIUS, "RADIUS");
+  }
+  {
+    Regs r;
+    r.set(Reg::MAP_KIND, static_cast<uint32_t>(rm::MapKind::NONE));
+    expect_error(r, ErrorCode::BAD_MAP, Reg::MAP_KIND, "names no map");
+  }
+  {
+    Regs r;
+    r.set(Reg::MAP_DIM1, 0);
+    expect_error(r, ErrorCode::BAD_MAP, Reg::MAP_DIM1, "MAP_DIM1 is 0");
+  }
+  {
+    Regs r;
+    r.set(Reg::MAP_BYTES, 100);
+    expect_error(r, ErrorCode::BAD_MAP, Reg::MAP_BYTES, "smaller than the map");
+  }
+  {
+    Regs r;
+    r.set(Reg::RESULT_BYTES, 8);
+    expect_error(r, ErrorCode::BAD_CONFIG, Reg::RESULT_BYTES, "result header");
+  }
+  {
+    Regs r;
+    r.set(Reg::RESULT_ADDR, 0x7FFFFFF0u);
+    expect_error(r, ErrorCode::ADDRESS_OUT_OF_RANGE, Reg::RESULT_ADDR, "RESULT_ADDR 0x7ffffff0 + 4096 bytes leaves system RAM");
+  }
+  {
+    Regs r;
+    r.set(Reg::SAMPLES_ADDR, 0x81000002u);
+    expect_error(r, ErrorCode::ADDRESS_MISALIGNED, Reg::SAMPLES_ADDR, "SAMPLES_ADDR is not 4-aligned");
+  }
+  {
+    Regs r;
+    r.set(Reg::NUM_SAMPLES, 40000);  // 320 KB of points, 256 KiB of Point Memory, no spill
+    expect_error(r, ErrorCode::CAPACITY_POINT_MEMORY, Reg::POINT_SPILL_BYTES, "exceed Point Memory");
+    r.set(Reg::POINT_SPILL_ADDR, 0x82000000u);
+    r.set(Reg::POINT_SPILL_BYTES, 1 << 20);
+    EXPECT_TRUE(decode_query(r.reader(), limits()).ok());
+    DecoderLimits small = limits();
+    small.state_mem_bytes = 16 * 1000;
+    expect_error(r, ErrorCode::CAPACITY_STATE_TABLE, Reg::NUM_SAMPLES, "exceed the node state table (1000 entries)", small);
+  }
+}
+
+TEST(QueryDecoder, RegisterNames) {
+  EXPECT_EQ(register_name(Reg::PLANNER_OPTS), "PLANNER_OPTS");
+  EXPECT_EQ(register_name(static_cast<Reg>(0xFFC)), "?");
+}
+
+}  // namespace
