@@ -19,6 +19,7 @@
 #include "arborist/host/arborist_planner.hpp"
 #include "arborist/host/fmt.hpp"
 #include "arborist/host/open_heap.hpp"
+#include "arborist/host/split_rule.hpp"
 
 namespace arborist {
 
@@ -270,61 +271,19 @@ class ArboristSearch {
   }
 
   // Step 1: split tree t's wavefront at the midpoint of the widest gap along any axis when
-  // it is at least beta * r_n (the gap test, or the Split Detector's histogram form).
+  // it is at least beta * r_n (the gap test, or the Split Detector's histogram form:
+  // split_rule.hpp).
   void try_split(int32_t t, Counters& c) {
     std::vector<uint32_t> front;
     for (const auto& e : trees_[t].heap.entries())
       if (owner_[e.id] == t && state_[e.id] == kOpen && g_[e.id] == e.g) front.push_back(e.id);
-    if (front.size() < 2) return;
-    const Space& sp = rm_.space();
-    const T thresh = static_cast<T>(opt_.beta) * rm_.radius();
-    int best_dim = -1;
-    T best_width = T(0), cut = T(0);
-    std::vector<T> proj(front.size());
-    for (int d = 0; d < rm_.dims(); ++d) {
-      for (size_t i = 0; i < front.size(); ++i) proj[i] = rm_.point(front[i])[d];
-      if (opt_.split == SplitMethod::Gap) {
-        std::sort(proj.begin(), proj.end());
-        for (size_t i = 1; i < proj.size(); ++i) {
-          const T gap = proj[i] - proj[i - 1];
-          if (gap >= thresh && gap > best_width) {
-            best_width = gap;
-            best_dim = d;
-            cut = proj[i - 1] + gap / T(2);
-          }
-        }
-      } else {
-        const int bins = std::max(2, opt_.histogram_bins);
-        const double w = sp.extent(d) / bins;
-        std::vector<uint8_t> occ(bins, 0);
-        for (T v : proj) {
-          int b = static_cast<int>((static_cast<double>(v) - sp.lo[d]) / w);
-          occ[std::clamp(b, 0, bins - 1)] = 1;
-        }
-        // Longest run of empty bins between occupied ones; T_h = beta * r_n / w_bin.
-        const double th = opt_.beta * static_cast<double>(rm_.radius()) / w;
-        int run = 0, first = -1;
-        bool seen = false;
-        for (int b = 0; b < bins; ++b) {
-          if (occ[b]) {
-            if (seen && run > 0 && run >= th && static_cast<T>(run * w) > best_width) {
-              best_width = static_cast<T>(run * w);
-              best_dim = d;
-              cut = static_cast<T>(sp.lo[d] + (first + run / 2.0) * w);
-            }
-            seen = true;
-            run = 0;
-          } else if (seen) {
-            if (run == 0) first = b;
-            ++run;
-          }
-        }
-      }
-    }
-    if (best_dim < 0) return;
+    const SplitChoice<T> sc = split_rule<T>(
+        front.size(), rm_.dims(), [&](size_t i) { return rm_.point(front[i]); }, rm_.space(), opt_.split, opt_.beta,
+        rm_.radius(), opt_.histogram_bins);
+    if (!sc.split()) return;
     const int32_t nt = new_tree();
     for (uint32_t x : front)
-      if (rm_.point(x)[best_dim] > cut) {
+      if (rm_.point(x)[sc.dim] > sc.cut) {
         owner_[x] = static_cast<int16_t>(nt);
         trees_[nt].heap.push(g_[x], x);
       }

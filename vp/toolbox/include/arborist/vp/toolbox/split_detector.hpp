@@ -1,0 +1,92 @@
+#pragma once
+// The Split Detector (docs/accel/toolbox.md): Step 1's split decision for one tree's
+// wavefront. It reads every front node's point once from Point Memory into its point buffer,
+// then examines the axes `axis_pipelines` at a time. Histogram mode (the paper's detector):
+// each axis pipeline bins the projections into a `bins`-bit occupancy SRAM, and a zero-run
+// scanner finds the longest run of empty bins between occupied ones (LZR); the axis
+// qualifies when LZR >= T_h = beta * r_n / w_bin. Gap mode (the software gap test): each
+// pipeline sorts the projections and takes the largest adjacent gap >= beta * r_n. Over the
+// axes in order the widest qualifying interval wins (ties keep the first axis). Every value
+// is computed as the golden Arborist's split rule computes it, bit for bit in float32.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+#include "arborist/vp/accel/mem_port.hpp"
+#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/platform/counter_list.hpp"
+
+namespace arborist::vp::toolbox {
+
+constexpr int kSplitMaxDims = 7;
+
+enum class SplitMode { Gap, Histogram };
+
+struct SplitDecision {
+  bool split = false;
+  int dim = -1;        // the axis of the cut
+  float cut = 0.0f;    // nodes whose coordinate on `dim` is > cut go to the new tree
+  float width = 0.0f;  // the chosen gap (Gap) or run * w_bin (Histogram), as the golden computes it
+  uint32_t lzr = 0;    // Histogram: the longest zero run on `dim` (bins)
+};
+
+struct SplitRequest {
+  const std::vector<accel::Slot>* front;  // the tree's wavefront (valid open nodes), any order
+  int dims;
+  float beta, radius;                     // beta as the float32 register BETA holds it
+  SplitMode mode;
+  unsigned bins;                          // Histogram: bins per axis (a power of two, 2..max_bins)
+  double lo[7], extent[7];                // the space box per axis, as the golden's Space (lo, hi - lo)
+};
+
+class SplitDetector : public sc_core::sc_module {
+ public:
+  static constexpr const char* kMsgType = "arborist/vp/toolbox/split";
+
+  struct Config {
+    unsigned max_bins = 1024;       // histogram SRAM bits per axis pipeline
+    unsigned axis_pipelines = 4;    // axes histogrammed at once (more axes take more passes)
+    unsigned points_per_cycle = 1;  // points a pipeline bins per cycle
+    unsigned lzr_bits_per_cycle = 64;  // occupancy bits the zero-run scanner reads per cycle
+    unsigned sort_cycles_per_point = 1; // Gap mode: the sorter's cost per point per log2 level
+    uint64_t point_base = 0;        // Point Memory byte address of slot 0 (slot * dims * 4)
+    accel::Clock clock;
+  };
+
+  // "" when the configuration is usable, else what is wrong with it.
+  static std::string config_error(const Config& config);
+  // "" when `req` is a request this configuration can serve (dims 1..7, front set; Histogram:
+  // bins a power of two in 2..max_bins), else what is wrong with it. detect() reports an
+  // SC_REPORT_ERROR on such a request: the caller checks its registers first.
+  static std::string request_error(const SplitRequest& req, const Config& config);
+
+  accel::MemPort point_port;  // -> Point Memory: reads each front node's point once
+
+  SplitDetector(sc_core::sc_module_name name, const Config& cfg);  // throws std::invalid_argument on a config_error
+  // t: the caller's local time in; on return, when the decision is out. ok=false: a point read
+  // got an error response (no split then; t is when the error came back).
+  SplitDecision detect(const SplitRequest& req, sc_core::sc_time& t, bool& ok);
+
+  // The cycles a request of `count` nodes takes after its point reads (the passes and scans).
+  uint64_t compute_cycles(size_t count, int dims, SplitMode mode, unsigned bins) const;
+
+  const Config& config() const { return cfg_; }
+  // prefix.{requests,points,passes,splits,busy_cycles,read_errors}.
+  void add_counters(CounterList& list, const std::string& prefix) const;
+
+ private:
+  // One axis: the Histogram pipeline's occupancy bitset and zero-run scan; the Gap
+  // pipeline's sort and gap scan. Updates `best` when the axis wins.
+  void histogram_axis(const SplitRequest& req, int d, SplitDecision& best);
+  void gap_axis(const SplitRequest& req, int d, float thresh, SplitDecision& best);
+
+  Config cfg_;
+  std::vector<float> points_;     // the point buffer: count * dims floats
+  std::vector<float> proj_;       // one axis' projections
+  std::vector<uint64_t> occ_;     // one axis' occupancy bitset (bins bits)
+  uint64_t requests_ = 0, points_read_ = 0, passes_ = 0, splits_ = 0, busy_cycles_ = 0, read_errors_ = 0;
+};
+
+}  // namespace arborist::vp::toolbox

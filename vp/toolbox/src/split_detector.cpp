@@ -1,0 +1,182 @@
+#include "arborist/vp/toolbox/split_detector.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace arborist::vp::toolbox {
+
+using sc_core::sc_time;
+
+namespace {
+
+bool power_of_two(uint64_t v) { return v != 0 && (v & (v - 1)) == 0; }
+
+uint64_t div_up(uint64_t a, uint64_t b) { return (a + b - 1) / b; }
+
+// ceil(log2(n)) for n >= 1: the merge levels of a sort of n values.
+uint64_t log2_up(uint64_t n) { return n <= 1 ? 0 : 64 - __builtin_clzll(n - 1); }
+
+const SplitDetector::Config& checked(const char* name, const SplitDetector::Config& c) {
+  const std::string e = SplitDetector::config_error(c);
+  if (!e.empty()) throw std::invalid_argument(std::string(name) + ": " + e);
+  return c;
+}
+
+}  // namespace
+
+std::string SplitDetector::config_error(const Config& c) {
+  // Up to 2^16 bins the bin widths of two different runs never round to the same float32,
+  // so the longest run is the golden's choice (docs/accel/toolbox.md).
+  if (c.max_bins < 2 || c.max_bins > 65536 || !power_of_two(c.max_bins))
+    return "max_bins (" + std::to_string(c.max_bins) + ") is not a power of two in 2..65536";
+  if (c.axis_pipelines == 0) return "axis_pipelines is 0";
+  if (c.points_per_cycle == 0) return "points_per_cycle is 0";
+  if (c.lzr_bits_per_cycle == 0) return "lzr_bits_per_cycle is 0";
+  if (c.sort_cycles_per_point == 0) return "sort_cycles_per_point is 0";
+  if (c.clock.period == sc_core::SC_ZERO_TIME) return "clock period is 0";
+  return {};
+}
+
+std::string SplitDetector::request_error(const SplitRequest& r, const Config& c) {
+  if (r.front == nullptr) return "no wavefront";
+  if (r.dims < 1 || r.dims > kSplitMaxDims) return "dims (" + std::to_string(r.dims) + ") is not in 1..7";
+  if (r.mode == SplitMode::Histogram && (r.bins < 2 || r.bins > c.max_bins || !power_of_two(r.bins)))
+    return "bins (" + std::to_string(r.bins) + ") is not a power of two in 2.." + std::to_string(c.max_bins);
+  if (r.mode == SplitMode::Histogram)
+    for (int d = 0; d < r.dims; ++d)
+      if (!(r.extent[d] > 0.0)) return "extent of axis " + std::to_string(d) + " is not positive";
+  return {};
+}
+
+SplitDetector::SplitDetector(sc_core::sc_module_name name, const Config& cfg)
+    : sc_module(name), point_port("point_port"), cfg_(checked(name, cfg)) {}
+
+uint64_t SplitDetector::compute_cycles(size_t count, int dims, SplitMode mode, unsigned bins) const {
+  if (count < 2) return 0;
+  const uint64_t passes = div_up(uint64_t(dims), cfg_.axis_pipelines);
+  // Histogram: each pass bins the buffered points, then each pipeline's scanner reads its
+  // bitset (the pipelines of a pass scan at once). Gap: each pass sorts (the gap scan runs
+  // on the sorter's last merge level).
+  const uint64_t per_pass = mode == SplitMode::Histogram
+                                ? div_up(count, cfg_.points_per_cycle) + div_up(bins, cfg_.lzr_bits_per_cycle)
+                                : uint64_t(count) * log2_up(count) * cfg_.sort_cycles_per_point;
+  return passes * per_pass;
+}
+
+SplitDecision SplitDetector::detect(const SplitRequest& req, sc_time& t, bool& ok) {
+  ok = true;
+  const std::string err = request_error(req, cfg_);
+  if (!err.empty()) {
+    SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": " + err).c_str());
+    return {};
+  }
+  ++requests_;
+  const sc_time now = sc_core::sc_time_stamp();
+  const sc_time start = cfg_.clock.edge(now + t);
+  const std::vector<accel::Slot>& front = *req.front;
+  const size_t count = front.size();
+  const unsigned dims = unsigned(req.dims);
+  SplitDecision best;
+  if (count < 2) {  // nothing to split: answered at the first edge, no point read
+    t = start - now;
+    return best;
+  }
+  // Point reads: one issued per cycle, in front order, into the point buffer.
+  points_.resize(count * dims);
+  const sc_time cycle = cfg_.clock.cycles(1);
+  sc_time issue = start - now, done = issue;
+  for (size_t k = 0; k < count; ++k, issue += cycle) {
+    sc_time rt = issue;
+    const uint64_t addr = cfg_.point_base + uint64_t(front[k]) * dims * 4;
+    if (point_port.read(addr, &points_[k * dims], dims * 4, rt) != tlm::TLM_OK_RESPONSE) {
+      ok = false;
+      ++read_errors_;
+      t = std::max(done, rt);
+      busy_cycles_ += cfg_.clock.cycle_of(now + t) - cfg_.clock.cycle_of(start);
+      return {};
+    }
+    ++points_read_;
+    done = std::max(done, rt);
+  }
+  passes_ += div_up(dims, cfg_.axis_pipelines);
+  const float thresh = req.beta * req.radius;
+  for (int d = 0; d < req.dims; ++d) {
+    if (req.mode == SplitMode::Histogram) histogram_axis(req, d, best);
+    else gap_axis(req, d, thresh, best);
+  }
+  best.split = best.dim >= 0;
+  splits_ += best.split;
+  const uint64_t compute = compute_cycles(count, req.dims, req.mode, req.bins);
+  const sc_time end = cfg_.clock.edge(now + done) + cfg_.clock.cycles(compute);
+  busy_cycles_ += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
+  t = end - now;
+  return best;
+}
+
+void SplitDetector::histogram_axis(const SplitRequest& req, int d, SplitDecision& best) {
+  const unsigned dims = unsigned(req.dims), bins = req.bins;
+  const size_t count = points_.size() / dims;
+  const double w = req.extent[d] / bins, lo = req.lo[d];
+  occ_.assign((bins + 63) / 64, 0);
+  for (size_t k = 0; k < count; ++k) {
+    const int b = std::clamp(static_cast<int>((static_cast<double>(points_[k * dims + d]) - lo) / w), 0, int(bins) - 1);
+    occ_[unsigned(b) >> 6] |= uint64_t(1) << (unsigned(b) & 63u);
+  }
+  // The zero-run scanner: from one occupied bin to the next, the first longest run between two.
+  int prev = -1, run = 0, first = -1;
+  for (size_t wi = 0; wi < occ_.size(); ++wi)
+    for (uint64_t word = occ_[wi]; word != 0; word &= word - 1) {
+      const int b = int(wi * 64) + __builtin_ctzll(word);
+      if (prev >= 0 && b - prev - 1 > run) {
+        run = b - prev - 1;
+        first = prev + 1;
+      }
+      prev = b;
+    }
+  if (run == 0) return;
+  // T_h = beta * r_n / w_bin (double, beta and r_n as their float32 registers hold them).
+  const double th = static_cast<double>(req.beta) * static_cast<double>(req.radius) / w;
+  const float width = static_cast<float>(run * w);
+  if (run >= th && width > best.width) {
+    best.width = width;
+    best.dim = d;
+    best.cut = static_cast<float>(lo + (first + run / 2.0) * w);
+    best.lzr = uint32_t(run);
+  }
+}
+
+void SplitDetector::gap_axis(const SplitRequest& req, int d, float thresh, SplitDecision& best) {
+  const unsigned dims = unsigned(req.dims);
+  const size_t count = points_.size() / dims;
+  proj_.resize(count);
+  for (size_t k = 0; k < count; ++k) proj_[k] = points_[k * dims + d];
+  std::sort(proj_.begin(), proj_.end());
+  // The first largest gap of the sorted projections.
+  float gap = 0.0f;
+  size_t at = 0;
+  for (size_t i = 1; i < count; ++i) {
+    const float g = proj_[i] - proj_[i - 1];
+    if (g > gap) {
+      gap = g;
+      at = i;
+    }
+  }
+  if (at == 0) return;
+  if (gap >= thresh && gap > best.width) {
+    best.width = gap;
+    best.dim = d;
+    best.cut = proj_[at - 1] + gap / 2.0f;
+    best.lzr = 0;
+  }
+}
+
+void SplitDetector::add_counters(CounterList& list, const std::string& p) const {
+  list.add(p + ".requests", requests_);
+  list.add(p + ".points", points_read_);
+  list.add(p + ".passes", passes_);
+  list.add(p + ".splits", splits_);
+  list.add(p + ".busy_cycles", busy_cycles_);
+  list.add(p + ".read_errors", read_errors_);
+}
+
+}  // namespace arborist::vp::toolbox
