@@ -88,6 +88,7 @@ class ArboristSearch {
         if (live_trees() < opt_.max_trees && trees_[t].state != TreeState::Pruned) try_split(t, res.counters);
     }
     res.success = reached && g_[goal] < Roadmap<T>::kInf;
+    res.counters.reactivations = reactivations_;  // also those after the last expansion
     res.counters.avg_trees_active = res.counters.rounds ? static_cast<double>(active_sum) / res.counters.rounds : 0.0;
     collect_roadmap_counters(rm_, res);
     res.parent = parent_;
@@ -267,7 +268,6 @@ class ArboristSearch {
       state_[cl.x] = kOpen;
       trees_[cl.tree].heap.push(cl.cost, cl.x);
     }
-    c.reactivations = reactivations_;
   }
 
   // Step 1: split tree t's wavefront at the midpoint of the widest gap along any axis when

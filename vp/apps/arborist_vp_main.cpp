@@ -59,6 +59,14 @@ planning (--workload): the firmware defaults to the plan image of this build
   --scenario K            Moving AI scenario / arm test index
   --edge-check MODE       traversal (default) or discrete:RES
   --json FILE             the result: success, path_cost, path, cycles, latency_ms, counters
+  --planner NAME          fmt (default) | arborist: the variant the firmware programs
+  --max-trees N           Arborist: NUM_TREES, at most the Tree Units (default: the workload's)
+  --beta B                Arborist: the split threshold factor (default: the workload's)
+  --split gap|histogram   Arborist: the Split Detector's gap test or histogram (default gap)
+  --histogram-bins N      Arborist: histogram bins per axis, a power of two (default 256)
+  --parents own|all       Arborist: candidate parents from z's own tree (default) or every tree
+  --no-termination-check  Arborist ablation: stop when the goal is first reached
+  --no-heuristic          Arborist ablation: the cross-tree check with h = 0
   --plan-flags BITS       test switches of the plan firmware: 1 poll STATUS instead of WFI,
                           2 write START twice, 4 program no spill regions, 8 compute until
                           the interrupt handler runs, 16 ABORT after a delay loop
@@ -95,6 +103,35 @@ long long parse_integer(const std::string& flag, const std::string& text, long l
   return v;
 }
 
+// The planner flags of `arborist plan`, as the control layer's registers.
+void set_planner(PlanQuery& q, const Workload& w, const std::string& planner, const std::string& max_trees,
+                 const std::string& beta, const std::string& split, const std::string& bins, const std::string& parents) {
+  namespace f = regmap::field;
+  if (planner == "fmt") q.variant = static_cast<uint32_t>(regmap::Variant::FMT);
+  else if (planner == "arborist") q.variant = static_cast<uint32_t>(regmap::Variant::ARBORIST);
+  else throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist)");
+  q.num_trees = static_cast<uint32_t>(
+      parse_integer("--max-trees", max_trees.empty() ? std::to_string(w.spec.max_tree) : max_trees, 1, 255));
+  if (!beta.empty()) {
+    char* end = nullptr;
+    q.beta = std::strtod(beta.c_str(), &end);
+    if (beta.empty() || *end != '\0' || !std::isfinite(q.beta) || !(q.beta > 0))
+      throw InputError("--beta " + beta, "expected a finite number > 0");
+  } else {
+    q.beta = w.spec.beta;
+  }
+  if (split != "gap" && split != "histogram") throw InputError("--split " + split, "expected gap or histogram");
+  if (parents != "own" && parents != "all") throw InputError("--parents " + parents, "expected own or all");
+  const long long nb = parse_integer("--histogram-bins", bins, 2, 1 << 15);
+  int log2 = 0;
+  while ((1LL << log2) < nb) ++log2;
+  if ((1LL << log2) != nb) throw InputError("--histogram-bins " + bins, "the Split Detector's bins are a power of two");
+  q.planner_opts = regmap::set<f::PLANNER_OPTS_SPLIT_HISTOGRAM>(q.planner_opts, split == "histogram");
+  q.planner_opts = regmap::set<f::PLANNER_OPTS_PARENTS_ALL_TREES>(q.planner_opts, parents == "all");
+  q.planner_opts = regmap::set<f::PLANNER_OPTS_HIST_BINS_LOG2>(q.planner_opts, static_cast<uint32_t>(log2));
+}
+
+
 int run(int argc, char** argv) {
   ParamSet params;
   declare_platform_params(params);
@@ -129,6 +166,7 @@ int run(int argc, char** argv) {
   std::string workload, map_path, samples_in, json_path, edge_check, seed_text = "1", samples_text, scenario_text = "-1";
   std::vector<std::pair<std::string, std::string>> sets;  // applied after the preset
   PlanQuery query;
+  std::string planner = "fmt", max_trees_text, beta_text, split = "gap", bins_text = "256", parents = "own";
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -147,6 +185,14 @@ int run(int argc, char** argv) {
     else if (a == "--scenario") scenario_text = value();
     else if (a == "--edge-check") edge_check = value();
     else if (a == "--json") json_path = value();
+    else if (a == "--planner") planner = value();
+    else if (a == "--max-trees") max_trees_text = value();
+    else if (a == "--beta") beta_text = value();
+    else if (a == "--split") split = value();
+    else if (a == "--histogram-bins") bins_text = value();
+    else if (a == "--parents") parents = value();
+    else if (a == "--no-termination-check") query.planner_opts &= ~regmap::field::PLANNER_OPTS_TERMINATION_CHECK::mask;
+    else if (a == "--no-heuristic") query.planner_opts &= ~regmap::field::PLANNER_OPTS_HEURISTIC::mask;
     else if (a == "--plan-flags") query.flags = static_cast<uint32_t>(parse_integer(a, value(), 0, 31));
     else if (a == "--max-instructions") max_instructions = parse_count(a, value());
     else if (a == "--max-time") max_time = parse_time(value());
@@ -195,6 +241,7 @@ int run(int argc, char** argv) {
       const uint64_t n = samples_text.empty() ? wl->spec.samples : parse_count("--samples", samples_text);
       query.samples = sample_free(*wl->validator, n, static_cast<uint64_t>(parse_integer("--seed", seed_text, 0, 1LL << 62)));
     }
+    set_planner(query, *wl, planner, max_trees_text, beta_text, split, bins_text, parents);
     query.radius = fmt_radius(D, query.samples.size(), wl->free_volume);
     if (!(query.radius > 0))
       throw InputError("--samples " + std::to_string(query.samples.size()),

@@ -140,6 +140,41 @@ int main() {
   q = base_query(false);
   q.variant = static_cast<rm::Variant>(7);
   expect_error("unknown variant", q, ErrorCode::BAD_VARIANT, rm::offset_of(Reg::VARIANT));
+  // The control layer's registers: each bad value is refused naming its register.
+  const auto arborist_query = [] {
+    accel::Query a = base_query(false);
+    a.variant = rm::Variant::ARBORIST;
+    a.num_trees = 2;
+    return a;
+  };
+  q = arborist_query();
+  q.beta = 0.0f;
+  expect_error("beta zero", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::BETA));
+  q = arborist_query();
+  q.beta = NAN;
+  expect_error("beta NaN", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::BETA));
+  q = arborist_query();
+  q.num_trees = 0;
+  expect_error("no trees", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::NUM_TREES));
+  q = arborist_query();
+  q.num_trees = rm::get<rm::field::CAPS_MAX_TREES>(accel::read(Reg::CAPS)) + 1;
+  expect_error("more trees than Tree Units", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::NUM_TREES));
+  q = arborist_query();
+  q.planner_opts = rm::set<rm::field::PLANNER_OPTS_SPLIT_HISTOGRAM>(q.planner_opts, 1u);
+  q.planner_opts = rm::set<rm::field::PLANNER_OPTS_HIST_BINS_LOG2>(q.planner_opts, 15u);
+  expect_error("more bins than the Split Detector", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::PLANNER_OPTS));
+  q = base_query(false);
+  q.lookahead = rm::get<rm::field::CAPS_MAX_LOOKAHEAD>(accel::read(Reg::CAPS)) + 1;
+  expect_error("look-ahead beyond the reorder buffer", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::LOOKAHEAD));
+  q = base_query(false);
+  q.variant = rm::Variant::BFMT;
+  expect_error("variant not implemented", q, ErrorCode::BAD_VARIANT, rm::offset_of(Reg::VARIANT));
+  {
+    const uint32_t st = run(arborist_query());
+    expect("arborist finds the path", rm::get<rm::field::STATUS_DONE>(st) && rm::get<rm::field::STATUS_FOUND>(st) &&
+                                          accel::read(Reg::MAX_TREES_ACTIVE) >= 1);
+    accel::ack_irqs();
+  }
   q = base_query(false);
   q.result_bytes = 4;
   expect_error("result smaller than its header", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::RESULT_BYTES));

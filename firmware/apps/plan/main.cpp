@@ -21,6 +21,10 @@ namespace {
 void program(const rm::PlanParams& p) {
   accel::write(Reg::VARIANT, p.variant);
   accel::write(Reg::NUM_TREES, p.num_trees);
+  accel::write(Reg::BETA, p.beta);
+  accel::write(Reg::PLANNER_OPTS, p.planner_opts);
+  accel::write(Reg::ITERATIONS, p.iterations);
+  accel::write(Reg::LOOKAHEAD, p.lookahead);
   accel::write(Reg::DIMS, p.dims);
   accel::write(Reg::NUM_SAMPLES, p.num_samples);
   accel::write(Reg::RADIUS, p.radius);

@@ -39,6 +39,45 @@ foreach(seed RANGE 2 21)
   endif()
   chip_test(seed${seed}.${wl} chip ${wl} ${seed} ${n} CHECKS --expect-path)
 endforeach()
+# Arborist on the chip (asic-tigris+pqr+toolbox) against the golden Arborist: the path, the
+# cost and the algorithmic counters (rounds, splits, overrides, hibernations, reactivations,
+# pruned trees, peak active trees). Every workload at 10 seeds: the default suite runs two
+# seeds per workload at a small N, the label chip-long the rest at larger N.
+set(ARB --planner arborist --expect-path)
+foreach(seed RANGE 1 10)
+  foreach(case "2d-city;6000;3000" "2d-maze;6000;3000" "3d-drone;4000;2000" "5d-arm;3000;1500" "7d-arm;2000;1000")
+    list(GET case 0 wl)
+    list(GET case 1 n_long)
+    list(GET case 2 n_short)
+    if(seed LESS 3)
+      chip_test(arborist.${wl}.seed${seed} chip ${wl} ${seed} ${n_short} -- --preset asic-tigris+pqr+toolbox CHECKS ${ARB})
+    else()
+      chip_test(arborist.${wl}.seed${seed} chip-long ${wl} ${seed} ${n_long} -- --preset asic-tigris+pqr+toolbox CHECKS ${ARB})
+    endif()
+  endforeach()
+endforeach()
+# Arborist's options on both sides: the histogram Split Detector, parents from every tree, the
+# ablations, a tree count below the workload's.
+chip_test(arborist.histogram chip 2d-city 3 4000 --split histogram --histogram-bins 128 CHECKS ${ARB})
+chip_test(arborist.histogram_arm chip 5d-arm 2 1500 --split histogram --histogram-bins 64 --beta 0.3 CHECKS ${ARB})
+chip_test(arborist.parents_all chip 2d-maze 7 4000 --parents all CHECKS ${ARB})
+chip_test(arborist.no_termination_check chip 2d-city 4 3000 --no-termination-check CHECKS ${ARB})
+chip_test(arborist.no_heuristic chip 3d-drone 3 2000 --no-heuristic CHECKS ${ARB})
+chip_test(arborist.three_trees chip 2d-maze 7 4000 --max-trees 3 --beta 0.25 CHECKS ${ARB})
+# Microarchitecture knobs change Arborist's cycles, never its results.
+set(AMOVES CHECKS ${ARB} --cycles-differ)
+# Tree Units beyond the tree count stay idle: results and cycles alike are those of fewer units.
+chip_test(arborist.sweep.more_units chip 2d-maze 7 4000 --max-trees 4 -- --set accel.tree.units=16 CHECKS ${ARB})
+chip_test(arborist.sweep.serial_toolbox chip 2d-city 6 3000 -- --set accel.split.axis_pipelines=1
+          --set accel.split.points_per_cycle=1 --set accel.split.lzr_bits_per_cycle=8 --set accel.arbiter.claims_per_cycle=1
+          --set accel.arbiter.compare_cycles=4 --set accel.manager.table_cycles=3 --set accel.manager.round_cycles=5
+          --set accel.tree.scan_burst=1 ${AMOVES})
+chip_test(arborist.sweep.substrate chip 3d-drone 5 2000 -- --set accel.kd.ttus=4 --set accel.kd.bus=4
+          --set accel.point_mem.banks=8 --set accel.minconn.units=2 --set accel.cd.units=2 --set accel.pqr.ncache.size=4K ${AMOVES})
+chip_test(arborist.capacity.heap_spills chip 2d-city 7 3000 -- --set accel.heap_mem.size=64 ${AMOVES}
+          --counter-positive accel.tree.spill_pushes)
+chip_test(arborist.sweep.quantum_and_dmi chip 2d-maze 8 3000 -- --set core.quantum_ns=10 --set core.dmi=false CHECKS ${ARB})
+
 # Timing knobs change cycles, never results (and the capacities spill with their cost): each
 # case also runs with the defaults and must move cycles, so a knob that is ignored fails.
 set(SW 2d-maze 7 4000)
@@ -102,7 +141,7 @@ endif()
 
 # Register-level behaviour from firmware: good and bad queries, error codes, no path.
 get_property(FW_DIR GLOBAL PROPERTY ARBORIST_FIRMWARE_DIR)
-add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 25 of 25 cases as specified"
+add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 33 of 33 cases as specified"
          ${VPX} run --firmware ${FW_DIR}/accel_errors/accel_errors.elf)
 add_test(NAME chip.error.map_memory COMMAND ${EXPECT} 1 "CAPACITY_MAP_MEMORY" ${VPX} run --workload 2d-city --samples 500 --set accel.map_mem.size=64K)
 add_test(NAME chip.error.state_table COMMAND ${EXPECT} 1 "CAPACITY_STATE_TABLE" ${VPX} run --workload 2d-city --samples 5000 --set accel.state_mem.size=16K)
@@ -137,6 +176,18 @@ add_test(NAME chip.polling_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 3000 --seed 9 --plan-flags 1" ${SPEED_SETTINGS})
 add_test(NAME chip.interrupt_mid_burst_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 3000 --seed 9 --plan-flags 8" ${SPEED_SETTINGS})
+add_test(NAME chip.arborist_timing_independent_of_quantum
+         COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 3000 --seed 9 --planner arborist --plan-flags 1" ${SPEED_SETTINGS})
+add_test(NAME chip.arborist_interrupt_timing_independent_of_quantum
+         COMMAND ${SAME} ${VPX} "--workload 2d-maze --samples 3000 --seed 4 --planner arborist --plan-flags 8" ${SPEED_SETTINGS})
+set_tests_properties(chip.arborist_timing_independent_of_quantum chip.arborist_interrupt_timing_independent_of_quantum
+                     PROPERTIES LABELS "chip" TIMEOUT 300)
+# Capacity outcomes of the multi-tree layer: more trees than Tree Units, a heap too small.
+add_test(NAME chip.error.more_trees_than_units COMMAND ${EXPECT} 1 "NUM_TREES 8 is outside 1..1"
+         ${VPX} run --workload 2d-city --samples 500 --planner arborist --preset asic-tigris+pqr)
+add_test(NAME chip.error.arborist_heap_without_spill COMMAND ${EXPECT} 1 "CAPACITY_HEAP"
+         ${VPX} run --workload 2d-maze --seed 7 --samples 4000 --planner arborist --plan-flags 4 --set accel.heap_mem.size=64)
+set_tests_properties(chip.error.more_trees_than_units chip.error.arborist_heap_without_spill PROPERTIES LABELS "chip" TIMEOUT 300)
 add_test(NAME chip.interrupt_mid_burst COMMAND ${EXPECT} 0 "plan: [1-9][0-9]* loop iterations before the interrupt"
          ${VPX} run --workload 2d-maze --samples 2000 --seed 4 --plan-flags 8)
 add_test(NAME chip.abort_mid_search_timing_independent_of_quantum

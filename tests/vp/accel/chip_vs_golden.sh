@@ -1,9 +1,10 @@
 #!/bin/sh
 # chip_vs_golden.sh [checks...] ARBORIST ARBORIST_VP OUTDIR WORKLOAD SEED SAMPLES [options for both...] [-- arborist-vp options...]
-# Plans the same query with the golden FMT* in float32 and on the virtual chip (the plan
+# Plans the same query with a golden planner in float32 and on the virtual chip (the plan
 # firmware programming ArboristAccel) and requires the same node sequence and the same cost,
 # bit for bit (both JSONs print the float32 cost exactly), and the same amount of work: the
-# chip's expansions and collision checks equal the golden's. (Neighbourhoods are not compared:
+# chip's expansions and collision checks equal the golden's, and for Arborist its rounds,
+# splits, overrides, hibernations, reactivations, pruned trees and peak active trees too. (Neighbourhoods are not compared:
 # the golden computes each node's once and keeps it, the chip re-queries what its neighbour
 # cache no longer holds.)
 # Checks, before the positional arguments:
@@ -11,13 +12,16 @@
 #   --cycles-differ      the arborist-vp options must move cycles: the chip also runs without
 #                        them, and the two cycle counts must differ (a knob that is ignored fails)
 #   --counter-positive C the chip's counter C (e.g. accel.tree.spill_pushes) is above zero
+#   --planner P          the planner on both sides (fmt, the default, or arborist); the options
+#                        for both (before --) carry its flags (--max-trees, --beta, --split, ...)
 set -u
-expect_path=0; cycles_differ=0; positive=""
+expect_path=0; cycles_differ=0; positive=""; planner=fmt
 while :; do
   case "${1:-}" in
     --expect-path) expect_path=1; shift ;;
     --cycles-differ) cycles_differ=1; shift ;;
     --counter-positive) positive="$positive $2"; shift 2 ;;
+    --planner) planner=$2; shift 2 ;;
     *) break ;;
   esac
 done
@@ -32,9 +36,9 @@ fail() { echo "FAIL ($wl seed $seed N $n $common -- $*): $msg"; exit 1; }
 counter() { grep -o "\"$2\": [0-9]*" "$1" | head -1 | sed 's/.*: //'; }
 
 # shellcheck disable=SC2086
-"$golden" plan --workload "$wl" $common --planner fmt --precision float32 --seed "$seed" --samples "$n" --json "$tag.golden.json" >/dev/null || { echo "golden planner failed"; exit 1; }
+"$golden" plan --workload "$wl" $common --planner "$planner" --precision float32 --seed "$seed" --samples "$n" --json "$tag.golden.json" >/dev/null || { echo "golden planner failed"; exit 1; }
 # shellcheck disable=SC2086
-"$vp" run --workload "$wl" $common --seed "$seed" --samples "$n" --quiet --json "$tag.chip.json" "$@" >"$tag.chip.log" 2>&1
+"$vp" run --workload "$wl" $common --planner "$planner" --seed "$seed" --samples "$n" --quiet --json "$tag.chip.json" "$@" >"$tag.chip.log" 2>&1
 rc=$?
 if [ $rc -ne 0 ]; then echo "arborist-vp exited with $rc"; cat "$tag.chip.log"; exit 1; fi
 gp=$(grep -o '"path": \[[^]]*\]' "$tag.golden.json"); cp=$(grep -o '"path": \[[^]]*\]' "$tag.chip.json")
@@ -52,6 +56,18 @@ if [ -z "$ge" ] || [ "$ge" != "$ce" ] || [ "$gk" != "$ck" ]; then
   msg="different work: golden expansions $ge, collision checks $gk; chip $ce, $ck"; fail "$@"
 fi
 
+if [ "$planner" = arborist ]; then
+  for pair in rounds:accel.manager.rounds splits:accel.manager.splits overrides:accel.manager.overrides \
+              hibernations:accel.manager.hibernations reactivations:accel.manager.reactivations \
+              trees_pruned:accel.manager.trees_pruned max_trees_active:accel.manager.peak_active_trees; do
+    g=$(counter "$tag.golden.json" "${pair%%:*}"); c=$(counter "$tag.chip.json" "${pair#*:}")
+    if [ -z "$g" ] || [ "$g" != "$c" ]; then msg="different ${pair%%:*}: golden $g, chip ${c:-missing}"; fail "$@"; fi
+  done
+  arb="; rounds $(counter "$tag.golden.json" rounds), splits $(counter "$tag.golden.json" splits), overrides $(counter "$tag.golden.json" overrides)"
+else
+  arb=""
+fi
+
 for c in $positive; do
   v=$(counter "$tag.chip.json" "$c")
   if [ -z "$v" ] || [ "$v" -eq 0 ]; then msg="counter $c is ${v:-missing}, expected above zero"; fail "$@"; fi
@@ -60,10 +76,10 @@ done
 cyc=$(counter "$tag.chip.json" cycles)
 if [ $cycles_differ -eq 1 ]; then
   # shellcheck disable=SC2086
-  "$vp" run --workload "$wl" $common --seed "$seed" --samples "$n" --quiet --json "$tag.base.json" >"$tag.base.log" 2>&1 || { echo "baseline run failed"; cat "$tag.base.log"; exit 1; }
+  "$vp" run --workload "$wl" $common --planner "$planner" --seed "$seed" --samples "$n" --quiet --json "$tag.base.json" >"$tag.base.log" 2>&1 || { echo "baseline run failed"; cat "$tag.base.log"; exit 1; }
   base=$(counter "$tag.base.json" cycles)
   if [ "$base" = "$cyc" ]; then msg="cycles $cyc equal the defaults' $base: the options changed nothing"; fail "$@"; fi
   cyc="$cyc (defaults: $base)"
 fi
-echo "equal: $wl seed $seed N $n $common $gs $gc, $ge expansions, cycles $cyc -- $*"
+echo "equal: $planner $wl seed $seed N $n $common $gs $gc, $ge expansions$arb, cycles $cyc -- $*"
 rm -f "$tag".*

@@ -53,7 +53,7 @@ inline accel::NodeState state_in(accel::NodeSet set, uint32_t tree = 0, float g 
   s.g = g;
   s.parent = accel::kNoSlot;
   s.id = 0;
-  s.flags = static_cast<uint32_t>(set) | (tree << 4);
+  s.flags = accel::NodeState::make_flags(set, tree);
   return s;
 }
 

@@ -18,8 +18,8 @@
 
 #include "../support/run_in_thread.hpp"
 
-#include "arborist/vp/accel/types.hpp"
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/toolbox/commit_arbiter.hpp"
 
 namespace {

@@ -73,7 +73,7 @@ struct McBench {
 };
 
 NodeState make_state(NodeSet set, float g, uint32_t id, uint32_t tree = 0) {
-  return NodeState{g, kNoSlot, id, static_cast<uint32_t>(set) | (tree << 4)};
+  return NodeState{g, kNoSlot, id, NodeState::make_flags(set, tree)};
 }
 
 // Random states: every set, g from a small grid (exact ties are common), ids a shuffled,

@@ -20,9 +20,9 @@
 #include "../support/sram_config.hpp"
 
 #include "arborist/host/split_rule.hpp"
-#include "arborist/vp/accel/types.hpp"
+#include "arborist/vp/common/types.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/toolbox/split_detector.hpp"
 #include "arborist/workloads/space.hpp"
 

@@ -321,7 +321,7 @@ TEST(TreeUnit, BeginInitialisesTheStateTable) {
       EXPECT_EQ(st.set(), NodeSet::Unvisited) << s;
     }
     // Round trip through write_state / read_state, and into the memory at slot * 16.
-    const NodeState w{1.75f, 42, 777, static_cast<uint32_t>(NodeSet::Open) | (3u << 4)};
+    const NodeState w{1.75f, 42, 777, NodeState::make_flags(NodeSet::Open, 3)};
     const sc_time tw = t;
     ASSERT_EQ(b.tu.write_state(17, w, t), Status::Ok);
     EXPECT_GT(t, tw);

@@ -12,7 +12,15 @@ ControlUnit::Config control_config(const ArboristAccel::Config& c) {
   k.ram_size = c.ram_size;
   k.state_mem_bytes = c.state_mem.size_bytes;
   k.map_mem_bytes = c.map_mem.size_bytes;
+  k.max_trees = c.tree_units;
+  k.max_hist_bins = c.split.max_bins;
+  k.variants_mask = 1u << static_cast<unsigned>(rm::Variant::FMT) | 1u << static_cast<unsigned>(rm::Variant::ARBORIST);
   return k;
+}
+std::vector<TreeUnit*> tree_pointers(sc_core::sc_vector<TreeUnit>& v) {
+  std::vector<TreeUnit*> p;
+  for (TreeUnit& u : v) p.push_back(&u);
+  return p;
 }
 }  // namespace
 
@@ -20,8 +28,9 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
     : sc_module(name),
       point_sram("point_sram", cfg.point_mem),
       state_mem("state_mem", cfg.state_mem),
-      heap_mem("heap_mem", cfg.heap_mem),
       map_mem("map_mem", cfg.map_mem),
+      heap_mems("heap_mem", cfg.tree_units,
+                [&cfg](const char* n, size_t) { return new MultiBankSram(n, cfg.heap_mem); }),
       points("points", cfg.point_mem.size_bytes),
       regs("regs", cfg.reg_access_latency),
       dma("dma", cfg.dma),
@@ -29,12 +38,16 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       ncache("ncache", cfg.ncache),
       bfifo("bfifo", cfg.bfifo),
       qid("qid", cfg.qid),
-      tree("tree", cfg.tree),
+      trees("tree", cfg.tree_units, [&cfg](const char* n, size_t) { return new TreeUnit(n, cfg.tree); }),
+      manager("manager", cfg.manager),
+      split("split", cfg.split),
+      arbiter("arbiter", cfg.arbiter),
       minconn("minconn", cfg.minconn),
       collision("collision", cfg.collision),
       control("control", control_config(cfg),
               ControlUnit::Blocks{&regs, &dma, &points, &point_sram, &map_mem, &state_mem, &kd, &ncache,
-                                  &bfifo, &qid, &tree, &minconn, &collision}),
+                                  &bfifo, &qid, tree_pointers(trees), &minconn, &collision, &manager, &split,
+                                  &arbiter}),
       bus("bus"),
       cfg_(cfg) {
   // Memories read by several blocks: each block binds its own port to the memory.
@@ -46,10 +59,13 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   control.point_port.socket.bind(points.socket);
   control.pointw_port.socket.bind(points.socket);
   // State table: the tree unit writes, the query identifier and min-connect read.
-  tree.state_port.socket.bind(state_mem.socket);
-  tree.heap_port.socket.bind(heap_mem.socket);
-  tree.spill_port.socket.bind(bus.socket);
-  tree.index_port.socket.bind(kd.index_memory.socket);
+  for (size_t u = 0; u < trees.size(); ++u) {
+    trees[u].state_port.socket.bind(state_mem.socket);
+    trees[u].heap_port.socket.bind(heap_mems[u].socket);
+    trees[u].spill_port.socket.bind(bus.socket);
+    trees[u].index_port.socket.bind(kd.index_memory.socket);
+  }
+  split.point_port.socket.bind(points.socket);
   qid.states.socket.bind(state_mem.socket);
   minconn.state_port.socket.bind(state_mem.socket);
   minconn.point_port.socket.bind(points.socket);
@@ -61,7 +77,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
 
   regs.set_hw(rm::Reg::POINT_MEM_BYTES, static_cast<uint32_t>(cfg.point_mem.size_bytes));
   regs.set_hw(rm::Reg::MAP_MEM_BYTES, static_cast<uint32_t>(cfg.map_mem.size_bytes));
-  regs.set_hw(rm::Reg::CAPS, rm::make<rm::field::CAPS_MAX_TREES>(1) | rm::make<rm::field::CAPS_MAX_DIMS>(rm::ARBORIST_MAX_DIMS) |
+  regs.set_hw(rm::Reg::CAPS, rm::make<rm::field::CAPS_MAX_TREES>(cfg.tree_units) | rm::make<rm::field::CAPS_MAX_DIMS>(rm::ARBORIST_MAX_DIMS) |
                                  rm::make<rm::field::CAPS_MAX_LOOKAHEAD>(0));
   regs.on_command([this](rm::Reg r, uint32_t bits, const sc_core::sc_time& d) { control.command(r, bits, d); });
   regs.on_write([this](rm::Reg r, uint32_t v) { on_write(r, v); });
@@ -99,13 +115,21 @@ void ArboristAccel::add_counters(CounterList& l) const {
   ncache.add_counters(l, "accel.pqr.ncache");
   bfifo.add_counters(l, "accel.pqr.bfifo");
   qid.add_counters(l, "accel.pqr.qid");
-  tree.add_counters(l, "accel.tree");
+  std::vector<const TreeUnit*> units;
+  for (const TreeUnit& u : trees) units.push_back(&u);
+  TreeUnit::add_total_counters(l, "accel.tree", units);
+  if (trees.size() > 1)
+    for (size_t u = 0; u < trees.size(); ++u) trees[u].add_counters(l, "accel.tree.unit" + std::to_string(u));
+  manager.add_counters(l, "accel.manager");
+  split.add_counters(l, "accel.split");
+  arbiter.add_counters(l, "accel.arbiter");
   minconn.add_counters(l, "accel.minconn");
   collision.add_counters(l, "accel.cd");
   l.add("accel.points.spilled_accesses", points.spilled_accesses());
   vp::add_counters(l, "accel.mem.point", point_sram);
   vp::add_counters(l, "accel.mem.state", state_mem);
-  vp::add_counters(l, "accel.mem.heap", heap_mem);
+  for (size_t u = 0; u < heap_mems.size(); ++u)
+    vp::add_counters(l, u == 0 ? std::string("accel.mem.heap") : "accel.mem.heap" + std::to_string(u), heap_mems[u]);
   vp::add_counters(l, "accel.mem.map", map_mem);
   kd.add_memory_counters(l, "accel.mem.kd_");
 }

@@ -18,6 +18,7 @@
 #include "arborist/vp/control/query_decoder.hpp"
 #include "arborist/vp/toolbox/collision_detector.hpp"
 #include "arborist/vp/toolbox/min_connect.hpp"
+#include "arborist/vp/toolbox/arborist_manager.hpp"
 #include "arborist/vp/toolbox/tree_unit.hpp"
 #include "arborist/workloads/space.hpp"
 
@@ -217,6 +218,13 @@ uint32_t ControlUnit::build(sc_time& t) {
     space.wrap.push_back(arm);
   }
   const Metric<float> metric(space);
+  metric_ = metric;
+  for (uint32_t d = 0; d < q.dims; ++d) {
+    // The box the samples lie in, from the map registers (arm joints: [0, 2 pi)).
+    space_lo_[d] = arm ? 0.0 : (g.kind == rm::MapKind::VOXEL3D ? double(q.map_origin[d]) : 0.0);
+    space_extent_[d] = arm ? 2.0 * M_PI
+                           : (g.kind == rm::MapKind::VOXEL3D ? double(q.map_dim[d]) * double(q.map_res) : double(q.map_dim[d]));
+  }
   kdtree::KdConstructor::Result kr;
   using KdStatus = kdtree::KdConstructor::Status;
   switch (b_.kd->build(n, int(q.dims), kr, t)) {
@@ -233,7 +241,7 @@ uint32_t ControlUnit::build(sc_time& t) {
   }
   start_slot_ = kr.start_slot;
   goal_slot_ = kr.goal_slot;
-  if (b_.tree->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) != TreeUnit::Status::Ok)
+  if (b_.trees[0]->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) != TreeUnit::Status::Ok)
     return error(ErrorCode::BUS_ERROR, "initialising the node state table got an error response");
   b_.kd->search.configure(int(q.dims), metric, q.radius);
   b_.ncache->invalidate_all();
@@ -246,67 +254,8 @@ uint32_t ControlUnit::build(sc_time& t) {
 }
 
 uint32_t ControlUnit::search(sc_time& t) {
-  TreeUnit& tree = *b_.tree;
-  const auto bus = [this] { return error(ErrorCode::BUS_ERROR, "an on-chip memory access got an error response"); };
-  // State writes carry only the fields they change (byte enables): no read-modify-write.
-  // One tree here: a node's flags are its set, owner tree 0.
-  const auto set_flags = [](NodeSet s) { return NodeState{0.0f, accel::kNoSlot, 0, static_cast<uint32_t>(s)}; };
-  NodeState st = set_flags(NodeSet::Open);
-  if (tree.write_fields(start_slot_, st, TreeUnit::kG | TreeUnit::kFlags, t) != TreeUnit::Status::Ok ||
-      tree.push(0.0f, start_slot_, t) != TreeUnit::Status::Ok)
-    return bus();
-  float qz[7], py[7];
-  for (;;) {
-    if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");
-    if (tree.empty()) break;  // no path: a result, not an error
-    t += cfg_.clock.cycles(cfg_.issue_cycles);
-    const Slot z = tree.top(t);
-    if (z == goal_slot_) {
-      sum_.found = true;
-      break;
-    }
-    ++expansions_;
-    if (!read_point(z, qz, t) || !near(z, qz, near_z_, t)) return bus();
-    valid_.clear();
-    if (!b_.qid->identify(near_z_, int(q_.dims), valid_, t)) return bus();
-    valid_queries_ += valid_.size();
-    // Every valid x proceeds in parallel from here: its own neighbourhood (cache or TTUs),
-    // a min-connect unit, a collision unit; the step ends when the last one has.
-    const sc_time issue = t;
-    sc_time end = t;
-    fresh_.clear();
-    for (const auto& v : valid_) {
-      sc_time tx = issue;
-      if (!near(v.slot, v.point.data(), near_x_, tx)) return bus();
-      const MinConnect::Choice ch = b_.minconn->find(near_x_, v.point.data(), tx);
-      if (!ch.ok) return bus();
-      if (ch.parent != accel::kNoSlot) {
-        if (!read_point(ch.parent, py, tx)) return bus();
-        ++collision_checks_;
-        if (b_.collision->edge_valid(py, v.point.data(), tx)) {
-          st = NodeState{ch.cost, ch.parent, 0, static_cast<uint32_t>(NodeSet::New)};
-          if (tree.write_fields(v.slot, st, TreeUnit::kG | TreeUnit::kParent | TreeUnit::kFlags, tx) != TreeUnit::Status::Ok)
-            return bus();
-          fresh_.push_back({v.slot, ch.cost, ch.parent});
-        }
-      }
-      end = std::max(end, tx);
-    }
-    t = end;
-    // z leaves the open set, the new nodes enter it.
-    if (tree.pop(t) != TreeUnit::Status::Ok) return bus();
-    if (tree.write_fields(z, set_flags(NodeSet::Closed), TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
-    for (const Fresh& f : fresh_) {
-      t += cfg_.clock.cycles(cfg_.commit_cycles);
-      if (tree.write_fields(f.slot, set_flags(NodeSet::Open), TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
-      const TreeUnit::Status ps = tree.push(f.g, f.slot, t);
-      if (ps == TreeUnit::Status::HeapFull)
-        return error(ErrorCode::CAPACITY_HEAP, "the open set outgrew the heap SRAM and its spill region (HEAP_SPILL_BYTES)");
-      if (ps != TreeUnit::Status::Ok) return bus();
-    }
-    sync(t);
-  }
-  return 0;
+  if (q_.variant == static_cast<uint32_t>(rm::Variant::ARBORIST)) return search_arborist(t);
+  return search_fmt(t);
 }
 
 uint32_t ControlUnit::writeback(sc_time& t) {
@@ -315,7 +264,7 @@ uint32_t ControlUnit::writeback(sc_time& t) {
   NodeState st{};
   if (sum_.found) {
     for (Slot s = goal_slot_; s != accel::kNoSlot;) {
-      if (b_.tree->read_state(s, st, t) != TreeUnit::Status::Ok)
+      if (b_.trees[0]->read_state(s, st, t) != TreeUnit::Status::Ok)
         return error(ErrorCode::BUS_ERROR, "reading the path back got an error response");
       if (s == goal_slot_) sum_.path_cost = st.g;
       slots.push_back(s);
@@ -329,17 +278,30 @@ uint32_t ControlUnit::writeback(sc_time& t) {
   const uint32_t points = static_cast<uint32_t>(slots.size());
   const uint64_t body = uint64_t(points) * 4 + uint64_t(points) * q.dims * 4;
   const bool overflow = rm::ARBORIST_RESULT_HEADER_BYTES + body > q.result_bytes;
+  // With one tree g(goal) is the path's cost. With several, an overridden node's descendants
+  // keep the costs they were claimed at, so the cost is the sum of the path's edges (in order,
+  // in float32: the golden planners' path cost), from the states read for the result.
+  const bool sum_edges = q.variant != static_cast<uint32_t>(rm::Variant::FMT);
+  std::vector<float> states;
+  if (!overflow || sum_edges) {
+    states.resize(size_t(points) * q.dims);
+    for (uint32_t k = 0; k < points; ++k)
+      if (!read_point(slots[k], states.data() + size_t(k) * q.dims, t))
+        return error(ErrorCode::BUS_ERROR, "reading a path state got an error response");
+  }
+  if (sum_edges && points) {
+    float cost = 0.0f;
+    for (uint32_t k = 1; k < points; ++k)
+      cost = cost + metric_.dist(states.data() + size_t(k - 1) * q.dims, states.data() + size_t(k) * q.dims);
+    sum_.path_cost = cost;
+  }
   uint32_t header[4] = {(sum_.found ? 1u : 0u) | (overflow ? 2u : 0u), points, bits_of(sum_.path_cost), 0};
   std::vector<uint8_t> out(sizeof header);
   std::memcpy(out.data(), header, sizeof header);
   if (!overflow) {
     out.resize(rm::ARBORIST_RESULT_HEADER_BYTES + body);
     if (points) std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES, sum_.path_ids.data(), points * 4);
-    float p[7];
-    for (uint32_t k = 0; k < points; ++k) {
-      if (!read_point(slots[k], p, t)) return error(ErrorCode::BUS_ERROR, "reading a path state got an error response");
-      std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES + points * 4 + uint64_t(k) * q.dims * 4, p, q.dims * 4);
-    }
+    if (points) std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES + points * 4, states.data(), states.size() * 4);
   }
   if (!b_.dma->write_out(q.result_addr, out.data(), out.size(), t))
     return error(ErrorCode::BUS_ERROR, "DMA of the result to RESULT_ADDR got an error response");
@@ -394,7 +356,8 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
   r.set_hw(Reg::COLLISION_CHECKS, static_cast<uint32_t>(collision_checks_));
   r.set_hw(Reg::BANK_CONFLICTS, static_cast<uint32_t>(b_.point_sram->total().conflicts));
   r.set_hw(Reg::NEIGHBOUR_CACHE_SPILLS, static_cast<uint32_t>(spills_));
-  r.set_hw(Reg::MAX_TREES_ACTIVE, code == 0 ? 1 : 0);
+  const bool multi = q_.variant == static_cast<uint32_t>(rm::Variant::ARBORIST);
+  r.set_hw(Reg::MAX_TREES_ACTIVE, code != 0 ? 0 : multi ? static_cast<uint32_t>(b_.manager->counters().peak_active) : 1);
   r.set_hw(Reg::COUNTER_COUNT, static_cast<uint32_t>(snapshot_.entries().size()));
   r.set_hw(Reg::IRQ_STATUS, r.value(Reg::IRQ_STATUS) | (code == 0 ? rm::field::IRQ_STATUS_DONE::mask : rm::field::IRQ_STATUS_ERROR::mask));
   busy_ = false;

@@ -36,9 +36,8 @@ QueryIdentifier::QueryIdentifier(sc_core::sc_module_name name, const Config& con
 
 bool QueryIdentifier::propagates(const NodeState& n, const Origin* z) {
   if (n.set() == NodeSet::Unvisited) return true;
-  if (z == nullptr) return false;
-  const uint32_t tree = (n.flags >> 4) & 0xFu;
-  return tree != z->tree && n.g > z->g;
+  if (z == nullptr || !z->overriding) return false;
+  return n.tree() != z->tree && n.g > z->g;
 }
 
 bool QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, int dims, std::vector<ValidQuery>& out,
@@ -96,7 +95,10 @@ void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, int dims, con
     ++c_.groups;
     c_.stall_cycles += cfg_.clock.cycles_between(fastest, done);
     for (size_t k = 0; k < m; ++k)
-      if (ok[k] && propagates(st[k], z)) out.push_back(q[k]);
+      if (ok[k] && propagates(st[k], z)) {
+        q[k].state = st[k];
+        out.push_back(q[k]);
+      }
     issue = cfg_.clock.edge_offset(done);  // the next group issues when this one's data is back
   }
   t = issue + cfg_.clock.cycles(cfg_.check_cycles);  // the compare of the last group

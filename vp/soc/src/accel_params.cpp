@@ -125,9 +125,26 @@ void declare_accel_params(ParamSet& p) {
   p.declare("accel.pqr.qid.width", "32", "count", "query identifier reads issued per cycle");
   p.declare("accel.pqr.qid.check_cycles", dflt(QueryIdentifier::Config{}.check_cycles), "cycles",
             "query identifier: PropagatingPoints compare and output stage");
+  p.declare("accel.tree.units", "8", "count", "Tree Units, each with its heap SRAM (CAPS.MAX_TREES: the most trees at once)");
+  p.declare("accel.tree.scan_burst", dflt(TreeUnit::Config{}.scan_burst), "entries",
+            "heap entries a wavefront scan reads per access (split, cross-tree check)");
   p.declare("accel.tree.compare_cycles", "1", "cycles", "heap comparator");
   p.declare("accel.tree.init_burst_entries", dflt(TreeUnit::Config{}.init_burst_entries), "entries",
             "state entries written per access when the table is initialised");
+  const toolbox::SplitDetector::Config sd;
+  p.declare("accel.split.max_bins", dflt(sd.max_bins), "count", "Split Detector: histogram bins per axis pipeline");
+  p.declare("accel.split.axis_pipelines", dflt(sd.axis_pipelines), "count", "Split Detector: axes histogrammed at once");
+  p.declare("accel.split.points_per_cycle", dflt(sd.points_per_cycle), "count", "Split Detector: points binned per cycle");
+  p.declare("accel.split.lzr_bits_per_cycle", dflt(sd.lzr_bits_per_cycle), "bits",
+            "Split Detector: occupancy bits the zero-run scanner reads per cycle");
+  p.declare("accel.split.sort_cycles_per_point", dflt(sd.sort_cycles_per_point), "cycles",
+            "Split Detector, gap mode: the sorter's cycles per point per log2 level");
+  const toolbox::CommitArbiter::Config ca;
+  p.declare("accel.arbiter.claims_per_cycle", dflt(ca.claims_per_cycle), "count", "Commit Arbiter: claims accepted per cycle");
+  p.declare("accel.arbiter.compare_cycles", dflt(ca.compare_cycles), "cycles", "Commit Arbiter: the min-compare stage");
+  const toolbox::ArboristManager::Config am;
+  p.declare("accel.manager.table_cycles", dflt(am.table_cycles), "cycles", "Arborist Manager: one tree-table update");
+  p.declare("accel.manager.round_cycles", dflt(am.round_cycles), "cycles", "Arborist Manager: selecting a round's active trees");
   const MinConnect::Config mc;
   p.declare("accel.minconn.units", "8", "count", "Min-Connect Units");
   p.declare("accel.minconn.ii", dflt(mc.ii), "cycles", "min-connect: cycles between two state reads of one unit");
@@ -217,7 +234,22 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   c.tree.heap_bytes = static_cast<uint32_t>(c.heap_mem.size_bytes);
   c.tree.compare_cycles = u(p, "accel.tree.compare_cycles", 0);
   c.tree.init_burst_entries = u(p, "accel.tree.init_burst_entries");
+  c.tree.scan_burst = u(p, "accel.tree.scan_burst");
   c.tree.clock = c.clock;
+  c.tree_units = u(p, "accel.tree.units");
+  if (c.tree_units > 255) throw InputError("accel.tree.units=" + p.get("accel.tree.units"), "at most 255 (CAPS.MAX_TREES is 8 bits)");
+  c.split.max_bins = u(p, "accel.split.max_bins", 2);
+  c.split.axis_pipelines = u(p, "accel.split.axis_pipelines");
+  c.split.points_per_cycle = u(p, "accel.split.points_per_cycle");
+  c.split.lzr_bits_per_cycle = u(p, "accel.split.lzr_bits_per_cycle");
+  c.split.sort_cycles_per_point = u(p, "accel.split.sort_cycles_per_point", 0);
+  c.split.clock = c.clock;
+  c.arbiter.claims_per_cycle = u(p, "accel.arbiter.claims_per_cycle");
+  c.arbiter.compare_cycles = u(p, "accel.arbiter.compare_cycles", 0);
+  c.arbiter.clock = c.clock;
+  c.manager.table_cycles = u(p, "accel.manager.table_cycles", 0);
+  c.manager.round_cycles = u(p, "accel.manager.round_cycles", 0);
+  c.manager.clock = c.clock;
   c.minconn.units = u(p, "accel.minconn.units");
   c.minconn.ii = u(p, "accel.minconn.ii");
   c.minconn.compare_cycles = u(p, "accel.minconn.compare_cycles", 0);
@@ -246,6 +278,7 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
       {"accel.pqr.ncache.*", NeighbourCache::config_error(c.ncache)},
       {"accel.pqr.bfifo.*", BalanceFifo::config_error(c.bfifo)},
       {"accel.pqr.qid.*", QueryIdentifier::config_error(c.qid)},
+      {"accel.split.*", toolbox::SplitDetector::config_error(c.split)},
   };
   for (const auto& [name, err] : checks)
     if (!err.empty()) throw InputError(name, err);
@@ -258,10 +291,15 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
 
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> list = {
-      {"asic-tigris", "FMT*, Tigris-style KD-tree (64 TTUs, 64 BUs), PQR off: no neighbour cache, no Balance FIFO, a serial query identifier",
-       {{"accel.pqr.ncache.enabled", "false"}, {"accel.pqr.bfifo.enabled", "false"}, {"accel.pqr.qid.enabled", "false"}}},
-      {"asic-tigris+pqr", "FMT*, Tigris-style KD-tree plus Parallel-Query Retrieval (neighbour cache, Balance FIFO, parallel query identifier)",
-       {{"accel.pqr.ncache.enabled", "true"}, {"accel.pqr.bfifo.enabled", "true"}, {"accel.pqr.qid.enabled", "true"}}},
+      {"asic-tigris", "FMT*, Tigris-style KD-tree (64 TTUs, 64 BUs), PQR off: no neighbour cache, no Balance FIFO, a serial query identifier; one Tree Unit",
+       {{"accel.pqr.ncache.enabled", "false"}, {"accel.pqr.bfifo.enabled", "false"}, {"accel.pqr.qid.enabled", "false"},
+        {"accel.tree.units", "1"}}},
+      {"asic-tigris+pqr", "FMT*, Tigris-style KD-tree plus Parallel-Query Retrieval (neighbour cache, Balance FIFO, parallel query identifier); one Tree Unit",
+       {{"accel.pqr.ncache.enabled", "true"}, {"accel.pqr.bfifo.enabled", "true"}, {"accel.pqr.qid.enabled", "true"},
+        {"accel.tree.units", "1"}}},
+      {"asic-tigris+pqr+toolbox", "Arborist on Tigris + PQR with the Arborist Toolbox: eight Tree Units, the Manager, the Split Detector and the Commit Arbiter",
+       {{"accel.pqr.ncache.enabled", "true"}, {"accel.pqr.bfifo.enabled", "true"}, {"accel.pqr.qid.enabled", "true"},
+        {"accel.tree.units", "8"}}},
   };
   return list;
 }

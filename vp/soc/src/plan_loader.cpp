@@ -39,8 +39,12 @@ PlanLayout place_plan(const Workload& w, const PlanQuery& q, MultiBankSram& ram,
   toolbox::MapImage img = toolbox::make_map_image(*w.validator, q.edge);
   p.magic = rm::kPlanParamsMagic;
   p.version = rm::kPlanParamsVersion;
-  p.variant = static_cast<uint32_t>(rm::Variant::FMT);
-  p.num_trees = 1;
+  p.variant = q.variant;
+  p.num_trees = q.num_trees;
+  p.beta = f32_round(q.beta);  // the register's float32, as the golden planners' float32 mode rounds it
+  p.planner_opts = q.planner_opts;
+  p.iterations = q.iterations;
+  p.lookahead = q.lookahead;
   p.dims = static_cast<uint32_t>(D);
   p.num_samples = static_cast<uint32_t>(q.samples.size());
   // The radius is the planner's: rounded to float32 as the golden planners' float32 mode does.
@@ -85,7 +89,11 @@ PlanLayout place_plan(const Workload& w, const PlanQuery& q, MultiBankSram& ram,
   p.result_addr = static_cast<uint32_t>(place(p.result_bytes, 64, "result"));
   p.point_spill_bytes = static_cast<uint32_t>(nodes * D * 4);
   p.point_spill_addr = static_cast<uint32_t>(place(p.point_spill_bytes, 64, "point spill"));
-  p.heap_spill_bytes = static_cast<uint32_t>(nodes * 8);
+  // One spill area per tree the query may run (the control layer shares the region out evenly);
+  // a multi-tree heap also holds the stale entries of nodes that moved, so each area takes two
+  // entries per node.
+  const uint64_t trees = q.variant == static_cast<uint32_t>(rm::Variant::FMT) ? 1 : q.num_trees;
+  p.heap_spill_bytes = static_cast<uint32_t>(nodes * 8 * (trees > 1 ? 2 * trees : 1));
   p.heap_spill_addr = static_cast<uint32_t>(place(p.heap_spill_bytes, 64, "heap spill"));
   p.counters_bytes = 64 * 1024;
   p.counters_addr = static_cast<uint32_t>(place(p.counters_bytes, 64, "counters"));

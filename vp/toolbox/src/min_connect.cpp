@@ -13,7 +13,8 @@ MinConnect::MinConnect(sc_core::sc_module_name name, const Config& cfg)
 
 void MinConnect::begin() { free_.assign(std::max(1u, cfg_.units), sc_core::SC_ZERO_TIME); }
 
-MinConnect::Choice MinConnect::find(const std::vector<accel::NeighbourEntry>& near_x, const float* x, sc_time& t) {
+MinConnect::Choice MinConnect::find(const std::vector<accel::NeighbourEntry>& near_x, const float* x, sc_time& t,
+                                    const Eligibility& who) {
   ++requests_;
   const sc_time now = sc_core::sc_time_stamp();
   const sc_time issue = cfg_.clock.edge(now + t);
@@ -36,7 +37,7 @@ MinConnect::Choice MinConnect::find(const std::vector<accel::NeighbourEntry>& ne
     }
     done = std::max(done, rt);
     slot_t += ii;
-    if (st.set() != accel::NodeSet::Open) continue;
+    if (st.set() != accel::NodeSet::Open || (who.own_tree_only && st.tree() != who.tree)) continue;
     ++open_candidates_;
     float edge = e.cost;
     if (!cfg_.costs_in_list) {

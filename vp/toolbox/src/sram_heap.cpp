@@ -1,5 +1,7 @@
 #include "arborist/vp/toolbox/sram_heap.hpp"
 
+#include <algorithm>
+
 namespace arborist::vp {
 
 bool SramHeap::rd(uint32_t i, Entry* e, uint32_t n, sc_core::sc_time& t) {
@@ -52,6 +54,15 @@ bool SramHeap::pop(const IdOf& id_of, sc_core::sc_time& t) {
   }
   if (!wr(i, last, t)) return false;
   if (i == 0) top_ = last;
+  return true;
+}
+
+bool SramHeap::read_all(std::vector<Entry>& out, uint32_t burst, sc_core::sc_time& t) {
+  const size_t first = out.size();
+  out.resize(first + size_);
+  burst = burst ? burst : 1;
+  for (uint32_t i = 0; i < size_; i += burst)
+    if (!rd(i, out.data() + first + i, std::min(burst, size_ - i), t)) return false;
   return true;
 }
 

@@ -34,8 +34,7 @@ uint32_t TreeUnit::id_of(Slot s, sc_time& t) {
 TreeUnit::Status TreeUnit::begin(uint32_t n, uint64_t spill_base, uint64_t spill_bytes, sc_time& t) {
   const sc_time t0 = t;
   n_ = n;
-  heap_.reset(0, cfg_.heap_bytes / sizeof(SramHeap::Entry));
-  spill_.reset(spill_base, static_cast<uint32_t>(std::min<uint64_t>(spill_bytes / sizeof(SramHeap::Entry), UINT32_MAX)));
+  begin_heap(spill_base, spill_bytes);
   // Initialise the table in bursts: read the ids, write the entries.
   const uint32_t burst = std::max(1u, cfg_.init_burst_entries);
   std::vector<uint32_t> ids(burst);
@@ -51,6 +50,23 @@ TreeUnit::Status TreeUnit::begin(uint32_t n, uint64_t spill_base, uint64_t spill
   }
   busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
   return Status::Ok;
+}
+
+void TreeUnit::begin_heap(uint64_t spill_base, uint64_t spill_bytes) {
+  heap_.reset(0, cfg_.heap_bytes / sizeof(SramHeap::Entry));
+  spill_.reset(spill_base, static_cast<uint32_t>(std::min<uint64_t>(spill_bytes / sizeof(SramHeap::Entry), UINT32_MAX)));
+}
+
+SramHeap::Entry TreeUnit::top_entry(sc_time& t) { return top_in_spill(t) ? spill_.top() : heap_.top(); }
+
+TreeUnit::Status TreeUnit::scan(std::vector<SramHeap::Entry>& out, sc_time& t) {
+  const sc_time t0 = t;
+  out.clear();
+  ++scans_;
+  const bool ok = heap_.read_all(out, cfg_.scan_burst, t) && spill_.read_all(out, cfg_.scan_burst, t);
+  scanned_ += out.size();
+  busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
+  return ok ? Status::Ok : Status::BusError;
 }
 
 bool TreeUnit::top_in_spill(sc_time& t) {
@@ -136,6 +152,28 @@ void TreeUnit::add_counters(CounterList& list, const std::string& p) const {
   list.add(p + ".state_writes", state_writes_);
   list.add(p + ".tie_id_reads", tie_reads_);
   list.add(p + ".busy_cycles", busy_cycles_);
+  list.add(p + ".scans", scans_);
+  list.add(p + ".scanned_entries", scanned_);
+}
+
+void TreeUnit::add_total_counters(CounterList& list, const std::string& prefix, const std::vector<const TreeUnit*>& units) {
+  CounterList sum;
+  for (size_t u = 0; u < units.size(); ++u) {
+    CounterList one;
+    units[u]->add_counters(one, prefix);
+    if (u == 0) {
+      sum = one;
+      continue;
+    }
+    CounterList merged;
+    for (size_t k = 0; k < one.entries().size(); ++k) {
+      const auto& [name, v] = one.entries()[k];
+      const uint64_t a = sum.entries()[k].second;
+      merged.add(name, name == prefix + ".max_open" ? std::max(a, v) : a + v);
+    }
+    sum = merged;
+  }
+  for (const auto& e : sum.entries()) list.add(e.first, e.second);
 }
 
 }  // namespace arborist::vp

@@ -8,7 +8,7 @@
 namespace arborist::regmap {
 
 constexpr uint32_t kPlanParamsMagic = 0x4E4C5050u;  // "PPLN"
-constexpr uint32_t kPlanParamsVersion = 1;
+constexpr uint32_t kPlanParamsVersion = 2;
 
 struct PlanParams {
   uint32_t magic;    // kPlanParamsMagic
@@ -27,6 +27,10 @@ struct PlanParams {
   uint32_t point_spill_addr, point_spill_bytes;
   uint32_t heap_spill_addr, heap_spill_bytes;
   uint32_t counters_addr, counters_bytes;
+  uint32_t beta;          // float32 bits: BETA
+  uint32_t planner_opts;  // PLANNER_OPTS
+  uint32_t iterations;    // ITERATIONS
+  uint32_t lookahead;     // LOOKAHEAD
   uint32_t flags;  // bit 0: poll STATUS instead of sleeping in WFI (tests); bit 1: write START twice (tests START_WHILE_BUSY); bit 2: program no spill regions (tests the capacity errors); bit 3: compute until the interrupt handler runs (tests an interrupt taken mid-burst); bit 4: ABORT after a delay loop (tests ABORT mid-query)
   // Written by the firmware before it exits:
   uint32_t fw_status;      // 0 done, 1 error (see fw_error), 2 bad parameter block

@@ -5,6 +5,7 @@
 // joined by TLM-2.0 sockets. The platform binds `bus` (the DMA and the spill traffic) to its
 // router, `regs.socket` into its address map and `regs.irq` to the core.
 #include <memory>
+#include <vector>
 #include <string>
 
 #include <systemc>
@@ -21,6 +22,9 @@
 #include "arborist/vp/pqr/query_identifier.hpp"
 #include "arborist/vp/toolbox/collision_detector.hpp"
 #include "arborist/vp/toolbox/min_connect.hpp"
+#include "arborist/vp/toolbox/arborist_manager.hpp"
+#include "arborist/vp/toolbox/commit_arbiter.hpp"
+#include "arborist/vp/toolbox/split_detector.hpp"
 #include "arborist/vp/toolbox/tree_unit.hpp"
 
 namespace arborist::vp {
@@ -37,6 +41,10 @@ class ArboristAccel : public sc_core::sc_module {
     BalanceFifo::Config bfifo;
     QueryIdentifier::Config qid;
     TreeUnit::Config tree;
+    unsigned tree_units = 8;  // Tree Units, each with its heap SRAM (heap_mem): CAPS.MAX_TREES
+    toolbox::ArboristManager::Config manager;
+    toolbox::SplitDetector::Config split;
+    toolbox::CommitArbiter::Config arbiter;
     MinConnect::Config minconn;
     CollisionDetector::Config collision;
     Dma::Config dma;
@@ -45,7 +53,8 @@ class ArboristAccel : public sc_core::sc_module {
 
   // The multi-bank SRAMs shared across subsystems (the KD-tree subsystem owns its two; the
   // system bus side is the platform's).
-  MultiBankSram point_sram, state_mem, heap_mem, map_mem;
+  MultiBankSram point_sram, state_mem, map_mem;
+  sc_core::sc_vector<MultiBankSram> heap_mems;  // one heap SRAM per Tree Unit
   PointMemory points;
   AccelRegBlock regs;
   Dma dma;
@@ -53,7 +62,10 @@ class ArboristAccel : public sc_core::sc_module {
   NeighbourCache ncache;
   BalanceFifo bfifo;
   QueryIdentifier qid;
-  TreeUnit tree;
+  sc_core::sc_vector<TreeUnit> trees;  // the Tree Units, sized by Config::tree_units
+  toolbox::ArboristManager manager;
+  toolbox::SplitDetector split;
+  toolbox::CommitArbiter arbiter;
   MinConnect minconn;
   CollisionDetector collision;
   ControlUnit control;

@@ -31,8 +31,12 @@ struct NodeState {
   float g;          // cost-to-come (float32; +inf while unvisited)
   Slot parent;      // parent's slot (kNoSlot: none)
   uint32_t id;      // the node's id (golden numbering): ties break to the lower id
-  uint32_t flags;   // bits 1:0 NodeSet; bits 7:4 owning tree
+  uint32_t flags;   // bits 1:0 NodeSet; bits 31:8 the owning tree's id (its creation order in the query)
   NodeSet set() const { return static_cast<NodeSet>(flags & 3u); }
+  uint32_t tree() const { return flags >> kTreeShift; }
+  static constexpr unsigned kTreeShift = 8;
+  static constexpr uint32_t kMaxTreeId = (1u << (32 - kTreeShift)) - 1;
+  static constexpr uint32_t make_flags(NodeSet s, uint32_t tree) { return static_cast<uint32_t>(s) | tree << kTreeShift; }
 };
 static_assert(sizeof(NodeState) == 16, "node state entries are 16 bytes");
 constexpr uint32_t kNodeStateBytes = sizeof(NodeState);

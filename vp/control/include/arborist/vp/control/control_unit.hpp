@@ -27,6 +27,9 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/pqr/query_identifier.hpp"
+#include "arborist/vp/toolbox/commit_arbiter.hpp"
+#include "arborist/vp/toolbox/sram_heap.hpp"
+#include "arborist/workloads/space.hpp"
 
 namespace arborist::vp {
 
@@ -38,7 +41,7 @@ class TreeUnit;
 class MinConnect;
 namespace kdtree { class KdSubsystem; }
 namespace pqr { class NeighbourCache; class BalanceFifo; class QueryIdentifier; }
-namespace toolbox { class CollisionDetector; }
+namespace toolbox { class CollisionDetector; class ArboristManager; class SplitDetector; class CommitArbiter; }
 using pqr::BalanceFifo;
 using pqr::NeighbourCache;
 using pqr::QueryIdentifier;
@@ -57,9 +60,12 @@ class ControlUnit : public sc_core::sc_module {
     NeighbourCache* ncache;
     BalanceFifo* bfifo;
     QueryIdentifier* qid;
-    TreeUnit* tree;
+    std::vector<TreeUnit*> trees;  // the Tree Units; FMT* uses the first
     MinConnect* minconn;
     CollisionDetector* collision;
+    toolbox::ArboristManager* manager;
+    toolbox::SplitDetector* split;
+    toolbox::CommitArbiter* arbiter;
   };
   struct Config {
     accel::Clock clock;
@@ -120,6 +126,9 @@ class ControlUnit : public sc_core::sc_module {
   uint32_t check_samples();
   uint32_t build(sc_core::sc_time& t);
   uint32_t search(sc_core::sc_time& t);
+  // The variants' policies on the shared datapath, one file each (search_<variant>.cpp).
+  uint32_t search_fmt(sc_core::sc_time& t);
+  uint32_t search_arborist(sc_core::sc_time& t);
   uint32_t writeback(sc_core::sc_time& t);
   uint32_t error(regmap::ErrorCode code, const std::string& what, int reg_offset = -1);
   // Near(s): from the neighbour cache, or a radius query whose list enters the cache through
@@ -152,6 +161,13 @@ class ControlUnit : public sc_core::sc_module {
   std::vector<accel::NeighbourEntry> near_z_, near_x_;
   std::vector<pqr::ValidQuery> valid_;
   std::vector<Fresh> fresh_;
+  // Arborist's round: the claims and their winners, a heap scan, a tree's wavefront.
+  std::vector<toolbox::Claim> claims_, winners_;
+  std::vector<SramHeap::Entry> scan_;
+  std::vector<accel::Slot> front_;
+  std::vector<float> front_g_;
+  Metric<float> metric_;                          // the datapath's metric of this query's space
+  double space_lo_[7] = {}, space_extent_[7] = {};  // the space box (the Split Detector's bins)
   std::function<void(CounterList&)> collect_;
   std::function<void(bool)> busy_fn_;
   sc_core::sc_time next_wake_ = sc_core::SC_ZERO_TIME;  // absolute: when the control thread resumes

@@ -27,6 +27,7 @@ struct ValidQuery {
   accel::Slot slot;
   float cost;                            // edge cost from the neighbour list
   std::array<float, kMaxDims> point;     // the neighbour's point (dims floats, rest 0)
+  accel::NodeState state;                // the neighbour's state entry as read (g, id, set, owner)
 };
 
 class QueryIdentifier : public sc_core::sc_module {
@@ -44,8 +45,9 @@ class QueryIdentifier : public sc_core::sc_module {
 
   // The expanding node z, for the multi-tree rule.
   struct Origin {
-    uint32_t tree;  // z's owning tree (NodeState::flags bits 7:4)
-    float g;        // g(z)
+    uint32_t tree;          // z's owning tree (NodeState::tree())
+    float g;                // g(z)
+    bool overriding = true; // nodes of other trees propagate (Step 2); false: only unvisited ones
   };
 
   static std::string config_error(const Config& config);
@@ -59,7 +61,8 @@ class QueryIdentifier : public sc_core::sc_module {
   // left out, counted in errors).
   bool identify(const std::vector<accel::NeighbourEntry>& list, int dims, std::vector<ValidQuery>& out,
                 sc_core::sc_time& t);
-  // Multi-tree PropagatingPoints(z): valid = Unvisited, or owned by another tree with g(n) > g(z).
+  // Multi-tree PropagatingPoints(z): valid = Unvisited, or (with overriding) owned by another tree with
+  // g(n) > g(z).
   bool identify(const std::vector<accel::NeighbourEntry>& list, int dims, const Origin& z,
                 std::vector<ValidQuery>& out, sc_core::sc_time& t);
   static bool propagates(const accel::NodeState& n, const Origin* z);

@@ -20,6 +20,9 @@ struct PlanQuery {
   double radius = 0.0;
   EdgeMode edge;
   uint32_t flags = 0;  // PlanParams::flags
+  // The control layer's program: the planner and its options (registers of the same names).
+  uint32_t variant = 0, num_trees = 1, planner_opts = 0x807, iterations = 4, lookahead = 0;
+  double beta = 0.75;
 };
 
 struct PlanLayout {

@@ -14,8 +14,8 @@
 
 #include <systemc>
 
-#include "arborist/vp/accel/types.hpp"
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 
 namespace arborist::vp::toolbox {
 

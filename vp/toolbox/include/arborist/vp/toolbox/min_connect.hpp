@@ -48,9 +48,18 @@ class MinConnect : public sc_core::sc_module {
     dims_ = dims;
     metric_ = metric;
   }
+  // Which open neighbours may be x's parent: any (FMT*), or only those of the expanding tree.
+  struct Eligibility {
+    uint32_t tree;       // the expanding tree's id
+    bool own_tree_only;  // Arborist's default candidate-parent mode
+  };
   // t: when x's list is available (caller's local time); on return, when the choice is out.
   // x: x's point (used when the costs are recomputed).
-  Choice find(const std::vector<accel::NeighbourEntry>& near_x, const float* x, sc_core::sc_time& t);
+  Choice find(const std::vector<accel::NeighbourEntry>& near_x, const float* x, sc_core::sc_time& t,
+              const Eligibility& who);
+  Choice find(const std::vector<accel::NeighbourEntry>& near_x, const float* x, sc_core::sc_time& t) {
+    return find(near_x, x, t, Eligibility{0, false});
+  }
 
   void add_counters(CounterList& list, const std::string& prefix) const;
 

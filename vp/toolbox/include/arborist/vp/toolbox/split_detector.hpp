@@ -14,9 +14,9 @@
 
 #include <systemc>
 
-#include "arborist/vp/accel/mem_port.hpp"
-#include "arborist/vp/accel/types.hpp"
-#include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/vp/common/mem_port.hpp"
+#include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/counter_list.hpp"
 
 namespace arborist::vp::toolbox {
 

@@ -6,6 +6,7 @@
 // reads both children of a node in one access (they are adjacent) and writes one entry.
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
@@ -46,6 +47,8 @@ class SramHeap {
     return id_of(a.slot, t) < id_of(b.slot, t);
   }
 
+  // Every entry, in array order, read in bursts of `burst` entries (a scan of the wavefront).
+  bool read_all(std::vector<Entry>& out, uint32_t burst, sc_core::sc_time& t);
   uint64_t reads() const { return reads_; }
   uint64_t writes() const { return writes_; }
 

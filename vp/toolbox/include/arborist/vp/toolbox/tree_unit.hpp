@@ -7,6 +7,8 @@
 // The node state table (NodeState per slot) is in the state memory; every block that reads a
 // node's g or set goes through its own port to that memory, this unit owns the writes.
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include <systemc>
 
@@ -23,6 +25,7 @@ class TreeUnit : public sc_core::sc_module {
     uint32_t heap_bytes = 2048;      // the heap SRAM (8-byte entries)
     unsigned compare_cycles = 1;     // one (g, id) comparison in the sift datapath
     unsigned init_burst_entries = 8; // state entries written per access when the table is initialised
+    unsigned scan_burst = 8;         // heap entries read per access by a wavefront scan
     accel::Clock clock;
   };
   enum class Status { Ok, HeapFull, BusError };
@@ -37,11 +40,20 @@ class TreeUnit : public sc_core::sc_module {
   // Starts a query over n nodes: an empty heap, the spill region (bytes 0: none) and every
   // state entry Unvisited with g = +inf and its id from the index memory.
   Status begin(uint32_t n, uint64_t spill_base, uint64_t spill_bytes, sc_core::sc_time& t);
+  // Empties the heap (and gives it its spill region) without touching the state table: the
+  // other Tree Units of a multi-tree query, and a unit handed to a new tree.
+  void begin_heap(uint64_t spill_base, uint64_t spill_bytes);
 
   bool empty() const { return heap_.empty() && spill_.empty(); }
   // The open node with the lowest (g, id); defined when !empty(). Ties between the two levels
   // are resolved by id (a state read, paid in t).
   accel::Slot top(sc_core::sc_time& t);
+  // The top entry, its cost with it (the manager validates it against the state table).
+  SramHeap::Entry top_entry(sc_core::sc_time& t);
+  // Every heap entry, both levels, in array order (the wavefront scan of a split or the
+  // cross-tree check): `scan_burst` entries per access.
+  Status scan(std::vector<SramHeap::Entry>& out, sc_core::sc_time& t);
+  uint32_t size() const { return heap_.size() + spill_.size(); }
   Status push(float g, accel::Slot s, sc_core::sc_time& t);
   Status pop(sc_core::sc_time& t);
 
@@ -54,6 +66,8 @@ class TreeUnit : public sc_core::sc_module {
 
   void add_counters(CounterList& list, const std::string& prefix) const;
   uint64_t pushes() const { return pushes_; }
+  // The counters summed over several units under one prefix (max_open: the largest).
+  static void add_total_counters(CounterList& list, const std::string& prefix, const std::vector<const TreeUnit*>& units);
 
  private:
   uint32_t id_of(accel::Slot s, sc_core::sc_time& t);
@@ -64,7 +78,7 @@ class TreeUnit : public sc_core::sc_module {
   SramHeap::IdOf id_fn_;
   uint32_t n_ = 0;
   uint64_t pushes_ = 0, pops_ = 0, spill_pushes_ = 0, spill_pops_ = 0, max_size_ = 0, state_reads_ = 0,
-           state_writes_ = 0, tie_reads_ = 0, busy_cycles_ = 0;
+           state_writes_ = 0, tie_reads_ = 0, busy_cycles_ = 0, scans_ = 0, scanned_ = 0;
   bool id_error_ = false;  // an id read for a tie failed: the push or pop is a bus error
 };
 

@@ -1,0 +1,56 @@
+#include "arborist/vp/toolbox/arborist_manager.hpp"
+
+#include <algorithm>
+
+namespace arborist::vp::toolbox {
+
+ArboristManager::ArboristManager(sc_core::sc_module_name name, const Config& cfg) : sc_module(name), cfg_(cfg) {}
+
+void ArboristManager::begin(unsigned units) {
+  table_.clear();
+  holders_.clear();
+  unit_owner_.assign(units, -1);
+  c_ = Counters{};
+}
+
+int64_t ArboristManager::create(sc_core::sc_time& t) {
+  charge_table(t);
+  const auto free = std::find(unit_owner_.begin(), unit_owner_.end(), -1);
+  if (free == unit_owner_.end()) {
+    ++c_.no_free_unit;
+    return -1;
+  }
+  const uint32_t id = static_cast<uint32_t>(table_.size());
+  Tree tr;
+  tr.unit = static_cast<int>(free - unit_owner_.begin());
+  *free = id;
+  table_.push_back(tr);
+  holders_.push_back(id);  // ids grow, so the list stays sorted
+  ++c_.trees_created;
+  c_.peak_units = std::max<uint64_t>(c_.peak_units, holders_.size());
+  return id;
+}
+
+void ArboristManager::release(uint32_t id) {
+  Tree& tr = table_[id];
+  if (tr.unit == kNoUnit) return;
+  unit_owner_[tr.unit] = -1;
+  tr.unit = kNoUnit;
+  holders_.erase(std::find(holders_.begin(), holders_.end(), id));
+}
+
+void ArboristManager::add_counters(CounterList& list, const std::string& p) const {
+  list.add(p + ".rounds", c_.rounds);
+  list.add(p + ".expansions", c_.expansions);
+  list.add(p + ".splits", c_.splits);
+  list.add(p + ".overrides", c_.overrides);
+  list.add(p + ".hibernations", c_.hibernations);
+  list.add(p + ".reactivations", c_.reactivations);
+  list.add(p + ".trees_pruned", c_.trees_pruned);
+  list.add(p + ".active_trees_sum", c_.active_sum);
+  list.add(p + ".peak_active_trees", c_.peak_active);
+  list.add(p + ".trees_created", c_.trees_created);
+  list.add(p + ".peak_units_held", c_.peak_units);
+}
+
+}  // namespace arborist::vp::toolbox
