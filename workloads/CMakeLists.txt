@@ -14,6 +14,7 @@ add_library(arborist_workloads
   src/arm.cpp
   src/voxel_workload.cpp
   src/arm_workload.cpp
+  src/plan_svg.cpp
 )
 target_include_directories(arborist_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arborist_workloads PUBLIC Eigen3::Eigen PRIVATE arborist_warnings ${OCTOMAP_LIBRARIES})

@@ -58,6 +58,8 @@ void program(const rm::PlanParams& p) {
   accel::write(Reg::HEAP_SPILL_BYTES, spill ? p.heap_spill_bytes : 0);
   accel::write(Reg::COUNTERS_ADDR, p.counters_addr);
   accel::write(Reg::COUNTERS_BYTES, p.counters_bytes);
+  accel::write(Reg::TREE_ADDR, p.tree_addr);
+  accel::write(Reg::TREE_BYTES, p.tree_bytes);
 }
 
 // Flag bit 3 (tests): the core computes while the query runs and the interrupt handler ends

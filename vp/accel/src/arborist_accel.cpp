@@ -81,10 +81,10 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
                                  rm::make<rm::field::CAPS_MAX_LOOKAHEAD>(0));
   regs.on_command([this](rm::Reg r, uint32_t bits, const sc_core::sc_time& d) { control.command(r, bits, d); });
   regs.on_write([this](rm::Reg r, uint32_t v) { on_write(r, v); });
-  // Configuration registers (VARIANT .. COUNTERS_BYTES) are frozen while a query runs.
+  // Configuration registers (VARIANT .. TREE_BYTES) are frozen while a query runs.
   regs.on_accept([this](rm::Reg r) {
     const uint32_t o = rm::offset_of(r);
-    const bool config = o >= rm::offset_of(rm::Reg::VARIANT) && o <= rm::offset_of(rm::Reg::COUNTERS_BYTES);
+    const bool config = o >= rm::offset_of(rm::Reg::VARIANT) && o <= rm::offset_of(rm::Reg::TREE_BYTES);
     if (config && control.busy()) {
       SC_REPORT_WARNING("arborist/vp/accel_regs", "configuration register written while BUSY: the write is dropped");
       return false;

@@ -314,6 +314,30 @@ uint32_t ControlUnit::writeback(sc_time& t) {
   return 0;
 }
 
+// The trees dump at TREE_ADDR: every state entry read back in bursts, and per node id its
+// parent's id and its tree (what `arborist-vp run --svg` draws).
+uint32_t ControlUnit::write_trees(sc_time& t) {
+  const uint32_t n = q_.nodes();
+  constexpr uint32_t kBurst = 4;  // state entries per read (64 bytes)
+  std::vector<NodeState> st(n);
+  for (uint32_t s = 0; s < n; s += kBurst) {
+    const uint32_t k = std::min(kBurst, n - s);
+    if (!ok(state_port.read(uint64_t(s) * accel::kNodeStateBytes, st.data() + s, k * accel::kNodeStateBytes, t)))
+      return error(ErrorCode::BUS_ERROR, "reading the state table for the trees dump got an error response");
+  }
+  std::vector<uint32_t> out(2 * size_t(n), 0xFFFFFFFFu);
+  for (uint32_t s = 0; s < n; ++s) {
+    const NodeState& e = st[s];
+    if (e.id >= n) return error(ErrorCode::BUS_ERROR, "the state table names a node id beyond NUM_SAMPLES + 1");
+    if (e.set() == NodeSet::Unvisited) continue;
+    out[2 * size_t(e.id)] = e.parent == accel::kNoSlot || e.parent >= n ? 0xFFFFFFFFu : st[e.parent].id;
+    out[2 * size_t(e.id) + 1] = e.tree();
+  }
+  if (!b_.dma->write_out(q_.tree_addr, out.data(), out.size() * 4, t))
+    return error(ErrorCode::BUS_ERROR, "DMA of the trees to TREE_ADDR got an error response");
+  return 0;
+}
+
 void ControlUnit::collect_counters(CounterList& list) const {
   list.add("accel.control.expansions", expansions_);
   list.add("accel.control.neighbour_queries", neighbour_queries_);
@@ -409,6 +433,10 @@ void ControlUnit::thread() {
       const uint64_t bytes = std::min<uint64_t>(v.size() * 8, q_.counters_bytes / 8 * 8);
       if (!b_.dma->write_out(q_.counters_addr, v.data(), bytes, t) && !code)
         code = error(ErrorCode::BUS_ERROR, "DMA of the counters to COUNTERS_ADDR got an error response");
+    }
+    if (!code && q_.tree_addr) {
+      const uint32_t e = write_trees(t);
+      if (e && !code) code = e;
     }
     finish(code, t);
   }

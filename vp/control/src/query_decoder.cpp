@@ -84,6 +84,8 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
   q.heap_spill_bytes = reg(Reg::HEAP_SPILL_BYTES);
   q.counters_addr = reg(Reg::COUNTERS_ADDR);
   q.counters_bytes = reg(Reg::COUNTERS_BYTES);
+  q.tree_addr = reg(Reg::TREE_ADDR);
+  q.tree_bytes = reg(Reg::TREE_BYTES);
 
   // The control layer: which planner, and its switches.
   if (q.variant > static_cast<uint32_t>(rm::Variant::IABFMT))
@@ -156,6 +158,7 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
       {Reg::POINT_SPILL_ADDR, q.point_spill_addr, q.point_spill_bytes, 4, true},
       {Reg::HEAP_SPILL_ADDR, q.heap_spill_addr, q.heap_spill_bytes, 8, true},
       {Reg::COUNTERS_ADDR, q.counters_addr, q.counters_bytes, 8, true},
+      {Reg::TREE_ADDR, q.tree_addr, q.tree_bytes, 4, true},
   };
   const auto in_ram = [&lim](uint64_t addr, uint64_t bytes) {
     return addr >= lim.ram_base && bytes <= lim.ram_size && addr - lim.ram_base <= lim.ram_size - bytes;
@@ -171,6 +174,11 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
       return fail(ErrorCode::ADDRESS_MISALIGNED, register_name(x.reg) + " is not " + std::to_string(x.align) + "-aligned",
                   off(x.reg));
   }
+  if (q.tree_addr && q.tree_bytes < uint64_t(q.nodes()) * 8)
+    return fail(ErrorCode::BAD_CONFIG,
+                "TREE_BYTES " + std::to_string(q.tree_bytes) + " is smaller than the " + std::to_string(uint64_t(q.nodes()) * 8) +
+                    " bytes of the trees dump",
+                off(Reg::TREE_BYTES));
   const uint64_t point_bytes = uint64_t(q.nodes()) * q.dims * 4;
   const uint64_t spill = q.point_spill_addr ? q.point_spill_bytes : 0;
   if (point_bytes > lim.point_mem_bytes + spill)

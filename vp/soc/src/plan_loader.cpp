@@ -97,6 +97,10 @@ PlanLayout place_plan(const Workload& w, const PlanQuery& q, MultiBankSram& ram,
   p.heap_spill_addr = static_cast<uint32_t>(place(p.heap_spill_bytes, 64, "heap spill"));
   p.counters_bytes = 64 * 1024;
   p.counters_addr = static_cast<uint32_t>(place(p.counters_bytes, 64, "counters"));
+  if (q.trees) {
+    p.tree_bytes = static_cast<uint32_t>(nodes * 8);
+    p.tree_addr = static_cast<uint32_t>(place(p.tree_bytes, 64, "trees dump"));
+  }
   p.flags = q.flags;
   std::memcpy(ram.data() + (rm::ARBORIST_PLAN_PARAMS_ADDR - ram_base), &p, sizeof p);
   return L;
@@ -129,6 +133,17 @@ PlanReadback read_plan_result(const PlanLayout& L, const MultiBankSram& ram, siz
   const size_t n = std::min<size_t>(counters, L.params.counters_bytes / 8);
   r.counters.resize(n);
   if (n) std::memcpy(r.counters.data(), ram.data() + (L.params.counters_addr - L.ram_base), n * 8);
+  if (L.params.tree_addr && r.fw_status == 0) {
+    const uint32_t nodes = L.params.num_samples + 2;
+    std::vector<uint32_t> t(2 * size_t(nodes));
+    std::memcpy(t.data(), ram.data() + (L.params.tree_addr - L.ram_base), t.size() * 4);
+    r.parent.resize(nodes);
+    r.owner.resize(nodes);
+    for (uint32_t i = 0; i < nodes; ++i) {
+      r.parent[i] = t[2 * i] == 0xFFFFFFFFu ? -1 : static_cast<int32_t>(t[2 * i]);
+      r.owner[i] = t[2 * i + 1] == 0xFFFFFFFFu ? -1 : static_cast<int64_t>(t[2 * i + 1]);
+    }
+  }
   return r;
 }
 

@@ -27,6 +27,7 @@ struct PlanParams {
   uint32_t point_spill_addr, point_spill_bytes;
   uint32_t heap_spill_addr, heap_spill_bytes;
   uint32_t counters_addr, counters_bytes;
+  uint32_t tree_addr, tree_bytes;  // the trees dump (0: none)
   uint32_t beta;          // float32 bits: BETA
   uint32_t planner_opts;  // PLANNER_OPTS
   uint32_t iterations;    // ITERATIONS

@@ -130,6 +130,7 @@ class ControlUnit : public sc_core::sc_module {
   uint32_t search_fmt(sc_core::sc_time& t);
   uint32_t search_arborist(sc_core::sc_time& t);
   uint32_t writeback(sc_core::sc_time& t);
+  uint32_t write_trees(sc_core::sc_time& t);
   uint32_t error(regmap::ErrorCode code, const std::string& what, int reg_offset = -1);
   // Near(s): from the neighbour cache, or a radius query whose list enters the cache through
   // the Balance FIFO. `q` is s's point. Returns false on a bus error.

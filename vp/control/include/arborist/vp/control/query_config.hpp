@@ -19,6 +19,7 @@ struct QueryConfig {
   uint64_t point_spill_addr = 0, point_spill_bytes = 0;
   uint64_t heap_spill_addr = 0, heap_spill_bytes = 0;
   uint64_t counters_addr = 0, counters_bytes = 0;
+  uint64_t tree_addr = 0, tree_bytes = 0;  // the trees dump (0: none)
   // The control layer's algorithmic switches (PLANNER_OPTS, BETA, LOOKAHEAD, ITERATIONS).
   float beta = 0.75f;
   uint32_t lookahead = 0, iterations = 0;

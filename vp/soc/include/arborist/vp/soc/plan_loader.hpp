@@ -23,6 +23,7 @@ struct PlanQuery {
   // The control layer's program: the planner and its options (registers of the same names).
   uint32_t variant = 0, num_trees = 1, planner_opts = 0x807, iterations = 4, lookahead = 0;
   double beta = 0.75;
+  bool trees = false;  // ask for the trees dump (TREE_ADDR): each node's parent and tree
 };
 
 struct PlanLayout {
@@ -40,6 +41,8 @@ struct PlanReadback {
   std::vector<uint32_t> path;
   std::vector<std::vector<float>> states;
   std::vector<uint64_t> counters;  // the counter snapshot at COUNTERS_ADDR
+  std::vector<int32_t> parent;     // the trees dump, per node id (-1: none); empty when not asked for
+  std::vector<int64_t> owner;      // per node id: its tree (-1: unvisited)
   uint32_t fw_status = 0, fw_error = 0;
 };
 PlanReadback read_plan_result(const PlanLayout& layout, const MultiBankSram& ram, size_t counters);

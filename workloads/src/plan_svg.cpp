@@ -1,4 +1,4 @@
-#include "arborist/host/plan_svg.hpp"
+#include "arborist/workloads/plan_svg.hpp"
 
 #include <cstdio>
 #include <sstream>
@@ -55,7 +55,7 @@ void draw_voxels(std::ostringstream& o, const VoxelMap& m) {
 
 // An arm workload: its 2D map, and the arm drawn at every waypoint of the path (start green,
 // goal red), since a path in joint space means little drawn as a line.
-std::string arm_svg(const ArmValidator& v, const PlanProblem& p, const PlanResult& r, const std::string& title) {
+std::string arm_svg(const ArmValidator& v, const PlanPicture& p, const std::string& title) {
   const ArmModel& a = v.model();
   const GridMap& m = a.map;
   std::ostringstream o;
@@ -69,27 +69,27 @@ std::string arm_svg(const ArmValidator& v, const PlanProblem& p, const PlanResul
     for (int c = 0; c < j.cols(); ++c) o << f3(j(0, c)) << "," << f3(j(1, c)) << " ";
     o << "\"/>\n";
   };
-  if (r.success)
-    for (size_t k = 1; k + 1 < r.waypoints.size(); ++k) pose(r.waypoints[k].data(), "#6baed6", 0.3);
-  pose(p.start.data(), "#00a000", 0.5);
-  pose(p.goal.data(), "#e00000", 0.5);
+  if (p.success)
+    for (size_t k = 1; k + 1 < p.waypoints.size(); ++k) pose(p.waypoints[k].data(), "#6baed6", 0.3);
+  pose(p.start->data(), "#00a000", 0.5);
+  pose(p.goal->data(), "#e00000", 0.5);
   o << "</svg>\n";
   return o.str();
 }
 }  // namespace
 
-std::string plan_svg(const Workload& w, const PlanProblem& p, const PlanResult& r) {
-  const std::string title = w.spec.name + " " + r.planner + (r.success ? " cost " + f3(r.path_cost) : " no path");
-  if (auto* arm = dynamic_cast<const ArmValidator*>(w.validator.get())) return arm_svg(*arm, p, r, title);
+std::string plan_svg(const Workload& w, const PlanPicture& p) {
+  const std::string title = w.spec.name + " " + p.planner + (p.success ? " cost " + f3(p.path_cost) : " no path");
+  if (auto* arm = dynamic_cast<const ArmValidator*>(w.validator.get())) return arm_svg(*arm, p, title);
   const Space& s = w.validator->space();
   // Draw the first two axes; 3D scenes are seen from above.
   const double x0 = s.lo[0], y0 = s.lo[1], wx = s.extent(0), wy = s.extent(1);
   const double scale = 1024.0 / std::max(wx, wy);
-  const size_t n = p.samples.size() + 2;
+  const size_t n = p.samples->size() + 2;
   auto pt = [&](size_t id) -> const double* {
-    if (id == 0) return p.start.data();
-    if (id == n - 1) return p.goal.data();
-    return p.samples[id - 1];
+    if (id == 0) return p.start->data();
+    if (id == n - 1) return p.goal->data();
+    return (*p.samples)[id - 1];
   };
   const double stroke = std::max(wx, wy) / 1024.0;
   std::ostringstream o;
@@ -104,22 +104,22 @@ std::string plan_svg(const Workload& w, const PlanProblem& p, const PlanResult& 
   const bool planar = s.dims <= 3 && !s.any_wrap();
   if (planar) {
     o << "<g stroke-width=\"" << f3(stroke) << "\" fill=\"none\">\n";
-    for (size_t i = 0; i < r.parent.size() && i < n; ++i) {
-      if (r.parent[i] < 0) continue;
-      const int tree = i < r.owner.size() ? r.owner[i] : 0;
+    for (size_t i = 0; i < p.parent.size() && i < n; ++i) {
+      if (p.parent[i] < 0 || static_cast<size_t>(p.parent[i]) >= n) continue;
+      const int64_t tree = i < p.owner.size() ? p.owner[i] : 0;
       const double* a = pt(i);
-      const double* b = pt(static_cast<size_t>(r.parent[i]));
+      const double* b = pt(static_cast<size_t>(p.parent[i]));
       o << "<line x1=\"" << f3(a[0]) << "\" y1=\"" << f3(a[1]) << "\" x2=\"" << f3(b[0]) << "\" y2=\"" << f3(b[1])
         << "\" stroke=\"" << kTreeColours[(tree < 0 ? 0 : tree) % 10] << "\"/>\n";
     }
     o << "</g>\n";
-    if (r.success) {
+    if (p.success) {
       o << "<polyline fill=\"none\" stroke=\"#e00000\" stroke-width=\"" << f3(4 * stroke) << "\" points=\"";
-      for (const auto& wp : r.waypoints) o << f3(wp[0]) << "," << f3(wp[1]) << " ";
+      for (const auto& wp : p.waypoints) o << f3(wp[0]) << "," << f3(wp[1]) << " ";
       o << "\"/>\n";
     }
-    o << "<circle cx=\"" << f3(p.start[0]) << "\" cy=\"" << f3(p.start[1]) << "\" r=\"" << f3(8 * stroke) << "\" fill=\"#00a000\"/>\n";
-    o << "<circle cx=\"" << f3(p.goal[0]) << "\" cy=\"" << f3(p.goal[1]) << "\" r=\"" << f3(8 * stroke) << "\" fill=\"#e00000\"/>\n";
+    o << "<circle cx=\"" << f3((*p.start)[0]) << "\" cy=\"" << f3((*p.start)[1]) << "\" r=\"" << f3(8 * stroke) << "\" fill=\"#00a000\"/>\n";
+    o << "<circle cx=\"" << f3((*p.goal)[0]) << "\" cy=\"" << f3((*p.goal)[1]) << "\" r=\"" << f3(8 * stroke) << "\" fill=\"#e00000\"/>\n";
   }
   o << "</svg>\n";
   return o.str();
