@@ -111,20 +111,55 @@ T KdTree<T>::box_lower_bound(int32_t node, const T* q) const {
   return s;
 }
 
+// The lower bound of dist2(q, p) over an inner node's far child: the node's box with the split
+// as the far side's face on the split axis (keys >= split on the right, <= split on the left),
+// per axis the operations of box_lower_bound (the leaf test's without periodic axes).
+template <class T>
+template <int DC, bool WRAP>
+T KdTree<T>::far_lower_bound(int32_t node, const T* q, bool far_right) const {
+  const int D = DC ? DC : metric_.dims;
+  const Node& nd = nodes_[node];
+  const T* lo = &box_[static_cast<size_t>(node) * 2 * D];
+  const T* hi = lo + D;
+  T s = T(0);
+  for (int d = 0; d < D; ++d) {
+    const T l = d == nd.dim && far_right ? nd.split : lo[d];
+    const T h = d == nd.dim && !far_right ? nd.split : hi[d];
+    T diff = q[d] < l ? l - q[d] : (q[d] > h ? q[d] - h : T(0));
+    if (WRAP && metric_.wrap[d] && diff > T(0))
+      diff = std::min(metric_.axis_diff(d, q[d], l), metric_.axis_diff(d, q[d], h)) * T(0.999);
+    s = s + diff * diff;
+  }
+  return s;
+}
+
 template <class T>
 void KdTree<T>::radius_search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out) const {
+  dispatch(q, r2, exclude, out, nullptr);
+}
+
+template <class T>
+void KdTree<T>::radius_search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out,
+                              KdSearchStats& stats) const {
+  dispatch(q, r2, exclude, out, &stats);
+}
+
+template <class T>
+void KdTree<T>::dispatch(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out,
+                         KdSearchStats* stats) const {
   if (nodes_.empty()) return;
-  if (any_wrap_) return search<0, true>(q, r2, exclude, out);
+  if (any_wrap_) return search<0, true>(q, r2, exclude, out, stats);
   switch (metric_.dims) {
-    case 2: return search<2, false>(q, r2, exclude, out);
-    case 3: return search<3, false>(q, r2, exclude, out);
-    default: return search<0, false>(q, r2, exclude, out);
+    case 2: return search<2, false>(q, r2, exclude, out, stats);
+    case 3: return search<3, false>(q, r2, exclude, out, stats);
+    default: return search<0, false>(q, r2, exclude, out, stats);
   }
 }
 
 template <class T>
 template <int DC, bool WRAP>
-void KdTree<T>::search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out) const {
+void KdTree<T>::search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out,
+                       KdSearchStats* stats) const {
   const int D = DC ? DC : metric_.dims;
   int32_t stack[128];
   int sp = 0;
@@ -132,9 +167,11 @@ void KdTree<T>::search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour
   while (sp > 0) {
     const int32_t ni = stack[--sp];
     const Node& nd = nodes_[ni];
+    if (stats) ++stats->nodes_visited;
     if (nd.leaf()) {
+      bool pruned = false;
       if (WRAP) {
-        if (box_lower_bound(ni, q) > r2) continue;
+        pruned = box_lower_bound(ni, q) > r2;
       } else {
         const T* lo = &box_[static_cast<size_t>(ni) * 2 * D];
         const T* hi = lo + D;
@@ -143,8 +180,13 @@ void KdTree<T>::search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour
           const T diff = q[d] < lo[d] ? lo[d] - q[d] : (q[d] > hi[d] ? q[d] - hi[d] : T(0));
           s = s + diff * diff;
         }
-        if (s > r2) continue;
+        pruned = s > r2;
       }
+      if (pruned) {
+        if (stats) ++stats->buckets_pruned;
+        continue;
+      }
+      if (stats) stats->points_tested += nd.end - nd.begin;
       for (uint32_t i = nd.begin; i < nd.end; ++i) {
         const T* p = &bucket_[static_cast<size_t>(i) * D];
         T d2 = T(0);
@@ -158,11 +200,13 @@ void KdTree<T>::search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour
         if (id != exclude) out.push_back({id, std::sqrt(d2)});
       }
     } else {
-      // The near child always; the far one only if the split plane lies within r (on a
-      // periodic axis the far side may be near the other way round: the box test decides).
-      const T diff = q[nd.dim] - nd.split;
-      const bool far_ok = (WRAP && metric_.wrap[nd.dim]) || diff * diff <= r2;
-      if (diff < T(0)) {
+      // The near child always; the far one only if the bound of its region (this node's box
+      // with the split plane as the far side's face on the split axis) is within r2. On a
+      // periodic axis the far side may be near the other way round; the wrapped bound sees it.
+      const bool go_left = q[nd.dim] - nd.split < T(0);
+      const bool far_ok = far_lower_bound<DC, WRAP>(ni, q, go_left) <= r2;
+      if (stats && !far_ok) ++stats->far_skipped;
+      if (go_left) {
         if (far_ok) stack[sp++] = nd.right;
         stack[sp++] = nd.left;
       } else {

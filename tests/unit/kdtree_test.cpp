@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "arborist/host/kdtree.hpp"
 #include "arborist/workloads/rng.hpp"
@@ -94,6 +95,64 @@ void check_against_brute_force(int dims, bool wrap, bool duplicates, uint32_t bu
   }
 }
 
+// The arms' joint space [0, 2pi) on the axes of `wrap`, [0, 2pi) unwrapped elsewhere.
+Space joint_space(const std::vector<bool>& wrap) {
+  Space s;
+  s.dims = int(wrap.size());
+  s.lo.assign(wrap.size(), 0.0);
+  s.hi.assign(wrap.size(), 2 * M_PI);
+  s.wrap = wrap;
+  return s;
+}
+
+// n random points; queries at and near both ends of [0, 2pi) on most axes (random on the rest),
+// each radius of `radii`, against brute force. Then the search's counts over all queries against
+// `before`, those of the rule that took every far child on a periodic axis and pruned only
+// buckets by their box: fewer nodes visited, no more points tested.
+template <class T>
+void joint_brute_force(const std::vector<bool>& wrap, uint32_t n, int queries, const std::vector<T>& radii,
+                       const KdSearchStats& before) {
+  const Space s = joint_space(wrap);
+  const int dims = s.dims;
+  const Metric<T> m(s);
+  const auto pts = random_points<T>(dims, n, 31 + dims, s, false);
+  const KdTree<T> tree(pts.data(), n, m, 32);
+  const T period = m.period[0];
+  const T ends[] = {T(0), T(1e-6), T(0.01), T(0.3), period - T(0.3), period - T(0.01), std::nextafter(period, T(0))};
+  Rng rng(17);
+  KdSearchStats st;
+  uint64_t total = 0;
+  for (int k = 0; k < queries; ++k) {
+    std::vector<T> q(dims);
+    for (int d = 0; d < dims; ++d)
+      q[d] = (k + d) % 3 == 0 ? static_cast<T>(rng.uniform(0.0, 2 * M_PI)) : ends[rng.below(7)];
+    for (const T r : radii) {
+      const uint32_t ex = k % 4 == 0 ? static_cast<uint32_t>(k * 53) % n : n;
+      std::vector<Neighbour<T>> got;
+      tree.radius_search(q.data(), r * r, ex, got, st);
+      std::vector<std::pair<uint32_t, T>> a, b;
+      for (const auto& nb : got) a.emplace_back(nb.id, nb.cost);
+      for (uint32_t j = 0; j < n; ++j) {
+        const T d2 = m.dist2(q.data(), &pts[static_cast<size_t>(j) * dims]);
+        if (j != ex && d2 <= r * r) b.emplace_back(j, std::sqrt(d2));
+      }
+      std::sort(a.begin(), a.end());
+      ASSERT_EQ(a, b) << "query " << k << " radius " << r;
+      total += a.size();
+    }
+  }
+  EXPECT_GT(total, uint64_t(queries));
+  std::printf("D=%d n=%u: %llu nodes visited, %llu far children skipped, %llu buckets pruned, %llu points tested, "
+              "%llu neighbours\n",
+              dims, n, (unsigned long long)st.nodes_visited, (unsigned long long)st.far_skipped,
+              (unsigned long long)st.buckets_pruned, (unsigned long long)st.points_tested, (unsigned long long)total);
+  EXPECT_LT(st.nodes_visited, before.nodes_visited);
+  EXPECT_LE(st.points_tested, before.points_tested);
+}
+
+const std::vector<float> kJointRadiiF = {0.05f, 0.4f, 1.21f, 2.16f, 3.14159265f};
+const std::vector<double> kJointRadiiD = {0.05, 0.4, 1.21, 2.16, M_PI};
+
 }  // namespace
 
 TEST(KdTree, EqualsBruteForce2DDouble) { check_against_brute_force<double>(2, false, false, 32); }
@@ -121,4 +180,24 @@ TEST(KdTree, RadiusTestIsInclusive) {
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].id, 1u);
   EXPECT_EQ(got[0].cost, 5.0);
+}
+
+// The counts before: nodes visited, far children skipped, buckets pruned, points tested (the
+// rule that took every far child on a periodic axis, measured on these cases; 76500 = every
+// node of the 255 for each of the 300 queries).
+TEST(KdTree, JointSpaceBruteForce5DFloat) {
+  joint_brute_force<float>(std::vector<bool>(5, true), 3000, 60, kJointRadiiF, {76500, 0, 22850, 364535});
+}
+TEST(KdTree, JointSpaceBruteForce7DFloat) {
+  joint_brute_force<float>(std::vector<bool>(7, true), 3000, 60, kJointRadiiF, {76500, 0, 17564, 488438});
+}
+TEST(KdTree, JointSpaceBruteForce7DDouble) {
+  joint_brute_force<double>(std::vector<bool>(7, true), 3000, 60, kJointRadiiD, {76500, 0, 17564, 488438});
+}
+TEST(KdTree, JointSpaceBruteForceMixed5DFloat) {
+  joint_brute_force<float>({true, false, true, false, true}, 3000, 60, kJointRadiiF, {26987, 5509, 5049, 136771});
+}
+TEST(KdTree, JointSpaceBruteForceMixed7DDouble) {
+  joint_brute_force<double>({false, true, true, false, true, false, true}, 3000, 60, kJointRadiiD,
+                            {24557, 3841, 5144, 125704});
 }

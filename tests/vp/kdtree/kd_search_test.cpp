@@ -11,6 +11,7 @@
 
 #include "arborist/host/kdtree.hpp"
 #include "arborist/vp/platform/counter_list.hpp"
+#include "arborist/workloads/rng.hpp"
 #include "kd_bench.hpp"
 
 namespace {
@@ -116,6 +117,104 @@ TEST(KdSearch, BruteForceWrappedD7) { run_brute(7, true); }
 // D without an unrolled datapath loop (the workloads' are 2, 3, 5, 7): the general one.
 TEST(KdSearch, BruteForceD4) { run_brute(4, false); }
 TEST(KdSearch, BruteForceWrappedD6) { run_brute(6, true); }
+
+// A joint space [0, 2pi) on the axes of `wrap` (the arms' space), [0, 2pi] unwrapped elsewhere.
+Metric<float> joint_metric(int D, const std::vector<bool>& wrap) {
+  arborist::Space s;
+  s.dims = D;
+  s.lo.assign(D, 0.0);
+  s.hi.assign(D, 2.0 * M_PI);
+  s.wrap = wrap;
+  return Metric<float>(s);
+}
+
+// Points uniform in [0, 2pi)^D, from the project's fully specified generator (fixed counts).
+std::vector<float> joint_points(uint32_t n, int D, uint64_t seed, float period) {
+  arborist::Rng rng(seed);
+  std::vector<float> p(size_t(n) * D);
+  for (float& v : p) v = std::min(float(rng.uniform(0.0, double(period))), std::nextafter(period, 0.0f));
+  return p;
+}
+
+// Queries with coordinates at and near both ends of [0, 2pi) on most axes, random on the others.
+std::vector<float> edge_queries(int D, uint32_t count, uint64_t seed, float period) {
+  const float ends[] = {0.0f, 1e-6f, 0.01f, 0.3f, period - 0.3f, period - 0.01f, std::nextafter(period, 0.0f)};
+  const auto u = joint_points(count, D, seed + 1000, period);
+  arborist::Rng rng(seed);
+  std::vector<float> q(size_t(count) * D);
+  for (uint32_t i = 0; i < count; ++i)
+    for (int d = 0; d < D; ++d)
+      q[size_t(i) * D + d] = (i + d) % 3 == 0 ? u[size_t(i) * D + d] : ends[rng.below(sizeof ends / sizeof ends[0])];
+  return q;
+}
+
+struct SearchCounts {
+  uint64_t visited = 0, pruned = 0, far_skipped = 0, tested = 0, neighbours = 0;
+};
+
+// n points in [0, 2pi)^D; every query of edge_queries at each radius against brute force; then
+// the search's counters over all queries against `before`, the counts of the rule that fetched
+// every far child on a periodic axis and pruned it by its box afterwards: fewer nodes visited,
+// fewer visited only to be pruned, no more points tested.
+void run_joint_brute(int D, const std::vector<bool>& wrap, uint32_t n, uint32_t queries,
+                     const std::vector<float>& radii, const SearchCounts& before) {
+  SearchCounts got_counts;
+  KdSubsystem::Config cfg;
+  Bench bench("bench", cfg, [&](Bench& b) {
+    const auto m = joint_metric(D, wrap);
+    const auto pts = joint_points(n, D, 21 + D, m.period[0]);
+    build(b, pts, D);
+    const auto qs = edge_queries(D, queries, 5 + D, m.period[0]);
+    uint64_t total = 0;
+    for (float r : radii) {
+      ASSERT_TRUE(b.kd.search.configure(D, m, r));
+      for (uint32_t i = 0; i < queries; ++i) {
+        const float* q = &qs[size_t(i) * D];
+        const Slot ex = i % 4 == 0 ? (i * 53) % n : kNoSlot;
+        std::vector<NeighbourEntry> got;
+        sc_core::sc_time t = sc_core::SC_ZERO_TIME;
+        ASSERT_TRUE(b.kd.search.radius_search(q, ex, got, t));
+        ASSERT_EQ(canon(got), canon(brute(b, n, m, q, ex, r * r))) << "query " << i << " r " << r;
+        total += got.size();
+        sc_core::wait(t);
+      }
+    }
+    CounterList c;
+    b.kd.add_counters(c, "kd");
+    EXPECT_EQ(*c.find("kd.search.neighbours"), total);
+    EXPECT_EQ(*c.find("kd.search.errors"), 0u);
+    got_counts = {*c.find("kd.search.nodes_visited"), *c.find("kd.search.nodes_pruned"),
+                  *c.find("kd.search.far_skipped"), *c.find("kd.search.points_tested"), total};
+    std::printf("D=%d n=%u: %llu nodes visited (%llu pruned after the fetch), %llu far children skipped, "
+                "%llu points tested, %llu neighbours\n",
+                D, n, (unsigned long long)got_counts.visited, (unsigned long long)got_counts.pruned,
+                (unsigned long long)got_counts.far_skipped, (unsigned long long)got_counts.tested,
+                (unsigned long long)total);
+  });
+  sc_core::sc_start();
+  EXPECT_EQ(got_counts.neighbours, before.neighbours);
+  EXPECT_LT(got_counts.visited, before.visited);
+  EXPECT_LT(got_counts.pruned, before.pruned);
+  EXPECT_LE(got_counts.tested, before.tested);
+}
+
+const std::vector<float> kJointRadii = {0.05f, 0.4f, 1.21f, 2.16f, kPi};
+
+// The counts before: nodes visited, of them pruned after the fetch, far children skipped, points
+// tested, neighbours (the fetch-then-prune rule, measured on these cases).
+TEST(KdSearch, JointSpaceBruteForceD5) {
+  run_joint_brute(5, std::vector<bool>(5, true), 3000, 60, kJointRadii, {47618, 8504, 0, 362320, 33531});
+}
+TEST(KdSearch, JointSpaceBruteForceD7) {
+  run_joint_brute(7, std::vector<bool>(7, true), 3000, 60, kJointRadii, {49338, 4357, 0, 479787, 6892});
+}
+TEST(KdSearch, JointSpaceBruteForceMixedD5) {
+  run_joint_brute(5, {true, false, true, false, true}, 3000, 60, kJointRadii, {18854, 2855, 2398, 129356, 12154});
+}
+TEST(KdSearch, JointSpaceBruteForceMixedD7) {
+  run_joint_brute(7, {false, true, true, false, true, false, true}, 3000, 60, kJointRadii,
+                  {17629, 2115, 2885, 126842, 1769});
+}
 
 // The same 2 x 64 parallel queries on two benches with different knobs.
 TEST(KdSearch, TimingKnobsChangeCyclesOnly) {

@@ -69,6 +69,7 @@ bool KdSearch::configure(int dims, const Metric<float>& metric, float radius) {
   metric_ = metric;
   r2_ = radius * radius;
   beats_ = (unsigned(dims) + cfg_.dims_per_cycle - 1) / cfg_.dims_per_cycle;
+  inner_beats_ = (unsigned(dims) + cfg_.dims_per_cycle) / cfg_.dims_per_cycle;
   return true;
 }
 
@@ -125,9 +126,9 @@ void KdSearch::search(const float* q, accel::Slot exclude, std::vector<accel::Ne
       break;
     }
     ++visited_;
-    tt += cycles(cfg_.ttu_node_cycles + beats_);
     NodeHead h;
     std::memcpy(&h, node_buf_.data(), sizeof h);
+    tt += cycles(cfg_.ttu_node_cycles + (h.left == kNoNode ? beats_ : inner_beats_));
     float box[2 * kMaxDims];
     std::memcpy(box, node_buf_.data() + sizeof h, 8u * uint32_t(D_));
     if (lower_bound(box, box + D_, q) > r2_) {
@@ -145,11 +146,18 @@ void KdSearch::search(const float* q, accel::Slot exclude, std::vector<accel::Ne
       error("node " + std::to_string(ni) + " has split axis " + std::to_string(h.dim));
       break;
     }
-    // The near child first; the far one only if the split plane lies within r (on a periodic
-    // axis the far side may be near the other way round: its box bound decides).
-    const float diff = q[h.dim] - h.split;
-    const bool far_ok = metric_.wrap[h.dim] || diff * diff <= r2_;
-    if (diff < 0.0f) {
+    // The near child first; the far one only if the bound of its region (this node's box with
+    // the split plane as the far side's face on the split axis) is within r2: decided from the
+    // record the TTU holds, before the far child is fetched. On a periodic axis the far side may
+    // be near the other way round; the wrapped bound sees it.
+    const bool go_left = q[h.dim] - h.split < 0.0f;
+    float* flo = box;
+    float* fhi = box + D_;
+    if (go_left) flo[h.dim] = h.split;  // far = right: keys >= split
+    else fhi[h.dim] = h.split;          // far = left: keys <= split
+    const bool far_ok = lower_bound(flo, fhi, q) <= r2_;
+    if (!far_ok) ++far_skipped_;
+    if (go_left) {
       if (far_ok) stack_.push_back(h.right);
       stack_.push_back(h.left);
     } else {
@@ -235,6 +243,7 @@ void KdSearch::add_counters(CounterList& list, const std::string& prefix) const 
   list.add(prefix + ".queries", queries_);
   list.add(prefix + ".nodes_visited", visited_);
   list.add(prefix + ".nodes_pruned", pruned_);
+  list.add(prefix + ".far_skipped", far_skipped_);
   list.add(prefix + ".buckets_scanned", buckets_);
   list.add(prefix + ".points_tested", tested_);
   list.add(prefix + ".neighbours", neighbours_);

@@ -15,6 +15,12 @@ struct Neighbour {
   T cost;  // the edge cost, computed during the radius search (the neighbour cache keeps it)
 };
 
+// What one or more radius searches did (counts, not time): nodes taken from the stack, far
+// children decided away before being visited, buckets pruned by their box, points tested.
+struct KdSearchStats {
+  uint64_t nodes_visited = 0, far_skipped = 0, buckets_pruned = 0, points_tested = 0;
+};
+
 template <class T>
 class KdTree {
  public:
@@ -31,6 +37,8 @@ class KdTree {
 
   // Appends every point p with dist2(q, p) <= r2 except `exclude` (inclusive radius test).
   void radius_search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out) const;
+  // The same search, adding what it did to `stats`.
+  void radius_search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out, KdSearchStats& stats) const;
 
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<uint32_t>& order() const { return order_; }  // point ids, bucket by bucket
@@ -42,10 +50,13 @@ class KdTree {
   void select_median(uint32_t begin, uint32_t end, uint32_t k, int dim);
   bool key_less(uint32_t a, uint32_t b, int dim) const;
   T box_lower_bound(int32_t node, const T* q) const;
+  template <int DC, bool WRAP>
+  T far_lower_bound(int32_t node, const T* q, bool far_right) const;
   // The search, specialised on the dimension (0: any) and on periodic axes: the hot loop of
   // every planner. Every variant performs the same IEEE operations as Metric<T>::dist2.
   template <int DC, bool WRAP>
-  void search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out) const;
+  void search(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out, KdSearchStats* stats) const;
+  void dispatch(const T* q, T r2, uint32_t exclude, std::vector<Neighbour<T>>& out, KdSearchStats* stats) const;
 
   const T* pts_;
   uint32_t n_;

@@ -37,6 +37,7 @@ class KdSearch : public sc_core::sc_module {
     unsigned bu_point_ii = 1;         // cycles per datapath beat of a BU: a point costs ceil(D/dims_per_cycle) beats
     unsigned bu_pipeline_cycles = 4;  // BU pipeline depth: last point in -> last neighbour out
     unsigned ttu_node_cycles = 1;     // TTU control cycles per node (stack, child select), plus the bound's beats
+                                      // (an inner node: D + 1 axis terms, the far child's bound too)
     unsigned dispatch_cycles = 1;     // TTU -> BU hand-over of a bucket
     unsigned line_issue_interval = 1; // cycles between the bucket-cache line requests of a BU
     LineCache::Config top_cache = top_cache_default();
@@ -75,7 +76,7 @@ class KdSearch : public sc_core::sc_module {
 
   const Config& config() const { return cfg_; }
   uint64_t queries() const { return queries_; }
-  // prefix.{queries,nodes_visited,nodes_pruned,buckets_scanned,points_tested,neighbours,errors},
+  // prefix.{queries,nodes_visited,nodes_pruned,far_skipped,buckets_scanned,points_tested,neighbours,errors},
   // prefix.ttu.{busy_cycles,stall_cycles}, prefix.bu.{busy_cycles,stall_cycles},
   // prefix.top_cache.*, prefix.bucket_cache.* (hits, misses, fill_bytes, sram.*)
   void add_counters(CounterList& list, const std::string& prefix) const;
@@ -94,7 +95,8 @@ class KdSearch : public sc_core::sc_module {
 
   Config cfg_;
   int D_ = 0;
-  unsigned beats_ = 1;  // ceil(D / dims_per_cycle)
+  unsigned beats_ = 1;        // ceil(D / dims_per_cycle): a box bound (a bucket)
+  unsigned inner_beats_ = 1;  // ceil((D + 1) / dims_per_cycle): the box and the far child's bound
   Metric<float> metric_;
   float r2_ = 0.0f;
   uint32_t points_ = 0, nodes_ = 0;
@@ -103,7 +105,8 @@ class KdSearch : public sc_core::sc_module {
   std::vector<float> pts_;
   std::vector<uint32_t> stack_;
   bool warned_ = false;
-  uint64_t queries_ = 0, visited_ = 0, pruned_ = 0, buckets_ = 0, tested_ = 0, neighbours_ = 0, errors_ = 0;
+  uint64_t queries_ = 0, visited_ = 0, pruned_ = 0, far_skipped_ = 0, buckets_ = 0, tested_ = 0, neighbours_ = 0;
+  uint64_t errors_ = 0;
   sc_core::sc_time ttu_busy_, ttu_stall_, bu_busy_, bu_stall_;
 };
 
