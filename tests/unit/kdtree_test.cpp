@@ -1,5 +1,6 @@
 // The golden KD-tree: exactly balanced by the Quickselect median, buckets of the configured
-// size, and a radius search that returns exactly what brute force returns.
+// size, and a radius search that returns exactly what brute force returns (also in the arms'
+// joint space, with fewer nodes visited than when every far child on a periodic axis was taken).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,6 +1,8 @@
 // The KD-tree search: results equal brute force with the exact float metric (incl. periodic
 // axes) for D = 2, 3, 5, 7 and the golden KdTree on 20k points; timing knobs change cycles,
-// never results; caches count hits and misses; busy units stall the queries that wait.
+// never results; caches count hits and misses; busy units stall the queries that wait; in the
+// arms' joint space (queries near 0 and 2pi, radii up to pi) fewer nodes than the rule that
+// fetched every far child on a periodic axis.
 #include <gtest/gtest.h>
 
 #include <algorithm>
