@@ -27,6 +27,7 @@ endfunction()
 
 arborist_test(kdtree_test SOURCES unit/kdtree_test.cpp LIBS arborist_host LABELS unit)
 arborist_test(workloads_2d_test SOURCES unit/workloads_2d_test.cpp LIBS arborist_workloads LABELS unit)
+arborist_test(edge_resolution_test SOURCES unit/edge_resolution_test.cpp LIBS arborist_workloads LABELS unit)
 arborist_test(workloads_3d_arm_test SOURCES workloads_3d_arm_test.cpp LIBS arborist_workloads LABELS unit)
 arborist_test(planner_properties_test SOURCES unit/planner_properties_test.cpp LIBS arborist_host LABELS planner)
 arborist_test(bfmt_iafmt_test SOURCES bfmt_iafmt_test.cpp LIBS arborist_host LABELS planner)

@@ -161,6 +161,11 @@ int cmd_plan(const Args& a) {
     throw InputError("--samples " + std::to_string(prob.samples.size()),
                      "the connection radius r_n is 0 for fewer than 2 samples: use at least 2");
   }
+  // Every edge is at most r long: a step resolution must keep ceil(r / res) within the bound.
+  if (const std::string e = edge_mode_error(*w.validator, prob.edge, prob.radius); !e.empty())
+    throw InputError("--edge-check " + get("--edge-check", w.edge.str()),
+                     e + " (--radius " + (has("--radius") ? get("--radius", "") : "default, r_n") +
+                         "): use a coarser --edge-check resolution or a smaller --radius");
   if (has("--samples-out"))
     write_samples(get("--samples-out", ""), prob.samples,
                   "arborist samples: workload " + name + ", dims " + std::to_string(D) + ", seed " + std::to_string(seed));

@@ -26,6 +26,23 @@ cli_test(one_sample 2 "--samples 1: the connection radius r_n is 0 for fewer tha
 cli_test(negative_beta 2 "--beta -0.5: must be non-negative" ${ARB} plan --beta -0.5 --samples 50)
 cli_test(bad_precision 2 "--precision half: expected float64 or float32" ${ARB} plan --precision half --samples 50)
 cli_test(bad_edge_check 2 "--edge-check discrete:x: the resolution must be a positive number" ${ARB} plan --edge-check discrete:x)
+# Step resolutions: ceil(r / res) states per edge at most 2^20 (collision_semantics.hpp).
+cli_test(edge_check_step_overflow 2 "--edge-check discrete:1e-300: .*limit of 1048576 .*--radius 100"
+         ${ARB} plan --workload 2d-maze --map ${DATA}/wall16.map --planner fmt --radius 100 --edge-check discrete:1e-300)
+cli_test(edge_check_too_fine 2 "--edge-check discrete:1e-12: .*limit of 1048576 .*--radius 100"
+         ${ARB} plan --workload 2d-maze --map ${DATA}/wall16.map --planner fmt --radius 100 --edge-check discrete:1e-12)
+cli_test(edge_check_too_fine_default_radius 2 "--edge-check discrete:1e-9: .*limit of 1048576 .*--radius default"
+         ${ARB} plan --workload 2d-maze --samples 500 --edge-check discrete:1e-9)
+cli_test(edge_check_at_the_limit 0 "no path between start and goal"
+         ${ARB} plan --workload 2d-maze --map ${DATA}/wall16.map --planner fmt --samples 20 --radius 1
+         --edge-check discrete:9.5367431640625e-07)
+cli_test(edge_check_past_the_limit 2 "--edge-check discrete:9.5367e-07: .*limit of 1048576"
+         ${ARB} plan --workload 2d-maze --map ${DATA}/wall16.map --planner fmt --samples 20 --radius 1
+         --edge-check discrete:9.5367e-07)
+if(TARGET arborist-vp)
+  cli_test(vp_edge_check_too_fine 2 "--edge-check discrete:1e-12: .*limit of 1048576"
+           $<TARGET_FILE:arborist-vp> run --workload 2d-maze --samples 500 --edge-check discrete:1e-12)
+endif()
 cli_test(samples_wrong_dimension 2 "samples_3d.txt: line 1 has 3 coordinates, the workload has 2 dimensions"
          ${ARB} plan --samples-in ${DATA}/samples_3d.txt)
 cli_test(unreachable_goal_is_no_path 0 "no path between start and goal"

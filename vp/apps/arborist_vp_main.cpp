@@ -199,6 +199,9 @@ int run(int argc, char** argv) {
     if (!(query.radius > 0))
       throw InputError("--samples " + std::to_string(query.samples.size()),
                        "the connection radius r_n is 0 for fewer than 2 samples: use at least 2");
+    if (const std::string e = edge_mode_error(*wl->validator, query.edge, query.radius); !e.empty())
+      throw InputError("--edge-check " + (edge_check.empty() ? query.edge.str() : edge_check),
+                       e + ": use a coarser --edge-check resolution");
     layout = place_plan(*wl, query, soc.ram, soc.ram_base());
   }
   cpu.set_limits(max_instructions, max_time);

@@ -48,6 +48,11 @@ bool ArmValidator::edge_valid(const double* a, const double* b, const EdgeMode& 
   return StateValidator::edge_valid(a, b, mode);
 }
 
+double ArmValidator::edge_step(const EdgeMode& mode) const {
+  if (mode.kind == EdgeMode::Kind::Traversal) return mode.resolution > 0.0 ? mode.resolution : joint_step_;
+  return mode.resolution;
+}
+
 bool ArmValidator::traversal_valid(const double* a, const double* b) const { return joint_steps_valid(a, b, joint_step_); }
 
 bool ArmValidator::joint_steps_valid(const double* a, const double* b, double step) const {

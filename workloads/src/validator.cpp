@@ -42,6 +42,15 @@ bool StateValidator::edge_valid(const double* a, const double* b, const EdgeMode
   return traversal_valid(a, b);
 }
 
+double StateValidator::edge_step(const EdgeMode& mode) const {
+  return mode.kind == EdgeMode::Kind::Discrete ? mode.resolution : 0.0;
+}
+
+std::string edge_mode_error(const StateValidator& v, const EdgeMode& mode, double radius) {
+  const bool stepped = mode.kind == EdgeMode::Kind::Discrete || v.edge_step(mode) != 0.0;
+  return stepped ? edge_resolution_error(radius, v.edge_step(mode)) : std::string();
+}
+
 void StateValidator::interpolate(const double* a, const double* b, double t, double* out) const {
   interpolate_state(space(), a, b, t, out);
 }

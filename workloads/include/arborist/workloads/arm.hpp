@@ -56,6 +56,8 @@ class ArmValidator : public StateValidator {
   // step (rad)"), so the workload's default edge mode and this validator cannot disagree.
   bool edge_valid(const double* a, const double* b, const EdgeMode& mode) const override;
   double fine_resolution() const override { return 0.01; }  // rad
+  // Discrete: the resolution; Traversal: the joint step edge_valid uses.
+  double edge_step(const EdgeMode& mode) const override;
   const ArmModel& model() const { return model_; }
   double joint_step() const { return joint_step_; }
 

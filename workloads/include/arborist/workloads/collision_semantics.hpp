@@ -12,7 +12,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdint>
 #include <cstdlib>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "arborist/workloads/space.hpp"
@@ -73,20 +77,73 @@ inline void interpolate_state(const Space& s, const double* a, const double* b, 
   }
 }
 
+// ---- Step counts (discrete mode, arm joint steps) -----------------------------------------
+//
+// The one rule on a step resolution. The discrete rule and the arm's joint-step rule check
+// n = max(1, ceil(len / res)) states of an edge, len its length (discrete) or its largest
+// per-joint move (joint steps, at most its length). A roadmap's edges are at most the
+// connection radius r long, so an edge takes at most ceil(r / res) steps. A resolution res is
+// accepted for radius r when res is finite and positive and ceil(r / res) <= kMaxEdgeSteps
+// (2^20 states per edge); the front ends refuse any other (edge_resolution_error), and the
+// chip refuses such an EDGE_RES.
+constexpr double kMaxEdgeSteps = 1048576.0;  // 2^20
+
+// max(1, ceil(len / res)), in double (no conversion to an integer type that could overflow);
+// +inf or NaN for a resolution that is 0, negative or not finite.
+inline double edge_step_count(double len, double res) {
+  if (!(res > 0.0) || !std::isfinite(res)) return std::numeric_limits<double>::quiet_NaN();
+  return std::max(1.0, std::ceil(len / res));
+}
+
+// Empty when `res` is a valid step for edges up to `radius` long (the rule above), else what
+// is wrong, naming both numbers.
+inline std::string edge_resolution_error(double radius, double res) {
+  char buf[200];
+  if (!(res > 0.0) || !std::isfinite(res)) {
+    std::snprintf(buf, sizeof buf, "the step resolution %.17g is not a positive finite number", res);
+    return buf;
+  }
+  if (!(radius > 0.0) || !std::isfinite(radius)) {
+    std::snprintf(buf, sizeof buf, "the connection radius %.17g is not a positive finite number", radius);
+    return buf;
+  }
+  const double n = edge_step_count(radius, res);
+  if (n > kMaxEdgeSteps) {
+    std::snprintf(buf, sizeof buf,
+                  "an edge as long as the connection radius %.9g takes %.6g steps of %.9g, more than the limit of "
+                  "%.0f (2^20) states per edge",
+                  radius, n, res, kMaxEdgeSteps);
+    return buf;
+  }
+  return {};
+}
+
+// The stepping below is exact for every count up to kMaxSteppedStates (edges a rounding
+// longer than the radius included); an edge that would take more steps (only a caller that
+// skips edge_resolution_error can ask for one) is invalid without being stepped, never
+// passed on its endpoints alone.
+constexpr double kMaxSteppedStates = 2.0 * kMaxEdgeSteps;
+
+// The interior states k / n, k = 1..n-1, in order, must each satisfy valid(q).
+template <class Valid>
+bool stepped_motion_valid(const Space& s, const double* a, const double* b, double steps, Valid&& valid) {
+  if (!(steps <= kMaxSteppedStates)) return false;  // NaN too
+  const uint64_t n = static_cast<uint64_t>(steps);
+  std::vector<double> q(s.dims);
+  for (uint64_t k = 1; k < n; ++k) {
+    interpolate_state(s, a, b, static_cast<double>(k) / static_cast<double>(n), q.data());
+    if (!valid(q.data())) return false;
+  }
+  return true;
+}
+
 // OMPL's DiscreteMotionValidator: n = max(1, ceil(|b - a| / res)) with the planners' metric,
 // and the interior states k / n, k = 1..n-1, in order, must each satisfy valid(q). (The
 // endpoints are the caller's.)
 template <class Valid>
 bool discrete_motion_valid(const Space& s, const double* a, const double* b, double res, Valid&& valid) {
   const Metric<double> metric(s);
-  const double len = metric.dist(a, b);
-  const long n = std::max(1L, static_cast<long>(std::ceil(len / res)));
-  std::vector<double> q(s.dims);
-  for (long k = 1; k < n; ++k) {
-    interpolate_state(s, a, b, static_cast<double>(k) / static_cast<double>(n), q.data());
-    if (!valid(q.data())) return false;
-  }
-  return true;
+  return stepped_motion_valid(s, a, b, edge_step_count(metric.dist(a, b), res), valid);
 }
 
 // The arm's joint-space rule: n = max(1, ceil(max_i |d_i| / step)), d_i the wrapped per-joint
@@ -97,13 +154,7 @@ bool joint_step_motion_valid(const Space& s, const double* a, const double* b, d
   const Metric<double> metric(s);
   double max_diff = 0.0;
   for (int d = 0; d < s.dims; ++d) max_diff = std::max(max_diff, metric.axis_diff(d, a[d], b[d]));
-  const long n = std::max(1L, static_cast<long>(std::ceil(max_diff / step)));
-  std::vector<double> q(s.dims);
-  for (long k = 1; k < n; ++k) {
-    interpolate_state(s, a, b, static_cast<double>(k) / static_cast<double>(n), q.data());
-    if (!pose_free(q.data())) return false;
-  }
-  return true;
+  return stepped_motion_valid(s, a, b, edge_step_count(max_diff, step), pose_free);
 }
 
 // ---- 2D grid ------------------------------------------------------------------------------
