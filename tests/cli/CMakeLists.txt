@@ -43,6 +43,14 @@ if(TARGET arborist-vp)
   cli_test(vp_edge_check_too_fine 2 "--edge-check discrete:1e-12: .*limit of 1048576"
            $<TARGET_FILE:arborist-vp> run --workload 2d-maze --samples 500 --edge-check discrete:1e-12)
 endif()
+# A header announcing more cells than the file holds: refused before the grid is allocated
+# (at most 65536 a side and 2^28 cells; the grid is allocated once the rows are read).
+cli_test(huge_map_header 2 "huge_header.map: the header announces 65536 x 65536 = 4294967296 cells, more than the limit of 268435456"
+         ${ARB} plan --map ${DATA}/huge_header.map)
+cli_test(huge_arm_map_header 2 "huge_header_arm.txt: bad header: mapX x mapY = 65536 x 65536 = 4294967296 cells, more than the limit"
+         ${ARB} plan --workload 5d-arm --map ${DATA}/huge_header_arm.txt)
+cli_test(tall_map_header 2 "tall_header.map: truncated: 65536 rows announced, 0 found" ${ARB} plan --map ${DATA}/tall_header.map)
+set_tests_properties(cli.huge_map_header cli.huge_arm_map_header cli.tall_map_header PROPERTIES TIMEOUT 5)
 cli_test(samples_wrong_dimension 2 "samples_3d.txt: line 1 has 3 coordinates, the workload has 2 dimensions"
          ${ARB} plan --samples-in ${DATA}/samples_3d.txt)
 cli_test(unreachable_goal_is_no_path 0 "no path between start and goal"

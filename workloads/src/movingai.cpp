@@ -21,7 +21,7 @@ int header_value(std::istream& in, const std::string& path, const std::string& k
   std::string k;
   long v = -1;
   if (!(ls >> k >> v) || k != key) throw InputError(path, "malformed header: expected '" + key + " N', got '" + line + "'");
-  if (v <= 0 || v > 65536) throw InputError(path, "implausible " + key + " " + std::to_string(v));
+  if (v <= 0 || v > kMaxGridSide) throw InputError(path, "implausible " + key + " " + std::to_string(v));
   return static_cast<int>(v);
 }
 }  // namespace
@@ -34,7 +34,12 @@ GridMap load_movingai_map(const std::string& path) {
   const int h = header_value(in, path, "height");
   const int w = header_value(in, path, "width");
   if (!std::getline(in, line) || line.rfind("map", 0) != 0) throw InputError(path, "malformed header: expected 'map'");
-  GridMap m(w, h);
+  const long long cells = static_cast<long long>(w) * h;
+  if (cells > kMaxGridCells)
+    throw InputError(path, "the header announces " + std::to_string(w) + " x " + std::to_string(h) + " = " +
+                               std::to_string(cells) + " cells, more than the limit of " + std::to_string(kMaxGridCells));
+  // The rows first (as much memory as the file), the grid once they are all there.
+  std::vector<std::string> rows;
   for (int y = 0; y < h; ++y) {
     if (!std::getline(in, line))
       throw InputError(path, "truncated: " + std::to_string(h) + " rows announced, " + std::to_string(y) + " found");
@@ -43,11 +48,17 @@ GridMap load_movingai_map(const std::string& path) {
       throw InputError(path, "row " + std::to_string(y) + " has " + std::to_string(line.size()) + " cells, width is " + std::to_string(w));
     for (int x = 0; x < w; ++x) {
       const char c = line[x];
-      if (c == '.' || c == 'G' || c == 'S') m.set(x, y, false);
-      else if (c == '@' || c == 'O' || c == 'T' || c == 'W') m.set(x, y, true);
-      else throw InputError(path, "row " + std::to_string(y) + " column " + std::to_string(x) + ": unknown cell '" + std::string(1, c) + "'");
+      if (c != '.' && c != 'G' && c != 'S' && c != '@' && c != 'O' && c != 'T' && c != 'W')
+        throw InputError(path, "row " + std::to_string(y) + " column " + std::to_string(x) + ": unknown cell '" + std::string(1, c) + "'");
     }
+    rows.push_back(line);
   }
+  GridMap m(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const char c = rows[y][x];
+      m.set(x, y, c == '@' || c == 'O' || c == 'T' || c == 'W');
+    }
   return m;
 }
 

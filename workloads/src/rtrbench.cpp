@@ -30,7 +30,7 @@ bool next_tokens(std::istream& in, long& lineno, std::vector<std::string>& toks)
 
 // Dense grids are allocated from the header, so implausible sizes are refused up front.
 constexpr long kMaxVoxels = 1L << 28;
-constexpr long kMaxSide = 65536;
+constexpr long kMaxSide = kMaxGridSide;
 }  // namespace
 
 VoxelMap load_rtrbench_voxels(const std::string& path) {
@@ -80,7 +80,12 @@ GridMap load_rtrbench_arm_map(const std::string& path) {
     if (toks.size() != 1 || !text::parse_long(toks[0], dims[d]) || dims[d] <= 0 || dims[d] > kMaxSide)
       throw InputError(path, line_ref(lineno) + ": bad header, expected " + names[d] + " (a positive integer)");
   }
-  GridMap m(static_cast<int>(dims[0]), static_cast<int>(dims[1]));
+  const long long cells = static_cast<long long>(dims[0]) * dims[1];
+  if (cells > kMaxGridCells)
+    throw InputError(path, "bad header: mapX x mapY = " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " = " +
+                               std::to_string(cells) + " cells, more than the limit of " + std::to_string(kMaxGridCells));
+  // The values first (less memory than the file), the grid once every row is there.
+  std::vector<uint8_t> values;
   for (long x = 0; x < dims[0]; ++x) {
     if (!next_tokens(in, lineno, toks))
       throw InputError(path, "truncated: " + std::to_string(dims[0]) + " rows announced, " + std::to_string(x) + " found");
@@ -91,9 +96,12 @@ GridMap load_rtrbench_arm_map(const std::string& path) {
       if (toks[y] != "0" && toks[y] != "1")
         throw InputError(path, line_ref(lineno) + ": row " + std::to_string(x) + " column " + std::to_string(y) +
                                    ": expected 0 or 1, got '" + toks[y] + "'");
-      m.set(x, y, toks[y] == "1");  // GridMap (x, y) = map[x][y]
+      values.push_back(toks[y] == "1" ? 1 : 0);
     }
   }
+  GridMap m(static_cast<int>(dims[0]), static_cast<int>(dims[1]));
+  for (long x = 0; x < dims[0]; ++x)
+    for (long y = 0; y < dims[1]; ++y) m.set(x, y, values[x * dims[1] + y] != 0);  // GridMap (x, y) = map[x][y]
   if (next_tokens(in, lineno, toks))
     throw InputError(path, line_ref(lineno) + ": unexpected data after the " + std::to_string(dims[0]) + " announced rows");
   return m;

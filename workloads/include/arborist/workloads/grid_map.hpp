@@ -9,6 +9,12 @@
 
 namespace arborist {
 
+// The largest 2D map the loaders accept: at most 65536 cells a side and 2^28 cells (256 MiB)
+// in all. The loaders allocate the grid only once the file has given every announced row, so a
+// header that announces more cells than the file holds costs no memory.
+constexpr long kMaxGridSide = 65536;
+constexpr long kMaxGridCells = 1L << 28;
+
 struct GridMap {
   int width = 0, height = 0;
   std::vector<uint8_t> blocked;  // row-major, index y * width + x; 1 = obstacle
