@@ -40,8 +40,9 @@ cli_test(edge_check_past_the_limit 2 "--edge-check discrete:9.5367e-07: .*limit 
          ${ARB} plan --workload 2d-maze --map ${DATA}/wall16.map --planner fmt --samples 20 --radius 1
          --edge-check discrete:9.5367e-07)
 if(TARGET arborist-vp)
-  cli_test(vp_edge_check_too_fine 2 "--edge-check discrete:1e-12: .*limit of 1048576"
-           $<TARGET_FILE:arborist-vp> run --workload 2d-maze --samples 500 --edge-check discrete:1e-12)
+  # 2^-40: a float32, so the chip would be handed it (and step for hours) if it were not refused.
+  cli_test(vp_edge_check_too_fine 2 "--edge-check discrete:9.094947017729282e-13: .*limit of 1048576"
+           $<TARGET_FILE:arborist-vp> run --workload 2d-maze --samples 500 --edge-check discrete:9.094947017729282e-13)
 endif()
 # A header announcing more cells than the file holds: refused before the grid is allocated
 # (at most 65536 a side and 2^28 cells; the grid is allocated once the rows are read).
