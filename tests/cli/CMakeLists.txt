@@ -52,6 +52,25 @@ cli_test(huge_arm_map_header 2 "huge_header_arm.txt: bad header: mapX x mapY = 6
          ${ARB} plan --workload 5d-arm --map ${DATA}/huge_header_arm.txt)
 cli_test(tall_map_header 2 "tall_header.map: truncated: 65536 rows announced, 0 found" ${ARB} plan --map ${DATA}/tall_header.map)
 set_tests_properties(cli.huge_map_header cli.huge_arm_map_header cli.tall_map_header PROPERTIES TIMEOUT 5)
+# Inputs that are directories: exit 2 naming them.
+set(DIRS ${CMAKE_CURRENT_BINARY_DIR}/dirs)
+file(MAKE_DIRECTORY ${DIRS}/octomap.bt ${DIRS}/grid.map ${DIRS}/samples.txt ${DIRS}/cfgs.txt ${DIRS}/scen.map.scen)
+configure_file(${DATA}/walled.map ${DIRS}/scen.map COPYONLY)
+cli_test(octomap_is_directory 2 "dirs/octomap.bt: is a directory" ${ARB} plan --workload 3d-drone --map ${DIRS}/octomap.bt)
+cli_test(map_is_directory 2 "dirs/grid.map: is a directory" ${ARB} plan --map ${DIRS}/grid.map)
+cli_test(arm_map_is_directory 2 "dirs/grid.map: is a directory" ${ARB} plan --workload 5d-arm --map ${DIRS}/grid.map)
+cli_test(samples_in_is_directory 2 "dirs/samples.txt: is a directory" ${ARB} plan --samples-in ${DIRS}/samples.txt)
+cli_test(cfgs_is_directory 2 "dirs/cfgs.txt: is a directory" ${ARB} plan --workload 5d-arm --cfgs ${DIRS}/cfgs.txt)
+cli_test(scenario_is_directory 2 "dirs/scen.map.scen: is a directory" ${ARB} plan --map ${DIRS}/scen.map)
+# A Moving AI header's numbers are whole numbers; no row after the announced ones.
+cli_test(map_height_exponent 2 "height_1e308.map: malformed header, line 2: expected 'height N'"
+         ${ARB} plan --map ${DATA}/height_1e308.map)
+cli_test(map_height_fraction 2 "height_16.9.map: malformed header, line 2: expected 'height N'"
+         ${ARB} plan --map ${DATA}/height_16.9.map)
+cli_test(map_height_junk 2 "height_16abc.map: malformed header, line 2: expected 'height N'"
+         ${ARB} plan --map ${DATA}/height_16abc.map)
+cli_test(map_extra_row 2 "extra_row.map: line 21: unexpected data after the 16 announced rows"
+         ${ARB} plan --map ${DATA}/extra_row.map)
 cli_test(samples_wrong_dimension 2 "samples_3d.txt: line 1 has 3 coordinates, the workload has 2 dimensions"
          ${ARB} plan --samples-in ${DATA}/samples_3d.txt)
 cli_test(unreachable_goal_is_no_path 0 "no path between start and goal"

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "arborist/workloads/error.hpp"
+#include "input_file.hpp"
 #include "text.hpp"
 
 namespace arborist {
@@ -36,8 +37,7 @@ void check_tree(const std::string& path, const std::string& data, size_t& pos, u
 }  // namespace
 
 VoxelMap load_octomap_bt(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open the file");
+  std::ifstream in = input::open(path, "an OctoMap file", std::ios::binary);
   const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw InputError(path, "read error");
 

@@ -4,18 +4,13 @@
 #include <fstream>
 
 #include "arborist/workloads/error.hpp"
+#include "input_file.hpp"
 #include "text.hpp"
 
 namespace arborist {
 
 namespace {
 using text::line_ref;
-
-std::ifstream open_or_throw(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot open the file");
-  return in;
-}
 
 // Reads the next line that has tokens; false at the end of the file.
 bool next_tokens(std::istream& in, long& lineno, std::vector<std::string>& toks) {
@@ -34,7 +29,7 @@ constexpr long kMaxSide = kMaxGridSide;
 }  // namespace
 
 VoxelMap load_rtrbench_voxels(const std::string& path) {
-  std::ifstream in = open_or_throw(path);
+  std::ifstream in = input::open(path, "a voxel map file");
   long lineno = 0;
   std::vector<std::string> toks;
   long lo[3], hi[3];
@@ -70,7 +65,7 @@ VoxelMap load_rtrbench_voxels(const std::string& path) {
 }
 
 GridMap load_rtrbench_arm_map(const std::string& path) {
-  std::ifstream in = open_or_throw(path);
+  std::ifstream in = input::open(path, "an arm map file");
   long lineno = 0;
   std::vector<std::string> toks;
   long dims[2];
@@ -108,7 +103,7 @@ GridMap load_rtrbench_arm_map(const std::string& path) {
 }
 
 ArmConfigs load_rtrbench_arm_cfgs(const std::string& path) {
-  std::ifstream in = open_or_throw(path);
+  std::ifstream in = input::open(path, "a configuration file");
   long lineno = 0;
   std::vector<std::string> toks;
   ArmConfigs c;

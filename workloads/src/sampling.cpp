@@ -9,6 +9,8 @@
 
 #include "arborist/workloads/error.hpp"
 #include "arborist/workloads/rng.hpp"
+#include "input_file.hpp"
+#include "text.hpp"
 
 namespace arborist {
 
@@ -76,22 +78,10 @@ bool parse_number(const std::string& tok, double& out) {
   return !tok.empty() && *end == '\0' && errno == 0 && std::isfinite(out);
 }
 
-// A token as a message may show it: printable ASCII only (a binary file's bytes become '?'),
-// at most 32 characters.
-std::string printable(const std::string& tok) {
-  std::string out;
-  for (size_t i = 0; i < tok.size() && i < 32; ++i) {
-    const unsigned char c = static_cast<unsigned char>(tok[i]);
-    out += (c >= 0x20 && c < 0x7F) ? static_cast<char>(c) : '?';
-  }
-  if (tok.size() > 32) out += "...";
-  return out;
-}
 }  // namespace
 
 SampleSet read_samples(const std::string& path, int dims) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot open the sample file");
+  std::ifstream in = input::open(path, "a sample file");
   SampleSet s;
   s.dims = dims;
   std::string line;
@@ -105,7 +95,7 @@ SampleSet read_samples(const std::string& path, int dims) {
     while (ls >> tok) {
       double v;
       if (!parse_number(tok, v))
-        throw InputError(path, "line " + std::to_string(lineno) + ": '" + printable(tok) + "' is not a finite number");
+        throw InputError(path, "line " + std::to_string(lineno) + ": '" + text::printable(tok) + "' is not a finite number");
       if (++count <= dims) s.coords.push_back(v);
     }
     if (count != dims)
@@ -122,7 +112,7 @@ std::vector<double> parse_point(const std::string& flag, const std::string& text
   std::string tok;
   while (std::getline(ss, tok, ',')) {
     double v;
-    if (!parse_number(tok, v)) throw InputError(flag + " " + printable(text), "'" + printable(tok) + "' is not a finite number");
+    if (!parse_number(tok, v)) throw InputError(flag + " " + text::printable(text), "'" + text::printable(tok) + "' is not a finite number");
     p.push_back(v);
   }
   if (static_cast<int>(p.size()) != dims)

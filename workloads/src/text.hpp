@@ -38,6 +38,18 @@ inline bool parse_double(const std::string& tok, double& out) {
   return *end == '\0' && errno == 0 && std::isfinite(out);
 }
 
+// A token as a message may show it: printable ASCII only (a binary file's bytes become '?'),
+// at most 32 characters.
+inline std::string printable(const std::string& tok) {
+  std::string out;
+  for (size_t i = 0; i < tok.size() && i < 32; ++i) {
+    const unsigned char c = static_cast<unsigned char>(tok[i]);
+    out += (c >= 0x20 && c < 0x7F) ? static_cast<char>(c) : '?';
+  }
+  if (tok.size() > 32) out += "...";
+  return out;
+}
+
 inline std::string line_ref(long lineno) { return "line " + std::to_string(lineno); }
 
 }  // namespace text
