@@ -10,6 +10,7 @@ add_library(arborist_host
   src/planners.cpp
   src/result_json.cpp
   src/plan_svg.cpp
+  src/output_file.cpp
 )
 target_include_directories(arborist_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arborist_host PUBLIC arborist_workloads Threads::Threads PRIVATE arborist_warnings)

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "arborist/host/output_file.hpp"
 #include "arborist/host/plan_svg.hpp"
 #include "arborist/host/planners.hpp"
 #include "arborist/host/result_json.hpp"
@@ -119,7 +120,9 @@ int cmd_plan(const Args& a) {
   };
   auto has = [&](const std::string& k) { return a.values.count(k) > 0; };
 
+  // Every option first, then every output path, then the work: a refused run leaves nothing.
   const std::string name = get("--workload", "2d-city");
+  const WorkloadSpec& spec = find_workload_spec(name);
   const std::string planner = get("--planner", "arborist");
   bool planner_known = false;
   for (const auto& p : planner_names()) planner_known = planner_known || p == planner;
@@ -131,6 +134,40 @@ int cmd_plan(const Args& a) {
   wo.cfg_path = get("--cfgs", "");
   wo.scenario = static_cast<int>(to_int("--scenario", get("--scenario", "-1"), -1, 1 << 30));
   wo.map_seed = static_cast<uint64_t>(to_int("--map-seed", get("--map-seed", "1"), 0, (1LL << 62)));
+  long long n_samples = 0;
+  if (!has("--samples-in")) {
+    n_samples = to_int("--samples", get("--samples", std::to_string(spec.samples)), 0, 100000000);
+    if (n_samples == 0) throw InputError("--samples 0", "N = 0: FMT* needs at least one sample");
+  }
+  const double radius_given = has("--radius") ? to_real("--radius", get("--radius", "")) : 0.0;
+  if (has("--radius") && !(radius_given > 0)) throw InputError("--radius " + get("--radius", ""), "must be positive");
+  if (has("--edge-check")) EdgeMode::parse(get("--edge-check", ""));
+
+  PlannerOptions opt;
+  opt.precision = parse_precision(get("--precision", "float64"));
+  opt.threads = static_cast<int>(to_int("--threads", get("--threads", "1"), 1, 256));
+  opt.beta = to_real("--beta", get("--beta", std::to_string(spec.beta)));
+  if (opt.beta < 0) throw InputError("--beta " + get("--beta", ""), "must be non-negative");
+  opt.max_trees = static_cast<int>(to_int("--max-trees", get("--max-trees", std::to_string(spec.max_tree)), 1, 1000));
+  const std::string split = get("--split", "gap");
+  if (split != "gap" && split != "histogram") throw InputError("--split " + split, "expected gap or histogram");
+  opt.split = split == "gap" ? SplitMethod::Gap : SplitMethod::Histogram;
+  opt.histogram_bins = static_cast<int>(to_int("--histogram-bins", get("--histogram-bins", "256"), 2, 1 << 20));
+  const std::string parents = get("--parents", "own");
+  if (parents != "own" && parents != "all") throw InputError("--parents " + parents, "expected own or all");
+  opt.parents = parents == "own" ? ParentSource::OwnTree : ParentSource::AllTrees;
+  opt.termination_check = !a.flags.count("--no-termination-check");
+  opt.heuristic = !a.flags.count("--no-heuristic");
+  opt.iterations = static_cast<int>(to_int("--iterations", get("--iterations", "4"), 0, 1000));
+  opt.bucket_size = static_cast<uint32_t>(to_int("--bucket-size", get("--bucket-size", "32"), 1, 1 << 20));
+  opt.seed = seed;
+
+  // Outputs: each is written to a temporary file beside it and renamed once everything worked.
+  OutputFile samples_out, json_out, svg_out;
+  if (has("--samples-out")) samples_out = OutputFile("--samples-out", get("--samples-out", ""));
+  if (has("--json")) json_out = OutputFile("--json", get("--json", ""));
+  if (has("--svg")) svg_out = OutputFile("--svg", get("--svg", ""));
+
   const Workload w = load_workload(name, wo);
   const int D = w.dims();
 
@@ -150,44 +187,18 @@ int cmd_plan(const Args& a) {
         throw InputError(path, "sample " + std::to_string(i + 1) + " lies outside the map or in an obstacle");
     }
   } else {
-    const long long n = to_int("--samples", get("--samples", std::to_string(w.spec.samples)), 0, 100000000);
-    if (n == 0) throw InputError("--samples 0", "N = 0: FMT* needs at least one sample");
-    prob.samples = sample_free(*w.validator, static_cast<size_t>(n), seed);
+    prob.samples = sample_free(*w.validator, static_cast<size_t>(n_samples), seed);
   }
   const double sampling_ms = ms_since(t_sample);
-  prob.radius = has("--radius") ? to_real("--radius", get("--radius", "")) : fmt_radius(D, prob.samples.size(), w.free_volume);
-  if (!(prob.radius > 0)) {
-    if (has("--radius")) throw InputError("--radius " + get("--radius", ""), "must be positive");
+  prob.radius = has("--radius") ? radius_given : fmt_radius(D, prob.samples.size(), w.free_volume);
+  if (!(prob.radius > 0))
     throw InputError("--samples " + std::to_string(prob.samples.size()),
                      "the connection radius r_n is 0 for fewer than 2 samples: use at least 2");
-  }
   // Every edge is at most r long: a step resolution must keep ceil(r / res) within the bound.
   if (const std::string e = edge_mode_error(*w.validator, prob.edge, prob.radius); !e.empty())
     throw InputError("--edge-check " + get("--edge-check", w.edge.str()),
                      e + " (--radius " + (has("--radius") ? get("--radius", "") : "default, r_n") +
                          "): use a coarser --edge-check resolution or a smaller --radius");
-  if (has("--samples-out"))
-    write_samples(get("--samples-out", ""), prob.samples,
-                  "arborist samples: workload " + name + ", dims " + std::to_string(D) + ", seed " + std::to_string(seed));
-
-  PlannerOptions opt;
-  opt.precision = parse_precision(get("--precision", "float64"));
-  opt.threads = static_cast<int>(to_int("--threads", get("--threads", "1"), 1, 256));
-  opt.beta = to_real("--beta", get("--beta", std::to_string(w.spec.beta)));
-  if (opt.beta < 0) throw InputError("--beta " + get("--beta", ""), "must be non-negative");
-  opt.max_trees = static_cast<int>(to_int("--max-trees", get("--max-trees", std::to_string(w.spec.max_tree)), 1, 1000));
-  const std::string split = get("--split", "gap");
-  if (split != "gap" && split != "histogram") throw InputError("--split " + split, "expected gap or histogram");
-  opt.split = split == "gap" ? SplitMethod::Gap : SplitMethod::Histogram;
-  opt.histogram_bins = static_cast<int>(to_int("--histogram-bins", get("--histogram-bins", "256"), 2, 1 << 20));
-  const std::string parents = get("--parents", "own");
-  if (parents != "own" && parents != "all") throw InputError("--parents " + parents, "expected own or all");
-  opt.parents = parents == "own" ? ParentSource::OwnTree : ParentSource::AllTrees;
-  opt.termination_check = !a.flags.count("--no-termination-check");
-  opt.heuristic = !a.flags.count("--no-heuristic");
-  opt.iterations = static_cast<int>(to_int("--iterations", get("--iterations", "4"), 0, 1000));
-  opt.bucket_size = static_cast<uint32_t>(to_int("--bucket-size", get("--bucket-size", "32"), 1, 1 << 20));
-  opt.seed = seed;
 
   const PlanResult r = plan(planner, prob, opt);
   PlanResult fmt_ref;
@@ -230,8 +241,14 @@ int cmd_plan(const Args& a) {
   info.radius = prob.radius;
   info.sampling_ms = sampling_ms;
   info.fmt_reference = compare ? &fmt_ref : nullptr;
-  if (has("--json")) write_text_file(get("--json", ""), result_json(r, info));
-  if (has("--svg")) write_text_file(get("--svg", ""), plan_svg(w, prob, r));
+  if (samples_out.active())
+    samples_out.write(samples_text(prob.samples, "arborist samples: workload " + name + ", dims " + std::to_string(D) +
+                                                     ", seed " + std::to_string(seed)));
+  if (json_out.active()) json_out.write(result_json(r, info));
+  if (svg_out.active()) svg_out.write(plan_svg(w, prob, r));
+  samples_out.commit();
+  json_out.commit();
+  svg_out.commit();
   return 0;
 }
 

@@ -71,6 +71,29 @@ cli_test(map_height_junk 2 "height_16abc.map: malformed header, line 2: expected
          ${ARB} plan --map ${DATA}/height_16abc.map)
 cli_test(map_extra_row 2 "extra_row.map: line 21: unexpected data after the 16 announced rows"
          ${ARB} plan --map ${DATA}/extra_row.map)
+# Every option and output path is checked before any work; outputs are written to a temporary
+# file beside them and renamed at the end, so a refused run leaves nothing behind.
+set(OUTS ${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh)
+function(cli_outputs_test name files rc regex)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/out_${name})
+  add_test(NAME cli.${name} COMMAND ${OUTS} ${dir} "${files}" ${rc} ${regex} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120)
+endfunction()
+set(O ${CMAKE_CURRENT_BINARY_DIR})
+cli_outputs_test(no_samples_out_on_bad_precision "" 2 "--precision float16: expected float64 or float32"
+                 ${ARB} plan --samples 50 --samples-out ${O}/out_no_samples_out_on_bad_precision/s.txt --precision float16)
+cli_outputs_test(no_samples_out_on_bad_threads "" 2 "--threads 0: must be in"
+                 ${ARB} plan --samples 50 --samples-out ${O}/out_no_samples_out_on_bad_threads/s.txt --threads 0)
+cli_outputs_test(no_json_on_bad_svg "" 2 "--svg .*/no/such/dir/p.svg: cannot write a file there"
+                 ${ARB} plan --samples 50 --json ${O}/out_no_json_on_bad_svg/r.json --svg ${O}/no/such/dir/p.svg)
+cli_outputs_test(no_outputs_on_bad_map "" 2 "/no/such.map: cannot open"
+                 ${ARB} plan --map /no/such.map --samples-out ${O}/out_no_outputs_on_bad_map/s.txt
+                 --json ${O}/out_no_outputs_on_bad_map/r.json)
+cli_outputs_test(json_path_is_directory "" 2 "--json .*/out_json_path_is_directory: is a directory"
+                 ${ARB} plan --samples 50 --json ${O}/out_json_path_is_directory)
+cli_outputs_test(outputs_written "p.svg r.json s.txt" 0 "path cost"
+                 ${ARB} plan --workload 2d-maze --samples 2000 --seed 2 --samples-out ${O}/out_outputs_written/s.txt
+                 --json ${O}/out_outputs_written/r.json --svg ${O}/out_outputs_written/p.svg)
 cli_test(samples_wrong_dimension 2 "samples_3d.txt: line 1 has 3 coordinates, the workload has 2 dimensions"
          ${ARB} plan --samples-in ${DATA}/samples_3d.txt)
 cli_test(unreachable_goal_is_no_path 0 "no path between start and goal"

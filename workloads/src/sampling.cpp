@@ -59,15 +59,26 @@ double fmt_radius(int dims, size_t n, double free_volume, double eta) {
          std::pow(std::log(nn) / nn, 1.0 / d);
 }
 
+std::string samples_text(const SampleSet& s, const std::string& comment) {
+  std::string out;
+  if (!comment.empty()) out += "# " + comment + "\n";
+  char buf[40];
+  for (size_t i = 0; i < s.size(); ++i) {
+    for (int d = 0; d < s.dims; ++d) {
+      std::snprintf(buf, sizeof buf, d ? " %.17g" : "%.17g", s[i][d]);
+      out += buf;
+    }
+    out += '\n';
+  }
+  return out;
+}
+
 void write_samples(const std::string& path, const SampleSet& s, const std::string& comment) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw InputError(path, "cannot open for writing");
-  if (!comment.empty()) std::fprintf(f, "# %s\n", comment.c_str());
-  for (size_t i = 0; i < s.size(); ++i) {
-    for (int d = 0; d < s.dims; ++d) std::fprintf(f, d ? " %.17g" : "%.17g", s[i][d]);
-    std::fputc('\n', f);
-  }
-  if (std::fclose(f) != 0) throw InputError(path, "write failed");
+  const std::string text = samples_text(s, comment);
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !ok) throw InputError(path, "write failed");
 }
 
 namespace {

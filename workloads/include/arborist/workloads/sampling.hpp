@@ -38,6 +38,7 @@ double fmt_radius(int dims, size_t n, double free_volume, double eta = 0.1);
 // Text, one sample per line, coordinates separated by spaces, printed with %.17g. Lines that
 // start with '#' are comments.
 void write_samples(const std::string& path, const SampleSet& s, const std::string& comment);
+std::string samples_text(const SampleSet& s, const std::string& comment);  // what write_samples writes
 SampleSet read_samples(const std::string& path, int dims);
 
 // Parses "x,y[,...]" (as --start/--goal take it) into exactly `dims` numbers.
