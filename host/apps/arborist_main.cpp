@@ -29,7 +29,7 @@ plan options:
   --workload NAME              2d-city | 2d-maze | 3d-drone | 5d-arm | 7d-arm (default 2d-city)
   --planner NAME               fmt | arborist | naive-split | bfmt | iafmt | iabfmt (default arborist)
   --seed N                     sample seed (default 1)
-  --samples N                  number of samples (default: the workload's N)
+  --samples N                  number of samples, at most 100000000 (default: the workload's N)
   --map FILE                   a real map (Moving AI .map, RTRBench .map/.txt, OctoMap .bt)
   --cfgs FILE                  arm start/goal configurations (default: <map>_cfgs.txt)
   --scenario K                 scenario / test index in the .scen or cfgs file
@@ -136,7 +136,7 @@ int cmd_plan(const Args& a) {
   wo.map_seed = static_cast<uint64_t>(to_int("--map-seed", get("--map-seed", "1"), 0, (1LL << 62)));
   long long n_samples = 0;
   if (!has("--samples-in")) {
-    n_samples = to_int("--samples", get("--samples", std::to_string(spec.samples)), 0, 100000000);
+    n_samples = to_int("--samples", get("--samples", std::to_string(spec.samples)), 0, static_cast<long long>(kMaxSamples));
     if (n_samples == 0) throw InputError("--samples 0", "N = 0: FMT* needs at least one sample");
   }
   const double radius_given = has("--radius") ? to_real("--radius", get("--radius", "")) : 0.0;

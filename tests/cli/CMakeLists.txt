@@ -94,6 +94,24 @@ cli_outputs_test(json_path_is_directory "" 2 "--json .*/out_json_path_is_directo
 cli_outputs_test(outputs_written "p.svg r.json s.txt" 0 "path cost"
                  ${ARB} plan --workload 2d-maze --samples 2000 --seed 2 --samples-out ${O}/out_outputs_written/s.txt
                  --json ${O}/out_outputs_written/r.json --svg ${O}/out_outputs_written/p.svg)
+# A start or goal read from a file is named by the file, its line and its entry.
+cli_test(scenario_start_blocked 2 "scen_blocked.map.scen line 2 \\(scenario 0\\) start 3.5,2.5: lies in an obstacle"
+         ${ARB} plan --map ${DATA}/scen_blocked.map --samples 50)
+cli_test(cfgs_start_blocked 2 "arm_blocked_cfgs.txt line 5 \\(test 0\\) START 4.[0-9]+,.*: lies in an obstacle"
+         ${ARB} plan --workload 5d-arm --cfgs ${DATA}/arm_blocked_cfgs.txt --samples 50)
+# --samples has a documented bound (10^8), checked before anything is allocated.
+cli_test(samples_huge 2 "--samples 18446744073709551615: must be in \\[0, 100000000\\]"
+         ${ARB} plan --samples 18446744073709551615)
+if(TARGET arborist-vp)
+  cli_test(vp_samples_huge 2 "--samples 18446744073709551615: more than the limit of 100000000 samples"
+           $<TARGET_FILE:arborist-vp> run --workload 2d-maze --samples 18446744073709551615)
+endif()
+# The missing-configurations hint names the option that exists.
+string(REPEAT "0 " 49 _zeros)
+string(REPEAT "${_zeros}0\n" 50 _rows)
+file(WRITE ${DIRS}/arm50.txt "50\n50\n${_rows}")
+cli_test(cfgs_missing_hint 2 "arm50_cfgs.txt: the arm start/goal configuration file does not exist \\(give one with --cfgs\\)"
+         ${ARB} plan --workload 5d-arm --map ${DIRS}/arm50.txt)
 cli_test(samples_wrong_dimension 2 "samples_3d.txt: line 1 has 3 coordinates, the workload has 2 dimensions"
          ${ARB} plan --samples-in ${DATA}/samples_3d.txt)
 cli_test(unreachable_goal_is_no_path 0 "no path between start and goal"

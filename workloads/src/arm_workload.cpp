@@ -73,7 +73,7 @@ Workload make_arm_workload(const WorkloadSpec& spec, const WorkloadOptions& opt)
     map = load_rtrbench_arm_map(opt.map_path);
     w.source = opt.map_path;
   }
-  // Configurations: an explicit --cfg always; beside a real map by default for 5 links,
+  // Configurations: an explicit --cfgs always; beside a real map by default for 5 links,
   // the only DOF RTRBench ships; otherwise drawn.
   std::string cfg_path = opt.cfg_path;
   if (cfg_path.empty() && !opt.map_path.empty() && dof == 5) cfg_path = default_cfg_path(opt.map_path);
@@ -81,7 +81,7 @@ Workload make_arm_workload(const WorkloadSpec& spec, const WorkloadOptions& opt)
   double link = kLinkLength;
   if (!cfg_path.empty()) {
     if (!std::filesystem::exists(cfg_path))
-      throw InputError(cfg_path, "the arm start/goal configuration file does not exist (give one with --cfg)");
+      throw InputError(cfg_path, "the arm start/goal configuration file does not exist (give one with --cfgs)");
     cfgs = load_rtrbench_arm_cfgs(cfg_path);
     if (cfgs.dof != dof)
       throw InputError(cfg_path, "DOF = " + std::to_string(cfgs.dof) + ", but workload " + spec.name + " has " +
@@ -90,6 +90,7 @@ Workload make_arm_workload(const WorkloadSpec& spec, const WorkloadOptions& opt)
   }
   auto v = std::make_shared<ArmValidator>(ArmModel(dof, link, std::move(map)));
   std::vector<double> start, goal;
+  EndpointSource from;
   if (!cfg_path.empty()) {
     const int k = opt.scenario < 0 ? 0 : opt.scenario;
     if (k >= static_cast<int>(cfgs.starts.size()))
@@ -98,6 +99,8 @@ Workload make_arm_workload(const WorkloadSpec& spec, const WorkloadOptions& opt)
     start = cfgs.starts[k];
     goal = cfgs.goals[k];
     w.source += ", test " + std::to_string(k) + " of " + cfg_path;
+    from.start = cfg_path + " line " + std::to_string(cfgs.start_lines[k]) + " (test " + std::to_string(k) + ") START";
+    from.goal = cfg_path + " line " + std::to_string(cfgs.goal_lines[k]) + " (test " + std::to_string(k) + ") GOAL";
   } else {
     drawn_endpoints(*v, w.source, start, goal);
     w.source += ", start/goal drawn (far-apart pair of 64 valid configurations)";
@@ -106,7 +109,7 @@ Workload make_arm_workload(const WorkloadSpec& spec, const WorkloadOptions& opt)
   std::snprintf(buf, sizeof buf, ", %d links of %g cells", dof, link);
   w.source += buf;
   w.free_volume = estimate_free_volume(*v);
-  attach(w, v, start, goal, EdgeMode{EdgeMode::Kind::Traversal, v->joint_step()});
+  attach(w, v, start, goal, EdgeMode{EdgeMode::Kind::Traversal, v->joint_step()}, from);
   return w;
 }
 

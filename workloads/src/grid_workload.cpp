@@ -13,6 +13,7 @@ Workload make_grid_workload(const WorkloadSpec& spec, const WorkloadOptions& opt
   w.spec = spec;
   GridMap map;
   std::vector<double> start, goal;
+  EndpointSource from;
   if (opt.map_path.empty()) {
     if (spec.name == "2d-city") {
       map = generate_city(1024, opt.map_seed);
@@ -43,6 +44,8 @@ Workload make_grid_workload(const WorkloadSpec& spec, const WorkloadOptions& opt
       start = {scen[k].start_x + 0.5, scen[k].start_y + 0.5};
       goal = {scen[k].goal_x + 0.5, scen[k].goal_y + 0.5};
       w.source += " (scenario " + std::to_string(k) + " of " + scen_path + ")";
+      const std::string entry = scen_path + " line " + std::to_string(scen[k].line) + " (scenario " + std::to_string(k) + ")";
+      from = {entry + " start", entry + " goal"};
     } else {
       start = {0.5, 0.5};
       goal = {map.width - 0.5, map.height - 0.5};
@@ -50,7 +53,7 @@ Workload make_grid_workload(const WorkloadSpec& spec, const WorkloadOptions& opt
   }
   w.free_volume = static_cast<double>(map.free_cells());
   auto v = std::make_shared<GridValidator>(std::move(map));
-  attach(w, v, start, goal);
+  attach(w, v, start, goal, EdgeMode{}, from);
   return w;
 }
 

@@ -131,7 +131,7 @@ ArmConfigs load_rtrbench_arm_cfgs(const std::string& path) {
   if (dof < 0 || tests < 0 || link < 0.0) throw InputError(path, "bad header: DOF, LINK_LENGTH and NUM_TESTS are all required");
   c.dof = static_cast<int>(dof);
   c.link_length = link;
-  auto read_rows = [&](const char* section, std::vector<std::vector<double>>& rows) {
+  auto read_rows = [&](const char* section, std::vector<std::vector<double>>& rows, std::vector<long>& lines) {
     for (long t = 0; t < tests; ++t) {
       if (!next_tokens(in, lineno, toks))
         throw InputError(path, std::string("truncated: ") + section + " has " + std::to_string(t) + " of " +
@@ -144,13 +144,14 @@ ArmConfigs load_rtrbench_arm_cfgs(const std::string& path) {
         if (!text::parse_double(toks[i], q[i]) || !(q[i] >= 0.0 && q[i] < 2.0 * M_PI))
           throw InputError(path, line_ref(lineno) + ": '" + toks[i] + "' is not an angle in [0, 2pi)");
       rows.push_back(std::move(q));
+      lines.push_back(lineno);
     }
   };
-  read_rows("START", c.starts);
+  read_rows("START", c.starts, c.start_lines);
   if (!next_tokens(in, lineno, toks)) throw InputError(path, "truncated: no 'GOAL:' section");
   if (toks.size() != 1 || toks[0] != "GOAL:")
     throw InputError(path, line_ref(lineno) + ": expected 'GOAL:' after " + std::to_string(tests) + " START rows");
-  read_rows("GOAL", c.goals);
+  read_rows("GOAL", c.goals, c.goal_lines);
   if (next_tokens(in, lineno, toks)) throw InputError(path, line_ref(lineno) + ": unexpected data after the GOAL rows");
   return c;
 }

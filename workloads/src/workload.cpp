@@ -45,9 +45,9 @@ std::vector<double> checked_point(const StateValidator& v, std::vector<double> p
 }
 
 void attach(Workload& w, std::shared_ptr<const StateValidator> v, const std::vector<double>& start,
-            const std::vector<double>& goal, EdgeMode edge) {
-  w.start = checked_point(*v, start, "start");
-  w.goal = checked_point(*v, goal, "goal");
+            const std::vector<double>& goal, EdgeMode edge, const EndpointSource& from) {
+  w.start = checked_point(*v, start, from.start);
+  w.goal = checked_point(*v, goal, from.goal);
   w.validator = std::move(v);
   w.edge = edge;
 }

@@ -25,6 +25,7 @@ struct ArmConfigs {
   int dof = 0;
   double link_length = 0.0;
   std::vector<std::vector<double>> starts, goals;  // NUM_TESTS each, angles in [0, 2pi)
+  std::vector<long> start_lines, goal_lines;       // the file line of each
 };
 
 // "DOF = n", "LINK_LENGTH = l", "NUM_TESTS = t", then "START:" with t rows of n angles

@@ -21,9 +21,14 @@ struct SampleSet {
 // and differ only in arithmetic.
 double to_float_grid(double v);
 
+// The most samples a problem may have (--samples, a sample file): 10^8, checked before anything
+// is allocated for them.
+constexpr size_t kMaxSamples = 100000000;
+
 // N collision-free samples drawn uniformly from the space by rejection, deterministic in the
 // seed: coordinates are drawn axis by axis from one xoshiro256** stream, rounded to float32,
-// and the rounded point is tested. Throws InputError if too few free points are found.
+// and the rounded point is tested. Throws InputError if n exceeds kMaxSamples or too few free
+// points are found.
 SampleSet sample_free(const StateValidator& v, size_t n, uint64_t seed);
 
 // Estimated free volume mu(X_free): the box volume times the fraction of `probes` uniform

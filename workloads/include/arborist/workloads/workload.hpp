@@ -52,8 +52,14 @@ Workload make_arm_workload(const WorkloadSpec& spec, const WorkloadOptions& opt)
 // or read from a file): throws InputError naming `what` if it lies outside or in an obstacle.
 std::vector<double> checked_point(const StateValidator& v, std::vector<double> p, const std::string& what);
 
+// Where a builder's start and goal came from, as a refusal names them (checked_point's `what`):
+// "start", or the file, line and entry they were read from.
+struct EndpointSource {
+  std::string start = "start", goal = "goal";
+};
+
 // The last step of every builder: checks start and goal against the validator and attaches it.
 void attach(Workload& w, std::shared_ptr<const StateValidator> v, const std::vector<double>& start,
-            const std::vector<double>& goal, EdgeMode edge = EdgeMode{});
+            const std::vector<double>& goal, EdgeMode edge = EdgeMode{}, const EndpointSource& from = {});
 
 }  // namespace arborist
