@@ -174,15 +174,32 @@ int cmd_plan(const Args& a) {
   PlanProblem prob;
   prob.validator = w.validator;
   prob.edge = EdgeMode::parse(get("--edge-check", w.edge.str()));
-  prob.start = has("--start") ? checked_point(*w.validator, parse_point("--start", get("--start", ""), D), "--start") : w.start;
-  prob.goal = has("--goal") ? checked_point(*w.validator, parse_point("--goal", get("--goal", ""), D), "--goal") : w.goal;
+  // Points given by the user: exactly as given in float64; rounded to float32 in float32 (the
+  // planner's format), and the rounding is reported. (The workload's own start and goal are
+  // float32 values already.)
+  const bool round = opt.precision == Precision::Float32;
+  Rounding rounded;
+  auto user_point = [&](const std::string& flag, bool& was_rounded) {
+    const std::vector<double> given = parse_point(flag, get(flag, ""), D);
+    const std::vector<double> p = checked_point(*w.validator, given, flag, round);
+    was_rounded = p != given;
+    return p;
+  };
+  prob.start = has("--start") ? user_point("--start", rounded.start) : w.start;
+  prob.goal = has("--goal") ? user_point("--goal", rounded.goal) : w.goal;
 
   const auto t_sample = std::chrono::steady_clock::now();
   if (has("--samples-in")) {
     const std::string path = get("--samples-in", "");
     prob.samples = read_samples(path, D);
     for (size_t i = 0; i < prob.samples.size(); ++i) {
-      for (int d = 0; d < D; ++d) prob.samples.coords[i * D + d] = to_float_grid(prob.samples.coords[i * D + d]);
+      bool changed = false;
+      for (int d = 0; d < D && round; ++d) {
+        double& c = prob.samples.coords[i * D + d];
+        changed = changed || to_float_grid(c) != c;
+        c = to_float_grid(c);
+      }
+      rounded.samples += changed ? 1 : 0;
       if (!w.validator->valid(prob.samples[i]))
         throw InputError(path, "sample " + std::to_string(i + 1) + " lies outside the map or in an obstacle");
     }
@@ -208,6 +225,9 @@ int cmd_plan(const Args& a) {
   std::printf("workload   %s (%d-D) on %s\n", name.c_str(), D, w.source.c_str());
   std::printf("samples    %zu (seed %llu), radius %.6g, edge check %s, %s\n", prob.samples.size(),
               static_cast<unsigned long long>(seed), prob.radius, prob.edge.str().c_str(), to_string(opt.precision));
+  if (rounded.samples || rounded.start || rounded.goal)
+    std::printf("rounded    to float32 (--precision float32): %zu samples%s%s\n", rounded.samples,
+                rounded.start ? ", the start" : "", rounded.goal ? ", the goal" : "");
   std::printf("planner    %s\n", planner.c_str());
   if (r.success) std::printf("path cost  %.9g (%zu waypoints)\n", r.path_cost, r.path.size());
   else std::printf("result     no path between start and goal\n");
@@ -236,6 +256,7 @@ int cmd_plan(const Args& a) {
   info.source = w.source;
   info.edge_check = prob.edge.str();
   info.precision = to_string(opt.precision);
+  info.rounded = rounded;
   info.seed = seed;
   info.samples = prob.samples.size();
   info.radius = prob.radius;

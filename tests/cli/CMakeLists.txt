@@ -112,6 +112,21 @@ string(REPEAT "${_zeros}0\n" 50 _rows)
 file(WRITE ${DIRS}/arm50.txt "50\n50\n${_rows}")
 cli_test(cfgs_missing_hint 2 "arm50_cfgs.txt: the arm start/goal configuration file does not exist \\(give one with --cfgs\\)"
          ${ARB} plan --workload 5d-arm --map ${DIRS}/arm50.txt)
+# --precision float64 uses the given points exactly (--samples-out writes back the file's
+# numbers); float32 rounds them and says so, on stdout and in the JSON.
+set(FP ${DATA}/full_precision.samples)
+set(FPO ${CMAKE_CURRENT_BINARY_DIR}/fp)
+file(MAKE_DIRECTORY ${FPO})
+cli_test(float64_points_exact 0 "same samples: .*rounded_to_float32\": \\{\"samples\": 0, \"start\": false, \"goal\": false\\}"
+         sh -c "rm -f ${FPO}/s64.txt ${FPO}/r64.json && $<TARGET_FILE:arborist> plan --map ${DATA}/walled.map --samples-in ${FP} \
+                --start 0.30000000000000004,0.5 --precision float64 --samples-out ${FPO}/s64.txt --json ${FPO}/r64.json && \
+                grep -v '^#' ${FP} > ${FPO}/a64 && grep -v '^#' ${FPO}/s64.txt > ${FPO}/b64 && cmp ${FPO}/a64 ${FPO}/b64 && \
+                echo \"same samples: $(tr '\\n' ' ' < ${FPO}/r64.json)\"")
+cli_test(float32_rounding_reported 0 "rounded +to float32 \\(--precision float32\\): 30 samples, the start$"
+         ${ARB} plan --map ${DATA}/walled.map --samples-in ${FP} --start 0.30000000000000004,0.5 --precision float32)
+cli_test(float32_rounding_in_json 0 "rounded_to_float32\": \\{\"samples\": 30, \"start\": true, \"goal\": false\\}"
+         sh -c "rm -f ${FPO}/r32.json && $<TARGET_FILE:arborist> plan --map ${DATA}/walled.map --samples-in ${FP} \
+                --start 0.30000000000000004,0.5 --precision float32 --json ${FPO}/r32.json && cat ${FPO}/r32.json")
 cli_test(samples_wrong_dimension 2 "samples_3d.txt: line 1 has 3 coordinates, the workload has 2 dimensions"
          ${ARB} plan --samples-in ${DATA}/samples_3d.txt)
 cli_test(unreachable_goal_is_no_path 0 "no path between start and goal"

@@ -20,6 +20,16 @@ endforeach()
 
 gtest_discover_tests(ompl_fmt_equivalence_test PROPERTIES TIMEOUT 300 LABELS ompl DISCOVERY_TIMEOUT 60)
 
+# `arborist plan --samples-in FILE --precision float64` (the front end as a user runs it) against
+# OMPL on a sample file of full-precision doubles.
+add_executable(ompl_fmt_sample_file_test ompl_fmt_sample_file_test.cpp)
+target_include_directories(ompl_fmt_sample_file_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ompl_fmt_sample_file_test PRIVATE arborist_host arborist_ompl_iface GTest::gtest_main
+                      arborist_warnings)
+target_compile_definitions(ompl_fmt_sample_file_test PRIVATE ARBORIST_CLI="$<TARGET_FILE:arborist>")
+add_dependencies(ompl_fmt_sample_file_test arborist)
+gtest_discover_tests(ompl_fmt_sample_file_test PROPERTIES TIMEOUT 300 LABELS ompl DISCOVERY_TIMEOUT 60)
+
 # The real Moving AI maps: only when the data folder exists. The test reads the folder from
 # the environment (and skips if a map is missing). Labels ompl and real-data: a list value does
 # not survive gtest_discover_tests's PROPERTIES, so a ctest include file run after the

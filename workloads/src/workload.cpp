@@ -31,12 +31,14 @@ Workload load_workload(const std::string& name, const WorkloadOptions& opt) {
   return make_arm_workload(spec, opt);
 }
 
-std::vector<double> checked_point(const StateValidator& v, std::vector<double> p, const std::string& what) {
-  for (double& c : p) c = to_float_grid(c);
+std::vector<double> checked_point(const StateValidator& v, std::vector<double> p, const std::string& what,
+                                  bool round_to_float32) {
+  if (round_to_float32)
+    for (double& c : p) c = to_float_grid(c);
   std::string text;
   for (size_t i = 0; i < p.size(); ++i) {
     char buf[40];
-    std::snprintf(buf, sizeof buf, "%s%.9g", i ? "," : "", p[i]);
+    std::snprintf(buf, sizeof buf, round_to_float32 ? "%s%.9g" : "%s%.17g", i ? "," : "", p[i]);
     text += buf;
   }
   if (!v.space().inside(p.data())) throw InputError(what + " " + text, "lies outside the map");

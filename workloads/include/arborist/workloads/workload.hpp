@@ -48,9 +48,11 @@ Workload make_grid_workload(const WorkloadSpec& spec, const WorkloadOptions& opt
 Workload make_voxel_workload(const WorkloadSpec& spec, const WorkloadOptions& opt);
 Workload make_arm_workload(const WorkloadSpec& spec, const WorkloadOptions& opt);
 
-// Rounds a point to float32 and checks it against the workload (start/goal given by the user
-// or read from a file): throws InputError naming `what` if it lies outside or in an obstacle.
-std::vector<double> checked_point(const StateValidator& v, std::vector<double> p, const std::string& what);
+// Rounds a point to float32 (unless round_to_float32 is false: the point is used exactly as
+// given) and checks it against the workload (start/goal given by the user or read from a
+// file): throws InputError naming `what` if it lies outside or in an obstacle.
+std::vector<double> checked_point(const StateValidator& v, std::vector<double> p, const std::string& what,
+                                  bool round_to_float32 = true);
 
 // Where a builder's start and goal came from, as a refusal names them (checked_point's `what`):
 // "start", or the file, line and entry they were read from.
