@@ -24,6 +24,7 @@ namespace {
 const char* kUsage = R"(usage:
   arborist plan [options]      plan one query with a golden planner
   arborist workloads           list the workloads and their evaluation settings
+  arborist --help | --version  this text | the version (also after plan)
 
 plan options:
   --workload NAME              2d-city | 2d-maze | 3d-drone | 5d-arm | 7d-arm (default 2d-city)
@@ -71,6 +72,10 @@ Args parse(int argc, char** argv, int first) {
   Args a;
   for (int i = first; i < argc; ++i) {
     const std::string k = argv[i];
+    if (k == "--help" || k == "-h" || k == "--version") {
+      a.flags[k == "-h" ? "--help" : k] = true;
+      continue;
+    }
     bool known = false;
     for (const auto& f : kFlagOptions)
       if (k == f) {
@@ -103,6 +108,11 @@ double to_real(const std::string& flag, const std::string& text) {
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int print_version() {
+  std::printf("arborist %s\n", ARBORIST_VERSION);
+  return 0;
 }
 
 int cmd_workloads() {
@@ -282,8 +292,18 @@ int main(int argc, char** argv) {
       return argc < 2 ? 2 : 0;
     }
     const std::string cmd = argv[1];
+    if (cmd == "--version") return print_version();
     if (cmd == "workloads") return cmd_workloads();
-    if (cmd == "plan") return cmd_plan(parse(argc, argv, 2));
+    if (cmd == "plan") {
+      // --help and --version answer before anything else is checked.
+      const Args a = parse(argc, argv, 2);
+      if (a.flags.count("--help")) {
+        std::fputs(kUsage, stdout);
+        return 0;
+      }
+      if (a.flags.count("--version")) return print_version();
+      return cmd_plan(a);
+    }
     throw InputError(cmd, "unknown command (plan, workloads)");
   } catch (const InputError& e) {
     std::fprintf(stderr, "arborist: error: %s\n", e.what());
