@@ -40,7 +40,8 @@ plan options:
   --radius R                   connection radius (default: r_n of Janson et al. 2015)
   --start X,Y[,...]            start (default: the workload's)
   --goal X,Y[,...]             goal (default: the workload's)
-  --edge-check MODE            traversal | discrete:RES (default traversal)
+  --edge-check MODE            traversal | discrete:RES (default traversal); ceil(r / RES), the states
+                               an edge of length r takes, must be at most 2^20
   --precision P                float64 | float32 (default float64)
   --threads N                  threads of the CPU Arborist (default 1)
   --beta B                     split threshold factor (default: the workload's)
@@ -146,7 +147,8 @@ int cmd_plan(const Args& a) {
   wo.map_seed = static_cast<uint64_t>(to_int("--map-seed", get("--map-seed", "1"), 0, (1LL << 62)));
   long long n_samples = 0;
   if (!has("--samples-in")) {
-    n_samples = to_int("--samples", get("--samples", std::to_string(spec.samples)), 0, static_cast<long long>(kMaxSamples));
+    const long long max = static_cast<long long>(kMaxSamples);
+    n_samples = to_int("--samples", get("--samples", std::to_string(spec.samples)), 0, max);
     if (n_samples == 0) throw InputError("--samples 0", "N = 0: FMT* needs at least one sample");
   }
   const double radius_given = has("--radius") ? to_real("--radius", get("--radius", "")) : 0.0;

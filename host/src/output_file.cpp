@@ -59,7 +59,8 @@ void OutputFile::write(const std::string& text) {
   if (!f) throw InputError(flag_ + " " + path_, std::string("cannot write: ") + std::strerror(errno));
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   const int err = errno;
-  if (std::fclose(f) != 0 || !ok) throw InputError(flag_ + " " + path_, std::string("write failed: ") + std::strerror(err));
+  if (std::fclose(f) != 0 || !ok)
+    throw InputError(flag_ + " " + path_, std::string("write failed: ") + std::strerror(err));
 }
 
 void OutputFile::commit() {

@@ -63,7 +63,8 @@ std::string result_json(const PlanResult& r, const RunInfo& info) {
   o << "  \"map\": " << str(info.source) << ",\n";
   o << "  \"precision\": " << str(info.precision) << ",\n";
   o << "  \"rounded_to_float32\": {\"samples\": " << info.rounded.samples
-    << ", \"start\": " << (info.rounded.start ? "true" : "false") << ", \"goal\": " << (info.rounded.goal ? "true" : "false")
+    << ", \"start\": " << (info.rounded.start ? "true" : "false")
+    << ", \"goal\": " << (info.rounded.goal ? "true" : "false")
     << "},\n";
   o << "  \"edge_check\": " << str(info.edge_check) << ",\n";
   o << "  \"seed\": " << info.seed << ",\n";

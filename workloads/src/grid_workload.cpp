@@ -44,7 +44,8 @@ Workload make_grid_workload(const WorkloadSpec& spec, const WorkloadOptions& opt
       start = {scen[k].start_x + 0.5, scen[k].start_y + 0.5};
       goal = {scen[k].goal_x + 0.5, scen[k].goal_y + 0.5};
       w.source += " (scenario " + std::to_string(k) + " of " + scen_path + ")";
-      const std::string entry = scen_path + " line " + std::to_string(scen[k].line) + " (scenario " + std::to_string(k) + ")";
+      const std::string entry =
+          scen_path + " line " + std::to_string(scen[k].line) + " (scenario " + std::to_string(k) + ")";
       from = {entry + " start", entry + " goal"};
     } else {
       start = {0.5, 0.5};

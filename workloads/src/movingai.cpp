@@ -41,7 +41,8 @@ GridMap load_movingai_map(const std::string& path) {
   const long long cells = static_cast<long long>(w) * h;
   if (cells > kMaxGridCells)
     throw InputError(path, "the header announces " + std::to_string(w) + " x " + std::to_string(h) + " = " +
-                               std::to_string(cells) + " cells, more than the limit of " + std::to_string(kMaxGridCells));
+                               std::to_string(cells) + " cells, more than the limit of " +
+                               std::to_string(kMaxGridCells));
   // The rows first (as much memory as the file), the grid once they are all there.
   std::vector<std::string> rows;
   for (int y = 0; y < h; ++y) {
@@ -50,7 +51,8 @@ GridMap load_movingai_map(const std::string& path) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const long lineno = 5 + y;
     if (static_cast<int>(line.size()) != w)
-      throw InputError(path, line_ref(lineno) + ": row " + std::to_string(y) + " has " + std::to_string(line.size()) + " cells, width is " + std::to_string(w));
+      throw InputError(path, line_ref(lineno) + ": row " + std::to_string(y) + " has " + std::to_string(line.size()) +
+                                 " cells, width is " + std::to_string(w));
     for (int x = 0; x < w; ++x) {
       const char c = line[x];
       if (c != '.' && c != 'G' && c != 'S' && c != '@' && c != 'O' && c != 'T' && c != 'W')
@@ -89,8 +91,8 @@ std::vector<Scenario> load_movingai_scen(const std::string& path) {
     Scenario s;
     ok = ok && text::parse_double(toks[8], s.optimal_length);
     if (!ok)
-      throw InputError(path, line_ref(lineno) + " is malformed: expected 'bucket map width height start_x start_y goal_x "
-                                                "goal_y length' (whole numbers but the map and the length)");
+      throw InputError(path, line_ref(lineno) + " is malformed: expected 'bucket map width height start_x start_y "
+                                                "goal_x goal_y length' (whole numbers but the map and the length)");
     s.bucket = static_cast<int>(v[0]);
     s.start_x = static_cast<int>(v[4]);
     s.start_y = static_cast<int>(v[5]);

@@ -77,8 +77,9 @@ GridMap load_rtrbench_arm_map(const std::string& path) {
   }
   const long long cells = static_cast<long long>(dims[0]) * dims[1];
   if (cells > kMaxGridCells)
-    throw InputError(path, "bad header: mapX x mapY = " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " = " +
-                               std::to_string(cells) + " cells, more than the limit of " + std::to_string(kMaxGridCells));
+    throw InputError(path, "bad header: mapX x mapY = " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+                               " = " + std::to_string(cells) + " cells, more than the limit of " +
+                               std::to_string(kMaxGridCells));
   // The values first (less memory than the file), the grid once every row is there.
   std::vector<uint8_t> values;
   for (long x = 0; x < dims[0]; ++x) {

@@ -19,7 +19,8 @@ double to_float_grid(double v) { return static_cast<double>(static_cast<float>(v
 SampleSet sample_free(const StateValidator& v, size_t n, uint64_t seed) {
   const Space& s = v.space();
   if (n > kMaxSamples)
-    throw InputError("--samples " + std::to_string(n), "more than the limit of " + std::to_string(kMaxSamples) + " samples");
+    throw InputError("--samples " + std::to_string(n),
+                     "more than the limit of " + std::to_string(kMaxSamples) + " samples");
   SampleSet out;
   out.dims = s.dims;
   out.coords.reserve(n * s.dims);
@@ -112,8 +113,8 @@ SampleSet read_samples(const std::string& path, int dims) {
       if (++count <= dims) s.coords.push_back(v);
     }
     if (count == dims && s.size() > kMaxSamples)
-      throw InputError(path, "line " + std::to_string(lineno) + ": more than the limit of " + std::to_string(kMaxSamples) +
-                                 " samples");
+      throw InputError(path, "line " + std::to_string(lineno) + ": more than the limit of " +
+                                 std::to_string(kMaxSamples) + " samples");
     if (count != dims)
       throw InputError(path, "line " + std::to_string(lineno) + " has " + std::to_string(count) +
                                  " coordinates, the workload has " + std::to_string(dims) + " dimensions");

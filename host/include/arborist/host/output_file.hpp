@@ -1,8 +1,9 @@
 #pragma once
 // An output file that is written whole or not at all. Opening it creates an empty temporary
 // file beside the target (so a path that cannot be written is refused before any work is
-// done); write() fills the temporary file, then commit() renames it onto the target. A temporary file that is never committed is removed by the destructor, so a run
-// that fails leaves no output behind.
+// done); write() fills the temporary file, then commit() renames it onto the target. A
+// temporary file that is never committed is removed by the destructor, so a run that fails
+// leaves no output behind.
 #include <string>
 
 namespace arborist {
