@@ -9,9 +9,11 @@ add_library(arborist_host
   src/iafmt.cpp
   src/planners.cpp
   src/result_json.cpp
+  src/output_file.cpp
 )
 target_include_directories(arborist_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arborist_host PUBLIC arborist_workloads Threads::Threads PRIVATE arborist_warnings)
 
 add_executable(arborist apps/arborist_main.cpp)
 target_link_libraries(arborist PRIVATE arborist_host arborist_warnings)
+target_compile_definitions(arborist PRIVATE ARBORIST_VERSION="${PROJECT_VERSION}")

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "arborist/host/output_file.hpp"
 #include "arborist/host/plan_svg.hpp"
 #include "arborist/host/planners.hpp"
 #include "arborist/host/result_json.hpp"
@@ -23,12 +24,13 @@ namespace {
 const char* kUsage = R"(usage:
   arborist plan [options]      plan one query with a golden planner
   arborist workloads           list the workloads and their evaluation settings
+  arborist --help | --version  this text | the version (also after plan)
 
 plan options:
   --workload NAME              2d-city | 2d-maze | 3d-drone | 5d-arm | 7d-arm (default 2d-city)
   --planner NAME               fmt | arborist | naive-split | bfmt | iafmt | iabfmt (default arborist)
   --seed N                     sample seed (default 1)
-  --samples N                  number of samples (default: the workload's N)
+  --samples N                  number of samples, at most 100000000 (default: the workload's N)
   --map FILE                   a real map (Moving AI .map, RTRBench .map/.txt, OctoMap .bt)
   --cfgs FILE                  arm start/goal configurations (default: <map>_cfgs.txt)
   --scenario K                 scenario / test index in the .scen or cfgs file
@@ -38,7 +40,8 @@ plan options:
   --radius R                   connection radius (default: r_n of Janson et al. 2015)
   --start X,Y[,...]            start (default: the workload's)
   --goal X,Y[,...]             goal (default: the workload's)
-  --edge-check MODE            traversal | discrete:RES (default traversal)
+  --edge-check MODE            traversal | discrete:RES (default traversal); ceil(r / RES), the states
+                               an edge of length r takes, must be at most 2^20
   --precision P                float64 | float32 (default float64)
   --threads N                  threads of the CPU Arborist (default 1)
   --beta B                     split threshold factor (default: the workload's)
@@ -70,6 +73,10 @@ Args parse(int argc, char** argv, int first) {
   Args a;
   for (int i = first; i < argc; ++i) {
     const std::string k = argv[i];
+    if (k == "--help" || k == "-h" || k == "--version") {
+      a.flags[k == "-h" ? "--help" : k] = true;
+      continue;
+    }
     bool known = false;
     for (const auto& f : kFlagOptions)
       if (k == f) {
@@ -104,6 +111,11 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+int print_version() {
+  std::printf("arborist %s\n", ARBORIST_VERSION);
+  return 0;
+}
+
 int cmd_workloads() {
   std::printf("%-9s %4s %6s %5s %8s %3s  %s\n", "name", "dims", "N", "beta", "MAX_TREE", "L", "description");
   for (const auto& s : workload_specs())
@@ -119,7 +131,9 @@ int cmd_plan(const Args& a) {
   };
   auto has = [&](const std::string& k) { return a.values.count(k) > 0; };
 
+  // Every option first, then every output path, then the work: a refused run leaves nothing.
   const std::string name = get("--workload", "2d-city");
+  const WorkloadSpec& spec = find_workload_spec(name);
   const std::string planner = get("--planner", "arborist");
   bool planner_known = false;
   for (const auto& p : planner_names()) planner_known = planner_known || p == planner;
@@ -131,46 +145,22 @@ int cmd_plan(const Args& a) {
   wo.cfg_path = get("--cfgs", "");
   wo.scenario = static_cast<int>(to_int("--scenario", get("--scenario", "-1"), -1, 1 << 30));
   wo.map_seed = static_cast<uint64_t>(to_int("--map-seed", get("--map-seed", "1"), 0, (1LL << 62)));
-  const Workload w = load_workload(name, wo);
-  const int D = w.dims();
-
-  PlanProblem prob;
-  prob.validator = w.validator;
-  prob.edge = EdgeMode::parse(get("--edge-check", w.edge.str()));
-  prob.start = has("--start") ? checked_point(*w.validator, parse_point("--start", get("--start", ""), D), "--start") : w.start;
-  prob.goal = has("--goal") ? checked_point(*w.validator, parse_point("--goal", get("--goal", ""), D), "--goal") : w.goal;
-
-  const auto t_sample = std::chrono::steady_clock::now();
-  if (has("--samples-in")) {
-    const std::string path = get("--samples-in", "");
-    prob.samples = read_samples(path, D);
-    for (size_t i = 0; i < prob.samples.size(); ++i) {
-      for (int d = 0; d < D; ++d) prob.samples.coords[i * D + d] = to_float_grid(prob.samples.coords[i * D + d]);
-      if (!w.validator->valid(prob.samples[i]))
-        throw InputError(path, "sample " + std::to_string(i + 1) + " lies outside the map or in an obstacle");
-    }
-  } else {
-    const long long n = to_int("--samples", get("--samples", std::to_string(w.spec.samples)), 0, 100000000);
-    if (n == 0) throw InputError("--samples 0", "N = 0: FMT* needs at least one sample");
-    prob.samples = sample_free(*w.validator, static_cast<size_t>(n), seed);
+  long long n_samples = 0;
+  if (!has("--samples-in")) {
+    const long long max = static_cast<long long>(kMaxSamples);
+    n_samples = to_int("--samples", get("--samples", std::to_string(spec.samples)), 0, max);
+    if (n_samples == 0) throw InputError("--samples 0", "N = 0: FMT* needs at least one sample");
   }
-  const double sampling_ms = ms_since(t_sample);
-  prob.radius = has("--radius") ? to_real("--radius", get("--radius", "")) : fmt_radius(D, prob.samples.size(), w.free_volume);
-  if (!(prob.radius > 0)) {
-    if (has("--radius")) throw InputError("--radius " + get("--radius", ""), "must be positive");
-    throw InputError("--samples " + std::to_string(prob.samples.size()),
-                     "the connection radius r_n is 0 for fewer than 2 samples: use at least 2");
-  }
-  if (has("--samples-out"))
-    write_samples(get("--samples-out", ""), prob.samples,
-                  "arborist samples: workload " + name + ", dims " + std::to_string(D) + ", seed " + std::to_string(seed));
+  const double radius_given = has("--radius") ? to_real("--radius", get("--radius", "")) : 0.0;
+  if (has("--radius") && !(radius_given > 0)) throw InputError("--radius " + get("--radius", ""), "must be positive");
+  if (has("--edge-check")) EdgeMode::parse(get("--edge-check", ""));
 
   PlannerOptions opt;
   opt.precision = parse_precision(get("--precision", "float64"));
   opt.threads = static_cast<int>(to_int("--threads", get("--threads", "1"), 1, 256));
-  opt.beta = to_real("--beta", get("--beta", std::to_string(w.spec.beta)));
+  opt.beta = to_real("--beta", get("--beta", std::to_string(spec.beta)));
   if (opt.beta < 0) throw InputError("--beta " + get("--beta", ""), "must be non-negative");
-  opt.max_trees = static_cast<int>(to_int("--max-trees", get("--max-trees", std::to_string(w.spec.max_tree)), 1, 1000));
+  opt.max_trees = static_cast<int>(to_int("--max-trees", get("--max-trees", std::to_string(spec.max_tree)), 1, 1000));
   const std::string split = get("--split", "gap");
   if (split != "gap" && split != "histogram") throw InputError("--split " + split, "expected gap or histogram");
   opt.split = split == "gap" ? SplitMethod::Gap : SplitMethod::Histogram;
@@ -184,6 +174,61 @@ int cmd_plan(const Args& a) {
   opt.bucket_size = static_cast<uint32_t>(to_int("--bucket-size", get("--bucket-size", "32"), 1, 1 << 20));
   opt.seed = seed;
 
+  // Outputs: each is written to a temporary file beside it and renamed once everything worked.
+  OutputFile samples_out, json_out, svg_out;
+  if (has("--samples-out")) samples_out = OutputFile("--samples-out", get("--samples-out", ""));
+  if (has("--json")) json_out = OutputFile("--json", get("--json", ""));
+  if (has("--svg")) svg_out = OutputFile("--svg", get("--svg", ""));
+
+  const Workload w = load_workload(name, wo);
+  const int D = w.dims();
+
+  PlanProblem prob;
+  prob.validator = w.validator;
+  prob.edge = EdgeMode::parse(get("--edge-check", w.edge.str()));
+  // Points given by the user: exactly as given in float64; rounded to float32 in float32 (the
+  // planner's format), and the rounding is reported. (The workload's own start and goal are
+  // float32 values already.)
+  const bool round = opt.precision == Precision::Float32;
+  Rounding rounded;
+  auto user_point = [&](const std::string& flag, bool& was_rounded) {
+    const std::vector<double> given = parse_point(flag, get(flag, ""), D);
+    const std::vector<double> p = checked_point(*w.validator, given, flag, round);
+    was_rounded = p != given;
+    return p;
+  };
+  prob.start = has("--start") ? user_point("--start", rounded.start) : w.start;
+  prob.goal = has("--goal") ? user_point("--goal", rounded.goal) : w.goal;
+
+  const auto t_sample = std::chrono::steady_clock::now();
+  if (has("--samples-in")) {
+    const std::string path = get("--samples-in", "");
+    prob.samples = read_samples(path, D);
+    for (size_t i = 0; i < prob.samples.size(); ++i) {
+      bool changed = false;
+      for (int d = 0; d < D && round; ++d) {
+        double& c = prob.samples.coords[i * D + d];
+        changed = changed || to_float_grid(c) != c;
+        c = to_float_grid(c);
+      }
+      rounded.samples += changed ? 1 : 0;
+      if (!w.validator->valid(prob.samples[i]))
+        throw InputError(path, "sample " + std::to_string(i + 1) + " lies outside the map or in an obstacle");
+    }
+  } else {
+    prob.samples = sample_free(*w.validator, static_cast<size_t>(n_samples), seed);
+  }
+  const double sampling_ms = ms_since(t_sample);
+  prob.radius = has("--radius") ? radius_given : fmt_radius(D, prob.samples.size(), w.free_volume);
+  if (!(prob.radius > 0))
+    throw InputError("--samples " + std::to_string(prob.samples.size()),
+                     "the connection radius r_n is 0 for fewer than 2 samples: use at least 2");
+  // Every edge is at most r long: a step resolution must keep ceil(r / res) within the bound.
+  if (const std::string e = edge_mode_error(*w.validator, prob.edge, prob.radius); !e.empty())
+    throw InputError("--edge-check " + get("--edge-check", w.edge.str()),
+                     e + " (--radius " + (has("--radius") ? get("--radius", "") : "default, r_n") +
+                         "): use a coarser --edge-check resolution or a smaller --radius");
+
   const PlanResult r = plan(planner, prob, opt);
   PlanResult fmt_ref;
   const bool compare = a.flags.count("--compare-fmt") && planner != "fmt";
@@ -192,6 +237,9 @@ int cmd_plan(const Args& a) {
   std::printf("workload   %s (%d-D) on %s\n", name.c_str(), D, w.source.c_str());
   std::printf("samples    %zu (seed %llu), radius %.6g, edge check %s, %s\n", prob.samples.size(),
               static_cast<unsigned long long>(seed), prob.radius, prob.edge.str().c_str(), to_string(opt.precision));
+  if (rounded.samples || rounded.start || rounded.goal)
+    std::printf("rounded    to float32 (--precision float32): %zu samples%s%s\n", rounded.samples,
+                rounded.start ? ", the start" : "", rounded.goal ? ", the goal" : "");
   std::printf("planner    %s\n", planner.c_str());
   if (r.success) std::printf("path cost  %.9g (%zu waypoints)\n", r.path_cost, r.path.size());
   else std::printf("result     no path between start and goal\n");
@@ -220,13 +268,20 @@ int cmd_plan(const Args& a) {
   info.source = w.source;
   info.edge_check = prob.edge.str();
   info.precision = to_string(opt.precision);
+  info.rounded = rounded;
   info.seed = seed;
   info.samples = prob.samples.size();
   info.radius = prob.radius;
   info.sampling_ms = sampling_ms;
   info.fmt_reference = compare ? &fmt_ref : nullptr;
-  if (has("--json")) write_text_file(get("--json", ""), result_json(r, info));
-  if (has("--svg")) write_text_file(get("--svg", ""), plan_svg(w, prob, r));
+  if (samples_out.active())
+    samples_out.write(samples_text(prob.samples, "arborist samples: workload " + name + ", dims " + std::to_string(D) +
+                                                     ", seed " + std::to_string(seed)));
+  if (json_out.active()) json_out.write(result_json(r, info));
+  if (svg_out.active()) svg_out.write(plan_svg(w, prob, r));
+  samples_out.commit();
+  json_out.commit();
+  svg_out.commit();
   return 0;
 }
 
@@ -239,8 +294,18 @@ int main(int argc, char** argv) {
       return argc < 2 ? 2 : 0;
     }
     const std::string cmd = argv[1];
+    if (cmd == "--version") return print_version();
     if (cmd == "workloads") return cmd_workloads();
-    if (cmd == "plan") return cmd_plan(parse(argc, argv, 2));
+    if (cmd == "plan") {
+      // --help and --version answer before anything else is checked.
+      const Args a = parse(argc, argv, 2);
+      if (a.flags.count("--help")) {
+        std::fputs(kUsage, stdout);
+        return 0;
+      }
+      if (a.flags.count("--version")) return print_version();
+      return cmd_plan(a);
+    }
     throw InputError(cmd, "unknown command (plan, workloads)");
   } catch (const InputError& e) {
     std::fprintf(stderr, "arborist: error: %s\n", e.what());

@@ -11,6 +11,9 @@ endfunction()
 
 cli_test(help 0 "usage:" ${ARB} --help)
 cli_test(no_command 2 "usage:" ${ARB})
+cli_test(plan_help 0 "usage:" ${ARB} plan --help)
+cli_test(version 0 "^arborist ${PROJECT_VERSION}$" ${ARB} --version)
+cli_test(plan_version 0 "^arborist ${PROJECT_VERSION}$" ${ARB} plan --version)
 cli_test(unknown_option 2 "--frobnicate: unknown option" ${ARB} plan --frobnicate)
 cli_test(unknown_workload 2 "--workload 9d-moon: unknown workload" ${ARB} plan --workload 9d-moon)
 cli_test(unknown_planner 2 "--planner rrt: unknown planner" ${ARB} plan --planner rrt)
@@ -26,6 +29,107 @@ cli_test(one_sample 2 "--samples 1: the connection radius r_n is 0 for fewer tha
 cli_test(negative_beta 2 "--beta -0.5: must be non-negative" ${ARB} plan --beta -0.5 --samples 50)
 cli_test(bad_precision 2 "--precision half: expected float64 or float32" ${ARB} plan --precision half --samples 50)
 cli_test(bad_edge_check 2 "--edge-check discrete:x: the resolution must be a positive number" ${ARB} plan --edge-check discrete:x)
+# Step resolutions: ceil(r / res) states per edge at most 2^20 (collision_semantics.hpp).
+cli_test(edge_check_step_overflow 2 "--edge-check discrete:1e-300: .*limit of 1048576 .*--radius 100"
+         ${ARB} plan --workload 2d-maze --map ${DATA}/wall16.map --planner fmt --radius 100 --edge-check discrete:1e-300)
+cli_test(edge_check_too_fine 2 "--edge-check discrete:1e-12: .*limit of 1048576 .*--radius 100"
+         ${ARB} plan --workload 2d-maze --map ${DATA}/wall16.map --planner fmt --radius 100 --edge-check discrete:1e-12)
+cli_test(edge_check_too_fine_default_radius 2 "--edge-check discrete:1e-9: .*limit of 1048576 .*--radius default"
+         ${ARB} plan --workload 2d-maze --samples 500 --edge-check discrete:1e-9)
+cli_test(edge_check_at_the_limit 0 "no path between start and goal"
+         ${ARB} plan --workload 2d-maze --map ${DATA}/wall16.map --planner fmt --samples 20 --radius 1
+         --edge-check discrete:9.5367431640625e-07)
+cli_test(edge_check_past_the_limit 2 "--edge-check discrete:9.5367e-07: .*limit of 1048576"
+         ${ARB} plan --workload 2d-maze --map ${DATA}/wall16.map --planner fmt --samples 20 --radius 1
+         --edge-check discrete:9.5367e-07)
+if(TARGET arborist-vp)
+  # 2^-40: a float32, so the chip would be handed it (and step for hours) if it were not refused.
+  cli_test(vp_edge_check_too_fine 2 "--edge-check discrete:9.094947017729282e-13: .*limit of 1048576"
+           $<TARGET_FILE:arborist-vp> run --workload 2d-maze --samples 500 --edge-check discrete:9.094947017729282e-13)
+endif()
+# A header announcing more cells than the file holds: refused before the grid is allocated
+# (at most 65536 a side and 2^28 cells; the grid is allocated once the rows are read).
+cli_test(huge_map_header 2 "huge_header.map: the header announces 65536 x 65536 = 4294967296 cells, more than the limit of 268435456"
+         ${ARB} plan --map ${DATA}/huge_header.map)
+cli_test(huge_arm_map_header 2 "huge_header_arm.txt: bad header: mapX x mapY = 65536 x 65536 = 4294967296 cells, more than the limit"
+         ${ARB} plan --workload 5d-arm --map ${DATA}/huge_header_arm.txt)
+cli_test(tall_map_header 2 "tall_header.map: truncated: 65536 rows announced, 0 found" ${ARB} plan --map ${DATA}/tall_header.map)
+set_tests_properties(cli.huge_map_header cli.huge_arm_map_header cli.tall_map_header PROPERTIES TIMEOUT 5)
+# Inputs that are directories: exit 2 naming them.
+set(DIRS ${CMAKE_CURRENT_BINARY_DIR}/dirs)
+file(MAKE_DIRECTORY ${DIRS}/octomap.bt ${DIRS}/grid.map ${DIRS}/samples.txt ${DIRS}/cfgs.txt ${DIRS}/scen.map.scen)
+configure_file(${DATA}/walled.map ${DIRS}/scen.map COPYONLY)
+cli_test(octomap_is_directory 2 "dirs/octomap.bt: is a directory" ${ARB} plan --workload 3d-drone --map ${DIRS}/octomap.bt)
+cli_test(map_is_directory 2 "dirs/grid.map: is a directory" ${ARB} plan --map ${DIRS}/grid.map)
+cli_test(arm_map_is_directory 2 "dirs/grid.map: is a directory" ${ARB} plan --workload 5d-arm --map ${DIRS}/grid.map)
+cli_test(samples_in_is_directory 2 "dirs/samples.txt: is a directory" ${ARB} plan --samples-in ${DIRS}/samples.txt)
+cli_test(cfgs_is_directory 2 "dirs/cfgs.txt: is a directory" ${ARB} plan --workload 5d-arm --cfgs ${DIRS}/cfgs.txt)
+cli_test(scenario_is_directory 2 "dirs/scen.map.scen: is a directory" ${ARB} plan --map ${DIRS}/scen.map)
+# A Moving AI header's numbers are whole numbers; no row after the announced ones.
+cli_test(map_height_exponent 2 "height_1e308.map: malformed header, line 2: expected 'height N'"
+         ${ARB} plan --map ${DATA}/height_1e308.map)
+cli_test(map_height_fraction 2 "height_16.9.map: malformed header, line 2: expected 'height N'"
+         ${ARB} plan --map ${DATA}/height_16.9.map)
+cli_test(map_height_junk 2 "height_16abc.map: malformed header, line 2: expected 'height N'"
+         ${ARB} plan --map ${DATA}/height_16abc.map)
+cli_test(map_extra_row 2 "extra_row.map: line 21: unexpected data after the 16 announced rows"
+         ${ARB} plan --map ${DATA}/extra_row.map)
+# Every option and output path is checked before any work; outputs are written to a temporary
+# file beside them and renamed at the end, so a refused run leaves nothing behind.
+set(OUTS ${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh)
+function(cli_outputs_test name files rc regex)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/out_${name})
+  add_test(NAME cli.${name} COMMAND ${OUTS} ${dir} "${files}" ${rc} ${regex} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120)
+endfunction()
+set(O ${CMAKE_CURRENT_BINARY_DIR})
+cli_outputs_test(no_samples_out_on_bad_precision "" 2 "--precision float16: expected float64 or float32"
+                 ${ARB} plan --samples 50 --samples-out ${O}/out_no_samples_out_on_bad_precision/s.txt --precision float16)
+cli_outputs_test(no_samples_out_on_bad_threads "" 2 "--threads 0: must be in"
+                 ${ARB} plan --samples 50 --samples-out ${O}/out_no_samples_out_on_bad_threads/s.txt --threads 0)
+cli_outputs_test(no_json_on_bad_svg "" 2 "--svg .*/no/such/dir/p.svg: cannot write a file there"
+                 ${ARB} plan --samples 50 --json ${O}/out_no_json_on_bad_svg/r.json --svg ${O}/no/such/dir/p.svg)
+cli_outputs_test(no_outputs_on_bad_map "" 2 "/no/such.map: cannot open"
+                 ${ARB} plan --map /no/such.map --samples-out ${O}/out_no_outputs_on_bad_map/s.txt
+                 --json ${O}/out_no_outputs_on_bad_map/r.json)
+cli_outputs_test(json_path_is_directory "" 2 "--json .*/out_json_path_is_directory: is a directory"
+                 ${ARB} plan --samples 50 --json ${O}/out_json_path_is_directory)
+cli_outputs_test(outputs_written "p.svg r.json s.txt" 0 "path cost"
+                 ${ARB} plan --workload 2d-maze --samples 2000 --seed 2 --samples-out ${O}/out_outputs_written/s.txt
+                 --json ${O}/out_outputs_written/r.json --svg ${O}/out_outputs_written/p.svg)
+# A start or goal read from a file is named by the file, its line and its entry.
+cli_test(scenario_start_blocked 2 "scen_blocked.map.scen line 2 \\(scenario 0\\) start 3.5,2.5: lies in an obstacle"
+         ${ARB} plan --map ${DATA}/scen_blocked.map --samples 50)
+cli_test(cfgs_start_blocked 2 "arm_blocked_cfgs.txt line 5 \\(test 0\\) START 4.[0-9]+,.*: lies in an obstacle"
+         ${ARB} plan --workload 5d-arm --cfgs ${DATA}/arm_blocked_cfgs.txt --samples 50)
+# --samples has a documented bound (10^8), checked before anything is allocated.
+cli_test(samples_huge 2 "--samples 18446744073709551615: must be in \\[0, 100000000\\]"
+         ${ARB} plan --samples 18446744073709551615)
+if(TARGET arborist-vp)
+  cli_test(vp_samples_huge 2 "--samples 18446744073709551615: more than the limit of 100000000 samples"
+           $<TARGET_FILE:arborist-vp> run --workload 2d-maze --samples 18446744073709551615)
+endif()
+# The missing-configurations hint names the option that exists.
+string(REPEAT "0 " 49 _zeros)
+string(REPEAT "${_zeros}0\n" 50 _rows)
+file(WRITE ${DIRS}/arm50.txt "50\n50\n${_rows}")
+cli_test(cfgs_missing_hint 2 "arm50_cfgs.txt: the arm start/goal configuration file does not exist \\(give one with --cfgs\\)"
+         ${ARB} plan --workload 5d-arm --map ${DIRS}/arm50.txt)
+# --precision float64 uses the given points exactly (--samples-out writes back the file's
+# numbers); float32 rounds them and says so, on stdout and in the JSON.
+set(FP ${DATA}/full_precision.samples)
+set(FPO ${CMAKE_CURRENT_BINARY_DIR}/fp)
+file(MAKE_DIRECTORY ${FPO})
+cli_test(float64_points_exact 0 "same samples: .*rounded_to_float32\": \\{\"samples\": 0, \"start\": false, \"goal\": false\\}"
+         sh -c "rm -f ${FPO}/s64.txt ${FPO}/r64.json && $<TARGET_FILE:arborist> plan --map ${DATA}/walled.map --samples-in ${FP} \
+                --start 0.30000000000000004,0.5 --precision float64 --samples-out ${FPO}/s64.txt --json ${FPO}/r64.json && \
+                grep -v '^#' ${FP} > ${FPO}/a64 && grep -v '^#' ${FPO}/s64.txt > ${FPO}/b64 && cmp ${FPO}/a64 ${FPO}/b64 && \
+                echo \"same samples: $(tr '\\n' ' ' < ${FPO}/r64.json)\"")
+cli_test(float32_rounding_reported 0 "rounded +to float32 \\(--precision float32\\): 30 samples, the start$"
+         ${ARB} plan --map ${DATA}/walled.map --samples-in ${FP} --start 0.30000000000000004,0.5 --precision float32)
+cli_test(float32_rounding_in_json 0 "rounded_to_float32\": \\{\"samples\": 30, \"start\": true, \"goal\": false\\}"
+         sh -c "rm -f ${FPO}/r32.json && $<TARGET_FILE:arborist> plan --map ${DATA}/walled.map --samples-in ${FP} \
+                --start 0.30000000000000004,0.5 --precision float32 --json ${FPO}/r32.json && cat ${FPO}/r32.json")
 cli_test(samples_wrong_dimension 2 "samples_3d.txt: line 1 has 3 coordinates, the workload has 2 dimensions"
          ${ARB} plan --samples-in ${DATA}/samples_3d.txt)
 cli_test(unreachable_goal_is_no_path 0 "no path between start and goal"

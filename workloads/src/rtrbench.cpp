@@ -4,18 +4,13 @@
 #include <fstream>
 
 #include "arborist/workloads/error.hpp"
+#include "input_file.hpp"
 #include "text.hpp"
 
 namespace arborist {
 
 namespace {
 using text::line_ref;
-
-std::ifstream open_or_throw(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot open the file");
-  return in;
-}
 
 // Reads the next line that has tokens; false at the end of the file.
 bool next_tokens(std::istream& in, long& lineno, std::vector<std::string>& toks) {
@@ -30,11 +25,11 @@ bool next_tokens(std::istream& in, long& lineno, std::vector<std::string>& toks)
 
 // Dense grids are allocated from the header, so implausible sizes are refused up front.
 constexpr long kMaxVoxels = 1L << 28;
-constexpr long kMaxSide = 65536;
+constexpr long kMaxSide = kMaxGridSide;
 }  // namespace
 
 VoxelMap load_rtrbench_voxels(const std::string& path) {
-  std::ifstream in = open_or_throw(path);
+  std::ifstream in = input::open(path, "a voxel map file");
   long lineno = 0;
   std::vector<std::string> toks;
   long lo[3], hi[3];
@@ -70,7 +65,7 @@ VoxelMap load_rtrbench_voxels(const std::string& path) {
 }
 
 GridMap load_rtrbench_arm_map(const std::string& path) {
-  std::ifstream in = open_or_throw(path);
+  std::ifstream in = input::open(path, "an arm map file");
   long lineno = 0;
   std::vector<std::string> toks;
   long dims[2];
@@ -80,7 +75,13 @@ GridMap load_rtrbench_arm_map(const std::string& path) {
     if (toks.size() != 1 || !text::parse_long(toks[0], dims[d]) || dims[d] <= 0 || dims[d] > kMaxSide)
       throw InputError(path, line_ref(lineno) + ": bad header, expected " + names[d] + " (a positive integer)");
   }
-  GridMap m(static_cast<int>(dims[0]), static_cast<int>(dims[1]));
+  const long long cells = static_cast<long long>(dims[0]) * dims[1];
+  if (cells > kMaxGridCells)
+    throw InputError(path, "bad header: mapX x mapY = " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+                               " = " + std::to_string(cells) + " cells, more than the limit of " +
+                               std::to_string(kMaxGridCells));
+  // The values first (less memory than the file), the grid once every row is there.
+  std::vector<uint8_t> values;
   for (long x = 0; x < dims[0]; ++x) {
     if (!next_tokens(in, lineno, toks))
       throw InputError(path, "truncated: " + std::to_string(dims[0]) + " rows announced, " + std::to_string(x) + " found");
@@ -91,16 +92,19 @@ GridMap load_rtrbench_arm_map(const std::string& path) {
       if (toks[y] != "0" && toks[y] != "1")
         throw InputError(path, line_ref(lineno) + ": row " + std::to_string(x) + " column " + std::to_string(y) +
                                    ": expected 0 or 1, got '" + toks[y] + "'");
-      m.set(x, y, toks[y] == "1");  // GridMap (x, y) = map[x][y]
+      values.push_back(toks[y] == "1" ? 1 : 0);
     }
   }
+  GridMap m(static_cast<int>(dims[0]), static_cast<int>(dims[1]));
+  for (long x = 0; x < dims[0]; ++x)
+    for (long y = 0; y < dims[1]; ++y) m.set(x, y, values[x * dims[1] + y] != 0);  // GridMap (x, y) = map[x][y]
   if (next_tokens(in, lineno, toks))
     throw InputError(path, line_ref(lineno) + ": unexpected data after the " + std::to_string(dims[0]) + " announced rows");
   return m;
 }
 
 ArmConfigs load_rtrbench_arm_cfgs(const std::string& path) {
-  std::ifstream in = open_or_throw(path);
+  std::ifstream in = input::open(path, "a configuration file");
   long lineno = 0;
   std::vector<std::string> toks;
   ArmConfigs c;
@@ -128,7 +132,7 @@ ArmConfigs load_rtrbench_arm_cfgs(const std::string& path) {
   if (dof < 0 || tests < 0 || link < 0.0) throw InputError(path, "bad header: DOF, LINK_LENGTH and NUM_TESTS are all required");
   c.dof = static_cast<int>(dof);
   c.link_length = link;
-  auto read_rows = [&](const char* section, std::vector<std::vector<double>>& rows) {
+  auto read_rows = [&](const char* section, std::vector<std::vector<double>>& rows, std::vector<long>& lines) {
     for (long t = 0; t < tests; ++t) {
       if (!next_tokens(in, lineno, toks))
         throw InputError(path, std::string("truncated: ") + section + " has " + std::to_string(t) + " of " +
@@ -141,13 +145,14 @@ ArmConfigs load_rtrbench_arm_cfgs(const std::string& path) {
         if (!text::parse_double(toks[i], q[i]) || !(q[i] >= 0.0 && q[i] < 2.0 * M_PI))
           throw InputError(path, line_ref(lineno) + ": '" + toks[i] + "' is not an angle in [0, 2pi)");
       rows.push_back(std::move(q));
+      lines.push_back(lineno);
     }
   };
-  read_rows("START", c.starts);
+  read_rows("START", c.starts, c.start_lines);
   if (!next_tokens(in, lineno, toks)) throw InputError(path, "truncated: no 'GOAL:' section");
   if (toks.size() != 1 || toks[0] != "GOAL:")
     throw InputError(path, line_ref(lineno) + ": expected 'GOAL:' after " + std::to_string(tests) + " START rows");
-  read_rows("GOAL", c.goals);
+  read_rows("GOAL", c.goals, c.goal_lines);
   if (next_tokens(in, lineno, toks)) throw InputError(path, line_ref(lineno) + ": unexpected data after the GOAL rows");
   return c;
 }

@@ -9,6 +9,8 @@
 
 #include "arborist/workloads/error.hpp"
 #include "arborist/workloads/rng.hpp"
+#include "input_file.hpp"
+#include "text.hpp"
 
 namespace arborist {
 
@@ -16,6 +18,9 @@ double to_float_grid(double v) { return static_cast<double>(static_cast<float>(v
 
 SampleSet sample_free(const StateValidator& v, size_t n, uint64_t seed) {
   const Space& s = v.space();
+  if (n > kMaxSamples)
+    throw InputError("--samples " + std::to_string(n),
+                     "more than the limit of " + std::to_string(kMaxSamples) + " samples");
   SampleSet out;
   out.dims = s.dims;
   out.coords.reserve(n * s.dims);
@@ -57,15 +62,26 @@ double fmt_radius(int dims, size_t n, double free_volume, double eta) {
          std::pow(std::log(nn) / nn, 1.0 / d);
 }
 
+std::string samples_text(const SampleSet& s, const std::string& comment) {
+  std::string out;
+  if (!comment.empty()) out += "# " + comment + "\n";
+  char buf[40];
+  for (size_t i = 0; i < s.size(); ++i) {
+    for (int d = 0; d < s.dims; ++d) {
+      std::snprintf(buf, sizeof buf, d ? " %.17g" : "%.17g", s[i][d]);
+      out += buf;
+    }
+    out += '\n';
+  }
+  return out;
+}
+
 void write_samples(const std::string& path, const SampleSet& s, const std::string& comment) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw InputError(path, "cannot open for writing");
-  if (!comment.empty()) std::fprintf(f, "# %s\n", comment.c_str());
-  for (size_t i = 0; i < s.size(); ++i) {
-    for (int d = 0; d < s.dims; ++d) std::fprintf(f, d ? " %.17g" : "%.17g", s[i][d]);
-    std::fputc('\n', f);
-  }
-  if (std::fclose(f) != 0) throw InputError(path, "write failed");
+  const std::string text = samples_text(s, comment);
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !ok) throw InputError(path, "write failed");
 }
 
 namespace {
@@ -76,22 +92,10 @@ bool parse_number(const std::string& tok, double& out) {
   return !tok.empty() && *end == '\0' && errno == 0 && std::isfinite(out);
 }
 
-// A token as a message may show it: printable ASCII only (a binary file's bytes become '?'),
-// at most 32 characters.
-std::string printable(const std::string& tok) {
-  std::string out;
-  for (size_t i = 0; i < tok.size() && i < 32; ++i) {
-    const unsigned char c = static_cast<unsigned char>(tok[i]);
-    out += (c >= 0x20 && c < 0x7F) ? static_cast<char>(c) : '?';
-  }
-  if (tok.size() > 32) out += "...";
-  return out;
-}
 }  // namespace
 
 SampleSet read_samples(const std::string& path, int dims) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot open the sample file");
+  std::ifstream in = input::open(path, "a sample file");
   SampleSet s;
   s.dims = dims;
   std::string line;
@@ -105,9 +109,12 @@ SampleSet read_samples(const std::string& path, int dims) {
     while (ls >> tok) {
       double v;
       if (!parse_number(tok, v))
-        throw InputError(path, "line " + std::to_string(lineno) + ": '" + printable(tok) + "' is not a finite number");
+        throw InputError(path, "line " + std::to_string(lineno) + ": '" + text::printable(tok) + "' is not a finite number");
       if (++count <= dims) s.coords.push_back(v);
     }
+    if (count == dims && s.size() > kMaxSamples)
+      throw InputError(path, "line " + std::to_string(lineno) + ": more than the limit of " +
+                                 std::to_string(kMaxSamples) + " samples");
     if (count != dims)
       throw InputError(path, "line " + std::to_string(lineno) + " has " + std::to_string(count) +
                                  " coordinates, the workload has " + std::to_string(dims) + " dimensions");
@@ -122,7 +129,7 @@ std::vector<double> parse_point(const std::string& flag, const std::string& text
   std::string tok;
   while (std::getline(ss, tok, ',')) {
     double v;
-    if (!parse_number(tok, v)) throw InputError(flag + " " + printable(text), "'" + printable(tok) + "' is not a finite number");
+    if (!parse_number(tok, v)) throw InputError(flag + " " + text::printable(text), "'" + text::printable(tok) + "' is not a finite number");
     p.push_back(v);
   }
   if (static_cast<int>(p.size()) != dims)

@@ -31,12 +31,14 @@ Workload load_workload(const std::string& name, const WorkloadOptions& opt) {
   return make_arm_workload(spec, opt);
 }
 
-std::vector<double> checked_point(const StateValidator& v, std::vector<double> p, const std::string& what) {
-  for (double& c : p) c = to_float_grid(c);
+std::vector<double> checked_point(const StateValidator& v, std::vector<double> p, const std::string& what,
+                                  bool round_to_float32) {
+  if (round_to_float32)
+    for (double& c : p) c = to_float_grid(c);
   std::string text;
   for (size_t i = 0; i < p.size(); ++i) {
     char buf[40];
-    std::snprintf(buf, sizeof buf, "%s%.9g", i ? "," : "", p[i]);
+    std::snprintf(buf, sizeof buf, round_to_float32 ? "%s%.9g" : "%s%.17g", i ? "," : "", p[i]);
     text += buf;
   }
   if (!v.space().inside(p.data())) throw InputError(what + " " + text, "lies outside the map");
@@ -45,9 +47,9 @@ std::vector<double> checked_point(const StateValidator& v, std::vector<double> p
 }
 
 void attach(Workload& w, std::shared_ptr<const StateValidator> v, const std::vector<double>& start,
-            const std::vector<double>& goal, EdgeMode edge) {
-  w.start = checked_point(*v, start, "start");
-  w.goal = checked_point(*v, goal, "goal");
+            const std::vector<double>& goal, EdgeMode edge, const EndpointSource& from) {
+  w.start = checked_point(*v, start, from.start);
+  w.goal = checked_point(*v, goal, from.goal);
   w.validator = std::move(v);
   w.edge = edge;
 }

@@ -48,12 +48,20 @@ Workload make_grid_workload(const WorkloadSpec& spec, const WorkloadOptions& opt
 Workload make_voxel_workload(const WorkloadSpec& spec, const WorkloadOptions& opt);
 Workload make_arm_workload(const WorkloadSpec& spec, const WorkloadOptions& opt);
 
-// Rounds a point to float32 and checks it against the workload (start/goal given by the user
-// or read from a file): throws InputError naming `what` if it lies outside or in an obstacle.
-std::vector<double> checked_point(const StateValidator& v, std::vector<double> p, const std::string& what);
+// Rounds a point to float32 (unless round_to_float32 is false: the point is used exactly as
+// given) and checks it against the workload (start/goal given by the user or read from a
+// file): throws InputError naming `what` if it lies outside or in an obstacle.
+std::vector<double> checked_point(const StateValidator& v, std::vector<double> p, const std::string& what,
+                                  bool round_to_float32 = true);
+
+// Where a builder's start and goal came from, as a refusal names them (checked_point's `what`):
+// "start", or the file, line and entry they were read from.
+struct EndpointSource {
+  std::string start = "start", goal = "goal";
+};
 
 // The last step of every builder: checks start and goal against the validator and attaches it.
 void attach(Workload& w, std::shared_ptr<const StateValidator> v, const std::vector<double>& start,
-            const std::vector<double>& goal, EdgeMode edge = EdgeMode{});
+            const std::vector<double>& goal, EdgeMode edge = EdgeMode{}, const EndpointSource& from = {});
 
 }  // namespace arborist
