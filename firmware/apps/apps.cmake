@@ -23,3 +23,4 @@ arborist_firmware_image(gdb_target OPT -Og EXIT 0 OUTPUT "gdb_target: g_counter 
 arborist_firmware_image(accel_probe EXIT 0 OUTPUT "accel_probe: ID=0x41524254")
 arborist_firmware_image(plan TRAP EXIT 2 OUTPUT "plan: no plan parameter block")
 arborist_firmware_image(accel_errors EXIT 0 OUTPUT "accel_errors: 21 of 21 cases as specified")
+arborist_firmware_image(minstret_write EXIT 0 OUTPUT "minstret_write: after all ones and one instruction minstret = 0, minstreth = 0")

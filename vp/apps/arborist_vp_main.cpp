@@ -278,9 +278,9 @@ int run(int argc, char** argv) {
     }
   }
   if (!quiet) {
-    const double mips = host_s > 0 ? cpu.core().instret() / host_s / 1e6 : 0.0;
+    const double mips = host_s > 0 ? cpu.core().retired() / host_s / 1e6 : 0.0;
     std::fprintf(stderr, "arborist-vp: %s, exit code %d; %llu instructions, %llu cycles, simulated %s, host %.3f s (%.1f MIPS)\n",
-                 firmware.c_str(), code, static_cast<unsigned long long>(cpu.core().instret()),
+                 firmware.c_str(), code, static_cast<unsigned long long>(cpu.core().retired()),
                  static_cast<unsigned long long>(cpu.core().cycle()), sc_core::sc_time_stamp().to_string().c_str(), host_s, mips);
   }
   return code;

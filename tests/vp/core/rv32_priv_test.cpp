@@ -446,5 +446,22 @@ TEST_F(Rv32PrivTest, CounterWritesAreSeenByTheNextInstruction) {
   EXPECT_EQ(core.cycle(), (uint64_t{7} << 32) + 5000 + 6 * CycleTable::defaults().csr);
 }
 
+TEST_F(Rv32PrivTest, MinstretWrapsIn64BitsAndTheRetiredCountIgnoresWrites) {
+  core.set_reg(1, 0xFFFFFFFFu);
+  // All ones into both halves, one more retired instruction, then both halves read back.
+  code()(csrw(csr::minstreth, 1))(csrw(csr::minstret, 1))(addi(0, 0, 0))(csrr(4, csr::minstret))(
+      csrr(5, csr::minstreth));
+  core.set_reg(4, 7);
+  core.set_reg(5, 7);
+  step(5);
+  EXPECT_EQ(core.reg(4), 0u);
+  EXPECT_EQ(core.reg(5), 0u);
+  EXPECT_EQ(core.instret(), 2u);
+  // The count the runner's limits and reports use moves by one per retired instruction only.
+  EXPECT_EQ(core.retired(), 5u);
+  core.reset(kBase);
+  EXPECT_EQ(core.retired(), 0u);
+}
+
 }  // namespace
 }  // namespace rv32test

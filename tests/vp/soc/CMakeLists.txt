@@ -22,6 +22,11 @@ vp_test(semihosting 0 "hello" ${VP} run --firmware ${FW}/semihost_hello/semihost
 vp_test(loop_checksum 0 "exit code 0" ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf)
 vp_test(illegal_without_handler 3 "illegal instruction 0x[0-9a-f]+ at pc 0x8" ${VP} run --firmware ${FW}/illegal/illegal.elf)
 vp_test(max_instructions 4 "stopped after 1000 instructions" ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-instructions 1000)
+# Firmware that writes minstret does not move the simulator's own count of retired instructions.
+vp_test(max_instructions_ignores_minstret_writes 4 "stopped after 5000 instructions"
+        ${VP} run --firmware ${FW}/minstret_write/minstret_write.elf --max-instructions 5000)
+vp_test(summary_counts_retired_instructions 0 " [0-9]{4,6} instructions, "
+        ${VP} run --firmware ${FW}/minstret_write/minstret_write.elf)
 vp_test(max_time 5 "--max-time" ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-time 20us)
 vp_test(missing_elf 2 "/no/such.elf" ${VP} run --firmware /no/such.elf)
 vp_test(not_riscv_elf 2 "ELF64" ${VP} run --firmware $<TARGET_FILE:arborist>)

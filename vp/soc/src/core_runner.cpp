@@ -139,7 +139,7 @@ void CoreRunner::sleep_in_wfi() {
 sc_core::sc_time CoreRunner::horizon() const { return horizon_ ? horizon_() : sc_core::sc_max_time(); }
 
 std::string CoreRunner::instruction_limit_message() const {
-  return "stopped after " + std::to_string(core_->instret()) + " instructions at pc " + hex32(core_->pc()) +
+  return "stopped after " + std::to_string(core_->retired()) + " instructions at pc " + hex32(core_->pc()) +
          " (--max-instructions)";
 }
 
@@ -168,7 +168,7 @@ bool CoreRunner::step_once() {
   settle_sync_debt();
   if (r.status == StepStatus::Exit) finish(Outcome::Exited, r.exit_code, "");
   else if (r.status == StepStatus::Fault) finish(Outcome::Fault, 3, r.message);
-  if (outcome_ == Outcome::Running && cfg_.max_instructions && core_->instret() >= cfg_.max_instructions)
+  if (outcome_ == Outcome::Running && cfg_.max_instructions && core_->retired() >= cfg_.max_instructions)
     finish(Outcome::InstructionLimit, 4, instruction_limit_message());
   if (outcome_ == Outcome::Running && cfg_.max_time != sc_core::SC_ZERO_TIME && local_now() >= cfg_.max_time)
     finish(Outcome::TimeLimit, 5, "stopped at simulated time " + local_now().to_string() + " (--max-time)");
@@ -218,7 +218,7 @@ bool CoreRunner::run_burst() {
       spent += r.cycles;
       if (r.status == StepStatus::Exit) finish(Outcome::Exited, r.exit_code, "");
       else if (r.status == StepStatus::Fault) finish(Outcome::Fault, 3, r.message);
-      else if (core_->instret() >= cfg_.max_instructions)
+      else if (core_->retired() >= cfg_.max_instructions)
         finish(Outcome::InstructionLimit, 4, instruction_limit_message());
       if (r.status != StepStatus::Ok || outcome_ != Outcome::Running || sources_dirty_ || spent >= limit) break;
     }
