@@ -168,7 +168,9 @@ int run(int argc, char** argv) {
 
   const ElfImage image = load_elf(firmware);  // refuses a missing, truncated or non-RISC-V file
   ArboristSoc soc("soc", params);
-  place_elf(image, {{soc.ram_base(), static_cast<uint32_t>(soc.ram.size()), soc.ram.data(), "ram"}});
+  const std::vector<MemoryWindow> ram_window = {{soc.ram_base(), static_cast<uint32_t>(soc.ram.size()), soc.ram.data(), "ram"}};
+  place_elf(image, ram_window);
+  check_tohost(image, ram_window);  // an exit word the core could never see would run forever
   CoreRunner& cpu = *soc.cpu;
   cpu.core().reset(image.entry);
   if (auto th = image.symbol("tohost")) cpu.set_tohost(*th);

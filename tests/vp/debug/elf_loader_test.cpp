@@ -431,6 +431,67 @@ TEST_F(ElfLoaderTest, RefusesTruncatedSectionAndSymbolTables) {
   expect_refused(write("nul.elf", b), {"no NUL"});
 }
 
+TEST_F(ElfLoaderTest, RefusesOddEntryNoLoadableSegmentAndOverlaps) {
+  ElfBuilder odd = standard();
+  odd.entry = 0x80000005;
+  expect_refused(write("odd.elf", odd.build()), {"entry point 0x80000005 is odd"});
+  ElfBuilder none = standard();
+  none.segs = {none.segs[1]};  // only the note
+  expect_refused(write("none.elf", none.build()), {"no loadable segment"});
+  ElfBuilder empty = standard();
+  for (Seg& s : empty.segs) s.memsz = 0, s.data.clear();
+  expect_refused(write("empty.elf", empty.build()), {"no loadable segment"});
+  ElfBuilder overlap = standard();
+  overlap.segs[2].paddr = 0x8000000c;  // data over the last 4 bytes of text
+  expect_refused(write("overlap.elf", overlap.build()),
+                 {"program headers 0 and 2 (PT_LOAD) overlap", "[0x80000000, 0x80000010)", "[0x8000000c, 0x8000002c)"});
+}
+
+TEST_F(ElfLoaderTest, RefusesEntryOutsideMemory) {
+  ElfBuilder e = standard();
+  e.entry = 0x10000000;
+  const std::string path = write("entry.elf", e.build());
+  const ElfImage img = load_elf(path);
+  std::vector<uint8_t> ram(0x2000, 0xaa);
+  try {
+    place_elf(img, {{0x80000000, 0x2000, ram.data(), "ram"}});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << msg;
+    EXPECT_NE(msg.find("entry point 0x10000000 lies outside memory"), std::string::npos) << msg;
+  }
+  for (uint8_t b : ram) ASSERT_EQ(b, 0xaa) << "a refused image must leave memory untouched";
+}
+
+TEST_F(ElfLoaderTest, TohostMustBeAlignedAndInMemory) {
+  std::vector<uint8_t> ram(0x2000);
+  const std::vector<MemoryWindow> map = {{0x80000000, 0x2000, ram.data(), "ram"}};
+  EXPECT_NO_THROW(check_tohost(load_elf(write("ok.elf", standard().build())), map));
+  const auto with_tohost = [&](uint32_t at) {
+    ElfBuilder e = standard();
+    for (Sym& s : e.syms)
+      if (s.name == "tohost") s.value = at;
+    return load_elf(write("tohost.elf", e.build()));
+  };
+  for (uint32_t bad : {0x10000000u, 0x80001ffeu, 0x80002000u, 0x80000002u}) {
+    const ElfImage img = with_tohost(bad);
+    try {
+      check_tohost(img, map);
+      ADD_FAILURE() << "tohost at " << std::hex << bad << " accepted";
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(img.path + ": the tohost symbol", 0), 0u) << msg;
+      EXPECT_TRUE(msg.find("outside memory") != std::string::npos || msg.find("not 4-byte aligned") != std::string::npos)
+          << msg;
+    }
+  }
+  EXPECT_NO_THROW(check_tohost(with_tohost(0x80001ffc), map));
+  ElfBuilder stripped = standard();
+  stripped.sections = false;
+  EXPECT_NO_THROW(check_tohost(load_elf(write("stripped.elf", stripped.build())), map));
+}
+
 #ifdef ARBORIST_TEST_RV32_ELF
 TEST_F(ElfLoaderTest, LoadsRealToolchainOutput) {
   const ElfImage img = load_elf(ARBORIST_TEST_RV32_ELF);

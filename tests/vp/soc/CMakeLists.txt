@@ -31,6 +31,25 @@ vp_test(max_time 5 "--max-time" ${VP} run --firmware ${FW}/loop_bench/loop_bench
 vp_test(missing_elf 2 "/no/such.elf" ${VP} run --firmware /no/such.elf)
 vp_test(not_riscv_elf 2 "ELF64" ${VP} run --firmware $<TARGET_FILE:arborist>)
 vp_test(truncated_elf 2 "truncated" sh -c "head -c 300 ${FW}/hello/hello.elf > ${CMAKE_CURRENT_BINARY_DIR}/truncated.elf && ${VP} run --firmware ${CMAKE_CURRENT_BINARY_DIR}/truncated.elf")
+# ELFs the core could only fault or hang on are refused at load, naming the file and the problem.
+find_program(ARBORIST_RISCV_OBJCOPY riscv64-unknown-elf-objcopy)
+find_program(ARBORIST_RISCV_NM riscv64-unknown-elf-nm)
+if(ARBORIST_RISCV_OBJCOPY AND ARBORIST_RISCV_NM)
+  set(_bad ${CMAKE_CURRENT_SOURCE_DIR}/bad_elf.sh ${ARBORIST_RISCV_OBJCOPY} ${ARBORIST_RISCV_NM} ${FW}/hello/hello.elf)
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/bad_elf)
+  foreach(case "tohost_outside;the tohost symbol at 0x10000000 lies outside memory"
+               "tohost_misaligned;the tohost symbol at 0x8[0-9a-f]+ is not 4-byte aligned"
+               "odd_entry;the entry point 0x80000001 is odd"
+               "entry_outside;the entry point 0x10000000 lies outside memory"
+               "no_load;no loadable segment")
+    list(GET case 0 kind)
+    list(GET case 1 regex)
+    add_test(NAME vp.elf_refused.${kind}
+             COMMAND sh -c "\"$0\" \"$@\" && exec ${EXPECT} 2 \"${kind}.elf: ${regex}\" ${VP} run --firmware ${_out}/${kind}.elf"
+                     ${_bad} ${_out}/${kind}.elf ${kind})
+    set_tests_properties(vp.elf_refused.${kind} PROPERTIES LABELS "vp" TIMEOUT 60)
+  endforeach()
+endif()
 vp_test(image_outside_memory 2 "does not fit" ${VP} run --firmware ${FW}/hello/hello.elf --set platform.ram.size=8K)
 vp_test(unknown_parameter 2 "unknown parameter 'core.nope'" ${VP} run --firmware ${FW}/hello/hello.elf --set core.nope=1)
 vp_test(bad_parameter_value 2 "not a valid value for core.quantum_ns" ${VP} run --firmware ${FW}/hello/hello.elf --set core.quantum_ns=soon)

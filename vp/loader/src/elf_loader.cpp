@@ -263,6 +263,23 @@ ElfImage parse_elf(const std::vector<uint8_t>& bytes, const std::string& path) {
     image.segments.push_back(std::move(seg));
   }
 
+  // What the core would fault on at run time is refused here: an entry it cannot fetch, nothing
+  // to run, or two segments that write the same bytes.
+  if (image.entry & 1) r.fail("the entry point " + hex32(image.entry) + " is odd (instructions are 2-byte aligned)");
+  std::vector<const ElfSegment*> loaded;
+  for (const ElfSegment& s : image.segments)
+    if (s.memsz > 0) loaded.push_back(&s);
+  if (loaded.empty()) r.fail("no loadable segment (no PT_LOAD program header with a memory size above 0)");
+  for (size_t a = 0; a < loaded.size(); ++a)
+    for (size_t b = a + 1; b < loaded.size(); ++b) {
+      const uint64_t alo = loaded[a]->paddr, ahi = alo + loaded[a]->memsz;
+      const uint64_t blo = loaded[b]->paddr, bhi = blo + loaded[b]->memsz;
+      if (alo < bhi && blo < ahi) {
+        r.fail("program headers " + std::to_string(loaded[a]->index) + " and " + std::to_string(loaded[b]->index) +
+               " (PT_LOAD) overlap: " + range(alo, ahi) + " and " + range(blo, bhi));
+      }
+    }
+
   if (shnum > 0) {
     r.need(shoff, shnum * shentsize,
            "section header table (" + std::to_string(shnum) + " entries of " + std::to_string(shentsize) + " bytes)");
@@ -336,6 +353,13 @@ void place_elf(const ElfImage& image, const std::vector<MemoryWindow>& windows) 
                                   " has no backing storage (data == nullptr)");
     }
   }
+  bool entry_mapped = false;
+  for (const MemoryWindow& w : windows)
+    entry_mapped = entry_mapped || (image.entry >= w.base && image.entry - w.base < w.size);
+  if (!entry_mapped) {
+    throw InputError(image.path, "the entry point " + hex32(image.entry) + " lies outside memory; memory map: " +
+                                     describe_memory_map(windows));
+  }
   for (size_t k = 0; k < image.segments.size(); ++k) {
     if (!dest[k]) continue;
     const ElfSegment& s = image.segments[k];
@@ -343,6 +367,20 @@ void place_elf(const ElfImage& image, const std::vector<MemoryWindow>& windows) 
     if (!s.bytes.empty()) std::memcpy(at, s.bytes.data(), s.bytes.size());
     std::memset(at + s.bytes.size(), 0, s.memsz - s.bytes.size());
   }
+}
+
+void check_tohost(const ElfImage& image, const std::vector<MemoryWindow>& windows) {
+  const auto addr = image.symbol("tohost");
+  if (!addr) return;
+  if (*addr % 4 != 0) {
+    throw InputError(image.path, "the tohost symbol at " + hex32(*addr) +
+                                     " is not 4-byte aligned: the firmware's exit store would never be seen");
+  }
+  for (const MemoryWindow& w : windows)
+    if (*addr >= w.base && static_cast<uint64_t>(*addr) + 4 <= static_cast<uint64_t>(w.base) + w.size) return;
+  throw InputError(image.path, "the tohost symbol at " + hex32(*addr) +
+                                   " lies outside memory, so the firmware's exit could never be seen; memory map: " +
+                                   describe_memory_map(windows));
 }
 
 }  // namespace arborist::vp

@@ -47,8 +47,9 @@ struct ElfImage {
 // Reads and parses `path`. Throws InputError (naming the file and the problem) for a missing or
 // unreadable file, a truncated file (ELF header, program header table, segment data, section
 // header table, symbol or string table beyond the end), bad magic, ELF64, big-endian, a machine
-// other than RISC-V (243), a type other than ET_EXEC, p_filesz > p_memsz, or a segment that wraps
-// around the 32-bit address space. A file without section headers (stripped) has no symbols.
+// other than RISC-V (243), a type other than ET_EXEC, p_filesz > p_memsz, a segment that wraps
+// around the 32-bit address space, an odd entry point, no PT_LOAD segment with memsz > 0, or two
+// PT_LOAD segments whose load ranges overlap. A file without section headers (stripped) has no symbols.
 ElfImage load_elf(const std::string& path);
 
 // The same on bytes already in memory; `path` only names them in errors and in ElfImage::path.
@@ -66,9 +67,14 @@ struct MemoryWindow {
 // Copies every PT_LOAD segment with memsz > 0 into the window that holds all of
 // [paddr, paddr + memsz) and zero-fills its bss. A segment that does not fit entirely inside one
 // window is refused (InputError naming the file, the segment, its address range and the memory
-// map) before anything is written. A window with data == nullptr that would receive a segment is
-// a programming error (std::invalid_argument).
+// map) before anything is written, and so is an entry point outside every window. A window with
+// data == nullptr that would receive a segment is a programming error (std::invalid_argument).
 void place_elf(const ElfImage& image, const std::vector<MemoryWindow>& windows);
+
+// The tohost word the core watches for the firmware's exit: when the image has a tohost symbol,
+// it must be 4-byte aligned and its 4 bytes inside one window (else the exit store could never
+// be seen and the run would not end). Throws InputError naming the file otherwise.
+void check_tohost(const ElfImage& image, const std::vector<MemoryWindow>& windows);
 
 // "rom [0x00000000, 0x00010000), ram [0x80000000, 0x80100000)": the map as errors print it.
 std::string describe_memory_map(const std::vector<MemoryWindow>& windows);
