@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ using namespace arborist;
 using namespace arborist::vp;
 
 namespace {
+
+// What the front end is building: an allocation that fails is reported against it.
+std::string g_building = "the command line";
 
 const char* kUsage = R"(usage:
   arborist-vp run --firmware FILE.elf [options]   run a firmware image on the platform
@@ -160,13 +164,15 @@ int run(int argc, char** argv) {
     else throw InputError(a, "unknown option (see arborist-vp --help)");
   }
   for (const auto& [kind, v] : sets) {
-    if (kind == "set") params.set_assignment(v, "--set");
+    if (kind == "set") params.set_assignment(v, "--set " + v);
     else params.load_file(v);
   }
   if (firmware.empty() && !workload.empty()) firmware = ARBORIST_PLAN_FIRMWARE;
   if (firmware.empty()) throw InputError("run", "--firmware FILE.elf (or --workload NAME) is required");
 
+  g_building = "the firmware image " + firmware;
   const ElfImage image = load_elf(firmware);  // refuses a missing, truncated or non-RISC-V file
+  g_building = "the platform from its parameters (see arborist-vp params)";
   ArboristSoc soc("soc", params);
   const std::vector<MemoryWindow> ram_window = {{soc.ram_base(), static_cast<uint32_t>(soc.ram.size()), soc.ram.data(), "ram"}};
   place_elf(image, ram_window);
@@ -181,12 +187,14 @@ int run(int argc, char** argv) {
     WorkloadOptions wo;
     wo.map_path = map_path;
     wo.scenario = static_cast<int>(parse_integer("--scenario", scenario_text, -1, 1 << 30));
+    g_building = "the workload " + workload + (map_path.empty() ? "" : " from " + map_path);
     wl = std::make_unique<Workload>(load_workload(workload, wo));
     const int D = wl->dims();
     query.start = wl->start;
     query.goal = wl->goal;
     query.edge = edge_check.empty() ? wl->edge : EdgeMode::parse(edge_check);
     if (!samples_in.empty()) {
+      g_building = "the samples of " + samples_in;
       query.samples = read_samples(samples_in, D);
       for (size_t i = 0; i < query.samples.size(); ++i) {
         for (int d = 0; d < D; ++d) query.samples.coords[i * D + d] = to_float_grid(query.samples.coords[i * D + d]);
@@ -195,12 +203,14 @@ int run(int argc, char** argv) {
       }
     } else {
       const uint64_t n = samples_text.empty() ? wl->spec.samples : parse_count("--samples", samples_text);
+      g_building = "--samples " + std::to_string(n);
       query.samples = sample_free(*wl->validator, n, static_cast<uint64_t>(parse_integer("--seed", seed_text, 0, 1LL << 62)));
     }
     query.radius = fmt_radius(D, query.samples.size(), wl->free_volume);
     if (!(query.radius > 0))
       throw InputError("--samples " + std::to_string(query.samples.size()),
                        "the connection radius r_n is 0 for fewer than 2 samples: use at least 2");
+    g_building = "the planning query in system RAM (--workload " + workload + ")";
     layout = place_plan(*wl, query, soc.ram, soc.ram_base());
   }
   cpu.set_limits(max_instructions, max_time);
@@ -219,6 +229,7 @@ int run(int argc, char** argv) {
     sc_core::sc_trace(tf, cpu.wfi_sig, "wfi");
   }
 
+  g_building = "the simulation";
   const auto t0 = std::chrono::steady_clock::now();
   sc_core::sc_start();
   const double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -305,6 +316,9 @@ int sc_main(int argc, char** argv) {
     return run(argc, argv);
   } catch (const InputError& e) {
     std::fprintf(stderr, "arborist-vp: error: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "arborist-vp: error: %s: out of memory (the input is too large for this host)\n", g_building.c_str());
     return 2;
   } catch (const sc_core::sc_report& e) {
     std::fprintf(stderr, "arborist-vp: error: %s\n", e.what());

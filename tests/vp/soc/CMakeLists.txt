@@ -53,6 +53,22 @@ endif()
 vp_test(image_outside_memory 2 "does not fit" ${VP} run --firmware ${FW}/hello/hello.elf --set platform.ram.size=8K)
 vp_test(unknown_parameter 2 "unknown parameter 'core.nope'" ${VP} run --firmware ${FW}/hello/hello.elf --set core.nope=1)
 vp_test(bad_parameter_value 2 "not a valid value for core.quantum_ns" ${VP} run --firmware ${FW}/hello/hello.elf --set core.quantum_ns=soon)
+# Every count and size has an upper bound, listed by params and checked before anything is built;
+# numbers that do not fit are refused, never wrapped.
+vp_test(params_list_bounds 0 "accel.point_mem.ports +1 +\\[count 1..16\\]" ${VP} params)
+vp_test(param_bound.ports_product_wraps 2 "--set accel.point_mem.ports=134217728: '134217728' is out of range: accel.point_mem.ports takes 1..16"
+        ${VP} run --workload 2d-maze --samples 300 --set accel.point_mem.ports=134217728)
+vp_test(param_bound.ports 2 "accel.point_mem.ports takes 1..16" ${VP} run --workload 2d-maze --samples 300 --set accel.point_mem.ports=1000000)
+vp_test(param_bound.banks 2 "accel.map_mem.banks takes 1..1024" ${VP} run --workload 2d-maze --samples 300 --set accel.map_mem.banks=65536)
+vp_test(param_bound.units 2 "accel.cd.units takes 1..1024" ${VP} run --workload 2d-maze --samples 300 --set accel.cd.units=16777216)
+vp_test(param_bound.cycles_beyond_32_bits 2 "core.cycles.jump takes 0..65536"
+        ${VP} run --firmware ${FW}/hello/hello.elf --set core.cycles.jump=4294967296)
+vp_test(param_suffix_overflow 2 "platform.ram.size=99999999999G: '99999999999G' is not a valid value for platform.ram.size .*does not fit in 64 bits"
+        ${VP} run --firmware ${FW}/hello/hello.elf --set platform.ram.size=99999999999G)
+vp_test(clock_names_the_parameter 2 "--set core.clock_hz=1e30: '1e30' is out of range: core.clock_hz takes"
+        ${VP} run --firmware ${FW}/hello/hello.elf --set core.clock_hz=1e30)
+vp_test(out_of_memory_names_the_input 2 "--samples 400000000000000: out of memory"
+        ${VP} run --workload 2d-maze --samples 400000000000000)
 vp_test(config_file 0 "hello from arborist firmware" sh -c "printf 'core.dmi = false  # slow path\\nplatform.ram.read_latency = 2\\n' > ${CMAKE_CURRENT_BINARY_DIR}/vp.cfg && ${VP} run --firmware ${FW}/hello/hello.elf --config ${CMAKE_CURRENT_BINARY_DIR}/vp.cfg")
 vp_test(vcd_trace 0 "mtip" sh -c "${VP} run --firmware ${FW}/timer_irq/timer_irq.elf --trace ${CMAKE_CURRENT_BINARY_DIR}/t.vcd >/dev/null && grep -m3 -E 'mtip|wfi' ${CMAKE_CURRENT_BINARY_DIR}/t.vcd")
 

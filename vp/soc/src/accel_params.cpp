@@ -10,18 +10,26 @@ using kdtree::KdConstructor;
 using kdtree::KdSearch;
 using kdtree::LineCache;
 
+// Bounds of the memories' shapes: banks x ports is at most 16384 calendar columns, a row at
+// most 4 KiB, a memory at most 1 GiB (and a cache or the neighbour cache ring 16 MiB).
+constexpr uint64_t kMaxBanks = 1024, kMaxPorts = 16, kMaxRowBytes = 4096;
+constexpr uint64_t kMaxMemoryBytes = uint64_t{1} << 30, kMaxCacheBytes = uint64_t{16} << 20;
+
 struct SramDefaults {
   uint64_t size;
   unsigned banks, width, rlat, wlat;
 };
 
+using Range = ParamSet::Range;
+
 void declare_sram(ParamSet& p, const std::string& n, const std::string& what, SramDefaults d) {
-  p.declare(n + ".size", std::to_string(d.size), "bytes", what + ": capacity");
-  p.declare(n + ".banks", std::to_string(d.banks), "count", what + ": banks");
-  p.declare(n + ".bank_width", std::to_string(d.width), "bytes", what + ": bytes per bank row");
-  p.declare(n + ".read_latency", std::to_string(d.rlat), "cycles", what + ": read latency");
-  p.declare(n + ".write_latency", std::to_string(d.wlat), "cycles", what + ": write latency");
-  p.declare(n + ".ports", "1", "count", what + ": ports per bank");
+  p.declare(n + ".size", std::to_string(d.size), "bytes", what + ": capacity", Range::integer(1, kMaxMemoryBytes));
+  p.declare(n + ".banks", std::to_string(d.banks), "count", what + ": banks", Range::integer(1, kMaxBanks));
+  p.declare(n + ".bank_width", std::to_string(d.width), "bytes", what + ": bytes per bank row",
+            Range::integer(1, kMaxRowBytes));
+  p.declare(n + ".read_latency", std::to_string(d.rlat), "cycles", what + ": read latency", Range::integer(1, 65536));
+  p.declare(n + ".write_latency", std::to_string(d.wlat), "cycles", what + ": write latency", Range::integer(1, 65536));
+  p.declare(n + ".ports", "1", "count", what + ": ports per bank", Range::integer(1, kMaxPorts));
 }
 
 MultiBankSram::Config sram(const ParamSet& p, const std::string& n, const sc_core::sc_time& period) {
@@ -41,7 +49,8 @@ MultiBankSram::Config sram(const ParamSet& p, const std::string& n, const sc_cor
 
 unsigned u(const ParamSet& p, const std::string& n, unsigned lo = 1) {
   const uint64_t v = p.get_u64(n);
-  if (v < lo || v > 1u << 24) throw InputError(n + "=" + p.get(n), "out of range (at least " + std::to_string(lo) + ")");
+  if (v < lo || v > 1u << 24)
+    throw InputError(n + "=" + p.get(n), "out of range (" + std::to_string(lo) + ".." + std::to_string(1u << 24) + ")");
   return static_cast<unsigned>(v);
 }
 
@@ -51,14 +60,16 @@ std::string dflt(T v) { return std::to_string(v); }
 // The line caches' data arrays and tag stage: the defaults are LineCache's.
 void declare_cache(ParamSet& p, const std::string& n, const std::string& what, uint32_t size) {
   const LineCache::Config d;
-  p.declare(n + ".size", dflt(size), "bytes", what);
-  p.declare(n + ".line", dflt(d.line_bytes), "bytes", what + " line");
+  p.declare(n + ".size", dflt(size), "bytes", what, Range::integer(1, kMaxCacheBytes));
+  p.declare(n + ".line", dflt(d.line_bytes), "bytes", what + " line", Range::integer(1, kMaxRowBytes));
   p.declare(n + ".ways", dflt(d.ways), "count", what + " associativity");
-  p.declare(n + ".banks", dflt(d.banks), "count", what + ": data-array banks");
-  p.declare(n + ".bank_width", dflt(d.bank_width_bytes), "bytes", what + ": data-array bytes per bank row");
+  p.declare(n + ".banks", dflt(d.banks), "count", what + ": data-array banks", Range::integer(1, kMaxBanks));
+  p.declare(n + ".bank_width", dflt(d.bank_width_bytes), "bytes", what + ": data-array bytes per bank row",
+            Range::integer(1, kMaxRowBytes));
   p.declare(n + ".read_latency", dflt(d.read_latency_cycles), "cycles", what + ": data-array read latency");
   p.declare(n + ".write_latency", dflt(d.write_latency_cycles), "cycles", what + ": data-array write (fill) latency");
-  p.declare(n + ".ports", dflt(d.ports_per_bank), "count", what + ": data-array ports per bank");
+  p.declare(n + ".ports", dflt(d.ports_per_bank), "count", what + ": data-array ports per bank",
+            Range::integer(1, kMaxPorts));
   p.declare(n + ".tag_cycles", dflt(d.tag_cycles), "cycles", what + ": tag lookup before the data access");
 }
 
@@ -82,7 +93,7 @@ LineCache::Config cache(const ParamSet& p, const std::string& n, const sc_core::
 }  // namespace
 
 void declare_accel_params(ParamSet& p) {
-  p.declare("accel.clock_hz", "500000000", "Hz", "accelerator clock (the paper's 500 MHz)");
+  p.declare("accel.clock_hz", "500000000", "Hz", "accelerator clock (the paper's 500 MHz)", Range::real(1e6, 1e10));
   declare_sram(p, "accel.point_mem", "multi-bank Point Memory", {256 * 1024, 32, 4, 1, 1});
   declare_sram(p, "accel.state_mem", "node state table (16 B per node)", {512 * 1024, 32, 4, 1, 1});
   declare_sram(p, "accel.heap_mem", "tree unit heap SRAM (8 B entries)", {2048, 2, 8, 1, 1});
@@ -90,13 +101,13 @@ void declare_accel_params(ParamSet& p) {
   declare_sram(p, "accel.kd.index_mem", "KD index memory (slot -> id, 4 B per point)", {128 * 1024, 8, 16, 2, 2});
   declare_sram(p, "accel.kd.tree_mem", "KD top-tree memory", {128 * 1024, 8, 16, 2, 2});
   p.declare("accel.kd.bucket_size", "32", "points", "KD-tree leaf bucket size");
-  p.declare("accel.kd.build.burst_bytes", "128", "bytes", "constructor streaming burst");
+  p.declare("accel.kd.build.burst_bytes", "128", "bytes", "constructor streaming burst", Range::integer(4, kMaxRowBytes));
   p.declare("accel.kd.build.compare_ii", "1", "cycles", "constructor: cycles per key comparison");
   p.declare("accel.kd.build.pivot_cycles", "4", "cycles", "constructor: median-of-three per pass");
   p.declare("accel.kd.build.issue_interval", dflt(KdConstructor::Config{}.issue_interval), "cycles",
             "constructor: cycles between two bursts it issues");
   p.declare("accel.kd.build.max_outstanding", dflt(KdConstructor::Config{}.max_outstanding), "count",
-            "constructor: bursts in flight per stream (1..64)");
+            "constructor: bursts in flight per stream", Range::integer(1, KdConstructor::kMaxOutstanding));
   p.declare("accel.kd.ttus", "64", "count", "Top-Tree Units");
   p.declare("accel.kd.bus", "64", "count", "Bucket Units");
   p.declare("accel.kd.dims_per_cycle", "4", "count", "distance datapath width (time-multiplexed above)");
@@ -109,10 +120,12 @@ void declare_accel_params(ParamSet& p) {
   declare_cache(p, "accel.kd.top_cache", "top-tree cache", ks.top_cache.size_bytes);
   declare_cache(p, "accel.kd.bucket_cache", "bucket cache", ks.bucket_cache.size_bytes);
   p.declare("accel.pqr.ncache.enabled", "true", "bool", "PQR neighbour cache (off: every neighbourhood is a new radius query)");
-  p.declare("accel.pqr.ncache.size", "16384", "bytes", "neighbour cache ring (8 B entries)");
-  p.declare("accel.pqr.ncache.tags", "64", "count", "neighbour cache tag store entries");
+  p.declare("accel.pqr.ncache.size", "16384", "bytes", "neighbour cache ring (8 B entries)",
+            Range::integer(8, kMaxCacheBytes));
+  p.declare("accel.pqr.ncache.tags", "64", "count", "neighbour cache tag store entries", Range::integer(1, 65536));
   const NeighbourCache::Config nc;
-  p.declare("accel.pqr.ncache.burst_entries", dflt(nc.burst_entries), "entries", "neighbour cache: entries per ring access (= ring SRAM banks)");
+  p.declare("accel.pqr.ncache.burst_entries", dflt(nc.burst_entries), "entries", "neighbour cache: entries per ring access (= ring SRAM banks)",
+            Range::integer(1, kMaxBanks));
   p.declare("accel.pqr.ncache.read_latency", dflt(nc.read_latency_cycles), "cycles", "neighbour cache: ring row read latency");
   p.declare("accel.pqr.ncache.write_latency", dflt(nc.write_latency_cycles), "cycles", "neighbour cache: ring row write latency");
   p.declare("accel.pqr.ncache.tag_cycles", dflt(nc.tag_lookup_cycles), "cycles", "neighbour cache: tag store match per lookup");
@@ -120,7 +133,8 @@ void declare_accel_params(ParamSet& p) {
   p.declare("accel.pqr.bfifo.threshold", "8", "entries", "Balance FIFO lane depth");
   const BalanceFifo::Config bf;
   p.declare("accel.pqr.bfifo.in_per_cycle", dflt(bf.in_per_cycle), "entries", "Balance FIFO: entries accepted per cycle");
-  p.declare("accel.pqr.bfifo.min_round_lanes", dflt(bf.min_round_lanes), "count", "Balance FIFO: a drain round goes once this many lanes hold entries (0: every reachable lane)");
+  p.declare("accel.pqr.bfifo.min_round_lanes", dflt(bf.min_round_lanes), "count", "Balance FIFO: a drain round goes once this many lanes hold entries (0: every reachable lane)",
+            Range::integer(0, 1024));
   p.declare("accel.pqr.qid.enabled", "true", "bool", "PQR parallel query identifier (off: one neighbour at a time)");
   p.declare("accel.pqr.qid.width", "32", "count", "query identifier reads issued per cycle");
   p.declare("accel.pqr.qid.check_cycles", dflt(QueryIdentifier::Config{}.check_cycles), "cycles",
@@ -145,20 +159,21 @@ void declare_accel_params(ParamSet& p) {
   p.declare("accel.cd.interpolate_cycles", dflt(cd.interpolate_cycles), "cycles", "collision unit: one interpolated state");
   p.declare("accel.cd.sincos_cycles", dflt(cd.sincos_cycles), "cycles", "collision unit: cos and sin of one joint angle");
   p.declare("accel.cd.fk_link_cycles", dflt(cd.fk_link_cycles), "cycles", "collision unit: one link's forward kinematics and raster set-up");
-  p.declare("accel.cd.line_bytes", "8", "bytes", "collision unit line buffer (0: none)");
-  p.declare("accel.dma.burst_bytes", "64", "bytes", "DMA burst");
+  p.declare("accel.cd.line_bytes", "8", "bytes", "collision unit line buffer (0: none)", Range::integer(0, kMaxRowBytes));
+  p.declare("accel.dma.burst_bytes", "64", "bytes", "DMA burst", Range::integer(4, kMaxRowBytes));
   p.declare("accel.dma.setup_cycles", dflt(Dma::Config{}.setup_cycles), "cycles", "DMA descriptor set-up per transfer");
   const ControlUnit::Config cu;
   p.declare("accel.control.issue_cycles", dflt(cu.issue_cycles), "cycles", "control unit: dispatch of one wavefront step");
   p.declare("accel.control.commit_cycles", dflt(cu.commit_cycles), "cycles", "control unit: per committed node (state write, heap hand-off)");
   p.declare("accel.control.sync_ns", dflt(static_cast<uint64_t>(cu.sync_period.to_seconds() * 1e9 + 0.5)), "ns",
-            "control thread: synchronises with the kernel after this much run-ahead (ABORT is seen at the next one; 0: every step)");
+            "control thread: synchronises with the kernel after this much run-ahead (ABORT is seen at the next one; 0: every step)",
+            Range::integer(0, 1u << 24));
 }
 
 ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_t ram_size) {
   ArboristAccel::Config c;
   const double hz = p.get_double("accel.clock_hz");
-  if (!(hz >= 1e6 && hz <= 1e10)) throw InputError("accel.clock_hz", "must be between 1 MHz and 10 GHz");
+  if (!(hz >= 1e6 && hz <= 1e10)) throw InputError("accel.clock_hz=" + p.get("accel.clock_hz"), "must be between 1 MHz and 10 GHz");
   c.clock.period = sc_core::sc_time(1.0 / hz, sc_core::SC_SEC);
   const sc_core::sc_time T = c.clock.period;
   c.reg_access_latency = T;

@@ -1,9 +1,13 @@
 #include "arborist/vp/soc/params.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "arborist/workloads/error.hpp"
@@ -19,10 +23,32 @@ std::string trim(const std::string& s) {
 }
 }  // namespace
 
+std::string ParamSet::Range::text() const {
+  char b[64];
+  if (kind == Integer) std::snprintf(b, sizeof b, "%.0f..%.0f", lo, hi);
+  else if (kind == Real) std::snprintf(b, sizeof b, "%g..%g", lo, hi);
+  else b[0] = '\0';
+  return b;
+}
+
+ParamSet::Range ParamSet::unit_range(const std::string& unit) {
+  if (unit == "count") return Range::integer(1, 1024);
+  if (unit == "cycles" || unit == "entries" || unit == "points") return Range::integer(0, 65536);
+  if (unit == "bytes") return Range::integer(0, uint64_t{1} << 30);
+  if (unit == "ns") return Range::integer(0, 1000000000);
+  if (unit == "address") return Range::integer(0, 0xffffffffu);
+  return {};
+}
+
 void ParamSet::declare(const std::string& name, const std::string& default_value, const std::string& unit,
                        const std::string& description) {
+  declare(name, default_value, unit, description, unit_range(unit));
+}
+
+void ParamSet::declare(const std::string& name, const std::string& default_value, const std::string& unit,
+                       const std::string& description, Range range) {
   index_[name] = params_.size();
-  params_.push_back({name, default_value, unit, description, default_value});
+  params_.push_back({name, default_value, unit, description, default_value, range});
 }
 
 ParamSet::Param& ParamSet::find(const std::string& name, const std::string& origin) {
@@ -41,13 +67,31 @@ void ParamSet::set(const std::string& name, const std::string& value, const std:
   Param& p = find(name, origin);
   const std::string old = p.value;
   p.value = value;
-  // Validate by type, as the default shows it, so a bad value fails here and names its origin.
+  // Validate by type and range, so a bad value fails here, before anything is built, and names
+  // its origin and the parameter.
+  std::string problem;
   try {
-    if (p.default_value == "true" || p.default_value == "false") (void)get_bool(name);
-    else if (p.unit != "text") (void)get_double(name);
-  } catch (const InputError&) {
+    if (p.default_value == "true" || p.default_value == "false") {
+      (void)get_bool(name);
+    } else if (p.range.kind == Range::Integer) {
+      const uint64_t v = get_u64(name);
+      if (double(v) < p.range.lo || double(v) > p.range.hi)
+        problem = "out of range: " + name + " takes " + p.range.text() + " (" + p.unit + ")";
+    } else if (p.range.kind == Range::Real) {
+      const double v = get_double(name);
+      if (!(v >= p.range.lo && v <= p.range.hi))
+        problem = "out of range: " + name + " takes " + p.range.text() + " (" + p.unit + ")";
+    } else if (p.unit != "text") {
+      (void)get_double(name);
+    }
+  } catch (const InputError& e) {
+    const std::string why = e.what();
+    problem = std::string("not a valid value for ") + name + " (" + p.unit +
+              (p.range.kind == Range::Integer ? ", an integer" : "") + "): " + why.substr(why.rfind(": ") + 2);
+  }
+  if (!problem.empty()) {
     p.value = old;
-    throw InputError(origin, "'" + value + "' is not a valid value for " + name + " (" + p.unit + ")");
+    throw InputError(origin, "'" + value + "' is " + problem);
   }
 }
 
@@ -76,14 +120,19 @@ uint64_t ParamSet::get_u64(const std::string& name) const {
   const std::string& v = get(name);
   char* end = nullptr;
   errno = 0;
-  uint64_t x = std::strtoull(v.c_str(), &end, 0);
-  if (v.empty() || errno != 0 || v[0] == '-') throw InputError(name + "=" + v, "not a non-negative integer");
+  // Decimal, or hex after 0x (a leading 0 is not octal).
+  const bool hex = v.size() > 2 && v[0] == '0' && (v[1] == 'x' || v[1] == 'X');
+  uint64_t x = std::strtoull(v.c_str(), &end, hex ? 16 : 10);
+  if (v.empty() || errno != 0 || !std::isdigit(static_cast<unsigned char>(v[0]))) throw InputError(name + "=" + v, "not a non-negative integer");
+  if (end == v.c_str()) throw InputError(name + "=" + v, "not a non-negative integer");
   std::string suffix(end);
-  if (suffix == "K" || suffix == "KiB") x <<= 10;
-  else if (suffix == "M" || suffix == "MiB") x <<= 20;
-  else if (suffix == "G" || suffix == "GiB") x <<= 30;
+  unsigned shift = 0;
+  if (suffix == "K" || suffix == "KiB") shift = 10;
+  else if (suffix == "M" || suffix == "MiB") shift = 20;
+  else if (suffix == "G" || suffix == "GiB") shift = 30;
   else if (!suffix.empty()) throw InputError(name + "=" + v, "not an integer (suffixes: K, M, G)");
-  return x;
+  if (x > (std::numeric_limits<uint64_t>::max() >> shift)) throw InputError(name + "=" + v, "does not fit in 64 bits");
+  return x << shift;
 }
 
 double ParamSet::get_double(const std::string& name) const {
@@ -109,7 +158,9 @@ std::string ParamSet::listing() const {
   for (const auto& p : params_) {
     o << p.name << std::string(w + 2 - p.name.size(), ' ') << p.value;
     if (p.value != p.default_value) o << " (default " << p.default_value << ")";
-    o << "  [" << p.unit << "]  " << p.description << "\n";
+    o << "  [" << p.unit;
+    if (p.range.kind != Range::None) o << " " << p.range.text();
+    o << "]  " << p.description << "\n";
   }
   return o.str();
 }

@@ -24,7 +24,8 @@ void declare_platform_params(ParamSet& p);
 
 class ArboristSoc : public sc_core::sc_module {
  public:
-  ArboristSoc(sc_core::sc_module_name name, const ParamSet& params);
+  // uart_output, when not empty, replaces platform.uart.output (the front end's temporary file).
+  ArboristSoc(sc_core::sc_module_name name, const ParamSet& params, const std::string& uart_output = "");
 
   Router bus;
   MultiBankSram ram;

@@ -2,6 +2,11 @@
 // The platform's parameters: hierarchical names (platform.ram.size, core.clock_hz, ...), each
 // with a default, a unit and a one-line description. `arborist-vp params` lists them; a config
 // file (lines `name = value`, `#` comments) and `--set name=value` override them.
+//
+// Every numeric parameter has a range, checked when a value is set (before anything is built)
+// and shown by the listing: integer units (count, cycles, bytes, entries, points, ns, address)
+// take integers only, with an upper bound per unit unless the declaration gives its own; Hz
+// parameters and core.quantum_ns take real numbers in a declared interval.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -11,21 +16,37 @@ namespace arborist::vp {
 
 class ParamSet {
  public:
+  // The values a parameter accepts: none (bool, text), integers in [lo, hi], or reals in [lo, hi].
+  struct Range {
+    enum Kind { None, Integer, Real } kind = None;
+    double lo = 0, hi = 0;
+    static Range integer(uint64_t lo, uint64_t hi) { return {Integer, double(lo), double(hi)}; }
+    static Range real(double lo, double hi) { return {Real, lo, hi}; }
+    std::string text() const;  // "1..1024", "1000..1e+11"
+  };
   struct Param {
     std::string name, value, unit, description;
     std::string default_value;
+    Range range;
   };
+  // The default range of an integer unit (count 1..1024, cycles 0..65536, bytes 0..1 GiB,
+  // entries and points 0..65536, ns 0..10^9, address 0..2^32-1); None for other units.
+  static Range unit_range(const std::string& unit);
 
-  // Declares a parameter (the platform does this once, at start-up).
+  // Declares a parameter (the platform does this once, at start-up), with its unit's range or
+  // the one given.
   void declare(const std::string& name, const std::string& default_value, const std::string& unit,
                const std::string& description);
+  void declare(const std::string& name, const std::string& default_value, const std::string& unit,
+               const std::string& description, Range range);
   // Overrides; throws InputError naming `origin` for an unknown name or a malformed line.
   void set(const std::string& name, const std::string& value, const std::string& origin);
   void set_assignment(const std::string& text, const std::string& origin);  // "name=value"
   void load_file(const std::string& path);
 
   const std::string& get(const std::string& name) const;
-  uint64_t get_u64(const std::string& name) const;  // decimal, 0x hex, with K/M/G suffixes (powers of two)
+  // Decimal or 0x hex, with K/M/G suffixes (powers of two); a value beyond 64 bits is refused.
+  uint64_t get_u64(const std::string& name) const;
   double get_double(const std::string& name) const;
   bool get_bool(const std::string& name) const;     // true/false/on/off/1/0
 
