@@ -6,6 +6,7 @@
 // the VP itself: 2 bad input, 3 the core faulted (e.g. an illegal instruction with no trap
 // handler), 4 --max-instructions reached, 5 --max-time reached, 6 the core sleeps and nothing
 // can wake it.
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -68,6 +69,8 @@ planning (--workload): the firmware defaults to the plan image of this build
                           the interrupt handler runs, 16 ABORT after a delay loop
 )";
 
+// A positive simulated time with a unit. A limit below the kernel's time resolution would round
+// to zero (no limit at all), and one beyond the kernel's range would wrap: both are refused.
 sc_core::sc_time parse_time(const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
@@ -77,15 +80,24 @@ sc_core::sc_time parse_time(const std::string& text) {
   else if (unit == "ms") scale = 1e-3;
   else if (unit == "us") scale = 1e-6;
   else if (unit == "ns") scale = 1e-9;
-  if (text.empty() || end == text.c_str() || scale == 0 || !(v > 0))
-    throw InputError("--max-time " + text, "expected a positive time with a unit: s, ms, us or ns");
-  return sc_core::sc_time(v * scale, sc_core::SC_SEC);
+  else if (unit == "ps") scale = 1e-12;
+  if (text.empty() || end == text.c_str() || scale == 0 || !(v > 0) || !std::isfinite(v))
+    throw InputError("--max-time " + text, "expected a positive time with a unit: s, ms, us, ns or ps");
+  const double seconds = v * scale;
+  const sc_core::sc_time resolution = sc_core::sc_get_time_resolution();
+  if (seconds < resolution.to_seconds())
+    throw InputError("--max-time " + text, "below the time resolution (" + resolution.to_string() + ")");
+  if (!(seconds < sc_core::sc_max_time().to_seconds()))
+    throw InputError("--max-time " + text, "beyond the longest simulated time (" + sc_core::sc_max_time().to_string() + ")");
+  return sc_core::sc_time(seconds, sc_core::SC_SEC);
 }
 
 uint64_t parse_count(const std::string& flag, const std::string& text) {
   char* end = nullptr;
+  errno = 0;
   const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || text[0] == '-' || v == 0) throw InputError(flag + " " + text, "expected a positive integer");
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || *end != '\0' || errno != 0 || v == 0)
+    throw InputError(flag + " " + text, "expected a positive integer below 2^64");
   return v;
 }
 

@@ -69,6 +69,13 @@ vp_test(clock_names_the_parameter 2 "--set core.clock_hz=1e30: '1e30' is out of 
         ${VP} run --firmware ${FW}/hello/hello.elf --set core.clock_hz=1e30)
 vp_test(out_of_memory_names_the_input 2 "--samples 400000000000000: out of memory"
         ${VP} run --workload 2d-maze --samples 400000000000000)
+vp_test(config_directory 2 "/: is a directory, not a config file" ${VP} run --firmware ${FW}/hello/hello.elf --config ${CMAKE_CURRENT_BINARY_DIR}/)
+vp_test(max_time_below_resolution 2 "--max-time 1e-15s: below the time resolution"
+        ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-time 1e-15s)
+vp_test(max_time_beyond_range 2 "--max-time 1e30s: beyond the longest simulated time"
+        ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-time 1e30s)
+vp_test(max_instructions_beyond_64_bits 2 "--max-instructions 99999999999999999999: expected a positive integer"
+        ${VP} run --firmware ${FW}/hello/hello.elf --max-instructions 99999999999999999999)
 vp_test(config_file 0 "hello from arborist firmware" sh -c "printf 'core.dmi = false  # slow path\\nplatform.ram.read_latency = 2\\n' > ${CMAKE_CURRENT_BINARY_DIR}/vp.cfg && ${VP} run --firmware ${FW}/hello/hello.elf --config ${CMAKE_CURRENT_BINARY_DIR}/vp.cfg")
 vp_test(vcd_trace 0 "mtip" sh -c "${VP} run --firmware ${FW}/timer_irq/timer_irq.elf --trace ${CMAKE_CURRENT_BINARY_DIR}/t.vcd >/dev/null && grep -m3 -E 'mtip|wfi' ${CMAKE_CURRENT_BINARY_DIR}/t.vcd")
 

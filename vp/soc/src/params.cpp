@@ -102,6 +102,8 @@ void ParamSet::set_assignment(const std::string& text, const std::string& origin
 }
 
 void ParamSet::load_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a config file");
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot open the config file");
   std::string line;
@@ -112,6 +114,7 @@ void ParamSet::load_file(const std::string& path) {
     if (t.empty()) continue;
     set_assignment(t, path + ":" + std::to_string(n));
   }
+  if (in.bad()) throw InputError(path, "read error in the config file");
 }
 
 const std::string& ParamSet::get(const std::string& name) const { return find(name).value; }
