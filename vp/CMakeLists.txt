@@ -21,6 +21,7 @@ add_library(arborist_vp_soc
   soc/src/arborist_soc.cpp
   soc/src/accel_params.cpp
   soc/src/plan_loader.cpp
+  soc/src/output_file.cpp
 )
 target_include_directories(arborist_vp_soc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/soc/include)
 target_link_libraries(arborist_vp_soc

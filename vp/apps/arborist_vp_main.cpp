@@ -30,6 +30,7 @@
 #include "arborist/workloads/workload.hpp"
 #include "arborist/vp/soc/arborist_soc.hpp"
 #include "arborist/vp/soc/gdb_bridge.hpp"
+#include "arborist/vp/soc/output_file.hpp"
 #include "arborist/workloads/error.hpp"
 
 using namespace arborist;
@@ -182,10 +183,20 @@ int run(int argc, char** argv) {
   if (firmware.empty() && !workload.empty()) firmware = ARBORIST_PLAN_FIRMWARE;
   if (firmware.empty()) throw InputError("run", "--firmware FILE.elf (or --workload NAME) is required");
 
+  // Every output is checked before any work, and written to a temporary file renamed into place.
+  OutputFile json_out, trace_out, uart_out;
+  if (!json_path.empty()) json_out = OutputFile(json_path, "--json");
+  if (!trace.empty()) {
+    std::string path = trace;
+    if (path.size() <= 4 || path.substr(path.size() - 4) != ".vcd") path += ".vcd";  // SystemC appends it
+    trace_out = OutputFile(path, "--trace", ".vcd");
+  }
+  if (params.get("platform.uart.output") != "-") uart_out = OutputFile(params.get("platform.uart.output"), "platform.uart.output");
+
   g_building = "the firmware image " + firmware;
   const ElfImage image = load_elf(firmware);  // refuses a missing, truncated or non-RISC-V file
   g_building = "the platform from its parameters (see arborist-vp params)";
-  ArboristSoc soc("soc", params);
+  ArboristSoc soc("soc", params, uart_out.temp_path());
   const std::vector<MemoryWindow> ram_window = {{soc.ram_base(), static_cast<uint32_t>(soc.ram.size()), soc.ram.data(), "ram"}};
   place_elf(image, ram_window);
   check_tohost(image, ram_window);  // an exit word the core could never see would run forever
@@ -230,10 +241,9 @@ int run(int argc, char** argv) {
   if (gdb_port >= 0) gdb = std::make_unique<GdbBridge>(cpu, static_cast<uint16_t>(gdb_port));
 
   sc_core::sc_trace_file* tf = nullptr;
-  if (!trace.empty()) {
-    std::string base = trace;
-    if (base.size() > 4 && base.substr(base.size() - 4) == ".vcd") base.resize(base.size() - 4);
-    tf = sc_core::sc_create_vcd_trace_file(base.c_str());
+  if (!trace_out.empty()) {
+    const std::string& tmp = trace_out.temp_path();
+    tf = sc_core::sc_create_vcd_trace_file(tmp.substr(0, tmp.size() - 4).c_str());
     if (!tf) throw InputError(trace, "cannot create the trace file");
     sc_core::sc_trace(tf, soc.accel_irq, "accel_irq");
     sc_core::sc_trace(tf, cpu.mtip_sig, "mtip");
@@ -243,10 +253,22 @@ int run(int argc, char** argv) {
 
   g_building = "the simulation";
   const auto t0 = std::chrono::steady_clock::now();
-  sc_core::sc_start();
+  // Once the firmware has run, its console output and the trace are kept, however the run ends.
+  const auto keep_run_outputs = [&] {
+    if (tf) sc_core::sc_close_vcd_trace_file(tf);
+    tf = nullptr;
+    soc.uart->flush();
+    uart_out.commit();
+    trace_out.commit();
+  };
+  try {
+    sc_core::sc_start();
+  } catch (...) {
+    keep_run_outputs();
+    throw;
+  }
   const double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (tf) sc_core::sc_close_vcd_trace_file(tf);
-  soc.uart->flush();
+  keep_run_outputs();
 
   int code = 0;
   switch (cpu.outcome()) {
@@ -271,9 +293,9 @@ int run(int argc, char** argv) {
                    workload.c_str(), rb.found ? "path found" : "no path", rb.cost, rb.points,
                    static_cast<unsigned long long>(sm.cycles), latency_ms, hz / 1e6, sm.message.empty() ? "" : "; ",
                    sm.message.c_str());
-    if (!json_path.empty()) {
-      std::ofstream js(json_path);
-      if (!js) throw InputError(json_path, "cannot write the JSON result");
+    if (!json_out.empty()) {
+      std::ofstream js(json_out.temp_path());
+      if (!js) throw InputError("--json " + json_path, "cannot write the JSON result");
       char buf[64];
       js << "{\n  \"success\": " << (rb.found && code == 0 ? "true" : "false") << ",\n";
       if (rb.found) std::snprintf(buf, sizeof buf, "%.17g", static_cast<double>(rb.cost));
@@ -300,6 +322,9 @@ int run(int argc, char** argv) {
       js << "  \"counters\": ";
       from_ram.print_json(js);
       js << "\n}\n";
+      js.close();
+      if (!js) throw InputError("--json " + json_path, "cannot write the JSON result");
+      json_out.commit();
     }
   }
   if (!quiet) {

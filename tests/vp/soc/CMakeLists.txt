@@ -79,6 +79,10 @@ vp_test(max_instructions_beyond_64_bits 2 "--max-instructions 999999999999999999
 vp_test(config_file 0 "hello from arborist firmware" sh -c "printf 'core.dmi = false  # slow path\\nplatform.ram.read_latency = 2\\n' > ${CMAKE_CURRENT_BINARY_DIR}/vp.cfg && ${VP} run --firmware ${FW}/hello/hello.elf --config ${CMAKE_CURRENT_BINARY_DIR}/vp.cfg")
 vp_test(vcd_trace 0 "mtip" sh -c "${VP} run --firmware ${FW}/timer_irq/timer_irq.elf --trace ${CMAKE_CURRENT_BINARY_DIR}/t.vcd >/dev/null && grep -m3 -E 'mtip|wfi' ${CMAKE_CURRENT_BINARY_DIR}/t.vcd")
 
+add_test(NAME vp.outputs_checked_first_and_written_whole
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh ${VP} ${CMAKE_CURRENT_BINARY_DIR}/outputs ${FW}/hello/hello.elf)
+set_tests_properties(vp.outputs_checked_first_and_written_whole PROPERTIES LABELS "vp" TIMEOUT 120)
+
 # DMI and the quantum change the speed, never the simulated time or the cycle counts.
 foreach(app timer_irq hello)
   add_test(NAME vp.dmi_quantum_invariance.${app}
