@@ -41,11 +41,25 @@ namespace {
 // What the front end is building: an allocation that fails is reported against it.
 std::string g_building = "the command line";
 
-const char* kUsage = R"(usage:
+const char* kCommands = R"(usage:
   arborist-vp run --firmware FILE.elf [options]   run a firmware image on the platform
   arborist-vp run --workload NAME [options]       plan on the accelerator: the plan firmware programs it
   arborist-vp params [--preset NAME]              list every parameter and its default (after a preset)
   arborist-vp presets                             list the presets
+  arborist-vp --version                           the version of this build
+  arborist-vp COMMAND --help                      the options of one command
+)";
+
+const char* kParamsUsage = R"(usage: arborist-vp params [--preset NAME]
+  Lists every parameter: its value (after the preset), its default, [unit range] and description.
+  --preset NAME           apply a preset first (see arborist-vp presets)
+)";
+
+const char* kPresetsUsage = R"(usage: arborist-vp presets
+  Lists the presets and the parameters each sets.
+)";
+
+const char* kRunUsage = R"(usage: arborist-vp run --firmware FILE.elf | --workload NAME [options]
 
 run options:
   --set NAME=VALUE        override a parameter (repeatable; see arborist-vp params)
@@ -115,28 +129,43 @@ long long parse_integer(const std::string& flag, const std::string& text, long l
 int run(int argc, char** argv) {
   ParamSet params;
   declare_platform_params(params);
-  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+  const auto help = [](const std::string& a) { return a == "--help" || a == "-h"; };
+  if (argc < 2 || help(argv[1])) {
+    std::FILE* out = argc < 2 ? stderr : stdout;
+    std::fputs(kCommands, out);
+    std::fputs("\n", out);
+    std::fputs(kRunUsage, out);
     return argc < 2 ? 2 : 0;
   }
   const std::string cmd = argv[1];
+  if (cmd == "--version" || cmd == "-V") {
+    std::printf("arborist-vp %s (SystemC %s)\n", ARBORIST_VP_VERSION, sc_core::sc_release());
+    return 0;
+  }
   if (cmd == "params") {
     for (int i = 2; i < argc; ++i) {
       const std::string a = argv[i];
+      if (help(a)) return std::fputs(kParamsUsage, stdout), 0;
       if (a == "--preset" && i + 1 < argc) apply_preset(params, argv[++i]);
-      else throw InputError(a, "unknown option of params (--preset NAME)");
+      else throw InputError(a, "unknown option of params (--preset NAME; see arborist-vp params --help)");
     }
     std::fputs(params.listing().c_str(), stdout);
     return 0;
   }
   if (cmd == "presets") {
+    for (int i = 2; i < argc; ++i) {
+      if (help(argv[i])) return std::fputs(kPresetsUsage, stdout), 0;
+      throw InputError(argv[i], "unknown option of presets (see arborist-vp presets --help)");
+    }
     for (const Preset& pr : presets()) {
       std::printf("%s: %s\n", pr.name.c_str(), pr.description.c_str());
       for (const auto& [k, v] : pr.settings) std::printf("  %s = %s\n", k.c_str(), v.c_str());
     }
     return 0;
   }
-  if (cmd != "run") throw InputError(cmd, "unknown command (run, params, presets)");
+  if (cmd != "run") throw InputError(cmd, "unknown command (run, params, presets; see arborist-vp --help)");
+  for (int i = 2; i < argc; ++i)
+    if (help(argv[i])) return std::fputs(kRunUsage, stdout), 0;
 
   std::string firmware, trace;
   uint64_t max_instructions = 0;
@@ -174,7 +203,7 @@ int run(int argc, char** argv) {
       if (gdb_port > 65535) throw InputError(a + " " + v, "not a TCP port");
     }
     else if (a == "--quiet") quiet = true;
-    else throw InputError(a, "unknown option (see arborist-vp --help)");
+    else throw InputError(a, "unknown option of run (see arborist-vp run --help)");
   }
   for (const auto& [kind, v] : sets) {
     if (kind == "set") params.set_assignment(v, "--set " + v);
