@@ -1,11 +1,11 @@
 // `arborist-vp`: the virtual chip's front end.
 //   arborist-vp run --firmware FILE.elf [--set key=value ...] [--config FILE] [--max-instructions N]
-//                   [--max-time T] [--trace FILE.vcd] [--gdb PORT]
-//   arborist-vp params
-// The run exits with the firmware's exit code (tohost or semihosting SYS_EXIT). Exit codes of
-// the VP itself: 2 bad input, 3 the core faulted (e.g. an illegal instruction with no trap
-// handler), 4 --max-instructions reached, 5 --max-time reached, 6 the core sleeps and nothing
-// can wake it.
+//                   [--max-time T] [--trace FILE.vcd] [--gdb PORT] [--json FILE]
+//   arborist-vp run --workload NAME [...]
+//   arborist-vp params | presets | --version | COMMAND --help
+// Exit codes (kExit* below): 0 the firmware exited with 0, 1 it exited with another code (given
+// in the summary and the JSON), 2 bad input, 3 the core faulted, 4 --max-instructions reached,
+// 5 --max-time reached, 6 the core sleeps and nothing can wake it.
 #include <cctype>
 #include <cerrno>
 #include <chrono>
@@ -38,6 +38,17 @@ using namespace arborist::vp;
 
 namespace {
 
+// The exit codes of arborist-vp run: the firmware's own code is never the process's exit code
+// (it would collide with these); the summary and the JSON's firmware_exit_code give it.
+constexpr int kExitOk = 0;                // the firmware exited with code 0
+constexpr int kExitFirmwareFailed = 1;    // the firmware exited with a non-zero code
+constexpr int kExitBadInput = 2;          // bad input: options, parameters, ELF, workload, outputs
+constexpr int kExitFault = 3;             // the core faulted (e.g. an illegal instruction with no handler)
+constexpr int kExitInstructionLimit = 4;  // --max-instructions reached
+constexpr int kExitTimeLimit = 5;         // --max-time reached
+constexpr int kExitAsleepForever = 6;     // the core sleeps in WFI and nothing can wake it
+static_assert(kExitFault == 3 && kExitInstructionLimit == 4 && kExitTimeLimit == 5, "CoreRunner::finish uses these");
+
 // What the front end is building: an allocation that fails is reported against it.
 std::string g_building = "the command line";
 
@@ -65,7 +76,10 @@ run options:
   --set NAME=VALUE        override a parameter (repeatable; see arborist-vp params)
   --config FILE           parameters from a file: NAME = VALUE lines, # comments
   --max-instructions N    stop after N retired instructions (exit code 4)
-  --max-time T            stop at simulated time T, e.g. 10ms, 500us, 2s (exit code 5)
+  --max-time T            stop at simulated time T, e.g. 10ms, 500us, 2s (exit code 5); a
+                          time below the resolution (1 ps) is refused
+  --json FILE             the outcome: firmware_exit_code, instructions, cycles (with
+                          --workload: the query's result, below)
   --trace FILE.vcd        write a VCD of the platform's signals
   --gdb PORT              wait for gdb-multiarch on 127.0.0.1:PORT (0: any free port)
   --quiet                 no run summary on stderr
@@ -82,6 +96,10 @@ planning (--workload): the firmware defaults to the plan image of this build
   --plan-flags BITS       test switches of the plan firmware: 1 poll STATUS instead of WFI,
                           2 write START twice, 4 program no spill regions, 8 compute until
                           the interrupt handler runs, 16 ABORT after a delay loop
+
+exit codes: 0 the firmware exited with 0; 1 it exited with another code (the summary and the
+JSON's firmware_exit_code give it); 2 bad input; 3 the core faulted; 4 --max-instructions;
+5 --max-time; 6 the core sleeps in WFI and nothing can wake it
 )";
 
 // A positive simulated time with a unit. A limit below the kernel's time resolution would round
@@ -135,7 +153,7 @@ int run(int argc, char** argv) {
     std::fputs(kCommands, out);
     std::fputs("\n", out);
     std::fputs(kRunUsage, out);
-    return argc < 2 ? 2 : 0;
+    return argc < 2 ? kExitBadInput : 0;
   }
   const std::string cmd = argv[1];
   if (cmd == "--version" || cmd == "-V") {
@@ -299,16 +317,20 @@ int run(int argc, char** argv) {
   const double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   keep_run_outputs();
 
+  // The process's exit code keeps the VP's own outcomes apart from the firmware's code (which
+  // the summary and the JSON give as it is): see kExitCodes.
   int code = 0;
+  const bool exited = cpu.outcome() == CoreRunner::Outcome::Exited;
+  const int firmware_code = exited ? cpu.exit_code() : 0;
   switch (cpu.outcome()) {
-    case CoreRunner::Outcome::Exited: code = cpu.exit_code(); break;
+    case CoreRunner::Outcome::Exited: code = firmware_code == 0 ? kExitOk : kExitFirmwareFailed; break;
     case CoreRunner::Outcome::Running:
-      code = 6;
+      code = kExitAsleepForever;
       std::fprintf(stderr, "arborist-vp: the simulation ran out of events: the core sleeps in wfi at pc 0x%08x and nothing can wake it\n",
                    cpu.core().pc());
       break;
     default:
-      code = cpu.exit_code();
+      code = cpu.exit_code();  // the runner's own outcome: kExitFault, kExitInstructionLimit, kExitTimeLimit
       std::fprintf(stderr, "arborist-vp: %s\n", cpu.message().c_str());
   }
   if (wl) {
@@ -340,7 +362,9 @@ int run(int argc, char** argv) {
       js << "  \"search\": {\"cycles\": " << sm.search_cycles << ", \"ms\": " << buf << "},\n";
       std::snprintf(buf, sizeof buf, "%.6f", sm.dma_cycles / hz * 1e3);
       js << "  \"dma\": {\"cycles\": " << sm.dma_cycles << ", \"ms\": " << buf << "},\n";
-      js << "  \"workload\": \"" << workload << "\",\n  \"samples\": " << query.samples.size() << ",\n";
+      js << "  \"workload\": \"" << workload << "\",\n";
+      js << "  \"firmware_exit_code\": " << (exited ? std::to_string(firmware_code) : "null") << ",\n";
+      js << "  \"samples\": " << query.samples.size() << ",\n";
       // A run stopped (time or instruction limit, a firmware fault) before its query ended says so.
       const char* error = sm.error ? regmap::to_string(static_cast<regmap::ErrorCode>(sm.error)) : sm.done ? "NONE" : "UNFINISHED";
       js << "  \"error\": \"" << error << "\",\n";
@@ -356,10 +380,26 @@ int run(int argc, char** argv) {
       json_out.commit();
     }
   }
+  if (!wl && !json_out.empty()) {
+    std::ofstream js(json_out.temp_path());
+    static const char* const kOutcome[] = {"asleep_forever", "exited", "fault", "max_instructions", "max_time", "killed"};
+    js << "{\n  \"success\": " << (exited && firmware_code == 0 ? "true" : "false") << ",\n";
+    js << "  \"firmware\": \"" << firmware << "\",\n";
+    js << "  \"outcome\": \"" << kOutcome[static_cast<int>(cpu.outcome())] << "\",\n";
+    js << "  \"firmware_exit_code\": " << (exited ? std::to_string(firmware_code) : "null") << ",\n";
+    js << "  \"exit_code\": " << code << ",\n";
+    js << "  \"instructions\": " << cpu.core().retired() << ",\n  \"cycles\": " << cpu.core().cycle() << ",\n";
+    js << "  \"simulated_ps\": " << sc_core::sc_time_stamp().value() << "\n}\n";
+    js.close();
+    if (!js) throw InputError("--json " + json_path, "cannot write the JSON result");
+    json_out.commit();
+  }
   if (!quiet) {
     const double mips = host_s > 0 ? cpu.core().retired() / host_s / 1e6 : 0.0;
-    std::fprintf(stderr, "arborist-vp: %s, exit code %d; %llu instructions, %llu cycles, simulated %s, host %.3f s (%.1f MIPS)\n",
-                 firmware.c_str(), code, static_cast<unsigned long long>(cpu.core().retired()),
+    const std::string how = exited ? "firmware exit code " + std::to_string(firmware_code) + ", exit code " + std::to_string(code)
+                                   : "exit code " + std::to_string(code) + " (the firmware did not exit)";
+    std::fprintf(stderr, "arborist-vp: %s, %s; %llu instructions, %llu cycles, simulated %s, host %.3f s (%.1f MIPS)\n",
+                 firmware.c_str(), how.c_str(), static_cast<unsigned long long>(cpu.core().retired()),
                  static_cast<unsigned long long>(cpu.core().cycle()), sc_core::sc_time_stamp().to_string().c_str(), host_s, mips);
   }
   return code;
@@ -382,15 +422,15 @@ int sc_main(int argc, char** argv) {
     return run(argc, argv);
   } catch (const InputError& e) {
     std::fprintf(stderr, "arborist-vp: error: %s\n", e.what());
-    return 2;
+    return kExitBadInput;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "arborist-vp: error: %s: out of memory (the input is too large for this host)\n", g_building.c_str());
-    return 2;
+    return kExitBadInput;
   } catch (const sc_core::sc_report& e) {
     std::fprintf(stderr, "arborist-vp: error: %s\n", e.what());
-    return 2;
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "arborist-vp: error: %s\n", e.what());
-    return 2;
+    return kExitBadInput;
   }
 }

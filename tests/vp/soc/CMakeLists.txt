@@ -21,7 +21,12 @@ vp_test(version 0 "^arborist-vp [0-9]+\\.[0-9]+\\.[0-9]+ \\(SystemC" ${VP} --ver
 vp_test(unknown_run_option 2 "--frobnicate: unknown option of run" ${VP} run --frobnicate)
 vp_test(params 0 "platform.ram.size +67108864" ${VP} params)
 vp_test(hello 0 "hello from arborist firmware" ${VP} run --firmware ${FW}/hello/hello.elf)
-vp_test(fail_exit_code 3 "exit code 3" ${VP} run --firmware ${FW}/fail/fail.elf)
+# The firmware's exit code is reported, never passed on as the process's exit code (the VP's own
+# outcomes, 2 to 6, would collide with it): 0 when it exits with 0, else 1.
+vp_test(fail_exit_code 1 "fail.elf, firmware exit code 3, exit code 1" ${VP} run --firmware ${FW}/fail/fail.elf)
+vp_test(firmware_code_2_is_not_bad_input 1 "plan.elf, firmware exit code 2, exit code 1" ${VP} run --firmware ${FW}/plan/plan.elf)
+vp_test(json_firmware_exit_code 0 "\"firmware_exit_code\": 3,"
+        sh -c "${VP} run --firmware ${FW}/fail/fail.elf --json ${CMAKE_CURRENT_BINARY_DIR}/fail.json || cat ${CMAKE_CURRENT_BINARY_DIR}/fail.json")
 vp_test(timer_irq_wfi 0 "exit code 0" ${VP} run --firmware ${FW}/timer_irq/timer_irq.elf)
 vp_test(ecall_from_user 0 "exit code 0" ${VP} run --firmware ${FW}/ecall_user/ecall_user.elf)
 vp_test(semihosting 0 "hello" ${VP} run --firmware ${FW}/semihost_hello/semihost_hello.elf)
