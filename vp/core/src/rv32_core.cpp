@@ -71,7 +71,7 @@ void Rv32Core::reset(uint32_t pc) {
   priv_ = Priv::Machine;
   wfi_ = false;
   mstatus_ = mie_ = mip_ = mtvec_ = mepc_ = mcause_ = mtval_ = mscratch_ = mcounteren_ = pending_ = 0;
-  mcycle_ = minstret_ = retired_ = 0;
+  mcycle_ = minstret_ = instret_written_ = 0;
   semihost_features_pos_ = 0;
 }
 
@@ -294,7 +294,6 @@ inline uint32_t Rv32Core::retire(uint32_t next_pc, uint32_t cycles) {
   regs_[0] = 0;
   pc_ = next_pc;
   ++minstret_;
-  ++retired_;
   mcycle_ += cycles;
   elapsed_ += cycles;
   return cycles;

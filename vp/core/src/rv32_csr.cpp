@@ -90,10 +90,15 @@ bool Rv32Core::csr_write(uint16_t a, uint32_t v, bool by_insn, uint32_t step_cyc
     case csr::mip: return true;  // MSIP / MTIP / MEIP follow the inputs
     case csr::mcycle: mcycle_ = ((mcycle_ & 0xFFFFFFFF00000000ull) | v) - cycle_bias; return true;
     case csr::mcycleh: mcycle_ = ((uint64_t{v} << 32) | (mcycle_ & 0xFFFFFFFFull)) - cycle_bias; return true;
-    case csr::minstret: minstret_ = ((minstret_ & 0xFFFFFFFF00000000ull) | v) - instret_bias; return true;
-    case csr::minstreth:
-      minstret_ = ((uint64_t{v} << 32) | (minstret_ & 0xFFFFFFFFull)) - instret_bias;
+    case csr::minstret:
+    case csr::minstreth: {
+      const uint64_t before = minstret_;
+      minstret_ = a == csr::minstret ? (minstret_ & 0xFFFFFFFF00000000ull) | v
+                                     : (uint64_t{v} << 32) | (minstret_ & 0xFFFFFFFFull);
+      minstret_ -= instret_bias;
+      instret_written_ += minstret_ - before;  // retired() = minstret - what writes added
       return true;
+    }
     default: break;
   }
   return warl_zero(a);

@@ -144,7 +144,7 @@ class Rv32Core {
   uint64_t instret() const { return minstret_; }
   // Instructions retired since reset, counted apart from minstret (which software may write):
   // what run limits and reports count.
-  uint64_t retired() const { return retired_; }
+  uint64_t retired() const { return minstret_ - instret_written_; }
   // mcycle counts the cycles the core has been given (step cycles + idle cycles below).
   uint64_t cycle() const { return mcycle_; }
   // The runner advances mcycle while the core sleeps in WFI.
@@ -205,7 +205,7 @@ class Rv32Core {
   uint32_t mstatus_ = 0, mie_ = 0, mip_ = 0, mtvec_ = 0, mepc_ = 0, mcause_ = 0, mtval_ = 0, mscratch_ = 0,
            mcounteren_ = 0;
   uint64_t mcycle_ = 0, minstret_ = 0;
-  uint64_t retired_ = 0;
+  uint64_t instret_written_ = 0;  // what software's writes have added to minstret (modulo 2^64)
   uint64_t elapsed_ = 0;
   bool stop_requested_ = false;
   uint32_t pending_ = 0;  // mip_ & mie_, kept up to date by set_irq and mie writes
