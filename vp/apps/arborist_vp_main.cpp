@@ -6,6 +6,7 @@
 // Exit codes (kExit* below): 0 the firmware exited with 0, 1 it exited with another code (given
 // in the summary and the JSON), 2 bad input, 3 the core faulted, 4 --max-instructions reached,
 // 5 --max-time reached, 6 the core sleeps and nothing can wake it.
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <chrono>
@@ -339,11 +340,17 @@ int run(int argc, char** argv) {
     const PlanReadback rb = read_plan_result(layout, soc.ram, names.entries().size());
     const double hz = params.get_double("accel.clock_hz");
     const double latency_ms = sm.cycles / hz * 1e3;
-    if (!quiet)
-      std::fprintf(stderr, "arborist-vp: %s: %s, cost %.9g, %u states, %llu accelerator cycles (%.4f ms at %.0f MHz)%s%s\n",
-                   workload.c_str(), rb.found ? "path found" : "no path", rb.cost, rb.points,
+    if (!quiet) {
+      // A query that the run stopped before it ended has no result to print (the JSON says UNFINISHED).
+      char result[96];
+      if (!sm.done && !sm.error) std::snprintf(result, sizeof result, "the query did not finish (UNFINISHED)");
+      else if (sm.error) std::snprintf(result, sizeof result, "error %s", regmap::to_string(static_cast<regmap::ErrorCode>(sm.error)));
+      else if (rb.found) std::snprintf(result, sizeof result, "path found, cost %.9g, %u states", rb.cost, rb.points);
+      else std::snprintf(result, sizeof result, "no path");
+      std::fprintf(stderr, "arborist-vp: %s: %s, %llu accelerator cycles (%.4f ms at %.0f MHz)%s%s\n", workload.c_str(), result,
                    static_cast<unsigned long long>(sm.cycles), latency_ms, hz / 1e6, sm.message.empty() ? "" : "; ",
                    sm.message.c_str());
+    }
     if (!json_out.empty()) {
       std::ofstream js(json_out.temp_path());
       if (!js) throw InputError("--json " + json_path, "cannot write the JSON result");
@@ -395,12 +402,20 @@ int run(int argc, char** argv) {
     json_out.commit();
   }
   if (!quiet) {
-    const double mips = host_s > 0 ? cpu.core().retired() / host_s / 1e6 : 0.0;
+    // The core's speed over the host time it was awake: while it sleeps in WFI the host
+    // simulates the rest of the platform, which says nothing about the core.
+    char speed[128];
+    const double awake_s = host_s - cpu.asleep_host_seconds();
+    const double mips = awake_s > 0 ? cpu.core().retired() / awake_s / 1e6 : 0.0;
+    if (cpu.asleep_cycles() == 0) std::snprintf(speed, sizeof speed, "%.1f MIPS", mips);
+    else
+      std::snprintf(speed, sizeof speed, "%.1f MIPS awake; asleep in wfi %.1f%% of the cycles", mips,
+                    100.0 * static_cast<double>(cpu.asleep_cycles()) / static_cast<double>(std::max<uint64_t>(cpu.core().cycle(), 1)));
     const std::string how = exited ? "firmware exit code " + std::to_string(firmware_code) + ", exit code " + std::to_string(code)
                                    : "exit code " + std::to_string(code) + " (the firmware did not exit)";
-    std::fprintf(stderr, "arborist-vp: %s, %s; %llu instructions, %llu cycles, simulated %s, host %.3f s (%.1f MIPS)\n",
+    std::fprintf(stderr, "arborist-vp: %s, %s; %llu instructions, %llu cycles, simulated %s, host %.3f s (%s)\n",
                  firmware.c_str(), how.c_str(), static_cast<unsigned long long>(cpu.core().retired()),
-                 static_cast<unsigned long long>(cpu.core().cycle()), sc_core::sc_time_stamp().to_string().c_str(), host_s, mips);
+                 static_cast<unsigned long long>(cpu.core().cycle()), sc_core::sc_time_stamp().to_string().c_str(), host_s, speed);
   }
   return code;
 }

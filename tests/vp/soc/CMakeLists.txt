@@ -38,6 +38,12 @@ vp_test(max_instructions_ignores_minstret_writes 4 "stopped after 5000 instructi
         ${VP} run --firmware ${FW}/minstret_write/minstret_write.elf --max-instructions 5000)
 vp_test(summary_counts_retired_instructions 0 " [0-9]{4,6} instructions, "
         ${VP} run --firmware ${FW}/minstret_write/minstret_write.elf)
+# A run that sleeps in WFI gives the core's speed while awake and says how much it slept; a run
+# stopped before its query ended says so instead of printing a result.
+vp_test(mips_leaves_out_wfi 0 "[0-9]+\\.[0-9] MIPS awake. asleep in wfi [0-9.]+% of the cycles"
+        ${VP} run --firmware ${FW}/timer_irq/timer_irq.elf)
+vp_test(unfinished_query_says_so 5 "2d-city: the query did not finish \\(UNFINISHED\\)"
+        ${VP} run --workload 2d-city --samples 3000 --max-time 1ms)
 vp_test(max_time 5 "--max-time" ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-time 20us)
 vp_test(missing_elf 2 "/no/such.elf" ${VP} run --firmware /no/such.elf)
 vp_test(not_riscv_elf 2 "ELF64" ${VP} run --firmware $<TARGET_FILE:arborist>)

@@ -1,5 +1,6 @@
 #include "arborist/vp/soc/core_runner.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 
@@ -122,9 +123,11 @@ void CoreRunner::sleep_in_wfi() {
     limited = true;
   }
   if (!wfi_sig.read()) wfi_sig.write(true);
+  const auto host_t0 = std::chrono::steady_clock::now();
   if (wake == sc_core::sc_max_time()) sc_core::wait(external_irq.value_changed_event());
   else if (external) sc_core::wait(wake - now, external_irq.value_changed_event());
   else sc_core::wait(wake - now);
+  asleep_host_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - host_t0).count();
   wfi_sig.write(false);
   sources_dirty_ = true;
   // Onto the clock grid.
@@ -132,6 +135,7 @@ void CoreRunner::sleep_in_wfi() {
   const uint64_t idle = cycles_of(t - now, period_);
   qk_.inc(period_ * static_cast<double>(idle) - (t - now));
   core_->add_idle_cycles(idle);
+  asleep_cycles_ += idle;
   if (limited && sc_core::sc_time_stamp() + qk_.get_local_time() >= cfg_.max_time)
     finish(Outcome::TimeLimit, 5, "stopped at the time limit (--max-time) while sleeping in wfi");
 }

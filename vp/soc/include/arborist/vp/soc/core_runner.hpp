@@ -63,6 +63,10 @@ class CoreRunner : public sc_core::sc_module, public BusPort, public SemihostIo 
   const std::string& message() const { return message_; }
   std::string semihost_output() const { return semihost_out_; }
   double clock_hz() const { return cfg_.clock_hz; }
+  // Where the core slept in WFI: the cycles (as mcycle counts them) and the host seconds spent
+  // waiting meanwhile (the rest of the platform simulating), so a speed figure can leave them out.
+  uint64_t asleep_cycles() const { return asleep_cycles_; }
+  double asleep_host_seconds() const { return asleep_host_s_; }
   sc_core::sc_time period() const { return period_; }
   // Simulated time of the core, including the part not yet synchronised.
   sc_core::sc_time local_now() const { return sc_core::sc_time_stamp() + qk_.get_local_time(); }
@@ -128,6 +132,8 @@ class CoreRunner : public sc_core::sc_module, public BusPort, public SemihostIo 
   void sync_now(const sc_core::sc_time& h);
   std::string instruction_limit_message() const;
   StepStatus last_status_ = StepStatus::Ok;
+  uint64_t asleep_cycles_ = 0;
+  double asleep_host_s_ = 0;
 };
 
 }  // namespace arborist::vp
