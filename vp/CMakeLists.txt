@@ -22,6 +22,7 @@ add_library(arborist_vp_soc
   soc/src/accel_params.cpp
   soc/src/plan_loader.cpp
   soc/src/output_file.cpp
+  soc/src/log_levels.cpp
 )
 target_include_directories(arborist_vp_soc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/soc/include)
 target_link_libraries(arborist_vp_soc

@@ -31,6 +31,7 @@
 #include "arborist/workloads/workload.hpp"
 #include "arborist/vp/soc/arborist_soc.hpp"
 #include "arborist/vp/soc/gdb_bridge.hpp"
+#include "arborist/vp/soc/log_levels.hpp"
 #include "arborist/vp/soc/output_file.hpp"
 #include "arborist/workloads/error.hpp"
 
@@ -84,6 +85,8 @@ run options:
   --trace FILE.vcd        write a VCD of the platform's signals
   --gdb PORT              wait for gdb-multiarch on 127.0.0.1:PORT (0: any free port)
   --quiet                 no run summary on stderr
+  --log-level LEVEL       messages shown: error, warning, info (default) or debug; or one
+                          module's, TYPE=LEVEL (e.g. arborist/vp/control=debug; repeatable)
   --preset NAME           apply a preset before --set/--config (asic-tigris, asic-tigris+pqr)
 
 planning (--workload): the firmware defaults to the plan image of this build
@@ -194,6 +197,7 @@ int run(int argc, char** argv) {
   std::string workload, map_path, samples_in, json_path, edge_check, seed_text = "1", samples_text, scenario_text = "-1";
   std::vector<std::pair<std::string, std::string>> sets;  // applied after the preset
   PlanQuery query;
+  LogLevels log_levels;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -222,8 +226,13 @@ int run(int argc, char** argv) {
       if (gdb_port > 65535) throw InputError(a + " " + v, "not a TCP port");
     }
     else if (a == "--quiet") quiet = true;
+    else if (a == "--log-level") {
+      const std::string v = value();
+      log_levels.parse(v, a + " " + v);
+    }
     else throw InputError(a, "unknown option of run (see arborist-vp run --help)");
   }
+  log_levels.install();
   for (const auto& [kind, v] : sets) {
     if (kind == "set") params.set_assignment(v, "--set " + v);
     else params.load_file(v);

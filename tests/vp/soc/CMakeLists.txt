@@ -100,6 +100,9 @@ add_test(NAME vp.outputs_checked_first_and_written_whole
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh ${VP} ${CMAKE_CURRENT_BINARY_DIR}/outputs ${FW}/hello/hello.elf)
 set_tests_properties(vp.outputs_checked_first_and_written_whole PROPERTIES LABELS "vp" TIMEOUT 120)
 
+add_test(NAME vp.log_levels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/log_levels.sh ${VP} ${FW}/hello/hello.elf)
+set_tests_properties(vp.log_levels PROPERTIES LABELS "vp" TIMEOUT 120)
+
 # DMI and the quantum change the speed, never the simulated time or the cycle counts.
 foreach(app timer_irq hello)
   add_test(NAME vp.dmi_quantum_invariance.${app}

@@ -13,6 +13,12 @@ constexpr const char* kMsg = "arborist/vp/core";
 constexpr uint16_t kCsrMie = 0x304;
 constexpr unsigned kMsip = 3, kMtip = 7, kMeip = 11;
 
+std::string hex32(uint32_t v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%08x", v);
+  return b;
+}
+
 uint64_t cycles_of(const sc_core::sc_time& t, const sc_core::sc_time& period) {
   // Ceiling division on the kernel's integer time: never a rounding error.
   const sc_dt::uint64 a = t.value(), p = period.value();
@@ -38,11 +44,16 @@ CoreRunner::CoreRunner(sc_core::sc_module_name name, const Config& cfg, Clint& c
 }
 
 void CoreRunner::run() {
+  SC_REPORT_INFO_VERB(kMsg, ("starts at pc " + hex32(core_->pc())).c_str(), sc_core::SC_DEBUG);
   if (session_) session_(*this);
   else
     while (run_burst()) {
     }
   qk_.sync();
+  SC_REPORT_INFO_VERB(kMsg,
+                      ("stops at pc " + hex32(core_->pc()) + " after " + std::to_string(core_->retired()) +
+                       " instructions" + (message_.empty() ? "" : ": " + message_)).c_str(),
+                      sc_core::SC_DEBUG);
   sc_core::sc_stop();
 }
 
@@ -68,13 +79,6 @@ void CoreRunner::refresh_interrupt_sources() {
   }
 }
 
-namespace {
-std::string hex32(uint32_t v) {
-  char b[16];
-  std::snprintf(b, sizeof b, "0x%08x", v);
-  return b;
-}
-}  // namespace
 
 void CoreRunner::settle_sync_debt() {
   if (sync_debt_ == sc_core::SC_ZERO_TIME) return;
