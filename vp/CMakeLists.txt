@@ -23,6 +23,8 @@ add_library(arborist_vp_soc
   soc/src/arborist_soc.cpp
   soc/src/accel_params.cpp
   soc/src/plan_loader.cpp
+  soc/src/output_file.cpp
+  soc/src/log_levels.cpp
 )
 target_include_directories(arborist_vp_soc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/soc/include)
 target_link_libraries(arborist_vp_soc
@@ -32,3 +34,4 @@ target_link_libraries(arborist_vp_soc
 
 add_executable(arborist-vp apps/arborist_vp_main.cpp)
 target_link_libraries(arborist-vp PRIVATE arborist_vp_soc arborist_warnings)
+target_compile_definitions(arborist-vp PRIVATE ARBORIST_VP_VERSION="${PROJECT_VERSION}")

@@ -1,17 +1,20 @@
 // `arborist-vp`: the virtual chip's front end.
 //   arborist-vp run --firmware FILE.elf [--set key=value ...] [--config FILE] [--max-instructions N]
-//                   [--max-time T] [--trace FILE.vcd] [--gdb PORT]
-//   arborist-vp params
-// The run exits with the firmware's exit code (tohost or semihosting SYS_EXIT). Exit codes of
-// the VP itself: 2 bad input, 3 the core faulted (e.g. an illegal instruction with no trap
-// handler), 4 --max-instructions reached, 5 --max-time reached, 6 the core sleeps and nothing
-// can wake it.
+//                   [--max-time T] [--trace FILE.vcd] [--gdb PORT] [--json FILE]
+//   arborist-vp run --workload NAME [...]
+//   arborist-vp params | presets | --version | COMMAND --help
+// Exit codes (kExit* below): 0 the firmware exited with 0, 1 it exited with another code (given
+// in the summary and the JSON), 2 bad input, 3 the core faulted, 4 --max-instructions reached,
+// 5 --max-time reached, 6 the core sleeps and nothing can wake it.
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -28,6 +31,8 @@
 #include "arborist/workloads/workload.hpp"
 #include "arborist/vp/soc/arborist_soc.hpp"
 #include "arborist/vp/soc/gdb_bridge.hpp"
+#include "arborist/vp/soc/log_levels.hpp"
+#include "arborist/vp/soc/output_file.hpp"
 #include "arborist/workloads/error.hpp"
 
 using namespace arborist;
@@ -35,20 +40,53 @@ using namespace arborist::vp;
 
 namespace {
 
-const char* kUsage = R"(usage:
+// The exit codes of arborist-vp run: the firmware's own code is never the process's exit code
+// (it would collide with these); the summary and the JSON's firmware_exit_code give it.
+constexpr int kExitOk = 0;                // the firmware exited with code 0
+constexpr int kExitFirmwareFailed = 1;    // the firmware exited with a non-zero code
+constexpr int kExitBadInput = 2;          // bad input: options, parameters, ELF, workload, outputs
+constexpr int kExitFault = 3;             // the core faulted (e.g. an illegal instruction with no handler)
+constexpr int kExitInstructionLimit = 4;  // --max-instructions reached
+constexpr int kExitTimeLimit = 5;         // --max-time reached
+constexpr int kExitAsleepForever = 6;     // the core sleeps in WFI and nothing can wake it
+static_assert(kExitFault == 3 && kExitInstructionLimit == 4 && kExitTimeLimit == 5, "CoreRunner::finish uses these");
+
+// What the front end is building: an allocation that fails is reported against it.
+std::string g_building = "the command line";
+
+const char* kCommands = R"(usage:
   arborist-vp run --firmware FILE.elf [options]   run a firmware image on the platform
   arborist-vp run --workload NAME [options]       plan on the accelerator: the plan firmware programs it
   arborist-vp params [--preset NAME]              list every parameter and its default (after a preset)
   arborist-vp presets                             list the presets
+  arborist-vp --version                           the version of this build
+  arborist-vp COMMAND --help                      the options of one command
+)";
+
+const char* kParamsUsage = R"(usage: arborist-vp params [--preset NAME]
+  Lists every parameter: its value (after the preset), its default, [unit range] and description.
+  --preset NAME           apply a preset first (see arborist-vp presets)
+)";
+
+const char* kPresetsUsage = R"(usage: arborist-vp presets
+  Lists the presets and the parameters each sets.
+)";
+
+const char* kRunUsage = R"(usage: arborist-vp run --firmware FILE.elf | --workload NAME [options]
 
 run options:
   --set NAME=VALUE        override a parameter (repeatable; see arborist-vp params)
   --config FILE           parameters from a file: NAME = VALUE lines, # comments
   --max-instructions N    stop after N retired instructions (exit code 4)
-  --max-time T            stop at simulated time T, e.g. 10ms, 500us, 2s (exit code 5)
+  --max-time T            stop at simulated time T, e.g. 10ms, 500us, 2s (exit code 5); a
+                          time below the resolution (1 ps) is refused
+  --json FILE             the outcome: firmware_exit_code, instructions, cycles (with
+                          --workload: the query's result, below)
   --trace FILE.vcd        write a VCD of the platform's signals
   --gdb PORT              wait for gdb-multiarch on 127.0.0.1:PORT (0: any free port)
   --quiet                 no run summary on stderr
+  --log-level LEVEL       messages shown: error, warning, info (default) or debug; or one
+                          module's, TYPE=LEVEL (e.g. arborist/vp/control=debug; repeatable)
   --preset NAME           apply a preset before --set/--config (asic-tigris, asic-tigris+pqr)
 
 planning (--workload): the firmware defaults to the plan image of this build
@@ -70,8 +108,14 @@ planning (--workload): the firmware defaults to the plan image of this build
   --plan-flags BITS       test switches of the plan firmware: 1 poll STATUS instead of WFI,
                           2 write START twice, 4 program no spill regions, 8 compute until
                           the interrupt handler runs, 16 ABORT after a delay loop
+
+exit codes: 0 the firmware exited with 0; 1 it exited with another code (the summary and the
+JSON's firmware_exit_code give it); 2 bad input; 3 the core faulted; 4 --max-instructions;
+5 --max-time; 6 the core sleeps in WFI and nothing can wake it
 )";
 
+// A positive simulated time with a unit. A limit below the kernel's time resolution would round
+// to zero (no limit at all), and one beyond the kernel's range would wrap: both are refused.
 sc_core::sc_time parse_time(const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
@@ -81,15 +125,24 @@ sc_core::sc_time parse_time(const std::string& text) {
   else if (unit == "ms") scale = 1e-3;
   else if (unit == "us") scale = 1e-6;
   else if (unit == "ns") scale = 1e-9;
-  if (text.empty() || end == text.c_str() || scale == 0 || !(v > 0))
-    throw InputError("--max-time " + text, "expected a positive time with a unit: s, ms, us or ns");
-  return sc_core::sc_time(v * scale, sc_core::SC_SEC);
+  else if (unit == "ps") scale = 1e-12;
+  if (text.empty() || end == text.c_str() || scale == 0 || !(v > 0) || !std::isfinite(v))
+    throw InputError("--max-time " + text, "expected a positive time with a unit: s, ms, us, ns or ps");
+  const double seconds = v * scale;
+  const sc_core::sc_time resolution = sc_core::sc_get_time_resolution();
+  if (seconds < resolution.to_seconds())
+    throw InputError("--max-time " + text, "below the time resolution (" + resolution.to_string() + ")");
+  if (!(seconds < sc_core::sc_max_time().to_seconds()))
+    throw InputError("--max-time " + text, "beyond the longest simulated time (" + sc_core::sc_max_time().to_string() + ")");
+  return sc_core::sc_time(seconds, sc_core::SC_SEC);
 }
 
 uint64_t parse_count(const std::string& flag, const std::string& text) {
   char* end = nullptr;
+  errno = 0;
   const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || text[0] == '-' || v == 0) throw InputError(flag + " " + text, "expected a positive integer");
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || *end != '\0' || errno != 0 || v == 0)
+    throw InputError(flag + " " + text, "expected a positive integer below 2^64");
   return v;
 }
 
@@ -135,28 +188,43 @@ void set_planner(PlanQuery& q, const Workload& w, const std::string& planner, co
 int run(int argc, char** argv) {
   ParamSet params;
   declare_platform_params(params);
-  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-    std::fputs(kUsage, argc < 2 ? stderr : stdout);
-    return argc < 2 ? 2 : 0;
+  const auto help = [](const std::string& a) { return a == "--help" || a == "-h"; };
+  if (argc < 2 || help(argv[1])) {
+    std::FILE* out = argc < 2 ? stderr : stdout;
+    std::fputs(kCommands, out);
+    std::fputs("\n", out);
+    std::fputs(kRunUsage, out);
+    return argc < 2 ? kExitBadInput : 0;
   }
   const std::string cmd = argv[1];
+  if (cmd == "--version" || cmd == "-V") {
+    std::printf("arborist-vp %s (SystemC %s)\n", ARBORIST_VP_VERSION, sc_core::sc_release());
+    return 0;
+  }
   if (cmd == "params") {
     for (int i = 2; i < argc; ++i) {
       const std::string a = argv[i];
+      if (help(a)) return std::fputs(kParamsUsage, stdout), 0;
       if (a == "--preset" && i + 1 < argc) apply_preset(params, argv[++i]);
-      else throw InputError(a, "unknown option of params (--preset NAME)");
+      else throw InputError(a, "unknown option of params (--preset NAME; see arborist-vp params --help)");
     }
     std::fputs(params.listing().c_str(), stdout);
     return 0;
   }
   if (cmd == "presets") {
+    for (int i = 2; i < argc; ++i) {
+      if (help(argv[i])) return std::fputs(kPresetsUsage, stdout), 0;
+      throw InputError(argv[i], "unknown option of presets (see arborist-vp presets --help)");
+    }
     for (const Preset& pr : presets()) {
       std::printf("%s: %s\n", pr.name.c_str(), pr.description.c_str());
       for (const auto& [k, v] : pr.settings) std::printf("  %s = %s\n", k.c_str(), v.c_str());
     }
     return 0;
   }
-  if (cmd != "run") throw InputError(cmd, "unknown command (run, params, presets)");
+  if (cmd != "run") throw InputError(cmd, "unknown command (run, params, presets; see arborist-vp --help)");
+  for (int i = 2; i < argc; ++i)
+    if (help(argv[i])) return std::fputs(kRunUsage, stdout), 0;
 
   std::string firmware, trace;
   uint64_t max_instructions = 0;
@@ -167,6 +235,7 @@ int run(int argc, char** argv) {
   std::vector<std::pair<std::string, std::string>> sets;  // applied after the preset
   PlanQuery query;
   std::string planner = "fmt", max_trees_text, beta_text, split = "gap", bins_text = "256", parents = "own";
+  LogLevels log_levels;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -203,18 +272,37 @@ int run(int argc, char** argv) {
       if (gdb_port > 65535) throw InputError(a + " " + v, "not a TCP port");
     }
     else if (a == "--quiet") quiet = true;
-    else throw InputError(a, "unknown option (see arborist-vp --help)");
+    else if (a == "--log-level") {
+      const std::string v = value();
+      log_levels.parse(v, a + " " + v);
+    }
+    else throw InputError(a, "unknown option of run (see arborist-vp run --help)");
   }
+  log_levels.install();
   for (const auto& [kind, v] : sets) {
-    if (kind == "set") params.set_assignment(v, "--set");
+    if (kind == "set") params.set_assignment(v, "--set " + v);
     else params.load_file(v);
   }
   if (firmware.empty() && !workload.empty()) firmware = ARBORIST_PLAN_FIRMWARE;
   if (firmware.empty()) throw InputError("run", "--firmware FILE.elf (or --workload NAME) is required");
 
+  // Every output is checked before any work, and written to a temporary file renamed into place.
+  OutputFile json_out, trace_out, uart_out;
+  if (!json_path.empty()) json_out = OutputFile(json_path, "--json");
+  if (!trace.empty()) {
+    std::string path = trace;
+    if (path.size() <= 4 || path.substr(path.size() - 4) != ".vcd") path += ".vcd";  // SystemC appends it
+    trace_out = OutputFile(path, "--trace", ".vcd");
+  }
+  if (params.get("platform.uart.output") != "-") uart_out = OutputFile(params.get("platform.uart.output"), "platform.uart.output");
+
+  g_building = "the firmware image " + firmware;
   const ElfImage image = load_elf(firmware);  // refuses a missing, truncated or non-RISC-V file
-  ArboristSoc soc("soc", params);
-  place_elf(image, {{soc.ram_base(), static_cast<uint32_t>(soc.ram.size()), soc.ram.data(), "ram"}});
+  g_building = "the platform from its parameters (see arborist-vp params)";
+  ArboristSoc soc("soc", params, uart_out.temp_path());
+  const std::vector<MemoryWindow> ram_window = {{soc.ram_base(), static_cast<uint32_t>(soc.ram.size()), soc.ram.data(), "ram"}};
+  place_elf(image, ram_window);
+  check_tohost(image, ram_window);  // an exit word the core could never see would run forever
   CoreRunner& cpu = *soc.cpu;
   cpu.core().reset(image.entry);
   if (auto th = image.symbol("tohost")) cpu.set_tohost(*th);
@@ -225,12 +313,14 @@ int run(int argc, char** argv) {
     WorkloadOptions wo;
     wo.map_path = map_path;
     wo.scenario = static_cast<int>(parse_integer("--scenario", scenario_text, -1, 1 << 30));
+    g_building = "the workload " + workload + (map_path.empty() ? "" : " from " + map_path);
     wl = std::make_unique<Workload>(load_workload(workload, wo));
     const int D = wl->dims();
     query.start = wl->start;
     query.goal = wl->goal;
     query.edge = edge_check.empty() ? wl->edge : EdgeMode::parse(edge_check);
     if (!samples_in.empty()) {
+      g_building = "the samples of " + samples_in;
       query.samples = read_samples(samples_in, D);
       for (size_t i = 0; i < query.samples.size(); ++i) {
         for (int d = 0; d < D; ++d) query.samples.coords[i * D + d] = to_float_grid(query.samples.coords[i * D + d]);
@@ -239,6 +329,7 @@ int run(int argc, char** argv) {
       }
     } else {
       const uint64_t n = samples_text.empty() ? wl->spec.samples : parse_count("--samples", samples_text);
+      g_building = "--samples " + std::to_string(n);
       query.samples = sample_free(*wl->validator, n, static_cast<uint64_t>(parse_integer("--seed", seed_text, 0, 1LL << 62)));
     }
     set_planner(query, *wl, planner, max_trees_text, beta_text, split, bins_text, parents);
@@ -249,6 +340,7 @@ int run(int argc, char** argv) {
     if (const std::string e = edge_mode_error(*wl->validator, query.edge, query.radius); !e.empty())
       throw InputError("--edge-check " + (edge_check.empty() ? query.edge.str() : edge_check),
                        e + ": use a coarser --edge-check resolution");
+    g_building = "the planning query in system RAM (--workload " + workload + ")";
     layout = place_plan(*wl, query, soc.ram, soc.ram_base());
   }
   cpu.set_limits(max_instructions, max_time);
@@ -256,10 +348,9 @@ int run(int argc, char** argv) {
   if (gdb_port >= 0) gdb = std::make_unique<GdbBridge>(cpu, static_cast<uint16_t>(gdb_port));
 
   sc_core::sc_trace_file* tf = nullptr;
-  if (!trace.empty()) {
-    std::string base = trace;
-    if (base.size() > 4 && base.substr(base.size() - 4) == ".vcd") base.resize(base.size() - 4);
-    tf = sc_core::sc_create_vcd_trace_file(base.c_str());
+  if (!trace_out.empty()) {
+    const std::string& tmp = trace_out.temp_path();
+    tf = sc_core::sc_create_vcd_trace_file(tmp.substr(0, tmp.size() - 4).c_str());
     if (!tf) throw InputError(trace, "cannot create the trace file");
     sc_core::sc_trace(tf, soc.accel_irq, "accel_irq");
     sc_core::sc_trace(tf, cpu.mtip_sig, "mtip");
@@ -267,22 +358,39 @@ int run(int argc, char** argv) {
     sc_core::sc_trace(tf, cpu.wfi_sig, "wfi");
   }
 
+  g_building = "the simulation";
   const auto t0 = std::chrono::steady_clock::now();
-  sc_core::sc_start();
+  // Once the firmware has run, its console output and the trace are kept, however the run ends.
+  const auto keep_run_outputs = [&] {
+    if (tf) sc_core::sc_close_vcd_trace_file(tf);
+    tf = nullptr;
+    soc.uart->flush();
+    uart_out.commit();
+    trace_out.commit();
+  };
+  try {
+    sc_core::sc_start();
+  } catch (...) {
+    keep_run_outputs();
+    throw;
+  }
   const double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (tf) sc_core::sc_close_vcd_trace_file(tf);
-  soc.uart->flush();
+  keep_run_outputs();
 
+  // The process's exit code keeps the VP's own outcomes apart from the firmware's code (which
+  // the summary and the JSON give as it is): see kExitCodes.
   int code = 0;
+  const bool exited = cpu.outcome() == CoreRunner::Outcome::Exited;
+  const int firmware_code = exited ? cpu.exit_code() : 0;
   switch (cpu.outcome()) {
-    case CoreRunner::Outcome::Exited: code = cpu.exit_code(); break;
+    case CoreRunner::Outcome::Exited: code = firmware_code == 0 ? kExitOk : kExitFirmwareFailed; break;
     case CoreRunner::Outcome::Running:
-      code = 6;
+      code = kExitAsleepForever;
       std::fprintf(stderr, "arborist-vp: the simulation ran out of events: the core sleeps in wfi at pc 0x%08x and nothing can wake it\n",
                    cpu.core().pc());
       break;
     default:
-      code = cpu.exit_code();
+      code = cpu.exit_code();  // the runner's own outcome: kExitFault, kExitInstructionLimit, kExitTimeLimit
       std::fprintf(stderr, "arborist-vp: %s\n", cpu.message().c_str());
   }
   if (wl) {
@@ -291,14 +399,20 @@ int run(int argc, char** argv) {
     const PlanReadback rb = read_plan_result(layout, soc.ram, names.entries().size());
     const double hz = params.get_double("accel.clock_hz");
     const double latency_ms = sm.cycles / hz * 1e3;
-    if (!quiet)
-      std::fprintf(stderr, "arborist-vp: %s: %s, cost %.9g, %u states, %llu accelerator cycles (%.4f ms at %.0f MHz)%s%s\n",
-                   workload.c_str(), rb.found ? "path found" : "no path", rb.cost, rb.points,
+    if (!quiet) {
+      // A query that the run stopped before it ended has no result to print (the JSON says UNFINISHED).
+      char result[96];
+      if (!sm.done && !sm.error) std::snprintf(result, sizeof result, "the query did not finish (UNFINISHED)");
+      else if (sm.error) std::snprintf(result, sizeof result, "error %s", regmap::to_string(static_cast<regmap::ErrorCode>(sm.error)));
+      else if (rb.found) std::snprintf(result, sizeof result, "path found, cost %.9g, %u states", rb.cost, rb.points);
+      else std::snprintf(result, sizeof result, "no path");
+      std::fprintf(stderr, "arborist-vp: %s: %s, %llu accelerator cycles (%.4f ms at %.0f MHz)%s%s\n", workload.c_str(), result,
                    static_cast<unsigned long long>(sm.cycles), latency_ms, hz / 1e6, sm.message.empty() ? "" : "; ",
                    sm.message.c_str());
-    if (!json_path.empty()) {
-      std::ofstream js(json_path);
-      if (!js) throw InputError(json_path, "cannot write the JSON result");
+    }
+    if (!json_out.empty()) {
+      std::ofstream js(json_out.temp_path());
+      if (!js) throw InputError("--json " + json_path, "cannot write the JSON result");
       char buf[64];
       js << "{\n  \"success\": " << (rb.found && code == 0 ? "true" : "false") << ",\n";
       if (rb.found) std::snprintf(buf, sizeof buf, "%.17g", static_cast<double>(rb.cost));
@@ -314,7 +428,9 @@ int run(int argc, char** argv) {
       js << "  \"search\": {\"cycles\": " << sm.search_cycles << ", \"ms\": " << buf << "},\n";
       std::snprintf(buf, sizeof buf, "%.6f", sm.dma_cycles / hz * 1e3);
       js << "  \"dma\": {\"cycles\": " << sm.dma_cycles << ", \"ms\": " << buf << "},\n";
-      js << "  \"workload\": \"" << workload << "\",\n  \"samples\": " << query.samples.size() << ",\n";
+      js << "  \"workload\": \"" << workload << "\",\n";
+      js << "  \"firmware_exit_code\": " << (exited ? std::to_string(firmware_code) : "null") << ",\n";
+      js << "  \"samples\": " << query.samples.size() << ",\n";
       // A run stopped (time or instruction limit, a firmware fault) before its query ended says so.
       const char* error = sm.error ? regmap::to_string(static_cast<regmap::ErrorCode>(sm.error)) : sm.done ? "NONE" : "UNFINISHED";
       js << "  \"error\": \"" << error << "\",\n";
@@ -325,13 +441,40 @@ int run(int argc, char** argv) {
       js << "  \"counters\": ";
       from_ram.print_json(js);
       js << "\n}\n";
+      js.close();
+      if (!js) throw InputError("--json " + json_path, "cannot write the JSON result");
+      json_out.commit();
     }
   }
+  if (!wl && !json_out.empty()) {
+    std::ofstream js(json_out.temp_path());
+    static const char* const kOutcome[] = {"asleep_forever", "exited", "fault", "max_instructions", "max_time", "killed"};
+    js << "{\n  \"success\": " << (exited && firmware_code == 0 ? "true" : "false") << ",\n";
+    js << "  \"firmware\": \"" << firmware << "\",\n";
+    js << "  \"outcome\": \"" << kOutcome[static_cast<int>(cpu.outcome())] << "\",\n";
+    js << "  \"firmware_exit_code\": " << (exited ? std::to_string(firmware_code) : "null") << ",\n";
+    js << "  \"exit_code\": " << code << ",\n";
+    js << "  \"instructions\": " << cpu.core().retired() << ",\n  \"cycles\": " << cpu.core().cycle() << ",\n";
+    js << "  \"simulated_ps\": " << sc_core::sc_time_stamp().value() << "\n}\n";
+    js.close();
+    if (!js) throw InputError("--json " + json_path, "cannot write the JSON result");
+    json_out.commit();
+  }
   if (!quiet) {
-    const double mips = host_s > 0 ? cpu.core().instret() / host_s / 1e6 : 0.0;
-    std::fprintf(stderr, "arborist-vp: %s, exit code %d; %llu instructions, %llu cycles, simulated %s, host %.3f s (%.1f MIPS)\n",
-                 firmware.c_str(), code, static_cast<unsigned long long>(cpu.core().instret()),
-                 static_cast<unsigned long long>(cpu.core().cycle()), sc_core::sc_time_stamp().to_string().c_str(), host_s, mips);
+    // The core's speed over the host time it was awake: while it sleeps in WFI the host
+    // simulates the rest of the platform, which says nothing about the core.
+    char speed[128];
+    const double awake_s = host_s - cpu.asleep_host_seconds();
+    const double mips = awake_s > 0 ? cpu.core().retired() / awake_s / 1e6 : 0.0;
+    if (cpu.asleep_cycles() == 0) std::snprintf(speed, sizeof speed, "%.1f MIPS", mips);
+    else
+      std::snprintf(speed, sizeof speed, "%.1f MIPS awake; asleep in wfi %.1f%% of the cycles", mips,
+                    100.0 * static_cast<double>(cpu.asleep_cycles()) / static_cast<double>(std::max<uint64_t>(cpu.core().cycle(), 1)));
+    const std::string how = exited ? "firmware exit code " + std::to_string(firmware_code) + ", exit code " + std::to_string(code)
+                                   : "exit code " + std::to_string(code) + " (the firmware did not exit)";
+    std::fprintf(stderr, "arborist-vp: %s, %s; %llu instructions, %llu cycles, simulated %s, host %.3f s (%s)\n",
+                 firmware.c_str(), how.c_str(), static_cast<unsigned long long>(cpu.core().retired()),
+                 static_cast<unsigned long long>(cpu.core().cycle()), sc_core::sc_time_stamp().to_string().c_str(), host_s, speed);
   }
   return code;
 }
@@ -353,12 +496,15 @@ int sc_main(int argc, char** argv) {
     return run(argc, argv);
   } catch (const InputError& e) {
     std::fprintf(stderr, "arborist-vp: error: %s\n", e.what());
-    return 2;
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "arborist-vp: error: %s: out of memory (the input is too large for this host)\n", g_building.c_str());
+    return kExitBadInput;
   } catch (const sc_core::sc_report& e) {
     std::fprintf(stderr, "arborist-vp: error: %s\n", e.what());
-    return 2;
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "arborist-vp: error: %s\n", e.what());
-    return 2;
+    return kExitBadInput;
   }
 }

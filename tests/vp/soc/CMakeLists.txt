@@ -13,24 +13,95 @@ function(vp_test name rc regex)
 endfunction()
 
 vp_test(help 0 "usage:" ${VP} --help)
+vp_test(run_help 0 "usage: arborist-vp run" ${VP} run --help)
+vp_test(run_help_after_options 0 "--max-time T" ${VP} run --firmware /no/such.elf -h)
+vp_test(params_help 0 "usage: arborist-vp params" ${VP} params --help)
+vp_test(presets_help 0 "usage: arborist-vp presets" ${VP} presets --help)
+vp_test(version 0 "^arborist-vp [0-9]+\\.[0-9]+\\.[0-9]+ \\(SystemC" ${VP} --version)
+vp_test(unknown_run_option 2 "--frobnicate: unknown option of run" ${VP} run --frobnicate)
 vp_test(params 0 "platform.ram.size +67108864" ${VP} params)
 vp_test(hello 0 "hello from arborist firmware" ${VP} run --firmware ${FW}/hello/hello.elf)
-vp_test(fail_exit_code 3 "exit code 3" ${VP} run --firmware ${FW}/fail/fail.elf)
+# The firmware's exit code is reported, never passed on as the process's exit code (the VP's own
+# outcomes, 2 to 6, would collide with it): 0 when it exits with 0, else 1.
+vp_test(fail_exit_code 1 "fail.elf, firmware exit code 3, exit code 1" ${VP} run --firmware ${FW}/fail/fail.elf)
+vp_test(firmware_code_2_is_not_bad_input 1 "plan.elf, firmware exit code 2, exit code 1" ${VP} run --firmware ${FW}/plan/plan.elf)
+vp_test(json_firmware_exit_code 0 "\"firmware_exit_code\": 3,"
+        sh -c "${VP} run --firmware ${FW}/fail/fail.elf --json ${CMAKE_CURRENT_BINARY_DIR}/fail.json || cat ${CMAKE_CURRENT_BINARY_DIR}/fail.json")
 vp_test(timer_irq_wfi 0 "exit code 0" ${VP} run --firmware ${FW}/timer_irq/timer_irq.elf)
 vp_test(ecall_from_user 0 "exit code 0" ${VP} run --firmware ${FW}/ecall_user/ecall_user.elf)
 vp_test(semihosting 0 "hello" ${VP} run --firmware ${FW}/semihost_hello/semihost_hello.elf)
 vp_test(loop_checksum 0 "exit code 0" ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf)
 vp_test(illegal_without_handler 3 "illegal instruction 0x[0-9a-f]+ at pc 0x8" ${VP} run --firmware ${FW}/illegal/illegal.elf)
 vp_test(max_instructions 4 "stopped after 1000 instructions" ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-instructions 1000)
+# Firmware that writes minstret does not move the simulator's own count of retired instructions.
+vp_test(max_instructions_ignores_minstret_writes 4 "stopped after 5000 instructions"
+        ${VP} run --firmware ${FW}/minstret_write/minstret_write.elf --max-instructions 5000)
+vp_test(summary_counts_retired_instructions 0 " [0-9]{4,6} instructions, "
+        ${VP} run --firmware ${FW}/minstret_write/minstret_write.elf)
+# A run that sleeps in WFI gives the core's speed while awake and says how much it slept; a run
+# stopped before its query ended says so instead of printing a result.
+vp_test(mips_leaves_out_wfi 0 "[0-9]+\\.[0-9] MIPS awake. asleep in wfi [0-9.]+% of the cycles"
+        ${VP} run --firmware ${FW}/timer_irq/timer_irq.elf)
+vp_test(unfinished_query_says_so 5 "2d-city: the query did not finish \\(UNFINISHED\\)"
+        ${VP} run --workload 2d-city --samples 3000 --max-time 1ms)
 vp_test(max_time 5 "--max-time" ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-time 20us)
 vp_test(missing_elf 2 "/no/such.elf" ${VP} run --firmware /no/such.elf)
 vp_test(not_riscv_elf 2 "ELF64" ${VP} run --firmware $<TARGET_FILE:arborist>)
 vp_test(truncated_elf 2 "truncated" sh -c "head -c 300 ${FW}/hello/hello.elf > ${CMAKE_CURRENT_BINARY_DIR}/truncated.elf && ${VP} run --firmware ${CMAKE_CURRENT_BINARY_DIR}/truncated.elf")
+# ELFs the core could only fault or hang on are refused at load, naming the file and the problem.
+find_program(ARBORIST_RISCV_OBJCOPY riscv64-unknown-elf-objcopy)
+find_program(ARBORIST_RISCV_NM riscv64-unknown-elf-nm)
+if(ARBORIST_RISCV_OBJCOPY AND ARBORIST_RISCV_NM)
+  set(_bad ${CMAKE_CURRENT_SOURCE_DIR}/bad_elf.sh ${ARBORIST_RISCV_OBJCOPY} ${ARBORIST_RISCV_NM} ${FW}/hello/hello.elf)
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/bad_elf)
+  foreach(case "tohost_outside;the tohost symbol at 0x10000000 lies outside memory"
+               "tohost_misaligned;the tohost symbol at 0x8[0-9a-f]+ is not 4-byte aligned"
+               "odd_entry;the entry point 0x80000001 is odd"
+               "entry_outside;the entry point 0x10000000 lies outside memory"
+               "no_load;no loadable segment")
+    list(GET case 0 kind)
+    list(GET case 1 regex)
+    add_test(NAME vp.elf_refused.${kind}
+             COMMAND sh -c "\"$0\" \"$@\" && exec ${EXPECT} 2 \"${kind}.elf: ${regex}\" ${VP} run --firmware ${_out}/${kind}.elf"
+                     ${_bad} ${_out}/${kind}.elf ${kind})
+    set_tests_properties(vp.elf_refused.${kind} PROPERTIES LABELS "vp" TIMEOUT 60)
+  endforeach()
+endif()
 vp_test(image_outside_memory 2 "does not fit" ${VP} run --firmware ${FW}/hello/hello.elf --set platform.ram.size=8K)
 vp_test(unknown_parameter 2 "unknown parameter 'core.nope'" ${VP} run --firmware ${FW}/hello/hello.elf --set core.nope=1)
 vp_test(bad_parameter_value 2 "not a valid value for core.quantum_ns" ${VP} run --firmware ${FW}/hello/hello.elf --set core.quantum_ns=soon)
+# Every count and size has an upper bound, listed by params and checked before anything is built;
+# numbers that do not fit are refused, never wrapped.
+vp_test(params_list_bounds 0 "accel.point_mem.ports +1 +\\[count 1..16\\]" ${VP} params)
+vp_test(param_bound.ports_product_wraps 2 "--set accel.point_mem.ports=134217728: '134217728' is out of range: accel.point_mem.ports takes 1..16"
+        ${VP} run --workload 2d-maze --samples 300 --set accel.point_mem.ports=134217728)
+vp_test(param_bound.ports 2 "accel.point_mem.ports takes 1..16" ${VP} run --workload 2d-maze --samples 300 --set accel.point_mem.ports=1000000)
+vp_test(param_bound.banks 2 "accel.map_mem.banks takes 1..1024" ${VP} run --workload 2d-maze --samples 300 --set accel.map_mem.banks=65536)
+vp_test(param_bound.units 2 "accel.cd.units takes 1..1024" ${VP} run --workload 2d-maze --samples 300 --set accel.cd.units=16777216)
+vp_test(param_bound.cycles_beyond_32_bits 2 "core.cycles.jump takes 0..65536"
+        ${VP} run --firmware ${FW}/hello/hello.elf --set core.cycles.jump=4294967296)
+vp_test(param_suffix_overflow 2 "platform.ram.size=99999999999G: '99999999999G' is not a valid value for platform.ram.size .*does not fit in 64 bits"
+        ${VP} run --firmware ${FW}/hello/hello.elf --set platform.ram.size=99999999999G)
+vp_test(clock_names_the_parameter 2 "--set core.clock_hz=1e30: '1e30' is out of range: core.clock_hz takes"
+        ${VP} run --firmware ${FW}/hello/hello.elf --set core.clock_hz=1e30)
+vp_test(out_of_memory_names_the_input 2 "--samples 400000000000000: out of memory"
+        ${VP} run --workload 2d-maze --samples 400000000000000)
+vp_test(config_directory 2 "/: is a directory, not a config file" ${VP} run --firmware ${FW}/hello/hello.elf --config ${CMAKE_CURRENT_BINARY_DIR}/)
+vp_test(max_time_below_resolution 2 "--max-time 1e-15s: below the time resolution"
+        ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-time 1e-15s)
+vp_test(max_time_beyond_range 2 "--max-time 1e30s: beyond the longest simulated time"
+        ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-time 1e30s)
+vp_test(max_instructions_beyond_64_bits 2 "--max-instructions 99999999999999999999: expected a positive integer"
+        ${VP} run --firmware ${FW}/hello/hello.elf --max-instructions 99999999999999999999)
 vp_test(config_file 0 "hello from arborist firmware" sh -c "printf 'core.dmi = false  # slow path\\nplatform.ram.read_latency = 2\\n' > ${CMAKE_CURRENT_BINARY_DIR}/vp.cfg && ${VP} run --firmware ${FW}/hello/hello.elf --config ${CMAKE_CURRENT_BINARY_DIR}/vp.cfg")
 vp_test(vcd_trace 0 "mtip" sh -c "${VP} run --firmware ${FW}/timer_irq/timer_irq.elf --trace ${CMAKE_CURRENT_BINARY_DIR}/t.vcd >/dev/null && grep -m3 -E 'mtip|wfi' ${CMAKE_CURRENT_BINARY_DIR}/t.vcd")
+
+add_test(NAME vp.outputs_checked_first_and_written_whole
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh ${VP} ${CMAKE_CURRENT_BINARY_DIR}/outputs ${FW}/hello/hello.elf)
+set_tests_properties(vp.outputs_checked_first_and_written_whole PROPERTIES LABELS "vp" TIMEOUT 120)
+
+add_test(NAME vp.log_levels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/log_levels.sh ${VP} ${FW}/hello/hello.elf)
+set_tests_properties(vp.log_levels PROPERTIES LABELS "vp" TIMEOUT 120)
 
 # DMI and the quantum change the speed, never the simulated time or the cycle counts.
 foreach(app timer_irq hello)

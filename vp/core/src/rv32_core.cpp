@@ -71,7 +71,7 @@ void Rv32Core::reset(uint32_t pc) {
   priv_ = Priv::Machine;
   wfi_ = false;
   mstatus_ = mie_ = mip_ = mtvec_ = mepc_ = mcause_ = mtval_ = mscratch_ = mcounteren_ = pending_ = 0;
-  mcycle_ = minstret_ = 0;
+  mcycle_ = minstret_ = instret_written_ = 0;
   semihost_features_pos_ = 0;
 }
 

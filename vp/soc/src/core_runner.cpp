@@ -1,5 +1,6 @@
 #include "arborist/vp/soc/core_runner.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 
@@ -11,6 +12,12 @@ namespace {
 constexpr const char* kMsg = "arborist/vp/core";
 constexpr uint16_t kCsrMie = 0x304;
 constexpr unsigned kMsip = 3, kMtip = 7, kMeip = 11;
+
+std::string hex32(uint32_t v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%08x", v);
+  return b;
+}
 
 uint64_t cycles_of(const sc_core::sc_time& t, const sc_core::sc_time& period) {
   // Ceiling division on the kernel's integer time: never a rounding error.
@@ -37,11 +44,16 @@ CoreRunner::CoreRunner(sc_core::sc_module_name name, const Config& cfg, Clint& c
 }
 
 void CoreRunner::run() {
+  SC_REPORT_INFO_VERB(kMsg, ("starts at pc " + hex32(core_->pc())).c_str(), sc_core::SC_DEBUG);
   if (session_) session_(*this);
   else
     while (run_burst()) {
     }
   qk_.sync();
+  SC_REPORT_INFO_VERB(kMsg,
+                      ("stops at pc " + hex32(core_->pc()) + " after " + std::to_string(core_->retired()) +
+                       " instructions" + (message_.empty() ? "" : ": " + message_)).c_str(),
+                      sc_core::SC_DEBUG);
   sc_core::sc_stop();
 }
 
@@ -67,13 +79,6 @@ void CoreRunner::refresh_interrupt_sources() {
   }
 }
 
-namespace {
-std::string hex32(uint32_t v) {
-  char b[16];
-  std::snprintf(b, sizeof b, "0x%08x", v);
-  return b;
-}
-}  // namespace
 
 void CoreRunner::settle_sync_debt() {
   if (sync_debt_ == sc_core::SC_ZERO_TIME) return;
@@ -122,9 +127,11 @@ void CoreRunner::sleep_in_wfi() {
     limited = true;
   }
   if (!wfi_sig.read()) wfi_sig.write(true);
+  const auto host_t0 = std::chrono::steady_clock::now();
   if (wake == sc_core::sc_max_time()) sc_core::wait(external_irq.value_changed_event());
   else if (external) sc_core::wait(wake - now, external_irq.value_changed_event());
   else sc_core::wait(wake - now);
+  asleep_host_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - host_t0).count();
   wfi_sig.write(false);
   sources_dirty_ = true;
   // Onto the clock grid.
@@ -132,6 +139,7 @@ void CoreRunner::sleep_in_wfi() {
   const uint64_t idle = cycles_of(t - now, period_);
   qk_.inc(period_ * static_cast<double>(idle) - (t - now));
   core_->add_idle_cycles(idle);
+  asleep_cycles_ += idle;
   if (limited && sc_core::sc_time_stamp() + qk_.get_local_time() >= cfg_.max_time)
     finish(Outcome::TimeLimit, 5, "stopped at the time limit (--max-time) while sleeping in wfi");
 }
@@ -139,7 +147,7 @@ void CoreRunner::sleep_in_wfi() {
 sc_core::sc_time CoreRunner::horizon() const { return horizon_ ? horizon_() : sc_core::sc_max_time(); }
 
 std::string CoreRunner::instruction_limit_message() const {
-  return "stopped after " + std::to_string(core_->instret()) + " instructions at pc " + hex32(core_->pc()) +
+  return "stopped after " + std::to_string(core_->retired()) + " instructions at pc " + hex32(core_->pc()) +
          " (--max-instructions)";
 }
 
@@ -168,7 +176,7 @@ bool CoreRunner::step_once() {
   settle_sync_debt();
   if (r.status == StepStatus::Exit) finish(Outcome::Exited, r.exit_code, "");
   else if (r.status == StepStatus::Fault) finish(Outcome::Fault, 3, r.message);
-  if (outcome_ == Outcome::Running && cfg_.max_instructions && core_->instret() >= cfg_.max_instructions)
+  if (outcome_ == Outcome::Running && cfg_.max_instructions && core_->retired() >= cfg_.max_instructions)
     finish(Outcome::InstructionLimit, 4, instruction_limit_message());
   if (outcome_ == Outcome::Running && cfg_.max_time != sc_core::SC_ZERO_TIME && local_now() >= cfg_.max_time)
     finish(Outcome::TimeLimit, 5, "stopped at simulated time " + local_now().to_string() + " (--max-time)");
@@ -218,7 +226,7 @@ bool CoreRunner::run_burst() {
       spent += r.cycles;
       if (r.status == StepStatus::Exit) finish(Outcome::Exited, r.exit_code, "");
       else if (r.status == StepStatus::Fault) finish(Outcome::Fault, 3, r.message);
-      else if (core_->instret() >= cfg_.max_instructions)
+      else if (core_->retired() >= cfg_.max_instructions)
         finish(Outcome::InstructionLimit, 4, instruction_limit_message());
       if (r.status != StepStatus::Ok || outcome_ != Outcome::Running || sources_dirty_ || spent >= limit) break;
     }
