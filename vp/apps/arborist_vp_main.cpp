@@ -27,6 +27,7 @@
 #include "arborist/vp/loader/elf_loader.hpp"
 #include "arborist/vp/soc/accel_params.hpp"
 #include "arborist/vp/soc/plan_loader.hpp"
+#include "arborist/workloads/plan_svg.hpp"
 #include "arborist/workloads/sampling.hpp"
 #include "arborist/workloads/workload.hpp"
 #include "arborist/vp/soc/arborist_soc.hpp"
@@ -97,6 +98,8 @@ planning (--workload): the firmware defaults to the plan image of this build
   --scenario K            Moving AI scenario / arm test index
   --edge-check MODE       traversal (default) or discrete:RES
   --json FILE             the result: success, path_cost, path, cycles, latency_ms, counters
+  --svg FILE              draw the map, the chip's trees (one colour each) and its path, from
+                          what the firmware wrote (the result and the trees dump at TREE_ADDR)
   --planner NAME          fmt (default) | arborist: the variant the firmware programs
   --max-trees N           Arborist: NUM_TREES, at most the Tree Units (default: the workload's)
   --beta B                Arborist: the split threshold factor (default: the workload's)
@@ -231,6 +234,7 @@ int run(int argc, char** argv) {
   sc_core::sc_time max_time = sc_core::SC_ZERO_TIME;
   int gdb_port = -1;
   bool quiet = false;
+  std::string svg_path;
   std::string workload, map_path, samples_in, json_path, edge_check, seed_text = "1", samples_text, scenario_text = "-1";
   std::vector<std::pair<std::string, std::string>> sets;  // applied after the preset
   PlanQuery query;
@@ -254,6 +258,7 @@ int run(int argc, char** argv) {
     else if (a == "--scenario") scenario_text = value();
     else if (a == "--edge-check") edge_check = value();
     else if (a == "--json") json_path = value();
+    else if (a == "--svg") svg_path = value();
     else if (a == "--planner") planner = value();
     else if (a == "--max-trees") max_trees_text = value();
     else if (a == "--beta") beta_text = value();
@@ -289,6 +294,12 @@ int run(int argc, char** argv) {
   // Every output is checked before any work, and written to a temporary file renamed into place.
   OutputFile json_out, trace_out, uart_out;
   if (!json_path.empty()) json_out = OutputFile(json_path, "--json");
+  OutputFile svg_out;
+  if (!svg_path.empty()) {
+    if (workload.empty()) throw InputError("--svg " + svg_path, "draws a planning query: it needs --workload");
+    svg_out = OutputFile(svg_path, "--svg");
+    query.trees = true;
+  }
   if (!trace.empty()) {
     std::string path = trace;
     if (path.size() <= 4 || path.substr(path.size() - 4) != ".vcd") path += ".vcd";  // SystemC appends it
@@ -444,6 +455,24 @@ int run(int argc, char** argv) {
       js.close();
       if (!js) throw InputError("--json " + json_path, "cannot write the JSON result");
       json_out.commit();
+    }
+    if (!svg_out.empty()) {
+      // The chip's trees and path as the firmware left them in RAM (result and trees dump).
+      PlanPicture pic;
+      pic.planner = planner + " on the chip";
+      pic.start = &query.start;
+      pic.goal = &query.goal;
+      pic.samples = &query.samples;
+      pic.success = rb.found && code == 0;
+      pic.path_cost = rb.cost;
+      for (const auto& st : rb.states) pic.waypoints.emplace_back(st.begin(), st.end());
+      pic.parent = rb.parent;
+      pic.owner = rb.owner;
+      std::ofstream sv(svg_out.temp_path());
+      sv << plan_svg(*wl, pic);
+      sv.close();
+      if (!sv) throw InputError("--svg " + svg_path, "cannot write the drawing");
+      svg_out.commit();
     }
   }
   if (!wl && !json_out.empty()) {

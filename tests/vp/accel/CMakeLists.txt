@@ -182,6 +182,11 @@ add_test(NAME chip.arborist_interrupt_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-maze --samples 3000 --seed 4 --planner arborist --plan-flags 8" ${SPEED_SETTINGS})
 set_tests_properties(chip.arborist_timing_independent_of_quantum chip.arborist_interrupt_timing_independent_of_quantum
                      PROPERTIES LABELS "chip" TIMEOUT 300)
+# --svg draws the chip's trees from the trees dump the firmware asked for: several trees (one
+# colour each), the path; a bad --svg path is refused before any work, leaving no --json.
+add_test(NAME chip.svg_trees COMMAND sh -c "mkdir -p ${OUT} && rm -f ${OUT}/trees.svg && ${VPX} run --workload 2d-city --samples 3000 --seed 2 --planner arborist --quiet --svg ${OUT}/trees.svg && grep -q '<polyline' ${OUT}/trees.svg && grep -q 'stroke=\"#1f77b4\"' ${OUT}/trees.svg && grep -q 'stroke=\"#ff7f0e\"' ${OUT}/trees.svg && grep -q 'arborist on the chip cost' ${OUT}/trees.svg")
+add_test(NAME chip.svg_bad_path COMMAND sh -c "mkdir -p ${OUT} && rm -f ${OUT}/svgbad.json && ${EXPECT} 2 '--svg /no/such/folder/t.svg' ${VPX} run --workload 2d-city --samples 500 --json ${OUT}/svgbad.json --svg /no/such/folder/t.svg && test ! -e ${OUT}/svgbad.json")
+set_tests_properties(chip.svg_trees chip.svg_bad_path PROPERTIES LABELS "chip" TIMEOUT 300)
 # Capacity outcomes of the multi-tree layer: more trees than Tree Units, a heap too small.
 add_test(NAME chip.error.more_trees_than_units COMMAND ${EXPECT} 1 "NUM_TREES 8 is outside 1..1"
          ${VPX} run --workload 2d-city --samples 500 --planner arborist --preset asic-tigris+pqr)

@@ -84,7 +84,14 @@ vp_test(param_suffix_overflow 2 "platform.ram.size=99999999999G: '99999999999G' 
         ${VP} run --firmware ${FW}/hello/hello.elf --set platform.ram.size=99999999999G)
 vp_test(clock_names_the_parameter 2 "--set core.clock_hz=1e30: '1e30' is out of range: core.clock_hz takes"
         ${VP} run --firmware ${FW}/hello/hello.elf --set core.clock_hz=1e30)
-vp_test(out_of_memory_names_the_input 2 "--samples 400000000000000: out of memory"
+# A sample count under the documented bound that this host cannot hold (address space limited
+# to 600 MB for the test: 50M 2-D samples need 800 MB) is named, not an unnamed bad_alloc.
+# (AddressSanitizer reserves its shadow memory up front and cannot run under such a limit.)
+if(NOT ARBORIST_SANITIZE)
+  vp_test(out_of_memory_names_the_input 2 "--samples 50000000: out of memory"
+          sh -c "ulimit -v 600000 && exec $<TARGET_FILE:arborist-vp> run --workload 2d-maze --samples 50000000")
+endif()
+vp_test(samples_beyond_the_bound 2 "--samples 400000000000000: more than the limit"
         ${VP} run --workload 2d-maze --samples 400000000000000)
 vp_test(config_directory 2 "/: is a directory, not a config file" ${VP} run --firmware ${FW}/hello/hello.elf --config ${CMAKE_CURRENT_BINARY_DIR}/)
 vp_test(max_time_below_resolution 2 "--max-time 1e-15s: below the time resolution"

@@ -94,7 +94,7 @@ TEST(Regmap, ReadOnlyCountersAndResultsResetToZero) {
   for (const RegisterInfo& r : kRegisters) {
     // Above the results: the second block of data addresses (spill regions, counter snapshot)
     // and the counter window's index are configuration; everything else there is RO.
-    const bool config = (r.offset >= offset_of(Reg::HEAP_SPILL_ADDR) && r.offset <= offset_of(Reg::COUNTERS_BYTES)) ||
+    const bool config = (r.offset >= offset_of(Reg::HEAP_SPILL_ADDR) && r.offset <= offset_of(Reg::TREE_BYTES)) ||
                         r.offset == offset_of(Reg::COUNTER_SELECT);
     if (config) {
       EXPECT_EQ(r.access, Access::RW) << r.name;
