@@ -115,8 +115,11 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     return bus();
   bool reached = false;
   float qz[7], py[7], p[7];
+  // Cycles between two local times of this query (the round's phases).
+  const auto cycles = [this](const sc_time& a, const sc_time& b) { return cfg_.clock.cycles_between(a, b); };
   for (;;) {
     if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");
+    const sc_time round_start = t;
     // Step 3: reactivation (an empty or pruned overrider counts as +inf).
     for (uint32_t tree : std::vector<uint32_t>(m.holders())) {
       ArboristManager::Tree& tr = m.tree(tree);
@@ -184,6 +187,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (!status_ok) return bus();
       if (Z.empty()) continue;
     }
+    c.manage_cycles += cycles(round_start, t);
     ++c.rounds;
     c.expansions += Z.size();
     c.active_sum += Z.size();
@@ -218,6 +222,8 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       end = std::max(end, tend);
     }
     t = end;
+    c.expand_cycles += cycles(issue, t);
+    const sc_time commit_start = t;
 
     // The expanded nodes leave the wavefront before the claims commit, so a node expanded in
     // this round and overridden in the same round reopens in the winner's tree.
@@ -251,9 +257,14 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (ps != TreeUnit::Status::Ok) return bus();
     }
 
-    // Step 1: each expanded tree tries a split while fewer than NUM_TREES trees live.
+    // Step 1: each expanded tree tries a split while fewer than NUM_TREES trees live. The
+    // Manager counts the live trees once per round: within the splits no tree dies (a split
+    // leaves nodes on both sides of its cut) and each split adds one.
+    c.commit_cycles += cycles(commit_start, t);
+    const sc_time split_start = t;
+    uint32_t live = live_trees();
     for (const Top& z : Z) {
-      if (!(live_trees() < trees_max) || m.tree(z.tree).state == Life::Pruned) continue;
+      if (!(live < trees_max) || m.tree(z.tree).state == Life::Pruned) continue;
       if (!status_ok) return bus();
       if (m.tree(z.tree).unit == ArboristManager::kNoUnit) continue;  // its wavefront emptied: nothing to split
       TreeUnit& u = unit_of(z.tree);
@@ -291,6 +302,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       give_heap(m.tree(uint32_t(nt)).unit);
       TreeUnit& nu = unit_of(uint32_t(nt));
       ++c.splits;
+      ++live;
       for (size_t k = 0; k < front_.size(); ++k) {
         if (!read_point(front_[k], p, t)) return bus();
         if (!(p[dec.dim] > dec.cut)) continue;
@@ -302,6 +314,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       }
     }
     if (!status_ok) return bus();
+    c.split_cycles += cycles(split_start, t);
     sync(t);
   }
   if (!status_ok) return bus();

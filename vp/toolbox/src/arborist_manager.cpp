@@ -51,6 +51,10 @@ void ArboristManager::add_counters(CounterList& list, const std::string& p) cons
   list.add(p + ".peak_active_trees", c_.peak_active);
   list.add(p + ".trees_created", c_.trees_created);
   list.add(p + ".peak_units_held", c_.peak_units);
+  list.add(p + ".manage_cycles", c_.manage_cycles);
+  list.add(p + ".expand_cycles", c_.expand_cycles);
+  list.add(p + ".commit_cycles", c_.commit_cycles);
+  list.add(p + ".split_cycles", c_.split_cycles);
 }
 
 }  // namespace arborist::vp::toolbox

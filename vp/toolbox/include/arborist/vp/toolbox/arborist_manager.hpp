@@ -52,11 +52,15 @@ class ArboristManager : public sc_core::sc_module {
   struct Counters {
     uint64_t rounds = 0, expansions = 0, splits = 0, overrides = 0, hibernations = 0, reactivations = 0,
              trees_pruned = 0, active_sum = 0, peak_active = 0, trees_created = 0, peak_units = 0, no_free_unit = 0;
+    // Where a round's cycles go: selecting and checking trees, the expansion (the slowest
+    // tree's), the commit (closes, arbiter, winners), the splits.
+    uint64_t manage_cycles = 0, expand_cycles = 0, commit_cycles = 0, split_cycles = 0;
   };
   Counters& counters() { return c_; }
   const Counters& counters() const { return c_; }
   // prefix.{rounds, expansions, splits, overrides, hibernations, reactivations, trees_pruned,
-  // active_trees_sum, peak_active_trees, trees_created, peak_units_held}.
+  // active_trees_sum, peak_active_trees, trees_created, peak_units_held, manage_cycles,
+  // expand_cycles, commit_cycles, split_cycles}.
   void add_counters(CounterList& list, const std::string& prefix) const;
 
  private:
