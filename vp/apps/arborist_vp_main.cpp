@@ -59,7 +59,7 @@ planning (--workload): the firmware defaults to the plan image of this build
   --scenario K            Moving AI scenario / arm test index
   --edge-check MODE       traversal (default) or discrete:RES
   --json FILE             the result: success, path_cost, path, cycles, latency_ms, counters
-  --planner NAME          fmt (default) | arborist: the variant the firmware programs
+  --planner NAME          fmt (default) | arborist | bfmt: the variant the firmware programs
   --max-trees N           Arborist: NUM_TREES, at most the Tree Units (default: the workload's)
   --beta B                Arborist: the split threshold factor (default: the workload's)
   --split gap|histogram   Arborist: the Split Detector's gap test or histogram (default gap)
@@ -109,7 +109,8 @@ void set_planner(PlanQuery& q, const Workload& w, const std::string& planner, co
   namespace f = regmap::field;
   if (planner == "fmt") q.variant = static_cast<uint32_t>(regmap::Variant::FMT);
   else if (planner == "arborist") q.variant = static_cast<uint32_t>(regmap::Variant::ARBORIST);
-  else throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist)");
+  else if (planner == "bfmt") q.variant = static_cast<uint32_t>(regmap::Variant::BFMT);
+  else throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist, bfmt)");
   q.num_trees = static_cast<uint32_t>(
       parse_integer("--max-trees", max_trees.empty() ? std::to_string(w.spec.max_tree) : max_trees, 1, 255));
   if (!beta.empty()) {

@@ -14,7 +14,8 @@ ControlUnit::Config control_config(const ArboristAccel::Config& c) {
   k.map_mem_bytes = c.map_mem.size_bytes;
   k.max_trees = c.tree_units;
   k.max_hist_bins = c.split.max_bins;
-  k.variants_mask = 1u << static_cast<unsigned>(rm::Variant::FMT) | 1u << static_cast<unsigned>(rm::Variant::ARBORIST);
+  k.variants_mask = 1u << static_cast<unsigned>(rm::Variant::FMT) | 1u << static_cast<unsigned>(rm::Variant::ARBORIST) |
+                    1u << static_cast<unsigned>(rm::Variant::BFMT);
   return k;
 }
 std::vector<TreeUnit*> tree_pointers(sc_core::sc_vector<TreeUnit>& v) {

@@ -241,8 +241,18 @@ uint32_t ControlUnit::build(sc_time& t) {
   }
   start_slot_ = kr.start_slot;
   goal_slot_ = kr.goal_slot;
-  if (b_.trees[0]->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) != TreeUnit::Status::Ok)
+  // Every block reads the one state table at 0; BFMT* gives its backward tree (Tree Unit 1)
+  // a second table after the first, initialised alongside it.
+  for (TreeUnit* u : b_.trees) u->set_state_base(0);
+  b_.qid->set_state_base(0);
+  b_.minconn->set_state_base(0);
+  const bool two_tables = q.variant == static_cast<uint32_t>(rm::Variant::BFMT);
+  if (two_tables) b_.trees[1]->set_state_base(uint64_t(n) * accel::kNodeStateBytes);
+  sc_time t_second = t;
+  if (b_.trees[0]->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) != TreeUnit::Status::Ok ||
+      (two_tables && b_.trees[1]->begin(n, 0, 0, t_second) != TreeUnit::Status::Ok))
     return error(ErrorCode::BUS_ERROR, "initialising the node state table got an error response");
+  t = std::max(t, t_second);
   b_.kd->search.configure(int(q.dims), metric, q.radius);
   b_.ncache->invalidate_all();
   b_.bfifo->set_dims(q.dims);
@@ -255,6 +265,7 @@ uint32_t ControlUnit::build(sc_time& t) {
 
 uint32_t ControlUnit::search(sc_time& t) {
   if (q_.variant == static_cast<uint32_t>(rm::Variant::ARBORIST)) return search_arborist(t);
+  if (q_.variant == static_cast<uint32_t>(rm::Variant::BFMT)) return search_bfmt(t);
   return search_fmt(t);
 }
 
@@ -263,24 +274,39 @@ uint32_t ControlUnit::writeback(sc_time& t) {
   std::vector<Slot> slots;
   NodeState st{};
   if (sum_.found) {
-    for (Slot s = goal_slot_; s != accel::kNoSlot;) {
-      if (b_.trees[0]->read_state(s, st, t) != TreeUnit::Status::Ok)
-        return error(ErrorCode::BUS_ERROR, "reading the path back got an error response");
-      if (s == goal_slot_) sum_.path_cost = st.g;
-      slots.push_back(s);
-      sum_.path_ids.push_back(st.id);
-      if (slots.size() > q.nodes()) return error(ErrorCode::BUS_ERROR, "the parent chain does not end (state table corrupt)");
-      s = st.parent;
-    }
+    // The parent chain from s in unit u's state table, appended to the path.
+    const bool bfmt = q.variant == static_cast<uint32_t>(rm::Variant::BFMT);
+    const size_t limit = size_t(q.nodes()) * (bfmt ? 2 : 1);
+    const auto chain = [&](TreeUnit& u, Slot s) -> uint32_t {
+      while (s != accel::kNoSlot) {
+        if (u.read_state(s, st, t) != TreeUnit::Status::Ok)
+          return error(ErrorCode::BUS_ERROR, "reading the path back got an error response");
+        if (s == goal_slot_) sum_.path_cost = st.g;
+        slots.push_back(s);
+        sum_.path_ids.push_back(st.id);
+        if (slots.size() > limit) return error(ErrorCode::BUS_ERROR, "the parent chain does not end (state table corrupt)");
+        s = st.parent;
+      }
+      return 0;
+    };
+    // FMT*, Arborist: goal .. start in the one table. BFMT*: meet .. start in the forward table.
+    if (const uint32_t e = chain(*b_.trees[0], bfmt ? meet_slot_ : goal_slot_)) return e;
     std::reverse(slots.begin(), slots.end());
     std::reverse(sum_.path_ids.begin(), sum_.path_ids.end());
+    if (bfmt) {
+      // Then meet .. goal: the meeting node's parents in the backward tree's table.
+      if (b_.trees[1]->read_state(meet_slot_, st, t) != TreeUnit::Status::Ok)
+        return error(ErrorCode::BUS_ERROR, "reading the path back got an error response");
+      if (const uint32_t e = chain(*b_.trees[1], st.parent)) return e;
+    }
   }
   const uint32_t points = static_cast<uint32_t>(slots.size());
   const uint64_t body = uint64_t(points) * 4 + uint64_t(points) * q.dims * 4;
   const bool overflow = rm::ARBORIST_RESULT_HEADER_BYTES + body > q.result_bytes;
   // With one tree g(goal) is the path's cost. With several, an overridden node's descendants
-  // keep the costs they were claimed at, so the cost is the sum of the path's edges (in order,
-  // in float32: the golden planners' path cost), from the states read for the result.
+  // keep the costs they were claimed at, and BFMT*'s path joins two trees, so the cost is the
+  // sum of the path's edges (in order, in float32: the golden planners' path cost), from the
+  // states read for the result.
   const bool sum_edges = q.variant != static_cast<uint32_t>(rm::Variant::FMT);
   std::vector<float> states;
   if (!overflow || sum_edges) {
@@ -357,7 +383,9 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
   r.set_hw(Reg::BANK_CONFLICTS, static_cast<uint32_t>(b_.point_sram->total().conflicts));
   r.set_hw(Reg::NEIGHBOUR_CACHE_SPILLS, static_cast<uint32_t>(spills_));
   const bool multi = q_.variant == static_cast<uint32_t>(rm::Variant::ARBORIST);
-  r.set_hw(Reg::MAX_TREES_ACTIVE, code != 0 ? 0 : multi ? static_cast<uint32_t>(b_.manager->counters().peak_active) : 1);
+  const uint32_t fixed_trees = q_.variant == static_cast<uint32_t>(rm::Variant::BFMT) ? 2 : 1;
+  r.set_hw(Reg::MAX_TREES_ACTIVE,
+           code != 0 ? 0 : multi ? static_cast<uint32_t>(b_.manager->counters().peak_active) : fixed_trees);
   r.set_hw(Reg::COUNTER_COUNT, static_cast<uint32_t>(snapshot_.entries().size()));
   r.set_hw(Reg::IRQ_STATUS, r.value(Reg::IRQ_STATUS) | (code == 0 ? rm::field::IRQ_STATUS_DONE::mask : rm::field::IRQ_STATUS_ERROR::mask));
   busy_ = false;

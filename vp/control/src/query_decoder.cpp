@@ -24,6 +24,8 @@ Reg at(Reg base, uint32_t word) { return static_cast<Reg>(rm::offset_of(base) + 
 
 bool uses_trees(rm::Variant v) { return v == rm::Variant::ARBORIST || v == rm::Variant::IABFMT; }
 bool iterative(rm::Variant v) { return v == rm::Variant::IAFMT || v == rm::Variant::IABFMT; }
+// BFMT* runs two trees, each on its own Tree Unit with its own node state table.
+bool two_tables(rm::Variant v) { return v == rm::Variant::BFMT; }
 
 }  // namespace
 
@@ -98,6 +100,13 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
                 "NUM_TREES " + std::to_string(q.num_trees) + " is outside 1.." + std::to_string(lim.max_trees) +
                     " (CAPS.MAX_TREES, the Tree Units)",
                 off(Reg::NUM_TREES));
+  // BFMT* does not read NUM_TREES (it always runs two trees): a chip with one Tree Unit cannot
+  // run the variant at all, so the error names VARIANT.
+  if (two_tables(variant) && lim.max_trees < 2)
+    return fail(ErrorCode::BAD_CONFIG,
+                std::string("VARIANT ") + rm::to_string(variant) + " runs two trees and needs 2 Tree Units, CAPS.MAX_TREES is " +
+                    std::to_string(lim.max_trees),
+                off(Reg::VARIANT));
   if (uses_trees(variant) && !(std::isfinite(q.beta) && q.beta > 0.0f))
     return fail(ErrorCode::BAD_CONFIG, "BETA must be a finite float32 > 0", off(Reg::BETA));
   if (q.lookahead > lim.max_lookahead)
@@ -182,6 +191,11 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
     return fail(ErrorCode::CAPACITY_STATE_TABLE,
                 std::to_string(q.nodes()) + " nodes exceed the node state table (" + std::to_string(lim.state_mem_bytes / 16) +
                     " entries)",
+                off(Reg::NUM_SAMPLES));
+  if (two_tables(variant) && uint64_t(q.nodes()) * 16 * 2 > lim.state_mem_bytes)
+    return fail(ErrorCode::CAPACITY_STATE_TABLE,
+                std::to_string(q.nodes()) + " nodes in two state tables (" + rm::to_string(variant) +
+                    ": one per tree) exceed the state memory (" + std::to_string(lim.state_mem_bytes / 16) + " entries)",
                 off(Reg::NUM_SAMPLES));
   return res;
 }

@@ -90,10 +90,11 @@ PlanLayout place_plan(const Workload& w, const PlanQuery& q, MultiBankSram& ram,
   p.point_spill_bytes = static_cast<uint32_t>(nodes * D * 4);
   p.point_spill_addr = static_cast<uint32_t>(place(p.point_spill_bytes, 64, "point spill"));
   // One spill area per tree the query may run (the control layer shares the region out evenly);
-  // a multi-tree heap also holds the stale entries of nodes that moved, so each area takes two
-  // entries per node.
-  const uint64_t trees = q.variant == static_cast<uint32_t>(rm::Variant::FMT) ? 1 : q.num_trees;
-  p.heap_spill_bytes = static_cast<uint32_t>(nodes * 8 * (trees > 1 ? 2 * trees : 1));
+  // an Arborist heap also holds the stale entries of nodes that moved, so each area takes two
+  // entries per node. BFMT*'s two trees push a node at most once each: one entry per node each.
+  const bool bfmt = q.variant == static_cast<uint32_t>(rm::Variant::BFMT);
+  const uint64_t trees = q.variant == static_cast<uint32_t>(rm::Variant::FMT) ? 1 : bfmt ? 2 : q.num_trees;
+  p.heap_spill_bytes = static_cast<uint32_t>(nodes * 8 * (bfmt ? trees : trees > 1 ? 2 * trees : 1));
   p.heap_spill_addr = static_cast<uint32_t>(place(p.heap_spill_bytes, 64, "heap spill"));
   p.counters_bytes = 64 * 1024;
   p.counters_addr = static_cast<uint32_t>(place(p.counters_bytes, 64, "counters"));

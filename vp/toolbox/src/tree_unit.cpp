@@ -43,7 +43,7 @@ TreeUnit::Status TreeUnit::begin(uint32_t n, uint64_t spill_base, uint64_t spill
     const uint32_t k = std::min(burst, n - s);
     if (index_port.read(uint64_t(s) * 4, ids.data(), k * 4, t) != tlm::TLM_OK_RESPONSE) return Status::BusError;
     for (uint32_t i = 0; i < k; ++i) st[i] = NodeState{std::numeric_limits<float>::infinity(), accel::kNoSlot, ids[i], 0};
-    if (state_port.write(uint64_t(s) * accel::kNodeStateBytes, st.data(), k * accel::kNodeStateBytes, t) !=
+    if (state_port.write(state_base_ + uint64_t(s) * accel::kNodeStateBytes, st.data(), k * accel::kNodeStateBytes, t) !=
         tlm::TLM_OK_RESPONSE)
       return Status::BusError;
     state_writes_ += k;
@@ -113,14 +113,14 @@ TreeUnit::Status TreeUnit::pop(sc_time& t) {
 
 TreeUnit::Status TreeUnit::read_state(Slot s, NodeState& st, sc_time& t) {
   ++state_reads_;
-  return state_port.read(uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, t) == tlm::TLM_OK_RESPONSE
+  return state_port.read(state_base_ + uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, t) == tlm::TLM_OK_RESPONSE
              ? Status::Ok
              : Status::BusError;
 }
 
 TreeUnit::Status TreeUnit::write_state(Slot s, const NodeState& st, sc_time& t) {
   ++state_writes_;
-  return state_port.write(uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, t) == tlm::TLM_OK_RESPONSE
+  return state_port.write(state_base_ + uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, t) == tlm::TLM_OK_RESPONSE
              ? Status::Ok
              : Status::BusError;
 }
@@ -132,7 +132,7 @@ TreeUnit::Status TreeUnit::write_fields(Slot s, const NodeState& st, unsigned fi
   for (unsigned f = 0; f < 4; ++f)
     std::memset(en + 4 * f, (fields >> f) & 1u ? TLM_BYTE_ENABLED : TLM_BYTE_DISABLED, 4);
   ++state_writes_;
-  return state_port.write_enabled(uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, en, sizeof en, t) ==
+  return state_port.write_enabled(state_base_ + uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, en, sizeof en, t) ==
                  tlm::TLM_OK_RESPONSE
              ? Status::Ok
              : Status::BusError;

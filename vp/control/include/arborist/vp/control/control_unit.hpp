@@ -60,7 +60,7 @@ class ControlUnit : public sc_core::sc_module {
     NeighbourCache* ncache;
     BalanceFifo* bfifo;
     QueryIdentifier* qid;
-    std::vector<TreeUnit*> trees;  // the Tree Units; FMT* uses the first
+    std::vector<TreeUnit*> trees;  // the Tree Units; FMT* uses the first, BFMT* the first two
     MinConnect* minconn;
     CollisionDetector* collision;
     toolbox::ArboristManager* manager;
@@ -129,6 +129,7 @@ class ControlUnit : public sc_core::sc_module {
   // The variants' policies on the shared datapath, one file each (search_<variant>.cpp).
   uint32_t search_fmt(sc_core::sc_time& t);
   uint32_t search_arborist(sc_core::sc_time& t);
+  uint32_t search_bfmt(sc_core::sc_time& t);
   uint32_t writeback(sc_core::sc_time& t);
   uint32_t error(regmap::ErrorCode code, const std::string& what, int reg_offset = -1);
   // Near(s): from the neighbour cache, or a radius query whose list enters the cache through
@@ -145,6 +146,7 @@ class ControlUnit : public sc_core::sc_module {
   bool busy_ = false, abort_ = false, start_while_busy_ = false;
   uint32_t error_reg_ = 0;
   accel::Slot start_slot_ = 0, goal_slot_ = 0;
+  accel::Slot meet_slot_ = accel::kNoSlot;  // BFMT*: the best meeting node (the path runs through it)
   uint64_t start_cycle_ = 0;
   Summary sum_;
   CounterList snapshot_;

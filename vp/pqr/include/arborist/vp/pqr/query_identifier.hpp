@@ -68,6 +68,8 @@ class QueryIdentifier : public sc_core::sc_module {
   static bool propagates(const accel::NodeState& n, const Origin* z);
 
   const Config& config() const { return cfg_; }
+  // Selects the state table read (Config::state_base): a tree's own table (BFMT*).
+  void set_state_base(uint64_t base) { cfg_.state_base = base; }
 
   struct Counters {
     uint64_t entries = 0;         // entries examined

@@ -48,6 +48,8 @@ class MinConnect : public sc_core::sc_module {
     dims_ = dims;
     metric_ = metric;
   }
+  // The state memory byte address of slot 0's entry in the table read (a tree's own table: BFMT*).
+  void set_state_base(uint64_t base) { state_base_ = base; }
   // Which open neighbours may be x's parent: any (FMT*), or only those of the expanding tree.
   struct Eligibility {
     uint32_t tree;       // the expanding tree's id
@@ -67,6 +69,7 @@ class MinConnect : public sc_core::sc_module {
   Config cfg_;
   std::vector<sc_core::sc_time> free_;  // absolute time each unit is free
   int dims_ = 0;
+  uint64_t state_base_ = 0;
   Metric<float> metric_;
   uint64_t point_reads_ = 0, recomputed_ = 0;
   uint64_t requests_ = 0, entries_ = 0, open_candidates_ = 0, found_ = 0, busy_cycles_ = 0, stall_cycles_ = 0;

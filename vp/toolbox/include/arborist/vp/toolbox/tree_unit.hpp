@@ -5,7 +5,8 @@
 // accesses, and a pop takes the smaller of the two tops, so the order stays exactly the
 // golden (g, id) order. Without a spill region a full heap is the error CAPACITY_HEAP.
 // The node state table (NodeState per slot) is in the state memory; every block that reads a
-// node's g or set goes through its own port to that memory, this unit owns the writes.
+// node's g or set goes through its own port to that memory, this unit owns the writes. The
+// table starts at the unit's state base (0 unless the query runs a table per tree: BFMT*).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -37,6 +38,9 @@ class TreeUnit : public sc_core::sc_module {
 
   TreeUnit(sc_core::sc_module_name name, const Config& cfg);
 
+  // The state memory byte address of slot 0's entry in this unit's table (set before begin()).
+  void set_state_base(uint64_t base) { state_base_ = base; }
+  uint64_t state_base() const { return state_base_; }
   // Starts a query over n nodes: an empty heap, the spill region (bytes 0: none) and every
   // state entry Unvisited with g = +inf and its id from the index memory.
   Status begin(uint32_t n, uint64_t spill_base, uint64_t spill_bytes, sc_core::sc_time& t);
@@ -77,6 +81,7 @@ class TreeUnit : public sc_core::sc_module {
   SramHeap heap_, spill_;
   SramHeap::IdOf id_fn_;
   uint32_t n_ = 0;
+  uint64_t state_base_ = 0;
   uint64_t pushes_ = 0, pops_ = 0, spill_pushes_ = 0, spill_pops_ = 0, max_size_ = 0, state_reads_ = 0,
            state_writes_ = 0, tie_reads_ = 0, busy_cycles_ = 0, scans_ = 0, scanned_ = 0;
   bool id_error_ = false;  // an id read for a tie failed: the push or pop is a bus error
