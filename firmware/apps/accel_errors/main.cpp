@@ -167,8 +167,16 @@ int main() {
   q.lookahead = rm::get<rm::field::CAPS_MAX_LOOKAHEAD>(accel::read(Reg::CAPS)) + 1;
   expect_error("look-ahead beyond the reorder buffer", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::LOOKAHEAD));
   q = base_query(false);
-  q.variant = rm::Variant::BFMT;
+  q.variant = rm::Variant::IAFMT;
   expect_error("variant not implemented", q, ErrorCode::BAD_VARIANT, rm::offset_of(Reg::VARIANT));
+  {
+    q = base_query(false);
+    q.variant = rm::Variant::BFMT;
+    const uint32_t st = run(q);
+    expect("bfmt finds the path on two trees", rm::get<rm::field::STATUS_DONE>(st) && rm::get<rm::field::STATUS_FOUND>(st) &&
+                                                   accel::read(Reg::MAX_TREES_ACTIVE) == 2);
+    accel::ack_irqs();
+  }
   {
     const uint32_t st = run(arborist_query());
     expect("arborist finds the path", rm::get<rm::field::STATUS_DONE>(st) && rm::get<rm::field::STATUS_FOUND>(st) &&

@@ -78,6 +78,41 @@ chip_test(arborist.capacity.heap_spills chip 2d-city 7 3000 -- --set accel.heap_
           --counter-positive accel.tree.spill_pushes)
 chip_test(arborist.sweep.quantum_and_dmi chip 2d-maze 8 3000 -- --set core.quantum_ns=10 --set core.dmi=false CHECKS ${ARB})
 
+# BFMT* on the chip (two Tree Units, a state table per tree) against the golden BFMT*: the path,
+# the cost, the expansions and collision checks of both trees. Every workload at 10 seeds (the
+# golden finds a path in each; 2d-maze seed 10 at N 6000 has none, so seed 11 stands in): the
+# default suite two seeds per workload at a small N, chip-long the rest at larger N.
+set(BF --planner bfmt --expect-path)
+foreach(seed RANGE 1 10)
+  foreach(case "2d-city;6000;3000" "2d-maze;6000;3000" "3d-drone;4000;2000" "5d-arm;3000;1500" "7d-arm;2000;1000")
+    list(GET case 0 wl)
+    list(GET case 1 n_long)
+    list(GET case 2 n_short)
+    set(s ${seed})
+    if(wl STREQUAL "2d-maze" AND seed EQUAL 10)
+      set(s 11)
+    endif()
+    if(seed LESS 3)
+      chip_test(bfmt.${wl}.seed${s} chip ${wl} ${s} ${n_short} -- --preset asic-tigris+pqr+toolbox CHECKS ${BF})
+    else()
+      chip_test(bfmt.${wl}.seed${s} chip-long ${wl} ${s} ${n_long} -- --preset asic-tigris+pqr+toolbox CHECKS ${BF})
+    endif()
+  endforeach()
+endforeach()
+# Microarchitecture knobs change BFMT*'s cycles, never its results: the Tigris baseline with two
+# Tree Units (no neighbour cache: the min-connect units recompute costs from each tree's table),
+# a narrower substrate with slower state memory, and heap spills from both trees' halves of the
+# spill region.
+set(BMOVES CHECKS ${BF} --cycles-differ)
+chip_test(bfmt.sweep.tigris_two_units chip 2d-maze 5 4000 -- --preset asic-tigris --set accel.tree.units=2 ${BMOVES})
+chip_test(bfmt.sweep.substrate chip 3d-drone 4 2000 -- --set accel.kd.ttus=4 --set accel.kd.bus=4 --set accel.minconn.units=2
+          --set accel.cd.units=2 --set accel.state_mem.read_latency=4 --set accel.pqr.ncache.size=4K ${BMOVES})
+chip_test(bfmt.capacity.heap_spills chip 2d-city 6 4000 -- --set accel.heap_mem.size=64 ${BMOVES}
+          --counter-positive accel.tree.unit1.spill_pushes)
+chip_test(bfmt.sweep.quantum_and_dmi chip 7d-arm 5 1000 -- --set core.quantum_ns=10 --set core.dmi=false CHECKS ${BF})
+# No path: the backward tree exhausts before the trees meet, on both sides alike.
+chip_test(bfmt.no_path chip 2d-maze 4 3000 CHECKS --planner bfmt)
+
 # Timing knobs change cycles, never results (and the capacities spill with their cost): each
 # case also runs with the defaults and must move cycles, so a knob that is ignored fails.
 set(SW 2d-maze 7 4000)
@@ -141,7 +176,7 @@ endif()
 
 # Register-level behaviour from firmware: good and bad queries, error codes, no path.
 get_property(FW_DIR GLOBAL PROPERTY ARBORIST_FIRMWARE_DIR)
-add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 33 of 33 cases as specified"
+add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 34 of 34 cases as specified"
          ${VPX} run --firmware ${FW_DIR}/accel_errors/accel_errors.elf)
 add_test(NAME chip.error.map_memory COMMAND ${EXPECT} 1 "CAPACITY_MAP_MEMORY" ${VPX} run --workload 2d-city --samples 500 --set accel.map_mem.size=64K)
 add_test(NAME chip.error.state_table COMMAND ${EXPECT} 1 "CAPACITY_STATE_TABLE" ${VPX} run --workload 2d-city --samples 5000 --set accel.state_mem.size=16K)
@@ -180,14 +215,25 @@ add_test(NAME chip.arborist_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 3000 --seed 9 --planner arborist --plan-flags 1" ${SPEED_SETTINGS})
 add_test(NAME chip.arborist_interrupt_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-maze --samples 3000 --seed 4 --planner arborist --plan-flags 8" ${SPEED_SETTINGS})
+add_test(NAME chip.bfmt_timing_independent_of_quantum
+         COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 3000 --seed 9 --planner bfmt --plan-flags 1" ${SPEED_SETTINGS})
+add_test(NAME chip.bfmt_interrupt_timing_independent_of_quantum
+         COMMAND ${SAME} ${VPX} "--workload 2d-maze --samples 3000 --seed 1 --planner bfmt --plan-flags 8" ${SPEED_SETTINGS})
 set_tests_properties(chip.arborist_timing_independent_of_quantum chip.arborist_interrupt_timing_independent_of_quantum
+                     chip.bfmt_timing_independent_of_quantum chip.bfmt_interrupt_timing_independent_of_quantum
                      PROPERTIES LABELS "chip" TIMEOUT 300)
 # Capacity outcomes of the multi-tree layer: more trees than Tree Units, a heap too small.
 add_test(NAME chip.error.more_trees_than_units COMMAND ${EXPECT} 1 "NUM_TREES 8 is outside 1..1"
          ${VPX} run --workload 2d-city --samples 500 --planner arborist --preset asic-tigris+pqr)
 add_test(NAME chip.error.arborist_heap_without_spill COMMAND ${EXPECT} 1 "CAPACITY_HEAP"
          ${VPX} run --workload 2d-maze --seed 7 --samples 4000 --planner arborist --plan-flags 4 --set accel.heap_mem.size=64)
-set_tests_properties(chip.error.more_trees_than_units chip.error.arborist_heap_without_spill PROPERTIES LABELS "chip" TIMEOUT 300)
+# BFMT* needs two Tree Units and room for two state tables (5002 nodes: 80 KiB each).
+add_test(NAME chip.error.bfmt_one_tree_unit COMMAND ${EXPECT} 1 "BAD_CONFIG: VARIANT BFMT runs two trees and needs 2 Tree Units"
+         ${VPX} run --workload 2d-city --samples 500 --planner bfmt --preset asic-tigris+pqr)
+add_test(NAME chip.error.bfmt_state_tables COMMAND ${EXPECT} 1 "CAPACITY_STATE_TABLE: 5002 nodes in two state tables"
+         ${VPX} run --workload 2d-city --samples 5000 --planner bfmt --set accel.state_mem.size=128K)
+set_tests_properties(chip.error.more_trees_than_units chip.error.arborist_heap_without_spill chip.error.bfmt_one_tree_unit
+                     chip.error.bfmt_state_tables PROPERTIES LABELS "chip" TIMEOUT 300)
 add_test(NAME chip.interrupt_mid_burst COMMAND ${EXPECT} 0 "plan: [1-9][0-9]* loop iterations before the interrupt"
          ${VPX} run --workload 2d-maze --samples 2000 --seed 4 --plan-flags 8)
 add_test(NAME chip.abort_mid_search_timing_independent_of_quantum

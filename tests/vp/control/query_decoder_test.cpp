@@ -120,6 +120,33 @@ TEST(QueryDecoder, TreeCount) {
   EXPECT_TRUE(decode_query(r.reader(), limits()).ok());
 }
 
+TEST(QueryDecoder, BfmtNeedsTwoTreeUnitsAndTwoStateTables) {
+  Regs r;
+  r.set(Reg::VARIANT, static_cast<uint32_t>(rm::Variant::BFMT));
+  r.set(Reg::NUM_TREES, 0);  // BFMT runs two trees whatever NUM_TREES says
+  DecoderLimits l = limits();
+  l.max_trees = 2;
+  EXPECT_TRUE(decode_query(r.reader(), l).ok());
+  // One Tree Unit: the variant cannot run at all, so the error names VARIANT.
+  l.max_trees = 1;
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::VARIANT, "VARIANT BFMT runs two trees and needs 2 Tree Units, CAPS.MAX_TREES is 1",
+               l);
+  // 102 nodes: one table needs 1632 bytes, two need 3264.
+  l = limits();
+  l.state_mem_bytes = 3264;
+  EXPECT_TRUE(decode_query(r.reader(), l).ok());
+  l.state_mem_bytes = 3263;
+  expect_error(r, ErrorCode::CAPACITY_STATE_TABLE, Reg::NUM_SAMPLES,
+               "102 nodes in two state tables (BFMT: one per tree) exceed the state memory (203 entries)", l);
+  // FMT and Arborist keep one table: the same memory holds theirs.
+  for (auto v : {rm::Variant::FMT, rm::Variant::ARBORIST}) {
+    r.set(Reg::VARIANT, static_cast<uint32_t>(v));
+    r.set(Reg::NUM_TREES, 1);
+    l.max_trees = 1;
+    EXPECT_TRUE(decode_query(r.reader(), l).ok()) << rm::to_string(v);
+  }
+}
+
 TEST(QueryDecoder, Beta) {
   Regs r;
   r.set(Reg::VARIANT, static_cast<uint32_t>(rm::Variant::ARBORIST));
