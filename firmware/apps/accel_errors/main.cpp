@@ -173,8 +173,8 @@ int main() {
     q = base_query(false);
     q.variant = rm::Variant::BFMT;
     const uint32_t st = run(q);
-    expect("bfmt finds the path on two trees", rm::get<rm::field::STATUS_DONE>(st) && rm::get<rm::field::STATUS_FOUND>(st) &&
-                                                   accel::read(Reg::MAX_TREES_ACTIVE) == 2);
+    const bool found = rm::get<rm::field::STATUS_DONE>(st) && rm::get<rm::field::STATUS_FOUND>(st);
+    expect("bfmt finds the path on two trees", found && accel::read(Reg::MAX_TREES_ACTIVE) == 2);
     accel::ack_irqs();
   }
   {

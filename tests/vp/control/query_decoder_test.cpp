@@ -129,8 +129,8 @@ TEST(QueryDecoder, BfmtNeedsTwoTreeUnitsAndTwoStateTables) {
   EXPECT_TRUE(decode_query(r.reader(), l).ok());
   // One Tree Unit: the variant cannot run at all, so the error names VARIANT.
   l.max_trees = 1;
-  expect_error(r, ErrorCode::BAD_CONFIG, Reg::VARIANT, "VARIANT BFMT runs two trees and needs 2 Tree Units, CAPS.MAX_TREES is 1",
-               l);
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::VARIANT,
+               "VARIANT BFMT runs two trees and needs 2 Tree Units, CAPS.MAX_TREES is 1", l);
   // 102 nodes: one table needs 1632 bytes, two need 3264.
   l = limits();
   l.state_mem_bytes = 3264;

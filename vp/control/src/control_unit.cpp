@@ -284,7 +284,8 @@ uint32_t ControlUnit::writeback(sc_time& t) {
         if (s == goal_slot_) sum_.path_cost = st.g;
         slots.push_back(s);
         sum_.path_ids.push_back(st.id);
-        if (slots.size() > limit) return error(ErrorCode::BUS_ERROR, "the parent chain does not end (state table corrupt)");
+        if (slots.size() > limit)
+          return error(ErrorCode::BUS_ERROR, "the parent chain does not end (state table corrupt)");
         s = st.parent;
       }
       return 0;

@@ -104,8 +104,8 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
   // run the variant at all, so the error names VARIANT.
   if (two_tables(variant) && lim.max_trees < 2)
     return fail(ErrorCode::BAD_CONFIG,
-                std::string("VARIANT ") + rm::to_string(variant) + " runs two trees and needs 2 Tree Units, CAPS.MAX_TREES is " +
-                    std::to_string(lim.max_trees),
+                std::string("VARIANT ") + rm::to_string(variant) +
+                    " runs two trees and needs 2 Tree Units, CAPS.MAX_TREES is " + std::to_string(lim.max_trees),
                 off(Reg::VARIANT));
   if (uses_trees(variant) && !(std::isfinite(q.beta) && q.beta > 0.0f))
     return fail(ErrorCode::BAD_CONFIG, "BETA must be a finite float32 > 0", off(Reg::BETA));
@@ -195,7 +195,8 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
   if (two_tables(variant) && uint64_t(q.nodes()) * 16 * 2 > lim.state_mem_bytes)
     return fail(ErrorCode::CAPACITY_STATE_TABLE,
                 std::to_string(q.nodes()) + " nodes in two state tables (" + rm::to_string(variant) +
-                    ": one per tree) exceed the state memory (" + std::to_string(lim.state_mem_bytes / 16) + " entries)",
+                    ": one per tree) exceed the state memory (" + std::to_string(lim.state_mem_bytes / 16) +
+                    " entries)",
                 off(Reg::NUM_SAMPLES));
   return res;
 }

@@ -93,8 +93,8 @@ uint32_t ControlUnit::search_bfmt(sc_time& t) {
                                        : b_.collision->edge_valid(v.point.data(), py, tx);
         if (edge_free) {
           st = NodeState{ch.cost, ch.parent, 0, flags(NodeSet::New, k)};
-          if (u.write_fields(v.slot, st, TreeUnit::kG | TreeUnit::kParent | TreeUnit::kFlags, tx) != TreeUnit::Status::Ok)
-            return bus();
+          const unsigned fields = TreeUnit::kG | TreeUnit::kParent | TreeUnit::kFlags;
+          if (u.write_fields(v.slot, st, fields, tx) != TreeUnit::Status::Ok) return bus();
           fresh_.push_back({v.slot, ch.cost, ch.parent});
         }
       }

@@ -31,7 +31,8 @@ MinConnect::Choice MinConnect::find(const std::vector<accel::NeighbourEntry>& ne
     ++entries_;
     accel::NodeState st{};
     sc_time rt = slot_t;
-    if (state_port.read(state_base_ + uint64_t(e.slot) * accel::kNodeStateBytes, &st, sizeof st, rt) != tlm::TLM_OK_RESPONSE) {
+    const uint64_t addr = state_base_ + uint64_t(e.slot) * accel::kNodeStateBytes;
+    if (state_port.read(addr, &st, sizeof st, rt) != tlm::TLM_OK_RESPONSE) {
       best.ok = false;
       break;
     }

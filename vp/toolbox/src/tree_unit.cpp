@@ -43,8 +43,8 @@ TreeUnit::Status TreeUnit::begin(uint32_t n, uint64_t spill_base, uint64_t spill
     const uint32_t k = std::min(burst, n - s);
     if (index_port.read(uint64_t(s) * 4, ids.data(), k * 4, t) != tlm::TLM_OK_RESPONSE) return Status::BusError;
     for (uint32_t i = 0; i < k; ++i) st[i] = NodeState{std::numeric_limits<float>::infinity(), accel::kNoSlot, ids[i], 0};
-    if (state_port.write(state_base_ + uint64_t(s) * accel::kNodeStateBytes, st.data(), k * accel::kNodeStateBytes, t) !=
-        tlm::TLM_OK_RESPONSE)
+    const uint64_t addr = state_base_ + uint64_t(s) * accel::kNodeStateBytes;
+    if (state_port.write(addr, st.data(), k * accel::kNodeStateBytes, t) != tlm::TLM_OK_RESPONSE)
       return Status::BusError;
     state_writes_ += k;
   }
@@ -132,8 +132,8 @@ TreeUnit::Status TreeUnit::write_fields(Slot s, const NodeState& st, unsigned fi
   for (unsigned f = 0; f < 4; ++f)
     std::memset(en + 4 * f, (fields >> f) & 1u ? TLM_BYTE_ENABLED : TLM_BYTE_DISABLED, 4);
   ++state_writes_;
-  return state_port.write_enabled(state_base_ + uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, en, sizeof en, t) ==
-                 tlm::TLM_OK_RESPONSE
+  const uint64_t addr = state_base_ + uint64_t(s) * accel::kNodeStateBytes;
+  return state_port.write_enabled(addr, &st, sizeof st, en, sizeof en, t) == tlm::TLM_OK_RESPONSE
              ? Status::Ok
              : Status::BusError;
 }
