@@ -3,7 +3,8 @@
 # chip, per workload at the paper's N, side by side in one run. A benchmark, not a test: it
 # prints, it asserts nothing.
 #   - simulated cycles and latency at 500 MHz: asic-tigris (FMT*), asic-tigris+pqr (FMT*) and
-#     asic-tigris+pqr+toolbox (Arborist at the workload's beta and MAX_TREE); the speedup of each
+#     asic-tigris+pqr+toolbox (Arborist at the workload's beta and MAX_TREE, the Split Detector's
+#     histogram form, on both sides); the speedup of each
 #     step over asic-tigris, the average active trees, and beside them the paper's ablation
 #     (the comparison column: the paper's figures, never used by the model);
 #   - whether the chip's Arborist path and cost equal the golden Arborist's (float32);
@@ -35,8 +36,8 @@ for wl in 2d-city 2d-maze 3d-drone 5d-arm 7d-arm; do
   "$vp" run "${q[@]}" --preset asic-tigris+pqr --quiet --json "$tmp/p.json" >/dev/null 2>&1 || { echo "| $wl | $n | VP failed (+pqr) |"; continue; }
   vp_times=(); g_times=()
   for ((r = 0; r < repeat; ++r)); do
-    t0=$(now); "$vp" run "${q[@]}" --planner arborist --preset asic-tigris+pqr+toolbox --quiet --json "$tmp/a.json" >/dev/null 2>&1; t1=$(now)
-    "$golden" plan "${q[@]}" --planner arborist --precision float32 --threads 1 --json "$tmp/g.json" >/dev/null 2>&1; t2=$(now)
+    t0=$(now); "$vp" run "${q[@]}" --planner arborist --split histogram --preset asic-tigris+pqr+toolbox --quiet --json "$tmp/a.json" >/dev/null 2>&1; t1=$(now)
+    "$golden" plan "${q[@]}" --planner arborist --split histogram --precision float32 --threads 1 --json "$tmp/g.json" >/dev/null 2>&1; t2=$(now)
     vp_times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')")
     g_times+=("$(awk -v a="$t1" -v b="$t2" 'BEGIN {print b - a}')")
   done

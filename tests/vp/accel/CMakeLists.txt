@@ -68,7 +68,7 @@ chip_test(arborist.three_trees chip 2d-maze 7 4000 --max-trees 3 --beta 0.25 CHE
 set(AMOVES CHECKS ${ARB} --cycles-differ)
 # Tree Units beyond the tree count stay idle: results and cycles alike are those of fewer units.
 chip_test(arborist.sweep.more_units chip 2d-maze 7 4000 --max-trees 4 -- --set accel.tree.units=16 CHECKS ${ARB})
-chip_test(arborist.sweep.serial_toolbox chip 2d-city 6 3000 -- --set accel.split.axis_pipelines=1
+chip_test(arborist.sweep.serial_toolbox chip 2d-city 6 3000 --split histogram -- --set accel.split.axis_pipelines=1
           --set accel.split.points_per_cycle=1 --set accel.split.lzr_bits_per_cycle=8 --set accel.arbiter.claims_per_cycle=1
           --set accel.arbiter.compare_cycles=4 --set accel.manager.table_cycles=3 --set accel.manager.round_cycles=5
           --set accel.tree.scan_burst=1 ${AMOVES})

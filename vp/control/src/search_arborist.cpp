@@ -60,6 +60,22 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     if (u < trees_max) give_heap(int(u));
   NodeState st{};
   bool status_ok = true;
+  // Histogram mode: the Split Detector keeps each unit's wavefront histogram as nodes enter
+  // and leave ({owner t, open} is exactly the golden's valid front), so an attempt scans no heap.
+  const bool tracking = q_.split_histogram;
+  toolbox::SplitRequest shape{};
+  shape.dims = int(q_.dims);
+  shape.mode = toolbox::SplitMode::Histogram;
+  shape.bins = q_.hist_bins;
+  for (uint32_t d = 0; d < q_.dims; ++d) {
+    shape.lo[d] = space_lo_[d];
+    shape.extent[d] = space_extent_[d];
+  }
+  if (tracking) b_.split->track_begin(static_cast<unsigned>(b_.trees.size()), shape);
+  const auto track = [&](int64_t tree, Slot s, int delta) {
+    if (!tracking || tree < 0 || m.tree(uint32_t(tree)).unit == ArboristManager::kNoUnit) return;
+    if (!b_.split->track(unsigned(m.tree(uint32_t(tree)).unit), s, delta, t)) status_ok = false;
+  };
 
   // A tree's wavefront top, validated against the state table (false: none, the tree is dead).
   const auto clean_top = [&](uint32_t tree, SramHeap::Entry& top) -> bool {
@@ -113,6 +129,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
   if (b_.trees[0]->write_fields(start_slot_, st, TreeUnit::kG | TreeUnit::kFlags, t) != TreeUnit::Status::Ok ||
       b_.trees[0]->push(0.0f, start_slot_, t) != TreeUnit::Status::Ok)
     return bus();
+  track(root, start_slot_, +1);
   bool reached = false;
   float qz[7], py[7], p[7];
   // Cycles between two local times of this query (the round's phases).
@@ -161,7 +178,19 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
         ArboristManager::Tree& tr = m.tree(tree);
         if (tr.state == Life::Pruned) continue;
         float bound = kInf;
-        if (tr.unit != ArboristManager::kNoUnit) {
+        SramHeap::Entry top{};
+        // The top alone already beats g(goal): the tree stays, no scan needed (same decision).
+        if (clean_top(tree, top)) {
+          float h = 0.0f;
+          if (q_.heuristic) {
+            if (!read_point(top.slot, p, t)) return bus();
+            h = metric_.dist(p, q_.goal.data());
+          }
+          bound = top.g + h;
+        }
+        if (!status_ok) return bus();
+        if (!(bound < g_goal) && m.tree(tree).unit != ArboristManager::kNoUnit) {
+          bound = kInf;
           TreeUnit& u = unit_of(tree);
           if (u.scan(scan_, t) != TreeUnit::Status::Ok) return bus();
           for (const auto& e : scan_) {
@@ -232,6 +261,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (u.pop(t) != TreeUnit::Status::Ok) return bus();
       st = NodeState{0.0f, accel::kNoSlot, 0, NodeState::make_flags(NodeSet::Closed, z.tree)};
       if (u.write_fields(z.z, st, TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
+      track(z.tree, z.z, -1);
     }
     b_.arbiter->resolve(claims_, winners_, t);
     for (const toolbox::Claim& w : winners_) {
@@ -249,6 +279,8 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
           ++c.hibernations;
         }
       }
+      if (st.set() == NodeSet::Open) track(st.tree(), w.x, -1);
+      track(w.tree, w.x, +1);
       const NodeState claim{w.cost, w.parent, 0, NodeState::make_flags(NodeSet::Open, w.tree)};
       if (u.write_fields(w.x, claim, TreeUnit::kG | TreeUnit::kParent | TreeUnit::kFlags, t) != TreeUnit::Status::Ok)
         return bus();
@@ -268,6 +300,12 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (!status_ok) return bus();
       if (m.tree(z.tree).unit == ArboristManager::kNoUnit) continue;  // its wavefront emptied: nothing to split
       TreeUnit& u = unit_of(z.tree);
+      toolbox::SplitDecision dec{};
+      if (tracking) {
+        if (b_.split->tracked(unsigned(m.tree(z.tree).unit)) < 2) continue;
+        dec = b_.split->decide_tracked(unsigned(m.tree(z.tree).unit), q_.beta, q_.radius, t);
+        if (!dec.split) continue;
+      }
       if (u.scan(scan_, t) != TreeUnit::Status::Ok) return bus();
       front_.clear();
       front_g_.clear();
@@ -290,16 +328,19 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
         req.lo[d] = space_lo_[d];
         req.extent[d] = space_extent_[d];
       }
-      bool read_ok = true;
-      const toolbox::SplitDecision dec = b_.split->detect(req, t, read_ok);
-      if (!read_ok) return bus();
-      if (!dec.split) continue;
+      if (!tracking) {
+        bool read_ok = true;
+        dec = b_.split->detect(req, t, read_ok);
+        if (!read_ok) return bus();
+        if (!dec.split) continue;
+      }
       const int64_t nt = m.create(t);
       if (nt < 0)
         return error(ErrorCode::BAD_CONFIG, "a split found no free Tree Unit (NUM_TREES exceeds the Tree Units)");
       if (uint64_t(nt) > NodeState::kMaxTreeId)
         return error(ErrorCode::BAD_CONFIG, "the query created more trees than the state table's tree field holds");
       give_heap(m.tree(uint32_t(nt)).unit);
+      if (tracking) b_.split->track_clear(unsigned(m.tree(uint32_t(nt)).unit));
       TreeUnit& nu = unit_of(uint32_t(nt));
       ++c.splits;
       ++live;
@@ -308,6 +349,8 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
         if (!(p[dec.dim] > dec.cut)) continue;
         st = NodeState{0.0f, accel::kNoSlot, 0, NodeState::make_flags(NodeSet::Open, uint32_t(nt))};
         if (nu.write_fields(front_[k], st, TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
+        track(z.tree, front_[k], -1);
+        track(nt, front_[k], +1);
         const TreeUnit::Status ps = nu.push(front_g_[k], front_[k], t);
         if (ps == TreeUnit::Status::HeapFull) return heap_full();
         if (ps != TreeUnit::Status::Ok) return bus();

@@ -122,10 +122,15 @@ void SplitDetector::histogram_axis(const SplitRequest& req, int d, SplitDecision
     const int b = std::clamp(static_cast<int>((static_cast<double>(points_[k * dims + d]) - lo) / w), 0, int(bins) - 1);
     occ_[unsigned(b) >> 6] |= uint64_t(1) << (unsigned(b) & 63u);
   }
+  zero_runs(occ_, d, lo, w, req.beta, req.radius, best);
+}
+
+void SplitDetector::zero_runs(const std::vector<uint64_t>& occ, int d, double lo, double w, float beta, float radius,
+                              SplitDecision& best) {
   // The zero-run scanner: from one occupied bin to the next, the first longest run between two.
   int prev = -1, run = 0, first = -1;
-  for (size_t wi = 0; wi < occ_.size(); ++wi)
-    for (uint64_t word = occ_[wi]; word != 0; word &= word - 1) {
+  for (size_t wi = 0; wi < occ.size(); ++wi)
+    for (uint64_t word = occ[wi]; word != 0; word &= word - 1) {
       const int b = int(wi * 64) + __builtin_ctzll(word);
       if (prev >= 0 && b - prev - 1 > run) {
         run = b - prev - 1;
@@ -135,7 +140,7 @@ void SplitDetector::histogram_axis(const SplitRequest& req, int d, SplitDecision
     }
   if (run == 0) return;
   // T_h = beta * r_n / w_bin (double, beta and r_n as their float32 registers hold them).
-  const double th = static_cast<double>(req.beta) * static_cast<double>(req.radius) / w;
+  const double th = static_cast<double>(beta) * static_cast<double>(radius) / w;
   const float width = static_cast<float>(run * w);
   if (run >= th && width > best.width) {
     best.width = width;
@@ -143,6 +148,65 @@ void SplitDetector::histogram_axis(const SplitRequest& req, int d, SplitDecision
     best.cut = static_cast<float>(lo + (first + run / 2.0) * w);
     best.lzr = uint32_t(run);
   }
+}
+
+void SplitDetector::track_begin(unsigned units, const SplitRequest& shape) {
+  shape_ = shape;
+  shape_.front = nullptr;
+  counts_.assign(units, std::vector<uint32_t>(size_t(shape.dims) * shape.bins, 0));
+  tracked_.assign(units, 0);
+  updates_done_ = sc_core::SC_ZERO_TIME;
+}
+
+void SplitDetector::track_clear(unsigned unit) {
+  std::fill(counts_[unit].begin(), counts_[unit].end(), 0);
+  tracked_[unit] = 0;
+}
+
+bool SplitDetector::track(unsigned unit, accel::Slot s, int delta, const sc_time& t) {
+  const unsigned dims = unsigned(shape_.dims), bins = shape_.bins;
+  float p[kSplitMaxDims];
+  sc_time rt = t;
+  if (point_port.read(cfg_.point_base + uint64_t(s) * dims * 4, p, dims * 4, rt) != tlm::TLM_OK_RESPONSE) {
+    ++read_errors_;
+    return false;
+  }
+  ++updates_;
+  updates_done_ = std::max(updates_done_, sc_core::sc_time_stamp() + rt);
+  std::vector<uint32_t>& c = counts_[unit];
+  for (unsigned d = 0; d < dims; ++d) {
+    const double w = shape_.extent[d] / bins;
+    const int b = std::clamp(static_cast<int>((static_cast<double>(p[d]) - shape_.lo[d]) / w), 0, int(bins) - 1);
+    c[size_t(d) * bins + unsigned(b)] += static_cast<uint32_t>(delta);
+  }
+  tracked_[unit] += static_cast<uint64_t>(static_cast<int64_t>(delta));
+  return true;
+}
+
+SplitDecision SplitDetector::decide_tracked(unsigned unit, float beta, float radius, sc_time& t) {
+  ++requests_;
+  ++tracked_decisions_;
+  const sc_time now = sc_core::sc_time_stamp();
+  const sc_time start = cfg_.clock.edge(std::max(now + t, updates_done_));
+  SplitDecision best;
+  const unsigned dims = unsigned(shape_.dims), bins = shape_.bins;
+  if (tracked_[unit] >= 2) {
+    const std::vector<uint32_t>& c = counts_[unit];
+    for (unsigned d = 0; d < dims; ++d) {
+      occ_.assign((bins + 63) / 64, 0);
+      for (unsigned b = 0; b < bins; ++b)
+        if (c[size_t(d) * bins + b]) occ_[b >> 6] |= uint64_t(1) << (b & 63u);
+      zero_runs(occ_, int(d), shape_.lo[d], shape_.extent[d] / bins, beta, radius, best);
+    }
+    passes_ += div_up(dims, cfg_.axis_pipelines);
+  }
+  best.split = best.dim >= 0;
+  splits_ += best.split;
+  const uint64_t scan = tracked_[unit] >= 2 ? div_up(dims, cfg_.axis_pipelines) * div_up(bins, cfg_.lzr_bits_per_cycle) : 0;
+  const sc_time end = start + cfg_.clock.cycles(scan);
+  busy_cycles_ += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
+  t = end - now;
+  return best;
 }
 
 void SplitDetector::gap_axis(const SplitRequest& req, int d, float thresh, SplitDecision& best) {
@@ -177,6 +241,8 @@ void SplitDetector::add_counters(CounterList& list, const std::string& p) const 
   list.add(p + ".splits", splits_);
   list.add(p + ".busy_cycles", busy_cycles_);
   list.add(p + ".read_errors", read_errors_);
+  list.add(p + ".tracked_updates", updates_);
+  list.add(p + ".tracked_decisions", tracked_decisions_);
 }
 
 }  // namespace arborist::vp::toolbox

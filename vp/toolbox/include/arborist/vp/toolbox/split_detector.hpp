@@ -69,6 +69,17 @@ class SplitDetector : public sc_core::sc_module {
   // got an error response (no split then; t is when the error came back).
   SplitDecision detect(const SplitRequest& req, sc_core::sc_time& t, bool& ok);
 
+  // Histogram mode, kept as the wavefronts change: per Tree Unit a count per axis and bin of
+  // its open nodes, updated as nodes enter and leave (each update reads the node's point
+  // through point_port, off the caller's path), so that a split attempt reads no point: it
+  // waits for the last update and takes the zero-run scans only. `shape` gives dims, bins and
+  // the space box (its front is not used).
+  void track_begin(unsigned units, const SplitRequest& shape);
+  bool track(unsigned unit, accel::Slot s, int delta, const sc_core::sc_time& t);  // false: a read error
+  void track_clear(unsigned unit);
+  uint64_t tracked(unsigned unit) const { return tracked_[unit]; }  // open nodes counted
+  SplitDecision decide_tracked(unsigned unit, float beta, float radius, sc_core::sc_time& t);
+
   // The cycles a request of `count` nodes takes after its point reads (the passes and scans).
   uint64_t compute_cycles(size_t count, int dims, SplitMode mode, unsigned bins) const;
 
@@ -80,12 +91,20 @@ class SplitDetector : public sc_core::sc_module {
   // One axis: the Histogram pipeline's occupancy bitset and zero-run scan; the Gap
   // pipeline's sort and gap scan. Updates `best` when the axis wins.
   void histogram_axis(const SplitRequest& req, int d, SplitDecision& best);
+  // The zero-run scan of one axis' occupancy bitset (occ_) and the threshold test.
+  static void zero_runs(const std::vector<uint64_t>& occ, int d, double lo, double w, float beta, float radius,
+                        SplitDecision& best);
   void gap_axis(const SplitRequest& req, int d, float thresh, SplitDecision& best);
 
   Config cfg_;
   std::vector<float> points_;     // the point buffer: count * dims floats
   std::vector<float> proj_;       // one axis' projections
   std::vector<uint64_t> occ_;     // one axis' occupancy bitset (bins bits)
+  SplitRequest shape_{};          // the tracked histograms' dims, bins and box
+  std::vector<std::vector<uint32_t>> counts_;  // per unit: dims * bins counters
+  std::vector<uint64_t> tracked_;
+  sc_core::sc_time updates_done_;  // absolute: when the last update's point read returned
+  uint64_t updates_ = 0, tracked_decisions_ = 0;
   uint64_t requests_ = 0, points_read_ = 0, passes_ = 0, splits_ = 0, busy_cycles_ = 0, read_errors_ = 0;
 };
 
