@@ -106,6 +106,56 @@ TEST(BalanceFifo, DefaultStorageIsThePapers768Bytes) {
   EXPECT_THROW(BalanceFifo("bad", c), std::invalid_argument);
 }
 
+BalanceFifo::Config one_dim() {
+  BalanceFifo::Config c;
+  c.dims = 1;  // slot s starts in bank s % 32: every lane reachable
+  return c;
+}
+
+TEST(BalanceFifo, StreamingEmitsACompleteRoundBeforeTheListEnds) {
+  BalanceFifo bf("bf", one_dim());
+  std::vector<NeighbourEntry> in, out;
+  std::vector<sc_time> at, out_at;
+  for (Slot s = 0; s < 32; ++s) {
+    in.push_back({s, 1.0f});
+    at.push_back(ns(10));
+  }
+  in.push_back({40, 2.0f});  // a later bucket's entry
+  at.push_back(ns(60));
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    bf.balance(in, at, ns(80), out, out_at, t);
+    // 8 entries a cycle from 10 ns: the round of 32 is complete in the cycle at 16 ns and
+    // leaves at its end; the last entry waits for the end of the list at 80 ns (the flush).
+    ASSERT_EQ(out_at.size(), 33u);
+    for (size_t i = 0; i < 32; ++i) EXPECT_EQ(out_at[i], ns(18)) << i;
+    EXPECT_EQ(out_at[32], ns(82));
+    EXPECT_EQ(t, ns(82));
+  });
+  expect_permutation(bf, in, out);
+  EXPECT_EQ(bf.counters().full_rounds, 1u);
+}
+
+TEST(BalanceFifo, StreamingHoldsAnIncompleteRoundUntilTheEndOfTheList) {
+  BalanceFifo bf("bf", one_dim());
+  const std::vector<NeighbourEntry> in = {{0, 1.0f}, {1, 1.0f}, {33, 1.0f}};  // lanes 0, 1, 1
+  const std::vector<sc_time> at = {ns(20), ns(20), ns(30)};
+  std::vector<NeighbourEntry> out;
+  std::vector<sc_time> out_at;
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    bf.balance(in, at, ns(50), out, out_at, t);
+    // Two flush rounds from 50 ns: lanes 0 and 1, then lane 1's second entry.
+    ASSERT_EQ(out.size(), 3u);
+    EXPECT_EQ(out_at[0], ns(52));
+    EXPECT_EQ(out_at[1], ns(52));
+    EXPECT_EQ(out[2].slot, 33u);
+    EXPECT_EQ(out_at[2], ns(54));
+    EXPECT_EQ(t, ns(54));
+  });
+  EXPECT_EQ(bf.counters().cycles, 27u);  // from 0 ns: waiting for input included
+}
+
 TEST(BalanceFifo, KeepsEveryEntryExactlyOnce) {
   BalanceFifo bf("bf", odd_dims());
   run_in_thread([&] {

@@ -179,6 +179,69 @@ TEST(NeighbourCache, BurstsTakeOneCycleEachIncludingTheSplitAtTheRingEnd) {
   EXPECT_EQ(nc.sram().total().conflicts, 0u);
 }
 
+TEST(NeighbourCache, StreamingWriteIssuesEachBurstWhenItsLastEntryArrives) {
+  NeighbourCache nc("nc", small_ring());
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    // Entries 0..3 leave the Bucket Units at 10 ns, 4..6 at 40 ns: the first burst is written
+    // at once, not after the whole list (store-and-forward would start at 40 ns).
+    const std::vector<sc_time> at = {ns(10), ns(10), ns(10), ns(10), ns(40), ns(40), ns(40)};
+    std::vector<sc_time> written;
+    EXPECT_TRUE(nc.write_list(3, make_list(0, 7), at, written, t));
+    ASSERT_EQ(written.size(), 7u);
+    for (size_t i = 0; i < 4; ++i) EXPECT_EQ(written[i], ns(12)) << i;  // issued at 10, one cycle
+    for (size_t i = 4; i < 7; ++i) EXPECT_EQ(written[i], ns(42)) << i;  // the partial last burst
+    EXPECT_EQ(t, ns(42));
+    // Reading streams too: each entry is out with its burst.
+    EXPECT_TRUE(nc.lookup(3, t));
+    std::vector<NeighbourEntry> got;
+    std::vector<sc_time> got_at;
+    nc.read_list(3, got, got_at, t);
+    expect_same(got, make_list(0, 7));
+    ASSERT_EQ(got_at.size(), 7u);
+    EXPECT_EQ(got_at[0], ns(44 + 2));
+    EXPECT_EQ(got_at[6], ns(44 + 4));
+    EXPECT_EQ(t, ns(48));
+  });
+}
+
+TEST(NeighbourCache, ReleasedListMissesAndFreesItsTag) {
+  NeighbourCache nc("nc", small_ring(2));
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    EXPECT_TRUE(nc.write_list(1, make_list(0, 5), t));
+    EXPECT_TRUE(nc.write_list(2, make_list(10, 5), t));
+    nc.release(1);  // 1 closed: its list can never be read again
+    nc.release(9);  // not resident: nothing
+    EXPECT_EQ(nc.resident_lists(), 1u);
+    EXPECT_TRUE(nc.write_list(3, make_list(20, 5), t));  // takes 1's tag, evicts nobody
+    EXPECT_FALSE(nc.lookup(1, t));
+    EXPECT_TRUE(nc.lookup(2, t));
+    EXPECT_TRUE(nc.lookup(3, t));
+  });
+  EXPECT_EQ(nc.counters().releases, 1u);
+  EXPECT_EQ(nc.counters().tag_evictions, 0u);
+  EXPECT_EQ(nc.counters().evictions, 0u);
+}
+
+TEST(NeighbourCache, ReuseDistanceCountsTheEntriesWrittenSinceTheOwnersList) {
+  NeighbourCache nc("nc", small_ring());  // 64 entries
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    EXPECT_FALSE(nc.lookup(1, t));  // never written: not a re-reference
+    nc.write_list(1, make_list(0, 10), t);
+    nc.write_list(2, make_list(100, 20), t);
+    EXPECT_TRUE(nc.lookup(1, t));  // 20 entries since: within the ring
+    nc.write_list(3, make_list(200, 50), t);
+    EXPECT_FALSE(nc.lookup(2, t));  // 50 since, 20 of its own: 70 > 64, overwritten
+  });
+  const auto& c = nc.counters();
+  EXPECT_EQ(c.rereferences, 2u);
+  EXPECT_EQ(c.reuse_distance_sum, 20u + 50u);
+  EXPECT_EQ(c.reuse_within_ring, 1u);
+  EXPECT_EQ(c.reuse_lost, 1u);
+}
+
 TEST(NeighbourCache, DisabledAlwaysMissesAndCostsNothing) {
   auto cfg = small_ring();
   cfg.enabled = false;

@@ -156,6 +156,31 @@ TEST(QueryIdentifier, OneGroupOnDistinctBanksTakesOneCycle) {
   EXPECT_EQ(u.qi.counters().busy_cycles, 2u);
 }
 
+TEST(QueryIdentifier, StreamingDispatchesEachValidQueryWhenItsGroupIsChecked) {
+  World w(1, 64, 4);
+  for (auto& s : w.st) s = state_in(NodeSet::Unvisited);
+  Unit u("u", w.slots);
+  w.load(u.mb);
+  std::vector<NeighbourEntry> in;
+  std::vector<sc_time> at;
+  for (Slot s = 0; s < 12; ++s) {
+    in.push_back({s, 1.0f});
+    at.push_back(s < 8 ? SC_ZERO_TIME : ns(100));  // 8 entries now, the rest from a later bucket
+  }
+  std::vector<ValidQuery> out;
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    u.qi.identify(in, at, 1, out, t);
+    EXPECT_EQ(t, ns(100 + 2 + 2));
+  });
+  w.expect_exact(in, out, nullptr);
+  ASSERT_EQ(out.size(), 12u);
+  // The first group leaves when it is checked, not after the whole list.
+  for (size_t i = 0; i < 8; ++i) EXPECT_EQ(out[i].at, ns(2 + 2)) << i;
+  for (size_t i = 8; i < 12; ++i) EXPECT_EQ(out[i].at, ns(100 + 2 + 2)) << i;
+  EXPECT_EQ(u.qi.counters().groups, 2u);
+}
+
 TEST(QueryIdentifier, SameBankReadsSerializeFromTheAddressStream) {
   World w(1, 32 * 32, 5);
   Unit u("u", w.slots);

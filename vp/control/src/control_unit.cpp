@@ -141,19 +141,46 @@ bool ControlUnit::read_point(Slot s, float* q, sc_time& t) {
   return ok(point_port.read(uint64_t(s) * q_.dims * 4, q, q_.dims * 4, t));
 }
 
-bool ControlUnit::near(Slot s, const float* q, std::vector<NeighbourEntry>& out, sc_time& t) {
+bool ControlUnit::near(Slot s, const float* q, std::vector<NeighbourEntry>& out, std::vector<sc_time>& at, bool keep,
+                       sc_time& t) {
   out.clear();
+  at.clear();
   if (b_.ncache->lookup(s, t)) {
     ++near_hits_;
-    b_.ncache->read_list(s, out, t);
+    b_.ncache->read_list(s, out, at, t);
+    if (!keep) {
+      b_.ncache->release(s);
+      ++lists_not_kept_;
+    }
     return true;
   }
   ++neighbour_queries_;
   scratch_.clear();
-  if (!b_.kd->search.radius_search(q, s, scratch_, t)) return false;  // a lost neighbour would change the plan
+  const sc_time start = t;
+  if (!b_.kd->search.radius_search(q, s, scratch_, t, &scratch_at_)) return false;  // a lost neighbour would change the plan
   neighbours_returned_ += scratch_.size();
-  b_.bfifo->balance(scratch_, out, t);
-  if (!b_.ncache->write_list(s, out, t)) ++spills_;
+  // The Bucket Units' outputs merge in the order they leave them (the search order among equals).
+  order_.resize(scratch_.size());
+  for (uint32_t i = 0; i < scratch_.size(); ++i) order_[i] = {scratch_at_[i], i};
+  std::stable_sort(order_.begin(), order_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  sorted_.resize(scratch_.size());
+  sorted_at_.resize(scratch_.size());
+  for (size_t i = 0; i < order_.size(); ++i) {
+    sorted_[i] = scratch_[order_[i].second];
+    sorted_at_[i] = order_[i].first;
+  }
+  // The end of the list is known when the search is (its Top-Tree Unit is done): t.
+  sc_time tb = start;
+  b_.bfifo->balance(sorted_, sorted_at_, t, out, scratch_at_, tb);
+  sc_time tw = start;
+  const bool cache = b_.ncache->config().enabled;
+  if (keep) {
+    if (!b_.ncache->write_list(s, out, scratch_at_, at, tw) && cache) ++spills_;
+  } else {
+    at = scratch_at_;  // straight on to the Query Identifier
+    if (cache) ++lists_not_kept_;
+  }
+  t = std::max({t, tb, tw});
   return true;
 }
 
@@ -322,6 +349,7 @@ void ControlUnit::collect_counters(CounterList& list) const {
   list.add("accel.control.valid_queries", valid_queries_);
   list.add("accel.control.collision_checks", collision_checks_);
   list.add("accel.control.neighbour_cache_spills", spills_);
+  list.add("accel.control.lists_not_kept", lists_not_kept_);
 }
 
 void ControlUnit::finish(uint32_t code, const sc_time& t) {
@@ -370,7 +398,7 @@ void ControlUnit::thread() {
     wait(start_ev_);
     sum_ = Summary{};
     result_length_ = 0;
-    expansions_ = neighbour_queries_ = neighbours_returned_ = collision_checks_ = spills_ = valid_queries_ = near_hits_ = 0;
+    expansions_ = neighbour_queries_ = neighbours_returned_ = collision_checks_ = spills_ = valid_queries_ = near_hits_ = lists_not_kept_ = 0;
     start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp());
     sc_time t = sc_core::SC_ZERO_TIME;
     const auto cycles_at = [&](const sc_time& local) { return cfg_.clock.cycle_of(sc_core::sc_time_stamp() + local); };

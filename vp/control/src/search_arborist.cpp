@@ -196,14 +196,19 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     claims_.clear();
     for (const Top& z : Z) {
       sc_time tz = issue;
-      if (!read_point(z.z, qz, tz) || !near(z.z, qz, near_z_, tz)) return bus();
+      if (!read_point(z.z, qz, tz)) return bus();
+      // z's list streams into the query identifier. A closed node can come back only by being
+      // overridden: without overriding its list is never read again and is not kept.
+      sc_time tq = tz;
+      if (!near(z.z, qz, near_z_, near_z_at_, true, tz)) return bus();
       const pqr::QueryIdentifier::Origin origin{z.tree, z.g, q_.overriding};
-      if (!b_.qid->identify(near_z_, int(q_.dims), origin, valid_, tz)) return bus();
+      if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), origin, valid_, tq)) return bus();
+      tz = std::max(tz, tq);
       valid_queries_ += valid_.size();
       sc_time tend = tz;
       for (const auto& v : valid_) {
-        sc_time tx = tz;
-        if (!near(v.slot, v.point.data(), near_x_, tx)) return bus();
+        sc_time tx = v.at;
+        if (!near(v.slot, v.point.data(), near_x_, near_x_at_, true, tx)) return bus();
         const MinConnect::Choice ch =
             b_.minconn->find(near_x_, v.point.data(), tx, MinConnect::Eligibility{z.tree, !q_.parents_all_trees});
         if (!ch.ok) return bus();

@@ -1,5 +1,7 @@
 #include "arborist/vp/control/control_unit.hpp"
 
+#include <algorithm>
+
 #include "arborist/vp/pqr/query_identifier.hpp"
 #include "arborist/vp/toolbox/collision_detector.hpp"
 #include "arborist/vp/toolbox/min_connect.hpp"
@@ -37,18 +39,21 @@ uint32_t ControlUnit::search_fmt(sc_time& t) {
       break;
     }
     ++expansions_;
-    if (!read_point(z, qz, t) || !near(z, qz, near_z_, t)) return bus();
+    if (!read_point(z, qz, t)) return bus();
+    // z's list streams into the query identifier; z closes for good, so its list is not kept.
+    sc_time tq = t;
+    if (!near(z, qz, near_z_, near_z_at_, true, t)) return bus();
     valid_.clear();
-    if (!b_.qid->identify(near_z_, int(q_.dims), valid_, t)) return bus();
+    if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), valid_, tq)) return bus();
+    t = std::max(t, tq);
     valid_queries_ += valid_.size();
-    // Every valid x proceeds in parallel from here: its own neighbourhood (cache or TTUs),
-    // a min-connect unit, a collision unit; the step ends when the last one has.
-    const sc_time issue = t;
+    // Every valid x proceeds in parallel from when it is identified: its own neighbourhood
+    // (cache or TTUs), a min-connect unit, a collision unit; the step ends when the last one has.
     sc_time end = t;
     fresh_.clear();
     for (const auto& v : valid_) {
-      sc_time tx = issue;
-      if (!near(v.slot, v.point.data(), near_x_, tx)) return bus();
+      sc_time tx = v.at;
+      if (!near(v.slot, v.point.data(), near_x_, near_x_at_, true, tx)) return bus();
       const MinConnect::Choice ch = b_.minconn->find(near_x_, v.point.data(), tx);
       if (!ch.ok) return bus();
       if (ch.parent != accel::kNoSlot) {

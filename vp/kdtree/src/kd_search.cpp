@@ -89,9 +89,12 @@ float KdSearch::lower_bound(const float* lo, const float* hi, const float* q) co
 }
 
 bool KdSearch::radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
-                             sc_time& t) {
+                             sc_time& t, std::vector<sc_time>* at) {
   const uint64_t errors = errors_;
+  emit_at_ = at;
+  if (at) at->resize(out.size(), t);
   search(q, exclude, out, t);
+  emit_at_ = nullptr;
   return errors_ == errors;
 }
 
@@ -206,6 +209,7 @@ sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, acce
     case 7: test_points<7>(cnt, q, begin, exclude, out); break;
     default: test_points<0>(cnt, q, begin, exclude, out); break;
   }
+  if (emit_at_) emit_at_->resize(out.size(), done);  // the bucket's neighbours leave when it is done
   return done;
 }
 

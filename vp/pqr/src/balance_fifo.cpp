@@ -84,10 +84,28 @@ unsigned BalanceFifo::lane_of(Slot slot) const {
 }
 
 void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, std::vector<NeighbourEntry>& out, sc_time& t) {
+  run(in, nullptr, t, out, nullptr, t);
+}
+
+void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, const std::vector<sc_time>& in_at, const sc_time& end,
+                          std::vector<NeighbourEntry>& out, std::vector<sc_time>& out_at, sc_time& t) {
+  if (in_at.size() != in.size()) {
+    SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": balance: " + std::to_string(in_at.size()) +
+                               " arrival times for " + std::to_string(in.size()) + " entries").c_str());
+    return;
+  }
+  run(in, &in_at, end, out, &out_at, t);
+}
+
+void BalanceFifo::run(const std::vector<NeighbourEntry>& in, const std::vector<sc_time>* in_at, const sc_time& end,
+                      std::vector<NeighbourEntry>& out, std::vector<sc_time>* out_at, sc_time& t) {
   out.clear();
+  if (out_at) out_at->clear();
   c_.entries += in.size();
   if (!cfg_.enabled) {
     out = in;
+    if (out_at) *out_at = *in_at;
+    if (in_at) t = std::max(t, end);
     return;
   }
   if (in.empty()) return;
@@ -98,16 +116,22 @@ void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, std::vector<Nei
   std::fill(head_.begin(), head_.end(), 0u);
   std::fill(count_.begin(), count_.end(), 0u);
   NeighbourEntry* const ring = ring_.data();
+  const sc_time begin = t, base = cfg_.clock.edge_offset(t);
+  // The cycle (from base) an entry can first be accepted in.
+  const auto arrival = [&](size_t i) -> uint64_t { return in_at ? cfg_.clock.cycles_between(base, (*in_at)[i]) : 0; };
+  const unsigned want = cfg_.min_round_lanes == 0 ? reachable_ : std::min(cfg_.min_round_lanes, reachable_);
+  const uint64_t end_cycle = in_at ? cfg_.clock.cycles_between(base, end) : 0;  // the flush's first cycle
 
   size_t i = 0, held = 0;
   unsigned nonempty = 0;
-  uint64_t cycles = 0;
+  uint64_t k = 0;  // the current cycle, from base
   while (i < in.size() || held > 0) {
-    ++cycles;
-    // Accept up to in_per_cycle entries, in order, until one meets a full lane.
+    // Nothing can leave before the next entry arrives: skip the idle cycles.
+    if (nonempty < want) k = std::max(k, i < in.size() ? arrival(i) : end_cycle);
+    // Accept up to in_per_cycle arrived entries, in order, until one meets a full lane.
     unsigned accepted = 0;
     bool stalled = false;
-    while (i < in.size() && accepted < cfg_.in_per_cycle) {
+    while (i < in.size() && accepted < cfg_.in_per_cycle && arrival(i) <= k) {
       const unsigned l = lane_of(in[i].slot);
       if (count_[l] >= depth) {
         stalled = true;
@@ -136,13 +160,14 @@ void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, std::vector<Nei
     }
     // Emit a round when it is complete (every lane the layout can reach has an entry), when
     // the input stalled on a full lane, or once the input has ended (flush).
-    const unsigned want = cfg_.min_round_lanes == 0 ? reachable_ : std::min(cfg_.min_round_lanes, reachable_);
     const bool full = nonempty >= want;
-    if (full || stalled || i == in.size()) {
+    if (full || stalled || (i == in.size() && k >= end_cycle)) {
       unsigned taken = 0;
+      const sc_time leave = base + cfg_.clock.cycles(k + 1);
       for (unsigned l = 0; l < L; ++l) {
         if (count_[l] == 0) continue;
         out.push_back(ring[size_t(l) * depth + head_[l]]);
+        if (out_at) out_at->push_back(leave);
         if (++head_[l] == depth) head_[l] = 0;
         if (--count_[l] == 0) --nonempty;
         ++taken;
@@ -152,9 +177,9 @@ void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, std::vector<Nei
       if (full) ++c_.full_rounds;
       if (stalled && !full) ++c_.pressure_rounds;
     }
+    ++k;
   }
-  const sc_time begin = t;
-  t = cfg_.clock.edge_offset(t) + cfg_.clock.cycles(cycles);
+  t = base + cfg_.clock.cycles(k);
   c_.cycles += cfg_.clock.cycles_between(begin, t);
 }
 

@@ -70,6 +70,14 @@ void NeighbourCache::drop(std::list<Tag>::iterator it) {
 void NeighbourCache::invalidate_all() {
   tags_.clear();
   by_owner_.clear();
+  last_write_.clear();
+}
+
+void NeighbourCache::release(Slot owner) {
+  const auto it = by_owner_.find(owner);
+  if (it == by_owner_.end()) return;
+  drop(it->second);
+  ++c_.releases;
 }
 
 bool NeighbourCache::lookup(Slot owner, sc_time& t) {
@@ -83,22 +91,32 @@ bool NeighbourCache::lookup(Slot owner, sc_time& t) {
   c_.cycles += cfg_.clock.cycles_between(start, t);
   const bool hit = by_owner_.count(owner) != 0;
   ++(hit ? c_.hits : c_.misses);
+  if (const auto w = last_write_.find(owner); w != last_write_.end()) {
+    const uint64_t distance = tail_ - w->second.first;
+    ++c_.rereferences;
+    c_.reuse_distance_sum += distance;
+    if (distance + w->second.second <= entries_) ++c_.reuse_within_ring;
+    if (!hit) ++c_.reuse_lost;
+  }
   return hit;
 }
 
-void NeighbourCache::transfer(bool write, uint64_t start, NeighbourEntry* data, uint64_t n, sc_time& t) {
+void NeighbourCache::transfer(bool write, uint64_t start, NeighbourEntry* data, uint64_t n, sc_time& t,
+                              const std::vector<sc_time>* at, std::vector<sc_time>* done_at) {
   const sc_time begin = t;
   sc_time issue = cfg_.clock.edge_offset(t), done = issue;
   uint64_t k = 0;
   while (k < n) {
     const uint64_t pos = (start + k) % entries_;
     const uint64_t len = std::min<uint64_t>({cfg_.burst_entries, n - k, entries_ - pos});
+    if (at) issue = std::max(issue, cfg_.clock.edge_offset((*at)[k + len - 1]));  // the burst's last entry is in
     sc_time tt = issue;
     const auto st = write ? port_.write(pos * kEntryBytes, data + k, uint32_t(len * kEntryBytes), tt)
                           : port_.read(pos * kEntryBytes, data + k, uint32_t(len * kEntryBytes), tt);
     if (st != tlm::TLM_OK_RESPONSE)
       SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": ring SRAM access failed at entry " + std::to_string(pos)).c_str());
     done = std::max(done, tt);
+    if (done_at) done_at->insert(done_at->end(), len, tt);
     issue += cfg_.clock.period;  // one burst a cycle
     k += len;
   }
@@ -107,7 +125,13 @@ void NeighbourCache::transfer(bool write, uint64_t start, NeighbourEntry* data, 
 }
 
 void NeighbourCache::read_list(Slot owner, std::vector<NeighbourEntry>& out, sc_time& t) {
+  std::vector<sc_time> at;
+  read_list(owner, out, at, t);
+}
+
+void NeighbourCache::read_list(Slot owner, std::vector<NeighbourEntry>& out, std::vector<sc_time>& at, sc_time& t) {
   out.clear();
+  at.clear();
   const auto it = by_owner_.find(owner);
   if (!cfg_.enabled || it == by_owner_.end()) {
     SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": read_list of slot " + std::to_string(owner) +
@@ -116,12 +140,33 @@ void NeighbourCache::read_list(Slot owner, std::vector<NeighbourEntry>& out, sc_
   }
   const Tag tag = *it->second;
   out.resize(tag.length);
-  transfer(false, tag.start, out.data(), tag.length, t);
+  transfer(false, tag.start, out.data(), tag.length, t, nullptr, &at);
   ++c_.lists_read;
   c_.entries_read += tag.length;
 }
 
 bool NeighbourCache::write_list(Slot owner, const std::vector<NeighbourEntry>& list, sc_time& t) {
+  return write(owner, list, nullptr, nullptr, t);
+}
+
+bool NeighbourCache::write_list(Slot owner, const std::vector<NeighbourEntry>& list, const std::vector<sc_time>& at,
+                                std::vector<sc_time>& written, sc_time& t) {
+  written.clear();
+  if (at.size() != list.size()) {
+    SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": write_list: " + std::to_string(at.size()) +
+                               " arrival times for " + std::to_string(list.size()) + " entries").c_str());
+    return false;
+  }
+  const bool cached = write(owner, list, &at, &written, t);
+  if (!cached) {
+    written = at;  // not cached: the entries pass straight through
+    if (!at.empty()) t = std::max(t, at.back());
+  }
+  return cached;
+}
+
+bool NeighbourCache::write(Slot owner, const std::vector<NeighbourEntry>& list, const std::vector<sc_time>* at,
+                           std::vector<sc_time>* written, sc_time& t) {
   if (!cfg_.enabled) return false;
   // Any older list of owner is stale from now on, cached again or not.
   if (const auto old = by_owner_.find(owner); old != by_owner_.end()) {
@@ -131,6 +176,7 @@ bool NeighbourCache::write_list(Slot owner, const std::vector<NeighbourEntry>& l
   const uint64_t n = list.size();
   if (n > entries_) {
     ++c_.spills;
+    last_write_.erase(owner);
     return false;
   }
   const uint64_t start = tail_, end = tail_ + n;
@@ -148,12 +194,13 @@ bool NeighbourCache::write_list(Slot owner, const std::vector<NeighbourEntry>& l
   }
   if (n > 0) {
     std::vector<NeighbourEntry> buf(list);  // the write data the port hands to the SRAM
-    transfer(true, start, buf.data(), n, t);
+    transfer(true, start, buf.data(), n, t, at, written);
   }
   c_.wraps += end / entries_ - start / entries_;
   tail_ = end;
   tags_.push_back(Tag{owner, start, n});
   by_owner_[owner] = std::prev(tags_.end());
+  last_write_[owner] = {end, n};
   ++c_.lists_written;
   c_.entries_written += n;
   return true;
@@ -173,6 +220,11 @@ void NeighbourCache::add_counters(CounterList& list, const std::string& prefix) 
   list.add(prefix + ".rewrites", c_.rewrites);
   list.add(prefix + ".wraps", c_.wraps);
   list.add(prefix + ".spills", c_.spills);
+  list.add(prefix + ".releases", c_.releases);
+  list.add(prefix + ".rereferences", c_.rereferences);
+  list.add(prefix + ".reuse_distance_sum", c_.reuse_distance_sum);
+  list.add(prefix + ".reuse_within_ring", c_.reuse_within_ring);
+  list.add(prefix + ".reuse_lost", c_.reuse_lost);
   list.add(prefix + ".cycles", c_.cycles);
   ::arborist::vp::add_counters(list, prefix + ".ring", ring_);
 }

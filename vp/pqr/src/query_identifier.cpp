@@ -42,20 +42,39 @@ bool QueryIdentifier::propagates(const NodeState& n, const Origin* z) {
 
 bool QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, int dims, std::vector<ValidQuery>& out,
                                sc_time& t) {
-  const uint64_t errors = c_.errors;
-  run(list, dims, nullptr, out, t);
-  return c_.errors == errors;
+  return checked_run(list, nullptr, dims, nullptr, out, t);
 }
 
 bool QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, int dims, const Origin& z,
                                std::vector<ValidQuery>& out, sc_time& t) {
+  return checked_run(list, nullptr, dims, &z, out, t);
+}
+
+bool QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, const std::vector<sc_time>& at, int dims,
+                               std::vector<ValidQuery>& out, sc_time& t) {
+  return checked_run(list, &at, dims, nullptr, out, t);
+}
+
+bool QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, const std::vector<sc_time>& at, int dims,
+                               const Origin& z, std::vector<ValidQuery>& out, sc_time& t) {
+  return checked_run(list, &at, dims, &z, out, t);
+}
+
+bool QueryIdentifier::checked_run(const std::vector<NeighbourEntry>& list, const std::vector<sc_time>* at, int dims,
+                                  const Origin* z, std::vector<ValidQuery>& out, sc_time& t) {
+  if (at && at->size() != list.size()) {
+    out.clear();
+    SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": identify: " + std::to_string(at->size()) +
+                               " arrival times for " + std::to_string(list.size()) + " entries").c_str());
+    return false;
+  }
   const uint64_t errors = c_.errors;
-  run(list, dims, &z, out, t);
+  run(list, at, dims, z, out, t);
   return c_.errors == errors;
 }
 
-void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, int dims, const Origin* z,
-                          std::vector<ValidQuery>& out, sc_time& t) {
+void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, const std::vector<sc_time>* at, int dims,
+                          const Origin* z, std::vector<ValidQuery>& out, sc_time& t) {
   out.clear();
   if (dims < 1 || dims > kMaxDims) {
     SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": dims " + std::to_string(dims) + " outside 1.." +
@@ -67,24 +86,33 @@ void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, int dims, con
   const uint32_t record = uint32_t(dims) * 4u;
   const sc_time begin = t;
   sc_time issue = cfg_.clock.edge_offset(t);
-  std::vector<ValidQuery> q(width);
-  std::vector<NodeState> st(width);
-  std::vector<bool> ok(width);
-  for (size_t g = 0; g < list.size(); g += width) {
-    const size_t m = std::min(width, list.size() - g);
+  q_.resize(width);
+  st_.resize(width);
+  ok_.resize(width);
+  for (size_t g = 0; g < list.size();) {
+    // The group: the entries that have arrived by its issue cycle, up to width (at least one).
+    if (at) issue = std::max(issue, cfg_.clock.edge_offset((*at)[g]));
+    size_t m = std::min(width, list.size() - g);
+    if (at)
+      for (size_t k = 1; k < m; ++k)
+        if ((*at)[g + k] > issue) {
+          m = k;
+          break;
+        }
     sc_time done = issue, fastest = sc_core::sc_max_time();
     // The whole group is issued in one cycle; the memories serialize what collides.
     for (size_t k = 0; k < m; ++k) {
       const NeighbourEntry& e = list[g + k];
-      q[k].slot = e.slot;
-      q[k].cost = e.cost;
-      q[k].point.fill(0.0f);
+      ValidQuery& q = q_[k];
+      q.slot = e.slot;
+      q.cost = e.cost;
+      q.point.fill(0.0f);
       sc_time tp = issue, ts = issue;
-      const auto rp = points.read(cfg_.point_base + uint64_t(e.slot) * record, q[k].point.data(), record, tp);
-      const auto rs = states.read(cfg_.state_base + uint64_t(e.slot) * accel::kNodeStateBytes, &st[k],
+      const auto rp = points.read(cfg_.point_base + uint64_t(e.slot) * record, q.point.data(), record, tp);
+      const auto rs = states.read(cfg_.state_base + uint64_t(e.slot) * accel::kNodeStateBytes, &st_[k],
                                   accel::kNodeStateBytes, ts);
-      ok[k] = rp == tlm::TLM_OK_RESPONSE && rs == tlm::TLM_OK_RESPONSE;
-      if (!ok[k] && c_.errors++ == 0)
+      ok_[k] = rp == tlm::TLM_OK_RESPONSE && rs == tlm::TLM_OK_RESPONSE;
+      if (!ok_[k] && c_.errors++ == 0)
         SC_REPORT_WARNING(kMsgType, (std::string(name()) + ": read of slot " + std::to_string(e.slot) +
                                      " failed (entry not valid; later failures are only counted)").c_str());
       done = std::max({done, tp, ts});
@@ -94,12 +122,15 @@ void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, int dims, con
     c_.state_reads += m;
     ++c_.groups;
     c_.stall_cycles += cfg_.clock.cycles_between(fastest, done);
-    for (size_t k = 0; k < m; ++k)
-      if (ok[k] && propagates(st[k], z)) {
-        q[k].state = st[k];
-        out.push_back(q[k]);
-      }
     issue = cfg_.clock.edge_offset(done);  // the next group issues when this one's data is back
+    const sc_time leave = issue + cfg_.clock.cycles(cfg_.check_cycles);  // the group's compare
+    for (size_t k = 0; k < m; ++k)
+      if (ok_[k] && propagates(st_[k], z)) {
+        q_[k].state = st_[k];
+        q_[k].at = leave;
+        out.push_back(q_[k]);
+      }
+    g += m;
   }
   t = issue + cfg_.clock.cycles(cfg_.check_cycles);  // the compare of the last group
   c_.entries += list.size();

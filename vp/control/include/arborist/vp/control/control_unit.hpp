@@ -131,9 +131,13 @@ class ControlUnit : public sc_core::sc_module {
   uint32_t search_arborist(sc_core::sc_time& t);
   uint32_t writeback(sc_core::sc_time& t);
   uint32_t error(regmap::ErrorCode code, const std::string& what, int reg_offset = -1);
-  // Near(s): from the neighbour cache, or a radius query whose list enters the cache through
-  // the Balance FIFO. `q` is s's point. Returns false on a bus error.
-  bool near(accel::Slot s, const float* q, std::vector<accel::NeighbourEntry>& out, sc_core::sc_time& t);
+  // Near(s): from the neighbour cache, or a radius query whose list streams through the
+  // Balance FIFO into the cache as the Bucket Units emit it. `q` is s's point. at[i]: when
+  // out[i] is available downstream; t: the call's start in, the whole list's completion out.
+  // keep = false: s leaves the wavefront for good, its list can never be read again, so it is
+  // not written to the ring (it streams straight on) and a hit releases it. False on a bus error.
+  bool near(accel::Slot s, const float* q, std::vector<accel::NeighbourEntry>& out, std::vector<sc_core::sc_time>& at,
+            bool keep, sc_core::sc_time& t);
   bool read_point(accel::Slot s, float* q, sc_core::sc_time& t);
   void finish(uint32_t code, const sc_core::sc_time& t);
   void sync(sc_core::sc_time& t);
@@ -149,8 +153,10 @@ class ControlUnit : public sc_core::sc_module {
   Summary sum_;
   CounterList snapshot_;
   uint64_t neighbour_queries_ = 0, neighbours_returned_ = 0, collision_checks_ = 0, spills_ = 0, expansions_ = 0,
-           valid_queries_ = 0, near_hits_ = 0, syncs_ = 0;
+           valid_queries_ = 0, near_hits_ = 0, syncs_ = 0, lists_not_kept_ = 0;
   std::vector<accel::NeighbourEntry> scratch_;  // a radius query's list before the Balance FIFO
+  std::vector<sc_core::sc_time> scratch_at_;    // ... and when each entry left its Bucket Unit
+  std::vector<std::pair<sc_core::sc_time, uint32_t>> order_;  // scratch: arrival order
   struct Fresh {  // a node connected in this step: it enters the open set at the commit
     accel::Slot slot;
     float g;
@@ -158,7 +164,8 @@ class ControlUnit : public sc_core::sc_module {
   };
   // The wavefront step's lists: reused from step to step, and released with the module even
   // when the simulation stops in the middle of a query.
-  std::vector<accel::NeighbourEntry> near_z_, near_x_;
+  std::vector<accel::NeighbourEntry> near_z_, near_x_, sorted_;
+  std::vector<sc_core::sc_time> near_z_at_, near_x_at_, sorted_at_;
   std::vector<pqr::ValidQuery> valid_;
   std::vector<Fresh> fresh_;
   // Arborist's round: the claims and their winners, a heap scan, a tree's wavefront.

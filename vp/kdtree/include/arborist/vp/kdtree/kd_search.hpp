@@ -70,8 +70,10 @@ class KdSearch : public sc_core::sc_module {
 
   // Appends every slot s != exclude with dist2(q, p_s) <= r2, cost sqrtf(dist2). False when a
   // memory access answered with an error: the list may then miss neighbours (counted in errors).
+  // With `at`, at[i] is when out[i] leaves its Bucket Unit (the bucket's last neighbour out;
+  // caller's local time): the stream the PQR write path takes in.
   bool radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
-                     sc_core::sc_time& t);
+                     sc_core::sc_time& t, std::vector<sc_core::sc_time>* at = nullptr);
 
   const Config& config() const { return cfg_; }
   uint64_t queries() const { return queries_; }
@@ -102,6 +104,7 @@ class KdSearch : public sc_core::sc_module {
   std::vector<uint8_t> node_buf_;
   std::vector<float> pts_;
   std::vector<uint32_t> stack_;
+  std::vector<sc_core::sc_time>* emit_at_ = nullptr;  // radius_search's `at`, during the call
   bool warned_ = false;
   uint64_t queries_ = 0, visited_ = 0, pruned_ = 0, buckets_ = 0, tested_ = 0, neighbours_ = 0, errors_ = 0;
   sc_core::sc_time ttu_busy_, ttu_stall_, bu_busy_, bu_stall_;

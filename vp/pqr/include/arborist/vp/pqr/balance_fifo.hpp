@@ -59,6 +59,14 @@ class BalanceFifo : public sc_core::sc_module {
   // Reorders `in` into `out` (replaced), a permutation of it; t advances by the cycles taken.
   void balance(const std::vector<accel::NeighbourEntry>& in, std::vector<accel::NeighbourEntry>& out,
                sc_core::sc_time& t);
+  // Streaming: in[i] arrives at in_at[i] (caller's local time, non-decreasing; none before t)
+  // and is accepted no earlier than the cycle it arrives in; out_at[j] is when out[j] leaves
+  // (the end of its round's cycle). t: the stream's start in, the last round's end out. The
+  // input ends at `end` (the search's end-of-list, no earlier than the last arrival), after
+  // which the FIFO flushes.
+  void balance(const std::vector<accel::NeighbourEntry>& in, const std::vector<sc_core::sc_time>& in_at,
+               const sc_core::sc_time& end, std::vector<accel::NeighbourEntry>& out,
+               std::vector<sc_core::sc_time>& out_at, sc_core::sc_time& t);
 
   void set_dims(unsigned dims);
   // The lane (Point Memory bank of the record's first word) of a slot.
@@ -73,7 +81,7 @@ class BalanceFifo : public sc_core::sc_module {
     uint64_t pressure_rounds = 0;   // incomplete rounds forced by a full-lane stall (the rest: flush)
     uint64_t full_lane_stalls = 0;  // cycles the input stalled on a full lane
     uint64_t peak_lane_occupancy = 0;  // the most entries any lane held at once
-    uint64_t cycles = 0;            // cycles spent in balance()
+    uint64_t cycles = 0;            // cycles spent in balance() (first cycle to last round, waits for input included)
     uint64_t wide_addresses = 0;    // entries whose slot does not fit entry_bytes (warned once)
   };
   const Counters& counters() const { return c_; }
@@ -91,6 +99,10 @@ class BalanceFifo : public sc_core::sc_module {
   // Scratch: one FIFO per lane, a ring of `threshold` entries each (a lane never holds more).
   std::vector<accel::NeighbourEntry> ring_;
   std::vector<unsigned> head_, count_;
+  std::vector<sc_core::sc_time> at_scratch_;
+  void run(const std::vector<accel::NeighbourEntry>& in, const std::vector<sc_core::sc_time>* in_at,
+           const sc_core::sc_time& end, std::vector<accel::NeighbourEntry>& out, std::vector<sc_core::sc_time>* out_at,
+           sc_core::sc_time& t);
   int width_shift_ = -1;  // log2(bank_width_bytes) when width and banks are powers of two
   std::vector<bool> reachable_lanes() const;
   unsigned count_reachable() const;

@@ -58,11 +58,24 @@ class NeighbourCache : public sc_core::sc_module {
   // After a hit: reads the list's entries out of the ring SRAM (wrapping around its end) into
   // `out` (replaced). A list that is not resident is an error (SC_REPORT_ERROR; out empty).
   void read_list(accel::Slot owner, std::vector<accel::NeighbourEntry>& out, sc_core::sc_time& t);
+  // The same, streaming: at[i] is when out[i] is out of the ring (its burst's completion).
+  void read_list(accel::Slot owner, std::vector<accel::NeighbourEntry>& out, std::vector<sc_core::sc_time>& at,
+                 sc_core::sc_time& t);
   // Appends `list` at the tail as owner's list (replacing any older list of owner), evicting
   // the lists it overwrites. A list longer than the whole ring cannot be cached: returns false,
   // counts a spill, writes nothing and drops any older list of owner (the caller streams the
   // list through and will search again next time). Disabled: returns false, no cost.
   bool write_list(accel::Slot owner, const std::vector<accel::NeighbourEntry>& list, sc_core::sc_time& t);
+  // The same, streaming: list[i] arrives at at[i] (non-decreasing, none before t); a burst is
+  // written once its last entry has arrived, one burst a cycle; written[i] is when list[i] is
+  // in the ring (its burst's completion; a spilled list: at[i], it passes straight through).
+  // t: the stream's start in, the last burst's completion out.
+  bool write_list(accel::Slot owner, const std::vector<accel::NeighbourEntry>& list,
+                  const std::vector<sc_core::sc_time>& at, std::vector<sc_core::sc_time>& written,
+                  sc_core::sc_time& t);
+  // Drops owner's list, if resident, because it can never be read again (its owner left the
+  // wavefront for good): its tag is free at once, its entries are overwritten in turn. No time.
+  void release(accel::Slot owner);
 
   // Drops every list (the firmware's flush between planning problems); no time.
   void invalidate_all();
@@ -82,6 +95,13 @@ class NeighbourCache : public sc_core::sc_module {
     uint64_t rewrites = 0;             // write_list for an owner already resident (old list dropped)
     uint64_t wraps = 0;                // times the tail wrapped from the ring's end to its start
     uint64_t spills = 0;               // lists longer than the ring (not cached)
+    uint64_t releases = 0;             // resident lists dropped by release() (never read again)
+    // Reuse distance of a re-referenced list: the ring entries written between the end of the
+    // owner's last write and its lookup (model bookkeeping, over owners written before).
+    uint64_t rereferences = 0;         // lookups of an owner whose list was written before
+    uint64_t reuse_distance_sum = 0;   // their reuse distances, summed
+    uint64_t reuse_within_ring = 0;    // ... of which distance + own length <= ring entries
+    uint64_t reuse_lost = 0;           // ... of which missed (overwritten, tag-evicted, or released)
     uint64_t cycles = 0;               // cycles the calls spent (sum of their durations)
   };
   const Counters& counters() const { return c_; }
@@ -98,7 +118,11 @@ class NeighbourCache : public sc_core::sc_module {
   };
   void drop(std::list<Tag>::iterator it);
   // Issues the bursts covering [start, start + n) (absolute positions), one a cycle.
-  void transfer(bool write, uint64_t start, accel::NeighbourEntry* data, uint64_t n, sc_core::sc_time& t);
+  // at: when each entry may go (writes; nullptr: all at t); done: per entry, its burst's completion.
+  void transfer(bool write, uint64_t start, accel::NeighbourEntry* data, uint64_t n, sc_core::sc_time& t,
+                const std::vector<sc_core::sc_time>* at = nullptr, std::vector<sc_core::sc_time>* done = nullptr);
+  bool write(accel::Slot owner, const std::vector<accel::NeighbourEntry>& list, const std::vector<sc_core::sc_time>* at,
+             std::vector<sc_core::sc_time>* written, sc_core::sc_time& t);
 
   Config cfg_;
   uint64_t entries_;
@@ -107,6 +131,7 @@ class NeighbourCache : public sc_core::sc_module {
   std::list<Tag> tags_;  // oldest first (= ring order)
   std::unordered_map<accel::Slot, std::list<Tag>::iterator> by_owner_;
   uint64_t tail_ = 0;  // absolute position of the next entry written
+  std::unordered_map<accel::Slot, std::pair<uint64_t, uint64_t>> last_write_;  // owner -> (end, length): reuse distance
   Counters c_;
 };
 

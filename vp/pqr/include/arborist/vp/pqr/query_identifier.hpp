@@ -28,6 +28,7 @@ struct ValidQuery {
   float cost;                            // edge cost from the neighbour list
   std::array<float, kMaxDims> point;     // the neighbour's point (dims floats, rest 0)
   accel::NodeState state;                // the neighbour's state entry as read (g, id, set, owner)
+  sc_core::sc_time at;                   // when it leaves the identifier (caller's local time)
 };
 
 class QueryIdentifier : public sc_core::sc_module {
@@ -65,6 +66,14 @@ class QueryIdentifier : public sc_core::sc_module {
   // g(n) > g(z).
   bool identify(const std::vector<accel::NeighbourEntry>& list, int dims, const Origin& z,
                 std::vector<ValidQuery>& out, sc_core::sc_time& t);
+  // Streaming: list[i] arrives at at[i] (non-decreasing, none before t). A group issues as
+  // soon as the previous group's data is back and an entry has arrived, with the arrived
+  // entries up to `width`; each valid query leaves when its group is checked (ValidQuery::at),
+  // t when the last group is.
+  bool identify(const std::vector<accel::NeighbourEntry>& list, const std::vector<sc_core::sc_time>& at, int dims,
+                std::vector<ValidQuery>& out, sc_core::sc_time& t);
+  bool identify(const std::vector<accel::NeighbourEntry>& list, const std::vector<sc_core::sc_time>& at, int dims,
+                const Origin& z, std::vector<ValidQuery>& out, sc_core::sc_time& t);
   static bool propagates(const accel::NodeState& n, const Origin* z);
 
   const Config& config() const { return cfg_; }
@@ -84,10 +93,15 @@ class QueryIdentifier : public sc_core::sc_module {
   void add_counters(CounterList& list, const std::string& prefix) const;
 
  private:
-  void run(const std::vector<accel::NeighbourEntry>& list, int dims, const Origin* z, std::vector<ValidQuery>& out,
-           sc_core::sc_time& t);
+  bool checked_run(const std::vector<accel::NeighbourEntry>& list, const std::vector<sc_core::sc_time>* at, int dims,
+                   const Origin* z, std::vector<ValidQuery>& out, sc_core::sc_time& t);
+  void run(const std::vector<accel::NeighbourEntry>& list, const std::vector<sc_core::sc_time>* at, int dims,
+           const Origin* z, std::vector<ValidQuery>& out, sc_core::sc_time& t);
   Config cfg_;
   Counters c_;
+  std::vector<ValidQuery> q_;  // scratch: one group
+  std::vector<accel::NodeState> st_;
+  std::vector<bool> ok_;
 };
 
 }  // namespace arborist::vp::pqr
