@@ -200,7 +200,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       // z's list streams into the query identifier. A closed node can come back only by being
       // overridden: without overriding its list is never read again and is not kept.
       sc_time tq = tz;
-      if (!near(z.z, qz, near_z_, near_z_at_, true, tz)) return bus();
+      if (!near(z.z, qz, near_z_, near_z_at_, q_.overriding, tz)) return bus();
       const pqr::QueryIdentifier::Origin origin{z.tree, z.g, q_.overriding};
       if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), origin, valid_, tq)) return bus();
       tz = std::max(tz, tq);

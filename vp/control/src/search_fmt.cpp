@@ -42,7 +42,7 @@ uint32_t ControlUnit::search_fmt(sc_time& t) {
     if (!read_point(z, qz, t)) return bus();
     // z's list streams into the query identifier; z closes for good, so its list is not kept.
     sc_time tq = t;
-    if (!near(z, qz, near_z_, near_z_at_, true, t)) return bus();
+    if (!near(z, qz, near_z_, near_z_at_, false, t)) return bus();
     valid_.clear();
     if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), valid_, tq)) return bus();
     t = std::max(t, tq);
