@@ -17,6 +17,11 @@ ControlUnit::Config control_config(const ArboristAccel::Config& c) {
   k.variants_mask = 1u << static_cast<unsigned>(rm::Variant::FMT) | 1u << static_cast<unsigned>(rm::Variant::ARBORIST);
   return k;
 }
+MultiBankSram::Config point_sram_config(const ArboristAccel::Config& c) {
+  MultiBankSram::Config s = c.point_mem;
+  if (c.point_record_rows) s.size_bytes = PointMemory::record_sram_bytes(s.size_bytes, s.bank_width_bytes);
+  return s;
+}
 std::vector<TreeUnit*> tree_pointers(sc_core::sc_vector<TreeUnit>& v) {
   std::vector<TreeUnit*> p;
   for (TreeUnit& u : v) p.push_back(&u);
@@ -26,12 +31,12 @@ std::vector<TreeUnit*> tree_pointers(sc_core::sc_vector<TreeUnit>& v) {
 
 ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
     : sc_module(name),
-      point_sram("point_sram", cfg.point_mem),
+      point_sram("point_sram", point_sram_config(cfg)),
       state_mem("state_mem", cfg.state_mem),
       map_mem("map_mem", cfg.map_mem),
       heap_mems("heap_mem", cfg.tree_units,
                 [&cfg](const char* n, size_t) { return new MultiBankSram(n, cfg.heap_mem); }),
-      points("points", cfg.point_mem.size_bytes),
+      points("points", cfg.point_mem.size_bytes, cfg.point_record_rows ? cfg.point_mem.bank_width_bytes : 0),
       regs("regs", cfg.reg_access_latency),
       dma("dma", cfg.dma),
       kd("kd", cfg.kd),

@@ -188,6 +188,7 @@ uint32_t ControlUnit::load(sc_time& t) {
   const QueryConfig& q = q_;
   const uint32_t rec = q.dims * 4;
   b_.points->set_spill(q.point_spill_addr ? q.point_spill_addr : 0, q.point_spill_addr ? q.point_spill_bytes : 0);
+  b_.points->set_dims(q.dims);
   // Start and goal come inline from the registers; the samples by DMA in between.
   if (!ok(pointw_port.write(0, q.start.data(), rec, t)) ||
       !b_.dma->copy_in(q.samples_addr, pointw_port, rec, uint64_t(q.num_samples) * rec, t) ||

@@ -1,14 +1,47 @@
 #include "arborist/vp/memory/point_memory.hpp"
 
 #include <algorithm>
+#include <string>
 
 namespace arborist::vp {
 
-PointMemory::PointMemory(sc_core::sc_module_name name, uint64_t capacity_bytes)
-    : sc_module(name), socket("socket"), sram("sram"), spill("spill"), capacity_(capacity_bytes) {
+PointMemory::PointMemory(sc_core::sc_module_name name, uint64_t capacity_bytes, unsigned record_row_bytes)
+    : sc_module(name), socket("socket"), sram("sram"), spill("spill"), capacity_(capacity_bytes), row_(record_row_bytes) {
   socket.register_b_transport(this, &PointMemory::b_transport);
   socket.register_transport_dbg(this, &PointMemory::transport_dbg);
   socket.register_get_direct_mem_ptr(this, &PointMemory::get_direct_mem_ptr);
+}
+
+void PointMemory::set_dims(unsigned dims) {
+  const uint64_t bytes = uint64_t(dims) * 4;
+  if (dims == 0 || (row_ != 0 && bytes > row_)) {
+    SC_REPORT_ERROR("arborist/vp/point_memory", (std::string(name()) + ": a record of " + std::to_string(dims) +
+                                                 " floats does not fit a " + std::to_string(row_) + "-byte row")
+                                                    .c_str());
+    return;
+  }
+  record_ = unsigned(bytes);
+}
+
+tlm::tlm_response_status PointMemory::on_chip(tlm::tlm_generic_payload& trans, uint64_t addr, unsigned char* ptr,
+                                              uint32_t len, sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes) {
+  if (row_ == 0) return part(true, trans, addr, ptr, len, delay, debug, dbg_bytes);
+  // One SRAM access per record the range covers, all issued at the caller's time.
+  const sc_core::sc_time issue = delay;
+  sc_core::sc_time done = delay;
+  uint64_t a = addr;
+  const uint64_t end = addr + len;
+  while (a < end) {
+    const uint64_t r = a / record_, off = a % record_;
+    const uint32_t n = uint32_t(std::min<uint64_t>(record_ - off, end - a));
+    sc_core::sc_time t = issue;
+    const tlm::tlm_response_status st = part(true, trans, r * row_ + off, ptr + (a - addr), n, t, debug, dbg_bytes);
+    if (st != tlm::TLM_OK_RESPONSE) return st;
+    done = std::max(done, t);
+    a += n;
+  }
+  delay = done;
+  return tlm::TLM_OK_RESPONSE;
 }
 
 tlm::tlm_response_status PointMemory::part(bool on_chip, tlm::tlm_generic_payload& trans, uint64_t addr,
@@ -51,7 +84,7 @@ void PointMemory::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc_
   const uint64_t split = addr >= capacity_ ? 0 : std::min<uint64_t>(len, capacity_ - addr);
   tlm::tlm_response_status st = tlm::TLM_OK_RESPONSE;
   sc_core::sc_time t0 = delay, t1 = delay;
-  if (split > 0) st = part(true, trans, addr, ptr, uint32_t(split), t0, false, nullptr);
+  if (split > 0) st = on_chip(trans, addr, ptr, uint32_t(split), t0, false, nullptr);
   if (st == tlm::TLM_OK_RESPONSE && split < len)
     st = part(false, trans, addr + split, ptr + split, uint32_t(len - split), t1, false, nullptr);
   delay = std::max(t0, t1);
@@ -65,7 +98,7 @@ unsigned PointMemory::transport_dbg(int, tlm::tlm_generic_payload& trans) {
   const uint64_t split = addr >= capacity_ ? 0 : std::min<uint64_t>(len, capacity_ - addr);
   unsigned n = 0;
   sc_core::sc_time t;
-  if (split > 0) part(true, trans, addr, ptr, uint32_t(split), t, true, &n);
+  if (split > 0) on_chip(trans, addr, ptr, uint32_t(split), t, true, &n);
   if (split < len) part(false, trans, addr + split, ptr + split, uint32_t(len - split), t, true, &n);
   return n;
 }

@@ -1,5 +1,6 @@
 #include "arborist/vp/soc/accel_params.hpp"
 
+#include "arborist/vp/common/limits.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -84,6 +85,8 @@ LineCache::Config cache(const ParamSet& p, const std::string& n, const sc_core::
 void declare_accel_params(ParamSet& p) {
   p.declare("accel.clock_hz", "500000000", "Hz", "accelerator clock (the paper's 500 MHz)");
   declare_sram(p, "accel.point_mem", "multi-bank Point Memory", {256 * 1024, 32, 4, 1, 1});
+  p.declare("accel.point_mem.record_rows", "false", "bool",
+            "Point Memory holds one point record per bank row (bank_width >= the record): one record per access");
   declare_sram(p, "accel.state_mem", "node state table (16 B per node)", {512 * 1024, 32, 4, 1, 1});
   declare_sram(p, "accel.heap_mem", "tree unit heap SRAM (8 B entries)", {2048, 2, 8, 1, 1});
   declare_sram(p, "accel.map_mem", "map memory the collision units read", {4 * 1024 * 1024, 8, 8, 1, 1});
@@ -182,6 +185,10 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   c.ram_base = ram_base;
   c.ram_size = ram_size;
   c.point_mem = sram(p, "accel.point_mem", T);
+  c.point_record_rows = p.get_bool("accel.point_mem.record_rows");
+  if (c.point_record_rows && c.point_mem.bank_width_bytes < unsigned(4 * kMaxDims))
+    throw InputError("accel.point_mem.bank_width=" + p.get("accel.point_mem.bank_width"),
+                     "with record_rows a row must hold the largest record (" + std::to_string(4 * kMaxDims) + " bytes)");
   c.state_mem = sram(p, "accel.state_mem", T);
   c.heap_mem = sram(p, "accel.heap_mem", T);
   c.map_mem = sram(p, "accel.map_mem", T);
@@ -291,8 +298,9 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
 
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> list = {
-      {"asic-tigris", "FMT*, Tigris-style KD-tree (64 TTUs, 64 BUs), PQR off: no neighbour cache, no Balance FIFO, a serial query identifier; one Tree Unit",
+      {"asic-tigris", "FMT*, Tigris-style KD-tree (64 TTUs, 64 BUs), PQR off: no neighbour cache, no Balance FIFO, a serial query identifier, a Point Memory without PQR's banking (one port, one point record per access); one Tree Unit",
        {{"accel.pqr.ncache.enabled", "false"}, {"accel.pqr.bfifo.enabled", "false"}, {"accel.pqr.qid.enabled", "false"},
+        {"accel.point_mem.banks", "1"}, {"accel.point_mem.bank_width", "32"}, {"accel.point_mem.record_rows", "true"},
         {"accel.tree.units", "1"}}},
       {"asic-tigris+pqr", "FMT*, Tigris-style KD-tree plus Parallel-Query Retrieval (neighbour cache, Balance FIFO, parallel query identifier); one Tree Unit",
        {{"accel.pqr.ncache.enabled", "true"}, {"accel.pqr.bfifo.enabled", "true"}, {"accel.pqr.qid.enabled", "true"},

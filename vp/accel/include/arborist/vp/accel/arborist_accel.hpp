@@ -36,6 +36,9 @@ class ArboristAccel : public sc_core::sc_module {
     sc_core::sc_time reg_access_latency{2, sc_core::SC_NS};
     uint64_t ram_base = 0x80000000u, ram_size = 0;
     MultiBankSram::Config point_mem, state_mem, heap_mem, map_mem;
+    // Point Memory with one record per row of point_mem.bank_width_bytes (PointMemory's record
+    // rows); point_mem.size_bytes stays the records' capacity.
+    bool point_record_rows = false;
     kdtree::KdSubsystem::Config kd;  // its tree and index memories, the constructor, the search
     NeighbourCache::Config ncache;
     BalanceFifo::Config bfifo;

@@ -8,7 +8,15 @@
 // Every block that reads points (the KD-tree constructor, the bucket units, the query
 // identifier, the collision and control units) binds its own initiator socket to `socket`.
 // An access that straddles the capacity is split in two and completes when both parts do.
+//
+// Record rows (record_row_bytes > 0, the Point Memory of a design without PQR's banking): the
+// on-chip SRAM holds one point record per row of record_row_bytes (record r at SRAM byte
+// r * record_row_bytes), so every access reads or writes one record: an access covering k
+// records (a bucket-cache line, a DMA burst) is k SRAM accesses, issued together, which the
+// SRAM's ports serialize. The record size is the query's (set_dims); the SRAM must then be
+// capacity / 4 * record_row_bytes large (record_sram_bytes), enough for one-float records.
 #include <cstdint>
+#include <string>
 
 #include <systemc>
 #include <tlm>
@@ -23,9 +31,17 @@ class PointMemory : public sc_core::sc_module {
   tlm_utils::simple_initiator_socket<PointMemory> sram;            // the on-chip MultiBankSram
   tlm_utils::simple_initiator_socket<PointMemory> spill;           // the system bus (spill region)
 
-  PointMemory(sc_core::sc_module_name name, uint64_t capacity_bytes);
+  PointMemory(sc_core::sc_module_name name, uint64_t capacity_bytes, unsigned record_row_bytes = 0);
 
   uint64_t capacity() const { return capacity_; }
+  // Record rows: the SRAM size they need for `capacity_bytes` of records (0: not record rows).
+  static uint64_t record_sram_bytes(uint64_t capacity_bytes, unsigned record_row_bytes) {
+    return capacity_bytes / 4 * record_row_bytes;
+  }
+  unsigned record_row_bytes() const { return row_; }
+  // The record size (floats) of the current query; with record rows a record must fit a row
+  // (an error report otherwise, and the setting is ignored).
+  void set_dims(unsigned dims);
   // The spill region: system-bus address and size (0: no spill; accesses past the capacity
   // then get TLM_ADDRESS_ERROR_RESPONSE).
   void set_spill(uint64_t base, uint64_t bytes) {
@@ -42,7 +58,13 @@ class PointMemory : public sc_core::sc_module {
   tlm::tlm_response_status part(bool on_chip, tlm::tlm_generic_payload& trans, uint64_t addr, unsigned char* ptr,
                                 uint32_t len, sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes);
 
+  // The on-chip range [addr, addr + len): one access, or one per record with record rows.
+  tlm::tlm_response_status on_chip(tlm::tlm_generic_payload& trans, uint64_t addr, unsigned char* ptr, uint32_t len,
+                                   sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes);
+
   uint64_t capacity_, spill_base_ = 0, spill_bytes_ = 0, spilled_ = 0;
+  unsigned row_ = 0;        // record_row_bytes (0: the SRAM at the logical addresses)
+  unsigned record_ = 8;     // bytes of one record (dims * 4)
   tlm::tlm_generic_payload sram_pl_, spill_pl_;
 };
 
