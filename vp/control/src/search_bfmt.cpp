@@ -73,17 +73,21 @@ uint32_t ControlUnit::search_bfmt(sc_time& t) {
     ++expansions_;
     b_.qid->set_state_base(state_base[k]);
     b_.minconn->set_state_base(state_base[k]);
-    if (!read_point(z, qz, t) || !near(z, qz, near_z_, t)) return bus();
+    if (!read_point(z, qz, t)) return bus();
+    // z's list streams into the query identifier; the other tree may still expand z, so its
+    // list is kept.
+    sc_time tq = t;
+    if (!near(z, qz, near_z_, near_z_at_, true, t)) return bus();
     valid_.clear();
-    if (!b_.qid->identify(near_z_, int(q_.dims), valid_, t)) return bus();
+    if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), valid_, tq)) return bus();
+    t = std::max(t, tq);
     valid_queries_ += valid_.size();
-    // Every valid x proceeds in parallel, as in FMT*.
-    const sc_time issue = t;
+    // Every valid x proceeds in parallel from when it is identified, as in FMT*.
     sc_time end = t;
     fresh_.clear();
     for (const auto& v : valid_) {
-      sc_time tx = issue;
-      if (!near(v.slot, v.point.data(), near_x_, tx)) return bus();
+      sc_time tx = v.at;
+      if (!near(v.slot, v.point.data(), near_x_, near_x_at_, true, tx)) return bus();
       const MinConnect::Choice ch = b_.minconn->find(near_x_, v.point.data(), tx);
       if (!ch.ok) return bus();
       if (ch.parent != accel::kNoSlot) {
