@@ -35,6 +35,8 @@ add_subdirectory(vp)
 # The firmware is cross-compiled for the RV32 host core by its own CMake project.
 include(firmware/ExternalFirmware.cmake)
 arborist_add_firmware()
+# The firmware SDK: `cmake --install build/release --prefix P [--component sdk]`.
+add_subdirectory(firmware/sdk)
 # `arborist-vp run --workload` boots the plan image of this build unless --firmware says otherwise.
 get_property(_arborist_fw_dir GLOBAL PROPERTY ARBORIST_FIRMWARE_DIR)
 target_compile_definitions(arborist-vp PRIVATE ARBORIST_PLAN_FIRMWARE="${_arborist_fw_dir}/plan/plan.elf")

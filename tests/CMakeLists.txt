@@ -54,6 +54,7 @@ else()
 endif()
 
 add_subdirectory(cli)
+add_subdirectory(sdk)
 add_subdirectory(vp/platform)
 add_subdirectory(vp/core)
 add_subdirectory(vp/debug)

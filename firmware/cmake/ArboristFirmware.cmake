@@ -19,7 +19,6 @@
 #     tohost; semihost: picolibc's semihost library), the trap library with TRAP, and after
 #     linking <target>.map, <target>.dis (objdump -d) and the image check (check_image.cmake).
 include_guard(GLOBAL)
-set(_ARBORIST_FW_CMAKE_DIR "${CMAKE_CURRENT_LIST_DIR}")
 
 function(arborist_fw_targets)
   cmake_parse_arguments(A "WERROR" "PREFIX;ROOT;PLATFORM_DEF;OPT" "INCLUDE_DIRS" ${ARGN})
@@ -117,10 +116,10 @@ function(arborist_fw_image name)
     CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF C_STANDARD 11)
   add_custom_command(TARGET ${name} POST_BUILD
     COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP} -DELF=$<TARGET_FILE:${name}> -DOUT=${A_DIR}/${name}.dis
-            -P ${_ARBORIST_FW_CMAKE_DIR}/disassemble.cmake
+            -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/disassemble.cmake
     COMMAND ${CMAKE_COMMAND} -DREADELF=${CMAKE_READELF} -DNM=${CMAKE_NM} -DRAM_BASE=${ram_base}
             -DRAM_SIZE=${ram_size} -DIMAGES=$<TARGET_FILE:${name}>
-            -P ${_ARBORIST_FW_CMAKE_DIR}/check_image.cmake
+            -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/check_image.cmake
     BYPRODUCTS ${A_DIR}/${name}.dis ${A_DIR}/${name}.map
     COMMENT "firmware ${name}: ${name}.dis, image check"
     VERBATIM)

@@ -39,3 +39,31 @@ if(GTest_FOUND)
 else()
   message(STATUS "GTest not found: regmap_test is not built")
 endif()
+
+# The firmware SDK (component sdk, see firmware/sdk/): the headers and the .def files, side by
+# side in include/arborist/regmap/. The headers here reach the .def files as "../../../x.def";
+# the installed copies name them "x.def" (the including file's own directory), so the installed
+# tree is self-contained.
+include(GNUInstallDirs)
+set(_regmap_sdk_dir ${CMAKE_CURRENT_BINARY_DIR}/sdk-include/arborist/regmap)
+file(GLOB _regmap_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/arborist/regmap/*.hpp)
+set(_regmap_sdk_headers "")
+foreach(_h IN LISTS _regmap_headers)
+  get_filename_component(_name ${_h} NAME)
+  file(READ ${_h} _text)
+  string(REGEX REPLACE "#include \"\\.\\./\\.\\./\\.\\./([A-Za-z0-9_]+\\.def)\"" "#include \"\\1\"" _text "${_text}")
+  if(_text MATCHES "#include \"\\.\\./")
+    message(FATAL_ERROR "${_h}: an #include \"../...\" the SDK's copy cannot resolve")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_h})
+  set(_old "")
+  if(EXISTS ${_regmap_sdk_dir}/${_name})
+    file(READ ${_regmap_sdk_dir}/${_name} _old)
+  endif()
+  if(NOT _old STREQUAL _text)
+    file(WRITE ${_regmap_sdk_dir}/${_name} "${_text}")
+  endif()
+  list(APPEND _regmap_sdk_headers ${_regmap_sdk_dir}/${_name})
+endforeach()
+install(FILES ${_regmap_sdk_headers} arborist_regs.def platform.def
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/arborist/regmap COMPONENT sdk)
