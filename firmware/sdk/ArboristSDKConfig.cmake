@@ -16,7 +16,8 @@ include("${CMAKE_CURRENT_LIST_DIR}/ArboristFirmware.cmake")
 if(NOT CMAKE_CROSSCOMPILING OR NOT CMAKE_C_COMPILER MATCHES "riscv")
   set(ArboristSDK_FOUND FALSE)
   set(ArboristSDK_NOT_FOUND_MESSAGE
-      "the firmware is cross-compiled: configure with -DCMAKE_TOOLCHAIN_FILE=${ARBORIST_SDK_PREFIX}/share/arborist-sdk/toolchain.cmake")
+      "the firmware is cross-compiled: configure with "
+      "-DCMAKE_TOOLCHAIN_FILE=${ARBORIST_SDK_PREFIX}/share/arborist-sdk/toolchain.cmake")
   return()
 endif()
 if(NOT CMAKE_ASM_COMPILER_LOADED OR NOT CMAKE_CXX_COMPILER_LOADED)
@@ -36,7 +37,8 @@ if(NOT TARGET arborist_sdk_options)
     set(ArboristSDK_NOT_FOUND_MESSAGE "${CMAKE_C_COMPILER} has no picolibc.specs: install picolibc-riscv64-unknown-elf")
     return()
   elseif(NOT _arborist_sdk_multilib STREQUAL "rv32im/ilp32")
-    message(WARNING "ArboristSDK: rv32imc/ilp32 selects the multilib '${_arborist_sdk_multilib}', expected rv32im/ilp32")
+    message(WARNING "ArboristSDK: rv32imc/ilp32 selects the multilib '${_arborist_sdk_multilib}', "
+                    "expected rv32im/ilp32")
   endif()
 
   set(ARBORIST_SDK_OPT "-O2" CACHE STRING "Optimisation flags of the firmware (an image's OPT overrides them)")

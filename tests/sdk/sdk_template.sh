@@ -37,8 +37,10 @@ cp -r "$SDK/share/arborist-sdk/template" "$WORK/app"
 "$CMAKE" -S "$WORK/app" -B "$WORK/app-build" -G "$GEN" \
   -DCMAKE_TOOLCHAIN_FILE="$SDK/share/arborist-sdk/toolchain.cmake" >"$WORK/configure.log" 2>&1 || {
   cat "$WORK/configure.log"; fail "configuring the template failed"; }
-"$CMAKE" --build "$WORK/app-build" >"$WORK/build.log" 2>&1 || { cat "$WORK/build.log"; fail "building the template failed"; }
-grep -q "firmware image check: 1 image(s) OK" "$WORK/build.log" || { cat "$WORK/build.log"; fail "no image check in the build"; }
+"$CMAKE" --build "$WORK/app-build" >"$WORK/build.log" 2>&1 || {
+  cat "$WORK/build.log"; fail "building the template failed"; }
+grep -q "firmware image check: 1 image(s) OK" "$WORK/build.log" || {
+  cat "$WORK/build.log"; fail "no image check in the build"; }
 [ -f "$WORK/app-build/app.elf" ] && [ -f "$WORK/app-build/app.dis" ] && [ -f "$WORK/app-build/app.map" ] ||
   fail "the build left no app.elf, app.dis and app.map"
 if grep -rn -e "$SRC/firmware" -e "$SRC/vp" "$WORK/app-build/CMakeCache.txt" "$WORK/app-build/CMakeFiles/app.dir"; then
