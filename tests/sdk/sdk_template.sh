@@ -25,7 +25,7 @@ for f in include/arborist/hal/hal.hpp include/arborist/hal/accel.hpp include/arb
   [ -f "$SDK/$f" ] || fail "the installed SDK has no $f"
 done
 # Self-contained: no path into the source tree or the install location, no #include "../".
-if grep -rn -e "$SRC/firmware" -e "$SRC/vp" -e "$WORK/stage" "$SDK"; then
+if grep -rnF -e "$SRC/firmware" -e "$SRC/vp" -e "$WORK/stage" "$SDK"; then
   fail "the installed SDK names the source tree or its install location (above)"
 fi
 if grep -rn '#include "\.\./' "$SDK/include"; then
@@ -43,7 +43,8 @@ grep -q "firmware image check: 1 image(s) OK" "$WORK/build.log" || {
   cat "$WORK/build.log"; fail "no image check in the build"; }
 [ -f "$WORK/app-build/app.elf" ] && [ -f "$WORK/app-build/app.dis" ] && [ -f "$WORK/app-build/app.map" ] ||
   fail "the build left no app.elf, app.dis and app.map"
-if grep -rn -e "$SRC/firmware" -e "$SRC/vp" "$WORK/app-build/CMakeCache.txt" "$WORK/app-build/CMakeFiles/app.dir"; then
+if grep -rnF -e "$SRC/firmware" -e "$SRC/vp" "$WORK/app-build/CMakeCache.txt" \
+     "$WORK/app-build/CMakeFiles/app.dir"; then
   fail "the template's build uses files of the source tree (above)"
 fi
 
