@@ -72,8 +72,8 @@ chip_test(arborist.sweep.serial_toolbox chip 2d-city 6 3000 --split histogram --
           --set accel.split.points_per_cycle=1 --set accel.split.lzr_bits_per_cycle=8 --set accel.arbiter.claims_per_cycle=1
           --set accel.arbiter.compare_cycles=4 --set accel.manager.table_cycles=3 --set accel.manager.round_cycles=5
           --set accel.tree.scan_burst=1 ${AMOVES})
-chip_test(arborist.sweep.substrate chip 3d-drone 5 2000 -- --set accel.kd.ttus=4 --set accel.kd.bus=4
-          --set accel.point_mem.banks=8 --set accel.minconn.units=2 --set accel.cd.units=2 --set accel.pqr.ncache.size=4K ${AMOVES})
+chip_test(arborist.sweep.substrate chip 3d-drone 5 2000 -- --set accel.kd.top_tree_units=4 --set accel.kd.bucket_units=4
+          --set accel.point_mem.banks=8 --set accel.min_connect.units=2 --set accel.collision.units=2 --set accel.pqr.ncache.size=4K ${AMOVES})
 chip_test(arborist.capacity.heap_spills chip 2d-city 7 3000 -- --set accel.heap_mem.size=64 ${AMOVES}
           --counter-positive accel.tree.spill_pushes)
 chip_test(arborist.sweep.quantum_and_dmi chip 2d-maze 8 3000 -- --set core.quantum_ns=10 --set core.dmi=false CHECKS ${ARB})
@@ -105,8 +105,8 @@ endforeach()
 # spill region.
 set(BMOVES CHECKS ${BF} --cycles-differ)
 chip_test(bfmt.sweep.tigris_two_units chip 2d-maze 5 4000 -- --preset asic-tigris --set accel.tree.units=2 ${BMOVES})
-chip_test(bfmt.sweep.substrate chip 3d-drone 4 2000 -- --set accel.kd.ttus=4 --set accel.kd.bus=4 --set accel.minconn.units=2
-          --set accel.cd.units=2 --set accel.state_mem.read_latency=4 --set accel.pqr.ncache.size=4K ${BMOVES})
+chip_test(bfmt.sweep.substrate chip 3d-drone 4 2000 -- --set accel.kd.top_tree_units=4 --set accel.kd.bucket_units=4 --set accel.min_connect.units=2
+          --set accel.collision.units=2 --set accel.state_mem.read_latency=4 --set accel.pqr.ncache.size=4K ${BMOVES})
 chip_test(bfmt.capacity.heap_spills chip 2d-city 6 4000 -- --set accel.heap_mem.size=64 ${BMOVES}
           --counter-positive accel.tree.unit1.spill_pushes)
 chip_test(bfmt.sweep.quantum_and_dmi chip 7d-arm 5 1000 -- --set core.quantum_ns=10 --set core.dmi=false CHECKS ${BF})
@@ -117,11 +117,11 @@ chip_test(bfmt.no_path chip 2d-maze 4 3000 CHECKS --planner bfmt)
 # case also runs with the defaults and must move cycles, so a knob that is ignored fails.
 set(SW 2d-maze 7 4000)
 set(MOVES CHECKS --expect-path --cycles-differ)
-chip_test(sweep.one_ttu_one_bu chip ${SW} -- --set accel.kd.ttus=1 --set accel.kd.bus=1
-          ${MOVES} --counter-positive accel.kd.search.bu.stall_cycles)
+chip_test(sweep.one_ttu_one_bu chip ${SW} -- --set accel.kd.top_tree_units=1 --set accel.kd.bucket_units=1
+          ${MOVES} --counter-positive accel.kd.search.bucket_units.stall_cycles)
 chip_test(sweep.small_caches chip ${SW} -- --set accel.kd.top_cache.size=256 --set accel.kd.bucket_cache.size=256 --set accel.kd.top_cache.ways=1 ${MOVES})
 chip_test(sweep.point_banks_4 chip ${SW} -- --set accel.point_mem.banks=4 --set accel.pqr.bfifo.enabled=false ${MOVES})
-chip_test(sweep.serial_units chip ${SW} -- --set accel.pqr.qid.width=1 --set accel.minconn.units=1 --set accel.cd.units=1 ${MOVES})
+chip_test(sweep.serial_units chip ${SW} -- --set accel.pqr.qid.width=1 --set accel.min_connect.units=1 --set accel.collision.units=1 ${MOVES})
 chip_test(sweep.slow_memories chip ${SW} -- --set accel.state_mem.read_latency=4 --set accel.point_mem.read_latency=3 --set accel.dma.burst_bytes=8 ${MOVES})
 chip_test(sweep.tiny_neighbour_cache chip ${SW} -- --set accel.pqr.ncache.size=256 --set accel.pqr.ncache.tags=2
           ${MOVES} --counter-positive accel.pqr.ncache.tag_evictions)
@@ -129,16 +129,16 @@ chip_test(sweep.datapath_2_dims chip 5d-arm 3 1500 -- --set accel.kd.dims_per_cy
 # Every block's per-operation latencies and initiation intervals at once.
 chip_test(sweep.operation_latencies chip ${SW} --
           --set accel.control.issue_cycles=3 --set accel.control.commit_cycles=2 --set accel.dma.setup_cycles=20
-          --set accel.kd.build.issue_interval=2 --set accel.kd.bu_pipeline_cycles=9 --set accel.kd.dispatch_cycles=3
+          --set accel.kd.build.issue_interval=2 --set accel.kd.bucket_unit_pipeline_cycles=9 --set accel.kd.dispatch_cycles=3
           --set accel.kd.line_issue_interval=2 --set accel.kd.top_cache.tag_cycles=2 --set accel.kd.bucket_cache.read_latency=2
           --set accel.kd.bucket_cache.banks=2 --set accel.pqr.ncache.read_latency=3 --set accel.pqr.ncache.tag_cycles=2
           --set accel.pqr.bfifo.in_per_cycle=2 --set accel.pqr.qid.check_cycles=3 --set accel.tree.init_burst_entries=2
-          --set accel.minconn.ii=2 --set accel.minconn.compare_cycles=3 --set accel.cd.request_cycles=3
-          --set accel.cd.response_cycles=2 --set accel.cd.traversal_setup_cycles=9 --set accel.cd.state_check_cycles=4
+          --set accel.min_connect.ii=2 --set accel.min_connect.compare_cycles=3 --set accel.collision.request_cycles=3
+          --set accel.collision.response_cycles=2 --set accel.collision.traversal_setup_cycles=9 --set accel.collision.state_check_cycles=4
           ${MOVES})
 chip_test(sweep.arm_collision_latencies chip 5d-arm 3 1500 --
-          --set accel.cd.sincos_cycles=9 --set accel.cd.fk_link_cycles=5 --set accel.cd.interpolate_cycles=4
-          --set accel.cd.edge_setup_cycles=12 --set accel.minconn.distance_cycles=6 --set accel.pqr.ncache.enabled=false ${MOVES})
+          --set accel.collision.sincos_cycles=9 --set accel.collision.fk_link_cycles=5 --set accel.collision.interpolate_cycles=4
+          --set accel.collision.edge_setup_cycles=12 --set accel.min_connect.distance_cycles=6 --set accel.pqr.ncache.enabled=false ${MOVES})
 chip_test(capacity.heap_spills chip ${SW} -- --set accel.heap_mem.size=64 ${MOVES} --counter-positive accel.tree.spill_pushes)
 chip_test(capacity.point_memory_spills chip ${SW} -- --set accel.point_mem.size=16K
           ${MOVES} --counter-positive accel.points.spilled_accesses)
@@ -158,7 +158,7 @@ foreach(case "2d-maze.pqr;2d-maze;asic-tigris+pqr" "2d-city.tigris;2d-city;asic-
   set_tests_properties(chip.timing_golden.${name} PROPERTIES LABELS "chip" TIMEOUT 300)
 endforeach()
 add_test(NAME chip.timing_golden.knobs COMMAND ${TG} ${VPX} ${OUT} knobs --workload 2d-maze --samples 3000 --seed 7
-         --set accel.state_mem.ports=2 --set accel.point_mem.read_latency=3 --set accel.kd.bus=8 --set accel.dma.burst_bytes=8)
+         --set accel.state_mem.ports=2 --set accel.point_mem.read_latency=3 --set accel.kd.bucket_units=8 --set accel.dma.burst_bytes=8)
 set_tests_properties(chip.timing_golden.knobs PROPERTIES LABELS "chip" TIMEOUT 300)
 
 # Real maps where ../shared/workloads has them.

@@ -259,7 +259,7 @@ TEST(KdSearch, TimingKnobsChangeCyclesOnly) {
       CounterList c;
       b.kd.add_counters(c, "kd");
       misses[k] = *c.find("kd.search.bucket_cache.misses");
-      stalls[k] = *c.find("kd.search.ttu.stall_cycles") + *c.find("kd.search.bu.stall_cycles");
+      stalls[k] = *c.find("kd.search.top_tree_units.stall_cycles") + *c.find("kd.search.bucket_units.stall_cycles");
     };
   };
   Bench a("a", fast, body(0)), b("b", slow, body(1));
@@ -328,8 +328,8 @@ TEST(KdSearch, BusyUnitsStall) {
       }
       CounterList c;
       b.kd.add_counters(c, "kd");
-      stall[k] = *c.find("kd.search.ttu.stall_cycles");
-      busy[k] = *c.find("kd.search.ttu.busy_cycles");
+      stall[k] = *c.find("kd.search.top_tree_units.stall_cycles");
+      busy[k] = *c.find("kd.search.top_tree_units.busy_cycles");
     };
   };
   Bench a("a", one, body(0)), b("b", many, body(1));

@@ -77,7 +77,7 @@ vp_test(param_bound.ports_product_wraps 2 "--set accel.point_mem.ports=134217728
         ${VP} run --workload 2d-maze --samples 300 --set accel.point_mem.ports=134217728)
 vp_test(param_bound.ports 2 "accel.point_mem.ports takes 1..16" ${VP} run --workload 2d-maze --samples 300 --set accel.point_mem.ports=1000000)
 vp_test(param_bound.banks 2 "accel.map_mem.banks takes 1..1024" ${VP} run --workload 2d-maze --samples 300 --set accel.map_mem.banks=65536)
-vp_test(param_bound.units 2 "accel.cd.units takes 1..1024" ${VP} run --workload 2d-maze --samples 300 --set accel.cd.units=16777216)
+vp_test(param_bound.units 2 "accel.collision.units takes 1..1024" ${VP} run --workload 2d-maze --samples 300 --set accel.collision.units=16777216)
 vp_test(param_bound.cycles_beyond_32_bits 2 "core.cycles.jump takes 0..65536"
         ${VP} run --firmware ${FW}/hello/hello.elf --set core.cycles.jump=4294967296)
 vp_test(param_suffix_overflow 2 "platform.ram.size=99999999999G: '99999999999G' is not a valid value for platform.ram.size .*does not fit in 64 bits"

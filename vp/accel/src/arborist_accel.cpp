@@ -129,8 +129,8 @@ void ArboristAccel::add_counters(CounterList& l) const {
   manager.add_counters(l, "accel.manager");
   split.add_counters(l, "accel.split");
   arbiter.add_counters(l, "accel.arbiter");
-  minconn.add_counters(l, "accel.minconn");
-  collision.add_counters(l, "accel.cd");
+  minconn.add_counters(l, "accel.min_connect");
+  collision.add_counters(l, "accel.collision");
   l.add("accel.points.spilled_accesses", points.spilled_accesses());
   vp::add_counters(l, "accel.mem.point", point_sram);
   vp::add_counters(l, "accel.mem.state", state_mem);

@@ -252,10 +252,10 @@ void KdSearch::add_counters(CounterList& list, const std::string& prefix) const 
   list.add(prefix + ".points_tested", tested_);
   list.add(prefix + ".neighbours", neighbours_);
   list.add(prefix + ".errors", errors_);
-  list.add(prefix + ".ttu.busy_cycles", to_cycles(ttu_busy_));
-  list.add(prefix + ".ttu.stall_cycles", to_cycles(ttu_stall_));
-  list.add(prefix + ".bu.busy_cycles", to_cycles(bu_busy_));
-  list.add(prefix + ".bu.stall_cycles", to_cycles(bu_stall_));
+  list.add(prefix + ".top_tree_units.busy_cycles", to_cycles(ttu_busy_));
+  list.add(prefix + ".top_tree_units.stall_cycles", to_cycles(ttu_stall_));
+  list.add(prefix + ".bucket_units.busy_cycles", to_cycles(bu_busy_));
+  list.add(prefix + ".bucket_units.stall_cycles", to_cycles(bu_stall_));
   top_cache.add_counters(list, prefix + ".top_cache");
   bucket_cache.add_counters(list, prefix + ".bucket_cache");
 }
