@@ -129,10 +129,14 @@ template <class Valid>
 bool stepped_motion_valid(const Space& s, const double* a, const double* b, double steps, Valid&& valid) {
   if (!(steps <= kMaxSteppedStates)) return false;  // NaN too
   const uint64_t n = static_cast<uint64_t>(steps);
-  std::vector<double> q(s.dims);
+  if (n < 2) return true;
+  constexpr int kStackDims = 16;  // every workload's D fits: no allocation per edge
+  double stack_q[kStackDims];
+  std::vector<double> heap_q(s.dims > kStackDims ? s.dims : 0);
+  double* q = s.dims > kStackDims ? heap_q.data() : stack_q;
   for (uint64_t k = 1; k < n; ++k) {
-    interpolate_state(s, a, b, static_cast<double>(k) / static_cast<double>(n), q.data());
-    if (!valid(q.data())) return false;
+    interpolate_state(s, a, b, static_cast<double>(k) / static_cast<double>(n), q);
+    if (!valid(q)) return false;
   }
   return true;
 }
@@ -142,8 +146,15 @@ bool stepped_motion_valid(const Space& s, const double* a, const double* b, doub
 // endpoints are the caller's.)
 template <class Valid>
 bool discrete_motion_valid(const Space& s, const double* a, const double* b, double res, Valid&& valid) {
-  const Metric<double> metric(s);
-  return stepped_motion_valid(s, a, b, edge_step_count(metric.dist(a, b), res), valid);
+  // Metric<double>::dist, operation for operation, without building a Metric per edge.
+  double sum = 0.0;
+  for (int d = 0; d < s.dims; ++d) {
+    double diff = std::fabs(a[d] - b[d]);
+    const double period = s.extent(d);
+    if (s.wrap[d] && diff > period / 2.0) diff = period - diff;
+    sum = sum + diff * diff;
+  }
+  return stepped_motion_valid(s, a, b, edge_step_count(std::sqrt(sum), res), valid);
 }
 
 // The arm's joint-space rule: n = max(1, ceil(max_i |d_i| / step)), d_i the wrapped per-joint
