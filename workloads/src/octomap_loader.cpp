@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <cfloat>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -64,13 +65,16 @@ VoxelMap load_octomap_bt(const std::string& path) {
     else if (toks[0] == "size") {
       if (!text::parse_long(toks[1], size) || size < 0) throw InputError(path, "bad header: size must be a non-negative integer");
     } else if (toks[0] == "res") {
-      if (!text::parse_double(toks[1], res) || !(res > 0.0)) throw InputError(path, "bad header: res must be a positive number");
+      // The map's coordinates are float32 on the chip: a resolution that rounds to 0 or overflows is refused.
+      if (!text::parse_double(toks[1], res) || !(res > 0.0) || !(static_cast<float>(res) >= FLT_MIN) ||
+          !std::isfinite(static_cast<float>(res)))
+        throw InputError(path, "bad header: res must be a positive number within float32's normal range");
     } else {
-      throw InputError(path, "bad header: unknown key '" + toks[0] + "'");
+      throw InputError(path, "bad header: unknown key '" + text::printable(toks[0]) + "'");
     }
   }
   if (!have_data) throw InputError(path, "truncated header: no 'data' line");
-  if (id != "OcTree") throw InputError(path, "bad header: id is '" + id + "', only OcTree is supported");
+  if (id != "OcTree") throw InputError(path, "bad header: id is '" + text::printable(id) + "', only OcTree is supported");
   if (size < 0 || res <= 0.0) throw InputError(path, "bad header: size and res are required");
   if (size == 0) throw InputError(path, "the tree is empty");
 

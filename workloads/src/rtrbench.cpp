@@ -1,5 +1,6 @@
 #include "arborist/workloads/rtrbench.hpp"
 
+#include <cfloat>
 #include <cmath>
 #include <fstream>
 
@@ -91,7 +92,7 @@ GridMap load_rtrbench_arm_map(const std::string& path) {
     for (long y = 0; y < dims[1]; ++y) {
       if (toks[y] != "0" && toks[y] != "1")
         throw InputError(path, line_ref(lineno) + ": row " + std::to_string(x) + " column " + std::to_string(y) +
-                                   ": expected 0 or 1, got '" + toks[y] + "'");
+                                   ": expected 0 or 1, got '" + text::printable(toks[y]) + "'");
       values.push_back(toks[y] == "1" ? 1 : 0);
     }
   }
@@ -120,13 +121,15 @@ ArmConfigs load_rtrbench_arm_cfgs(const std::string& path) {
       if (!text::parse_long(toks[2], dof) || dof <= 0 || dof > 64)
         throw InputError(path, line_ref(lineno) + ": DOF must be an integer in [1, 64]");
     } else if (toks[0] == "LINK_LENGTH") {
-      if (!text::parse_double(toks[2], link) || !(link > 0.0))
-        throw InputError(path, line_ref(lineno) + ": LINK_LENGTH must be a positive number");
+      // The chip holds it as a float32: a length that rounds to 0 or overflows is refused.
+      if (!text::parse_double(toks[2], link) || !(link > 0.0) || !(static_cast<float>(link) >= FLT_MIN) ||
+          !std::isfinite(static_cast<float>(link)))
+        throw InputError(path, line_ref(lineno) + ": LINK_LENGTH must be a positive number within float32's normal range");
     } else if (toks[0] == "NUM_TESTS") {
       if (!text::parse_long(toks[2], tests) || tests <= 0 || tests > 1000000)
         throw InputError(path, line_ref(lineno) + ": NUM_TESTS must be a positive integer");
     } else {
-      throw InputError(path, line_ref(lineno) + ": unknown header key '" + toks[0] + "'");
+      throw InputError(path, line_ref(lineno) + ": unknown header key '" + text::printable(toks[0]) + "'");
     }
   }
   if (dof < 0 || tests < 0 || link < 0.0) throw InputError(path, "bad header: DOF, LINK_LENGTH and NUM_TESTS are all required");
@@ -143,7 +146,7 @@ ArmConfigs load_rtrbench_arm_cfgs(const std::string& path) {
       std::vector<double> q(dof);
       for (long i = 0; i < dof; ++i)
         if (!text::parse_double(toks[i], q[i]) || !(q[i] >= 0.0 && q[i] < 2.0 * M_PI))
-          throw InputError(path, line_ref(lineno) + ": '" + toks[i] + "' is not an angle in [0, 2pi)");
+          throw InputError(path, line_ref(lineno) + ": '" + text::printable(toks[i]) + "' is not an angle in [0, 2pi)");
       rows.push_back(std::move(q));
       lines.push_back(lineno);
     }

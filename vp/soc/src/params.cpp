@@ -21,6 +21,24 @@ std::string trim(const std::string& s) {
   const auto b = s.find_last_not_of(" \t\r");
   return s.substr(a, b - a + 1);
 }
+
+// A value as a message shows it: printable ASCII only (a binary file's bytes become '?'), at
+// most 48 characters.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size() && i < 48; ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    out += (c >= 0x20 && c < 0x7F) ? static_cast<char>(c) : '?';
+  }
+  if (s.size() > 48) out += "...";
+  return out;
+}
+
+// The problem part of an InputError's message ("INPUT: PROBLEM"), where INPUT is `input`.
+std::string problem_of(const std::string& what, const std::string& input) {
+  const std::string prefix = input + ": ";
+  return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
+}
 }  // namespace
 
 std::string ParamSet::Range::text() const {
@@ -53,7 +71,7 @@ void ParamSet::declare(const std::string& name, const std::string& default_value
 
 ParamSet::Param& ParamSet::find(const std::string& name, const std::string& origin) {
   auto it = index_.find(name);
-  if (it == index_.end()) throw InputError(origin, "unknown parameter '" + name + "' (see arborist-vp params)");
+  if (it == index_.end()) throw InputError(origin, "unknown parameter '" + printable(name) + "' (see arborist-vp params)");
   return params_[it->second];
 }
 
@@ -85,19 +103,18 @@ void ParamSet::set(const std::string& name, const std::string& value, const std:
       (void)get_double(name);
     }
   } catch (const InputError& e) {
-    const std::string why = e.what();
     problem = std::string("not a valid value for ") + name + " (" + p.unit +
-              (p.range.kind == Range::Integer ? ", an integer" : "") + "): " + why.substr(why.rfind(": ") + 2);
+              (p.range.kind == Range::Integer ? ", an integer" : "") + "): " + problem_of(e.what(), name + "=" + value);
   }
   if (!problem.empty()) {
     p.value = old;
-    throw InputError(origin, "'" + value + "' is " + problem);
+    throw InputError(origin, "'" + printable(value) + "' is " + problem);
   }
 }
 
 void ParamSet::set_assignment(const std::string& text, const std::string& origin) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos) throw InputError(origin, "expected name=value, got '" + text + "'");
+  if (eq == std::string::npos) throw InputError(origin, "expected name=value, got '" + printable(text) + "'");
   set(trim(text.substr(0, eq)), trim(text.substr(eq + 1)), origin);
 }
 
