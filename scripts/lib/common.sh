@@ -17,7 +17,7 @@ as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 # Debian packages the build needs (the OMPL package is a test-only dependency).
 PACKAGES=(cmake g++ make libeigen3-dev libboost-dev libgtest-dev verilator
           gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf liboctomap-dev
-          libompl-dev gdb-multiarch dpkg-dev)
+          libompl-dev gdb-multiarch dpkg-dev locales time)
 
 ensure_packages() {
   local missing=()

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# same_outputs.sh DIR CMD_A... ::: CMD_B...: runs both commands (each may start with env
+# VAR=VALUE ...), @OUT@ in them being DIR/a and DIR/b, and passes when both exit with 0, wrote
+# the same files, at least one JSON with "success": true, and every file is byte-identical to
+# its twin once the wall-clock line ("timing_ms") is left out.
+set -u
+dir="$1"; shift
+a=(); b=(); side=a
+for x in "$@"; do
+  if [ "$x" = ":::" ]; then side=b; continue; fi
+  if [ $side = a ]; then a+=("${x//@OUT@/$dir/a}"); else b+=("${x//@OUT@/$dir/b}"); fi
+done
+[ ${#b[@]} -gt 0 ] || { echo "same_outputs.sh: no ::: between the two commands" >&2; exit 2; }
+rm -rf "$dir/a" "$dir/b" && mkdir -p "$dir/a" "$dir/b" || exit 1
+"${a[@]}" > "$dir/a.stdout" 2>&1 || { cat "$dir/a.stdout"; echo "FAIL: the first command"; exit 1; }
+"${b[@]}" > "$dir/b.stdout" 2>&1 || { cat "$dir/b.stdout"; echo "FAIL: the second command"; exit 1; }
+la=$(cd "$dir/a" && ls -A); lb=$(cd "$dir/b" && ls -A)
+[ -n "$la" ] && [ "$la" = "$lb" ] || { echo "FAIL: outputs '$la' and '$lb'"; exit 1; }
+grep -qs '"success": true' "$dir"/a/*.json || { echo "FAIL: no JSON with a path"; exit 1; }
+for f in $la; do
+  if ! cmp <(grep -v '"timing_ms"' "$dir/a/$f") <(grep -v '"timing_ms"' "$dir/b/$f"); then
+    echo "FAIL: $f differs"; diff <(grep -v '"timing_ms"' "$dir/a/$f") <(grep -v '"timing_ms"' "$dir/b/$f") | head -10
+    exit 1
+  fi
+done
+echo "ok: $(echo $la | wc -w) identical files: $la"
