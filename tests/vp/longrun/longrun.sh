@@ -45,7 +45,9 @@ case "$mode" in
   memory)
     rss() {
       for r in 1 2 3; do
-        /usr/bin/time -f '%M' -o "$dir/rss" "$vp" run --firmware "$dir/$1.elf" --quiet "${@:2}" > "$dir/$1.txt" 2>&1 ||
+        # The memory, not the repeats' check (the run mode's), is measured: exit code 1 is a run too.
+        /usr/bin/time -f '%M' -o "$dir/rss" "$vp" run --firmware "$dir/$1.elf" --quiet "${@:2}" > "$dir/$1.txt" 2>&1
+        grep -q '^longrun: [0-9]* queries, .* 0 errors' "$dir/$1.txt" ||
           { cat "$dir/$1.txt" >&2; echo "FAIL: the $1 run" >&2; exit 1; }
         tail -n 1 "$dir/rss"
       done | sort -n | sed -n 2p
