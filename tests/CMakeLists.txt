@@ -55,6 +55,10 @@ endif()
 
 add_subdirectory(cli)
 add_subdirectory(sdk)
+if(TARGET arborist-vp)
+  add_subdirectory(corpus)
+  add_subdirectory(determinism)
+endif()
 add_subdirectory(vp/platform)
 add_subdirectory(vp/core)
 add_subdirectory(vp/debug)
@@ -64,6 +68,7 @@ add_subdirectory(vp/pqr)
 add_subdirectory(vp/toolbox)
 add_subdirectory(vp/control)
 add_subdirectory(vp/accel)
+add_subdirectory(vp/longrun)
 # OMPL (a test-only dependency) for the equivalence tests and the benchmark. Debian's
 # omplConfig.cmake sets OMPL_INCLUDE_DIRS / OMPL_LIBRARIES without an imported target.
 if(NOT TARGET arborist_ompl_iface)
