@@ -71,6 +71,7 @@ void NeighbourCache::invalidate_all() {
   tags_.clear();
   by_owner_.clear();
   last_write_.clear();
+  tail_ = 0;  // a new query starts at the ring's first entry, whatever the last one left
 }
 
 void NeighbourCache::release(Slot owner) {
