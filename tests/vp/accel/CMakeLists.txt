@@ -187,6 +187,10 @@ add_test(NAME chip.start_while_busy COMMAND ${EXPECT} 0 "second START: START_WHI
 add_test(NAME chip.polling COMMAND ${EXPECT} 0 "plan: (path of|no path)" ${VPX} run --workload 2d-city --samples 500 --plan-flags 1)
 add_test(NAME chip.params_preset COMMAND ${EXPECT} 0 "accel.pqr.ncache.enabled +false" ${VPX} params --preset asic-tigris)
 add_test(NAME chip.unknown_preset COMMAND ${EXPECT} 2 "unknown preset" ${VPX} params --preset nope)
+# Each block's model behind its interface comes from accel.<block>.model; tlm is the only one.
+add_test(NAME chip.block_model_tlm COMMAND ${EXPECT} 0 "accel.cd.model +tlm" ${VPX} params)
+add_test(NAME chip.block_model_unknown COMMAND ${EXPECT} 2 "accel.kd.model=rtl: unknown block model"
+         ${VPX} run --workload 2d-city --samples 500 --set accel.kd.model=rtl)
 add_test(NAME chip.unfinished_query COMMAND sh -c "mkdir -p ${OUT} && ${EXPECT} 5 'time limit' ${VPX} run --workload 2d-city --samples 3000 --max-time 1ms --json ${OUT}/unf.json && grep -q '\"error\": \"UNFINISHED\"' ${OUT}/unf.json")
 set_tests_properties(chip.unfinished_query PROPERTIES LABELS "chip" TIMEOUT 300)
 add_test(NAME chip.one_sample COMMAND ${EXPECT} 2 "--samples 1: the connection radius" ${VPX} run --workload 2d-city --samples 1)
@@ -194,7 +198,8 @@ add_test(NAME chip.bad_sample_file COMMAND ${EXPECT} 2 "/no/such/samples" ${VPX}
 add_test(NAME chip.deterministic_json COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-maze --samples 3000 --seed 5 --quiet --json ${OUT}/det1.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 5 --quiet --json ${OUT}/det2.json && cmp ${OUT}/det1.json ${OUT}/det2.json")
 set_tests_properties(chip.firmware_error_codes chip.error.map_memory chip.error.state_table chip.error.kd_memory
                      chip.error.point_memory_without_spill chip.error.heap_without_spill chip.start_while_busy
-                     chip.polling chip.params_preset chip.unknown_preset chip.one_sample chip.bad_sample_file chip.deterministic_json
+                     chip.polling chip.params_preset chip.unknown_preset chip.block_model_tlm chip.block_model_unknown
+                     chip.one_sample chip.bad_sample_file chip.deterministic_json
                      PROPERTIES LABELS "chip" TIMEOUT 300)
 # Speed switches never change simulated time: the whole JSON (cycles, every counter) is the
 # same with a 10 ns quantum and no DMI as with the defaults.

@@ -1,5 +1,9 @@
 #include "arborist/vp/accel/arborist_accel.hpp"
 
+#include <stdexcept>
+
+#include "arborist/workloads/error.hpp"
+
 namespace arborist::vp {
 
 namespace rm = regmap;
@@ -23,12 +27,36 @@ MultiBankSram::Config point_sram_config(const ArboristAccel::Config& c) {
   if (c.point_record_rows) s.size_bytes = PointMemory::record_sram_bytes(s.size_bytes, s.bank_width_bytes);
   return s;
 }
-std::vector<TreeUnit*> tree_pointers(sc_core::sc_vector<TreeUnit>& v) {
-  std::vector<TreeUnit*> p;
-  for (TreeUnit& u : v) p.push_back(&u);
-  return p;
-}
+constexpr const char* kTlm = "tlm";
 }  // namespace
+
+const std::vector<std::string>& ArboristAccel::model_blocks() {
+  static const std::vector<std::string> b = {"kd",      "pqr.ncache", "pqr.bfifo", "pqr.qid", "tree", "minconn",
+                                             "cd",      "split",      "arbiter",   "manager", "dma"};
+  return b;
+}
+
+std::map<std::string, std::string> ArboristAccel::read_models(
+    const std::function<std::string(const std::string&)>& get) {
+  std::map<std::string, std::string> m;
+  for (const std::string& b : model_blocks()) {
+    const std::string name = "accel." + b + ".model", v = get(name);
+    if (v != kTlm) throw InputError(name + "=" + v, "unknown block model (known: tlm)");
+    m[b] = v;
+  }
+  return m;
+}
+
+ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
+  // Every block has one model so far, its TLM model; an RTL transactor plugs in here.
+  for (const auto& [block, model] : cfg.models)
+    if (model != kTlm)
+      throw std::invalid_argument("accel." + block + ".model=" + model + ": unknown block model (known: tlm)");
+  std::vector<TreeUnitIf*> units;
+  for (TreeUnit& u : trees) units.push_back(&u);
+  return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, &bfifo, &qid,
+                             units,    &minconn,  &collision,  &manager,    &split,  &arbiter};
+}
 
 ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
     : sc_module(name),
@@ -50,10 +78,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       arbiter("arbiter", cfg.arbiter),
       minconn("minconn", cfg.minconn),
       collision("collision", cfg.collision),
-      control("control", control_config(cfg),
-              ControlUnit::Blocks{&regs, &dma, &points, &point_sram, &map_mem, &state_mem, &kd, &ncache,
-                                  &bfifo, &qid, tree_pointers(trees), &minconn, &collision, &manager, &split,
-                                  &arbiter}),
+      control("control", control_config(cfg), make_blocks(cfg)),
       bus("bus"),
       cfg_(cfg) {
   // Memories read by several blocks: each block binds its own port to the memory.

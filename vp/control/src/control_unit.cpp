@@ -6,20 +6,9 @@
 #include <limits>
 #include <sstream>
 
-#include "arborist/vp/memory/dma.hpp"
-#include "arborist/vp/kdtree/kd_constructor.hpp"
-#include "arborist/vp/kdtree/kd_subsystem.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
-#include "arborist/vp/memory/point_memory.hpp"
-#include "arborist/vp/pqr/balance_fifo.hpp"
-#include "arborist/vp/pqr/neighbour_cache.hpp"
-#include "arborist/vp/pqr/query_identifier.hpp"
 #include "arborist/vp/control/accel_reg_block.hpp"
 #include "arborist/vp/control/query_decoder.hpp"
-#include "arborist/vp/toolbox/collision_detector.hpp"
-#include "arborist/vp/toolbox/min_connect.hpp"
-#include "arborist/vp/toolbox/arborist_manager.hpp"
-#include "arborist/vp/toolbox/tree_unit.hpp"
 #include "arborist/workloads/space.hpp"
 
 namespace arborist::vp {
@@ -54,7 +43,6 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, const Config& cfg, const 
       pointw_port("pointw_port"),
       cfg_(cfg),
       b_(b) {
-  b_.kd->constructor.set_before_wait([this](const sc_time& at) { next_wake_ = at; });
   SC_HAS_PROCESS(ControlUnit);
   SC_THREAD(thread);
 }
@@ -85,7 +73,7 @@ void ControlUnit::command(Reg r, uint32_t bits, const sc_time& delay) {
                 Reg::NEIGHBOUR_QUERIES, Reg::NEIGHBOURS_RETURNED, Reg::COLLISION_CHECKS, Reg::BANK_CONFLICTS,
                 Reg::NEIGHBOUR_CACHE_SPILLS, Reg::MAX_TREES_ACTIVE})
     regs.set_hw(c, 0);
-  next_wake_ = sc_core::sc_time_stamp() + delay;
+  waiter_.resume_at(sc_core::sc_time_stamp() + delay);
   start_ev_.notify(delay);
 }
 
@@ -97,6 +85,10 @@ uint32_t ControlUnit::error(ErrorCode code, const std::string& what, int reg_off
                                : 0;
   SC_REPORT_WARNING(kMsg, text.c_str());
   return E(code);
+}
+
+uint32_t ControlUnit::bus_error(const std::string& who) {
+  return error(ErrorCode::BUS_ERROR, who + " got an error response");
 }
 
 // Samples the configuration registers and checks them (the query decoder); nothing has touched
@@ -117,11 +109,6 @@ uint32_t ControlUnit::sample_and_check() {
   q_ = d.q;
   if (d.ok()) return 0;
   return error(d.code, d.message, d.reg_offset);
-}
-
-void ControlUnit::wait_local(const sc_time& t) {
-  next_wake_ = sc_core::sc_time_stamp() + t;
-  wait(t);
 }
 
 void ControlUnit::sync_exact(sc_time& t) {
@@ -157,31 +144,113 @@ bool ControlUnit::near(Slot s, const float* q, std::vector<NeighbourEntry>& out,
   ++neighbour_queries_;
   scratch_.clear();
   const sc_time start = t;
-  if (!b_.kd->search.radius_search(q, s, scratch_, t, &scratch_at_)) return false;  // a lost neighbour would change the plan
+  if (!b_.kd->radius_search(q, s, scratch_, t, &scratch_at_)) return false;  // a lost neighbour would change the plan
   neighbours_returned_ += scratch_.size();
+  stream_list(s, keep, scratch_, scratch_at_, start, t, out, at);
+  return true;
+}
+
+void ControlUnit::stream_list(Slot s, bool keep, std::vector<NeighbourEntry>& list, std::vector<sc_time>& list_at,
+                              const sc_time& start, sc_time& t, std::vector<NeighbourEntry>& out,
+                              std::vector<sc_time>& at) {
   // The Bucket Units' outputs merge in the order they leave them (the search order among equals).
-  order_.resize(scratch_.size());
-  for (uint32_t i = 0; i < scratch_.size(); ++i) order_[i] = {scratch_at_[i], i};
+  order_.resize(list.size());
+  for (uint32_t i = 0; i < list.size(); ++i) order_[i] = {list_at[i], i};
   std::stable_sort(order_.begin(), order_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  sorted_.resize(scratch_.size());
-  sorted_at_.resize(scratch_.size());
+  sorted_.resize(list.size());
+  sorted_at_.resize(list.size());
   for (size_t i = 0; i < order_.size(); ++i) {
-    sorted_[i] = scratch_[order_[i].second];
+    sorted_[i] = list[order_[i].second];
     sorted_at_[i] = order_[i].first;
   }
   // The end of the list is known when the search is (its Top-Tree Unit is done): t.
   sc_time tb = start;
-  b_.bfifo->balance(sorted_, sorted_at_, t, out, scratch_at_, tb);
+  b_.bfifo->balance(sorted_, sorted_at_, t, out, list_at, tb);
   sc_time tw = start;
-  const bool cache = b_.ncache->config().enabled;
+  const bool cache = b_.ncache->enabled();
   if (keep) {
-    if (!b_.ncache->write_list(s, out, scratch_at_, at, tw) && cache) ++spills_;
+    if (!b_.ncache->write_list(s, out, list_at, at, tw) && cache) ++spills_;
   } else {
-    at = scratch_at_;  // straight on to the Query Identifier
+    at = list_at;  // straight on to the Query Identifier
     if (cache) ++lists_not_kept_;
   }
   t = std::max({t, tb, tw});
-  return true;
+}
+
+ControlUnit::StepX& ControlUnit::add_x(const ValidQuery& v, const MinConnectIf::Eligibility& who) {
+  if (nx_ == xs_.size()) xs_.emplace_back();
+  StepX& x = xs_[nx_++];
+  x.v = &v;
+  x.who = who;
+  x.t = v.at;
+  x.ch = MinConnectIf::Choice{};
+  x.checked = x.edge_free = false;
+  return x;
+}
+
+uint32_t ControlUnit::execute_step(bool reverse, bool improving_only) {
+  // Near(x): the cache's lookups and hits in issue order, the misses' radius queries in one batch.
+  near_req_.clear();
+  misses_.clear();
+  for (size_t i = 0; i < nx_; ++i) {
+    StepX& x = xs_[i];
+    x.near.clear();
+    x.near_at.clear();
+    if (b_.ncache->lookup(x.v->slot, x.t)) {
+      ++near_hits_;
+      b_.ncache->read_list(x.v->slot, x.near, x.near_at, x.t);
+      continue;
+    }
+    near_req_.push_back({x.v->point.data(), x.v->slot, x.t});
+    misses_.push_back(uint32_t(i));
+  }
+  b_.kd->radius_search_batch(near_req_, near_resp_);
+  for (size_t k = 0; k < misses_.size(); ++k) {
+    StepX& x = xs_[misses_[k]];
+    kdtree::NearResponse& r = near_resp_[k];
+    if (!r.ok) return bus_error("the KD-tree search");  // a lost neighbour would change the plan
+    ++neighbour_queries_;
+    neighbours_returned_ += r.list.size();
+    x.t = r.done;
+    stream_list(x.v->slot, true, r.list, r.at, near_req_[k].issue, x.t, x.near, x.near_at);
+  }
+  // Min-connect for every x, from when its list is available.
+  mc_req_.clear();
+  for (size_t i = 0; i < nx_; ++i) mc_req_.push_back({&xs_[i].near, xs_[i].v->point.data(), xs_[i].who, xs_[i].t});
+  b_.minconn->find_batch(mc_req_, mc_resp_);
+  for (size_t i = 0; i < nx_; ++i) {
+    if (!mc_resp_[i].choice.ok) return bus_error("the min-connect units");
+    xs_[i].ch = mc_resp_[i].choice;
+    xs_[i].t = mc_resp_[i].done;
+  }
+  // The collision checks of the chosen edges (y*'s point read from Point Memory first).
+  cd_req_.clear();
+  checks_.clear();
+  for (size_t i = 0; i < nx_; ++i) {
+    StepX& x = xs_[i];
+    if (x.ch.parent == accel::kNoSlot || (improving_only && !(x.ch.cost < x.v->state.g))) continue;
+    if (!read_point(x.ch.parent, x.parent_point, x.t)) return bus_error("Point Memory");
+    ++collision_checks_;
+    const float* xp = x.v->point.data();
+    cd_req_.push_back(reverse ? toolbox::EdgeRequest{xp, x.parent_point, x.t}
+                              : toolbox::EdgeRequest{x.parent_point, xp, x.t});
+    checks_.push_back(uint32_t(i));
+  }
+  b_.collision->edge_valid_batch(cd_req_, cd_resp_);
+  for (size_t k = 0; k < checks_.size(); ++k) {
+    if (cd_resp_[k].error) return bus_error("the collision detector");
+    StepX& x = xs_[checks_[k]];
+    x.checked = true;
+    x.edge_free = cd_resp_[k].valid;
+    x.t = cd_resp_[k].done;
+  }
+  return 0;
+}
+
+sc_time ControlUnit::step_end(const sc_time& from) const {
+  sc_time end = from;
+  for (size_t i = 0; i < nx_; ++i) end = std::max(end, xs_[i].t);
+  return end;
 }
 
 uint32_t ControlUnit::load(sc_time& t) {
@@ -253,9 +322,9 @@ uint32_t ControlUnit::build(sc_time& t) {
     space_extent_[d] = arm ? 2.0 * M_PI
                            : (g.kind == rm::MapKind::VOXEL3D ? double(q.map_dim[d]) * double(q.map_res) : double(q.map_dim[d]));
   }
-  kdtree::KdConstructor::Result kr;
-  using KdStatus = kdtree::KdConstructor::Status;
-  switch (b_.kd->build(n, int(q.dims), kr, t)) {
+  kdtree::BuildResult kr;
+  using KdStatus = kdtree::BuildStatus;
+  switch (b_.kd->build(n, int(q.dims), kr, t, &waiter_)) {
     case KdStatus::Ok: break;
     case KdStatus::IndexMemoryTooSmall:
     case KdStatus::TreeMemoryTooSmall:
@@ -271,17 +340,17 @@ uint32_t ControlUnit::build(sc_time& t) {
   goal_slot_ = kr.goal_slot;
   // Every block reads the one state table at 0; BFMT* gives its backward tree (Tree Unit 1)
   // a second table after the first, initialised alongside it.
-  for (TreeUnit* u : b_.trees) u->set_state_base(0);
+  for (TreeUnitIf* u : b_.trees) u->set_state_base(0);
   b_.qid->set_state_base(0);
   b_.minconn->set_state_base(0);
   const bool two_tables = q.variant == static_cast<uint32_t>(rm::Variant::BFMT);
   if (two_tables) b_.trees[1]->set_state_base(uint64_t(n) * accel::kNodeStateBytes);
   sc_time t_second = t;
-  if (b_.trees[0]->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) != TreeUnit::Status::Ok ||
-      (two_tables && b_.trees[1]->begin(n, 0, 0, t_second) != TreeUnit::Status::Ok))
+  if (b_.trees[0]->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) != TreeUnitIf::Status::Ok ||
+      (two_tables && b_.trees[1]->begin(n, 0, 0, t_second) != TreeUnitIf::Status::Ok))
     return error(ErrorCode::BUS_ERROR, "initialising the node state table got an error response");
   t = std::max(t, t_second);
-  b_.kd->search.configure(int(q.dims), metric, q.radius);
+  b_.kd->configure(int(q.dims), metric, q.radius);
   b_.ncache->invalidate_all();
   b_.bfifo->set_dims(q.dims);
   b_.minconn->begin();
@@ -305,9 +374,9 @@ uint32_t ControlUnit::writeback(sc_time& t) {
     // The parent chain from s in unit u's state table, appended to the path.
     const bool bfmt = q.variant == static_cast<uint32_t>(rm::Variant::BFMT);
     const size_t limit = size_t(q.nodes()) * (bfmt ? 2 : 1);
-    const auto chain = [&](TreeUnit& u, Slot s) -> uint32_t {
+    const auto chain = [&](TreeUnitIf& u, Slot s) -> uint32_t {
       while (s != accel::kNoSlot) {
-        if (u.read_state(s, st, t) != TreeUnit::Status::Ok)
+        if (u.read_state(s, st, t) != TreeUnitIf::Status::Ok)
           return error(ErrorCode::BUS_ERROR, "reading the path back got an error response");
         if (s == goal_slot_) sum_.path_cost = st.g;
         slots.push_back(s);
@@ -324,7 +393,7 @@ uint32_t ControlUnit::writeback(sc_time& t) {
     std::reverse(sum_.path_ids.begin(), sum_.path_ids.end());
     if (bfmt) {
       // Then meet .. goal: the meeting node's parents in the backward tree's table.
-      if (b_.trees[1]->read_state(meet_slot_, st, t) != TreeUnit::Status::Ok)
+      if (b_.trees[1]->read_state(meet_slot_, st, t) != TreeUnitIf::Status::Ok)
         return error(ErrorCode::BUS_ERROR, "reading the path back got an error response");
       if (const uint32_t e = chain(*b_.trees[1], st.parent)) return e;
     }
@@ -434,7 +503,7 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
   r.set_hw(Reg::NEIGHBOUR_QUERIES, static_cast<uint32_t>(neighbour_queries_));
   r.set_hw(Reg::NEIGHBOURS_RETURNED, static_cast<uint32_t>(neighbours_returned_));
   r.set_hw(Reg::COLLISION_CHECKS, static_cast<uint32_t>(collision_checks_));
-  r.set_hw(Reg::BANK_CONFLICTS, static_cast<uint32_t>(b_.point_sram->total().conflicts));
+  r.set_hw(Reg::BANK_CONFLICTS, b_.point_sram ? static_cast<uint32_t>(b_.point_sram->total().conflicts) : 0u);
   r.set_hw(Reg::NEIGHBOUR_CACHE_SPILLS, static_cast<uint32_t>(spills_));
   const bool multi = q_.variant == static_cast<uint32_t>(rm::Variant::ARBORIST);
   const uint32_t fixed_trees = q_.variant == static_cast<uint32_t>(rm::Variant::BFMT) ? 2 : 1;

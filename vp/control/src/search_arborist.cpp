@@ -2,13 +2,6 @@
 #include <limits>
 
 #include "arborist/vp/control/control_unit.hpp"
-#include "arborist/vp/pqr/query_identifier.hpp"
-#include "arborist/vp/toolbox/arborist_manager.hpp"
-#include "arborist/vp/toolbox/collision_detector.hpp"
-#include "arborist/vp/toolbox/commit_arbiter.hpp"
-#include "arborist/vp/toolbox/min_connect.hpp"
-#include "arborist/vp/toolbox/split_detector.hpp"
-#include "arborist/vp/toolbox/tree_unit.hpp"
 
 // Arborist (the paper's Algorithm 1) on the shared datapath; the golden twin is
 // host/src/arborist.cpp, and this file follows it step for step. Each round:
@@ -20,7 +13,9 @@
 //  3. each top z expands with its own local time from the round's start: Near(z), the query
 //     identifier's PropagatingPoints(z), Near(x), the min-connect units (the tree's own open
 //     nodes, or every tree's), the collision units; a valid edge is a claim. Nothing is written
-//     while the round expands, so every tree reads the same state table;
+//     while the round expands, so every tree reads the same state table. The round runs as
+//     the control unit's stages: Near(z) for every top, the identifications in one batch,
+//     then every x of every tree through one execute stage (the blocks' batches);
 //  4. the z's close, the Commit Arbiter keeps the minimum claim per node, and each winner that
 //     improves g(x) is written and pushed on its tree's heap; a victim tree still active
 //     hibernates;
@@ -33,17 +28,17 @@ using accel::NodeState;
 using accel::Slot;
 using regmap::ErrorCode;
 using sc_core::sc_time;
-using toolbox::ArboristManager;
-using Life = toolbox::ArboristManager::Lifecycle;
+using toolbox::ArboristManagerIf;
+using Life = toolbox::ArboristManagerIf::Lifecycle;
 
 namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 }  // namespace
 
 uint32_t ControlUnit::search_arborist(sc_time& t) {
-  ArboristManager& m = *b_.manager;
+  ArboristManagerIf& m = *b_.manager;
   auto& c = m.counters();
-  const auto bus = [this] { return error(ErrorCode::BUS_ERROR, "an on-chip memory access got an error response"); };
+  const auto bus = [this] { return bus_error("a Tree Unit (or the Split Detector's tracking)"); };
   const auto heap_full = [this] {
     return error(ErrorCode::CAPACITY_HEAP, "a tree's open set outgrew its heap SRAM and its spill region (HEAP_SPILL_BYTES)");
   };
@@ -54,7 +49,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
   const auto give_heap = [&](int unit) {
     b_.trees[unit]->begin_heap(spill_share ? q_.heap_spill_addr + uint64_t(unit) * spill_share : 0, spill_share);
   };
-  const auto unit_of = [&](uint32_t tree) -> TreeUnit& { return *b_.trees[m.tree(tree).unit]; };
+  const auto unit_of = [&](uint32_t tree) -> TreeUnitIf& { return *b_.trees[m.tree(tree).unit]; };
   m.begin(static_cast<unsigned>(b_.trees.size()));
   for (size_t u = 0; u < b_.trees.size(); ++u)
     if (u < trees_max) give_heap(int(u));
@@ -73,22 +68,22 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
   }
   if (tracking) b_.split->track_begin(static_cast<unsigned>(b_.trees.size()), shape);
   const auto track = [&](int64_t tree, Slot s, int delta) {
-    if (!tracking || tree < 0 || m.tree(uint32_t(tree)).unit == ArboristManager::kNoUnit) return;
+    if (!tracking || tree < 0 || m.tree(uint32_t(tree)).unit == ArboristManagerIf::kNoUnit) return;
     if (!b_.split->track(unsigned(m.tree(uint32_t(tree)).unit), s, delta, t)) status_ok = false;
   };
 
   // A tree's wavefront top, validated against the state table (false: none, the tree is dead).
   const auto clean_top = [&](uint32_t tree, SramHeap::Entry& top) -> bool {
-    if (m.tree(tree).unit == ArboristManager::kNoUnit) return false;
-    TreeUnit& u = unit_of(tree);
+    if (m.tree(tree).unit == ArboristManagerIf::kNoUnit) return false;
+    TreeUnitIf& u = unit_of(tree);
     while (!u.empty()) {
       top = u.top_entry(t);
-      if (u.read_state(top.slot, st, t) != TreeUnit::Status::Ok) {
+      if (u.read_state(top.slot, st, t) != TreeUnitIf::Status::Ok) {
         status_ok = false;
         return false;
       }
       if (st.tree() == tree && st.set() == NodeSet::Open && st.g == top.g) return true;
-      if (u.pop(t) != TreeUnit::Status::Ok) {
+      if (u.pop(t) != TreeUnitIf::Status::Ok) {
         status_ok = false;
         return false;
       }
@@ -126,12 +121,12 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
   // The root tree: the start node, open at cost 0.
   const int64_t root = m.create(t);
   st = NodeState{0.0f, accel::kNoSlot, 0, NodeState::make_flags(NodeSet::Open, uint32_t(root))};
-  if (b_.trees[0]->write_fields(start_slot_, st, TreeUnit::kG | TreeUnit::kFlags, t) != TreeUnit::Status::Ok ||
-      b_.trees[0]->push(0.0f, start_slot_, t) != TreeUnit::Status::Ok)
+  if (b_.trees[0]->write_fields(start_slot_, st, TreeUnitIf::kG | TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok ||
+      b_.trees[0]->push(0.0f, start_slot_, t) != TreeUnitIf::Status::Ok)
     return bus();
   track(root, start_slot_, +1);
   bool reached = false;
-  float qz[7], py[7], p[7];
+  float qz[7], p[7];
   // Cycles between two local times of this query (the round's phases).
   const auto cycles = [this](const sc_time& a, const sc_time& b) { return cfg_.clock.cycles_between(a, b); };
   for (;;) {
@@ -139,7 +134,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     const sc_time round_start = t;
     // Step 3: reactivation (an empty or pruned overrider counts as +inf).
     for (uint32_t tree : std::vector<uint32_t>(m.holders())) {
-      ArboristManager::Tree& tr = m.tree(tree);
+      ArboristManagerIf::Tree& tr = m.tree(tree);
       if (tr.state != Life::Hibernating) continue;
       m.charge_table(t);
       if (wavefront_min(tree) < wavefront_min(tr.overrider)) {
@@ -172,10 +167,10 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     if (reached) {
       if (!q_.termination_check) break;
       // Step 4: the cross-tree optimality check.
-      if (b_.trees[0]->read_state(goal_slot_, st, t) != TreeUnit::Status::Ok) return bus();
+      if (b_.trees[0]->read_state(goal_slot_, st, t) != TreeUnitIf::Status::Ok) return bus();
       const float g_goal = st.g;
       for (uint32_t tree = 0; tree < m.trees(); ++tree) {
-        ArboristManager::Tree& tr = m.tree(tree);
+        ArboristManagerIf::Tree& tr = m.tree(tree);
         if (tr.state == Life::Pruned) continue;
         float bound = kInf;
         SramHeap::Entry top{};
@@ -183,22 +178,22 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
         if (clean_top(tree, top)) {
           float h = 0.0f;
           if (q_.heuristic) {
-            if (!read_point(top.slot, p, t)) return bus();
+            if (!read_point(top.slot, p, t)) return bus_error("Point Memory");
             h = metric_.dist(p, q_.goal.data());
           }
           bound = top.g + h;
         }
         if (!status_ok) return bus();
-        if (!(bound < g_goal) && m.tree(tree).unit != ArboristManager::kNoUnit) {
+        if (!(bound < g_goal) && m.tree(tree).unit != ArboristManagerIf::kNoUnit) {
           bound = kInf;
-          TreeUnit& u = unit_of(tree);
-          if (u.scan(scan_, t) != TreeUnit::Status::Ok) return bus();
+          TreeUnitIf& u = unit_of(tree);
+          if (u.scan(scan_, t) != TreeUnitIf::Status::Ok) return bus();
           for (const auto& e : scan_) {
-            if (u.read_state(e.slot, st, t) != TreeUnit::Status::Ok) return bus();
+            if (u.read_state(e.slot, st, t) != TreeUnitIf::Status::Ok) return bus();
             if (st.tree() != tree || st.set() != NodeSet::Open || st.g != e.g) continue;
             float h = 0.0f;
             if (q_.heuristic) {
-              if (!read_point(e.slot, p, t)) return bus();
+              if (!read_point(e.slot, p, t)) return bus_error("Point Memory");
               h = metric_.dist(p, q_.goal.data());
             }
             bound = std::min(bound, e.g + h);
@@ -223,60 +218,64 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     c.peak_active = std::max<uint64_t>(c.peak_active, Z.size());
     expansions_ += Z.size();
 
-    // Expansion: every tree from the round's start, read-only on the state table.
+    // Expansion: every tree from the round's start, read-only on the state table. Issue:
+    // Near(z) of every top (z's list streams into the query identifier; a closed node can
+    // come back only by being overridden, so without overriding its list is not kept).
     const sc_time issue = t;
     sc_time end = t;
-    claims_.clear();
-    for (const Top& z : Z) {
-      sc_time tz = issue;
-      if (!read_point(z.z, qz, tz)) return bus();
-      // z's list streams into the query identifier. A closed node can come back only by being
-      // overridden: without overriding its list is never read again and is not kept.
-      sc_time tq = tz;
-      if (!near(z.z, qz, near_z_, near_z_at_, q_.overriding, tz)) return bus();
-      const pqr::QueryIdentifier::Origin origin{z.tree, z.g, q_.overriding};
-      if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), origin, valid_, tq)) return bus();
-      tz = std::max(tz, tq);
-      valid_queries_ += valid_.size();
-      sc_time tend = tz;
-      for (const auto& v : valid_) {
-        sc_time tx = v.at;
-        if (!near(v.slot, v.point.data(), near_x_, near_x_at_, true, tx)) return bus();
-        const MinConnect::Choice ch =
-            b_.minconn->find(near_x_, v.point.data(), tx, MinConnect::Eligibility{z.tree, !q_.parents_all_trees});
-        if (!ch.ok) return bus();
-        if (ch.parent != accel::kNoSlot && ch.cost < v.state.g) {
-          if (!read_point(ch.parent, py, tx)) return bus();
-          ++collision_checks_;
-          if (b_.collision->edge_valid(py, v.point.data(), tx))
-            claims_.push_back({v.slot, v.state.id, ch.cost, z.tree, ch.parent, ch.parent_id});
-        }
-        tend = std::max(tend, tx);
-      }
-      end = std::max(end, tend);
+    if (near_zs_.size() < Z.size()) {
+      near_zs_.resize(Z.size());
+      near_zs_at_.resize(Z.size());
     }
-    t = end;
+    origins_.resize(Z.size());
+    id_req_.clear();
+    for (size_t k = 0; k < Z.size(); ++k) {
+      sc_time tz = issue;
+      if (!read_point(Z[k].z, qz, tz)) return bus_error("Point Memory");
+      const sc_time tq = tz;
+      if (!near(Z[k].z, qz, near_zs_[k], near_zs_at_[k], q_.overriding, tz)) return bus_error("the KD-tree search");
+      end = std::max(end, tz);
+      origins_[k] = pqr::Origin{Z[k].tree, Z[k].g, q_.overriding};
+      id_req_.push_back({&near_zs_[k], &near_zs_at_[k], &origins_[k], tq});
+    }
+    // PropagatingPoints(z) of every top in one batch, then every valid x of every tree.
+    b_.qid->identify_batch(id_req_, int(q_.dims), id_resp_);
+    begin_step();
+    for (size_t k = 0; k < Z.size(); ++k) {
+      if (!id_resp_[k].ok) return bus_error("the query identifier");
+      end = std::max(end, id_resp_[k].done);
+      valid_queries_ += id_resp_[k].valid.size();
+      for (const auto& v : id_resp_[k].valid) add_x(v, MinConnectIf::Eligibility{Z[k].tree, !q_.parents_all_trees});
+    }
+    if (const uint32_t e = execute_step(false, true)) return e;
+    // Complete: a valid edge is a claim of its tree (z order, then x order).
+    claims_.clear();
+    for (size_t i = 0; i < nx_; ++i) {
+      const StepX& x = xs_[i];
+      if (x.edge_free) claims_.push_back({x.v->slot, x.v->state.id, x.ch.cost, x.who.tree, x.ch.parent, x.ch.parent_id});
+    }
+    t = step_end(end);
     c.expand_cycles += cycles(issue, t);
     const sc_time commit_start = t;
 
     // The expanded nodes leave the wavefront before the claims commit, so a node expanded in
     // this round and overridden in the same round reopens in the winner's tree.
     for (const Top& z : Z) {
-      TreeUnit& u = unit_of(z.tree);
-      if (u.pop(t) != TreeUnit::Status::Ok) return bus();
+      TreeUnitIf& u = unit_of(z.tree);
+      if (u.pop(t) != TreeUnitIf::Status::Ok) return bus();
       st = NodeState{0.0f, accel::kNoSlot, 0, NodeState::make_flags(NodeSet::Closed, z.tree)};
-      if (u.write_fields(z.z, st, TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
+      if (u.write_fields(z.z, st, TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok) return bus();
       track(z.tree, z.z, -1);
     }
     b_.arbiter->resolve(claims_, winners_, t);
     for (const toolbox::Claim& w : winners_) {
       t += cfg_.clock.cycles(cfg_.commit_cycles);
-      TreeUnit& u = unit_of(w.tree);
-      if (u.read_state(w.x, st, t) != TreeUnit::Status::Ok) return bus();
+      TreeUnitIf& u = unit_of(w.tree);
+      if (u.read_state(w.x, st, t) != TreeUnitIf::Status::Ok) return bus();
       if (!(w.cost < st.g)) continue;
       if (st.set() != NodeSet::Unvisited && st.tree() != w.tree) {
         ++c.overrides;
-        ArboristManager::Tree& victim = m.tree(st.tree());
+        ArboristManagerIf::Tree& victim = m.tree(st.tree());
         m.charge_table(t);
         if (victim.state == Life::Active) {
           victim.state = Life::Hibernating;
@@ -287,11 +286,11 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (st.set() == NodeSet::Open) track(st.tree(), w.x, -1);
       track(w.tree, w.x, +1);
       const NodeState claim{w.cost, w.parent, 0, NodeState::make_flags(NodeSet::Open, w.tree)};
-      if (u.write_fields(w.x, claim, TreeUnit::kG | TreeUnit::kParent | TreeUnit::kFlags, t) != TreeUnit::Status::Ok)
+      if (u.write_fields(w.x, claim, TreeUnitIf::kG | TreeUnitIf::kParent | TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok)
         return bus();
-      const TreeUnit::Status ps = u.push(w.cost, w.x, t);
-      if (ps == TreeUnit::Status::HeapFull) return heap_full();
-      if (ps != TreeUnit::Status::Ok) return bus();
+      const TreeUnitIf::Status ps = u.push(w.cost, w.x, t);
+      if (ps == TreeUnitIf::Status::HeapFull) return heap_full();
+      if (ps != TreeUnitIf::Status::Ok) return bus();
     }
 
     // Step 1: each expanded tree tries a split while fewer than NUM_TREES trees live. The
@@ -303,19 +302,19 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     for (const Top& z : Z) {
       if (!(live < trees_max) || m.tree(z.tree).state == Life::Pruned) continue;
       if (!status_ok) return bus();
-      if (m.tree(z.tree).unit == ArboristManager::kNoUnit) continue;  // its wavefront emptied: nothing to split
-      TreeUnit& u = unit_of(z.tree);
+      if (m.tree(z.tree).unit == ArboristManagerIf::kNoUnit) continue;  // its wavefront emptied: nothing to split
+      TreeUnitIf& u = unit_of(z.tree);
       toolbox::SplitDecision dec{};
       if (tracking) {
         if (b_.split->tracked(unsigned(m.tree(z.tree).unit)) < 2) continue;
         dec = b_.split->decide_tracked(unsigned(m.tree(z.tree).unit), q_.beta, q_.radius, t);
         if (!dec.split) continue;
       }
-      if (u.scan(scan_, t) != TreeUnit::Status::Ok) return bus();
+      if (u.scan(scan_, t) != TreeUnitIf::Status::Ok) return bus();
       front_.clear();
       front_g_.clear();
       for (const auto& e : scan_) {
-        if (u.read_state(e.slot, st, t) != TreeUnit::Status::Ok) return bus();
+        if (u.read_state(e.slot, st, t) != TreeUnitIf::Status::Ok) return bus();
         if (st.tree() == z.tree && st.set() == NodeSet::Open && st.g == e.g) {
           front_.push_back(e.slot);
           front_g_.push_back(e.g);
@@ -336,7 +335,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (!tracking) {
         bool read_ok = true;
         dec = b_.split->detect(req, t, read_ok);
-        if (!read_ok) return bus();
+        if (!read_ok) return bus_error("the Split Detector");
         if (!dec.split) continue;
       }
       const int64_t nt = m.create(t);
@@ -346,19 +345,19 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
         return error(ErrorCode::BAD_CONFIG, "the query created more trees than the state table's tree field holds");
       give_heap(m.tree(uint32_t(nt)).unit);
       if (tracking) b_.split->track_clear(unsigned(m.tree(uint32_t(nt)).unit));
-      TreeUnit& nu = unit_of(uint32_t(nt));
+      TreeUnitIf& nu = unit_of(uint32_t(nt));
       ++c.splits;
       ++live;
       for (size_t k = 0; k < front_.size(); ++k) {
-        if (!read_point(front_[k], p, t)) return bus();
+        if (!read_point(front_[k], p, t)) return bus_error("Point Memory");
         if (!(p[dec.dim] > dec.cut)) continue;
         st = NodeState{0.0f, accel::kNoSlot, 0, NodeState::make_flags(NodeSet::Open, uint32_t(nt))};
-        if (nu.write_fields(front_[k], st, TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
+        if (nu.write_fields(front_[k], st, TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok) return bus();
         track(z.tree, front_[k], -1);
         track(nt, front_[k], +1);
-        const TreeUnit::Status ps = nu.push(front_g_[k], front_[k], t);
-        if (ps == TreeUnit::Status::HeapFull) return heap_full();
-        if (ps != TreeUnit::Status::Ok) return bus();
+        const TreeUnitIf::Status ps = nu.push(front_g_[k], front_[k], t);
+        if (ps == TreeUnitIf::Status::HeapFull) return heap_full();
+        if (ps != TreeUnitIf::Status::Ok) return bus();
       }
     }
     if (!status_ok) return bus();
@@ -366,7 +365,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     sync(t);
   }
   if (!status_ok) return bus();
-  if (b_.trees[0]->read_state(goal_slot_, st, t) != TreeUnit::Status::Ok) return bus();
+  if (b_.trees[0]->read_state(goal_slot_, st, t) != TreeUnitIf::Status::Ok) return bus();
   sum_.found = reached && st.g < kInf;
   return 0;
 }

@@ -2,10 +2,6 @@
 #include <limits>
 
 #include "arborist/vp/control/control_unit.hpp"
-#include "arborist/vp/pqr/query_identifier.hpp"
-#include "arborist/vp/toolbox/collision_detector.hpp"
-#include "arborist/vp/toolbox/min_connect.hpp"
-#include "arborist/vp/toolbox/tree_unit.hpp"
 
 // BFMT* (the swap variant) on the shared datapath; the golden twin is host/src/bfmt.cpp with
 // the expansion of host/include/arborist/host/fmt_tree.hpp, and this file follows it step for
@@ -20,7 +16,7 @@
 //    identifier and the min-connect units read that tree's table (their state base is set to
 //    it), so "unvisited" and "open" are that tree's; Near() and the neighbour cache serve both
 //    trees alike (a neighbourhood is the roadmap's, not a tree's). The collision check runs in
-//    the direction the path runs: y -> x in F, x -> y in B.
+//    the direction the path runs: y -> x in F, x -> y in B. The step runs as FMT*'s stages.
 //  - Commit: z closes, each new node opens and is pushed on its tree's heap, and its entry in
 //    the other tree's table is read: reached there (open or closed), it is a meeting of cost
 //    gF + gB; the best meeting has the lowest cost, ties to the lower id.
@@ -36,25 +32,25 @@ using sc_core::sc_time;
 
 uint32_t ControlUnit::search_bfmt(sc_time& t) {
   constexpr int kF = 0, kB = 1;
-  TreeUnit* const tree[2] = {b_.trees[0], b_.trees[1]};
+  TreeUnitIf* const tree[2] = {b_.trees[0], b_.trees[1]};
   const uint64_t state_base[2] = {tree[kF]->state_base(), tree[kB]->state_base()};
   const Slot root[2] = {start_slot_, goal_slot_};
-  const auto bus = [this] { return error(ErrorCode::BUS_ERROR, "an on-chip memory access got an error response"); };
+  const auto bus = [this] { return bus_error("a Tree Unit"); };
   const auto flags = [](NodeSet s, int k) { return NodeState::make_flags(s, uint32_t(k)); };
   const uint64_t spill_bytes = q_.heap_spill_addr ? q_.heap_spill_bytes : 0;
   const uint64_t spill_share = spill_bytes / 2 / 8 * 8;
   for (int k : {kF, kB}) {
     tree[k]->begin_heap(spill_share ? q_.heap_spill_addr + uint64_t(k) * spill_share : 0, spill_share);
     const NodeState st{0.0f, accel::kNoSlot, 0, flags(NodeSet::Open, k)};
-    if (tree[k]->write_fields(root[k], st, TreeUnit::kG | TreeUnit::kFlags, t) != TreeUnit::Status::Ok ||
-        tree[k]->push(0.0f, root[k], t) != TreeUnit::Status::Ok)
+    if (tree[k]->write_fields(root[k], st, TreeUnitIf::kG | TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok ||
+        tree[k]->push(0.0f, root[k], t) != TreeUnitIf::Status::Ok)
       return bus();
   }
   float best = std::numeric_limits<float>::infinity();
   Slot meet = accel::kNoSlot;
   uint32_t meet_id = 0;
   meet_slot_ = accel::kNoSlot;
-  float qz[7], py[7];
+  float qz[7];
   NodeState st{};
   int k = kF;
   for (;;) {
@@ -68,57 +64,48 @@ uint32_t ControlUnit::search_bfmt(sc_time& t) {
       top[1 - k] = tree[1 - k]->top_entry(t);
       if (!(top[kF].g + top[kB].g < best)) break;  // the bidirectional Dijkstra stop rule
     }
-    TreeUnit& u = *tree[k];
+    TreeUnitIf& u = *tree[k];
     const Slot z = top[k].slot;
     ++expansions_;
     b_.qid->set_state_base(state_base[k]);
     b_.minconn->set_state_base(state_base[k]);
-    if (!read_point(z, qz, t)) return bus();
+    if (!read_point(z, qz, t)) return bus_error("Point Memory");
     // z's list streams into the query identifier; the other tree may still expand z, so its
     // list is kept.
     sc_time tq = t;
-    if (!near(z, qz, near_z_, near_z_at_, true, t)) return bus();
+    if (!near(z, qz, near_z_, near_z_at_, true, t)) return bus_error("the KD-tree search");
     valid_.clear();
-    if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), valid_, tq)) return bus();
+    if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), valid_, tq)) return bus_error("the query identifier");
     t = std::max(t, tq);
     valid_queries_ += valid_.size();
-    // Every valid x proceeds in parallel from when it is identified, as in FMT*.
-    sc_time end = t;
+    // Issue, execute, complete as in FMT*; B's edges run x -> y.
+    begin_step();
+    for (const auto& v : valid_) add_x(v, MinConnectIf::Eligibility{0, false});
+    if (const uint32_t e = execute_step(k == kB, false)) return e;
     fresh_.clear();
-    for (const auto& v : valid_) {
-      sc_time tx = v.at;
-      if (!near(v.slot, v.point.data(), near_x_, near_x_at_, true, tx)) return bus();
-      const MinConnect::Choice ch = b_.minconn->find(near_x_, v.point.data(), tx);
-      if (!ch.ok) return bus();
-      if (ch.parent != accel::kNoSlot) {
-        if (!read_point(ch.parent, py, tx)) return bus();
-        ++collision_checks_;
-        const bool edge_free = k == kF ? b_.collision->edge_valid(py, v.point.data(), tx)
-                                       : b_.collision->edge_valid(v.point.data(), py, tx);
-        if (edge_free) {
-          st = NodeState{ch.cost, ch.parent, 0, flags(NodeSet::New, k)};
-          const unsigned fields = TreeUnit::kG | TreeUnit::kParent | TreeUnit::kFlags;
-          if (u.write_fields(v.slot, st, fields, tx) != TreeUnit::Status::Ok) return bus();
-          fresh_.push_back({v.slot, ch.cost, ch.parent});
-        }
-      }
-      end = std::max(end, tx);
+    for (size_t i = 0; i < nx_; ++i) {
+      StepX& x = xs_[i];
+      if (!x.edge_free) continue;
+      st = NodeState{x.ch.cost, x.ch.parent, 0, flags(NodeSet::New, k)};
+      const unsigned fields = TreeUnitIf::kG | TreeUnitIf::kParent | TreeUnitIf::kFlags;
+      if (u.write_fields(x.v->slot, st, fields, x.t) != TreeUnitIf::Status::Ok) return bus();
+      fresh_.push_back({x.v->slot, x.ch.cost, x.ch.parent});
     }
-    t = end;
+    t = step_end(t);
     // z leaves the open set, the new nodes enter it; each is a meeting if the other tree has it.
-    if (u.pop(t) != TreeUnit::Status::Ok) return bus();
+    if (u.pop(t) != TreeUnitIf::Status::Ok) return bus();
     st = NodeState{0.0f, accel::kNoSlot, 0, flags(NodeSet::Closed, k)};
-    if (u.write_fields(z, st, TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
+    if (u.write_fields(z, st, TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok) return bus();
     for (const Fresh& f : fresh_) {
       t += cfg_.clock.cycles(cfg_.commit_cycles);
       st = NodeState{0.0f, accel::kNoSlot, 0, flags(NodeSet::Open, k)};
-      if (u.write_fields(f.slot, st, TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
-      const TreeUnit::Status ps = u.push(f.g, f.slot, t);
-      if (ps == TreeUnit::Status::HeapFull)
+      if (u.write_fields(f.slot, st, TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok) return bus();
+      const TreeUnitIf::Status ps = u.push(f.g, f.slot, t);
+      if (ps == TreeUnitIf::Status::HeapFull)
         return error(ErrorCode::CAPACITY_HEAP,
                      "a tree's open set outgrew its heap SRAM and its spill region (HEAP_SPILL_BYTES)");
-      if (ps != TreeUnit::Status::Ok) return bus();
-      if (tree[1 - k]->read_state(f.slot, st, t) != TreeUnit::Status::Ok) return bus();
+      if (ps != TreeUnitIf::Status::Ok) return bus();
+      if (tree[1 - k]->read_state(f.slot, st, t) != TreeUnitIf::Status::Ok) return bus();
       if (st.set() == NodeSet::Unvisited) continue;
       const float c = k == kF ? f.g + st.g : st.g + f.g;  // gF(m) + gB(m)
       if (c < best || (c == best && meet != accel::kNoSlot && st.id < meet_id)) {

@@ -2,14 +2,11 @@
 
 #include <algorithm>
 
-#include "arborist/vp/pqr/query_identifier.hpp"
-#include "arborist/vp/toolbox/collision_detector.hpp"
-#include "arborist/vp/toolbox/min_connect.hpp"
-#include "arborist/vp/toolbox/tree_unit.hpp"
-
 // FMT* on the shared datapath (the golden twin: host/src/fmt.cpp): one tree on the first Tree
 // Unit; each step pops z, finds its unvisited neighbours, connects each to its cheapest open
-// neighbour through a collision-free edge, and commits them to the open set.
+// neighbour through a collision-free edge, and commits them to the open set. The step runs
+// as the control unit's stages: issue (the valid x's), execute (the blocks' batches),
+// complete (the last x's time), commit (z closes, the new nodes open).
 namespace arborist::vp {
 
 using accel::NodeSet;
@@ -17,18 +14,19 @@ using accel::NodeState;
 using accel::Slot;
 using regmap::ErrorCode;
 using sc_core::sc_time;
+using TU = TreeUnitIf;
 
 uint32_t ControlUnit::search_fmt(sc_time& t) {
-  TreeUnit& tree = *b_.trees[0];
-  const auto bus = [this] { return error(ErrorCode::BUS_ERROR, "an on-chip memory access got an error response"); };
+  TU& tree = *b_.trees[0];
+  const auto tree_error = [this] { return bus_error("the Tree Unit"); };
   // State writes carry only the fields they change (byte enables): no read-modify-write.
   // One tree here: a node's flags are its set, owner tree 0.
   const auto set_flags = [](NodeSet s) { return NodeState{0.0f, accel::kNoSlot, 0, static_cast<uint32_t>(s)}; };
   NodeState st = set_flags(NodeSet::Open);
-  if (tree.write_fields(start_slot_, st, TreeUnit::kG | TreeUnit::kFlags, t) != TreeUnit::Status::Ok ||
-      tree.push(0.0f, start_slot_, t) != TreeUnit::Status::Ok)
-    return bus();
-  float qz[7], py[7];
+  if (tree.write_fields(start_slot_, st, TU::kG | TU::kFlags, t) != TU::Status::Ok ||
+      tree.push(0.0f, start_slot_, t) != TU::Status::Ok)
+    return tree_error();
+  float qz[7];
   for (;;) {
     if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");
     if (tree.empty()) break;  // no path: a result, not an error
@@ -39,46 +37,40 @@ uint32_t ControlUnit::search_fmt(sc_time& t) {
       break;
     }
     ++expansions_;
-    if (!read_point(z, qz, t)) return bus();
+    if (!read_point(z, qz, t)) return bus_error("Point Memory");
     // z's list streams into the query identifier; z closes for good, so its list is not kept.
     sc_time tq = t;
-    if (!near(z, qz, near_z_, near_z_at_, false, t)) return bus();
+    if (!near(z, qz, near_z_, near_z_at_, false, t)) return bus_error("the KD-tree search");
     valid_.clear();
-    if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), valid_, tq)) return bus();
+    if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), valid_, tq)) return bus_error("the query identifier");
     t = std::max(t, tq);
     valid_queries_ += valid_.size();
-    // Every valid x proceeds in parallel from when it is identified: its own neighbourhood
-    // (cache or TTUs), a min-connect unit, a collision unit; the step ends when the last one has.
-    sc_time end = t;
+    // Issue: every valid x from when it is identified. Execute: Near, min-connect and the
+    // collision checks, each block's requests in one batch. Complete: the last x.
+    begin_step();
+    for (const auto& v : valid_) add_x(v, MinConnectIf::Eligibility{0, false});
+    if (const uint32_t e = execute_step(false, false)) return e;
+    // Commit: each connected x becomes New (at its own completion), z leaves the open set,
+    // the new nodes enter it.
     fresh_.clear();
-    for (const auto& v : valid_) {
-      sc_time tx = v.at;
-      if (!near(v.slot, v.point.data(), near_x_, near_x_at_, true, tx)) return bus();
-      const MinConnect::Choice ch = b_.minconn->find(near_x_, v.point.data(), tx);
-      if (!ch.ok) return bus();
-      if (ch.parent != accel::kNoSlot) {
-        if (!read_point(ch.parent, py, tx)) return bus();
-        ++collision_checks_;
-        if (b_.collision->edge_valid(py, v.point.data(), tx)) {
-          st = NodeState{ch.cost, ch.parent, 0, static_cast<uint32_t>(NodeSet::New)};
-          if (tree.write_fields(v.slot, st, TreeUnit::kG | TreeUnit::kParent | TreeUnit::kFlags, tx) != TreeUnit::Status::Ok)
-            return bus();
-          fresh_.push_back({v.slot, ch.cost, ch.parent});
-        }
-      }
-      end = std::max(end, tx);
+    for (size_t i = 0; i < nx_; ++i) {
+      StepX& x = xs_[i];
+      if (!x.edge_free) continue;
+      st = NodeState{x.ch.cost, x.ch.parent, 0, static_cast<uint32_t>(NodeSet::New)};
+      if (tree.write_fields(x.v->slot, st, TU::kG | TU::kParent | TU::kFlags, x.t) != TU::Status::Ok)
+        return tree_error();
+      fresh_.push_back({x.v->slot, x.ch.cost, x.ch.parent});
     }
-    t = end;
-    // z leaves the open set, the new nodes enter it.
-    if (tree.pop(t) != TreeUnit::Status::Ok) return bus();
-    if (tree.write_fields(z, set_flags(NodeSet::Closed), TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
+    t = step_end(t);
+    if (tree.pop(t) != TU::Status::Ok) return tree_error();
+    if (tree.write_fields(z, set_flags(NodeSet::Closed), TU::kFlags, t) != TU::Status::Ok) return tree_error();
     for (const Fresh& f : fresh_) {
       t += cfg_.clock.cycles(cfg_.commit_cycles);
-      if (tree.write_fields(f.slot, set_flags(NodeSet::Open), TreeUnit::kFlags, t) != TreeUnit::Status::Ok) return bus();
-      const TreeUnit::Status ps = tree.push(f.g, f.slot, t);
-      if (ps == TreeUnit::Status::HeapFull)
+      if (tree.write_fields(f.slot, set_flags(NodeSet::Open), TU::kFlags, t) != TU::Status::Ok) return tree_error();
+      const TU::Status ps = tree.push(f.g, f.slot, t);
+      if (ps == TU::Status::HeapFull)
         return error(ErrorCode::CAPACITY_HEAP, "the open set outgrew the heap SRAM and its spill region (HEAP_SPILL_BYTES)");
-      if (ps != TreeUnit::Status::Ok) return bus();
+      if (ps != TU::Status::Ok) return tree_error();
     }
     sync(t);
   }

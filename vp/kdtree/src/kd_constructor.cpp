@@ -24,8 +24,9 @@ const char* KdConstructor::status_name(Status s) {
 KdConstructor::KdConstructor(sc_core::sc_module_name name, const Config& config)
     : sc_module(name), point_port("point_port"), index_port("index_port"), tree_port("tree_port"), cfg_(config) {}
 
-KdConstructor::Status KdConstructor::build(uint32_t n, int dims, Result& result, sc_time& t) {
+KdConstructor::Status KdConstructor::build(uint32_t n, int dims, Result& result, sc_time& t, accel::Waiter* waiter) {
   result = Result{};
+  waiter_ = waiter;
   const auto fail = [&](Status s, const std::string& why) {
     result.status = s;
     ++errors_;
@@ -98,6 +99,7 @@ KdConstructor::Status KdConstructor::build(uint32_t n, int dims, Result& result,
   result.cycles = ((t + synced_ - t_begin).value() + p - 1) / p;
   cycles_ += result.cycles;
   res_ = nullptr;
+  waiter_ = nullptr;
   if (failed_) {
     result.status = Status::MemoryError;
     ++errors_;
@@ -175,8 +177,10 @@ uint32_t KdConstructor::build_node(uint32_t begin, uint32_t end, int depth) {
 void KdConstructor::maybe_sync() {
   if (!can_sync_ || t_ < cfg_.sync_quantum) return;
   const sc_time d = t_;
-  if (before_wait_) before_wait_(sc_core::sc_time_stamp() + d);
-  sc_core::wait(d);
+  if (waiter_)
+    waiter_->wait(d);
+  else
+    sc_core::wait(d);
   synced_ += d;
   t_ = sc_core::SC_ZERO_TIME;
   t_last_ = t_last_ > d ? t_last_ - d : sc_core::SC_ZERO_TIME;

@@ -1,6 +1,7 @@
 #include "arborist/vp/kdtree/kd_subsystem.hpp"
 
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/issue_order.hpp"
 
 namespace arborist::vp::kdtree {
 
@@ -21,10 +22,22 @@ void KdSubsystem::bind_point_memory(PointMemory& pm) {
   search.bucket_cache.backing.socket.bind(pm.socket);
 }
 
-KdConstructor::Status KdSubsystem::build(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t) {
-  const KdConstructor::Status s = constructor.build(n, dims, result, t);
+KdConstructor::Status KdSubsystem::build(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t,
+                                         accel::Waiter* waiter) {
+  const KdConstructor::Status s = constructor.build(n, dims, result, t, waiter);
   search.set_tree(s == KdConstructor::Status::Ok ? n : 0, s == KdConstructor::Status::Ok ? result.nodes : 0, dims);
   return s;
+}
+
+void KdSubsystem::radius_search_batch(const std::vector<NearRequest>& in, std::vector<NearResponse>& out) {
+  out.resize(in.size());
+  accel::issue_order(in, order_);
+  for (uint32_t i : order_) {
+    NearResponse& r = out[i];
+    r.list.clear();
+    r.done = in[i].issue;
+    r.ok = search.radius_search(in[i].q, in[i].exclude, r.list, r.done, &r.at);
+  }
 }
 
 void KdSubsystem::add_counters(CounterList& list, const std::string& prefix) const {

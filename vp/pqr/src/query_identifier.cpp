@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/issue_order.hpp"
 #include "arborist/vp/common/types.hpp"
 
 namespace arborist::vp::pqr {
@@ -58,6 +59,18 @@ bool QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, const st
 bool QueryIdentifier::identify(const std::vector<NeighbourEntry>& list, const std::vector<sc_time>& at, int dims,
                                const Origin& z, std::vector<ValidQuery>& out, sc_time& t) {
   return checked_run(list, &at, dims, &z, out, t);
+}
+
+void QueryIdentifier::identify_batch(const std::vector<IdentifyRequest>& in, int dims,
+                                     std::vector<IdentifyResponse>& out) {
+  out.resize(in.size());
+  accel::issue_order(in, order_);
+  for (uint32_t i : order_) {
+    sc_time t = in[i].issue;
+    out[i].valid.clear();
+    out[i].ok = checked_run(*in[i].list, in[i].at, dims, in[i].origin, out[i].valid, t);
+    out[i].done = t;
+  }
 }
 
 bool QueryIdentifier::checked_run(const std::vector<NeighbourEntry>& list, const std::vector<sc_time>* at, int dims,

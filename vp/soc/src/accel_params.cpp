@@ -94,6 +94,8 @@ LineCache::Config cache(const ParamSet& p, const std::string& n, const sc_core::
 }  // namespace
 
 void declare_accel_params(ParamSet& p) {
+  for (const std::string& b : ArboristAccel::model_blocks())
+    p.declare("accel." + b + ".model", "tlm", "text", "the model behind the block's interface (tlm: the TLM model)");
   p.declare("accel.clock_hz", "500000000", "Hz", "accelerator clock (the paper's 500 MHz)", Range::real(1e6, 1e10));
   declare_sram(p, "accel.point_mem", "multi-bank Point Memory", {256 * 1024, 32, 4, 1, 1});
   p.declare("accel.point_mem.record_rows", "false", "bool",
@@ -304,6 +306,7 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   };
   for (const auto& [name, err] : checks)
     if (!err.empty()) throw InputError(name, err);
+  c.models = ArboristAccel::read_models([&p](const std::string& n) { return p.get(n); });
   c.control.clock = c.clock;
   c.control.issue_cycles = u(p, "accel.control.issue_cycles", 0);
   c.control.commit_cycles = u(p, "accel.control.commit_cycles", 0);

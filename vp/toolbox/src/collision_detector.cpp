@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/issue_order.hpp"
 #include "arborist/workloads/arm.hpp"
 
 namespace arborist::vp::toolbox {
@@ -186,6 +187,17 @@ bool CollisionDetector::edge_ok(Job& job, const double* a, const double* b) {
       });
     default:
       return false;
+  }
+}
+
+void CollisionDetector::edge_valid_batch(const std::vector<EdgeRequest>& in, std::vector<EdgeResponse>& out) {
+  out.resize(in.size());
+  accel::issue_order(in, order_);
+  for (uint32_t i : order_) {
+    sc_time t = in[i].issue;
+    out[i].valid = edge_valid(in[i].a, in[i].b, t);
+    out[i].error = read_error();
+    out[i].done = t;
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "arborist/vp/common/issue_order.hpp"
+
 namespace arborist::vp {
 
 using sc_core::sc_time;
@@ -12,6 +14,16 @@ MinConnect::MinConnect(sc_core::sc_module_name name, const Config& cfg)
 }
 
 void MinConnect::begin() { free_.assign(std::max(1u, cfg_.units), sc_core::SC_ZERO_TIME); }
+
+void MinConnect::find_batch(const std::vector<Request>& in, std::vector<Response>& out) {
+  out.resize(in.size());
+  accel::issue_order(in, order_);
+  for (uint32_t i : order_) {
+    sc_time t = in[i].issue;
+    out[i].choice = find(*in[i].near_x, in[i].x, t, in[i].who);
+    out[i].done = t;
+  }
+}
 
 MinConnect::Choice MinConnect::find(const std::vector<accel::NeighbourEntry>& near_x, const float* x, sc_time& t,
                                     const Eligibility& who) {

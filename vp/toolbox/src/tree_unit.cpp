@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "arborist/vp/common/issue_order.hpp"
+
 namespace arborist::vp {
 
 using accel::NodeState;
@@ -109,6 +111,16 @@ TreeUnit::Status TreeUnit::pop(sc_time& t) {
   }
   busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
   return ok && !id_error_ ? Status::Ok : Status::BusError;
+}
+
+void TreeUnit::read_state_batch(const std::vector<ReadRequest>& in, std::vector<ReadResponse>& out) {
+  out.resize(in.size());
+  accel::issue_order(in, order_);
+  for (uint32_t i : order_) {
+    sc_time t = in[i].issue;
+    out[i].status = read_state(in[i].slot, out[i].state, t);
+    out[i].done = t;
+  }
 }
 
 TreeUnit::Status TreeUnit::read_state(Slot s, NodeState& st, sc_time& t) {

@@ -4,6 +4,8 @@
 // units), each block a module, every memory an instance of the multi-bank SRAM model, all
 // joined by TLM-2.0 sockets. The platform binds `bus` (the DMA and the spill traffic) to its
 // router, `regs.socket` into its address map and `regs.irq` to the core.
+#include <functional>
+#include <map>
 #include <memory>
 #include <vector>
 #include <string>
@@ -29,6 +31,11 @@
 
 namespace arborist::vp {
 
+using pqr::BalanceFifo;
+using pqr::NeighbourCache;
+using pqr::QueryIdentifier;
+using toolbox::CollisionDetector;
+
 class ArboristAccel : public sc_core::sc_module {
  public:
   struct Config {
@@ -52,7 +59,16 @@ class ArboristAccel : public sc_core::sc_module {
     CollisionDetector::Config collision;
     Dma::Config dma;
     ControlUnit::Config control;
+    // Per block the model behind its interface (accel.<block>.model): "tlm" (the only one so
+    // far). Absent: tlm.
+    std::map<std::string, std::string> models;
   };
+
+  // The blocks whose model the configuration chooses, by parameter prefix (accel.<block>.model).
+  static const std::vector<std::string>& model_blocks();
+  // Reads accel.<block>.model for every block through `get`; an unknown model is an
+  // InputError naming the parameter.
+  static std::map<std::string, std::string> read_models(const std::function<std::string(const std::string&)>& get);
 
   // The multi-bank SRAMs shared across subsystems (the KD-tree subsystem owns its two; the
   // system bus side is the platform's).
@@ -84,6 +100,8 @@ class ArboristAccel : public sc_core::sc_module {
 
  private:
   void on_write(regmap::Reg r, uint32_t value);
+  // The control layer's blocks, each the implementation its model names.
+  ControlUnit::Blocks make_blocks(const Config& cfg);
   Config cfg_;
 };
 

@@ -26,46 +26,46 @@
 #include "arborist/vp/control/query_config.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
-#include "arborist/vp/pqr/query_identifier.hpp"
-#include "arborist/vp/toolbox/commit_arbiter.hpp"
+#include "arborist/vp/common/waiter.hpp"
+#include "arborist/vp/kdtree/kd_if.hpp"
+#include "arborist/vp/memory/dma_if.hpp"
+#include "arborist/vp/memory/point_memory_if.hpp"
+#include "arborist/vp/pqr/balance_fifo_if.hpp"
+#include "arborist/vp/pqr/neighbour_cache_if.hpp"
+#include "arborist/vp/pqr/query_identifier_if.hpp"
+#include "arborist/vp/toolbox/arborist_manager_if.hpp"
+#include "arborist/vp/toolbox/collision_if.hpp"
+#include "arborist/vp/toolbox/commit_arbiter_if.hpp"
+#include "arborist/vp/toolbox/min_connect_if.hpp"
+#include "arborist/vp/toolbox/split_detector_if.hpp"
 #include "arborist/vp/toolbox/sram_heap.hpp"
+#include "arborist/vp/toolbox/tree_unit_if.hpp"
 #include "arborist/workloads/space.hpp"
 
 namespace arborist::vp {
 
 class AccelRegBlock;
-class Dma;
-class PointMemory;
 class MultiBankSram;
-class TreeUnit;
-class MinConnect;
-namespace kdtree { class KdSubsystem; }
-namespace pqr { class NeighbourCache; class BalanceFifo; class QueryIdentifier; }
-namespace toolbox { class CollisionDetector; class ArboristManager; class SplitDetector; class CommitArbiter; }
-using pqr::BalanceFifo;
-using pqr::NeighbourCache;
-using pqr::QueryIdentifier;
-using toolbox::CollisionDetector;
 
 class ControlUnit : public sc_core::sc_module {
  public:
+  // The blocks the control layer drives, each behind its interface (<block>_if.hpp): the top
+  // chooses the implementation (the TLM model, or a transactor to an RTL model).
   struct Blocks {
     AccelRegBlock* regs;
-    Dma* dma;
-    PointMemory* points;
-    MultiBankSram* point_sram;
-    MultiBankSram* map_mem;
-    MultiBankSram* state_mem;
-    kdtree::KdSubsystem* kd;
-    NeighbourCache* ncache;
-    BalanceFifo* bfifo;
-    QueryIdentifier* qid;
-    std::vector<TreeUnit*> trees;  // the Tree Units; FMT* uses the first, BFMT* the first two
-    MinConnect* minconn;
-    CollisionDetector* collision;
-    toolbox::ArboristManager* manager;
-    toolbox::SplitDetector* split;
-    toolbox::CommitArbiter* arbiter;
+    DmaIf* dma;
+    PointMemoryIf* points;
+    const MultiBankSram* point_sram;  // Point Memory's SRAM: BANK_CONFLICTS (null: none counted)
+    kdtree::KdIf* kd;
+    pqr::NeighbourCacheIf* ncache;
+    pqr::BalanceFifoIf* bfifo;
+    pqr::QueryIdentifierIf* qid;
+    std::vector<TreeUnitIf*> trees;  // the Tree Units; FMT* uses the first, BFMT* the first two
+    MinConnectIf* minconn;
+    toolbox::CollisionIf* collision;
+    toolbox::ArboristManagerIf* manager;
+    toolbox::SplitDetectorIf* split;
+    toolbox::CommitArbiterIf* arbiter;
   };
   struct Config {
     accel::Clock clock;
@@ -97,7 +97,7 @@ class ControlUnit : public sc_core::sc_module {
   // The earliest time the interrupt line (and every register the query writes) may change:
   // while a query runs, when the control thread next resumes; idle, never (only a register
   // access, which the core sees, starts a query). The core does not run past it unsynchronised.
-  sc_core::sc_time irq_horizon() const { return busy_ ? next_wake_ : sc_core::sc_max_time(); }
+  sc_core::sc_time irq_horizon() const { return busy_ ? waiter_.horizon() : sc_core::sc_max_time(); }
 
   // Every block's counters, in the counter window's order (valid after a query).
   const CounterList& counters() const { return snapshot_; }
@@ -133,6 +133,8 @@ class ControlUnit : public sc_core::sc_module {
   uint32_t writeback(sc_core::sc_time& t);
   uint32_t write_trees(sc_core::sc_time& t);
   uint32_t error(regmap::ErrorCode code, const std::string& what, int reg_offset = -1);
+  // BUS_ERROR: `who` (a block, by name) got an error response.
+  uint32_t bus_error(const std::string& who);
   // Near(s): from the neighbour cache, or a radius query whose list streams through the
   // Balance FIFO into the cache as the Bucket Units emit it. `q` is s's point. at[i]: when
   // out[i] is available downstream; t: the call's start in, the whole list's completion out.
@@ -140,6 +142,37 @@ class ControlUnit : public sc_core::sc_module {
   // not written to the ring (it streams straight on) and a hit releases it. False on a bus error.
   bool near(accel::Slot s, const float* q, std::vector<accel::NeighbourEntry>& out, std::vector<sc_core::sc_time>& at,
             bool keep, sc_core::sc_time& t);
+  // A radius query's answer (list[i] out of its Bucket Unit at list_at[i], the search issued
+  // at `start` and done at t) through the Balance FIFO and, kept, into the cache: out/at as
+  // near() gives them, t the whole list's completion.
+  void stream_list(accel::Slot s, bool keep, std::vector<accel::NeighbourEntry>& list,
+                   std::vector<sc_core::sc_time>& list_at, const sc_core::sc_time& start, sc_core::sc_time& t,
+                   std::vector<accel::NeighbourEntry>& out, std::vector<sc_core::sc_time>& at);
+
+  // The wavefront step as stages, shared by the policies (and by the reorder buffer next):
+  //   issue    the policy collects the step's x's (the query identifier's valid queries), each
+  //            with its issue time (when it left the identifier): begin_step / add_x;
+  //   execute  one batch per block over every x: Near(x) (cache lookups, the misses' radius
+  //            queries in one KD batch, their lists through the Balance FIFO into the cache),
+  //            min-connect, then the collision checks of the chosen edges: execute_step;
+  //   complete each x's completion time (StepX::t) and the step's (the latest of them);
+  //   commit   the policy writes the state table and the heaps from the answers.
+  struct StepX {
+    const pqr::ValidQuery* v = nullptr;  // x as the query identifier gave it (slot, point, state, at)
+    MinConnectIf::Eligibility who{0, false};
+    sc_core::sc_time t;  // x's local time: its issue time in, its completion out
+    std::vector<accel::NeighbourEntry> near;
+    std::vector<sc_core::sc_time> near_at;
+    MinConnectIf::Choice ch;
+    bool checked = false, edge_free = false;  // a collision check ran; its answer
+    float parent_point[7] = {};
+  };
+  void begin_step() { nx_ = 0; }
+  StepX& add_x(const pqr::ValidQuery& v, const MinConnectIf::Eligibility& who);
+  // reverse: the edge runs x -> y (BFMT*'s backward tree). improving_only: check only a
+  // parent that lowers g(x) (Arborist's claims). 0 or the error code.
+  uint32_t execute_step(bool reverse, bool improving_only);
+  sc_core::sc_time step_end(const sc_core::sc_time& from) const;  // complete: the latest x, or `from`
   bool read_point(accel::Slot s, float* q, sc_core::sc_time& t);
   void finish(uint32_t code, const sc_core::sc_time& t);
   void sync(sc_core::sc_time& t);
@@ -171,6 +204,23 @@ class ControlUnit : public sc_core::sc_module {
   std::vector<sc_core::sc_time> near_z_at_, near_x_at_, sorted_at_;
   std::vector<pqr::ValidQuery> valid_;
   std::vector<Fresh> fresh_;
+  // The step's x's (only the first nx_ are this step's) and the blocks' batches.
+  std::vector<StepX> xs_;
+  size_t nx_ = 0;
+  std::vector<uint32_t> misses_;
+  std::vector<kdtree::NearRequest> near_req_;
+  std::vector<kdtree::NearResponse> near_resp_;
+  std::vector<MinConnectIf::Request> mc_req_;
+  std::vector<MinConnectIf::Response> mc_resp_;
+  std::vector<uint32_t> checks_;
+  std::vector<toolbox::EdgeRequest> cd_req_;
+  std::vector<toolbox::EdgeResponse> cd_resp_;
+  // Arborist's round: every top's Near(z) and its identification, in one batch.
+  std::vector<std::vector<accel::NeighbourEntry>> near_zs_;
+  std::vector<std::vector<sc_core::sc_time>> near_zs_at_;
+  std::vector<pqr::Origin> origins_;
+  std::vector<pqr::IdentifyRequest> id_req_;
+  std::vector<pqr::IdentifyResponse> id_resp_;
   // Arborist's round: the claims and their winners, a heap scan, a tree's wavefront.
   std::vector<toolbox::Claim> claims_, winners_;
   std::vector<SramHeap::Entry> scan_;
@@ -180,8 +230,10 @@ class ControlUnit : public sc_core::sc_module {
   double space_lo_[7] = {}, space_extent_[7] = {};  // the space box (the Split Detector's bins)
   std::function<void(CounterList&)> collect_;
   std::function<void(bool)> busy_fn_;
-  sc_core::sc_time next_wake_ = sc_core::SC_ZERO_TIME;  // absolute: when the control thread resumes
-  void wait_local(const sc_core::sc_time& t);  // wait(t), with next_wake_ set first
+  // Every wait of the query, the control thread's and the KD-tree constructor's: it keeps
+  // the interrupt horizon (when the control thread next resumes).
+  accel::Waiter waiter_;
+  void wait_local(const sc_core::sc_time& t) { waiter_.wait(t); }
   void sync_exact(sc_core::sc_time& t);        // wait to the local time now: a phase boundary firmware sees
   uint32_t result_length_ = 0;                 // RESULT_LENGTH, set at the end of the query
   CounterList pending_snapshot_;               // the counter window's next contents, shown at the end

@@ -15,7 +15,6 @@
 // with the first burst that arrives. Each bucket gets one read pass (its bounding box, and the
 // ids of the start and goal); an inner node's box comes from its first partition pass.
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +22,8 @@
 
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/waiter.hpp"
+#include "arborist/vp/kdtree/kd_if.hpp"
 #include "arborist/vp/kdtree/kd_layout.hpp"
 
 namespace arborist::vp {
@@ -46,21 +47,8 @@ class KdConstructor : public sc_core::sc_module {
     // host speed only, never cycles or results. Zero: never synchronise.
     sc_core::sc_time sync_quantum = sc_core::sc_time(1, sc_core::SC_US);
   };
-  enum class Status {
-    Ok,
-    BadDims,              // D outside 1..kMaxDims
-    BadConfig,            // bucket_size 0 or a burst size that is not a multiple of 4
-    IndexMemoryTooSmall,  // n * 4 bytes do not fit the index memory
-    TreeMemoryTooSmall,   // tree_bytes(n, bucket_size, D) do not fit the tree memory
-    MemoryError,          // a memory answered an error response (e.g. Point Memory too small)
-  };
-  struct Result {
-    Status status = Status::Ok;
-    uint32_t nodes = 0;                  // node records (golden nodes().size())
-    accel::Slot start_slot = accel::kNoSlot;  // slot of id 0
-    accel::Slot goal_slot = accel::kNoSlot;   // slot of id n - 1
-    uint64_t cycles = 0;                 // build time in clock cycles
-  };
+  using Status = BuildStatus;
+  using Result = BuildResult;
   static constexpr const char* kMsgType = "arborist/vp/kdtree";
   static constexpr unsigned kMaxOutstanding = 64;
   static const char* status_name(Status s);
@@ -76,12 +64,11 @@ class KdConstructor : public sc_core::sc_module {
     index_capacity_ = index_bytes;
     tree_capacity_ = tree_bytes;
   }
-  // Called with the absolute time the build resumes at, before it synchronises (the control
-  // unit keeps its interrupt horizon with it).
-  void set_before_wait(std::function<void(const sc_core::sc_time&)> fn) { before_wait_ = std::move(fn); }
   // Builds the tree of the n points of D coordinates in Point Memory, starting at local time t;
   // on return t is when the last write completed. Never throws: the status says what failed.
-  Status build(uint32_t n, int dims, Result& result, sc_core::sc_time& t);
+  // It synchronises through `waiter` (which keeps the caller's interrupt horizon), or directly
+  // without one.
+  Status build(uint32_t n, int dims, Result& result, sc_core::sc_time& t, accel::Waiter* waiter = nullptr);
 
   const Config& config() const { return cfg_; }
   // prefix.{builds,passes,leaf_passes,compares,swaps,elements_streamed,bursts,cycles,errors}
@@ -115,7 +102,7 @@ class KdConstructor : public sc_core::sc_module {
   int D_ = 0;
   uint32_t n_ = 0, next_node_ = 0;
   bool failed_ = false, can_sync_ = false;
-  std::function<void(const sc_core::sc_time&)> before_wait_;
+  accel::Waiter* waiter_ = nullptr;  // during a build
   sc_core::sc_time synced_;  // time given to wait() during this build
   sc_core::sc_time t_;       // the engine's local time
   sc_core::sc_time t_last_;  // the latest completion of any posted write

@@ -8,13 +8,14 @@
 #include <systemc>
 
 #include "arborist/vp/kdtree/kd_constructor.hpp"
+#include "arborist/vp/kdtree/kd_if.hpp"
 #include "arborist/vp/kdtree/kd_search.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
 
 namespace arborist::vp::kdtree {
 
-class KdSubsystem : public sc_core::sc_module {
+class KdSubsystem : public sc_core::sc_module, public KdIf {
  public:
   struct Config {
     KdConstructor::Config constructor;
@@ -48,7 +49,17 @@ class KdSubsystem : public sc_core::sc_module {
 
   void bind_point_memory(PointMemory& pm);
   // Builds the tree (KdConstructor::build) and, on success, hands it to the search.
-  KdConstructor::Status build(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t);
+  KdConstructor::Status build(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t,
+                              accel::Waiter* waiter = nullptr) override;
+  bool configure(int dims, const Metric<float>& metric, float radius) override {
+    return search.configure(dims, metric, radius);
+  }
+  bool radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
+                     sc_core::sc_time& t, std::vector<sc_core::sc_time>* at) override {
+    return search.radius_search(q, exclude, out, t, at);
+  }
+  // A step's queries, served in issue-time order, each as radius_search at its issue time.
+  void radius_search_batch(const std::vector<NearRequest>& in, std::vector<NearResponse>& out) override;
 
   // The blocks' counters: prefix.build.* (the constructor, as its parameters are named) and
   // prefix.search.*.
@@ -56,6 +67,9 @@ class KdSubsystem : public sc_core::sc_module {
   // The two memories' counters, as prefix + "index" and prefix + "tree" (the chip lists every
   // memory together, under accel.mem.*).
   void add_memory_counters(CounterList& list, const std::string& prefix) const;
+
+ private:
+  std::vector<uint32_t> order_;  // radius_search_batch: the issue order
 };
 
 }  // namespace arborist::vp::kdtree

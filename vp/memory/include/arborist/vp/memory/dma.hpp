@@ -12,10 +12,11 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/memory/dma_if.hpp"
 
 namespace arborist::vp {
 
-class Dma : public sc_core::sc_module {
+class Dma : public sc_core::sc_module, public DmaIf {
  public:
   struct Config {
     uint32_t burst_bytes = 64;
@@ -28,9 +29,9 @@ class Dma : public sc_core::sc_module {
   Dma(sc_core::sc_module_name name, const Config& cfg);
 
   // System RAM [src, src + bytes) -> dst at dst_addr. False on an error response (either side).
-  bool copy_in(uint64_t src, accel::MemPort& dst, uint64_t dst_addr, uint64_t bytes, sc_core::sc_time& t);
+  bool copy_in(uint64_t src, accel::MemPort& dst, uint64_t dst_addr, uint64_t bytes, sc_core::sc_time& t) override;
   // data -> system RAM at dst. False on an error response.
-  bool write_out(uint64_t dst, const void* data, uint64_t bytes, sc_core::sc_time& t);
+  bool write_out(uint64_t dst, const void* data, uint64_t bytes, sc_core::sc_time& t) override;
 
   void add_counters(CounterList& list, const std::string& prefix) const;
 

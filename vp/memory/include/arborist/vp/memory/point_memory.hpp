@@ -23,9 +23,11 @@
 #include <tlm_utils/multi_passthrough_target_socket.h>
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include "arborist/vp/memory/point_memory_if.hpp"
+
 namespace arborist::vp {
 
-class PointMemory : public sc_core::sc_module {
+class PointMemory : public sc_core::sc_module, public PointMemoryIf {
  public:
   tlm_utils::multi_passthrough_target_socket<PointMemory> socket;  // the blocks
   tlm_utils::simple_initiator_socket<PointMemory> sram;            // the on-chip MultiBankSram
@@ -33,7 +35,7 @@ class PointMemory : public sc_core::sc_module {
 
   PointMemory(sc_core::sc_module_name name, uint64_t capacity_bytes, unsigned record_row_bytes = 0);
 
-  uint64_t capacity() const { return capacity_; }
+  uint64_t capacity() const override { return capacity_; }
   // Record rows: the SRAM size they need for `capacity_bytes` of records (0: not record rows).
   static uint64_t record_sram_bytes(uint64_t capacity_bytes, unsigned record_row_bytes) {
     return capacity_bytes / 4 * record_row_bytes;
@@ -41,10 +43,10 @@ class PointMemory : public sc_core::sc_module {
   unsigned record_row_bytes() const { return row_; }
   // The record size (floats) of the current query; with record rows a record must fit a row
   // (an error report otherwise, and the setting is ignored).
-  void set_dims(unsigned dims);
+  void set_dims(unsigned dims) override;
   // The spill region: system-bus address and size (0: no spill; accesses past the capacity
   // then get TLM_ADDRESS_ERROR_RESPONSE).
-  void set_spill(uint64_t base, uint64_t bytes) {
+  void set_spill(uint64_t base, uint64_t bytes) override {
     spill_base_ = base;
     spill_bytes_ = bytes;
   }

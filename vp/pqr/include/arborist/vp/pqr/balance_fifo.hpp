@@ -22,6 +22,7 @@
 
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
+#include "arborist/vp/pqr/balance_fifo_if.hpp"
 
 namespace arborist::vp {
 class CounterList;
@@ -29,7 +30,7 @@ class CounterList;
 
 namespace arborist::vp::pqr {
 
-class BalanceFifo : public sc_core::sc_module {
+class BalanceFifo : public sc_core::sc_module, public BalanceFifoIf {
  public:
   static constexpr const char* kMsgType = "arborist/vp/pqr";
 
@@ -66,9 +67,9 @@ class BalanceFifo : public sc_core::sc_module {
   // which the FIFO flushes.
   void balance(const std::vector<accel::NeighbourEntry>& in, const std::vector<sc_core::sc_time>& in_at,
                const sc_core::sc_time& end, std::vector<accel::NeighbourEntry>& out,
-               std::vector<sc_core::sc_time>& out_at, sc_core::sc_time& t);
+               std::vector<sc_core::sc_time>& out_at, sc_core::sc_time& t) override;
 
-  void set_dims(unsigned dims);
+  void set_dims(unsigned dims) override;
   // The lane (Point Memory bank of the record's first word) of a slot.
   unsigned lane_of(accel::Slot slot) const;
 

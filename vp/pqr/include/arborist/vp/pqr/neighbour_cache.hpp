@@ -24,6 +24,7 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
+#include "arborist/vp/pqr/neighbour_cache_if.hpp"
 
 namespace arborist::vp {
 class CounterList;
@@ -31,7 +32,7 @@ class CounterList;
 
 namespace arborist::vp::pqr {
 
-class NeighbourCache : public sc_core::sc_module {
+class NeighbourCache : public sc_core::sc_module, public NeighbourCacheIf {
  public:
   static constexpr const char* kMsgType = "arborist/vp/pqr";
 
@@ -54,13 +55,13 @@ class NeighbourCache : public sc_core::sc_module {
   explicit NeighbourCache(sc_core::sc_module_name name);  // the default Config
 
   // Hit: owner's list is resident. Counts a lookup and a hit or a miss.
-  bool lookup(accel::Slot owner, sc_core::sc_time& t);
+  bool lookup(accel::Slot owner, sc_core::sc_time& t) override;
   // After a hit: reads the list's entries out of the ring SRAM (wrapping around its end) into
   // `out` (replaced). A list that is not resident is an error (SC_REPORT_ERROR; out empty).
   void read_list(accel::Slot owner, std::vector<accel::NeighbourEntry>& out, sc_core::sc_time& t);
   // The same, streaming: at[i] is when out[i] is out of the ring (its burst's completion).
   void read_list(accel::Slot owner, std::vector<accel::NeighbourEntry>& out, std::vector<sc_core::sc_time>& at,
-                 sc_core::sc_time& t);
+                 sc_core::sc_time& t) override;
   // Appends `list` at the tail as owner's list (replacing any older list of owner), evicting
   // the lists it overwrites. A list longer than the whole ring cannot be cached: returns false,
   // counts a spill, writes nothing and drops any older list of owner (the caller streams the
@@ -72,15 +73,16 @@ class NeighbourCache : public sc_core::sc_module {
   // t: the stream's start in, the last burst's completion out.
   bool write_list(accel::Slot owner, const std::vector<accel::NeighbourEntry>& list,
                   const std::vector<sc_core::sc_time>& at, std::vector<sc_core::sc_time>& written,
-                  sc_core::sc_time& t);
+                  sc_core::sc_time& t) override;
   // Drops owner's list, if resident, because it can never be read again (its owner left the
   // wavefront for good): its tag is free at once, its entries are overwritten in turn. No time.
-  void release(accel::Slot owner);
+  void release(accel::Slot owner) override;
 
   // Drops every list (the firmware's flush between planning problems); no time.
-  void invalidate_all();
+  void invalidate_all() override;
 
   const Config& config() const { return cfg_; }
+  bool enabled() const override { return cfg_.enabled; }
   uint64_t ring_entries() const { return entries_; }
   size_t resident_lists() const { return tags_.size(); }
   MultiBankSram& sram() { return ring_; }

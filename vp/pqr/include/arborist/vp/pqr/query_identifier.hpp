@@ -15,6 +15,7 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/limits.hpp"
 #include "arborist/vp/common/types.hpp"
+#include "arborist/vp/pqr/query_identifier_if.hpp"
 
 namespace arborist::vp {
 class CounterList;
@@ -22,16 +23,7 @@ class CounterList;
 
 namespace arborist::vp::pqr {
 
-
-struct ValidQuery {
-  accel::Slot slot;
-  float cost;                            // edge cost from the neighbour list
-  std::array<float, kMaxDims> point;     // the neighbour's point (dims floats, rest 0)
-  accel::NodeState state;                // the neighbour's state entry as read (g, id, set, owner)
-  sc_core::sc_time at;                   // when it leaves the identifier (caller's local time)
-};
-
-class QueryIdentifier : public sc_core::sc_module {
+class QueryIdentifier : public sc_core::sc_module, public QueryIdentifierIf {
  public:
   static constexpr const char* kMsgType = "arborist/vp/pqr";
 
@@ -44,12 +36,7 @@ class QueryIdentifier : public sc_core::sc_module {
     accel::Clock clock;
   };
 
-  // The expanding node z, for the multi-tree rule.
-  struct Origin {
-    uint32_t tree;          // z's owning tree (NodeState::tree())
-    float g;                // g(z)
-    bool overriding = true; // nodes of other trees propagate (Step 2); false: only unvisited ones
-  };
+  using Origin = pqr::Origin;
 
   static std::string config_error(const Config& config);
   QueryIdentifier(sc_core::sc_module_name name, const Config& config);
@@ -71,14 +58,16 @@ class QueryIdentifier : public sc_core::sc_module {
   // entries up to `width`; each valid query leaves when its group is checked (ValidQuery::at),
   // t when the last group is.
   bool identify(const std::vector<accel::NeighbourEntry>& list, const std::vector<sc_core::sc_time>& at, int dims,
-                std::vector<ValidQuery>& out, sc_core::sc_time& t);
+                std::vector<ValidQuery>& out, sc_core::sc_time& t) override;
   bool identify(const std::vector<accel::NeighbourEntry>& list, const std::vector<sc_core::sc_time>& at, int dims,
-                const Origin& z, std::vector<ValidQuery>& out, sc_core::sc_time& t);
+                const Origin& z, std::vector<ValidQuery>& out, sc_core::sc_time& t) override;
+  // A step's lists, served in issue-time order, each as identify at its issue time.
+  void identify_batch(const std::vector<IdentifyRequest>& in, int dims, std::vector<IdentifyResponse>& out) override;
   static bool propagates(const accel::NodeState& n, const Origin* z);
 
   const Config& config() const { return cfg_; }
   // Selects the state table read (Config::state_base): a tree's own table (BFMT*).
-  void set_state_base(uint64_t base) { cfg_.state_base = base; }
+  void set_state_base(uint64_t base) override { cfg_.state_base = base; }
 
   struct Counters {
     uint64_t entries = 0;         // entries examined
@@ -104,6 +93,7 @@ class QueryIdentifier : public sc_core::sc_module {
   std::vector<ValidQuery> q_;  // scratch: one group
   std::vector<accel::NodeState> st_;
   std::vector<bool> ok_;
+  std::vector<uint32_t> order_;  // identify_batch: the issue order
 };
 
 }  // namespace arborist::vp::pqr

@@ -25,6 +25,7 @@
 
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
+#include "arborist/vp/toolbox/collision_if.hpp"
 #include "arborist/vp/toolbox/map_image.hpp"
 #include "arborist/workloads/collision_semantics.hpp"
 
@@ -34,7 +35,7 @@ class CounterList;
 
 namespace arborist::vp::toolbox {
 
-class CollisionDetector : public sc_core::sc_module {
+class CollisionDetector : public sc_core::sc_module, public CollisionIf {
  public:
   static constexpr const char* kMsgType = "arborist/vp/collision";
   static constexpr int kMaxDims = 16;  // state dimensions a unit's registers hold (arms: links)
@@ -68,16 +69,19 @@ class CollisionDetector : public sc_core::sc_module {
 
   // At query start: the map registers. The map bytes are already in the map memory at 0.
   // Frees every unit, empties the line buffers, clears the status (not the counters).
-  void configure(const MapGeometry& geometry);
+  void configure(const MapGeometry& geometry) override;
 
   // One request. `t` is the caller's local time (offset from sc_time_stamp()) at issue; on
   // return, when the response is out. The answer is the golden StateValidator::edge_valid /
   // valid of the matching validator in the configured edge mode.
-  bool edge_valid(const float* a, const float* b, sc_core::sc_time& t);
-  bool state_valid(const float* q, sc_core::sc_time& t);
+  bool edge_valid(const float* a, const float* b, sc_core::sc_time& t) override;
+  bool state_valid(const float* q, sc_core::sc_time& t) override;
+  // A step's edges, served in issue-time order, each as edge_valid at its issue time.
+  void edge_valid_batch(const std::vector<EdgeRequest>& in, std::vector<EdgeResponse>& out) override;
+  bool read_error() const override { return status_ == Status::MapReadError; }
   // Inside the configured space (every coordinate a number in [lo, hi)): the comparator the
   // load stream passes through, no map access and no time of its own.
-  bool inside_space(const float* q) const;
+  bool inside_space(const float* q) const override;
 
   Status status() const { return status_; }
   uint64_t error_address() const { return error_address_; }  // MapReadError: the row it failed on
@@ -136,6 +140,7 @@ class CollisionDetector : public sc_core::sc_module {
   Status status_ = Status::BadMap;
   uint64_t error_address_ = 0;
   std::vector<Unit> units_;
+  std::vector<uint32_t> order_;  // edge_valid_batch: the issue order
   Counters ctr_;
 };
 

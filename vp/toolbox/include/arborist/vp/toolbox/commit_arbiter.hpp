@@ -16,19 +16,11 @@
 
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/toolbox/commit_arbiter_if.hpp"
 
 namespace arborist::vp::toolbox {
 
-struct Claim {
-  accel::Slot x;       // the claimed node
-  uint32_t x_id;       // its id (golden numbering), the arbiter's primary key
-  float cost;          // g(y) + c(y, x)
-  uint32_t tree;       // the claiming tree
-  accel::Slot parent;  // y
-  uint32_t parent_id;  // y's id
-};
-
-class CommitArbiter : public sc_core::sc_module {
+class CommitArbiter : public sc_core::sc_module, public CommitArbiterIf {
  public:
   struct Config {
     unsigned claims_per_cycle = 1;
@@ -45,7 +37,7 @@ class CommitArbiter : public sc_core::sc_module {
   CommitArbiter(sc_core::sc_module_name name, const Config& cfg);  // throws std::invalid_argument on a config_error
   // One round's claims -> for each x the minimum claim by (cost, tree, parent_id), winners in ascending x_id
   // (exactly the golden's claim_less order and "keep the first per x"). Deterministic whatever the input order.
-  void resolve(const std::vector<Claim>& claims, std::vector<Claim>& winners, sc_core::sc_time& t);
+  void resolve(const std::vector<Claim>& claims, std::vector<Claim>& winners, sc_core::sc_time& t) override;
 
   // The cycles resolving `claims` claims takes (0 for none).
   uint64_t resolve_cycles(size_t claims) const;

@@ -17,11 +17,12 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/toolbox/min_connect_if.hpp"
 #include "arborist/workloads/space.hpp"
 
 namespace arborist::vp {
 
-class MinConnect : public sc_core::sc_module {
+class MinConnect : public sc_core::sc_module, public MinConnectIf {
  public:
   struct Config {
     unsigned units = 8;
@@ -32,33 +33,24 @@ class MinConnect : public sc_core::sc_module {
     unsigned distance_cycles = 2; // distance pipeline latency (sqrt) after the last beat
     accel::Clock clock;
   };
-  struct Choice {
-    accel::Slot parent = accel::kNoSlot;
-    float cost = std::numeric_limits<float>::infinity();
-    uint32_t parent_id = 0;
-    bool ok = true;  // false: a state read got a bus error
-  };
 
   accel::MemPort state_port;  // -> state memory
   accel::MemPort point_port;  // -> Point Memory (only used when costs are not in the list)
 
   MinConnect(sc_core::sc_module_name name, const Config& cfg);
-  void begin();  // a new query: all units free
-  void configure(int dims, const Metric<float>& metric) {
+  void begin() override;  // a new query: all units free
+  void configure(int dims, const Metric<float>& metric) override {
     dims_ = dims;
     metric_ = metric;
   }
   // The state memory byte address of slot 0's entry in the table read (a tree's own table: BFMT*).
-  void set_state_base(uint64_t base) { state_base_ = base; }
-  // Which open neighbours may be x's parent: any (FMT*), or only those of the expanding tree.
-  struct Eligibility {
-    uint32_t tree;       // the expanding tree's id
-    bool own_tree_only;  // Arborist's default candidate-parent mode
-  };
+  void set_state_base(uint64_t base) override { state_base_ = base; }
   // t: when x's list is available (caller's local time); on return, when the choice is out.
   // x: x's point (used when the costs are recomputed).
   Choice find(const std::vector<accel::NeighbourEntry>& near_x, const float* x, sc_core::sc_time& t,
-              const Eligibility& who);
+              const Eligibility& who) override;
+  // A step's requests, served in issue-time order, each as find at its issue time.
+  void find_batch(const std::vector<Request>& in, std::vector<Response>& out) override;
   Choice find(const std::vector<accel::NeighbourEntry>& near_x, const float* x, sc_core::sc_time& t) {
     return find(near_x, x, t, Eligibility{0, false});
   }
@@ -68,6 +60,7 @@ class MinConnect : public sc_core::sc_module {
  private:
   Config cfg_;
   std::vector<sc_core::sc_time> free_;  // absolute time each unit is free
+  std::vector<uint32_t> order_;         // find_batch: the issue order
   int dims_ = 0;
   uint64_t state_base_ = 0;
   Metric<float> metric_;

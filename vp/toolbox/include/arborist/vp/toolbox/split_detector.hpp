@@ -17,31 +17,11 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/toolbox/split_detector_if.hpp"
 
 namespace arborist::vp::toolbox {
 
-constexpr int kSplitMaxDims = 7;
-
-enum class SplitMode { Gap, Histogram };
-
-struct SplitDecision {
-  bool split = false;
-  int dim = -1;        // the axis of the cut
-  float cut = 0.0f;    // nodes whose coordinate on `dim` is > cut go to the new tree
-  float width = 0.0f;  // the chosen gap (Gap) or run * w_bin (Histogram), as the golden computes it
-  uint32_t lzr = 0;    // Histogram: the longest zero run on `dim` (bins)
-};
-
-struct SplitRequest {
-  const std::vector<accel::Slot>* front;  // the tree's wavefront (valid open nodes), any order
-  int dims;
-  float beta, radius;                     // beta as the float32 register BETA holds it
-  SplitMode mode;
-  unsigned bins;                          // Histogram: bins per axis (a power of two, 2..max_bins)
-  double lo[7], extent[7];                // the space box per axis, as the golden's Space (lo, hi - lo)
-};
-
-class SplitDetector : public sc_core::sc_module {
+class SplitDetector : public sc_core::sc_module, public SplitDetectorIf {
  public:
   static constexpr const char* kMsgType = "arborist/vp/toolbox/split";
 
@@ -67,18 +47,18 @@ class SplitDetector : public sc_core::sc_module {
   SplitDetector(sc_core::sc_module_name name, const Config& cfg);  // throws std::invalid_argument on a config_error
   // t: the caller's local time in; on return, when the decision is out. ok=false: a point read
   // got an error response (no split then; t is when the error came back).
-  SplitDecision detect(const SplitRequest& req, sc_core::sc_time& t, bool& ok);
+  SplitDecision detect(const SplitRequest& req, sc_core::sc_time& t, bool& ok) override;
 
   // Histogram mode, kept as the wavefronts change: per Tree Unit a count per axis and bin of
   // its open nodes, updated as nodes enter and leave (each update reads the node's point
   // through point_port, off the caller's path), so that a split attempt reads no point: it
   // waits for the last update and takes the zero-run scans only. `shape` gives dims, bins and
   // the space box (its front is not used).
-  void track_begin(unsigned units, const SplitRequest& shape);
-  bool track(unsigned unit, accel::Slot s, int delta, const sc_core::sc_time& t);  // false: a read error
-  void track_clear(unsigned unit);
-  uint64_t tracked(unsigned unit) const { return tracked_[unit]; }  // open nodes counted
-  SplitDecision decide_tracked(unsigned unit, float beta, float radius, sc_core::sc_time& t);
+  void track_begin(unsigned units, const SplitRequest& shape) override;
+  bool track(unsigned unit, accel::Slot s, int delta, const sc_core::sc_time& t) override;  // false: a read error
+  void track_clear(unsigned unit) override;
+  uint64_t tracked(unsigned unit) const override { return tracked_[unit]; }  // open nodes counted
+  SplitDecision decide_tracked(unsigned unit, float beta, float radius, sc_core::sc_time& t) override;
 
   // The cycles a request of `count` nodes takes after its point reads (the passes and scans).
   uint64_t compute_cycles(size_t count, int dims, SplitMode mode, unsigned bins) const;

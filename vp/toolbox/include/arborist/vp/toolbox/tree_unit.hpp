@@ -17,10 +17,11 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/toolbox/sram_heap.hpp"
+#include "arborist/vp/toolbox/tree_unit_if.hpp"
 
 namespace arborist::vp {
 
-class TreeUnit : public sc_core::sc_module {
+class TreeUnit : public sc_core::sc_module, public TreeUnitIf {
  public:
   struct Config {
     uint32_t heap_bytes = 2048;      // the heap SRAM (8-byte entries)
@@ -29,7 +30,6 @@ class TreeUnit : public sc_core::sc_module {
     unsigned scan_burst = 8;         // heap entries read per access by a wavefront scan
     accel::Clock clock;
   };
-  enum class Status { Ok, HeapFull, BusError };
 
   accel::MemPort heap_port;   // -> heap SRAM
   accel::MemPort spill_port;  // -> system bus (heap spill region)
@@ -39,34 +39,35 @@ class TreeUnit : public sc_core::sc_module {
   TreeUnit(sc_core::sc_module_name name, const Config& cfg);
 
   // The state memory byte address of slot 0's entry in this unit's table (set before begin()).
-  void set_state_base(uint64_t base) { state_base_ = base; }
-  uint64_t state_base() const { return state_base_; }
+  void set_state_base(uint64_t base) override { state_base_ = base; }
+  uint64_t state_base() const override { return state_base_; }
   // Starts a query over n nodes: an empty heap, the spill region (bytes 0: none) and every
   // state entry Unvisited with g = +inf and its id from the index memory.
-  Status begin(uint32_t n, uint64_t spill_base, uint64_t spill_bytes, sc_core::sc_time& t);
+  Status begin(uint32_t n, uint64_t spill_base, uint64_t spill_bytes, sc_core::sc_time& t) override;
   // Empties the heap (and gives it its spill region) without touching the state table: the
   // other Tree Units of a multi-tree query, and a unit handed to a new tree.
-  void begin_heap(uint64_t spill_base, uint64_t spill_bytes);
+  void begin_heap(uint64_t spill_base, uint64_t spill_bytes) override;
 
-  bool empty() const { return heap_.empty() && spill_.empty(); }
+  bool empty() const override { return heap_.empty() && spill_.empty(); }
   // The open node with the lowest (g, id); defined when !empty(). Ties between the two levels
   // are resolved by id (a state read, paid in t).
-  accel::Slot top(sc_core::sc_time& t);
+  accel::Slot top(sc_core::sc_time& t) override;
   // The top entry, its cost with it (the manager validates it against the state table).
-  SramHeap::Entry top_entry(sc_core::sc_time& t);
+  SramHeap::Entry top_entry(sc_core::sc_time& t) override;
   // Every heap entry, both levels, in array order (the wavefront scan of a split or the
   // cross-tree check): `scan_burst` entries per access.
-  Status scan(std::vector<SramHeap::Entry>& out, sc_core::sc_time& t);
+  Status scan(std::vector<SramHeap::Entry>& out, sc_core::sc_time& t) override;
   uint32_t size() const { return heap_.size() + spill_.size(); }
-  Status push(float g, accel::Slot s, sc_core::sc_time& t);
-  Status pop(sc_core::sc_time& t);
+  Status push(float g, accel::Slot s, sc_core::sc_time& t) override;
+  Status pop(sc_core::sc_time& t) override;
 
-  Status read_state(accel::Slot s, accel::NodeState& st, sc_core::sc_time& t);
+  Status read_state(accel::Slot s, accel::NodeState& st, sc_core::sc_time& t) override;
+  // A step's reads, served in issue-time order, each as read_state at its issue time.
+  void read_state_batch(const std::vector<ReadRequest>& in, std::vector<ReadResponse>& out) override;
   Status write_state(accel::Slot s, const accel::NodeState& st, sc_core::sc_time& t);
   // Writes only some fields of the entry (one access with byte enables): a commit knows the
   // fields it changes, so it need not read the entry first.
-  enum Field : unsigned { kG = 1, kParent = 2, kId = 4, kFlags = 8 };
-  Status write_fields(accel::Slot s, const accel::NodeState& st, unsigned fields, sc_core::sc_time& t);
+  Status write_fields(accel::Slot s, const accel::NodeState& st, unsigned fields, sc_core::sc_time& t) override;
 
   void add_counters(CounterList& list, const std::string& prefix) const;
   uint64_t pushes() const { return pushes_; }
@@ -84,6 +85,7 @@ class TreeUnit : public sc_core::sc_module {
   uint64_t state_base_ = 0;
   uint64_t pushes_ = 0, pops_ = 0, spill_pushes_ = 0, spill_pops_ = 0, max_size_ = 0, state_reads_ = 0,
            state_writes_ = 0, tie_reads_ = 0, busy_cycles_ = 0, scans_ = 0, scanned_ = 0;
+  std::vector<uint32_t> order_;  // read_state_batch: the issue order
   bool id_error_ = false;  // an id read for a tie failed: the push or pop is a bus error
 };
 

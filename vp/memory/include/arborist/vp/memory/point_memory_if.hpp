@@ -1,0 +1,16 @@
+#pragma once
+// Point Memory's control interface (its data goes through TLM sockets): the on-chip capacity,
+// the query's record size and its spill region in system RAM. The TLM model is PointMemory.
+#include <cstdint>
+
+namespace arborist::vp {
+
+class PointMemoryIf {
+ public:
+  virtual ~PointMemoryIf() = default;
+  virtual uint64_t capacity() const = 0;
+  virtual void set_dims(unsigned dims) = 0;
+  virtual void set_spill(uint64_t base, uint64_t bytes) = 0;  // bytes 0: no spill
+};
+
+}  // namespace arborist::vp
