@@ -206,8 +206,8 @@ for name, data in {
     "unknown_parameter.cfg": "core.frobnicate = 1\n",
     "empty_name.cfg": " = 1\n",
     "bool_bad.cfg": "core.dmi = maybe\n",
-    "count_negative.cfg": "accel.kd.ttus = -1\n",
-    "count_huge.cfg": "accel.kd.ttus = 99999999999999999999\n",
+    "count_negative.cfg": "accel.kd.top_tree_units = -1\n",
+    "count_huge.cfg": "accel.kd.top_tree_units = 99999999999999999999\n",
     "bytes_suffix_overflow.cfg": "platform.ram.size = 99999999999G\n",
     "bytes_fraction.cfg": "accel.heap_mem.size = 1.5K\n",
     "cycles_nan.cfg": "accel.kd.dispatch_cycles = nan\n",
@@ -216,7 +216,7 @@ for name, data in {
     "hz_zero.cfg": "accel.clock_hz = 0\n",
     "hz_overflow.cfg": "accel.clock_hz = 1e999\n",
     "address_huge.cfg": "core.boot_pc = 0x100000000\n",
-    "good_then_bad.cfg": "# a comment\ncore.dmi = false\n\naccel.kd.ttus = zero\n",
+    "good_then_bad.cfg": "# a comment\ncore.dmi = false\n\naccel.kd.top_tree_units = zero\n",
     "binary.cfg": garbage(15),
 }.items():
     write("vp_config", name, data)

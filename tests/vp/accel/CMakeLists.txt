@@ -188,7 +188,7 @@ add_test(NAME chip.polling COMMAND ${EXPECT} 0 "plan: (path of|no path)" ${VPX} 
 add_test(NAME chip.params_preset COMMAND ${EXPECT} 0 "accel.pqr.ncache.enabled +false" ${VPX} params --preset asic-tigris)
 add_test(NAME chip.unknown_preset COMMAND ${EXPECT} 2 "unknown preset" ${VPX} params --preset nope)
 # Each block's model behind its interface comes from accel.<block>.model; tlm is the only one.
-add_test(NAME chip.block_model_tlm COMMAND ${EXPECT} 0 "accel.cd.model +tlm" ${VPX} params)
+add_test(NAME chip.block_model_tlm COMMAND ${EXPECT} 0 "accel.collision.model +tlm" ${VPX} params)
 add_test(NAME chip.block_model_unknown COMMAND ${EXPECT} 2 "accel.kd.model=rtl: unknown block model"
          ${VPX} run --workload 2d-city --samples 500 --set accel.kd.model=rtl)
 add_test(NAME chip.unfinished_query COMMAND sh -c "mkdir -p ${OUT} && ${EXPECT} 5 'time limit' ${VPX} run --workload 2d-city --samples 3000 --max-time 1ms --json ${OUT}/unf.json && grep -q '\"error\": \"UNFINISHED\"' ${OUT}/unf.json")
