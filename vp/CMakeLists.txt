@@ -20,6 +20,7 @@ add_library(arborist_vp_soc
   soc/src/params.cpp
   soc/src/core_runner.cpp
   soc/src/gdb_bridge.cpp
+  soc/src/accel_monitor.cpp
   soc/src/arborist_soc.cpp
   soc/src/accel_params.cpp
   soc/src/plan_loader.cpp

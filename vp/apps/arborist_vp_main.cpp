@@ -5,7 +5,7 @@
 //   arborist-vp params | presets | --version | COMMAND --help
 // Exit codes (kExit* below): 0 the firmware exited with 0, 1 it exited with another code (given
 // in the summary and the JSON), 2 bad input, 3 the core faulted, 4 --max-instructions reached,
-// 5 --max-time reached, 6 the core sleeps and nothing can wake it.
+// 5 --max-time reached, 6 the core sleeps and nothing can wake it, 7 gdb killed the run.
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -50,6 +50,8 @@ constexpr int kExitFault = 3;             // the core faulted (e.g. an illegal i
 constexpr int kExitInstructionLimit = 4;  // --max-instructions reached
 constexpr int kExitTimeLimit = 5;         // --max-time reached
 constexpr int kExitAsleepForever = 6;     // the core sleeps in WFI and nothing can wake it
+constexpr int kExitKilled = GdbBridge::kExitKilled;  // 7: gdb's kill ended the run (--gdb)
+static_assert(kExitKilled == 7 && kExitKilled != kExitAsleepForever, "the documented exit code of a kill");
 static_assert(kExitFault == 3 && kExitInstructionLimit == 4 && kExitTimeLimit == 5, "CoreRunner::finish uses these");
 
 // What the front end is building: an allocation that fails is reported against it.
@@ -84,7 +86,8 @@ run options:
   --json FILE             the outcome: firmware_exit_code, instructions, cycles (with
                           --workload: the query's result, below)
   --trace FILE.vcd        write a VCD of the platform's signals
-  --gdb PORT              wait for gdb-multiarch on 127.0.0.1:PORT (0: any free port)
+  --gdb PORT              wait for gdb-multiarch on 127.0.0.1:PORT (0: any free port); after
+                          a detach the run goes on and the next gdb may attach; kill: exit 7
   --quiet                 no run summary on stderr
   --log-level LEVEL       messages shown: error, warning, info (default) or debug; or one
                           module's, TYPE=LEVEL (e.g. arborist/vp/control=debug; repeatable)
@@ -114,7 +117,7 @@ planning (--workload): the firmware defaults to the plan image of this build
 
 exit codes: 0 the firmware exited with 0; 1 it exited with another code (the summary and the
 JSON's firmware_exit_code give it); 2 bad input; 3 the core faulted; 4 --max-instructions;
-5 --max-time; 6 the core sleeps in WFI and nothing can wake it
+5 --max-time; 6 the core sleeps in WFI and nothing can wake it; 7 gdb killed the run
 )";
 
 // A positive simulated time with a unit. A limit below the kernel's time resolution would round
@@ -356,7 +359,7 @@ int run(int argc, char** argv) {
   }
   cpu.set_limits(max_instructions, max_time);
   std::unique_ptr<GdbBridge> gdb;
-  if (gdb_port >= 0) gdb = std::make_unique<GdbBridge>(cpu, static_cast<uint16_t>(gdb_port));
+  if (gdb_port >= 0) gdb = std::make_unique<GdbBridge>(soc, static_cast<uint16_t>(gdb_port));
 
   sc_core::sc_trace_file* tf = nullptr;
   if (!trace_out.empty()) {

@@ -209,6 +209,24 @@ bool Rv32Core::poke(uint32_t addr, unsigned size, uint32_t v) {
   return store(addr, size, v, ignored);
 }
 
+bool Rv32Core::next_data_access(uint32_t insn, DataAccess& a) const {
+  // As execute(): asleep, or a pending enabled interrupt is taken instead of the instruction.
+  if (wfi_ && pending_ == 0) return false;
+  if (pending_ != 0 && (priv_ != Priv::Machine || (mstatus_ & mstatus_bits::mie))) return false;
+  const detail::Decoded d = detail::decode((insn & 3) == 3 ? insn : (insn & 0xFFFF));
+  switch (d.op) {
+    case Op::Lb: case Op::Lbu: a = {false, 0, 1}; break;
+    case Op::Lh: case Op::Lhu: a = {false, 0, 2}; break;
+    case Op::Lw: a = {false, 0, 4}; break;
+    case Op::Sb: a = {true, 0, 1}; break;
+    case Op::Sh: a = {true, 0, 2}; break;
+    case Op::Sw: a = {true, 0, 4}; break;
+    default: return false;
+  }
+  a.addr = regs_[d.rs1] + static_cast<uint32_t>(d.imm);
+  return (a.addr & (a.size - 1)) == 0;  // a misaligned access traps before it is made
+}
+
 // ---- traps -------------------------------------------------------------------------------
 
 void Rv32Core::trap_enter(uint32_t mcause, uint32_t mtval) {

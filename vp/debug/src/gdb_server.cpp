@@ -136,6 +136,15 @@ bool unescape_binary(std::string_view data, std::vector<uint8_t>& out) {
 
 bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
 
+// The machine CSRs the description lists (gdb's regnum for CSR n is kCsrRegBase + n).
+constexpr GdbServer::Csr kCsrs[] = {
+    {"mstatus", 0x300}, {"misa", 0x301}, {"mie", 0x304},    {"mtvec", 0x305},   {"mscratch", 0x340},
+    {"mepc", 0x341},    {"mcause", 0x342}, {"mtval", 0x343}, {"mip", 0x344},     {"mcycle", 0xb00},
+    {"minstret", 0xb02}, {"mcycleh", 0xb80}, {"minstreth", 0xb82}};
+constexpr unsigned kCsrRegEnd = GdbServer::kCsrRegBase + 0x1000;
+
+bool is_csr_reg(uint32_t n) { return n >= GdbServer::kCsrRegBase && n < kCsrRegEnd; }
+
 std::string build_target_xml() {
   static const char* const kNames[kNumRegs] = {
       "zero", "ra", "sp", "gp", "tp", "t0", "t1", "t2", "fp", "s1", "a0",  "a1",  "a2", "a3", "a4", "a5", "a6",
@@ -152,6 +161,11 @@ std::string build_target_xml() {
     if (i == 2 || i == 3 || i == 4 || i == 8) type = "data_ptr";
     x += "    <reg name=\"" + std::string(kNames[i]) + "\" bitsize=\"32\" type=\"" + type + "\" regnum=\"" +
          std::to_string(i) + "\"/>\n";
+  }
+  x += "  </feature>\n  <feature name=\"org.gnu.gdb.riscv.csr\">\n";
+  for (const GdbServer::Csr& c : kCsrs) {
+    x += "    <reg name=\"" + std::string(c.name) + "\" bitsize=\"32\" type=\"int\" regnum=\"" +
+         std::to_string(GdbServer::kCsrRegBase + c.number) + "\" group=\"csr\"/>\n";
   }
   x += "  </feature>\n</target>\n";
   return x;
@@ -226,6 +240,11 @@ const std::string& GdbServer::target_xml() {
   return xml;
 }
 
+const GdbServer::Csr* GdbServer::csr_list(size_t& count) {
+  count = std::size(kCsrs);
+  return kCsrs;
+}
+
 const char* to_string(GdbServer::SessionEnd e) {
   switch (e) {
     case GdbServer::SessionEnd::None: return "none";
@@ -270,7 +289,7 @@ struct GdbServer::Impl {
 
   void do_listen() {
     if (listen_fd >= 0) return;
-    if (served) throw GdbServerError("gdb server on " + where() + ": the session is over (serve() runs once)");
+    if (closed) throw GdbServerError("gdb server on " + where() + ": the server is closed (its last session ended)");
     const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
     if (fd < 0) {
       throw GdbServerError("gdb server: cannot create a socket for 127.0.0.1:" + std::to_string(requested_port) +
@@ -312,7 +331,6 @@ struct GdbServer::Impl {
           throw GdbServerError("gdb server on " + where() + ": accept failed: " + std::strerror(errno));
         }
         conn = fd;
-        close_fd(listen_fd);  // one session: later clients are refused
         const int one = 1;
         ::setsockopt(conn, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
         timeval tv{kSendTimeoutMs / 1000, 0};
@@ -324,17 +342,52 @@ struct GdbServer::Impl {
     }
   }
 
+  // One session at a time: a client that connects meanwhile is closed at once.
+  void refuse_client() {
+    const int fd = ::accept4(listen_fd, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
+    if (fd < 0) return;
+    ::close(fd);
+    std::fprintf(stderr, "gdb server: refused a second client on %s (a session is running)\n", where().c_str());
+    std::fflush(stderr);
+  }
+
+  bool client_waiting() {
+    if (listen_fd < 0 || conn >= 0) return false;
+    pollfd fd{listen_fd, POLLIN, 0};
+    return ::poll(&fd, 1, 0) > 0 && (fd.revents & POLLIN);
+  }
+
+  // A new session starts as gdb expects of a fresh connection.
+  void reset_session() {
+    peer_closed = false;
+    ack_mode = true;
+    swbreak = false;
+    breakpoints.clear();
+    watchpoints.clear();
+    events.clear();
+    framer = Framer();
+    last_packet.clear();
+    last_stop = "T05thread:1;";
+  }
+
+  // The target's watchpoints of the ending session go with it.
+  void drop_watchpoints() {
+    for (const Watch& w : watchpoints) target.remove_watchpoint(w.kind, w.addr, w.len);
+    watchpoints.clear();
+  }
+
   // ---- reading ---------------------------------------------------------------------------
 
   // Waits up to timeout_ms (-1 = forever) for input and feeds it to the framer.
   Read read_some(int timeout_ms) {
     if (shutdown_requested) return Read::Shutdown;
     if (peer_closed) return Read::Closed;
-    pollfd fds[2] = {{conn, POLLIN, 0}, {wake[0], POLLIN, 0}};
-    const int n = ::poll(fds, 2, timeout_ms);
+    pollfd fds[3] = {{conn, POLLIN, 0}, {wake[0], POLLIN, 0}, {listen_fd, POLLIN, 0}};
+    const int n = ::poll(fds, listen_fd >= 0 ? 3 : 2, timeout_ms);
     if (n < 0) return errno == EINTR ? Read::Data : Read::Closed;
     if (shutdown_requested || (fds[1].revents & POLLIN)) return Read::Shutdown;
     if (n == 0) return Read::Timeout;
+    if (listen_fd >= 0 && (fds[2].revents & POLLIN)) refuse_client();
     if (fds[0].revents & POLLNVAL) {
       peer_closed = true;
       return Read::Closed;
@@ -497,19 +550,29 @@ struct GdbServer::Impl {
       }
       case 'p': {
         uint32_t n;
-        if (!parse_hex(args, n) || n >= kNumRegs) return reply_error(1);
+        if (!parse_hex(args, n) || !(n < kNumRegs || is_csr_reg(n))) return reply_error(1);
         std::string s;
-        append_reg(s, n == 0 ? 0 : target.read_reg(n));
+        if (n < kNumRegs) {
+          append_reg(s, n == 0 ? 0 : target.read_reg(n));
+        } else {
+          uint32_t v;
+          if (target.read_csr(static_cast<uint16_t>(n - GdbServer::kCsrRegBase), v)) append_reg(s, v);
+          else s = "xxxxxxxx";  // gdb shows it as <unavailable>
+        }
         reply(s);
         return {};
       }
       case 'P': {
         const size_t eq = args.find('=');
         uint32_t n, v;
-        if (eq == std::string_view::npos || !parse_hex(args.substr(0, eq), n) || n >= kNumRegs ||
+        if (eq == std::string_view::npos || !parse_hex(args.substr(0, eq), n) || !(n < kNumRegs || is_csr_reg(n)) ||
             !parse_reg(args.substr(eq + 1), v))
           return reply_error(1);
-        if (n != 0) target.write_reg(n, v);
+        if (n >= kNumRegs) {
+          if (!target.write_csr(static_cast<uint16_t>(n - GdbServer::kCsrRegBase), v)) return reply_error(1);
+        } else if (n != 0) {
+          target.write_reg(n, v);
+        }
         reply("OK");
         return {};
       }
@@ -552,9 +615,11 @@ struct GdbServer::Impl {
       }
       case 'Z':
       case 'z': {
-        // Z0/Z1,addr,kind[;cond...]: software and hardware breakpoints are both kept here.
-        if (args.size() < 2 || (args[0] != '0' && args[0] != '1') || args[1] != ',') {
-          reply("");  // watchpoints: unsupported
+        // Ztype,addr,kind[;cond...]: Z0/Z1 software and hardware breakpoints, both kept here;
+        // Z2/Z3/Z4 write, read and access watchpoints of `kind` bytes, kept by the target.
+        if (args.size() < 2 || args[1] != ',') return reply_error(1);
+        if (args[0] < '0' || args[0] > '4') {
+          reply("");  // no such type
           return {};
         }
         std::string_view rest = args.substr(2);
@@ -562,9 +627,30 @@ struct GdbServer::Impl {
         if (semi != std::string_view::npos) rest = rest.substr(0, semi);
         uint32_t addr, kind;
         if (!parse_addr_len(rest, addr, kind)) return reply_error(1);
-        if (p[0] == 'Z') breakpoints.insert(addr);
-        else breakpoints.erase(addr);
-        reply("OK");
+        const bool insert = p[0] == 'Z';
+        if (args[0] == '0' || args[0] == '1') {
+          if (insert) breakpoints.insert(addr);
+          else breakpoints.erase(addr);
+          reply("OK");
+          return {};
+        }
+        using WatchKind = DebugTarget::WatchKind;
+        const WatchKind wk = args[0] == '2' ? WatchKind::Write : args[0] == '3' ? WatchKind::Read : WatchKind::Access;
+        if (kind == 0 || uint64_t{addr} + kind > (uint64_t{1} << 32)) return reply_error(0x16);  // EINVAL
+        const Watch w{wk, addr, kind};
+        if (insert) {
+          if (watchpoints.count(w)) {
+            reply("OK");
+          } else if (target.add_watchpoint(wk, addr, kind)) {
+            watchpoints.insert(w);
+            reply("OK");
+          } else {
+            reply("");  // the target cannot watch: gdb falls back to software watchpoints
+          }
+        } else {
+          if (watchpoints.erase(w)) target.remove_watchpoint(wk, addr, kind);
+          reply("OK");
+        }
         return {};
       }
       case 's':
@@ -667,6 +753,30 @@ struct GdbServer::Impl {
       reply("l");
     } else if (starts_with(p, "qSymbol")) {
       reply("OK");
+    } else if (starts_with(p, "qRcmd,")) {
+      std::vector<uint8_t> bytes;
+      if (!parse_hex_bytes(p.substr(6), bytes)) {
+        reply("E01");
+        return;
+      }
+      std::string cmd(bytes.begin(), bytes.end());
+      const size_t b = cmd.find_first_not_of(" \t"), e = cmd.find_last_not_of(" \t\r\n");
+      cmd = b == std::string::npos ? std::string() : cmd.substr(b, e - b + 1);
+      std::string out;
+      if (!target.monitor(cmd, out)) {
+        out = cmd.empty() ? "monitor: no command given (`monitor help` lists them)\n"
+                          : "monitor: unknown command '" + cmd + "' (`monitor help` lists the commands)\n";
+      }
+      // The text as console output packets ('O' + hex), then the final OK.
+      constexpr size_t kChunk = kMaxPayload / 2 - 8;
+      for (size_t off = 0; off < out.size(); off += kChunk) {
+        std::string o = "O";
+        const size_t n = std::min(kChunk, out.size() - off);
+        o.reserve(1 + 2 * n);
+        for (size_t i = 0; i < n; ++i) append_hex_byte(o, static_cast<uint8_t>(out[off + i]));
+        if (!send_packet(o)) return;
+      }
+      reply("OK");
     } else if (starts_with(p, "qXfer:features:read:")) {
       std::string_view rest = p.substr(std::string_view("qXfer:features:read:").size());
       const size_t colon = rest.rfind(':');
@@ -700,10 +810,17 @@ struct GdbServer::Impl {
     return {};
   }
 
-  std::string stop_reply(int sig, bool at_breakpoint) {
+  std::string stop_reply(int sig, bool at_breakpoint, const Stop* watch = nullptr) {
     std::string s = "T";
     append_hex_byte(s, static_cast<uint8_t>(sig));
     if (at_breakpoint && swbreak) s += "swbreak:;";
+    if (watch) {
+      using WatchKind = DebugTarget::WatchKind;
+      s += watch->watch_kind == WatchKind::Write ? "watch:" : watch->watch_kind == WatchKind::Read ? "rwatch:" : "awatch:";
+      char a[16];
+      std::snprintf(a, sizeof a, "%x;", static_cast<unsigned>(watch->watch_addr));
+      s += a;
+    }
     s += "thread:1;";
     append_hex_byte(s, kPcReg);
     s += ':';
@@ -786,6 +903,7 @@ struct GdbServer::Impl {
       }
       case StopReason::Fault: last_stop = stop_reply(kSigSegv, false); break;
       case StopReason::Interrupted: last_stop = stop_reply(kSigInt, false); break;
+      case StopReason::Watchpoint: last_stop = stop_reply(kSigTrap, false, &stop); break;
       case StopReason::Step:
       case StopReason::Breakpoint:
         if (cause == Cause::Interrupt) {
@@ -811,13 +929,24 @@ struct GdbServer::Impl {
   int listen_fd = -1;
   int conn = -1;
   int wake[2] = {-1, -1};
-  bool served = false;
+  bool closed = false;   // after Killed, Exited, Shutdown or an error: no more sessions
+  bool serving = false;  // serve() runs
   bool peer_closed = false;
   bool ack_mode = true;
   bool swbreak = false;
   int ack_timeout_ms = 10000;
   std::ostream* trace = nullptr;
   std::set<uint32_t> breakpoints;
+  struct Watch {
+    DebugTarget::WatchKind kind;
+    uint32_t addr, len;
+    bool operator<(const Watch& o) const {
+      if (kind != o.kind) return kind < o.kind;
+      if (addr != o.addr) return addr < o.addr;
+      return len < o.len;
+    }
+  };
+  std::set<Watch> watchpoints;  // what the target holds for this session
   std::deque<Event> events;
   Framer framer;
   std::string last_packet;
@@ -832,27 +961,42 @@ void GdbServer::listen() { impl_->do_listen(); }
 
 GdbServer::SessionEnd GdbServer::serve() {
   Impl& m = *impl_;
-  if (m.served) throw GdbServerError("gdb server on " + m.where() + ": serve() runs once");
+  if (m.closed) throw GdbServerError("gdb server on " + m.where() + ": the server is closed (its last session ended)");
+  if (m.serving) throw GdbServerError("gdb server on " + m.where() + ": serve() is already running");
   m.do_listen();
-  m.served = true;
+  m.serving = true;
+  m.end = static_cast<int>(SessionEnd::None);
   SessionEnd end = SessionEnd::Shutdown;
   try {
     if (m.do_accept()) {
+      m.reset_session();
       end = m.run_session();
+      m.drop_watchpoints();
       m.close_connection();
     }
   } catch (...) {
     Impl::close_fd(m.conn);
     Impl::close_fd(m.listen_fd);
+    m.closed = true;
+    m.serving = false;
     m.end = static_cast<int>(SessionEnd::Disconnected);
     throw;
   }
-  Impl::close_fd(m.listen_fd);
+  // After a detach or a lost connection the program runs on and another gdb may attach.
+  const bool again = end == SessionEnd::Detached || end == SessionEnd::Disconnected;
+  if (!again || m.shutdown_requested) {
+    Impl::close_fd(m.listen_fd);
+    m.closed = true;
+  }
+  m.serving = false;
   m.end = static_cast<int>(end);
-  std::fprintf(stderr, "gdb server: session on %s ended (%s)\n", m.where().c_str(), to_string(end));
+  std::fprintf(stderr, "gdb server: session on %s ended (%s)%s\n", m.where().c_str(), to_string(end),
+               m.closed ? "" : "; still listening");
   std::fflush(stderr);
   return end;
 }
+
+bool GdbServer::client_waiting() { return impl_->client_waiting(); }
 
 uint16_t GdbServer::port() const { return impl_->bound_port; }
 

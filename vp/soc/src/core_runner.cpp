@@ -160,6 +160,7 @@ void CoreRunner::sync_now(const sc_core::sc_time& h) {
 }
 
 bool CoreRunner::step_once() {
+  held_ = false;
   if (outcome_ != Outcome::Running) return false;
   // The line's source must run first: synchronise; the step still executes.
   if (const sc_core::sc_time h = horizon(); h <= local_now()) sync_now(h);
@@ -168,6 +169,10 @@ bool CoreRunner::step_once() {
     sleep_in_wfi();
     if (outcome_ != Outcome::Running) return false;
     sample_interrupts();
+  }
+  if (pre_step_ && pre_step_()) {
+    held_ = true;
+    return true;
   }
   burst_base_ = core_->elapsed();
   const StepResult r = core_->step();

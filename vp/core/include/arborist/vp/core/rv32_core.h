@@ -126,6 +126,17 @@ class Rv32Core {
   void clear_dmi();
   bool has_dmi() const { return dmi_size_ != 0; }
 
+  // The data access the next step() would make, without making it (for the debugger's
+  // watchpoints): true when it executes a load or store (the interrupt check first: false when
+  // it would take an interrupt, or sleeps in WFI) whose naturally aligned access of `size` bytes
+  // at `addr` would go to the bus; insn: the instruction's bits at pc (as fetched).
+  struct DataAccess {
+    bool write = false;
+    uint32_t addr = 0;
+    unsigned size = 0;
+  };
+  bool next_data_access(uint32_t insn, DataAccess& a) const;
+
   void set_cycle_table(const CycleTable& table);
   const CycleTable& cycle_table() const { return table_; }
 

@@ -1,15 +1,23 @@
 #pragma once
-// A GDB remote serial protocol server for one RV32 core (riscv:rv32, 33 registers: x0..x31, pc).
+// A GDB remote serial protocol server for one RV32 core (riscv:rv32: x0..x31, pc and the
+// machine CSRs of csr_list()).
 //
 //   GdbServer server(target, 3333);   // 0 = any free port
 //   server.serve();                   // blocks: listen on 127.0.0.1, one session, then returns
 //
 // The server keeps the software breakpoints itself (Z0/z0; no memory is patched): a continue
-// stops when the pc reaches one. It answers qSupported (PacketSize, swbreak+, qXfer:features:read+,
-// QStartNoAckMode+), ?, g/G, p/P, m/M/X, Z0/z0 (Z1/z1 alike), s/S, c/C, vCont?/vCont, k, vKill,
-// D, qAttached, qC, H, T, qfThreadInfo/qsThreadInfo, qSymbol, qXfer:features:read:target.xml,
-// Ctrl-C (0x03) while running, and sends S/T stop replies and W on exit. Anything else gets the
-// empty "unsupported" reply.
+// stops when the pc reaches one. Watchpoints (Z2/Z3/Z4) go to the target. It answers qSupported
+// (PacketSize, swbreak+, qXfer:features:read+, QStartNoAckMode+), ?, g/G, p/P (CSRs too), m/M/X,
+// Z0-Z4/z0-z4, s/S, c/C, vCont?/vCont, k, vKill, D, qAttached, qC, H, T, qfThreadInfo/
+// qsThreadInfo, qSymbol, qRcmd (monitor), qXfer:features:read:target.xml, Ctrl-C (0x03) while
+// running, and sends S/T stop replies (watch:/rwatch:/awatch: for watchpoints) and W on exit.
+// Anything else gets the empty "unsupported" reply.
+//
+// Sessions: after one ends with Detached or Disconnected the server keeps listening on the same
+// port and serve() may be called again for the next client (client_waiting() tells, without
+// blocking, that one has connected). While a session runs, further clients are refused (their
+// connection is closed at once).
+#include <cstddef>
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
@@ -48,9 +56,15 @@ class GdbServer {
   // on another thread when the caller needs port() at once.
   void listen();
 
-  // listen() if needed, accept one connection, run the session to its end, close everything.
-  // Blocks; runs once per server (a second call throws GdbServerError).
+  // listen() if needed, accept one connection, run the session to its end and close the
+  // connection. Blocks. After Detached or Disconnected the server still listens and serve() may
+  // run again; after Killed, Exited or Shutdown it has closed its socket and a further call
+  // throws GdbServerError. Each session starts afresh: ack mode, no breakpoints, no watchpoints
+  // (the server removes the target's watchpoints when a session ends).
   SessionEnd serve();
+
+  // Non-blocking: a client has connected and waits for serve() (false when not listening).
+  bool client_waiting();
 
   // The bound port once listening (the one asked for before that).
   uint16_t port() const;
@@ -70,8 +84,19 @@ class GdbServer {
   // session ends as Disconnected). Default 10000 ms.
   void set_ack_timeout_ms(int ms);
 
-  // The target description sent through qXfer:features:read:target.xml.
+  // The target description sent through qXfer:features:read:target.xml: the feature
+  // org.gnu.gdb.riscv.cpu (x0..x31, pc: regnum 0..32) and org.gnu.gdb.riscv.csr with the CSRs of
+  // csr_list(), each as regnum kCsrRegBase + its number (gdb's numbering, as OpenOCD's).
   static const std::string& target_xml();
+
+  static constexpr unsigned kCsrRegBase = 65;
+  struct Csr {
+    const char* name;
+    uint16_t number;
+  };
+  // mstatus, misa, mie, mtvec, mscratch, mepc, mcause, mtval, mip, mcycle, minstret, mcycleh,
+  // minstreth.
+  static const Csr* csr_list(size_t& count);
 
  private:
   struct Impl;

@@ -82,6 +82,13 @@ class CoreRunner : public sc_core::sc_module, public BusPort, public SemihostIo 
   StepStatus last_status() const { return last_status_; }
   // Debug access through the bus (transport_dbg): no timing, no counters.
   bool debug_access(bool write, uint32_t addr, uint8_t* data, size_t n);
+  // The debugger's watchpoints: step_once() calls fn right before the core steps (after the
+  // synchronisation, the interrupt sampling and any WFI sleep, so with the state the step will
+  // see); when fn returns true it returns at once, nothing executed, no time spent, and
+  // held() is true until the next step_once(). Empty: none. The check reads memory through the
+  // debug path only, so it never changes timing: DMI stays as it is.
+  void set_pre_step_check(std::function<bool()> fn) { pre_step_ = std::move(fn); }
+  bool held() const { return held_; }
 
   // BusPort
   bool read(uint32_t addr, unsigned size, uint32_t& value, uint32_t& wait_cycles) override;
@@ -124,6 +131,8 @@ class CoreRunner : public sc_core::sc_module, public BusPort, public SemihostIo 
   std::string message_;
   std::string semihost_out_;
   std::function<void(CoreRunner&)> session_;
+  std::function<bool()> pre_step_;
+  bool held_ = false;
   std::function<sc_core::sc_time()> horizon_;
   std::function<bool()> level_;
   // When the external line may next change (sc_max_time: no source, or not before the core acts).
