@@ -10,6 +10,7 @@ arborist_test(rv32_core_test
     rv32c_test.cpp
     rv32_priv_test.cpp
     rv32_system_test.cpp
+    rv32_debug_test.cpp
   LIBS arborist_vp_core
   LABELS unit)
 

@@ -9,13 +9,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <future>
+#include <map>
 #include <optional>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -61,8 +64,61 @@ class FakeCpu : public DebugTarget {
     std::memcpy(&mem[addr - kMemBase], in, n);
     return true;
   }
+  bool read_csr(uint16_t csr, uint32_t& v) override {
+    const auto it = csrs.find(csr);
+    if (it == csrs.end()) return false;
+    v = it->second;
+    return true;
+  }
+  bool write_csr(uint16_t csr, uint32_t v) override {
+    if (!csrs.count(csr) || read_only_csrs.count(csr)) return false;
+    csrs[csr] = v;
+    return true;
+  }
+  bool add_watchpoint(WatchKind kind, uint32_t addr, uint32_t len) override {
+    if (!can_watch) return false;
+    watches.push_back({kind, addr, len});
+    return true;
+  }
+  bool remove_watchpoint(WatchKind kind, uint32_t addr, uint32_t len) override {
+    for (auto it = watches.begin(); it != watches.end(); ++it) {
+      if (it->kind == kind && it->addr == addr && it->len == len) {
+        watches.erase(it);
+        return true;
+      }
+    }
+    return false;
+  }
+  bool monitor(const std::string& cmd, std::string& out) override {
+    monitor_commands.push_back(cmd);
+    if (cmd.rfind("echo ", 0) == 0) {
+      out = cmd.substr(5) + "\n";
+      return true;
+    }
+    if (cmd == "big") {
+      for (int i = 0; i < 3000; ++i) out += "line " + std::to_string(i) + " of the big output\n";
+      return true;
+    }
+    return false;
+  }
   Stop step() override {
     if (fault_pc && regs[32] == *fault_pc) return {StopReason::Fault, 0};
+    // The instruction's data access (if any): a watched one stops before it is made.
+    const auto acc = accesses.find(regs[32]);
+    if (acc != accesses.end()) {
+      const Access& a = acc->second;
+      for (const Watch& w : watches) {
+        if (a.write ? w.kind == WatchKind::Read : w.kind == WatchKind::Write) continue;
+        const uint64_t lo = std::max<uint64_t>(a.addr, w.addr), hi = std::min<uint64_t>(a.addr + a.size, w.addr + w.len);
+        if (lo < hi) {
+          Stop s{StopReason::Watchpoint, 0};
+          s.watch_kind = w.kind;
+          s.watch_addr = static_cast<uint32_t>(lo);
+          return s;
+        }
+      }
+      if (a.write) ++mem[a.addr - kMemBase];  // the store adds 1 to its first byte
+    }
     regs[32] += 4;
     ++steps;
     if (steps >= exit_after) return {StopReason::Exited, exit_code};
@@ -86,6 +142,20 @@ class FakeCpu : public DebugTarget {
   std::optional<uint32_t> fault_pc;
   int resumes = 0;
   std::atomic<bool> killed{false};
+  std::map<uint16_t, uint32_t> csrs;
+  std::set<uint16_t> read_only_csrs;
+  struct Access {
+    bool write;
+    uint32_t addr, size;
+  };
+  std::map<uint32_t, Access> accesses;  // pc -> the data access of the instruction there
+  struct Watch {
+    WatchKind kind;
+    uint32_t addr, len;
+  };
+  bool can_watch = false;
+  std::vector<Watch> watches;
+  std::vector<std::string> monitor_commands;
 };
 
 // The server on port 0 with serve() on its own thread; the destructor always stops and joins it.
@@ -345,8 +415,21 @@ TEST(GdbServer, QSupportedAndTargetDescription) {
   EXPECT_TRUE(contains(xml, "<feature name=\"org.gnu.gdb.riscv.cpu\">"));
   size_t regs = 0;
   for (size_t p = xml.find("<reg "); p != std::string::npos; p = xml.find("<reg ", p + 1)) ++regs;
-  EXPECT_EQ(regs, 33u);
+  size_t ncsr = 0;
+  GdbServer::csr_list(ncsr);
+  EXPECT_EQ(ncsr, 13u);
+  EXPECT_EQ(regs, 33u + ncsr);
   EXPECT_TRUE(contains(xml, "name=\"pc\" bitsize=\"32\" type=\"code_ptr\" regnum=\"32\""));
+  // The CSR feature, gdb's numbering: 65 + the CSR's number.
+  EXPECT_TRUE(contains(xml, "<feature name=\"org.gnu.gdb.riscv.csr\">"));
+  for (const auto& [name, regnum] : std::vector<std::pair<std::string, unsigned>>{
+           {"mstatus", 65 + 0x300}, {"mie", 65 + 0x304}, {"mtvec", 65 + 0x305}, {"mscratch", 65 + 0x340},
+           {"mepc", 65 + 0x341}, {"mcause", 65 + 0x342}, {"mtval", 65 + 0x343}, {"mip", 65 + 0x344},
+           {"mcycle", 65 + 0xb00}, {"minstret", 65 + 0xb02}}) {
+    EXPECT_TRUE(contains(xml, "<reg name=\"" + name + "\" bitsize=\"32\" type=\"int\" regnum=\"" +
+                                  std::to_string(regnum) + "\" group=\"csr\"/>"))
+        << name;
+  }
 
   EXPECT_EQ(s.rq("qXfer:features:read:target.xml:0,fff"), "l" + xml);
   std::string chunks;
@@ -589,6 +672,186 @@ TEST(GdbServer, SurvivesMalformedRequests) {
   EXPECT_EQ(s.client->bad_checksums, 0);
 }
 
+std::string hex_of(const std::string& text) {
+  std::string h;
+  char b[3];
+  for (unsigned char c : text) {
+    std::snprintf(b, sizeof b, "%02x", c);
+    h += b;
+  }
+  return h;
+}
+
+TEST(GdbServer, CsrsReadAndWrite) {
+  Session s;
+  s.cpu.csrs = {{0x300, 0x1880}, {0x342, 0x80000007}, {0xb00, 12345}, {0x344, 0x80}};
+  s.cpu.read_only_csrs = {0x344};
+  EXPECT_EQ(s.rq("p341"), le32(0x1880));  // 65 + 0x300 = 0x341: mstatus
+  EXPECT_EQ(s.rq("p383"), le32(0x80000007));  // mcause
+  EXPECT_EQ(s.rq("pb41"), le32(12345));  // mcycle
+  EXPECT_EQ(s.rq("P341=08000000"), "OK");
+  EXPECT_EQ(s.cpu.csrs[0x300], 8u);
+  EXPECT_EQ(s.rq("p341"), "08000000");
+  EXPECT_EQ(s.rq("P385=00000000")[0], 'E');  // mip: read-only here
+  EXPECT_EQ(s.cpu.csrs[0x344], 0x80u);
+  EXPECT_EQ(s.rq("p384"), "xxxxxxxx");  // a CSR the target does not have: unavailable
+  EXPECT_EQ(s.rq("P384=01000000")[0], 'E');
+  EXPECT_EQ(s.rq("p21"), "E01");    // between pc and the CSRs: no register
+  EXPECT_EQ(s.rq("p1041"), "E01");  // past the last CSR
+  EXPECT_EQ(s.rq("p40"), "E01");
+  EXPECT_EQ(s.rq("g").size(), 33u * 8);  // g holds x0..x31 and pc; gdb reads CSRs with p
+}
+
+TEST(GdbServer, WatchpointsStopBeforeTheAccess) {
+  Session s;
+  s.cpu.can_watch = true;
+  s.cpu.accesses[0x80000010] = {true, 0x80000100, 4};   // sw
+  s.cpu.accesses[0x80000020] = {false, 0x80000103, 1};  // lb
+  s.cpu.accesses[0x80000030] = {true, 0x80000200, 2};   // sh
+  const uint8_t before = s.cpu.mem[0x100];
+  EXPECT_EQ(s.rq("Z2,80000100,4"), "OK");
+  EXPECT_EQ(s.cpu.watches.size(), 1u);
+  // The store at 0x80000010 stops before it is made: pc there, memory unchanged.
+  EXPECT_EQ(s.rq("c"), "T05watch:80000100;thread:1;20:" + le32(0x80000010) + ";");
+  EXPECT_EQ(s.cpu.steps, 4u);
+  EXPECT_EQ(s.cpu.mem[0x100], before);
+  // As gdb does next: remove, step over it, reinsert.
+  EXPECT_EQ(s.rq("z2,80000100,4"), "OK");
+  EXPECT_TRUE(s.cpu.watches.empty());
+  EXPECT_EQ(s.rq("s"), "T05thread:1;20:" + le32(0x80000014) + ";");
+  EXPECT_EQ(s.cpu.mem[0x100], before + 1);
+  EXPECT_EQ(s.rq("Z2,80000100,4"), "OK");
+  // A write watchpoint ignores the byte load of 0x80000103; a read one sees it (at that byte).
+  EXPECT_EQ(s.rq("Z3,80000100,4"), "OK");
+  EXPECT_EQ(s.rq("c"), "T05rwatch:80000103;thread:1;20:" + le32(0x80000020) + ";");
+  EXPECT_EQ(s.rq("z3,80000100,4"), "OK");
+  EXPECT_EQ(s.rq("z2,80000100,4"), "OK");
+  // An access watchpoint on one byte inside the halfword store; a step onto it stops too.
+  EXPECT_EQ(s.rq("Z4,80000201,1"), "OK");
+  EXPECT_EQ(s.rq("c"), "T05awatch:80000201;thread:1;20:" + le32(0x80000030) + ";");
+  EXPECT_EQ(s.rq("s"), "T05awatch:80000201;thread:1;20:" + le32(0x80000030) + ";");
+  EXPECT_EQ(s.rq("z4,80000201,1"), "OK");
+  // Next to the range, not in it: no stop (the fake runs to its exit).
+  EXPECT_EQ(s.rq("Z4,80000202,2"), "OK");
+  EXPECT_EQ(s.rq("Z4,800001fe,2"), "OK");
+  EXPECT_EQ(s.rq("Z0,80000040,2"), "OK");
+  EXPECT_TRUE(contains(s.rq("c"), "swbreak:;thread:1;20:" + le32(0x80000040)));
+  // Removing twice, or what was never set, is fine; bad requests are errors.
+  EXPECT_EQ(s.rq("z2,80000100,4"), "OK");
+  EXPECT_EQ(s.rq("Z2,80000100,0")[0], 'E');
+  EXPECT_EQ(s.rq("Z2,ffffffff,2")[0], 'E');
+  EXPECT_EQ(s.rq("Z3,zz,4")[0], 'E');
+  EXPECT_EQ(s.rq("Z9,80000100,4"), "");  // no such type
+  // The session's end takes its watchpoints off the target.
+  EXPECT_EQ(s.cpu.watches.size(), 2u);
+  EXPECT_EQ(s.rq("D"), "OK");
+  EXPECT_EQ(s.runner->wait(), SessionEnd::Detached);
+  EXPECT_TRUE(s.cpu.watches.empty());
+}
+
+TEST(GdbServer, WatchpointsUnsupportedByTheTarget) {
+  Session s;  // can_watch false
+  EXPECT_EQ(s.rq("Z2,80000100,4"), "");
+  EXPECT_EQ(s.rq("Z3,80000100,4"), "");
+  EXPECT_EQ(s.rq("Z4,80000100,4"), "");
+}
+
+// qRcmd: the output comes as 'O' packets (hex), then OK.
+std::string monitor(RspClient& c, const std::string& cmd, int* packets = nullptr) {
+  if (!c.send_packet("qRcmd," + hex_of(cmd))) return "<no ack>";
+  std::string out;
+  for (int n = 0;; ++n) {
+    const std::optional<std::string> r = c.recv_packet();
+    if (!r) return "<no reply>";
+    if (*r == "OK") {
+      if (packets) *packets = n;
+      return out;
+    }
+    if (r->empty() || (*r)[0] != 'O') return "<unexpected " + *r + ">";
+    for (size_t i = 1; i + 1 < r->size(); i += 2) out += static_cast<char>(std::stoi(r->substr(i, 2), nullptr, 16));
+  }
+}
+
+TEST(GdbServer, MonitorCommands) {
+  Session s;
+  EXPECT_EQ(monitor(*s.client, "echo hello there"), "hello there\n");
+  EXPECT_EQ(monitor(*s.client, "  echo trimmed  "), "trimmed\n");
+  EXPECT_EQ(s.cpu.monitor_commands.back(), "echo trimmed");
+  EXPECT_TRUE(contains(monitor(*s.client, "frobnicate"), "unknown command 'frobnicate'"));
+  EXPECT_TRUE(contains(monitor(*s.client, ""), "no command"));
+  int packets = 0;
+  const std::string big = monitor(*s.client, "big", &packets);
+  std::string expected;
+  for (int i = 0; i < 3000; ++i) expected += "line " + std::to_string(i) + " of the big output\n";
+  EXPECT_EQ(big, expected);
+  EXPECT_GT(packets, 4);  // split to fit the packet size
+  EXPECT_EQ(s.rq("qRcmd,zz"), "E01");
+  EXPECT_EQ(s.rq("qC"), "QC1");
+}
+
+// serve() again after a detach: a new client gets a fresh session on the same port.
+TEST(GdbServer, ANewSessionAfterADetach) {
+  FakeCpu cpu;
+  cpu.can_watch = true;
+  GdbServer server(cpu, 0);
+  server.listen();
+  const uint16_t port = server.port();
+  auto first = std::async(std::launch::async, [&] { return server.serve(); });
+  {
+    RspClient c(port);
+    ASSERT_TRUE(c.connected());
+    EXPECT_EQ(c.request("Z0,80000010,2"), "OK");
+    EXPECT_EQ(c.request("Z2,80000100,4"), "OK");
+    EXPECT_EQ(c.request("QStartNoAckMode"), "OK");
+    c.ack_mode = false;
+    EXPECT_EQ(c.request("D"), "OK");
+    ASSERT_EQ(first.wait_for(5s), std::future_status::ready);
+    EXPECT_EQ(first.get(), SessionEnd::Detached);
+  }
+  EXPECT_TRUE(cpu.watches.empty());
+  EXPECT_FALSE(server.client_waiting());
+  RspClient c2(port);  // still listening
+  ASSERT_TRUE(c2.connected());
+  bool waiting = false;
+  for (int i = 0; i < 500 && !(waiting = server.client_waiting()); ++i) std::this_thread::sleep_for(10ms);
+  EXPECT_TRUE(waiting);
+  cpu.exit_after = 40;
+  auto second = std::async(std::launch::async, [&] { return server.serve(); });
+  // Ack mode again, the initial stop, and none of the first session's breakpoints.
+  EXPECT_EQ(c2.request("?"), "T05thread:1;");
+  EXPECT_EQ(c2.request("c"), "W00");
+  ASSERT_EQ(second.wait_for(5s), std::future_status::ready);
+  EXPECT_EQ(second.get(), SessionEnd::Exited);
+  EXPECT_EQ(cpu.steps, 40u);
+  EXPECT_FALSE(server.client_waiting());
+  EXPECT_THROW(server.serve(), GdbServerError);  // exited: closed
+}
+
+TEST(GdbServer, ASecondClientIsRefusedDuringASession) {
+  Session s;
+  RspClient other(s.runner->port());
+  ASSERT_TRUE(other.connected());  // the kernel accepts; the server then closes it
+  EXPECT_EQ(s.rq("qC"), "QC1");
+  EXPECT_TRUE(other.wait_closed());
+  EXPECT_EQ(s.rq("p20"), le32(kMemBase));
+  EXPECT_EQ(s.rq("k"), "<no reply>");
+  EXPECT_EQ(s.runner->wait(), SessionEnd::Killed);
+}
+
+TEST(GdbServer, NoSessionAfterAKill) {
+  FakeCpu cpu;
+  GdbServer server(cpu, 0);
+  server.listen();
+  auto done = std::async(std::launch::async, [&] { return server.serve(); });
+  RspClient c(server.port());
+  ASSERT_TRUE(c.send_packet("k"));
+  ASSERT_EQ(done.wait_for(5s), std::future_status::ready);
+  EXPECT_EQ(done.get(), SessionEnd::Killed);
+  EXPECT_THROW(server.serve(), GdbServerError);
+  RspClient late(server.port());
+  EXPECT_FALSE(late.connected());  // the port is closed
+}
+
 // ---- gdb-multiarch ----------------------------------------------------------------------------
 
 #ifdef ARBORIST_GDB_MULTIARCH
@@ -644,6 +907,62 @@ TEST(GdbServer, GdbMultiarchBreakpointContinueAndExit) {
   EXPECT_EQ(runner.wait(), SessionEnd::Exited) << out;
   EXPECT_EQ(cpu.regs[10], 0x1234u);
   EXPECT_EQ(cpu.steps, 40u);
+}
+
+TEST(GdbServer, GdbMultiarchCsrsWatchpointAndMonitor) {
+  FakeCpu cpu;
+  cpu.csrs = {{0x300, 0x1880}, {0x304, 0x80}, {0x340, 0}, {0x342, 0x80000007}, {0xb00, 1000}, {0xb02, 500}};
+  cpu.can_watch = true;
+  cpu.accesses[0x80000010] = {true, 0x80000100, 4};
+  const uint8_t before = cpu.mem[0x100];
+  ServerRunner runner(cpu);
+  int status = -1;
+  const std::string out = run_gdb(runner.port(),
+                                  {"info registers mcause", "p/x $mstatus", "p $minstret", "set $mscratch = 0x5a5a",
+                                   "p/x $mscratch", "watch *(unsigned char *)0x80000100", "continue",
+                                   "info registers pc", "monitor echo hi from the target", "kill"},
+                                  &status);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status << "\n" << out;
+  EXPECT_TRUE(contains(out, "mcause         0x80000007")) << out;
+  EXPECT_TRUE(contains(out, "$1 = 0x1880")) << out;
+  EXPECT_TRUE(contains(out, "$2 = 500")) << out;
+  EXPECT_TRUE(contains(out, "$3 = 0x5a5a")) << out;
+  EXPECT_EQ(cpu.csrs[0x340], 0x5a5au);
+  // gdb got the stop before the store, stepped it and shows the new value after it.
+  EXPECT_TRUE(contains(out, "Hardware watchpoint 1: *(unsigned char *)0x80000100")) << out;
+  EXPECT_TRUE(contains(out, "Old value = " + std::to_string(before))) << out;
+  EXPECT_TRUE(contains(out, "New value = " + std::to_string(before + 1))) << out;
+  EXPECT_TRUE(has_line(out, {"pc", "0x80000014", "0x80000014"})) << out;
+  EXPECT_TRUE(contains(out, "hi from the target\n")) << out;
+  EXPECT_EQ(runner.wait(), SessionEnd::Killed) << out;
+  EXPECT_EQ(cpu.mem[0x100], before + 1);
+  EXPECT_TRUE(cpu.watches.empty());
+}
+
+TEST(GdbServer, GdbMultiarchDetachThenANewGdb) {
+  FakeCpu cpu;
+  GdbServer server(cpu, 0);
+  server.listen();
+  std::vector<SessionEnd> ends;
+  std::thread serving([&] {
+    for (;;) {
+      const SessionEnd e = server.serve();
+      ends.push_back(e);
+      if (e != SessionEnd::Detached && e != SessionEnd::Disconnected) return;
+    }
+  });
+  int status = -1;
+  const std::string a = run_gdb(server.port(), {"stepi", "info registers pc", "detach"}, &status);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << a;
+  EXPECT_TRUE(has_line(a, {"pc", "0x80000004", "0x80000004"})) << a;
+  EXPECT_TRUE(contains(a, "[Inferior 1 (Remote target) detached]")) << a;
+  const std::string b = run_gdb(server.port(), {"info registers pc", "stepi", "info registers pc", "kill"}, &status);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << b;
+  EXPECT_TRUE(has_line(b, {"pc", "0x80000004", "0x80000004"})) << b;
+  EXPECT_TRUE(has_line(b, {"pc", "0x80000008", "0x80000008"})) << b;
+  serving.join();
+  EXPECT_EQ(ends, (std::vector<SessionEnd>{SessionEnd::Detached, SessionEnd::Killed}));
+  EXPECT_TRUE(cpu.killed);
 }
 #endif
 
