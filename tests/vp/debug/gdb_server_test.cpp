@@ -109,7 +109,8 @@ class FakeCpu : public DebugTarget {
       const Access& a = acc->second;
       for (const Watch& w : watches) {
         if (a.write ? w.kind == WatchKind::Read : w.kind == WatchKind::Write) continue;
-        const uint64_t lo = std::max<uint64_t>(a.addr, w.addr), hi = std::min<uint64_t>(a.addr + a.size, w.addr + w.len);
+        const uint64_t lo = std::max<uint64_t>(a.addr, w.addr);
+        const uint64_t hi = std::min<uint64_t>(a.addr + a.size, w.addr + w.len);
         if (lo < hi) {
           Stop s{StopReason::Watchpoint, 0};
           s.watch_kind = w.kind;
@@ -797,6 +798,7 @@ TEST(GdbServer, ANewSessionAfterADetach) {
   server.listen();
   const uint16_t port = server.port();
   auto first = std::async(std::launch::async, [&] { return server.serve(); });
+  std::optional<RspClient> next;
   {
     RspClient c(port);
     ASSERT_TRUE(c.connected());
@@ -805,13 +807,16 @@ TEST(GdbServer, ANewSessionAfterADetach) {
     EXPECT_EQ(c.request("QStartNoAckMode"), "OK");
     c.ack_mode = false;
     EXPECT_EQ(c.request("D"), "OK");
-    ASSERT_EQ(first.wait_for(5s), std::future_status::ready);
-    EXPECT_EQ(first.get(), SessionEnd::Detached);
+    // The next client connects at once, while the server still waits for this one to close:
+    // it waits for the next serve(), it is not refused.
+    next.emplace(port);
+    ASSERT_TRUE(next->connected());
+    std::this_thread::sleep_for(50ms);
   }
+  ASSERT_EQ(first.wait_for(5s), std::future_status::ready);
+  EXPECT_EQ(first.get(), SessionEnd::Detached);
   EXPECT_TRUE(cpu.watches.empty());
-  EXPECT_FALSE(server.client_waiting());
-  RspClient c2(port);  // still listening
-  ASSERT_TRUE(c2.connected());
+  RspClient& c2 = *next;
   bool waiting = false;
   for (int i = 0; i < 500 && !(waiting = server.client_waiting()); ++i) std::this_thread::sleep_for(10ms);
   EXPECT_TRUE(waiting);

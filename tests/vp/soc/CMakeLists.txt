@@ -122,6 +122,17 @@ endforeach()
 
 add_test(NAME vp.gdb_session COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_session.sh ${VP} ${FW}/gdb_target/gdb_target.elf)
 set_tests_properties(vp.gdb_session PROPERTIES LABELS "vp" TIMEOUT 120)
+# The CSRs, watchpoints, monitor commands and sessions after a detach, with gdb-multiarch.
+add_test(NAME vp.gdb_csrs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_csrs.sh ${VP} ${FW}/timer_irq/timer_irq.elf)
+set_tests_properties(vp.gdb_csrs PROPERTIES LABELS "vp" TIMEOUT 120)
+add_test(NAME vp.gdb_watchpoints COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_watch.sh ${VP} ${FW}/gdb_target/gdb_target.elf)
+set_tests_properties(vp.gdb_watchpoints PROPERTIES LABELS "vp" TIMEOUT 300)
+add_test(NAME vp.gdb_monitor
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_monitor.sh ${VP} ${FW}/plan/plan.elf ${CMAKE_SOURCE_DIR}/vp/regmap/arborist_regs.def)
+set_tests_properties(vp.gdb_monitor PROPERTIES LABELS "vp" TIMEOUT 180)
+add_test(NAME vp.gdb_sessions_after_a_detach
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_reattach.sh ${VP} ${FW}/loop_bench/loop_bench.elf)
+set_tests_properties(vp.gdb_sessions_after_a_detach PROPERTIES LABELS "vp" TIMEOUT 180)
 # Single-stepping the firmware while an accelerator query runs.
 add_test(NAME vp.gdb_steps_while_the_accelerator_runs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_busy_step.sh ${VP} ${FW}/plan/plan.elf ${CMAKE_SOURCE_DIR}/firmware/apps/plan/main.cpp)

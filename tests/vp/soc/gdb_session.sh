@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # gdb_session.sh VP ELF: starts the VP with --gdb on a free loopback port and drives a session
 # with gdb-multiarch in batch mode: connect, break at main, continue, read a register, step,
-# kill. Passes when gdb stops in main, reads pc there, steps, and the VP ends after the kill.
+# kill. Passes when gdb stops in main, reads pc there, steps, and the VP ends after the kill
+# with exit code 7 and the JSON outcome "killed".
 set -u
 vp="$1"; elf="$2"
 dir="$(mktemp -d)"; trap 'rm -rf "$dir"; kill "$vpid" 2>/dev/null' EXIT
 # shellcheck source=gdb_start.sh
 . "$(dirname "$0")/gdb_start.sh"
-start_vp_gdb 60 --firmware "$elf"
+start_vp_gdb 60 --firmware "$elf" --json "$dir/run.json"
 timeout -k 2 40 gdb-multiarch -nx -batch \
   -ex 'set architecture riscv:rv32' -ex "target remote 127.0.0.1:$port" \
   -ex 'break main' -ex 'continue' -ex 'info registers pc' -ex 'stepi' -ex 'info registers pc' -ex 'kill' \
@@ -20,4 +21,8 @@ grep -q "Breakpoint 1, main" "$dir/gdb.out" || grep -qE "Breakpoint 1, .*main" "
 pcs="$(grep -E '^pc +0x' "$dir/gdb.out" | awk '{print $2}' | sort -u | wc -l)"
 [ "$pcs" -ge 2 ] || { echo "FAIL: stepi did not move pc"; exit 1; }
 [ "$vprc" -ne 124 ] || { echo "FAIL: the VP did not end after kill"; exit 1; }
+[ "$vprc" -eq 7 ] || { echo "FAIL: the VP's exit code after a kill is $vprc, not 7"; exit 1; }
+grep -q '"outcome": "killed"' "$dir/run.json" || { echo "FAIL: the JSON outcome is not killed"; cat "$dir/run.json"; exit 1; }
+grep -q '"exit_code": 7' "$dir/run.json" || { echo "FAIL: the JSON exit_code is not 7"; exit 1; }
+grep -q "killed by the debugger" "$dir/vp.err" || { echo "FAIL: no message about the kill"; exit 1; }
 echo "ok: gdb session"

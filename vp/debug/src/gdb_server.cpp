@@ -359,6 +359,7 @@ struct GdbServer::Impl {
 
   // A new session starts as gdb expects of a fresh connection.
   void reset_session() {
+    in_session = true;
     peer_closed = false;
     ack_mode = true;
     swbreak = false;
@@ -382,12 +383,13 @@ struct GdbServer::Impl {
   Read read_some(int timeout_ms) {
     if (shutdown_requested) return Read::Shutdown;
     if (peer_closed) return Read::Closed;
+    const bool refusing = in_session && listen_fd >= 0;
     pollfd fds[3] = {{conn, POLLIN, 0}, {wake[0], POLLIN, 0}, {listen_fd, POLLIN, 0}};
-    const int n = ::poll(fds, listen_fd >= 0 ? 3 : 2, timeout_ms);
+    const int n = ::poll(fds, refusing ? 3 : 2, timeout_ms);
     if (n < 0) return errno == EINTR ? Read::Data : Read::Closed;
     if (shutdown_requested || (fds[1].revents & POLLIN)) return Read::Shutdown;
     if (n == 0) return Read::Timeout;
-    if (listen_fd >= 0 && (fds[2].revents & POLLIN)) refuse_client();
+    if (refusing && (fds[2].revents & POLLIN)) refuse_client();
     if (fds[0].revents & POLLNVAL) {
       peer_closed = true;
       return Read::Closed;
@@ -485,8 +487,10 @@ struct GdbServer::Impl {
     }
   }
 
-  // Ends the connection politely: no more output, let gdb read the rest and close its end.
+  // Ends the connection politely: no more output, let gdb read the rest and close its end. A
+  // client that connects meanwhile (gdb again, at once after its detach) waits for serve().
   void close_connection() {
+    in_session = false;
     if (conn < 0) return;
     ::shutdown(conn, SHUT_WR);
     const auto deadline = Clock::now() + std::chrono::milliseconds(kCloseDrainMs);
@@ -816,7 +820,8 @@ struct GdbServer::Impl {
     if (at_breakpoint && swbreak) s += "swbreak:;";
     if (watch) {
       using WatchKind = DebugTarget::WatchKind;
-      s += watch->watch_kind == WatchKind::Write ? "watch:" : watch->watch_kind == WatchKind::Read ? "rwatch:" : "awatch:";
+      const WatchKind k = watch->watch_kind;
+      s += k == WatchKind::Write ? "watch:" : k == WatchKind::Read ? "rwatch:" : "awatch:";
       char a[16];
       std::snprintf(a, sizeof a, "%x;", static_cast<unsigned>(watch->watch_addr));
       s += a;
@@ -931,6 +936,7 @@ struct GdbServer::Impl {
   int wake[2] = {-1, -1};
   bool closed = false;   // after Killed, Exited, Shutdown or an error: no more sessions
   bool serving = false;  // serve() runs
+  bool in_session = false;  // from the accept to the end of the session: other clients are refused
   bool peer_closed = false;
   bool ack_mode = true;
   bool swbreak = false;
@@ -975,6 +981,7 @@ GdbServer::SessionEnd GdbServer::serve() {
       m.close_connection();
     }
   } catch (...) {
+    m.in_session = false;
     Impl::close_fd(m.conn);
     Impl::close_fd(m.listen_fd);
     m.closed = true;

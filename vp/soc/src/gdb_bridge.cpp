@@ -172,6 +172,8 @@ bool GdbBridge::monitor(const std::string& cmd, std::string& out) {
   return true;
 }
 
-void GdbBridge::kill() { runner_.finish(CoreRunner::Outcome::Killed, kExitKilled, "killed by the debugger (gdb kill)"); }
+void GdbBridge::kill() {
+  runner_.finish(CoreRunner::Outcome::Killed, kExitKilled, "killed by the debugger (gdb kill)");
+}
 
 }  // namespace arborist::vp
