@@ -1,6 +1,6 @@
-// The debugger's view of the next step: Rv32Core::next_data_access predicts
-// exactly the data access the step then makes (the watchpoints rely on it), for
-// every load and store form, and none when the step makes none.
+// The debugger's view of the next step: Rv32Core::next_data_access predicts exactly the data
+// access the step then makes (the watchpoints rely on it), for every load and store form,
+// and none when the step makes none.
 #include <optional>
 #include <vector>
 
@@ -17,19 +17,16 @@ struct Access {
 
 // A TestBus that logs the data accesses (not the fetches).
 class LoggingBus : public TestBus {
-public:
-  bool read(uint32_t addr, unsigned size, uint32_t &value,
-            uint32_t &wait_cycles) override {
-    if (!fetching_)
-      log.push_back({false, addr, size});
+ public:
+  bool read(uint32_t addr, unsigned size, uint32_t& value, uint32_t& wait_cycles) override {
+    if (!fetching_) log.push_back({false, addr, size});
     return TestBus::read(addr, size, value, wait_cycles);
   }
-  bool write(uint32_t addr, unsigned size, uint32_t value,
-             uint32_t &wait_cycles) override {
+  bool write(uint32_t addr, unsigned size, uint32_t value, uint32_t& wait_cycles) override {
     log.push_back({true, addr, size});
     return TestBus::write(addr, size, value, wait_cycles);
   }
-  bool fetch(uint32_t addr, uint32_t &word, uint32_t &wait_cycles) override {
+  bool fetch(uint32_t addr, uint32_t& word, uint32_t& wait_cycles) override {
     fetching_ = true;
     const bool ok = TestBus::fetch(addr, word, wait_cycles);
     fetching_ = false;
@@ -37,18 +34,17 @@ public:
   }
   std::vector<Access> log;
 
-private:
+ private:
   bool fetching_ = false;
 };
 
 class Rv32NextAccessTest : public ::testing::Test {
-protected:
+ protected:
   Rv32NextAccessTest() : core(bus) {
     core.reset(kBase);
-    core.set_reg(8,
-                 kBase + 0x800); // s0: a data pointer for the compressed forms
+    core.set_reg(8, kBase + 0x800);  // s0: a data pointer for the compressed forms
     core.set_reg(9, 0x11223344);
-    core.set_reg(2, kBase + 0x900); // sp
+    core.set_reg(2, kBase + 0x900);  // sp
     core.set_reg(10, kBase + 0x802);
   }
   // What the core predicts for the instruction at pc, then what the step did.
@@ -56,33 +52,27 @@ protected:
     uint32_t insn = 0;
     std::memcpy(&insn, &bus.mem[core.pc() - kBase], 4);
     Rv32Core::DataAccess a;
-    if (!core.next_data_access(insn, a))
-      return std::nullopt;
+    if (!core.next_data_access(insn, a)) return std::nullopt;
     return Access{a.write, a.addr, a.size};
   }
   std::optional<Access> stepped() {
     bus.log.clear();
     core.step();
     EXPECT_LE(bus.log.size(), 1u);
-    if (bus.log.empty())
-      return std::nullopt;
+    if (bus.log.empty()) return std::nullopt;
     return bus.log[0];
   }
   // Places one instruction at pc, predicts and steps it: the two agree.
   void check(uint32_t insn, bool compressed, std::optional<Access> expected) {
     const uint32_t pc = core.pc();
-    if (compressed)
-      bus.put16(pc, static_cast<uint16_t>(insn));
-    else
-      bus.put32(pc, insn);
-    if (compressed)
-      bus.put16(pc + 2, enc::c_nop());
+    if (compressed) bus.put16(pc, static_cast<uint16_t>(insn));
+    else bus.put32(pc, insn);
+    if (compressed) bus.put16(pc + 2, enc::c_nop());
     const std::optional<Access> p = predicted();
     const std::optional<Access> s = stepped();
     ASSERT_EQ(p.has_value(), expected.has_value()) << std::hex << insn;
     ASSERT_EQ(s.has_value(), expected.has_value()) << std::hex << insn;
-    if (!expected)
-      return;
+    if (!expected) return;
     EXPECT_EQ(p->write, expected->write);
     EXPECT_EQ(p->addr, expected->addr) << std::hex << insn;
     EXPECT_EQ(p->size, expected->size);
@@ -147,11 +137,10 @@ TEST_F(Rv32NextAccessTest, AsleepInWfiMakesNoAccess) {
   ASSERT_TRUE(core.write_csr(csr::mie, 1u << irq::mtip));
   check(enc::wfi(), false, std::nullopt);
   ASSERT_TRUE(core.in_wfi());
-  check(enc::sw(9, 8, 0), false,
-        std::nullopt);           // still asleep: the step does nothing
-  core.set_irq(irq::mtip, true); // woken with MIE clear: the store runs
+  check(enc::sw(9, 8, 0), false, std::nullopt);  // still asleep: the step does nothing
+  core.set_irq(irq::mtip, true);                  // woken with MIE clear: the store runs
   check(enc::sw(9, 8, 0), false, Access{true, kBase + 0x800, 4});
 }
 
-} // namespace
-} // namespace rv32test
+}  // namespace
+}  // namespace rv32test

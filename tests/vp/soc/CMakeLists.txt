@@ -128,7 +128,8 @@ set_tests_properties(vp.gdb_csrs PROPERTIES LABELS "vp" TIMEOUT 120)
 add_test(NAME vp.gdb_watchpoints COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_watch.sh ${VP} ${FW}/gdb_target/gdb_target.elf)
 set_tests_properties(vp.gdb_watchpoints PROPERTIES LABELS "vp" TIMEOUT 300)
 add_test(NAME vp.gdb_monitor
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_monitor.sh ${VP} ${FW}/plan/plan.elf ${CMAKE_SOURCE_DIR}/vp/regmap/arborist_regs.def)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_monitor.sh ${VP} ${FW}/plan/plan.elf
+                 ${CMAKE_SOURCE_DIR}/vp/regmap/arborist_regs.def)
 set_tests_properties(vp.gdb_monitor PROPERTIES LABELS "vp" TIMEOUT 180)
 add_test(NAME vp.gdb_sessions_after_a_detach
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_reattach.sh ${VP} ${FW}/loop_bench/loop_bench.elf)

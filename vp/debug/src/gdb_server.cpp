@@ -649,7 +649,7 @@ struct GdbServer::Impl {
             watchpoints.insert(w);
             reply("OK");
           } else {
-            reply("");  // the target cannot watch: gdb falls back to software watchpoints
+            reply("");  // the target cannot watch: "unsupported"
           }
         } else {
           if (watchpoints.erase(w)) target.remove_watchpoint(wk, addr, kind);
