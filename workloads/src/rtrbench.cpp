@@ -39,7 +39,9 @@ VoxelMap load_rtrbench_voxels(const std::string& path) {
       throw InputError(path, std::string("truncated header: missing the '") + axes[d] + " min max' line");
     if (toks.size() != 3 || toks[0] != axes[d] || !text::parse_long(toks[1], lo[d]) || !text::parse_long(toks[2], hi[d]))
       throw InputError(path, line_ref(lineno) + ": bad header, expected '" + axes[d] + " min max' (integers)");
-    if (hi[d] < lo[d] || hi[d] - lo[d] + 1 > kMaxSide)
+    // The side hi - lo + 1 in unsigned arithmetic: exact for hi >= lo, where the signed
+    // difference of far-apart bounds would overflow.
+    if (hi[d] < lo[d] || static_cast<unsigned long>(hi[d]) - static_cast<unsigned long>(lo[d]) >= kMaxSide)
       throw InputError(path, line_ref(lineno) + ": bad header, " + axes[d] + " bounds [" + std::to_string(lo[d]) + ", " +
                                  std::to_string(hi[d]) + "] are empty or implausibly large");
   }
