@@ -162,6 +162,9 @@ TEST(RtrbenchVoxels, RejectsBadFiles) {
       {"four", "X 0 9\nY 0 9\nZ 0 9\n1 2 3 4\n"},
       {"out_of_range", "X 0 9\nY 0 9\nZ 0 9\n1 2 10\n"},
       {"negative", "X 0 9\nY 0 9\nZ 0 9\n-1 2 3\n"},
+      // Bounds whose difference overflows a long (found by tests/fuzz/fuzz_rtrbench_voxels).
+      {"far_bounds", "X -9223372036854775808 9223372036854775807\nY 0 1\nZ 0 1\n0 0 0\n"},
+      {"far_bounds_2", "X -9223372036854775807 9223372036854775807\nY 0 1\nZ 0 1\n"},
   };
   for (const auto& [name, content] : bad) {
     const std::string path = temp_file("bad_" + name + ".map", content);
@@ -307,6 +310,8 @@ TEST(OctomapLoader, RejectsBadFiles) {
       {"truncated_10", tiny_bt(0.1, 0, "OcTree", 0, 10)},
       {"size_mismatch", tiny_bt(0.1, 0, "OcTree", 5)},
       {"too_deep", tiny_bt(0.1, 1)},
+      // The file ends right after 'data' (found by tests/fuzz/fuzz_octomap).
+      {"data_at_eof", "# Octomap OcTree binary file\nid OcTree\nsize 3\nres 0.1\ndata"},
   };
   for (const auto& [name, content] : bad) {
     const std::string path = temp_file("bad_" + name + ".bt", content);

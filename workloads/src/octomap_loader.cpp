@@ -21,7 +21,7 @@ constexpr size_t kMaxVoxels = 1UL << 28;  // the dense grid is allocated from th
 // child: 01 occupied leaf, 10 free leaf, 11 inner node, 00 none; children depth-first) and
 // counts the nodes. Throws on a truncated stream or a tree deeper than an OcTree can be.
 void check_tree(const std::string& path, const std::string& data, size_t& pos, unsigned depth, size_t& nodes) {
-  if (pos + 2 > data.size()) throw InputError(path, "truncated tree data (ends inside node " + std::to_string(nodes) + ")");
+  if (pos > data.size() || data.size() - pos < 2) throw InputError(path, "truncated tree data (ends inside node " + std::to_string(nodes) + ")");
   const unsigned bits = static_cast<unsigned char>(data[pos]) | (static_cast<unsigned>(static_cast<unsigned char>(data[pos + 1])) << 8);
   pos += 2;
   for (int c = 0; c < 8; ++c) {
@@ -74,8 +74,9 @@ VoxelMap load_octomap_bt(const std::string& path) {
   if (size < 0 || res <= 0.0) throw InputError(path, "bad header: size and res are required");
   if (size == 0) throw InputError(path, "the tree is empty");
 
+  // A 'data' line that ends the file leaves the stream at its end (tellg() is then -1): no tree.
   const std::streamoff off = hs.tellg();
-  size_t pos = static_cast<size_t>(off);
+  size_t pos = off < 0 ? content.size() : static_cast<size_t>(off);
   size_t nodes = 1;
   check_tree(path, content, pos, 0, nodes);
   if (nodes != static_cast<size_t>(size))
