@@ -139,6 +139,26 @@ TEST_F(Rv32SemihostTest, Write0WritecWrite) {
   EXPECT_EQ(core.instret(), 5u * 3);
 }
 
+// A semihosting ebreak at a 2-aligned pc (compressed code) and a parameter block at an odd
+// address: the core still asks the bus only for aligned accesses (found by tests/fuzz/fuzz_iss).
+TEST_F(Rv32SemihostTest, UnalignedSequenceAndBlockUseAlignedBusAccesses) {
+  constexpr uint32_t seq = kBase + 0x202;
+  Asm a = code(seq);
+  a(slli(0, 0, 0x1f))(ebreak())(srai(0, 0, 7));
+  put_string(kText, "odd");
+  const uint32_t blk = kBlock + 0x41;
+  const uint32_t words[3] = {1, kText, 3};
+  for (unsigned i = 0; i < 12; ++i) bus.put8(blk + i, static_cast<uint8_t>(words[i / 4] >> (8 * (i % 4))));
+  core.set_pc(seq);
+  core.set_reg(10, semihost::sys_write);
+  core.set_reg(11, blk);
+  step(2);
+  EXPECT_EQ(core.pc(), seq + 8);
+  EXPECT_EQ(io.out, "odd");
+  EXPECT_EQ(core.reg(10), 0u);  // every byte written
+  EXPECT_EQ(bus.misaligned, 0u);
+}
+
 TEST_F(Rv32SemihostTest, ExitAndExitExtended) {
   StepResult r = call(semihost::sys_exit, semihost::adp_stopped_application_exit);
   EXPECT_EQ(r.status, StepStatus::Exit);

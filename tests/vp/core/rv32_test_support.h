@@ -33,6 +33,7 @@ class TestBus : public BusPort {
   }
   bool read(uint32_t addr, unsigned size, uint32_t& value, uint32_t& wait_cycles) override {
     ++reads;
+    if (addr % size) ++misaligned;
     if (!mapped(addr, size)) return false;
     value = 0;
     std::memcpy(&value, &mem[addr - kBase], size);
@@ -41,6 +42,7 @@ class TestBus : public BusPort {
   }
   bool write(uint32_t addr, unsigned size, uint32_t value, uint32_t& wait_cycles) override {
     ++writes;
+    if (addr % size) ++misaligned;
     if (!mapped(addr, size)) return false;
     std::memcpy(&mem[addr - kBase], &value, size);
     wait_cycles = write_wait;
@@ -48,7 +50,10 @@ class TestBus : public BusPort {
   }
   bool fetch(uint32_t addr, uint32_t& word, uint32_t& wait_cycles) override {
     ++fetches;
-    return read(addr, 4, word, wait_cycles);
+    const uint64_t m = misaligned;  // a fetch may be 2-aligned
+    const bool ok = read(addr, 4, word, wait_cycles);
+    misaligned = m;
+    return ok;
   }
 
   uint32_t word(uint32_t addr) const {
@@ -65,6 +70,7 @@ class TestBus : public BusPort {
   uint32_t read_wait = 0, write_wait = 0;
   uint32_t hole_start = 0, hole_size = 0;  // an unmapped range inside the memory
   uint64_t reads = 0, writes = 0, fetches = 0;
+  uint64_t misaligned = 0;  // reads and writes (not fetches) not aligned to their size: the contract forbids them
 };
 
 

@@ -199,14 +199,26 @@ inline bool Rv32Core::store(uint32_t addr, unsigned size, uint32_t v, uint32_t& 
   return ok;
 }
 
+// Semihosting's addresses (pc - 4 at a 2-aligned ebreak, a parameter block in a1) need not be
+// aligned: such an access goes byte by byte, so the BusPort still sees only aligned accesses.
 bool Rv32Core::peek(uint32_t addr, unsigned size, uint32_t& v) {
   uint32_t ignored = 0;
-  return load(addr, size, v, ignored);
+  if (addr % size == 0) return load(addr, size, v, ignored);
+  v = 0;
+  for (unsigned i = 0; i < size; ++i) {
+    uint32_t b = 0;
+    if (!load(addr + i, 1, b, ignored)) return false;
+    v |= b << (8 * i);
+  }
+  return true;
 }
 
 bool Rv32Core::poke(uint32_t addr, unsigned size, uint32_t v) {
   uint32_t ignored = 0;
-  return store(addr, size, v, ignored);
+  if (addr % size == 0) return store(addr, size, v, ignored);
+  for (unsigned i = 0; i < size; ++i)
+    if (!store(addr + i, 1, (v >> (8 * i)) & 0xffu, ignored)) return false;
+  return true;
 }
 
 // ---- traps -------------------------------------------------------------------------------
