@@ -119,3 +119,6 @@ set_tests_properties(vp.gdb_session PROPERTIES LABELS "vp" TIMEOUT 120)
 add_test(NAME vp.gdb_steps_while_the_accelerator_runs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_busy_step.sh ${VP} ${FW}/plan/plan.elf ${CMAKE_SOURCE_DIR}/firmware/apps/plan/main.cpp)
 set_tests_properties(vp.gdb_steps_while_the_accelerator_runs PROPERTIES LABELS "vp" TIMEOUT 180)
+
+# Config-file parsing on its own (the parameter set, no SoC).
+arborist_test(vp_params_test SOURCES params_test.cpp LIBS arborist_vp_soc LABELS unit TIMEOUT 60)

@@ -21,6 +21,15 @@ std::string trim(const std::string& s) {
   const auto b = s.find_last_not_of(" \t\r");
   return s.substr(a, b - a + 1);
 }
+
+// Text from a config file as a message quotes it: a control byte (a NUL would end the message)
+// shows as '?'.
+std::string shown(const std::string& s) {
+  std::string out = s;
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return out;
+}
 }  // namespace
 
 std::string ParamSet::Range::text() const {
@@ -53,7 +62,7 @@ void ParamSet::declare(const std::string& name, const std::string& default_value
 
 ParamSet::Param& ParamSet::find(const std::string& name, const std::string& origin) {
   auto it = index_.find(name);
-  if (it == index_.end()) throw InputError(origin, "unknown parameter '" + name + "' (see arborist-vp params)");
+  if (it == index_.end()) throw InputError(origin, "unknown parameter '" + shown(name) + "' (see arborist-vp params)");
   return params_[it->second];
 }
 
@@ -91,13 +100,13 @@ void ParamSet::set(const std::string& name, const std::string& value, const std:
   }
   if (!problem.empty()) {
     p.value = old;
-    throw InputError(origin, "'" + value + "' is " + problem);
+    throw InputError(origin, "'" + shown(value) + "' is " + problem);
   }
 }
 
 void ParamSet::set_assignment(const std::string& text, const std::string& origin) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos) throw InputError(origin, "expected name=value, got '" + text + "'");
+  if (eq == std::string::npos) throw InputError(origin, "expected name=value, got '" + shown(text) + "'");
   set(trim(text.substr(0, eq)), trim(text.substr(eq + 1)), origin);
 }
 
@@ -128,7 +137,7 @@ uint64_t ParamSet::get_u64(const std::string& name) const {
   uint64_t x = std::strtoull(v.c_str(), &end, hex ? 16 : 10);
   if (v.empty() || errno != 0 || !std::isdigit(static_cast<unsigned char>(v[0]))) throw InputError(name + "=" + v, "not a non-negative integer");
   if (end == v.c_str()) throw InputError(name + "=" + v, "not a non-negative integer");
-  std::string suffix(end);
+  const std::string suffix = v.substr(static_cast<size_t>(end - v.c_str()));  // a NUL byte does not end it
   unsigned shift = 0;
   if (suffix == "K" || suffix == "KiB") shift = 10;
   else if (suffix == "M" || suffix == "MiB") shift = 20;
@@ -143,7 +152,7 @@ double ParamSet::get_double(const std::string& name) const {
   if (v.find_first_of("KMG") != std::string::npos) return static_cast<double>(get_u64(name));
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(x)) throw InputError(name + "=" + v, "not a number");
+  if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(x)) throw InputError(name + "=" + v, "not a number");
   return x;
 }
 
