@@ -854,6 +854,27 @@ GdbServer::SessionEnd GdbServer::serve() {
   return end;
 }
 
+GdbServer::SessionEnd GdbServer::serve_connection(int fd) {
+  Impl& m = *impl_;
+  if (m.served || m.listen_fd >= 0) {
+    ::close(fd);
+    throw GdbServerError("gdb server: serve_connection() runs once, instead of serve()");
+  }
+  m.served = true;
+  m.conn = fd;
+  SessionEnd end = SessionEnd::Shutdown;
+  try {
+    end = m.run_session();
+    m.close_connection();
+  } catch (...) {
+    Impl::close_fd(m.conn);
+    m.end = static_cast<int>(SessionEnd::Disconnected);
+    throw;
+  }
+  m.end = static_cast<int>(end);
+  return end;
+}
+
 uint16_t GdbServer::port() const { return impl_->bound_port; }
 
 void GdbServer::shutdown() {

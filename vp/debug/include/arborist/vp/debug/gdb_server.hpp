@@ -52,6 +52,11 @@ class GdbServer {
   // Blocks; runs once per server (a second call throws GdbServerError).
   SessionEnd serve();
 
+  // The session of serve() on a stream socket that is already connected (a socketpair end, a
+  // descriptor a caller accepted): no listening, no messages on stderr. The server owns `fd` and
+  // closes it. Runs once per server, like serve() (a second call, or one after serve(), throws).
+  SessionEnd serve_connection(int fd);
+
   // The bound port once listening (the one asked for before that).
   uint16_t port() const;
 
