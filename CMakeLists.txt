@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ARBORIST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARBORIST_FUZZ "Build only the libFuzzer targets of tests/fuzz and the libraries they need (clang++)" OFF)
 set(ARBORIST_WORKLOAD_DATA "${CMAKE_SOURCE_DIR}/../shared/workloads" CACHE PATH
     "Folder with the real workload data (Moving AI, RTRBench, OctoMap); optional")
 
@@ -28,6 +29,23 @@ find_package(octomap REQUIRED)
 find_package(SystemCLanguage CONFIG REQUIRED)
 
 enable_testing()
+
+# The fuzz configuration (preset fuzz): the parsers' libraries and the fuzz targets only, every
+# file instrumented for libFuzzer's coverage and built with ASan and UBSan.
+if(ARBORIST_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ARBORIST_FUZZ needs clang++ (libFuzzer): configure with the fuzz preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(workloads)
+  add_subdirectory(vp/core)
+  add_subdirectory(vp/loader)
+  add_subdirectory(vp/debug)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(workloads)
 add_subdirectory(host)

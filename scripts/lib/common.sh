@@ -14,10 +14,11 @@ die() { printf '[arborist] error: %s\n' "$*" >&2; exit 1; }
 
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
-# Debian packages the build needs (the OMPL package is a test-only dependency).
+# Debian packages the build needs (the OMPL package is a test-only dependency; clang and
+# libclang-rt-14-dev, libFuzzer and the sanitizer runtimes, build the fuzz preset).
 PACKAGES=(cmake g++ make libeigen3-dev libboost-dev libgtest-dev verilator
           gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf liboctomap-dev
-          libompl-dev gdb-multiarch dpkg-dev)
+          libompl-dev gdb-multiarch dpkg-dev clang libclang-rt-14-dev)
 
 ensure_packages() {
   local missing=()
@@ -84,6 +85,12 @@ ensure_systemc() {
   touch "$prefix/.complete"
   ln -sfn "$prefix" "$ROOT/.deps/systemc"
   rm -rf "$work"
+}
+
+# Switches the build to another preset (build/<preset>); build_project then builds that one.
+use_preset() {
+  PRESET="$1"
+  BUILD_DIR="$ROOT/build/$PRESET"
 }
 
 build_project() {
