@@ -281,6 +281,32 @@ TEST(GdbServer, ListensOnLoopbackAndReportsThePort) {
   EXPECT_THROW(server.serve(), GdbServerError);
 }
 
+// serve_connection(): the same session on a socket the caller connected (here a socketpair),
+// with nothing on stderr; it runs once, and not after serve().
+TEST(GdbServer, ServeConnectionRunsASessionOnAConnectedSocket) {
+  FakeCpu cpu;
+  int fds[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds), 0);
+  const std::string req = "$QStartNoAckMode#b0+$p20#d2$k#6b";
+  ASSERT_EQ(::send(fds[1], req.data(), req.size(), MSG_NOSIGNAL), static_cast<ssize_t>(req.size()));
+  GdbServer server(cpu, 0);
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(server.serve_connection(fds[0]), SessionEnd::Killed);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(server.end_reason(), SessionEnd::Killed);
+  EXPECT_TRUE(cpu.killed);
+  std::string got;
+  char buf[256];
+  ssize_t n;
+  while ((n = ::recv(fds[1], buf, sizeof buf, 0)) > 0) got.append(buf, static_cast<size_t>(n));
+  ::close(fds[1]);
+  EXPECT_EQ(got, "+$OK#9a$00000080#88");  // the ack and OK of QStartNoAckMode, then pc
+  int again[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, again), 0);
+  EXPECT_THROW(server.serve_connection(again[0]), GdbServerError);
+  ::close(again[1]);
+}
+
 TEST(GdbServer, PortInUseNamesThePort) {
   const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   sockaddr_in a{};
