@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -116,9 +117,10 @@ VoxelMap load_octomap_bt(const std::string& path) {
     const octomap::OcTreeKey k = it.getIndexKey();
     const long span = 1L << (kTreeDepth - it.getDepth());
     const long i0 = k[0] - kmin[0], j0 = k[1] - kmin[1], l0 = k[2] - kmin[2];
+    // Row by row: the key box holds every leaf's span, so each row i0 .. i0 + span - 1 is in the
+    // map (a coarse leaf may fill all 2^28 voxels the limit allows).
     for (long l = l0; l < l0 + span; ++l)
-      for (long j = j0; j < j0 + span; ++j)
-        for (long i = i0; i < i0 + span; ++i) m.set(i, j, l, true);
+      for (long j = j0; j < j0 + span; ++j) std::fill_n(m.blocked.begin() + m.index(i0, j, l), span, uint8_t{1});
   }
   return m;
 }
