@@ -11,6 +11,9 @@ function(arborist_test name)
   if(T_SC_MAIN)
     target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest arborist_warnings)
   else()
+    # sc_main_stub: libsystemc's reference to sc_main, for tests that link SystemC without
+    # running it (the asan preset's link refuses it unresolved).
+    target_sources(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support/sc_main_stub.cpp)
     target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main arborist_warnings)
   endif()
   if(NOT T_TIMEOUT)
