@@ -15,7 +15,8 @@ inline void check_decode(const vp::DecodeResult& r, const vp::DecoderLimits& lim
     FUZZ_CHECK(!r.message.empty(), "an error code without a message");
     FUZZ_CHECK(r.reg_offset >= 0, "an error that names no register: " + r.message);
     const std::string name = vp::register_name(static_cast<rm::Reg>(r.reg_offset));
-    FUZZ_CHECK(name != "?", "an error naming offset " + std::to_string(r.reg_offset) + ", which is no register: " + r.message);
+    FUZZ_CHECK(name != "?",
+               "an error naming offset " + std::to_string(r.reg_offset) + ", which is no register: " + r.message);
     // The two capacity errors name the memory that is too small, not the register (which is in
     // reg_offset: ERROR_REG).
     const bool names_memory = (r.code == rm::ErrorCode::CAPACITY_POINT_MEMORY &&
@@ -30,7 +31,8 @@ inline void check_decode(const vp::DecodeResult& r, const vp::DecoderLimits& lim
   FUZZ_CHECK(r.message.empty() && r.reg_offset == -1, "ok with a message or a register");
   FUZZ_CHECK(q.variant <= static_cast<uint32_t>(rm::Variant::IABFMT) && (lim.variants_mask >> q.variant & 1u),
         "ok with an unimplemented variant");
-  FUZZ_CHECK(q.num_samples > 0 && q.dims >= rm::ARBORIST_MIN_DIMS && q.dims <= rm::ARBORIST_MAX_DIMS, "ok with bad N or D");
+  FUZZ_CHECK(q.num_samples > 0 && q.dims >= rm::ARBORIST_MIN_DIMS && q.dims <= rm::ARBORIST_MAX_DIMS,
+             "ok with bad N or D");
   FUZZ_CHECK(std::isfinite(q.radius) && q.radius > 0.0f, "ok with a bad radius");
   FUZZ_CHECK(q.map_dim[0] && q.map_dim[1] && q.map_dim[2], "ok with a zero map side");
   FUZZ_CHECK(q.map_bytes <= lim.map_mem_bytes &&

@@ -99,7 +99,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (n < len) FUZZ_CHECK(reg_at((off + n) & ~uint64_t{3}) == nullptr, "transport_dbg stopped early");
       continue;
     }
-    const tlm::tlm_command cmd = kind < 2 ? tlm::TLM_READ_COMMAND : kind < 4 ? tlm::TLM_WRITE_COMMAND : tlm::TLM_IGNORE_COMMAND;
+    const tlm::tlm_command cmd = kind < 2   ? tlm::TLM_READ_COMMAND
+                                 : kind < 4 ? tlm::TLM_WRITE_COMMAND
+                                            : tlm::TLM_IGNORE_COMMAND;
     t.set_command(cmd);
     t.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
     const std::vector<uint8_t> sent = buf;
@@ -109,7 +111,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     FUZZ_CHECK(delay == sc_core::sc_time(1, sc_core::SC_NS), "an access without its latency");
     const bool single = len == 4 && width == 4 && !(op & 0x40);
     if (!single || !ri || cmd == tlm::TLM_IGNORE_COMMAND) {
-      FUZZ_CHECK(t.get_response_status() != tlm::TLM_OK_RESPONSE && t.get_response_status() != tlm::TLM_INCOMPLETE_RESPONSE,
+      FUZZ_CHECK(t.get_response_status() != tlm::TLM_OK_RESPONSE &&
+                     t.get_response_status() != tlm::TLM_INCOMPLETE_RESPONSE,
                   "a bad access got no error response");
       FUZZ_CHECK(buf == sent, "a refused access changed the data buffer");
       FUZZ_CHECK(h.commands.size() == commands0, "a refused access issued a command");
@@ -120,7 +123,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     uint32_t v;
     if (cmd == tlm::TLM_READ_COMMAND) {
       std::memcpy(&v, buf.data(), 4);
-      FUZZ_CHECK(v == (rm::readable(ri->access) ? s : 0u), std::string("read of ") + ri->name + " differs from the model");
+      FUZZ_CHECK(v == (rm::readable(ri->access) ? s : 0u),
+                 std::string("read of ") + ri->name + " differs from the model");
       continue;
     }
     std::memcpy(&v, sent.data(), 4);
@@ -136,7 +140,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
   }
   for (const auto& r : rm::kRegisters)
-    FUZZ_CHECK(b.value(static_cast<rm::Reg>(r.offset)) == shadow[r.offset], std::string(r.name) + " differs from the model");
+    FUZZ_CHECK(b.value(static_cast<rm::Reg>(r.offset)) == shadow[r.offset],
+               std::string(r.name) + " differs from the model");
   FUZZ_CHECK(b.errors() >= errors0, "the error counter went back");
 
   // The decoder on what the sequence programmed, with the default instance's limits.

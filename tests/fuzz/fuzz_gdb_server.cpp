@@ -68,7 +68,9 @@ class FakeCore : public DebugTarget {
   void kill() override { killed = true; }
 
  private:
-  static bool inside(uint32_t addr, size_t n) { return addr >= kMemBase && n <= kMemSize && addr - kMemBase <= kMemSize - n; }
+  static bool inside(uint32_t addr, size_t n) {
+    return addr >= kMemBase && n <= kMemSize && addr - kMemBase <= kMemSize - n;
+  }
 };
 
 // gdb's end: sends the input, then half-closes; collects every reply until the server closes.

@@ -93,7 +93,8 @@ uint32_t csr_of(const Rv32Core& c, uint16_t n) {
 
 void compare(const Rv32Core& a, const Rv32Core& b, const Ram& ma, const Ram& mb) {
   FUZZ_CHECK(a.pc() == b.pc(), "DMI and bus cores differ in pc");
-  for (unsigned i = 0; i < 32; ++i) FUZZ_CHECK(a.reg(i) == b.reg(i), "DMI and bus cores differ in x" + std::to_string(i));
+  for (unsigned i = 0; i < 32; ++i)
+    FUZZ_CHECK(a.reg(i) == b.reg(i), "DMI and bus cores differ in x" + std::to_string(i));
   for (uint16_t n : {csr::mstatus, csr::mepc, csr::mcause, csr::mtval, csr::mcycle, csr::minstret})
     FUZZ_CHECK(csr_of(a, n) == csr_of(b, n), "DMI and bus cores differ in CSR " + std::to_string(n));
   FUZZ_CHECK(a.priv() == b.priv() && a.in_wfi() == b.in_wfi(), "DMI and bus cores differ in mode");
