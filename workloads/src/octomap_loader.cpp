@@ -3,6 +3,7 @@
 #include <octomap/OcTree.h>
 
 #include <cfloat>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -22,7 +23,7 @@ constexpr size_t kMaxVoxels = 1UL << 28;  // the dense grid is allocated from th
 // child: 01 occupied leaf, 10 free leaf, 11 inner node, 00 none; children depth-first) and
 // counts the nodes. Throws on a truncated stream or a tree deeper than an OcTree can be.
 void check_tree(const std::string& path, const std::string& data, size_t& pos, unsigned depth, size_t& nodes) {
-  if (pos + 2 > data.size()) throw InputError(path, "truncated tree data (ends inside node " + std::to_string(nodes) + ")");
+  if (pos > data.size() || data.size() - pos < 2) throw InputError(path, "truncated tree data (ends inside node " + std::to_string(nodes) + ")");
   const unsigned bits = static_cast<unsigned char>(data[pos]) | (static_cast<unsigned>(static_cast<unsigned char>(data[pos + 1])) << 8);
   pos += 2;
   for (int c = 0; c < 8; ++c) {
@@ -78,8 +79,9 @@ VoxelMap load_octomap_bt(const std::string& path) {
   if (size < 0 || res <= 0.0) throw InputError(path, "bad header: size and res are required");
   if (size == 0) throw InputError(path, "the tree is empty");
 
+  // A 'data' line that ends the file leaves the stream at its end (tellg() is then -1): no tree.
   const std::streamoff off = hs.tellg();
-  size_t pos = static_cast<size_t>(off);
+  size_t pos = off < 0 ? content.size() : static_cast<size_t>(off);
   size_t nodes = 1;
   check_tree(path, content, pos, 0, nodes);
   if (nodes != static_cast<size_t>(size))
@@ -119,9 +121,10 @@ VoxelMap load_octomap_bt(const std::string& path) {
     const octomap::OcTreeKey k = it.getIndexKey();
     const long span = 1L << (kTreeDepth - it.getDepth());
     const long i0 = k[0] - kmin[0], j0 = k[1] - kmin[1], l0 = k[2] - kmin[2];
+    // Row by row: the key box holds every leaf's span, so each row i0 .. i0 + span - 1 is in the
+    // map (a coarse leaf may fill all 2^28 voxels the limit allows).
     for (long l = l0; l < l0 + span; ++l)
-      for (long j = j0; j < j0 + span; ++j)
-        for (long i = i0; i < i0 + span; ++i) m.set(i, j, l, true);
+      for (long j = j0; j < j0 + span; ++j) std::fill_n(m.blocked.begin() + m.index(i0, j, l), span, uint8_t{1});
   }
   return m;
 }

@@ -1005,6 +1005,35 @@ GdbServer::SessionEnd GdbServer::serve() {
 
 bool GdbServer::client_waiting() { return impl_->client_waiting(); }
 
+GdbServer::SessionEnd GdbServer::serve_connection(int fd) {
+  Impl& m = *impl_;
+  if (m.closed || m.serving || m.listen_fd >= 0) {
+    ::close(fd);
+    throw GdbServerError("gdb server: serve_connection() runs once, instead of serve()");
+  }
+  m.serving = true;
+  m.conn = fd;
+  m.end = static_cast<int>(SessionEnd::None);
+  SessionEnd end = SessionEnd::Shutdown;
+  try {
+    m.reset_session();
+    end = m.run_session();
+    m.drop_watchpoints();
+    m.close_connection();
+  } catch (...) {
+    m.in_session = false;
+    Impl::close_fd(m.conn);
+    m.closed = true;
+    m.serving = false;
+    m.end = static_cast<int>(SessionEnd::Disconnected);
+    throw;
+  }
+  m.closed = true;
+  m.serving = false;
+  m.end = static_cast<int>(end);
+  return end;
+}
+
 uint16_t GdbServer::port() const { return impl_->bound_port; }
 
 void GdbServer::shutdown() {

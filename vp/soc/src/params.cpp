@@ -145,7 +145,7 @@ uint64_t ParamSet::get_u64(const std::string& name) const {
   uint64_t x = std::strtoull(v.c_str(), &end, hex ? 16 : 10);
   if (v.empty() || errno != 0 || !std::isdigit(static_cast<unsigned char>(v[0]))) throw InputError(name + "=" + v, "not a non-negative integer");
   if (end == v.c_str()) throw InputError(name + "=" + v, "not a non-negative integer");
-  std::string suffix(end);
+  const std::string suffix = v.substr(static_cast<size_t>(end - v.c_str()));  // a NUL byte does not end it
   unsigned shift = 0;
   if (suffix == "K" || suffix == "KiB") shift = 10;
   else if (suffix == "M" || suffix == "MiB") shift = 20;
@@ -160,7 +160,7 @@ double ParamSet::get_double(const std::string& name) const {
   if (v.find_first_of("KMG") != std::string::npos) return static_cast<double>(get_u64(name));
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(x)) throw InputError(name + "=" + v, "not a number");
+  if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(x)) throw InputError(name + "=" + v, "not a number");
   return x;
 }
 

@@ -65,6 +65,10 @@ class GdbServer {
 
   // Non-blocking: a client has connected and waits for serve() (false when not listening).
   bool client_waiting();
+  // The session of serve() on a stream socket that is already connected (a socketpair end, a
+  // descriptor a caller accepted): no listening, no messages on stderr. The server owns `fd` and
+  // closes it. Runs once per server, like serve() (a second call, or one after serve(), throws).
+  SessionEnd serve_connection(int fd);
 
   // The bound port once listening (the one asked for before that).
   uint16_t port() const;
