@@ -192,12 +192,12 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
   const uint64_t spill = q.point_spill_addr ? q.point_spill_bytes : 0;
   if (point_bytes > lim.point_mem_bytes + spill)
     return fail(ErrorCode::CAPACITY_POINT_MEMORY,
-                std::to_string(point_bytes) + " bytes of points exceed Point Memory (" + std::to_string(lim.point_mem_bytes) +
+                "POINT_SPILL_BYTES: " + std::to_string(point_bytes) + " bytes of points exceed Point Memory (" + std::to_string(lim.point_mem_bytes) +
                     ") plus the spill region (" + std::to_string(spill) + ")",
                 off(Reg::POINT_SPILL_BYTES));
   if (uint64_t(q.nodes()) * 16 > lim.state_mem_bytes)
     return fail(ErrorCode::CAPACITY_STATE_TABLE,
-                std::to_string(q.nodes()) + " nodes exceed the node state table (" + std::to_string(lim.state_mem_bytes / 16) +
+                "NUM_SAMPLES: " + std::to_string(q.nodes()) + " nodes exceed the node state table (" + std::to_string(lim.state_mem_bytes / 16) +
                     " entries)",
                 off(Reg::NUM_SAMPLES));
   if (two_tables(variant) && uint64_t(q.nodes()) * 16 * 2 > lim.state_mem_bytes)
