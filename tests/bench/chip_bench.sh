@@ -8,18 +8,7 @@
 #     FMT* (float32) on the same query (`arborist plan --planner fmt`, whole process too), the
 #     median of REPEAT alternating runs, and their ratio.
 # The embedded workloads at the paper's N (7d-arm at N7, default 10000).
-set -u
-build="${1:-$(dirname "$0")/../../build/release}"
-repeat="${2:-3}"
-n7="${3:-10000}"
-vp="$build/vp/arborist-vp"
-golden="$build/host/arborist"
-[ -x "$vp" ] && [ -x "$golden" ] || { echo "build first: $vp, $golden" >&2; exit 2; }
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-now() { date +%s.%N; }
-field() { grep -o "\"$2\": [0-9.e+-]*" "$1" | head -1 | sed -E 's/.*: //'; }
-median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
+source "$(dirname "$0")/bench_common.sh"
 
 printf '| workload | N | cost (chip = golden) | asic-tigris cycles | ms | asic-tigris+pqr cycles | ms | PQR speedup | paper PQR ablation | VP wall s | golden FMT* wall s | VP / golden |\n'
 printf '|---|---:|---|---:|---:|---:|---:|---:|---|---:|---:|---:|\n'

@@ -12,19 +12,7 @@
 #     Arborist's (`arborist plan`, 1 thread, float32) on the same query: the median of REPEAT
 #     alternating runs, and their ratio.
 # 7d-arm at N7 (default 10000: the paper's N).
-set -u
-build="${1:-$(dirname "$0")/../../build/release}"
-repeat="${2:-3}"
-n7="${3:-10000}"
-vp="$build/vp/arborist-vp"
-golden="$build/host/arborist"
-[ -x "$vp" ] && [ -x "$golden" ] || { echo "build first: $vp, $golden" >&2; exit 2; }
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-now() { date +%s.%N; }
-field() { grep -o "\"$2\": [0-9.e+-]*" "$1" | head -1 | sed -E 's/.*: //'; }
-path() { grep -o '"path": \[[^]]*\]' "$1"; }
-median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
+source "$(dirname "$0")/bench_common.sh"
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", (b > 0 ? a / b : 0)}'; }
 
 printf '| workload | N | tigris cycles | ms | +pqr cycles | ms | +pqr speedup | +toolbox (Arborist) cycles | ms | +toolbox speedup | avg active trees | paper +toolbox | Arborist chip = golden | VP wall s | golden Arborist wall s | VP / golden |\n'

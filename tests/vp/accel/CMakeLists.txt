@@ -41,21 +41,33 @@ foreach(seed RANGE 2 21)
 endforeach()
 # Arborist on the chip (asic-tigris+pqr+toolbox) against the golden Arborist: the path, the
 # cost and the algorithmic counters (rounds, splits, overrides, hibernations, reactivations,
-# pruned trees, peak active trees). Every workload at 10 seeds: the default suite runs two
-# seeds per workload at a small N, the label chip-long the rest at larger N.
-set(ARB --planner arborist --expect-path)
-foreach(seed RANGE 1 10)
-  foreach(case "2d-city;6000;3000" "2d-maze;6000;3000" "3d-drone;4000;2000" "5d-arm;3000;1500" "7d-arm;2000;1000")
-    list(GET case 0 wl)
-    list(GET case 1 n_long)
-    list(GET case 2 n_short)
-    if(seed LESS 3)
-      chip_test(arborist.${wl}.seed${seed} chip ${wl} ${seed} ${n_short} -- --preset asic-tigris+pqr+toolbox CHECKS ${ARB})
-    else()
-      chip_test(arborist.${wl}.seed${seed} chip-long ${wl} ${seed} ${n_long} -- --preset asic-tigris+pqr+toolbox CHECKS ${ARB})
-    endif()
+# pruned trees, peak active trees). Every workload at 10 seeds (planner_seeds).
+# planner_seeds(PLANNER): the planner on every workload at 10 seeds on the toolbox preset, two
+# per workload at a small N in the default suite, the rest at a larger N under chip-long. The
+# golden finds a path in each (2d-maze seed 10 at N 6000 has none, so seed 11 stands in).
+function(planner_seeds planner)
+  foreach(seed RANGE 1 10)
+    foreach(case "2d-city;6000;3000" "2d-maze;6000;3000" "3d-drone;4000;2000" "5d-arm;3000;1500" "7d-arm;2000;1000")
+      list(GET case 0 wl)
+      list(GET case 1 n_long)
+      list(GET case 2 n_short)
+      set(s ${seed})
+      if(wl STREQUAL "2d-maze" AND seed EQUAL 10)
+        set(s 11)
+      endif()
+      set(label chip-long)
+      set(n ${n_long})
+      if(seed LESS 3)
+        set(label chip)
+        set(n ${n_short})
+      endif()
+      chip_test(${planner}.${wl}.seed${s} ${label} ${wl} ${s} ${n} -- --preset asic-tigris+pqr+toolbox
+                CHECKS --planner ${planner} --expect-path)
+    endforeach()
   endforeach()
-endforeach()
+endfunction()
+set(ARB --planner arborist --expect-path)
+planner_seeds(arborist)
 # Arborist's options on both sides: the histogram Split Detector, parents from every tree, the
 # ablations, a tree count below the workload's.
 chip_test(arborist.histogram chip 2d-city 3 4000 --split histogram --histogram-bins 128 CHECKS ${ARB})
@@ -79,26 +91,10 @@ chip_test(arborist.capacity.heap_spills chip 2d-city 7 3000 -- --set accel.heap_
 chip_test(arborist.sweep.quantum_and_dmi chip 2d-maze 8 3000 -- --set core.quantum_ns=10 --set core.dmi=false CHECKS ${ARB})
 
 # BFMT* on the chip (two Tree Units, a state table per tree) against the golden BFMT*: the path,
-# the cost, the expansions and collision checks of both trees. Every workload at 10 seeds (the
-# golden finds a path in each; 2d-maze seed 10 at N 6000 has none, so seed 11 stands in): the
-# default suite two seeds per workload at a small N, chip-long the rest at larger N.
+# the cost, the expansions and collision checks of both trees. Every workload at 10 seeds
+# (planner_seeds).
 set(BF --planner bfmt --expect-path)
-foreach(seed RANGE 1 10)
-  foreach(case "2d-city;6000;3000" "2d-maze;6000;3000" "3d-drone;4000;2000" "5d-arm;3000;1500" "7d-arm;2000;1000")
-    list(GET case 0 wl)
-    list(GET case 1 n_long)
-    list(GET case 2 n_short)
-    set(s ${seed})
-    if(wl STREQUAL "2d-maze" AND seed EQUAL 10)
-      set(s 11)
-    endif()
-    if(seed LESS 3)
-      chip_test(bfmt.${wl}.seed${s} chip ${wl} ${s} ${n_short} -- --preset asic-tigris+pqr+toolbox CHECKS ${BF})
-    else()
-      chip_test(bfmt.${wl}.seed${s} chip-long ${wl} ${s} ${n_long} -- --preset asic-tigris+pqr+toolbox CHECKS ${BF})
-    endif()
-  endforeach()
-endforeach()
+planner_seeds(bfmt)
 # Microarchitecture knobs change BFMT*'s cycles, never its results: the Tigris baseline with two
 # Tree Units (no neighbour cache: the min-connect units recompute costs from each tree's table),
 # a narrower substrate with slower state memory, and heap spills from both trees' halves of the

@@ -69,15 +69,8 @@ uint32_t ControlUnit::search_bfmt(sc_time& t) {
     ++expansions_;
     b_.qid->set_state_base(state_base[k]);
     b_.minconn->set_state_base(state_base[k]);
-    if (!read_point(z, qz, t)) return bus_error("Point Memory");
-    // z's list streams into the query identifier; the other tree may still expand z, so its
-    // list is kept.
-    sc_time tq = t;
-    if (!near(z, qz, near_z_, near_z_at_, true, t)) return bus_error("the KD-tree search");
-    valid_.clear();
-    if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), valid_, tq)) return bus_error("the query identifier");
-    t = std::max(t, tq);
-    valid_queries_ += valid_.size();
+    // The other tree may still expand z: its list is kept.
+    if (const uint32_t e = identify_z(z, qz, true, t)) return e;
     // Issue, execute, complete as in FMT*; B's edges run x -> y.
     begin_step();
     for (const auto& v : valid_) add_x(v, MinConnectIf::Eligibility{0, false});

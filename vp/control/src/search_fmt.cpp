@@ -37,14 +37,8 @@ uint32_t ControlUnit::search_fmt(sc_time& t) {
       break;
     }
     ++expansions_;
-    if (!read_point(z, qz, t)) return bus_error("Point Memory");
-    // z's list streams into the query identifier; z closes for good, so its list is not kept.
-    sc_time tq = t;
-    if (!near(z, qz, near_z_, near_z_at_, false, t)) return bus_error("the KD-tree search");
-    valid_.clear();
-    if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), valid_, tq)) return bus_error("the query identifier");
-    t = std::max(t, tq);
-    valid_queries_ += valid_.size();
+    // z closes for good: its list is not kept.
+    if (const uint32_t e = identify_z(z, qz, false, t)) return e;
     // Issue: every valid x from when it is identified. Execute: Near, min-connect and the
     // collision checks, each block's requests in one batch. Complete: the last x.
     begin_step();
@@ -74,6 +68,18 @@ uint32_t ControlUnit::search_fmt(sc_time& t) {
     }
     sync(t);
   }
+  return 0;
+}
+
+uint32_t ControlUnit::identify_z(Slot z, float* qz, bool keep, sc_time& t) {
+  if (!read_point(z, qz, t)) return bus_error("Point Memory");
+  // z's list streams into the query identifier.
+  sc_time tq = t;
+  if (!near(z, qz, near_z_, near_z_at_, keep, t)) return bus_error("the KD-tree search");
+  valid_.clear();
+  if (!b_.qid->identify(near_z_, near_z_at_, int(q_.dims), valid_, tq)) return bus_error("the query identifier");
+  t = std::max(t, tq);
+  valid_queries_ += valid_.size();
   return 0;
 }
 

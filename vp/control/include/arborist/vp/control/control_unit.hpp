@@ -140,6 +140,9 @@ class ControlUnit : public sc_core::sc_module {
   // out[i] is available downstream; t: the call's start in, the whole list's completion out.
   // keep = false: s leaves the wavefront for good, its list can never be read again, so it is
   // not written to the ring (it streams straight on) and a hit releases it. False on a bus error.
+  // One tree's z: its point, Near(z) streaming into the query identifier, the valid x's in
+  // valid_. keep: whether z's list may be read again (near's `keep`). Returns an error code.
+  uint32_t identify_z(accel::Slot z, float* qz, bool keep, sc_core::sc_time& t);
   bool near(accel::Slot s, const float* q, std::vector<accel::NeighbourEntry>& out, std::vector<sc_core::sc_time>& at,
             bool keep, sc_core::sc_time& t);
   // A radius query's answer (list[i] out of its Bucket Unit at list_at[i], the search issued
