@@ -61,7 +61,7 @@ ensure_systemc() {
   local key; key="$(compiler_key)"
   local prefix="$ROOT/.deps/systemc-$SYSTEMC_VERSION-$key"
   if [ -f "$prefix/.complete" ]; then
-    ln -sfn "$prefix" "$ROOT/.deps/systemc"
+    ln -sfn "$(basename "$prefix")" "$ROOT/.deps/systemc"  # relative: a worktree may share .deps/
     return 0
   fi
   log "building SystemC $SYSTEMC_VERSION from source (once; cached in ${prefix#$ROOT/})"
@@ -84,7 +84,7 @@ ensure_systemc() {
     || die "SystemC build failed: see $work/build.log"
   cmake --install "$work/build" >"$work/install.log" 2>&1 || die "SystemC install failed"
   touch "$prefix/.complete"
-  ln -sfn "$prefix" "$ROOT/.deps/systemc"
+  ln -sfn "$(basename "$prefix")" "$ROOT/.deps/systemc"  # relative: a worktree may share .deps/
   rm -rf "$work"
 }
 
