@@ -20,6 +20,16 @@ vp_test(presets_help 0 "usage: arborist-vp presets" ${VP} presets --help)
 vp_test(version 0 "^arborist-vp [0-9]+\\.[0-9]+\\.[0-9]+ \\(SystemC" ${VP} --version)
 vp_test(unknown_run_option 2 "--frobnicate: unknown option of run" ${VP} run --frobnicate)
 vp_test(params 0 "platform.ram.size +67108864" ${VP} params)
+# The whole listing, default and per preset, against the recorded one (params_listing.sh): the
+# blocks declare their own parameters and the accelerator composes them, so a name, default,
+# range or position that moves by accident shows here.
+set(PL ${CMAKE_CURRENT_SOURCE_DIR}/params_listing.sh)
+add_test(NAME vp.params_listing.default COMMAND ${PL} ${VP} default)
+set_tests_properties(vp.params_listing.default PROPERTIES LABELS "vp" TIMEOUT 60)
+foreach(preset asic-tigris asic-tigris+pqr asic-tigris+pqr+toolbox)
+  add_test(NAME vp.params_listing.${preset} COMMAND ${PL} ${VP} ${preset} --preset ${preset})
+  set_tests_properties(vp.params_listing.${preset} PROPERTIES LABELS "vp" TIMEOUT 60)
+endforeach()
 vp_test(hello 0 "hello from arborist firmware" ${VP} run --firmware ${FW}/hello/hello.elf)
 # The firmware's exit code is reported, never passed on as the process's exit code (the VP's own
 # outcomes, 2 to 6, would collide with it): 0 when it exits with 0, else 1.
