@@ -17,7 +17,6 @@ add_subdirectory(control)
 add_subdirectory(accel)
 
 add_library(arborist_vp_soc
-  soc/src/params.cpp
   soc/src/core_runner.cpp
   soc/src/gdb_bridge.cpp
   soc/src/accel_monitor.cpp

@@ -6,8 +6,8 @@
 set(ARBORIST_FUZZ_SECONDS 8 CACHE STRING "Seconds of each fuzz target's ctest run")
 
 # The few sources of larger libraries that the targets need, without the rest of them.
-add_library(fuzzlib_params STATIC ${CMAKE_SOURCE_DIR}/vp/soc/src/params.cpp)
-target_include_directories(fuzzlib_params PUBLIC ${CMAKE_SOURCE_DIR}/vp/soc/include)
+add_library(fuzzlib_params STATIC ${CMAKE_SOURCE_DIR}/vp/common/src/params.cpp)
+target_include_directories(fuzzlib_params PUBLIC ${CMAKE_SOURCE_DIR}/vp/common/include)
 target_link_libraries(fuzzlib_params PUBLIC arborist_workloads PRIVATE arborist_warnings)
 
 add_library(fuzzlib_query_decoder STATIC ${CMAKE_SOURCE_DIR}/vp/control/src/query_decoder.cpp)

@@ -1,11 +1,11 @@
-// libFuzzer target: config files and --set assignments (vp/soc/src/params.cpp). The parameter
+// libFuzzer target: config files and --set assignments (vp/common/src/params.cpp). The parameter
 // set has one parameter of every shape the platform declares (bool, integer units with their
 // default and with declared ranges, real ranges, text, a number without a range). Invariants:
 // a refusal is an InputError naming the file line or the --set text and leaves the value as it
 // was; every value that was accepted reads back by its type and inside its range.
 #include <cmath>
 
-#include "arborist/vp/soc/params.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "fuzz_support.hpp"
 
 using namespace arborist;

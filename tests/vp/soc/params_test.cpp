@@ -1,11 +1,11 @@
-// The parameter set's parsing of config-file lines (vp/soc/src/params.cpp), for inputs found by
+// The parameter set's parsing of config-file lines (vp/common/src/params.cpp), for inputs found by
 // tests/fuzz/fuzz_params: bytes that a C string would cut short.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <string>
 
-#include "arborist/vp/soc/params.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace {

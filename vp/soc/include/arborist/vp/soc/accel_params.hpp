@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "arborist/vp/accel/arborist_accel.hpp"
-#include "arborist/vp/soc/params.hpp"
+#include "arborist/vp/common/params.hpp"
 
 namespace arborist::vp {
 

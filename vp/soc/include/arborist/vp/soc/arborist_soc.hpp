@@ -14,7 +14,7 @@
 #include "arborist/vp/platform/uart.hpp"
 #include "arborist/vp/accel/arborist_accel.hpp"
 #include "arborist/vp/soc/core_runner.hpp"
-#include "arborist/vp/soc/params.hpp"
+#include "arborist/vp/common/params.hpp"
 
 namespace arborist::vp {
 

@@ -1,4 +1,4 @@
-#include "arborist/vp/soc/params.hpp"
+#include "arborist/vp/common/params.hpp"
 
 #include <cctype>
 #include <cerrno>
