@@ -344,7 +344,7 @@ struct Bench : sc_core::sc_module {
   StubCache ncache;
   StubFifo bfifo;
   StubQid qid{w};
-  StubMinConnect minconn{w};
+  StubMinConnect min_connect{w};
   StubCollision collision{w};
   std::vector<StubTree> trees;
   toolbox::ArboristManager manager{"manager", toolbox::ArboristManager::Config{}};
@@ -372,7 +372,7 @@ struct Bench : sc_core::sc_module {
     c.variants_mask = 1u << unsigned(rm::Variant::FMT) | 1u << unsigned(rm::Variant::ARBORIST) |
                       1u << unsigned(rm::Variant::BFMT);
     ControlUnit::Blocks b{&regs,   &dma,     &points,    nullptr,  &kd,    &ncache, &bfifo, &qid,
-                          {},      &minconn, &collision, &manager, &split, &arbiter};
+                          {},      &min_connect, &collision, &manager, &split, &arbiter};
     for (StubTree& t : trees) b.trees.push_back(&t);
     cu = std::make_unique<ControlUnit>("control", c, b);
     cu->point_port.socket.bind(point_sram.socket);

@@ -55,7 +55,7 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
   std::vector<TreeUnitIf*> units;
   for (TreeUnit& u : trees) units.push_back(&u);
   return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, &bfifo, &qid,
-                             units,    &minconn,  &collision,  &manager,    &split,  &arbiter};
+                             units,    &min_connect,  &collision,  &manager,    &split,  &arbiter};
 }
 
 ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
@@ -76,7 +76,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       manager("manager", cfg.manager),
       split("split", cfg.split),
       arbiter("arbiter", cfg.arbiter),
-      minconn("minconn", cfg.minconn),
+      min_connect("min_connect", cfg.min_connect),
       collision("collision", cfg.collision),
       control("control", control_config(cfg), make_blocks(cfg)),
       bus("bus"),
@@ -98,8 +98,8 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   }
   split.point_port.socket.bind(points.socket);
   qid.states.socket.bind(state_mem.socket);
-  minconn.state_port.socket.bind(state_mem.socket);
-  minconn.point_port.socket.bind(points.socket);
+  min_connect.state_port.socket.bind(state_mem.socket);
+  min_connect.point_port.socket.bind(points.socket);
   control.state_port.socket.bind(state_mem.socket);
   // Map memory: the DMA writes it (through the control unit's port), the collision units read.
   control.map_port.socket.bind(map_mem.socket);
@@ -154,7 +154,7 @@ void ArboristAccel::add_counters(CounterList& l) const {
   manager.add_counters(l, "accel.manager");
   split.add_counters(l, "accel.split");
   arbiter.add_counters(l, "accel.arbiter");
-  minconn.add_counters(l, "accel.min_connect");
+  min_connect.add_counters(l, "accel.min_connect");
   collision.add_counters(l, "accel.collision");
   l.add("accel.points.spilled_accesses", points.spilled_accesses());
   vp::add_counters(l, "accel.mem.point", point_sram);

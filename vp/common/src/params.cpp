@@ -71,7 +71,8 @@ void ParamSet::declare(const std::string& name, const std::string& default_value
 
 ParamSet::Param& ParamSet::find(const std::string& name, const std::string& origin) {
   auto it = index_.find(name);
-  if (it == index_.end()) throw InputError(origin, "unknown parameter '" + printable(name) + "' (see arborist-vp params)");
+  if (it == index_.end())
+    throw InputError(origin, "unknown parameter '" + printable(name) + "' (see arborist-vp params)");
   return params_[it->second];
 }
 
@@ -143,7 +144,8 @@ uint64_t ParamSet::get_u64(const std::string& name) const {
   // Decimal, or hex after 0x (a leading 0 is not octal).
   const bool hex = v.size() > 2 && v[0] == '0' && (v[1] == 'x' || v[1] == 'X');
   uint64_t x = std::strtoull(v.c_str(), &end, hex ? 16 : 10);
-  if (v.empty() || errno != 0 || !std::isdigit(static_cast<unsigned char>(v[0]))) throw InputError(name + "=" + v, "not a non-negative integer");
+  if (v.empty() || errno != 0 || !std::isdigit(static_cast<unsigned char>(v[0])))
+    throw InputError(name + "=" + v, "not a non-negative integer");
   if (end == v.c_str()) throw InputError(name + "=" + v, "not a non-negative integer");
   const std::string suffix = v.substr(static_cast<size_t>(end - v.c_str()));  // a NUL byte does not end it
   unsigned shift = 0;
@@ -169,6 +171,14 @@ bool ParamSet::get_bool(const std::string& name) const {
   if (v == "true" || v == "on" || v == "1") return true;
   if (v == "false" || v == "off" || v == "0") return false;
   throw InputError(name + "=" + v, "expected true or false");
+}
+
+unsigned ParamSet::get_unsigned(const std::string& name, unsigned lo) const {
+  const uint64_t v = get_u64(name);
+  if (v < lo || v > 1u << 24)
+    throw InputError(name + "=" + get(name),
+                     "out of range (" + std::to_string(lo) + ".." + std::to_string(1u << 24) + ")");
+  return static_cast<unsigned>(v);
 }
 
 std::string ParamSet::listing() const {

@@ -217,7 +217,7 @@ uint32_t ControlUnit::execute_step(bool reverse, bool improving_only) {
   // Min-connect for every x, from when its list is available.
   mc_req_.clear();
   for (size_t i = 0; i < nx_; ++i) mc_req_.push_back({&xs_[i].near, xs_[i].v->point.data(), xs_[i].who, xs_[i].t});
-  b_.minconn->find_batch(mc_req_, mc_resp_);
+  b_.min_connect->find_batch(mc_req_, mc_resp_);
   for (size_t i = 0; i < nx_; ++i) {
     if (!mc_resp_[i].choice.ok) return bus_error("the min-connect units");
     xs_[i].ch = mc_resp_[i].choice;
@@ -342,7 +342,7 @@ uint32_t ControlUnit::build(sc_time& t) {
   // a second table after the first, initialised alongside it.
   for (TreeUnitIf* u : b_.trees) u->set_state_base(0);
   b_.qid->set_state_base(0);
-  b_.minconn->set_state_base(0);
+  b_.min_connect->set_state_base(0);
   const bool two_tables = q.variant == static_cast<uint32_t>(rm::Variant::BFMT);
   if (two_tables) b_.trees[1]->set_state_base(uint64_t(n) * accel::kNodeStateBytes);
   sc_time t_second = t;
@@ -353,8 +353,8 @@ uint32_t ControlUnit::build(sc_time& t) {
   b_.kd->configure(int(q.dims), metric, q.radius);
   b_.ncache->invalidate_all();
   b_.bfifo->set_dims(q.dims);
-  b_.minconn->begin();
-  b_.minconn->configure(int(q.dims), metric);
+  b_.min_connect->begin();
+  b_.min_connect->configure(int(q.dims), metric);
   if (!b_.collision->state_valid(q.start.data(), t)) return error(ErrorCode::START_INVALID, "the start state is outside the space or in collision");
   if (!b_.collision->state_valid(q.goal.data(), t)) return error(ErrorCode::GOAL_INVALID, "the goal state is outside the space or in collision");
   return 0;
@@ -567,6 +567,27 @@ void ControlUnit::thread() {
     }
     finish(code, t);
   }
+}
+
+void ControlUnit::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  p.declare(n + ".issue_cycles", std::to_string(d.issue_cycles), "cycles",
+            "control unit: dispatch of one wavefront step");
+  p.declare(n + ".commit_cycles", std::to_string(d.commit_cycles), "cycles",
+            "control unit: per committed node (state write, heap hand-off)");
+  p.declare(n + ".sync_ns", std::to_string(static_cast<uint64_t>(d.sync_period.to_seconds() * 1e9 + 0.5)), "ns",
+            "control thread: synchronises with the kernel after this much run-ahead (ABORT is seen at the next one; "
+            "0: every step)",
+            ParamSet::Range::integer(0, 1u << 24));
+}
+
+ControlUnit::Config ControlUnit::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
+  Config c;
+  c.clock = clock;
+  c.issue_cycles = p.get_unsigned(n + ".issue_cycles", 0);
+  c.commit_cycles = p.get_unsigned(n + ".commit_cycles", 0);
+  c.sync_period = sc_core::sc_time(static_cast<double>(p.get_unsigned(n + ".sync_ns", 0)), sc_core::SC_NS);
+  return c;
 }
 
 }  // namespace arborist::vp

@@ -68,7 +68,7 @@ uint32_t ControlUnit::search_bfmt(sc_time& t) {
     const Slot z = top[k].slot;
     ++expansions_;
     b_.qid->set_state_base(state_base[k]);
-    b_.minconn->set_state_base(state_base[k]);
+    b_.min_connect->set_state_base(state_base[k]);
     // The other tree may still expand z: its list is kept.
     if (const uint32_t e = identify_z(z, qz, true, t)) return e;
     // Issue, execute, complete as in FMT*; B's edges run x -> y.

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/workloads/error.hpp"
 
 namespace arborist::vp::kdtree {
 
@@ -328,6 +329,34 @@ void KdConstructor::add_counters(CounterList& list, const std::string& prefix) c
   list.add(prefix + ".bursts", bursts_);
   list.add(prefix + ".cycles", cycles_);
   list.add(prefix + ".errors", errors_);
+}
+
+void KdConstructor::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  p.declare(n + ".burst_bytes", std::to_string(d.burst_bytes), "bytes", "constructor streaming burst",
+            ParamSet::Range::integer(4, kMaxRowBytes));
+  p.declare(n + ".compare_ii", std::to_string(d.compare_ii), "cycles", "constructor: cycles per key comparison");
+  p.declare(n + ".pivot_cycles", std::to_string(d.pivot_cycles), "cycles", "constructor: median-of-three per pass");
+  p.declare(n + ".issue_interval", std::to_string(d.issue_interval), "cycles",
+            "constructor: cycles between two bursts it issues");
+  p.declare(n + ".max_outstanding", std::to_string(d.max_outstanding), "count",
+            "constructor: bursts in flight per stream", ParamSet::Range::integer(1, kMaxOutstanding));
+}
+
+KdConstructor::Config KdConstructor::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
+  Config c;
+  c.burst_bytes = p.get_unsigned(n + ".burst_bytes", 4);
+  if (c.burst_bytes % 4 != 0)
+    throw InputError(n + ".burst_bytes=" + p.get(n + ".burst_bytes"), "must be a multiple of 4");
+  c.issue_interval = p.get_unsigned(n + ".issue_interval");
+  c.max_outstanding = p.get_unsigned(n + ".max_outstanding");
+  if (c.max_outstanding > kMaxOutstanding)
+    throw InputError(n + ".max_outstanding=" + p.get(n + ".max_outstanding"),
+                     "out of range (1.." + std::to_string(kMaxOutstanding) + ")");
+  c.compare_ii = p.get_unsigned(n + ".compare_ii");
+  c.pivot_cycles = p.get_unsigned(n + ".pivot_cycles", 0);
+  c.clock = clock;
+  return c;
 }
 
 }  // namespace arborist::vp::kdtree

@@ -260,4 +260,38 @@ void KdSearch::add_counters(CounterList& list, const std::string& prefix) const 
   bucket_cache.add_counters(list, prefix + ".bucket_cache");
 }
 
+void KdSearch::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  p.declare(n + ".top_tree_units", std::to_string(d.ttus), "count", "Top-Tree Units");
+  p.declare(n + ".bucket_units", std::to_string(d.bus), "count", "Bucket Units");
+  p.declare(n + ".dims_per_cycle", std::to_string(d.dims_per_cycle), "count",
+            "distance datapath width (time-multiplexed above)");
+  p.declare(n + ".bucket_unit_point_ii", std::to_string(d.bu_point_ii), "cycles", "BU cycles per datapath beat");
+  p.declare(n + ".top_tree_unit_node_cycles", std::to_string(d.ttu_node_cycles), "cycles",
+            "TTU cycles per top-tree node");
+  p.declare(n + ".bucket_unit_pipeline_cycles", std::to_string(d.bu_pipeline_cycles), "cycles",
+            "BU pipeline depth: last point in -> last neighbour out");
+  p.declare(n + ".dispatch_cycles", std::to_string(d.dispatch_cycles), "cycles", "TTU -> BU hand-over of a bucket");
+  p.declare(n + ".line_issue_interval", std::to_string(d.line_issue_interval), "cycles",
+            "cycles between a BU's bucket-cache line requests");
+  LineCache::declare_params(p, n + ".top_cache", "top-tree cache", d.top_cache);
+  LineCache::declare_params(p, n + ".bucket_cache", "bucket cache", d.bucket_cache);
+}
+
+KdSearch::Config KdSearch::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
+  Config c;
+  c.ttus = p.get_unsigned(n + ".top_tree_units");
+  c.bus = p.get_unsigned(n + ".bucket_units");
+  c.dims_per_cycle = p.get_unsigned(n + ".dims_per_cycle");
+  c.bu_point_ii = p.get_unsigned(n + ".bucket_unit_point_ii");
+  c.ttu_node_cycles = p.get_unsigned(n + ".top_tree_unit_node_cycles");
+  c.bu_pipeline_cycles = p.get_unsigned(n + ".bucket_unit_pipeline_cycles", 0);
+  c.dispatch_cycles = p.get_unsigned(n + ".dispatch_cycles", 0);
+  c.line_issue_interval = p.get_unsigned(n + ".line_issue_interval");
+  c.top_cache = LineCache::read_params(p, n + ".top_cache", clock.period);
+  c.bucket_cache = LineCache::read_params(p, n + ".bucket_cache", clock.period);
+  c.clock = clock;
+  return c;
+}
+
 }  // namespace arborist::vp::kdtree

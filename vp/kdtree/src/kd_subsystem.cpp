@@ -50,4 +50,24 @@ void KdSubsystem::add_memory_counters(CounterList& list, const std::string& pref
   vp::add_counters(list, prefix + "tree", tree_memory);
 }
 
+void KdSubsystem::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  MultiBankSram::declare_params(p, n + ".index_mem", "KD index memory (slot -> id, 4 B per point)", d.index_memory);
+  MultiBankSram::declare_params(p, n + ".tree_mem", "KD top-tree memory", d.tree_memory);
+  p.declare(n + ".bucket_size", std::to_string(d.constructor.bucket_size), "points", "KD-tree leaf bucket size");
+  KdConstructor::declare_params(p, n + ".build");
+  KdSearch::declare_params(p, n);
+}
+
+KdSubsystem::Config KdSubsystem::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
+  Config c;
+  c.index_memory = MultiBankSram::read_params(p, n + ".index_mem", clock.period);
+  c.tree_memory = MultiBankSram::read_params(p, n + ".tree_mem", clock.period);
+  const unsigned bucket_size = p.get_unsigned(n + ".bucket_size");
+  c.constructor = KdConstructor::read_params(p, n + ".build", clock);
+  c.constructor.bucket_size = bucket_size;
+  c.search = KdSearch::read_params(p, n, clock);
+  return c;
+}
+
 }  // namespace arborist::vp::kdtree

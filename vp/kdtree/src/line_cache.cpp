@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/workloads/error.hpp"
 
 namespace arborist::vp::kdtree {
 
@@ -107,6 +108,39 @@ void LineCache::add_counters(CounterList& list, const std::string& prefix) const
   list.add(prefix + ".misses", misses_);
   list.add(prefix + ".fill_bytes", fill_bytes_);
   vp::add_counters(list, prefix + ".sram", *sram_);
+}
+
+void LineCache::declare_params(ParamSet& p, const std::string& n, const std::string& what, const Config& d) {
+  using Range = ParamSet::Range;
+  p.declare(n + ".size", std::to_string(d.size_bytes), "bytes", what, Range::integer(1, kMaxCacheBytes));
+  p.declare(n + ".line", std::to_string(d.line_bytes), "bytes", what + " line", Range::integer(1, kMaxRowBytes));
+  p.declare(n + ".ways", std::to_string(d.ways), "count", what + " associativity");
+  p.declare(n + ".banks", std::to_string(d.banks), "count", what + ": data-array banks", Range::integer(1, kMaxBanks));
+  p.declare(n + ".bank_width", std::to_string(d.bank_width_bytes), "bytes", what + ": data-array bytes per bank row",
+            Range::integer(1, kMaxRowBytes));
+  p.declare(n + ".read_latency", std::to_string(d.read_latency_cycles), "cycles", what + ": data-array read latency");
+  p.declare(n + ".write_latency", std::to_string(d.write_latency_cycles), "cycles",
+            what + ": data-array write (fill) latency");
+  p.declare(n + ".ports", std::to_string(d.ports_per_bank), "count", what + ": data-array ports per bank",
+            Range::integer(1, kMaxPorts));
+  p.declare(n + ".tag_cycles", std::to_string(d.tag_cycles), "cycles", what + ": tag lookup before the data access");
+}
+
+LineCache::Config LineCache::read_params(const ParamSet& p, const std::string& n, const sc_core::sc_time& period) {
+  Config c;
+  c.size_bytes = p.get_unsigned(n + ".size");
+  c.line_bytes = p.get_unsigned(n + ".line");
+  c.ways = p.get_unsigned(n + ".ways");
+  c.banks = p.get_unsigned(n + ".banks");
+  c.bank_width_bytes = p.get_unsigned(n + ".bank_width");
+  c.read_latency_cycles = p.get_unsigned(n + ".read_latency");
+  c.write_latency_cycles = p.get_unsigned(n + ".write_latency");
+  c.ports_per_bank = p.get_unsigned(n + ".ports");
+  c.tag_cycles = p.get_unsigned(n + ".tag_cycles", 0);
+  c.clock_period = period;
+  const std::string err = config_error(c);
+  if (!err.empty()) throw InputError(n + ".*", err);
+  return c;
 }
 
 }  // namespace arborist::vp::kdtree

@@ -53,4 +53,19 @@ void Dma::add_counters(CounterList& list, const std::string& p) const {
   list.add(p + ".busy_cycles", busy_cycles_);
 }
 
+void Dma::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  p.declare(n + ".burst_bytes", std::to_string(d.burst_bytes), "bytes", "DMA burst",
+            ParamSet::Range::integer(4, kMaxRowBytes));
+  p.declare(n + ".setup_cycles", std::to_string(d.setup_cycles), "cycles", "DMA descriptor set-up per transfer");
+}
+
+Dma::Config Dma::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
+  Config c;
+  c.burst_bytes = p.get_unsigned(n + ".burst_bytes", 4);
+  c.setup_cycles = p.get_unsigned(n + ".setup_cycles", 0);
+  c.clock = clock;
+  return c;
+}
+
 }  // namespace arborist::vp

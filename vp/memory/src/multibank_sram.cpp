@@ -7,6 +7,9 @@
 
 #include <sys/mman.h>
 
+#include "arborist/vp/common/params.hpp"
+#include "arborist/workloads/error.hpp"
+
 namespace arborist::vp {
 
 using sc_core::sc_time;
@@ -561,6 +564,36 @@ void add_bank(CounterList& list, const std::string& prefix, const MultiBankSram:
 void add_counters(CounterList& list, const std::string& prefix, const MultiBankSram& sram) {
   add_bank(list, prefix, sram.total());
   for (size_t b = 0; b < sram.counters().size(); ++b) add_bank(list, prefix + ".bank" + std::to_string(b), sram.counters()[b]);
+}
+
+void MultiBankSram::declare_params(ParamSet& p, const std::string& n, const std::string& what, const Config& d) {
+  using Range = ParamSet::Range;
+  p.declare(n + ".size", std::to_string(d.size_bytes), "bytes", what + ": capacity",
+            Range::integer(1, kMaxMemoryBytes));
+  p.declare(n + ".banks", std::to_string(d.banks), "count", what + ": banks", Range::integer(1, kMaxBanks));
+  p.declare(n + ".bank_width", std::to_string(d.bank_width_bytes), "bytes", what + ": bytes per bank row",
+            Range::integer(1, kMaxRowBytes));
+  p.declare(n + ".read_latency", std::to_string(d.read_latency_cycles), "cycles", what + ": read latency",
+            Range::integer(1, 65536));
+  p.declare(n + ".write_latency", std::to_string(d.write_latency_cycles), "cycles", what + ": write latency",
+            Range::integer(1, 65536));
+  p.declare(n + ".ports", std::to_string(d.ports_per_bank), "count", what + ": ports per bank",
+            Range::integer(1, kMaxPorts));
+}
+
+MultiBankSram::Config MultiBankSram::read_params(const ParamSet& p, const std::string& n, const sc_time& period) {
+  Config c;
+  c.size_bytes = p.get_u64(n + ".size");
+  c.banks = static_cast<unsigned>(p.get_u64(n + ".banks"));
+  c.bank_width_bytes = static_cast<unsigned>(p.get_u64(n + ".bank_width"));
+  c.read_latency_cycles = static_cast<unsigned>(p.get_u64(n + ".read_latency"));
+  c.write_latency_cycles = static_cast<unsigned>(p.get_u64(n + ".write_latency"));
+  c.ports_per_bank = static_cast<unsigned>(p.get_u64(n + ".ports"));
+  c.interleave = Config::Word;
+  c.clock_period = period;
+  const std::string err = config_error(c);
+  if (!err.empty()) throw InputError(n + ".*", err);
+  return c;
 }
 
 }  // namespace arborist::vp

@@ -205,4 +205,25 @@ void BalanceFifo::add_counters(CounterList& list, const std::string& prefix) con
   list.add(prefix + ".side_bytes", uint64_t(cfg_.banks) * cfg_.threshold * sizeof(float));
 }
 
+void BalanceFifo::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  p.declare(n + ".enabled", d.enabled ? "true" : "false", "bool",
+            "PQR Balance FIFO (off: addresses enter the cache in search order)");
+  p.declare(n + ".threshold", std::to_string(d.threshold), "entries", "Balance FIFO lane depth");
+  p.declare(n + ".in_per_cycle", std::to_string(d.in_per_cycle), "entries", "Balance FIFO: entries accepted per cycle");
+  p.declare(n + ".min_round_lanes", std::to_string(d.min_round_lanes), "count",
+            "Balance FIFO: a drain round goes once this many lanes hold entries (0: every reachable lane)",
+            ParamSet::Range::integer(0, 1024));
+}
+
+BalanceFifo::Config BalanceFifo::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
+  Config c;
+  c.enabled = p.get_bool(n + ".enabled");
+  c.threshold = p.get_unsigned(n + ".threshold");
+  c.in_per_cycle = p.get_unsigned(n + ".in_per_cycle");
+  c.min_round_lanes = p.get_unsigned(n + ".min_round_lanes", 0);
+  c.clock = clock;
+  return c;
+}
+
 }  // namespace arborist::vp::pqr

@@ -5,6 +5,7 @@
 
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/common/types.hpp"
+#include "arborist/workloads/error.hpp"
 
 namespace arborist::vp::pqr {
 
@@ -228,6 +229,40 @@ void NeighbourCache::add_counters(CounterList& list, const std::string& prefix) 
   list.add(prefix + ".reuse_lost", c_.reuse_lost);
   list.add(prefix + ".cycles", c_.cycles);
   ::arborist::vp::add_counters(list, prefix + ".ring", ring_);
+}
+
+void NeighbourCache::declare_params(ParamSet& p, const std::string& n) {
+  using Range = ParamSet::Range;
+  const Config d;
+  p.declare(n + ".enabled", d.enabled ? "true" : "false", "bool",
+            "PQR neighbour cache (off: every neighbourhood is a new radius query)");
+  p.declare(n + ".size", std::to_string(d.capacity_bytes), "bytes", "neighbour cache ring (8 B entries)",
+            Range::integer(8, kMaxCacheBytes));
+  p.declare(n + ".tags", std::to_string(d.tag_entries), "count", "neighbour cache tag store entries",
+            Range::integer(1, 65536));
+  p.declare(n + ".burst_entries", std::to_string(d.burst_entries), "entries",
+            "neighbour cache: entries per ring access (= ring SRAM banks)", Range::integer(1, kMaxBanks));
+  p.declare(n + ".read_latency", std::to_string(d.read_latency_cycles), "cycles",
+            "neighbour cache: ring row read latency");
+  p.declare(n + ".write_latency", std::to_string(d.write_latency_cycles), "cycles",
+            "neighbour cache: ring row write latency");
+  p.declare(n + ".tag_cycles", std::to_string(d.tag_lookup_cycles), "cycles",
+            "neighbour cache: tag store match per lookup");
+}
+
+NeighbourCache::Config NeighbourCache::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
+  Config c;
+  c.enabled = p.get_bool(n + ".enabled");
+  c.capacity_bytes = p.get_unsigned(n + ".size", 8);
+  c.tag_entries = p.get_unsigned(n + ".tags");
+  c.burst_entries = p.get_unsigned(n + ".burst_entries");
+  c.read_latency_cycles = p.get_unsigned(n + ".read_latency");
+  c.write_latency_cycles = p.get_unsigned(n + ".write_latency");
+  c.tag_lookup_cycles = p.get_unsigned(n + ".tag_cycles", 0);
+  c.clock = clock;
+  const std::string err = config_error(c);
+  if (!err.empty()) throw InputError(n + ".*", err);
+  return c;
 }
 
 }  // namespace arborist::vp::pqr

@@ -6,6 +6,7 @@
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/common/issue_order.hpp"
 #include "arborist/vp/common/types.hpp"
+#include "arborist/workloads/error.hpp"
 
 namespace arborist::vp::pqr {
 
@@ -160,6 +161,27 @@ void QueryIdentifier::add_counters(CounterList& list, const std::string& prefix)
   list.add(prefix + ".busy_cycles", c_.busy_cycles);
   list.add(prefix + ".stall_cycles", c_.stall_cycles);
   list.add(prefix + ".errors", c_.errors);
+}
+
+void QueryIdentifier::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  p.declare(n + ".enabled", d.enabled ? "true" : "false", "bool",
+            "PQR parallel query identifier (off: one neighbour at a time)");
+  p.declare(n + ".width", std::to_string(d.width), "count", "query identifier reads issued per cycle");
+  p.declare(n + ".check_cycles", std::to_string(d.check_cycles), "cycles",
+            "query identifier: PropagatingPoints compare and output stage");
+}
+
+QueryIdentifier::Config QueryIdentifier::read_params(const ParamSet& p, const std::string& n,
+                                                     const accel::Clock& clock) {
+  Config c;
+  c.enabled = p.get_bool(n + ".enabled");
+  c.width = p.get_unsigned(n + ".width");
+  c.check_cycles = p.get_unsigned(n + ".check_cycles", 0);
+  c.clock = clock;
+  const std::string err = config_error(c);
+  if (!err.empty()) throw InputError(n + ".*", err);
+  return c;
 }
 
 }  // namespace arborist::vp::pqr

@@ -57,4 +57,20 @@ void ArboristManager::add_counters(CounterList& list, const std::string& p) cons
   list.add(p + ".split_cycles", c_.split_cycles);
 }
 
+void ArboristManager::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  p.declare(n + ".table_cycles", std::to_string(d.table_cycles), "cycles", "Arborist Manager: one tree-table update");
+  p.declare(n + ".round_cycles", std::to_string(d.round_cycles), "cycles",
+            "Arborist Manager: selecting a round's active trees");
+}
+
+ArboristManager::Config ArboristManager::read_params(const ParamSet& p, const std::string& n,
+                                                     const accel::Clock& clock) {
+  Config c;
+  c.table_cycles = p.get_unsigned(n + ".table_cycles", 0);
+  c.round_cycles = p.get_unsigned(n + ".round_cycles", 0);
+  c.clock = clock;
+  return c;
+}
+
 }  // namespace arborist::vp::toolbox

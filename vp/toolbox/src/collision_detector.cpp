@@ -272,4 +272,41 @@ void CollisionDetector::add_counters(CounterList& list, const std::string& prefi
   }
 }
 
+void CollisionDetector::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  const auto cycles = [&](const char* name, unsigned v, const std::string& what) {
+    p.declare(n + "." + name, std::to_string(v), "cycles", "collision unit: " + what);
+  };
+  p.declare(n + ".units", std::to_string(d.units), "count", "Collision Detection Units");
+  cycles("request_cycles", d.request_cycles, "take a request (endpoints in)");
+  cycles("response_cycles", d.response_cycles, "the valid bit out");
+  cycles("state_check_cycles", d.state_check_cycles, "one state's bounds compare and cell index");
+  cycles("traversal_setup_cycles", d.traversal_setup_cycles, "traversal start (deltas, t_max per axis)");
+  cycles("cell_step_cycles", d.cell_step_cycles, "one cell step");
+  cycles("edge_setup_cycles", d.edge_setup_cycles, "discrete / joint-step count (sqrt, divide)");
+  cycles("interpolate_cycles", d.interpolate_cycles, "one interpolated state");
+  cycles("sincos_cycles", d.sincos_cycles, "cos and sin of one joint angle");
+  cycles("fk_link_cycles", d.fk_link_cycles, "one link's forward kinematics and raster set-up");
+  p.declare(n + ".line_bytes", std::to_string(d.line_bytes), "bytes", "collision unit line buffer (0: none)",
+            ParamSet::Range::integer(0, kMaxRowBytes));
+}
+
+CollisionDetector::Config CollisionDetector::read_params(const ParamSet& p, const std::string& n,
+                                                         const accel::Clock& clock) {
+  Config c;
+  c.units = p.get_unsigned(n + ".units");
+  c.cell_step_cycles = p.get_unsigned(n + ".cell_step_cycles");
+  c.request_cycles = p.get_unsigned(n + ".request_cycles", 0);
+  c.response_cycles = p.get_unsigned(n + ".response_cycles", 0);
+  c.state_check_cycles = p.get_unsigned(n + ".state_check_cycles", 0);
+  c.traversal_setup_cycles = p.get_unsigned(n + ".traversal_setup_cycles", 0);
+  c.edge_setup_cycles = p.get_unsigned(n + ".edge_setup_cycles", 0);
+  c.interpolate_cycles = p.get_unsigned(n + ".interpolate_cycles", 0);
+  c.sincos_cycles = p.get_unsigned(n + ".sincos_cycles", 0);
+  c.fk_link_cycles = p.get_unsigned(n + ".fk_link_cycles", 0);
+  c.line_bytes = p.get_unsigned(n + ".line_bytes", 0);
+  c.clock = clock;
+  return c;
+}
+
 }  // namespace arborist::vp::toolbox

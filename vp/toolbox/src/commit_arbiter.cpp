@@ -72,4 +72,19 @@ void CommitArbiter::add_counters(CounterList& list, const std::string& p) const 
   list.add(p + ".busy_cycles", busy_cycles_);
 }
 
+void CommitArbiter::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  p.declare(n + ".claims_per_cycle", std::to_string(d.claims_per_cycle), "count",
+            "Commit Arbiter: claims accepted per cycle");
+  p.declare(n + ".compare_cycles", std::to_string(d.compare_cycles), "cycles", "Commit Arbiter: the min-compare stage");
+}
+
+CommitArbiter::Config CommitArbiter::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
+  Config c;
+  c.claims_per_cycle = p.get_unsigned(n + ".claims_per_cycle");
+  c.compare_cycles = p.get_unsigned(n + ".compare_cycles", 0);
+  c.clock = clock;
+  return c;
+}
+
 }  // namespace arborist::vp::toolbox

@@ -94,4 +94,25 @@ void MinConnect::add_counters(CounterList& list, const std::string& p) const {
   list.add(p + ".stall_cycles", stall_cycles_);
 }
 
+void MinConnect::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  p.declare(n + ".units", std::to_string(d.units), "count", "Min-Connect Units");
+  p.declare(n + ".ii", std::to_string(d.ii), "cycles", "min-connect: cycles between two state reads of one unit");
+  p.declare(n + ".compare_cycles", std::to_string(d.compare_cycles), "cycles",
+            "min-connect: add-compare stage after the last read");
+  p.declare(n + ".distance_cycles", std::to_string(d.distance_cycles), "cycles",
+            "min-connect: distance pipeline (sqrt) after the last beat, when costs are recomputed "
+            "(no neighbour cache)");
+}
+
+MinConnect::Config MinConnect::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
+  Config c;
+  c.units = p.get_unsigned(n + ".units");
+  c.ii = p.get_unsigned(n + ".ii");
+  c.compare_cycles = p.get_unsigned(n + ".compare_cycles", 0);
+  c.distance_cycles = p.get_unsigned(n + ".distance_cycles", 0);
+  c.clock = clock;
+  return c;
+}
+
 }  // namespace arborist::vp

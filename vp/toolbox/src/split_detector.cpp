@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "arborist/workloads/error.hpp"
+
 namespace arborist::vp::toolbox {
 
 using sc_core::sc_time;
@@ -243,6 +245,32 @@ void SplitDetector::add_counters(CounterList& list, const std::string& p) const 
   list.add(p + ".read_errors", read_errors_);
   list.add(p + ".tracked_updates", updates_);
   list.add(p + ".tracked_decisions", tracked_decisions_);
+}
+
+void SplitDetector::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  p.declare(n + ".max_bins", std::to_string(d.max_bins), "count", "Split Detector: histogram bins per axis pipeline");
+  p.declare(n + ".axis_pipelines", std::to_string(d.axis_pipelines), "count",
+            "Split Detector: axes histogrammed at once");
+  p.declare(n + ".points_per_cycle", std::to_string(d.points_per_cycle), "count",
+            "Split Detector: points binned per cycle");
+  p.declare(n + ".lzr_bits_per_cycle", std::to_string(d.lzr_bits_per_cycle), "bits",
+            "Split Detector: occupancy bits the zero-run scanner reads per cycle");
+  p.declare(n + ".sort_cycles_per_point", std::to_string(d.sort_cycles_per_point), "cycles",
+            "Split Detector, gap mode: the sorter's cycles per point per log2 level");
+}
+
+SplitDetector::Config SplitDetector::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
+  Config c;
+  c.max_bins = p.get_unsigned(n + ".max_bins", 2);
+  c.axis_pipelines = p.get_unsigned(n + ".axis_pipelines");
+  c.points_per_cycle = p.get_unsigned(n + ".points_per_cycle");
+  c.lzr_bits_per_cycle = p.get_unsigned(n + ".lzr_bits_per_cycle");
+  c.sort_cycles_per_point = p.get_unsigned(n + ".sort_cycles_per_point", 0);
+  c.clock = clock;
+  const std::string err = config_error(c);
+  if (!err.empty()) throw InputError(n + ".*", err);
+  return c;
 }
 
 }  // namespace arborist::vp::toolbox

@@ -188,4 +188,22 @@ void TreeUnit::add_total_counters(CounterList& list, const std::string& prefix, 
   for (const auto& e : sum.entries()) list.add(e.first, e.second);
 }
 
+void TreeUnit::declare_params(ParamSet& p, const std::string& n) {
+  const Config d;
+  p.declare(n + ".scan_burst", std::to_string(d.scan_burst), "entries",
+            "heap entries a wavefront scan reads per access (split, cross-tree check)");
+  p.declare(n + ".compare_cycles", std::to_string(d.compare_cycles), "cycles", "heap comparator");
+  p.declare(n + ".init_burst_entries", std::to_string(d.init_burst_entries), "entries",
+            "state entries written per access when the table is initialised");
+}
+
+TreeUnit::Config TreeUnit::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
+  Config c;
+  c.compare_cycles = p.get_unsigned(n + ".compare_cycles", 0);
+  c.init_burst_entries = p.get_unsigned(n + ".init_burst_entries");
+  c.scan_burst = p.get_unsigned(n + ".scan_burst");
+  c.clock = clock;
+  return c;
+}
+
 }  // namespace arborist::vp

@@ -55,7 +55,7 @@ class ArboristAccel : public sc_core::sc_module {
     toolbox::ArboristManager::Config manager;
     toolbox::SplitDetector::Config split;
     toolbox::CommitArbiter::Config arbiter;
-    MinConnect::Config minconn;
+    MinConnect::Config min_connect;
     CollisionDetector::Config collision;
     Dma::Config dma;
     ControlUnit::Config control;
@@ -85,7 +85,7 @@ class ArboristAccel : public sc_core::sc_module {
   toolbox::ArboristManager manager;
   toolbox::SplitDetector split;
   toolbox::CommitArbiter arbiter;
-  MinConnect minconn;
+  MinConnect min_connect;
   CollisionDetector collision;
   ControlUnit control;
 

@@ -7,12 +7,23 @@
 // and shown by the listing: integer units (count, cycles, bytes, entries, points, ns, address)
 // take integers only, with an upper bound per unit unless the declaration gives its own; Hz
 // parameters and core.quantum_ns take real numbers in a declared interval.
+//
+// Each block declares and reads its own parameters beside its Config: a static pair
+// `declare_params(ParamSet&, prefix, ...)` and `read_params(const ParamSet&, prefix, ...)` in the
+// block's .cpp, so a knob's name, default (the Config's), unit and description are written
+// once. The platform and the accelerator top compose them under their prefixes (accel.*).
 #include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
 namespace arborist::vp {
+
+// Bounds of the memories' shapes every memory parameter shares: banks x ports is at most 16384
+// calendar columns, a row at most 4 KiB, a memory at most 1 GiB (a cache or the neighbour
+// cache ring 16 MiB).
+constexpr uint64_t kMaxBanks = 1024, kMaxPorts = 16, kMaxRowBytes = 4096;
+constexpr uint64_t kMaxMemoryBytes = uint64_t{1} << 30, kMaxCacheBytes = uint64_t{16} << 20;
 
 class ParamSet {
  public:
@@ -49,6 +60,8 @@ class ParamSet {
   uint64_t get_u64(const std::string& name) const;
   double get_double(const std::string& name) const;
   bool get_bool(const std::string& name) const;     // true/false/on/off/1/0
+  // A block's count or cycle knob: an integer in lo..2^24, else an InputError naming it.
+  unsigned get_unsigned(const std::string& name, unsigned lo = 1) const;
 
   const std::vector<Param>& all() const { return params_; }
   std::string listing() const;

@@ -27,6 +27,7 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/common/waiter.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/kdtree/kd_if.hpp"
 #include "arborist/vp/memory/dma_if.hpp"
 #include "arborist/vp/memory/point_memory_if.hpp"
@@ -61,7 +62,7 @@ class ControlUnit : public sc_core::sc_module {
     pqr::BalanceFifoIf* bfifo;
     pqr::QueryIdentifierIf* qid;
     std::vector<TreeUnitIf*> trees;  // the Tree Units; FMT* uses the first, BFMT* the first two
-    MinConnectIf* minconn;
+    MinConnectIf* min_connect;
     toolbox::CollisionIf* collision;
     toolbox::ArboristManagerIf* manager;
     toolbox::SplitDetectorIf* split;
@@ -81,6 +82,11 @@ class ControlUnit : public sc_core::sc_module {
     // ABORT (at its first resume after the write) does not depend on core.quantum_ns.
     sc_core::sc_time sync_period = sc_core::sc_time(1, sc_core::SC_US);
   };
+
+  // Its own parameters under `prefix` (accel.control), their defaults this Config's; the
+  // memory sizes, the RAM window, the tree count and the variants are the top's to fill in.
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
   // Ports of the control unit itself: Point Memory (z's point, y*'s point, the path's states)
   // and the state table (reading the path back).

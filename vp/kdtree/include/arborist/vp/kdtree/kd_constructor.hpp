@@ -23,6 +23,7 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/waiter.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/kdtree/kd_if.hpp"
 #include "arborist/vp/kdtree/kd_layout.hpp"
 
@@ -47,6 +48,11 @@ class KdConstructor : public sc_core::sc_module {
     // host speed only, never cycles or results. Zero: never synchronise.
     sc_core::sc_time sync_quantum = sc_core::sc_time(1, sc_core::SC_US);
   };
+
+  // Its parameters under `prefix` (accel.kd.build), their defaults this Config's; bucket_size is
+  // the subsystem's (KdSubsystem::declare_params), the layout both engines share.
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
   using Status = BuildStatus;
   using Result = BuildResult;
   static constexpr const char* kMsgType = "arborist/vp/kdtree";

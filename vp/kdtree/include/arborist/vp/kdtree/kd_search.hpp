@@ -18,6 +18,7 @@
 
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/unit_pool.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/kdtree/kd_layout.hpp"
 #include "arborist/vp/kdtree/line_cache.hpp"
 #include "arborist/workloads/space.hpp"
@@ -55,6 +56,11 @@ class KdSearch : public sc_core::sc_module {
       return c;
     }
   };
+
+  // Its parameters under `prefix` (accel.kd: the units, the datapath, and the caches under
+  // .top_cache and .bucket_cache), their defaults this Config's.
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
   static constexpr const char* kMsgType = "arborist/vp/kdtree";
 
   LineCache top_cache;     // bind top_cache.backing.socket to the tree memory

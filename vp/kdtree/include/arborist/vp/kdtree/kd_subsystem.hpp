@@ -12,6 +12,7 @@
 #include "arborist/vp/kdtree/kd_search.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
+#include "arborist/vp/common/params.hpp"
 
 namespace arborist::vp::kdtree {
 
@@ -39,6 +40,12 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
       return c;
     }
   };
+
+  // Its parameters under `prefix` (accel.kd): the index and tree memories (.index_mem,
+  // .tree_mem), the leaf bucket size, the constructor's (.build) and the search's; their
+  // defaults this Config's.
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
   MultiBankSram tree_memory;
   MultiBankSram index_memory;

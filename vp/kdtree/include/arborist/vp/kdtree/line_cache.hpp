@@ -16,6 +16,7 @@
 #include <systemc>
 
 #include "arborist/vp/common/mem_port.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 
 namespace arborist::vp {
@@ -38,6 +39,12 @@ class LineCache : public sc_core::sc_module {
     unsigned tag_cycles = 1;  // cycles of the tag lookup before the data access
     sc_core::sc_time clock_period = sc_core::sc_time(2, sc_core::SC_NS);
   };
+
+  // Its parameters under `prefix` (.size, .line, .ways, the data array's .banks, .bank_width,
+  // .read_latency, .write_latency, .ports, and .tag_cycles), `what` naming the cache in their
+  // descriptions, `defaults` giving their defaults; a config_error is an InputError naming `prefix`.*.
+  static void declare_params(ParamSet& p, const std::string& prefix, const std::string& what, const Config& defaults);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const sc_core::sc_time& period);
   static constexpr const char* kMsgType = "arborist/vp/kdtree";
 
   accel::MemPort backing;  // bind to the backing memory (tree memory front / Point Memory)

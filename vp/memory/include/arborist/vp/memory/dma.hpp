@@ -12,6 +12,7 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/memory/dma_if.hpp"
 
 namespace arborist::vp {
@@ -23,6 +24,10 @@ class Dma : public sc_core::sc_module, public DmaIf {
     unsigned setup_cycles = 4;  // descriptor set-up per transfer
     accel::Clock clock;
   };
+
+  // Its parameters under `prefix`, their defaults this Config's (docs/accelerator.md).
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
   accel::MemPort bus;  // -> system bus
 

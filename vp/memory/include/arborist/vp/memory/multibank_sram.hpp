@@ -43,6 +43,8 @@
 
 namespace arborist::vp {
 
+class ParamSet;
+
 // The target implements the forward interface itself (as Accellera's LT examples do) rather
 // than through a simple_target_socket: the socket's callback layer is on the path of every
 // access. nb_transport_fw completes a request at once (TLM_COMPLETED, timed as b_transport).
@@ -89,6 +91,11 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
 
   // What is wrong with `config`, or an empty string; for parameter checks before construction.
   static std::string config_error(const Config& config);
+  // Its parameters under `prefix` (.size, .banks, .bank_width, .read_latency, .write_latency,
+  // .ports), `what` naming the memory in their descriptions, `defaults` giving their defaults.
+  static void declare_params(ParamSet& p, const std::string& prefix, const std::string& what, const Config& defaults);
+  // Reads them (Word interleave, `period`); a config_error is an InputError naming `prefix`.*.
+  static Config read_params(const ParamSet& p, const std::string& prefix, const sc_core::sc_time& period);
 
   const Config& config() const { return cfg_; }
   // The backdoor (ELF loader, test benches, result readers): the whole array, zero-initialised.

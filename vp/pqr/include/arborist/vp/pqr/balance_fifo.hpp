@@ -21,6 +21,7 @@
 #include <systemc>
 
 #include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/pqr/balance_fifo_if.hpp"
 
@@ -52,6 +53,11 @@ class BalanceFifo : public sc_core::sc_module, public BalanceFifoIf {
     unsigned min_round_lanes = 0;       // a round goes once this many lanes hold entries (0: every reachable lane)
     accel::Clock clock;
   };
+
+  // Its parameters under `prefix` (accel.pqr.bfifo), their defaults this Config's. The Point
+  // Memory layout and the storage are the top's to fill in and check (config_error).
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
   static std::string config_error(const Config& config);
   BalanceFifo(sc_core::sc_module_name name, const Config& config);

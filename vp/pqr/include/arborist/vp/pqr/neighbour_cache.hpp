@@ -23,6 +23,7 @@
 
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/pqr/neighbour_cache_if.hpp"
 
@@ -46,6 +47,11 @@ class NeighbourCache : public sc_core::sc_module, public NeighbourCacheIf {
     unsigned tag_lookup_cycles = 1;       // tag store match (cycles) charged by lookup
     accel::Clock clock;                   // the accelerator clock (2 ns, 500 MHz)
   };
+
+  // Its parameters under `prefix` (accel.pqr.ncache), their defaults this Config's; a
+  // config_error is an InputError naming `prefix`.*.
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
   // What is wrong with `config`, or an empty string.
   static std::string config_error(const Config& config);

@@ -15,6 +15,7 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/limits.hpp"
 #include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/pqr/query_identifier_if.hpp"
 
 namespace arborist::vp {
@@ -35,6 +36,11 @@ class QueryIdentifier : public sc_core::sc_module, public QueryIdentifierIf {
     uint64_t state_base = 0;     // state memory byte address of slot 0's NodeState (slot * 16)
     accel::Clock clock;
   };
+
+  // Its parameters under `prefix` (accel.pqr.qid), their defaults this Config's; a config_error
+  // is an InputError naming `prefix`.*.
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
   using Origin = pqr::Origin;
 

@@ -13,6 +13,7 @@
 
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/toolbox/arborist_manager_if.hpp"
 
 namespace arborist::vp::toolbox {
@@ -24,6 +25,10 @@ class ArboristManager : public sc_core::sc_module, public ArboristManagerIf {
     unsigned round_cycles = 1;  // selecting the active trees of a round
     accel::Clock clock;
   };
+
+  // Its parameters under `prefix`, their defaults this Config's (docs/accelerator.md).
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
   ArboristManager(sc_core::sc_module_name name, const Config& cfg);
 

@@ -25,6 +25,7 @@
 
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/toolbox/collision_if.hpp"
 #include "arborist/vp/toolbox/map_image.hpp"
 #include "arborist/workloads/collision_semantics.hpp"
@@ -54,6 +55,10 @@ class CollisionDetector : public sc_core::sc_module, public CollisionIf {
     unsigned fk_link_cycles = 2;          // p_{i+1} = p_i + L (cos, sin), the link's bounds and Bresenham setup
     unsigned line_bytes = 8;              // per-unit line buffer: one aligned map-memory row (0: none, byte reads)
   };
+
+  // Its parameters under `prefix`, their defaults this Config's (docs/accelerator.md).
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
   // Ok until something goes wrong; configure() resets it. BadMap: the geometry given to
   // configure() is not usable (every check answers invalid without a read). MapReadError: a

@@ -16,6 +16,7 @@
 
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/toolbox/commit_arbiter_if.hpp"
 
 namespace arborist::vp::toolbox {
@@ -27,6 +28,10 @@ class CommitArbiter : public sc_core::sc_module, public CommitArbiterIf {
     unsigned compare_cycles = 1;
     accel::Clock clock;
   };
+
+  // Its parameters under `prefix`, their defaults this Config's (docs/accelerator.md).
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
   // "" when the configuration is usable, else what is wrong with it.
   static std::string config_error(const Config& config);

@@ -17,6 +17,7 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/toolbox/min_connect_if.hpp"
 #include "arborist/workloads/space.hpp"
 
@@ -33,6 +34,11 @@ class MinConnect : public sc_core::sc_module, public MinConnectIf {
     unsigned distance_cycles = 2; // distance pipeline latency (sqrt) after the last beat
     accel::Clock clock;
   };
+
+  // Its parameters under `prefix` (accel.min_connect), their defaults this Config's; whether the
+  // lists carry costs and the datapath width follow other blocks (the top sets them).
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
   accel::MemPort state_port;  // -> state memory
   accel::MemPort point_port;  // -> Point Memory (only used when costs are not in the list)

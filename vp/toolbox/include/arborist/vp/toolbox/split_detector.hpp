@@ -17,6 +17,7 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/toolbox/split_detector_if.hpp"
 
 namespace arborist::vp::toolbox {
@@ -34,6 +35,11 @@ class SplitDetector : public sc_core::sc_module, public SplitDetectorIf {
     uint64_t point_base = 0;        // Point Memory byte address of slot 0 (slot * dims * 4)
     accel::Clock clock;
   };
+
+  // Its parameters under `prefix` (accel.split), their defaults this Config's; a config_error is
+  // an InputError naming `prefix`.*.
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
   // "" when the configuration is usable, else what is wrong with it.
   static std::string config_error(const Config& config);

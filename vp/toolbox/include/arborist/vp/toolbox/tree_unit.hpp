@@ -16,6 +16,7 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/toolbox/sram_heap.hpp"
 #include "arborist/vp/toolbox/tree_unit_if.hpp"
 
@@ -30,6 +31,11 @@ class TreeUnit : public sc_core::sc_module, public TreeUnitIf {
     unsigned scan_burst = 8;         // heap entries read per access by a wavefront scan
     accel::Clock clock;
   };
+
+  // Its parameters under `prefix` (accel.tree), their defaults this Config's; the heap size is
+  // its heap SRAM's and the unit count the top's.
+  static void declare_params(ParamSet& p, const std::string& prefix);
+  static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
   accel::MemPort heap_port;   // -> heap SRAM
   accel::MemPort spill_port;  // -> system bus (heap spill region)
