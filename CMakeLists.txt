@@ -24,7 +24,8 @@ endif()
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Boost REQUIRED)
+# Boost: the headers, and Program_options for the front ends' command lines.
+find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(octomap REQUIRED)
 find_package(SystemCLanguage CONFIG REQUIRED)
 

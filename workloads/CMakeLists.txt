@@ -1,5 +1,6 @@
-# Maps, scenarios, samplers, edge-validity semantics and file formats. Knows nothing of the
-# planners or of SystemC.
+# Maps, scenarios, samplers, edge-validity semantics and file formats, and the command-line
+# flags that define a problem (shared by both front ends). Knows nothing of the planners or of
+# SystemC.
 add_library(arborist_workloads
   src/validator.cpp
   src/grid_map.cpp
@@ -15,7 +16,10 @@ add_library(arborist_workloads
   src/voxel_workload.cpp
   src/arm_workload.cpp
   src/plan_svg.cpp
+  src/command_line.cpp
+  src/problem_flags.cpp
 )
 target_include_directories(arborist_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arborist_workloads PUBLIC Eigen3::Eigen PRIVATE arborist_warnings ${OCTOMAP_LIBRARIES})
+target_link_libraries(arborist_workloads PUBLIC Eigen3::Eigen Boost::program_options
+                      PRIVATE arborist_warnings ${OCTOMAP_LIBRARIES})
 target_include_directories(arborist_workloads SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

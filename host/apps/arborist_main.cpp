@@ -1,11 +1,12 @@
 // `arborist`: the golden planners' front end.
 //   arborist plan --workload 2d-city --planner arborist --seed 1 [...]
 //   arborist workloads
-#include <chrono>
+// The command line is parsed with Boost.Program_options: one table per subcommand is the parser
+// and its --help; the problem and planner flags are the ones `arborist-vp run` takes
+// (arborist/workloads/problem_flags.hpp).
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,9 @@
 #include "arborist/host/plan_svg.hpp"
 #include "arborist/host/planners.hpp"
 #include "arborist/host/result_json.hpp"
+#include "arborist/workloads/command_line.hpp"
 #include "arborist/workloads/error.hpp"
+#include "arborist/workloads/problem_flags.hpp"
 #include "arborist/workloads/sampling.hpp"
 #include "arborist/workloads/workload.hpp"
 
@@ -21,94 +24,66 @@ using namespace arborist;
 
 namespace {
 
-const char* kUsage = R"(usage:
+namespace po = boost::program_options;
+using cli::given;
+using cli::text;
+
+// The exit codes of arborist, as --help lists them.
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternal = 3;
+const std::vector<cli::ExitCode> kExitCodes = {
+    {kExitOk, "the run finished (a query with no path between start and goal included)"},
+    {kExitBadInput, "bad input: options, maps, sample and configuration files, outputs"},
+    {kExitInternal, "internal error"}};
+
+const char* kCommands = R"(usage:
   arborist plan [options]      plan one query with a golden planner
   arborist workloads           list the workloads and their evaluation settings
   arborist --help | --version  this text | the version (also after plan)
-
-plan options:
-  --workload NAME              2d-city | 2d-maze | 3d-drone | 5d-arm | 7d-arm (default 2d-city)
-  --planner NAME               fmt | arborist | naive-split | bfmt | iafmt | iabfmt (default arborist)
-  --seed N                     sample seed (default 1)
-  --samples N                  number of samples, at most 100000000 (default: the workload's N)
-  --map FILE                   a real map (Moving AI .map, RTRBench .map/.txt, OctoMap .bt)
-  --cfgs FILE                  arm start/goal configurations (default: <map>_cfgs.txt)
-  --scenario K                 scenario / test index in the .scen or cfgs file
-  --map-seed N                 seed of the embedded map generator (default 1)
-  --samples-in FILE            read the samples from FILE instead of drawing them
-  --samples-out FILE           write the samples used to FILE (%.17g, one per line)
-  --radius R                   connection radius (default: r_n of Janson et al. 2015)
-  --start X,Y[,...]            start (default: the workload's)
-  --goal X,Y[,...]             goal (default: the workload's)
-  --edge-check MODE            traversal | discrete:RES (default traversal); ceil(r / RES), the states
-                               an edge of length r takes, must be at most 2^20
-  --precision P                float64 | float32 (default float64)
-  --threads N                  threads of the CPU Arborist (default 1)
-  --beta B                     split threshold factor (default: the workload's)
-  --max-trees N                MAX_TREE (default: the workload's)
-  --split gap|histogram        Step 1 gap test or Split Detector histogram (default gap)
-  --histogram-bins N           Split Detector bins per axis (default 256)
-  --parents own|all            candidate parents from z's own tree (default) or every tree
-  --no-termination-check       ablation: stop when the goal is first reached
-  --no-heuristic               ablation: cross-tree check with h = 0
-  --iterations N               informed-anytime batches after the first path (default 4)
-  --bucket-size N              KD-tree bucket size (default 32)
-  --compare-fmt                also run FMT* on the same samples and print both costs
-  --json FILE                  write the result as JSON
-  --svg FILE                   draw the map, the trees and the path
+  arborist COMMAND --help      the options of one command
 )";
 
-struct Args {
-  std::map<std::string, std::string> values;
-  std::map<std::string, bool> flags;
-};
-
-const std::vector<std::string> kValueOptions = {
-    "--workload", "--planner", "--seed", "--samples", "--map", "--cfgs", "--scenario", "--map-seed", "--samples-in",
-    "--samples-out", "--radius", "--start", "--goal", "--edge-check", "--precision", "--threads", "--beta",
-    "--max-trees", "--split", "--histogram-bins", "--parents", "--iterations", "--bucket-size", "--json", "--svg"};
-const std::vector<std::string> kFlagOptions = {"--compare-fmt", "--no-termination-check", "--no-heuristic"};
-
-Args parse(int argc, char** argv, int first) {
-  Args a;
-  for (int i = first; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help" || k == "-h" || k == "--version") {
-      a.flags[k == "-h" ? "--help" : k] = true;
-      continue;
-    }
-    bool known = false;
-    for (const auto& f : kFlagOptions)
-      if (k == f) {
-        a.flags[k] = known = true;
-      }
-    if (known) continue;
-    for (const auto& v : kValueOptions)
-      if (k == v) known = true;
-    if (!known) throw InputError(k, "unknown option (see arborist --help)");
-    if (i + 1 >= argc) throw InputError(k, "needs a value");
-    a.values[k] = argv[++i];
-  }
-  return a;
+std::string workload_names() {
+  std::string names;
+  for (const auto& s : workload_specs()) names += (names.empty() ? "" : " | ") + s.name;
+  return names;
 }
 
-long long to_int(const std::string& flag, const std::string& text, long long lo, long long hi) {
-  char* end = nullptr;
-  const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0') throw InputError(flag + " " + text, "not an integer");
-  if (v < lo || v > hi) throw InputError(flag + " " + text, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return v;
+// The options of `arborist plan`: the problem and planner flags shared with `arborist-vp run`,
+// then the golden planners' own.
+po::options_description plan_options() {
+  po::options_description golden("plan options", cli::kHelpWidth);
+  golden.add_options()
+      ("workload", po::value<std::string>()->value_name("NAME")->default_value("2d-city"), workload_names().c_str())
+      ("precision", po::value<std::string>()->value_name("P")->default_value("float64"), "float64 | float32")
+      ("threads", po::value<std::string>()->value_name("N")->default_value("1"),
+       "threads of the CPU Arborist, 1 to 256")
+      ("bucket-size", po::value<std::string>()->value_name("N")->default_value("32"), "KD-tree bucket size")
+      ("compare-fmt", po::bool_switch(), "also run FMT* on the same samples and print both costs")
+      ("json", po::value<std::string>()->value_name("FILE"), "write the result as JSON")
+      ("svg", po::value<std::string>()->value_name("FILE"), "draw the map, the trees and the path")
+      ("help,h", "this text")
+      ("version", "the version");
+  po::options_description problem("problem (as arborist-vp run takes them)", cli::kHelpWidth);
+  add_problem_options(problem);
+  po::options_description planner("planner (as arborist-vp run takes them)", cli::kHelpWidth);
+  std::string names;
+  for (const auto& p : planner_names()) names += (names.empty() ? "" : " | ") + p;
+  add_planner_options(planner, {"arborist", names, "at most 1000", "2 to 2^20"});
+  po::options_description all(cli::kHelpWidth);
+  all.add(golden).add(problem).add(planner);
+  return all;
 }
 
-double to_real(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v)) throw InputError(flag + " " + text, "not a finite number");
-  return v;
+po::options_description workloads_options() {
+  po::options_description d("workloads options", cli::kHelpWidth);
+  d.add_options()("help,h", "this text");
+  return d;
 }
 
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+std::string plan_help() {
+  return cli::help_text("usage: arborist plan [options]", plan_options(), kExitCodes);
 }
 
 int print_version() {
@@ -124,122 +99,69 @@ int cmd_workloads() {
   return 0;
 }
 
-int cmd_plan(const Args& a) {
-  auto get = [&](const std::string& k, const std::string& def) {
-    auto it = a.values.find(k);
-    return it == a.values.end() ? def : it->second;
-  };
-  auto has = [&](const std::string& k) { return a.values.count(k) > 0; };
-
+int cmd_plan(const po::variables_map& vm) {
   // Every option first, then every output path, then the work: a refused run leaves nothing.
-  const std::string name = get("--workload", "2d-city");
-  const WorkloadSpec& spec = find_workload_spec(name);
-  const std::string planner = get("--planner", "arborist");
+  const std::string name = text(vm, "workload");
+  find_workload_spec(name);
+  const PlannerFlags planner_flags = read_planner_flags(vm);
+  const std::string& planner = planner_flags.planner;
   bool planner_known = false;
   for (const auto& p : planner_names()) planner_known = planner_known || p == planner;
-  if (!planner_known) throw InputError("--planner " + planner, "unknown planner (fmt, arborist, naive-split, bfmt, iafmt, iabfmt)");
-  const uint64_t seed = static_cast<uint64_t>(to_int("--seed", get("--seed", "1"), 0, (1LL << 62)));
-
-  WorkloadOptions wo;
-  wo.map_path = get("--map", "");
-  wo.cfg_path = get("--cfgs", "");
-  wo.scenario = static_cast<int>(to_int("--scenario", get("--scenario", "-1"), -1, 1 << 30));
-  wo.map_seed = static_cast<uint64_t>(to_int("--map-seed", get("--map-seed", "1"), 0, (1LL << 62)));
-  long long n_samples = 0;
-  if (!has("--samples-in")) {
-    const long long max = static_cast<long long>(kMaxSamples);
-    n_samples = to_int("--samples", get("--samples", std::to_string(spec.samples)), 0, max);
-    if (n_samples == 0) throw InputError("--samples 0", "N = 0: FMT* needs at least one sample");
-  }
-  const double radius_given = has("--radius") ? to_real("--radius", get("--radius", "")) : 0.0;
-  if (has("--radius") && !(radius_given > 0)) throw InputError("--radius " + get("--radius", ""), "must be positive");
-  if (has("--edge-check")) EdgeMode::parse(get("--edge-check", ""));
+  if (!planner_known)
+    throw InputError("--planner " + planner, "unknown planner (fmt, arborist, naive-split, bfmt, iafmt, iabfmt)");
+  const ProblemFlags flags = read_problem_flags(vm);
+  const uint64_t seed = flags.seed;
 
   PlannerOptions opt;
-  opt.precision = parse_precision(get("--precision", "float64"));
-  opt.threads = static_cast<int>(to_int("--threads", get("--threads", "1"), 1, 256));
-  opt.beta = to_real("--beta", get("--beta", std::to_string(spec.beta)));
-  if (opt.beta < 0) throw InputError("--beta " + get("--beta", ""), "must be non-negative");
-  opt.max_trees = static_cast<int>(to_int("--max-trees", get("--max-trees", std::to_string(spec.max_tree)), 1, 1000));
-  const std::string split = get("--split", "gap");
-  if (split != "gap" && split != "histogram") throw InputError("--split " + split, "expected gap or histogram");
-  opt.split = split == "gap" ? SplitMethod::Gap : SplitMethod::Histogram;
-  opt.histogram_bins = static_cast<int>(to_int("--histogram-bins", get("--histogram-bins", "256"), 2, 1 << 20));
-  const std::string parents = get("--parents", "own");
-  if (parents != "own" && parents != "all") throw InputError("--parents " + parents, "expected own or all");
-  opt.parents = parents == "own" ? ParentSource::OwnTree : ParentSource::AllTrees;
-  opt.termination_check = !a.flags.count("--no-termination-check");
-  opt.heuristic = !a.flags.count("--no-heuristic");
-  opt.iterations = static_cast<int>(to_int("--iterations", get("--iterations", "4"), 0, 1000));
-  opt.bucket_size = static_cast<uint32_t>(to_int("--bucket-size", get("--bucket-size", "32"), 1, 1 << 20));
+  opt.precision = parse_precision(text(vm, "precision"));
+  opt.threads = static_cast<int>(cli::to_int("--threads", text(vm, "threads"), 1, 256));
+  opt.bucket_size = static_cast<uint32_t>(cli::to_int("--bucket-size", text(vm, "bucket-size"), 1, 1 << 20));
   opt.seed = seed;
 
   // Outputs: each is written to a temporary file beside it and renamed once everything worked.
   OutputFile samples_out, json_out, svg_out;
-  if (has("--samples-out")) samples_out = OutputFile("--samples-out", get("--samples-out", ""));
-  if (has("--json")) json_out = OutputFile("--json", get("--json", ""));
-  if (has("--svg")) svg_out = OutputFile("--svg", get("--svg", ""));
+  if (!flags.samples_out.empty()) samples_out = OutputFile("--samples-out", flags.samples_out);
+  if (given(vm, "json")) json_out = OutputFile("--json", text(vm, "json"));
+  if (given(vm, "svg")) svg_out = OutputFile("--svg", text(vm, "svg"));
 
-  const Workload w = load_workload(name, wo);
+  // Points given by the user: exactly as given in float64; rounded to float32 in float32 (the
+  // planner's format), and the rounding is reported.
+  Problem problem = resolve_problem(name, flags, opt.precision == Precision::Float32);
+  const Workload& w = problem.workload;
   const int D = w.dims();
+  const PlannerFlags pf = planner_flags.with_defaults(w.spec);
+  opt.max_trees = pf.max_trees;
+  opt.beta = *pf.beta;
+  opt.split = pf.split_histogram ? SplitMethod::Histogram : SplitMethod::Gap;
+  opt.histogram_bins = pf.histogram_bins;
+  opt.parents = pf.parents_all_trees ? ParentSource::AllTrees : ParentSource::OwnTree;
+  opt.termination_check = pf.termination_check;
+  opt.heuristic = pf.heuristic;
+  opt.iterations = pf.iterations;
 
   PlanProblem prob;
   prob.validator = w.validator;
-  prob.edge = EdgeMode::parse(get("--edge-check", w.edge.str()));
-  // Points given by the user: exactly as given in float64; rounded to float32 in float32 (the
-  // planner's format), and the rounding is reported. (The workload's own start and goal are
-  // float32 values already.)
-  const bool round = opt.precision == Precision::Float32;
+  prob.edge = problem.edge;
+  prob.start = problem.start;
+  prob.goal = problem.goal;
+  prob.samples = std::move(problem.samples);
+  prob.radius = problem.radius;
   Rounding rounded;
-  auto user_point = [&](const std::string& flag, bool& was_rounded) {
-    const std::vector<double> given = parse_point(flag, get(flag, ""), D);
-    const std::vector<double> p = checked_point(*w.validator, given, flag, round);
-    was_rounded = p != given;
-    return p;
-  };
-  prob.start = has("--start") ? user_point("--start", rounded.start) : w.start;
-  prob.goal = has("--goal") ? user_point("--goal", rounded.goal) : w.goal;
-
-  const auto t_sample = std::chrono::steady_clock::now();
-  if (has("--samples-in")) {
-    const std::string path = get("--samples-in", "");
-    prob.samples = read_samples(path, D);
-    for (size_t i = 0; i < prob.samples.size(); ++i) {
-      bool changed = false;
-      for (int d = 0; d < D && round; ++d) {
-        double& c = prob.samples.coords[i * D + d];
-        changed = changed || to_float_grid(c) != c;
-        c = to_float_grid(c);
-      }
-      rounded.samples += changed ? 1 : 0;
-      if (!w.validator->valid(prob.samples[i]))
-        throw InputError(path, "sample " + std::to_string(i + 1) + " lies outside the map or in an obstacle");
-    }
-  } else {
-    prob.samples = sample_free(*w.validator, static_cast<size_t>(n_samples), seed);
-  }
-  const double sampling_ms = ms_since(t_sample);
-  prob.radius = has("--radius") ? radius_given : fmt_radius(D, prob.samples.size(), w.free_volume);
-  if (!(prob.radius > 0))
-    throw InputError("--samples " + std::to_string(prob.samples.size()),
-                     "the connection radius r_n is 0 for fewer than 2 samples: use at least 2");
-  // Every edge is at most r long: a step resolution must keep ceil(r / res) within the bound.
-  if (const std::string e = edge_mode_error(*w.validator, prob.edge, prob.radius); !e.empty())
-    throw InputError("--edge-check " + get("--edge-check", w.edge.str()),
-                     e + " (--radius " + (has("--radius") ? get("--radius", "") : "default, r_n") +
-                         "): use a coarser --edge-check resolution or a smaller --radius");
+  rounded.samples = problem.rounded_samples;
+  rounded.start = problem.rounded_start;
+  rounded.goal = problem.rounded_goal;
+  const double sampling_ms = problem.sampling_ms;
 
   const PlanResult r = plan(planner, prob, opt);
   PlanResult fmt_ref;
-  const bool compare = a.flags.count("--compare-fmt") && planner != "fmt";
+  const bool compare = vm["compare-fmt"].as<bool>() && planner != "fmt";
   if (compare) fmt_ref = plan("fmt", prob, opt);
 
   std::printf("workload   %s (%d-D) on %s\n", name.c_str(), D, w.source.c_str());
   std::printf("samples    %zu (seed %llu), radius %.6g, edge check %s, %s\n", prob.samples.size(),
               static_cast<unsigned long long>(seed), prob.radius, prob.edge.str().c_str(), to_string(opt.precision));
-  if (rounded.samples || rounded.start || rounded.goal)
-    std::printf("rounded    to float32 (--precision float32): %zu samples%s%s\n", rounded.samples,
-                rounded.start ? ", the start" : "", rounded.goal ? ", the goal" : "");
+  if (rounded_any(problem))
+    std::printf("rounded    to float32 (--precision float32): %s\n", rounding_summary(problem).c_str());
   std::printf("planner    %s\n", planner.c_str());
   if (r.success) std::printf("path cost  %.9g (%zu waypoints)\n", r.path_cost, r.path.size());
   else std::printf("result     no path between start and goal\n");
@@ -275,8 +197,7 @@ int cmd_plan(const Args& a) {
   info.sampling_ms = sampling_ms;
   info.fmt_reference = compare ? &fmt_ref : nullptr;
   if (samples_out.active())
-    samples_out.write(samples_text(prob.samples, "arborist samples: workload " + name + ", dims " + std::to_string(D) +
-                                                     ", seed " + std::to_string(seed)));
+    samples_out.write(samples_out_text(name, prob.samples, seed));
   if (json_out.active()) json_out.write(result_json(r, info));
   if (svg_out.active()) svg_out.write(plan_svg(w, prob, r));
   samples_out.commit();
@@ -289,29 +210,41 @@ int cmd_plan(const Args& a) {
 
 int main(int argc, char** argv) {
   try {
-    if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-      std::fputs(kUsage, argc < 2 ? stderr : stdout);
-      return argc < 2 ? 2 : 0;
+    if (argc < 2) {
+      std::fputs(kCommands, stderr);
+      return kExitBadInput;
     }
     const std::string cmd = argv[1];
+    const std::vector<std::string> args(argv + 2, argv + argc);
+    if (cmd == "--help" || cmd == "-h") {
+      std::printf("%s\n%s", kCommands, plan_help().c_str());
+      return kExitOk;
+    }
     if (cmd == "--version") return print_version();
-    if (cmd == "workloads") return cmd_workloads();
-    if (cmd == "plan") {
-      // --help and --version answer before anything else is checked.
-      const Args a = parse(argc, argv, 2);
-      if (a.flags.count("--help")) {
-        std::fputs(kUsage, stdout);
-        return 0;
+    if (cmd == "workloads") {
+      // --help answers before anything else is checked.
+      if (cli::asks_for_help(args)) {
+        std::fputs(cli::help_text("usage: arborist workloads", workloads_options(), kExitCodes).c_str(), stdout);
+        return kExitOk;
       }
-      if (a.flags.count("--version")) return print_version();
-      return cmd_plan(a);
+      cli::parse(args, workloads_options(), " of workloads (see arborist workloads --help)");
+      return cmd_workloads();
+    }
+    if (cmd == "plan") {
+      if (cli::asks_for_help(args)) {
+        std::fputs(plan_help().c_str(), stdout);
+        return kExitOk;
+      }
+      const po::variables_map vm = cli::store(cli::parse(args, plan_options(), " (see arborist plan --help)"));
+      if (vm.count("version")) return print_version();
+      return cmd_plan(vm);
     }
     throw InputError(cmd, "unknown command (plan, workloads)");
   } catch (const InputError& e) {
     std::fprintf(stderr, "arborist: error: %s\n", e.what());
-    return 2;
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "arborist: internal error: %s\n", e.what());
-    return 3;
+    return kExitInternal;
   }
 }

@@ -6,6 +6,9 @@
 // Exit codes (kExit* below): 0 the firmware exited with 0, 1 it exited with another code (given
 // in the summary and the JSON), 2 bad input, 3 the core faulted, 4 --max-instructions reached,
 // 5 --max-time reached, 6 the core sleeps and nothing can wake it, 7 gdb killed the run.
+// The command line is parsed with Boost.Program_options: one table per subcommand is the parser
+// and its --help; the problem and planner flags are the ones `arborist plan` takes
+// (arborist/workloads/problem_flags.hpp).
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -27,7 +30,9 @@
 #include "arborist/vp/loader/elf_loader.hpp"
 #include "arborist/vp/soc/accel_params.hpp"
 #include "arborist/vp/soc/plan_loader.hpp"
+#include "arborist/workloads/command_line.hpp"
 #include "arborist/workloads/plan_svg.hpp"
+#include "arborist/workloads/problem_flags.hpp"
 #include "arborist/workloads/sampling.hpp"
 #include "arborist/workloads/workload.hpp"
 #include "arborist/vp/soc/arborist_soc.hpp"
@@ -57,6 +62,21 @@ static_assert(kExitFault == 3 && kExitInstructionLimit == 4 && kExitTimeLimit ==
 // What the front end is building: an allocation that fails is reported against it.
 std::string g_building = "the command line";
 
+// The exit codes as --help lists them.
+const std::vector<cli::ExitCode> kExitCodes = {
+    {kExitOk, "the firmware exited with 0"},
+    {kExitFirmwareFailed, "the firmware exited with another code (the summary and the JSON's firmware_exit_code "
+                          "give it)"},
+    {kExitBadInput, "bad input: options, parameters, ELF, workload, outputs"},
+    {kExitFault, "the core faulted (e.g. an illegal instruction with no handler)"},
+    {kExitInstructionLimit, "--max-instructions reached"},
+    {kExitTimeLimit, "--max-time reached"},
+    {kExitAsleepForever, "the core sleeps in WFI and nothing can wake it"},
+    {kExitKilled, "gdb killed the run (--gdb)"}};
+// Those of the listing commands (params, presets).
+const std::vector<cli::ExitCode> kListExitCodes = {{kExitOk, "listed"},
+                                                   {kExitBadInput, "bad input: an unknown option or preset"}};
+
 const char* kCommands = R"(usage:
   arborist-vp run --firmware FILE.elf [options]   run a firmware image on the platform
   arborist-vp run --workload NAME [options]       plan on the accelerator: the plan firmware programs it
@@ -66,59 +86,88 @@ const char* kCommands = R"(usage:
   arborist-vp COMMAND --help                      the options of one command
 )";
 
-const char* kParamsUsage = R"(usage: arborist-vp params [--preset NAME]
-  Lists every parameter: its value (after the preset), its default, [unit range] and description.
-  --preset NAME           apply a preset first (see arborist-vp presets)
-)";
+namespace po = boost::program_options;
+using cli::given;
+using cli::text;
 
-const char* kPresetsUsage = R"(usage: arborist-vp presets
-  Lists the presets and the parameters each sets.
-)";
+po::typed_value<std::string>* value(const char* name) { return po::value<std::string>()->value_name(name); }
+// A repeatable option, applied in command-line order.
+po::typed_value<std::vector<std::string>>* values(const char* name) {
+  return po::value<std::vector<std::string>>()->value_name(name)->composing();
+}
 
-const char* kRunUsage = R"(usage: arborist-vp run --firmware FILE.elf | --workload NAME [options]
+std::string preset_names() {
+  std::string names;
+  for (const Preset& p : presets()) names += (names.empty() ? "" : ", ") + p.name;
+  return names;
+}
 
-run options:
-  --set NAME=VALUE        override a parameter (repeatable; see arborist-vp params)
-  --config FILE           parameters from a file: NAME = VALUE lines, # comments
-  --max-instructions N    stop after N retired instructions (exit code 4)
-  --max-time T            stop at simulated time T, e.g. 10ms, 500us, 2s (exit code 5); a
-                          time below the resolution (1 ps) is refused
-  --json FILE             the outcome: firmware_exit_code, instructions, cycles (with
-                          --workload: the query's result, below)
-  --trace FILE.vcd        write a VCD of the platform's signals
-  --gdb PORT              wait for gdb-multiarch on 127.0.0.1:PORT (0: any free port); after
-                          a detach the run goes on and the next gdb may attach; kill: exit 7
-  --quiet                 no run summary on stderr
-  --log-level LEVEL       messages shown: error, warning, info (default) or debug; or one
-                          module's, TYPE=LEVEL (e.g. arborist/vp/control=debug; repeatable)
-  --preset NAME           apply a preset before --set/--config (asic-tigris, asic-tigris+pqr)
+std::string exit_code(int code) { return " (exit code " + std::to_string(code) + ")"; }
 
-planning (--workload): the firmware defaults to the plan image of this build
-  --workload NAME         2d-city, 2d-maze, 3d-drone, 5d-arm, 7d-arm (as `arborist plan`)
-  --map FILE              the workload's map file (default: the embedded generator)
-  --seed N                sample seed (default 1)      --samples N   sample count (default: the paper's)
-  --samples-in FILE       samples from a file (as `arborist plan --samples-out` wrote them)
-  --scenario K            Moving AI scenario / arm test index
-  --edge-check MODE       traversal (default) or discrete:RES
-  --json FILE             the result: success, path_cost, path, cycles, latency_ms, counters
-  --svg FILE              draw the map, the chip's trees (one colour each) and its path, from
-                          what the firmware wrote (the result and the trees dump at TREE_ADDR)
-  --planner NAME          fmt (default) | arborist | bfmt: the variant the firmware programs
-  --max-trees N           Arborist: NUM_TREES, at most the Tree Units (default: the workload's)
-  --beta B                Arborist: the split threshold factor (default: the workload's)
-  --split gap|histogram   Arborist: the Split Detector's gap test or histogram (default gap)
-  --histogram-bins N      Arborist: histogram bins per axis, a power of two (default 256)
-  --parents own|all       Arborist: candidate parents from z's own tree (default) or every tree
-  --no-termination-check  Arborist ablation: stop when the goal is first reached
-  --no-heuristic          Arborist ablation: the cross-tree check with h = 0
-  --plan-flags BITS       test switches of the plan firmware: 1 poll STATUS instead of WFI,
-                          2 write START twice, 4 program no spill regions, 8 compute until
-                          the interrupt handler runs, 16 ABORT after a delay loop
+// The options of `arborist-vp run`: the platform's, the planning query's, and the problem and
+// planner flags shared with `arborist plan`.
+po::options_description run_options() {
+  po::options_description run("run options", cli::kHelpWidth);
+  run.add_options()
+      ("firmware", value("FILE.elf"), "the firmware image (with --workload: the plan image of this build)")
+      ("set", values("NAME=VALUE"), "override a parameter (repeatable; see arborist-vp params)")
+      ("config", values("FILE"), "parameters from a file: NAME = VALUE lines, # comments (repeatable; applied "
+                                 "with --set in command-line order)")
+      ("preset", values("NAME"), ("apply a preset before --set/--config (" + preset_names() + ")").c_str())
+      ("max-instructions", value("N"),
+       ("stop after N retired instructions" + exit_code(kExitInstructionLimit)).c_str())
+      ("max-time", value("T"), ("stop at simulated time T, e.g. 10ms, 500us, 2s" + exit_code(kExitTimeLimit) +
+                                "; a time below the resolution (1 ps) is refused").c_str())
+      ("json", value("FILE"), "the outcome: firmware_exit_code, instructions, cycles; with --workload the query's "
+                              "result: success, path_cost, path, cycles, latency_ms, build/search/dma, counters")
+      ("trace", value("FILE.vcd"), "write a VCD of the platform's signals")
+      ("gdb", value("PORT"), ("wait for gdb-multiarch on 127.0.0.1:PORT (0: any free port); after a detach the run "
+                              "goes on and the next gdb may attach; a kill ends it" + exit_code(kExitKilled)).c_str())
+      ("quiet", po::bool_switch(), "no run summary on stderr")
+      ("log-level", values("LEVEL"), "messages shown: error, warning, info (default) or debug; or one module's, "
+                                     "TYPE=LEVEL (e.g. arborist/vp/control=debug; repeatable)")
+      ("help,h", "this text");
+  std::string workloads;
+  for (const auto& s : workload_specs()) workloads += (workloads.empty() ? "" : " | ") + s.name;
+  po::options_description planning("planning (--workload): the plan firmware programs the accelerator",
+                                   cli::kHelpWidth);
+  planning.add_options()
+      ("workload", value("NAME"), (workloads + ": plan this workload's query on the chip").c_str())
+      ("svg", value("FILE"), "draw the map, the chip's trees (one colour each) and its path, from what the firmware "
+                             "wrote (the result and the trees dump at TREE_ADDR)")
+      ("plan-flags", po::value<std::string>()->value_name("BITS")->default_value("0"),
+       "test switches of the plan firmware: 1 poll STATUS instead of WFI, 2 write START twice, 4 program no spill "
+       "regions, 8 compute until the interrupt handler runs, 16 ABORT after a delay loop");
+  po::options_description problem("problem (--workload; as arborist plan takes them; the chip's points are float32: "
+                                  "the user's are rounded as arborist plan --precision float32 rounds them)",
+                                  cli::kHelpWidth);
+  add_problem_options(problem);
+  po::options_description planner("planner (--workload; as arborist plan takes them)", cli::kHelpWidth);
+  add_planner_options(planner, {"fmt", "fmt | arborist | bfmt: the variant the firmware programs",
+                                "at most 255 (the Tree Units)", "a power of two, 2 to 2^15"});
+  po::options_description all(cli::kHelpWidth);
+  all.add(run).add(planning).add(problem).add(planner);
+  return all;
+}
 
-exit codes: 0 the firmware exited with 0; 1 it exited with another code (the summary and the
-JSON's firmware_exit_code give it); 2 bad input; 3 the core faulted; 4 --max-instructions;
-5 --max-time; 6 the core sleeps in WFI and nothing can wake it; 7 gdb killed the run
-)";
+po::options_description params_options() {
+  po::options_description d("params options", cli::kHelpWidth);
+  d.add_options()
+      ("preset", values("NAME"), ("apply a preset first (repeatable; " + preset_names() + ")").c_str())
+      ("help,h", "this text");
+  return d;
+}
+
+po::options_description presets_options() {
+  po::options_description d("presets options", cli::kHelpWidth);
+  d.add_options()("help,h", "this text");
+  return d;
+}
+
+std::string run_help() {
+  return cli::help_text("usage: arborist-vp run --firmware FILE.elf | --workload NAME [options]", run_options(),
+                        kExitCodes);
+}
 
 // A positive simulated time with a unit. A limit below the kernel's time resolution would round
 // to zero (no limit at all), and one beyond the kernel's range would wrap: both are refused.
@@ -162,67 +211,76 @@ long long parse_integer(const std::string& flag, const std::string& text, long l
   return v;
 }
 
-// The planner flags of `arborist plan`, as the control layer's registers.
-void set_planner(PlanQuery& q, const Workload& w, const std::string& planner, const std::string& max_trees,
-                 const std::string& beta, const std::string& split, const std::string& bins, const std::string& parents) {
-  namespace f = regmap::field;
-  if (planner == "fmt") q.variant = static_cast<uint32_t>(regmap::Variant::FMT);
-  else if (planner == "arborist") q.variant = static_cast<uint32_t>(regmap::Variant::ARBORIST);
-  else if (planner == "bfmt") q.variant = static_cast<uint32_t>(regmap::Variant::BFMT);
-  else throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist, bfmt)");
-  q.num_trees = static_cast<uint32_t>(
-      parse_integer("--max-trees", max_trees.empty() ? std::to_string(w.spec.max_tree) : max_trees, 1, 255));
-  if (!beta.empty()) {
-    char* end = nullptr;
-    q.beta = std::strtod(beta.c_str(), &end);
-    if (beta.empty() || *end != '\0' || !std::isfinite(q.beta) || !(q.beta > 0))
-      throw InputError("--beta " + beta, "expected a finite number > 0");
-  } else {
-    q.beta = w.spec.beta;
-  }
-  if (split != "gap" && split != "histogram") throw InputError("--split " + split, "expected gap or histogram");
-  if (parents != "own" && parents != "all") throw InputError("--parents " + parents, "expected own or all");
-  const long long nb = parse_integer("--histogram-bins", bins, 2, 1 << 15);
-  int log2 = 0;
-  while ((1LL << log2) < nb) ++log2;
-  if ((1LL << log2) != nb) throw InputError("--histogram-bins " + bins, "the Split Detector's bins are a power of two");
-  q.planner_opts = regmap::set<f::PLANNER_OPTS_SPLIT_HISTOGRAM>(q.planner_opts, split == "histogram");
-  q.planner_opts = regmap::set<f::PLANNER_OPTS_PARENTS_ALL_TREES>(q.planner_opts, parents == "all");
-  q.planner_opts = regmap::set<f::PLANNER_OPTS_HIST_BINS_LOG2>(q.planner_opts, static_cast<uint32_t>(log2));
+// The planner the chip runs: fmt, arborist or bfmt (the variants the plan firmware programs).
+uint32_t chip_variant(const std::string& planner) {
+  if (planner == "fmt") return static_cast<uint32_t>(regmap::Variant::FMT);
+  if (planner == "arborist") return static_cast<uint32_t>(regmap::Variant::ARBORIST);
+  if (planner == "bfmt") return static_cast<uint32_t>(regmap::Variant::BFMT);
+  throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist, bfmt)");
 }
 
+// The planner flags (those of `arborist plan`, the workload's defaults applied) as the control
+// layer's registers; the chip's own bounds are checked here.
+void set_planner(PlanQuery& q, const PlannerFlags& p, const po::variables_map& vm) {
+  namespace f = regmap::field;
+  q.variant = chip_variant(p.planner);
+  if (p.max_trees > 255) throw InputError(cli::flag(vm, "max-trees"), "expected an integer from 1 to 255");
+  q.num_trees = static_cast<uint32_t>(p.max_trees);
+  q.beta = *p.beta;
+  if (!(q.beta > 0)) throw InputError(cli::flag(vm, "beta"), "expected a finite number > 0");
+  const int nb = p.histogram_bins;
+  if (nb > (1 << 15)) throw InputError(cli::flag(vm, "histogram-bins"), "expected an integer from 2 to 32768");
+  int log2 = 0;
+  while ((1 << log2) < nb) ++log2;
+  if ((1 << log2) != nb)
+    throw InputError(cli::flag(vm, "histogram-bins"), "the Split Detector's bins are a power of two");
+  q.planner_opts = regmap::set<f::PLANNER_OPTS_SPLIT_HISTOGRAM>(q.planner_opts, p.split_histogram);
+  q.planner_opts = regmap::set<f::PLANNER_OPTS_PARENTS_ALL_TREES>(q.planner_opts, p.parents_all_trees);
+  q.planner_opts = regmap::set<f::PLANNER_OPTS_HIST_BINS_LOG2>(q.planner_opts, static_cast<uint32_t>(log2));
+  q.planner_opts = regmap::set<f::PLANNER_OPTS_TERMINATION_CHECK>(q.planner_opts, p.termination_check);
+  q.planner_opts = regmap::set<f::PLANNER_OPTS_HEURISTIC>(q.planner_opts, p.heuristic);
+  q.iterations = static_cast<uint32_t>(p.iterations);
+}
 
 int run(int argc, char** argv) {
   ParamSet params;
   declare_platform_params(params);
-  const auto help = [](const std::string& a) { return a == "--help" || a == "-h"; };
-  if (argc < 2 || help(argv[1])) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::FILE* out = argc < 2 ? stderr : stdout;
     std::fputs(kCommands, out);
     std::fputs("\n", out);
-    std::fputs(kRunUsage, out);
-    return argc < 2 ? kExitBadInput : 0;
+    std::fputs(run_help().c_str(), out);
+    return argc < 2 ? kExitBadInput : kExitOk;
   }
   const std::string cmd = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
   if (cmd == "--version" || cmd == "-V") {
     std::printf("arborist-vp %s (SystemC %s)\n", ARBORIST_VP_VERSION, sc_core::sc_release());
     return 0;
   }
+  // --help answers before anything else is checked.
   if (cmd == "params") {
-    for (int i = 2; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (help(a)) return std::fputs(kParamsUsage, stdout), 0;
-      if (a == "--preset" && i + 1 < argc) apply_preset(params, argv[++i]);
-      else throw InputError(a, "unknown option of params (--preset NAME; see arborist-vp params --help)");
-    }
+    if (cli::asks_for_help(args))
+      return std::fputs(cli::help_text("usage: arborist-vp params [--preset NAME]\n  Lists every parameter: its value "
+                                       "(after the presets), its default, [unit range] and description.",
+                                       params_options(), kListExitCodes)
+                            .c_str(),
+                        stdout),
+             kExitOk;
+    const po::options_description desc = params_options();  // parsed_options points at it
+    const po::parsed_options parsed = cli::parse(args, desc, " of params (see arborist-vp params --help)");
+    for (const auto& [k, name] : cli::in_order(parsed, {"preset"})) apply_preset(params, name);
     std::fputs(params.listing().c_str(), stdout);
     return 0;
   }
   if (cmd == "presets") {
-    for (int i = 2; i < argc; ++i) {
-      if (help(argv[i])) return std::fputs(kPresetsUsage, stdout), 0;
-      throw InputError(argv[i], "unknown option of presets (see arborist-vp presets --help)");
-    }
+    if (cli::asks_for_help(args))
+      return std::fputs(cli::help_text("usage: arborist-vp presets\n  Lists the presets and the parameters each sets.",
+                                       presets_options(), kListExitCodes)
+                            .c_str(),
+                        stdout),
+             kExitOk;
+    cli::parse(args, presets_options(), " of presets (see arborist-vp presets --help)");
     for (const Preset& pr : presets()) {
       std::printf("%s: %s\n", pr.name.c_str(), pr.description.c_str());
       for (const auto& [k, v] : pr.settings) std::printf("  %s = %s\n", k.c_str(), v.c_str());
@@ -230,65 +288,37 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (cmd != "run") throw InputError(cmd, "unknown command (run, params, presets; see arborist-vp --help)");
-  for (int i = 2; i < argc; ++i)
-    if (help(argv[i])) return std::fputs(kRunUsage, stdout), 0;
+  if (cli::asks_for_help(args)) return std::fputs(run_help().c_str(), stdout), kExitOk;
 
-  std::string firmware, trace;
-  uint64_t max_instructions = 0;
-  sc_core::sc_time max_time = sc_core::SC_ZERO_TIME;
+  const po::options_description desc = run_options();  // parsed_options points at it
+  const po::parsed_options parsed = cli::parse(args, desc, " of run (see arborist-vp run --help)");
+  const po::variables_map vm = cli::store(parsed);
+  for (const auto& [k, name] : cli::in_order(parsed, {"preset"})) apply_preset(params, name);
+  std::string firmware = text(vm, "firmware"), trace = text(vm, "trace");
+  const uint64_t max_instructions = given(vm, "max-instructions") ? parse_count("--max-instructions",
+                                                                                text(vm, "max-instructions"))
+                                                                   : 0;
+  const sc_core::sc_time max_time = given(vm, "max-time") ? parse_time(text(vm, "max-time")) : sc_core::SC_ZERO_TIME;
   int gdb_port = -1;
-  bool quiet = false;
-  std::string svg_path;
-  std::string workload, map_path, samples_in, json_path, edge_check, seed_text = "1", samples_text, scenario_text = "-1";
-  std::vector<std::pair<std::string, std::string>> sets;  // applied after the preset
-  PlanQuery query;
-  std::string planner = "fmt", max_trees_text, beta_text, split = "gap", bins_text = "256", parents = "own";
-  LogLevels log_levels;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw InputError(a, "needs a value");
-      return argv[++i];
-    };
-    if (a == "--firmware") firmware = value();
-    else if (a == "--set") sets.emplace_back("set", value());
-    else if (a == "--config") sets.emplace_back("config", value());
-    else if (a == "--preset") apply_preset(params, value());
-    else if (a == "--workload") workload = value();
-    else if (a == "--map") map_path = value();
-    else if (a == "--seed") seed_text = value();
-    else if (a == "--samples") samples_text = value();
-    else if (a == "--samples-in") samples_in = value();
-    else if (a == "--scenario") scenario_text = value();
-    else if (a == "--edge-check") edge_check = value();
-    else if (a == "--json") json_path = value();
-    else if (a == "--svg") svg_path = value();
-    else if (a == "--planner") planner = value();
-    else if (a == "--max-trees") max_trees_text = value();
-    else if (a == "--beta") beta_text = value();
-    else if (a == "--split") split = value();
-    else if (a == "--histogram-bins") bins_text = value();
-    else if (a == "--parents") parents = value();
-    else if (a == "--no-termination-check") query.planner_opts &= ~regmap::field::PLANNER_OPTS_TERMINATION_CHECK::mask;
-    else if (a == "--no-heuristic") query.planner_opts &= ~regmap::field::PLANNER_OPTS_HEURISTIC::mask;
-    else if (a == "--plan-flags") query.flags = static_cast<uint32_t>(parse_integer(a, value(), 0, 31));
-    else if (a == "--max-instructions") max_instructions = parse_count(a, value());
-    else if (a == "--max-time") max_time = parse_time(value());
-    else if (a == "--trace") trace = value();
-    else if (a == "--gdb") {
-      const std::string v = value();
-      gdb_port = v == "0" ? 0 : static_cast<int>(parse_count(a, v));
-      if (gdb_port > 65535) throw InputError(a + " " + v, "not a TCP port");
-    }
-    else if (a == "--quiet") quiet = true;
-    else if (a == "--log-level") {
-      const std::string v = value();
-      log_levels.parse(v, a + " " + v);
-    }
-    else throw InputError(a, "unknown option of run (see arborist-vp run --help)");
+  if (given(vm, "gdb")) {
+    const std::string v = text(vm, "gdb");
+    gdb_port = v == "0" ? 0 : static_cast<int>(parse_count("--gdb", v));
+    if (gdb_port > 65535) throw InputError("--gdb " + v, "not a TCP port");
   }
+  const bool quiet = vm["quiet"].as<bool>();
+  const std::string workload = text(vm, "workload"), json_path = text(vm, "json"), svg_path = text(vm, "svg");
+  LogLevels log_levels;
+  for (const auto& [k, v] : cli::in_order(parsed, {"log-level"})) log_levels.parse(v, "--log-level " + v);
+  PlanQuery query;
+  query.flags = static_cast<uint32_t>(parse_integer("--plan-flags", text(vm, "plan-flags"), 0, 31));
+  // The problem and the planner, as `arborist plan` reads them; the planner the chip must run.
+  const ProblemFlags problem_flags = read_problem_flags(vm);
+  const PlannerFlags planner_flags = read_planner_flags(vm);
+  const std::string& planner = planner_flags.planner;
+  chip_variant(planner);
   log_levels.install();
-  for (const auto& [kind, v] : sets) {
+  // --set and --config in command-line order, after the presets.
+  for (const auto& [kind, v] : cli::in_order(parsed, {"set", "config"})) {
     if (kind == "set") params.set_assignment(v, "--set " + v);
     else params.load_file(v);
   }
@@ -303,6 +333,13 @@ int run(int argc, char** argv) {
     if (workload.empty()) throw InputError("--svg " + svg_path, "draws a planning query: it needs --workload");
     svg_out = OutputFile(svg_path, "--svg");
     query.trees = true;
+  }
+  OutputFile samples_out;
+  if (!problem_flags.samples_out.empty()) {
+    if (workload.empty())
+      throw InputError("--samples-out " + problem_flags.samples_out,
+                       "writes a planning query's samples: it needs --workload");
+    samples_out = OutputFile(problem_flags.samples_out, "--samples-out");
   }
   if (!trace.empty()) {
     std::string path = trace;
@@ -325,36 +362,19 @@ int run(int argc, char** argv) {
   std::unique_ptr<Workload> wl;
   PlanLayout layout;
   if (!workload.empty()) {
-    WorkloadOptions wo;
-    wo.map_path = map_path;
-    wo.scenario = static_cast<int>(parse_integer("--scenario", scenario_text, -1, 1 << 30));
-    g_building = "the workload " + workload + (map_path.empty() ? "" : " from " + map_path);
-    wl = std::make_unique<Workload>(load_workload(workload, wo));
-    const int D = wl->dims();
-    query.start = wl->start;
-    query.goal = wl->goal;
-    query.edge = edge_check.empty() ? wl->edge : EdgeMode::parse(edge_check);
-    if (!samples_in.empty()) {
-      g_building = "the samples of " + samples_in;
-      query.samples = read_samples(samples_in, D);
-      for (size_t i = 0; i < query.samples.size(); ++i) {
-        for (int d = 0; d < D; ++d) query.samples.coords[i * D + d] = to_float_grid(query.samples.coords[i * D + d]);
-        if (!wl->validator->valid(query.samples[i]))
-          throw InputError(samples_in, "sample " + std::to_string(i + 1) + " lies outside the map or in an obstacle");
-      }
-    } else {
-      const uint64_t n = samples_text.empty() ? wl->spec.samples : parse_count("--samples", samples_text);
-      g_building = "--samples " + std::to_string(n);
-      query.samples = sample_free(*wl->validator, n, static_cast<uint64_t>(parse_integer("--seed", seed_text, 0, 1LL << 62)));
-    }
-    set_planner(query, *wl, planner, max_trees_text, beta_text, split, bins_text, parents);
-    query.radius = fmt_radius(D, query.samples.size(), wl->free_volume);
-    if (!(query.radius > 0))
-      throw InputError("--samples " + std::to_string(query.samples.size()),
-                       "the connection radius r_n is 0 for fewer than 2 samples: use at least 2");
-    if (const std::string e = edge_mode_error(*wl->validator, query.edge, query.radius); !e.empty())
-      throw InputError("--edge-check " + (edge_check.empty() ? query.edge.str() : edge_check),
-                       e + ": use a coarser --edge-check resolution");
+    // The chip computes in float32: the user's points are rounded as `arborist plan --precision
+    // float32` rounds them, and the rounding is reported.
+    Problem problem = resolve_problem(workload, problem_flags, true);
+    query.start = problem.start;
+    query.goal = problem.goal;
+    query.edge = problem.edge;
+    query.samples = std::move(problem.samples);
+    query.radius = problem.radius;
+    set_planner(query, planner_flags.with_defaults(problem.workload.spec), vm);
+    if (!quiet && rounded_any(problem))
+      std::fprintf(stderr, "arborist-vp: rounded to float32 (the chip's format): %s\n",
+                   rounding_summary(problem).c_str());
+    wl = std::make_unique<Workload>(std::move(problem.workload));
     g_building = "the planning query in system RAM (--workload " + workload + ")";
     layout = place_plan(*wl, query, soc.ram, soc.ram_base());
   }
@@ -407,6 +427,13 @@ int run(int argc, char** argv) {
     default:
       code = cpu.exit_code();  // the runner's own outcome: kExitFault, kExitInstructionLimit, kExitTimeLimit
       std::fprintf(stderr, "arborist-vp: %s\n", cpu.message().c_str());
+  }
+  if (!samples_out.empty()) {
+    std::ofstream so(samples_out.temp_path());
+    so << samples_out_text(workload, query.samples, problem_flags.seed);
+    so.close();
+    if (!so) throw InputError("--samples-out " + problem_flags.samples_out, "cannot write the samples");
+    samples_out.commit();
   }
   if (wl) {
     const ControlUnit::Summary& sm = soc.accel->control.summary();
