@@ -56,6 +56,18 @@ else()
                  "(set -DARBORIST_WORKLOAD_DATA=DIR to point at it)")
 endif()
 
+# help_test(NAME "CMD..." "CODES" DEFAULT OPTION...): `CMD --help` lists exactly the options
+# OPTION..., the default DEFAULT and the exit codes CODES, and the parser knows every option it
+# lists (tests/cli/help.sh). The problem and planner flags are the ones both front ends take
+# (workloads/include/arborist/workloads/problem_flags.hpp).
+set(ARBORIST_PROBLEM_FLAGS map cfgs scenario map-seed seed samples samples-in samples-out radius start goal edge-check)
+set(ARBORIST_PLANNER_FLAGS planner max-trees beta split histogram-bins parents no-termination-check no-heuristic
+    iterations)
+function(help_test name cmd codes default)
+  add_test(NAME ${name} COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/help.sh "${cmd}" "${codes}" "${default}" ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS cli TIMEOUT 120)
+endfunction()
+
 add_subdirectory(cli)
 add_subdirectory(sdk)
 if(TARGET arborist-vp)

@@ -15,6 +15,21 @@ cli_test(plan_help 0 "usage:" ${ARB} plan --help)
 cli_test(version 0 "^arborist ${PROJECT_VERSION}$" ${ARB} --version)
 cli_test(plan_version 0 "^arborist ${PROJECT_VERSION}$" ${ARB} plan --version)
 cli_test(unknown_option 2 "--frobnicate: unknown option" ${ARB} plan --frobnicate)
+# The command line is parsed with Boost.Program_options from one table per subcommand: --help is
+# printed from it (every option, the defaults, the exit codes), and its errors name the option.
+help_test(cli.plan_help_table "${ARB} plan" "0 2 3" "--seed N \\(=1\\)" workload precision threads bucket-size
+          compare-fmt json svg help version ${ARBORIST_PROBLEM_FLAGS} ${ARBORIST_PLANNER_FLAGS})
+help_test(cli.workloads_help_table "${ARB} workloads" "0 2 3" "" help)
+cli_test(help_lists_plan_table 0 "--planner NAME \\(=arborist\\).*exit codes:" sh -c "${ARB} --help | tr '\\n' ' '")
+cli_test(workloads_unknown_option 2 "--frobnicate: unknown option of workloads" ${ARB} workloads --frobnicate)
+cli_test(missing_value 2 "error: --seed: needs a value$" ${ARB} plan --samples 50 --seed)
+cli_test(switch_takes_no_value 2 "error: --compare-fmt: takes no value$" ${ARB} plan --compare-fmt=yes)
+cli_test(repeated_option 2 "error: --seed: given more than once" ${ARB} plan --seed 1 --seed 2)
+cli_test(no_abbreviations 2 "error: --work: unknown option" ${ARB} plan --work 2d-maze)
+cli_test(stray_word 2 "error: 2d-maze: unknown option" ${ARB} plan 2d-maze)
+cli_test(bad_number 2 "error: --seed abc: not an integer$" ${ARB} plan --seed abc)
+cli_test(name_equals_value 0 "samples +300 \\(seed 5\\)"
+         ${ARB} plan --workload=2d-maze --samples=300 --seed=5 --planner=fmt)
 cli_test(unknown_workload 2 "--workload 9d-moon: unknown workload" ${ARB} plan --workload 9d-moon)
 cli_test(unknown_planner 2 "--planner rrt: unknown planner" ${ARB} plan --planner rrt)
 cli_test(missing_map 2 "/no/such.map: cannot open" ${ARB} plan --map /no/such.map)
@@ -106,7 +121,7 @@ cli_test(cfgs_start_blocked 2 "arm_blocked_cfgs.txt line 5 \\(test 0\\) START 4.
 cli_test(samples_huge 2 "--samples 18446744073709551615: must be in \\[0, 100000000\\]"
          ${ARB} plan --samples 18446744073709551615)
 if(TARGET arborist-vp)
-  cli_test(vp_samples_huge 2 "--samples 18446744073709551615: more than the limit of 100000000 samples"
+  cli_test(vp_samples_huge 2 "--samples 18446744073709551615: must be in \\[0, 100000000\\]"
            $<TARGET_FILE:arborist-vp> run --workload 2d-maze --samples 18446744073709551615)
 endif()
 # The missing-configurations hint names the option that exists.
@@ -143,3 +158,46 @@ add_test(NAME cli.deterministic_json
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_json.sh ${CMAKE_CURRENT_BINARY_DIR}/det
                  ${ARB} plan --workload 2d-city --planner arborist --samples 5000 --seed 4 --threads 2)
 set_tests_properties(cli.deterministic_json PROPERTIES LABELS cli TIMEOUT 120)
+
+# The problem flags are one module (workloads/.../problem_flags.hpp) that both front ends use:
+# each means the same to `arborist-vp run` as to `arborist plan`. The chip computes in float32,
+# so the VP rounds the user's points as `arborist plan --precision float32` does.
+if(TARGET arborist-vp)
+  set(VP $<TARGET_FILE:arborist-vp>)
+  set(SH ${CMAKE_CURRENT_BINARY_DIR}/shared)
+  file(MAKE_DIRECTORY ${SH})
+  # The same --samples-out file from both tools (and --map-seed reaches the VP's map: another
+  # seed gives other samples).
+  cli_test(vp_samples_out_same_as_plan 0 "same samples: 300"
+           sh -c "rm -f ${SH}/a.txt ${SH}/b.txt ${SH}/c.txt && Q='--workload 2d-maze --seed 5 --samples 300' && \
+                  ${ARB} plan $Q --map-seed 3 --planner fmt --samples-out ${SH}/a.txt >/dev/null && \
+                  ${VP} run $Q --map-seed 3 --quiet --samples-out ${SH}/b.txt && \
+                  ${VP} run $Q --map-seed 4 --quiet --samples-out ${SH}/c.txt && \
+                  cmp ${SH}/a.txt ${SH}/b.txt && ! cmp -s ${SH}/a.txt ${SH}/c.txt && \
+                  echo \"same samples: $(grep -vc '^#' ${SH}/b.txt)\"")
+  # Samples read from a file: rounded to float32 by both, written back the same, reported.
+  cli_test(vp_samples_in_rounded_as_plan 0 "same rounded samples"
+           sh -c "rm -f ${SH}/r32.txt ${SH}/vp.txt && \
+                  Q='--workload 2d-city --map ${DATA}/walled.map --samples-in ${FP}' && \
+                  ${ARB} plan $Q --planner fmt --precision float32 --samples-out ${SH}/r32.txt >/dev/null && \
+                  ${VP} run $Q --quiet --samples-out ${SH}/vp.txt && cmp ${SH}/r32.txt ${SH}/vp.txt && \
+                  echo same rounded samples")
+  cli_test(vp_rounding_reported 0 "rounded to float32 \\(the chip's format\\): 30 samples, the start$"
+           ${VP} run --workload 2d-city --map ${DATA}/walled.map --samples-in ${FP} --start 0.30000000000000004,0.5)
+  # The user's start, goal, configurations and radius are checked as arborist plan checks them.
+  cli_test(vp_start_blocked 2 "error: --start 3.5,2.5: lies in an obstacle"
+           ${VP} run --workload 2d-city --map ${DATA}/walled.map --start 3.5,2.5 --samples 50)
+  cli_test(vp_goal_wrong_arity 2 "error: --goal 1,2,3: expected 2 comma-separated coordinates"
+           ${VP} run --workload 2d-city --goal 1,2,3)
+  cli_test(vp_cfgs_start_blocked 2 "arm_blocked_cfgs.txt line 5 \\(test 0\\) START 4.[0-9]+,.*: lies in an obstacle"
+           ${VP} run --workload 5d-arm --cfgs ${DATA}/arm_blocked_cfgs.txt --samples 50)
+  cli_test(vp_radius_positive 2 "error: --radius -1: must be positive" ${VP} run --workload 2d-maze --radius -1)
+  cli_test(vp_edge_check_names_radius 2 "--edge-check discrete:1e-12: .*limit of 1048576 .*--radius 100"
+           ${VP} run --workload 2d-maze --map ${DATA}/wall16.map --radius 100 --edge-check discrete:1e-12)
+  # --radius is the chip's RADIUS: a radius shorter than any gap between the samples connects
+  # nothing (the default r_n finds the path: chip.seed*, tests/vp/accel).
+  cli_test(vp_radius_reaches_the_chip 0 "2d-maze: no path"
+           ${VP} run --workload 2d-maze --samples 2000 --seed 2 --radius 0.001)
+  cli_test(vp_samples_out_needs_workload 2 "--samples-out .*: writes a planning query's samples: it needs --workload"
+           ${VP} run --firmware /no/such.elf --samples-out ${SH}/none.txt)
+endif()

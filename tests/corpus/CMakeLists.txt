@@ -20,6 +20,7 @@ endfunction()
 
 set(HOST_OUT --json @OUT@/r.json --samples-out @OUT@/s.txt)
 set(VP_OUT --json @OUT@/r.json)
+set(VP_PLAN_OUT --json @OUT@/r.json --samples-out @OUT@/s.txt)
 # Maps: both front ends (the same loaders, each its own error path).
 foreach(case "movingai_map;map;2d-city" "rtrbench_voxel;map;3d-drone" "octomap_bt;bt;3d-drone" "arm_map;txt;5d-arm")
   list(GET case 0 fmt)
@@ -29,7 +30,7 @@ foreach(case "movingai_map;map;2d-city" "rtrbench_voxel;map;3d-drone" "octomap_b
   foreach(f IN LISTS files)
     get_filename_component(n ${f} NAME)
     corpus_test(${fmt}.${n}.arborist ${f} ${ARB} plan --workload ${wl} --map ${f} --samples 50 ${HOST_OUT})
-    corpus_test(${fmt}.${n}.vp ${f} ${VPX} run --workload ${wl} --map ${f} --samples 50 ${VP_OUT})
+    corpus_test(${fmt}.${n}.vp ${f} ${VPX} run --workload ${wl} --map ${f} --samples 50 ${VP_PLAN_OUT})
   endforeach()
 endforeach()
 # Moving AI scenarios: read from <map>.scen beside a good map (base.map copied to <case>.map).
@@ -40,10 +41,11 @@ foreach(f IN LISTS files)
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/movingai_scen/base.map ${B}/scen/${m} COPYONLY)
   configure_file(${f} ${B}/scen/${n} COPYONLY)
   corpus_test(movingai_scen.${n}.arborist ${f} ${ARB} plan --workload 2d-city --map ${B}/scen/${m} --samples 50 ${HOST_OUT})
-  corpus_test(movingai_scen.${n}.vp ${f} ${VPX} run --workload 2d-city --map ${B}/scen/${m} --samples 50 ${VP_OUT})
+  corpus_test(movingai_scen.${n}.vp ${f} ${VPX} run --workload 2d-city --map ${B}/scen/${m} --samples 50
+              ${VP_PLAN_OUT})
 endforeach()
-# Arm configurations: `arborist plan --cfgs FILE`; the chip's front end reads <map>_cfgs.txt
-# beside a good 6x6 map (its only way to them).
+# Arm configurations: `--cfgs FILE` on both front ends; the chip's also reads <map>_cfgs.txt
+# beside a good 6x6 map.
 string(REPEAT "0 0 0 0 0 0\n" 6 _arm_rows)
 file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/arm_cfgs/*.txt)
 foreach(f IN LISTS files)
@@ -52,13 +54,15 @@ foreach(f IN LISTS files)
   file(WRITE ${B}/arm/${s}.txt "6\n6\n${_arm_rows}")
   configure_file(${f} ${B}/arm/${s}_cfgs.txt COPYONLY)
   corpus_test(arm_cfgs.${n}.arborist ${f} ${ARB} plan --workload 5d-arm --cfgs ${f} --samples 50 ${HOST_OUT})
-  corpus_test(arm_cfgs.${n}.vp ${B}/arm/${s}_cfgs.txt ${VPX} run --workload 5d-arm --map ${B}/arm/${s}.txt --samples 50 ${VP_OUT})
+  corpus_test(arm_cfgs.${n}.vp ${B}/arm/${s}_cfgs.txt ${VPX} run --workload 5d-arm --map ${B}/arm/${s}.txt --samples 50
+              ${VP_PLAN_OUT})
+  corpus_test(arm_cfgs.${n}.vp_cfgs ${f} ${VPX} run --workload 5d-arm --cfgs ${f} --samples 50 ${VP_PLAN_OUT})
 endforeach()
 file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/samples/*.samples)
 foreach(f IN LISTS files)
   get_filename_component(n ${f} NAME)
   corpus_test(samples.${n}.arborist ${f} ${ARB} plan --workload 2d-city --samples-in ${f} ${HOST_OUT})
-  corpus_test(samples.${n}.vp ${f} ${VPX} run --workload 2d-city --samples-in ${f} ${VP_OUT})
+  corpus_test(samples.${n}.vp ${f} ${VPX} run --workload 2d-city --samples-in ${f} ${VP_PLAN_OUT})
 endforeach()
 # The chip's own inputs: VP config files and ELF images.
 file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vp_config/*.cfg)
@@ -81,11 +85,11 @@ foreach(k 1 1073741824)
   corpus_test(ids.scenario_${k}.arborist ${B}/ids/one.map.scen ${ARB} plan --workload 2d-city --map ${B}/ids/one.map
               --scenario ${k} --samples 50 ${HOST_OUT})
   corpus_test(ids.scenario_${k}.vp ${B}/ids/one.map.scen ${VPX} run --workload 2d-city --map ${B}/ids/one.map
-              --scenario ${k} --samples 50 ${VP_OUT})
+              --scenario ${k} --samples 50 ${VP_PLAN_OUT})
   corpus_test(ids.arm_test_${k}.arborist ${B}/ids/arm_cfgs.txt ${ARB} plan --workload 5d-arm --map ${B}/ids/arm.txt
               --scenario ${k} --samples 50 ${HOST_OUT})
   corpus_test(ids.arm_test_${k}.vp ${B}/ids/arm_cfgs.txt ${VPX} run --workload 5d-arm --map ${B}/ids/arm.txt
-              --scenario ${k} --samples 50 ${VP_OUT})
+              --scenario ${k} --samples 50 ${VP_PLAN_OUT})
 endforeach()
 
 # Bad --set values for every parameter type of `arborist-vp params` (count, bytes, cycles, bool,

@@ -39,6 +39,13 @@ foreach(seed RANGE 2 21)
   endif()
   chip_test(seed${seed}.${wl} chip ${wl} ${seed} ${n} CHECKS --expect-path)
 endforeach()
+# The problem flags both front ends share (problem_flags.hpp) mean the same on the chip: another
+# generated map, the user's start (rounded to float32) and goal, and a --radius that is the
+# chip's RADIUS (r_n is 18.88 here), for FMT* and for Arborist.
+set(_shared --map-seed 2 --start 40.3,15.7 --goal 400.5,300.5 --radius 25)
+chip_test(shared_flags.fmt chip 2d-maze 3 4000 ${_shared} CHECKS --expect-path)
+chip_test(shared_flags.arborist chip 2d-maze 3 4000 ${_shared} -- --preset asic-tigris+pqr+toolbox
+          CHECKS --planner arborist --expect-path)
 # Arborist on the chip (asic-tigris+pqr+toolbox) against the golden Arborist: the path, the
 # cost and the algorithmic counters (rounds, splits, overrides, hibernations, reactivations,
 # pruned trees, peak active trees). Every workload at 10 seeds (planner_seeds).

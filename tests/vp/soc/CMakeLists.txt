@@ -19,6 +19,30 @@ vp_test(params_help 0 "usage: arborist-vp params" ${VP} params --help)
 vp_test(presets_help 0 "usage: arborist-vp presets" ${VP} presets --help)
 vp_test(version 0 "^arborist-vp [0-9]+\\.[0-9]+\\.[0-9]+ \\(SystemC" ${VP} --version)
 vp_test(unknown_run_option 2 "--frobnicate: unknown option of run" ${VP} run --frobnicate)
+vp_test(unknown_params_option 2 "--frobnicate: unknown option of params" ${VP} params --frobnicate)
+vp_test(unknown_presets_option 2 "--frobnicate: unknown option of presets" ${VP} presets --frobnicate)
+vp_test(run_missing_value 2 "error: --max-time: needs a value$" ${VP} run --firmware ${FW}/hello/hello.elf --max-time)
+vp_test(run_bad_seed 2 "error: --seed abc: not an integer$" ${VP} run --workload 2d-maze --seed abc)
+vp_test(run_quiet_takes_no_value 2 "error: --quiet: takes no value$"
+        ${VP} run --firmware ${FW}/hello/hello.elf --quiet=1)
+# --help is printed from the table the parser uses: every option, a default, the exit codes (kExit*).
+help_test(vp.run_help_table "${VP} run" "0 1 2 3 4 5 6 7" "--planner NAME \\(=fmt\\)" firmware set config preset
+          max-instructions max-time json trace gdb quiet log-level help workload svg plan-flags
+          ${ARBORIST_PROBLEM_FLAGS} ${ARBORIST_PLANNER_FLAGS})
+help_test(vp.params_help_table "${VP} params" "0 2" "" preset help)
+help_test(vp.presets_help_table "${VP} presets" "0 2" "" help)
+# --set and --config apply in command-line order, after every --preset: the last one given wins.
+set(_L platform.ram.read_latency)
+set(_J ${CMAKE_CURRENT_BINARY_DIR}/order)
+vp_test(set_and_config_in_order 0 "applied in order"
+        sh -c "mkdir -p ${_J} && printf '${_L} = 5\\n' > ${_J}/lat5.cfg && H='${FW}/hello/hello.elf --quiet' && \
+               ${VP} run --firmware $H --set ${_L}=3 --config ${_J}/lat5.cfg --set ${_L}=7 --json ${_J}/1.json && \
+               ${VP} run --firmware $H --set ${_L}=7 --json ${_J}/2.json && \
+               ${VP} run --firmware $H --set ${_L}=7 --config ${_J}/lat5.cfg --json ${_J}/3.json && \
+               ${VP} run --firmware $H --set ${_L}=5 --json ${_J}/4.json && \
+               cmp ${_J}/1.json ${_J}/2.json && cmp ${_J}/3.json ${_J}/4.json && \
+               ! cmp -s ${_J}/1.json ${_J}/3.json && \
+               echo applied in order")
 vp_test(params 0 "platform.ram.size +67108864" ${VP} params)
 vp_test(hello 0 "hello from arborist firmware" ${VP} run --firmware ${FW}/hello/hello.elf)
 # The firmware's exit code is reported, never passed on as the process's exit code (the VP's own
@@ -91,7 +115,7 @@ if(NOT ARBORIST_SANITIZE)
   vp_test(out_of_memory_names_the_input 2 "--samples 50000000: out of memory"
           sh -c "ulimit -v 600000 && exec $<TARGET_FILE:arborist-vp> run --workload 2d-maze --samples 50000000")
 endif()
-vp_test(samples_beyond_the_bound 2 "--samples 400000000000000: more than the limit"
+vp_test(samples_beyond_the_bound 2 "--samples 400000000000000: must be in \\[0, 100000000\\]"
         ${VP} run --workload 2d-maze --samples 400000000000000)
 vp_test(config_directory 2 "/: is a directory, not a config file" ${VP} run --firmware ${FW}/hello/hello.elf --config ${CMAKE_CURRENT_BINARY_DIR}/)
 vp_test(max_time_below_resolution 2 "--max-time 1e-15s: below the time resolution"
