@@ -138,8 +138,8 @@ po::options_description run_options() {
       ("plan-flags", po::value<std::string>()->value_name("BITS")->default_value("0"),
        "test switches of the plan firmware: 1 poll STATUS instead of WFI, 2 write START twice, 4 program no spill "
        "regions, 8 compute until the interrupt handler runs, 16 ABORT after a delay loop");
-  po::options_description problem("problem (--workload; as arborist plan takes them; the chip's points are float32: "
-                                  "the user's are rounded as arborist plan --precision float32 rounds them)",
+  // The chip's points are float32: the user's are rounded as `arborist plan --precision float32` rounds them.
+  po::options_description problem("problem (--workload; as arborist plan takes them, points rounded to float32)",
                                   cli::kHelpWidth);
   add_problem_options(problem);
   po::options_description planner("planner (--workload; as arborist plan takes them)", cli::kHelpWidth);
