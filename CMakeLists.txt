@@ -25,6 +25,8 @@ endif()
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
+# One JSON library for every result the tools write (workloads/.../result_schema.hpp).
+find_package(nlohmann_json 3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(SystemCLanguage CONFIG REQUIRED)
 

@@ -24,6 +24,7 @@ add_library(arborist_vp_soc
   soc/src/arborist_soc.cpp
   soc/src/accel_params.cpp
   soc/src/plan_loader.cpp
+  soc/src/run_result.cpp
   soc/src/output_file.cpp
   soc/src/log_levels.cpp
 )

@@ -15,7 +15,15 @@ add_library(arborist_workloads
   src/voxel_workload.cpp
   src/arm_workload.cpp
   src/plan_svg.cpp
+  src/result_schema.cpp
 )
 target_include_directories(arborist_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arborist_workloads PUBLIC Eigen3::Eigen PRIVATE arborist_warnings ${OCTOMAP_LIBRARIES})
+target_link_libraries(arborist_workloads PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                      PRIVATE arborist_warnings ${OCTOMAP_LIBRARIES})
 target_include_directories(arborist_workloads SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+
+# `arborist-json`: reads the tools' results through the schema, for scripts and tests.
+if(NOT ARBORIST_FUZZ)
+  add_executable(arborist-json apps/arborist_json_main.cpp)
+  target_link_libraries(arborist-json PRIVATE arborist_workloads arborist_warnings)
+endif()

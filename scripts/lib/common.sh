@@ -18,7 +18,8 @@ as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 # libclang-rt-14-dev, libFuzzer and the sanitizer runtimes, build the fuzz preset).
 PACKAGES=(cmake g++ make libeigen3-dev libboost-dev libgtest-dev verilator
           gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf liboctomap-dev
-          libompl-dev gdb-multiarch dpkg-dev locales time clang libclang-rt-14-dev)
+          libompl-dev gdb-multiarch dpkg-dev locales time clang libclang-rt-14-dev
+          nlohmann-json3-dev libboost-program-options-dev)
 
 ensure_packages() {
   local missing=()

@@ -27,6 +27,7 @@
 #include "arborist/vp/loader/elf_loader.hpp"
 #include "arborist/vp/soc/accel_params.hpp"
 #include "arborist/vp/soc/plan_loader.hpp"
+#include "arborist/vp/soc/run_result.hpp"
 #include "arborist/workloads/plan_svg.hpp"
 #include "arborist/workloads/sampling.hpp"
 #include "arborist/workloads/workload.hpp"
@@ -425,41 +426,8 @@ int run(int argc, char** argv) {
                    static_cast<unsigned long long>(sm.cycles), latency_ms, hz / 1e6, sm.message.empty() ? "" : "; ",
                    sm.message.c_str());
     }
-    if (!json_out.empty()) {
-      std::ofstream js(json_out.temp_path());
-      if (!js) throw InputError("--json " + json_path, "cannot write the JSON result");
-      char buf[64];
-      js << "{\n  \"success\": " << (rb.found && code == 0 ? "true" : "false") << ",\n";
-      if (rb.found) std::snprintf(buf, sizeof buf, "%.17g", static_cast<double>(rb.cost));
-      else std::snprintf(buf, sizeof buf, "null");
-      js << "  \"path_cost\": " << buf << ",\n  \"path\": [";
-      for (size_t k = 0; k < rb.path.size(); ++k) js << (k ? ", " : "") << rb.path[k];
-      js << "],\n  \"cycles\": " << sm.cycles << ",\n";
-      std::snprintf(buf, sizeof buf, "%.6f", latency_ms);
-      js << "  \"latency_ms\": " << buf << ",\n";
-      std::snprintf(buf, sizeof buf, "%.6f", sm.build_cycles / hz * 1e3);
-      js << "  \"build\": {\"cycles\": " << sm.build_cycles << ", \"ms\": " << buf << "},\n";
-      std::snprintf(buf, sizeof buf, "%.6f", sm.search_cycles / hz * 1e3);
-      js << "  \"search\": {\"cycles\": " << sm.search_cycles << ", \"ms\": " << buf << "},\n";
-      std::snprintf(buf, sizeof buf, "%.6f", sm.dma_cycles / hz * 1e3);
-      js << "  \"dma\": {\"cycles\": " << sm.dma_cycles << ", \"ms\": " << buf << "},\n";
-      js << "  \"workload\": \"" << workload << "\",\n";
-      js << "  \"firmware_exit_code\": " << (exited ? std::to_string(firmware_code) : "null") << ",\n";
-      js << "  \"samples\": " << query.samples.size() << ",\n";
-      // A run stopped (time or instruction limit, a firmware fault) before its query ended says so.
-      const char* error = sm.error ? regmap::to_string(static_cast<regmap::ErrorCode>(sm.error)) : sm.done ? "NONE" : "UNFINISHED";
-      js << "  \"error\": \"" << error << "\",\n";
-      // The counters as the DMA left them in RAM, under the names of the counter window.
-      CounterList from_ram;
-      const auto& e = names.entries();
-      for (size_t k = 0; k < e.size(); ++k) from_ram.add(e[k].first, k < rb.counters.size() ? rb.counters[k] : e[k].second);
-      js << "  \"counters\": ";
-      from_ram.print_json(js);
-      js << "\n}\n";
-      js.close();
-      if (!js) throw InputError("--json " + json_path, "cannot write the JSON result");
-      json_out.commit();
-    }
+    if (!json_out.empty())
+      write_json(json_out, to_text(query_record(sm, names, rb, hz, workload, query.samples.size(), cpu, code)));
     if (!svg_out.empty()) {
       // The chip's trees and path as the firmware left them in RAM (result and trees dump).
       PlanPicture pic;
@@ -479,20 +447,7 @@ int run(int argc, char** argv) {
       svg_out.commit();
     }
   }
-  if (!wl && !json_out.empty()) {
-    std::ofstream js(json_out.temp_path());
-    static const char* const kOutcome[] = {"asleep_forever", "exited", "fault", "max_instructions", "max_time", "killed"};
-    js << "{\n  \"success\": " << (exited && firmware_code == 0 ? "true" : "false") << ",\n";
-    js << "  \"firmware\": \"" << firmware << "\",\n";
-    js << "  \"outcome\": \"" << kOutcome[static_cast<int>(cpu.outcome())] << "\",\n";
-    js << "  \"firmware_exit_code\": " << (exited ? std::to_string(firmware_code) : "null") << ",\n";
-    js << "  \"exit_code\": " << code << ",\n";
-    js << "  \"instructions\": " << cpu.core().retired() << ",\n  \"cycles\": " << cpu.core().cycle() << ",\n";
-    js << "  \"simulated_ps\": " << sc_core::sc_time_stamp().value() << "\n}\n";
-    js.close();
-    if (!js) throw InputError("--json " + json_path, "cannot write the JSON result");
-    json_out.commit();
-  }
+  if (!wl && !json_out.empty()) write_json(json_out, to_text(run_record(firmware, cpu, code)));
   if (!quiet) {
     // The core's speed over the host time it was awake: while it sleeps in WFI the host
     // simulates the rest of the platform, which says nothing about the core.

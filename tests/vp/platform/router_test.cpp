@@ -246,12 +246,11 @@ TEST(Router, CountsPerTargetFromSeveralInitiators) {
   EXPECT_EQ(list.find("platform.ram.reads"), 3u);
   EXPECT_EQ(list.find("platform.ram.bank0.bytes_written"), 8u);
   EXPECT_FALSE(list.find("platform.ram.bank1.reads").has_value());
-  std::ostringstream text, json;
+  std::ostringstream text;
   list.print(text);
-  list.print_json(json);
   EXPECT_NE(text.str().find("platform.bus.decode_misses"), std::string::npos);
-  EXPECT_EQ(json.str().rfind("{\"platform.bus.decode_misses\": 1, \"platform.bus.target0.transactions\": 5, ", 0), 0u)
-      << json.str();
+  EXPECT_EQ(list.entries().at(0), (CounterList::Entry{"platform.bus.decode_misses", 1}));
+  EXPECT_EQ(list.entries().at(1), (CounterList::Entry{"platform.bus.target0.transactions", 5}));
 
   p.bus.reset_counters();
   EXPECT_EQ(p.bus.transactions(0), 0u);

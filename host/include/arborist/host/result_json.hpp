@@ -1,6 +1,7 @@
 #pragma once
-// The machine-readable result of `arborist plan --json`. The top level keeps `success`,
-// `path_cost`, `path` and `counters`; everything but `timing_ms` is deterministic.
+// The machine-readable result of `arborist plan --json`: a results::PlanRecord (the schema in
+// arborist/workloads/result_schema.hpp, docs/results.md); everything but `timing_ms` is
+// deterministic.
 // `rounded_to_float32` says which of the given points (samples read with --samples-in,
 // --start, --goal) were changed by rounding them to float32.
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 // Named counters in the project's hierarchical style ("platform.ram.bank0.reads"), gathered
-// from the modules after a run for printing and for the JSON result. Independent of any
-// parameter machinery: a flat, ordered list of name/value pairs.
+// from the modules after a run for printing and for the JSON result (vp/soc run_result).
+// Independent of any parameter machinery: a flat, ordered list of name/value pairs.
 #include <cstdint>
 #include <optional>
 #include <ostream>
@@ -21,8 +21,6 @@ class CounterList {
 
   // One "name  value" line per counter, values aligned, in insertion order.
   void print(std::ostream& out) const;
-  // A flat JSON object {"name": value, ...}; names are written as JSON strings.
-  void print_json(std::ostream& out) const;
 
  private:
   std::vector<Entry> entries_;

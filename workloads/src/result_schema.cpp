@@ -1,0 +1,603 @@
+#include "arborist/workloads/result_schema.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <tuple>
+
+#include "arborist/workloads/error.hpp"
+
+namespace arborist::results {
+
+// ---- the field tables ----------------------------------------------------------------------
+
+namespace {
+
+Field f(std::string name, Type t, bool nullable = false, Digits d = Digits::Exact) {
+  return Field{std::move(name), t, nullable, d};
+}
+
+const Field kVersion = f("schema_version", Type::Count);
+const Field kKind = f("kind", Type::String);
+
+}  // namespace
+
+const Schema& plan_schema() {
+  static const Schema s{"plan",
+                        {kVersion,
+                         kKind,
+                         f("success", Type::Boolean),
+                         f("path_cost", Type::Number, true),
+                         f("path", Type::CountList),
+                         f("path_iteration", Type::Integer),
+                         f("waypoints", Type::NumberRows),
+                         f("counters", Type::Object),
+                         f("counters.expansions", Type::Count),
+                         f("counters.rounds", Type::Count),
+                         f("counters.neighbour_queries", Type::Count),
+                         f("counters.neighbours_returned", Type::Count),
+                         f("counters.collision_checks", Type::Count),
+                         f("counters.splits", Type::Count),
+                         f("counters.overrides", Type::Count),
+                         f("counters.hibernations", Type::Count),
+                         f("counters.reactivations", Type::Count),
+                         f("counters.trees_pruned", Type::Count),
+                         f("counters.max_trees_active", Type::Count),
+                         f("counters.iterations", Type::Count),
+                         f("counters.avg_trees_active", Type::Number),
+                         f("planner", Type::String),
+                         f("workload", Type::String),
+                         f("map", Type::String),
+                         f("precision", Type::String),
+                         f("rounded_to_float32", Type::Object),
+                         f("rounded_to_float32.samples", Type::Count),
+                         f("rounded_to_float32.start", Type::Boolean),
+                         f("rounded_to_float32.goal", Type::Boolean),
+                         f("edge_check", Type::String),
+                         f("seed", Type::Count),
+                         f("samples", Type::Count),
+                         f("radius", Type::Number),
+                         f("cost_history", Type::NumberList),
+                         f("fmt_reference", Type::Object, true),
+                         f("fmt_reference.success", Type::Boolean),
+                         f("fmt_reference.path_cost", Type::Number, true),
+                         f("fmt_reference.expansions", Type::Count),
+                         f("timing_ms", Type::Object),
+                         f("timing_ms.sampling", Type::Number),
+                         f("timing_ms.kdtree", Type::Number),
+                         f("timing_ms.build", Type::Number),
+                         f("timing_ms.search", Type::Number)}};
+  return s;
+}
+
+const Schema& query_schema() {
+  const Digits ms = Digits::Fixed6;
+  static const Schema s{"chip_query",
+                        {kVersion,
+                         kKind,
+                         f("success", Type::Boolean),
+                         f("path_cost", Type::Number, true),
+                         f("path", Type::CountList),
+                         f("cycles", Type::Count),
+                         f("latency_ms", Type::Number, false, ms),
+                         f("build", Type::Object),
+                         f("build.cycles", Type::Count),
+                         f("build.ms", Type::Number, false, ms),
+                         f("search", Type::Object),
+                         f("search.cycles", Type::Count),
+                         f("search.ms", Type::Number, false, ms),
+                         f("dma", Type::Object),
+                         f("dma.cycles", Type::Count),
+                         f("dma.ms", Type::Number, false, ms),
+                         f("workload", Type::String),
+                         f("firmware_exit_code", Type::Integer, true),
+                         f("samples", Type::Count),
+                         f("error", Type::String),
+                         f("counters", Type::CountMap)}};
+  return s;
+}
+
+const Schema& run_schema() {
+  static const Schema s{"vp_run",
+                        {kVersion, kKind, f("success", Type::Boolean), f("firmware", Type::String),
+                         f("outcome", Type::String), f("firmware_exit_code", Type::Integer, true),
+                         f("exit_code", Type::Integer), f("instructions", Type::Count), f("cycles", Type::Count),
+                         f("simulated_ps", Type::Count)}};
+  return s;
+}
+
+const std::vector<const Schema*>& all_schemas() {
+  static const std::vector<const Schema*> all = {&plan_schema(), &query_schema(), &run_schema()};
+  return all;
+}
+
+const Schema* schema_for_kind(const std::string& kind) {
+  for (const Schema* s : all_schemas()) {
+    if (s->kind == kind) return s;
+  }
+  return nullptr;
+}
+
+std::string type_name(const Field& fd) {
+  static const char* const names[] = {"boolean",      "integer",       "count",
+                                      "number",       "string",        "array<count>",
+                                      "array<number>", "array<array<number>>", "object",
+                                      "map<count>"};
+  return std::string(names[static_cast<int>(fd.type)]) + (fd.nullable ? "|null" : "");
+}
+
+const Json* find_field(const Json& j, const std::string& name) {
+  if (j.is_object()) {
+    if (const auto it = j.find(name); it != j.end()) return &*it;
+    for (size_t dot = name.find('.'); dot != std::string::npos; dot = name.find('.', dot + 1)) {
+      const auto it = j.find(name.substr(0, dot));
+      if (it == j.end()) continue;
+      if (const Json* v = find_field(*it, name.substr(dot + 1))) return v;
+    }
+  } else if (j.is_array()) {
+    const size_t dot = name.find('.');
+    const std::string head = name.substr(0, dot);
+    size_t i = 0;
+    const auto res = std::from_chars(head.data(), head.data() + head.size(), i);
+    if (head.empty() || res.ptr != head.data() + head.size() || i >= j.size()) return nullptr;
+    return dot == std::string::npos ? &j[i] : find_field(j[i], name.substr(dot + 1));
+  }
+  return nullptr;
+}
+
+// ---- checking ------------------------------------------------------------------------------
+
+namespace {
+
+std::string found(const Json& v) {
+  switch (v.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::string: return "a string";
+    case Json::value_t::number_integer: return "a negative integer";  // nlohmann keeps the others unsigned
+    case Json::value_t::number_unsigned: return "an integer";
+    case Json::value_t::number_float: return "a number with a fraction or exponent";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::object: return "an object";
+    default: return "a value of no JSON type";
+  }
+}
+
+bool is_count(const Json& v) { return v.is_number_unsigned(); }
+
+bool is_int64(const Json& v) {
+  return v.is_number_integer() &&
+         (!v.is_number_unsigned() || v.get<uint64_t>() <= static_cast<uint64_t>(std::numeric_limits<int64_t>::max()));
+}
+
+void expect(bool ok, const std::string& name, const std::string& what, const Json& v) {
+  if (!ok) throw SchemaError(name, "expected " + what + ", found " + found(v));
+}
+
+void check_value(const Json& v, const Field& fd) {
+  if (fd.nullable && v.is_null()) return;
+  const std::string& n = fd.name;
+  const std::string null = fd.nullable ? " or null" : "";
+  const auto each = [&](const Json& a, const char* what, auto&& ok) {
+    for (size_t i = 0; i < a.size(); ++i) expect(ok(a[i]), n + "[" + std::to_string(i) + "]", what, a[i]);
+  };
+  switch (fd.type) {
+    case Type::Boolean: expect(v.is_boolean(), n, "a boolean" + null, v); break;
+    case Type::Integer: expect(is_int64(v), n, "an integer" + null, v); break;
+    case Type::Count: expect(is_count(v), n, "a non-negative integer" + null, v); break;
+    case Type::Number: expect(v.is_number(), n, "a number" + null, v); break;
+    case Type::String: expect(v.is_string(), n, "a string" + null, v); break;
+    case Type::Object: expect(v.is_object(), n, "an object" + null, v); break;
+    case Type::CountList:
+      expect(v.is_array(), n, "an array of non-negative integers" + null, v);
+      each(v, "a non-negative integer", is_count);
+      break;
+    case Type::NumberList:
+      expect(v.is_array(), n, "an array of numbers" + null, v);
+      each(v, "a number", [](const Json& e) { return e.is_number(); });
+      break;
+    case Type::NumberRows:
+      expect(v.is_array(), n, "an array of arrays of numbers" + null, v);
+      for (size_t i = 0; i < v.size(); ++i) {
+        const std::string row = n + "[" + std::to_string(i) + "]";
+        expect(v[i].is_array(), row, "an array of numbers", v[i]);
+        for (size_t k = 0; k < v[i].size(); ++k)
+          expect(v[i][k].is_number(), row + "[" + std::to_string(k) + "]", "a number", v[i][k]);
+      }
+      break;
+    case Type::CountMap:
+      expect(v.is_object(), n, "an object of non-negative integers" + null, v);
+      for (const auto& [k, c] : v.items()) expect(is_count(c), n + "." + k, "a non-negative integer", c);
+      break;
+  }
+}
+
+// The name of member `key` of the object `parent` ("" for the top level).
+std::string join(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+const Field* field_named(const Schema& s, const std::string& name) {
+  for (const Field& fd : s.fields) {
+    if (fd.name == name) return &fd;
+  }
+  return nullptr;
+}
+
+// The object that holds field `name` ("build" for "build.cycles"), nullptr when that object is
+// null (a nullable object's members are not there then). The table lists an object before its
+// members, so check() has checked it by the time it asks.
+const Json* parent_of(const Json& j, const std::string& name) {
+  const Json* p = &j;
+  for (size_t from = 0, dot; (dot = name.find('.', from)) != std::string::npos; from = dot + 1) {
+    p = &p->at(name.substr(from, dot - from));
+    if (p->is_null()) return nullptr;
+  }
+  return p;
+}
+
+std::string last_part(const std::string& name) {
+  const size_t dot = name.rfind('.');
+  return dot == std::string::npos ? name : name.substr(dot + 1);
+}
+
+void check_members(const Json& o, const std::string& parent, const Schema& s) {
+  for (const auto& [k, v] : o.items()) {
+    const std::string name = join(parent, k);
+    const Field* fd = field_named(s, name);
+    if (!fd) throw SchemaError(name, "not a field of a " + s.kind + " result (see docs/results.md)");
+    if (fd->type == Type::Object && v.is_object()) check_members(v, name, s);
+  }
+}
+
+}  // namespace
+
+void check(const Json& j, const Schema& s) {
+  if (!j.is_object()) throw SchemaError("(top level)", "expected an object, found " + found(j));
+  for (const Field& fd : s.fields) {
+    const Json* p = parent_of(j, fd.name);
+    if (!p) continue;
+    const auto it = p->find(last_part(fd.name));
+    if (it == p->end()) throw SchemaError(fd.name, "missing");
+    check_value(*it, fd);
+  }
+  check_members(j, "", s);
+  if (j.at("schema_version").get<uint64_t>() != static_cast<uint64_t>(kSchemaVersion))
+    throw SchemaError("schema_version", "is " + j.at("schema_version").dump() + ", this build reads version " +
+                                            std::to_string(kSchemaVersion));
+  if (j.at("kind").get<std::string>() != s.kind)
+    throw SchemaError("kind", "is " + j.at("kind").get<std::string>() + ", expected " + s.kind);
+}
+
+const Schema& check_any(const Json& j) {
+  if (!j.is_object()) throw SchemaError("(top level)", "expected an object, found " + found(j));
+  const auto it = j.find("kind");
+  if (it == j.end()) throw SchemaError("kind", "missing");
+  if (!it->is_string()) throw SchemaError("kind", "expected a string, found " + found(*it));
+  const Schema* s = schema_for_kind(it->get<std::string>());
+  if (!s) throw SchemaError("kind", "unknown kind " + it->dump() + " (plan, chip_query or vp_run)");
+  check(j, *s);
+  return *s;
+}
+
+// ---- writing -------------------------------------------------------------------------------
+
+namespace {
+
+std::string quote(const std::string& s) { return Json(s).dump(-1, ' ', false, Json::error_handler_t::replace); }
+
+std::string number(double v, Digits d, const std::string& name) {
+  if (!std::isfinite(v)) throw std::invalid_argument("field " + name + ": not a finite number (JSON has none)");
+  char buf[400];
+  const auto res = d == Digits::Fixed6 ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6)
+                                       : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  return std::string(buf, res.ptr);
+}
+
+// `fd` is the field `v` is, or whose element or member it is (arrays, maps); nullptr outside a
+// table. Depth 0 is the top-level object (one member a line), depth 1 its members (an array of
+// rows one row a line); deeper values are inline.
+void emit(std::string& out, const Json& v, const std::string& name, const Field* fd, const Schema* s, int depth) {
+  switch (v.type()) {
+    case Json::value_t::number_float:
+      // In a result, the field's digits; a value alone (dump_inline), the shortest text that reads back the same.
+      if (!s && std::isfinite(v.get<double>())) out += v.dump();
+      else out += number(v.get<double>(), fd ? fd->digits : Digits::Exact, name);
+      return;
+    case Json::value_t::string: out += quote(v.get_ref<const std::string&>()); return;
+    case Json::value_t::array: {
+      const bool rows = depth == 1 && fd && fd->type == Type::NumberRows && !v.empty();
+      out += '[';
+      for (size_t i = 0; i < v.size(); ++i) {
+        out += rows ? (i ? ",\n    " : "\n    ") : (i ? ", " : "");
+        emit(out, v[i], name + "[" + std::to_string(i) + "]", fd, s, depth + 1);
+      }
+      out += rows ? "\n  ]" : "]";
+      return;
+    }
+    case Json::value_t::object: {
+      out += depth == 0 ? "{\n  " : "{";
+      bool first = true;
+      for (const auto& [k, m] : v.items()) {
+        if (!first) out += depth == 0 ? ",\n  " : ", ";
+        first = false;
+        const std::string child = depth == 0 ? k : name + "." + k;
+        const Field* cf = fd && fd->type == Type::CountMap ? fd : s ? field_named(*s, child) : nullptr;
+        out += quote(k) + ": ";
+        emit(out, m, child, cf, s, depth + 1);
+      }
+      out += depth == 0 ? "\n}\n" : "}";
+      return;
+    }
+    default: out += v.dump(); return;  // null, booleans, integers: locale-independent
+  }
+}
+
+}  // namespace
+
+std::string dump(const Json& j, const Schema& s) {
+  std::string out;
+  emit(out, j, "", nullptr, &s, 0);
+  return out;
+}
+
+std::string dump_inline(const Json& v) {
+  std::string out;
+  emit(out, v, "", nullptr, nullptr, 1);
+  return out;
+}
+
+// ---- the records ---------------------------------------------------------------------------
+
+namespace {
+
+template <class T>
+Json opt(const std::optional<T>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
+template <class T>
+std::optional<T> opt_get(const Json& v) {
+  return v.is_null() ? std::nullopt : std::optional<T>(v.get<T>());
+}
+
+}  // namespace
+
+bool PlanCounters::operator==(const PlanCounters& o) const {
+  const auto t = [](const PlanCounters& c) {
+    return std::tie(c.expansions, c.rounds, c.neighbour_queries, c.neighbours_returned, c.collision_checks, c.splits,
+                    c.overrides, c.hibernations, c.reactivations, c.trees_pruned, c.max_trees_active, c.iterations,
+                    c.avg_trees_active);
+  };
+  return t(*this) == t(o);
+}
+
+bool PlanRecord::operator==(const PlanRecord& o) const {
+  const auto t = [](const PlanRecord& r) {
+    return std::tie(r.success, r.path_cost, r.path, r.path_iteration, r.waypoints, r.counters, r.planner, r.workload,
+                    r.map, r.precision, r.rounded_to_float32, r.edge_check, r.seed, r.samples, r.radius,
+                    r.cost_history, r.fmt_reference, r.timing_ms);
+  };
+  return t(*this) == t(o);
+}
+
+bool QueryRecord::operator==(const QueryRecord& o) const {
+  const auto t = [](const QueryRecord& r) {
+    return std::tie(r.success, r.path_cost, r.path, r.cycles, r.latency_ms, r.build, r.search, r.dma, r.workload,
+                    r.firmware_exit_code, r.samples, r.error, r.counters);
+  };
+  return t(*this) == t(o);
+}
+
+bool RunRecord::operator==(const RunRecord& o) const {
+  const auto t = [](const RunRecord& r) {
+    return std::tie(r.success, r.firmware, r.outcome, r.firmware_exit_code, r.exit_code, r.instructions, r.cycles,
+                    r.simulated_ps);
+  };
+  return t(*this) == t(o);
+}
+
+void to_json(Json& j, const PlanRecord& r) {
+  const PlanCounters& c = r.counters;
+  j = Json::object();
+  j["schema_version"] = kSchemaVersion;
+  j["kind"] = plan_schema().kind;
+  j["success"] = r.success;
+  j["path_cost"] = opt(r.path_cost);
+  j["path"] = r.path;
+  j["path_iteration"] = r.path_iteration;
+  j["waypoints"] = r.waypoints;
+  j["counters"] = Json{{"expansions", c.expansions},
+                       {"rounds", c.rounds},
+                       {"neighbour_queries", c.neighbour_queries},
+                       {"neighbours_returned", c.neighbours_returned},
+                       {"collision_checks", c.collision_checks},
+                       {"splits", c.splits},
+                       {"overrides", c.overrides},
+                       {"hibernations", c.hibernations},
+                       {"reactivations", c.reactivations},
+                       {"trees_pruned", c.trees_pruned},
+                       {"max_trees_active", c.max_trees_active},
+                       {"iterations", c.iterations},
+                       {"avg_trees_active", c.avg_trees_active}};
+  j["planner"] = r.planner;
+  j["workload"] = r.workload;
+  j["map"] = r.map;
+  j["precision"] = r.precision;
+  const Rounded& rd = r.rounded_to_float32;
+  j["rounded_to_float32"] = Json{{"samples", rd.samples}, {"start", rd.start}, {"goal", rd.goal}};
+  j["edge_check"] = r.edge_check;
+  j["seed"] = r.seed;
+  j["samples"] = r.samples;
+  j["radius"] = r.radius;
+  j["cost_history"] = r.cost_history;
+  j["fmt_reference"] = r.fmt_reference ? Json{{"success", r.fmt_reference->success},
+                                              {"path_cost", opt(r.fmt_reference->path_cost)},
+                                              {"expansions", r.fmt_reference->expansions}}
+                                       : Json(nullptr);
+  const PlanTiming& t = r.timing_ms;
+  j["timing_ms"] = Json{{"sampling", t.sampling}, {"kdtree", t.kdtree}, {"build", t.build}, {"search", t.search}};
+}
+
+void from_json(const Json& j, PlanRecord& r) {
+  check(j, plan_schema());
+  r.success = j["success"].get<bool>();
+  r.path_cost = opt_get<double>(j["path_cost"]);
+  r.path = j["path"].get<std::vector<uint64_t>>();
+  r.path_iteration = j["path_iteration"].get<int64_t>();
+  r.waypoints = j["waypoints"].get<std::vector<std::vector<double>>>();
+  const Json& c = j["counters"];
+  PlanCounters& o = r.counters;
+  for (auto [key, dst] : {std::pair{"expansions", &o.expansions},
+                          {"rounds", &o.rounds},
+                          {"neighbour_queries", &o.neighbour_queries},
+                          {"neighbours_returned", &o.neighbours_returned},
+                          {"collision_checks", &o.collision_checks},
+                          {"splits", &o.splits},
+                          {"overrides", &o.overrides},
+                          {"hibernations", &o.hibernations},
+                          {"reactivations", &o.reactivations},
+                          {"trees_pruned", &o.trees_pruned},
+                          {"max_trees_active", &o.max_trees_active},
+                          {"iterations", &o.iterations}})
+    *dst = c[key].get<uint64_t>();
+  o.avg_trees_active = c["avg_trees_active"].get<double>();
+  r.planner = j["planner"].get<std::string>();
+  r.workload = j["workload"].get<std::string>();
+  r.map = j["map"].get<std::string>();
+  r.precision = j["precision"].get<std::string>();
+  const Json& rd = j["rounded_to_float32"];
+  r.rounded_to_float32 = {rd["samples"].get<uint64_t>(), rd["start"].get<bool>(), rd["goal"].get<bool>()};
+  r.edge_check = j["edge_check"].get<std::string>();
+  r.seed = j["seed"].get<uint64_t>();
+  r.samples = j["samples"].get<uint64_t>();
+  r.radius = j["radius"].get<double>();
+  r.cost_history = j["cost_history"].get<std::vector<double>>();
+  r.fmt_reference.reset();
+  if (const Json& fr = j["fmt_reference"]; !fr.is_null())
+    r.fmt_reference = FmtReference{fr["success"].get<bool>(), opt_get<double>(fr["path_cost"]),
+                                   fr["expansions"].get<uint64_t>()};
+  const Json& t = j["timing_ms"];
+  r.timing_ms = {t["sampling"].get<double>(), t["kdtree"].get<double>(), t["build"].get<double>(),
+                 t["search"].get<double>()};
+}
+
+void to_json(Json& j, const QueryRecord& r) {
+  j = Json::object();
+  j["schema_version"] = kSchemaVersion;
+  j["kind"] = query_schema().kind;
+  j["success"] = r.success;
+  j["path_cost"] = opt(r.path_cost);
+  j["path"] = r.path;
+  j["cycles"] = r.cycles;
+  j["latency_ms"] = r.latency_ms;
+  for (const auto& [key, p] : {std::pair{"build", &r.build}, {"search", &r.search}, {"dma", &r.dma}})
+    j[key] = Json{{"cycles", p->cycles}, {"ms", p->ms}};
+  j["workload"] = r.workload;
+  j["firmware_exit_code"] = opt(r.firmware_exit_code);
+  j["samples"] = r.samples;
+  j["error"] = r.error;
+  Json& c = j["counters"] = Json::object();
+  for (const auto& [name, v] : r.counters) {
+    if (c.contains(name)) throw std::invalid_argument("field counters: the counter " + name + " is named twice");
+    c[name] = v;
+  }
+}
+
+void from_json(const Json& j, QueryRecord& r) {
+  check(j, query_schema());
+  r.success = j["success"].get<bool>();
+  r.path_cost = opt_get<double>(j["path_cost"]);
+  r.path = j["path"].get<std::vector<uint64_t>>();
+  r.cycles = j["cycles"].get<uint64_t>();
+  r.latency_ms = j["latency_ms"].get<double>();
+  for (auto [key, p] : {std::pair{"build", &r.build}, {"search", &r.search}, {"dma", &r.dma}})
+    *p = Phase{j[key]["cycles"].get<uint64_t>(), j[key]["ms"].get<double>()};
+  r.workload = j["workload"].get<std::string>();
+  r.firmware_exit_code = opt_get<int64_t>(j["firmware_exit_code"]);
+  r.samples = j["samples"].get<uint64_t>();
+  r.error = j["error"].get<std::string>();
+  r.counters.clear();
+  for (const auto& [name, v] : j["counters"].items()) r.counters.emplace_back(name, v.get<uint64_t>());
+}
+
+void to_json(Json& j, const RunRecord& r) {
+  j = Json::object();
+  j["schema_version"] = kSchemaVersion;
+  j["kind"] = run_schema().kind;
+  j["success"] = r.success;
+  j["firmware"] = r.firmware;
+  j["outcome"] = r.outcome;
+  j["firmware_exit_code"] = opt(r.firmware_exit_code);
+  j["exit_code"] = r.exit_code;
+  j["instructions"] = r.instructions;
+  j["cycles"] = r.cycles;
+  j["simulated_ps"] = r.simulated_ps;
+}
+
+void from_json(const Json& j, RunRecord& r) {
+  check(j, run_schema());
+  r.success = j["success"].get<bool>();
+  r.firmware = j["firmware"].get<std::string>();
+  r.outcome = j["outcome"].get<std::string>();
+  r.firmware_exit_code = opt_get<int64_t>(j["firmware_exit_code"]);
+  r.exit_code = j["exit_code"].get<int64_t>();
+  r.instructions = j["instructions"].get<uint64_t>();
+  r.cycles = j["cycles"].get<uint64_t>();
+  r.simulated_ps = j["simulated_ps"].get<uint64_t>();
+}
+
+std::string to_text(const PlanRecord& r) { return dump(Json(r), plan_schema()); }
+std::string to_text(const QueryRecord& r) { return dump(Json(r), query_schema()); }
+std::string to_text(const RunRecord& r) { return dump(Json(r), run_schema()); }
+
+// ---- reading -------------------------------------------------------------------------------
+
+namespace {
+
+Json parse_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot open for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, "read failed");
+  try {
+    return Json::parse(text.str());
+  } catch (const Json::parse_error& e) {
+    // nlohmann's message without its "[json.exception.parse_error.101] " tag.
+    std::string m = e.what();
+    const size_t at = m.find("] ");
+    if (m.rfind("[json.exception", 0) == 0 && at != std::string::npos) m.erase(0, at + 2);
+    throw InputError(path, "not a JSON result: " + m);
+  }
+}
+
+template <class Record>
+Record read_as(const std::string& path, const Schema& s) {
+  const Json j = parse_file(path);
+  try {
+    check(j, s);
+    return j.get<Record>();
+  } catch (const SchemaError& e) {
+    throw InputError(path, e.what());
+  }
+}
+
+}  // namespace
+
+Json read_result_file(const std::string& path) {
+  Json j = parse_file(path);
+  try {
+    check_any(j);
+  } catch (const SchemaError& e) {
+    throw InputError(path, e.what());
+  }
+  return j;
+}
+
+PlanRecord read_plan_file(const std::string& path) { return read_as<PlanRecord>(path, plan_schema()); }
+QueryRecord read_query_file(const std::string& path) { return read_as<QueryRecord>(path, query_schema()); }
+RunRecord read_run_file(const std::string& path) { return read_as<RunRecord>(path, run_schema()); }
+
+}  // namespace arborist::results
