@@ -6,11 +6,14 @@ repeat="${2:-3}"
 n7="${3:-10000}"
 vp="$build/vp/arborist-vp"
 golden="$build/host/arborist"
-[ -x "$vp" ] && [ -x "$golden" ] || { echo "build first: $vp, $golden" >&2; exit 2; }
+json="$build/workloads/arborist-json"
+[ -x "$vp" ] && [ -x "$golden" ] && [ -x "$json" ] || { echo "build first: $vp, $golden, $json" >&2; exit 2; }
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 now() { date +%s.%N; }
-# A number from a result JSON ("name": value), the first occurrence.
-field() { grep -o "\"$2\": [0-9.e+-]*" "$1" | head -1 | sed -E 's/.*: //'; }
-path() { grep -o '"path": \[[^]]*\]' "$1"; }
+# A field of a result JSON read through the schema (docs/results.md: cycles, path_cost,
+# counters.accel.manager.rounds, ...), empty when the file is not a valid result or has no such
+# field; equal numbers print equal.
+field() { "$json" get "$1" "$2" 2>/dev/null; }
+path() { field "$1" path; }
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }

@@ -25,8 +25,7 @@ for wl in 2d-city 2d-maze 3d-drone 5d-arm 7d-arm; do
   vpw=$(printf '%s\n' "${vp_times[@]}" | median); gw=$(printf '%s\n' "${g_times[@]}" | median)
   tc=$(field "$tmp/t.json" cycles); tl=$(field "$tmp/t.json" latency_ms)
   pc=$(field "$tmp/p.json" cycles); pl=$(field "$tmp/p.json" latency_ms)
-  cost() { grep -o '"path_cost": [^,]*' "$1" | sed -E 's/.*: //'; }
-  gc=$(cost "$tmp/g.json"); cc=$(cost "$tmp/p.json"); tcc=$(cost "$tmp/t.json")
+  gc=$(field "$tmp/g.json" path_cost); cc=$(field "$tmp/p.json" path_cost); tcc=$(field "$tmp/t.json" path_cost)
   same=$([ "$gc" = "$cc" ] && [ "$gc" = "$tcc" ] && echo "$cc (both equal)" || echo "tigris $tcc, +pqr $cc, golden $gc")
   printf '| %s | %s | %s | %s | %.3f | %s | %.3f | %.2fx | 1.2-2.4x | %.3f | %.3f | %.1f |\n' "$wl" "$n" "$same" "$tc" "$tl" "$pc" "$pl" \
     "$(awk -v a="$tc" -v b="$pc" 'BEGIN {print a / b}')" "$vpw" "$gw" "$(awk -v a="$vpw" -v b="$gw" 'BEGIN {print a / b}')"

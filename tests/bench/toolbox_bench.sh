@@ -31,7 +31,8 @@ for wl in 2d-city 2d-maze 3d-drone 5d-arm 7d-arm; do
   done
   vpw=$(printf '%s\n' "${vp_times[@]}" | median); gw=$(printf '%s\n' "${g_times[@]}" | median)
   tc=$(field "$tmp/t.json" cycles); pc=$(field "$tmp/p.json" cycles); ac=$(field "$tmp/a.json" cycles)
-  rounds=$(field "$tmp/a.json" accel.manager.rounds); active=$(field "$tmp/a.json" accel.manager.active_trees_sum)
+  rounds=$(field "$tmp/a.json" counters.accel.manager.rounds)
+  active=$(field "$tmp/a.json" counters.accel.manager.active_trees_sum)
   same="no: chip $(field "$tmp/a.json" path_cost), golden $(field "$tmp/g.json" path_cost)"
   [ "$(path "$tmp/a.json")" = "$(path "$tmp/g.json")" ] && [ "$(field "$tmp/a.json" path_cost)" = "$(field "$tmp/g.json" path_cost)" ] &&
     same="yes, cost $(field "$tmp/a.json" path_cost)"

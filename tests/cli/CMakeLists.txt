@@ -3,6 +3,9 @@
 set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(ARB $<TARGET_FILE:arborist>)
+# Results are read through the schema: arborist-json get FILE FIELD (docs/results.md).
+set(AJ $<TARGET_FILE:arborist-json>)
+set(ROUNDED "rounded_to_float32.samples rounded_to_float32.start rounded_to_float32.goal")
 
 function(cli_test name rc regex)
   add_test(NAME cli.${name} COMMAND ${EXPECT} ${rc} ${regex} ${ARGN})
@@ -120,16 +123,17 @@ cli_test(cfgs_missing_hint 2 "arm50_cfgs.txt: the arm start/goal configuration f
 set(FP ${DATA}/full_precision.samples)
 set(FPO ${CMAKE_CURRENT_BINARY_DIR}/fp)
 file(MAKE_DIRECTORY ${FPO})
-cli_test(float64_points_exact 0 "same samples: .*rounded_to_float32\": \\{\"samples\": 0, \"start\": false, \"goal\": false\\}"
+cli_test(float64_points_exact 0 "same samples, rounded: 0 false false$"
          sh -c "rm -f ${FPO}/s64.txt ${FPO}/r64.json && $<TARGET_FILE:arborist> plan --map ${DATA}/walled.map --samples-in ${FP} \
                 --start 0.30000000000000004,0.5 --precision float64 --samples-out ${FPO}/s64.txt --json ${FPO}/r64.json && \
                 grep -v '^#' ${FP} > ${FPO}/a64 && grep -v '^#' ${FPO}/s64.txt > ${FPO}/b64 && cmp ${FPO}/a64 ${FPO}/b64 && \
-                echo \"same samples: $(tr '\\n' ' ' < ${FPO}/r64.json)\"")
+                echo \"same samples, rounded: $(${AJ} get ${FPO}/r64.json ${ROUNDED} | tr '\\n' ' ' | sed 's/ $//')\"")
 cli_test(float32_rounding_reported 0 "rounded +to float32 \\(--precision float32\\): 30 samples, the start$"
          ${ARB} plan --map ${DATA}/walled.map --samples-in ${FP} --start 0.30000000000000004,0.5 --precision float32)
-cli_test(float32_rounding_in_json 0 "rounded_to_float32\": \\{\"samples\": 30, \"start\": true, \"goal\": false\\}"
+cli_test(float32_rounding_in_json 0 "^rounded: 30 true false$"
          sh -c "rm -f ${FPO}/r32.json && $<TARGET_FILE:arborist> plan --map ${DATA}/walled.map --samples-in ${FP} \
-                --start 0.30000000000000004,0.5 --precision float32 --json ${FPO}/r32.json && cat ${FPO}/r32.json")
+                --start 0.30000000000000004,0.5 --precision float32 --json ${FPO}/r32.json && \
+                echo \"rounded: $(${AJ} get ${FPO}/r32.json ${ROUNDED} | tr '\\n' ' ' | sed 's/ $//')\"")
 cli_test(samples_wrong_dimension 2 "samples_3d.txt: line 1 has 3 coordinates, the workload has 2 dimensions"
          ${ARB} plan --samples-in ${DATA}/samples_3d.txt)
 cli_test(unreachable_goal_is_no_path 0 "no path between start and goal"
@@ -142,4 +146,4 @@ cli_test(compare_fmt 0 "FMT\\* cost" ${ARB} plan --workload 2d-city --samples 40
 add_test(NAME cli.deterministic_json
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_json.sh ${CMAKE_CURRENT_BINARY_DIR}/det
                  ${ARB} plan --workload 2d-city --planner arborist --samples 5000 --seed 4 --threads 2)
-set_tests_properties(cli.deterministic_json PROPERTIES LABELS cli TIMEOUT 120)
+set_tests_properties(cli.deterministic_json PROPERTIES LABELS cli TIMEOUT 120 ENVIRONMENT "ARBORIST_JSON=${AJ}")

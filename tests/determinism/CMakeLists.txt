@@ -5,10 +5,11 @@ set(SAME ${CMAKE_CURRENT_SOURCE_DIR}/same_outputs.sh)
 set(ARB $<TARGET_FILE:arborist>)
 set(VPX $<TARGET_FILE:arborist-vp>)
 set(D ${CMAKE_CURRENT_BINARY_DIR})
+set(AJ $<TARGET_FILE:arborist-json>)
 
 function(det_test name)
   add_test(NAME det.${name} COMMAND ${SAME} ${D}/${name} ${ARGN})
-  set_tests_properties(det.${name} PROPERTIES LABELS "cli" TIMEOUT 300)
+  set_tests_properties(det.${name} PROPERTIES LABELS "cli" TIMEOUT 300 ENVIRONMENT "ARBORIST_JSON=${AJ}")
 endfunction()
 
 set(HQ plan --workload 2d-city --samples 4000 --seed 4 --start 5.5,5.5 --goal 1018.25,1018.5

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # same_outputs.sh DIR CMD_A... ::: CMD_B...: runs both commands (each may start with env
 # VAR=VALUE ...), @OUT@ in them being DIR/a and DIR/b, and passes when both exit with 0, wrote
-# the same files, at least one JSON with "success": true, and every file is byte-identical to
-# its twin once the wall-clock line ("timing_ms") is left out.
+# the same files, at least one JSON result with success true (read through the schema by
+# arborist-json, $ARBORIST_JSON), and every file is byte-identical to its twin once the
+# wall-clock line ("timing_ms", one line: docs/results.md) is left out.
 set -u
+json="${ARBORIST_JSON:?the arborist-json tool (ctest sets ARBORIST_JSON)}"
 dir="$1"; shift
 a=(); b=(); side=a
 for x in "$@"; do
@@ -16,7 +18,9 @@ rm -rf "$dir/a" "$dir/b" && mkdir -p "$dir/a" "$dir/b" || exit 1
 "${b[@]}" > "$dir/b.stdout" 2>&1 || { cat "$dir/b.stdout"; echo "FAIL: the second command"; exit 1; }
 la=$(cd "$dir/a" && ls -A); lb=$(cd "$dir/b" && ls -A)
 [ -n "$la" ] && [ "$la" = "$lb" ] || { echo "FAIL: outputs '$la' and '$lb'"; exit 1; }
-grep -qs '"success": true' "$dir"/a/*.json || { echo "FAIL: no JSON with a path"; exit 1; }
+path=no
+for f in "$dir"/a/*.json; do [ "$("$json" get "$f" success)" = true ] && path=yes; done
+[ $path = yes ] || { echo "FAIL: no JSON with a path"; exit 1; }
 for f in $la; do
   if ! cmp <(grep -v '"timing_ms"' "$dir/a/$f") <(grep -v '"timing_ms"' "$dir/b/$f"); then
     echo "FAIL: $f differs"; diff <(grep -v '"timing_ms"' "$dir/a/$f") <(grep -v '"timing_ms"' "$dir/b/$f") | head -10

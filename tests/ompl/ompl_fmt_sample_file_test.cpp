@@ -1,20 +1,19 @@
 // `arborist plan --samples-in FILE --precision float64` against OMPL's FMT* on the same file:
 // the samples (and the --start) are full-precision doubles, not float32 values, and the front
 // end must plan on them exactly as given. The front end runs as a user runs it (its JSON is
-// read back); OMPL runs on the file's numbers through the bridge (ompl_fmt_bridge.hpp) with the
-// same radius and edge checker. Same path (node ids) and the same cost to 1e-9 relative.
+// read back through the result schema); OMPL runs on the file's numbers through the bridge
+// (ompl_fmt_bridge.hpp) with the same radius and edge checker. Same path (node ids) and the same cost to 1e-9 relative.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <ostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "arborist/host/planners.hpp"
+#include "arborist/workloads/result_schema.hpp"
 #include "arborist/workloads/rng.hpp"
 #include "arborist/workloads/sampling.hpp"
 #include "arborist/workloads/workload.hpp"
@@ -22,34 +21,6 @@
 
 namespace arborist {
 namespace {
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// The text after `"key": ` in the JSON, up to the next ',' or newline ('[' ... ']' for a list).
-std::string json_field(const std::string& json, const std::string& key) {
-  const std::string k = "\"" + key + "\": ";
-  const size_t at = json.find(k);
-  if (at == std::string::npos) return {};
-  const size_t from = at + k.size();
-  const size_t to = json[from] == '[' ? json.find(']', from) + 1 : json.find_first_of(",\n", from);
-  return json.substr(from, to - from);
-}
-
-std::vector<uint32_t> ids_of(const std::string& list) {
-  std::vector<uint32_t> out;
-  std::string s = list;
-  for (char& c : s)
-    if (c == '[' || c == ']' || c == ',') c = ' ';
-  std::istringstream in(s);
-  uint32_t v;
-  while (in >> v) out.push_back(v);
-  return out;
-}
 
 // N valid points of the workload drawn as doubles (not rounded to float32).
 SampleSet full_precision_samples(const StateValidator& v, size_t n, uint64_t seed) {
@@ -100,8 +71,8 @@ TEST_P(OmplFmtSampleFile, Float64UsesTheFilesNumbersExactly) {
                           " --planner fmt --precision float64 --edge-check discrete:0.25 --samples-in " + samples_path +
                           " --start " + start_text + " --json " + json_path + " > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  const std::string json = read_all(json_path);
-  ASSERT_EQ(json_field(json, "success"), "true") << "no path: the case compares no path";
+  const results::PlanRecord json = results::read_plan_file(json_path);
+  ASSERT_TRUE(json.success) << "no path: the case compares no path";
 
   PlanProblem p;
   p.validator = w.validator;
@@ -111,16 +82,17 @@ TEST_P(OmplFmtSampleFile, Float64UsesTheFilesNumbersExactly) {
   p.samples = read_samples(samples_path, w.dims());  // the file's numbers, exactly
   ASSERT_EQ(p.samples.coords, drawn.coords) << "the sample file does not round-trip";
   p.radius = fmt_radius(w.dims(), p.samples.size(), w.free_volume);
-  ASSERT_EQ(std::strtod(json_field(json, "radius").c_str(), nullptr), p.radius);
+  ASSERT_EQ(json.radius, p.radius);
   ASSERT_TRUE(omplbridge::NodeIds(p).unique());
 
   const omplbridge::OmplFmtResult om = omplbridge::run_ompl_fmt(p);
   ASSERT_EQ(om.radius_used, p.radius) << om.radius_method;
   ASSERT_TRUE(om.solved) << om.status;
   ASSERT_TRUE(om.path_mapped);
-  const double cost = std::strtod(json_field(json, "path_cost").c_str(), nullptr);
+  ASSERT_TRUE(json.path_cost.has_value());
+  const double cost = *json.path_cost;
   EXPECT_NEAR(cost, om.path_cost, 1e-9 * om.path_cost);
-  EXPECT_EQ(ids_of(json_field(json, "path")), om.path);
+  EXPECT_EQ(std::vector<uint32_t>(json.path.begin(), json.path.end()), om.path);
   std::printf("[ompl-fmt-file] %s N=%zu seed=%llu cost arborist plan=%.17g OMPL=%.17g, path %zu nodes\n",
               c.workload.c_str(), c.n, static_cast<unsigned long long>(c.seed), cost, om.path_cost, om.path.size());
 }

@@ -54,7 +54,8 @@ int run(int argc, char** argv) {
     if (argc == 3 && !one) throw InputError(argv[2], "unknown kind (plan, chip_query or vp_run)");
     for (const Schema* s : all_schemas()) {
       if (one && s != one) continue;
-      for (const Field& f : s->fields) std::printf("%s %s %s\n", s->kind.c_str(), f.name.c_str(), type_name(f).c_str());
+      for (const Field& f : s->fields)
+        std::printf("%s %s %s\n", s->kind.c_str(), f.name.c_str(), type_name(f).c_str());
     }
     return 0;
   }

@@ -156,8 +156,11 @@ std::string found(const Json& v) {
     case Json::value_t::null: return "null";
     case Json::value_t::boolean: return "a boolean";
     case Json::value_t::string: return "a string";
-    case Json::value_t::number_integer: return "a negative integer";  // nlohmann keeps the others unsigned
-    case Json::value_t::number_unsigned: return "an integer";
+    case Json::value_t::number_integer: return v.get<int64_t>() < 0 ? "a negative integer" : "an integer";
+    case Json::value_t::number_unsigned:
+      return v.get<uint64_t>() > static_cast<uint64_t>(std::numeric_limits<int64_t>::max())
+                 ? "an integer above 2^63 - 1"
+                 : "an integer";
     case Json::value_t::number_float: return "a number with a fraction or exponent";
     case Json::value_t::array: return "an array";
     case Json::value_t::object: return "an object";
@@ -165,7 +168,10 @@ std::string found(const Json& v) {
   }
 }
 
-bool is_count(const Json& v) { return v.is_number_unsigned(); }
+// A parsed non-negative integer is number_unsigned; one set from a signed C++ integer is not.
+bool is_count(const Json& v) {
+  return v.is_number_unsigned() || (v.is_number_integer() && v.get<int64_t>() >= 0);
+}
 
 bool is_int64(const Json& v) {
   return v.is_number_integer() &&
@@ -262,13 +268,13 @@ void check(const Json& j, const Schema& s) {
     const auto it = p->find(last_part(fd.name));
     if (it == p->end()) throw SchemaError(fd.name, "missing");
     check_value(*it, fd);
+    // The version and the kind come first: a result of another kind or version is refused as such.
+    if (fd.name == kVersion.name && it->get<uint64_t>() != static_cast<uint64_t>(kSchemaVersion))
+      throw SchemaError(fd.name, "is " + it->dump() + ", this build reads version " + std::to_string(kSchemaVersion));
+    if (fd.name == kKind.name && it->get<std::string>() != s.kind)
+      throw SchemaError(fd.name, "is " + it->get<std::string>() + ", expected " + s.kind);
   }
   check_members(j, "", s);
-  if (j.at("schema_version").get<uint64_t>() != static_cast<uint64_t>(kSchemaVersion))
-    throw SchemaError("schema_version", "is " + j.at("schema_version").dump() + ", this build reads version " +
-                                            std::to_string(kSchemaVersion));
-  if (j.at("kind").get<std::string>() != s.kind)
-    throw SchemaError("kind", "is " + j.at("kind").get<std::string>() + ", expected " + s.kind);
 }
 
 const Schema& check_any(const Json& j) {

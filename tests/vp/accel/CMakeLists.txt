@@ -8,12 +8,14 @@ set(GOLD $<TARGET_FILE:arborist>)
 set(VPX $<TARGET_FILE:arborist-vp>)
 set(OUT ${CMAKE_CURRENT_BINARY_DIR}/runs)
 set(EXPECT ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh)
+# Results are read through the schema: arborist-json get FILE FIELD (docs/results.md).
+set(AJ $<TARGET_FILE:arborist-json>)
 
 # chip_test(NAME LABEL WORKLOAD SEED N [options...] [CHECKS chip_vs_golden checks...])
 function(chip_test name label)
   cmake_parse_arguments(CT "" "" "CHECKS" ${ARGN})
   add_test(NAME chip.${name} COMMAND ${CVG} ${CT_CHECKS} ${GOLD} ${VPX} ${OUT} ${CT_UNPARSED_ARGUMENTS})
-  set_tests_properties(chip.${name} PROPERTIES LABELS "${label}" TIMEOUT 900)
+  set_tests_properties(chip.${name} PROPERTIES LABELS "${label}" TIMEOUT 900 ENVIRONMENT "ARBORIST_JSON=${AJ}")
 endfunction()
 
 # The five workloads (embedded generators) at the paper's N, both presets; the 7-DoF arm at
@@ -187,7 +189,7 @@ add_test(NAME chip.unknown_preset COMMAND ${EXPECT} 2 "unknown preset" ${VPX} pa
 add_test(NAME chip.block_model_tlm COMMAND ${EXPECT} 0 "accel.collision.model +tlm" ${VPX} params)
 add_test(NAME chip.block_model_unknown COMMAND ${EXPECT} 2 "accel.kd.model=rtl: unknown block model"
          ${VPX} run --workload 2d-city --samples 500 --set accel.kd.model=rtl)
-add_test(NAME chip.unfinished_query COMMAND sh -c "mkdir -p ${OUT} && ${EXPECT} 5 'time limit' ${VPX} run --workload 2d-city --samples 3000 --max-time 1ms --json ${OUT}/unf.json && grep -q '\"error\": \"UNFINISHED\"' ${OUT}/unf.json")
+add_test(NAME chip.unfinished_query COMMAND sh -c "mkdir -p ${OUT} && ${EXPECT} 5 'time limit' ${VPX} run --workload 2d-city --samples 3000 --max-time 1ms --json ${OUT}/unf.json && test \"$(${AJ} get ${OUT}/unf.json error)\" = UNFINISHED")
 set_tests_properties(chip.unfinished_query PROPERTIES LABELS "chip" TIMEOUT 300)
 add_test(NAME chip.one_sample COMMAND ${EXPECT} 2 "--samples 1: the connection radius" ${VPX} run --workload 2d-city --samples 1)
 add_test(NAME chip.bad_sample_file COMMAND ${EXPECT} 2 "/no/such/samples" ${VPX} run --workload 2d-city --samples-in /no/such/samples)
@@ -244,7 +246,7 @@ add_test(NAME chip.interrupt_mid_burst COMMAND ${EXPECT} 0 "plan: [1-9][0-9]* lo
          ${VPX} run --workload 2d-maze --samples 2000 --seed 4 --plan-flags 8)
 add_test(NAME chip.abort_mid_search_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-maze --samples 4000 --seed 7 --plan-flags 16" ${SPEED_SETTINGS})
-add_test(NAME chip.abort_mid_search COMMAND sh -c "mkdir -p ${OUT} && ${EXPECT} 1 'plan: error ABORTED' ${VPX} run --workload 2d-maze --samples 4000 --seed 7 --plan-flags 16 --quiet --json ${OUT}/ab1.json && ${EXPECT} 1 'plan: error ABORTED' ${VPX} run --workload 2d-maze --samples 4000 --seed 7 --plan-flags 16 --quiet --set core.quantum_ns=100000 --json ${OUT}/ab2.json && grep -q '\"search\": {\"cycles\": [1-9]' ${OUT}/ab1.json && cmp ${OUT}/ab1.json ${OUT}/ab2.json")
+add_test(NAME chip.abort_mid_search COMMAND sh -c "mkdir -p ${OUT} && ${EXPECT} 1 'plan: error ABORTED' ${VPX} run --workload 2d-maze --samples 4000 --seed 7 --plan-flags 16 --quiet --json ${OUT}/ab1.json && ${EXPECT} 1 'plan: error ABORTED' ${VPX} run --workload 2d-maze --samples 4000 --seed 7 --plan-flags 16 --quiet --set core.quantum_ns=100000 --json ${OUT}/ab2.json && test \"$(${AJ} get ${OUT}/ab1.json search.cycles)\" -gt 0 && cmp ${OUT}/ab1.json ${OUT}/ab2.json")
 add_test(NAME chip.accel_errors_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} ${FW_DIR}/accel_errors/accel_errors.elf ${SPEED_SETTINGS})
 set_tests_properties(chip.polling_timing_independent_of_quantum chip.accel_errors_timing_independent_of_quantum

@@ -2,11 +2,12 @@
 # chip_vs_golden.sh [checks...] ARBORIST ARBORIST_VP OUTDIR WORKLOAD SEED SAMPLES [options for both...] [-- arborist-vp options...]
 # Plans the same query with a golden planner in float32 and on the virtual chip (the plan
 # firmware programming ArboristAccel) and requires the same node sequence and the same cost,
-# bit for bit (both JSONs print the float32 cost exactly), and the same amount of work: the
+# bit for bit (both JSONs hold the float32 cost exactly), and the same amount of work: the
 # chip's expansions and collision checks equal the golden's, and for Arborist its rounds,
 # splits, overrides, hibernations, reactivations, pruned trees and peak active trees too. (Neighbourhoods are not compared:
 # the golden computes each node's once and keeps it, the chip re-queries what its neighbour
-# cache no longer holds.)
+# cache no longer holds.) Both results are read through the schema (arborist-json, the tool
+# named by $ARBORIST_JSON), which refuses a malformed one, never by matching their text.
 # Checks, before the positional arguments:
 #   --expect-path        the golden finds a path (so the comparison is of a real path)
 #   --cycles-differ      the arborist-vp options must move cycles: the chip also runs without
@@ -32,8 +33,10 @@ while [ $# -gt 0 ] && [ "$1" != "--" ]; do common="$common $1"; shift; done
 mkdir -p "$out"
 tag="$out/$wl-$seed-$n-$$"
 fail() { echo "FAIL ($wl seed $seed N $n $common -- $*): $msg"; exit 1; }
-# A counter's value from a JSON ("name": value), empty if absent.
-counter() { grep -o "\"$2\": [0-9]*" "$1" | head -1 | sed 's/.*: //'; }
+json="${ARBORIST_JSON:?the arborist-json tool (ctest sets ARBORIST_JSON)}"
+# A field of a checked result (path, path_cost, counters.NAME, ...), empty if it has none.
+get() { "$json" get "$1" "$2" 2>/dev/null; }
+counter() { get "$1" "counters.$2"; }
 
 # shellcheck disable=SC2086
 "$golden" plan --workload "$wl" $common --planner "$planner" --precision float32 --seed "$seed" --samples "$n" --json "$tag.golden.json" >/dev/null || { echo "golden planner failed"; exit 1; }
@@ -41,13 +44,16 @@ counter() { grep -o "\"$2\": [0-9]*" "$1" | head -1 | sed 's/.*: //'; }
 "$vp" run --workload "$wl" $common --planner "$planner" --seed "$seed" --samples "$n" --quiet --json "$tag.chip.json" "$@" >"$tag.chip.log" 2>&1
 rc=$?
 if [ $rc -ne 0 ]; then echo "arborist-vp exited with $rc"; cat "$tag.chip.log"; exit 1; fi
-gp=$(grep -o '"path": \[[^]]*\]' "$tag.golden.json"); cp=$(grep -o '"path": \[[^]]*\]' "$tag.chip.json")
-gc=$(grep -o '"path_cost": [^,]*' "$tag.golden.json"); cc=$(grep -o '"path_cost": [^,]*' "$tag.chip.json")
-gs=$(grep -o '"success": [a-z]*' "$tag.golden.json"); cs=$(grep -o '"success": [a-z]*' "$tag.chip.json")
+"$json" check "$tag.golden.json" "$tag.chip.json" >/dev/null || { echo "a result is not valid (above)"; exit 1; }
+# Equal values print equal (the shortest text that reads back as the same double).
+gp=$(get "$tag.golden.json" path); cp=$(get "$tag.chip.json" path)
+gc=$(get "$tag.golden.json" path_cost); cc=$(get "$tag.chip.json" path_cost)
+gs=$(get "$tag.golden.json" success); cs=$(get "$tag.chip.json" success)
 if [ "$gp" != "$cp" ] || [ "$gc" != "$cc" ] || [ "$gs" != "$cs" ]; then
-  echo "MISMATCH on $wl seed $seed N $n $common -- $*"; echo "golden: $gs $gc"; echo "chip:   $cs $cc"; exit 1
+  echo "MISMATCH on $wl seed $seed N $n $common -- $*"
+  echo "golden: success $gs, cost $gc"; echo "chip:   success $cs, cost $cc"; exit 1
 fi
-if [ $expect_path -eq 1 ] && [ "$gs" != '"success": true' ]; then msg="the golden planner finds no path: choose N or the seed so that the comparison is of a path"; fail "$@"; fi
+if [ $expect_path -eq 1 ] && [ "$gs" != true ]; then msg="the golden planner finds no path: choose N or the seed so that the comparison is of a path"; fail "$@"; fi
 
 # The same work: expansions and collision checks.
 ge=$(counter "$tag.golden.json" expansions); ce=$(counter "$tag.chip.json" accel.control.expansions)
@@ -73,13 +79,13 @@ for c in $positive; do
   if [ -z "$v" ] || [ "$v" -eq 0 ]; then msg="counter $c is ${v:-missing}, expected above zero"; fail "$@"; fi
 done
 
-cyc=$(counter "$tag.chip.json" cycles)
+cyc=$(get "$tag.chip.json" cycles)
 if [ $cycles_differ -eq 1 ]; then
   # shellcheck disable=SC2086
   "$vp" run --workload "$wl" $common --planner "$planner" --seed "$seed" --samples "$n" --quiet --json "$tag.base.json" >"$tag.base.log" 2>&1 || { echo "baseline run failed"; cat "$tag.base.log"; exit 1; }
-  base=$(counter "$tag.base.json" cycles)
+  base=$(get "$tag.base.json" cycles)
   if [ "$base" = "$cyc" ]; then msg="cycles $cyc equal the defaults' $base: the options changed nothing"; fail "$@"; fi
   cyc="$cyc (defaults: $base)"
 fi
-echo "equal: $planner $wl seed $seed N $n $common $gs $gc, $ge expansions$arb, cycles $cyc -- $*"
+echo "equal: $planner $wl seed $seed N $n $common success $gs, cost $gc, $ge expansions$arb, cycles $cyc -- $*"
 rm -f "$tag".*

@@ -4,6 +4,8 @@
 set_property(DIRECTORY PROPERTY LABELS vp)
 set(EXPECT ${CMAKE_SOURCE_DIR}/tests/cli/expect.sh)
 set(VP $<TARGET_FILE:arborist-vp>)
+# Results are read through the schema: arborist-json get FILE FIELD (docs/results.md).
+set(AJ $<TARGET_FILE:arborist-json>)
 get_property(FW_DIR GLOBAL PROPERTY ARBORIST_FIRMWARE_DIR)
 set(FW ${FW_DIR})
 
@@ -25,8 +27,16 @@ vp_test(hello 0 "hello from arborist firmware" ${VP} run --firmware ${FW}/hello/
 # outcomes, 2 to 6, would collide with it): 0 when it exits with 0, else 1.
 vp_test(fail_exit_code 1 "fail.elf, firmware exit code 3, exit code 1" ${VP} run --firmware ${FW}/fail/fail.elf)
 vp_test(firmware_code_2_is_not_bad_input 1 "plan.elf, firmware exit code 2, exit code 1" ${VP} run --firmware ${FW}/plan/plan.elf)
-vp_test(json_firmware_exit_code 0 "\"firmware_exit_code\": 3,"
-        sh -c "${VP} run --firmware ${FW}/fail/fail.elf --json ${CMAKE_CURRENT_BINARY_DIR}/fail.json || cat ${CMAKE_CURRENT_BINARY_DIR}/fail.json")
+vp_test(json_firmware_exit_code 0 "^3 1 false exited$"
+        sh -c "${VP} run --firmware ${FW}/fail/fail.elf --json $1 || \
+               ${AJ} get $1 firmware_exit_code exit_code success outcome | tr '\\n' ' ' | sed 's/ $//'"
+        sh ${CMAKE_CURRENT_BINARY_DIR}/fail.json)
+# The JSON is valid whatever the firmware's path holds (a space, a quote, a backslash).
+set(ODD "${CMAKE_CURRENT_BINARY_DIR}/odd \"na\\me\"")
+vp_test(json_firmware_path_escaped 0 "^ok$"
+        sh -c "mkdir -p \"$1\" && cp ${FW}/hello/hello.elf \"$1/h.elf\" && \
+               ${VP} run --firmware \"$1/h.elf\" --json \"$1/r.json\" && \
+               test \"$(${AJ} get \"$1/r.json\" firmware)\" = \"$1/h.elf\" && echo ok" sh "${ODD}")
 vp_test(timer_irq_wfi 0 "exit code 0" ${VP} run --firmware ${FW}/timer_irq/timer_irq.elf)
 vp_test(ecall_from_user 0 "exit code 0" ${VP} run --firmware ${FW}/ecall_user/ecall_user.elf)
 vp_test(semihosting 0 "hello" ${VP} run --firmware ${FW}/semihost_hello/semihost_hello.elf)
@@ -121,19 +131,20 @@ foreach(app timer_irq hello)
 endforeach()
 
 add_test(NAME vp.gdb_session COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_session.sh ${VP} ${FW}/gdb_target/gdb_target.elf)
-set_tests_properties(vp.gdb_session PROPERTIES LABELS "vp" TIMEOUT 120)
+set_tests_properties(vp.gdb_session PROPERTIES ENVIRONMENT "ARBORIST_JSON=${AJ}" LABELS "vp" TIMEOUT 120)
 # The CSRs, watchpoints, monitor commands and sessions after a detach, with gdb-multiarch.
 add_test(NAME vp.gdb_csrs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_csrs.sh ${VP} ${FW}/timer_irq/timer_irq.elf)
 set_tests_properties(vp.gdb_csrs PROPERTIES LABELS "vp" TIMEOUT 120)
 add_test(NAME vp.gdb_watchpoints COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_watch.sh ${VP} ${FW}/gdb_target/gdb_target.elf)
-set_tests_properties(vp.gdb_watchpoints PROPERTIES LABELS "vp" TIMEOUT 300)
+set_tests_properties(vp.gdb_watchpoints PROPERTIES ENVIRONMENT "ARBORIST_JSON=${AJ}" LABELS "vp" TIMEOUT 300)
 add_test(NAME vp.gdb_monitor
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_monitor.sh ${VP} ${FW}/plan/plan.elf
                  ${CMAKE_SOURCE_DIR}/vp/regmap/arborist_regs.def)
-set_tests_properties(vp.gdb_monitor PROPERTIES LABELS "vp" TIMEOUT 180)
+set_tests_properties(vp.gdb_monitor PROPERTIES ENVIRONMENT "ARBORIST_JSON=${AJ}" LABELS "vp" TIMEOUT 180)
 add_test(NAME vp.gdb_sessions_after_a_detach
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_reattach.sh ${VP} ${FW}/loop_bench/loop_bench.elf)
-set_tests_properties(vp.gdb_sessions_after_a_detach PROPERTIES LABELS "vp" TIMEOUT 180)
+set_tests_properties(vp.gdb_sessions_after_a_detach PROPERTIES ENVIRONMENT "ARBORIST_JSON=${AJ}" LABELS "vp"
+                     TIMEOUT 180)
 # Single-stepping the firmware while an accelerator query runs.
 add_test(NAME vp.gdb_steps_while_the_accelerator_runs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gdb_busy_step.sh ${VP} ${FW}/plan/plan.elf ${CMAKE_SOURCE_DIR}/firmware/apps/plan/main.cpp)

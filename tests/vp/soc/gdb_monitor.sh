@@ -8,6 +8,7 @@
 # a message; after the detach the run ends normally.
 set -u
 vp="$1"; elf="$2"; def="$3"
+json="${ARBORIST_JSON:?the arborist-json tool (ctest sets ARBORIST_JSON)}"
 vpid=""; dir="$(mktemp -d)"; trap 'rm -rf "$dir"; [ -z "$vpid" ] || kill "$vpid" 2>/dev/null' EXIT
 fail() { echo "FAIL: $1"; exit 1; }
 # shellcheck source=gdb_start.sh
@@ -58,7 +59,7 @@ grep -qE '^NUM_SAMPLES +\+0x050 RW  0x0000012c$' "$dir/regs.txt" || fail "NUM_SA
 grep -qE '^VARIANT .*' "$dir/regs.txt" && grep -A1 -E '^VARIANT ' "$dir/regs.txt" | grep -q 'Variant::FMT' ||
   fail "VARIANT is not decoded"
 grep -qE '^RADIUS +\+0x058 RW  0x[0-9a-f]{8}  float32 [0-9.]+$' "$dir/gdb.out" || fail "monitor regs radius"
-cycles="$(grep -oE '"cycles": [0-9]+' "$dir/plan.json" | head -1 | grep -oE '[0-9]+$')"
+cycles="$("$json" get "$dir/plan.json" cycles)"
 [ -n "$cycles" ] && [ "$cycles" -gt 0 ] || fail "no cycles in the JSON result"
 section counters | grep -qE "^accel\.cycles +$cycles\$" || fail "monitor counters: accel.cycles is not $cycles"
 section window >"$dir/window.txt"

@@ -6,6 +6,7 @@
 # ends normally with the plain run's checksum, instructions, cycles and simulated time.
 set -u
 vp="$1"; elf="$2"
+json="${ARBORIST_JSON:?the arborist-json tool (ctest sets ARBORIST_JSON)}"
 vpid=""; dir="$(mktemp -d)"; trap 'rm -rf "$dir"; [ -z "$vpid" ] || kill "$vpid" 2>/dev/null' EXIT
 fail() { echo "FAIL: $1"; exit 1; }
 "$vp" run --firmware "$elf" --json "$dir/plain.json" >"$dir/plain.out" 2>&1 || fail "the plain run failed"
@@ -49,6 +50,6 @@ b="$(grep -oE 'B MINSTRET [0-9]+' "$dir/b.out" | grep -oE '[0-9]+$')"
 grep -q "checksum 0x[0-9a-f]* (expected" "$dir/vp.out" || fail "no checksum line"
 diff <(grep -oE 'checksum 0x[0-9a-f]+' "$dir/plain.out") <(grep -oE 'checksum 0x[0-9a-f]+' "$dir/vp.out") ||
   fail "the checksum differs from the plain run's"
-timing() { grep -E '"(instructions|cycles|simulated_ps|firmware_exit_code)"' "$1"; }
+timing() { "$json" get "$1" instructions cycles simulated_ps firmware_exit_code || echo "unreadable: $1"; }
 diff <(timing "$dir/plain.json") <(timing "$dir/gdb.json") || fail "the timing differs from the plain run's"
 echo "ok: three sessions on one port, minstret $a then $b"

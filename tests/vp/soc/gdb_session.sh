@@ -5,6 +5,7 @@
 # with exit code 7 and the JSON outcome "killed".
 set -u
 vp="$1"; elf="$2"
+json="${ARBORIST_JSON:?the arborist-json tool (ctest sets ARBORIST_JSON)}"
 dir="$(mktemp -d)"; trap 'rm -rf "$dir"; kill "$vpid" 2>/dev/null' EXIT
 # shellcheck source=gdb_start.sh
 . "$(dirname "$0")/gdb_start.sh"
@@ -22,7 +23,7 @@ pcs="$(grep -E '^pc +0x' "$dir/gdb.out" | awk '{print $2}' | sort -u | wc -l)"
 [ "$pcs" -ge 2 ] || { echo "FAIL: stepi did not move pc"; exit 1; }
 [ "$vprc" -ne 124 ] || { echo "FAIL: the VP did not end after kill"; exit 1; }
 [ "$vprc" -eq 7 ] || { echo "FAIL: the VP's exit code after a kill is $vprc, not 7"; exit 1; }
-grep -q '"outcome": "killed"' "$dir/run.json" || { echo "FAIL: the JSON outcome is not killed"; exit 1; }
-grep -q '"exit_code": 7' "$dir/run.json" || { echo "FAIL: the JSON exit_code is not 7"; exit 1; }
+[ "$("$json" get "$dir/run.json" outcome)" = killed ] || { echo "FAIL: the JSON outcome is not killed"; exit 1; }
+[ "$("$json" get "$dir/run.json" exit_code)" = 7 ] || { echo "FAIL: the JSON exit_code is not 7"; exit 1; }
 grep -q "killed by the debugger" "$dir/vp.err" || { echo "FAIL: no message about the kill"; exit 1; }
 echo "ok: gdb session"

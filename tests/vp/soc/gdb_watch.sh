@@ -16,6 +16,7 @@
 # time equal a plain run's, with DMI on (the default) and with DMI off and a 1 ns quantum.
 set -u
 vp="$1"; elf="$2"
+json="${ARBORIST_JSON:?the arborist-json tool (ctest sets ARBORIST_JSON)}"
 vpid=""; dir="$(mktemp -d)"; trap 'rm -rf "$dir"; [ -z "$vpid" ] || kill "$vpid" 2>/dev/null' EXIT
 fail() { echo "FAIL: $1"; exit 1; }
 dis="$(riscv64-unknown-elf-objdump -d "$elf")"
@@ -43,7 +44,7 @@ g_bytes="$(sym g_bytes)"; g_word="$(sym g_word)"; g_sum="$(sym g_sum)"; g_counte
 [ -n "$g_bytes" ] && [ -n "$g_word" ] && [ -n "$g_sum" ] && [ -n "$g_counter" ] || fail "symbols missing"
 
 "$vp" run --firmware "$elf" --json "$dir/plain.json" >/dev/null 2>&1 || fail "the plain run failed"
-timing() { grep -E '"(instructions|cycles|simulated_ps|firmware_exit_code)"' "$1"; }
+timing() { "$json" get "$1" instructions cycles simulated_ps firmware_exit_code || echo "unreadable: $1"; }
 
 cat >"$dir/watch.gdb.in" <<'GDB'
 set architecture riscv:rv32
