@@ -121,10 +121,9 @@ const Schema* schema_for_kind(const std::string& kind) {
 }
 
 std::string type_name(const Field& fd) {
-  static const char* const names[] = {"boolean",      "integer",       "count",
-                                      "number",       "string",        "array<count>",
-                                      "array<number>", "array<array<number>>", "object",
-                                      "map<count>"};
+  static const char* const names[] = {"boolean",       "integer",  "count",  "number",    "string", "array<count>",
+                                      "array<number>", "array<array<number>>", "object", "map<count>"};
+  static_assert(sizeof names / sizeof *names == static_cast<size_t>(Type::CountMap) + 1, "a name per Type");
   return std::string(names[static_cast<int>(fd.type)]) + (fd.nullable ? "|null" : "");
 }
 
