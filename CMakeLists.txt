@@ -26,6 +26,8 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Boost: the headers, and Program_options for the front ends' command lines.
 find_package(Boost REQUIRED COMPONENTS program_options)
+# One JSON library for every result the tools write (workloads/.../result_schema.hpp).
+find_package(nlohmann_json 3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(SystemCLanguage CONFIG REQUIRED)
 
