@@ -1,8 +1,10 @@
 // planner_bench: the golden planners side by side with OMPL's FMT*, on the same samples.
 //
-// For each workload: the samples are drawn once (sample_free, N = the workload's, --seed), the
-// radius is fmt_radius(d, N, mu(X_free)) and the edge check the workload's default; then every
-// planner runs --repeat times on that one problem and the table shows the run with the median
+// For each workload: the map is the workload's generator (or --map FILE), the samples are drawn
+// once (sample_free, N = --samples or the workload's, --seed) and the radius is
+// fmt_radius(d, N, mu(X_free)); for each edge check (--edge-check, repeatable; default the
+// workload's) every planner runs --repeat times on that one problem and the table shows the run
+// with the median
 // total: its build time (our planners: the KD-tree; OMPL: setup, replaying the samples through
 // FMT::sampleFree with its validity test, and the GNAT nearest-neighbour structure), its search
 // time (our planners: PlanResult::search_ms; OMPL: from its first goal query to the end of
@@ -10,7 +12,8 @@
 // ratio of the total to OMPL's FMT* (collision-check cache off: the same work as ours, see
 // tests/ompl/ompl_fmt_bridge.hpp). "ompl-fmt+cc" is OMPL with its cache on (its default).
 //
-// A plain program, not a test: it prints a markdown table and exits 0 (2 on bad flags).
+// A plain program, not a test: it prints a markdown table and exits 0 (2 on bad flags or a --map
+// that cannot be loaded).
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
@@ -21,9 +24,11 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arborist/host/planners.hpp"
+#include "arborist/workloads/error.hpp"
 #include "arborist/workloads/sampling.hpp"
 #include "arborist/workloads/workload.hpp"
 
@@ -35,17 +40,22 @@ namespace {
 
 using namespace arborist;
 
+const std::vector<std::string> kOurPlanners = {"fmt", "arborist", "bfmt", "iafmt", "iabfmt"};
+
 struct Flags {
   std::vector<std::string> workloads;
+  std::vector<std::string> planners;  // ours; empty: all of kOurPlanners
   int repeat = 3;
   uint64_t seed = 1;
-  size_t samples = 0;  // 0: the workload's N
-  std::string edge;    // empty: the workload's default
+  size_t samples = 0;             // 0: the workload's N
+  std::vector<std::string> edges;  // empty: the workload's default
+  std::string map;                // empty: the workload's generator
 };
 
 [[noreturn]] void usage_error(const std::string& msg) {
   std::fprintf(stderr, "planner_bench: %s\n", msg.c_str());
-  std::fprintf(stderr, "usage: planner_bench [--workload NAME|all]... [--repeat N] [--seed N] [--samples N] [--edge-check MODE]\n"
+  std::fprintf(stderr, "usage: planner_bench [--workload NAME|all]... [--map FILE] [--planner NAME]... [--repeat N]\n"
+                       "       [--seed N] [--samples N] [--edge-check MODE]...\n"
                        "       (planner_bench --help for details)\n");
   std::exit(2);
 }
@@ -58,10 +68,13 @@ void print_help() {
   for (const auto& s : workload_specs()) std::printf(" %s", s.name.c_str());
   std::printf(
       "\n"
+      "  --map FILE        a real map for the one --workload given (as arborist plan --map)\n"
+      "  --planner NAME    our planner to run (repeatable; default all): fmt arborist bfmt iafmt iabfmt\n"
       "  --repeat N        runs per planner, the median is shown (default 3)\n"
       "  --seed N          sample seed (default 1)\n"
       "  --samples N       number of samples (default: the workload's N)\n"
-      "  --edge-check MODE traversal | discrete:RES (default: the workload's)\n"
+      "  --edge-check MODE traversal | discrete:RES (repeatable: one table section per mode, on the\n"
+      "                    same samples; default: the workload's)\n"
       "Planners: fmt, arborist with 1/2/4 threads, bfmt, iafmt, iabfmt, and OMPL's FMT*\n"
       "(ompl-fmt: collision-check cache off, the reference of the ratio column; ompl-fmt+cc: on).\n");
 }
@@ -111,20 +124,32 @@ Flags parse_flags(int argc, char** argv) {
     } else if (a == "--samples") {
       f.samples = static_cast<size_t>(parse_count(a, value(a), 1, 100000000));
     } else if (a == "--edge-check") {
-      f.edge = value(a);
+      const std::string e = value(a);
       try {
-        EdgeMode::parse(f.edge);
-      } catch (const std::exception& e) {
-        usage_error(e.what());
+        EdgeMode::parse(e);
+      } catch (const std::exception& ex) {
+        usage_error(ex.what());
       }
+      if (std::find(f.edges.begin(), f.edges.end(), e) == f.edges.end()) f.edges.push_back(e);
+    } else if (a == "--map") {
+      f.map = value(a);
+      if (f.map.empty()) usage_error("--map: empty file name");
+    } else if (a == "--planner") {
+      const std::string p = value(a);
+      if (std::find(kOurPlanners.begin(), kOurPlanners.end(), p) == kOurPlanners.end())
+        usage_error("--planner " + p + ": unknown planner (known: fmt arborist bfmt iafmt iabfmt)");
+      if (std::find(f.planners.begin(), f.planners.end(), p) == f.planners.end()) f.planners.push_back(p);
     } else {
       usage_error("unknown flag '" + a + "'");
     }
   }
+  if (!f.map.empty() && (all || f.workloads.size() != 1))
+    usage_error("--map " + f.map + ": name the one workload the map is for (--workload NAME)");
   if (all || f.workloads.empty()) {
     f.workloads.clear();
     for (const auto& s : workload_specs()) f.workloads.push_back(s.name);
   }
+  if (f.planners.empty()) f.planners = kOurPlanners;
   return f;
 }
 
@@ -198,118 +223,152 @@ int main(int argc, char** argv) {
   std::printf("| workload | planner | success | cost | build ms | search ms | total ms | / OMPL FMT* |\n");
   std::printf("|---|---|---|---|---:|---:|---:|---:|\n");
 
-  double city_ratio = NAN;
+  std::vector<std::pair<std::string, double>> city_ratios;  // (edge check, median pair ratio)
   std::vector<std::string> notes;
   for (const std::string& name : flags.workloads) {
     const WorkloadSpec& spec = find_workload_spec(name);
     Workload w;
-    PlanProblem prob;
+    PlanProblem base;
+    std::vector<EdgeMode> modes;
     try {
-      w = load_workload(name, WorkloadOptions{});
-      prob.validator = w.validator;
-      prob.edge = flags.edge.empty() ? w.edge : EdgeMode::parse(flags.edge);
-      prob.start = w.start;
-      prob.goal = w.goal;
+      WorkloadOptions wo;
+      wo.map_path = flags.map;
+      w = load_workload(name, wo);
+      base.validator = w.validator;
+      base.start = w.start;
+      base.goal = w.goal;
       const size_t n = flags.samples ? flags.samples : spec.samples;
-      prob.samples = sample_free(*w.validator, n, flags.seed);
-      prob.radius = fmt_radius(w.dims(), n, w.free_volume);
+      base.samples = sample_free(*w.validator, n, flags.seed);
+      base.radius = fmt_radius(w.dims(), n, w.free_volume);
+      if (flags.edges.empty()) modes.push_back(w.edge);
+      for (const std::string& e : flags.edges) modes.push_back(EdgeMode::parse(e));
+      for (const EdgeMode& m : modes) {
+        const std::string err = edge_mode_error(*w.validator, m, base.radius);
+        if (!err.empty()) throw InputError("--edge-check " + m.str(), err);
+      }
     } catch (const std::exception& e) {
       std::printf("| %s | - | not available: %s | | | | | |\n", name.c_str(), one_line(e.what()).c_str());
       std::fflush(stdout);
+      if (!flags.map.empty()) {  // the map the user named: bad input
+        std::fprintf(stderr, "planner_bench: %s\n", e.what());
+        return 2;
+      }
       continue;
     }
-    notes.push_back(name + ": " + w.source + ", " + std::to_string(prob.samples.size()) + " samples, radius " +
-                    std::to_string(prob.radius) + ", edge check " + prob.edge.str());
+    for (const EdgeMode& mode : modes) {
+      PlanProblem prob = base;
+      prob.edge = mode;
+      const std::string label = name + " " + mode.str();
+      notes.push_back(label + ": " + w.source + ", " + std::to_string(prob.samples.size()) + " samples, radius " +
+                      std::to_string(prob.radius));
 
-    std::vector<Row> rows;
-    auto ours = [&](const std::string& planner, int threads) {
-      PlannerOptions opt;
-      opt.precision = Precision::Float64;
-      opt.threads = threads;
-      opt.beta = spec.beta;
-      opt.max_trees = spec.max_tree;
-      opt.seed = flags.seed;
-      const std::string label = planner == "arborist" ? planner + " (" + std::to_string(threads) + "T)" : planner;
-      rows.push_back(measure(label, flags.repeat, [&] {
-        const PlanResult r = plan(planner, prob, opt);
-        return Timing{r.success, r.path_cost, r.build_ms, r.search_ms, r.path};
-      }));
-    };
-    ours("fmt", 1);
-    for (int t : {1, 2, 4}) ours("arborist", t);
-    ours("bfmt", 1);
-    ours("iafmt", 1);
-    ours("iabfmt", 1);
-
-    double ompl_total = NAN;
-#ifdef ARBORIST_BENCH_OMPL
-    std::string radius_method;
-    for (bool cc : {false, true}) {
-      omplbridge::OmplFmtOptions oo;
-      oo.cache_cc = cc;
-      Row row = measure(cc ? "ompl-fmt+cc" : "ompl-fmt", flags.repeat, [&] {
-        const omplbridge::OmplFmtResult r = omplbridge::run_ompl_fmt(prob, oo);
-        if (r.radius_used != prob.radius)  // set by the multiplier or the fallback hook
-          throw std::runtime_error("OMPL's radius could not be set to ours exactly");
-        radius_method = r.radius_method;
-        return Timing{r.solved, r.path_cost, r.build_ms, r.search_ms, r.path};
-      });
-      if (!cc && row.ran) ompl_total = row.total;
-      rows.push_back(row);
-    }
-    if (!radius_method.empty()) notes.push_back(name + ": OMPL's radius set to ours exactly by the " + radius_method);
-    // Head to head: our FMT* and OMPL's alternately, so both see the same machine load; the
-    // ratio of each pair, then the median pair. This is the figure the 0.3 target is read from.
-    if (name == "2d-city" && !std::isnan(ompl_total)) {
-      std::vector<double> ratios;
-      PlannerOptions opt;
-      for (int k = 0; k < std::max(7, flags.repeat); ++k) {
-        const PlanResult r = plan("fmt", prob, opt);
-        const omplbridge::OmplFmtResult o = omplbridge::run_ompl_fmt(prob, omplbridge::OmplFmtOptions{});
-        ratios.push_back((r.build_ms + r.search_ms) / (o.build_ms + o.search_ms));
+      std::vector<Row> rows;
+      auto ours = [&](const std::string& planner, int threads) {
+        PlannerOptions opt;
+        opt.precision = Precision::Float64;
+        opt.threads = threads;
+        opt.beta = spec.beta;
+        opt.max_trees = spec.max_tree;
+        opt.seed = flags.seed;
+        const std::string row_label =
+            planner == "arborist" ? planner + " (" + std::to_string(threads) + "T)" : planner;
+        rows.push_back(measure(row_label, flags.repeat, [&] {
+          const PlanResult r = plan(planner, prob, opt);
+          return Timing{r.success, r.path_cost, r.build_ms, r.search_ms, r.path};
+        }));
+      };
+      for (const std::string& planner : flags.planners) {
+        if (planner == "arborist")
+          for (int t : {1, 2, 4}) ours(planner, t);
+        else
+          ours(planner, 1);
       }
-      std::sort(ratios.begin(), ratios.end());
-      city_ratio = ratios[ratios.size() / 2];
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "2d-city head to head: our FMT* / OMPL FMT* over %zu alternating pairs: median %.3f (min %.3f, max %.3f)",
-                    ratios.size(), city_ratio, ratios.front(), ratios.back());
-      notes.push_back(buf);
-    }
+
+      double ompl_total = NAN;
+#ifdef ARBORIST_BENCH_OMPL
+      std::string radius_method;
+      for (bool cc : {false, true}) {
+        omplbridge::OmplFmtOptions oo;
+        oo.cache_cc = cc;
+        Row row = measure(cc ? "ompl-fmt+cc" : "ompl-fmt", flags.repeat, [&] {
+          const omplbridge::OmplFmtResult r = omplbridge::run_ompl_fmt(prob, oo);
+          if (r.radius_used != prob.radius)  // set by the multiplier or the fallback hook
+            throw std::runtime_error("OMPL's radius could not be set to ours exactly");
+          radius_method = r.radius_method;
+          return Timing{r.solved, r.path_cost, r.build_ms, r.search_ms, r.path};
+        });
+        if (!cc && row.ran) ompl_total = row.total;
+        rows.push_back(row);
+      }
+      if (!radius_method.empty())
+        notes.push_back(label + ": OMPL's radius set to ours exactly by the " + radius_method);
+      // Head to head: our FMT* and OMPL's alternately, so both see the same machine load; the
+      // ratio of each pair, then the median pair. This is the figure the 0.3 target is read from.
+      if (name == "2d-city" && !std::isnan(ompl_total)) {
+        std::vector<double> ratios, builds, searches, ompls;
+        PlannerOptions opt;
+        for (int k = 0; k < std::max(7, flags.repeat); ++k) {
+          const PlanResult r = plan("fmt", prob, opt);
+          const omplbridge::OmplFmtResult o = omplbridge::run_ompl_fmt(prob, omplbridge::OmplFmtOptions{});
+          ratios.push_back((r.build_ms + r.search_ms) / (o.build_ms + o.search_ms));
+          builds.push_back(r.build_ms);
+          searches.push_back(r.search_ms);
+          ompls.push_back(o.build_ms + o.search_ms);
+        }
+        auto median = [](std::vector<double> v) {
+          std::sort(v.begin(), v.end());
+          return v[v.size() / 2];
+        };
+        const double ratio = median(ratios);
+        city_ratios.emplace_back(mode.str(), ratio);
+        char buf[300];
+        std::snprintf(buf, sizeof buf,
+                      "%s head to head: our FMT* / OMPL FMT* over %zu alternating pairs: median %.3f"
+                      " (min %.3f, max %.3f); medians: our build %.2f ms, search %.2f ms, OMPL total %.2f ms",
+                      label.c_str(), ratios.size(), ratio, *std::min_element(ratios.begin(), ratios.end()),
+                      *std::max_element(ratios.begin(), ratios.end()), median(builds), median(searches),
+                      median(ompls));
+        notes.push_back(buf);
+      }
 #endif
 
-    const Row* fmt_row = &rows.front();
-    for (const Row& r : rows) {
-      if (!r.ran) {
-        std::printf("| %s | %s | not available: %s | | | | | |\n", name.c_str(), r.planner.c_str(), one_line(r.error).c_str());
-        continue;
+      const Row* fmt_row = nullptr;
+      for (const Row& r : rows)
+        if (r.planner == "fmt") fmt_row = &r;
+      for (const Row& r : rows) {
+        if (!r.ran) {
+          std::printf("| %s | %s | not available: %s | | | | | |\n", label.c_str(), r.planner.c_str(),
+                      one_line(r.error).c_str());
+          continue;
+        }
+        char cost[32] = "-";
+        if (r.success) std::snprintf(cost, sizeof cost, "%.4f", r.cost);
+        std::string ratio = "-";
+        if (!std::isnan(ompl_total) && ompl_total > 0) {
+          char buf[32];
+          std::snprintf(buf, sizeof buf, "%.3f", r.total / ompl_total);
+          ratio = buf;
+        }
+        std::printf("| %s | %s | %s | %s | %s | %s | %s | %s |\n", label.c_str(), r.planner.c_str(),
+                    r.success ? "yes" : "no", cost, fmt_ms(r.build).c_str(), fmt_ms(r.search).c_str(),
+                    fmt_ms(r.total).c_str(), ratio.c_str());
       }
-      char cost[32] = "-";
-      if (r.success) std::snprintf(cost, sizeof cost, "%.4f", r.cost);
-      std::string ratio = "-";
-      if (!std::isnan(ompl_total) && ompl_total > 0) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.3f", r.total / ompl_total);
-        ratio = buf;
-      }
-      std::printf("| %s | %s | %s | %s | %s | %s | %s | %s |\n", name.c_str(), r.planner.c_str(), r.success ? "yes" : "no",
-                  cost, fmt_ms(r.build).c_str(), fmt_ms(r.search).c_str(), fmt_ms(r.total).c_str(), ratio.c_str());
+      std::fflush(stdout);
+      for (const Row& r : rows)
+        if (r.planner == "ompl-fmt" && r.ran && fmt_row && fmt_row->ran)
+          notes.push_back(label + ": OMPL FMT* path " +
+                          (r.success == fmt_row->success && r.path == fmt_row->path ? "identical to"
+                                                                                      : "DIFFERS from") +
+                          " our FMT* path");
     }
-    std::fflush(stdout);
-    for (const Row& r : rows)
-      if (r.planner == "ompl-fmt" && r.ran && fmt_row->ran)
-        notes.push_back(name + ": OMPL FMT* path " +
-                        (r.success == fmt_row->success && r.path == fmt_row->path ? "identical to" : "DIFFERS from") +
-                        " our FMT* path");
-    if (name == "2d-city" && std::isnan(city_ratio) && fmt_row->ran && !std::isnan(ompl_total) && ompl_total > 0)
-      city_ratio = fmt_row->total / ompl_total;
   }
 
   std::printf("\n");
   for (const auto& n : notes) std::printf("- %s\n", n.c_str());
-  if (std::isnan(city_ratio))
-    std::printf("\nour FMT* / OMPL FMT* on 2d-city: not measured\n");
-  else
-    std::printf("\nour FMT* / OMPL FMT* on 2d-city: %.3f (total time, median alternating pair; target <= 0.3: %s)\n", city_ratio,
-                city_ratio <= 0.3 ? "met" : "NOT met");
+  if (city_ratios.empty()) std::printf("\nour FMT* / OMPL FMT* on 2d-city: not measured\n");
+  for (const auto& cr : city_ratios)
+    std::printf("\nour FMT* / OMPL FMT* on 2d-city, %s: %.3f (total time, median alternating pair;"
+                " target <= 0.3: %s)\n",
+                cr.first.c_str(), cr.second, cr.second <= 0.3 ? "met" : "NOT met");
   return 0;
 }
