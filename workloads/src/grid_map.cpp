@@ -20,6 +20,12 @@ bool GridValidator::valid(const double* q) const {
   return grid_state_valid(space_, q, [&](const Cell2& c) { return map_.is_blocked(c[0], c[1]); });
 }
 
+bool GridValidator::discrete_valid(const double* a, const double* b, double res) const {
+  const GridStateCheck check(space_);
+  const auto blocked = [&](const Cell2& c) { return map_.is_blocked(c[0], c[1]); };
+  return discrete_box_motion_valid<2>(space_, a, b, res, [&](const double* q) { return check(q, blocked); });
+}
+
 bool GridValidator::traversal_valid(const double* a, const double* b) const {
   return grid_traversal_valid(a, b, [&](const Cell2& c) { return map_.is_blocked(c[0], c[1]); });
 }

@@ -31,6 +31,12 @@ bool VoxelValidator::valid(const double* q) const {
                            [&](const Cell3& c) { return map_.is_blocked(c[0], c[1], c[2]); });
 }
 
+bool VoxelValidator::discrete_valid(const double* a, const double* b, double res) const {
+  const VoxelStateCheck check(space_, map_.origin, map_.res);
+  const auto blocked = [&](const Cell3& c) { return map_.is_blocked(c[0], c[1], c[2]); };
+  return discrete_box_motion_valid<3>(space_, a, b, res, [&](const double* q) { return check(q, blocked); });
+}
+
 bool VoxelValidator::traversal_valid(const double* a, const double* b) const {
   return voxel_traversal_valid(map_.origin, map_.res, a, b,
                                [&](const Cell3& c) { return map_.is_blocked(c[0], c[1], c[2]); });

@@ -124,28 +124,73 @@ inline std::string edge_resolution_error(double radius, double res) {
 // passed on its endpoints alone.
 constexpr double kMaxSteppedStates = 2.0 * kMaxEdgeSteps;
 
-// The interior states k / n, k = 1..n-1, in order, must each satisfy valid(q).
-template <class Valid>
-bool stepped_motion_valid(const Space& s, const double* a, const double* b, double steps, Valid&& valid) {
-  if (!(steps <= kMaxSteppedStates)) return false;  // NaN too
-  const uint64_t n = static_cast<uint64_t>(steps);
-  if (n < 2) return true;
-  constexpr int kStackDims = 16;  // every workload's D fits: no allocation per edge
-  double stack_q[kStackDims];
-  std::vector<double> heap_q(s.dims > kStackDims ? s.dims : 0);
-  double* q = s.dims > kStackDims ? heap_q.data() : stack_q;
-  for (uint64_t k = 1; k < n; ++k) {
-    interpolate_state(s, a, b, static_cast<double>(k) / static_cast<double>(n), q);
-    if (!valid(q)) return false;
+constexpr int kStackDims = 16;  // every workload's D fits: no allocation per edge
+
+namespace detail {
+
+// stepped_motion_valid on D non-periodic axes: a[d] + delta[d] * (k / n), delta = b - a.
+template <int D, class Valid>
+bool stepped_box_valid(const double* a, const double* b, int64_t n, Valid& valid) {
+  double delta[D], q[D];
+  for (int d = 0; d < D; ++d) delta[d] = b[d] - a[d];
+  const double dn = static_cast<double>(n);
+  for (int64_t k = 1; k < n; ++k) {
+    const double t = static_cast<double>(k) / dn;
+    for (int d = 0; d < D; ++d) q[d] = a[d] + delta[d] * t;
+    if (!valid(static_cast<const double*>(q))) return false;
   }
   return true;
 }
 
-// OMPL's DiscreteMotionValidator: n = max(1, ceil(|b - a| / res)) with the planners' metric,
-// and the interior states k / n, k = 1..n-1, in order, must each satisfy valid(q). (The
-// endpoints are the caller's.)
+}  // namespace detail
+
+// The interior states k / n, k = 1..n-1, in order, must each satisfy valid(q). Each state is
+// interpolate_state(s, a, b, k / n), its per-edge part (the wrapped difference per axis, the
+// axes' bounds) computed once: a[d] + delta[d] * (k / n), then the wrap, the same operations.
 template <class Valid>
-bool discrete_motion_valid(const Space& s, const double* a, const double* b, double res, Valid&& valid) {
+bool stepped_motion_valid(const Space& s, const double* a, const double* b, double steps, Valid&& valid) {
+  if (!(steps <= kMaxSteppedStates)) return false;  // NaN too
+  const int64_t n = static_cast<int64_t>(steps);
+  if (n < 2) return true;
+  const double dn = static_cast<double>(n);
+  if (s.dims > kStackDims) {
+    std::vector<double> q(s.dims);
+    for (int64_t k = 1; k < n; ++k) {
+      interpolate_state(s, a, b, static_cast<double>(k) / dn, q.data());
+      if (!valid(static_cast<const double*>(q.data()))) return false;
+    }
+    return true;
+  }
+  const int dims = s.dims;
+  double delta[kStackDims], q[kStackDims];
+  double lo[kStackDims], hi[kStackDims], period[kStackDims];
+  bool wrap[kStackDims];
+  for (int d = 0; d < dims; ++d) {
+    delta[d] = b[d] - a[d];
+    wrap[d] = s.wrap[d];
+    if (!wrap[d]) continue;
+    const double p = s.extent(d);
+    if (delta[d] > p / 2) delta[d] -= p;
+    else if (delta[d] < -p / 2) delta[d] += p;
+    lo[d] = s.lo[d];
+    hi[d] = s.hi[d];
+    period[d] = p;
+  }
+  for (int64_t k = 1; k < n; ++k) {
+    const double t = static_cast<double>(k) / dn;
+    for (int d = 0; d < dims; ++d) {
+      q[d] = a[d] + delta[d] * t;
+      if (!wrap[d]) continue;
+      if (q[d] < lo[d]) q[d] += period[d];
+      else if (q[d] >= hi[d]) q[d] -= period[d];
+    }
+    if (!valid(static_cast<const double*>(q))) return false;
+  }
+  return true;
+}
+
+// The Discrete rule's step count: n = max(1, ceil(|b - a| / res)) with the planners' metric.
+inline double discrete_step_count(const Space& s, const double* a, const double* b, double res) {
   // Metric<double>::dist, operation for operation, without building a Metric per edge.
   double sum = 0.0;
   for (int d = 0; d < s.dims; ++d) {
@@ -154,7 +199,25 @@ bool discrete_motion_valid(const Space& s, const double* a, const double* b, dou
     if (s.wrap[d] && diff > period / 2.0) diff = period - diff;
     sum = sum + diff * diff;
   }
-  return stepped_motion_valid(s, a, b, edge_step_count(std::sqrt(sum), res), valid);
+  return edge_step_count(std::sqrt(sum), res);
+}
+
+// OMPL's DiscreteMotionValidator: n = discrete_step_count(s, a, b, res), and the interior
+// states k / n, k = 1..n-1, in order, must each satisfy valid(q). (The endpoints are the
+// caller's.)
+template <class Valid>
+bool discrete_motion_valid(const Space& s, const double* a, const double* b, double res, Valid&& valid) {
+  return stepped_motion_valid(s, a, b, discrete_step_count(s, a, b, res), valid);
+}
+
+// discrete_motion_valid on a space of D axes, none periodic (grids: 2, voxels: 3), D known at
+// compile time: the same states, in order.
+template <int D, class Valid>
+bool discrete_box_motion_valid(const Space& s, const double* a, const double* b, double res, Valid&& valid) {
+  const double steps = discrete_step_count(s, a, b, res);
+  if (!(steps <= kMaxSteppedStates)) return false;  // NaN too
+  const int64_t n = static_cast<int64_t>(steps);
+  return n < 2 || detail::stepped_box_valid<D>(a, b, n, valid);
 }
 
 // The arm's joint-space rule: n = max(1, ceil(max_i |d_i| / step)), d_i the wrapped per-joint
@@ -170,6 +233,13 @@ bool joint_step_motion_valid(const Space& s, const double* a, const double* b, d
 
 // ---- 2D grid ------------------------------------------------------------------------------
 
+// floor(u) as an integer, without a call to floor(): truncate, then step down where that
+// rounded up (negative non-integers). Exact for every finite u of magnitude below 2^63.
+inline long floor_to_long(double u) {
+  const long t = static_cast<long>(u);
+  return static_cast<double>(t) > u ? t - 1 : t;
+}
+
 using Cell2 = std::array<long, 2>;
 using Cell3 = std::array<long, 3>;
 
@@ -177,8 +247,23 @@ using Cell3 = std::array<long, 3>;
 template <class Blocked>
 bool grid_state_valid(const Space& s, const double* q, Blocked&& blocked) {
   if (!s.inside(q)) return false;
-  return !blocked(Cell2{static_cast<long>(std::floor(q[0])), static_cast<long>(std::floor(q[1]))});
+  return !blocked(Cell2{floor_to_long(q[0]), floor_to_long(q[1])});
 }
+
+// grid_state_valid(s, q, blocked) for many q of one 2D space, its bounds read once. On a space
+// that starts at or above 0 (grid_space) an inside q is >= 0, and floor is truncation.
+struct GridStateCheck {
+  double lo0, lo1, hi0, hi1;
+  bool nonneg;
+  explicit GridStateCheck(const Space& s)
+      : lo0(s.lo[0]), lo1(s.lo[1]), hi0(s.hi[0]), hi1(s.hi[1]), nonneg(lo0 >= 0.0 && lo1 >= 0.0) {}
+  template <class Blocked>
+  bool operator()(const double* q, Blocked&& blocked) const {
+    if (!(q[0] >= lo0 && q[0] < hi0) || !(q[1] >= lo1 && q[1] < hi1)) return false;
+    if (nonneg) return !blocked(Cell2{static_cast<long>(q[0]), static_cast<long>(q[1])});
+    return !blocked(Cell2{floor_to_long(q[0]), floor_to_long(q[1])});
+  }
+};
 
 // Supercover traversal of the closed segment (traverse_cells<2>).
 template <class Blocked>
@@ -198,8 +283,30 @@ inline Cell3 voxel_cell(const std::array<double, 3>& origin, double res, const d
 template <class Blocked>
 bool voxel_state_valid(const Space& s, const std::array<double, 3>& origin, double res, const double* q, Blocked&& blocked) {
   if (!s.inside(q)) return false;
-  return !blocked(voxel_cell(origin, res, q));
+  Cell3 v;  // voxel_cell, with floor_to_long (the point is inside the space, so within range)
+  for (int d = 0; d < 3; ++d) v[d] = floor_to_long((q[d] - origin[d]) / res);
+  return !blocked(v);
 }
+
+// voxel_state_valid(s, origin, res, q, blocked) for many q of one 3D space, its bounds read once.
+struct VoxelStateCheck {
+  double lo[3], hi[3], origin[3], res;
+  VoxelStateCheck(const Space& s, const std::array<double, 3>& o, double r) : res(r) {
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = s.lo[d];
+      hi[d] = s.hi[d];
+      origin[d] = o[d];
+    }
+  }
+  template <class Blocked>
+  bool operator()(const double* q, Blocked&& blocked) const {
+    for (int d = 0; d < 3; ++d)
+      if (!(q[d] >= lo[d] && q[d] < hi[d])) return false;
+    Cell3 v;
+    for (int d = 0; d < 3; ++d) v[d] = floor_to_long((q[d] - origin[d]) / res);
+    return !blocked(v);
+  }
+};
 
 // Supercover traversal (traverse_cells<3>) of the segment in voxel units (p - origin) / res.
 template <class Blocked>

@@ -29,7 +29,7 @@ struct GridMap {
   size_t free_cells() const;
 };
 
-class GridValidator : public StateValidator {
+class GridValidator final : public StateValidator {
  public:
   explicit GridValidator(GridMap map);
   const Space& space() const override { return space_; }
@@ -42,6 +42,8 @@ class GridValidator : public StateValidator {
   // free. Where the segment passes exactly through a cell corner, both cells beside the
   // corner count as touched (a supercover), so no diagonal squeeze between two obstacles.
   bool traversal_valid(const double* a, const double* b) const override;
+  // StateValidator's Discrete rule with this valid() inlined: the same states, in order.
+  bool discrete_valid(const double* a, const double* b, double res) const override;
 
  private:
   GridMap map_;

@@ -40,7 +40,9 @@ class StateValidator {
 
  protected:
   virtual bool traversal_valid(const double* a, const double* b) const = 0;
-  bool discrete_valid(const double* a, const double* b, double res) const;
+  // The Discrete rule (discrete_motion_valid of collision_semantics.hpp) with valid() per
+  // state; a validator may override it with the same rule and its state check inlined.
+  virtual bool discrete_valid(const double* a, const double* b, double res) const;
   // Interpolation used by the discrete mode; periodic axes go the shorter way round.
   void interpolate(const double* a, const double* b, double t, double* out) const;
 };

@@ -37,7 +37,7 @@ struct VoxelMap {
   std::array<double, 3> centre(long i, long j, long k) const;
 };
 
-class VoxelValidator : public StateValidator {
+class VoxelValidator final : public StateValidator {
  public:
   explicit VoxelValidator(VoxelMap map);
   const Space& space() const override { return space_; }
@@ -49,6 +49,8 @@ class VoxelValidator : public StateValidator {
   // Exact voxel traversal (traverse_cells<3>, supercover on ties) of the segment expressed
   // in voxel units (p - origin) / res: every voxel the closed segment touches must be free.
   bool traversal_valid(const double* a, const double* b) const override;
+  // StateValidator's Discrete rule with this valid() inlined: the same states, in order.
+  bool discrete_valid(const double* a, const double* b, double res) const override;
 
  private:
   VoxelMap map_;
