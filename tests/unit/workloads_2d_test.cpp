@@ -2,9 +2,14 @@
 // generators, the seeded sampler, the sample file and the FMT* radius.
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "arborist/workloads/error.hpp"
 #include "arborist/workloads/generators.hpp"
@@ -159,6 +164,76 @@ TEST(SampleFile, RoundTripsExactlyAndRefusesWrongDimension) {
   }
   EXPECT_THROW(read_samples(temp_file("nan.txt", "1 2\n3 nan\n"), 2), InputError);
   EXPECT_THROW(read_samples(temp_file("empty.txt", "# nothing\n"), 2), InputError);
+}
+
+namespace {
+
+// The sample-file rule written plainly: lines split by operator>> (the C locale's whitespace),
+// each token read by strtod whole, without errno, finite. Returns the values, or the error.
+std::string reference_read(const std::string& text, std::vector<double>& out) {
+  std::istringstream in(text);
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string tok;
+    int count = 0;
+    while (ls >> tok) {
+      char* end = nullptr;
+      errno = 0;
+      const double v = std::strtod(tok.c_str(), &end);
+      if (*end != '\0' || errno != 0 || !std::isfinite(v)) return "line " + std::to_string(lineno) + ": not a number";
+      ++count;
+      out.push_back(v);
+    }
+    if (count != 2) return "line " + std::to_string(lineno) + ": count";
+  }
+  return out.empty() ? "empty" : "";
+}
+
+}  // namespace
+
+// Every token form the reader may meet reads as strtod reads it: the same values, bit for bit,
+// and the same tokens refused.
+TEST(SampleFile, ReadsEveryTokenAsStrtodDoes) {
+  const std::vector<std::string> tokens = {
+      "587.88421630859375", "0", "-0", "0.0", "+1.5", "-2.25", ".5", "5.", "1e5", "1E-5", "0x1p3", "0X1.8P1",
+      "1e-310", "4.9406564584124654e-324", "2.2250738585072014e-308", "1e-400", "1e308", "1.7976931348623157e308",
+      "1e309", "inf", "-infinity", "nan", "1.5x", "x", "1,5", "--1", "+-1", "1e", "1e+", "0x", "00012.5000",
+      "123456789012345678901234567890", "0.1000000000000000055511151231257827", std::string("1\0x", 3)};
+  const std::vector<std::string> seps = {" ", "\t", "  \t ", "\v", "\f", "\r "};
+  int accepted = 0, refused = 0, k = 0;
+  for (const std::string& tok : tokens)
+    for (const std::string& sep : seps) {
+      const std::string text = "# comment\n\n" + sep + "3.5" + sep + tok + sep + "\r\n";
+      std::vector<double> expect;
+      const std::string err = reference_read(text, expect);
+      const std::string path = temp_file("tok" + std::to_string(k++) + ".txt", text);
+      SCOPED_TRACE("token '" + tok + "' separator " + std::to_string(sep.size()));
+      if (err.empty()) {
+        ++accepted;
+        const SampleSet s = read_samples(path, 2);
+        ASSERT_EQ(s.coords.size(), expect.size());
+        for (size_t i = 0; i < expect.size(); ++i)
+          EXPECT_EQ(std::signbit(s.coords[i]), std::signbit(expect[i])) << i;
+        EXPECT_EQ(s.coords, expect);
+      } else {
+        ++refused;
+        EXPECT_THROW(read_samples(path, 2), InputError);
+      }
+    }
+  EXPECT_GT(accepted, 60);
+  EXPECT_GT(refused, 60);
+  // A line that starts with whitespace before '#' is not a comment.
+  EXPECT_THROW(read_samples(temp_file("hash.txt", "1 2\n  # x\n"), 2), InputError);
+  try {
+    read_samples(temp_file("junk.txt", "1 2\n3\t4.5e\n"), 2);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2: '4.5e' is not a finite number"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Radius, JansonFormula) {

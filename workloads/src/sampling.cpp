@@ -1,6 +1,7 @@
 #include "arborist/workloads/sampling.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -92,6 +93,18 @@ bool parse_number(const std::string& tok, double& out) {
   return !tok.empty() && *end == '\0' && errno == 0 && std::isfinite(out);
 }
 
+// parse_number of the token [first, last): std::from_chars (exact, no locale) when it reads the
+// whole token as a normal number, where strtod gives the same value without an error; any
+// other token (a zero, a subnormal, '+', hex, inf, junk) goes through parse_number itself.
+bool parse_token(const char* first, const char* last, double& out) {
+  const std::from_chars_result r = std::from_chars(first, last, out);
+  if (r.ec == std::errc() && r.ptr == last && std::isnormal(out)) return true;
+  return parse_number(std::string(first, last), out);
+}
+
+// The C locale's whitespace, as operator>> splits a line into tokens.
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; }
+
 }  // namespace
 
 SampleSet read_samples(const std::string& path, int dims) {
@@ -103,13 +116,18 @@ SampleSet read_samples(const std::string& path, int dims) {
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    std::string tok;
+    const char* p = line.data();
+    const char* const end = p + line.size();
     int count = 0;
-    while (ls >> tok) {
+    for (;;) {
+      while (p != end && is_space(*p)) ++p;
+      if (p == end) break;
+      const char* const tok = p;
+      while (p != end && !is_space(*p)) ++p;
       double v;
-      if (!parse_number(tok, v))
-        throw InputError(path, "line " + std::to_string(lineno) + ": '" + text::printable(tok) + "' is not a finite number");
+      if (!parse_token(tok, p, v))
+        throw InputError(path, "line " + std::to_string(lineno) + ": '" + text::printable(std::string(tok, p)) +
+                                   "' is not a finite number");
       if (++count <= dims) s.coords.push_back(v);
     }
     if (count == dims && s.size() > kMaxSamples)
