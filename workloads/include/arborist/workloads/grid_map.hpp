@@ -29,11 +29,12 @@ struct GridMap {
   size_t free_cells() const;
 };
 
-class GridValidator final : public StateValidator {
+class GridValidator : public StateValidator {
  public:
   explicit GridValidator(GridMap map);
   const Space& space() const override { return space_; }
-  bool valid(const double* q) const override;
+  // final: discrete_valid inlines this rule.
+  bool valid(const double* q) const final;
   double fine_resolution() const override { return 0.05; }
   const GridMap& map() const { return map_; }
 

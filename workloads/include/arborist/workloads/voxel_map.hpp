@@ -37,11 +37,12 @@ struct VoxelMap {
   std::array<double, 3> centre(long i, long j, long k) const;
 };
 
-class VoxelValidator final : public StateValidator {
+class VoxelValidator : public StateValidator {
  public:
   explicit VoxelValidator(VoxelMap map);
   const Space& space() const override { return space_; }
-  bool valid(const double* q) const override;
+  // final: discrete_valid inlines this rule.
+  bool valid(const double* q) const final;
   double fine_resolution() const override { return map_.res * 0.05; }
   const VoxelMap& map() const { return map_; }
 
