@@ -33,6 +33,7 @@ arborist_test(workloads_2d_test SOURCES unit/workloads_2d_test.cpp LIBS arborist
 arborist_test(edge_resolution_test SOURCES unit/edge_resolution_test.cpp LIBS arborist_workloads LABELS unit)
 arborist_test(result_schema_test SOURCES unit/result_schema_test.cpp LIBS arborist_workloads LABELS unit)
 target_compile_definitions(result_schema_test PRIVATE ARBORIST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+arborist_test(discrete_checker_test SOURCES unit/discrete_checker_test.cpp LIBS arborist_workloads LABELS unit)
 arborist_test(workloads_3d_arm_test SOURCES workloads_3d_arm_test.cpp LIBS arborist_workloads LABELS unit)
 arborist_test(planner_properties_test SOURCES unit/planner_properties_test.cpp LIBS arborist_host LABELS planner)
 arborist_test(bfmt_iafmt_test SOURCES bfmt_iafmt_test.cpp LIBS arborist_host LABELS planner)

@@ -33,7 +33,8 @@ class GridValidator : public StateValidator {
  public:
   explicit GridValidator(GridMap map);
   const Space& space() const override { return space_; }
-  bool valid(const double* q) const override;
+  // final: discrete_valid inlines this rule.
+  bool valid(const double* q) const final;
   double fine_resolution() const override { return 0.05; }
   const GridMap& map() const { return map_; }
 
@@ -42,6 +43,8 @@ class GridValidator : public StateValidator {
   // free. Where the segment passes exactly through a cell corner, both cells beside the
   // corner count as touched (a supercover), so no diagonal squeeze between two obstacles.
   bool traversal_valid(const double* a, const double* b) const override;
+  // StateValidator's Discrete rule with this valid() inlined: the same states, in order.
+  bool discrete_valid(const double* a, const double* b, double res) const override;
 
  private:
   GridMap map_;

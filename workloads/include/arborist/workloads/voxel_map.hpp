@@ -41,7 +41,8 @@ class VoxelValidator : public StateValidator {
  public:
   explicit VoxelValidator(VoxelMap map);
   const Space& space() const override { return space_; }
-  bool valid(const double* q) const override;
+  // final: discrete_valid inlines this rule.
+  bool valid(const double* q) const final;
   double fine_resolution() const override { return map_.res * 0.05; }
   const VoxelMap& map() const { return map_; }
 
@@ -49,6 +50,8 @@ class VoxelValidator : public StateValidator {
   // Exact voxel traversal (traverse_cells<3>, supercover on ties) of the segment expressed
   // in voxel units (p - origin) / res: every voxel the closed segment touches must be free.
   bool traversal_valid(const double* a, const double* b) const override;
+  // StateValidator's Discrete rule with this valid() inlined: the same states, in order.
+  bool discrete_valid(const double* a, const double* b, double res) const override;
 
  private:
   VoxelMap map_;
