@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <vector>
 
 #include "arborist/host/bfmt.hpp"
 #include "arborist/host/fmt.hpp"
@@ -35,13 +36,25 @@ double radius_law(size_t n) {
 }
 
 // The informed set {q : |s - q| + |q - g| < c_best} under the space's metric (periodic axes
-// go the shorter way round), in double.
+// go the shorter way round), in the planner's number format T: the two distances, their sum
+// and the comparison each one IEEE operation of T (Metric<T>, the datapath's distance unit in
+// float32), on the point, start, goal and c_best converted to T (all exact: they are float32
+// values in the float32 mode).
+template <class T>
 struct InformedSet {
-  const Metric<double>& metric;
-  const double* start;
-  const double* goal;
-  double c_best;
-  bool contains(const double* q) const { return metric.dist(start, q) + metric.dist(q, goal) < c_best; }
+  Metric<T> metric;
+  int dims;
+  std::vector<T> start, goal;
+  T c_best;
+  mutable std::vector<T> p;  // the point in T
+  InformedSet(const Space& space, const double* s, const double* g, double best)
+      : metric(space), dims(space.dims), start(s, s + dims), goal(g, g + dims), c_best(static_cast<T>(best)), p(dims) {}
+  bool contains(const double* q) const {
+    for (int d = 0; d < dims; ++d) p[d] = static_cast<T>(q[d]);
+    return metric.dist(start.data(), p.data()) + metric.dist(p.data(), goal.data()) < c_best;
+  }
+  // False when c_best equals the straight-line distance: the set is empty.
+  bool nonempty() const { return metric.dist(start.data(), goal.data()) < c_best; }
 };
 
 // Builds the roadmap (the KD-tree rebuild) and runs one search; adds the KD-tree build and the
@@ -77,7 +90,6 @@ template <class T>
 PlanResult run_informed_anytime(const PlanProblem& problem, const PlannerOptions& opt, bool bidirectional) {
   const Space& space = problem.validator->space();
   const int dims = space.dims;
-  const Metric<double> metric(space);
   double build_ms = 0.0, search_ms = 0.0;
   Counters acc;
   double trees_weighted = 0.0;  // sum over iterations of avg_trees_active * rounds
@@ -98,12 +110,15 @@ PlanResult run_informed_anytime(const PlanProblem& problem, const PlannerOptions
   const size_t n0 = problem.samples.size();
   const size_t batch = opt.batch_samples ? opt.batch_samples : n0;
   const double law0 = radius_law(n0);
+  // The radius the law rescales: the planner's r_0 in its format T (float32: the datapath's
+  // RADIUS register), widened to double exactly.
+  const double r0 = static_cast<double>(static_cast<T>(problem.radius));
   SampleSet current = problem.samples;
   for (int k = 1; best.success && k <= opt.iterations; ++k) {
     const auto t_sample = Clock::now();
-    const InformedSet informed{metric, problem.start.data(), problem.goal.data(), best.path_cost};
+    const InformedSet<T> informed(space, problem.start.data(), problem.goal.data(), best.path_cost);
     // An informed set of a straight-line solution is empty: nothing can be added.
-    if (!(metric.dist(problem.start.data(), problem.goal.data()) < informed.c_best)) break;
+    if (!informed.nonempty()) break;
 
     SampleSet next;
     next.dims = dims;
@@ -138,7 +153,7 @@ PlanResult run_informed_anytime(const PlanProblem& problem, const PlannerOptions
     pk.goal = problem.goal;
     pk.samples = std::move(next);
     const size_t nk = kept + added;
-    pk.radius = problem.radius * std::pow(radius_law(nk) / law0, 1.0 / dims);
+    pk.radius = r0 * std::pow(radius_law(nk) / law0, 1.0 / dims);
 
     PlanResult r = plan_once<T>(pk, opt, bidirectional, build_ms, search_ms);
     account(r);
