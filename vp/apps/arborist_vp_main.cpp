@@ -103,7 +103,8 @@ planning (--workload): the firmware defaults to the plan image of this build
   --json FILE             the result: success, path_cost, path, cycles, latency_ms, counters
   --svg FILE              draw the map, the chip's trees (one colour each) and its path, from
                           what the firmware wrote (the result and the trees dump at TREE_ADDR)
-  --planner NAME          fmt (default) | arborist | bfmt: the variant the firmware programs
+  --planner NAME          fmt (default) | arborist | bfmt | iafmt | iabfmt: the variant the firmware programs
+  --iterations N          IAFMT/IABFMT: informed batches after the first path (default 4; 0: BAD_CONFIG)
   --max-trees N           Arborist: NUM_TREES, at most the Tree Units (default: the workload's)
   --beta B                Arborist: the split threshold factor (default: the workload's)
   --split gap|histogram   Arborist: the Split Detector's gap test or histogram (default gap)
@@ -169,7 +170,9 @@ void set_planner(PlanQuery& q, const Workload& w, const std::string& planner, co
   if (planner == "fmt") q.variant = static_cast<uint32_t>(regmap::Variant::FMT);
   else if (planner == "arborist") q.variant = static_cast<uint32_t>(regmap::Variant::ARBORIST);
   else if (planner == "bfmt") q.variant = static_cast<uint32_t>(regmap::Variant::BFMT);
-  else throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist, bfmt)");
+  else if (planner == "iafmt") q.variant = static_cast<uint32_t>(regmap::Variant::IAFMT);
+  else if (planner == "iabfmt") q.variant = static_cast<uint32_t>(regmap::Variant::IABFMT);
+  else throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist, bfmt, iafmt, iabfmt)");
   q.num_trees = static_cast<uint32_t>(
       parse_integer("--max-trees", max_trees.empty() ? std::to_string(w.spec.max_tree) : max_trees, 1, 255));
   if (!beta.empty()) {
@@ -265,6 +268,7 @@ int run(int argc, char** argv) {
     else if (a == "--svg") svg_path = value();
     else if (a == "--planner") planner = value();
     else if (a == "--max-trees") max_trees_text = value();
+    else if (a == "--iterations") query.iterations = static_cast<uint32_t>(parse_integer(a, value(), 0, 1000));
     else if (a == "--beta") beta_text = value();
     else if (a == "--split") split = value();
     else if (a == "--histogram-bins") bins_text = value();
@@ -347,6 +351,7 @@ int run(int argc, char** argv) {
       g_building = "--samples " + std::to_string(n);
       query.samples = sample_free(*wl->validator, n, static_cast<uint64_t>(parse_integer("--seed", seed_text, 0, 1LL << 62)));
     }
+    query.seed = static_cast<uint64_t>(parse_integer("--seed", seed_text, 0, 1LL << 62));  // the batch sampler's
     set_planner(query, *wl, planner, max_trees_text, beta_text, split, bins_text, parents);
     query.radius = fmt_radius(D, query.samples.size(), wl->free_volume);
     if (!(query.radius > 0))

@@ -5,6 +5,7 @@ add_library(arborist_vp_kdtree STATIC
   src/kd_constructor.cpp
   src/kd_search.cpp
   src/kd_subsystem.cpp
+  src/batch_sampler.cpp
 )
 target_include_directories(arborist_vp_kdtree PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arborist_vp_kdtree

@@ -166,9 +166,40 @@ int main() {
   q = base_query(false);
   q.lookahead = rm::get<rm::field::CAPS_MAX_LOOKAHEAD>(accel::read(Reg::CAPS)) + 1;
   expect_error("look-ahead beyond the reorder buffer", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::LOOKAHEAD));
+  // The iterative variants: no iterations, a batch that cannot fit, and good queries.
+  const rm::Variant kIterative[] = {rm::Variant::IAFMT, rm::Variant::IABFMT};
+  for (rm::Variant v : kIterative) {
+    q = base_query(false);
+    q.variant = v;
+    q.iterations = 0;
+    expect_error(v == rm::Variant::IAFMT ? "iafmt without iterations" : "iabfmt without iterations", q,
+                 ErrorCode::BAD_CONFIG, rm::offset_of(Reg::ITERATIONS));
+  }
   q = base_query(false);
   q.variant = rm::Variant::IAFMT;
-  expect_error("variant not implemented", q, ErrorCode::BAD_VARIANT, rm::offset_of(Reg::VARIANT));
+  q.batch_samples = accel::read(Reg::POINT_MEM_BYTES) / 8;  // with start and goal: beyond Point Memory, no spill
+  expect_error("batch beyond Point Memory", q, ErrorCode::CAPACITY_POINT_MEMORY, rm::offset_of(Reg::BATCH_SAMPLES));
+  q = base_query(false);
+  q.variant = rm::Variant::IABFMT;
+  q.batch_samples = accel::read(Reg::POINT_MEM_BYTES) / 8 - 2;  // fits Point Memory, not two state tables
+  expect_error("batch beyond two state tables", q, ErrorCode::CAPACITY_STATE_TABLE, rm::offset_of(Reg::BATCH_SAMPLES));
+  for (rm::Variant v : kIterative) {
+    q = base_query(false);
+    q.variant = v;
+    q.iterations = 3;
+    q.batch_samples = 40;
+    q.seed = 0x100000007ull;
+    const uint32_t st = run(q);
+    const uint32_t it = accel::read(Reg::PATH_ITERATION), done = accel::read(Reg::ITERATIONS_DONE);
+    const bool found = rm::get<rm::field::STATUS_DONE>(st) && rm::get<rm::field::STATUS_FOUND>(st);
+    const bool header = (g_result[0] & 1u) && g_result[2] == accel::read(Reg::PATH_COST) && g_result[3] == it;
+    char buf[64];
+    snprintf(buf, sizeof buf, "(iterations %lu, path from %lu)", static_cast<unsigned long>(done),
+             static_cast<unsigned long>(it));
+    expect(v == rm::Variant::IAFMT ? "iafmt iterates to a path" : "iabfmt iterates to a path",
+           found && header && done >= 1 && done <= 4 && it < done, buf);
+    accel::ack_irqs();
+  }
   {
     q = base_query(false);
     q.variant = rm::Variant::BFMT;

@@ -24,6 +24,9 @@ void program(const rm::PlanParams& p) {
   accel::write(Reg::BETA, p.beta);
   accel::write(Reg::PLANNER_OPTS, p.planner_opts);
   accel::write(Reg::ITERATIONS, p.iterations);
+  accel::write(Reg::BATCH_SAMPLES, p.batch_samples);
+  accel::write(Reg::SEED_LO, p.seed_lo);
+  accel::write(Reg::SEED_HI, p.seed_hi);
   accel::write(Reg::LOOKAHEAD, p.lookahead);
   accel::write(Reg::DIMS, p.dims);
   accel::write(Reg::NUM_SAMPLES, p.num_samples);

@@ -3,7 +3,8 @@
 # Plans the same query with a golden planner in float32 and on the virtual chip (the plan
 # firmware programming ArboristAccel) and requires the same node sequence and the same cost,
 # bit for bit (both JSONs print the float32 cost exactly), and the same amount of work: the
-# chip's expansions and collision checks equal the golden's, and for Arborist its rounds,
+# chip's expansions and collision checks equal the golden's (summed over the iterations for
+# IAFMT*/IABFMT*, whose iteration counts must match too), and for Arborist its rounds,
 # splits, overrides, hibernations, reactivations, pruned trees and peak active trees too. (Neighbourhoods are not compared:
 # the golden computes each node's once and keeps it, the chip re-queries what its neighbour
 # cache no longer holds.)
@@ -12,8 +13,10 @@
 #   --cycles-differ      the arborist-vp options must move cycles: the chip also runs without
 #                        them, and the two cycle counts must differ (a knob that is ignored fails)
 #   --counter-positive C the chip's counter C (e.g. accel.tree.spill_pushes) is above zero
-#   --planner P          the planner on both sides (fmt, the default, or arborist); the options
-#                        for both (before --) carry its flags (--max-trees, --beta, --split, ...)
+#   --planner P          the planner on both sides (fmt, the default, arborist, bfmt, iafmt or
+#                        iabfmt); the options for both (before --) carry its flags (--max-trees,
+#                        --beta, --split, --iterations, ...). IAFMT*/IABFMT*: also the iterations
+#                        run and the iteration the path comes from
 set -u
 expect_path=0; cycles_differ=0; positive=""; planner=fmt
 while :; do
@@ -64,6 +67,13 @@ if [ "$planner" = arborist ]; then
     if [ -z "$g" ] || [ "$g" != "$c" ]; then msg="different ${pair%%:*}: golden $g, chip ${c:-missing}"; fail "$@"; fi
   done
   arb="; rounds $(counter "$tag.golden.json" rounds), splits $(counter "$tag.golden.json" splits), overrides $(counter "$tag.golden.json" overrides)"
+elif [ "$planner" = iafmt ] || [ "$planner" = iabfmt ]; then
+  # The iterations run and the one the path was found in (the golden's top-level path_iteration).
+  g=$(counter "$tag.golden.json" iterations); c=$(counter "$tag.chip.json" accel.informed.iterations)
+  if [ -z "$g" ] || [ "$g" != "$c" ]; then msg="different iterations: golden $g, chip ${c:-missing}"; fail "$@"; fi
+  g=$(counter "$tag.golden.json" path_iteration); c=$(counter "$tag.chip.json" accel.informed.path_iteration)
+  if [ -z "$g" ] || [ "$g" != "$c" ]; then msg="different path_iteration: golden $g, chip ${c:-missing}"; fail "$@"; fi
+  arb="; iterations $(counter "$tag.golden.json" iterations), path from iteration $g"
 else
   arb=""
 fi

@@ -93,6 +93,9 @@ struct StubKd : kdtree::KdIf {
     t += kCycle;
     return kdtree::BuildStatus::Ok;
   }
+  kdtree::BuildStatus rebuild(uint32_t n, int d, kdtree::BuildResult& r, sc_time& t, accel::Waiter* wt) override {
+    return build(n, d, r, t, wt);
+  }
   bool configure(int, const Metric<float>& m, float r) override {
     metric = m;
     radius = r;
@@ -372,7 +375,7 @@ struct Bench : sc_core::sc_module {
     c.variants_mask = 1u << unsigned(rm::Variant::FMT) | 1u << unsigned(rm::Variant::ARBORIST) |
                       1u << unsigned(rm::Variant::BFMT);
     ControlUnit::Blocks b{&regs,   &dma,     &points,    nullptr,  &kd,    &ncache, &bfifo, &qid,
-                          {},      &minconn, &collision, &manager, &split, &arbiter};
+                          {},      &minconn, &collision, &manager, &split, &arbiter, nullptr};
     for (StubTree& t : trees) b.trees.push_back(&t);
     cu = std::make_unique<ControlUnit>("control", c, b);
     cu->point_port.socket.bind(point_sram.socket);

@@ -184,6 +184,39 @@ TEST(QueryDecoder, IterationBudget) {
   }
 }
 
+// The batch sampler's registers: BATCH_SAMPLES and SEED decode, a batch that cannot fit with
+// the start and goal is its capacity error naming BATCH_SAMPLES, and IABFMT* runs BFMT*'s two
+// trees (NUM_TREES and BETA are not read; two state tables count).
+TEST(QueryDecoder, IterativeBatches) {
+  Regs r;
+  r.set(Reg::VARIANT, static_cast<uint32_t>(rm::Variant::IAFMT));
+  r.set(Reg::BATCH_SAMPLES, 30);
+  r.set(Reg::SEED_LO, 7);
+  r.set(Reg::SEED_HI, 2);
+  DecodeResult d = decode_query(r.reader(), limits());
+  ASSERT_TRUE(d.ok()) << d.message;
+  EXPECT_EQ(d.q.batch(), 30u);
+  EXPECT_EQ(d.q.seed, (uint64_t{2} << 32) | 7u);
+  r.set(Reg::BATCH_SAMPLES, 0);
+  EXPECT_EQ(decode_query(r.reader(), limits()).q.batch(), 100u);  // NUM_SAMPLES
+  r.set(Reg::BATCH_SAMPLES, 256 * 1024 / 8 - 1);  // with start and goal one record too many, no spill
+  expect_error(r, ErrorCode::CAPACITY_POINT_MEMORY, Reg::BATCH_SAMPLES, "BATCH_SAMPLES 32767");
+  r.set(Reg::BATCH_SAMPLES, 256 * 1024 / 8 - 2);  // fits Point Memory and one state table
+  EXPECT_TRUE(decode_query(r.reader(), limits()).ok());
+  DecoderLimits half = limits();
+  half.state_mem_bytes = 512 * 1024;  // 32768 entries: one table of 32768 nodes, not two
+  EXPECT_TRUE(decode_query(r.reader(), half).ok());
+  r.set(Reg::VARIANT, static_cast<uint32_t>(rm::Variant::IABFMT));
+  expect_error(r, ErrorCode::CAPACITY_STATE_TABLE, Reg::BATCH_SAMPLES, "nodes in 2 state table(s)", half);
+  r.set(Reg::BATCH_SAMPLES, 40);
+  r.set(Reg::NUM_TREES, 0);
+  r.set(Reg::BETA, bits(-1.0f));
+  EXPECT_TRUE(decode_query(r.reader(), limits()).ok());
+  DecoderLimits one = limits();
+  one.max_trees = 1;
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::VARIANT, "VARIANT IABFMT runs two trees", one);
+}
+
 TEST(QueryDecoder, ProblemRegisters) {
   {
     Regs r;

@@ -16,10 +16,12 @@ ControlUnit::Config control_config(const ArboristAccel::Config& c) {
   k.ram_size = c.ram_size;
   k.state_mem_bytes = c.state_mem.size_bytes;
   k.map_mem_bytes = c.map_mem.size_bytes;
+  k.kd_index_bytes = c.kd.index_memory.size_bytes;
   k.max_trees = c.tree_units;
   k.max_hist_bins = c.split.max_bins;
   k.variants_mask = 1u << static_cast<unsigned>(rm::Variant::FMT) | 1u << static_cast<unsigned>(rm::Variant::ARBORIST) |
-                    1u << static_cast<unsigned>(rm::Variant::BFMT);
+                    1u << static_cast<unsigned>(rm::Variant::BFMT) | 1u << static_cast<unsigned>(rm::Variant::IAFMT) |
+                    1u << static_cast<unsigned>(rm::Variant::IABFMT);
   return k;
 }
 MultiBankSram::Config point_sram_config(const ArboristAccel::Config& c) {
@@ -32,7 +34,7 @@ constexpr const char* kTlm = "tlm";
 
 const std::vector<std::string>& ArboristAccel::model_blocks() {
   static const std::vector<std::string> b = {"kd",        "pqr.ncache", "pqr.bfifo", "pqr.qid", "tree",
-                                             "min_connect", "collision", "split",   "arbiter", "manager", "dma"};
+                                             "min_connect", "collision", "split",   "arbiter", "manager", "dma", "sampler"};
   return b;
 }
 
@@ -55,7 +57,7 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
   std::vector<TreeUnitIf*> units;
   for (TreeUnit& u : trees) units.push_back(&u);
   return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, &bfifo, &qid,
-                             units,    &minconn,  &collision,  &manager,    &split,  &arbiter};
+                             units,    &minconn,  &collision,  &manager,    &split,  &arbiter, &sampler};
 }
 
 ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
@@ -69,6 +71,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       regs("regs", cfg.reg_access_latency),
       dma("dma", cfg.dma),
       kd("kd", cfg.kd),
+      sampler("sampler", cfg.sampler),
       ncache("ncache", cfg.ncache),
       bfifo("bfifo", cfg.bfifo),
       qid("qid", cfg.qid),
@@ -86,6 +89,8 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   points.sram.bind(point_sram.socket);
   points.spill.bind(bus.socket);
   kd.bind_point_memory(points);
+  sampler.point_port.socket.bind(points.socket);
+  sampler.index_port.socket.bind(kd.index_memory.socket);
   qid.points.socket.bind(points.socket);
   control.point_port.socket.bind(points.socket);
   control.pointw_port.socket.bind(points.socket);
@@ -141,6 +146,10 @@ void ArboristAccel::add_counters(CounterList& l) const {
   l.add("accel.search_cycles", s.search_cycles);
   l.add("accel.dma_cycles", s.dma_cycles);
   control.collect_counters(l);
+  if (control.iterative()) {
+    control.collect_informed_counters(l);
+    sampler.add_counters(l, "accel.sampler");
+  }
   dma.add_counters(l, "accel.dma");
   kd.add_counters(l, "accel.kd");
   ncache.add_counters(l, "accel.pqr.ncache");

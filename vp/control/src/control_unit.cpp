@@ -9,6 +9,7 @@
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/control/accel_reg_block.hpp"
 #include "arborist/vp/control/query_decoder.hpp"
+#include "arborist/workloads/collision_semantics.hpp"
 #include "arborist/workloads/space.hpp"
 
 namespace arborist::vp {
@@ -71,7 +72,7 @@ void ControlUnit::command(Reg r, uint32_t bits, const sc_time& delay) {
                 Reg::PATH_ITERATION, Reg::CYCLES_LO, Reg::CYCLES_HI, Reg::BUILD_CYCLES_LO, Reg::BUILD_CYCLES_HI,
                 Reg::SEARCH_CYCLES_LO, Reg::SEARCH_CYCLES_HI, Reg::DMA_CYCLES_LO, Reg::DMA_CYCLES_HI, Reg::EXPANSIONS,
                 Reg::NEIGHBOUR_QUERIES, Reg::NEIGHBOURS_RETURNED, Reg::COLLISION_CHECKS, Reg::BANK_CONFLICTS,
-                Reg::NEIGHBOUR_CACHE_SPILLS, Reg::MAX_TREES_ACTIVE})
+                Reg::NEIGHBOUR_CACHE_SPILLS, Reg::ITERATIONS_DONE, Reg::MAX_TREES_ACTIVE})
     regs.set_hw(c, 0);
   waiter_.resume_at(sc_core::sc_time_stamp() + delay);
   start_ev_.notify(delay);
@@ -338,49 +339,88 @@ uint32_t ControlUnit::build(sc_time& t) {
   }
   start_slot_ = kr.start_slot;
   goal_slot_ = kr.goal_slot;
+  if (const uint32_t e = prepare_search(n, q.radius, t)) return e;
+  if (iterative()) {
+    // The batch sampler's setup: the datapath's metric, start, goal, the space's box, SEED.
+    kdtree::SamplerSetup su;
+    su.dims = int(q.dims);
+    su.metric = metric;
+    const Space box = arm ? arm_space(int(q.dims))
+                          : g.kind == rm::MapKind::VOXEL3D
+                                ? voxel_space(g.origin, g.res, int(g.dim[0]), int(g.dim[1]), int(g.dim[2]))
+                                : grid_space(int(g.dim[0]), int(g.dim[1]));
+    for (uint32_t d = 0; d < q.dims; ++d) {
+      su.start[d] = q.start[d];
+      su.goal[d] = q.goal[d];
+      su.lo[d] = box.lo[d];
+      su.hi[d] = box.hi[d];
+    }
+    su.seed = q.seed;
+    b_.sampler->configure(su);
+  }
+  if (!b_.collision->state_valid(q.start.data(), t)) return error(ErrorCode::START_INVALID, "the start state is outside the space or in collision");
+  if (!b_.collision->state_valid(q.goal.data(), t)) return error(ErrorCode::GOAL_INVALID, "the goal state is outside the space or in collision");
+  return 0;
+}
+
+uint32_t ControlUnit::prepare_search(uint32_t n, float radius, sc_time& t) {
+  const QueryConfig& q = q_;
+  nodes_ = n;
   // Every block reads the one state table at 0; BFMT* gives its backward tree (Tree Unit 1)
   // a second table after the first, initialised alongside it.
   for (TreeUnitIf* u : b_.trees) u->set_state_base(0);
   b_.qid->set_state_base(0);
   b_.minconn->set_state_base(0);
-  const bool two_tables = q.variant == static_cast<uint32_t>(rm::Variant::BFMT);
+  const bool two_tables = two_trees();
   if (two_tables) b_.trees[1]->set_state_base(uint64_t(n) * accel::kNodeStateBytes);
   sc_time t_second = t;
   if (b_.trees[0]->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) != TreeUnitIf::Status::Ok ||
       (two_tables && b_.trees[1]->begin(n, 0, 0, t_second) != TreeUnitIf::Status::Ok))
     return error(ErrorCode::BUS_ERROR, "initialising the node state table got an error response");
   t = std::max(t, t_second);
-  b_.kd->configure(int(q.dims), metric, q.radius);
+  b_.kd->configure(int(q.dims), metric_, radius);
   b_.ncache->invalidate_all();
   b_.bfifo->set_dims(q.dims);
   b_.minconn->begin();
-  b_.minconn->configure(int(q.dims), metric);
-  if (!b_.collision->state_valid(q.start.data(), t)) return error(ErrorCode::START_INVALID, "the start state is outside the space or in collision");
-  if (!b_.collision->state_valid(q.goal.data(), t)) return error(ErrorCode::GOAL_INVALID, "the goal state is outside the space or in collision");
+  b_.minconn->configure(int(q.dims), metric_);
   return 0;
+}
+
+bool ControlUnit::iterative() const {
+  return q_.variant == static_cast<uint32_t>(rm::Variant::IAFMT) || q_.variant == static_cast<uint32_t>(rm::Variant::IABFMT);
+}
+
+bool ControlUnit::two_trees() const {
+  return q_.variant == static_cast<uint32_t>(rm::Variant::BFMT) || q_.variant == static_cast<uint32_t>(rm::Variant::IABFMT);
 }
 
 uint32_t ControlUnit::search(sc_time& t) {
   if (q_.variant == static_cast<uint32_t>(rm::Variant::ARBORIST)) return search_arborist(t);
-  if (q_.variant == static_cast<uint32_t>(rm::Variant::BFMT)) return search_bfmt(t);
+  if (two_trees()) return search_bfmt(t);
   return search_fmt(t);
 }
 
 uint32_t ControlUnit::writeback(sc_time& t) {
+  PathRead p;
+  if (const uint32_t e = read_path(p, t)) return e;
+  return write_result(p, t);
+}
+
+uint32_t ControlUnit::read_path(PathRead& p, sc_time& t) {
   const QueryConfig& q = q_;
-  std::vector<Slot> slots;
+  std::vector<Slot>& slots = p.slots;
   NodeState st{};
   if (sum_.found) {
     // The parent chain from s in unit u's state table, appended to the path.
-    const bool bfmt = q.variant == static_cast<uint32_t>(rm::Variant::BFMT);
-    const size_t limit = size_t(q.nodes()) * (bfmt ? 2 : 1);
+    const bool bfmt = two_trees();
+    const size_t limit = size_t(nodes_) * (bfmt ? 2 : 1);
     const auto chain = [&](TreeUnitIf& u, Slot s) -> uint32_t {
       while (s != accel::kNoSlot) {
         if (u.read_state(s, st, t) != TreeUnitIf::Status::Ok)
           return error(ErrorCode::BUS_ERROR, "reading the path back got an error response");
-        if (s == goal_slot_) sum_.path_cost = st.g;
+        if (s == goal_slot_) p.cost = st.g;
         slots.push_back(s);
-        sum_.path_ids.push_back(st.id);
+        p.ids.push_back(st.id);
         if (slots.size() > limit)
           return error(ErrorCode::BUS_ERROR, "the parent chain does not end (state table corrupt)");
         s = st.parent;
@@ -390,7 +430,7 @@ uint32_t ControlUnit::writeback(sc_time& t) {
     // FMT*, Arborist: goal .. start in the one table. BFMT*: meet .. start in the forward table.
     if (const uint32_t e = chain(*b_.trees[0], bfmt ? meet_slot_ : goal_slot_)) return e;
     std::reverse(slots.begin(), slots.end());
-    std::reverse(sum_.path_ids.begin(), sum_.path_ids.end());
+    std::reverse(p.ids.begin(), p.ids.end());
     if (bfmt) {
       // Then meet .. goal: the meeting node's parents in the backward tree's table.
       if (b_.trees[1]->read_state(meet_slot_, st, t) != TreeUnitIf::Status::Ok)
@@ -400,32 +440,42 @@ uint32_t ControlUnit::writeback(sc_time& t) {
   }
   const uint32_t points = static_cast<uint32_t>(slots.size());
   const uint64_t body = uint64_t(points) * 4 + uint64_t(points) * q.dims * 4;
-  const bool overflow = rm::ARBORIST_RESULT_HEADER_BYTES + body > q.result_bytes;
+  p.overflow = rm::ARBORIST_RESULT_HEADER_BYTES + body > q.result_bytes;
   // With one tree g(goal) is the path's cost. With several, an overridden node's descendants
   // keep the costs they were claimed at, and BFMT*'s path joins two trees, so the cost is the
   // sum of the path's edges (in order, in float32: the golden planners' path cost), from the
   // states read for the result.
-  const bool sum_edges = q.variant != static_cast<uint32_t>(rm::Variant::FMT);
-  std::vector<float> states;
-  if (!overflow || sum_edges) {
-    states.resize(size_t(points) * q.dims);
+  const bool sum_edges = q.variant != static_cast<uint32_t>(rm::Variant::FMT) &&
+                         q.variant != static_cast<uint32_t>(rm::Variant::IAFMT);
+  if (!p.overflow || sum_edges) {
+    p.states.resize(size_t(points) * q.dims);
     for (uint32_t k = 0; k < points; ++k)
-      if (!read_point(slots[k], states.data() + size_t(k) * q.dims, t))
+      if (!read_point(slots[k], p.states.data() + size_t(k) * q.dims, t))
         return error(ErrorCode::BUS_ERROR, "reading a path state got an error response");
   }
   if (sum_edges && points) {
     float cost = 0.0f;
     for (uint32_t k = 1; k < points; ++k)
-      cost = cost + metric_.dist(states.data() + size_t(k - 1) * q.dims, states.data() + size_t(k) * q.dims);
-    sum_.path_cost = cost;
+      cost = cost + metric_.dist(p.states.data() + size_t(k - 1) * q.dims, p.states.data() + size_t(k) * q.dims);
+    p.cost = cost;
   }
-  uint32_t header[4] = {(sum_.found ? 1u : 0u) | (overflow ? 2u : 0u), points, bits_of(sum_.path_cost), 0};
+  return 0;
+}
+
+uint32_t ControlUnit::write_result(const PathRead& p, sc_time& t) {
+  const QueryConfig& q = q_;
+  sum_.path_ids = p.ids;
+  sum_.path_cost = p.cost;
+  const uint32_t points = static_cast<uint32_t>(p.slots.size());
+  const uint64_t body = uint64_t(points) * 4 + uint64_t(points) * q.dims * 4;
+  const bool overflow = p.overflow;
+  uint32_t header[4] = {(sum_.found ? 1u : 0u) | (overflow ? 2u : 0u), points, bits_of(sum_.path_cost), path_iteration_};
   std::vector<uint8_t> out(sizeof header);
   std::memcpy(out.data(), header, sizeof header);
   if (!overflow) {
     out.resize(rm::ARBORIST_RESULT_HEADER_BYTES + body);
-    if (points) std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES, sum_.path_ids.data(), points * 4);
-    if (points) std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES + points * 4, states.data(), states.size() * 4);
+    if (points) std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES, p.ids.data(), points * 4);
+    if (points) std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES + points * 4, p.states.data(), p.states.size() * 4);
   }
   if (!b_.dma->write_out(q.result_addr, out.data(), out.size(), t))
     return error(ErrorCode::BUS_ERROR, "DMA of the result to RESULT_ADDR got an error response");
@@ -505,8 +555,12 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
   r.set_hw(Reg::COLLISION_CHECKS, static_cast<uint32_t>(collision_checks_));
   r.set_hw(Reg::BANK_CONFLICTS, b_.point_sram ? static_cast<uint32_t>(b_.point_sram->total().conflicts) : 0u);
   r.set_hw(Reg::NEIGHBOUR_CACHE_SPILLS, static_cast<uint32_t>(spills_));
+  sum_.iterations = iterations_;
+  sum_.path_iteration = found ? path_iteration_ : 0;
+  r.set_hw(Reg::ITERATIONS_DONE, iterations_);
+  r.set_hw(Reg::PATH_ITERATION, sum_.path_iteration);
   const bool multi = q_.variant == static_cast<uint32_t>(rm::Variant::ARBORIST);
-  const uint32_t fixed_trees = q_.variant == static_cast<uint32_t>(rm::Variant::BFMT) ? 2 : 1;
+  const uint32_t fixed_trees = two_trees() ? 2 : 1;
   r.set_hw(Reg::MAX_TREES_ACTIVE,
            code != 0 ? 0 : multi ? static_cast<uint32_t>(b_.manager->counters().peak_active) : fixed_trees);
   r.set_hw(Reg::COUNTER_COUNT, static_cast<uint32_t>(snapshot_.entries().size()));
@@ -522,6 +576,8 @@ void ControlUnit::thread() {
     sum_ = Summary{};
     result_length_ = 0;
     expansions_ = neighbour_queries_ = neighbours_returned_ = collision_checks_ = spills_ = valid_queries_ = near_hits_ = lists_not_kept_ = 0;
+    point_checks_ = points_invalid_ = paths_improved_ = nodes_sum_ = 0;
+    iterations_ = path_iteration_ = 0;
     start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp());
     sc_time t = sc_core::SC_ZERO_TIME;
     const auto cycles_at = [&](const sc_time& local) { return cfg_.clock.cycle_of(sc_core::sc_time_stamp() + local); };
@@ -549,6 +605,14 @@ void ControlUnit::thread() {
     sum_.search_cycles = c3 - c2;
     phase(rm::State::WRITEBACK, &ControlUnit::writeback);
     sum_.dma_cycles += cycles_at(t) - c3;
+    // IAFMT*/IABFMT*: the trees dump holds the first search's trees (their ids are the
+    // samples'), written before the iterations renumber the nodes; then the iterations.
+    if (!code && iterative()) {
+      const uint64_t c4 = cycles_at(t);
+      if (q_.tree_addr) code = write_trees(t);
+      sum_.dma_cycles += cycles_at(t) - c4;
+      if (!code) code = run_informed(t);
+    }
     // CYCLES covers START to the result in RAM; the snapshot's own DMA (below) comes after.
     sum_.cycles = cycles_at(t) - start_cycle_;
     sum_.expansions = expansions_;
@@ -561,7 +625,7 @@ void ControlUnit::thread() {
       if (!b_.dma->write_out(q_.counters_addr, v.data(), bytes, t) && !code)
         code = error(ErrorCode::BUS_ERROR, "DMA of the counters to COUNTERS_ADDR got an error response");
     }
-    if (!code && q_.tree_addr) {
+    if (!code && q_.tree_addr && !iterative()) {
       const uint32_t e = write_trees(t);
       if (e && !code) code = e;
     }

@@ -22,10 +22,11 @@ int off(Reg r) { return static_cast<int>(rm::offset_of(r)); }
 
 Reg at(Reg base, uint32_t word) { return static_cast<Reg>(rm::offset_of(base) + 4 * word); }
 
-bool uses_trees(rm::Variant v) { return v == rm::Variant::ARBORIST || v == rm::Variant::IABFMT; }
+bool uses_trees(rm::Variant v) { return v == rm::Variant::ARBORIST; }
 bool iterative(rm::Variant v) { return v == rm::Variant::IAFMT || v == rm::Variant::IABFMT; }
-// BFMT* runs two trees, each on its own Tree Unit with its own node state table.
-bool two_tables(rm::Variant v) { return v == rm::Variant::BFMT; }
+// BFMT* (and IABFMT*'s searches) run two trees, each on its own Tree Unit with its own node
+// state table.
+bool two_tables(rm::Variant v) { return v == rm::Variant::BFMT || v == rm::Variant::IABFMT; }
 
 }  // namespace
 
@@ -57,6 +58,8 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
   const uint32_t bins_log2 = rm::get<rm::field::PLANNER_OPTS_HIST_BINS_LOG2>(opts);
   q.hist_bins = 1u << bins_log2;
   q.iterations = reg(Reg::ITERATIONS);
+  q.batch_samples = reg(Reg::BATCH_SAMPLES);
+  q.seed = uint64_t(reg(Reg::SEED_HI)) << 32 | reg(Reg::SEED_LO);
   q.dims = rm::get<rm::field::DIMS_COUNT>(reg(Reg::DIMS));
   q.num_samples = reg(Reg::NUM_SAMPLES);
   q.radius = f32(reg(Reg::RADIUS));
@@ -206,6 +209,25 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
                     ": one per tree) exceed the state memory (" + std::to_string(lim.state_mem_bytes / 16) +
                     " entries)",
                 off(Reg::NUM_SAMPLES));
+  // An iterative query's batches: BATCH_SAMPLES new samples (0: NUM_SAMPLES, checked above)
+  // plus the start and the goal must fit, or no batch could ever be planned. (Whether the kept
+  // samples fit beside them is known only at each iteration: the same codes then, docs/control.md.)
+  if (iterative(variant) && q.batch_samples > q.num_samples) {
+    const uint64_t nodes = uint64_t(q.batch_samples) + 2;
+    const uint64_t tables = two_tables(variant) ? 2 : 1;
+    if (nodes * q.dims * 4 > lim.point_mem_bytes + spill)
+      return fail(ErrorCode::CAPACITY_POINT_MEMORY,
+                  "BATCH_SAMPLES " + std::to_string(q.batch_samples) + ": " + std::to_string(nodes * q.dims * 4) +
+                      " bytes of points exceed Point Memory (" + std::to_string(lim.point_mem_bytes) +
+                      ") plus the spill region (" + std::to_string(spill) + ")",
+                  off(Reg::BATCH_SAMPLES));
+    if (nodes * 16 * tables > lim.state_mem_bytes)
+      return fail(ErrorCode::CAPACITY_STATE_TABLE,
+                  "BATCH_SAMPLES " + std::to_string(q.batch_samples) + ": " + std::to_string(nodes) + " nodes in " +
+                      std::to_string(tables) + " state table(s) exceed the state memory (" +
+                      std::to_string(lim.state_mem_bytes / 16) + " entries)",
+                  off(Reg::BATCH_SAMPLES));
+  }
   return res;
 }
 

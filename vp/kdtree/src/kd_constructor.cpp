@@ -24,7 +24,8 @@ const char* KdConstructor::status_name(Status s) {
 KdConstructor::KdConstructor(sc_core::sc_module_name name, const Config& config)
     : sc_module(name), point_port("point_port"), index_port("index_port"), tree_port("tree_port"), cfg_(config) {}
 
-KdConstructor::Status KdConstructor::build(uint32_t n, int dims, Result& result, sc_time& t, accel::Waiter* waiter) {
+KdConstructor::Status KdConstructor::build(uint32_t n, int dims, Result& result, sc_time& t, accel::Waiter* waiter,
+                                           bool ids_loaded) {
   result = Result{};
   waiter_ = waiter;
   const auto fail = [&](Status s, const std::string& why) {
@@ -62,15 +63,16 @@ KdConstructor::Status KdConstructor::build(uint32_t n, int dims, Result& result,
   }
   t_ = t_last_ = t;
 
-  // Pass 0: the index memory gets id i at slot i.
+  // Pass 0: the index memory gets id i at slot i (a rebuild finds the ids written).
   r_.id.resize(n);
   for (uint32_t i = 0; i < n; ++i) r_.id[i] = i;
   sc_time first, done;
-  if (n > 0 && !stream(index_port, true, 0, uint64_t(n) * 4, reinterpret_cast<uint8_t*>(r_.id.data()), nullptr, t_,
-                       first, done))
-    failed_ = true;
-  else if (n > 0)
-    t_ = done;
+  if (!ids_loaded && n > 0) {
+    if (!stream(index_port, true, 0, uint64_t(n) * 4, reinterpret_cast<uint8_t*>(r_.id.data()), nullptr, t_, first, done))
+      failed_ = true;
+    else
+      t_ = done;
+  }
 
   if (!failed_) {
     if (n > 0) {

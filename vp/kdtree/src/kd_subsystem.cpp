@@ -29,6 +29,13 @@ KdConstructor::Status KdSubsystem::build(uint32_t n, int dims, KdConstructor::Re
   return s;
 }
 
+KdConstructor::Status KdSubsystem::rebuild(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t,
+                                           accel::Waiter* waiter) {
+  const KdConstructor::Status s = constructor.build(n, dims, result, t, waiter, true);
+  search.set_tree(s == KdConstructor::Status::Ok ? n : 0, s == KdConstructor::Status::Ok ? result.nodes : 0, dims);
+  return s;
+}
+
 void KdSubsystem::radius_search_batch(const std::vector<NearRequest>& in, std::vector<NearResponse>& out) {
   out.resize(in.size());
   accel::issue_order(in, order_);

@@ -190,6 +190,17 @@ void declare_accel_params(ParamSet& p) {
   p.declare("accel.control.sync_ns", dflt(static_cast<uint64_t>(cu.sync_period.to_seconds() * 1e9 + 0.5)), "ns",
             "control thread: synchronises with the kernel after this much run-ahead (ABORT is seen at the next one; 0: every step)",
             Range::integer(0, 1u << 24));
+  p.declare("accel.control.radius_cycles", dflt(cu.radius_cycles), "cycles",
+            "IAFMT/IABFMT radius unit: r_k per iteration (binary64 log, divide, pow)");
+  const kdtree::BatchSampler::Config bs;
+  p.declare("accel.sampler.burst_bytes", dflt(bs.burst_bytes), "bytes", "batch sampler: prune stream burst",
+            Range::integer(4, kMaxRowBytes));
+  p.declare("accel.sampler.issue_interval", dflt(bs.issue_interval), "cycles", "batch sampler: cycles between two prune bursts");
+  p.declare("accel.sampler.test_cycles", dflt(bs.test_cycles), "cycles",
+            "batch sampler: informed-set test latency (two distances, add, compare; one point per cycle)");
+  p.declare("accel.sampler.coord_cycles", dflt(bs.coord_cycles), "cycles", "batch sampler: generator cycles per coordinate drawn");
+  p.declare("accel.sampler.rank_cycles", dflt(bs.rank_cycles), "cycles",
+            "batch sampler: prefix count per 32-id word of the keep bitmap");
 }
 
 ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_t ram_size) {
@@ -311,6 +322,15 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   c.control.issue_cycles = u(p, "accel.control.issue_cycles", 0);
   c.control.commit_cycles = u(p, "accel.control.commit_cycles", 0);
   c.control.sync_period = sc_core::sc_time(static_cast<double>(u(p, "accel.control.sync_ns", 0)), sc_core::SC_NS);
+  c.control.radius_cycles = u(p, "accel.control.radius_cycles", 0);
+  c.sampler.burst_bytes = u(p, "accel.sampler.burst_bytes", 4);
+  if (c.sampler.burst_bytes % 4 != 0)
+    throw InputError("accel.sampler.burst_bytes=" + p.get("accel.sampler.burst_bytes"), "must be a multiple of 4");
+  c.sampler.issue_interval = u(p, "accel.sampler.issue_interval");
+  c.sampler.test_cycles = u(p, "accel.sampler.test_cycles", 0);
+  c.sampler.coord_cycles = u(p, "accel.sampler.coord_cycles");
+  c.sampler.rank_cycles = u(p, "accel.sampler.rank_cycles", 0);
+  c.sampler.clock = c.clock;
   return c;
 }
 

@@ -44,6 +44,9 @@ PlanLayout place_plan(const Workload& w, const PlanQuery& q, MultiBankSram& ram,
   p.beta = f32_round(q.beta);  // the register's float32, as the golden planners' float32 mode rounds it
   p.planner_opts = q.planner_opts;
   p.iterations = q.iterations;
+  p.batch_samples = q.batch_samples;
+  p.seed_lo = static_cast<uint32_t>(q.seed);
+  p.seed_hi = static_cast<uint32_t>(q.seed >> 32);
   p.lookahead = q.lookahead;
   p.dims = static_cast<uint32_t>(D);
   p.num_samples = static_cast<uint32_t>(q.samples.size());
@@ -78,6 +81,13 @@ PlanLayout place_plan(const Workload& w, const PlanQuery& q, MultiBankSram& ram,
     return a;
   };
   const uint64_t nodes = q.samples.size() + 2;
+  // An iterative query's later node sets hold the kept samples and a batch each: at most
+  // N + ITERATIONS * batch samples. The result and the spill regions are sized for that (the
+  // chip's capacities may end the query first: docs/control.md).
+  const bool iterative =
+      q.variant == static_cast<uint32_t>(rm::Variant::IAFMT) || q.variant == static_cast<uint32_t>(rm::Variant::IABFMT);
+  const uint64_t batch = q.batch_samples ? q.batch_samples : q.samples.size();
+  const uint64_t most_nodes = iterative ? nodes + uint64_t(q.iterations) * batch : nodes;
   const uint64_t sample_bytes = q.samples.size() * D * 4;
   p.samples_addr = static_cast<uint32_t>(place(sample_bytes, 64, "samples"));
   std::vector<float> s(q.samples.coords.begin(), q.samples.coords.end());
@@ -85,16 +95,19 @@ PlanLayout place_plan(const Workload& w, const PlanQuery& q, MultiBankSram& ram,
   p.map_addr = static_cast<uint32_t>(place(img.bytes.size(), 64, "map"));
   p.map_bytes = static_cast<uint32_t>(img.bytes.size());
   std::memcpy(ram.data() + (p.map_addr - ram_base), img.bytes.data(), img.bytes.size());
-  p.result_bytes = static_cast<uint32_t>(rm::ARBORIST_RESULT_HEADER_BYTES + nodes * 4 * (D + 1));
+  p.result_bytes = static_cast<uint32_t>(rm::ARBORIST_RESULT_HEADER_BYTES + most_nodes * 4 * (D + 1));
   p.result_addr = static_cast<uint32_t>(place(p.result_bytes, 64, "result"));
-  p.point_spill_bytes = static_cast<uint32_t>(nodes * D * 4);
+  p.point_spill_bytes = static_cast<uint32_t>(most_nodes * D * 4);
   p.point_spill_addr = static_cast<uint32_t>(place(p.point_spill_bytes, 64, "point spill"));
   // One spill area per tree the query may run (the control layer shares the region out evenly);
   // an Arborist heap also holds the stale entries of nodes that moved, so each area takes two
   // entries per node. BFMT*'s two trees push a node at most once each: one entry per node each.
-  const bool bfmt = q.variant == static_cast<uint32_t>(rm::Variant::BFMT);
-  const uint64_t trees = q.variant == static_cast<uint32_t>(rm::Variant::FMT) ? 1 : bfmt ? 2 : q.num_trees;
-  p.heap_spill_bytes = static_cast<uint32_t>(nodes * 8 * (bfmt ? trees : trees > 1 ? 2 * trees : 1));
+  const bool bfmt =
+      q.variant == static_cast<uint32_t>(rm::Variant::BFMT) || q.variant == static_cast<uint32_t>(rm::Variant::IABFMT);
+  const bool one_tree =
+      q.variant == static_cast<uint32_t>(rm::Variant::FMT) || q.variant == static_cast<uint32_t>(rm::Variant::IAFMT);
+  const uint64_t trees = one_tree ? 1 : bfmt ? 2 : q.num_trees;
+  p.heap_spill_bytes = static_cast<uint32_t>(most_nodes * 8 * (bfmt ? trees : trees > 1 ? 2 * trees : 1));
   p.heap_spill_addr = static_cast<uint32_t>(place(p.heap_spill_bytes, 64, "heap spill"));
   p.counters_bytes = 64 * 1024;
   p.counters_addr = static_cast<uint32_t>(place(p.counters_bytes, 64, "counters"));
@@ -121,7 +134,8 @@ PlanReadback read_plan_result(const PlanLayout& L, const MultiBankSram& ram, siz
   r.points = h[1];
   std::memcpy(&r.cost, &h[2], 4);
   const uint32_t D = L.params.dims;
-  if (r.found && !r.overflow && r.points <= L.params.num_samples + 2) {
+  const uint64_t path_bytes = uint64_t(r.points) * 4 * (uint64_t(L.params.dims) + 1);
+  if (r.found && !r.overflow && path_bytes <= L.params.result_bytes - rm::ARBORIST_RESULT_HEADER_BYTES) {
     r.path.resize(r.points);
     std::memcpy(r.path.data(), res + rm::ARBORIST_RESULT_HEADER_BYTES, r.points * 4);
     const uint8_t* st = res + rm::ARBORIST_RESULT_HEADER_BYTES + r.points * 4;

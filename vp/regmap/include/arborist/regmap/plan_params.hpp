@@ -8,7 +8,7 @@
 namespace arborist::regmap {
 
 constexpr uint32_t kPlanParamsMagic = 0x4E4C5050u;  // "PPLN"
-constexpr uint32_t kPlanParamsVersion = 2;
+constexpr uint32_t kPlanParamsVersion = 3;
 
 struct PlanParams {
   uint32_t magic;    // kPlanParamsMagic
@@ -37,6 +37,9 @@ struct PlanParams {
   uint32_t fw_status;      // 0 done, 1 error (see fw_error), 2 bad parameter block
   uint32_t fw_error;       // ERROR_CODE at the end
   uint32_t fw_wakeups;     // interrupts taken while waiting
+  // Version 3: the iterative variants' batch sampler (IAFMT/IABFMT).
+  uint32_t batch_samples;  // BATCH_SAMPLES
+  uint32_t seed_lo, seed_hi;  // SEED_LO, SEED_HI
 };
 
 }  // namespace arborist::regmap

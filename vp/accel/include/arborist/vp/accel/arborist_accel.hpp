@@ -15,6 +15,7 @@
 #include "arborist/vp/control/accel_reg_block.hpp"
 #include "arborist/vp/control/control_unit.hpp"
 #include "arborist/vp/memory/dma.hpp"
+#include "arborist/vp/kdtree/batch_sampler.hpp"
 #include "arborist/vp/kdtree/kd_subsystem.hpp"
 #include "arborist/vp/memory/memory_front.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
@@ -47,6 +48,7 @@ class ArboristAccel : public sc_core::sc_module {
     // rows); point_mem.size_bytes stays the records' capacity.
     bool point_record_rows = false;
     kdtree::KdSubsystem::Config kd;  // its tree and index memories, the constructor, the search
+    kdtree::BatchSampler::Config sampler;  // IAFMT*/IABFMT*: re-sampling Point Memory
     NeighbourCache::Config ncache;
     BalanceFifo::Config bfifo;
     QueryIdentifier::Config qid;
@@ -78,6 +80,7 @@ class ArboristAccel : public sc_core::sc_module {
   AccelRegBlock regs;
   Dma dma;
   kdtree::KdSubsystem kd;
+  kdtree::BatchSampler sampler;
   NeighbourCache ncache;
   BalanceFifo bfifo;
   QueryIdentifier qid;

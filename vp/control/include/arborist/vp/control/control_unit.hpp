@@ -27,6 +27,7 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/common/waiter.hpp"
+#include "arborist/vp/kdtree/batch_sampler_if.hpp"
 #include "arborist/vp/kdtree/kd_if.hpp"
 #include "arborist/vp/memory/dma_if.hpp"
 #include "arborist/vp/memory/point_memory_if.hpp"
@@ -66,16 +67,20 @@ class ControlUnit : public sc_core::sc_module {
     toolbox::ArboristManagerIf* manager;
     toolbox::SplitDetectorIf* split;
     toolbox::CommitArbiterIf* arbiter;
+    kdtree::BatchSamplerIf* sampler;  // IAFMT*/IABFMT*: re-sampling between iterations
   };
   struct Config {
     accel::Clock clock;
     uint64_t ram_base = 0x80000000u, ram_size = 0;  // the system-RAM window DMA addresses must lie in
     uint64_t state_mem_bytes = 0, map_mem_bytes = 0;
+    uint64_t kd_index_bytes = UINT64_MAX;  // the KD index memory (slot -> id, 4 B per node)
     uint32_t max_trees = 1;         // Tree Units instantiated (CAPS.MAX_TREES)
     uint32_t max_hist_bins = 1024;  // the Split Detector's bins per axis
     uint32_t variants_mask = 1u;    // the variants the control layer runs (bit per regmap::Variant)
     unsigned issue_cycles = 1;   // control-unit cycles to dispatch one step of the loop
     unsigned commit_cycles = 1;  // per committed node: the state write and heap hand-off
+    // IAFMT*/IABFMT*: the radius unit's latency for r_k (a binary64 log, divide and pow).
+    unsigned radius_cycles = 64;
     // The control thread synchronises with the kernel between wavefront steps once its local
     // time has run this far ahead: its own period, not the core's quantum, so when it sees an
     // ABORT (at its first resume after the write) does not depend on core.quantum_ns.
@@ -109,9 +114,14 @@ class ControlUnit : public sc_core::sc_module {
     std::vector<uint32_t> path_ids;
     float path_cost = 0.0f;
     uint64_t cycles = 0, build_cycles = 0, search_cycles = 0, dma_cycles = 0, expansions = 0;
+    uint32_t iterations = 0, path_iteration = 0;  // IAFMT*/IABFMT*: iterations run, the path's
   };
   const Summary& summary() const { return sum_; }
   void collect_counters(CounterList& list) const;
+  // Whether the last query ran an iterative variant (IAFMT*, IABFMT*): its counters then include
+  // the iteration loop's (collect_informed_counters) and the batch sampler's.
+  bool iterative() const;
+  void collect_informed_counters(CounterList& list) const;
   // Who gathers every block's counters for the snapshot (the accelerator top).
   void on_collect(std::function<void(CounterList&)> fn) { collect_ = std::move(fn); }
   // Called when a query starts (true: at the START write) and when it ends (false: at the end
@@ -130,6 +140,28 @@ class ControlUnit : public sc_core::sc_module {
   uint32_t search_fmt(sc_core::sc_time& t);
   uint32_t search_arborist(sc_core::sc_time& t);
   uint32_t search_bfmt(sc_core::sc_time& t);
+  // IAFMT*/IABFMT* (search_informed.cpp): the iterations after the first search and its
+  // writeback, each a BUILD (prune, batch, rebuild) and a SEARCH, and a WRITEBACK when the
+  // path improves. The phases' cycles add to sum_'s.
+  uint32_t run_informed(sc_core::sc_time& t);
+  // One batch: prune the n samples, draw and append, close the node set; nk = kept + added
+  // (0: nothing added).
+  uint32_t next_batch(uint32_t n, uint32_t& nk, sc_core::sc_time& t);
+  // After a build: the state tables, the search's radius and the datapath's per-query state
+  // for `n` nodes.
+  uint32_t prepare_search(uint32_t n, float radius, sc_core::sc_time& t);
+  // The found path read back (slots, ids, cost; the states when they are written or summed).
+  struct PathRead {
+    std::vector<accel::Slot> slots;
+    std::vector<uint32_t> ids;
+    std::vector<float> states;
+    float cost = 0.0f;
+    bool overflow = false;
+  };
+  uint32_t read_path(PathRead& p, sc_core::sc_time& t);
+  uint32_t write_result(const PathRead& p, sc_core::sc_time& t);
+  uint64_t cycle_at(const sc_core::sc_time& local) const { return cfg_.clock.cycle_of(sc_core::sc_time_stamp() + local); }
+  bool two_trees() const;  // BFMT*, IABFMT*: a forward and a backward tree, a state table each
   uint32_t writeback(sc_core::sc_time& t);
   uint32_t write_trees(sc_core::sc_time& t);
   uint32_t error(regmap::ErrorCode code, const std::string& what, int reg_offset = -1);
@@ -187,6 +219,7 @@ class ControlUnit : public sc_core::sc_module {
   bool busy_ = false, abort_ = false, start_while_busy_ = false;
   uint32_t error_reg_ = 0;
   accel::Slot start_slot_ = 0, goal_slot_ = 0;
+  uint32_t nodes_ = 0;  // the node set the search runs on (NUM_SAMPLES + 2, then each batch's)
   accel::Slot meet_slot_ = accel::kNoSlot;  // BFMT*: the best meeting node (the path runs through it)
   uint64_t start_cycle_ = 0;
   Summary sum_;
@@ -229,6 +262,10 @@ class ControlUnit : public sc_core::sc_module {
   std::vector<SramHeap::Entry> scan_;
   std::vector<accel::Slot> front_;
   std::vector<float> front_g_;
+  // IAFMT*/IABFMT*: the informed batches' candidates, the iteration loop's counters.
+  std::vector<kdtree::SampleCandidate> cands_;
+  uint64_t point_checks_ = 0, points_invalid_ = 0, paths_improved_ = 0, nodes_sum_ = 0;
+  uint32_t iterations_ = 0, path_iteration_ = 0;
   Metric<float> metric_;                          // the datapath's metric of this query's space
   double space_lo_[7] = {}, space_extent_[7] = {};  // the space box (the Split Detector's bins)
   std::function<void(CounterList&)> collect_;

@@ -23,11 +23,14 @@ struct QueryConfig {
   // The control layer's algorithmic switches (PLANNER_OPTS, BETA, LOOKAHEAD, ITERATIONS).
   float beta = 0.75f;
   uint32_t lookahead = 0, iterations = 0;
+  uint32_t batch_samples = 0;  // BATCH_SAMPLES as written (0: NUM_SAMPLES)
+  uint64_t seed = 1;           // SEED_HI:SEED_LO
   bool overriding = true, termination_check = true, heuristic = true, parents_all_trees = false;
   bool split_histogram = false;
   uint32_t hist_bins = 256;
 
   uint32_t nodes() const { return num_samples + 2; }  // start, samples, goal
+  uint32_t batch() const { return batch_samples ? batch_samples : num_samples; }  // IAFMT/IABFMT
 };
 
 }  // namespace arborist::vp

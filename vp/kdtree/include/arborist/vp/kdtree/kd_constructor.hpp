@@ -67,8 +67,10 @@ class KdConstructor : public sc_core::sc_module {
   // Builds the tree of the n points of D coordinates in Point Memory, starting at local time t;
   // on return t is when the last write completed. Never throws: the status says what failed.
   // It synchronises through `waiter` (which keeps the caller's interrupt horizon), or directly
-  // without one.
-  Status build(uint32_t n, int dims, Result& result, sc_core::sc_time& t, accel::Waiter* waiter = nullptr);
+  // without one. ids_loaded: the index memory already holds slot -> id (a rebuild from the
+  // batch sampler's node set), so pass 0 (id i to slot i) is skipped.
+  Status build(uint32_t n, int dims, Result& result, sc_core::sc_time& t, accel::Waiter* waiter = nullptr,
+               bool ids_loaded = false);
 
   const Config& config() const { return cfg_; }
   // prefix.{builds,passes,leaf_passes,compares,swaps,elements_streamed,bursts,cycles,errors}

@@ -48,6 +48,9 @@ class KdIf {
   // Builds the tree of the n points in Point Memory (they end in bucket order); waits in the
   // kernel, when it must, through `waiter` (null: directly).
   virtual BuildStatus build(uint32_t n, int dims, BuildResult& result, sc_core::sc_time& t, accel::Waiter* waiter) = 0;
+  // The same from the node set as Point Memory and the index memory hold it (slot -> id
+  // already written, e.g. by the batch sampler): the constructor does not number the points.
+  virtual BuildStatus rebuild(uint32_t n, int dims, BuildResult& result, sc_core::sc_time& t, accel::Waiter* waiter) = 0;
   // At query start: D, the metric, the radius. False if they do not fit the datapath.
   virtual bool configure(int dims, const Metric<float>& metric, float radius) = 0;
   virtual bool radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,

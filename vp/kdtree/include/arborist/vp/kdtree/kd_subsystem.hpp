@@ -51,6 +51,8 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
   // Builds the tree (KdConstructor::build) and, on success, hands it to the search.
   KdConstructor::Status build(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t,
                               accel::Waiter* waiter = nullptr) override;
+  KdConstructor::Status rebuild(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t,
+                                accel::Waiter* waiter) override;
   bool configure(int dims, const Metric<float>& metric, float radius) override {
     return search.configure(dims, metric, radius);
   }
