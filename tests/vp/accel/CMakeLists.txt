@@ -109,6 +109,58 @@ chip_test(bfmt.sweep.quantum_and_dmi chip 7d-arm 5 1000 -- --set core.quantum_ns
 # No path: the backward tree exhausts before the trees meet, on both sides alike.
 chip_test(bfmt.no_path chip 2d-maze 4 3000 CHECKS --planner bfmt)
 
+# IAFMT* and IABFMT* on the chip (the batch sampler, the on-chip rebuild, the iteration loop)
+# against the golden planners: the path, the cost, the expansions and collision checks summed
+# over the iterations, the iterations run and the iteration the path comes from. Every
+# workload at 10 seeds: two per workload at a small N and 2 iterations in the default suite,
+# the rest at a larger N and the default 4 iterations under chip-long. IABFMT*'s two state
+# tables of the later batches need more than the default 512 KiB state memory at the long N.
+function(informed_seeds planner)
+  foreach(seed RANGE 1 10)
+    foreach(case "2d-city;6000;3000" "2d-maze;4000;3000" "3d-drone;2000;1000" "5d-arm;1000;500" "7d-arm;600;300")
+      list(GET case 0 wl)
+      list(GET case 1 n_long)
+      list(GET case 2 n_short)
+      set(label chip-long)
+      set(n ${n_long})
+      set(it 4)
+      set(extra "")
+      if(planner STREQUAL "iabfmt")
+        set(extra --set accel.state_mem.size=1M)
+      endif()
+      if(seed LESS 3)
+        set(label chip)
+        set(n ${n_short})
+        set(it 2)
+      endif()
+      chip_test(${planner}.${wl}.seed${seed} ${label} ${wl} ${seed} ${n} --iterations ${it} -- ${extra}
+                CHECKS --planner ${planner} --expect-path)
+    endforeach()
+  endforeach()
+endfunction()
+informed_seeds(iafmt)
+informed_seeds(iabfmt)
+# Microarchitecture knobs change the iterative variants' cycles, never their results: the batch
+# sampler's and the radius unit's latencies with a narrower substrate, and the Tigris baseline.
+set(IMOVES CHECKS --planner iafmt --expect-path --cycles-differ)
+chip_test(iafmt.sweep.sampler_and_substrate chip 3d-drone 3 1000 --iterations 3 -- --set accel.sampler.burst_bytes=16
+          --set accel.sampler.issue_interval=3 --set accel.sampler.test_cycles=11 --set accel.sampler.coord_cycles=4
+          --set accel.sampler.rank_cycles=7 --set accel.control.radius_cycles=300 --set accel.kd.top_tree_units=4
+          --set accel.kd.bucket_units=4 --set accel.collision.units=2 --set accel.collision.state_check_cycles=5
+          --set accel.pqr.ncache.size=4K ${IMOVES})
+chip_test(iafmt.sweep.tigris chip 2d-maze 2 3000 --iterations 2 -- --preset asic-tigris ${IMOVES})
+chip_test(iabfmt.sweep.point_memory_spills chip 2d-city 1 3000 --iterations 2 -- --set accel.point_mem.size=16K
+          --set accel.kd.build.issue_interval=2 CHECKS --planner iabfmt --expect-path --cycles-differ
+          --counter-positive accel.points.spilled_accesses)
+# A later batch that does not fit: IABFMT*'s two state tables at iteration 2 (CAPACITY_STATE_TABLE
+# naming BATCH_SAMPLES; the first batches ran).
+add_test(NAME chip.error.iabfmt_batch_state_tables COMMAND ${EXPECT} 1
+         "CAPACITY_STATE_TABLE: .* kept samples, BATCH_SAMPLES 3000, the start and the goal: .* nodes in 2 state table"
+         ${VPX} run --workload 2d-city --samples 3000 --planner iabfmt --set accel.state_mem.size=256K)
+add_test(NAME chip.error.iafmt_zero_iterations COMMAND ${EXPECT} 1 "BAD_CONFIG: ITERATIONS is 0 for the iterative variant IAFMT"
+         ${VPX} run --workload 2d-city --samples 500 --planner iafmt --iterations 0)
+set_tests_properties(chip.error.iabfmt_batch_state_tables chip.error.iafmt_zero_iterations PROPERTIES LABELS "chip" TIMEOUT 300)
+
 # Timing knobs change cycles, never results (and the capacities spill with their cost): each
 # case also runs with the defaults and must move cycles, so a knob that is ignored fails.
 set(SW 2d-maze 7 4000)
@@ -220,6 +272,13 @@ add_test(NAME chip.bfmt_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 3000 --seed 9 --planner bfmt --plan-flags 1" ${SPEED_SETTINGS})
 add_test(NAME chip.bfmt_interrupt_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-maze --samples 3000 --seed 1 --planner bfmt --plan-flags 8" ${SPEED_SETTINGS})
+add_test(NAME chip.iafmt_timing_independent_of_quantum
+         COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 1500 --seed 1 --planner iafmt --iterations 2 --plan-flags 1" ${SPEED_SETTINGS})
+add_test(NAME chip.iabfmt_interrupt_timing_independent_of_quantum
+         COMMAND ${SAME} ${VPX} "--workload 3d-drone --samples 1000 --seed 2 --planner iabfmt --iterations 2 --plan-flags 8" ${SPEED_SETTINGS})
+add_test(NAME chip.iafmt_json_independent_of_quantum_and_dmi COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --json ${OUT}/iq1.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --set core.quantum_ns=10 --set core.dmi=false --json ${OUT}/iq2.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --set core.quantum_ns=100000 --json ${OUT}/iq3.json && cmp ${OUT}/iq1.json ${OUT}/iq2.json && cmp ${OUT}/iq1.json ${OUT}/iq3.json")
+set_tests_properties(chip.iafmt_timing_independent_of_quantum chip.iabfmt_interrupt_timing_independent_of_quantum
+                     chip.iafmt_json_independent_of_quantum_and_dmi PROPERTIES LABELS "chip" TIMEOUT 300)
 set_tests_properties(chip.arborist_timing_independent_of_quantum chip.arborist_interrupt_timing_independent_of_quantum
                      chip.bfmt_timing_independent_of_quantum chip.bfmt_interrupt_timing_independent_of_quantum
                      PROPERTIES LABELS "chip" TIMEOUT 300)
