@@ -157,9 +157,11 @@ chip_test(iabfmt.sweep.point_memory_spills chip 2d-city 1 3000 --iterations 2 --
 add_test(NAME chip.error.iabfmt_batch_state_tables COMMAND ${EXPECT} 1
          "CAPACITY_STATE_TABLE: .* kept samples, BATCH_SAMPLES 3000, the start and the goal: .* nodes in 2 state table"
          ${VPX} run --workload 2d-city --samples 3000 --planner iabfmt --set accel.state_mem.size=256K)
-add_test(NAME chip.error.iafmt_zero_iterations COMMAND ${EXPECT} 1 "BAD_CONFIG: ITERATIONS is 0 for the iterative variant IAFMT"
+add_test(NAME chip.error.iafmt_zero_iterations
+         COMMAND ${EXPECT} 1 "BAD_CONFIG: ITERATIONS is 0 for the iterative variant IAFMT"
          ${VPX} run --workload 2d-city --samples 500 --planner iafmt --iterations 0)
-set_tests_properties(chip.error.iabfmt_batch_state_tables chip.error.iafmt_zero_iterations PROPERTIES LABELS "chip" TIMEOUT 300)
+set_tests_properties(chip.error.iabfmt_batch_state_tables chip.error.iafmt_zero_iterations
+                     PROPERTIES LABELS "chip" TIMEOUT 300)
 
 # Timing knobs change cycles, never results (and the capacities spill with their cost): each
 # case also runs with the defaults and must move cycles, so a knob that is ignored fails.
@@ -273,9 +275,11 @@ add_test(NAME chip.bfmt_timing_independent_of_quantum
 add_test(NAME chip.bfmt_interrupt_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-maze --samples 3000 --seed 1 --planner bfmt --plan-flags 8" ${SPEED_SETTINGS})
 add_test(NAME chip.iafmt_timing_independent_of_quantum
-         COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 1500 --seed 1 --planner iafmt --iterations 2 --plan-flags 1" ${SPEED_SETTINGS})
+         COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 1500 --seed 1 --planner iafmt --iterations 2 --plan-flags 1"
+                 ${SPEED_SETTINGS})
 add_test(NAME chip.iabfmt_interrupt_timing_independent_of_quantum
-         COMMAND ${SAME} ${VPX} "--workload 3d-drone --samples 1000 --seed 2 --planner iabfmt --iterations 2 --plan-flags 8" ${SPEED_SETTINGS})
+         COMMAND ${SAME} ${VPX} "--workload 3d-drone --samples 1000 --seed 2 --planner iabfmt --iterations 2 --plan-flags 8"
+                 ${SPEED_SETTINGS})
 add_test(NAME chip.iafmt_json_independent_of_quantum_and_dmi COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --json ${OUT}/iq1.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --set core.quantum_ns=10 --set core.dmi=false --json ${OUT}/iq2.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --set core.quantum_ns=100000 --json ${OUT}/iq3.json && cmp ${OUT}/iq1.json ${OUT}/iq2.json && cmp ${OUT}/iq1.json ${OUT}/iq3.json")
 set_tests_properties(chip.iafmt_timing_independent_of_quantum chip.iabfmt_interrupt_timing_independent_of_quantum
                      chip.iafmt_json_independent_of_quantum_and_dmi PROPERTIES LABELS "chip" TIMEOUT 300)

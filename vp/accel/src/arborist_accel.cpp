@@ -33,8 +33,8 @@ constexpr const char* kTlm = "tlm";
 }  // namespace
 
 const std::vector<std::string>& ArboristAccel::model_blocks() {
-  static const std::vector<std::string> b = {"kd",        "pqr.ncache", "pqr.bfifo", "pqr.qid", "tree",
-                                             "min_connect", "collision", "split",   "arbiter", "manager", "dma", "sampler"};
+  static const std::vector<std::string> b = {"kd",        "pqr.ncache", "pqr.bfifo", "pqr.qid", "tree",   "min_connect",
+                                             "collision", "split",      "arbiter",   "manager", "dma",    "sampler"};
   return b;
 }
 

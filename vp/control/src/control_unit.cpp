@@ -387,11 +387,13 @@ uint32_t ControlUnit::prepare_search(uint32_t n, float radius, sc_time& t) {
 }
 
 bool ControlUnit::iterative() const {
-  return q_.variant == static_cast<uint32_t>(rm::Variant::IAFMT) || q_.variant == static_cast<uint32_t>(rm::Variant::IABFMT);
+  return q_.variant == static_cast<uint32_t>(rm::Variant::IAFMT) ||
+         q_.variant == static_cast<uint32_t>(rm::Variant::IABFMT);
 }
 
 bool ControlUnit::two_trees() const {
-  return q_.variant == static_cast<uint32_t>(rm::Variant::BFMT) || q_.variant == static_cast<uint32_t>(rm::Variant::IABFMT);
+  return q_.variant == static_cast<uint32_t>(rm::Variant::BFMT) ||
+         q_.variant == static_cast<uint32_t>(rm::Variant::IABFMT);
 }
 
 uint32_t ControlUnit::search(sc_time& t) {
@@ -469,7 +471,8 @@ uint32_t ControlUnit::write_result(const PathRead& p, sc_time& t) {
   const uint32_t points = static_cast<uint32_t>(p.slots.size());
   const uint64_t body = uint64_t(points) * 4 + uint64_t(points) * q.dims * 4;
   const bool overflow = p.overflow;
-  uint32_t header[4] = {(sum_.found ? 1u : 0u) | (overflow ? 2u : 0u), points, bits_of(sum_.path_cost), path_iteration_};
+  uint32_t header[4] = {(sum_.found ? 1u : 0u) | (overflow ? 2u : 0u), points, bits_of(sum_.path_cost),
+                        path_iteration_};
   std::vector<uint8_t> out(sizeof header);
   std::memcpy(out.data(), header, sizeof header);
   if (!overflow) {

@@ -45,7 +45,8 @@ uint32_t ControlUnit::run_informed(sc_time& t) {
   iterations_ = 1;  // iteration 0 has run
   if (!sum_.found) return 0;
   const auto set_state = [&](rm::State s) {
-    b_.regs->set_hw(Reg::STATUS, rm::set<rm::field::STATUS_STATE>(b_.regs->value(Reg::STATUS), static_cast<uint32_t>(s)));
+    const uint32_t st = b_.regs->value(Reg::STATUS);
+    b_.regs->set_hw(Reg::STATUS, rm::set<rm::field::STATUS_STATE>(st, static_cast<uint32_t>(s)));
   };
   float best = sum_.path_cost;
   const double law0 = radius_law(q_.num_samples);
@@ -73,12 +74,14 @@ uint32_t ControlUnit::run_informed(sc_time& t) {
       case kdtree::BuildStatus::Ok: break;
       case kdtree::BuildStatus::IndexMemoryTooSmall:
       case kdtree::BuildStatus::TreeMemoryTooSmall:
-        return error(ErrorCode::CAPACITY_KD_MEMORY, "iteration " + std::to_string(k) + ": the KD-tree of " +
-                                                        std::to_string(nodes) + " points does not fit the KD index or tree memory",
+        return error(ErrorCode::CAPACITY_KD_MEMORY,
+                     "iteration " + std::to_string(k) + ": the KD-tree of " + std::to_string(nodes) +
+                         " points does not fit the KD index or tree memory",
                      static_cast<int>(rm::offset_of(Reg::BATCH_SAMPLES)));
       case kdtree::BuildStatus::BadDims:
       case kdtree::BuildStatus::BadConfig:
-        return error(ErrorCode::BAD_CONFIG, "the KD-tree constructor refused its configuration (bucket size, burst, D)");
+        return error(ErrorCode::BAD_CONFIG,
+                     "the KD-tree constructor refused its configuration (bucket size, burst, D)");
       case kdtree::BuildStatus::MemoryError:
         return error(ErrorCode::BUS_ERROR, "the KD-tree constructor got an error response from an on-chip memory");
     }
@@ -130,8 +133,8 @@ uint32_t ControlUnit::next_batch(uint32_t n, uint32_t& nk, sc_time& t) {
   const uint64_t spill = q_.point_spill_addr ? q_.point_spill_bytes : 0;
   if (most * q_.dims * 4 > b_.points->capacity() + spill)
     return error(ErrorCode::CAPACITY_POINT_MEMORY,
-                 what + " exceed Point Memory (" + std::to_string(b_.points->capacity()) + " bytes) plus the spill region (" +
-                     std::to_string(spill) + ")",
+                 what + " exceed Point Memory (" + std::to_string(b_.points->capacity()) +
+                     " bytes) plus the spill region (" + std::to_string(spill) + ")",
                  reg);
   const uint64_t tables = two_trees() ? 2 : 1;
   if (most * accel::kNodeStateBytes * tables > cfg_.state_mem_bytes)

@@ -184,7 +184,8 @@ bool BatchSampler::draw(uint32_t want, uint32_t max_draws, std::vector<SampleCan
 BatchSampler::Status BatchSampler::append(const float* q, uint32_t slot, uint32_t id, sc_time& t) {
   const uint32_t rec = uint32_t(su_.dims) * 4;
   sc_time tw = t, ti = t;
-  const bool good = ok(point_port.write(uint64_t(slot) * rec, q, rec, tw)) && ok(index_port.write(uint64_t(slot) * 4, &id, 4, ti));
+  const bool good =
+      ok(point_port.write(uint64_t(slot) * rec, q, rec, tw)) && ok(index_port.write(uint64_t(slot) * 4, &id, 4, ti));
   t = std::max(tw, ti);
   ++appended_;
   return good ? Status::Ok : Status::MemoryError;
@@ -197,7 +198,8 @@ BatchSampler::Status BatchSampler::close(uint32_t n, sc_time& t) {
   std::copy_n(su_.goal, su_.dims, pts + su_.dims);
   const uint32_t ids[2] = {0, n + 1};
   sc_time tw = t, ti = t;
-  const bool good = ok(point_port.write(uint64_t(n) * rec, pts, 2 * rec, tw)) && ok(index_port.write(uint64_t(n) * 4, ids, 8, ti));
+  const bool good =
+      ok(point_port.write(uint64_t(n) * rec, pts, 2 * rec, tw)) && ok(index_port.write(uint64_t(n) * 4, ids, 8, ti));
   t = std::max(tw, ti);
   return good ? Status::Ok : Status::MemoryError;
 }

@@ -68,7 +68,8 @@ KdConstructor::Status KdConstructor::build(uint32_t n, int dims, Result& result,
   for (uint32_t i = 0; i < n; ++i) r_.id[i] = i;
   sc_time first, done;
   if (!ids_loaded && n > 0) {
-    if (!stream(index_port, true, 0, uint64_t(n) * 4, reinterpret_cast<uint8_t*>(r_.id.data()), nullptr, t_, first, done))
+    uint8_t* ids = reinterpret_cast<uint8_t*>(r_.id.data());
+    if (!stream(index_port, true, 0, uint64_t(n) * 4, ids, nullptr, t_, first, done))
       failed_ = true;
     else
       t_ = done;

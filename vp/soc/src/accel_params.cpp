@@ -195,10 +195,12 @@ void declare_accel_params(ParamSet& p) {
   const kdtree::BatchSampler::Config bs;
   p.declare("accel.sampler.burst_bytes", dflt(bs.burst_bytes), "bytes", "batch sampler: prune stream burst",
             Range::integer(4, kMaxRowBytes));
-  p.declare("accel.sampler.issue_interval", dflt(bs.issue_interval), "cycles", "batch sampler: cycles between two prune bursts");
+  p.declare("accel.sampler.issue_interval", dflt(bs.issue_interval), "cycles",
+            "batch sampler: cycles between two prune bursts");
   p.declare("accel.sampler.test_cycles", dflt(bs.test_cycles), "cycles",
             "batch sampler: informed-set test latency (two distances, add, compare; one point per cycle)");
-  p.declare("accel.sampler.coord_cycles", dflt(bs.coord_cycles), "cycles", "batch sampler: generator cycles per coordinate drawn");
+  p.declare("accel.sampler.coord_cycles", dflt(bs.coord_cycles), "cycles",
+            "batch sampler: generator cycles per coordinate drawn");
   p.declare("accel.sampler.rank_cycles", dflt(bs.rank_cycles), "cycles",
             "batch sampler: prefix count per 32-id word of the keep bitmap");
 }

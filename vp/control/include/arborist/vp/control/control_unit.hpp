@@ -160,7 +160,9 @@ class ControlUnit : public sc_core::sc_module {
   };
   uint32_t read_path(PathRead& p, sc_core::sc_time& t);
   uint32_t write_result(const PathRead& p, sc_core::sc_time& t);
-  uint64_t cycle_at(const sc_core::sc_time& local) const { return cfg_.clock.cycle_of(sc_core::sc_time_stamp() + local); }
+  uint64_t cycle_at(const sc_core::sc_time& local) const {
+    return cfg_.clock.cycle_of(sc_core::sc_time_stamp() + local);
+  }
   bool two_trees() const;  // BFMT*, IABFMT*: a forward and a backward tree, a state table each
   uint32_t writeback(sc_core::sc_time& t);
   uint32_t write_trees(sc_core::sc_time& t);

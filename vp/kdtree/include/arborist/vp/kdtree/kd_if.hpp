@@ -50,7 +50,8 @@ class KdIf {
   virtual BuildStatus build(uint32_t n, int dims, BuildResult& result, sc_core::sc_time& t, accel::Waiter* waiter) = 0;
   // The same from the node set as Point Memory and the index memory hold it (slot -> id
   // already written, e.g. by the batch sampler): the constructor does not number the points.
-  virtual BuildStatus rebuild(uint32_t n, int dims, BuildResult& result, sc_core::sc_time& t, accel::Waiter* waiter) = 0;
+  virtual BuildStatus rebuild(uint32_t n, int dims, BuildResult& result, sc_core::sc_time& t,
+                              accel::Waiter* waiter) = 0;
   // At query start: D, the metric, the radius. False if they do not fit the datapath.
   virtual bool configure(int dims, const Metric<float>& metric, float radius) = 0;
   virtual bool radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
