@@ -144,7 +144,7 @@ po::options_description run_options() {
                                   cli::kHelpWidth);
   add_problem_options(problem);
   po::options_description planner("planner (--workload; as arborist plan takes them)", cli::kHelpWidth);
-  add_planner_options(planner, {"fmt", "fmt | arborist | bfmt: the variant the firmware programs",
+  add_planner_options(planner, {"fmt", "fmt | arborist | bfmt | iafmt | iabfmt: the variant the firmware programs",
                                 "at most 255 (the Tree Units)", "a power of two, 2 to 2^15"});
   po::options_description all(cli::kHelpWidth);
   all.add(run).add(planning).add(problem).add(planner);
@@ -212,12 +212,14 @@ long long parse_integer(const std::string& flag, const std::string& text, long l
   return v;
 }
 
-// The planner the chip runs: fmt, arborist or bfmt (the variants the plan firmware programs).
+// The planner the chip runs (the variants the plan firmware programs).
 uint32_t chip_variant(const std::string& planner) {
   if (planner == "fmt") return static_cast<uint32_t>(regmap::Variant::FMT);
   if (planner == "arborist") return static_cast<uint32_t>(regmap::Variant::ARBORIST);
   if (planner == "bfmt") return static_cast<uint32_t>(regmap::Variant::BFMT);
-  throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist, bfmt)");
+  if (planner == "iafmt") return static_cast<uint32_t>(regmap::Variant::IAFMT);
+  if (planner == "iabfmt") return static_cast<uint32_t>(regmap::Variant::IABFMT);
+  throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist, bfmt, iafmt, iabfmt)");
 }
 
 // The planner flags (those of `arborist plan`, the workload's defaults applied) as the control
@@ -371,6 +373,7 @@ int run(int argc, char** argv) {
     query.edge = problem.edge;
     query.samples = std::move(problem.samples);
     query.radius = problem.radius;
+    query.seed = problem_flags.seed;  // the batch sampler's (IAFMT*, IABFMT*)
     set_planner(query, planner_flags.with_defaults(problem.workload.spec), vm);
     if (!quiet && rounded_any(problem))
       std::fprintf(stderr, "arborist-vp: rounded to float32 (the chip's format): %s\n",

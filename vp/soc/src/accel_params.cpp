@@ -50,6 +50,7 @@ void declare_accel_params(ParamSet& p) {
   CollisionDetector::declare_params(p, "accel.collision");
   Dma::declare_params(p, "accel.dma");
   ControlUnit::declare_params(p, "accel.control");
+  kdtree::BatchSampler::declare_params(p, "accel.sampler");
 }
 
 ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_t ram_size) {
@@ -97,6 +98,7 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   c.dma = Dma::read_params(p, "accel.dma", c.clock);
   c.models = ArboristAccel::read_models([&p](const std::string& n) { return p.get(n); });
   c.control = ControlUnit::read_params(p, "accel.control", c.clock);
+  c.sampler = kdtree::BatchSampler::read_params(p, "accel.sampler", c.clock);
   return c;
 }
 
