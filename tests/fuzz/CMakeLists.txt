@@ -43,3 +43,15 @@ target_include_directories(fuzz_iss PRIVATE ${CMAKE_SOURCE_DIR}/vp/core/src)  # 
 arborist_fuzz(query_decoder fuzzlib_query_decoder)
 arborist_fuzz(accel_regs fuzzlib_accel_reg_block)
 arborist_fuzz(gdb_server arborist_vp_debug)
+
+# fuzz_accel_query elaborates the whole accelerator: its libraries (vp/), the register map as an
+# interface library (vp/regmap's own CMake also builds its tests and listing tool), and the
+# accelerator's parameters (accel_params.cpp: the instance the target builds).
+add_library(arborist_regmap INTERFACE)
+target_include_directories(arborist_regmap INTERFACE ${CMAKE_SOURCE_DIR}/vp/regmap/include)
+foreach(_d common memory platform kdtree pqr toolbox control accel)
+  add_subdirectory(${CMAKE_SOURCE_DIR}/vp/${_d} ${CMAKE_CURRENT_BINARY_DIR}/vp/${_d})
+endforeach()
+add_library(fuzzlib_accel_params STATIC ${CMAKE_SOURCE_DIR}/vp/soc/src/accel_params.cpp)
+target_link_libraries(fuzzlib_accel_params PUBLIC fuzzlib_params arborist_vp_accel PRIVATE arborist_warnings)
+arborist_fuzz(accel_query fuzzlib_accel_params)

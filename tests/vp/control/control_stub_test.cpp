@@ -66,7 +66,10 @@ struct StubDma : DmaIf {
     if (bytes == 0) return true;
     return dst.write(dst_addr, w.ram.data() + (src - kRam), uint32_t(bytes), t) == tlm::TLM_OK_RESPONSE;
   }
+  std::vector<uint64_t> writes;  // every write_out's destination
   bool write_out(uint64_t dst, const void* data, uint64_t bytes, sc_time& t) override {
+    writes.push_back(dst);
+    if (dst < kRam || dst - kRam + bytes > w.ram.size()) return false;
     std::memcpy(w.ram.data() + (dst - kRam), data, bytes);
     t += kCycle;
     return true;
@@ -455,6 +458,18 @@ TEST(ControlStubs, CollisionErrorEndsTheQueryWithBusErrorNamingIt) {
   const ControlUnit::Summary& s = b.run();
   EXPECT_EQ(s.error, uint32_t(rm::ErrorCode::BUS_ERROR));
   EXPECT_NE(s.message.find("the collision detector got an error response"), std::string::npos) << s.message;
+}
+
+// A configuration the decoder refuses names no window the DMA may write: not even the counter
+// snapshot's, whose address was never checked (here outside system RAM).
+TEST(ControlStubs, RefusedConfigurationWritesNothing) {
+  Bench b(kLine, 1);
+  b.set(Reg::MAP_KIND, uint32_t(rm::MapKind::NONE));
+  b.set(Reg::COUNTERS_ADDR, 0x1000);
+  b.set(Reg::COUNTERS_BYTES, 64);
+  const ControlUnit::Summary& s = b.run();
+  EXPECT_EQ(s.error, uint32_t(rm::ErrorCode::BAD_MAP));
+  EXPECT_TRUE(b.dma.writes.empty()) << "a write at 0x" << std::hex << b.dma.writes.front();
 }
 
 // Two clusters: from S(0,0) an upper chain 1..3 at y = 1 and a lower chain 4..6 at y = -1, both

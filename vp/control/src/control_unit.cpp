@@ -106,7 +106,7 @@ uint32_t ControlUnit::sample_and_check() {
   lim.variants_mask = cfg_.variants_mask;
   const AccelRegBlock& regs = *b_.regs;
   DecodeResult d = decode_query([&regs](Reg r) { return regs.value(r); }, lim);
-  q_ = d.q;
+  q_ = d.ok() ? d.q : QueryConfig{};  // a refused configuration has no windows: no DMA at all
   if (d.ok()) return 0;
   return error(d.code, d.message, d.reg_offset);
 }
