@@ -12,10 +12,13 @@
 //     within the bound: one still BUSY at the end is a finding;
 //   - STATUS as read: never DONE and ERROR together, neither while BUSY; after a query, exactly
 //     one of them, STATE and FOUND agreeing, ERROR_CODE a known ErrorCode (NONE or
-//     START_WHILE_BUSY with DONE); a DONE result's header in RAM agrees with the registers.
+//     START_WHILE_BUSY with DONE); a DONE result's header in RAM agrees with the registers;
+//   - one input in eight that starts a query runs twice in a row and leaves the same registers,
+//     RAM (but the counter snapshot) and bus access count: no state kept across queries.
 // The platform is elaborated once; each input starts by writing every RW register its reset
 // value through the bus and clearing IRQ_STATUS, with the RAM cleared: what the previous input
 // left in the RO registers (the last query's STATUS and results) is what the map documents.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -38,6 +41,11 @@ using sc_core::sc_time;
 using sc_core::SC_NS;
 
 int sc_main(int, char**) { return 0; }  // libsystemc's main is not used: libFuzzer's is
+
+// LeakSanitizer off: once SystemC's threads have run on their own stacks, its scan at exit no
+// longer sees libFuzzer's main stack and reports libFuzzer's own data. Memory that grows from
+// input to input still ends the run (-rss_limit_mb).
+extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
 
 namespace {
 
@@ -73,16 +81,20 @@ struct Ram : sc_core::sc_module {
   }
   void check(const tlm::tlm_generic_payload& t) const {
     const uint64_t a = t.get_address(), n = t.get_data_length();
-    const std::string what = std::string(t.is_read() ? "read" : "write") + " of " + std::to_string(n) + " bytes at " + hex(a);
+    const std::string what =
+        std::string(t.is_read() ? "read" : "write") + " of " + std::to_string(n) + " bytes at " + hex(a);
     FUZZ_CHECK(t.is_read() || t.is_write(), "a bus access that is neither a read nor a write");
     FUZZ_CHECK(n > 0 && t.get_data_ptr() != nullptr, "an empty bus access: " + what);
     FUZZ_CHECK(t.get_streaming_width() >= n, "a streaming bus access: " + what);
-    FUZZ_CHECK(a >= kRamBase && n <= kRamSize && a - kRamBase <= kRamSize - n, "a bus access outside system RAM: " + what);
+    FUZZ_CHECK(a >= kRamBase && n <= kRamSize && a - kRamBase <= kRamSize - n,
+               "a bus access outside system RAM: " + what);
     FUZZ_CHECK(query_ok, "a bus access with no query whose configuration was accepted running: " + what);
     for (const Window& w : windows)
-      if (a >= w.addr && a - w.addr <= w.bytes && n <= w.bytes - (a - w.addr) && (t.is_read() ? w.read : w.write)) return;
+      if (a >= w.addr && a - w.addr <= w.bytes && n <= w.bytes - (a - w.addr) && (t.is_read() ? w.read : w.write))
+        return;
     std::string list;
-    for (const Window& w : windows) list += std::string(" ") + w.what + "=" + hex(w.addr) + "+" + std::to_string(w.bytes);
+    for (const Window& w : windows)
+      list += std::string(" ") + w.what + "=" + hex(w.addr) + "+" + std::to_string(w.bytes);
     FUZZ_CHECK(false, "a bus access outside the query's windows: " + what + " (windows:" + list + ")");
   }
   void b_transport(tlm::tlm_generic_payload& t, sc_time& delay) {
@@ -148,8 +160,10 @@ void check_status_read(uint32_t status) {
 }
 
 void check_error_code_read(uint32_t code) {
-  FUZZ_CHECK(code <= static_cast<uint32_t>(rm::ErrorCode::CAPACITY_KD_MEMORY), "ERROR_CODE is no ErrorCode: " + hex(code));
-  FUZZ_CHECK(code != static_cast<uint32_t>(rm::ErrorCode::CAPACITY_NEIGHBOUR_CACHE), "the reserved CAPACITY_NEIGHBOUR_CACHE");
+  FUZZ_CHECK(code <= static_cast<uint32_t>(rm::ErrorCode::CAPACITY_KD_MEMORY),
+             "ERROR_CODE is no ErrorCode: " + hex(code));
+  FUZZ_CHECK(code != static_cast<uint32_t>(rm::ErrorCode::CAPACITY_NEIGHBOUR_CACHE),
+             "the reserved CAPACITY_NEIGHBOUR_CACHE");
 }
 
 struct Op {
@@ -414,8 +428,9 @@ void check_end(Platform& p) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  Platform& p = platform();
+namespace {
+
+void run(Platform& p, const uint8_t* data, size_t size) {
   std::fill(p.ram.mem.begin(), p.ram.mem.end(), 0);
   p.ram.windows.clear();
   p.ram.query_ok = false;
@@ -426,5 +441,52 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   sc_core::sc_start(kProgramTime + kQueryTime * double(kMaxOps + 2), sc_core::SC_EXIT_ON_STARVATION);
   FUZZ_CHECK(p.driver.finished, "the program did not end within the bound");
   check_end(p);
+}
+
+// What a program leaves: every register (but the counter window's value, which shows what the
+// last COUNTER_SELECT write found, maybe the previous input's snapshot) and system RAM but the
+// counter snapshot (its block counters count from elaboration, not from START).
+struct Outcome {
+  std::vector<uint32_t> regs;
+  std::vector<uint8_t> ram;
+  uint64_t accesses;
+};
+Outcome outcome(const Platform& p, uint64_t accesses0) {
+  Outcome o{{}, p.ram.mem, p.ram.accesses - accesses0};
+  const vp::AccelRegBlock& r = p.accel.regs;
+  for (const rm::RegisterInfo& ri : rm::kRegisters) o.regs.push_back(r.value(static_cast<rm::Reg>(ri.offset)));
+  const uint64_t at = r.value(rm::Reg::COUNTERS_ADDR), bytes = r.value(rm::Reg::COUNTERS_BYTES);
+  for (uint64_t a = std::max(at, kRamBase); a < std::min(at + bytes, kRamBase + kRamSize); ++a) o.ram[a - kRamBase] = 0;
+  return o;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  Platform& p = platform();
+  uint64_t accesses0 = p.ram.accesses;
+  run(p, data, size);
+  // One input in eight that starts a query runs again at once: the second run starts from the
+  // state the first left, and must end the same (the accelerator keeps no state across queries
+  // that changes a result, a register or a cycle count).
+  uint32_t h = 2166136261u;
+  for (size_t k = 0; k < size; ++k) h = (h ^ data[k]) * 16777619u;
+  if (h % 8 != 0 || !p.driver.started) return 0;
+  const Outcome a = outcome(p, accesses0);
+  accesses0 = p.ram.accesses;
+  run(p, data, size);
+  const Outcome b = outcome(p, accesses0);
+  const uint32_t lo = rm::offset_of(rm::Reg::COUNTER_VALUE_LO), hi = rm::offset_of(rm::Reg::COUNTER_VALUE_HI);
+  for (size_t i = 0; i < rm::kNumRegisters; ++i) {
+    const rm::RegisterInfo& r = rm::kRegisters[i];
+    if (r.offset == lo || r.offset == hi) continue;
+    FUZZ_CHECK(a.regs[i] == b.regs[i], std::string("the same program run again leaves ") + r.name + " " +
+                                           hex(b.regs[i]) + ", not " + hex(a.regs[i]));
+  }
+  for (size_t k = 0; k < a.ram.size(); ++k)
+    FUZZ_CHECK(a.ram[k] == b.ram[k], "the same program run again leaves RAM at " + hex(kRamBase + k) + " " +
+                                         std::to_string(b.ram[k]) + ", not " + std::to_string(a.ram[k]));
+  FUZZ_CHECK(a.accesses == b.accesses, "the same program run again makes " + std::to_string(b.accesses) +
+                                           " bus accesses, not " + std::to_string(a.accesses));
   return 0;
 }

@@ -189,6 +189,7 @@ class ControlUnit : public sc_core::sc_module {
   accel::Slot start_slot_ = 0, goal_slot_ = 0;
   accel::Slot meet_slot_ = accel::kNoSlot;  // BFMT*: the best meeting node (the path runs through it)
   uint64_t start_cycle_ = 0;
+  uint64_t conflicts0_ = 0;  // Point Memory's bank conflicts before this query (BANK_CONFLICTS counts from START)
   Summary sum_;
   CounterList snapshot_;
   uint64_t neighbour_queries_ = 0, neighbours_returned_ = 0, collision_checks_ = 0, spills_ = 0, expansions_ = 0,
