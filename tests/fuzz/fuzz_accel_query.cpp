@@ -8,8 +8,9 @@
 //     runs programmed (samples and map read; result, counters and trees written; the spill
 //     regions both), and none happens when no query runs or the query's configuration was
 //     refused: the RAM model aborts the run otherwise;
-//   - the node state table bounds a query to 126 nodes, so every query ends (DONE or ERROR)
-//     within the bound: one still BUSY at the end is a finding;
+//   - the node state table bounds a query to 126 nodes and the harness writes no START whose
+//     edge checks take more than 1024 states each (a tiny EDGE_RES), so every query ends (DONE
+//     or ERROR) within the bound: one still BUSY at the end is a finding;
 //   - STATUS as read: never DONE and ERROR together, neither while BUSY; after a query, exactly
 //     one of them, STATE and FOUND agreeing, ERROR_CODE a known ErrorCode (NONE or
 //     START_WHILE_BUSY with DONE); a DONE result's header in RAM agrees with the registers;
@@ -33,6 +34,7 @@
 #include "arborist/vp/accel/arborist_accel.hpp"
 #include "arborist/vp/control/query_decoder.hpp"
 #include "arborist/vp/soc/accel_params.hpp"
+#include "arborist/workloads/collision_semantics.hpp"
 #include "fuzz_support.hpp"
 
 using namespace arborist;
@@ -51,6 +53,7 @@ namespace {
 
 constexpr uint64_t kRamBase = 0x80000000u, kRamSize = 64 * 1024;
 constexpr size_t kMaxOps = 256;
+constexpr double kMaxEdgeStates = 1024;  // states per edge check a query may take (too_much_work)
 // Simulated time the program's waits may take in all, and the time a query gets after them.
 const sc_time kProgramTime(2, sc_core::SC_MS), kQueryTime(20, sc_core::SC_MS);
 
@@ -182,7 +185,7 @@ struct Driver : sc_core::sc_module {
   std::vector<Op> ops;
   sc_core::sc_event go, idle;
   bool finished = true, started = false;  // the program ran to its end; it started a query
-  uint64_t queries = 0;
+  uint64_t queries = 0, skipped = 0;  // STARTs accepted; STARTs not written (too_much_work)
 
   Driver(sc_core::sc_module_name n, vp::ArboristAccel& a, Ram& r, const vp::ArboristAccel::Config& cfg)
       : sc_module(n), socket("socket"), accel(a), ram(r) {
@@ -199,7 +202,29 @@ struct Driver : sc_core::sc_module {
     SC_THREAD(run);
   }
 
+  // The bound on a query's work: an edge check of more states than kMaxEdgeStates (a tiny
+  // EDGE_RES) is legitimate but takes minutes of host time under the sanitizers, so such a
+  // START is not written. Beyond the checker's own limit (kMaxSteppedStates) an edge is refused
+  // at once, so those run.
+  bool too_much_work() const {
+    const vp::DecodeResult d = vp::decode_query([this](rm::Reg r) { return accel.regs.value(r); }, lim);
+    if (!d.ok()) return false;
+    const vp::QueryConfig& q = d.q;
+    const bool arm = q.map_kind == static_cast<uint32_t>(rm::MapKind::ARM);
+    const bool discrete = q.edge_mode == static_cast<uint32_t>(rm::EdgeMode::DISCRETE);
+    const double res = q.edge_res;
+    double states = 0;
+    if (discrete) states = edge_step_count(q.radius, res);
+    else if (arm) states = edge_step_count(std::min<double>(M_PI, q.radius), res > 0.0 ? res : M_PI / 180.0);
+    return states > kMaxEdgeStates && states <= kMaxSteppedStates;
+  }
+
   tlm::tlm_response_status access(bool write, uint32_t offset, uint32_t& value) {
+    if (write && offset == rm::offset_of(rm::Reg::CTRL) && (value & 3) == 1 && !accel.control.busy() &&
+        too_much_work()) {
+      ++skipped;
+      return tlm::TLM_OK_RESPONSE;
+    }
     tlm::tlm_generic_payload t;
     t.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
     t.set_address(offset);
