@@ -107,7 +107,7 @@ uint32_t ControlUnit::sample_and_check() {
   lim.variants_mask = cfg_.variants_mask;
   const AccelRegBlock& regs = *b_.regs;
   DecodeResult d = decode_query([&regs](Reg r) { return regs.value(r); }, lim);
-  q_ = d.q;
+  q_ = d.ok() ? d.q : QueryConfig{};  // a refused configuration has no windows: no DMA at all
   if (d.ok()) return 0;
   return error(d.code, d.message, d.reg_offset);
 }
@@ -556,7 +556,8 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
   r.set_hw(Reg::NEIGHBOUR_QUERIES, static_cast<uint32_t>(neighbour_queries_));
   r.set_hw(Reg::NEIGHBOURS_RETURNED, static_cast<uint32_t>(neighbours_returned_));
   r.set_hw(Reg::COLLISION_CHECKS, static_cast<uint32_t>(collision_checks_));
-  r.set_hw(Reg::BANK_CONFLICTS, b_.point_sram ? static_cast<uint32_t>(b_.point_sram->total().conflicts) : 0u);
+  r.set_hw(Reg::BANK_CONFLICTS,
+           b_.point_sram ? static_cast<uint32_t>(b_.point_sram->total().conflicts - conflicts0_) : 0u);
   r.set_hw(Reg::NEIGHBOUR_CACHE_SPILLS, static_cast<uint32_t>(spills_));
   sum_.iterations = iterations_;
   sum_.path_iteration = found ? path_iteration_ : 0;
@@ -582,6 +583,7 @@ void ControlUnit::thread() {
     point_checks_ = points_invalid_ = paths_improved_ = nodes_sum_ = 0;
     iterations_ = path_iteration_ = 0;
     start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp());
+    conflicts0_ = b_.point_sram ? b_.point_sram->total().conflicts : 0;
     sc_time t = sc_core::SC_ZERO_TIME;
     const auto cycles_at = [&](const sc_time& local) { return cfg_.clock.cycle_of(sc_core::sc_time_stamp() + local); };
     const auto set_state = [&](rm::State s) {
