@@ -140,6 +140,16 @@ int main() {
   q = base_query(false);
   q.variant = static_cast<rm::Variant>(7);
   expect_error("unknown variant", q, ErrorCode::BAD_VARIANT, rm::offset_of(Reg::VARIANT));
+  // Reserved bits (outside a register's fields) are refused, never masked off.
+  q = base_query(false);
+  q.variant = static_cast<rm::Variant>(8);  // masked to 3 bits it would be FMT
+  expect_error("variant with a reserved bit", q, ErrorCode::BAD_VARIANT, rm::offset_of(Reg::VARIANT));
+  q = base_query(false);
+  q.dims = 0x12;  // masked to 4 bits it would be 2
+  expect_error("dims with a reserved bit", q, ErrorCode::DIMS_OUT_OF_RANGE, rm::offset_of(Reg::DIMS));
+  q = base_query(false);
+  q.planner_opts |= 1u << 31;
+  expect_error("planner option reserved bit", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::PLANNER_OPTS));
   // The control layer's registers: each bad value is refused naming its register.
   const auto arborist_query = [] {
     accel::Query a = base_query(false);
@@ -156,6 +166,9 @@ int main() {
   q = arborist_query();
   q.num_trees = 0;
   expect_error("no trees", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::NUM_TREES));
+  q = arborist_query();
+  q.num_trees = 0x101;  // masked to 8 bits it would be 1 tree
+  expect_error("tree count with a reserved bit", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::NUM_TREES));
   q = arborist_query();
   q.num_trees = rm::get<rm::field::CAPS_MAX_TREES>(accel::read(Reg::CAPS)) + 1;
   expect_error("more trees than Tree Units", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::NUM_TREES));

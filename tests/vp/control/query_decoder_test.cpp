@@ -245,6 +245,47 @@ TEST(QueryDecoder, ProblemRegisters) {
   }
 }
 
+// A set bit outside a register's fields is refused, never read masked: VARIANT 8 is not FMT,
+// NUM_TREES 0x101 not 1 tree, DIMS 0x12 not 2.
+TEST(QueryDecoder, ReservedBitsAreRefused) {
+  struct Case {
+    Reg reg;
+    uint32_t value;
+    ErrorCode code;
+    const char* text;
+  };
+  const uint32_t arborist = static_cast<uint32_t>(rm::Variant::ARBORIST);
+  const Case cases[] = {
+      {Reg::VARIANT, 8, ErrorCode::BAD_VARIANT, "VARIANT 0x8 sets reserved bits 0x8"},
+      {Reg::VARIANT, 9, ErrorCode::BAD_VARIANT, "VARIANT 0x9 sets reserved bits 0x8"},
+      {Reg::NUM_TREES, 0x101, ErrorCode::BAD_CONFIG, "NUM_TREES 0x101 sets reserved bits 0x100"},
+      {Reg::LOOKAHEAD, 0x100, ErrorCode::BAD_CONFIG, "LOOKAHEAD 0x100 sets reserved bits 0x100"},
+      {Reg::DIMS, 0x12, ErrorCode::DIMS_OUT_OF_RANGE, "DIMS 0x12 sets reserved bits 0x10"},
+      {Reg::PLANNER_OPTS, 0x807u | 0x20u, ErrorCode::BAD_CONFIG, "PLANNER_OPTS 0x827 sets reserved bits 0x20"},
+      {Reg::PLANNER_OPTS, 0x807u | 0x80000000u, ErrorCode::BAD_CONFIG, "sets reserved bits 0x80000000"},
+      {Reg::MAP_KIND, 0x5, ErrorCode::BAD_MAP, "MAP_KIND 0x5 sets reserved bits 0x4"},
+      {Reg::EDGE_MODE, 0x2, ErrorCode::BAD_CONFIG, "EDGE_MODE 0x2 sets reserved bits 0x2"},
+  };
+  for (const Case& c : cases) {
+    Regs r;
+    r.set(Reg::VARIANT, arborist);
+    r.set(Reg::NUM_TREES, 2);
+    r.set(c.reg, c.value);
+    SCOPED_TRACE(register_name(c.reg));
+    expect_error(r, c.code, c.reg, c.text);
+    EXPECT_NE(decode_query(r.reader(), limits()).message.find("(bits outside its fields must be 0)"), std::string::npos);
+  }
+  // FMT does not read NUM_TREES, but its reserved bits must still be 0.
+  Regs r;
+  r.set(Reg::NUM_TREES, 0x100);
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::NUM_TREES, "NUM_TREES 0x100 sets reserved bits 0x100");
+  // Registers without fields use all 32 bits.
+  Regs all;
+  all.set(Reg::ITERATIONS, 0xFFFFFFFFu);
+  all.set(Reg::SEED_HI, 0xFFFFFFFFu);
+  EXPECT_TRUE(decode_query(all.reader(), limits()).ok());
+}
+
 TEST(QueryDecoder, RegisterNames) {
   EXPECT_EQ(register_name(Reg::PLANNER_OPTS), "PLANNER_OPTS");
   EXPECT_EQ(register_name(static_cast<Reg>(0xFFC)), "?");

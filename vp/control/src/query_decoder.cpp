@@ -89,6 +89,25 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
   q.tree_addr = reg(Reg::TREE_ADDR);
   q.tree_bytes = reg(Reg::TREE_BYTES);
 
+  // Reserved bits: a configuration register's bits outside its fields must be 0, so no value is
+  // read masked. The error is the one its field gives for a bad value.
+  for (const auto& ri : rm::kRegisters) {
+    if (ri.access != rm::Access::RW || ri.offset < rm::offset_of(Reg::VARIANT) ||
+        ri.offset > rm::offset_of(Reg::TREE_BYTES))
+      continue;
+    const Reg r = static_cast<Reg>(ri.offset);
+    const uint32_t reserved = reg(r) & ~rm::defined_bits(ri.offset);
+    if (reserved == 0) continue;
+    const ErrorCode code = r == Reg::VARIANT  ? ErrorCode::BAD_VARIANT
+                           : r == Reg::DIMS   ? ErrorCode::DIMS_OUT_OF_RANGE
+                           : r == Reg::MAP_KIND ? ErrorCode::BAD_MAP
+                                                : ErrorCode::BAD_CONFIG;
+    std::ostringstream m;
+    m << ri.name << " 0x" << std::hex << reg(r) << " sets reserved bits 0x" << reserved
+      << " (bits outside its fields must be 0)";
+    return fail(code, m.str(), off(r));
+  }
+
   // The control layer: which planner, and its switches.
   if (q.variant > static_cast<uint32_t>(rm::Variant::IABFMT))
     return fail(ErrorCode::BAD_VARIANT, "VARIANT " + std::to_string(q.variant) + " is not a Variant", off(Reg::VARIANT));

@@ -250,7 +250,7 @@ constexpr const RegisterInfo* find_register(const char* name) {
 constexpr const RegisterInfo& info(Reg r) { return kRegisters[register_index(static_cast<uint32_t>(r))]; }
 
 // The bits a register defines: the union of its fields, or all 32 bits if it has none. Bits
-// outside are reserved (read 0, writes ignored).
+// outside are reserved and must be written 0 (the query decoder refuses them).
 constexpr uint32_t defined_bits(uint32_t offset) {
   uint32_t bits = 0;
   bool any = false;
