@@ -157,6 +157,12 @@ add_test(NAME chip.timing_golden.knobs COMMAND ${TG} ${VPX} ${OUT} knobs --workl
          --set accel.state_mem.ports=2 --set accel.point_mem.read_latency=3 --set accel.kd.bucket_units=8 --set accel.dma.burst_bytes=8)
 set_tests_properties(chip.timing_golden.knobs PROPERTIES LABELS "chip" TIMEOUT 300)
 
+# Counters per tree and per block: one group per created tree summing to the Manager's totals,
+# the average active trees and the Tree Units' utilisation, as the DMA snapshot holds them.
+add_test(NAME chip.arborist.counters_per_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/counters_consistent.sh ${VPX} ${OUT}
+         --workload 2d-city --samples 3000 --seed 2 --planner arborist)
+set_tests_properties(chip.arborist.counters_per_tree PROPERTIES LABELS "chip" TIMEOUT 300)
+
 # Real maps where ../shared/workloads has them.
 if(EXISTS "${ARBORIST_WORKLOAD_DATA}/boston_city/Boston_0_1024.map")
   set(D ${ARBORIST_WORKLOAD_DATA})

@@ -149,8 +149,17 @@ void ArboristAccel::add_counters(CounterList& l) const {
   std::vector<const TreeUnit*> units;
   for (const TreeUnit& u : trees) units.push_back(&u);
   TreeUnit::add_total_counters(l, "accel.tree", units);
+  // Utilisation: busy cycles per million cycles of the query (CYCLES), rounded down; the total
+  // is the units' mean.
+  uint64_t busy = 0;
+  for (const TreeUnit& u : trees) busy += u.busy_cycles();
+  const auto ppm = [&s](uint64_t b, uint64_t n) { return s.cycles && n ? b * 1000000 / (s.cycles * n) : 0; };
+  l.add("accel.tree.utilisation_ppm", ppm(busy, trees.size()));
   if (trees.size() > 1)
-    for (size_t u = 0; u < trees.size(); ++u) trees[u].add_counters(l, "accel.tree.unit" + std::to_string(u));
+    for (size_t u = 0; u < trees.size(); ++u) {
+      trees[u].add_counters(l, "accel.tree.unit" + std::to_string(u));
+      l.add("accel.tree.unit" + std::to_string(u) + ".utilisation_ppm", ppm(trees[u].busy_cycles(), 1));
+    }
   manager.add_counters(l, "accel.manager");
   split.add_counters(l, "accel.split");
   arbiter.add_counters(l, "accel.arbiter");

@@ -139,6 +139,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       m.charge_table(t);
       if (wavefront_min(tree) < wavefront_min(tr.overrider)) {
         m.tree(tree).state = Life::Active;
+        ++m.tree(tree).reactivations;
         ++c.reactivations;
       }
     }
@@ -159,6 +160,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (!status_ok) return bus();
       if (best < 0) break;
       m.tree(uint32_t(best)).state = Life::Active;
+      ++m.tree(uint32_t(best)).reactivations;
       ++c.reactivations;
       continue;
     }
@@ -216,6 +218,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     c.expansions += Z.size();
     c.active_sum += Z.size();
     c.peak_active = std::max<uint64_t>(c.peak_active, Z.size());
+    for (const Top& z : Z) ++m.tree(z.tree).expansions;
     expansions_ += Z.size();
 
     // Expansion: every tree from the round's start, read-only on the state table. Issue:
@@ -275,11 +278,14 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (!(w.cost < st.g)) continue;
       if (st.set() != NodeSet::Unvisited && st.tree() != w.tree) {
         ++c.overrides;
+        ++m.tree(w.tree).overrides;
         ArboristManagerIf::Tree& victim = m.tree(st.tree());
+        ++victim.overridden;
         m.charge_table(t);
         if (victim.state == Life::Active) {
           victim.state = Life::Hibernating;
           victim.overrider = w.tree;
+          ++victim.hibernations;
           ++c.hibernations;
         }
       }
@@ -347,6 +353,8 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (tracking) b_.split->track_clear(unsigned(m.tree(uint32_t(nt)).unit));
       TreeUnitIf& nu = unit_of(uint32_t(nt));
       ++c.splits;
+      ++m.tree(z.tree).splits;
+      m.tree(uint32_t(nt)).born_from = z.tree;
       ++live;
       for (size_t k = 0; k < front_.size(); ++k) {
         if (!read_point(front_[k], p, t)) return bus_error("Point Memory");

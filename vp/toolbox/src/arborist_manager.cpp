@@ -49,12 +49,26 @@ void ArboristManager::add_counters(CounterList& list, const std::string& p) cons
   list.add(p + ".trees_pruned", c_.trees_pruned);
   list.add(p + ".active_trees_sum", c_.active_sum);
   list.add(p + ".peak_active_trees", c_.peak_active);
+  // 1000 x the mean active trees per round, rounded to nearest (0 without rounds).
+  list.add(p + ".avg_active_trees_milli", c_.rounds ? (c_.active_sum * 1000 + c_.rounds / 2) / c_.rounds : 0);
   list.add(p + ".trees_created", c_.trees_created);
   list.add(p + ".peak_units_held", c_.peak_units);
   list.add(p + ".manage_cycles", c_.manage_cycles);
   list.add(p + ".expand_cycles", c_.expand_cycles);
   list.add(p + ".commit_cycles", c_.commit_cycles);
   list.add(p + ".split_cycles", c_.split_cycles);
+  for (size_t k = 0; k < table_.size(); ++k) {
+    const Tree& tr = table_[k];
+    const std::string t = p + ".tree" + std::to_string(k);
+    list.add(t + ".born_from", tr.born_from);
+    list.add(t + ".expansions", tr.expansions);
+    list.add(t + ".splits", tr.splits);
+    list.add(t + ".overrides", tr.overrides);
+    list.add(t + ".overridden", tr.overridden);
+    list.add(t + ".hibernations", tr.hibernations);
+    list.add(t + ".reactivations", tr.reactivations);
+    list.add(t + ".pruned", tr.state == Lifecycle::Pruned ? 1 : 0);
+  }
 }
 
 }  // namespace arborist::vp::toolbox

@@ -45,8 +45,10 @@ class ArboristManager : public sc_core::sc_module, public ArboristManagerIf {
   Counters& counters() override { return c_; }
   const Counters& counters() const { return c_; }
   // prefix.{rounds, expansions, splits, overrides, hibernations, reactivations, trees_pruned,
-  // active_trees_sum, peak_active_trees, trees_created, peak_units_held, manage_cycles,
-  // expand_cycles, commit_cycles, split_cycles}.
+  // active_trees_sum, peak_active_trees, avg_active_trees_milli, trees_created, peak_units_held,
+  // manage_cycles, expand_cycles, commit_cycles, split_cycles}, then per tree k of the table
+  // prefix.tree<k>.{born_from, expansions, splits, overrides, overridden, hibernations,
+  // reactivations, pruned}.
   void add_counters(CounterList& list, const std::string& prefix) const;
 
  private:

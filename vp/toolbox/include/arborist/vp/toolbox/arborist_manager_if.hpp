@@ -16,6 +16,9 @@ class ArboristManagerIf {
     Lifecycle state = Lifecycle::Active;
     int64_t overrider = -1;  // the tree whose claim hibernated this one (-1: none)
     int unit = -1;           // the Tree Unit it holds (-1: none, pruned or wavefront emptied)
+    // This tree's share of the events (the Counters below count them for all trees).
+    uint32_t born_from = 0;  // the tree it was split from (the root, tree 0, is born of no split: 0)
+    uint64_t expansions = 0, splits = 0, overrides = 0, overridden = 0, hibernations = 0, reactivations = 0;
   };
   static constexpr int kNoUnit = -1;
   // The algorithmic events, counted as the golden planner counts them, and where a round's

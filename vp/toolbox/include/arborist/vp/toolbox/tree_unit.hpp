@@ -71,6 +71,7 @@ class TreeUnit : public sc_core::sc_module, public TreeUnitIf {
 
   void add_counters(CounterList& list, const std::string& prefix) const;
   uint64_t pushes() const { return pushes_; }
+  uint64_t busy_cycles() const { return busy_cycles_; }
   // The counters summed over several units under one prefix (max_open: the largest).
   static void add_total_counters(CounterList& list, const std::string& prefix, const std::vector<const TreeUnit*>& units);
 
