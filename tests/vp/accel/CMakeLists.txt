@@ -78,8 +78,9 @@ chip_test(arborist.no_heuristic chip 3d-drone 3 2000 --no-heuristic CHECKS ${ARB
 chip_test(arborist.three_trees chip 2d-maze 7 4000 --max-trees 3 --beta 0.25 CHECKS ${ARB})
 # Microarchitecture knobs change Arborist's cycles, never its results.
 set(AMOVES CHECKS ${ARB} --cycles-differ)
-# Tree Units beyond the tree count stay idle: results and cycles alike are those of fewer units.
-chip_test(arborist.sweep.more_units chip 2d-maze 7 4000 --max-trees 4 -- --set accel.tree.units=16 CHECKS ${ARB})
+# Tree Units beyond the tree count stay idle: results and cycles alike are those of fewer units
+# (16 against the default 8, for 4 trees).
+chip_test(arborist.sweep.more_units chip 2d-maze 7 4000 --max-trees 4 -- --set accel.tree.units=16 CHECKS ${ARB} --cycles-same)
 chip_test(arborist.sweep.serial_toolbox chip 2d-city 6 3000 --split histogram -- --set accel.split.axis_pipelines=1
           --set accel.split.points_per_cycle=1 --set accel.split.lzr_bits_per_cycle=8 --set accel.arbiter.claims_per_cycle=1
           --set accel.arbiter.compare_cycles=4 --set accel.manager.table_cycles=3 --set accel.manager.round_cycles=5
@@ -88,6 +89,18 @@ chip_test(arborist.sweep.substrate chip 3d-drone 5 2000 -- --set accel.kd.top_tr
           --set accel.point_mem.banks=8 --set accel.min_connect.units=2 --set accel.collision.units=2 --set accel.pqr.ncache.size=4K ${AMOVES})
 chip_test(arborist.capacity.heap_spills chip 2d-city 7 3000 -- --set accel.heap_mem.size=64 ${AMOVES}
           --counter-positive accel.tree.spill_pushes)
+# The KD-tree's caches, the Balance FIFO (a shallow lane, and none), each memory's latency and
+# the state memory's banks, one knob a test so that one the model ignores fails.
+chip_test(arborist.sweep.kd_top_cache chip 2d-maze 8 3000 -- --set accel.kd.top_cache.size=512 --set accel.kd.top_cache.ways=1 ${AMOVES})
+chip_test(arborist.sweep.kd_bucket_cache chip 2d-maze 8 3000 -- --set accel.kd.bucket_cache.size=512 ${AMOVES})
+chip_test(arborist.sweep.bfifo_threshold chip 2d-city 6 3000 -- --set accel.pqr.bfifo.threshold=1 ${AMOVES})
+chip_test(arborist.sweep.bfifo_off chip 2d-city 6 3000 -- --set accel.pqr.bfifo.enabled=false ${AMOVES})
+chip_test(arborist.sweep.state_latency chip 3d-drone 4 2000 -- --set accel.state_mem.read_latency=3
+          --set accel.state_mem.write_latency=2 ${AMOVES})
+chip_test(arborist.sweep.point_latency chip 3d-drone 4 2000 -- --set accel.point_mem.read_latency=3 ${AMOVES})
+chip_test(arborist.sweep.heap_latency chip 2d-maze 8 3000 -- --set accel.heap_mem.read_latency=3
+          --set accel.heap_mem.write_latency=2 ${AMOVES})
+chip_test(arborist.sweep.state_banks chip 2d-city 6 3000 -- --set accel.state_mem.banks=2 ${AMOVES})
 chip_test(arborist.sweep.quantum_and_dmi chip 2d-maze 8 3000 -- --set core.quantum_ns=10 --set core.dmi=false CHECKS ${ARB})
 
 # BFMT* on the chip (two Tree Units, a state table per tree) against the golden BFMT*: the path,

@@ -11,15 +11,18 @@
 #   --expect-path        the golden finds a path (so the comparison is of a real path)
 #   --cycles-differ      the arborist-vp options must move cycles: the chip also runs without
 #                        them, and the two cycle counts must differ (a knob that is ignored fails)
+#   --cycles-same        the arborist-vp options must not move cycles: the chip also runs
+#                        without them, and the two cycle counts must be equal
 #   --counter-positive C the chip's counter C (e.g. accel.tree.spill_pushes) is above zero
 #   --planner P          the planner on both sides (fmt, the default, or arborist); the options
 #                        for both (before --) carry its flags (--max-trees, --beta, --split, ...)
 set -u
-expect_path=0; cycles_differ=0; positive=""; planner=fmt
+expect_path=0; cycles_differ=0; cycles_same=0; positive=""; planner=fmt
 while :; do
   case "${1:-}" in
     --expect-path) expect_path=1; shift ;;
     --cycles-differ) cycles_differ=1; shift ;;
+    --cycles-same) cycles_same=1; shift ;;
     --counter-positive) positive="$positive $2"; shift 2 ;;
     --planner) planner=$2; shift 2 ;;
     *) break ;;
@@ -74,11 +77,12 @@ for c in $positive; do
 done
 
 cyc=$(counter "$tag.chip.json" cycles)
-if [ $cycles_differ -eq 1 ]; then
+if [ $cycles_differ -eq 1 ] || [ $cycles_same -eq 1 ]; then
   # shellcheck disable=SC2086
   "$vp" run --workload "$wl" $common --planner "$planner" --seed "$seed" --samples "$n" --quiet --json "$tag.base.json" >"$tag.base.log" 2>&1 || { echo "baseline run failed"; cat "$tag.base.log"; exit 1; }
   base=$(counter "$tag.base.json" cycles)
-  if [ "$base" = "$cyc" ]; then msg="cycles $cyc equal the defaults' $base: the options changed nothing"; fail "$@"; fi
+  if [ $cycles_differ -eq 1 ] && [ "$base" = "$cyc" ]; then msg="cycles $cyc equal the defaults' $base: the options changed nothing"; fail "$@"; fi
+  if [ $cycles_same -eq 1 ] && [ "$base" != "$cyc" ]; then msg="cycles $cyc differ from the defaults' $base"; fail "$@"; fi
   cyc="$cyc (defaults: $base)"
 fi
 echo "equal: $planner $wl seed $seed N $n $common $gs $gc, $ge expansions$arb, cycles $cyc -- $*"
