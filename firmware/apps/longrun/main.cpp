@@ -1,7 +1,8 @@
 // longrun: many queries back to back on one chip. It generates its workloads in RAM (2D grids
-// of three sizes with seeded obstacles and samples, and a 5-D arm over a 64 x 64 map), runs
-// kConfigs configurations of them (FMT and ARBORIST with several tree counts, betas, planner
-// options, look-ahead depths and edge checks) in an interleaved order, and checks every result
+// of three sizes with seeded obstacles and samples, a 16^3 voxel grid, and 5-D and 7-D arms over
+// a 64 x 64 map), runs kConfigs configurations of them (FMT, ARBORIST with several tree counts,
+// betas, planner options, look-ahead depths and edge checks, and BFMT on chips with two Tree
+// Units, FMT on the others) in an interleaved order, and checks every result
 // against the first run of its configuration: found, path points, cost bits, expansions, the
 // path's node ids and the accelerator cycles (a chip that kept state from an earlier query,
 // warm caches or a ring position carried over, would differ); the summary gives the largest
@@ -28,10 +29,10 @@ __attribute__((used, aligned(16))) volatile uint32_t g_longrun_args[4] = {0x4C4F
 
 namespace {
 
-constexpr uint32_t kConfigs = 16;
+constexpr uint32_t kConfigs = 24;
 constexpr uint32_t kMaxCells = 64 * 64;
 constexpr uint32_t kMaxSamples = 160;
-constexpr uint32_t kMaxDims = 5;
+constexpr uint32_t kMaxDims = 7;
 constexpr uint32_t kResultWords = 4 + (kMaxSamples + 2) * (1 + kMaxDims);
 
 uint8_t g_map[kMaxCells];
@@ -87,37 +88,106 @@ void make_grid(accel::Query& q, uint32_t w, uint32_t n, uint32_t seed) {
   q.radius = 3.0f + static_cast<float>(w) / 16.0f;
 }
 
-// A 5-link arm (links of 5 cells) at the centre of a free 64 x 64 map with one 4 x 4 block in
-// reach; start straight up, goal straight down; N samples of joint angles in [0, 6.283).
-void make_arm(accel::Query& q, uint32_t n, uint32_t seed) {
+// A D-link arm (D = 5: links of 5 cells; D = 7: links of 4) at the centre of a free 64 x 64 map
+// with one 4 x 4 block in reach; start straight up, goal straight down; N samples of joint
+// angles in [0, 6.283).
+void make_arm(accel::Query& q, uint32_t dims, uint32_t n, uint32_t seed) {
   uint32_t s = seed * 2654435761u + 7u;
   memset(g_map, 0, kMaxCells);
   for (uint32_t y = 30; y < 34; ++y)
     for (uint32_t x = 44; x < 48; ++x) g_map[y * 64 + x] = 1;
-  for (uint32_t k = 0; k < n * 5; ++k) g_samples[k] = static_cast<float>(xorshift(s) % 6283u) / 1000.0f;
-  q.dims = 5;
+  for (uint32_t k = 0; k < n * dims; ++k) g_samples[k] = static_cast<float>(xorshift(s) % 6283u) / 1000.0f;
+  q.dims = dims;
   q.num_samples = n;
   q.map_kind = rm::MapKind::ARM;
   q.map_dim[0] = 64;
   q.map_dim[1] = 64;
   q.map_dim[2] = 1;
   q.map_bytes = kMaxCells;
-  q.arm_link_length = 5.0f;
+  q.arm_link_length = dims == 7 ? 4.0f : 5.0f;
   q.arm_base[0] = 32.0f;
   q.arm_base[1] = 32.0f;
-  for (uint32_t d = 0; d < 5; ++d) {
+  for (uint32_t d = 0; d < dims; ++d) {
     q.start[d] = 1.5707964f;
     q.goal[d] = 4.712389f;
   }
-  q.radius = 4.0f;
-  q.edge_res = 0.0f;  // the checker's default joint step
+  q.radius = dims == 7 ? 6.0f : 4.0f;
+  q.edge_res = dims == 7 ? 0.05f : 0.0f;  // 7-D: a coarser joint step; 5-D: the checker's default
+}
+
+// A 16 x 16 x 16 voxel grid (unit voxels from the origin), ~6% blocked in 2 x 2 x 2 blocks,
+// the corners kept free; N samples on a 1/64-voxel lattice in free voxels.
+void make_voxels(accel::Query& q, uint32_t n, uint32_t seed) {
+  constexpr uint32_t w = 16;
+  uint32_t s = seed * 2654435761u + 3u;
+  memset(g_map, 0, w * w * w);
+  for (uint32_t k = 0; k < 32; ++k) {
+    const uint32_t x = xorshift(s) % (w - 1), y = xorshift(s) % (w - 1), z = xorshift(s) % (w - 1);
+    if ((x < 3 && y < 3 && z < 3) || (x + 4 > w && y + 4 > w && z + 4 > w)) continue;
+    for (uint32_t dz = 0; dz < 2; ++dz)
+      for (uint32_t dy = 0; dy < 2; ++dy)
+        for (uint32_t dx = 0; dx < 2; ++dx) g_map[((z + dz) * w + y + dy) * w + x + dx] = 1;
+  }
+  uint32_t k = 0;
+  while (k < n) {
+    uint32_t f[3];
+    for (uint32_t& v : f) v = xorshift(s) % (w * 64);
+    if (g_map[((f[2] / 64) * w + f[1] / 64) * w + f[0] / 64]) continue;
+    for (uint32_t d = 0; d < 3; ++d) g_samples[3 * k + d] = (static_cast<float>(f[d]) + 0.5f) / 64.0f;
+    ++k;
+  }
+  q.dims = 3;
+  q.num_samples = n;
+  q.map_kind = rm::MapKind::VOXEL3D;
+  q.map_dim[0] = q.map_dim[1] = q.map_dim[2] = w;
+  q.map_bytes = w * w * w;
+  q.map_res = 1.0f;
+  for (uint32_t d = 0; d < 3; ++d) {
+    q.map_origin[d] = 0.0f;
+    q.start[d] = 0.5f;
+    q.goal[d] = static_cast<float>(w) - 0.5f;
+  }
+  q.radius = 5.0f;
 }
 
 // Configuration c: the workload, the planner and the chip's per-query settings.
+// 0..15: FMT (even) and ARBORIST (odd) on grids and 5-D arms; 16..23: BFMT on grids, a 5-D arm
+// and voxels, and FMT, ARBORIST and BFMT on voxels and 7-D arms.
 accel::Query make_query(uint32_t c, uint32_t slot) {
   accel::Query q;
+  if (c >= 16) {
+    static const rm::Variant kVariant[8] = {rm::Variant::BFMT, rm::Variant::BFMT,     rm::Variant::BFMT,
+                                            rm::Variant::FMT,  rm::Variant::ARBORIST, rm::Variant::BFMT,
+                                            rm::Variant::FMT,  rm::Variant::BFMT};
+    const uint32_t k = c - 16;
+    if (k < 2) {
+      make_grid(q, 16, 72 + 16 * k, c + 1);
+      if (k == 1) {
+        q.edge_mode = rm::EdgeMode::DISCRETE;
+        q.edge_res = 0.25f;
+      }
+    } else if (k == 2) {
+      make_arm(q, 5, 50, c);
+    } else if (k < 6) {
+      make_voxels(q, 90 + 10 * (k - 3), c);
+    } else {
+      make_arm(q, 7, 32, c);
+    }
+    q.variant = kVariant[k];
+    q.num_trees = 1;
+    if (q.variant == rm::Variant::ARBORIST) q.num_trees = g_max_trees < 3 ? g_max_trees : 3;
+    // BFMT runs its two trees on two Tree Units: a chip with one runs FMT instead.
+    if (q.variant == rm::Variant::BFMT && g_max_trees < 2) q.variant = rm::Variant::FMT;
+    q.lookahead = 0;
+    q.samples = g_samples;
+    q.map = g_map;
+    q.result = g_result[slot];
+    q.result_bytes = sizeof g_result[slot];
+    q.seed = c;
+    return q;
+  }
   if (c % 8 == 7) {
-    make_arm(q, 60 + 20 * (c / 8), c);
+    make_arm(q, 5, 60 + 20 * (c / 8), c);
   } else {
     static const uint32_t kSide[3] = {16, 24, 32};
     const uint32_t w = kSide[c % 3];
