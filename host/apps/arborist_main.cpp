@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,9 @@ plan options:
   --json FILE                  write the result as JSON
   --svg FILE                   draw the map, the trees and the path
 )";
+
+// What the run is building, for an out-of-memory message that names the input.
+std::string g_building = "the command line";
 
 struct Args {
   std::map<std::string, std::string> values;
@@ -180,6 +184,7 @@ int cmd_plan(const Args& a) {
   if (has("--json")) json_out = OutputFile("--json", get("--json", ""));
   if (has("--svg")) svg_out = OutputFile("--svg", get("--svg", ""));
 
+  g_building = "the workload " + name + (wo.map_path.empty() ? "" : " from " + wo.map_path);
   const Workload w = load_workload(name, wo);
   const int D = w.dims();
 
@@ -203,6 +208,7 @@ int cmd_plan(const Args& a) {
   const auto t_sample = std::chrono::steady_clock::now();
   if (has("--samples-in")) {
     const std::string path = get("--samples-in", "");
+    g_building = "the samples of " + path;
     prob.samples = read_samples(path, D);
     for (size_t i = 0; i < prob.samples.size(); ++i) {
       bool changed = false;
@@ -216,6 +222,7 @@ int cmd_plan(const Args& a) {
         throw InputError(path, "sample " + std::to_string(i + 1) + " lies outside the map or in an obstacle");
     }
   } else {
+    g_building = "--samples " + std::to_string(n_samples);
     prob.samples = sample_free(*w.validator, static_cast<size_t>(n_samples), seed);
   }
   const double sampling_ms = ms_since(t_sample);
@@ -229,6 +236,7 @@ int cmd_plan(const Args& a) {
                      e + " (--radius " + (has("--radius") ? get("--radius", "") : "default, r_n") +
                          "): use a coarser --edge-check resolution or a smaller --radius");
 
+  g_building = "the " + planner + " plan of " + std::to_string(prob.samples.size()) + " samples";
   const PlanResult r = plan(planner, prob, opt);
   PlanResult fmt_ref;
   const bool compare = a.flags.count("--compare-fmt") && planner != "fmt";
@@ -309,6 +317,9 @@ int main(int argc, char** argv) {
     throw InputError(cmd, "unknown command (plan, workloads)");
   } catch (const InputError& e) {
     std::fprintf(stderr, "arborist: error: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "arborist: error: %s: out of memory (the input is too large for this host)\n", g_building.c_str());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "arborist: internal error: %s\n", e.what());

@@ -25,6 +25,12 @@ cli_test(start_outside 2 "--start -5,3: lies outside the map" ${ARB} plan --star
 cli_test(goal_wrong_arity 2 "--goal 1,2,3: expected 2 comma-separated coordinates" ${ARB} plan --goal 1,2,3)
 cli_test(zero_samples 2 "N = 0" ${ARB} plan --samples 0)
 cli_test(binary_sample_file 2 "binary.samples: line 1: '[?]{4}abc' is not a finite number" ${ARB} plan --samples-in ${DATA}/binary.samples)
+# Out of memory names the input being built and is bad input (exit 2), not an internal error.
+# (AddressSanitizer reserves its shadow memory up front and cannot run under such a limit.)
+if(NOT ARBORIST_SANITIZE)
+  cli_test(out_of_memory_names_the_input 2 "arborist: error: --samples 50000000: out of memory"
+           sh -c "ulimit -v 600000 && exec ${ARB} plan --workload 2d-maze --samples 50000000")
+endif()
 cli_test(one_sample 2 "--samples 1: the connection radius r_n is 0 for fewer than 2 samples" ${ARB} plan --samples 1)
 cli_test(negative_beta 2 "--beta -0.5: must be non-negative" ${ARB} plan --beta -0.5 --samples 50)
 cli_test(bad_precision 2 "--precision half: expected float64 or float32" ${ARB} plan --precision half --samples 50)
