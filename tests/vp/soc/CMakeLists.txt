@@ -80,6 +80,14 @@ vp_test(param_bound.banks 2 "accel.map_mem.banks takes 1..1024" ${VP} run --work
 vp_test(param_bound.units 2 "accel.collision.units takes 1..1024" ${VP} run --workload 2d-maze --samples 300 --set accel.collision.units=16777216)
 vp_test(param_bound.cycles_beyond_32_bits 2 "core.cycles.jump takes 0..65536"
         ${VP} run --firmware ${FW}/hello/hello.elf --set core.cycles.jump=4294967296)
+# The ranges the listing shows are the ones enforced, in the one format: no parameter without a
+# listed range, none refused inside its listed range by a check of its own.
+vp_test(params_list_lzr_range 0 "accel.split.lzr_bits_per_cycle +64 +\\[bits 1..16777216\\]" ${VP} params)
+vp_test(param_bound.lzr_bits 2 "--set accel.split.lzr_bits_per_cycle=0: '0' is out of range: accel.split.lzr_bits_per_cycle takes 1..16777216 \\(bits\\)"
+        ${VP} run --workload 2d-maze --samples 300 --set accel.split.lzr_bits_per_cycle=0)
+vp_test(param_bound.tree_units 2 "accel.tree.units takes 1..255" ${VP} run --workload 2d-maze --samples 300 --set accel.tree.units=256)
+add_test(NAME vp.param_ranges_are_the_listed_ones COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/param_ranges.sh ${VP})
+set_tests_properties(vp.param_ranges_are_the_listed_ones PROPERTIES LABELS "vp" TIMEOUT 300)
 vp_test(param_suffix_overflow 2 "platform.ram.size=99999999999G: '99999999999G' is not a valid value for platform.ram.size .*does not fit in 64 bits"
         ${VP} run --firmware ${FW}/hello/hello.elf --set platform.ram.size=99999999999G)
 vp_test(clock_names_the_parameter 2 "--set core.clock_hz=1e30: '1e30' is out of range: core.clock_hz takes"

@@ -67,8 +67,8 @@ void declare_cache(ParamSet& p, const std::string& n, const std::string& what, u
   p.declare(n + ".banks", dflt(d.banks), "count", what + ": data-array banks", Range::integer(1, kMaxBanks));
   p.declare(n + ".bank_width", dflt(d.bank_width_bytes), "bytes", what + ": data-array bytes per bank row",
             Range::integer(1, kMaxRowBytes));
-  p.declare(n + ".read_latency", dflt(d.read_latency_cycles), "cycles", what + ": data-array read latency");
-  p.declare(n + ".write_latency", dflt(d.write_latency_cycles), "cycles", what + ": data-array write (fill) latency");
+  p.declare(n + ".read_latency", dflt(d.read_latency_cycles), "cycles", what + ": data-array read latency", Range::integer(1, 65536));
+  p.declare(n + ".write_latency", dflt(d.write_latency_cycles), "cycles", what + ": data-array write (fill) latency", Range::integer(1, 65536));
   p.declare(n + ".ports", dflt(d.ports_per_bank), "count", what + ": data-array ports per bank",
             Range::integer(1, kMaxPorts));
   p.declare(n + ".tag_cycles", dflt(d.tag_cycles), "cycles", what + ": tag lookup before the data access");
@@ -105,23 +105,23 @@ void declare_accel_params(ParamSet& p) {
   declare_sram(p, "accel.map_mem", "map memory the collision units read", {4 * 1024 * 1024, 8, 8, 1, 1});
   declare_sram(p, "accel.kd.index_mem", "KD index memory (slot -> id, 4 B per point)", {128 * 1024, 8, 16, 2, 2});
   declare_sram(p, "accel.kd.tree_mem", "KD top-tree memory", {128 * 1024, 8, 16, 2, 2});
-  p.declare("accel.kd.bucket_size", "32", "points", "KD-tree leaf bucket size");
+  p.declare("accel.kd.bucket_size", "32", "points", "KD-tree leaf bucket size", Range::integer(1, 65536));
   p.declare("accel.kd.build.burst_bytes", "128", "bytes", "constructor streaming burst", Range::integer(4, kMaxRowBytes));
-  p.declare("accel.kd.build.compare_ii", "1", "cycles", "constructor: cycles per key comparison");
+  p.declare("accel.kd.build.compare_ii", "1", "cycles", "constructor: cycles per key comparison", Range::integer(1, 65536));
   p.declare("accel.kd.build.pivot_cycles", "4", "cycles", "constructor: median-of-three per pass");
   p.declare("accel.kd.build.issue_interval", dflt(KdConstructor::Config{}.issue_interval), "cycles",
-            "constructor: cycles between two bursts it issues");
+            "constructor: cycles between two bursts it issues", Range::integer(1, 65536));
   p.declare("accel.kd.build.max_outstanding", dflt(KdConstructor::Config{}.max_outstanding), "count",
             "constructor: bursts in flight per stream", Range::integer(1, KdConstructor::kMaxOutstanding));
   p.declare("accel.kd.top_tree_units", "64", "count", "Top-Tree Units");
   p.declare("accel.kd.bucket_units", "64", "count", "Bucket Units");
   p.declare("accel.kd.dims_per_cycle", "4", "count", "distance datapath width (time-multiplexed above)");
-  p.declare("accel.kd.bucket_unit_point_ii", "1", "cycles", "BU cycles per datapath beat");
-  p.declare("accel.kd.top_tree_unit_node_cycles", "1", "cycles", "TTU cycles per top-tree node");
+  p.declare("accel.kd.bucket_unit_point_ii", "1", "cycles", "BU cycles per datapath beat", Range::integer(1, 65536));
+  p.declare("accel.kd.top_tree_unit_node_cycles", "1", "cycles", "TTU cycles per top-tree node", Range::integer(1, 65536));
   const KdSearch::Config ks;
   p.declare("accel.kd.bucket_unit_pipeline_cycles", dflt(ks.bu_pipeline_cycles), "cycles", "BU pipeline depth: last point in -> last neighbour out");
   p.declare("accel.kd.dispatch_cycles", dflt(ks.dispatch_cycles), "cycles", "TTU -> BU hand-over of a bucket");
-  p.declare("accel.kd.line_issue_interval", dflt(ks.line_issue_interval), "cycles", "cycles between a BU's bucket-cache line requests");
+  p.declare("accel.kd.line_issue_interval", dflt(ks.line_issue_interval), "cycles", "cycles between a BU's bucket-cache line requests", Range::integer(1, 65536));
   declare_cache(p, "accel.kd.top_cache", "top-tree cache", ks.top_cache.size_bytes);
   declare_cache(p, "accel.kd.bucket_cache", "bucket cache", ks.bucket_cache.size_bytes);
   p.declare("accel.pqr.ncache.enabled", "true", "bool", "PQR neighbour cache (off: every neighbourhood is a new radius query)");
@@ -131,31 +131,31 @@ void declare_accel_params(ParamSet& p) {
   const NeighbourCache::Config nc;
   p.declare("accel.pqr.ncache.burst_entries", dflt(nc.burst_entries), "entries", "neighbour cache: entries per ring access (= ring SRAM banks)",
             Range::integer(1, kMaxBanks));
-  p.declare("accel.pqr.ncache.read_latency", dflt(nc.read_latency_cycles), "cycles", "neighbour cache: ring row read latency");
-  p.declare("accel.pqr.ncache.write_latency", dflt(nc.write_latency_cycles), "cycles", "neighbour cache: ring row write latency");
+  p.declare("accel.pqr.ncache.read_latency", dflt(nc.read_latency_cycles), "cycles", "neighbour cache: ring row read latency", Range::integer(1, 65536));
+  p.declare("accel.pqr.ncache.write_latency", dflt(nc.write_latency_cycles), "cycles", "neighbour cache: ring row write latency", Range::integer(1, 65536));
   p.declare("accel.pqr.ncache.tag_cycles", dflt(nc.tag_lookup_cycles), "cycles", "neighbour cache: tag store match per lookup");
   p.declare("accel.pqr.bfifo.enabled", "true", "bool", "PQR Balance FIFO (off: addresses enter the cache in search order)");
-  p.declare("accel.pqr.bfifo.threshold", "8", "entries", "Balance FIFO lane depth");
+  p.declare("accel.pqr.bfifo.threshold", "8", "entries", "Balance FIFO lane depth", Range::integer(1, 65536));
   const BalanceFifo::Config bf;
-  p.declare("accel.pqr.bfifo.in_per_cycle", dflt(bf.in_per_cycle), "entries", "Balance FIFO: entries accepted per cycle");
+  p.declare("accel.pqr.bfifo.in_per_cycle", dflt(bf.in_per_cycle), "entries", "Balance FIFO: entries accepted per cycle", Range::integer(1, 65536));
   p.declare("accel.pqr.bfifo.min_round_lanes", dflt(bf.min_round_lanes), "count", "Balance FIFO: a drain round goes once this many lanes hold entries (0: every reachable lane)",
             Range::integer(0, 1024));
   p.declare("accel.pqr.qid.enabled", "true", "bool", "PQR parallel query identifier (off: one neighbour at a time)");
   p.declare("accel.pqr.qid.width", "32", "count", "query identifier reads issued per cycle");
   p.declare("accel.pqr.qid.check_cycles", dflt(QueryIdentifier::Config{}.check_cycles), "cycles",
             "query identifier: PropagatingPoints compare and output stage");
-  p.declare("accel.tree.units", "8", "count", "Tree Units, each with its heap SRAM (CAPS.MAX_TREES: the most trees at once)");
+  p.declare("accel.tree.units", "8", "count", "Tree Units, each with its heap SRAM (CAPS.MAX_TREES: the most trees at once)", Range::integer(1, 255));
   p.declare("accel.tree.scan_burst", dflt(TreeUnit::Config{}.scan_burst), "entries",
-            "heap entries a wavefront scan reads per access (split, cross-tree check)");
+            "heap entries a wavefront scan reads per access (split, cross-tree check)", Range::integer(1, 65536));
   p.declare("accel.tree.compare_cycles", "1", "cycles", "heap comparator");
   p.declare("accel.tree.init_burst_entries", dflt(TreeUnit::Config{}.init_burst_entries), "entries",
-            "state entries written per access when the table is initialised");
+            "state entries written per access when the table is initialised", Range::integer(1, 65536));
   const toolbox::SplitDetector::Config sd;
-  p.declare("accel.split.max_bins", dflt(sd.max_bins), "count", "Split Detector: histogram bins per axis pipeline");
+  p.declare("accel.split.max_bins", dflt(sd.max_bins), "count", "Split Detector: histogram bins per axis pipeline", Range::integer(2, 1024));
   p.declare("accel.split.axis_pipelines", dflt(sd.axis_pipelines), "count", "Split Detector: axes histogrammed at once");
   p.declare("accel.split.points_per_cycle", dflt(sd.points_per_cycle), "count", "Split Detector: points binned per cycle");
   p.declare("accel.split.lzr_bits_per_cycle", dflt(sd.lzr_bits_per_cycle), "bits",
-            "Split Detector: occupancy bits the zero-run scanner reads per cycle");
+            "Split Detector: occupancy bits the zero-run scanner reads per cycle", Range::integer(1, 1u << 24));
   p.declare("accel.split.sort_cycles_per_point", dflt(sd.sort_cycles_per_point), "cycles",
             "Split Detector, gap mode: the sorter's cycles per point per log2 level");
   const toolbox::CommitArbiter::Config ca;
@@ -166,7 +166,7 @@ void declare_accel_params(ParamSet& p) {
   p.declare("accel.manager.round_cycles", dflt(am.round_cycles), "cycles", "Arborist Manager: selecting a round's active trees");
   const MinConnect::Config mc;
   p.declare("accel.min_connect.units", "8", "count", "Min-Connect Units");
-  p.declare("accel.min_connect.ii", dflt(mc.ii), "cycles", "min-connect: cycles between two state reads of one unit");
+  p.declare("accel.min_connect.ii", dflt(mc.ii), "cycles", "min-connect: cycles between two state reads of one unit", Range::integer(1, 65536));
   p.declare("accel.min_connect.compare_cycles", dflt(mc.compare_cycles), "cycles", "min-connect: add-compare stage after the last read");
   p.declare("accel.min_connect.distance_cycles", dflt(mc.distance_cycles), "cycles",
             "min-connect: distance pipeline (sqrt) after the last beat, when costs are recomputed (no neighbour cache)");
@@ -176,7 +176,7 @@ void declare_accel_params(ParamSet& p) {
   p.declare("accel.collision.response_cycles", dflt(cd.response_cycles), "cycles", "collision unit: the valid bit out");
   p.declare("accel.collision.state_check_cycles", dflt(cd.state_check_cycles), "cycles", "collision unit: one state's bounds compare and cell index");
   p.declare("accel.collision.traversal_setup_cycles", dflt(cd.traversal_setup_cycles), "cycles", "collision unit: traversal start (deltas, t_max per axis)");
-  p.declare("accel.collision.cell_step_cycles", "1", "cycles", "collision unit: one cell step");
+  p.declare("accel.collision.cell_step_cycles", "1", "cycles", "collision unit: one cell step", Range::integer(1, 65536));
   p.declare("accel.collision.edge_setup_cycles", dflt(cd.edge_setup_cycles), "cycles", "collision unit: discrete / joint-step count (sqrt, divide)");
   p.declare("accel.collision.interpolate_cycles", dflt(cd.interpolate_cycles), "cycles", "collision unit: one interpolated state");
   p.declare("accel.collision.sincos_cycles", dflt(cd.sincos_cycles), "cycles", "collision unit: cos and sin of one joint angle");
