@@ -413,7 +413,8 @@ int run(int argc, char** argv) {
     const CounterList& names = soc.accel->control.counters();
     const PlanReadback rb = read_plan_result(layout, soc.ram, names.entries().size());
     const double hz = params.get_double("accel.clock_hz");
-    const double latency_ms = sm.cycles / hz * 1e3;
+    const uint64_t cycles = soc.accel->control.cycles_so_far();  // an unfinished query: so far
+    const double latency_ms = cycles / hz * 1e3;
     if (!quiet) {
       // A query that the run stopped before it ended has no result to print (the JSON says UNFINISHED).
       char result[96];
@@ -421,9 +422,9 @@ int run(int argc, char** argv) {
       else if (sm.error) std::snprintf(result, sizeof result, "error %s", regmap::to_string(static_cast<regmap::ErrorCode>(sm.error)));
       else if (rb.found) std::snprintf(result, sizeof result, "path found, cost %.9g, %u states", rb.cost, rb.points);
       else std::snprintf(result, sizeof result, "no path");
-      std::fprintf(stderr, "arborist-vp: %s: %s, %llu accelerator cycles (%.4f ms at %.0f MHz)%s%s\n", workload.c_str(), result,
-                   static_cast<unsigned long long>(sm.cycles), latency_ms, hz / 1e6, sm.message.empty() ? "" : "; ",
-                   sm.message.c_str());
+      std::fprintf(stderr, "arborist-vp: %s: %s, %llu accelerator cycles%s (%.4f ms at %.0f MHz)%s%s\n", workload.c_str(),
+                   result, static_cast<unsigned long long>(cycles), sm.done || sm.error ? "" : " so far", latency_ms,
+                   hz / 1e6, sm.message.empty() ? "" : "; ", sm.message.c_str());
     }
     if (!json_out.empty()) {
       std::ofstream js(json_out.temp_path());
@@ -434,7 +435,7 @@ int run(int argc, char** argv) {
       else std::snprintf(buf, sizeof buf, "null");
       js << "  \"path_cost\": " << buf << ",\n  \"path\": [";
       for (size_t k = 0; k < rb.path.size(); ++k) js << (k ? ", " : "") << rb.path[k];
-      js << "],\n  \"cycles\": " << sm.cycles << ",\n";
+      js << "],\n  \"cycles\": " << cycles << ",\n";
       std::snprintf(buf, sizeof buf, "%.6f", latency_ms);
       js << "  \"latency_ms\": " << buf << ",\n";
       std::snprintf(buf, sizeof buf, "%.6f", sm.build_cycles / hz * 1e3);

@@ -44,6 +44,12 @@ vp_test(mips_leaves_out_wfi 0 "[0-9]+\\.[0-9] MIPS awake. asleep in wfi [0-9.]+%
         ${VP} run --firmware ${FW}/timer_irq/timer_irq.elf)
 vp_test(unfinished_query_says_so 5 "2d-city: the query did not finish \\(UNFINISHED\\)"
         ${VP} run --workload 2d-city --samples 3000 --max-time 1ms)
+# Stopped mid-query, the summary and the JSON give the cycles the accelerator ran so far (3 ms
+# at 500 MHz, less the firmware's set-up), not 0.
+vp_test(unfinished_query_reports_cycles_so_far 5 "UNFINISHED\\), 14[0-9]{5} accelerator cycles so far \\(2\\.9"
+        ${VP} run --workload 2d-maze --samples 3000 --edge-check discrete:0.0078125 --max-time 3ms)
+vp_test(unfinished_query_json_cycles 0 "\"cycles\": 14[0-9]{5},"
+        sh -c "${VP} run --workload 2d-maze --samples 3000 --edge-check discrete:0.0078125 --max-time 3ms --quiet --json ${CMAKE_CURRENT_BINARY_DIR}/unfinished.json || cat ${CMAKE_CURRENT_BINARY_DIR}/unfinished.json")
 vp_test(max_time 5 "--max-time" ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-time 20us)
 vp_test(missing_elf 2 "/no/such.elf" ${VP} run --firmware /no/such.elf)
 vp_test(not_riscv_elf 2 "ELF64" ${VP} run --firmware $<TARGET_FILE:arborist>)

@@ -64,6 +64,7 @@ void ControlUnit::command(Reg r, uint32_t bits, const sc_time& delay) {
   }
   busy_ = true;
   abort_ = start_while_busy_ = false;
+  start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp() + delay);
   if (busy_fn_) busy_fn_(true);
   regs.set_hw(Reg::STATUS, rm::make<rm::field::STATUS_BUSY>(1) |
                                rm::make<rm::field::STATUS_STATE>(static_cast<uint32_t>(rm::State::LOAD)));
@@ -75,6 +76,12 @@ void ControlUnit::command(Reg r, uint32_t bits, const sc_time& delay) {
     regs.set_hw(c, 0);
   waiter_.resume_at(sc_core::sc_time_stamp() + delay);
   start_ev_.notify(delay);
+}
+
+uint64_t ControlUnit::cycles_so_far() const {
+  if (!busy_) return sum_.cycles;
+  const uint64_t now = cfg_.clock.cycle_of(sc_core::sc_time_stamp());
+  return now > start_cycle_ ? now - start_cycle_ : 0;
 }
 
 uint32_t ControlUnit::error(ErrorCode code, const std::string& what, int reg_offset) {

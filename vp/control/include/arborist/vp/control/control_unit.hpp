@@ -94,6 +94,9 @@ class ControlUnit : public sc_core::sc_module {
   // The register block's CTRL hook: START / ABORT written at the initiator's local time.
   void command(regmap::Reg r, uint32_t bits, const sc_core::sc_time& delay);
   bool busy() const { return busy_; }
+  // The query's cycles: CYCLES once it ended; while it runs, from START to the kernel's now
+  // (what a stopped simulation ran of it).
+  uint64_t cycles_so_far() const;
   // The earliest time the interrupt line (and every register the query writes) may change:
   // while a query runs, when the control thread next resumes; idle, never (only a register
   // access, which the core sees, starts a query). The core does not run past it unsynchronised.
