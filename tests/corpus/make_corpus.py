@@ -195,6 +195,8 @@ for name, data in {
     "beyond_map.samples": "10 10\n2000 30\n",
     "junk_number.samples": "10 10\n20x 30\n",
     "comma_separated.samples": "10,10\n",
+    "truncated.samples": "10 10\n10.5 10.25\n12.5 1",  # cut inside "12.5 11.25"
+    "truncated_mid_sample.samples": "10 10\n10.5 10.25\n12.",
     "binary.samples": garbage(13),
     "binary_after_header.samples": b"# arborist samples\n10 10\n" + garbage(14, 48),
 }.items():

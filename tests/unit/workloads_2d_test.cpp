@@ -161,6 +161,20 @@ TEST(SampleFile, RoundTripsExactlyAndRefusesWrongDimension) {
   EXPECT_THROW(read_samples(temp_file("empty.txt", "# nothing\n"), 2), InputError);
 }
 
+// A file cut short: its last sample has no newline, and its last number may be cut ("3" of
+// "35.5"), so it is refused, never read as the number it was cut to.
+TEST(SampleFile, RefusesATruncatedFile) {
+  for (const char* text : {"10 10\n20 30\n40 3", "10 10\n20 30\n40."}) {
+    try {
+      read_samples(temp_file("truncated.txt", text), 2);
+      ADD_FAILURE() << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("line 3: truncated"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(read_samples(temp_file("whole.txt", "10 10\n20 30\n# end"), 2).size(), 2u);
+}
+
 TEST(Radius, JansonFormula) {
   // d = 2, mu = pi, n = e^2 (log n / n = 2 / e^2): r = 1.1 * 2 * sqrt(1/2) * 1 * sqrt(2 / e^2) = 2.2 / e.
   const double n = std::exp(2.0);

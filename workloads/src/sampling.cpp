@@ -103,6 +103,11 @@ SampleSet read_samples(const std::string& path, int dims) {
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty() || line[0] == '#') continue;
+    // Every line ends with a newline (samples_text writes one): a sample without it is a file
+    // cut short, maybe inside a number.
+    if (in.eof())
+      throw InputError(path, "line " + std::to_string(lineno) +
+                                 ": truncated: the file ends inside a sample (no newline after its last number)");
     std::istringstream ls(line);
     std::string tok;
     int count = 0;
