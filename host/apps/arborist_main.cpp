@@ -319,7 +319,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "arborist: error: %s\n", e.what());
     return 2;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "arborist: error: %s: out of memory (the input is too large for this host)\n", g_building.c_str());
+    std::fprintf(stderr, "arborist: error: %s: out of memory (the input is too large for this host)\n",
+                 g_building.c_str());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "arborist: internal error: %s\n", e.what());

@@ -422,9 +422,10 @@ int run(int argc, char** argv) {
       else if (sm.error) std::snprintf(result, sizeof result, "error %s", regmap::to_string(static_cast<regmap::ErrorCode>(sm.error)));
       else if (rb.found) std::snprintf(result, sizeof result, "path found, cost %.9g, %u states", rb.cost, rb.points);
       else std::snprintf(result, sizeof result, "no path");
-      std::fprintf(stderr, "arborist-vp: %s: %s, %llu accelerator cycles%s (%.4f ms at %.0f MHz)%s%s\n", workload.c_str(),
-                   result, static_cast<unsigned long long>(cycles), sm.done || sm.error ? "" : " so far", latency_ms,
-                   hz / 1e6, sm.message.empty() ? "" : "; ", sm.message.c_str());
+      std::fprintf(stderr, "arborist-vp: %s: %s, %llu accelerator cycles%s (%.4f ms at %.0f MHz)%s%s\n",
+                   workload.c_str(), result, static_cast<unsigned long long>(cycles),
+                   sm.done || sm.error ? "" : " so far", latency_ms, hz / 1e6, sm.message.empty() ? "" : "; ",
+                   sm.message.c_str());
     }
     if (!json_out.empty()) {
       std::ofstream js(json_out.temp_path());

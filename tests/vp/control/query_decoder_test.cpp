@@ -273,7 +273,8 @@ TEST(QueryDecoder, ReservedBitsAreRefused) {
     r.set(c.reg, c.value);
     SCOPED_TRACE(register_name(c.reg));
     expect_error(r, c.code, c.reg, c.text);
-    EXPECT_NE(decode_query(r.reader(), limits()).message.find("(bits outside its fields must be 0)"), std::string::npos);
+    const std::string message = decode_query(r.reader(), limits()).message;
+    EXPECT_NE(message.find("(bits outside its fields must be 0)"), std::string::npos) << message;
   }
   // FMT does not read NUM_TREES, but its reserved bits must still be 0.
   Regs r;
