@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -152,6 +153,7 @@ int cmd_plan(const po::variables_map& vm) {
   rounded.goal = problem.rounded_goal;
   const double sampling_ms = problem.sampling_ms;
 
+  g_building = "the " + planner + " plan of " + std::to_string(prob.samples.size()) + " samples";
   const PlanResult r = plan(planner, prob, opt);
   PlanResult fmt_ref;
   const bool compare = vm["compare-fmt"].as<bool>() && planner != "fmt";
@@ -242,6 +244,10 @@ int main(int argc, char** argv) {
     throw InputError(cmd, "unknown command (plan, workloads)");
   } catch (const InputError& e) {
     std::fprintf(stderr, "arborist: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    // The inputs are read and checked by then (their own allocations name them): the planner's.
+    std::fprintf(stderr, "arborist: error: the planner's roadmap: out of memory (the input is too large for this host)\n");
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "arborist: internal error: %s\n", e.what());

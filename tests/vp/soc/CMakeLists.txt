@@ -88,6 +88,12 @@ vp_test(mips_leaves_out_wfi 0 "[0-9]+\\.[0-9] MIPS awake. asleep in wfi [0-9.]+%
         ${VP} run --firmware ${FW}/timer_irq/timer_irq.elf)
 vp_test(unfinished_query_says_so 5 "2d-city: the query did not finish \\(UNFINISHED\\)"
         ${VP} run --workload 2d-city --samples 3000 --max-time 1ms)
+# Stopped mid-query, the summary and the JSON give the cycles the accelerator ran so far (3 ms
+# at 500 MHz, less the firmware's set-up), not 0.
+vp_test(unfinished_query_reports_cycles_so_far 5 "UNFINISHED\\), 14[0-9]{5} accelerator cycles so far \\(2\\.9"
+        ${VP} run --workload 2d-maze --samples 3000 --edge-check discrete:0.0078125 --max-time 3ms)
+vp_test(unfinished_query_json_cycles 0 "\"cycles\": 14[0-9]{5},"
+        sh -c "${VP} run --workload 2d-maze --samples 3000 --edge-check discrete:0.0078125 --max-time 3ms --quiet --json ${CMAKE_CURRENT_BINARY_DIR}/unfinished.json || cat ${CMAKE_CURRENT_BINARY_DIR}/unfinished.json")
 vp_test(max_time 5 "--max-time" ${VP} run --firmware ${FW}/loop_bench/loop_bench.elf --max-time 20us)
 vp_test(missing_elf 2 "/no/such.elf" ${VP} run --firmware /no/such.elf)
 vp_test(not_riscv_elf 2 "ELF64" ${VP} run --firmware $<TARGET_FILE:arborist>)
@@ -124,6 +130,14 @@ vp_test(param_bound.banks 2 "accel.map_mem.banks takes 1..1024" ${VP} run --work
 vp_test(param_bound.units 2 "accel.collision.units takes 1..1024" ${VP} run --workload 2d-maze --samples 300 --set accel.collision.units=16777216)
 vp_test(param_bound.cycles_beyond_32_bits 2 "core.cycles.jump takes 0..65536"
         ${VP} run --firmware ${FW}/hello/hello.elf --set core.cycles.jump=4294967296)
+# The ranges the listing shows are the ones enforced, in the one format: no parameter without a
+# listed range, none refused inside its listed range by a check of its own.
+vp_test(params_list_lzr_range 0 "accel.split.lzr_bits_per_cycle +64 +\\[bits 1..16777216\\]" ${VP} params)
+vp_test(param_bound.lzr_bits 2 "--set accel.split.lzr_bits_per_cycle=0: '0' is out of range: accel.split.lzr_bits_per_cycle takes 1..16777216 \\(bits\\)"
+        ${VP} run --workload 2d-maze --samples 300 --set accel.split.lzr_bits_per_cycle=0)
+vp_test(param_bound.tree_units 2 "accel.tree.units takes 1..255" ${VP} run --workload 2d-maze --samples 300 --set accel.tree.units=256)
+add_test(NAME vp.param_ranges_are_the_listed_ones COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/param_ranges.sh ${VP})
+set_tests_properties(vp.param_ranges_are_the_listed_ones PROPERTIES LABELS "vp" TIMEOUT 300)
 vp_test(param_suffix_overflow 2 "platform.ram.size=99999999999G: '99999999999G' is not a valid value for platform.ram.size .*does not fit in 64 bits"
         ${VP} run --firmware ${FW}/hello/hello.elf --set platform.ram.size=99999999999G)
 vp_test(clock_names_the_parameter 2 "--set core.clock_hz=1e30: '1e30' is out of range: core.clock_hz takes"

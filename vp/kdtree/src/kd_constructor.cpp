@@ -338,10 +338,10 @@ void KdConstructor::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".burst_bytes", std::to_string(d.burst_bytes), "bytes", "constructor streaming burst",
             ParamSet::Range::integer(4, kMaxRowBytes));
-  p.declare(n + ".compare_ii", std::to_string(d.compare_ii), "cycles", "constructor: cycles per key comparison");
+  p.declare(n + ".compare_ii", std::to_string(d.compare_ii), "cycles", "constructor: cycles per key comparison", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".pivot_cycles", std::to_string(d.pivot_cycles), "cycles", "constructor: median-of-three per pass");
   p.declare(n + ".issue_interval", std::to_string(d.issue_interval), "cycles",
-            "constructor: cycles between two bursts it issues");
+            "constructor: cycles between two bursts it issues", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".max_outstanding", std::to_string(d.max_outstanding), "count",
             "constructor: bursts in flight per stream", ParamSet::Range::integer(1, kMaxOutstanding));
 }

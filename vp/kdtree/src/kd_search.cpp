@@ -266,14 +266,14 @@ void KdSearch::declare_params(ParamSet& p, const std::string& n) {
   p.declare(n + ".bucket_units", std::to_string(d.bus), "count", "Bucket Units");
   p.declare(n + ".dims_per_cycle", std::to_string(d.dims_per_cycle), "count",
             "distance datapath width (time-multiplexed above)");
-  p.declare(n + ".bucket_unit_point_ii", std::to_string(d.bu_point_ii), "cycles", "BU cycles per datapath beat");
+  p.declare(n + ".bucket_unit_point_ii", std::to_string(d.bu_point_ii), "cycles", "BU cycles per datapath beat", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".top_tree_unit_node_cycles", std::to_string(d.ttu_node_cycles), "cycles",
-            "TTU cycles per top-tree node");
+            "TTU cycles per top-tree node", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".bucket_unit_pipeline_cycles", std::to_string(d.bu_pipeline_cycles), "cycles",
             "BU pipeline depth: last point in -> last neighbour out");
   p.declare(n + ".dispatch_cycles", std::to_string(d.dispatch_cycles), "cycles", "TTU -> BU hand-over of a bucket");
   p.declare(n + ".line_issue_interval", std::to_string(d.line_issue_interval), "cycles",
-            "cycles between a BU's bucket-cache line requests");
+            "cycles between a BU's bucket-cache line requests", ParamSet::Range::integer(1, 65536));
   LineCache::declare_params(p, n + ".top_cache", "top-tree cache", d.top_cache);
   LineCache::declare_params(p, n + ".bucket_cache", "bucket cache", d.bucket_cache);
 }

@@ -61,7 +61,7 @@ void KdSubsystem::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   MultiBankSram::declare_params(p, n + ".index_mem", "KD index memory (slot -> id, 4 B per point)", d.index_memory);
   MultiBankSram::declare_params(p, n + ".tree_mem", "KD top-tree memory", d.tree_memory);
-  p.declare(n + ".bucket_size", std::to_string(d.constructor.bucket_size), "points", "KD-tree leaf bucket size");
+  p.declare(n + ".bucket_size", std::to_string(d.constructor.bucket_size), "points", "KD-tree leaf bucket size", ParamSet::Range::integer(1, 65536));
   KdConstructor::declare_params(p, n + ".build");
   KdSearch::declare_params(p, n);
 }

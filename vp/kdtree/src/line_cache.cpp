@@ -118,9 +118,9 @@ void LineCache::declare_params(ParamSet& p, const std::string& n, const std::str
   p.declare(n + ".banks", std::to_string(d.banks), "count", what + ": data-array banks", Range::integer(1, kMaxBanks));
   p.declare(n + ".bank_width", std::to_string(d.bank_width_bytes), "bytes", what + ": data-array bytes per bank row",
             Range::integer(1, kMaxRowBytes));
-  p.declare(n + ".read_latency", std::to_string(d.read_latency_cycles), "cycles", what + ": data-array read latency");
+  p.declare(n + ".read_latency", std::to_string(d.read_latency_cycles), "cycles", what + ": data-array read latency", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".write_latency", std::to_string(d.write_latency_cycles), "cycles",
-            what + ": data-array write (fill) latency");
+            what + ": data-array write (fill) latency", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".ports", std::to_string(d.ports_per_bank), "count", what + ": data-array ports per bank",
             Range::integer(1, kMaxPorts));
   p.declare(n + ".tag_cycles", std::to_string(d.tag_cycles), "cycles", what + ": tag lookup before the data access");

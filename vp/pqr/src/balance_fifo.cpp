@@ -209,8 +209,8 @@ void BalanceFifo::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".enabled", d.enabled ? "true" : "false", "bool",
             "PQR Balance FIFO (off: addresses enter the cache in search order)");
-  p.declare(n + ".threshold", std::to_string(d.threshold), "entries", "Balance FIFO lane depth");
-  p.declare(n + ".in_per_cycle", std::to_string(d.in_per_cycle), "entries", "Balance FIFO: entries accepted per cycle");
+  p.declare(n + ".threshold", std::to_string(d.threshold), "entries", "Balance FIFO lane depth", ParamSet::Range::integer(1, 65536));
+  p.declare(n + ".in_per_cycle", std::to_string(d.in_per_cycle), "entries", "Balance FIFO: entries accepted per cycle", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".min_round_lanes", std::to_string(d.min_round_lanes), "count",
             "Balance FIFO: a drain round goes once this many lanes hold entries (0: every reachable lane)",
             ParamSet::Range::integer(0, 1024));

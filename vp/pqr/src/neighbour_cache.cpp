@@ -243,9 +243,9 @@ void NeighbourCache::declare_params(ParamSet& p, const std::string& n) {
   p.declare(n + ".burst_entries", std::to_string(d.burst_entries), "entries",
             "neighbour cache: entries per ring access (= ring SRAM banks)", Range::integer(1, kMaxBanks));
   p.declare(n + ".read_latency", std::to_string(d.read_latency_cycles), "cycles",
-            "neighbour cache: ring row read latency");
+            "neighbour cache: ring row read latency", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".write_latency", std::to_string(d.write_latency_cycles), "cycles",
-            "neighbour cache: ring row write latency");
+            "neighbour cache: ring row write latency", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".tag_cycles", std::to_string(d.tag_lookup_cycles), "cycles",
             "neighbour cache: tag store match per lookup");
 }

@@ -13,15 +13,15 @@ namespace {
 results::Phase phase(uint64_t cycles, double hz) { return {cycles, cycles / hz * 1e3}; }
 }  // namespace
 
-results::QueryRecord query_record(const ControlUnit::Summary& sm, const CounterList& names, const PlanReadback& rb,
-                                  double clock_hz, const std::string& workload, size_t samples, CoreRunner& cpu,
-                                  int exit_code) {
+results::QueryRecord query_record(const ControlUnit::Summary& sm, uint64_t cycles, const CounterList& names,
+                                  const PlanReadback& rb, double clock_hz, const std::string& workload,
+                                  size_t samples, CoreRunner& cpu, int exit_code) {
   results::QueryRecord r;
   r.success = rb.found && exit_code == 0;
   if (rb.found) r.path_cost = static_cast<double>(rb.cost);
   r.path.assign(rb.path.begin(), rb.path.end());
-  r.cycles = sm.cycles;
-  r.latency_ms = sm.cycles / clock_hz * 1e3;
+  r.cycles = cycles;
+  r.latency_ms = cycles / clock_hz * 1e3;
   r.build = phase(sm.build_cycles, clock_hz);
   r.search = phase(sm.search_cycles, clock_hz);
   r.dma = phase(sm.dma_cycles, clock_hz);

@@ -282,7 +282,8 @@ void CollisionDetector::declare_params(ParamSet& p, const std::string& n) {
   cycles("response_cycles", d.response_cycles, "the valid bit out");
   cycles("state_check_cycles", d.state_check_cycles, "one state's bounds compare and cell index");
   cycles("traversal_setup_cycles", d.traversal_setup_cycles, "traversal start (deltas, t_max per axis)");
-  cycles("cell_step_cycles", d.cell_step_cycles, "one cell step");
+  p.declare(n + ".cell_step_cycles", std::to_string(d.cell_step_cycles), "cycles", "collision unit: one cell step",
+            ParamSet::Range::integer(1, 65536));
   cycles("edge_setup_cycles", d.edge_setup_cycles, "discrete / joint-step count (sqrt, divide)");
   cycles("interpolate_cycles", d.interpolate_cycles, "one interpolated state");
   cycles("sincos_cycles", d.sincos_cycles, "cos and sin of one joint angle");

@@ -97,7 +97,7 @@ void MinConnect::add_counters(CounterList& list, const std::string& p) const {
 void MinConnect::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".units", std::to_string(d.units), "count", "Min-Connect Units");
-  p.declare(n + ".ii", std::to_string(d.ii), "cycles", "min-connect: cycles between two state reads of one unit");
+  p.declare(n + ".ii", std::to_string(d.ii), "cycles", "min-connect: cycles between two state reads of one unit", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".compare_cycles", std::to_string(d.compare_cycles), "cycles",
             "min-connect: add-compare stage after the last read");
   p.declare(n + ".distance_cycles", std::to_string(d.distance_cycles), "cycles",

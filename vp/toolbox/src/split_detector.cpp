@@ -249,13 +249,13 @@ void SplitDetector::add_counters(CounterList& list, const std::string& p) const 
 
 void SplitDetector::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
-  p.declare(n + ".max_bins", std::to_string(d.max_bins), "count", "Split Detector: histogram bins per axis pipeline");
+  p.declare(n + ".max_bins", std::to_string(d.max_bins), "count", "Split Detector: histogram bins per axis pipeline", ParamSet::Range::integer(2, 1024));
   p.declare(n + ".axis_pipelines", std::to_string(d.axis_pipelines), "count",
             "Split Detector: axes histogrammed at once");
   p.declare(n + ".points_per_cycle", std::to_string(d.points_per_cycle), "count",
             "Split Detector: points binned per cycle");
   p.declare(n + ".lzr_bits_per_cycle", std::to_string(d.lzr_bits_per_cycle), "bits",
-            "Split Detector: occupancy bits the zero-run scanner reads per cycle");
+            "Split Detector: occupancy bits the zero-run scanner reads per cycle", ParamSet::Range::integer(1, 1u << 24));
   p.declare(n + ".sort_cycles_per_point", std::to_string(d.sort_cycles_per_point), "cycles",
             "Split Detector, gap mode: the sorter's cycles per point per log2 level");
 }

@@ -191,10 +191,10 @@ void TreeUnit::add_total_counters(CounterList& list, const std::string& prefix, 
 void TreeUnit::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".scan_burst", std::to_string(d.scan_burst), "entries",
-            "heap entries a wavefront scan reads per access (split, cross-tree check)");
+            "heap entries a wavefront scan reads per access (split, cross-tree check)", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".compare_cycles", std::to_string(d.compare_cycles), "cycles", "heap comparator");
   p.declare(n + ".init_burst_entries", std::to_string(d.init_burst_entries), "entries",
-            "state entries written per access when the table is initialised");
+            "state entries written per access when the table is initialised", ParamSet::Range::integer(1, 65536));
 }
 
 TreeUnit::Config TreeUnit::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
