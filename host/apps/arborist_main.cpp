@@ -25,6 +25,9 @@ using namespace arborist;
 
 namespace {
 
+// What the run is building, for an out-of-memory message that names the input.
+std::string g_building = "the command line";
+
 namespace po = boost::program_options;
 using cli::given;
 using cli::text;
@@ -246,8 +249,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "arborist: error: %s\n", e.what());
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
-    // The inputs are read and checked by then (their own allocations name them): the planner's.
-    std::fprintf(stderr, "arborist: error: the planner's roadmap: out of memory (the input is too large for this host)\n");
+    std::fprintf(stderr, "arborist: error: %s: out of memory (the input is too large for this host)\n",
+                 g_building.c_str());
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "arborist: internal error: %s\n", e.what());

@@ -41,7 +41,7 @@ void declare_accel_params(ParamSet& p) {
   BalanceFifo::declare_params(p, "accel.pqr.bfifo");
   QueryIdentifier::declare_params(p, "accel.pqr.qid");
   p.declare("accel.tree.units", std::to_string(ArboristAccel::Config{}.tree_units), "count",
-            "Tree Units, each with its heap SRAM (CAPS.MAX_TREES: the most trees at once)", Range::integer(1, 255));
+            "Tree Units, each with its heap SRAM (CAPS.MAX_TREES: the most trees at once)", ParamSet::Range::integer(1, 255));
   TreeUnit::declare_params(p, "accel.tree");
   toolbox::SplitDetector::declare_params(p, "accel.split");
   toolbox::CommitArbiter::declare_params(p, "accel.arbiter");
