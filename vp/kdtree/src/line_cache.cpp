@@ -47,6 +47,8 @@ LineCache::LineCache(sc_core::sc_module_name name, const Config& config)
   fill_.resize(cfg_.line_bytes);
 }
 
+void LineCache::end_of_elaboration() { backing_sram_ = MultiBankSram::behind(backing.socket.get_interface()); }
+
 void LineCache::invalidate() { std::fill(tag_.begin(), tag_.end(), 0); }
 
 bool LineCache::read(uint64_t address, void* dst, uint32_t bytes, sc_core::sc_time& t) {
@@ -75,7 +77,7 @@ bool LineCache::read_line(uint64_t line, uint32_t off, uint8_t* dst, uint32_t n,
     ++hits_;
     last_use_[base + way] = stamp_;
     const uint64_t a = uint64_t(base + way) * cfg_.line_bytes + off;
-    return array_.read(a, dst, n, t) == tlm::TLM_OK_RESPONSE;
+    return sram_->access(true, a, dst, n, t) == tlm::TLM_OK_RESPONSE;
   }
   ++misses_;
   // Victim: an invalid way, else the least recently used one.
@@ -91,11 +93,14 @@ bool LineCache::read_line(uint64_t line, uint32_t off, uint8_t* dst, uint32_t n,
   if (line_addr >= limit_) return false;
   const uint32_t len = uint32_t(std::min<uint64_t>(cfg_.line_bytes, limit_ - line_addr));
   if (off + n > len) return false;
-  if (backing.read(line_addr, fill_.data(), len, t) != tlm::TLM_OK_RESPONSE) return false;
+  const tlm::tlm_response_status st = backing_sram_ ? backing_sram_->access(true, line_addr, fill_.data(), len, t)
+                                                    : backing.read(line_addr, fill_.data(), len, t);
+  if (st != tlm::TLM_OK_RESPONSE) return false;
   std::copy(fill_.begin() + off, fill_.begin() + off + n, dst);
   // The fill: written into the data array when the line arrived, off the requester's path.
   sc_core::sc_time tf = t;
-  if (array_.write(uint64_t(base + way) * cfg_.line_bytes, fill_.data(), len, tf) != tlm::TLM_OK_RESPONSE) return false;
+  if (sram_->access(false, uint64_t(base + way) * cfg_.line_bytes, fill_.data(), len, tf) != tlm::TLM_OK_RESPONSE)
+    return false;
   fill_bytes_ += len;
   tag_[base + way] = line + 1;
   last_use_[base + way] = stamp_;

@@ -313,6 +313,36 @@ uint64_t MultiBankSram::reserve(unsigned bank, uint64_t cycle, uint64_t length) 
   return best;
 }
 
+bool MultiBankSram::capture(const sc_time& delay, uint64_t& x, uint64_t& cycle) {
+  const uint64_t period = cfg_.clock_period.value();
+  const uint64_t now = simc_->time_stamp().value();  // sc_time_stamp(), inline
+  // ceil(x / period) without a division on every access: floor(x / period) from a fixed-point
+  // reciprocal (it may be one short), made exact, then rounded up.
+  x = now + delay.value();
+  cycle = static_cast<uint64_t>((static_cast<unsigned __int128>(x) * recip_period_) >> 64);
+  if ((cycle + 1) * period <= x) ++cycle;
+  if (cycle * period < x) ++cycle;
+  if (now != now_value_) {  // sc_time_stamp() moves once a quantum, not every access
+    now_value_ = now;
+    now_cycle_ = now_value_ / period;
+    // Reservations that ended before the current cycle cannot matter to any later request:
+    // every request is issued at sc_time_stamp() or later.
+    cal_advance(now_cycle_);
+  }
+  return cycle - now_cycle_ <= kMaxLeadCycles;
+}
+
+void MultiBankSram::complete(uint64_t done, uint64_t x, sc_time& delay) {
+  // The delay grows by done * period - x: a handful of values (latency, rounding, stalls), so
+  // the sc_time of the last one is kept rather than built on every access.
+  const uint64_t inc = done * cfg_.clock_period.value() - x;
+  if (inc != last_inc_) {
+    last_inc_ = inc;
+    inc_time_ = sc_time::from_value(inc);
+  }
+  delay += inc_time_;
+}
+
 uint64_t MultiBankSram::time_access(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle) {
   const uint64_t latency = is_read ? cfg_.read_latency_cycles : cfg_.write_latency_cycles;
   uint64_t* const rows = is_read ? rows_read_.data() : rows_written_.data();
@@ -360,11 +390,24 @@ uint64_t MultiBankSram::time_access(bool is_read, uint64_t addr, uint64_t extent
       }
       unsigned b = first_bank;
       for (uint64_t r = 0; r < n; ++r) {
-        if (!(row_words[b] & mask)) {
-          row_words[b] |= mask;
+        const uint64_t busy = row_words[b];
+        if (!(busy & mask)) {
+          row_words[b] = busy | mask;
         } else {
-          const uint64_t start = reserve(b, cycle, latency);
-          row_words = cal_word(word, 0);  // reserve may have grown the ring
+          // The first start from `cycle` on with `latency` free cycles: the positions of this
+          // word whose run of latency cycles is free and inside it; if none, the general search
+          // (a run that crosses into the next word, or beyond).
+          uint64_t fits = ~busy & (~uint64_t(0) >> (latency - 1)) & (~uint64_t(0) << bit);
+          for (uint64_t k = 1; k < latency && fits; ++k) fits &= ~busy >> k;
+          uint64_t start;
+          if (fits) {
+            const uint64_t p = static_cast<uint64_t>(__builtin_ctzll(fits));
+            row_words[b] = busy | (mask >> bit << p);
+            start = (word << 6) + p;
+          } else {
+            start = reserve(b, cycle, latency);
+            row_words = cal_word(word, 0);  // reserve may have grown the ring
+          }
           conflict(b, start);
           done = std::max(done, start + latency);
         }
@@ -453,23 +496,8 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   }
 
   const bool is_read = cmd == tlm::TLM_READ_COMMAND;
-  // Timing and counters.
-  const uint64_t period = cfg_.clock_period.value();
-  const sc_time now = simc_->time_stamp();  // sc_time_stamp(), inline
-  // ceil(x / period) without a division on every access: floor(x / period) from a fixed-point
-  // reciprocal (it may be one short), made exact, then rounded up.
-  const uint64_t x = (now + delay).value();
-  uint64_t cycle = static_cast<uint64_t>((static_cast<unsigned __int128>(x) * recip_period_) >> 64);
-  if ((cycle + 1) * period <= x) ++cycle;
-  if (cycle * period < x) ++cycle;
-  if (now.value() != now_value_) {  // sc_time_stamp() moves once a quantum, not every access
-    now_value_ = now.value();
-    now_cycle_ = now_value_ / period;
-    // Reservations that ended before the current cycle cannot matter to any later request:
-    // every request is issued at sc_time_stamp() or later.
-    cal_advance(now_cycle_);
-  }
-  if (cycle - now_cycle_ > kMaxLeadCycles) {
+  uint64_t x, cycle;
+  if (!capture(delay, x, cycle)) {
     // Only a broken initiator is this far ahead of simulated time; the calendar would have to
     // span all of it.
     warn_once("timing error", "access at cycle " + std::to_string(cycle) + " is more than " +
@@ -489,18 +517,30 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
       else mem[i % extent] = ptr[i];
     }
   }
-
-  const uint64_t done = time_access(is_read, addr, extent, len, cycle);
-  // The delay grows by done * period - x: a handful of values (latency, rounding, stalls), so
-  // the sc_time of the last one is kept rather than built on every access.
-  const uint64_t inc = done * period - x;
-  if (inc != last_inc_) {
-    last_inc_ = inc;
-    inc_time_ = sc_time::from_value(inc);
-  }
-  delay += inc_time_;
+  complete(time_access(is_read, addr, extent, len, cycle), x, delay);
   trans.set_dmi_allowed(dmi_enabled_);
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+tlm::tlm_response_status MultiBankSram::access(bool is_read, uint64_t addr, uint8_t* data, uint64_t len,
+                                               sc_time& delay) {
+  uint64_t x, cycle;
+  if (len != 0 && data && addr < cfg_.size_bytes && len <= cfg_.size_bytes - addr && capture(delay, x, cycle)) {
+    uint8_t* const mem = mem_.get() + addr;
+    if (is_read) std::memcpy(data, mem, len);
+    else std::memcpy(mem, data, len);
+    complete(time_access(is_read, addr, len, len, cycle), x, delay);
+    return tlm::TLM_OK_RESPONSE;
+  }
+  // A bad access: b_transport's checks, warning and response.
+  tlm::tlm_generic_payload p;
+  p.set_command(is_read ? tlm::TLM_READ_COMMAND : tlm::TLM_WRITE_COMMAND);
+  p.set_address(addr);
+  p.set_data_ptr(data);
+  p.set_data_length(uint32_t(len));
+  p.set_streaming_width(uint32_t(len));
+  b_transport(p, delay);
+  return p.get_response_status();
 }
 
 unsigned MultiBankSram::transport_dbg(tlm::tlm_generic_payload& trans) {

@@ -12,6 +12,8 @@ PointMemory::PointMemory(sc_core::sc_module_name name, uint64_t capacity_bytes, 
   socket.register_get_direct_mem_ptr(this, &PointMemory::get_direct_mem_ptr);
 }
 
+void PointMemory::end_of_elaboration() { sram_direct_ = MultiBankSram::behind(sram.get_interface()); }
+
 void PointMemory::set_dims(unsigned dims) {
   const uint64_t bytes = uint64_t(dims) * 4;
   if (dims == 0 || (row_ != 0 && bytes > row_)) {
@@ -47,9 +49,12 @@ tlm::tlm_response_status PointMemory::on_chip(tlm::tlm_generic_payload& trans, u
 tlm::tlm_response_status PointMemory::part(bool on_chip, tlm::tlm_generic_payload& trans, uint64_t addr,
                                            unsigned char* ptr, uint32_t len, sc_core::sc_time& delay, bool debug,
                                            unsigned* dbg_bytes) {
+  const tlm::tlm_command cmd = trans.get_command();
+  if (on_chip && !debug && sram_direct_ && (cmd == tlm::TLM_READ_COMMAND || cmd == tlm::TLM_WRITE_COMMAND))
+    return sram_direct_->access(cmd == tlm::TLM_READ_COMMAND, addr, ptr, len, delay);  // without the payload
   // One reused payload per side: a payload's construction allocates its extension array.
   tlm::tlm_generic_payload& p = on_chip ? sram_pl_ : spill_pl_;
-  p.set_command(trans.get_command());
+  p.set_command(cmd);
   p.set_byte_enable_ptr(nullptr);
   p.set_dmi_allowed(false);
   p.set_data_ptr(ptr);

@@ -61,6 +61,7 @@ class LineCache : public sc_core::sc_module {
   void add_counters(CounterList& list, const std::string& prefix) const;
 
  private:
+  void end_of_elaboration() override;
   bool read_line(uint64_t line, uint32_t offset, uint8_t* dst, uint32_t bytes, sc_core::sc_time& t);
 
   Config cfg_;
@@ -69,7 +70,8 @@ class LineCache : public sc_core::sc_module {
   uint32_t set_mask_ = 0;                           // sets_ - 1 when a power of two, else 0
   sc_core::sc_time tag_time_;                       // tag_cycles of the clock
   std::unique_ptr<MultiBankSram> sram_;
-  accel::MemPort array_;            // to the data array
+  accel::MemPort array_;            // binds the data array's socket; accesses go to *sram_ directly
+  MultiBankSram* backing_sram_ = nullptr;  // the backing memory when `backing` is bound straight to one
   std::vector<uint64_t> tag_;       // [set * ways + way]: line number + 1 (0: invalid)
   std::vector<uint64_t> last_use_;  // [set * ways + way]: LRU stamps
   std::vector<uint8_t> fill_;

@@ -107,6 +107,15 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   uint64_t conflict_stall_cycles(unsigned bank) const { return stall_cycles_.at(bank); }
   void reset_counters();
 
+  // The timed path of b_transport without a payload, for a block wired straight to this memory
+  // (a cache on its own data array, a front whose socket is bound to it): a read or write of
+  // `len` bytes at `addr` (no byte enables, streaming width `len`) issued at local time `delay`
+  // gives the same data, time, counters and response (and warning) as that b_transport.
+  tlm::tlm_response_status access(bool is_read, uint64_t addr, uint8_t* data, uint64_t len, sc_core::sc_time& delay);
+  // The memory an initiator's socket is bound to when it is this model (not another target, not
+  // an interconnect in between), else nullptr: `bound` is the socket's get_interface().
+  static MultiBankSram* behind(sc_core::sc_interface* bound) { return dynamic_cast<MultiBankSram*>(bound); }
+
   // DMI is on by default. Turning it off invalidates every pointer granted so far.
   void set_dmi_enabled(bool enabled);
   bool dmi_enabled() const { return dmi_enabled_; }
@@ -164,8 +173,13 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   void cal_set(unsigned column, uint64_t start, uint64_t length);
   // The earliest start >= cycle for `length` cycles on one port of `bank`; reserves it.
   uint64_t reserve(unsigned bank, uint64_t cycle, uint64_t length);
+  // The cycle that captures a request at local time `delay` (x: the request time in time units),
+  // the calendar moved on to sc_time_stamp(); false when the request is too far ahead of it.
+  bool capture(const sc_core::sc_time& delay, uint64_t& x, uint64_t& cycle);
   // The timing and counters of a valid access (the data has moved): the completion cycle.
   uint64_t time_access(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle);
+  // delay += the completion cycle `done` less the request time x.
+  void complete(uint64_t done, uint64_t x, sc_core::sc_time& delay);
   void warn_once(const char* what, const std::string& text);
 
   Config cfg_;

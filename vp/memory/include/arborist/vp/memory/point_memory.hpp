@@ -23,6 +23,7 @@
 #include <tlm_utils/multi_passthrough_target_socket.h>
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory_if.hpp"
 
 namespace arborist::vp {
@@ -54,6 +55,7 @@ class PointMemory : public sc_core::sc_module, public PointMemoryIf {
   uint64_t spilled_accesses() const { return spilled_; }
 
  private:
+  void end_of_elaboration() override;
   void b_transport(int id, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
   unsigned transport_dbg(int id, tlm::tlm_generic_payload& trans);
   bool get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi&) { return false; }
@@ -68,6 +70,7 @@ class PointMemory : public sc_core::sc_module, public PointMemoryIf {
   unsigned row_ = 0;        // record_row_bytes (0: the SRAM at the logical addresses)
   unsigned record_ = 8;     // bytes of one record (dims * 4)
   tlm::tlm_generic_payload sram_pl_, spill_pl_;
+  MultiBankSram* sram_direct_ = nullptr;  // the on-chip SRAM when `sram` is bound straight to one
 };
 
 }  // namespace arborist::vp
