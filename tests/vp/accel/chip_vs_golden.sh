@@ -80,7 +80,7 @@ elif [ "$planner" = iafmt ] || [ "$planner" = iabfmt ]; then
   # The iterations run and the one the path was found in (the golden's top-level path_iteration).
   g=$(counter "$tag.golden.json" iterations); c=$(counter "$tag.chip.json" accel.informed.iterations)
   if [ -z "$g" ] || [ "$g" != "$c" ]; then msg="different iterations: golden $g, chip ${c:-missing}"; fail "$@"; fi
-  g=$(counter "$tag.golden.json" path_iteration); c=$(counter "$tag.chip.json" accel.informed.path_iteration)
+  g=$(get "$tag.golden.json" path_iteration); c=$(counter "$tag.chip.json" accel.informed.path_iteration)
   if [ -z "$g" ] || [ "$g" != "$c" ]; then msg="different path_iteration: golden $g, chip ${c:-missing}"; fail "$@"; fi
   arb="; iterations $(counter "$tag.golden.json" iterations), path from iteration $g"
 else

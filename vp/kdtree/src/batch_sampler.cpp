@@ -224,11 +224,11 @@ void BatchSampler::declare_params(ParamSet& p, const std::string& n) {
   p.declare(n + ".burst_bytes", std::to_string(d.burst_bytes), "bytes", "batch sampler: prune stream burst",
             ParamSet::Range::integer(4, kMaxRowBytes));
   p.declare(n + ".issue_interval", std::to_string(d.issue_interval), "cycles",
-            "batch sampler: cycles between two prune bursts");
+            "batch sampler: cycles between two prune bursts", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".test_cycles", std::to_string(d.test_cycles), "cycles",
             "batch sampler: informed-set test latency (two distances, add, compare; one point per cycle)");
   p.declare(n + ".coord_cycles", std::to_string(d.coord_cycles), "cycles",
-            "batch sampler: generator cycles per coordinate drawn");
+            "batch sampler: generator cycles per coordinate drawn", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".rank_cycles", std::to_string(d.rank_cycles), "cycles",
             "batch sampler: prefix count per 32-id word of the keep bitmap");
 }
