@@ -553,9 +553,18 @@ void from_json(const Json& j, RunRecord& r) {
   r.simulated_ps = j["simulated_ps"].get<uint64_t>();
 }
 
-std::string to_text(const PlanRecord& r) { return dump(Json(r), plan_schema()); }
-std::string to_text(const QueryRecord& r) { return dump(Json(r), query_schema()); }
-std::string to_text(const RunRecord& r) { return dump(Json(r), run_schema()); }
+// The document is whole before to_json fills it: a refusal thrown while filling it then unwinds a
+// constructed object (thrown from inside Json's converting constructor, the object leaks).
+template <class Record>
+std::string record_text(const Record& r, const Schema& schema) {
+  Json j;
+  to_json(j, r);
+  return dump(j, schema);
+}
+
+std::string to_text(const PlanRecord& r) { return record_text(r, plan_schema()); }
+std::string to_text(const QueryRecord& r) { return record_text(r, query_schema()); }
+std::string to_text(const RunRecord& r) { return record_text(r, run_schema()); }
 
 // ---- reading -------------------------------------------------------------------------------
 
