@@ -15,7 +15,7 @@
 //     one of them, STATE and FOUND agreeing, ERROR_CODE a known ErrorCode (NONE or
 //     START_WHILE_BUSY with DONE); a DONE result's header in RAM agrees with the registers;
 //   - one input in eight that starts a query runs twice in a row and leaves the same registers,
-//     RAM (but the counter snapshot) and bus access count: no state kept across queries.
+//     RAM (the counter snapshot included) and bus access count: no state kept across queries.
 // The platform is elaborated once; each input starts by writing every RW register its reset
 // value through the bus and clearing IRQ_STATUS, with the RAM cleared: what the previous input
 // left in the RO registers (the last query's STATUS and results) is what the map documents.
@@ -469,8 +469,8 @@ void run(Platform& p, const uint8_t* data, size_t size) {
 }
 
 // What a program leaves: every register (but the counter window's value, which shows what the
-// last COUNTER_SELECT write found, maybe the previous input's snapshot) and system RAM but the
-// counter snapshot (its block counters count from elaboration, not from START).
+// last COUNTER_SELECT write found, maybe the previous input's snapshot) and system RAM, the
+// counter snapshot included (every block's counters start at START).
 struct Outcome {
   std::vector<uint32_t> regs;
   std::vector<uint8_t> ram;
@@ -480,8 +480,6 @@ Outcome outcome(const Platform& p, uint64_t accesses0) {
   Outcome o{{}, p.ram.mem, p.ram.accesses - accesses0};
   const vp::AccelRegBlock& r = p.accel.regs;
   for (const rm::RegisterInfo& ri : rm::kRegisters) o.regs.push_back(r.value(static_cast<rm::Reg>(ri.offset)));
-  const uint64_t at = r.value(rm::Reg::COUNTERS_ADDR), bytes = r.value(rm::Reg::COUNTERS_BYTES);
-  for (uint64_t a = std::max(at, kRamBase); a < std::min(at + bytes, kRamBase + kRamSize); ++a) o.ram[a - kRamBase] = 0;
   return o;
 }
 

@@ -4,8 +4,9 @@
 // betas, planner options, look-ahead depths and edge checks, and BFMT on chips with two Tree
 // Units, FMT on the others) in an interleaved order, and checks every result
 // against the first run of its configuration: found, path points, cost bits, expansions, the
-// path's node ids and the accelerator cycles (a chip that kept state from an earlier query,
-// warm caches or a ring position carried over, would differ); the summary gives the largest
+// path's node ids, the accelerator cycles and the counter snapshot (a chip that kept state from
+// an earlier query, warm caches, a ring position or counts carried over, would differ); the
+// summary gives the largest
 // cycle difference and how many runs were not exact. The result buffer alternates between two
 // places and is poisoned before each query. Exit code 0 when every query matched, 1 otherwise.
 //
@@ -38,11 +39,15 @@ constexpr uint32_t kResultWords = 4 + (kMaxSamples + 2) * (1 + kMaxDims);
 uint8_t g_map[kMaxCells];
 float g_samples[kMaxSamples * kMaxDims];
 uint32_t g_result[2][kResultWords] __attribute__((aligned(8)));
+// The counter snapshot the DMA writes at the end of each query (COUNTERS_ADDR).
+constexpr uint32_t kMaxCounters = 4096;
+uint64_t g_counters[kMaxCounters];
 
 struct Signature {
   uint32_t runs = 0;
   uint32_t status = 0;  // DONE | FOUND | ERROR bits
   uint32_t points = 0, cost_bits = 0, expansions = 0, path_hash = 0;
+  uint32_t counters = 0, counter_hash = 0;  // COUNTER_COUNT and the snapshot's hash
   uint64_t cycles = 0;
 };
 Signature g_first[kConfigs];
@@ -234,6 +239,9 @@ Signature run(uint32_t c, uint32_t slot) {
   const accel::Query q = make_query(c, slot);
   memset(g_result[slot], 0xA5, sizeof g_result[slot]);
   accel::program(q);
+  memset(g_counters, 0xA5, sizeof g_counters);
+  accel::write(Reg::COUNTERS_ADDR, accel::address(g_counters));
+  accel::write(Reg::COUNTERS_BYTES, sizeof g_counters);
   accel::start();
   // Asleep until the accelerator's interrupt: no core traffic competes with the query's.
   while (accel::busy()) irq::wfi();
@@ -247,6 +255,9 @@ Signature run(uint32_t c, uint32_t slot) {
   // The header and the path's node ids as the accelerator wrote them.
   const uint32_t ids = s.points <= kMaxSamples + 2 ? s.points : 0;
   s.path_hash = fnv(g_result[slot], rm::ARBORIST_RESULT_HEADER_BYTES / 4 + ids);
+  s.counters = accel::read(Reg::COUNTER_COUNT);
+  const uint32_t words = 2 * (s.counters < kMaxCounters ? s.counters : kMaxCounters);
+  s.counter_hash = fnv(reinterpret_cast<const uint32_t*>(g_counters), words);
   accel::ack_irqs();
   return s;
 }
@@ -257,14 +268,18 @@ uint64_t cycle_difference(const Signature& a, const Signature& b) {
 
 bool same(const Signature& a, const Signature& b) {
   return a.status == b.status && a.points == b.points && a.cost_bits == b.cost_bits && a.expansions == b.expansions &&
-         a.path_hash == b.path_hash && a.cycles == b.cycles;
+         a.path_hash == b.path_hash && a.cycles == b.cycles && a.counters == b.counters &&
+         a.counter_hash == b.counter_hash;
 }
 
 void print(const char* what, uint32_t c, const Signature& s) {
-  printf("longrun: %s %lu: status 0x%lx points %lu cost 0x%08lx expansions %lu hash 0x%08lx cycles %lu\n", what,
-         static_cast<unsigned long>(c), static_cast<unsigned long>(s.status), static_cast<unsigned long>(s.points),
-         static_cast<unsigned long>(s.cost_bits), static_cast<unsigned long>(s.expansions),
-         static_cast<unsigned long>(s.path_hash), static_cast<unsigned long>(s.cycles));
+  printf("longrun: %s %lu: status 0x%lx points %lu cost 0x%08lx expansions %lu hash 0x%08lx cycles %lu "
+         "counters %lu hash 0x%08lx\n",
+         what, static_cast<unsigned long>(c), static_cast<unsigned long>(s.status),
+         static_cast<unsigned long>(s.points), static_cast<unsigned long>(s.cost_bits),
+         static_cast<unsigned long>(s.expansions), static_cast<unsigned long>(s.path_hash),
+         static_cast<unsigned long>(s.cycles), static_cast<unsigned long>(s.counters),
+         static_cast<unsigned long>(s.counter_hash));
 }
 
 }  // namespace

@@ -128,6 +128,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
     return true;
   });
   control.on_collect([this](CounterList& l) { add_counters(l); });
+  control.on_reset_counters([this] { reset_counters(); });
   regs.sync_when([this] { return control.busy(); });
 }
 
@@ -181,6 +182,26 @@ void ArboristAccel::add_counters(CounterList& l) const {
     vp::add_counters(l, u == 0 ? std::string("accel.mem.heap") : "accel.mem.heap" + std::to_string(u), heap_mems[u]);
   vp::add_counters(l, "accel.mem.map", map_mem);
   kd.add_memory_counters(l, "accel.mem.kd_");
+}
+
+void ArboristAccel::reset_counters() {
+  sampler.reset_counters();
+  dma.reset_counters();
+  kd.reset_counters();
+  ncache.reset_counters();
+  bfifo.reset_counters();
+  qid.reset_counters();
+  for (TreeUnit& u : trees) u.reset_counters();
+  manager.reset_counters();
+  split.reset_counters();
+  arbiter.reset_counters();
+  min_connect.reset_counters();
+  collision.reset_counters();
+  points.reset_counters();
+  point_sram.reset_counters();
+  state_mem.reset_counters();
+  for (MultiBankSram& m : heap_mems) m.reset_counters();
+  map_mem.reset_counters();
 }
 
 }  // namespace arborist::vp

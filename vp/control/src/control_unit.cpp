@@ -564,7 +564,7 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
   r.set_hw(Reg::NEIGHBOURS_RETURNED, static_cast<uint32_t>(neighbours_returned_));
   r.set_hw(Reg::COLLISION_CHECKS, static_cast<uint32_t>(collision_checks_));
   r.set_hw(Reg::BANK_CONFLICTS,
-           b_.point_sram ? static_cast<uint32_t>(b_.point_sram->total().conflicts - conflicts0_) : 0u);
+           b_.point_sram ? static_cast<uint32_t>(b_.point_sram->total().conflicts) : 0u);
   r.set_hw(Reg::NEIGHBOUR_CACHE_SPILLS, static_cast<uint32_t>(spills_));
   sum_.iterations = iterations_;
   sum_.path_iteration = found ? path_iteration_ : 0;
@@ -584,13 +584,13 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
 void ControlUnit::thread() {
   for (;;) {
     wait(start_ev_);
+    if (reset_counters_) reset_counters_();
     sum_ = Summary{};
     result_length_ = 0;
     expansions_ = neighbour_queries_ = neighbours_returned_ = collision_checks_ = spills_ = valid_queries_ = near_hits_ = lists_not_kept_ = 0;
     point_checks_ = points_invalid_ = paths_improved_ = nodes_sum_ = 0;
     iterations_ = path_iteration_ = 0;
     start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp());
-    conflicts0_ = b_.point_sram ? b_.point_sram->total().conflicts : 0;
     sc_time t = sc_core::SC_ZERO_TIME;
     const auto cycles_at = [&](const sc_time& local) { return cfg_.clock.cycle_of(sc_core::sc_time_stamp() + local); };
     const auto set_state = [&](rm::State s) {

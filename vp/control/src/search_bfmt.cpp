@@ -50,7 +50,7 @@ uint32_t ControlUnit::search_bfmt(sc_time& t) {
   Slot meet = accel::kNoSlot;
   uint32_t meet_id = 0;
   meet_slot_ = accel::kNoSlot;
-  float qz[7];
+  float qz[kMaxDims];
   NodeState st{};
   int k = kF;
   for (;;) {

@@ -26,7 +26,7 @@ uint32_t ControlUnit::search_fmt(sc_time& t) {
   if (tree.write_fields(start_slot_, st, TU::kG | TU::kFlags, t) != TU::Status::Ok ||
       tree.push(0.0f, start_slot_, t) != TU::Status::Ok)
     return tree_error();
-  float qz[7];
+  float qz[kMaxDims];
   for (;;) {
     if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");
     if (tree.empty()) break;  // no path: a result, not an error

@@ -219,6 +219,10 @@ void BatchSampler::add_counters(CounterList& list, const std::string& prefix) co
   list.add(p + "draw_cycles", draw_cycles_);
 }
 
+void BatchSampler::reset_counters() {
+  prunes_ = scanned_ = kept_ = draws_ = informed_ = appended_ = bound_hits_ = prune_cycles_ = draw_cycles_ = 0;
+}
+
 void BatchSampler::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".burst_bytes", std::to_string(d.burst_bytes), "bytes", "batch sampler: prune stream burst",

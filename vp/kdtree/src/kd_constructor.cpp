@@ -334,6 +334,10 @@ void KdConstructor::add_counters(CounterList& list, const std::string& prefix) c
   list.add(prefix + ".errors", errors_);
 }
 
+void KdConstructor::reset_counters() {
+  builds_ = passes_ = leaf_passes_ = compares_ = swaps_ = streamed_ = bursts_ = cycles_ = errors_ = 0;
+}
+
 void KdConstructor::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".burst_bytes", std::to_string(d.burst_bytes), "bytes", "constructor streaming burst",

@@ -260,6 +260,13 @@ void KdSearch::add_counters(CounterList& list, const std::string& prefix) const 
   bucket_cache.add_counters(list, prefix + ".bucket_cache");
 }
 
+void KdSearch::reset_counters() {
+  queries_ = visited_ = pruned_ = far_skipped_ = buckets_ = tested_ = neighbours_ = errors_ = 0;
+  ttu_busy_ = ttu_stall_ = bu_busy_ = bu_stall_ = sc_core::SC_ZERO_TIME;
+  top_cache.reset_counters();
+  bucket_cache.reset_counters();
+}
+
 void KdSearch::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".top_tree_units", std::to_string(d.ttus), "count", "Top-Tree Units");

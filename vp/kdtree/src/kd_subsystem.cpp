@@ -52,6 +52,13 @@ void KdSubsystem::add_counters(CounterList& list, const std::string& prefix) con
   search.add_counters(list, prefix + ".search");
 }
 
+void KdSubsystem::reset_counters() {
+  constructor.reset_counters();
+  search.reset_counters();
+  index_memory.reset_counters();
+  tree_memory.reset_counters();
+}
+
 void KdSubsystem::add_memory_counters(CounterList& list, const std::string& prefix) const {
   vp::add_counters(list, prefix + "index", index_memory);
   vp::add_counters(list, prefix + "tree", tree_memory);

@@ -115,6 +115,11 @@ void LineCache::add_counters(CounterList& list, const std::string& prefix) const
   vp::add_counters(list, prefix + ".sram", *sram_);
 }
 
+void LineCache::reset_counters() {
+  hits_ = misses_ = fill_bytes_ = 0;
+  sram_->reset_counters();
+}
+
 void LineCache::declare_params(ParamSet& p, const std::string& n, const std::string& what, const Config& d) {
   using Range = ParamSet::Range;
   p.declare(n + ".size", std::to_string(d.size_bytes), "bytes", what, Range::integer(1, kMaxCacheBytes));

@@ -53,6 +53,10 @@ void Dma::add_counters(CounterList& list, const std::string& p) const {
   list.add(p + ".busy_cycles", busy_cycles_);
 }
 
+void Dma::reset_counters() {
+  bytes_in_ = bytes_out_ = bursts_ = transfers_ = busy_cycles_ = 0;
+}
+
 void Dma::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".burst_bytes", std::to_string(d.burst_bytes), "bytes", "DMA burst",

@@ -205,6 +205,11 @@ void BalanceFifo::add_counters(CounterList& list, const std::string& prefix) con
   list.add(prefix + ".side_bytes", uint64_t(cfg_.banks) * cfg_.threshold * sizeof(float));
 }
 
+void BalanceFifo::reset_counters() {
+  c_ = Counters{};
+  std::fill(lane_entries_.begin(), lane_entries_.end(), uint64_t(0));
+}
+
 void BalanceFifo::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".enabled", d.enabled ? "true" : "false", "bool",

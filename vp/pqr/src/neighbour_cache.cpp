@@ -231,6 +231,11 @@ void NeighbourCache::add_counters(CounterList& list, const std::string& prefix) 
   ::arborist::vp::add_counters(list, prefix + ".ring", ring_);
 }
 
+void NeighbourCache::reset_counters() {
+  c_ = Counters{};
+  ring_.reset_counters();
+}
+
 void NeighbourCache::declare_params(ParamSet& p, const std::string& n) {
   using Range = ParamSet::Range;
   const Config d;

@@ -163,6 +163,10 @@ void QueryIdentifier::add_counters(CounterList& list, const std::string& prefix)
   list.add(prefix + ".errors", c_.errors);
 }
 
+void QueryIdentifier::reset_counters() {
+  c_ = Counters{};
+}
+
 void QueryIdentifier::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".enabled", d.enabled ? "true" : "false", "bool",

@@ -71,6 +71,13 @@ void ArboristManager::add_counters(CounterList& list, const std::string& p) cons
   }
 }
 
+void ArboristManager::reset_counters() {
+  c_ = Counters{};
+  table_.clear();  // the per-tree groups are the last query's trees
+  holders_.clear();
+  std::fill(unit_owner_.begin(), unit_owner_.end(), -1);
+}
+
 void ArboristManager::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".table_cycles", std::to_string(d.table_cycles), "cycles", "Arborist Manager: one tree-table update");

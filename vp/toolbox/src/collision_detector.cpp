@@ -243,7 +243,7 @@ void CollisionDetector::reset_counters() {
 }
 
 bool CollisionDetector::inside_space(const float* q) const {
-  double p[7];
+  double p[kMaxDims];
   const int D = std::min(space_.dims, 7);
   for (int d = 0; d < D; ++d) p[d] = q[d];
   return space_.dims <= 7 && space_.inside(p);

@@ -72,6 +72,10 @@ void CommitArbiter::add_counters(CounterList& list, const std::string& p) const 
   list.add(p + ".busy_cycles", busy_cycles_);
 }
 
+void CommitArbiter::reset_counters() {
+  rounds_ = claims_ = winners_ = conflicts_ = busy_cycles_ = 0;
+}
+
 void CommitArbiter::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".claims_per_cycle", std::to_string(d.claims_per_cycle), "count",

@@ -94,6 +94,10 @@ void MinConnect::add_counters(CounterList& list, const std::string& p) const {
   list.add(p + ".stall_cycles", stall_cycles_);
 }
 
+void MinConnect::reset_counters() {
+  point_reads_ = recomputed_ = requests_ = entries_ = open_candidates_ = found_ = busy_cycles_ = stall_cycles_ = 0;
+}
+
 void MinConnect::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".units", std::to_string(d.units), "count", "Min-Connect Units");

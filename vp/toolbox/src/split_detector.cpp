@@ -247,6 +247,10 @@ void SplitDetector::add_counters(CounterList& list, const std::string& p) const 
   list.add(p + ".tracked_decisions", tracked_decisions_);
 }
 
+void SplitDetector::reset_counters() {
+  updates_ = tracked_decisions_ = requests_ = points_read_ = passes_ = splits_ = busy_cycles_ = read_errors_ = 0;
+}
+
 void SplitDetector::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".max_bins", std::to_string(d.max_bins), "count", "Split Detector: histogram bins per axis pipeline", ParamSet::Range::integer(2, 1024));

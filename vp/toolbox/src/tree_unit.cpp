@@ -168,6 +168,13 @@ void TreeUnit::add_counters(CounterList& list, const std::string& p) const {
   list.add(p + ".scanned_entries", scanned_);
 }
 
+void TreeUnit::reset_counters() {
+  pushes_ = pops_ = spill_pushes_ = spill_pops_ = max_size_ = state_reads_ = state_writes_ = tie_reads_ = 0;
+  busy_cycles_ = scans_ = scanned_ = 0;
+  heap_.reset_counters();
+  spill_.reset_counters();
+}
+
 void TreeUnit::add_total_counters(CounterList& list, const std::string& prefix, const std::vector<const TreeUnit*>& units) {
   CounterList sum;
   for (size_t u = 0; u < units.size(); ++u) {

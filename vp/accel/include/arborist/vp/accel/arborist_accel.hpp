@@ -100,6 +100,8 @@ class ArboristAccel : public sc_core::sc_module {
 
   // Every block's counters under accel.* (the names of the counter window and the JSON).
   void add_counters(CounterList& list) const;
+  // Zeroes every block's counters (at START).
+  void reset_counters();
 
  private:
   void on_write(regmap::Reg r, uint32_t value);

@@ -21,6 +21,7 @@
 
 #include <systemc>
 
+#include "arborist/vp/common/limits.hpp"
 #include "arborist/regmap/arborist_regs.hpp"
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/control/query_config.hpp"
@@ -133,6 +134,9 @@ class ControlUnit : public sc_core::sc_module {
   void collect_informed_counters(CounterList& list) const;
   // Who gathers every block's counters for the snapshot (the accelerator top).
   void on_collect(std::function<void(CounterList&)> fn) { collect_ = std::move(fn); }
+  // Who zeroes every block's counters when a query starts (the accelerator top): the counter
+  // window and the snapshot count one query.
+  void on_reset_counters(std::function<void()> fn) { reset_counters_ = std::move(fn); }
   // Called when a query starts (true: at the START write) and when it ends (false: at the end
   // of the query's time); the platform withdraws the core's DMI to system RAM in between.
   void on_busy(std::function<void(bool)> fn) { busy_fn_ = std::move(fn); }
@@ -211,7 +215,7 @@ class ControlUnit : public sc_core::sc_module {
     std::vector<sc_core::sc_time> near_at;
     MinConnectIf::Choice ch;
     bool checked = false, edge_free = false;  // a collision check ran; its answer
-    float parent_point[7] = {};
+    float parent_point[kMaxDims] = {};
   };
   void begin_step() { nx_ = 0; }
   StepX& add_x(const pqr::ValidQuery& v, const MinConnectIf::Eligibility& who);
@@ -233,7 +237,6 @@ class ControlUnit : public sc_core::sc_module {
   uint32_t nodes_ = 0;  // the node set the search runs on (NUM_SAMPLES + 2, then each batch's)
   accel::Slot meet_slot_ = accel::kNoSlot;  // BFMT*: the best meeting node (the path runs through it)
   uint64_t start_cycle_ = 0;
-  uint64_t conflicts0_ = 0;  // Point Memory's bank conflicts before this query (BANK_CONFLICTS counts from START)
   Summary sum_;
   CounterList snapshot_;
   uint64_t neighbour_queries_ = 0, neighbours_returned_ = 0, collision_checks_ = 0, spills_ = 0, expansions_ = 0,
@@ -279,8 +282,9 @@ class ControlUnit : public sc_core::sc_module {
   uint64_t point_checks_ = 0, points_invalid_ = 0, paths_improved_ = 0, nodes_sum_ = 0;
   uint32_t iterations_ = 0, path_iteration_ = 0;
   Metric<float> metric_;                          // the datapath's metric of this query's space
-  double space_lo_[7] = {}, space_extent_[7] = {};  // the space box (the Split Detector's bins)
+  double space_lo_[kMaxDims] = {}, space_extent_[kMaxDims] = {};  // the space box (the Split Detector's bins)
   std::function<void(CounterList&)> collect_;
+  std::function<void()> reset_counters_;
   std::function<void(bool)> busy_fn_;
   // Every wait of the query, the control thread's and the KD-tree constructor's: it keeps
   // the interrupt horizon (when the control thread next resumes).

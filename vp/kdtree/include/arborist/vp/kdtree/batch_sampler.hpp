@@ -64,6 +64,8 @@ class BatchSampler : public sc_core::sc_module, public BatchSamplerIf {
 
   // prefix.{prunes,scanned,kept,draws,informed,appended,bound_hits,prune_cycles,draw_cycles}
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
 
  private:
   // xoshiro256** with splitmix64 seeding (the algorithm of workloads/rng.hpp).

@@ -81,6 +81,8 @@ class KdConstructor : public sc_core::sc_module {
   const Config& config() const { return cfg_; }
   // prefix.{builds,passes,leaf_passes,compares,swaps,elements_streamed,bursts,cycles,errors}
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
 
  private:
   struct Range {  // one pass's local copy of [lo, hi]

@@ -88,6 +88,8 @@ class KdSearch : public sc_core::sc_module {
   // prefix.ttu.{busy_cycles,stall_cycles}, prefix.bu.{busy_cycles,stall_cycles},
   // prefix.top_cache.*, prefix.bucket_cache.* (hits, misses, fill_bytes, sram.*)
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
 
  private:
   void search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out, sc_core::sc_time& t);

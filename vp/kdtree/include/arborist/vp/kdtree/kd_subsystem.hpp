@@ -73,6 +73,8 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
   // The blocks' counters: prefix.build.* (the constructor, as its parameters are named) and
   // prefix.search.*.
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
   // The two memories' counters, as prefix + "index" and prefix + "tree" (the chip lists every
   // memory together, under accel.mem.*).
   void add_memory_counters(CounterList& list, const std::string& prefix) const;

@@ -66,6 +66,8 @@ class LineCache : public sc_core::sc_module {
   const MultiBankSram& array() const { return *sram_; }
   // prefix.{hits,misses,fill_bytes} and the data array as prefix.sram.*
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
 
  private:
   void end_of_elaboration() override;

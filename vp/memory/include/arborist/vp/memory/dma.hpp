@@ -39,6 +39,8 @@ class Dma : public sc_core::sc_module, public DmaIf {
   bool write_out(uint64_t dst, const void* data, uint64_t bytes, sc_core::sc_time& t) override;
 
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
 
  private:
   Config cfg_;

@@ -53,6 +53,7 @@ class PointMemory : public sc_core::sc_module, public PointMemoryIf {
   }
   uint64_t spill_bytes() const { return spill_bytes_; }
   uint64_t spilled_accesses() const { return spilled_; }
+  void reset_counters() { spilled_ = 0; }
 
  private:
   void end_of_elaboration() override;

@@ -98,6 +98,8 @@ class BalanceFifo : public sc_core::sc_module, public BalanceFifoIf {
   // lane_entries_min is over the lanes the layout can reach (even dims never start a record
   // in an odd bank); side_bytes is the cost side-array the model keeps next to the addresses.
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
 
  private:
   Config cfg_;

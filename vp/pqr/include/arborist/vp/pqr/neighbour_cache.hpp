@@ -117,6 +117,8 @@ class NeighbourCache : public sc_core::sc_module, public NeighbourCacheIf {
   // evictions,overwrite_evictions,tag_evictions,rewrites,wraps,spills,cycles} and the ring
   // SRAM's under prefix.ring.
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
 
  private:
   struct Tag {

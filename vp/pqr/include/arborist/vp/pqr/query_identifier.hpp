@@ -88,6 +88,8 @@ class QueryIdentifier : public sc_core::sc_module, public QueryIdentifierIf {
   const Counters& counters() const { return c_; }
   // prefix.{entries,valid,point_reads,state_reads,groups,busy_cycles,stall_cycles,errors}.
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
 
  private:
   bool checked_run(const std::vector<accel::NeighbourEntry>& list, const std::vector<sc_core::sc_time>* at, int dims,

@@ -55,6 +55,8 @@ class ArboristManager : public sc_core::sc_module, public ArboristManagerIf {
   // prefix.tree<k>.{born_from, expansions, splits, overrides, overridden, hibernations,
   // reactivations, pruned}.
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
 
  private:
   Config cfg_;

@@ -23,6 +23,7 @@
 
 #include <systemc>
 
+#include "arborist/vp/common/limits.hpp"
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/params.hpp"
@@ -39,7 +40,6 @@ namespace arborist::vp::toolbox {
 class CollisionDetector : public sc_core::sc_module, public CollisionIf {
  public:
   static constexpr const char* kMsgType = "arborist/vp/collision";
-  static constexpr int kMaxDims = 16;  // state dimensions a unit's registers hold (arms: links)
 
   struct Config {
     unsigned units = 8;                   // Collision Detection Units (paper: eight)

@@ -50,6 +50,8 @@ class CommitArbiter : public sc_core::sc_module, public CommitArbiterIf {
   const Config& config() const { return cfg_; }
   // prefix.{rounds,claims,winners,conflicts,busy_cycles}; conflicts = claims that lost.
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
 
  private:
   Config cfg_;

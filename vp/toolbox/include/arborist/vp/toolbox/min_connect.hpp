@@ -62,6 +62,8 @@ class MinConnect : public sc_core::sc_module, public MinConnectIf {
   }
 
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
 
  private:
   Config cfg_;

@@ -72,6 +72,8 @@ class SplitDetector : public sc_core::sc_module, public SplitDetectorIf {
   const Config& config() const { return cfg_; }
   // prefix.{requests,points,passes,splits,busy_cycles,read_errors}.
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
 
  private:
   // One axis: the Histogram pipeline's occupancy bitset and zero-run scan; the Gap

@@ -7,6 +7,7 @@
 
 #include <systemc>
 
+#include "arborist/vp/common/limits.hpp"
 #include "arborist/vp/common/types.hpp"
 
 namespace arborist::vp::toolbox {
@@ -29,7 +30,7 @@ struct SplitRequest {
   float beta, radius;                     // beta as the float32 register BETA holds it
   SplitMode mode;
   unsigned bins;                          // Histogram: bins per axis (a power of two, 2..max_bins)
-  double lo[7], extent[7];                // the space box per axis, as the golden's Space (lo, hi - lo)
+  double lo[kMaxDims], extent[kMaxDims];  // the space box per axis, as the golden's Space (lo, hi - lo)
 };
 
 class SplitDetectorIf {

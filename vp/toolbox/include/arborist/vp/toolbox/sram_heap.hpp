@@ -51,6 +51,7 @@ class SramHeap {
   bool read_all(std::vector<Entry>& out, uint32_t burst, sc_core::sc_time& t);
   uint64_t reads() const { return reads_; }
   uint64_t writes() const { return writes_; }
+  void reset_counters() { reads_ = writes_ = 0; }
 
  private:
   bool rd(uint32_t i, Entry* e, uint32_t n, sc_core::sc_time& t);

@@ -76,6 +76,8 @@ class TreeUnit : public sc_core::sc_module, public TreeUnitIf {
   Status write_fields(accel::Slot s, const accel::NodeState& st, unsigned fields, sc_core::sc_time& t) override;
 
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // Zeroes what add_counters lists (at START: the counter window is one query).
+  void reset_counters();
   uint64_t pushes() const { return pushes_; }
   uint64_t busy_cycles() const { return busy_cycles_; }
   // The counters summed over several units under one prefix (max_open: the largest).
