@@ -155,6 +155,16 @@ void make_voxels(accel::Query& q, uint32_t n, uint32_t seed) {
   q.radius = 5.0f;
 }
 
+// The buffers every query reads and writes, and its seed (the configuration's number).
+accel::Query with_buffers(accel::Query q, uint32_t c, uint32_t slot) {
+  q.samples = g_samples;
+  q.map = g_map;
+  q.result = g_result[slot];
+  q.result_bytes = sizeof g_result[slot];
+  q.seed = c;
+  return q;
+}
+
 // Configuration c: the workload, the planner and the chip's per-query settings.
 // 0..15: FMT (even) and ARBORIST (odd) on grids and 5-D arms; 16..23: BFMT on grids, a 5-D arm
 // and voxels, and FMT, ARBORIST and BFMT on voxels and 7-D arms.
@@ -184,12 +194,7 @@ accel::Query make_query(uint32_t c, uint32_t slot) {
     // BFMT runs its two trees on two Tree Units: a chip with one runs FMT instead.
     if (q.variant == rm::Variant::BFMT && g_max_trees < 2) q.variant = rm::Variant::FMT;
     q.lookahead = 0;
-    q.samples = g_samples;
-    q.map = g_map;
-    q.result = g_result[slot];
-    q.result_bytes = sizeof g_result[slot];
-    q.seed = c;
-    return q;
+    return with_buffers(q, c, slot);
   }
   if (c % 8 == 7) {
     make_arm(q, 5, 60 + 20 * (c / 8), c);
@@ -219,12 +224,7 @@ accel::Query make_query(uint32_t c, uint32_t slot) {
   }
   const uint32_t la = (c / 3) % 3 == 0 ? 0 : (c / 3) % 3 == 1 ? 1 : g_max_lookahead;
   q.lookahead = la < g_max_lookahead ? la : g_max_lookahead;
-  q.samples = g_samples;
-  q.map = g_map;
-  q.result = g_result[slot];
-  q.result_bytes = sizeof g_result[slot];
-  q.seed = c;
-  return q;
+  return with_buffers(q, c, slot);
 }
 
 uint32_t fnv(const uint32_t* w, uint32_t n) {
