@@ -4,6 +4,7 @@ add_library(arborist_vp_pqr STATIC
   src/neighbour_cache.cpp
   src/balance_fifo.cpp
   src/query_identifier.cpp
+  src/bounded_fifo.cpp
 )
 target_include_directories(arborist_vp_pqr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arborist_vp_pqr

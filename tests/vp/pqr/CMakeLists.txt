@@ -10,3 +10,5 @@ arborist_test(vp_pqr_query_identifier_test SOURCES query_identifier_test.cpp
               LIBS arborist_vp_pqr LABELS unit SC_MAIN)
 arborist_test(vp_pqr_point_memory_test SOURCES point_memory_test.cpp
               LIBS arborist_vp_pqr LABELS unit SC_MAIN)
+arborist_test(vp_pqr_bounded_fifo_test SOURCES bounded_fifo_test.cpp
+              LIBS arborist_vp_pqr LABELS unit)

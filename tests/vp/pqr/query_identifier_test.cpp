@@ -181,6 +181,40 @@ TEST(QueryIdentifier, StreamingDispatchesEachValidQueryWhenItsGroupIsChecked) {
   EXPECT_EQ(u.qi.counters().groups, 2u);
 }
 
+TEST(QueryIdentifier, FullListStorageStallsTheProducerAndKeepsTheQueries) {
+  // The serial baseline reads one entry per group; 64 entries all ready at 0. Unbounded they
+  // wait in the list storage for free; with 4 entries of it, entry k enters when entry k - 4's
+  // group issues, so the producer stalls, and the valid queries are the same, in the same order.
+  World w(3, 512, 9);
+  auto unb = QueryIdentifier::Config();
+  unb.enabled = false;
+  auto four = unb;
+  four.list_entries = 4;
+  Unit a("a", w.slots, unb), b("b", w.slots, four);
+  w.load(a.mb);
+  w.load(b.mb);
+  const auto in = w.list(64, 3);
+  const std::vector<sc_time> at(in.size(), SC_ZERO_TIME);
+  std::vector<ValidQuery> qa, qb;
+  sc_time ta = SC_ZERO_TIME, tb = SC_ZERO_TIME;
+  run_in_thread([&] {
+    a.qi.identify(in, at, w.dims, qa, ta);
+    b.qi.identify(in, at, w.dims, qb, tb);
+  });
+  w.expect_exact(in, qa, nullptr);
+  w.expect_exact(in, qb, nullptr);
+  ASSERT_EQ(qa.size(), qb.size());
+  for (size_t i = 0; i < qa.size(); ++i) {
+    EXPECT_EQ(qa[i].slot, qb[i].slot) << i;
+    EXPECT_EQ(qa[i].at, qb[i].at) << i;  // the consumer is the bottleneck: its times stay
+  }
+  EXPECT_EQ(ta, tb);
+  EXPECT_EQ(a.qi.counters().list_stall_cycles, 0u);
+  // Entry 4 takes entry 0's slot as entry 0's group issues (at 0); every later one waits.
+  EXPECT_EQ(b.qi.counters().list_stalled, 59u);
+  EXPECT_GE(b.qi.counters().list_stall_cycles, 59u);
+}
+
 TEST(QueryIdentifier, SameBankReadsSerializeFromTheAddressStream) {
   World w(1, 32 * 32, 5);
   Unit u("u", w.slots);

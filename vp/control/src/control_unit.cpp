@@ -43,7 +43,9 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, const Config& cfg, const 
       map_port("map_port"),
       pointw_port("pointw_port"),
       cfg_(cfg),
-      b_(b) {
+      b_(b),
+      valid_fifo_(pqr::BoundedFifo::Config{cfg.valid_entries, cfg.clock}),
+      list_entries_(std::max(1u, cfg.list_entries)) {
   SC_HAS_PROCESS(ControlUnit);
   SC_THREAD(thread);
 }
@@ -197,10 +199,102 @@ ControlUnit::StepX& ControlUnit::add_x(const ValidQuery& v, const MinConnectIf::
 }
 
 uint32_t ControlUnit::execute_step(bool reverse, bool improving_only) {
+  // The valid-query buffer holds valid_entries x's: x_j enters it when it leaves the query
+  // identifier and x_{j - valid_entries} has left (completed; in order), so the step runs in
+  // windows of valid_entries x's, each entering as the previous window's x's leave.
+  const size_t w = valid_fifo_.capacity();
+  valid_fifo_.begin();
+  for (size_t b = 0; b < nx_; b += w) {
+    const size_t e = std::min(nx_, b + w);
+    for (size_t i = b; i < e; ++i) xs_[i].t = valid_fifo_.push(xs_[i].t);
+    if (const uint32_t code = execute_window(b, e, reverse, improving_only)) return code;
+    sc_time left = sc_core::SC_ZERO_TIME;
+    for (size_t i = b; i < e; ++i) {
+      left = std::max(left, xs_[i].t);  // in order: an x leaves no earlier than the one ahead
+      valid_fifo_.pop(left);
+    }
+  }
+  return 0;
+}
+
+void ControlUnit::min_connect_window(size_t b, size_t e) {
+  const size_t cap = list_entries_;
+  mc_req_.clear();
+  mc_x_.clear();
+  size_t nchunks = 0;
+  for (size_t i = b; i < e; ++i) {
+    StepX& x = xs_[i];
+    if (x.near.size() <= cap) {
+      mc_req_.push_back({&x.near, x.v->point.data(), x.who, x.t});
+      mc_x_.push_back(uint32_t(i));
+    } else {
+      nchunks += (x.near.size() + cap - 1) / cap;
+      list_chunks_ += (x.near.size() + cap - 1) / cap;
+    }
+  }
+  b_.min_connect->find_batch(mc_req_, mc_resp_);
+  for (size_t k = 0; k < mc_req_.size(); ++k) {
+    xs_[mc_x_[k]].ch = mc_resp_[k].choice;
+    xs_[mc_x_[k]].t = mc_resp_[k].done;
+  }
+  if (nchunks == 0) return;
+  // Long lists: chunk after chunk, every long list's chunk k in one batch.
+  if (chunks_.size() < e - b) chunks_.resize(e - b);
+  std::vector<size_t> longs;
+  for (size_t i = b; i < e; ++i)
+    if (xs_[i].near.size() > cap) longs.push_back(i);
+  std::vector<sc_time> freed(longs.size(), sc_core::SC_ZERO_TIME);
+  std::vector<MinConnectIf::Choice> best(longs.size());
+  for (size_t c = 0;; ++c) {
+    mc_req_.clear();
+    mc_x_.clear();
+    for (size_t k = 0; k < longs.size(); ++k) {
+      StepX& x = xs_[longs[k]];
+      const size_t lo = c * cap;
+      if (lo >= x.near.size()) continue;
+      const size_t hi = std::min(x.near.size(), lo + cap);
+      // The chunk is complete in the storage when its last entry is: an entry enters no earlier
+      // than it arrives and than the previous chunk's scan frees the storage; the producer
+      // waits from when the chunk's first entry was ready.
+      if (lo > 0 && x.near_at[lo] < freed[k]) {
+        ++list_stalled_;
+        list_stall_cycles_ += cfg_.clock.cycles_between(x.near_at[lo], freed[k]);
+      }
+      const sc_time in = std::max(x.near_at[hi - 1], freed[k]);
+      std::vector<accel::NeighbourEntry>& ch = chunks_[longs[k] - b];
+      ch.assign(x.near.begin() + long(lo), x.near.begin() + long(hi));
+      mc_req_.push_back({&ch, x.v->point.data(), x.who, in});
+      mc_x_.push_back(uint32_t(k));
+    }
+    if (mc_req_.empty()) break;
+    b_.min_connect->find_batch(mc_req_, mc_resp_);
+    for (size_t r = 0; r < mc_req_.size(); ++r) {
+      const size_t k = mc_x_[r];
+      const MinConnectIf::Choice& a = mc_resp_[r].choice;
+      MinConnectIf::Choice& m = best[k];
+      // One scan's rule over the chunks: the lowest cost, ties to the lower id.
+      if (a.parent != accel::kNoSlot &&
+          (m.parent == accel::kNoSlot || a.cost < m.cost || (a.cost == m.cost && a.parent_id < m.parent_id))) {
+        const bool okm = m.ok;
+        m = a;
+        m.ok = okm && a.ok;
+      } else {
+        m.ok = m.ok && a.ok;
+      }
+      freed[k] = mc_resp_[r].done;
+    }
+  }
+  for (size_t k = 0; k < longs.size(); ++k) {
+    xs_[longs[k]].ch = best[k];
+    xs_[longs[k]].t = freed[k];
+  }
+}
+
+uint32_t ControlUnit::execute_window(size_t b, size_t e, bool reverse, bool improving_only) {
   // Near(x): the cache's lookups and hits in issue order, the misses' radius queries in one batch.
   near_req_.clear();
   misses_.clear();
-  for (size_t i = 0; i < nx_; ++i) {
+  for (size_t i = b; i < e; ++i) {
     StepX& x = xs_[i];
     x.near.clear();
     x.near_at.clear();
@@ -223,18 +317,13 @@ uint32_t ControlUnit::execute_step(bool reverse, bool improving_only) {
     stream_list(x.v->slot, true, r.list, r.at, near_req_[k].issue, x.t, x.near, x.near_at);
   }
   // Min-connect for every x, from when its list is available.
-  mc_req_.clear();
-  for (size_t i = 0; i < nx_; ++i) mc_req_.push_back({&xs_[i].near, xs_[i].v->point.data(), xs_[i].who, xs_[i].t});
-  b_.min_connect->find_batch(mc_req_, mc_resp_);
-  for (size_t i = 0; i < nx_; ++i) {
-    if (!mc_resp_[i].choice.ok) return bus_error("the min-connect units");
-    xs_[i].ch = mc_resp_[i].choice;
-    xs_[i].t = mc_resp_[i].done;
-  }
+  min_connect_window(b, e);
+  for (size_t i = b; i < e; ++i)
+    if (!xs_[i].ch.ok) return bus_error("the min-connect units");
   // The collision checks of the chosen edges (y*'s point read from Point Memory first).
   cd_req_.clear();
   checks_.clear();
-  for (size_t i = 0; i < nx_; ++i) {
+  for (size_t i = b; i < e; ++i) {
     StepX& x = xs_[i];
     if (x.ch.parent == accel::kNoSlot || (improving_only && !(x.ch.cost < x.v->state.g))) continue;
     if (!read_point(x.ch.parent, x.parent_point, x.t)) return bus_error("Point Memory");
@@ -531,6 +620,10 @@ void ControlUnit::collect_counters(CounterList& list) const {
   list.add("accel.control.collision_checks", collision_checks_);
   list.add("accel.control.neighbour_cache_spills", spills_);
   list.add("accel.control.lists_not_kept", lists_not_kept_);
+  list.add("accel.control.list_chunks", list_chunks_);
+  list.add("accel.control.list_stalled", list_stalled_);
+  list.add("accel.control.list_stall_cycles", list_stall_cycles_);
+  valid_fifo_.add_counters(list, "accel.control.valid_fifo");
 }
 
 void ControlUnit::finish(uint32_t code, const sc_time& t) {
@@ -588,6 +681,8 @@ void ControlUnit::thread() {
     result_length_ = 0;
     expansions_ = neighbour_queries_ = neighbours_returned_ = collision_checks_ = spills_ = valid_queries_ = near_hits_ = lists_not_kept_ = 0;
     point_checks_ = points_invalid_ = paths_improved_ = nodes_sum_ = 0;
+    list_chunks_ = list_stalled_ = list_stall_cycles_ = 0;
+    valid_fifo_.reset_counters();
     iterations_ = path_iteration_ = 0;
     start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp());
     conflicts0_ = b_.point_sram ? b_.point_sram->total().conflicts : 0;

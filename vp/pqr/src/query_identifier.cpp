@@ -28,13 +28,18 @@ const QueryIdentifier::Config& checked(const char* name, const QueryIdentifier::
 std::string QueryIdentifier::config_error(const Config& c) {
   if (c.width == 0) return "width is 0";
   if (c.clock.period == sc_core::SC_ZERO_TIME) return "clock period is 0";
+  if (c.list_entries > BoundedFifo::kMaxEntries) return "list_entries above " + std::to_string(BoundedFifo::kMaxEntries);
   return {};
 }
 
 QueryIdentifier::QueryIdentifier(sc_core::sc_module_name name) : QueryIdentifier(name, Config()) {}
 
 QueryIdentifier::QueryIdentifier(sc_core::sc_module_name name, const Config& config)
-    : sc_module(name), points("points"), states("states"), cfg_(checked(name, config)) {}
+    : sc_module(name),
+      points("points"),
+      states("states"),
+      cfg_(checked(name, config)),
+      list_fifo_(BoundedFifo::Config{std::max(1u, cfg_.list_entries), cfg_.clock}) {}
 
 bool QueryIdentifier::propagates(const NodeState& n, const Origin* z) {
   if (n.set() == NodeSet::Unvisited) return true;
@@ -103,16 +108,31 @@ void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, const std::ve
   q_.resize(width);
   st_.resize(width);
   ok_.resize(width);
+  // Bounded list storage: entry k is in it no earlier than entry k - list_entries has left
+  // (its group issued); a group takes at most list_entries entries.
+  const bool bounded = at && cfg_.list_entries > 0;
+  const size_t cap = bounded ? std::min<size_t>(width, cfg_.list_entries) : width;
+  const BoundedFifo::Counters f0 = list_fifo_.counters();
+  if (bounded) {
+    list_fifo_.begin();
+    in_at_.resize(list.size());
+  }
+  size_t pushed = 0;
   for (size_t g = 0; g < list.size();) {
     // The group: the entries that have arrived by its issue cycle, up to width (at least one).
-    if (at) issue = std::max(issue, cfg_.clock.edge_offset((*at)[g]));
-    size_t m = std::min(width, list.size() - g);
-    if (at)
+    size_t m = std::min(cap, list.size() - g);
+    if (bounded)
+      for (; pushed < g + m; ++pushed) in_at_[pushed] = list_fifo_.push((*at)[pushed]);
+    const std::vector<sc_time>* arr = bounded ? &in_at_ : at;
+    if (arr) issue = std::max(issue, cfg_.clock.edge_offset((*arr)[g]));
+    if (arr)
       for (size_t k = 1; k < m; ++k)
-        if ((*at)[g + k] > issue) {
+        if ((*arr)[g + k] > issue) {
           m = k;
           break;
         }
+    if (bounded)
+      for (size_t k = 0; k < m; ++k) list_fifo_.pop(issue);  // read out when the group issues
     sc_time done = issue, fastest = sc_core::sc_max_time();
     // The whole group is issued in one cycle; the memories serialize what collides.
     for (size_t k = 0; k < m; ++k) {
@@ -150,6 +170,8 @@ void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, const std::ve
   c_.entries += list.size();
   c_.valid += out.size();
   c_.busy_cycles += cfg_.clock.cycles_between(begin, t);
+  c_.list_stalled += list_fifo_.counters().stalled - f0.stalled;
+  c_.list_stall_cycles += list_fifo_.counters().stall_cycles - f0.stall_cycles;
 }
 
 void QueryIdentifier::add_counters(CounterList& list, const std::string& prefix) const {
@@ -161,6 +183,8 @@ void QueryIdentifier::add_counters(CounterList& list, const std::string& prefix)
   list.add(prefix + ".busy_cycles", c_.busy_cycles);
   list.add(prefix + ".stall_cycles", c_.stall_cycles);
   list.add(prefix + ".errors", c_.errors);
+  list.add(prefix + ".list_stalled", c_.list_stalled);
+  list.add(prefix + ".list_stall_cycles", c_.list_stall_cycles);
 }
 
 void QueryIdentifier::declare_params(ParamSet& p, const std::string& n) {

@@ -1,6 +1,7 @@
 #include "arborist/vp/soc/accel_params.hpp"
 
 #include "arborist/vp/common/limits.hpp"
+#include "arborist/vp/pqr/bounded_fifo.hpp"
 #include "arborist/workloads/error.hpp"
 
 // The accelerator's parameters composed from its blocks: each block declares and reads its own
@@ -40,6 +41,12 @@ void declare_accel_params(ParamSet& p) {
   NeighbourCache::declare_params(p, "accel.pqr.ncache");
   BalanceFifo::declare_params(p, "accel.pqr.bfifo");
   QueryIdentifier::declare_params(p, "accel.pqr.qid");
+  pqr::BoundedFifo::declare_params(p, "accel.pqr.list_fifo", 64,
+                              "neighbour-list FIFO without the neighbour cache (one entry per Bucket Unit; with the "
+                              "cache the ring is the list storage)");
+  pqr::BoundedFifo::declare_params(p, "accel.pqr.valid_fifo", 32,
+                              "valid-query buffer: x's from the query identifier until their step completes (one "
+                              "identifier group)");
   p.declare("accel.tree.units", std::to_string(ArboristAccel::Config{}.tree_units), "count",
             "Tree Units, each with its heap SRAM (CAPS.MAX_TREES: the most trees at once)", ParamSet::Range::integer(1, 255));
   TreeUnit::declare_params(p, "accel.tree");
@@ -98,6 +105,15 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   c.dma = Dma::read_params(p, "accel.dma", c.clock);
   c.models = ArboristAccel::read_models([&p](const std::string& n) { return p.get(n); });
   c.control = ControlUnit::read_params(p, "accel.control", c.clock);
+  // The storage a neighbour list in flight has: the ring with the neighbour cache, else the
+  // list FIFO; the query identifier and the min-connect path are bounded by it.
+  const pqr::BoundedFifo::Config list_fifo = pqr::BoundedFifo::read_params(p, "accel.pqr.list_fifo", c.clock);
+  const uint32_t list_entries =
+      c.ncache.enabled ? static_cast<uint32_t>(c.ncache.capacity_bytes / sizeof(accel::NeighbourEntry))
+                       : list_fifo.entries;
+  c.qid.list_entries = list_entries;
+  c.control.list_entries = list_entries;
+  c.control.valid_entries = pqr::BoundedFifo::read_params(p, "accel.pqr.valid_fifo", c.clock).entries;
   c.sampler = kdtree::BatchSampler::read_params(p, "accel.sampler", c.clock);
   return c;
 }

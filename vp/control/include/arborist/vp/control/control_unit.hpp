@@ -33,6 +33,7 @@
 #include "arborist/vp/memory/dma_if.hpp"
 #include "arborist/vp/memory/point_memory_if.hpp"
 #include "arborist/vp/pqr/balance_fifo_if.hpp"
+#include "arborist/vp/pqr/bounded_fifo.hpp"
 #include "arborist/vp/pqr/neighbour_cache_if.hpp"
 #include "arborist/vp/pqr/query_identifier_if.hpp"
 #include "arborist/vp/toolbox/arborist_manager_if.hpp"
@@ -82,6 +83,12 @@ class ControlUnit : public sc_core::sc_module {
     unsigned commit_cycles = 1;  // per committed node: the state write and heap hand-off
     // IAFMT*/IABFMT*: the radius unit's latency for r_k (a binary64 log, divide and pow).
     unsigned radius_cycles = 64;
+    // The storage a neighbour list in flight has between the KD-tree subsystem and min-connect
+    // (entries: the ring's with the neighbour cache, else the list FIFO's) and the valid-query
+    // buffer, which holds each x from the query identifier until its step completes
+    // (docs/accel/pqr.md, "Bounded list and valid-query storage").
+    uint32_t list_entries = 2048;
+    uint32_t valid_entries = 32;
     // The control thread synchronises with the kernel between wavefront steps once its local
     // time has run this far ahead: its own period, not the core's quantum, so when it sees an
     // ABORT (at its first resume after the write) does not depend on core.quantum_ns.
@@ -218,6 +225,12 @@ class ControlUnit : public sc_core::sc_module {
   // reverse: the edge runs x -> y (BFMT*'s backward tree). improving_only: check only a
   // parent that lowers g(x) (Arborist's claims). 0 or the error code.
   uint32_t execute_step(bool reverse, bool improving_only);
+  // execute_step on the x's [b, e), at most valid_entries of them (the valid-query buffer).
+  uint32_t execute_window(size_t b, size_t e, bool reverse, bool improving_only);
+  // Min-connect of the window's x's. A list longer than list_entries cannot be held whole: it
+  // is scanned in chunks of list_entries, chunk k entering the storage as chunk k-1's scan
+  // frees it (its producer stalls meanwhile); the chunks' choices combine as one scan's.
+  void min_connect_window(size_t b, size_t e);
   sc_core::sc_time step_end(const sc_core::sc_time& from) const;  // complete: the latest x, or `from`
   bool read_point(accel::Slot s, float* q, sc_core::sc_time& t);
   void finish(uint32_t code, const sc_core::sc_time& t);
@@ -260,6 +273,11 @@ class ControlUnit : public sc_core::sc_module {
   std::vector<kdtree::NearResponse> near_resp_;
   std::vector<MinConnectIf::Request> mc_req_;
   std::vector<MinConnectIf::Response> mc_resp_;
+  std::vector<uint32_t> mc_x_;                                // the request's x (chunked scans)
+  std::vector<std::vector<accel::NeighbourEntry>> chunks_;    // scratch: one chunk per long list
+  pqr::BoundedFifo valid_fifo_;  // the valid-query buffer
+  uint32_t list_entries_;         // a list in flight's storage (Config::list_entries, at least 1)
+  uint64_t list_chunks_ = 0, list_stalled_ = 0, list_stall_cycles_ = 0;  // chunked scans of long lists
   std::vector<uint32_t> checks_;
   std::vector<toolbox::EdgeRequest> cd_req_;
   std::vector<toolbox::EdgeResponse> cd_resp_;

@@ -16,6 +16,7 @@
 #include "arborist/vp/common/limits.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/params.hpp"
+#include "arborist/vp/pqr/bounded_fifo.hpp"
 #include "arborist/vp/pqr/query_identifier_if.hpp"
 
 namespace arborist::vp {
@@ -34,6 +35,9 @@ class QueryIdentifier : public sc_core::sc_module, public QueryIdentifierIf {
     unsigned check_cycles = 1;   // PropagatingPoints compare and output stage (pipelined: charged once)
     uint64_t point_base = 0;     // Point Memory byte address of slot 0's record (slot * dims * 4)
     uint64_t state_base = 0;     // state memory byte address of slot 0's NodeState (slot * 16)
+    // The list storage ahead of the identifier (entries; 0: unbounded): a streaming entry enters
+    // it no earlier than a slot is free, and leaves when its group issues (BoundedFifo).
+    uint32_t list_entries = 0;
     accel::Clock clock;
   };
 
@@ -84,9 +88,12 @@ class QueryIdentifier : public sc_core::sc_module, public QueryIdentifierIf {
     uint64_t busy_cycles = 0;     // cycles identify() spent
     uint64_t stall_cycles = 0;    // per group: cycles beyond its fastest read (conflicts, spill)
     uint64_t errors = 0;          // reads answered with a TLM error (entry treated as not valid)
+    uint64_t list_stalled = 0;       // streaming entries that found the list storage full
+    uint64_t list_stall_cycles = 0;  // cycles their producer waited for a free slot
   };
   const Counters& counters() const { return c_; }
-  // prefix.{entries,valid,point_reads,state_reads,groups,busy_cycles,stall_cycles,errors}.
+  // prefix.{entries,valid,point_reads,state_reads,groups,busy_cycles,stall_cycles,errors,
+  // list_stalled,list_stall_cycles}.
   void add_counters(CounterList& list, const std::string& prefix) const;
 
  private:
@@ -100,6 +107,8 @@ class QueryIdentifier : public sc_core::sc_module, public QueryIdentifierIf {
   std::vector<accel::NodeState> st_;
   std::vector<bool> ok_;
   std::vector<uint32_t> order_;  // identify_batch: the issue order
+  BoundedFifo list_fifo_;        // the list storage ahead of the identifier (list_entries > 0)
+  std::vector<sc_core::sc_time> in_at_;  // scratch: when each entry is in the list storage
 };
 
 }  // namespace arborist::vp::pqr
