@@ -29,6 +29,14 @@ foreach(preset asic-tigris+pqr asic-tigris)
   chip_test(7d-arm.${p} chip 7d-arm 1 3000 -- --preset ${preset} CHECKS --expect-path)
   chip_test(7d-arm-paper-n.${p} chip-long 7d-arm 1 10000 -- --preset ${preset} CHECKS --expect-path)
 endforeach()
+# Bounded list and valid-query storage at one entry (docs/accel/pqr.md): the baseline's list
+# FIFO, and PQR's ring cut to 64 entries so the arm's lists are scanned in chunks.
+chip_test(2d-maze.tigris-one-entry-storage chip 2d-maze 1 3000 -- --preset asic-tigris
+          --set accel.pqr.list_fifo.entries=1 --set accel.pqr.valid_fifo.entries=1 CHECKS --expect-path --cycles-differ)
+chip_test(5d-arm.pqr-small-ring chip 5d-arm 1 1500 -- --preset asic-tigris+pqr --set accel.pqr.ncache.size=512
+          --set accel.pqr.valid_fifo.entries=2 CHECKS --expect-path --counter-positive accel.control.list_chunks)
+chip_test(arborist.one-entry-storage chip 2d-city 1 3000 -- --preset asic-tigris+pqr+toolbox
+          --set accel.pqr.valid_fifo.entries=1 CHECKS --planner arborist --expect-path --cycles-differ)
 # 20 random seeds, smaller N, spread over the workloads; each finds a path (the 2D maps need
 # more samples than the others for that).
 set(_wls 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
