@@ -138,7 +138,11 @@ po::options_description run_options() {
                              "wrote (the result and the trees dump at TREE_ADDR)")
       ("plan-flags", po::value<std::string>()->value_name("BITS")->default_value("0"),
        "test switches of the plan firmware: 1 poll STATUS instead of WFI, 2 write START twice, 4 program no spill "
-       "regions, 8 compute until the interrupt handler runs, 16 ABORT after a delay loop");
+       "regions, 8 compute until the interrupt handler runs, 16 ABORT after a delay loop, 32 ABORT at a host "
+       "build's interrupt, 64 never answer a host build")
+      ("kd-build", po::value<std::string>()->value_name("WHO")->default_value("chip"),
+       "who builds the KD-tree, at BUILD and at each IAFMT/IABFMT rebuild: chip (the on-chip constructor) or host "
+       "(the firmware on the RV32 core, PLANNER_OPTS.KD_HOST_BUILD; its time counts in BUILD)");
   // The chip's points are float32: the user's are rounded as `arborist plan --precision float32` rounds them.
   po::options_description problem("problem (--workload; as arborist plan takes them, points rounded to float32)",
                                   cli::kHelpWidth);
@@ -313,7 +317,10 @@ int run(int argc, char** argv) {
   LogLevels log_levels;
   for (const auto& [k, v] : cli::in_order(parsed, {"log-level"})) log_levels.parse(v, "--log-level " + v);
   PlanQuery query;
-  query.flags = static_cast<uint32_t>(parse_integer("--plan-flags", text(vm, "plan-flags"), 0, 31));
+  query.flags = static_cast<uint32_t>(parse_integer("--plan-flags", text(vm, "plan-flags"), 0, 127));
+  const std::string kd_build = text(vm, "kd-build");
+  if (kd_build != "chip" && kd_build != "host")
+    throw InputError("--kd-build " + kd_build, "expected chip (the on-chip constructor) or host (the RV32 core)");
   // The problem and the planner, as `arborist plan` reads them; the planner the chip must run.
   const ProblemFlags problem_flags = read_problem_flags(vm);
   const PlannerFlags planner_flags = read_planner_flags(vm);
@@ -375,6 +382,9 @@ int run(int argc, char** argv) {
     query.radius = problem.radius;
     query.seed = problem_flags.seed;  // the batch sampler's (IAFMT*, IABFMT*)
     set_planner(query, planner_flags.with_defaults(problem.workload.spec), vm);
+    query.planner_opts =
+        regmap::set<regmap::field::PLANNER_OPTS_KD_HOST_BUILD>(query.planner_opts, kd_build == "host" ? 1u : 0u);
+    query.kd_bucket_size = static_cast<uint32_t>(params.get_unsigned("accel.kd.bucket_size"));
     if (!quiet && rounded_any(problem))
       std::fprintf(stderr, "arborist-vp: rounded to float32 (the chip's format): %s\n",
                    rounding_summary(problem).c_str());

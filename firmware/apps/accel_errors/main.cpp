@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "arborist/hal/accel.hpp"
+#include "arborist/hal/kd_host.hpp"
 
 using namespace arborist::hal;
 namespace rm = arborist::regmap;
@@ -20,6 +21,9 @@ constexpr uint32_t kW = 16, kH = 16, kN = 56;
 uint8_t g_map[kW * kH];
 float g_samples[kN * 2];
 uint32_t g_result[64 + 3 * (kN + 2)] __attribute__((aligned(8)));
+uint32_t g_result_chip[64 + 3 * (kN + 2)];
+// The host-build buffer: room for the largest node set of the cases at bucket size 1.
+uint8_t g_kd[24 * 1024] __attribute__((aligned(16)));
 int g_failures = 0, g_cases = 0;
 
 accel::Query base_query(bool wall) {
@@ -278,6 +282,112 @@ int main() {
     const uint32_t during = accel::read(Reg::NUM_SAMPLES);
     accel::wait();
     expect("config frozen while busy", during == base_query(false).num_samples);
+    accel::ack_irqs();
+  }
+  // The host build (PLANNER_OPTS.KD_HOST_BUILD): the core builds the KD-tree, the plan is the
+  // constructor's; its buffer's errors; CTRL.KD_READY out of turn; ABORT while the chip waits; a
+  // tree image that is not the request's.
+  const auto host_query = [](accel::Query h) {
+    h.planner_opts = rm::set<rm::field::PLANNER_OPTS_KD_HOST_BUILD>(h.planner_opts, 1u);
+    h.host_kd = g_kd;
+    h.host_kd_bytes = sizeof g_kd;
+    return h;
+  };
+  const auto run_host = [](const accel::Query& h) {
+    accel::program(h);
+    accel::start();
+    return accel::wait_serving(g_kd, sizeof g_kd);
+  };
+  const rm::Variant kHostVariants[] = {rm::Variant::FMT, rm::Variant::BFMT, rm::Variant::IAFMT, rm::Variant::IABFMT};
+  for (rm::Variant v : kHostVariants) {
+    q = base_query(false);
+    q.variant = v;
+    q.iterations = 3;
+    q.batch_samples = 40;
+    const uint32_t st_chip = run(q);
+    const uint32_t cost = accel::read(Reg::PATH_COST), points = accel::read(Reg::PATH_POINTS);
+    const uint32_t exp = accel::read(Reg::EXPANSIONS), it = accel::read(Reg::ITERATIONS_DONE);
+    const uint64_t build_chip = accel::read64(Reg::BUILD_CYCLES_LO), search_chip = accel::read64(Reg::SEARCH_CYCLES_LO);
+    memcpy(g_result_chip, g_result, sizeof g_result);
+    accel::ack_irqs();
+    const uint32_t st = run_host(host_query(q));
+    const uint64_t build = accel::read64(Reg::BUILD_CYCLES_LO), search = accel::read64(Reg::SEARCH_CYCLES_LO);
+    const bool same = rm::get<rm::field::STATUS_FOUND>(st_chip) && rm::get<rm::field::STATUS_DONE>(st) &&
+                      rm::get<rm::field::STATUS_FOUND>(st) && accel::read(Reg::PATH_COST) == cost &&
+                      accel::read(Reg::PATH_POINTS) == points && accel::read(Reg::EXPANSIONS) == exp &&
+                      accel::read(Reg::ITERATIONS_DONE) == it &&
+                      memcmp(g_result, g_result_chip, 16 + 12 * points) == 0;
+    char buf[96];
+    snprintf(buf, sizeof buf, "(BUILD %lu cycles, on chip %lu; SEARCH %lu, %lu)", static_cast<unsigned long>(build),
+             static_cast<unsigned long>(build_chip), static_cast<unsigned long>(search),
+             static_cast<unsigned long>(search_chip));
+    const char* names[] = {"host build: fmt as on chip", "", "host build: bfmt as on chip", "host build: iafmt as on chip",
+                           "host build: iabfmt as on chip"};
+    expect(names[static_cast<uint32_t>(v)], same && build > build_chip, buf);
+    accel::ack_irqs();
+  }
+  q = host_query(base_query(false));
+  q.host_kd = nullptr;
+  expect_error("host build without a buffer", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::HOST_KD_ADDR));
+  q = host_query(base_query(false));
+  q.host_kd_bytes = 256;
+  expect_error("host-build buffer too small", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::HOST_KD_BYTES));
+  q = host_query(base_query(false));
+  q.host_kd = g_kd + 4;
+  q.host_kd_bytes = sizeof g_kd - 16;
+  expect_error("misaligned host-build buffer", q, ErrorCode::ADDRESS_MISALIGNED, rm::offset_of(Reg::HOST_KD_ADDR));
+  q = host_query(base_query(false));
+  q.host_kd = reinterpret_cast<void*>(0x70000000u);
+  expect_error("host-build buffer outside RAM", q, ErrorCode::ADDRESS_OUT_OF_RANGE, rm::offset_of(Reg::HOST_KD_ADDR));
+  {
+    accel::write(Reg::CTRL, rm::make<rm::field::CTRL_KD_READY>(1));
+    const uint32_t er = accel::read(Reg::ERROR_REG);
+    const bool flagged = (accel::read(Reg::IRQ_STATUS) & rm::field::IRQ_STATUS_ERROR::mask) != 0;
+    expect("kd ready while idle", accel::error_code() == ErrorCode::HOST_BUILD_UNEXPECTED && flagged && !accel::busy() &&
+                                      rm::get<rm::field::ERROR_REG_OFFSET>(er) == rm::offset_of(Reg::CTRL));
+    accel::ack_irqs();
+  }
+  {
+    accel::program(base_query(false));
+    accel::start();
+    accel::write(Reg::CTRL, rm::make<rm::field::CTRL_KD_READY>(1));
+    const uint32_t st = accel::wait();
+    expect("kd ready while not waiting", rm::get<rm::field::STATUS_DONE>(st) && rm::get<rm::field::STATUS_FOUND>(st) &&
+                                             accel::error_code() == ErrorCode::HOST_BUILD_UNEXPECTED &&
+                                             rm::get<rm::field::ERROR_REG_OFFSET>(accel::read(Reg::ERROR_REG)) ==
+                                                 rm::offset_of(Reg::CTRL));
+    accel::ack_irqs();
+  }
+  {
+    accel::program(host_query(base_query(false)));
+    accel::start();
+    while (!accel::host_build_pending() && accel::busy()) {
+    }
+    const uint32_t state = accel::read_field<rm::field::STATUS_STATE>();
+    const bool header = reinterpret_cast<const uint32_t*>(g_kd)[0] == rm::kd::kRequestMagic;
+    accel::abort();
+    const uint32_t st = accel::wait();
+    expect("abort while the chip waits", state == static_cast<uint32_t>(rm::State::HOST_BUILD) && header &&
+                                             rm::get<rm::field::STATUS_ERROR>(st) &&
+                                             accel::error_code() == ErrorCode::ABORTED);
+    accel::ack_irqs();
+  }
+  {
+    accel::program(host_query(base_query(false)));
+    accel::start();
+    while (!accel::host_build_pending() && accel::busy()) {
+    }
+    accel::write(Reg::IRQ_STATUS, rm::field::IRQ_STATUS_HOST_BUILD::mask);
+    rm::kd::HostRequest r;
+    memcpy(&r, g_kd, sizeof r);
+    kd::build(g_kd, sizeof g_kd);
+    g_kd[r.tree_offset + 16] ^= 1;  // TreeHeader.nodes
+    accel::write(Reg::CTRL, rm::make<rm::field::CTRL_KD_READY>(1));
+    const uint32_t st = accel::wait();
+    const uint32_t er = accel::read(Reg::ERROR_REG);
+    expect("host tree not the request's", rm::get<rm::field::STATUS_ERROR>(st) &&
+                                              accel::error_code() == ErrorCode::HOST_BUILD_INVALID &&
+                                              rm::get<rm::field::ERROR_REG_OFFSET>(er) == rm::offset_of(Reg::HOST_KD_ADDR));
     accel::ack_irqs();
   }
   // After all the errors, a good query still runs.

@@ -1,7 +1,10 @@
 // plan: the firmware of a planning query. It reads the plan parameter block the VP's loader
 // left at ARBORIST_PLAN_PARAMS_ADDR, programs the accelerator's control layer, starts the
 // query, sleeps in WFI until the accelerator's interrupt, checks STATUS and ERROR_CODE,
-// prints a summary on the UART and leaves the result where RESULT_ADDR points. Exit code 0:
+// prints a summary on the UART and leaves the result where RESULT_ADDR points. With
+// PLANNER_OPTS.KD_HOST_BUILD in the block's planner_opts, each interrupt that is a host-build
+// request (IRQ_STATUS.HOST_BUILD) is served on the way: the core builds the KD-tree in the
+// buffer at HOST_KD_ADDR and writes CTRL.KD_READY (arborist/hal/kd_host.hpp). Exit code 0:
 // the query completed (path found or not); 1: the accelerator reported an error; 2: the
 // parameter block is missing or of another version.
 #include <stdio.h>
@@ -9,6 +12,7 @@
 
 #include "arborist/hal/accel.hpp"
 #include "arborist/hal/irq.hpp"
+#include "arborist/hal/kd_host.hpp"
 #include "arborist/hal/trap.hpp"
 #include "arborist/regmap/plan_params.hpp"
 
@@ -63,6 +67,22 @@ void program(const rm::PlanParams& p) {
   accel::write(Reg::COUNTERS_BYTES, p.counters_bytes);
   accel::write(Reg::TREE_ADDR, p.tree_addr);
   accel::write(Reg::TREE_BYTES, p.tree_bytes);
+  accel::write(Reg::HOST_KD_ADDR, p.host_kd_addr);
+  accel::write(Reg::HOST_KD_BYTES, p.host_kd_bytes);
+}
+
+// A host-build request, taken: built and handed back, or (flag bit 5, tests) ABORT instead.
+void serve(const rm::PlanParams& p, uint32_t& builds) {
+  if (p.flags & 32u) {
+    accel::write(Reg::IRQ_STATUS, rm::field::IRQ_STATUS_HOST_BUILD::mask);
+    printf("plan: host build requested in state %lu: ABORT\n",
+           static_cast<unsigned long>(rm::get<rm::field::STATUS_STATE>(accel::status())));
+    accel::abort();
+    return;
+  }
+  void* buf = reinterpret_cast<void*>(static_cast<uintptr_t>(p.host_kd_addr));
+  if (!accel::serve_host_build(buf, p.host_kd_bytes)) printf("plan: the host-build request is malformed: ABORT\n");
+  ++builds;
 }
 
 // Flag bit 3 (tests): the core computes while the query runs and the interrupt handler ends
@@ -97,8 +117,13 @@ int main() {
   }
   const rm::PlanParams params = *const_cast<const rm::PlanParams*>(p);
   program(params);
+  // Host build: its requests interrupt too; flag bit 6 (tests) leaves them unanswered.
+  const bool host = rm::get<rm::field::PLANNER_OPTS_KD_HOST_BUILD>(params.planner_opts) && !(params.flags & 64u);
+  const uint32_t irqs = rm::field::IRQ_ENABLE_DONE::mask | rm::field::IRQ_ENABLE_ERROR::mask |
+                        (host ? rm::field::IRQ_ENABLE_HOST_BUILD::mask : 0u);
+  uint32_t builds = 0;
   accel::write(Reg::IRQ_STATUS, 0xFFFFFFFFu);
-  accel::write(Reg::IRQ_ENABLE, rm::field::IRQ_ENABLE_DONE::mask | rm::field::IRQ_ENABLE_ERROR::mask);
+  accel::write(Reg::IRQ_ENABLE, irqs);
   // The line wakes WFI with mstatus.MIE clear: no trap handler is needed to sleep on it.
   irq::enable_external();
   accel::write(Reg::CTRL, rm::field::CTRL_START::mask);
@@ -120,10 +145,15 @@ int main() {
     while (!g_irq_seen) g_spins = g_spins + 1;
     irq::disable();
     printf("plan: %lu loop iterations before the interrupt\n", static_cast<unsigned long>(g_spins));
+    if (host) accel::write(Reg::IRQ_ENABLE, irqs);  // the handler lowered the line: a request may be waiting
   }
   for (;;) {
     const uint32_t st = accel::status();
     if (!rm::get<rm::field::STATUS_BUSY>(st)) break;
+    if (host && accel::host_build_pending()) {
+      serve(params, builds);
+      continue;
+    }
     if (!(params.flags & 1u)) {
       irq::wfi();
       ++wakeups;
@@ -140,6 +170,7 @@ int main() {
     p->fw_status = 1;
     return 1;
   }
+  if (builds) printf("plan: %lu KD-trees built by the host core\n", static_cast<unsigned long>(builds));
   const uint64_t cycles = accel::read64(Reg::CYCLES_LO);
   const float cost = accel::read_f32(Reg::PATH_COST);
   const long cost_milli = static_cast<long>(cost * 1000.0f);

@@ -174,6 +174,35 @@ chip_test(iafmt.sweep.tigris chip 2d-maze 2 3000 --iterations 2 -- --preset asic
 chip_test(iabfmt.sweep.point_memory_spills chip 2d-city 1 3000 --iterations 2 -- --set accel.point_mem.size=16K
           --set accel.kd.build.issue_interval=2 CHECKS --planner iabfmt --expect-path --cycles-differ
           --counter-positive accel.points.spilled_accesses)
+# The host build (--kd-build host, PLANNER_OPTS.KD_HOST_BUILD): the plan firmware builds every
+# KD-tree on the RV32 core, the chip searches it. The plan is the golden's bit for bit (the
+# builder writes the constructor's bytes); only cycles move (the same query on the constructor).
+set(KDH -- --kd-build host)
+chip_test(kd_host.fmt.2d-city chip 2d-city 1 3000 ${KDH} CHECKS --expect-path --cycles-differ)
+chip_test(kd_host.fmt.5d-arm chip 5d-arm 2 1500 ${KDH} CHECKS --expect-path --cycles-differ)
+chip_test(kd_host.bfmt.2d-maze chip 2d-maze 1 3000 ${KDH} CHECKS --planner bfmt --expect-path --cycles-differ)
+chip_test(kd_host.bfmt.3d-drone chip 3d-drone 3 2000 ${KDH} CHECKS --planner bfmt --expect-path --cycles-differ)
+chip_test(kd_host.iafmt.2d-city chip 2d-city 1 1500 --iterations 2 ${KDH} CHECKS --planner iafmt --expect-path --cycles-differ)
+chip_test(kd_host.iafmt.7d-arm chip 7d-arm 2 300 --iterations 2 ${KDH} CHECKS --planner iafmt --expect-path --cycles-differ)
+chip_test(kd_host.iabfmt.3d-drone chip 3d-drone 2 1000 --iterations 2 ${KDH} CHECKS --planner iabfmt --expect-path
+          --cycles-differ)
+chip_test(kd_host.iabfmt.2d-maze chip 2d-maze 1 3000 --iterations 2 ${KDH} --set accel.state_mem.size=1M
+          CHECKS --planner iabfmt --expect-path --cycles-differ)
+# The handshake from the plan firmware: ABORT while the chip waits for the core (it sees
+# STATUS.STATE HOST_BUILD, 7), a firmware that never answers (polling, or asleep in WFI with the
+# request's interrupt masked: either run is bounded by --max-time), and a bad --kd-build.
+add_test(NAME chip.kd_host.abort_while_waiting COMMAND ${EXPECT} 1 "host build requested in state 7: ABORT"
+         ${VPX} run --workload 2d-city --samples 500 --kd-build host --plan-flags 32)
+add_test(NAME chip.kd_host.abort_error_code COMMAND ${EXPECT} 1 "plan: error ABORTED"
+         ${VPX} run --workload 2d-city --samples 500 --planner iafmt --kd-build host --plan-flags 32)
+add_test(NAME chip.kd_host.never_answered_polling COMMAND ${EXPECT} 5 "stopped at .*max-time"
+         ${VPX} run --workload 2d-city --samples 500 --kd-build host --plan-flags 65 --max-time 3ms)
+add_test(NAME chip.kd_host.never_answered_wfi COMMAND ${EXPECT} 5 "stopped at .*max-time"
+         ${VPX} run --workload 2d-city --samples 500 --kd-build host --plan-flags 64 --max-time 3ms)
+add_test(NAME chip.kd_host.bad_flag COMMAND ${EXPECT} 2 "--kd-build cpu: expected chip"
+         ${VPX} run --workload 2d-city --samples 500 --kd-build cpu)
+set_tests_properties(chip.kd_host.abort_while_waiting chip.kd_host.abort_error_code chip.kd_host.never_answered_polling
+                     chip.kd_host.never_answered_wfi chip.kd_host.bad_flag PROPERTIES LABELS "chip" TIMEOUT 300)
 # A later batch that does not fit: IABFMT*'s two state tables at iteration 2 (CAPACITY_STATE_TABLE
 # naming BATCH_SAMPLES; the first batches ran).
 add_test(NAME chip.error.iabfmt_batch_state_tables COMMAND ${EXPECT} 1
@@ -254,7 +283,7 @@ endif()
 
 # Register-level behaviour from firmware: good and bad queries, error codes, no path.
 get_property(FW_DIR GLOBAL PROPERTY ARBORIST_FIRMWARE_DIR)
-add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 43 of 43 cases as specified"
+add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 55 of 55 cases as specified"
          ${VPX} run --firmware ${FW_DIR}/accel_errors/accel_errors.elf)
 add_test(NAME chip.error.map_memory COMMAND ${EXPECT} 1 "CAPACITY_MAP_MEMORY" ${VPX} run --workload 2d-city --samples 500 --set accel.map_mem.size=64K)
 add_test(NAME chip.error.state_table COMMAND ${EXPECT} 1 "CAPACITY_STATE_TABLE" ${VPX} run --workload 2d-city --samples 5000 --set accel.state_mem.size=16K)

@@ -99,6 +99,7 @@ struct StubKd : kdtree::KdIf {
   kdtree::BuildStatus rebuild(uint32_t n, int d, kdtree::BuildResult& r, sc_time& t, accel::Waiter* wt) override {
     return build(n, d, r, t, wt);
   }
+  void adopt(uint32_t, uint32_t, int) override {}
   bool configure(int, const Metric<float>& m, float r) override {
     metric = m;
     radius = r;
@@ -385,6 +386,8 @@ struct Bench : sc_core::sc_module {
     cu->pointw_port.socket.bind(point_sram.socket);
     cu->state_port.socket.bind(state_sram.socket);
     cu->map_port.socket.bind(map_sram.socket);
+    cu->kd_index_port.socket.bind(state_sram.socket);  // the host build's ports (unused here)
+    cu->kd_tree_port.socket.bind(state_sram.socket);
     // The query: start and goal inline, the samples in RAM, an empty 8 x 8 grid map.
     const uint32_t n = w.n() - 2;
     std::memcpy(w.ram.data() + (kSamples - kRam), roadmap.data() + 2, size_t(n) * 2 * 4);

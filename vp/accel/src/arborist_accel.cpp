@@ -17,6 +17,8 @@ ControlUnit::Config control_config(const ArboristAccel::Config& c) {
   k.state_mem_bytes = c.state_mem.size_bytes;
   k.map_mem_bytes = c.map_mem.size_bytes;
   k.kd_index_bytes = c.kd.index_memory.size_bytes;
+  k.kd_tree_bytes = c.kd.tree_memory.size_bytes;
+  k.kd_bucket_size = c.kd.constructor.bucket_size;
   k.max_trees = c.tree_units;
   k.max_hist_bins = c.split.max_bins;
   k.variants_mask = 1u << static_cast<unsigned>(rm::Variant::FMT) | 1u << static_cast<unsigned>(rm::Variant::ARBORIST) |
@@ -94,6 +96,8 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   qid.points.socket.bind(points.socket);
   control.point_port.socket.bind(points.socket);
   control.pointw_port.socket.bind(points.socket);
+  control.kd_index_port.socket.bind(kd.index_memory.socket);
+  control.kd_tree_port.socket.bind(kd.tree_memory.socket);
   // State table: the tree unit writes, the query identifier and min-connect read.
   for (size_t u = 0; u < trees.size(); ++u) {
     trees[u].state_port.socket.bind(state_mem.socket);
@@ -117,10 +121,10 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
                                  rm::make<rm::field::CAPS_MAX_LOOKAHEAD>(0));
   regs.on_command([this](rm::Reg r, uint32_t bits, const sc_core::sc_time& d) { control.command(r, bits, d); });
   regs.on_write([this](rm::Reg r, uint32_t v) { on_write(r, v); });
-  // Configuration registers (VARIANT .. TREE_BYTES) are frozen while a query runs.
+  // Configuration registers (VARIANT .. HOST_KD_BYTES) are frozen while a query runs.
   regs.on_accept([this](rm::Reg r) {
     const uint32_t o = rm::offset_of(r);
-    const bool config = o >= rm::offset_of(rm::Reg::VARIANT) && o <= rm::offset_of(rm::Reg::TREE_BYTES);
+    const bool config = o >= rm::offset_of(rm::Reg::VARIANT) && o <= rm::offset_of(rm::Reg::HOST_KD_BYTES);
     if (config && control.busy()) {
       SC_REPORT_WARNING("arborist/vp/accel_regs", "configuration register written while BUSY: the write is dropped");
       return false;
@@ -150,6 +154,7 @@ void ArboristAccel::add_counters(CounterList& l) const {
     control.collect_informed_counters(l);
     sampler.add_counters(l, "accel.sampler");
   }
+  if (control.host_build_mode()) control.collect_host_build_counters(l);
   dma.add_counters(l, "accel.dma");
   kd.add_counters(l, "accel.kd");
   ncache.add_counters(l, "accel.pqr.ncache");

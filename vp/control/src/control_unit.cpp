@@ -42,6 +42,8 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, const Config& cfg, const 
       state_port("state_port"),
       map_port("map_port"),
       pointw_port("pointw_port"),
+      kd_index_port("kd_index_port"),
+      kd_tree_port("kd_tree_port"),
       cfg_(cfg),
       b_(b) {
   SC_HAS_PROCESS(ControlUnit);
@@ -50,12 +52,40 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, const Config& cfg, const 
 
 void ControlUnit::command(Reg r, uint32_t bits, const sc_time& delay) {
   if (r != Reg::CTRL) return;
-  AccelRegBlock& regs = *b_.regs;
+  const sc_time at = sc_core::sc_time_stamp() + delay;
   if (bits & rm::field::CTRL_ABORT::mask) {
     if (busy_) abort_ = true;
+    if (host_wait_) {  // the host build's wait ends at once
+      waiter_.resume_at(at);
+      host_ev_.notify(delay);
+    }
     return;  // START and ABORT together: ABORT wins
   }
-  if (!(bits & rm::field::CTRL_START::mask)) return;
+  if (bits & rm::field::CTRL_START::mask) start(delay);
+  if (bits & rm::field::CTRL_KD_READY::mask) kd_ready(delay);
+}
+
+void ControlUnit::kd_ready(const sc_time& delay) {
+  AccelRegBlock& regs = *b_.regs;
+  if (host_wait_ && !host_ready_) {
+    host_ready_ = true;
+    waiter_.resume_at(sc_core::sc_time_stamp() + delay);
+    host_ev_.notify(delay);
+    return;
+  }
+  // Not waiting for a host build: the signal is refused with its code; a running query goes on
+  // and reports it at its end, as START_WHILE_BUSY.
+  if (busy_) ready_unexpected_ = true;
+  regs.set_hw(Reg::ERROR_CODE, E(ErrorCode::HOST_BUILD_UNEXPECTED));
+  regs.set_hw(Reg::ERROR_REG, rm::make<rm::field::ERROR_REG_OFFSET>(rm::offset_of(Reg::CTRL)) |
+                                  rm::make<rm::field::ERROR_REG_VALID>(1));
+  regs.set_hw(Reg::IRQ_STATUS, regs.value(Reg::IRQ_STATUS) | rm::field::IRQ_STATUS_ERROR::mask);
+  SC_REPORT_WARNING(kMsg, "CTRL.KD_READY written while no host build was waiting: ignored (ERROR_CODE "
+                          "HOST_BUILD_UNEXPECTED)");
+}
+
+void ControlUnit::start(const sc_time& delay) {
+  AccelRegBlock& regs = *b_.regs;
   if (busy_) {
     start_while_busy_ = true;
     regs.set_hw(Reg::ERROR_CODE, E(ErrorCode::START_WHILE_BUSY));
@@ -65,6 +95,8 @@ void ControlUnit::command(Reg r, uint32_t bits, const sc_time& delay) {
   }
   busy_ = true;
   abort_ = start_while_busy_ = false;
+  host_wait_ = host_ready_ = ready_unexpected_ = false;
+  host_builds_ = host_wait_cycles_ = host_bytes_out_ = host_bytes_in_ = 0;
   start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp() + delay);
   if (busy_fn_) busy_fn_(true);
   regs.set_hw(Reg::STATUS, rm::make<rm::field::STATUS_BUSY>(1) |
@@ -112,6 +144,7 @@ uint32_t ControlUnit::sample_and_check() {
   lim.max_lookahead = 0;
   lim.max_hist_bins = cfg_.max_hist_bins;
   lim.variants_mask = cfg_.variants_mask;
+  lim.kd_bucket_size = cfg_.kd_bucket_size;
   const AccelRegBlock& regs = *b_.regs;
   DecodeResult d = decode_query([&regs](Reg r) { return regs.value(r); }, lim);
   q_ = d.ok() ? d.q : QueryConfig{};  // a refused configuration has no windows: no DMA at all
@@ -330,22 +363,7 @@ uint32_t ControlUnit::build(sc_time& t) {
     space_extent_[d] = arm ? 2.0 * M_PI
                            : (g.kind == rm::MapKind::VOXEL3D ? double(q.map_dim[d]) * double(q.map_res) : double(q.map_dim[d]));
   }
-  kdtree::BuildResult kr;
-  using KdStatus = kdtree::BuildStatus;
-  switch (b_.kd->build(n, int(q.dims), kr, t, &waiter_)) {
-    case KdStatus::Ok: break;
-    case KdStatus::IndexMemoryTooSmall:
-    case KdStatus::TreeMemoryTooSmall:
-      return error(ErrorCode::CAPACITY_KD_MEMORY,
-                   "the KD-tree of " + std::to_string(n) + " points does not fit the KD index or tree memory");
-    case KdStatus::BadDims:
-    case KdStatus::BadConfig:
-      return error(ErrorCode::BAD_CONFIG, "the KD-tree constructor refused its configuration (bucket size, burst, D)");
-    case KdStatus::MemoryError:
-      return error(ErrorCode::BUS_ERROR, "the KD-tree constructor got an error response from an on-chip memory");
-  }
-  start_slot_ = kr.start_slot;
-  goal_slot_ = kr.goal_slot;
+  if (const uint32_t e = build_kd(n, false, 0, t)) return e;
   if (const uint32_t e = prepare_search(n, q.radius, t)) return e;
   if (iterative()) {
     // The batch sampler's setup: the datapath's metric, start, goal, the space's box, SEED.
@@ -547,8 +565,15 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
   r.set_hw(Reg::STATUS, rm::make<rm::field::STATUS_DONE>(code == 0) | rm::make<rm::field::STATUS_ERROR>(code != 0) |
                             rm::make<rm::field::STATUS_FOUND>(found) |
                             rm::make<rm::field::STATUS_STATE>(static_cast<uint32_t>(code == 0 ? rm::State::DONE : rm::State::ERROR)));
-  r.set_hw(Reg::ERROR_CODE, code != 0 ? code : (start_while_busy_ ? E(ErrorCode::START_WHILE_BUSY) : 0));
-  r.set_hw(Reg::ERROR_REG, code != 0 ? error_reg_ : 0);
+  // A refused command during a successful query stays visible: START_WHILE_BUSY, else
+  // HOST_BUILD_UNEXPECTED (naming CTRL).
+  const uint32_t notice = start_while_busy_ ? E(ErrorCode::START_WHILE_BUSY)
+                          : ready_unexpected_ ? E(ErrorCode::HOST_BUILD_UNEXPECTED)
+                                              : 0;
+  const uint32_t ctrl_reg = rm::make<rm::field::ERROR_REG_OFFSET>(rm::offset_of(Reg::CTRL)) |
+                            rm::make<rm::field::ERROR_REG_VALID>(1);
+  r.set_hw(Reg::ERROR_CODE, code != 0 ? code : notice);
+  r.set_hw(Reg::ERROR_REG, code != 0 ? error_reg_ : !start_while_busy_ && ready_unexpected_ ? ctrl_reg : 0);
   r.set_hw(Reg::PATH_POINTS, found ? static_cast<uint32_t>(sum_.path_ids.size()) : 0);
   r.set_hw(Reg::PATH_COST, found ? bits_of(sum_.path_cost) : 0);
   const auto set64 = [&](Reg lo, Reg hi, uint64_t v) {

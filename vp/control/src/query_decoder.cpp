@@ -1,5 +1,7 @@
 #include "arborist/vp/control/query_decoder.hpp"
 
+#include "arborist/regmap/kd_image.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -55,6 +57,7 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
   q.heuristic = rm::get<rm::field::PLANNER_OPTS_HEURISTIC>(opts);
   q.parents_all_trees = rm::get<rm::field::PLANNER_OPTS_PARENTS_ALL_TREES>(opts);
   q.split_histogram = rm::get<rm::field::PLANNER_OPTS_SPLIT_HISTOGRAM>(opts);
+  q.kd_host_build = rm::get<rm::field::PLANNER_OPTS_KD_HOST_BUILD>(opts);
   const uint32_t bins_log2 = rm::get<rm::field::PLANNER_OPTS_HIST_BINS_LOG2>(opts);
   q.hist_bins = 1u << bins_log2;
   q.iterations = reg(Reg::ITERATIONS);
@@ -91,12 +94,14 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
   q.counters_bytes = reg(Reg::COUNTERS_BYTES);
   q.tree_addr = reg(Reg::TREE_ADDR);
   q.tree_bytes = reg(Reg::TREE_BYTES);
+  q.host_kd_addr = reg(Reg::HOST_KD_ADDR);
+  q.host_kd_bytes = reg(Reg::HOST_KD_BYTES);
 
   // Reserved bits: a configuration register's bits outside its fields must be 0, so no value is
   // read masked. The error is the one its field gives for a bad value.
   for (const auto& ri : rm::kRegisters) {
     if (ri.access != rm::Access::RW || ri.offset < rm::offset_of(Reg::VARIANT) ||
-        ri.offset > rm::offset_of(Reg::TREE_BYTES))
+        ri.offset > rm::offset_of(Reg::HOST_KD_BYTES))
       continue;
     const Reg r = static_cast<Reg>(ri.offset);
     const uint32_t reserved = reg(r) & ~rm::defined_bits(ri.offset);
@@ -190,10 +195,22 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
       {Reg::HEAP_SPILL_ADDR, q.heap_spill_addr, q.heap_spill_bytes, 8, true},
       {Reg::COUNTERS_ADDR, q.counters_addr, q.counters_bytes, 8, true},
       {Reg::TREE_ADDR, q.tree_addr, q.tree_bytes, 4, true},
+      {Reg::HOST_KD_ADDR, q.host_kd_addr, q.host_kd_bytes, rm::kd::kHostBufferAlign, !q.kd_host_build},
   };
   const auto in_ram = [&lim](uint64_t addr, uint64_t bytes) {
     return addr >= lim.ram_base && bytes <= lim.ram_size && addr - lim.ram_base <= lim.ram_size - bytes;
   };
+  // The host build needs its buffer: none programmed is an error, not "no build".
+  if (q.kd_host_build && q.host_kd_addr == 0)
+    return fail(ErrorCode::BAD_CONFIG, "HOST_KD_ADDR is 0 with PLANNER_OPTS.KD_HOST_BUILD set", off(Reg::HOST_KD_ADDR));
+  if (q.kd_host_build) {
+    const uint64_t need = rm::kd::host_build_bytes(q.nodes(), lim.kd_bucket_size, int(q.dims));
+    if (q.host_kd_bytes < need)
+      return fail(ErrorCode::BAD_CONFIG,
+                  "HOST_KD_BYTES " + std::to_string(q.host_kd_bytes) + " is smaller than the " + std::to_string(need) +
+                      " bytes the host build of " + std::to_string(q.nodes()) + " points needs",
+                  off(Reg::HOST_KD_BYTES));
+  }
   for (const Range& x : ranges) {
     if (x.optional && (x.addr == 0 || x.bytes == 0)) continue;
     if (!in_ram(x.addr, x.bytes)) {

@@ -14,8 +14,9 @@
 //    units (a state check through toolbox::CollisionIf, counted), the valid ones appended with
 //    the next ids until BATCH_SAMPLES (0: NUM_SAMPLES) are in or the draw bound
 //    1000 * batch + 10^6 is reached. No sample added ends the iterations. The start and goal
-//    close the node set, the radius unit computes r_k, the constructor rebuilds the KD-tree
-//    from Point Memory and the index as the sampler left them, the state tables are set up.
+//    close the node set, the radius unit computes r_k, the constructor (or the host core, with
+//    PLANNER_OPTS.KD_HOST_BUILD) rebuilds the KD-tree from Point Memory and the index as the
+//    sampler left them, the state tables are set up.
 //  - SEARCH: FMT* (BFMT*) as in a single query, on the new node set.
 //  - WRITEBACK, when a path was found: it is read back (its cost: g(goal), or IABFMT*'s edge
 //    sum) and, when strictly cheaper than the best, written to RESULT_ADDR with PATH_ITERATION
@@ -69,24 +70,7 @@ uint32_t ControlUnit::run_informed(sc_time& t) {
     const float rk =
         static_cast<float>(double(q_.radius) * std::pow(radius_law(nk) / law0, 1.0 / double(q_.dims)));
     const uint32_t nodes = nk + 2;
-    kdtree::BuildResult kr;
-    switch (b_.kd->rebuild(nodes, int(q_.dims), kr, t, &waiter_)) {
-      case kdtree::BuildStatus::Ok: break;
-      case kdtree::BuildStatus::IndexMemoryTooSmall:
-      case kdtree::BuildStatus::TreeMemoryTooSmall:
-        return error(ErrorCode::CAPACITY_KD_MEMORY,
-                     "iteration " + std::to_string(k) + ": the KD-tree of " + std::to_string(nodes) +
-                         " points does not fit the KD index or tree memory",
-                     static_cast<int>(rm::offset_of(Reg::BATCH_SAMPLES)));
-      case kdtree::BuildStatus::BadDims:
-      case kdtree::BuildStatus::BadConfig:
-        return error(ErrorCode::BAD_CONFIG,
-                     "the KD-tree constructor refused its configuration (bucket size, burst, D)");
-      case kdtree::BuildStatus::MemoryError:
-        return error(ErrorCode::BUS_ERROR, "the KD-tree constructor got an error response from an on-chip memory");
-    }
-    start_slot_ = kr.start_slot;
-    goal_slot_ = kr.goal_slot;
+    if (const uint32_t e = build_kd(nodes, true, k, t)) return e;
     if (const uint32_t e = prepare_search(nodes, rk, t)) return e;
     sum_.build_cycles += cycle_at(t) - c0;
 

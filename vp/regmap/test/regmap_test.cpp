@@ -94,7 +94,7 @@ TEST(Regmap, ReadOnlyCountersAndResultsResetToZero) {
   for (const RegisterInfo& r : kRegisters) {
     // Above the results: the second block of data addresses (spill regions, counter snapshot)
     // and the counter window's index are configuration; everything else there is RO.
-    const bool config = (r.offset >= offset_of(Reg::HEAP_SPILL_ADDR) && r.offset <= offset_of(Reg::TREE_BYTES)) ||
+    const bool config = (r.offset >= offset_of(Reg::HEAP_SPILL_ADDR) && r.offset <= offset_of(Reg::HOST_KD_BYTES)) ||
                         r.offset == offset_of(Reg::COUNTER_SELECT);
     if (config) {
       EXPECT_EQ(r.access, Access::RW) << r.name;
@@ -147,7 +147,7 @@ TEST(Regmap, FieldAccessorsRoundTrip) {
   EXPECT_EQ(make<field::ERROR_REG_VALID>(1), 0x80000000u);
   EXPECT_EQ(field::VERSION_MAJOR::mask, 0xFFFF0000u);
   EXPECT_EQ(defined_bits(Reg::NUM_SAMPLES), 0xFFFFFFFFu);
-  EXPECT_EQ(defined_bits(Reg::IRQ_STATUS), 0x3u);
+  EXPECT_EQ(defined_bits(Reg::IRQ_STATUS), 0x7u);  // DONE, ERROR, HOST_BUILD
 }
 
 TEST(Regmap, LookupsAndNames) {

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "arborist/regmap/arborist_regs.hpp"
+#include "arborist/regmap/kd_image.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/toolbox/map_image.hpp"
 #include "arborist/workloads/arm.hpp"
@@ -114,6 +115,11 @@ PlanLayout place_plan(const Workload& w, const PlanQuery& q, MultiBankSram& ram,
   if (q.trees) {
     p.tree_bytes = static_cast<uint32_t>(nodes * 8);
     p.tree_addr = static_cast<uint32_t>(place(p.tree_bytes, 64, "trees dump"));
+  }
+  if (rm::get<rm::field::PLANNER_OPTS_KD_HOST_BUILD>(q.planner_opts)) {
+    const uint64_t bytes = rm::kd::host_build_bytes(most_nodes, q.kd_bucket_size, D);
+    p.host_kd_bytes = static_cast<uint32_t>(bytes);
+    p.host_kd_addr = static_cast<uint32_t>(place(bytes, 64, "host-build buffer"));
   }
   p.flags = q.flags;
   std::memcpy(ram.data() + (rm::ARBORIST_PLAN_PARAMS_ADDR - ram_base), &p, sizeof p);

@@ -93,6 +93,9 @@ struct Query {
   uint32_t iterations = 4;
   uint32_t batch_samples = 0;
   uint64_t seed = 1;
+  // PLANNER_OPTS.KD_HOST_BUILD: the host-build buffer (arborist/hal/kd_host.hpp serves it).
+  void* host_kd = nullptr;
+  uint32_t host_kd_bytes = 0;
 };
 
 inline uint32_t address(const void* p) { return static_cast<uint32_t>(reinterpret_cast<uintptr_t>(p)); }
@@ -133,6 +136,8 @@ inline void program(const Query& q) {
   write_f32(Reg::EDGE_RES, q.edge_res);
   write(Reg::RESULT_ADDR, address(q.result));
   write(Reg::RESULT_BYTES, q.result_bytes);
+  write(Reg::HOST_KD_ADDR, address(q.host_kd));
+  write(Reg::HOST_KD_BYTES, q.host_kd_bytes);
 }
 
 // START: the RAM the accelerator will read is written before the command.

@@ -8,7 +8,7 @@
 namespace arborist::regmap {
 
 constexpr uint32_t kPlanParamsMagic = 0x4E4C5050u;  // "PPLN"
-constexpr uint32_t kPlanParamsVersion = 3;
+constexpr uint32_t kPlanParamsVersion = 4;
 
 struct PlanParams {
   uint32_t magic;    // kPlanParamsMagic
@@ -32,7 +32,7 @@ struct PlanParams {
   uint32_t planner_opts;  // PLANNER_OPTS
   uint32_t iterations;    // ITERATIONS
   uint32_t lookahead;     // LOOKAHEAD
-  uint32_t flags;  // bit 0: poll STATUS instead of sleeping in WFI (tests); bit 1: write START twice (tests START_WHILE_BUSY); bit 2: program no spill regions (tests the capacity errors); bit 3: compute until the interrupt handler runs (tests an interrupt taken mid-burst); bit 4: ABORT after a delay loop (tests ABORT mid-query)
+  uint32_t flags;  // bit 0: poll STATUS instead of sleeping in WFI (tests); bit 1: write START twice (tests START_WHILE_BUSY); bit 2: program no spill regions (tests the capacity errors); bit 3: compute until the interrupt handler runs (tests an interrupt taken mid-burst); bit 4: ABORT after a delay loop (tests ABORT mid-query); bit 5: ABORT at a host build's interrupt instead of building (tests ABORT while the chip waits); bit 6: never answer a host build (tests the run limit)
   // Written by the firmware before it exits:
   uint32_t fw_status;      // 0 done, 1 error (see fw_error), 2 bad parameter block
   uint32_t fw_error;       // ERROR_CODE at the end
@@ -40,6 +40,8 @@ struct PlanParams {
   // Version 3: the iterative variants' batch sampler (IAFMT/IABFMT).
   uint32_t batch_samples;  // BATCH_SAMPLES
   uint32_t seed_lo, seed_hi;  // SEED_LO, SEED_HI
+  // Version 4: the host build (planner_opts' PLANNER_OPTS.KD_HOST_BUILD): its buffer.
+  uint32_t host_kd_addr, host_kd_bytes;  // HOST_KD_ADDR, HOST_KD_BYTES (0: none)
 };
 
 }  // namespace arborist::regmap

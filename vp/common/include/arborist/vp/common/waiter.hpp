@@ -20,6 +20,12 @@ class Waiter {
     wait(local);
     local = sc_core::SC_ZERO_TIME;
   }
+  // Waits for `e`, which only a register write notifies (with resume_at): until it comes,
+  // nothing the core can see changes, so the horizon is the end of time.
+  void wait(sc_core::sc_event& e) {
+    horizon_ = sc_core::sc_max_time();
+    sc_core::wait(e);
+  }
   // Marks a resume that is not a wait (the START write's delay): the horizon is `at` (absolute).
   void resume_at(const sc_core::sc_time& at) { horizon_ = at; }
   const sc_core::sc_time& horizon() const { return horizon_; }

@@ -75,6 +75,8 @@ class ControlUnit : public sc_core::sc_module {
     uint64_t ram_base = 0x80000000u, ram_size = 0;  // the system-RAM window DMA addresses must lie in
     uint64_t state_mem_bytes = 0, map_mem_bytes = 0;
     uint64_t kd_index_bytes = UINT64_MAX;  // the KD index memory (slot -> id, 4 B per node)
+    uint64_t kd_tree_bytes = UINT64_MAX;   // the KD tree memory (header and node records)
+    uint32_t kd_bucket_size = 32;          // the KD-tree's leaf bucket size (the host build's request)
     uint32_t max_trees = 1;         // Tree Units instantiated (CAPS.MAX_TREES)
     uint32_t max_hist_bins = 1024;  // the Split Detector's bins per axis
     uint32_t variants_mask = 1u;    // the variants the control layer runs (bit per regmap::Variant)
@@ -99,6 +101,10 @@ class ControlUnit : public sc_core::sc_module {
   accel::MemPort state_port;
   accel::MemPort map_port;    // the DMA's write side into map memory
   accel::MemPort pointw_port; // the DMA's write side into Point Memory
+  // The host build (kd_host_build.cpp): reading the ids out of the KD index memory, and the
+  // DMA's write side into it and into the KD tree memory.
+  accel::MemPort kd_index_port;
+  accel::MemPort kd_tree_port;
 
   ControlUnit(sc_core::sc_module_name name, const Config& cfg, const Blocks& b);
 
@@ -131,6 +137,10 @@ class ControlUnit : public sc_core::sc_module {
   // the iteration loop's (collect_informed_counters) and the batch sampler's.
   bool iterative() const;
   void collect_informed_counters(CounterList& list) const;
+  // Whether the last query had the host core build its KD-trees (PLANNER_OPTS.KD_HOST_BUILD):
+  // its counters then include the handshake's (accel.control.host_build.*).
+  bool host_build_mode() const { return q_.kd_host_build; }
+  void collect_host_build_counters(CounterList& list) const;
   // Who gathers every block's counters for the snapshot (the accelerator top).
   void on_collect(std::function<void(CounterList&)> fn) { collect_ = std::move(fn); }
   // Called when a query starts (true: at the START write) and when it ends (false: at the end
@@ -139,11 +149,20 @@ class ControlUnit : public sc_core::sc_module {
 
  private:
   void thread();
+  void start(const sc_core::sc_time& delay);     // CTRL.START
+  void kd_ready(const sc_core::sc_time& delay);  // CTRL.KD_READY
   // Each returns the error code (NONE = 0) and fills sum_.message.
   uint32_t sample_and_check();
   uint32_t load(sc_core::sc_time& t);
   uint32_t check_samples();
   uint32_t build(sc_core::sc_time& t);
+  // The KD-tree of the n points in Point Memory (ids in the index memory when ids_loaded, else
+  // id = slot), by the on-chip constructor or, with PLANNER_OPTS.KD_HOST_BUILD, by the host
+  // core (host_build). Sets start_slot_/goal_slot_. `iteration`: 0 for BUILD, k for IAFMT's k.
+  uint32_t build_kd(uint32_t n, bool ids_loaded, uint32_t iteration, sc_core::sc_time& t);
+  // kd_host_build.cpp: the request to HOST_KD_ADDR by DMA, STATE HOST_BUILD and its interrupt,
+  // the wait for CTRL.KD_READY (or ABORT), the tree image back into the KD memories by DMA.
+  uint32_t host_build(uint32_t n, bool ids_loaded, uint32_t iteration, kdtree::BuildResult& kr, sc_core::sc_time& t);
   uint32_t search(sc_core::sc_time& t);
   // The variants' policies on the shared datapath, one file each (search_<variant>.cpp).
   uint32_t search_fmt(sc_core::sc_time& t);
@@ -228,6 +247,11 @@ class ControlUnit : public sc_core::sc_module {
   QueryConfig q_;
   sc_core::sc_event start_ev_;
   bool busy_ = false, abort_ = false, start_while_busy_ = false;
+  // The host build's handshake: the chip waits (host_wait_), CTRL.KD_READY (host_ready_) or
+  // ABORT notifies host_ev_; KD_READY at any other time is HOST_BUILD_UNEXPECTED.
+  sc_core::sc_event host_ev_;
+  bool host_wait_ = false, host_ready_ = false, ready_unexpected_ = false;
+  uint64_t host_builds_ = 0, host_wait_cycles_ = 0, host_bytes_out_ = 0, host_bytes_in_ = 0;
   uint32_t error_reg_ = 0;
   accel::Slot start_slot_ = 0, goal_slot_ = 0;
   uint32_t nodes_ = 0;  // the node set the search runs on (NUM_SAMPLES + 2, then each batch's)

@@ -20,6 +20,9 @@ struct QueryConfig {
   uint64_t heap_spill_addr = 0, heap_spill_bytes = 0;
   uint64_t counters_addr = 0, counters_bytes = 0;
   uint64_t tree_addr = 0, tree_bytes = 0;  // the trees dump (0: none)
+  // PLANNER_OPTS.KD_HOST_BUILD: the host core builds the KD-tree in the buffer at HOST_KD_ADDR.
+  bool kd_host_build = false;
+  uint64_t host_kd_addr = 0, host_kd_bytes = 0;
   // The control layer's algorithmic switches (PLANNER_OPTS, BETA, LOOKAHEAD, ITERATIONS).
   float beta = 0.75f;
   uint32_t lookahead = 0, iterations = 0;

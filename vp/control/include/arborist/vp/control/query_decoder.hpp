@@ -18,6 +18,7 @@ struct DecoderLimits {
   uint32_t max_lookahead = 0;   // CAPS.MAX_LOOKAHEAD
   uint32_t max_hist_bins = 1024;  // the Split Detector's bins per axis
   uint32_t variants_mask = 1u << 0;  // the variants this control layer runs (bit per Variant)
+  uint32_t kd_bucket_size = 32;      // the KD-tree's leaf bucket size (the host-build buffer's size)
 };
 
 struct DecodeResult {

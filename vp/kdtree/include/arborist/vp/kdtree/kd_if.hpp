@@ -52,6 +52,9 @@ class KdIf {
   // already written, e.g. by the batch sampler): the constructor does not number the points.
   virtual BuildStatus rebuild(uint32_t n, int dims, BuildResult& result, sc_core::sc_time& t,
                               accel::Waiter* waiter) = 0;
+  // The KD memories hold a tree of n points and `nodes` records that another agent loaded (the
+  // host core's build, copied in by DMA): the search takes it, as after a build.
+  virtual void adopt(uint32_t n, uint32_t nodes, int dims) = 0;
   // At query start: D, the metric, the radius. False if they do not fit the datapath.
   virtual bool configure(int dims, const Metric<float>& metric, float radius) = 0;
   virtual bool radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,

@@ -60,6 +60,7 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
                               accel::Waiter* waiter = nullptr) override;
   KdConstructor::Status rebuild(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t,
                                 accel::Waiter* waiter) override;
+  void adopt(uint32_t n, uint32_t nodes, int dims) override { search.set_tree(n, nodes, dims); }
   bool configure(int dims, const Metric<float>& metric, float radius) override {
     return search.configure(dims, metric, radius);
   }

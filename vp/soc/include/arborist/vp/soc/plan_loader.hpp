@@ -26,6 +26,9 @@ struct PlanQuery {
   uint64_t seed = 1;           // IAFMT/IABFMT: SEED, the batch sampler's
   double beta = 0.75;
   bool trees = false;  // ask for the trees dump (TREE_ADDR): each node's parent and tree
+  // With PLANNER_OPTS.KD_HOST_BUILD in planner_opts: the chip's leaf bucket size, which sizes
+  // the host-build buffer (HOST_KD_ADDR) for the largest node set of the query.
+  uint32_t kd_bucket_size = 32;
 };
 
 struct PlanLayout {
