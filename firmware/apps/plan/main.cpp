@@ -170,7 +170,7 @@ int main() {
     p->fw_status = 1;
     return 1;
   }
-  if (builds) printf("plan: %lu KD-trees built by the host core\n", static_cast<unsigned long>(builds));
+  if (builds) printf("plan: KD-trees built by the host core: %lu\n", static_cast<unsigned long>(builds));
   const uint64_t cycles = accel::read64(Reg::CYCLES_LO);
   const float cost = accel::read_f32(Reg::PATH_COST);
   const long cost_milli = static_cast<long>(cost * 1000.0f);

@@ -188,6 +188,9 @@ chip_test(kd_host.iabfmt.3d-drone chip 3d-drone 2 1000 --iterations 2 ${KDH} CHE
           --cycles-differ)
 chip_test(kd_host.iabfmt.2d-maze chip 2d-maze 1 3000 --iterations 2 ${KDH} --set accel.state_mem.size=1M
           CHECKS --planner iabfmt --expect-path --cycles-differ)
+# The tree's points come back through Point Memory's front: the records beyond it to the spill.
+chip_test(kd_host.fmt.point_memory_spills chip 2d-city 2 3000 ${KDH} --set accel.point_mem.size=16K
+          CHECKS --expect-path --cycles-differ --counter-positive accel.points.spilled_accesses)
 # The handshake from the plan firmware: ABORT while the chip waits for the core (it sees
 # STATUS.STATE HOST_BUILD, 7), a firmware that never answers (polling, or asleep in WFI with the
 # request's interrupt masked: either run is bounded by --max-time), and a bad --kd-build.
@@ -338,8 +341,16 @@ add_test(NAME chip.iabfmt_interrupt_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 3d-drone --samples 1000 --seed 2 --planner iabfmt --iterations 2 --plan-flags 8"
                  ${SPEED_SETTINGS})
 add_test(NAME chip.iafmt_json_independent_of_quantum_and_dmi COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --json ${OUT}/iq1.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --set core.quantum_ns=10 --set core.dmi=false --json ${OUT}/iq2.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --set core.quantum_ns=100000 --json ${OUT}/iq3.json && cmp ${OUT}/iq1.json ${OUT}/iq2.json && cmp ${OUT}/iq1.json ${OUT}/iq3.json")
+# The host build's handshake too: the chip's wait for the core, the core's build, its KD_READY.
+add_test(NAME chip.kd_host_timing_independent_of_quantum
+         COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 1000 --seed 1 --planner iafmt --iterations 2 --kd-build host"
+                 ${SPEED_SETTINGS})
+add_test(NAME chip.kd_host_interrupt_timing_independent_of_quantum
+         COMMAND ${SAME} ${VPX} "--workload 3d-drone --samples 1000 --seed 2 --planner bfmt --kd-build host --plan-flags 8"
+                 ${SPEED_SETTINGS})
 set_tests_properties(chip.iafmt_timing_independent_of_quantum chip.iabfmt_interrupt_timing_independent_of_quantum
-                     chip.iafmt_json_independent_of_quantum_and_dmi PROPERTIES LABELS "chip" TIMEOUT 300)
+                     chip.iafmt_json_independent_of_quantum_and_dmi chip.kd_host_timing_independent_of_quantum
+                     chip.kd_host_interrupt_timing_independent_of_quantum PROPERTIES LABELS "chip" TIMEOUT 300)
 set_tests_properties(chip.arborist_timing_independent_of_quantum chip.arborist_interrupt_timing_independent_of_quantum
                      chip.bfmt_timing_independent_of_quantum chip.bfmt_interrupt_timing_independent_of_quantum
                      PROPERTIES LABELS "chip" TIMEOUT 300)

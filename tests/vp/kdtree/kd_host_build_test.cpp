@@ -24,9 +24,15 @@ using Status = arborist::vp::kdtree::KdConstructor::Status;
 std::vector<uint8_t> request(const std::vector<float>& pts, const std::vector<uint32_t>& ids, int D, uint32_t bucket) {
   const uint32_t n = uint32_t(ids.size());
   std::vector<uint8_t> buf(kdi::host_build_bytes(n, bucket, D), 0xA5);
-  kdi::HostRequest r{kdi::kRequestMagic, n, uint32_t(D), bucket, uint32_t(kdi::points_offset()),
-                     uint32_t(kdi::ids_offset(n, D)), uint32_t(kdi::tree_offset(n, D)),
-                     uint32_t(kdi::tree_bytes(n, bucket, D)), 0};
+  kdi::HostRequest r{kdi::kRequestMagic,
+                     n,
+                     uint32_t(D),
+                     bucket,
+                     uint32_t(kdi::points_offset()),
+                     uint32_t(kdi::ids_offset(n, D)),
+                     uint32_t(kdi::tree_offset(n, D)),
+                     uint32_t(kdi::tree_bytes(n, bucket, D)),
+                     0};
   std::memcpy(buf.data(), &r, sizeof r);
   std::memcpy(buf.data() + r.points_offset, pts.data(), pts.size() * 4);
   std::memcpy(buf.data() + r.ids_offset, ids.data(), ids.size() * 4);

@@ -42,7 +42,8 @@ uint32_t ControlUnit::build_kd(uint32_t n, bool ids_loaded, uint32_t iteration, 
         ids_loaded ? b_.kd->rebuild(n, D, kr, t, &waiter_) : b_.kd->build(n, D, kr, t, &waiter_);
     const std::string when = iteration ? "iteration " + std::to_string(iteration) + ": " : "";
     switch (s) {
-      case kdtree::BuildStatus::Ok: break;
+      case kdtree::BuildStatus::Ok:
+        break;
       case kdtree::BuildStatus::IndexMemoryTooSmall:
       case kdtree::BuildStatus::TreeMemoryTooSmall:
         return error(ErrorCode::CAPACITY_KD_MEMORY,
@@ -50,7 +51,8 @@ uint32_t ControlUnit::build_kd(uint32_t n, bool ids_loaded, uint32_t iteration, 
                      iteration ? static_cast<int>(rm::offset_of(Reg::BATCH_SAMPLES)) : -1);
       case kdtree::BuildStatus::BadDims:
       case kdtree::BuildStatus::BadConfig:
-        return error(ErrorCode::BAD_CONFIG, "the KD-tree constructor refused its configuration (bucket size, burst, D)");
+        return error(ErrorCode::BAD_CONFIG,
+                     "the KD-tree constructor refused its configuration (bucket size, burst, D)");
       case kdtree::BuildStatus::MemoryError:
         return error(ErrorCode::BUS_ERROR, "the KD-tree constructor got an error response from an on-chip memory");
     }
@@ -83,8 +85,9 @@ uint32_t ControlUnit::host_build(uint32_t n, bool ids_loaded, uint32_t iteration
   const uint64_t pts_off = kdi::points_offset(), ids_off = kdi::ids_offset(n, D), tree_off = kdi::tree_offset(n, D);
   const uint64_t rec_bytes = uint64_t(n) * D * 4;
   std::vector<uint8_t> req(tree_off, 0);
-  kdi::HostRequest h{kdi::kRequestMagic, n, uint32_t(D), bucket, uint32_t(pts_off), uint32_t(ids_off),
-                     uint32_t(tree_off), uint32_t(tree_bytes), iteration};
+  kdi::HostRequest h{
+      kdi::kRequestMagic,   n,        uint32_t(D), bucket, uint32_t(pts_off), uint32_t(ids_off), uint32_t(tree_off),
+      uint32_t(tree_bytes), iteration};
   std::memcpy(req.data(), &h, sizeof h);
   for (uint64_t off = 0; off < rec_bytes; off += kReadChunk) {
     const uint32_t len = uint32_t(std::min<uint64_t>(kReadChunk, rec_bytes - off));
@@ -107,8 +110,8 @@ uint32_t ControlUnit::host_build(uint32_t n, bool ids_loaded, uint32_t iteration
   if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");
   sync_exact(t);
   AccelRegBlock& regs = *b_.regs;
-  regs.set_hw(Reg::STATUS, rm::set<rm::field::STATUS_STATE>(regs.value(Reg::STATUS),
-                                                            static_cast<uint32_t>(rm::State::HOST_BUILD)));
+  regs.set_hw(Reg::STATUS,
+              rm::set<rm::field::STATUS_STATE>(regs.value(Reg::STATUS), static_cast<uint32_t>(rm::State::HOST_BUILD)));
   regs.set_hw(Reg::IRQ_STATUS, regs.value(Reg::IRQ_STATUS) | rm::field::IRQ_STATUS_HOST_BUILD::mask);
   const uint64_t w0 = cycle_at(t);
   host_ready_ = false;
@@ -142,8 +145,9 @@ uint32_t ControlUnit::host_build(uint32_t n, bool ids_loaded, uint32_t iteration
           id_goal == n - 1;
   if (!valid)
     return error(ErrorCode::HOST_BUILD_INVALID,
-                 when + "the tree image at HOST_KD_ADDR + " + std::to_string(tree_off) + " is not the KD-tree of the " +
-                     std::to_string(n) + " points requested (magic, points, D, bucket size, " + std::to_string(nodes) +
+                 when + "the tree image at HOST_KD_ADDR + " + std::to_string(tree_off) +
+                     " is not the KD-tree of the " + std::to_string(n) +
+                     " points requested (magic, points, D, bucket size, " + std::to_string(nodes) +
                      " nodes, start and goal slots)",
                  static_cast<int>(rm::offset_of(Reg::HOST_KD_ADDR)));
   b_.kd->adopt(n, th.nodes, D);

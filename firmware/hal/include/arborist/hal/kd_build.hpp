@@ -28,14 +28,12 @@ inline uint32_t bits(float f) {
   __builtin_memcpy(&b, &f, 4);
   return b;
 }
-// Order-preserving map of a non-NaN binary32 pattern to u32; -0 and +0 map alike.
+// Order-preserving map of a non-NaN binary32 pattern to u32, without a branch: 2^31 plus the
+// signed magnitude, so -0 and +0 map alike.
 inline uint32_t ord(uint32_t b) {
-  if (b == 0x80000000u) b = 0;
-  return (b & 0x80000000u) ? ~b : (b | 0x80000000u);
+  const uint32_t m = uint32_t(int32_t(b) >> 31);  // all ones for a negative sign
+  return 0x80000000u + (((b & 0x7FFFFFFFu) ^ m) - m);
 }
-inline bool f_less(float a, float b) { return ord(bits(a)) < ord(bits(b)); }
-inline float f_min(float a, float b) { return f_less(b, a) ? b : a; }  // std::min
-inline float f_max(float a, float b) { return f_less(a, b) ? b : a; }  // std::max
 
 struct Builder {
   float* rec;     // n * D, slot order
@@ -60,13 +58,26 @@ struct Builder {
     id[a] = id[b];
     id[b] = t;
   }
+  // The box of [lo, lo + count) as the constructor computes it: std::min / std::max in slot
+  // order (a value replaces the bound only when strictly beyond it), the bounds' keys kept.
   void box_of(uint32_t lo, uint32_t count, float* box) const {
-    for (uint32_t d = 0; d < D; ++d) box[d] = box[D + d] = rec[lo * D + d];
-    for (uint32_t e = 0; e < count; ++e)
+    uint32_t klo[7], khi[7];
+    const float* p = rec + lo * D;
+    for (uint32_t d = 0; d < D; ++d) {
+      box[d] = box[D + d] = p[d];
+      klo[d] = khi[d] = ord(bits(p[d]));
+    }
+    for (uint32_t e = 0; e < count; ++e, p += D)
       for (uint32_t d = 0; d < D; ++d) {
-        const float v = rec[(lo + e) * D + d];
-        box[d] = f_min(box[d], v);
-        box[D + d] = f_max(box[D + d], v);
+        const uint32_t k = ord(bits(p[d]));
+        if (k < klo[d]) {
+          klo[d] = k;
+          box[d] = p[d];
+        }
+        if (khi[d] < k) {
+          khi[d] = k;
+          box[D + d] = p[d];
+        }
       }
   }
   // One pass of select_median over [lo, hi]: the constructor's partition_pass.
@@ -116,9 +127,12 @@ struct Builder {
       while (lo < hi) {
         uint32_t i = 0, j = 0;
         pass(lo, hi, dim, i, j);
-        if (k <= j) hi = j;
-        else if (k >= i) lo = i;
-        else break;
+        if (k <= j)
+          hi = j;
+        else if (k >= i)
+          lo = i;
+        else
+          break;
       }
       h.dim = dim;
       const uint32_t kb = bits(rec[k * D + dim]);
@@ -143,8 +157,8 @@ inline bool build(uint8_t* buf, uint32_t bytes) {
     return false;
   const uint64_t n = r.points, D = r.dims;
   if (r.points_offset % 4 || r.ids_offset % 4 || r.tree_offset % 4 || r.points_offset + n * D * 4 > bytes ||
-      r.ids_offset + n * 4 > bytes ||
-      r.tree_bytes != regmap::kd::tree_bytes(n, r.bucket_size, int(D)) || r.tree_offset + uint64_t(r.tree_bytes) > bytes)
+      r.ids_offset + n * 4 > bytes || r.tree_bytes != regmap::kd::tree_bytes(n, r.bucket_size, int(D)) ||
+      r.tree_offset + uint64_t(r.tree_bytes) > bytes)
     return false;
   detail::Builder b;
   b.rec = reinterpret_cast<float*>(buf + r.points_offset);
@@ -156,7 +170,7 @@ inline bool build(uint8_t* buf, uint32_t bytes) {
   b.next = 0;
   b.start_slot = b.goal_slot = 0xFFFFFFFFu;
   b.node(0, r.points, 0);
-  regmap::kd::TreeHeader h{regmap::kd::kTreeMagic, r.points, r.dims, r.bucket_size, b.next,
+  regmap::kd::TreeHeader h{regmap::kd::kTreeMagic,          r.points,     r.dims,     r.bucket_size, b.next,
                            regmap::kd::node_stride(int(D)), b.start_slot, b.goal_slot};
   for (uint32_t k = 0; k < regmap::kd::kNodeBase; ++k) b.tree[k] = 0;
   __builtin_memcpy(b.tree, &h, sizeof h);

@@ -87,7 +87,9 @@ constexpr uint64_t points_offset() { return kRequestBytes; }
 constexpr uint64_t ids_offset(uint64_t n, int dims) {
   return align_up(points_offset() + n * uint64_t(dims) * 4u, kHostBufferAlign);
 }
-constexpr uint64_t tree_offset(uint64_t n, int dims) { return align_up(ids_offset(n, dims) + n * 4u, kHostBufferAlign); }
+constexpr uint64_t tree_offset(uint64_t n, int dims) {
+  return align_up(ids_offset(n, dims) + n * 4u, kHostBufferAlign);
+}
 // HOST_KD_BYTES must be at least this for a node set of n points.
 constexpr uint64_t host_build_bytes(uint64_t n, uint64_t bucket_size, int dims) {
   return tree_offset(n, dims) + tree_bytes(n, bucket_size, dims);
