@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "arborist/regmap/kd_image.hpp"
+
 #include "arborist/vp/control/query_decoder.hpp"
 
 namespace {
@@ -70,6 +72,33 @@ void expect_error(const Regs& r, ErrorCode code, Reg named, const char* text, co
   EXPECT_EQ(d.code, code) << d.message;
   EXPECT_EQ(d.reg_offset, static_cast<int>(rm::offset_of(named))) << d.message;
   EXPECT_NE(d.message.find(text), std::string::npos) << d.message;
+}
+
+// The host build (PLANNER_OPTS.KD_HOST_BUILD): its buffer must be programmed, large enough for
+// NUM_SAMPLES + 2 points at the chip's bucket size, 16-aligned and in RAM; each error names it.
+TEST(QueryDecoder, HostBuildBufferIsChecked) {
+  const uint32_t host = 0x807u | rm::field::PLANNER_OPTS_KD_HOST_BUILD::mask;
+  const uint64_t need = rm::kd::host_build_bytes(102, 32, 2);
+  Regs r;
+  r.set(Reg::PLANNER_OPTS, host);
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::HOST_KD_ADDR, "HOST_KD_ADDR is 0 with PLANNER_OPTS.KD_HOST_BUILD set");
+  r.set(Reg::HOST_KD_ADDR, 0x81100000u);
+  r.set(Reg::HOST_KD_BYTES, uint32_t(need - 1));
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::HOST_KD_BYTES, "bytes the host build of 102 points needs");
+  r.set(Reg::HOST_KD_BYTES, uint32_t(need));
+  EXPECT_TRUE(decode_query(r.reader(), limits()).ok());
+  DecoderLimits small_buckets = limits();
+  small_buckets.kd_bucket_size = 1;  // more nodes: the same buffer is too small
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::HOST_KD_BYTES, "HOST_KD_BYTES", small_buckets);
+  r.set(Reg::HOST_KD_ADDR, 0x81100008u);
+  expect_error(r, ErrorCode::ADDRESS_MISALIGNED, Reg::HOST_KD_ADDR, "HOST_KD_ADDR is not 16-aligned");
+  r.set(Reg::HOST_KD_ADDR, 0x83FFFF00u);
+  expect_error(r, ErrorCode::ADDRESS_OUT_OF_RANGE, Reg::HOST_KD_ADDR, "leaves system RAM");
+  // Without the switch the buffer registers are not needed.
+  Regs chip;
+  EXPECT_TRUE(decode_query(chip.reader(), limits()).ok());
+  EXPECT_FALSE(decode_query(chip.reader(), limits()).q.kd_host_build);
+  EXPECT_TRUE(decode_query(r.reader(), limits()).q.kd_host_build);
 }
 
 TEST(QueryDecoder, ValidConfigurationDecodes) {
@@ -294,7 +323,7 @@ TEST(QueryDecoder, ReservedBitsAreRefused) {
       {Reg::NUM_TREES, 0x101, ErrorCode::BAD_CONFIG, "NUM_TREES 0x101 sets reserved bits 0x100"},
       {Reg::LOOKAHEAD, 0x100, ErrorCode::BAD_CONFIG, "LOOKAHEAD 0x100 sets reserved bits 0x100"},
       {Reg::DIMS, 0x12, ErrorCode::DIMS_OUT_OF_RANGE, "DIMS 0x12 sets reserved bits 0x10"},
-      {Reg::PLANNER_OPTS, 0x807u | 0x20u, ErrorCode::BAD_CONFIG, "PLANNER_OPTS 0x827 sets reserved bits 0x20"},
+      {Reg::PLANNER_OPTS, 0x807u | 0x40u, ErrorCode::BAD_CONFIG, "PLANNER_OPTS 0x847 sets reserved bits 0x40"},
       {Reg::PLANNER_OPTS, 0x807u | 0x80000000u, ErrorCode::BAD_CONFIG, "sets reserved bits 0x80000000"},
       {Reg::MAP_KIND, 0x5, ErrorCode::BAD_MAP, "MAP_KIND 0x5 sets reserved bits 0x4"},
       {Reg::EDGE_MODE, 0x2, ErrorCode::BAD_CONFIG, "EDGE_MODE 0x2 sets reserved bits 0x2"},
