@@ -4,7 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <memory>
+#include <random>
 #include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <tlm_utils/simple_initiator_socket.h>
 
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/platform/router.hpp"
@@ -513,6 +519,221 @@ TEST(MultiBankSram, FarAheadReservationsAreKeptAndTheLeadLimitAnswersAnError) {
   EXPECT_EQ(sram.conflict_stall_cycles(0), 2u + 2u);
   EXPECT_EQ(sram.total().writes, 0u);
   EXPECT_EQ(sram.data()[0x04], 0u);
+}
+
+
+// The port calendars against a reference of their rule, on random streams: a request captured
+// at cycle c needs, on each bank it touches, rows * latency consecutive cycles of one port; it
+// takes the first start >= c where some port of the bank has them free (the lowest such port),
+// a start after c being a conflict of start - c stall cycles; it completes when its last bank
+// does. The reference books cycles in plain arrays. The geometries cover one word holding 64,
+// 32, ..., 1 cycles (64, 33, 17, 9, 5, 3, 2, 1 ports) and several words per cycle (over 64
+// ports); the streams cover wide accesses that wrap round the banks, bursts and streaming
+// widths, latencies that cross calendar words, queues of hundreds of cycles on one bank,
+// requests far ahead (the window grows) and simulated time moving on (the past is dropped).
+struct ReferenceCalendar {
+  unsigned ports;
+  std::vector<std::vector<uint8_t>> busy;  // [bank * ports + port][cycle]
+  ReferenceCalendar(unsigned banks, unsigned p) : ports(p), busy(size_t(banks) * p) {}
+  bool is_busy(size_t col, uint64_t c) const { return c < busy[col].size() && busy[col][c]; }
+  uint64_t reserve(unsigned bank, uint64_t cycle, uint64_t length) {
+    uint64_t best = UINT64_MAX;
+    size_t best_col = 0;
+    for (unsigned p = 0; p < ports; ++p) {
+      const size_t col = size_t(bank) * ports + p;
+      uint64_t s = cycle;
+      for (uint64_t e = s; e < s + length; ++e)
+        if (is_busy(col, e)) s = e + 1;  // restart after the busy cycle
+      if (s < best) {
+        best = s;
+        best_col = col;
+      }
+    }
+    if (busy[best_col].size() < best + length) busy[best_col].resize(best + length + 4096, 0);
+    for (uint64_t e = best; e < best + length; ++e) busy[best_col][e] = 1;
+    return best;
+  }
+};
+
+struct CalendarCase {
+  MultiBankSram::Config cfg;
+  unsigned seed;
+};
+
+struct RandomStream : sc_core::sc_module {
+  SC_HAS_PROCESS(RandomStream);
+  MultiBankSram sram;
+  CalendarCase cs;
+  ReferenceCalendar ref;
+  std::vector<uint64_t> conflicts, stalls;
+  std::vector<std::string> mismatches;
+  uint64_t accesses = 0, conflicted = 0, max_stall = 0, max_lead = 0, waits = 0;
+  tlm::tlm_generic_payload payload;
+  tlm_utils::simple_initiator_socket<RandomStream> initiator;
+
+  RandomStream(sc_core::sc_module_name n, const CalendarCase& c)
+      : sc_module(n), sram("sram", c.cfg), cs(c), ref(c.cfg.banks, c.cfg.ports_per_bank),
+        conflicts(c.cfg.banks, 0), stalls(c.cfg.banks, 0), initiator("initiator") {
+    initiator.bind(sram.socket);
+    SC_THREAD(run);
+  }
+
+  unsigned bank_of_row(uint64_t row) const {
+    const MultiBankSram::Config& c = cs.cfg;
+    if (c.interleave == MultiBankSram::Config::Word) return unsigned(row % c.banks);
+    return unsigned(std::min<uint64_t>(row * c.bank_width_bytes / (c.size_bytes / c.banks), c.banks - 1));
+  }
+
+  // The reference timing of an access of `len` bytes at addr, streaming width `sw`, issued at
+  // local time `delay`: the delay it returns, and the conflicts it adds.
+  sc_time expect(bool is_read, uint64_t addr, uint64_t len, uint64_t sw, const sc_time& delay) {
+    const MultiBankSram::Config& c = cs.cfg;
+    const uint64_t period = c.clock_period.value(), now = sc_core::sc_time_stamp().value();
+    const uint64_t x = now + delay.value(), cycle = (x + period - 1) / period;
+    max_lead = std::max(max_lead, cycle - now / period);
+    const uint64_t latency = is_read ? c.read_latency_cycles : c.write_latency_cycles;
+    const uint64_t extent = std::min(len, sw), w = c.bank_width_bytes;
+    std::vector<uint64_t> rows(c.banks, 0);
+    const auto tally = [&](uint64_t n, uint64_t times) {
+      if (n == 0) return;
+      for (uint64_t r = addr / w; r <= (addr + n - 1) / w; ++r) rows[bank_of_row(r)] += times;
+    };
+    tally(extent, len / extent);
+    tally(len % extent, 1);
+    uint64_t done = cycle;
+    for (unsigned b = 0; b < c.banks; ++b) {
+      if (rows[b] == 0) continue;
+      const uint64_t start = ref.reserve(b, cycle, rows[b] * latency);
+      done = std::max(done, start + rows[b] * latency);
+      if (start > cycle) {
+        ++conflicts[b];
+        stalls[b] += start - cycle;
+        ++conflicted;
+        max_stall = std::max(max_stall, start - cycle);
+      }
+    }
+    return sc_time::from_value(done * period - now);
+  }
+
+  void one(std::mt19937_64& rng, const sc_time& delay0) {
+    const MultiBankSram::Config& c = cs.cfg;
+    const uint64_t stripe = uint64_t(c.banks) * c.bank_width_bytes;
+    const bool is_read = rng() % 3 != 0;
+    uint64_t len = 1 + rng() % stripe, sw = len;
+    switch (rng() % 8) {
+      case 0: len = 1 + rng() % (3 * stripe); sw = len; break;       // a burst: rows repeat on banks
+      case 1: sw = 1 + rng() % len; len += rng() % (2 * stripe); break;  // a streaming width
+      default: break;
+    }
+    const uint64_t extent = std::min(len, sw);
+    const uint64_t addr = rng() % (c.size_bytes - extent + 1);
+    const sc_time want = expect(is_read, addr, len, sw, delay0);
+    std::vector<uint8_t> data(len, 0x5A);
+    sc_time delay = delay0;
+    tlm::tlm_response_status st;
+    if (sw == len && rng() % 2) {
+      st = sram.access(is_read, addr, data.data(), len, delay);
+    } else {
+      payload.set_command(is_read ? tlm::TLM_READ_COMMAND : tlm::TLM_WRITE_COMMAND);
+      payload.set_address(addr);
+      payload.set_data_ptr(data.data());
+      payload.set_data_length(uint32_t(len));
+      payload.set_streaming_width(uint32_t(sw));
+      payload.set_byte_enable_ptr(nullptr);
+      payload.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+      initiator->b_transport(payload, delay);
+      st = payload.get_response_status();
+    }
+    ++accesses;
+    if ((st != tlm::TLM_OK_RESPONSE || delay != want) && mismatches.size() < 5)
+      mismatches.push_back("access " + std::to_string(accesses) + " at " + std::to_string(addr) + " len " +
+                           std::to_string(len) + " sw " + std::to_string(sw) + " issued at " +
+                           (sc_core::sc_time_stamp() + delay0).to_string() + ": delay " + delay.to_string() +
+                           ", reference " + want.to_string());
+  }
+
+  void run() {
+    std::mt19937_64 rng(cs.seed);
+    const sc_time period = cs.cfg.clock_period;
+    for (int step = 0; step < 1500; ++step) {
+      const unsigned kind = unsigned(rng() % 100);
+      sc_time delay = period * double(rng() % 40) + sc_time::from_value(rng() % period.value());
+      if (kind < 3) delay = period * double(4000 + rng() % 70000);  // far ahead: the window grows
+      if (kind >= 90) {
+        // A queue: the same address many times at one local time (hundreds of cycles deep).
+        const uint64_t addr = rng() % (cs.cfg.size_bytes - 4);
+        const int n = 20 + int(rng() % 120);
+        for (int k = 0; k < n; ++k) {
+          const sc_time want = expect(true, addr, 4, 4, delay);
+          uint32_t v = 0;
+          sc_time d = delay;
+          sram.access(true, addr, reinterpret_cast<uint8_t*>(&v), 4, d);
+          ++accesses;
+          if (d != want && mismatches.size() < 5)
+            mismatches.push_back("queued access " + std::to_string(k) + " at " + std::to_string(addr) + ": delay " +
+                                 d.to_string() + ", reference " + want.to_string());
+        }
+      } else {
+        one(rng, delay);
+      }
+      if (rng() % 5 == 0) {  // simulated time moves on: the calendar drops its past
+        wait(period * double(rng() % 300) + sc_time::from_value(rng() % period.value()));
+        ++waits;
+      }
+    }
+  }
+};
+
+TEST(MultiBankSram, CalendarsMatchAReferenceOnRandomStreams) {
+  std::vector<CalendarCase> cases;
+  const unsigned geometries[][3] = {
+      // banks, ports, bank width
+      {64, 1, 4}, {33, 1, 4}, {17, 1, 8}, {9, 1, 16}, {5, 1, 4}, {3, 1, 3}, {2, 1, 8}, {1, 1, 4},
+      {32, 1, 4}, {8, 1, 16}, {4, 2, 4}, {3, 3, 4}, {1, 2, 4}, {70, 1, 4}, {40, 2, 4}, {130, 1, 2},
+  };
+  unsigned seed = 1;
+  for (const auto& g : geometries) {
+    for (int variant = 0; variant < 2; ++variant) {
+      MultiBankSram::Config c;
+      c.banks = g[0];
+      c.ports_per_bank = g[1];
+      c.bank_width_bytes = g[2];
+      c.size_bytes = uint64_t(c.banks) * c.bank_width_bytes * 64;
+      c.interleave = variant == 1 && seed % 3 == 0 ? MultiBankSram::Config::Block : MultiBankSram::Config::Word;
+      c.read_latency_cycles = variant == 0 ? 1 : 1 + seed % 4;
+      c.write_latency_cycles = variant == 0 ? 1 + seed % 2 : (seed % 5 == 0 ? 70 : 2 + seed % 3);
+      c.clock_period = ns(10);
+      cases.push_back({c, seed++});
+    }
+  }
+  std::vector<std::unique_ptr<RandomStream>> streams;
+  for (size_t i = 0; i < cases.size(); ++i)
+    streams.push_back(std::make_unique<RandomStream>(("stream" + std::to_string(i)).c_str(), cases[i]));
+  sc_core::sc_start();
+  uint64_t conflicted = 0, max_stall = 0, max_lead = 0, waits = 0;
+  for (size_t i = 0; i < streams.size(); ++i) {
+    const RandomStream& s = *streams[i];
+    const MultiBankSram::Config& c = s.cs.cfg;
+    SCOPED_TRACE("banks " + std::to_string(c.banks) + ", ports " + std::to_string(c.ports_per_bank) + ", width " +
+                 std::to_string(c.bank_width_bytes) + ", latencies " + std::to_string(c.read_latency_cycles) + "/" +
+                 std::to_string(c.write_latency_cycles) +
+                 (c.interleave == MultiBankSram::Config::Block ? ", block" : ", word") + " interleave");
+    EXPECT_GT(s.accesses, 1500u);
+    for (const std::string& m : s.mismatches) ADD_FAILURE() << m;
+    for (unsigned b = 0; b < c.banks; ++b) {
+      EXPECT_EQ(s.sram.conflicts(b), s.conflicts[b]) << "bank " << b;
+      EXPECT_EQ(s.sram.conflict_stall_cycles(b), s.stalls[b]) << "bank " << b;
+    }
+    conflicted += s.conflicted;
+    max_stall = std::max(max_stall, s.max_stall);
+    max_lead = std::max(max_lead, s.max_lead);
+    waits += s.waits;
+  }
+  // The streams reach what they are meant to: conflicts, deep queues, far leads, time moving.
+  EXPECT_GT(conflicted, 10000u);
+  EXPECT_GT(max_stall, 200u);
+  EXPECT_GT(max_lead, 60000u);
+  EXPECT_GT(waits, 1000u);
 }
 
 }  // namespace
