@@ -4,12 +4,14 @@
 #include "arborist/vp/control/control_unit.hpp"
 
 // Arborist (the paper's Algorithm 1) on the shared datapath; the golden twin is
-// host/src/arborist.cpp, and this file follows it step for step. Each round:
-//  1. the Manager reactivates hibernating trees whose wavefront minimum fell below their
-//     overrider's, and takes the top of every active tree's Tree Unit (a top whose state entry
-//     no longer names that tree, open, at that cost is stale and is popped: lazy deletion);
-//  2. once the goal has been a top, the cross-tree check prunes every tree whose wavefront
-//     cannot beat g(goal) (g + the l2 heuristic, over a scan of its heap);
+// host/src/arborist.cpp, and this file follows it step for step. The Arborist Manager takes
+// the decisions on its state table (reactivation, selection, goal detection, waking a tree,
+// the cross-tree check, hibernation, split grants), reading the trees' tops through the
+// Tree Units; this policy runs the stages around them. Each round:
+//  1. the Manager reactivates hibernating trees whose wavefront cost fell below their
+//     overrider's, and selects the top of every active tree (lazy deletion of stale tops);
+//  2. once the goal has been a top, the Manager's cross-tree check prunes every tree whose
+//     wavefront cannot beat g(goal) (g + the l2 heuristic, over a scan of its heap);
 //  3. each top z expands with its own local time from the round's start: Near(z), the query
 //     identifier's PropagatingPoints(z), Near(x), the min-connect units (the tree's own open
 //     nodes, or every tree's), the collision units; a valid edge is a claim. Nothing is written
@@ -18,9 +20,9 @@
 //     then every x of every tree through one execute stage (the blocks' batches);
 //  4. the z's close, the Commit Arbiter keeps the minimum claim per node, and each winner that
 //     improves g(x) is written and pushed on its tree's heap; a victim tree still active
-//     hibernates;
+//     hibernates (the Manager arbitrates);
 //  5. each expanded tree may split (the Split Detector on its wavefront) while fewer than
-//     NUM_TREES trees live; the nodes beyond the cut move to a new tree on a free Tree Unit.
+//     NUM_TREES trees live; the nodes beyond the cut move to a new tree the Manager grants.
 namespace arborist::vp {
 
 using accel::NodeSet;
@@ -29,11 +31,8 @@ using accel::Slot;
 using regmap::ErrorCode;
 using sc_core::sc_time;
 using toolbox::ArboristManagerIf;
-using Life = toolbox::ArboristManagerIf::Lifecycle;
-
-namespace {
-constexpr float kInf = std::numeric_limits<float>::infinity();
-}  // namespace
+using toolbox::ManagerFault;
+using toolbox::ManagerSplit;
 
 uint32_t ControlUnit::search_arborist(sc_time& t) {
   ArboristManagerIf& m = *b_.manager;
@@ -50,7 +49,30 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     b_.trees[unit]->begin_heap(spill_share ? q_.heap_spill_addr + uint64_t(unit) * spill_share : 0, spill_share);
   };
   const auto unit_of = [&](uint32_t tree) -> TreeUnitIf& { return *b_.trees[m.tree(tree).unit]; };
-  m.begin(static_cast<unsigned>(b_.trees.size()));
+  // The Manager's reads: the Tree Units' heaps and state tables, Point Memory.
+  struct Reads : toolbox::ManagerReadIf {
+    ControlUnit& cu;
+    explicit Reads(ControlUnit& c) : cu(c) {}
+    bool heap_empty(int unit) const override { return cu.b_.trees[unit]->empty(); }
+    SramHeap::Entry heap_top(int unit, sc_time& t) override { return cu.b_.trees[unit]->top_entry(t); }
+    bool heap_pop(int unit, sc_time& t) override { return cu.b_.trees[unit]->pop(t) == TreeUnitIf::Status::Ok; }
+    bool heap_scan(int unit, std::vector<SramHeap::Entry>& out, sc_time& t) override {
+      return cu.b_.trees[unit]->scan(out, t) == TreeUnitIf::Status::Ok;
+    }
+    bool read_state(int unit, Slot s, NodeState& st, sc_time& t) override {
+      return cu.b_.trees[unit]->read_state(s, st, t) == TreeUnitIf::Status::Ok;
+    }
+    bool read_point(Slot s, float* p, sc_time& t) override { return cu.read_point(s, p, t); }
+  } reads(*this);
+  toolbox::ManagerQuery mq;
+  mq.units = static_cast<unsigned>(b_.trees.size());
+  mq.max_trees = trees_max;
+  mq.goal = goal_slot_;
+  mq.heuristic = q_.heuristic;
+  mq.metric = metric_;
+  mq.goal_point = q_.goal;
+  mq.reads = &reads;
+  m.begin(mq);
   for (size_t u = 0; u < b_.trees.size(); ++u)
     if (u < trees_max) give_heap(int(u));
   NodeState st{};
@@ -71,154 +93,50 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     if (!tracking || tree < 0 || m.tree(uint32_t(tree)).unit == ArboristManagerIf::kNoUnit) return;
     if (!b_.split->track(unsigned(m.tree(uint32_t(tree)).unit), s, delta, t)) status_ok = false;
   };
-
-  // A tree's wavefront top, validated against the state table (false: none, the tree is dead).
-  const auto clean_top = [&](uint32_t tree, SramHeap::Entry& top) -> bool {
-    if (m.tree(tree).unit == ArboristManagerIf::kNoUnit) return false;
-    TreeUnitIf& u = unit_of(tree);
-    while (!u.empty()) {
-      top = u.top_entry(t);
-      if (u.read_state(top.slot, st, t) != TreeUnitIf::Status::Ok) {
-        status_ok = false;
-        return false;
-      }
-      if (st.tree() == tree && st.set() == NodeSet::Open && st.g == top.g) return true;
-      if (u.pop(t) != TreeUnitIf::Status::Ok) {
-        status_ok = false;
-        return false;
-      }
-    }
-    m.release(tree);  // its wavefront emptied: it can never grow again
-    return false;
-  };
-  const auto wavefront_min = [&](int64_t tree) -> float {
-    SramHeap::Entry top{};
-    if (tree < 0 || m.tree(uint32_t(tree)).state == Life::Pruned || !clean_top(uint32_t(tree), top)) return kInf;
-    return top.g;
-  };
-  const auto live_trees = [&]() -> uint32_t {
-    uint32_t n = 0;
-    const std::vector<uint32_t> holders = m.holders();
-    SramHeap::Entry top{};
-    for (uint32_t tree : holders) n += m.tree(tree).state != Life::Pruned && clean_top(tree, top);
-    return n;
-  };
-  struct Top {
-    uint32_t tree;
-    Slot z;
-    float g;
-  };
-  std::vector<Top> Z;
-  const auto tops = [&]() {
-    Z.clear();
-    m.charge_round(t);
-    const std::vector<uint32_t> holders = m.holders();
-    SramHeap::Entry top{};
-    for (uint32_t tree : holders)
-      if (m.tree(tree).state == Life::Active && clean_top(tree, top)) Z.push_back({tree, top.slot, top.g});
-  };
+  toolbox::ManagerSelection sel;
+  const std::vector<toolbox::ManagerTop>& Z = sel.tops;
 
   // The root tree: the start node, open at cost 0.
-  const int64_t root = m.create(t);
+  const int64_t root = m.create_root(t);
   st = NodeState{0.0f, accel::kNoSlot, 0, NodeState::make_flags(NodeSet::Open, uint32_t(root))};
   if (b_.trees[0]->write_fields(start_slot_, st, TreeUnitIf::kG | TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok ||
       b_.trees[0]->push(0.0f, start_slot_, t) != TreeUnitIf::Status::Ok)
     return bus();
   track(root, start_slot_, +1);
-  bool reached = false;
   float qz[7], p[7];
   // Cycles between two local times of this query (the round's phases).
   const auto cycles = [this](const sc_time& a, const sc_time& b) { return cfg_.clock.cycles_between(a, b); };
   for (;;) {
     if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");
     const sc_time round_start = t;
-    // Step 3: reactivation (an empty or pruned overrider counts as +inf).
-    for (uint32_t tree : std::vector<uint32_t>(m.holders())) {
-      ArboristManagerIf::Tree& tr = m.tree(tree);
-      if (tr.state != Life::Hibernating) continue;
-      m.charge_table(t);
-      if (wavefront_min(tree) < wavefront_min(tr.overrider)) {
-        m.tree(tree).state = Life::Active;
-        ++m.tree(tree).reactivations;
-        ++c.reactivations;
-      }
-    }
-    tops();
-    if (!status_ok) return bus();
+    // Step 3: reactivation, then the active trees' tops (the goal among them: reached).
+    const bool reactivated_ok = m.reactivate(t);
+    m.select(sel, t);
+    if (!reactivated_ok || !sel.ok) return bus();
     if (Z.empty()) {
-      // No active tree can expand: wake the hibernating tree with the lowest wavefront.
-      int64_t best = -1;
-      float best_g = kInf;
-      for (uint32_t tree : std::vector<uint32_t>(m.holders())) {
-        if (m.tree(tree).state != Life::Hibernating) continue;
-        const float g = wavefront_min(tree);
-        if (g < best_g) {
-          best_g = g;
-          best = tree;
-        }
-      }
-      if (!status_ok) return bus();
-      if (best < 0) break;
-      m.tree(uint32_t(best)).state = Life::Active;
-      ++m.tree(uint32_t(best)).reactivations;
-      ++c.reactivations;
+      // No active tree can expand: the Manager wakes the hibernating tree with the lowest wavefront.
+      bool ok = true;
+      const int64_t woke = m.wake(t, ok);
+      if (!ok) return bus();
+      if (woke < 0) break;
       continue;
     }
-    for (const Top& z : Z)
-      if (z.z == goal_slot_) reached = true;
-    if (reached) {
+    if (m.reached()) {
       if (!q_.termination_check) break;
-      // Step 4: the cross-tree optimality check.
+      // Step 4: the cross-tree optimality check against g(goal).
       if (b_.trees[0]->read_state(goal_slot_, st, t) != TreeUnitIf::Status::Ok) return bus();
-      const float g_goal = st.g;
-      for (uint32_t tree = 0; tree < m.trees(); ++tree) {
-        ArboristManagerIf::Tree& tr = m.tree(tree);
-        if (tr.state == Life::Pruned) continue;
-        float bound = kInf;
-        SramHeap::Entry top{};
-        // The top alone already beats g(goal): the tree stays, no scan needed (same decision).
-        if (clean_top(tree, top)) {
-          float h = 0.0f;
-          if (q_.heuristic) {
-            if (!read_point(top.slot, p, t)) return bus_error("Point Memory");
-            h = metric_.dist(p, q_.goal.data());
-          }
-          bound = top.g + h;
-        }
-        if (!status_ok) return bus();
-        if (!(bound < g_goal) && m.tree(tree).unit != ArboristManagerIf::kNoUnit) {
-          bound = kInf;
-          TreeUnitIf& u = unit_of(tree);
-          if (u.scan(scan_, t) != TreeUnitIf::Status::Ok) return bus();
-          for (const auto& e : scan_) {
-            if (u.read_state(e.slot, st, t) != TreeUnitIf::Status::Ok) return bus();
-            if (st.tree() != tree || st.set() != NodeSet::Open || st.g != e.g) continue;
-            float h = 0.0f;
-            if (q_.heuristic) {
-              if (!read_point(e.slot, p, t)) return bus_error("Point Memory");
-              h = metric_.dist(p, q_.goal.data());
-            }
-            bound = std::min(bound, e.g + h);
-          }
-        }
-        m.charge_table(t);
-        if (!(bound < g_goal)) {
-          tr.state = Life::Pruned;
-          ++c.trees_pruned;
-          m.release(tree);
-        }
-      }
-      if (live_trees() == 0) break;
-      tops();
-      if (!status_ok) return bus();
+      const toolbox::ManagerCheck chk = m.check(st.g, t);
+      if (chk.fault == ManagerFault::PointMemory) return bus_error("Point Memory");
+      if (chk.fault == ManagerFault::TreeUnit) return bus();
+      bool live_ok = true;
+      const uint32_t live = m.live(t, live_ok);
+      if (!live_ok) status_ok = false;
+      if (live == 0) break;
+      m.select(sel, t);
+      if (!status_ok || !sel.ok) return bus();
       if (Z.empty()) continue;
     }
-    c.manage_cycles += cycles(round_start, t);
-    ++c.rounds;
-    c.expansions += Z.size();
-    c.active_sum += Z.size();
-    c.peak_active = std::max<uint64_t>(c.peak_active, Z.size());
-    for (const Top& z : Z) ++m.tree(z.tree).expansions;
+    m.record_round(Z, cycles(round_start, t));
     expansions_ += Z.size();
 
     // Expansion: every tree from the round's start, read-only on the state table. Issue:
@@ -263,7 +181,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
 
     // The expanded nodes leave the wavefront before the claims commit, so a node expanded in
     // this round and overridden in the same round reopens in the winner's tree.
-    for (const Top& z : Z) {
+    for (const toolbox::ManagerTop& z : Z) {
       TreeUnitIf& u = unit_of(z.tree);
       if (u.pop(t) != TreeUnitIf::Status::Ok) return bus();
       st = NodeState{0.0f, accel::kNoSlot, 0, NodeState::make_flags(NodeSet::Closed, z.tree)};
@@ -276,19 +194,8 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       TreeUnitIf& u = unit_of(w.tree);
       if (u.read_state(w.x, st, t) != TreeUnitIf::Status::Ok) return bus();
       if (!(w.cost < st.g)) continue;
-      if (st.set() != NodeSet::Unvisited && st.tree() != w.tree) {
-        ++c.overrides;
-        ++m.tree(w.tree).overrides;
-        ArboristManagerIf::Tree& victim = m.tree(st.tree());
-        ++victim.overridden;
-        m.charge_table(t);
-        if (victim.state == Life::Active) {
-          victim.state = Life::Hibernating;
-          victim.overrider = w.tree;
-          ++victim.hibernations;
-          ++c.hibernations;
-        }
-      }
+      // ResolveClaim: an override, arbitrated by the Manager (the victim may hibernate).
+      if (st.set() != NodeSet::Unvisited && st.tree() != w.tree) m.override_claim(w.tree, st.tree(), t);
       if (st.set() == NodeSet::Open) track(st.tree(), w.x, -1);
       track(w.tree, w.x, +1);
       const NodeState claim{w.cost, w.parent, 0, NodeState::make_flags(NodeSet::Open, w.tree)};
@@ -304,11 +211,11 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     // leaves nodes on both sides of its cut) and each split adds one.
     c.commit_cycles += cycles(commit_start, t);
     const sc_time split_start = t;
-    uint32_t live = live_trees();
-    for (const Top& z : Z) {
-      if (!(live < trees_max) || m.tree(z.tree).state == Life::Pruned) continue;
+    if (!m.begin_splits(t)) status_ok = false;
+    for (const toolbox::ManagerTop& z : Z) {
+      // Not while NUM_TREES trees live, nor for a pruned tree or one whose wavefront emptied.
+      if (!m.may_split(z.tree)) continue;
       if (!status_ok) return bus();
-      if (m.tree(z.tree).unit == ArboristManagerIf::kNoUnit) continue;  // its wavefront emptied: nothing to split
       TreeUnitIf& u = unit_of(z.tree);
       toolbox::SplitDecision dec{};
       if (tracking) {
@@ -344,18 +251,15 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
         if (!read_ok) return bus_error("the Split Detector");
         if (!dec.split) continue;
       }
-      const int64_t nt = m.create(t);
-      if (nt < 0)
+      const ManagerSplit grant = m.split(z.tree, t);
+      if (grant.status == ManagerSplit::Status::NoFreeUnit)
         return error(ErrorCode::BAD_CONFIG, "a split found no free Tree Unit (NUM_TREES exceeds the Tree Units)");
-      if (uint64_t(nt) > NodeState::kMaxTreeId)
+      if (grant.status == ManagerSplit::Status::TooManyTrees)
         return error(ErrorCode::BAD_CONFIG, "the query created more trees than the state table's tree field holds");
-      give_heap(m.tree(uint32_t(nt)).unit);
-      if (tracking) b_.split->track_clear(unsigned(m.tree(uint32_t(nt)).unit));
-      TreeUnitIf& nu = unit_of(uint32_t(nt));
-      ++c.splits;
-      ++m.tree(z.tree).splits;
-      m.tree(uint32_t(nt)).born_from = z.tree;
-      ++live;
+      const uint32_t nt = grant.tree;
+      give_heap(grant.unit);
+      if (tracking) b_.split->track_clear(unsigned(grant.unit));
+      TreeUnitIf& nu = unit_of(nt);
       for (size_t k = 0; k < front_.size(); ++k) {
         if (!read_point(front_[k], p, t)) return bus_error("Point Memory");
         if (!(p[dec.dim] > dec.cut)) continue;
@@ -374,7 +278,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
   }
   if (!status_ok) return bus();
   if (b_.trees[0]->read_state(goal_slot_, st, t) != TreeUnitIf::Status::Ok) return bus();
-  sum_.found = reached && st.g < kInf;
+  sum_.found = m.reached() && st.g < std::numeric_limits<float>::infinity();
   return 0;
 }
 

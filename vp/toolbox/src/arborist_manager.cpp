@@ -1,15 +1,23 @@
 #include "arborist/vp/toolbox/arborist_manager.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace arborist::vp::toolbox {
 
+namespace {
+constexpr float kInf = std::numeric_limits<float>::infinity();
+}  // namespace
+
 ArboristManager::ArboristManager(sc_core::sc_module_name name, const Config& cfg) : sc_module(name), cfg_(cfg) {}
 
-void ArboristManager::begin(unsigned units) {
+void ArboristManager::begin(const ManagerQuery& q) {
+  q_ = q;
   table_.clear();
   holders_.clear();
-  unit_owner_.assign(units, -1);
+  unit_owner_.assign(q.units, -1);
+  reached_ = false;
+  live_ = 0;
   c_ = Counters{};
 }
 
@@ -33,10 +41,222 @@ int64_t ArboristManager::create(sc_core::sc_time& t) {
 
 void ArboristManager::release(uint32_t id) {
   Tree& tr = table_[id];
+  tr.wavefront = kInf;
   if (tr.unit == kNoUnit) return;
   unit_owner_[tr.unit] = -1;
   tr.unit = kNoUnit;
   holders_.erase(std::find(holders_.begin(), holders_.end(), id));
+}
+
+ArboristManager::Top ArboristManager::read_top(uint32_t id, SramHeap::Entry& top, sc_core::sc_time& t) {
+  Tree& tr = table_[id];
+  if (tr.unit == kNoUnit) return Top::None;
+  ManagerReadIf& r = *q_.reads;
+  while (!r.heap_empty(tr.unit)) {
+    top = r.heap_top(tr.unit, t);
+    accel::NodeState st{};
+    if (!r.read_state(tr.unit, top.slot, st, t)) return Top::Error;
+    if (st.tree() == id && st.set() == accel::NodeSet::Open && st.g == top.g) {
+      tr.wavefront = top.g;
+      return Top::Valid;
+    }
+    if (!r.heap_pop(tr.unit, t)) return Top::Error;
+  }
+  release(id);  // its wavefront emptied: it can never grow again
+  return Top::None;
+}
+
+float ArboristManager::wavefront_cost(int64_t id, sc_core::sc_time& t, bool& error) {
+  if (id < 0 || table_[id].state == Lifecycle::Pruned) return kInf;
+  SramHeap::Entry top{};
+  const Top r = read_top(uint32_t(id), top, t);
+  if (r == Top::Error) error = true;
+  return r == Top::Valid ? table_[id].wavefront : kInf;
+}
+
+bool ArboristManager::heuristic(accel::Slot s, float& h, sc_core::sc_time& t) {
+  h = 0.0f;
+  if (!q_.heuristic) return true;
+  float p[7];
+  if (!q_.reads->read_point(s, p, t)) return false;
+  h = q_.metric.dist(p, q_.goal_point.data());
+  return true;
+}
+
+void ArboristManager::prune(uint32_t id) {
+  table_[id].state = Lifecycle::Pruned;
+  ++c_.trees_pruned;
+  release(id);
+}
+
+bool ArboristManager::reactivate(sc_core::sc_time& t) {
+  bool error = false;
+  for (uint32_t id : std::vector<uint32_t>(holders_)) {
+    if (table_[id].state != Lifecycle::Hibernating) continue;
+    charge_table(t);
+    // An empty or pruned overrider counts as +inf.
+    const float own = wavefront_cost(id, t, error);
+    const float overrider = wavefront_cost(table_[id].overrider, t, error);
+    if (own < overrider) {
+      table_[id].state = Lifecycle::Active;
+      ++table_[id].reactivations;
+      ++c_.reactivations;
+    }
+  }
+  return !error;
+}
+
+void ArboristManager::select(ManagerSelection& out, sc_core::sc_time& t) {
+  out.tops.clear();
+  out.goal = false;
+  out.ok = true;
+  charge_round(t);
+  SramHeap::Entry top{};
+  for (uint32_t id : std::vector<uint32_t>(holders_)) {
+    if (table_[id].state != Lifecycle::Active) continue;
+    const Top r = read_top(id, top, t);
+    if (r == Top::Valid) out.tops.push_back({id, top.slot, top.g});
+    if (r == Top::Error) out.ok = false;
+  }
+  for (const ManagerTop& z : out.tops)
+    if (z.z == q_.goal) out.goal = true;
+  reached_ = reached_ || out.goal;
+}
+
+int64_t ArboristManager::wake(sc_core::sc_time& t, bool& ok) {
+  int64_t best = -1;
+  float best_g = kInf;
+  bool error = false;
+  for (uint32_t id : std::vector<uint32_t>(holders_)) {
+    if (table_[id].state != Lifecycle::Hibernating) continue;
+    const float g = wavefront_cost(id, t, error);
+    if (g < best_g) {
+      best_g = g;
+      best = id;
+    }
+  }
+  ok = !error;
+  if (error || best < 0) return -1;
+  table_[best].state = Lifecycle::Active;
+  ++table_[best].reactivations;
+  ++c_.reactivations;
+  return best;
+}
+
+ManagerCheck ArboristManager::check(float g_goal, sc_core::sc_time& t) {
+  ManagerCheck out;
+  ManagerReadIf& r = *q_.reads;
+  for (uint32_t id = 0; id < table_.size(); ++id) {
+    if (table_[id].state == Lifecycle::Pruned) continue;
+    float bound = kInf, h = 0.0f;
+    SramHeap::Entry top{};
+    // The top alone already beats g(goal): the tree stays, no scan needed (same decision).
+    const Top tp = read_top(id, top, t);
+    if (tp == Top::Error) {
+      out.fault = ManagerFault::TreeUnit;
+      return out;
+    }
+    if (tp == Top::Valid) {
+      if (!heuristic(top.slot, h, t)) {
+        out.fault = ManagerFault::PointMemory;
+        return out;
+      }
+      bound = top.g + h;
+    }
+    const int unit = table_[id].unit;
+    if (!(bound < g_goal) && unit != kNoUnit) {
+      bound = kInf;
+      if (!r.heap_scan(unit, scan_, t)) {
+        out.fault = ManagerFault::TreeUnit;
+        return out;
+      }
+      for (const SramHeap::Entry& e : scan_) {
+        accel::NodeState st{};
+        if (!r.read_state(unit, e.slot, st, t)) {
+          out.fault = ManagerFault::TreeUnit;
+          return out;
+        }
+        if (st.tree() != id || st.set() != accel::NodeSet::Open || st.g != e.g) continue;
+        if (!heuristic(e.slot, h, t)) {
+          out.fault = ManagerFault::PointMemory;
+          return out;
+        }
+        bound = std::min(bound, e.g + h);
+      }
+    }
+    charge_table(t);
+    if (!(bound < g_goal)) {
+      prune(id);
+      ++out.pruned;
+    }
+  }
+  return out;
+}
+
+uint32_t ArboristManager::live(sc_core::sc_time& t, bool& ok) {
+  uint32_t n = 0;
+  ok = true;
+  SramHeap::Entry top{};
+  for (uint32_t id : std::vector<uint32_t>(holders_)) {
+    if (table_[id].state == Lifecycle::Pruned) continue;
+    const Top r = read_top(id, top, t);
+    n += r == Top::Valid;
+    if (r == Top::Error) ok = false;
+  }
+  return n;
+}
+
+void ArboristManager::record_round(const std::vector<ManagerTop>& tops, uint64_t manage_cycles) {
+  c_.manage_cycles += manage_cycles;
+  ++c_.rounds;
+  c_.expansions += tops.size();
+  c_.active_sum += tops.size();
+  c_.peak_active = std::max<uint64_t>(c_.peak_active, tops.size());
+  for (const ManagerTop& z : tops) ++table_[z.tree].expansions;
+}
+
+bool ArboristManager::override_claim(uint32_t winner, uint32_t victim, sc_core::sc_time& t) {
+  ++c_.overrides;
+  ++table_[winner].overrides;
+  Tree& v = table_[victim];
+  ++v.overridden;
+  charge_table(t);
+  if (v.state != Lifecycle::Active) return false;
+  v.state = Lifecycle::Hibernating;
+  v.overrider = winner;
+  ++v.hibernations;
+  ++c_.hibernations;
+  return true;
+}
+
+bool ArboristManager::begin_splits(sc_core::sc_time& t) {
+  bool ok = true;
+  live_ = live(t, ok);
+  return ok;
+}
+
+bool ArboristManager::may_split(uint32_t id) const {
+  return live_ < q_.max_trees && table_[id].state != Lifecycle::Pruned && table_[id].unit != kNoUnit;
+}
+
+ManagerSplit ArboristManager::split(uint32_t parent, sc_core::sc_time& t) {
+  ManagerSplit out;
+  const int64_t nt = create(t);
+  if (nt < 0) {
+    out.status = ManagerSplit::Status::NoFreeUnit;
+    return out;
+  }
+  out.tree = uint32_t(nt);
+  out.unit = table_[nt].unit;
+  if (uint64_t(nt) > accel::NodeState::kMaxTreeId) {
+    out.status = ManagerSplit::Status::TooManyTrees;
+    return out;
+  }
+  ++c_.splits;
+  ++table_[parent].splits;
+  table_[nt].born_from = parent;
+  ++live_;
+  return out;
 }
 
 void ArboristManager::add_counters(CounterList& list, const std::string& p) const {

@@ -1,10 +1,11 @@
 #pragma once
 // The Arborist Manager: the manager state table (one entry per tree the query creates: its
-// lifecycle and the tree that overrode it) and the Tree Units it hands out. A tree holds a
-// Tree Unit from its creation until it is pruned or its wavefront empties (a tree whose
-// wavefront has emptied can never grow again: nodes join the tree that claims them); the unit
-// then serves the next split. The paper gives the table no size: it holds every tree of the
-// query, and trees_created reports how many that was.
+// summary, arborist_manager_if.hpp) and the Tree Units it hands out, and the decisions of the
+// paper's Algorithm 1 taken on it, each as the golden planner (host/src/arborist.cpp) takes
+// it. A tree holds a Tree Unit from its creation until it is pruned or its wavefront empties
+// (a tree whose wavefront has emptied can never grow again: nodes join the tree that claims
+// them); the unit then serves the next split. The paper gives the table no size: it holds
+// every tree of the query, and trees_created reports how many that was.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -32,20 +33,24 @@ class ArboristManager : public sc_core::sc_module, public ArboristManagerIf {
 
   ArboristManager(sc_core::sc_module_name name, const Config& cfg);
 
-  // A new query on `units` Tree Units: no trees.
-  void begin(unsigned units) override;
-  // A new tree, Active, on the lowest free Tree Unit; -1 when none is free (the caller checks
-  // the live-tree count first, so this does not happen with units >= NUM_TREES).
-  int64_t create(sc_core::sc_time& t) override;
-  // The tree gives its unit back (pruned, or its wavefront emptied).
-  void release(uint32_t tree) override;
-  Tree& tree(uint32_t id) override { return table_[id]; }
-  const Tree& tree(uint32_t id) const { return table_[id]; }
+  void begin(const ManagerQuery& q) override;
+  int64_t create_root(sc_core::sc_time& t) override { return create(t); }
+  const Tree& tree(uint32_t id) const override { return table_[id]; }
   uint32_t trees() const override { return static_cast<uint32_t>(table_.size()); }
   // The trees holding a unit, in ascending id (the order the golden planner visits trees in).
-  const std::vector<uint32_t>& holders() const override { return holders_; }
-  void charge_table(sc_core::sc_time& t) const override { t += cfg_.clock.cycles(cfg_.table_cycles); }
-  void charge_round(sc_core::sc_time& t) const override { t += cfg_.clock.cycles(cfg_.round_cycles); }
+  const std::vector<uint32_t>& holders() const { return holders_; }
+
+  bool reactivate(sc_core::sc_time& t) override;
+  void select(ManagerSelection& out, sc_core::sc_time& t) override;
+  int64_t wake(sc_core::sc_time& t, bool& ok) override;
+  bool reached() const override { return reached_; }
+  ManagerCheck check(float g_goal, sc_core::sc_time& t) override;
+  uint32_t live(sc_core::sc_time& t, bool& ok) override;
+  void record_round(const std::vector<ManagerTop>& tops, uint64_t manage_cycles) override;
+  bool override_claim(uint32_t winner, uint32_t victim, sc_core::sc_time& t) override;
+  bool begin_splits(sc_core::sc_time& t) override;
+  bool may_split(uint32_t tree) const override;
+  ManagerSplit split(uint32_t parent, sc_core::sc_time& t) override;
 
   Counters& counters() override { return c_; }
   const Counters& counters() const { return c_; }
@@ -57,10 +62,32 @@ class ArboristManager : public sc_core::sc_module, public ArboristManagerIf {
   void add_counters(CounterList& list, const std::string& prefix) const;
 
  private:
+  enum class Top { Valid, None, Error };
+  // A new tree, Active, on the lowest free Tree Unit; -1 when none is free.
+  int64_t create(sc_core::sc_time& t);
+  // The tree gives its unit back (pruned, or its wavefront emptied).
+  void release(uint32_t tree);
+  // The tree's wavefront top, validated against the state table: a top whose entry no longer
+  // names the tree, open, at that cost is stale and is popped (lazy deletion). None: no unit,
+  // or the wavefront emptied (the unit is released). Updates the tree's wavefront cost.
+  Top read_top(uint32_t tree, SramHeap::Entry& top, sc_core::sc_time& t);
+  // The tree's wavefront cost read now; +inf for no tree (-1), a pruned tree, an empty
+  // wavefront or a read error (error set).
+  float wavefront_cost(int64_t tree, sc_core::sc_time& t, bool& error);
+  // h(x, goal) of a node (0 without the heuristic); false: a Point Memory error.
+  bool heuristic(accel::Slot s, float& h, sc_core::sc_time& t);
+  void prune(uint32_t tree);
+  void charge_table(sc_core::sc_time& t) const { t += cfg_.clock.cycles(cfg_.table_cycles); }
+  void charge_round(sc_core::sc_time& t) const { t += cfg_.clock.cycles(cfg_.round_cycles); }
+
   Config cfg_;
+  ManagerQuery q_;
   std::vector<Tree> table_;
   std::vector<int64_t> unit_owner_;  // per Tree Unit: the tree holding it, -1 free
   std::vector<uint32_t> holders_;
+  std::vector<SramHeap::Entry> scan_;
+  bool reached_ = false;
+  uint32_t live_ = 0;  // the split window's live trees
   Counters c_;
 };
 

@@ -1,21 +1,84 @@
 #pragma once
-// The Arborist Manager's interface: the manager state table (per tree its lifecycle, its
-// overrider and its Tree Unit) and the Tree Units it hands out. Times are the caller's local
-// time. The TLM model is ArboristManager.
+// The Arborist Manager's interface: the manager state table with its per-tree summaries
+// (identity, lifecycle, overrider, Tree Unit, wavefront cost) and the decisions taken on it:
+// Step 3 reactivation, the selection of a round's active trees and goal detection, waking a
+// tree when none is active, the arbitration of an override (hibernation), the split grants
+// and the Step 4 cross-tree optimality check. What the Manager reads of the trees (their
+// Tree Units' heaps and state tables, Point Memory) comes through ManagerReadIf, which the
+// control unit serves. Times are the caller's local time. The TLM model is ArboristManager.
+#include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <systemc>
 
+#include "arborist/vp/common/types.hpp"
+#include "arborist/vp/toolbox/sram_heap.hpp"
+#include "arborist/workloads/space.hpp"
+
 namespace arborist::vp::toolbox {
+
+// The Manager's reads, on the Tree Unit `unit` or Point Memory; false: an error response.
+class ManagerReadIf {
+ public:
+  virtual ~ManagerReadIf() = default;
+  virtual bool heap_empty(int unit) const = 0;
+  virtual SramHeap::Entry heap_top(int unit, sc_core::sc_time& t) = 0;
+  virtual bool heap_pop(int unit, sc_core::sc_time& t) = 0;
+  virtual bool heap_scan(int unit, std::vector<SramHeap::Entry>& out, sc_core::sc_time& t) = 0;
+  virtual bool read_state(int unit, accel::Slot s, accel::NodeState& st, sc_core::sc_time& t) = 0;
+  virtual bool read_point(accel::Slot s, float* p, sc_core::sc_time& t) = 0;  // the node's dims floats
+};
+
+// A query as the Manager sees it.
+struct ManagerQuery {
+  unsigned units = 0;           // the Tree Units it hands out
+  uint32_t max_trees = 1;       // NUM_TREES: splits only while fewer trees live
+  accel::Slot goal = 0;         // the goal node (goal detection)
+  bool heuristic = true;        // the check's bound is g + h(x, goal); false: g alone
+  Metric<float> metric;         // h(x, goal): the datapath's metric from x's point to the goal
+  std::array<float, 7> goal_point{};
+  ManagerReadIf* reads = nullptr;
+};
+
+// A round's selection: the validated wavefront top of every active tree, in ascending tree id.
+struct ManagerTop {
+  uint32_t tree;
+  accel::Slot z;
+  float g;
+};
+struct ManagerSelection {
+  std::vector<ManagerTop> tops;
+  bool goal = false;  // the goal is one of the tops
+  bool ok = true;     // false: a read got an error response
+};
+
+// Where a decision failed: a Tree Unit read, or a Point Memory read (the check's h).
+enum class ManagerFault { None, TreeUnit, PointMemory };
+
+struct ManagerCheck {
+  ManagerFault fault = ManagerFault::None;
+  uint32_t pruned = 0;  // trees this check pruned
+};
+
+struct ManagerSplit {
+  enum class Status { Ok, NoFreeUnit, TooManyTrees } status = Status::Ok;
+  uint32_t tree = 0;  // the new tree (Ok, TooManyTrees)
+  int unit = -1;      // its Tree Unit (Ok, TooManyTrees)
+};
 
 class ArboristManagerIf {
  public:
   enum class Lifecycle : uint8_t { Active, Hibernating, Pruned };
+  // One entry of the manager state table: a tree's summary.
   struct Tree {
     Lifecycle state = Lifecycle::Active;
     int64_t overrider = -1;  // the tree whose claim hibernated this one (-1: none)
     int unit = -1;           // the Tree Unit it holds (-1: none, pruned or wavefront emptied)
+    // The wavefront cost: the tree's minimum open g as the Manager last read its top (+inf
+    // once the wavefront emptied or the tree was pruned). Every decision reads it first.
+    float wavefront = std::numeric_limits<float>::infinity();
     // This tree's share of the events (the Counters below count them for all trees).
     uint32_t born_from = 0;  // the tree it was split from (the root, tree 0, is born of no split: 0)
     uint64_t expansions = 0, splits = 0, overrides = 0, overridden = 0, hibernations = 0, reactivations = 0;
@@ -31,14 +94,33 @@ class ArboristManagerIf {
   };
 
   virtual ~ArboristManagerIf() = default;
-  virtual void begin(unsigned units) = 0;                  // a new query on `units` Tree Units
-  virtual int64_t create(sc_core::sc_time& t) = 0;         // a new tree on the lowest free unit; -1: none free
-  virtual void release(uint32_t tree) = 0;                 // the tree gives its unit back
-  virtual Tree& tree(uint32_t id) = 0;
+  virtual void begin(const ManagerQuery& q) = 0;  // a new query: no trees
+  // The root tree, Active on the lowest free unit; -1 when none is free.
+  virtual int64_t create_root(sc_core::sc_time& t) = 0;
+  virtual const Tree& tree(uint32_t id) const = 0;
   virtual uint32_t trees() const = 0;
-  virtual const std::vector<uint32_t>& holders() const = 0;  // trees holding a unit, ascending id
-  virtual void charge_table(sc_core::sc_time& t) const = 0;
-  virtual void charge_round(sc_core::sc_time& t) const = 0;
+  // Step 3: every hibernating tree whose wavefront cost is below its overrider's wakes.
+  // False: a read got an error response.
+  virtual bool reactivate(sc_core::sc_time& t) = 0;
+  // The tops of the active trees (stale tops are popped); sets reached() when the goal is one.
+  virtual void select(ManagerSelection& out, sc_core::sc_time& t) = 0;
+  // No tree active: the hibernating tree with the lowest wavefront cost wakes. The tree, or
+  // -1 when none (the search ends); ok = false: a read got an error response (none wakes).
+  virtual int64_t wake(sc_core::sc_time& t, bool& ok) = 0;
+  virtual bool reached() const = 0;  // the goal has been a top
+  // Step 4 against the goal's cost: prunes every tree whose wavefront bound cannot beat it.
+  virtual ManagerCheck check(float g_goal, sc_core::sc_time& t) = 0;
+  // The trees that can still grow (not pruned, a non-empty wavefront). ok = false: a read error.
+  virtual uint32_t live(sc_core::sc_time& t, bool& ok) = 0;
+  // A round expands `tops` (manage_cycles: selecting and checking them).
+  virtual void record_round(const std::vector<ManagerTop>& tops, uint64_t manage_cycles) = 0;
+  // ResolveClaim: `winner` took a node of `victim`; a victim still active hibernates (true).
+  virtual bool override_claim(uint32_t winner, uint32_t victim, sc_core::sc_time& t) = 0;
+  // Step 1: the round's split window opens (the live trees counted once); may_split says
+  // whether `tree` may try one now; split gives it a new tree on a free unit.
+  virtual bool begin_splits(sc_core::sc_time& t) = 0;  // false: a read error
+  virtual bool may_split(uint32_t tree) const = 0;
+  virtual ManagerSplit split(uint32_t parent, sc_core::sc_time& t) = 0;
   virtual Counters& counters() = 0;
 };
 
