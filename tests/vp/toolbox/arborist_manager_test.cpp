@@ -8,8 +8,8 @@
 // Each TEST runs in its own process (gtest_discover_tests) and builds its own hierarchy.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <deque>
 #include <limits>
 #include <map>
@@ -41,8 +41,8 @@ using arborist::vp::toolbox::ManagerSelection;
 using arborist::vp::toolbox::ManagerSplit;
 using Life = arborist::vp::toolbox::ArboristManagerIf::Lifecycle;
 using sc_core::SC_NS;
-using sc_core::SC_ZERO_TIME;
 using sc_core::sc_time;
+using sc_core::SC_ZERO_TIME;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
@@ -367,7 +367,7 @@ TEST(ArboristManager, CrossTreeCheckPrunesTreesThatCannotBeatTheGoalWithTheL2Heu
   EXPECT_EQ(b.m.tree(3).state, Life::Hibernating);
   EXPECT_EQ(b.m.tree(2).unit, -1);
   EXPECT_EQ(b.m.tree(2).wavefront, kInf);
-  EXPECT_EQ(b.f.scans, 2u);  // trees 1 and 2: their tops alone do not beat g(goal)
+  EXPECT_EQ(b.f.scans, 2u);     // trees 1 and 2: their tops alone do not beat g(goal)
   EXPECT_EQ(t, cycles(4 * 3));  // one table access per tree checked
   EXPECT_EQ(b.counter("trees_pruned"), 1u);
   EXPECT_EQ(b.counter("tree2.pruned"), 1u);

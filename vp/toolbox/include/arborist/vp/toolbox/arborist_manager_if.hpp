@@ -33,11 +33,11 @@ class ManagerReadIf {
 
 // A query as the Manager sees it.
 struct ManagerQuery {
-  unsigned units = 0;           // the Tree Units it hands out
-  uint32_t max_trees = 1;       // NUM_TREES: splits only while fewer trees live
-  accel::Slot goal = 0;         // the goal node (goal detection)
-  bool heuristic = true;        // the check's bound is g + h(x, goal); false: g alone
-  Metric<float> metric;         // h(x, goal): the datapath's metric from x's point to the goal
+  unsigned units = 0;      // the Tree Units it hands out
+  uint32_t max_trees = 1;  // NUM_TREES: splits only while fewer trees live
+  accel::Slot goal = 0;    // the goal node (goal detection)
+  bool heuristic = true;   // the check's bound is g + h(x, goal); false: g alone
+  Metric<float> metric;    // h(x, goal): the datapath's metric from x's point to the goal
   std::array<float, 7> goal_point{};
   ManagerReadIf* reads = nullptr;
 };
