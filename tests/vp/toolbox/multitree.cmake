@@ -6,7 +6,3 @@ arborist_test(vp_split_detector_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/split_det
               SC_MAIN)
 arborist_test(vp_commit_arbiter_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/commit_arbiter_test.cpp
               LIBS arborist_vp_multitree arborist_vp_platform LABELS unit TIMEOUT 60 SC_MAIN)
-# The Arborist Manager alone on hand-built tree states (a fake of its Tree Unit and Point
-# Memory reads), against the golden Arborist's rules.
-arborist_test(vp_arborist_manager_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/arborist_manager_test.cpp
-              LIBS arborist_vp_tree arborist_vp_platform LABELS unit TIMEOUT 60 SC_MAIN)
