@@ -12,8 +12,10 @@
 //     edge checks take more than 1024 states each (a tiny EDGE_RES), so every query ends (DONE
 //     or ERROR) within the bound: one still BUSY at the end is a finding;
 //   - STATUS as read: never DONE and ERROR together, neither while BUSY; after a query, exactly
-//     one of them, STATE and FOUND agreeing, ERROR_CODE a known ErrorCode (NONE or
-//     START_WHILE_BUSY with DONE); a DONE result's header in RAM agrees with the registers;
+//     one of them, STATE and FOUND agreeing, ERROR_CODE a known ErrorCode (NONE,
+//     START_WHILE_BUSY or HOST_BUILD_UNEXPECTED with DONE, HOST_BUILD_UNEXPECTED also after
+//     ERROR: a KD_READY while idle); a query waiting in HOST_BUILD is
+//     ended by CTRL.ABORT; a DONE result's header in RAM agrees with the registers;
 //   - one input in eight that starts a query runs twice in a row and leaves the same registers,
 //     RAM (the counter snapshot included) and bus access count: no state kept across queries.
 // The platform is elaborated once; each input starts by writing every RW register its reset
@@ -154,17 +156,17 @@ void check_status_read(uint32_t status) {
   FUZZ_CHECK(!found || done, "STATUS FOUND without DONE: " + hex(status));
   FUZZ_CHECK((status & ~0xffu) == 0, "STATUS reserved bits set: " + hex(status));
   const uint32_t st = field_state(status);
-  FUZZ_CHECK(st <= static_cast<uint32_t>(rm::State::ERROR), "STATUS.STATE is no State: " + hex(status));
+  FUZZ_CHECK(rm::is_valid<rm::State>(st), "STATUS.STATE is no State: " + hex(status));
   if (busy)
-    FUZZ_CHECK(st >= static_cast<uint32_t>(rm::State::LOAD) && st <= static_cast<uint32_t>(rm::State::WRITEBACK),
+    FUZZ_CHECK((st >= static_cast<uint32_t>(rm::State::LOAD) && st <= static_cast<uint32_t>(rm::State::WRITEBACK)) ||
+                   st == static_cast<uint32_t>(rm::State::HOST_BUILD),
                "BUSY in a state that is not a query phase: " + hex(status));
   if (done) FUZZ_CHECK(st == static_cast<uint32_t>(rm::State::DONE), "DONE with STATE not DONE: " + hex(status));
   if (error) FUZZ_CHECK(st == static_cast<uint32_t>(rm::State::ERROR), "ERROR with STATE not ERROR: " + hex(status));
 }
 
 void check_error_code_read(uint32_t code) {
-  FUZZ_CHECK(code <= static_cast<uint32_t>(rm::ErrorCode::CAPACITY_KD_MEMORY),
-             "ERROR_CODE is no ErrorCode: " + hex(code));
+  FUZZ_CHECK(rm::is_valid<rm::ErrorCode>(code), "ERROR_CODE is no ErrorCode: " + hex(code));
   FUZZ_CHECK(code != static_cast<uint32_t>(rm::ErrorCode::CAPACITY_NEIGHBOUR_CACHE),
              "the reserved CAPACITY_NEIGHBOUR_CACHE");
 }
@@ -187,17 +189,9 @@ struct Driver : sc_core::sc_module {
   bool finished = true, started = false;  // the program ran to its end; it started a query
   uint64_t queries = 0, skipped = 0;  // STARTs accepted; STARTs not written (too_much_work)
 
-  Driver(sc_core::sc_module_name n, vp::ArboristAccel& a, Ram& r, const vp::ArboristAccel::Config& cfg)
+  Driver(sc_core::sc_module_name n, vp::ArboristAccel& a, Ram& r)
       : sc_module(n), socket("socket"), accel(a), ram(r) {
-    lim.ram_base = kRamBase;
-    lim.ram_size = kRamSize;
-    lim.point_mem_bytes = accel.points.capacity();
-    lim.state_mem_bytes = cfg.state_mem.size_bytes;
-    lim.map_mem_bytes = cfg.map_mem.size_bytes;
-    lim.max_trees = cfg.tree_units;
-    lim.max_lookahead = 0;
-    lim.max_hist_bins = cfg.split.max_bins;
-    lim.variants_mask = 1u << 0 | 1u << 1 | 1u << 2;
+    lim = accel.control.decoder_limits();
     SC_HAS_PROCESS(Driver);
     SC_THREAD(run);
   }
@@ -260,6 +254,7 @@ struct Driver : sc_core::sc_module {
     if (q.counters_addr && q.counters_bytes)
       ram.windows.push_back({"counters", q.counters_addr, q.counters_bytes, false, true});
     if (q.tree_addr) ram.windows.push_back({"trees", q.tree_addr, q.tree_bytes, false, true});
+    if (q.kd_host_build) ram.windows.push_back({"host_kd", q.host_kd_addr, q.host_kd_bytes, true, true});
   }
 
   void checked_read(uint32_t offset) {
@@ -274,6 +269,14 @@ struct Driver : sc_core::sc_module {
   void wait_idle() {
     if (!accel.control.busy()) return;
     wait(kQueryTime, idle);
+    // A query in STATE HOST_BUILD waits for the firmware's tree, which this harness does not
+    // build: like a firmware that gives up, it writes CTRL.ABORT, which must end the query.
+    if (accel.control.busy() &&
+        field_state(accel.regs.value(rm::Reg::STATUS)) == static_cast<uint32_t>(rm::State::HOST_BUILD)) {
+      uint32_t abort = rm::field::CTRL_ABORT::mask;
+      access(true, rm::offset_of(rm::Reg::CTRL), abort);
+      if (accel.control.busy()) wait(kQueryTime, idle);
+    }
     FUZZ_CHECK(!accel.control.busy(), "a query of at most 126 nodes still BUSY after " + kQueryTime.to_string());
   }
 
@@ -318,7 +321,7 @@ struct Platform {
   vp::ArboristAccel::Config cfg = small_config();
   vp::ArboristAccel accel{"accel", cfg};
   Ram ram{"ram"};
-  Driver driver{"driver", accel, ram, cfg};
+  Driver driver{"driver", accel, ram};
   sc_core::sc_signal<bool, sc_core::SC_MANY_WRITERS> irq{"irq"};  // the bus (W1C, IRQ_ENABLE) and the control unit
   Platform() {
     accel.bus.target.bind(ram.socket);
@@ -418,8 +421,11 @@ void check_end(Platform& p) {
   check_error_code_read(code);
   const bool done = in(status, 1), error = in(status, 2), found = in(status, 3);
   FUZZ_CHECK(done != error, "a query ended with neither DONE nor ERROR: STATUS " + hex(status));
+  // A START or KD_READY that came while it ran is reported at the end of a query that completed;
+  // a KD_READY written while idle sets HOST_BUILD_UNEXPECTED after either outcome (docs/control.md).
   const uint32_t swb = static_cast<uint32_t>(rm::ErrorCode::START_WHILE_BUSY);
-  if (done) FUZZ_CHECK(code == 0 || code == swb, "DONE with ERROR_CODE " + std::to_string(code));
+  const uint32_t hbu = static_cast<uint32_t>(rm::ErrorCode::HOST_BUILD_UNEXPECTED);
+  if (done) FUZZ_CHECK(code == 0 || code == swb || code == hbu, "DONE with ERROR_CODE " + std::to_string(code));
   if (error) FUZZ_CHECK(code != 0 && code != swb, "ERROR with ERROR_CODE " + std::to_string(code));
   if (!done) return;
   FUZZ_CHECK(p.ram.query_ok, "DONE for a configuration the decoder refuses");

@@ -135,7 +135,7 @@ uint32_t ControlUnit::bus_error(const std::string& who) {
 
 // Samples the configuration registers and checks them (the query decoder); nothing has touched
 // a memory yet.
-uint32_t ControlUnit::sample_and_check() {
+DecoderLimits ControlUnit::decoder_limits() const {
   DecoderLimits lim;
   lim.ram_base = cfg_.ram_base;
   lim.ram_size = cfg_.ram_size;
@@ -147,6 +147,11 @@ uint32_t ControlUnit::sample_and_check() {
   lim.max_hist_bins = cfg_.max_hist_bins;
   lim.variants_mask = cfg_.variants_mask;
   lim.kd_bucket_size = cfg_.kd_bucket_size;
+  return lim;
+}
+
+uint32_t ControlUnit::sample_and_check() {
+  const DecoderLimits lim = decoder_limits();
   const AccelRegBlock& regs = *b_.regs;
   DecodeResult d = decode_query([&regs](Reg r) { return regs.value(r); }, lim);
   q_ = d.ok() ? d.q : QueryConfig{};  // a refused configuration has no windows: no DMA at all

@@ -25,6 +25,7 @@
 #include "arborist/regmap/arborist_regs.hpp"
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/control/query_config.hpp"
+#include "arborist/vp/control/query_decoder.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/common/waiter.hpp"
@@ -140,6 +141,9 @@ class ControlUnit : public sc_core::sc_module {
     uint32_t iterations = 0, path_iteration = 0;  // IAFMT*/IABFMT*: iterations run, the path's
   };
   const Summary& summary() const { return sum_; }
+  // What the query decoder checks the registers against at START (this chip's memories and
+  // the variants it runs).
+  DecoderLimits decoder_limits() const;
   void collect_counters(CounterList& list) const;
   // Whether the last query ran an iterative variant (IAFMT*, IABFMT*): its counters then include
   // the iteration loop's (collect_informed_counters) and the batch sampler's.
