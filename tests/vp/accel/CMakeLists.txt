@@ -272,6 +272,11 @@ endforeach()
 add_test(NAME chip.timing_golden.knobs COMMAND ${TG} ${VPX} ${OUT} knobs --workload 2d-maze --samples 3000 --seed 7
          --set accel.state_mem.ports=2 --set accel.point_mem.read_latency=3 --set accel.kd.bucket_units=8 --set accel.dma.burst_bytes=8)
 set_tests_properties(chip.timing_golden.knobs PROPERTIES LABELS "chip" TIMEOUT 300)
+# Arborist on the Toolbox preset (107 trees: splits, overrides, hibernations, reactivations): the
+# Manager's, Split Detector's and Commit Arbiter's timing.
+add_test(NAME chip.timing_golden.arborist COMMAND ${TG} ${VPX} ${OUT} arborist --workload 2d-city --samples 3000
+         --seed 2 --preset asic-tigris+pqr+toolbox --planner arborist)
+set_tests_properties(chip.timing_golden.arborist PROPERTIES LABELS "chip" TIMEOUT 300)
 
 # Counters per tree and per block: one group per created tree summing to the Manager's totals,
 # the average active trees and the Tree Units' utilisation, as the DMA snapshot holds them.
