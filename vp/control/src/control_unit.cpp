@@ -98,7 +98,6 @@ void ControlUnit::start(const sc_time& delay) {
   busy_ = true;
   abort_ = start_while_busy_ = false;
   host_wait_ = host_ready_ = ready_unexpected_ = false;
-  host_builds_ = host_wait_cycles_ = host_bytes_out_ = host_bytes_in_ = 0;
   start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp() + delay);
   if (busy_fn_) busy_fn_(true);
   regs.set_hw(Reg::STATUS, rm::make<rm::field::STATUS_BUSY>(1) |
@@ -649,6 +648,15 @@ void ControlUnit::collect_counters(CounterList& list) const {
   valid_fifo_.add_counters(list, "accel.control.valid_fifo");
 }
 
+void ControlUnit::reset_counters() {
+  expansions_ = neighbour_queries_ = neighbours_returned_ = collision_checks_ = spills_ = valid_queries_ = 0;
+  near_hits_ = lists_not_kept_ = 0;
+  point_checks_ = points_invalid_ = paths_improved_ = nodes_sum_ = 0;
+  list_chunks_ = list_stalled_ = list_stall_cycles_ = 0;
+  host_builds_ = host_wait_cycles_ = host_bytes_out_ = host_bytes_in_ = 0;
+  valid_fifo_.reset_counters();
+}
+
 void ControlUnit::finish(uint32_t code, const sc_time& t) {
   wait_local(t);  // the end of the query is at the accelerator's local time
   AccelRegBlock& r = *b_.regs;
@@ -707,13 +715,10 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
 void ControlUnit::thread() {
   for (;;) {
     wait(start_ev_);
+    reset_counters();
     if (reset_counters_) reset_counters_();
     sum_ = Summary{};
     result_length_ = 0;
-    expansions_ = neighbour_queries_ = neighbours_returned_ = collision_checks_ = spills_ = valid_queries_ = near_hits_ = lists_not_kept_ = 0;
-    point_checks_ = points_invalid_ = paths_improved_ = nodes_sum_ = 0;
-    list_chunks_ = list_stalled_ = list_stall_cycles_ = 0;
-    valid_fifo_.reset_counters();
     iterations_ = path_iteration_ = 0;
     start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp());
     sc_time t = sc_core::SC_ZERO_TIME;

@@ -145,6 +145,9 @@ class ControlUnit : public sc_core::sc_module {
   // the variants it runs).
   DecoderLimits decoder_limits() const;
   void collect_counters(CounterList& list) const;
+  // Zeroes the control unit's own counters (collect_counters, the informed and host-build
+  // ones); the thread calls it when a query starts, before the other blocks' (on_reset_counters).
+  void reset_counters();
   // Whether the last query ran an iterative variant (IAFMT*, IABFMT*): its counters then include
   // the iteration loop's (collect_informed_counters) and the batch sampler's.
   bool iterative() const;
