@@ -91,6 +91,7 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
   ring_.assign(window_words_ * columns_, 0);
   full_.assign(window_words_ / 64 * columns_, 0);
   recip_period_ = ~uint64_t(0) / cfg_.clock_period.value();
+  fast_ = cfg_.interleave == Config::Word && cfg_.ports_per_bank == 1 && width_.shift >= 0 && banks_.shift >= 0;
   socket.bind(*this);
   simc_ = sc_core::sc_get_curr_simcontext();
 }
@@ -346,7 +347,7 @@ void MultiBankSram::complete(uint64_t done, uint64_t x, sc_time& delay) {
   delay += inc_time_;
 }
 
-uint64_t MultiBankSram::time_access(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle) {
+uint64_t MultiBankSram::time_access_general(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle) {
   const uint64_t latency = is_read ? cfg_.read_latency_cycles : cfg_.write_latency_cycles;
   uint64_t* const rows = is_read ? rows_read_.data() : rows_written_.data();
   uint64_t* const bytes = is_read ? bytes_read_.data() : bytes_written_.data();

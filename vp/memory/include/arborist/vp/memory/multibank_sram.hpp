@@ -184,7 +184,37 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   // the calendar moved on to sc_time_stamp(); false when the request is too far ahead of it.
   bool capture(const sc_core::sc_time& delay, uint64_t& x, uint64_t& cycle);
   // The timing and counters of a valid access (the data has moved): the completion cycle.
-  uint64_t time_access(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle);
+  // Inline, the usual case: single-ported banks of a power-of-two width and count, one row per
+  // bank, no wrap around the banks, all in one calendar word, and no bank of it busy.
+  uint64_t time_access(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle) {
+    if (fast_ && extent == len) {
+      const uint64_t latency = is_read ? cfg_.read_latency_cycles : cfg_.write_latency_cycles;
+      const uint64_t bit = cycle & 63, word = cycle >> 6;
+      const uint64_t first_row = addr >> width_.shift, last_row = (addr + extent - 1) >> width_.shift;
+      const uint64_t fb = first_row & (cfg_.banks - 1), n = last_row - first_row + 1;
+      if (bit + latency <= 64 && fb + n <= cfg_.banks && word < base_word_ + window_words_) {
+        uint64_t* const p = &ring_[(word & ring_mask_) * columns_ + fb];
+        const uint64_t mask = (latency == 64 ? ~uint64_t(0) : (uint64_t(1) << latency) - 1) << bit;
+        uint64_t hits = 0;
+        for (uint64_t i = 0; i < n; ++i) hits |= p[i] & mask;
+        if (!hits) {
+          for (uint64_t i = 0; i < n; ++i) p[i] |= mask;
+          // Every row carries a bank width of bytes (counted with the rows) but the first and
+          // the last, which may carry part of one; the rows are counted as one bank range.
+          const uint64_t w = cfg_.bank_width_bytes;
+          uint64_t* const bytes = is_read ? bytes_read_.data() : bytes_written_.data();
+          uint64_t* const runs = is_read ? run_diff_read_.data() : run_diff_written_.data();
+          bytes[fb] -= addr - first_row * w;
+          bytes[last_row & (cfg_.banks - 1)] -= (last_row + 1) * w - (addr + extent);
+          ++runs[fb];
+          --runs[fb + n];
+          return cycle + latency;
+        }
+      }
+    }
+    return time_access_general(is_read, addr, extent, len, cycle);
+  }
+  uint64_t time_access_general(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle);
   // delay += the completion cycle `done` less the request time x.
   void complete(uint64_t done, uint64_t x, sc_core::sc_time& delay);
   void warn_once(const char* what, const std::string& text);
@@ -217,6 +247,7 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   void revoke_dmi();  // every initiator drops the pointers it holds
   bool elaborated_ = false;
   bool warned_ = false;
+  bool fast_ = false;  // Word interleave, one port per bank, width and banks powers of two
 };
 
 // prefix.{reads,writes,bytes_read,bytes_written,conflicts,conflict_stall_cycles,busy_cycles}
