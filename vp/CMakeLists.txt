@@ -14,6 +14,8 @@ add_subdirectory(kdtree)
 add_subdirectory(pqr)
 add_subdirectory(toolbox)
 add_subdirectory(control)
+# The RTL of blocks, Verilated, behind the same interfaces (rtl/).
+add_subdirectory(${PROJECT_SOURCE_DIR}/rtl ${CMAKE_BINARY_DIR}/rtl)
 add_subdirectory(accel)
 
 add_library(arborist_vp_soc

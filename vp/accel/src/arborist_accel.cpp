@@ -1,7 +1,9 @@
 #include "arborist/vp/accel/arborist_accel.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
+#include "arborist/rtl/commit_arbiter_rtl.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -32,6 +34,17 @@ MultiBankSram::Config point_sram_config(const ArboristAccel::Config& c) {
   return s;
 }
 constexpr const char* kTlm = "tlm";
+constexpr const char* kRtl = "rtl";
+
+bool has_rtl(const std::string& block) {
+  const auto& r = ArboristAccel::rtl_blocks();
+  return std::find(r.begin(), r.end(), block) != r.end();
+}
+std::string known_models(const std::string& block) { return has_rtl(block) ? "tlm, rtl" : "tlm"; }
+bool is_rtl(const ArboristAccel::Config& c, const std::string& block) {
+  const auto it = c.models.find(block);
+  return it != c.models.end() && it->second == kRtl;
+}
 }  // namespace
 
 const std::vector<std::string>& ArboristAccel::model_blocks() {
@@ -40,26 +53,33 @@ const std::vector<std::string>& ArboristAccel::model_blocks() {
   return b;
 }
 
+const std::vector<std::string>& ArboristAccel::rtl_blocks() {
+  static const std::vector<std::string> b = {"arbiter"};
+  return b;
+}
+
 std::map<std::string, std::string> ArboristAccel::read_models(
     const std::function<std::string(const std::string&)>& get) {
   std::map<std::string, std::string> m;
   for (const std::string& b : model_blocks()) {
     const std::string name = "accel." + b + ".model", v = get(name);
-    if (v != kTlm) throw InputError(name + "=" + v, "unknown block model (known: tlm)");
+    if (v != kTlm && !(v == kRtl && has_rtl(b)))
+      throw InputError(name + "=" + v, "unknown block model (known: " + known_models(b) + ")");
     m[b] = v;
   }
   return m;
 }
 
 ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
-  // Every block has one model so far, its TLM model; an RTL transactor plugs in here.
   for (const auto& [block, model] : cfg.models)
-    if (model != kTlm)
-      throw std::invalid_argument("accel." + block + ".model=" + model + ": unknown block model (known: tlm)");
+    if (model != kTlm && !(model == kRtl && has_rtl(block)))
+      throw std::invalid_argument("accel." + block + ".model=" + model + ": unknown block model (known: " +
+                                  known_models(block) + ")");
+  toolbox::CommitArbiterIf* const arb = arbiter_rtl ? static_cast<toolbox::CommitArbiterIf*>(arbiter_rtl.get()) : &arbiter;
   std::vector<TreeUnitIf*> units;
   for (TreeUnit& u : trees) units.push_back(&u);
   return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, &bfifo, &qid,
-                             units,    &min_connect, &collision,  &manager,    &split,  &arbiter, &sampler};
+                             units,    &min_connect, &collision,  &manager,    &split,  arb,      &sampler};
 }
 
 ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
@@ -81,6 +101,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       manager("manager", cfg.manager),
       split("split", cfg.split),
       arbiter("arbiter", cfg.arbiter),
+      arbiter_rtl(is_rtl(cfg, "arbiter") ? std::make_unique<rtl::CommitArbiterRtl>("arbiter_rtl", cfg.arbiter) : nullptr),
       min_connect("min_connect", cfg.min_connect),
       collision("collision", cfg.collision),
       control("control", control_config(cfg), make_blocks(cfg)),
@@ -136,6 +157,8 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   regs.sync_when([this] { return control.busy(); });
 }
 
+ArboristAccel::~ArboristAccel() = default;
+
 void ArboristAccel::on_write(rm::Reg r, uint32_t v) {
   if (r != rm::Reg::COUNTER_SELECT) return;
   const auto& e = control.counters().entries();
@@ -177,7 +200,8 @@ void ArboristAccel::add_counters(CounterList& l) const {
     }
   manager.add_counters(l, "accel.manager");
   split.add_counters(l, "accel.split");
-  arbiter.add_counters(l, "accel.arbiter");
+  if (arbiter_rtl) arbiter_rtl->add_counters(l, "accel.arbiter");
+  else arbiter.add_counters(l, "accel.arbiter");
   min_connect.add_counters(l, "accel.min_connect");
   collision.add_counters(l, "accel.collision");
   l.add("accel.points.spilled_accesses", points.spilled_accesses());
@@ -200,6 +224,7 @@ void ArboristAccel::reset_counters() {
   manager.reset_counters();
   split.reset_counters();
   arbiter.reset_counters();
+  if (arbiter_rtl) arbiter_rtl->reset_counters();
   min_connect.reset_counters();
   collision.reset_counters();
   points.reset_counters();

@@ -1,5 +1,7 @@
 #include "arborist/vp/soc/accel_params.hpp"
 
+#include <algorithm>
+
 #include "arborist/vp/common/limits.hpp"
 #include "arborist/vp/pqr/bounded_fifo.hpp"
 #include "arborist/workloads/error.hpp"
@@ -25,8 +27,12 @@ MultiBankSram::Config sram_shape(uint64_t size, unsigned banks, unsigned width, 
 }  // namespace
 
 void declare_accel_params(ParamSet& p) {
+  const auto& rtl = ArboristAccel::rtl_blocks();
   for (const std::string& b : ArboristAccel::model_blocks())
-    p.declare("accel." + b + ".model", "tlm", "text", "the model behind the block's interface (tlm: the TLM model)");
+    p.declare("accel." + b + ".model", "tlm", "text",
+              std::find(rtl.begin(), rtl.end(), b) != rtl.end()
+                  ? "the model behind the block's interface (tlm: the TLM model, rtl: its Verilated RTL)"
+                  : "the model behind the block's interface (tlm: the TLM model)");
   p.declare("accel.clock_hz", "500000000", "Hz", "accelerator clock (the paper's 500 MHz)",
             ParamSet::Range::real(1e6, 1e10));
   MultiBankSram::declare_params(p, "accel.point_mem", "multi-bank Point Memory", sram_shape(256 * 1024, 32, 4, 1, 1));

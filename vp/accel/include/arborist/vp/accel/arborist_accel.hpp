@@ -30,6 +30,10 @@
 #include "arborist/vp/toolbox/split_detector.hpp"
 #include "arborist/vp/toolbox/tree_unit.hpp"
 
+namespace arborist::rtl {
+class CommitArbiterRtl;
+}
+
 namespace arborist::vp {
 
 using pqr::BalanceFifo;
@@ -61,13 +65,15 @@ class ArboristAccel : public sc_core::sc_module {
     CollisionDetector::Config collision;
     Dma::Config dma;
     ControlUnit::Config control;
-    // Per block the model behind its interface (accel.<block>.model): "tlm" (the only one so
-    // far). Absent: tlm.
+    // Per block the model behind its interface (accel.<block>.model): "tlm", or "rtl" for the
+    // blocks with a Verilated RTL (rtl_blocks()). Absent: tlm.
     std::map<std::string, std::string> models;
   };
 
   // The blocks whose model the configuration chooses, by parameter prefix (accel.<block>.model).
   static const std::vector<std::string>& model_blocks();
+  // The blocks whose RTL is in rtl/ (accel.<block>.model=rtl).
+  static const std::vector<std::string>& rtl_blocks();
   // Reads accel.<block>.model for every block through `get`; an unknown model is an
   // InputError naming the parameter.
   static std::map<std::string, std::string> read_models(const std::function<std::string(const std::string&)>& get);
@@ -88,6 +94,7 @@ class ArboristAccel : public sc_core::sc_module {
   toolbox::ArboristManager manager;
   toolbox::SplitDetector split;
   toolbox::CommitArbiter arbiter;
+  std::unique_ptr<rtl::CommitArbiterRtl> arbiter_rtl;  // accel.arbiter.model=rtl: the one the control layer uses
   MinConnect min_connect;
   CollisionDetector collision;
   ControlUnit control;
@@ -97,6 +104,7 @@ class ArboristAccel : public sc_core::sc_module {
   MemoryFront bus;
 
   ArboristAccel(sc_core::sc_module_name name, const Config& cfg);
+  ~ArboristAccel() override;
 
   // Every block's counters under accel.* (the names of the counter window and the JSON).
   void add_counters(CounterList& list) const;

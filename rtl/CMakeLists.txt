@@ -1,0 +1,25 @@
+# The RTL of the accelerator's blocks, Verilated into C++ models, and the transactors that put
+# each behind its block's interface (rtl/README.md).
+find_package(verilator REQUIRED HINTS /usr/share/verilator)
+
+# The Commit Arbiter: its table capacity and compare stage are fixed when it is Verilated.
+set(ARBORIST_RTL_ARBITER_DEPTH 512)
+set(ARBORIST_RTL_ARBITER_COMPARE_CYCLES 1)
+set(ARBORIST_RTL_ARBITER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/lib/arborist_fp32_pkg.sv
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/toolbox/commit_arbiter.sv)
+
+add_library(arborist_rtl STATIC transactors/src/commit_arbiter_rtl.cpp)
+target_include_directories(arborist_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/transactors/include)
+target_link_libraries(arborist_rtl PUBLIC arborist_vp_multitree SystemC::systemc)
+target_compile_definitions(arborist_rtl PRIVATE ARBORIST_RTL_ARBITER_DEPTH=${ARBORIST_RTL_ARBITER_DEPTH}
+                                                ARBORIST_RTL_ARBITER_COMPARE_CYCLES=${ARBORIST_RTL_ARBITER_COMPARE_CYCLES})
+set(_common_args -Wall -Wno-fatal --x-assign 0 --x-initial 0)
+verilate(arborist_rtl PREFIX Vcommit_arbiter TOP_MODULE commit_arbiter TRACE_FST
+         SOURCES ${ARBORIST_RTL_ARBITER_SOURCES}
+         VERILATOR_ARGS ${_common_args} -GDEPTH=${ARBORIST_RTL_ARBITER_DEPTH}
+                        -GCOMPARE_CYCLES=${ARBORIST_RTL_ARBITER_COMPARE_CYCLES})
+# The test-only broken build: the tree tie-break reversed (the co-verification must catch it).
+verilate(arborist_rtl PREFIX Vcommit_arbiter_tieflip TOP_MODULE commit_arbiter TRACE_FST
+         SOURCES ${ARBORIST_RTL_ARBITER_SOURCES}
+         VERILATOR_ARGS ${_common_args} -GDEPTH=${ARBORIST_RTL_ARBITER_DEPTH}
+                        -GCOMPARE_CYCLES=${ARBORIST_RTL_ARBITER_COMPARE_CYCLES} -GTIE_FLIP=1)

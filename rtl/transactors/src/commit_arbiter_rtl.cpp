@@ -1,0 +1,177 @@
+#include "arborist/rtl/commit_arbiter_rtl.hpp"
+
+#include <cstring>
+#include <stdexcept>
+
+// Verilated headers, seeing SystemC, take the kernel's time from a global sc_time_stamp().
+using sc_core::sc_time_stamp;
+#include <verilated.h>
+#include <verilated_fst_c.h>
+
+#include "Vcommit_arbiter.h"
+#include "Vcommit_arbiter_tieflip.h"
+
+namespace arborist::rtl {
+
+using sc_core::sc_time;
+using vp::toolbox::Claim;
+
+namespace {
+uint32_t bits(float f) {
+  uint32_t b;
+  std::memcpy(&b, &f, 4);
+  return b;
+}
+float from_bits(uint32_t b) {
+  float f;
+  std::memcpy(&f, &b, 4);
+  return f;
+}
+}  // namespace
+
+// The two builds have the same ports; one of them runs.
+struct CommitArbiterRtl::Model {
+  std::unique_ptr<VerilatedContext> ctx = std::make_unique<VerilatedContext>();
+  std::unique_ptr<Vcommit_arbiter> chip;
+  std::unique_ptr<Vcommit_arbiter_tieflip> flip;
+  std::unique_ptr<VerilatedFstC> fst;
+
+  template <class F>
+  void with(F&& f) {
+    if (chip) f(*chip);
+    else f(*flip);
+  }
+  void eval() {
+    with([](auto& v) { v.eval(); });
+  }
+};
+
+unsigned CommitArbiterRtl::depth() { return ARBORIST_RTL_ARBITER_DEPTH; }
+unsigned CommitArbiterRtl::compare_cycles() { return ARBORIST_RTL_ARBITER_COMPARE_CYCLES; }
+
+std::string CommitArbiterRtl::config_error(const vp::toolbox::CommitArbiter::Config& c, const std::string& prefix) {
+  const std::string e = vp::toolbox::CommitArbiter::config_error(c);
+  if (!e.empty()) return e;
+  if (c.claims_per_cycle != 1)
+    return prefix + ".claims_per_cycle=" + std::to_string(c.claims_per_cycle) +
+           ": the RTL Commit Arbiter takes 1 claim a cycle";
+  if (c.compare_cycles != compare_cycles())
+    return prefix + ".compare_cycles=" + std::to_string(c.compare_cycles) + ": the RTL Commit Arbiter is built with " +
+           std::to_string(compare_cycles());
+  return {};
+}
+
+CommitArbiterRtl::CommitArbiterRtl(sc_core::sc_module_name name, const vp::toolbox::CommitArbiter::Config& cfg,
+                                   Variant variant)
+    : sc_module(name), cfg_(cfg), m_(std::make_unique<Model>()) {
+  const std::string e = config_error(cfg_, "accel.arbiter");
+  if (!e.empty()) throw std::invalid_argument(std::string(this->name()) + ": " + e);
+  m_->ctx->traceEverOn(true);
+  if (variant == Variant::Chip) m_->chip = std::make_unique<Vcommit_arbiter>(m_->ctx.get(), "commit_arbiter");
+  else m_->flip = std::make_unique<Vcommit_arbiter_tieflip>(m_->ctx.get(), "commit_arbiter");
+  m_->with([](auto& v) {
+    v.rst = 1;
+    v.in_valid = 0;
+  });
+  tick();
+  m_->with([](auto& v) { v.rst = 0; });
+}
+
+CommitArbiterRtl::~CommitArbiterRtl() {
+  if (m_->fst) m_->fst->close();
+}
+
+void CommitArbiterRtl::trace(const std::string& path) {
+  if (m_->fst) {
+    m_->fst->close();
+    m_->fst.reset();
+  }
+  if (path.empty()) return;
+  m_->fst = std::make_unique<VerilatedFstC>();
+  m_->with([&](auto& v) { v.trace(m_->fst.get(), 99); });
+  m_->fst->open(path.c_str());
+}
+
+void CommitArbiterRtl::tick() {
+  // The trace's time: the cycle the block is at, in the clock's periods from time 0.
+  const uint64_t at = trace_base_ + cycle_;
+  m_->with([](auto& v) { v.clk = 0; });
+  m_->eval();
+  if (m_->fst) m_->fst->dump(2 * at);
+  m_->with([](auto& v) { v.clk = 1; });
+  m_->eval();
+  if (m_->fst) m_->fst->dump(2 * at + 1);
+  ++cycle_;
+}
+
+void CommitArbiterRtl::resolve(const std::vector<Claim>& claims, std::vector<Claim>& winners, sc_time& t) {
+  ++rounds_;
+  winners.clear();
+  last_cycles_ = 0;
+  if (claims.empty()) return;
+  const sc_time now = sc_core::sc_time_stamp();
+  const sc_time start = cfg_.clock.edge(now + t);
+  trace_base_ = cfg_.clock.cycle_of(start);
+  cycle_ = 0;
+  for (size_t k = 0; k < claims.size(); ++k) {
+    const Claim& c = claims[k];
+    m_->with([&](auto& v) {
+      v.in_valid = 1;
+      v.in_first = k == 0;
+      v.in_last = k + 1 == claims.size();
+      v.in_x = c.x;
+      v.in_x_id = c.x_id;
+      v.in_cost = bits(c.cost);
+      v.in_tree = c.tree;
+      v.in_parent = c.parent;
+      v.in_parent_id = c.parent_id;
+    });
+    tick();
+  }
+  m_->with([](auto& v) { v.in_valid = 0; });
+  bool done = false;
+  m_->with([&](auto& v) { done = v.done; });
+  for (unsigned wait = 0; !done && wait <= compare_cycles() + 1; ++wait) {
+    tick();
+    m_->with([&](auto& v) { done = v.done; });
+  }
+  if (!done) SC_REPORT_ERROR("arborist/rtl/commit_arbiter", (std::string(name()) + ": the RTL never raised done").c_str());
+  bool overflow = false;
+  unsigned count = 0;
+  m_->with([&](auto& v) {
+    overflow = v.overflow;
+    count = v.count;
+  });
+  if (overflow)
+    SC_REPORT_ERROR("arborist/rtl/commit_arbiter",
+                    (std::string(name()) + ": a round of " + std::to_string(claims.size()) +
+                     " claims names more nodes than the RTL table's " + std::to_string(depth()) + " entries")
+                        .c_str());
+  for (unsigned i = 0; i < count; ++i) {
+    Claim w{};
+    m_->with([&](auto& v) {
+      v.rd_index = i;
+      v.eval();
+      w = Claim{v.rd_x, v.rd_x_id, from_bits(v.rd_cost), v.rd_tree, v.rd_parent, v.rd_parent_id};
+    });
+    winners.push_back(w);
+  }
+  last_cycles_ = cycle_;
+  claims_ += claims.size();
+  winners_ += winners.size();
+  conflicts_ += claims.size() - winners.size();
+  busy_cycles_ += cycle_;
+  t = start + cfg_.clock.cycles(cycle_) - now;
+}
+
+void CommitArbiterRtl::add_counters(vp::CounterList& list, const std::string& p) const {
+  list.add(p + ".rounds", rounds_);
+  list.add(p + ".claims", claims_);
+  list.add(p + ".winners", winners_);
+  list.add(p + ".conflicts", conflicts_);
+  list.add(p + ".busy_cycles", busy_cycles_);
+}
+
+void CommitArbiterRtl::reset_counters() { rounds_ = claims_ = winners_ = conflicts_ = busy_cycles_ = 0; }
+
+}  // namespace arborist::rtl

@@ -1,0 +1,28 @@
+#!/bin/sh
+# chip_with_rtl.sh ARBORIST_VP ARBORIST_JSON WORKLOAD BLOCK[,BLOCK...]: plans the workload with
+# Arborist on the Toolbox preset twice, all-TLM and with the blocks' RTL swapped in
+# (accel.<block>.model=rtl), and requires the same path, cost, cycles and counters. Results
+# are read through the schema (arborist-json), never by matching their text.
+set -u
+vp=$1; json=$2; wl=$3; blocks=$4
+case "$wl" in 5d-*) n=1500 ;; 7d-*) n=600 ;; *) n=3000 ;; esac
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+q="--workload $wl --samples $n --seed 3 --planner arborist --preset asic-tigris+pqr+toolbox --quiet"
+sets=""
+for b in $(echo "$blocks" | tr ',' ' '); do sets="$sets --set accel.$b.model=rtl"; done
+# shellcheck disable=SC2086
+"$vp" run $q --json "$tmp/tlm.json" >/dev/null || { echo "FAIL: the all-TLM chip failed on $wl"; exit 1; }
+# shellcheck disable=SC2086
+"$vp" run $q $sets --json "$tmp/rtl.json" >/dev/null || { echo "FAIL: the chip with RTL ($blocks) failed on $wl"; exit 1; }
+rc=0
+for f in path path_cost cycles counters; do
+  a=$("$json" get "$tmp/tlm.json" "$f") || { echo "FAIL: $f unreadable (TLM)"; exit 1; }
+  b=$("$json" get "$tmp/rtl.json" "$f") || { echo "FAIL: $f unreadable (RTL)"; exit 1; }
+  if [ "$a" != "$b" ]; then
+    echo "FAIL: $wl: $f differs with the RTL of $blocks"
+    rc=1
+  fi
+done
+[ "$rc" = 0 ] && echo "$wl, RTL of $blocks: path, cost $("$json" get "$tmp/rtl.json" path_cost), cycles $("$json" get "$tmp/rtl.json" cycles) and counters equal the all-TLM chip's"
+exit $rc
