@@ -137,6 +137,24 @@ struct StubCache : pqr::NeighbourCacheIf {  // disabled: every Near() is a query
     written = at;
     return false;
   }
+  void lookup_read_batch(const std::vector<pqr::ListReadRequest>& in,
+                         std::vector<pqr::ListReadResponse>& out) override {
+    out.resize(in.size());
+    for (size_t i = 0; i < in.size(); ++i) {
+      out[i].hit = false;
+      out[i].list.clear();
+      out[i].at.clear();
+      out[i].done = in[i].issue;
+    }
+  }
+  void write_list_batch(const std::vector<pqr::ListWriteRequest>& in,
+                        std::vector<pqr::ListWriteResponse>& out) override {
+    out.resize(in.size());
+    for (size_t i = 0; i < in.size(); ++i) {
+      out[i].done = in[i].issue;
+      out[i].cached = write_list(in[i].owner, *in[i].list, *in[i].at, out[i].written, out[i].done);
+    }
+  }
   void release(Slot) override {}
   void invalidate_all() override {}
 };
@@ -148,6 +166,13 @@ struct StubFifo : pqr::BalanceFifoIf {  // pass-through
     out = in;
     out_at = in_at;
     t = std::max(t, end);
+  }
+  void balance_batch(const std::vector<pqr::BalanceRequest>& in, std::vector<pqr::BalanceResponse>& out) override {
+    out.resize(in.size());
+    for (size_t i = 0; i < in.size(); ++i) {
+      out[i].done = in[i].issue;
+      balance(*in[i].list, *in[i].at, in[i].end, out[i].list, out[i].at, out[i].done);
+    }
   }
 };
 

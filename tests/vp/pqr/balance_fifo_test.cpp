@@ -1,14 +1,17 @@
 // The Balance FIFO: a permutation of its input that evens the per-bank load of consecutive
 // groups of 32 entries, and, read in its output order by the Query Identifier, fewer Point
-// Memory bank conflicts. Disabled: pass-through at no cost.
+// Memory bank conflicts. Disabled: pass-through at no cost. The step batch gives what the
+// calls per list give.
 // Each TEST runs in its own process (gtest_discover_tests) and builds its own hierarchy.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "arborist/vp/common/counter_list.hpp"
@@ -23,6 +26,8 @@ using arborist::vp::accel::NeighbourEntry;
 using arborist::vp::accel::NodeSet;
 using arborist::vp::accel::Slot;
 using arborist::vp::pqr::BalanceFifo;
+using arborist::vp::pqr::BalanceRequest;
+using arborist::vp::pqr::BalanceResponse;
 using arborist::vp::pqr::QueryIdentifier;
 using arborist::vp::pqr::ValidQuery;
 using namespace arborist::vp::pqr::test;
@@ -276,6 +281,91 @@ TEST(BalanceFifo, ReducesPointMemoryBankConflictsOfTheQueryIdentifier) {
   EXPECT_EQ(key(v_pass), key(v_bal));
   std::cout << "[ pqr ] point memory conflicts (stall cycles): pass-through " << c_pass << " (" << s_pass
             << "), balanced " << c_bal << " (" << s_bal << "); identify: " << t_pass << " vs " << t_bal << "\n";
+}
+
+std::vector<CounterList::Entry> counters_of(const BalanceFifo& bf) {
+  CounterList l;
+  bf.add_counters(l, "bf");
+  return l.entries();
+}
+
+// Random steps of lists with scattered issue times: balance_batch on one FIFO gives exactly
+// what balance, called per list in the same order, gives on another (lists, times, counters),
+// with shallow lanes (pressure rounds) and disabled.
+TEST(BalanceFifo, BatchEqualsTheSequentialCallsInIndexOrder) {
+  BalanceFifo::Config shallow = odd_dims();
+  shallow.threshold = 2;
+  shallow.storage_bytes = shallow.banks * shallow.threshold * shallow.entry_bytes;
+  shallow.in_per_cycle = 3;
+  BalanceFifo::Config off = odd_dims();
+  off.enabled = false;
+  // A pair of FIFOs per configuration, built before the simulation runs.
+  const std::vector<BalanceFifo::Config> cfgs{odd_dims(), shallow, off};
+  std::vector<std::unique_ptr<BalanceFifo>> seqs, bats;
+  for (size_t c = 0; c < cfgs.size(); ++c) {
+    seqs.push_back(std::make_unique<BalanceFifo>(("seq" + std::to_string(c)).c_str(), cfgs[c]));
+    bats.push_back(std::make_unique<BalanceFifo>(("bat" + std::to_string(c)).c_str(), cfgs[c]));
+  }
+  run_in_thread([&] {
+    for (size_t c = 0; c < cfgs.size(); ++c) {
+      BalanceFifo &seq = *seqs[c], &bat = *bats[c];
+      std::mt19937 rng(7 + unsigned(c));
+      const auto time = [&](unsigned max_ns) { return sc_time(double(rng() % max_ns), sc_core::SC_NS); };
+      sc_time base = SC_ZERO_TIME;
+      std::vector<BalanceRequest> in;
+      std::vector<BalanceResponse> out;
+      std::vector<std::vector<NeighbourEntry>> lists;
+      std::vector<std::vector<sc_time>> ats;
+      for (int step = 0; step < 100; ++step) {
+        base += time(200);
+        const size_t m = rng() % 6;
+        lists.assign(m, {});
+        ats.assign(m, {});
+        in.clear();
+        for (size_t i = 0; i < m; ++i) {
+          const sc_time issue = base + time(50);
+          const unsigned len = rng() % 120, seed = rng();
+          lists[i] = rng() % 2 ? clustered(len / 8, seed) : uniform(len, seed);
+          sc_time a = issue;
+          for (size_t k = 0; k < lists[i].size(); ++k) ats[i].push_back(a += time(3));
+          in.push_back({&lists[i], &ats[i], a + time(20), issue});
+        }
+        bat.balance_batch(in, out);
+        ASSERT_EQ(out.size(), m);
+        for (size_t i = 0; i < m; ++i) {
+          sc_time t = in[i].issue;
+          std::vector<NeighbourEntry> list;
+          std::vector<sc_time> at;
+          seq.balance(lists[i], ats[i], in[i].end, list, at, t);
+          ASSERT_EQ(out[i].list.size(), list.size()) << "step " << step << " list " << i;
+          for (size_t k = 0; k < list.size(); ++k) {
+            EXPECT_EQ(out[i].list[k].slot, list[k].slot) << "step " << step << " list " << i << " entry " << k;
+            EXPECT_EQ(out[i].list[k].cost, list[k].cost) << "step " << step << " list " << i << " entry " << k;
+          }
+          EXPECT_EQ(out[i].at, at) << "step " << step << " list " << i;
+          EXPECT_EQ(out[i].done, t) << "step " << step << " list " << i;
+        }
+      }
+    }
+  });
+  for (size_t c = 0; c < cfgs.size(); ++c) {
+    EXPECT_GT(seqs[c]->counters().entries, 0u);
+    if (cfgs[c].threshold == 2) {
+      EXPECT_GT(seqs[c]->counters().pressure_rounds, 0u);
+    }
+    EXPECT_EQ(counters_of(*bats[c]), counters_of(*seqs[c])) << "config " << c;
+    EXPECT_EQ(bats[c]->lane_entries(), seqs[c]->lane_entries()) << "config " << c;
+  }
+}
+
+TEST(BalanceFifo, EmptyBatchAnswersNothingAndCostsNothing) {
+  BalanceFifo bf("bf", odd_dims());
+  std::vector<BalanceResponse> out(2);
+  run_in_thread([&] { bf.balance_batch({}, out); });
+  EXPECT_TRUE(out.empty());
+  EXPECT_EQ(bf.counters().entries, 0u);
+  EXPECT_EQ(bf.counters().cycles, 0u);
+  EXPECT_EQ(bf.counters().rounds, 0u);
 }
 
 }  // namespace

@@ -1,10 +1,14 @@
 // The Neighbour Cache: hits and misses, ring wrap-around (lists straddling the ring end read
-// back intact, overwritten lists miss), spills, tag-store eviction, burst timing, disabled.
+// back intact, overwritten lists miss), spills, tag-store eviction, burst timing, disabled;
+// the step batches give what the calls per request give.
 // Each TEST runs in its own process (gtest_discover_tests) and builds its own hierarchy.
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <memory>
+#include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "arborist/vp/common/counter_list.hpp"
@@ -15,6 +19,11 @@ namespace {
 
 using arborist::vp::CounterList;
 using arborist::vp::accel::NeighbourEntry;
+using arborist::vp::accel::Slot;
+using arborist::vp::pqr::ListReadRequest;
+using arborist::vp::pqr::ListReadResponse;
+using arborist::vp::pqr::ListWriteRequest;
+using arborist::vp::pqr::ListWriteResponse;
 using arborist::vp::pqr::NeighbourCache;
 using namespace arborist::vp::pqr::test;
 using sc_core::sc_time;
@@ -265,6 +274,109 @@ TEST(NeighbourCache, BadConfigThrows) {
   cfg.tag_entries = 0;
   EXPECT_THROW(NeighbourCache("bad2", cfg), std::invalid_argument);
   EXPECT_FALSE(NeighbourCache::config_error(NeighbourCache::Config()).size());
+}
+
+std::vector<CounterList::Entry> counters_of(const NeighbourCache& nc) {
+  CounterList l;
+  nc.add_counters(l, "nc");
+  return l.entries();
+}
+
+// One random wavefront step after another, each a batch of probes or of list writes with
+// scattered issue times: the batch calls on one cache give exactly what lookup / read_list and
+// write_list, called per request in the same order, give on another (results, times, counters).
+TEST(NeighbourCache, BatchesEqualTheSequentialCallsInIndexOrder) {
+  // A pair of caches per tag store size (4: tag evictions), built before the simulation runs.
+  const std::vector<unsigned> tag_sizes{4, 64};
+  std::vector<std::unique_ptr<NeighbourCache>> seqs, bats;
+  for (const unsigned tags : tag_sizes) {
+    seqs.push_back(std::make_unique<NeighbourCache>(("seq" + std::to_string(tags)).c_str(), small_ring(tags)));
+    bats.push_back(std::make_unique<NeighbourCache>(("bat" + std::to_string(tags)).c_str(), small_ring(tags)));
+  }
+  std::vector<size_t> hits(tag_sizes.size()), spills(tag_sizes.size());
+  run_in_thread([&] {
+    for (size_t c = 0; c < tag_sizes.size(); ++c) {
+      NeighbourCache &seq = *seqs[c], &bat = *bats[c];
+      std::mt19937 rng(tag_sizes[c]);
+      const auto time = [&](unsigned max_ns) { return sc_time(double(rng() % max_ns), sc_core::SC_NS); };
+      sc_time base = SC_ZERO_TIME;
+      std::vector<ListReadRequest> rd;
+      std::vector<ListReadResponse> rd_out;
+      std::vector<ListWriteRequest> wr;
+      std::vector<ListWriteResponse> wr_out;
+      std::vector<std::vector<NeighbourEntry>> lists;
+      std::vector<std::vector<sc_time>> ats;
+      for (int step = 0; step < 300; ++step) {
+        base += time(60);
+        if (rng() % 2) {
+          rd.clear();
+          for (unsigned k = rng() % 7; k > 0; --k) rd.push_back({Slot(rng() % 12), base + time(40)});
+          bat.lookup_read_batch(rd, rd_out);
+          ASSERT_EQ(rd_out.size(), rd.size());
+          for (size_t i = 0; i < rd.size(); ++i) {
+            sc_time t = rd[i].issue;
+            std::vector<NeighbourEntry> list;
+            std::vector<sc_time> at;
+            const bool hit = seq.lookup(rd[i].owner, t);
+            if (hit) seq.read_list(rd[i].owner, list, at, t);
+            hits[c] += hit;
+            EXPECT_EQ(rd_out[i].hit, hit) << "step " << step << " probe " << i;
+            expect_same(rd_out[i].list, list);
+            EXPECT_EQ(rd_out[i].at, at) << "step " << step << " probe " << i;
+            EXPECT_EQ(rd_out[i].done, t) << "step " << step << " probe " << i;
+          }
+        } else {
+          const size_t m = rng() % 6;
+          lists.assign(m, {});
+          ats.assign(m, {});
+          wr.clear();
+          for (size_t i = 0; i < m; ++i) {
+            const sc_time issue = base + time(40);
+            const uint32_t first = rng() % 1000;
+            lists[i] = make_list(first, rng() % 72);  // the ring holds 64: some spill
+            sc_time a = issue;
+            for (size_t k = 0; k < lists[i].size(); ++k) ats[i].push_back(a += time(5));
+            wr.push_back({Slot(rng() % 12), &lists[i], &ats[i], issue});
+          }
+          bat.write_list_batch(wr, wr_out);
+          ASSERT_EQ(wr_out.size(), wr.size());
+          for (size_t i = 0; i < m; ++i) {
+            sc_time t = wr[i].issue;
+            std::vector<sc_time> written;
+            const bool cached = seq.write_list(wr[i].owner, lists[i], ats[i], written, t);
+            spills[c] += !cached;
+            EXPECT_EQ(wr_out[i].cached, cached) << "step " << step << " list " << i;
+            EXPECT_EQ(wr_out[i].written, written) << "step " << step << " list " << i;
+            EXPECT_EQ(wr_out[i].done, t) << "step " << step << " list " << i;
+          }
+        }
+      }
+    }
+  });
+  for (size_t c = 0; c < tag_sizes.size(); ++c) {
+    EXPECT_GT(hits[c], 0u);
+    EXPECT_GT(spills[c], 0u);
+    EXPECT_GT(seqs[c]->counters().evictions, 0u);
+    EXPECT_EQ(counters_of(*bats[c]), counters_of(*seqs[c])) << tag_sizes[c] << " tags";
+    EXPECT_EQ(bats[c]->resident_lists(), seqs[c]->resident_lists());
+  }
+}
+
+TEST(NeighbourCache, EmptyBatchesAnswerNothingAndCostNothing) {
+  NeighbourCache nc("nc", small_ring());
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    ASSERT_TRUE(nc.write_list(3, make_list(10, 5), t));
+    const auto before = counters_of(nc);
+    std::vector<ListReadResponse> rd_out(2);
+    std::vector<ListWriteResponse> wr_out(3);
+    nc.lookup_read_batch({}, rd_out);
+    nc.write_list_batch({}, wr_out);
+    EXPECT_TRUE(rd_out.empty());
+    EXPECT_TRUE(wr_out.empty());
+    EXPECT_EQ(counters_of(nc), before);
+    EXPECT_EQ(nc.resident_lists(), 1u);
+  });
 }
 
 }  // namespace

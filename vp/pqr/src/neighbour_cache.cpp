@@ -167,6 +167,27 @@ bool NeighbourCache::write_list(Slot owner, const std::vector<NeighbourEntry>& l
   return cached;
 }
 
+void NeighbourCache::lookup_read_batch(const std::vector<ListReadRequest>& in, std::vector<ListReadResponse>& out) {
+  out.resize(in.size());
+  for (size_t i = 0; i < in.size(); ++i) {
+    ListReadResponse& r = out[i];
+    r.list.clear();
+    r.at.clear();
+    r.done = in[i].issue;
+    r.hit = lookup(in[i].owner, r.done);
+    if (r.hit) read_list(in[i].owner, r.list, r.at, r.done);
+  }
+}
+
+void NeighbourCache::write_list_batch(const std::vector<ListWriteRequest>& in, std::vector<ListWriteResponse>& out) {
+  out.resize(in.size());
+  for (size_t i = 0; i < in.size(); ++i) {
+    ListWriteResponse& r = out[i];
+    r.done = in[i].issue;
+    r.cached = write_list(in[i].owner, *in[i].list, *in[i].at, r.written, r.done);
+  }
+}
+
 bool NeighbourCache::write(Slot owner, const std::vector<NeighbourEntry>& list, const std::vector<sc_time>* at,
                            std::vector<sc_time>* written, sc_time& t) {
   if (!cfg_.enabled) return false;

@@ -10,6 +10,20 @@
 
 namespace arborist::vp::pqr {
 
+// One list of a wavefront step: list[i] arrives at at[i] (none before issue), the list ends at
+// `end` (no earlier than its last arrival).
+struct BalanceRequest {
+  const std::vector<accel::NeighbourEntry>* list;
+  const std::vector<sc_core::sc_time>* at;
+  sc_core::sc_time end;
+  sc_core::sc_time issue;
+};
+struct BalanceResponse {
+  std::vector<accel::NeighbourEntry> list;  // the same entries, bank-balanced
+  std::vector<sc_core::sc_time> at;         // at[j]: when list[j] leaves
+  sc_core::sc_time done;                    // the last round's end
+};
+
 class BalanceFifoIf {
  public:
   virtual ~BalanceFifoIf() = default;
@@ -17,6 +31,9 @@ class BalanceFifoIf {
   virtual void balance(const std::vector<accel::NeighbourEntry>& in, const std::vector<sc_core::sc_time>& in_at,
                        const sc_core::sc_time& end, std::vector<accel::NeighbourEntry>& out,
                        std::vector<sc_core::sc_time>& out_at, sc_core::sc_time& t) = 0;
+  // A step's lists, out[i] answering in[i], in index order: the same as balance per request in
+  // that order.
+  virtual void balance_batch(const std::vector<BalanceRequest>& in, std::vector<BalanceResponse>& out) = 0;
 };
 
 }  // namespace arborist::vp::pqr

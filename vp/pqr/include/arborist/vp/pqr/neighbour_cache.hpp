@@ -80,6 +80,9 @@ class NeighbourCache : public sc_core::sc_module, public NeighbourCacheIf {
   bool write_list(accel::Slot owner, const std::vector<accel::NeighbourEntry>& list,
                   const std::vector<sc_core::sc_time>& at, std::vector<sc_core::sc_time>& written,
                   sc_core::sc_time& t) override;
+  // The step's batches: lookup (and read_list on a hit), write_list, per request in index order.
+  void lookup_read_batch(const std::vector<ListReadRequest>& in, std::vector<ListReadResponse>& out) override;
+  void write_list_batch(const std::vector<ListWriteRequest>& in, std::vector<ListWriteResponse>& out) override;
   // Drops owner's list, if resident, because it can never be read again (its owner left the
   // wavefront for good): its tag is free at once, its entries are overwritten in turn. No time.
   void release(accel::Slot owner) override;
