@@ -74,6 +74,10 @@ struct StubDma : DmaIf {
     t += kCycle;
     return true;
   }
+  void transfer_batch(const std::vector<DmaRequest>& in, std::vector<DmaResponse>& out) override {
+    out.resize(in.size());
+    for (size_t i = 0; i < in.size(); ++i) out[i] = transfer(in[i]);
+  }
 };
 
 struct StubPoints : PointMemoryIf {

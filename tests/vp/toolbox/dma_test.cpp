@@ -1,6 +1,7 @@
 // The DMA engine: copy_in from system RAM (its bus port) to a destination memory in bursts,
 // and write_out; exact bytes for sizes that are not a multiple of the burst, error responses
-// reported as false, and fewer transactions with a larger burst.
+// reported as false, and fewer transactions with a larger burst; a batch of transfers gives
+// what the calls per transfer give.
 // Each TEST runs in its own process (gtest_discover_tests) and builds its own hierarchy.
 #include <gtest/gtest.h>
 
@@ -190,6 +191,84 @@ TEST(Dma, LargerBurstTakesFewerTransactions) {
     }
     std::cout << "[ dma ] " << bytes << " bytes in bursts of " << r.burst << ": " << bursts << " bursts, " << r.t << "\n";
   }
+}
+
+std::vector<CounterList::Entry> counters_of(const DmaBench& b) {
+  CounterList l;
+  b.dma.add_counters(l, "dma");
+  arborist::vp::add_counters(l, "sys", b.sysram);
+  arborist::vp::add_counters(l, "dst", b.dst_sram);
+  l.add("bus.transactions", b.dma.bus.transactions());
+  l.add("dst.transactions", b.dst.port.transactions());
+  return l.entries();
+}
+
+// Random batches of copy_in and write_out descriptors with scattered issue times, some out of
+// range: transfer_batch on one engine gives exactly what the calls per descriptor, in the same
+// order, give on another (results, times, counters, the bytes in both memories).
+TEST(Dma, BatchEqualsTheSequentialCallsInIndexOrder) {
+  DmaBench seq("seq", 16), bat("bat", 16);
+  std::mt19937 rng(3);
+  const auto time = [&](unsigned max_ns) { return sc_time(double(rng() % max_ns), sc_core::SC_NS); };
+  // An address in a memory of `bytes`, a third of them near its end (some transfers run off it).
+  const auto addr = [&](uint64_t bytes) { return rng() % 3 ? rng() % bytes : bytes - 300 + rng() % 400; };
+  std::vector<std::vector<uint8_t>> data;
+  size_t failed = 0;
+  run_in_thread([&] {
+    sc_time base = SC_ZERO_TIME;
+    std::vector<arborist::vp::DmaRequest> in;
+    std::vector<arborist::vp::DmaResponse> out;
+    for (int step = 0; step < 60; ++step) {
+      base += time(500);
+      const size_t m = rng() % 5;
+      data.assign(m, {});
+      in.clear();
+      for (size_t i = 0; i < m; ++i) {
+        arborist::vp::DmaRequest q;
+        q.issue = base + time(100);
+        q.bytes = rng() % 200;
+        if (rng() % 2) {
+          q.kind = arborist::vp::DmaRequest::Kind::CopyIn;
+          q.src = addr(DmaBench::kSysBytes);
+          q.dst_addr = addr(DmaBench::kDstBytes);
+        } else {
+          q.kind = arborist::vp::DmaRequest::Kind::WriteOut;
+          q.dst_addr = addr(DmaBench::kSysBytes);
+          data[i].resize(q.bytes);
+          for (auto& x : data[i]) x = uint8_t(rng());
+          q.data = data[i].data();
+        }
+        in.push_back(q);
+      }
+      for (auto& q : in) q.dst = &bat.dst.port;
+      bat.dma.transfer_batch(in, out);
+      ASSERT_EQ(out.size(), m);
+      for (size_t i = 0; i < m; ++i) {
+        const arborist::vp::DmaRequest& q = in[i];
+        sc_time t = q.issue;
+        const bool ok = q.kind == arborist::vp::DmaRequest::Kind::CopyIn
+                            ? seq.dma.copy_in(q.src, seq.dst.port, q.dst_addr, q.bytes, t)
+                            : seq.dma.write_out(q.dst_addr, q.data, q.bytes, t);
+        failed += !ok;
+        EXPECT_EQ(out[i].ok, ok) << "step " << step << " transfer " << i;
+        EXPECT_EQ(out[i].done, t) << "step " << step << " transfer " << i;
+      }
+    }
+  });
+  EXPECT_GT(failed, 0u);
+  EXPECT_GT(seq.counter("transfers"), failed);
+  EXPECT_EQ(counters_of(bat), counters_of(seq));
+  EXPECT_EQ(std::memcmp(bat.sysram.data(), seq.sysram.data(), DmaBench::kSysBytes), 0);
+  EXPECT_EQ(std::memcmp(bat.dst_sram.data(), seq.dst_sram.data(), DmaBench::kDstBytes), 0);
+}
+
+TEST(Dma, EmptyBatchAnswersNothingAndCostsNothing) {
+  DmaBench b("b", 64);
+  std::vector<arborist::vp::DmaResponse> out(2);
+  run_in_thread([&] { b.dma.transfer_batch({}, out); });
+  EXPECT_TRUE(out.empty());
+  EXPECT_EQ(b.counter("transfers"), 0u);
+  EXPECT_EQ(b.dma.bus.transactions(), 0u);
 }
 
 }  // namespace

@@ -45,6 +45,11 @@ bool Dma::write_out(uint64_t dst, const void* data, uint64_t bytes, sc_time& t) 
   return true;
 }
 
+void Dma::transfer_batch(const std::vector<DmaRequest>& in, std::vector<DmaResponse>& out) {
+  out.resize(in.size());
+  for (size_t i = 0; i < in.size(); ++i) out[i] = transfer(in[i]);
+}
+
 void Dma::add_counters(CounterList& list, const std::string& p) const {
   list.add(p + ".transfers", transfers_);
   list.add(p + ".bursts", bursts_);

@@ -37,6 +37,8 @@ class Dma : public sc_core::sc_module, public DmaIf {
   bool copy_in(uint64_t src, accel::MemPort& dst, uint64_t dst_addr, uint64_t bytes, sc_core::sc_time& t) override;
   // data -> system RAM at dst. False on an error response.
   bool write_out(uint64_t dst, const void* data, uint64_t bytes, sc_core::sc_time& t) override;
+  // copy_in or write_out per request, in index order.
+  void transfer_batch(const std::vector<DmaRequest>& in, std::vector<DmaResponse>& out) override;
 
   void add_counters(CounterList& list, const std::string& prefix) const;
   // Zeroes what add_counters lists (at START: the counter window is one query).
