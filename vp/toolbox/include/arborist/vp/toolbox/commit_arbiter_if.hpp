@@ -1,6 +1,10 @@
 #pragma once
 // The Commit Arbiter's interface: one round's claims in, per claimed node the winner out (in
 // ascending x_id). Times are the caller's local time. The TLM model is CommitArbiter.
+//
+// resolve() is already the round's batch call: a claim carries no issue time because the round
+// commits after its step has ended (every claim exists by then), so the claims stream in from
+// one issue time, t, and the winners are out at t on return.
 #include <cstdint>
 #include <vector>
 
