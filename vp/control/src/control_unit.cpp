@@ -197,19 +197,24 @@ bool ControlUnit::near(Slot s, const float* q, std::vector<NeighbourEntry>& out,
   return true;
 }
 
-void ControlUnit::stream_list(Slot s, bool keep, std::vector<NeighbourEntry>& list, std::vector<sc_time>& list_at,
-                              const sc_time& start, sc_time& t, std::vector<NeighbourEntry>& out,
-                              std::vector<sc_time>& at) {
+void ControlUnit::merge_by_arrival(const std::vector<NeighbourEntry>& list, const std::vector<sc_time>& list_at,
+                                   std::vector<NeighbourEntry>& out, std::vector<sc_time>& out_at) {
   // The Bucket Units' outputs merge in the order they leave them (the search order among equals).
   order_.resize(list.size());
   for (uint32_t i = 0; i < list.size(); ++i) order_[i] = {list_at[i], i};
   std::stable_sort(order_.begin(), order_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  sorted_.resize(list.size());
-  sorted_at_.resize(list.size());
+  out.resize(list.size());
+  out_at.resize(list.size());
   for (size_t i = 0; i < order_.size(); ++i) {
-    sorted_[i] = list[order_[i].second];
-    sorted_at_[i] = order_[i].first;
+    out[i] = list[order_[i].second];
+    out_at[i] = order_[i].first;
   }
+}
+
+void ControlUnit::stream_list(Slot s, bool keep, std::vector<NeighbourEntry>& list, std::vector<sc_time>& list_at,
+                              const sc_time& start, sc_time& t, std::vector<NeighbourEntry>& out,
+                              std::vector<sc_time>& at) {
+  merge_by_arrival(list, list_at, sorted_, sorted_at_);
   // The end of the list is known when the search is (its Top-Tree Unit is done): t.
   sc_time tb = start;
   b_.bfifo->balance(sorted_, sorted_at_, t, out, list_at, tb);
@@ -328,31 +333,55 @@ void ControlUnit::min_connect_window(size_t b, size_t e) {
 }
 
 uint32_t ControlUnit::execute_window(size_t b, size_t e, bool reverse, bool improving_only) {
-  // Near(x): the cache's lookups and hits in issue order, the misses' radius queries in one batch.
+  // Near(x): the cache's lookups and hits in one batch, the misses' radius queries in one batch.
+  cache_rd_req_.clear();
+  for (size_t i = b; i < e; ++i) cache_rd_req_.push_back({xs_[i].v->slot, xs_[i].t});
+  b_.ncache->lookup_read_batch(cache_rd_req_, cache_rd_resp_);
   near_req_.clear();
   misses_.clear();
   for (size_t i = b; i < e; ++i) {
     StepX& x = xs_[i];
-    x.near.clear();
-    x.near_at.clear();
-    if (b_.ncache->lookup(x.v->slot, x.t)) {
+    pqr::ListReadResponse& c = cache_rd_resp_[i - b];
+    x.t = c.done;
+    x.near.swap(c.list);  // a miss: empty
+    x.near_at.swap(c.at);
+    if (c.hit) {
       ++near_hits_;
-      b_.ncache->read_list(x.v->slot, x.near, x.near_at, x.t);
       continue;
     }
     near_req_.push_back({x.v->point.data(), x.v->slot, x.t});
     misses_.push_back(uint32_t(i));
   }
   b_.kd->radius_search_batch(near_req_, near_resp_);
-  for (size_t k = 0; k < misses_.size(); ++k) {
-    StepX& x = xs_[misses_[k]];
+  // The lists up to the first failed search, each merged in arrival order, through the Balance
+  // FIFO in one batch, then into the cache in one batch (stream_list's path, kept).
+  size_t found = 0;
+  while (found < misses_.size() && near_resp_[found].ok) ++found;
+  balance_req_.clear();
+  for (size_t k = 0; k < found; ++k) {
     kdtree::NearResponse& r = near_resp_[k];
-    if (!r.ok) return bus_error("the KD-tree search");  // a lost neighbour would change the plan
     ++neighbour_queries_;
     neighbours_returned_ += r.list.size();
-    x.t = r.done;
-    stream_list(x.v->slot, true, r.list, r.at, near_req_[k].issue, x.t, x.near, x.near_at);
+    merge_by_arrival(r.list, r.at, sorted_, sorted_at_);
+    r.list.swap(sorted_);
+    r.at.swap(sorted_at_);
+    balance_req_.push_back({&r.list, &r.at, r.done, near_req_[k].issue});
   }
+  b_.bfifo->balance_batch(balance_req_, balance_resp_);
+  cache_wr_req_.clear();
+  for (size_t k = 0; k < found; ++k)
+    cache_wr_req_.push_back(
+        {xs_[misses_[k]].v->slot, &balance_resp_[k].list, &balance_resp_[k].at, near_req_[k].issue});
+  b_.ncache->write_list_batch(cache_wr_req_, cache_wr_resp_);
+  const bool cache = b_.ncache->enabled();
+  for (size_t k = 0; k < found; ++k) {
+    StepX& x = xs_[misses_[k]];
+    if (!cache_wr_resp_[k].cached && cache) ++spills_;
+    x.near.swap(balance_resp_[k].list);
+    x.near_at.swap(cache_wr_resp_[k].written);
+    x.t = std::max({near_resp_[k].done, balance_resp_[k].done, cache_wr_resp_[k].done});
+  }
+  if (found < misses_.size()) return bus_error("the KD-tree search");  // a lost neighbour would change the plan
   // Min-connect for every x, from when its list is available.
   min_connect_window(b, e);
   for (size_t i = b; i < e; ++i)

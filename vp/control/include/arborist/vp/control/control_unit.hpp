@@ -225,6 +225,9 @@ class ControlUnit : public sc_core::sc_module {
   uint32_t identify_z(accel::Slot z, float* qz, bool keep, sc_core::sc_time& t);
   bool near(accel::Slot s, const float* q, std::vector<accel::NeighbourEntry>& out, std::vector<sc_core::sc_time>& at,
             bool keep, sc_core::sc_time& t);
+  // list (list[i] out of its Bucket Unit at list_at[i]) in the order its entries leave them.
+  void merge_by_arrival(const std::vector<accel::NeighbourEntry>& list, const std::vector<sc_core::sc_time>& list_at,
+                        std::vector<accel::NeighbourEntry>& out, std::vector<sc_core::sc_time>& out_at);
   // A radius query's answer (list[i] out of its Bucket Unit at list_at[i], the search issued
   // at `start` and done at t) through the Balance FIFO and, kept, into the cache: out/at as
   // near() gives them, t the whole list's completion.
@@ -305,6 +308,12 @@ class ControlUnit : public sc_core::sc_module {
   std::vector<uint32_t> misses_;
   std::vector<kdtree::NearRequest> near_req_;
   std::vector<kdtree::NearResponse> near_resp_;
+  std::vector<pqr::ListReadRequest> cache_rd_req_;
+  std::vector<pqr::ListReadResponse> cache_rd_resp_;
+  std::vector<pqr::BalanceRequest> balance_req_;
+  std::vector<pqr::BalanceResponse> balance_resp_;
+  std::vector<pqr::ListWriteRequest> cache_wr_req_;
+  std::vector<pqr::ListWriteResponse> cache_wr_resp_;
   std::vector<MinConnectIf::Request> mc_req_;
   std::vector<MinConnectIf::Response> mc_resp_;
   std::vector<uint32_t> mc_x_;                                // the request's x (chunked scans)
