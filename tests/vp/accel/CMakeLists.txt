@@ -181,7 +181,7 @@ chip_test(iafmt.sweep.sampler_and_substrate chip 3d-drone 3 1000 --iterations 3 
 chip_test(iafmt.sweep.tigris chip 2d-maze 2 3000 --iterations 2 -- --preset asic-tigris ${IMOVES})
 chip_test(iabfmt.sweep.point_memory_spills chip 2d-city 1 3000 --iterations 2 -- --set accel.point_mem.size=16K
           --set accel.kd.build.issue_interval=2 CHECKS --planner iabfmt --expect-path --cycles-differ
-          --counter-positive accel.points.spilled_accesses)
+          --counter-positive accel.point_mem.spilled_accesses)
 # The host build (--kd-build host, PLANNER_OPTS.KD_HOST_BUILD): the plan firmware builds every
 # KD-tree on the RV32 core, the chip searches it. The plan is the golden's bit for bit (the
 # builder writes the constructor's bytes); only cycles move (the same query on the constructor).
@@ -198,7 +198,7 @@ chip_test(kd_host.iabfmt.2d-maze chip 2d-maze 1 3000 --iterations 2 ${KDH} --set
           CHECKS --planner iabfmt --expect-path --cycles-differ)
 # The tree's points come back through Point Memory's front: the records beyond it to the spill.
 chip_test(kd_host.fmt.point_memory_spills chip 2d-city 2 3000 ${KDH} --set accel.point_mem.size=16K
-          CHECKS --expect-path --cycles-differ --counter-positive accel.points.spilled_accesses)
+          CHECKS --expect-path --cycles-differ --counter-positive accel.point_mem.spilled_accesses)
 # The handshake from the plan firmware: ABORT while the chip waits for the core (it sees
 # STATUS.STATE HOST_BUILD, 7), a firmware that never answers (polling, or asleep in WFI with the
 # request's interrupt masked: either run is bounded by --max-time), and a bad --kd-build.
@@ -253,7 +253,7 @@ chip_test(sweep.arm_collision_latencies chip 5d-arm 3 1500 --
           --set accel.collision.edge_setup_cycles=12 --set accel.min_connect.distance_cycles=6 --set accel.pqr.ncache.enabled=false ${MOVES})
 chip_test(capacity.heap_spills chip ${SW} -- --set accel.heap_mem.size=64 ${MOVES} --counter-positive accel.tree.spill_pushes)
 chip_test(capacity.point_memory_spills chip ${SW} -- --set accel.point_mem.size=16K
-          ${MOVES} --counter-positive accel.points.spilled_accesses)
+          ${MOVES} --counter-positive accel.point_mem.spilled_accesses)
 chip_test(capacity.neighbour_lists_stream_through chip ${SW} -- --set accel.pqr.ncache.size=64
           ${MOVES} --counter-positive accel.pqr.ncache.spills)
 chip_test(sweep.quantum_and_dmi chip ${SW} -- --set core.quantum_ns=10 --set core.dmi=false CHECKS --expect-path)

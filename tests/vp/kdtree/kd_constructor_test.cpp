@@ -159,7 +159,7 @@ TEST(KdConstructor, Build20kPoints2DIsBursty) {
     ASSERT_EQ(b.kd.build(n, 2, res, t), Status::Ok);
     arborist::vp::CounterList c;
     b.kd.add_counters(c, "kd");
-    b.kd.add_memory_counters(c, "kd.");
+    b.kd.add_memory_counters(c, "kd");
     std::printf("20k 2D build: %llu cycles, %llu passes, %llu compares, %llu swaps, "
                 "%llu point-port + %llu index-port transactions\n",
                 (unsigned long long)res.cycles,
@@ -174,8 +174,8 @@ TEST(KdConstructor, Build20kPoints2DIsBursty) {
     EXPECT_GT(res.cycles, 0u);
     const KdTree<float> gold(pts.data(), n, metric(2, false), 32);
     for (uint32_t s = 0; s < n; ++s) ASSERT_EQ(b.slot_id(s), gold.order()[s]);
-    EXPECT_GT(*c.find("kd.index.writes"), 0u);
-    EXPECT_GT(*c.find("kd.tree.writes"), 0u);
+    EXPECT_GT(*c.find("kd.index_mem.writes"), 0u);
+    EXPECT_GT(*c.find("kd.tree_mem.writes"), 0u);
   });
   sc_core::sc_start();
 }
@@ -223,8 +223,8 @@ TEST(KdConstructor, OutstandingBurstsBoundTheQueueAtTheMemory) {
       ASSERT_EQ(b.kd.build(3000, 2, res, t), Status::Ok);
       cyc[k] = res.cycles;
       arborist::vp::CounterList c;
-      b.kd.add_memory_counters(c, "m.");
-      stalls[k] = *c.find("m.index.conflict_stall_cycles");
+      b.kd.add_memory_counters(c, "m");
+      stalls[k] = *c.find("m.index_mem.conflict_stall_cycles");
       for (uint32_t s = 0; s < 3000; ++s) ids[k].push_back(b.slot_id(s));
     };
   };

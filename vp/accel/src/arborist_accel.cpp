@@ -180,13 +180,14 @@ void ArboristAccel::add_counters(CounterList& l) const {
   arbiter.add_counters(l, "accel.arbiter");
   min_connect.add_counters(l, "accel.min_connect");
   collision.add_counters(l, "accel.collision");
-  l.add("accel.points.spilled_accesses", points.spilled_accesses());
-  vp::add_counters(l, "accel.mem.point", point_sram);
-  vp::add_counters(l, "accel.mem.state", state_mem);
+  // Each memory's counters under its parameters' prefix; Tree Unit u > 0's heap SRAM under .unit<u>.
+  l.add("accel.point_mem.spilled_accesses", points.spilled_accesses());
+  vp::add_counters(l, "accel.point_mem", point_sram);
+  vp::add_counters(l, "accel.state_mem", state_mem);
   for (size_t u = 0; u < heap_mems.size(); ++u)
-    vp::add_counters(l, u == 0 ? std::string("accel.mem.heap") : "accel.mem.heap" + std::to_string(u), heap_mems[u]);
-  vp::add_counters(l, "accel.mem.map", map_mem);
-  kd.add_memory_counters(l, "accel.mem.kd_");
+    vp::add_counters(l, u == 0 ? std::string("accel.heap_mem") : "accel.heap_mem.unit" + std::to_string(u), heap_mems[u]);
+  vp::add_counters(l, "accel.map_mem", map_mem);
+  kd.add_memory_counters(l, "accel.kd");
 }
 
 void ArboristAccel::reset_counters() {

@@ -645,7 +645,7 @@ void ControlUnit::collect_counters(CounterList& list) const {
   list.add("accel.control.list_chunks", list_chunks_);
   list.add("accel.control.list_stalled", list_stalled_);
   list.add("accel.control.list_stall_cycles", list_stall_cycles_);
-  valid_fifo_.add_counters(list, "accel.control.valid_fifo");
+  valid_fifo_.add_counters(list, "accel.pqr.valid_fifo");
 }
 
 void ControlUnit::reset_counters() {

@@ -60,8 +60,8 @@ void KdSubsystem::reset_counters() {
 }
 
 void KdSubsystem::add_memory_counters(CounterList& list, const std::string& prefix) const {
-  vp::add_counters(list, prefix + "index", index_memory);
-  vp::add_counters(list, prefix + "tree", tree_memory);
+  vp::add_counters(list, prefix + ".index_mem", index_memory);
+  vp::add_counters(list, prefix + ".tree_mem", tree_memory);
 }
 
 void KdSubsystem::declare_params(ParamSet& p, const std::string& n) {

@@ -76,8 +76,8 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
   void add_counters(CounterList& list, const std::string& prefix) const;
   // Zeroes what add_counters lists (at START: the counter window is one query).
   void reset_counters();
-  // The two memories' counters, as prefix + "index" and prefix + "tree" (the chip lists every
-  // memory together, under accel.mem.*).
+  // The two memories' counters, as prefix + ".index_mem" and prefix + ".tree_mem" (their
+  // parameters' names; the chip lists them after its other memories).
   void add_memory_counters(CounterList& list, const std::string& prefix) const;
 
  private:
