@@ -95,9 +95,9 @@ endforeach()
 # Bad --set values for every parameter type of `arborist-vp params` (count, bytes, cycles, bool,
 # ns, Hz, address, bits, entries, points, text): exit 2 naming the parameter, no JSON written.
 set(_set_cases
-    "count|accel.kd.top_tree_units|abc -1 1.5 0 1025 99999999999999999999 0x"
+    "count|accel.kd.search.top_tree_units|abc -1 1.5 0 1025 99999999999999999999 0x"
     "bytes|accel.heap_mem.size|1.5K -4 1e999 99999999999G 4Q 2G 1KK"
-    "cycles|accel.kd.dispatch_cycles|nan 65537 -1 3.5 inf"
+    "cycles|accel.kd.search.dispatch_cycles|nan 65537 -1 3.5 inf"
     "bool|core.dmi|maybe 2 yes TRUE"
     "ns|core.quantum_ns|inf -5 0 1e10 soon nan"
     "Hz|accel.clock_hz|0 1e999 nan 5e10 fast -5e8"
@@ -125,8 +125,9 @@ foreach(case IN LISTS _set_cases)
   endforeach()
 endforeach()
 # An empty value.
-add_test(NAME corpus.set.empty_value COMMAND ${OUTS} ${B}/out/set.empty "" 2 "--set accel.kd.top_tree_units=: '' is not a valid value"
-         ${VPX} run --workload 2d-maze --samples 300 --set accel.kd.top_tree_units= --json ${B}/out/set.empty/r.json)
+add_test(NAME corpus.set.empty_value COMMAND ${OUTS} ${B}/out/set.empty "" 2
+         "--set accel.kd.search.top_tree_units=: '' is not a valid value"
+         ${VPX} run --workload 2d-maze --samples 300 --set accel.kd.search.top_tree_units= --json ${B}/out/set.empty/r.json)
 set_tests_properties(corpus.set.empty_value PROPERTIES LABELS cli TIMEOUT 60)
 # Messages show what is wrong readably: a binary line as printable characters, a parameter's
 # own problem in full.

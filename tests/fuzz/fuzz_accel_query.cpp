@@ -131,14 +131,18 @@ vp::ArboristAccel::Config small_config() {
   vp::ParamSet p;
   vp::declare_accel_params(p);
   const char* settings[][2] = {
-      {"accel.tree.units", "3"},           {"accel.point_mem.size", "1024"},   {"accel.point_mem.banks", "4"},
-      {"accel.state_mem.size", "2048"},    {"accel.state_mem.banks", "4"},     {"accel.heap_mem.size", "64"},
-      {"accel.map_mem.size", "4096"},      {"accel.map_mem.banks", "2"},       {"accel.kd.index_mem.size", "1024"},
-      {"accel.kd.index_mem.banks", "2"},   {"accel.kd.tree_mem.size", "1024"}, {"accel.kd.tree_mem.banks", "2"},
-      {"accel.kd.bucket_size", "8"},       {"accel.kd.top_tree_units", "4"},   {"accel.kd.bucket_units", "4"},
-      {"accel.kd.top_cache.size", "256"},  {"accel.kd.bucket_cache.size", "256"}, {"accel.pqr.ncache.size", "256"},
-      {"accel.pqr.ncache.tags", "8"},      {"accel.pqr.qid.width", "4"},       {"accel.min_connect.units", "2"},
-      {"accel.collision.units", "2"},      {"accel.split.max_bins", "64"},
+      {"accel.tree.units", "3"},                    {"accel.point_mem.size", "1024"},
+      {"accel.point_mem.banks", "4"},               {"accel.state_mem.size", "2048"},
+      {"accel.state_mem.banks", "4"},               {"accel.heap_mem.size", "64"},
+      {"accel.map_mem.size", "4096"},               {"accel.map_mem.banks", "2"},
+      {"accel.kd.index_mem.size", "1024"},          {"accel.kd.index_mem.banks", "2"},
+      {"accel.kd.tree_mem.size", "1024"},           {"accel.kd.tree_mem.banks", "2"},
+      {"accel.kd.bucket_size", "8"},                {"accel.kd.search.top_tree_units", "4"},
+      {"accel.kd.search.bucket_units", "4"},        {"accel.kd.search.top_cache.size", "256"},
+      {"accel.kd.search.bucket_cache.size", "256"}, {"accel.pqr.ncache.size", "256"},
+      {"accel.pqr.ncache.tags", "8"},               {"accel.pqr.qid.width", "4"},
+      {"accel.min_connect.units", "2"},             {"accel.collision.units", "2"},
+      {"accel.split.max_bins", "64"},
   };
   for (const auto& s : settings) p.set(s[0], s[1], "fuzz_accel_query");
   return vp::accel_config(p, kRamBase, kRamSize);

@@ -102,14 +102,16 @@ chip_test(arborist.sweep.serial_toolbox chip 2d-city 6 3000 --split histogram --
           --set accel.split.points_per_cycle=1 --set accel.split.lzr_bits_per_cycle=8 --set accel.arbiter.claims_per_cycle=1
           --set accel.arbiter.compare_cycles=4 --set accel.manager.table_cycles=3 --set accel.manager.round_cycles=5
           --set accel.tree.scan_burst=1 ${AMOVES})
-chip_test(arborist.sweep.substrate chip 3d-drone 5 2000 -- --set accel.kd.top_tree_units=4 --set accel.kd.bucket_units=4
+chip_test(arborist.sweep.substrate chip 3d-drone 5 2000 -- --set accel.kd.search.top_tree_units=4
+          --set accel.kd.search.bucket_units=4
           --set accel.point_mem.banks=8 --set accel.min_connect.units=2 --set accel.collision.units=2 --set accel.pqr.ncache.size=4K ${AMOVES})
 chip_test(arborist.capacity.heap_spills chip 2d-city 7 3000 -- --set accel.heap_mem.size=64 ${AMOVES}
           --counter-positive accel.tree.spill_pushes)
 # The KD-tree's caches, the Balance FIFO (a shallow lane, and none), each memory's latency and
 # the state memory's banks, one knob a test so that one the model ignores fails.
-chip_test(arborist.sweep.kd_top_cache chip 2d-maze 8 3000 -- --set accel.kd.top_cache.size=512 --set accel.kd.top_cache.ways=1 ${AMOVES})
-chip_test(arborist.sweep.kd_bucket_cache chip 2d-maze 8 3000 -- --set accel.kd.bucket_cache.size=512 ${AMOVES})
+chip_test(arborist.sweep.kd_top_cache chip 2d-maze 8 3000 -- --set accel.kd.search.top_cache.size=512
+          --set accel.kd.search.top_cache.ways=1 ${AMOVES})
+chip_test(arborist.sweep.kd_bucket_cache chip 2d-maze 8 3000 -- --set accel.kd.search.bucket_cache.size=512 ${AMOVES})
 chip_test(arborist.sweep.bfifo_threshold chip 2d-city 6 3000 -- --set accel.pqr.bfifo.threshold=1 ${AMOVES})
 chip_test(arborist.sweep.bfifo_off chip 2d-city 6 3000 -- --set accel.pqr.bfifo.enabled=false ${AMOVES})
 chip_test(arborist.sweep.state_latency chip 3d-drone 4 2000 -- --set accel.state_mem.read_latency=3
@@ -131,7 +133,8 @@ planner_seeds(bfmt)
 # spill region.
 set(BMOVES CHECKS ${BF} --cycles-differ)
 chip_test(bfmt.sweep.tigris_two_units chip 2d-maze 5 4000 -- --preset asic-tigris --set accel.tree.units=2 ${BMOVES})
-chip_test(bfmt.sweep.substrate chip 3d-drone 4 2000 -- --set accel.kd.top_tree_units=4 --set accel.kd.bucket_units=4 --set accel.min_connect.units=2
+chip_test(bfmt.sweep.substrate chip 3d-drone 4 2000 -- --set accel.kd.search.top_tree_units=4
+          --set accel.kd.search.bucket_units=4 --set accel.min_connect.units=2
           --set accel.collision.units=2 --set accel.state_mem.read_latency=4 --set accel.pqr.ncache.size=4K ${BMOVES})
 chip_test(bfmt.capacity.heap_spills chip 2d-city 6 4000 -- --set accel.heap_mem.size=64 ${BMOVES}
           --counter-positive accel.tree.unit1.spill_pushes)
@@ -175,12 +178,12 @@ informed_seeds(iabfmt)
 set(IMOVES CHECKS --planner iafmt --expect-path --cycles-differ)
 chip_test(iafmt.sweep.sampler_and_substrate chip 3d-drone 3 1000 --iterations 3 -- --set accel.sampler.burst_bytes=16
           --set accel.sampler.issue_interval=3 --set accel.sampler.test_cycles=11 --set accel.sampler.coord_cycles=4
-          --set accel.sampler.rank_cycles=7 --set accel.control.radius_cycles=300 --set accel.kd.top_tree_units=4
-          --set accel.kd.bucket_units=4 --set accel.collision.units=2 --set accel.collision.state_check_cycles=5
+          --set accel.sampler.rank_cycles=7 --set accel.control.radius_cycles=300 --set accel.kd.search.top_tree_units=4
+          --set accel.kd.search.bucket_units=4 --set accel.collision.units=2 --set accel.collision.state_check_cycles=5
           --set accel.pqr.ncache.size=4K ${IMOVES})
 chip_test(iafmt.sweep.tigris chip 2d-maze 2 3000 --iterations 2 -- --preset asic-tigris ${IMOVES})
 chip_test(iabfmt.sweep.point_memory_spills chip 2d-city 1 3000 --iterations 2 -- --set accel.point_mem.size=16K
-          --set accel.kd.build.issue_interval=2 CHECKS --planner iabfmt --expect-path --cycles-differ
+          --set accel.kd.constructor.issue_interval=2 CHECKS --planner iabfmt --expect-path --cycles-differ
           --counter-positive accel.point_mem.spilled_accesses)
 # The host build (--kd-build host, PLANNER_OPTS.KD_HOST_BUILD): the plan firmware builds every
 # KD-tree on the RV32 core, the chip searches it. The plan is the golden's bit for bit (the
@@ -229,21 +232,24 @@ set_tests_properties(chip.error.iabfmt_batch_state_tables chip.error.iafmt_zero_
 # case also runs with the defaults and must move cycles, so a knob that is ignored fails.
 set(SW 2d-maze 7 4000)
 set(MOVES CHECKS --expect-path --cycles-differ)
-chip_test(sweep.one_ttu_one_bu chip ${SW} -- --set accel.kd.top_tree_units=1 --set accel.kd.bucket_units=1
+chip_test(sweep.one_ttu_one_bu chip ${SW} -- --set accel.kd.search.top_tree_units=1 --set accel.kd.search.bucket_units=1
           ${MOVES} --counter-positive accel.kd.search.bucket_units.stall_cycles)
-chip_test(sweep.small_caches chip ${SW} -- --set accel.kd.top_cache.size=256 --set accel.kd.bucket_cache.size=256 --set accel.kd.top_cache.ways=1 ${MOVES})
+chip_test(sweep.small_caches chip ${SW} -- --set accel.kd.search.top_cache.size=256
+          --set accel.kd.search.bucket_cache.size=256 --set accel.kd.search.top_cache.ways=1 ${MOVES})
 chip_test(sweep.point_banks_4 chip ${SW} -- --set accel.point_mem.banks=4 --set accel.pqr.bfifo.enabled=false ${MOVES})
 chip_test(sweep.serial_units chip ${SW} -- --set accel.pqr.qid.width=1 --set accel.min_connect.units=1 --set accel.collision.units=1 ${MOVES})
 chip_test(sweep.slow_memories chip ${SW} -- --set accel.state_mem.read_latency=4 --set accel.point_mem.read_latency=3 --set accel.dma.burst_bytes=8 ${MOVES})
 chip_test(sweep.tiny_neighbour_cache chip ${SW} -- --set accel.pqr.ncache.size=256 --set accel.pqr.ncache.tags=2
           ${MOVES} --counter-positive accel.pqr.ncache.tag_evictions)
-chip_test(sweep.datapath_2_dims chip 5d-arm 3 1500 -- --set accel.kd.dims_per_cycle=2 --set accel.kd.bucket_size=8 ${MOVES})
+chip_test(sweep.datapath_2_dims chip 5d-arm 3 1500 -- --set accel.kd.search.dims_per_cycle=2
+          --set accel.kd.bucket_size=8 ${MOVES})
 # Every block's per-operation latencies and initiation intervals at once.
 chip_test(sweep.operation_latencies chip ${SW} --
           --set accel.control.issue_cycles=3 --set accel.control.commit_cycles=2 --set accel.dma.setup_cycles=20
-          --set accel.kd.build.issue_interval=2 --set accel.kd.bucket_unit_pipeline_cycles=9 --set accel.kd.dispatch_cycles=3
-          --set accel.kd.line_issue_interval=2 --set accel.kd.top_cache.tag_cycles=2 --set accel.kd.bucket_cache.read_latency=2
-          --set accel.kd.bucket_cache.banks=2 --set accel.pqr.ncache.read_latency=3 --set accel.pqr.ncache.tag_cycles=2
+          --set accel.kd.constructor.issue_interval=2 --set accel.kd.search.bucket_unit_pipeline_cycles=9
+          --set accel.kd.search.dispatch_cycles=3 --set accel.kd.search.line_issue_interval=2
+          --set accel.kd.search.top_cache.tag_cycles=2 --set accel.kd.search.bucket_cache.read_latency=2
+          --set accel.kd.search.bucket_cache.banks=2 --set accel.pqr.ncache.read_latency=3 --set accel.pqr.ncache.tag_cycles=2
           --set accel.pqr.bfifo.in_per_cycle=2 --set accel.pqr.qid.check_cycles=3 --set accel.tree.init_burst_entries=2
           --set accel.min_connect.ii=2 --set accel.min_connect.compare_cycles=3 --set accel.collision.request_cycles=3
           --set accel.collision.response_cycles=2 --set accel.collision.traversal_setup_cycles=9 --set accel.collision.state_check_cycles=4
@@ -270,7 +276,8 @@ foreach(case "2d-maze.pqr;2d-maze;asic-tigris+pqr" "2d-city.tigris;2d-city;asic-
   set_tests_properties(chip.timing_golden.${name} PROPERTIES LABELS "chip" TIMEOUT 300)
 endforeach()
 add_test(NAME chip.timing_golden.knobs COMMAND ${TG} ${VPX} ${OUT} knobs --workload 2d-maze --samples 3000 --seed 7
-         --set accel.state_mem.ports=2 --set accel.point_mem.read_latency=3 --set accel.kd.bucket_units=8 --set accel.dma.burst_bytes=8)
+         --set accel.state_mem.ports=2 --set accel.point_mem.read_latency=3 --set accel.kd.search.bucket_units=8
+         --set accel.dma.burst_bytes=8)
 set_tests_properties(chip.timing_golden.knobs PROPERTIES LABELS "chip" TIMEOUT 300)
 # Arborist on the Toolbox preset (107 trees: splits, overrides, hibernations, reactivations): the
 # Manager's, Split Detector's and Commit Arbiter's timing.

@@ -163,12 +163,13 @@ TEST(KdConstructor, Build20kPoints2DIsBursty) {
     std::printf("20k 2D build: %llu cycles, %llu passes, %llu compares, %llu swaps, "
                 "%llu point-port + %llu index-port transactions\n",
                 (unsigned long long)res.cycles,
-                (unsigned long long)*c.find("kd.build.passes"), (unsigned long long)*c.find("kd.build.compares"),
-                (unsigned long long)*c.find("kd.build.swaps"),
+                (unsigned long long)*c.find("kd.constructor.passes"),
+                (unsigned long long)*c.find("kd.constructor.compares"),
+                (unsigned long long)*c.find("kd.constructor.swaps"),
                 (unsigned long long)b.kd.constructor.point_port.transactions(),
                 (unsigned long long)b.kd.constructor.index_port.transactions());
-    const uint64_t streamed = *c.find("kd.build.elements_streamed");
-    const uint64_t passes = *c.find("kd.build.passes") + *c.find("kd.build.leaf_passes");
+    const uint64_t streamed = *c.find("kd.constructor.elements_streamed");
+    const uint64_t passes = *c.find("kd.constructor.passes") + *c.find("kd.constructor.leaf_passes");
     // Reads and write-backs in 128-byte bursts: O(passes + elements * bytes / burst).
     EXPECT_LE(b.kd.constructor.point_port.transactions(), 2 * (streamed * 8 / 128 + 2 * passes));
     EXPECT_GT(res.cycles, 0u);

@@ -48,7 +48,7 @@ void KdSubsystem::radius_search_batch(const std::vector<NearRequest>& in, std::v
 }
 
 void KdSubsystem::add_counters(CounterList& list, const std::string& prefix) const {
-  constructor.add_counters(list, prefix + ".build");
+  constructor.add_counters(list, prefix + ".constructor");
   search.add_counters(list, prefix + ".search");
 }
 
@@ -69,8 +69,8 @@ void KdSubsystem::declare_params(ParamSet& p, const std::string& n) {
   MultiBankSram::declare_params(p, n + ".index_mem", "KD index memory (slot -> id, 4 B per point)", d.index_memory);
   MultiBankSram::declare_params(p, n + ".tree_mem", "KD top-tree memory", d.tree_memory);
   p.declare(n + ".bucket_size", std::to_string(d.constructor.bucket_size), "points", "KD-tree leaf bucket size", ParamSet::Range::integer(1, 65536));
-  KdConstructor::declare_params(p, n + ".build");
-  KdSearch::declare_params(p, n);
+  KdConstructor::declare_params(p, n + ".constructor");
+  KdSearch::declare_params(p, n + ".search");
 }
 
 KdSubsystem::Config KdSubsystem::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
@@ -78,9 +78,9 @@ KdSubsystem::Config KdSubsystem::read_params(const ParamSet& p, const std::strin
   c.index_memory = MultiBankSram::read_params(p, n + ".index_mem", clock.period);
   c.tree_memory = MultiBankSram::read_params(p, n + ".tree_mem", clock.period);
   const unsigned bucket_size = p.get_unsigned(n + ".bucket_size");
-  c.constructor = KdConstructor::read_params(p, n + ".build", clock);
+  c.constructor = KdConstructor::read_params(p, n + ".constructor", clock);
   c.constructor.bucket_size = bucket_size;
-  c.search = KdSearch::read_params(p, n, clock);
+  c.search = KdSearch::read_params(p, n + ".search", clock);
   return c;
 }
 

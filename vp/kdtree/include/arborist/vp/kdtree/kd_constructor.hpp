@@ -49,7 +49,7 @@ class KdConstructor : public sc_core::sc_module {
     sc_core::sc_time sync_quantum = sc_core::sc_time(1, sc_core::SC_US);
   };
 
-  // Its parameters under `prefix` (accel.kd.build), their defaults this Config's; bucket_size is
+  // Its parameters under `prefix` (accel.kd.constructor), their defaults this Config's; bucket_size is
   // the subsystem's (KdSubsystem::declare_params), the layout both engines share.
   static void declare_params(ParamSet& p, const std::string& prefix);
   static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);

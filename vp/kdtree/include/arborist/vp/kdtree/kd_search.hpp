@@ -57,7 +57,7 @@ class KdSearch : public sc_core::sc_module {
     }
   };
 
-  // Its parameters under `prefix` (accel.kd: the units, the datapath, and the caches under
+  // Its parameters under `prefix` (accel.kd.search: the units, the datapath, and the caches under
   // .top_cache and .bucket_cache), their defaults this Config's.
   static void declare_params(ParamSet& p, const std::string& prefix);
   static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
@@ -85,7 +85,7 @@ class KdSearch : public sc_core::sc_module {
   const Config& config() const { return cfg_; }
   uint64_t queries() const { return queries_; }
   // prefix.{queries,nodes_visited,nodes_pruned,far_skipped,buckets_scanned,points_tested,neighbours,errors},
-  // prefix.ttu.{busy_cycles,stall_cycles}, prefix.bu.{busy_cycles,stall_cycles},
+  // prefix.top_tree_units.{busy_cycles,stall_cycles}, prefix.bucket_units.{busy_cycles,stall_cycles},
   // prefix.top_cache.*, prefix.bucket_cache.* (hits, misses, fill_bytes, sram.*)
   void add_counters(CounterList& list, const std::string& prefix) const;
   // Zeroes what add_counters lists (at START: the counter window is one query).

@@ -42,8 +42,8 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
   };
 
   // Its parameters under `prefix` (accel.kd): the index and tree memories (.index_mem,
-  // .tree_mem), the leaf bucket size, the constructor's (.build) and the search's; their
-  // defaults this Config's.
+  // .tree_mem), the leaf bucket size, the constructor's (.constructor) and the search's
+  // (.search); their defaults this Config's.
   static void declare_params(ParamSet& p, const std::string& prefix);
   static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
@@ -71,7 +71,7 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
   // A step's queries, served in issue-time order, each as radius_search at its issue time.
   void radius_search_batch(const std::vector<NearRequest>& in, std::vector<NearResponse>& out) override;
 
-  // The blocks' counters: prefix.build.* (the constructor, as its parameters are named) and
+  // The blocks' counters, under their parameters' prefixes: prefix.constructor.* and
   // prefix.search.*.
   void add_counters(CounterList& list, const std::string& prefix) const;
   // Zeroes what add_counters lists (at START: the counter window is one query).
