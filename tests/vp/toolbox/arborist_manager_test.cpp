@@ -28,7 +28,6 @@ namespace {
 using arborist::Metric;
 using arborist::Space;
 using arborist::vp::CounterList;
-using arborist::vp::SramHeap;
 using arborist::vp::accel::NodeSet;
 using arborist::vp::accel::NodeState;
 using arborist::vp::accel::Slot;
@@ -39,6 +38,7 @@ using arborist::vp::toolbox::ManagerQuery;
 using arborist::vp::toolbox::ManagerReadIf;
 using arborist::vp::toolbox::ManagerSelection;
 using arborist::vp::toolbox::ManagerSplit;
+using arborist::vp::toolbox::SramHeap;
 using Life = arborist::vp::toolbox::ArboristManagerIf::Lifecycle;
 using sc_core::SC_NS;
 using sc_core::sc_time;

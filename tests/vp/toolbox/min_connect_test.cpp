@@ -26,7 +26,6 @@
 namespace {
 
 using arborist::vp::CounterList;
-using arborist::vp::MinConnect;
 using arborist::vp::MultiBankSram;
 using arborist::vp::accel::kNodeStateBytes;
 using arborist::vp::accel::kNoSlot;
@@ -34,6 +33,7 @@ using arborist::vp::accel::NeighbourEntry;
 using arborist::vp::accel::NodeSet;
 using arborist::vp::accel::NodeState;
 using arborist::vp::accel::Slot;
+using arborist::vp::toolbox::MinConnect;
 using sc_core::sc_time;
 using sc_core::SC_ZERO_TIME;
 

@@ -30,12 +30,12 @@ namespace {
 
 using arborist::vp::CounterList;
 using arborist::vp::MultiBankSram;
-using arborist::vp::TreeUnit;
 using arborist::vp::accel::kNodeStateBytes;
 using arborist::vp::accel::kNoSlot;
 using arborist::vp::accel::NodeSet;
 using arborist::vp::accel::NodeState;
 using arborist::vp::accel::Slot;
+using arborist::vp::toolbox::TreeUnit;
 using sc_core::sc_time;
 using sc_core::SC_ZERO_TIME;
 using Status = TreeUnit::Status;

@@ -4,7 +4,7 @@
 
 #include "arborist/vp/common/issue_order.hpp"
 
-namespace arborist::vp {
+namespace arborist::vp::toolbox {
 
 using sc_core::sc_time;
 
@@ -119,4 +119,4 @@ MinConnect::Config MinConnect::read_params(const ParamSet& p, const std::string&
   return c;
 }
 
-}  // namespace arborist::vp
+}  // namespace arborist::vp::toolbox

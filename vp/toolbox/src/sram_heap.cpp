@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace arborist::vp {
+namespace arborist::vp::toolbox {
 
 bool SramHeap::rd(uint32_t i, Entry* e, uint32_t n, sc_core::sc_time& t) {
   ++reads_;
@@ -66,4 +66,4 @@ bool SramHeap::read_all(std::vector<Entry>& out, uint32_t burst, sc_core::sc_tim
   return true;
 }
 
-}  // namespace arborist::vp
+}  // namespace arborist::vp::toolbox

@@ -8,7 +8,7 @@
 
 #include "arborist/vp/common/issue_order.hpp"
 
-namespace arborist::vp {
+namespace arborist::vp::toolbox {
 
 using accel::NodeState;
 using accel::Slot;
@@ -213,4 +213,4 @@ TreeUnit::Config TreeUnit::read_params(const ParamSet& p, const std::string& n, 
   return c;
 }
 
-}  // namespace arborist::vp
+}  // namespace arborist::vp::toolbox

@@ -36,6 +36,8 @@ using pqr::BalanceFifo;
 using pqr::NeighbourCache;
 using pqr::QueryIdentifier;
 using toolbox::CollisionDetector;
+using toolbox::MinConnect;
+using toolbox::TreeUnit;
 
 class ArboristAccel : public sc_core::sc_module {
  public:

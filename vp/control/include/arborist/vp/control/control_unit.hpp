@@ -51,6 +51,10 @@ namespace arborist::vp {
 
 class AccelRegBlock;
 class MultiBankSram;
+// The Toolbox blocks the control layer names most, unqualified in its files.
+using toolbox::MinConnectIf;
+using toolbox::SramHeap;
+using toolbox::TreeUnitIf;
 
 class ControlUnit : public sc_core::sc_module {
  public:

@@ -21,7 +21,7 @@
 #include "arborist/vp/toolbox/min_connect_if.hpp"
 #include "arborist/workloads/space.hpp"
 
-namespace arborist::vp {
+namespace arborist::vp::toolbox {
 
 class MinConnect : public sc_core::sc_module, public MinConnectIf {
  public:
@@ -76,4 +76,4 @@ class MinConnect : public sc_core::sc_module, public MinConnectIf {
   uint64_t requests_ = 0, entries_ = 0, open_candidates_ = 0, found_ = 0, busy_cycles_ = 0, stall_cycles_ = 0;
 };
 
-}  // namespace arborist::vp
+}  // namespace arborist::vp::toolbox

@@ -11,7 +11,7 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/workloads/space.hpp"
 
-namespace arborist::vp {
+namespace arborist::vp::toolbox {
 
 class MinConnectIf {
  public:
@@ -46,4 +46,4 @@ class MinConnectIf {
   virtual void find_batch(const std::vector<Request>& in, std::vector<Response>& out) = 0;
 };
 
-}  // namespace arborist::vp
+}  // namespace arborist::vp::toolbox

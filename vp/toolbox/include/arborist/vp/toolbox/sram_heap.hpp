@@ -11,7 +11,7 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
 
-namespace arborist::vp {
+namespace arborist::vp::toolbox {
 
 class SramHeap {
  public:
@@ -65,4 +65,4 @@ class SramHeap {
   uint64_t reads_ = 0, writes_ = 0;
 };
 
-}  // namespace arborist::vp
+}  // namespace arborist::vp::toolbox

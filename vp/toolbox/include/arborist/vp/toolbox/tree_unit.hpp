@@ -20,7 +20,7 @@
 #include "arborist/vp/toolbox/sram_heap.hpp"
 #include "arborist/vp/toolbox/tree_unit_if.hpp"
 
-namespace arborist::vp {
+namespace arborist::vp::toolbox {
 
 class TreeUnit : public sc_core::sc_module, public TreeUnitIf {
  public:
@@ -98,4 +98,4 @@ class TreeUnit : public sc_core::sc_module, public TreeUnitIf {
   bool id_error_ = false;  // an id read for a tie failed: the push or pop is a bus error
 };
 
-}  // namespace arborist::vp
+}  // namespace arborist::vp::toolbox

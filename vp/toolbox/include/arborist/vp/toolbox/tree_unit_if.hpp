@@ -9,7 +9,7 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/toolbox/sram_heap.hpp"
 
-namespace arborist::vp {
+namespace arborist::vp::toolbox {
 
 class TreeUnitIf {
  public:
@@ -42,4 +42,4 @@ class TreeUnitIf {
   virtual Status write_fields(accel::Slot s, const accel::NodeState& st, unsigned fields, sc_core::sc_time& t) = 0;
 };
 
-}  // namespace arborist::vp
+}  // namespace arborist::vp::toolbox
