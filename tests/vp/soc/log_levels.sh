@@ -13,8 +13,8 @@ out="$("$vp" run --firmware "$hello" --log-level debug 2>&1)" || fail "--log-lev
 has "$out" "$core_debug" || fail "--log-level debug: no debug message: $out"
 out="$("$vp" run --firmware "$hello" --log-level arborist/vp/core=debug 2>&1)" || fail "per module"
 has "$out" "$core_debug" || fail "--log-level arborist/vp/core=debug: no debug message: $out"
-out="$("$vp" run --firmware "$hello" --log-level arborist/vp/router=debug 2>&1)" || fail "another module"
-has "$out" "$core_debug" && fail "--log-level arborist/vp/router=debug showed the core's debug messages"
+out="$("$vp" run --firmware "$hello" --log-level arborist/vp/platform/router=debug 2>&1)" || fail "another module"
+has "$out" "$core_debug" && fail "--log-level arborist/vp/platform/router=debug showed the core's debug messages"
 bad=(run --workload 2d-city --samples 500 --set accel.map_mem.size=64K)
 out="$("$vp" "${bad[@]}" 2>&1)"
 has "$out" "Info: arborist/vp/control: query failed" || fail "default: the info is missing: $out"

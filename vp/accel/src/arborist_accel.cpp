@@ -126,7 +126,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
     const uint32_t o = rm::offset_of(r);
     const bool config = o >= rm::offset_of(rm::Reg::VARIANT) && o <= rm::offset_of(rm::Reg::HOST_KD_BYTES);
     if (config && control.busy()) {
-      SC_REPORT_WARNING("arborist/vp/accel_regs", "configuration register written while BUSY: the write is dropped");
+      SC_REPORT_WARNING("arborist/vp/control/regs", "configuration register written while BUSY: the write is dropped");
       return false;
     }
     return true;

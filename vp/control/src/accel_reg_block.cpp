@@ -6,7 +6,7 @@
 namespace arborist::vp {
 
 namespace {
-constexpr const char* kMsg = "arborist/vp/accel_regs";
+constexpr const char* kMsg = "arborist/vp/control/regs";
 using regmap::Access;
 using regmap::kRegisters;
 }  // namespace

@@ -17,7 +17,7 @@ void PointMemory::end_of_elaboration() { sram_direct_ = MultiBankSram::behind(sr
 void PointMemory::set_dims(unsigned dims) {
   const uint64_t bytes = uint64_t(dims) * 4;
   if (dims == 0 || (row_ != 0 && bytes > row_)) {
-    SC_REPORT_ERROR("arborist/vp/point_memory", (std::string(name()) + ": a record of " + std::to_string(dims) +
+    SC_REPORT_ERROR("arborist/vp/memory/point_mem", (std::string(name()) + ": a record of " + std::to_string(dims) +
                                                  " floats does not fit a " + std::to_string(row_) + "-byte row")
                                                     .c_str());
     return;

@@ -55,7 +55,7 @@ class KdConstructor : public sc_core::sc_module {
   static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
   using Status = BuildStatus;
   using Result = BuildResult;
-  static constexpr const char* kMsgType = "arborist/vp/kdtree";
+  static constexpr const char* kMsgType = "arborist/vp/kdtree/constructor";
   static constexpr unsigned kMaxOutstanding = 64;
   static const char* status_name(Status s);
 

@@ -61,7 +61,7 @@ class KdSearch : public sc_core::sc_module {
   // .top_cache and .bucket_cache), their defaults this Config's.
   static void declare_params(ParamSet& p, const std::string& prefix);
   static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
-  static constexpr const char* kMsgType = "arborist/vp/kdtree";
+  static constexpr const char* kMsgType = "arborist/vp/kdtree/search";
 
   LineCache top_cache;     // bind top_cache.backing.socket to the tree memory
   LineCache bucket_cache;  // bind bucket_cache.backing.socket to Point Memory

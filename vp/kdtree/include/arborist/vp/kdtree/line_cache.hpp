@@ -45,7 +45,7 @@ class LineCache : public sc_core::sc_module {
   // descriptions, `defaults` giving their defaults; a config_error is an InputError naming `prefix`.*.
   static void declare_params(ParamSet& p, const std::string& prefix, const std::string& what, const Config& defaults);
   static Config read_params(const ParamSet& p, const std::string& prefix, const sc_core::sc_time& period);
-  static constexpr const char* kMsgType = "arborist/vp/kdtree";
+  static constexpr const char* kMsgType = "arborist/vp/kdtree/line_cache";
 
   accel::MemPort backing;  // bind to the backing memory (tree memory front / Point Memory)
 

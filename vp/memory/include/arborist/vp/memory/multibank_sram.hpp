@@ -78,7 +78,7 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
     uint64_t busy_cycles = 0;            // port-cycles the bank spent on accesses
   };
 
-  static constexpr const char* kMsgType = "arborist/vp/sram";
+  static constexpr const char* kMsgType = "arborist/vp/memory/sram";
   // An access issued more than this many cycles ahead of sc_time_stamp() gets a generic error
   // response: only a broken initiator runs that far ahead, and the port calendars would have
   // to span all of it.

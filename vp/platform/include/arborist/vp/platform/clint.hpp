@@ -28,7 +28,7 @@ class Clint : public sc_core::sc_module {
   static constexpr uint64_t kMtimecmp = 0x4000;
   static constexpr uint64_t kMtime = 0xBFF8;
   static constexpr uint64_t kSize = 0x10000;  // bytes of address space to map
-  static constexpr const char* kMsgType = "arborist/vp/clint";
+  static constexpr const char* kMsgType = "arborist/vp/platform/clint";
 
   tlm_utils::simple_target_socket<Clint> socket;
 

@@ -41,7 +41,7 @@ class Router : public sc_core::sc_module {
     uint64_t decode_misses = 0;          // b_transport calls answered with an address error
   };
 
-  static constexpr const char* kMsgType = "arborist/vp/router";
+  static constexpr const char* kMsgType = "arborist/vp/platform/router";
 
   tlm_utils::multi_passthrough_target_socket<Router> target_socket;        // initiators bind here
   tlm_utils::multi_passthrough_initiator_socket<Router> initiator_socket;  // targets, in index order

@@ -30,7 +30,7 @@ class Uart : public sc_core::sc_module {
   static constexpr uint64_t kStatus = 0x4;
   static constexpr uint64_t kRxData = 0x8;
   static constexpr uint64_t kSize = 0xC;  // bytes of registers; map at least this much
-  static constexpr const char* kMsgType = "arborist/vp/uart";
+  static constexpr const char* kMsgType = "arborist/vp/platform/uart";
 
   tlm_utils::simple_target_socket<Uart> socket;
 

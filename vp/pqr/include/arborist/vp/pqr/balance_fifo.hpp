@@ -33,7 +33,7 @@ namespace arborist::vp::pqr {
 
 class BalanceFifo : public sc_core::sc_module, public BalanceFifoIf {
  public:
-  static constexpr const char* kMsgType = "arborist/vp/pqr";
+  static constexpr const char* kMsgType = "arborist/vp/pqr/bfifo";
 
   struct Config {
     bool enabled = true;

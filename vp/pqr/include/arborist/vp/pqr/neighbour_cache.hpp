@@ -35,7 +35,7 @@ namespace arborist::vp::pqr {
 
 class NeighbourCache : public sc_core::sc_module, public NeighbourCacheIf {
  public:
-  static constexpr const char* kMsgType = "arborist/vp/pqr";
+  static constexpr const char* kMsgType = "arborist/vp/pqr/ncache";
 
   struct Config {
     bool enabled = true;

@@ -27,7 +27,7 @@ namespace arborist::vp::pqr {
 
 class QueryIdentifier : public sc_core::sc_module, public QueryIdentifierIf {
  public:
-  static constexpr const char* kMsgType = "arborist/vp/pqr";
+  static constexpr const char* kMsgType = "arborist/vp/pqr/qid";
 
   struct Config {
     bool enabled = true;         // false: the baseline, one entry at a time

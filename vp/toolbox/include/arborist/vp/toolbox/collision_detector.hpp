@@ -39,7 +39,7 @@ namespace arborist::vp::toolbox {
 
 class CollisionDetector : public sc_core::sc_module, public CollisionIf {
  public:
-  static constexpr const char* kMsgType = "arborist/vp/collision";
+  static constexpr const char* kMsgType = "arborist/vp/toolbox/collision";
 
   struct Config {
     unsigned units = 8;                   // Collision Detection Units (paper: eight)
