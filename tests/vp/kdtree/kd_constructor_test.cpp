@@ -159,23 +159,24 @@ TEST(KdConstructor, Build20kPoints2DIsBursty) {
     ASSERT_EQ(b.kd.build(n, 2, res, t), Status::Ok);
     arborist::vp::CounterList c;
     b.kd.add_counters(c, "kd");
-    b.kd.add_memory_counters(c, "kd.");
+    b.kd.add_memory_counters(c, "kd");
     std::printf("20k 2D build: %llu cycles, %llu passes, %llu compares, %llu swaps, "
                 "%llu point-port + %llu index-port transactions\n",
                 (unsigned long long)res.cycles,
-                (unsigned long long)*c.find("kd.build.passes"), (unsigned long long)*c.find("kd.build.compares"),
-                (unsigned long long)*c.find("kd.build.swaps"),
+                (unsigned long long)*c.find("kd.constructor.passes"),
+                (unsigned long long)*c.find("kd.constructor.compares"),
+                (unsigned long long)*c.find("kd.constructor.swaps"),
                 (unsigned long long)b.kd.constructor.point_port.transactions(),
                 (unsigned long long)b.kd.constructor.index_port.transactions());
-    const uint64_t streamed = *c.find("kd.build.elements_streamed");
-    const uint64_t passes = *c.find("kd.build.passes") + *c.find("kd.build.leaf_passes");
+    const uint64_t streamed = *c.find("kd.constructor.elements_streamed");
+    const uint64_t passes = *c.find("kd.constructor.passes") + *c.find("kd.constructor.leaf_passes");
     // Reads and write-backs in 128-byte bursts: O(passes + elements * bytes / burst).
     EXPECT_LE(b.kd.constructor.point_port.transactions(), 2 * (streamed * 8 / 128 + 2 * passes));
     EXPECT_GT(res.cycles, 0u);
     const KdTree<float> gold(pts.data(), n, metric(2, false), 32);
     for (uint32_t s = 0; s < n; ++s) ASSERT_EQ(b.slot_id(s), gold.order()[s]);
-    EXPECT_GT(*c.find("kd.index.writes"), 0u);
-    EXPECT_GT(*c.find("kd.tree.writes"), 0u);
+    EXPECT_GT(*c.find("kd.index_mem.writes"), 0u);
+    EXPECT_GT(*c.find("kd.tree_mem.writes"), 0u);
   });
   sc_core::sc_start();
 }
@@ -223,8 +224,8 @@ TEST(KdConstructor, OutstandingBurstsBoundTheQueueAtTheMemory) {
       ASSERT_EQ(b.kd.build(3000, 2, res, t), Status::Ok);
       cyc[k] = res.cycles;
       arborist::vp::CounterList c;
-      b.kd.add_memory_counters(c, "m.");
-      stalls[k] = *c.find("m.index.conflict_stall_cycles");
+      b.kd.add_memory_counters(c, "m");
+      stalls[k] = *c.find("m.index_mem.conflict_stall_cycles");
       for (uint32_t s = 0; s < 3000; ++s) ids[k].push_back(b.slot_id(s));
     };
   };

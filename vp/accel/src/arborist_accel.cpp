@@ -147,7 +147,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
     const uint32_t o = rm::offset_of(r);
     const bool config = o >= rm::offset_of(rm::Reg::VARIANT) && o <= rm::offset_of(rm::Reg::HOST_KD_BYTES);
     if (config && control.busy()) {
-      SC_REPORT_WARNING("arborist/vp/accel_regs", "configuration register written while BUSY: the write is dropped");
+      SC_REPORT_WARNING("arborist/vp/control/regs", "configuration register written while BUSY: the write is dropped");
       return false;
     }
     return true;
@@ -204,13 +204,14 @@ void ArboristAccel::add_counters(CounterList& l) const {
   else arbiter.add_counters(l, "accel.arbiter");
   min_connect.add_counters(l, "accel.min_connect");
   collision.add_counters(l, "accel.collision");
-  l.add("accel.points.spilled_accesses", points.spilled_accesses());
-  vp::add_counters(l, "accel.mem.point", point_sram);
-  vp::add_counters(l, "accel.mem.state", state_mem);
+  // Each memory's counters under its parameters' prefix; Tree Unit u > 0's heap SRAM under .unit<u>.
+  l.add("accel.point_mem.spilled_accesses", points.spilled_accesses());
+  vp::add_counters(l, "accel.point_mem", point_sram);
+  vp::add_counters(l, "accel.state_mem", state_mem);
   for (size_t u = 0; u < heap_mems.size(); ++u)
-    vp::add_counters(l, u == 0 ? std::string("accel.mem.heap") : "accel.mem.heap" + std::to_string(u), heap_mems[u]);
-  vp::add_counters(l, "accel.mem.map", map_mem);
-  kd.add_memory_counters(l, "accel.mem.kd_");
+    vp::add_counters(l, u == 0 ? std::string("accel.heap_mem") : "accel.heap_mem.unit" + std::to_string(u), heap_mems[u]);
+  vp::add_counters(l, "accel.map_mem", map_mem);
+  kd.add_memory_counters(l, "accel.kd");
 }
 
 void ArboristAccel::reset_counters() {
