@@ -326,6 +326,7 @@ struct StubSplit : toolbox::SplitDetectorIf {
   }
   void track_begin(unsigned, const toolbox::SplitRequest&) override {}
   bool track(unsigned, Slot, int, const sc_time&) override { return true; }
+  bool track_batch(const std::vector<toolbox::TrackUpdate>&) override { return true; }
   void track_clear(unsigned) override {}
   uint64_t tracked(unsigned) const override { return 0; }
   toolbox::SplitDecision decide_tracked(unsigned, float, float, sc_time&) override { return {}; }

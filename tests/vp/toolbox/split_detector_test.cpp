@@ -418,6 +418,98 @@ TEST(SplitDetector, BusErrorOnAPointReadGivesNotOk) {
   EXPECT_EQ(b.counter("splits"), 4u);
 }
 
+// Histogram tracking: a batch of updates (a migration's front) gives what the same updates
+// give as sequential track() calls: the return, the counts and decisions of every unit, the
+// decision times, the detector's and Point Memory's counters. Random streams of steps, each a
+// burst of updates at clustered issue times (bank conflicts), some on a slot beyond Point
+// Memory (read errors); between steps every unit's decision is taken on both.
+TEST(SplitDetector, TrackBatchEqualsSequentialTracksOnRandomStreams) {
+  SdBench seq("seq"), bat("bat");
+  constexpr unsigned kUnits = 4;
+  std::mt19937 rng(77);
+  Wavefront w;
+  w.dims = 3;
+  w.space.dims = 3;
+  w.space.lo = {0.0, -1.0, 0.0};
+  w.space.hi = {10.0, 1.0, 2 * kPi};
+  w.space.wrap = {false, false, true};
+  w.bins = 64;
+  for (Slot s = 0; s < 600; ++s) {
+    w.front.push_back(s);
+    for (int d = 0; d < w.dims; ++d)
+      w.pts.push_back(float(std::uniform_real_distribution<double>(w.space.lo[d], w.space.hi[d])(rng)));
+  }
+  seq.load(w);
+  bat.load(w);
+  const SplitRequest shape = request(w, SplitMode::Histogram);
+  seq.sd.track_begin(kUnits, shape);
+  bat.sd.track_begin(kUnits, shape);
+  std::vector<std::vector<Slot>> open(kUnits);  // per unit: the slots it tracks
+  size_t updates = 0, failed_steps = 0, splits = 0;
+  run_in_thread([&] {
+    for (int step = 0; step < 300; ++step) {
+      const sc_time base = ns(40.0 * step);
+      std::vector<arborist::vp::toolbox::TrackUpdate> batch;
+      const size_t n = rng() % 40;
+      for (size_t i = 0; i < n; ++i) {
+        const unsigned u = rng() % kUnits;
+        const sc_time issue = base + ns(double(rng() % 8));  // not in order, often equal
+        std::vector<Slot>& o = open[u];
+        if (rng() % 50 == 0) {
+          batch.push_back({u, kSlots * 8, +1, issue});  // beyond Point Memory
+        } else if (!o.empty() && rng() % 3 == 0) {
+          const size_t k = rng() % o.size();
+          batch.push_back({u, o[k], -1, issue});
+          o.erase(o.begin() + long(k));
+        } else {
+          const Slot s = Slot(rng() % 600);
+          batch.push_back({u, s, +1, issue});
+          o.push_back(s);
+        }
+      }
+      bool seq_ok = true;
+      for (const auto& up : batch) seq_ok = seq.sd.track(up.unit, up.slot, up.delta, up.issue) && seq_ok;
+      const bool bat_ok = bat.sd.track_batch(batch);
+      EXPECT_EQ(bat_ok, seq_ok) << "step " << step;
+      failed_steps += !seq_ok;
+      updates += batch.size();
+      if (step % 14 == 0) {  // a unit handed to a new tree starts empty
+        const unsigned u = rng() % kUnits;
+        seq.sd.track_clear(u);
+        bat.sd.track_clear(u);
+        open[u].clear();
+      }
+      for (unsigned u = 0; u < kUnits; ++u) {
+        ASSERT_EQ(bat.sd.tracked(u), seq.sd.tracked(u)) << "step " << step << " unit " << u;
+        ASSERT_EQ(seq.sd.tracked(u), open[u].size());
+        sc_time ts = base + ns(3), tb = ts;
+        const SplitDecision a = seq.sd.decide_tracked(u, 0.5f, 0.2f, ts);
+        const SplitDecision b = bat.sd.decide_tracked(u, 0.5f, 0.2f, tb);
+        EXPECT_EQ(tb, ts) << "step " << step << " unit " << u;
+        EXPECT_EQ(b.split, a.split);
+        EXPECT_EQ(b.dim, a.dim);
+        EXPECT_EQ(bits(b.cut), bits(a.cut));
+        EXPECT_EQ(bits(b.width), bits(a.width));
+        EXPECT_EQ(b.lzr, a.lzr);
+        splits += a.split;
+      }
+    }
+  });
+  for (const char* c : {"requests", "splits", "busy_cycles", "read_errors", "tracked_updates", "tracked_decisions"})
+    EXPECT_EQ(bat.counter(c), seq.counter(c)) << c;
+  CounterList ms, mb;
+  add_counters(ms, "mem", seq.points);
+  add_counters(mb, "mem", bat.points);
+  EXPECT_EQ(mb.entries(), ms.entries());
+  EXPECT_EQ(bat.sd.point_port.transactions(), seq.sd.point_port.transactions());
+  // The streams exercised what they are for.
+  EXPECT_GT(updates, 4000u);
+  EXPECT_GT(failed_steps, 20u);
+  EXPECT_GT(splits, 50u);
+  EXPECT_GT(seq.counter("busy_cycles"), 0u);
+  EXPECT_GT(ms.find("mem.conflicts").value_or(0), 100u);
+}
+
 TEST(SplitDetector, FewerThanTwoNodesNeverSplitAndReadNothing) {
   SdBench b("b");
   Wavefront w;

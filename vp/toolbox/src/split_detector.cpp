@@ -185,6 +185,14 @@ bool SplitDetector::track(unsigned unit, accel::Slot s, int delta, const sc_time
   return true;
 }
 
+bool SplitDetector::track_batch(const std::vector<TrackUpdate>& updates) {
+  // The updates' point reads go out in the order given, each at its issue time, as the
+  // sequential calls issue them (the order decides who wins a contested bank port).
+  bool ok = true;
+  for (const TrackUpdate& u : updates) ok = track(u.unit, u.slot, u.delta, u.issue) && ok;
+  return ok;
+}
+
 SplitDecision SplitDetector::decide_tracked(unsigned unit, float beta, float radius, sc_time& t) {
   ++requests_;
   ++tracked_decisions_;

@@ -62,6 +62,7 @@ class SplitDetector : public sc_core::sc_module, public SplitDetectorIf {
   // the space box (its front is not used).
   void track_begin(unsigned units, const SplitRequest& shape) override;
   bool track(unsigned unit, accel::Slot s, int delta, const sc_core::sc_time& t) override;  // false: a read error
+  bool track_batch(const std::vector<TrackUpdate>& updates) override;
   void track_clear(unsigned unit) override;
   uint64_t tracked(unsigned unit) const override { return tracked_[unit]; }  // open nodes counted
   SplitDecision decide_tracked(unsigned unit, float beta, float radius, sc_core::sc_time& t) override;

@@ -33,6 +33,15 @@ struct SplitRequest {
   double lo[kMaxDims], extent[kMaxDims];  // the space box per axis, as the golden's Space (lo, hi - lo)
 };
 
+// One tracked-wavefront update: node `slot` enters (+1) or leaves (-1) the wavefront of the
+// Tree Unit `unit`, issued at the caller's local time `issue`.
+struct TrackUpdate {
+  unsigned unit;
+  accel::Slot slot;
+  int delta;
+  sc_core::sc_time issue;
+};
+
 class SplitDetectorIf {
  public:
   virtual ~SplitDetectorIf() = default;
@@ -40,6 +49,9 @@ class SplitDetectorIf {
   virtual SplitDecision detect(const SplitRequest& req, sc_core::sc_time& t, bool& ok) = 0;
   virtual void track_begin(unsigned units, const SplitRequest& shape) = 0;
   virtual bool track(unsigned unit, accel::Slot s, int delta, const sc_core::sc_time& t) = 0;  // false: a read error
+  // A step's updates at once (a migration's whole front): the same counts, times and counters
+  // as track() on each in the order given. False: a read error on one (the others still apply).
+  virtual bool track_batch(const std::vector<TrackUpdate>& updates) = 0;
   virtual void track_clear(unsigned unit) = 0;
   virtual uint64_t tracked(unsigned unit) const = 0;
   virtual SplitDecision decide_tracked(unsigned unit, float beta, float radius, sc_core::sc_time& t) = 0;
