@@ -1,8 +1,9 @@
 // The Arborist Manager alone, on hand-built tree states served by a fake of its reads (the
 // Tree Units' heaps and state tables, Point Memory): the selection of a round's active trees,
 // lazy deletion of stale tops, goal detection, Step 3 reactivation and the wake of the lowest
-// hibernating wavefront, the arbitration of an override, the split grants, and the Step 4
-// cross-tree optimality check with the l2 heuristic. Each expected outcome is the golden
+// hibernating wavefront, the arbitration of an override, the split grants, a split's front
+// and its migration (writes, pushes, the Split Detector's tracking), the wavefront counts, and
+// the Step 4 cross-tree optimality check against g(goal) with the l2 heuristic. Each expected outcome is the golden
 // Arborist's rule (host/src/arborist.cpp: wavefront_tops, reactivate, wake_any,
 // expand_and_commit, prune, live_trees) applied by hand to the state built here.
 // Each TEST runs in its own process (gtest_discover_tests) and builds its own hierarchy.
@@ -35,10 +36,16 @@ using arborist::vp::accel::Slot;
 using arborist::vp::toolbox::ArboristManager;
 using arborist::vp::toolbox::ManagerCheck;
 using arborist::vp::toolbox::ManagerFault;
+using arborist::vp::toolbox::ManagerFront;
+using arborist::vp::toolbox::ManagerMigration;
 using arborist::vp::toolbox::ManagerQuery;
 using arborist::vp::toolbox::ManagerReadIf;
 using arborist::vp::toolbox::ManagerSelection;
 using arborist::vp::toolbox::ManagerSplit;
+using arborist::vp::toolbox::ManagerWriteIf;
+using arborist::vp::toolbox::SplitDecision;
+using arborist::vp::toolbox::SplitDetectorIf;
+using arborist::vp::toolbox::TrackUpdate;
 using Life = arborist::vp::toolbox::ArboristManagerIf::Lifecycle;
 using sc_core::SC_NS;
 using sc_core::sc_time;
@@ -46,16 +53,20 @@ using sc_core::SC_ZERO_TIME;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// The trees' Tree Units as the Manager reads them: per unit a heap whose front is its top
+// The trees' Tree Units as the Manager reads and writes them: per unit a heap whose front is its top
 // (the test pushes entries in heap order), one state table, 2-D points. Reads take no time,
 // so the time the Manager adds is its own (table_cycles, round_cycles).
-struct FakeUnits : ManagerReadIf {
+struct FakeUnits : ManagerReadIf, ManagerWriteIf {
   std::vector<std::deque<SramHeap::Entry>> heaps;
   std::map<Slot, NodeState> state;
   std::map<Slot, std::array<float, 2>> points;
   unsigned pops = 0, scans = 0, state_reads = 0, point_reads = 0;
   bool fail_point = false;
   int fail_unit = -2;  // state reads on this unit get an error response (-1: on every unit)
+  // The writes: a flags write or a heap push takes one 2 ns cycle; pushes fail past heap_cap.
+  unsigned writes = 0, heap_begins = 0;
+  size_t heap_cap = 1000;
+  bool fail_write = false;
 
   explicit FakeUnits(unsigned units) : heaps(units) {}
   // Node s open in `tree` at g, with its point.
@@ -89,6 +100,50 @@ struct FakeUnits : ManagerReadIf {
     p[1] = points.at(s)[1];
     return !fail_point;
   }
+  bool write_flags(int, Slot s, uint32_t flags, sc_time& t) override {
+    ++writes;
+    t += sc_time(2, SC_NS);
+    if (fail_write) return false;
+    state[s].flags = flags;
+    return true;
+  }
+  void heap_begin(int unit) override {
+    ++heap_begins;
+    heaps[unit].clear();
+  }
+  Push heap_push(int unit, float g, Slot s, sc_time& t) override {
+    t += sc_time(2, SC_NS);
+    if (heaps[unit].size() >= heap_cap) return Push::HeapFull;
+    heaps[unit].push_back({g, s});
+    return Push::Ok;
+  }
+};
+
+// The Split Detector's tracking as the Manager drives it: every update, batched or not, in
+// order; updates on slot fail_slot get an error response.
+struct FakeTracker : SplitDetectorIf {
+  std::vector<TrackUpdate> updates;
+  std::vector<size_t> batches;  // the size of each track_batch
+  std::vector<unsigned> cleared;
+  Slot fail_slot = arborist::vp::accel::kNoSlot;
+  SplitDecision detect(const arborist::vp::toolbox::SplitRequest&, sc_time&, bool& ok) override {
+    ok = true;
+    return {};
+  }
+  void track_begin(unsigned, const arborist::vp::toolbox::SplitRequest&) override {}
+  bool track(unsigned unit, Slot s, int delta, const sc_time& t) override {
+    updates.push_back({unit, s, delta, t});
+    return s != fail_slot;
+  }
+  bool track_batch(const std::vector<TrackUpdate>& in) override {
+    batches.push_back(in.size());
+    bool ok = true;
+    for (const TrackUpdate& u : in) ok = track(u.unit, u.slot, u.delta, u.issue) && ok;
+    return ok;
+  }
+  void track_clear(unsigned unit) override { cleared.push_back(unit); }
+  uint64_t tracked(unsigned) const override { return 0; }
+  SplitDecision decide_tracked(unsigned, float, float, sc_time&) override { return {}; }
 };
 
 // A Manager on `units` Tree Units, the goal at slot 99 (point (0, 0)), the l2 metric in 2-D.
@@ -111,6 +166,7 @@ struct Bench {
     q.metric = Metric<float>(s);
     q.goal_point = {0.0f, 0.0f};
     q.reads = &f;
+    q.writes = &f;
     m.begin(q);
   }
   static std::string name() {
@@ -353,12 +409,21 @@ struct CheckBench : Bench {
     f.push(3, 13, 9.25f);
   }
   void override_claim_ok(sc_time& t) { EXPECT_TRUE(m.override_claim(0, 3, t)); }
+  // Step 4 with g(goal) = g in the state table (the goal is closed in tree 0).
+  ManagerCheck check(float g, sc_time& t) {
+    f.state[99] = NodeState{g, arborist::vp::accel::kNoSlot, 99, NodeState::make_flags(NodeSet::Closed, 0)};
+    const ManagerCheck c = m.check(t);
+    if (c.fault == ManagerFault::None) {
+      EXPECT_EQ(c.g_goal, g);
+    }
+    return c;
+  }
 };
 
 TEST(ArboristManager, CrossTreeCheckPrunesTreesThatCannotBeatTheGoalWithTheL2Heuristic) {
   CheckBench b(true);
   sc_time t = SC_ZERO_TIME;
-  const ManagerCheck c = b.m.check(10.0f, t);
+  const ManagerCheck c = b.check(10.0f, t);
   EXPECT_EQ(c.fault, ManagerFault::None);
   EXPECT_EQ(c.pruned, 1u);
   EXPECT_EQ(b.m.tree(0).state, Life::Active);
@@ -376,7 +441,7 @@ TEST(ArboristManager, CrossTreeCheckPrunesTreesThatCannotBeatTheGoalWithTheL2Heu
   // A pruned tree is not checked again, and g(goal) = 9 prunes every tree left but tree 0
   // (9 is not below 9) and tree 3 (9.75): all four are gone: the search stops.
   const unsigned scans = b.f.scans;
-  EXPECT_EQ(b.m.check(9.0f, t).pruned, 3u);
+  EXPECT_EQ(b.check(9.0f, t).pruned, 3u);
   EXPECT_EQ(b.f.scans, scans + 3u);
   EXPECT_EQ(b.m.live(t, ok), 0u);
   EXPECT_TRUE(ok);
@@ -387,12 +452,12 @@ TEST(ArboristManager, CrossTreeCheckWithoutTheHeuristicBoundsByGAlone) {
   CheckBench b(false);
   sc_time t = SC_ZERO_TIME;
   // Bounds 4, 6, 8, 9.25: all below 10, nothing pruned, no scan, no point read.
-  EXPECT_EQ(b.m.check(10.0f, t).pruned, 0u);
+  EXPECT_EQ(b.check(10.0f, t).pruned, 0u);
   EXPECT_EQ(b.f.scans, 0u);
   EXPECT_EQ(b.f.point_reads, 0u);
   // g(goal) = 8: tree 2 (top 8, the rest 8.5 stale and 9) and tree 3 (9.25) go; tree 1's top 6
   // keeps it.
-  EXPECT_EQ(b.m.check(8.0f, t).pruned, 2u);
+  EXPECT_EQ(b.check(8.0f, t).pruned, 2u);
   EXPECT_EQ(b.m.tree(1).state, Life::Active);
   EXPECT_EQ(b.m.tree(2).state, Life::Pruned);
   EXPECT_EQ(b.m.tree(3).state, Life::Pruned);
@@ -402,10 +467,10 @@ TEST(ArboristManager, ReadErrorsAreReportedWithTheirBlock) {
   CheckBench b(true);
   sc_time t = SC_ZERO_TIME;
   b.f.fail_point = true;
-  EXPECT_EQ(b.m.check(10.0f, t).fault, ManagerFault::PointMemory);
+  EXPECT_EQ(b.check(10.0f, t).fault, ManagerFault::PointMemory);
   b.f.fail_point = false;
   b.f.fail_unit = -1;
-  EXPECT_EQ(b.m.check(10.0f, t).fault, ManagerFault::TreeUnit);
+  EXPECT_EQ(b.check(10.0f, t).fault, ManagerFault::TreeUnit);
   ManagerSelection sel;
   b.m.select(sel, t);
   EXPECT_FALSE(sel.ok);
@@ -444,6 +509,158 @@ TEST(ArboristManager, SplitsOnlyWhileFewerThanMaxTreesLive) {
   ASSERT_TRUE(full.m.begin_splits(t));
   EXPECT_TRUE(full.m.may_split(0));
   EXPECT_EQ(full.m.split(0, t).status, ManagerSplit::Status::NoFreeUnit);
+}
+
+// A split's migration: tree 0's front (heap order 40, 41, 42, 43, 44 at x = 1..5; a stale
+// entry 45 closed, 46 now tree 2's) is read, tree 0 splits into tree 1 on unit 1, and the
+// nodes beyond the cut x > 2.5 (42, 43, 44) move: open in tree 1, pushed on unit 1's fresh
+// heap at their g, their tracking updates one batch per node (leave unit 0, enter unit 1)
+// issued after the node's rewrite and before its push; the wavefront counts follow.
+struct MigrationBench : Bench {
+  FakeTracker tr;
+  explicit MigrationBench(bool tracking) : Bench(4, 4) {
+    if (tracking) {
+      q.tracker = &tr;
+      m.begin(q);
+    }
+    sc_time t = SC_ZERO_TIME;
+    EXPECT_EQ(m.create_root(t), 0);
+    m.create_root(t);  // tree 1 on unit 1 (tree 2 on unit 2 owns 46); trees 1 and 2 then
+    m.create_root(t);  // stand for the split's new trees in the counts
+    for (Slot s = 40; s < 47; ++s) {
+      f.open(s, 0, float(s) / 10, float(s - 39), 0.0f);
+      f.push(0, s, float(s) / 10);
+      EXPECT_TRUE(m.track(0, s, +1, t));
+    }
+    f.close(45);
+    EXPECT_TRUE(m.track(0, 45, -1, t));
+    f.open(46, 2, 4.6f, 7.0f, 0.0f);
+    EXPECT_TRUE(m.track(0, 46, -1, t));
+    EXPECT_TRUE(m.track(2, 46, +1, t));
+    f.heaps[1].push_back({9.0f, 77});  // the unit's previous tree's leftovers
+  }
+  static ManagerSplit grant() {  // tree 1 on unit 1
+    ManagerSplit g;
+    g.tree = 1;
+    g.unit = 1;
+    return g;
+  }
+  static SplitDecision cut() {  // x > 2.5
+    SplitDecision c;
+    c.split = true;
+    c.dim = 0;
+    c.cut = 2.5f;
+    return c;
+  }
+};
+
+TEST(ArboristManager, TheFrontIsTheTreesValidOpenHeapEntries) {
+  MigrationBench b(false);
+  sc_time t = SC_ZERO_TIME;
+  ManagerFront fr;
+  ASSERT_TRUE(b.m.front(0, fr, t));
+  EXPECT_EQ(fr.slots, (std::vector<Slot>{40, 41, 42, 43, 44}));
+  EXPECT_EQ(fr.g, (std::vector<float>{4.0f, 4.1f, 4.2f, 4.3f, 4.4f}));
+  EXPECT_EQ(b.m.tree(0).open, 5u);
+  EXPECT_EQ(b.m.tree(2).open, 1u);
+  b.f.fail_unit = 0;
+  EXPECT_FALSE(b.m.front(0, fr, t));
+}
+
+TEST(ArboristManager, MigrationMovesTheNodesBeyondTheCutToTheNewTree) {
+  MigrationBench b(true);
+  sc_time t = SC_ZERO_TIME;
+  ManagerFront fr;
+  ASSERT_TRUE(b.m.front(0, fr, t));
+  b.tr.updates.clear();
+  const ManagerSplit grant = MigrationBench::grant();
+  const SplitDecision cut = MigrationBench::cut();
+  t = sc_time(10, SC_NS);
+  const ManagerMigration mig = b.m.migrate(0, grant, fr, cut, t);
+  EXPECT_EQ(mig.fault, ManagerFault::None);
+  EXPECT_TRUE(mig.tracked);
+  EXPECT_EQ(mig.moved, 3u);
+  EXPECT_EQ(t, sc_time(10 + 3 * 4, SC_NS));  // a write and a push per moved node
+  EXPECT_EQ(b.f.point_reads, 5u);            // every front node's point
+  EXPECT_EQ(b.f.heap_begins, 1u);
+  ASSERT_EQ(b.f.heaps[1].size(), 3u);  // the leftover 77 is gone
+  for (size_t k = 0; k < 3; ++k) {
+    const Slot s = Slot(42 + k);
+    EXPECT_EQ(b.f.heaps[1][k].slot, s);
+    EXPECT_EQ(b.f.heaps[1][k].g, fr.g[2 + k]);
+    EXPECT_EQ(b.f.state[s].tree(), 1u);
+    EXPECT_EQ(b.f.state[s].set(), NodeSet::Open);
+    EXPECT_EQ(b.f.state[s].g, fr.g[2 + k]);  // the flags alone are written
+  }
+  EXPECT_EQ(b.f.state[41].tree(), 0u);
+  EXPECT_EQ(b.f.heaps[0].size(), 7u);  // the parent's heap keeps its (now stale) entries
+  EXPECT_EQ(b.m.tree(0).open, 2u);
+  EXPECT_EQ(b.m.tree(1).open, 3u);
+  EXPECT_EQ(b.tr.cleared, (std::vector<unsigned>{1}));
+  EXPECT_EQ(b.tr.batches, (std::vector<size_t>{2, 2, 2}));
+  ASSERT_EQ(b.tr.updates.size(), 6u);
+  for (size_t k = 0; k < 3; ++k) {
+    const sc_time issue(10 + 4 * double(k) + 2, SC_NS);  // after the node's rewrite
+    const TrackUpdate& leave = b.tr.updates[2 * k];
+    const TrackUpdate& enter = b.tr.updates[2 * k + 1];
+    EXPECT_EQ(leave.unit, 0u);
+    EXPECT_EQ(leave.slot, Slot(42 + k));
+    EXPECT_EQ(leave.delta, -1);
+    EXPECT_EQ(leave.issue, issue);
+    EXPECT_EQ(enter.unit, 1u);
+    EXPECT_EQ(enter.slot, Slot(42 + k));
+    EXPECT_EQ(enter.delta, +1);
+    EXPECT_EQ(enter.issue, issue);
+  }
+}
+
+TEST(ArboristManager, MigrationStopsAtItsFaultsAndReportsATrackingError) {
+  const ManagerSplit grant = MigrationBench::grant();
+  const SplitDecision cut = MigrationBench::cut();
+  ManagerFront fr;
+  sc_time t = SC_ZERO_TIME;
+  {
+    MigrationBench b(true);  // a tracking read error: the moves go on
+    ASSERT_TRUE(b.m.front(0, fr, t));
+    b.tr.fail_slot = 43;
+    const ManagerMigration mig = b.m.migrate(0, grant, fr, cut, t);
+    EXPECT_EQ(mig.fault, ManagerFault::None);
+    EXPECT_FALSE(mig.tracked);
+    EXPECT_EQ(mig.moved, 3u);
+  }
+  {
+    MigrationBench b(true);  // the new heap holds one entry
+    ASSERT_TRUE(b.m.front(0, fr, t));
+    b.f.heap_cap = 1;
+    const ManagerMigration mig = b.m.migrate(0, grant, fr, cut, t);
+    EXPECT_EQ(mig.fault, ManagerFault::HeapFull);
+    EXPECT_EQ(mig.moved, 1u);
+  }
+  {
+    MigrationBench b(false);
+    ASSERT_TRUE(b.m.front(0, fr, t));
+    b.f.fail_write = true;
+    EXPECT_EQ(b.m.migrate(0, grant, fr, cut, t).fault, ManagerFault::TreeUnit);
+    b.f.fail_write = false;
+    b.f.fail_point = true;
+    const ManagerMigration mig = b.m.migrate(0, grant, fr, cut, t);
+    EXPECT_EQ(mig.fault, ManagerFault::PointMemory);
+    EXPECT_EQ(mig.moved, 0u);
+  }
+}
+
+TEST(ArboristManager, GoalCostIsTheStateTablesG) {
+  Bench b;
+  sc_time t = SC_ZERO_TIME;
+  float g = 0.0f;
+  b.f.state[99] = NodeState{kInf, arborist::vp::accel::kNoSlot, 99, 0};
+  ASSERT_TRUE(b.m.goal_cost(g, t));
+  EXPECT_EQ(g, kInf);
+  b.f.open(99, 0, 7.5f);
+  ASSERT_TRUE(b.m.goal_cost(g, t));
+  EXPECT_EQ(g, 7.5f);
+  b.f.fail_unit = 0;  // the state table is read through unit 0
+  EXPECT_FALSE(b.m.goal_cost(g, t));
 }
 
 }  // namespace

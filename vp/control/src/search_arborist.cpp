@@ -6,8 +6,8 @@
 // Arborist (the paper's Algorithm 1) on the shared datapath; the golden twin is
 // host/src/arborist.cpp, and this file follows it step for step. The Arborist Manager takes
 // the decisions on its state table (reactivation, selection, goal detection, waking a tree,
-// the cross-tree check, hibernation, split grants), reading the trees' tops through the
-// Tree Units; this policy runs the stages around them. Each round:
+// the cross-tree check against g(goal), hibernation, split grants and migrations), reading
+// and writing the trees through the Tree Units; this policy runs the stages around them. Each round:
 //  1. the Manager reactivates hibernating trees whose wavefront cost fell below their
 //     overrider's, and selects the top of every active tree (lazy deletion of stale tops);
 //  2. once the goal has been a top, the Manager's cross-tree check prunes every tree whose
@@ -21,8 +21,9 @@
 //  4. the z's close, the Commit Arbiter keeps the minimum claim per node, and each winner that
 //     improves g(x) is written and pushed on its tree's heap; a victim tree still active
 //     hibernates (the Manager arbitrates);
-//  5. each expanded tree may split (the Split Detector on its wavefront) while fewer than
-//     NUM_TREES trees live; the nodes beyond the cut move to a new tree the Manager grants.
+//  5. each expanded tree may split (the Split Detector on the front the Manager reads) while
+//     fewer than NUM_TREES trees live; the Manager grants a new tree and migrates the nodes
+//     beyond the cut into it (state rewrites, heap pushes, the Split Detector's tracking).
 namespace arborist::vp {
 
 using accel::NodeSet;
@@ -45,14 +46,12 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
   const uint64_t spill_bytes = q_.heap_spill_addr ? q_.heap_spill_bytes : 0;
   // The heap spill region is shared out evenly between the trees a query may run at once.
   const uint64_t spill_share = spill_bytes / trees_max / 8 * 8;
-  const auto give_heap = [&](int unit) {
-    b_.trees[unit]->begin_heap(spill_share ? q_.heap_spill_addr + uint64_t(unit) * spill_share : 0, spill_share);
-  };
   const auto unit_of = [&](uint32_t tree) -> TreeUnitIf& { return *b_.trees[m.tree(tree).unit]; };
-  // The Manager's reads: the Tree Units' heaps and state tables, Point Memory.
-  struct Reads : toolbox::ManagerReadIf {
+  // The Manager's reads and writes: the Tree Units' heaps and state tables, Point Memory.
+  struct Ports : toolbox::ManagerReadIf, toolbox::ManagerWriteIf {
     ControlUnit& cu;
-    explicit Reads(ControlUnit& c) : cu(c) {}
+    const uint64_t spill_share;
+    Ports(ControlUnit& c, uint64_t share) : cu(c), spill_share(share) {}
     bool heap_empty(int unit) const override { return cu.b_.trees[unit]->empty(); }
     SramHeap::Entry heap_top(int unit, sc_time& t) override { return cu.b_.trees[unit]->top_entry(t); }
     bool heap_pop(int unit, sc_time& t) override { return cu.b_.trees[unit]->pop(t) == TreeUnitIf::Status::Ok; }
@@ -63,7 +62,21 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       return cu.b_.trees[unit]->read_state(s, st, t) == TreeUnitIf::Status::Ok;
     }
     bool read_point(Slot s, float* p, sc_time& t) override { return cu.read_point(s, p, t); }
-  } reads(*this);
+    bool write_flags(int unit, Slot s, uint32_t flags, sc_time& t) override {
+      const NodeState st{0.0f, accel::kNoSlot, 0, flags};
+      return cu.b_.trees[unit]->write_fields(s, st, TreeUnitIf::kFlags, t) == TreeUnitIf::Status::Ok;
+    }
+    void heap_begin(int unit) override {
+      const uint64_t base = spill_share ? cu.q_.heap_spill_addr + uint64_t(unit) * spill_share : 0;
+      cu.b_.trees[unit]->begin_heap(base, spill_share);
+    }
+    Push heap_push(int unit, float g, Slot s, sc_time& t) override {
+      const TreeUnitIf::Status ps = cu.b_.trees[unit]->push(g, s, t);
+      return ps == TreeUnitIf::Status::Ok         ? Push::Ok
+             : ps == TreeUnitIf::Status::HeapFull ? Push::HeapFull
+                                                  : Push::Error;
+    }
+  } ports(*this, spill_share);
   toolbox::ManagerQuery mq;
   mq.units = static_cast<unsigned>(b_.trees.size());
   mq.max_trees = trees_max;
@@ -71,27 +84,33 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
   mq.heuristic = q_.heuristic;
   mq.metric = metric_;
   mq.goal_point = q_.goal;
-  mq.reads = &reads;
-  m.begin(mq);
-  for (size_t u = 0; u < b_.trees.size(); ++u)
-    if (u < trees_max) give_heap(int(u));
-  NodeState st{};
-  bool status_ok = true;
+  mq.reads = &ports;
+  mq.writes = &ports;
   // Histogram mode: the Split Detector keeps each unit's wavefront histogram as nodes enter
   // and leave ({owner t, open} is exactly the golden's valid front), so an attempt scans no heap.
   const bool tracking = q_.split_histogram;
-  toolbox::SplitRequest shape{};
-  shape.dims = int(q_.dims);
-  shape.mode = toolbox::SplitMode::Histogram;
-  shape.bins = q_.hist_bins;
+  mq.tracker = tracking ? b_.split : nullptr;
+  m.begin(mq);
+  for (size_t u = 0; u < b_.trees.size(); ++u)
+    if (u < trees_max) ports.heap_begin(int(u));
+  NodeState st{};
+  bool status_ok = true;
+  // The split attempts' request: the wavefront's shape (the tracked histograms' too).
+  toolbox::SplitRequest req{};
+  req.front = &front_.slots;
+  req.dims = int(q_.dims);
+  req.beta = q_.beta;
+  req.radius = q_.radius;
+  req.mode = tracking ? toolbox::SplitMode::Histogram : toolbox::SplitMode::Gap;
+  req.bins = q_.hist_bins;
   for (uint32_t d = 0; d < q_.dims; ++d) {
-    shape.lo[d] = space_lo_[d];
-    shape.extent[d] = space_extent_[d];
+    req.lo[d] = space_lo_[d];
+    req.extent[d] = space_extent_[d];
   }
-  if (tracking) b_.split->track_begin(static_cast<unsigned>(b_.trees.size()), shape);
-  const auto track = [&](int64_t tree, Slot s, int delta) {
-    if (!tracking || tree < 0 || m.tree(uint32_t(tree)).unit == ArboristManagerIf::kNoUnit) return;
-    if (!b_.split->track(unsigned(m.tree(uint32_t(tree)).unit), s, delta, t)) status_ok = false;
+  if (tracking) b_.split->track_begin(static_cast<unsigned>(b_.trees.size()), req);
+  // A node enters or leaves a tree's wavefront (the Manager's count, the tracked histogram).
+  const auto track = [&](uint32_t tree, Slot s, int delta) {
+    if (!m.track(tree, s, delta, t)) status_ok = false;
   };
   toolbox::ManagerSelection sel;
   const std::vector<toolbox::ManagerTop>& Z = sel.tops;
@@ -102,8 +121,8 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
   if (b_.trees[0]->write_fields(start_slot_, st, TreeUnitIf::kG | TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok ||
       b_.trees[0]->push(0.0f, start_slot_, t) != TreeUnitIf::Status::Ok)
     return bus();
-  track(root, start_slot_, +1);
-  float qz[7], p[7];
+  track(uint32_t(root), start_slot_, +1);
+  float qz[7];
   // Cycles between two local times of this query (the round's phases).
   const auto cycles = [this](const sc_time& a, const sc_time& b) { return cfg_.clock.cycles_between(a, b); };
   for (;;) {
@@ -124,8 +143,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     if (m.reached()) {
       if (!q_.termination_check) break;
       // Step 4: the cross-tree optimality check against g(goal).
-      if (b_.trees[0]->read_state(goal_slot_, st, t) != TreeUnitIf::Status::Ok) return bus();
-      const toolbox::ManagerCheck chk = m.check(st.g, t);
+      const toolbox::ManagerCheck chk = m.check(t);
       if (chk.fault == ManagerFault::PointMemory) return bus_error("Point Memory");
       if (chk.fault == ManagerFault::TreeUnit) return bus();
       bool live_ok = true;
@@ -216,35 +234,14 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       // Not while NUM_TREES trees live, nor for a pruned tree or one whose wavefront emptied.
       if (!m.may_split(z.tree)) continue;
       if (!status_ok) return bus();
-      TreeUnitIf& u = unit_of(z.tree);
       toolbox::SplitDecision dec{};
       if (tracking) {
         if (b_.split->tracked(unsigned(m.tree(z.tree).unit)) < 2) continue;
         dec = b_.split->decide_tracked(unsigned(m.tree(z.tree).unit), q_.beta, q_.radius, t);
         if (!dec.split) continue;
       }
-      if (u.scan(scan_, t) != TreeUnitIf::Status::Ok) return bus();
-      front_.clear();
-      front_g_.clear();
-      for (const auto& e : scan_) {
-        if (u.read_state(e.slot, st, t) != TreeUnitIf::Status::Ok) return bus();
-        if (st.tree() == z.tree && st.set() == NodeSet::Open && st.g == e.g) {
-          front_.push_back(e.slot);
-          front_g_.push_back(e.g);
-        }
-      }
-      if (front_.size() < 2) continue;
-      toolbox::SplitRequest req{};
-      req.front = &front_;
-      req.dims = int(q_.dims);
-      req.beta = q_.beta;
-      req.radius = q_.radius;
-      req.mode = q_.split_histogram ? toolbox::SplitMode::Histogram : toolbox::SplitMode::Gap;
-      req.bins = q_.hist_bins;
-      for (uint32_t d = 0; d < q_.dims; ++d) {
-        req.lo[d] = space_lo_[d];
-        req.extent[d] = space_extent_[d];
-      }
+      if (!m.front(z.tree, front_, t)) return bus();
+      if (front_.slots.size() < 2) continue;
       if (!tracking) {
         bool read_ok = true;
         dec = b_.split->detect(req, t, read_ok);
@@ -256,29 +253,21 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
         return error(ErrorCode::BAD_CONFIG, "a split found no free Tree Unit (NUM_TREES exceeds the Tree Units)");
       if (grant.status == ManagerSplit::Status::TooManyTrees)
         return error(ErrorCode::BAD_CONFIG, "the query created more trees than the state table's tree field holds");
-      const uint32_t nt = grant.tree;
-      give_heap(grant.unit);
-      if (tracking) b_.split->track_clear(unsigned(grant.unit));
-      TreeUnitIf& nu = unit_of(nt);
-      for (size_t k = 0; k < front_.size(); ++k) {
-        if (!read_point(front_[k], p, t)) return bus_error("Point Memory");
-        if (!(p[dec.dim] > dec.cut)) continue;
-        st = NodeState{0.0f, accel::kNoSlot, 0, NodeState::make_flags(NodeSet::Open, uint32_t(nt))};
-        if (nu.write_fields(front_[k], st, TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok) return bus();
-        track(z.tree, front_[k], -1);
-        track(nt, front_[k], +1);
-        const TreeUnitIf::Status ps = nu.push(front_g_[k], front_[k], t);
-        if (ps == TreeUnitIf::Status::HeapFull) return heap_full();
-        if (ps != TreeUnitIf::Status::Ok) return bus();
-      }
+      // The nodes beyond the cut move to the new tree (the Manager's migration).
+      const toolbox::ManagerMigration mig = m.migrate(z.tree, grant, front_, dec, t);
+      if (!mig.tracked) status_ok = false;
+      if (mig.fault == ManagerFault::PointMemory) return bus_error("Point Memory");
+      if (mig.fault == ManagerFault::HeapFull) return heap_full();
+      if (mig.fault != ManagerFault::None) return bus();
     }
     if (!status_ok) return bus();
     c.split_cycles += cycles(split_start, t);
     sync(t);
   }
   if (!status_ok) return bus();
-  if (b_.trees[0]->read_state(goal_slot_, st, t) != TreeUnitIf::Status::Ok) return bus();
-  sum_.found = m.reached() && st.g < std::numeric_limits<float>::infinity();
+  float g_goal = 0.0f;
+  if (!m.goal_cost(g_goal, t)) return bus();
+  sum_.found = m.reached() && g_goal < std::numeric_limits<float>::infinity();
   return 0;
 }
 

@@ -143,9 +143,22 @@ int64_t ArboristManager::wake(sc_core::sc_time& t, bool& ok) {
   return best;
 }
 
-ManagerCheck ArboristManager::check(float g_goal, sc_core::sc_time& t) {
+bool ArboristManager::goal_cost(float& g, sc_core::sc_time& t) {
+  // The Tree Units share one state table: unit 0's port reads it.
+  accel::NodeState st{};
+  const bool ok = q_.reads->read_state(0, q_.goal, st, t);
+  g = st.g;
+  return ok;
+}
+
+ManagerCheck ArboristManager::check(sc_core::sc_time& t) {
   ManagerCheck out;
   ManagerReadIf& r = *q_.reads;
+  if (!goal_cost(out.g_goal, t)) {
+    out.fault = ManagerFault::TreeUnit;
+    return out;
+  }
+  const float g_goal = out.g_goal;
   for (uint32_t id = 0; id < table_.size(); ++id) {
     if (table_[id].state == Lifecycle::Pruned) continue;
     float bound = kInf, h = 0.0f;
@@ -229,6 +242,13 @@ bool ArboristManager::override_claim(uint32_t winner, uint32_t victim, sc_core::
   return true;
 }
 
+bool ArboristManager::track(uint32_t id, accel::Slot s, int delta, const sc_core::sc_time& t) {
+  Tree& tr = table_[id];
+  tr.open += static_cast<uint64_t>(static_cast<int64_t>(delta));
+  if (!q_.tracker || tr.unit == kNoUnit) return true;
+  return q_.tracker->track(unsigned(tr.unit), s, delta, t);
+}
+
 bool ArboristManager::begin_splits(sc_core::sc_time& t) {
   bool ok = true;
   live_ = live(t, ok);
@@ -256,6 +276,60 @@ ManagerSplit ArboristManager::split(uint32_t parent, sc_core::sc_time& t) {
   ++table_[parent].splits;
   table_[nt].born_from = parent;
   ++live_;
+  return out;
+}
+
+bool ArboristManager::front(uint32_t id, ManagerFront& out, sc_core::sc_time& t) {
+  out.slots.clear();
+  out.g.clear();
+  ManagerReadIf& r = *q_.reads;
+  const int unit = table_[id].unit;
+  if (!r.heap_scan(unit, scan_, t)) return false;
+  for (const SramHeap::Entry& e : scan_) {
+    accel::NodeState st{};
+    if (!r.read_state(unit, e.slot, st, t)) return false;
+    if (st.tree() == id && st.set() == accel::NodeSet::Open && st.g == e.g) {
+      out.slots.push_back(e.slot);
+      out.g.push_back(e.g);
+    }
+  }
+  return true;
+}
+
+ManagerMigration ArboristManager::migrate(uint32_t parent, const ManagerSplit& grant, const ManagerFront& front,
+                                          const SplitDecision& cut, sc_core::sc_time& t) {
+  ManagerMigration out;
+  ManagerWriteIf& w = *q_.writes;
+  const uint32_t nt = grant.tree;
+  w.heap_begin(grant.unit);
+  if (q_.tracker) q_.tracker->track_clear(unsigned(grant.unit));
+  const uint32_t flags = accel::NodeState::make_flags(accel::NodeSet::Open, nt);
+  float p[7];
+  for (size_t k = 0; k < front.slots.size(); ++k) {
+    const accel::Slot s = front.slots[k];
+    if (!q_.reads->read_point(s, p, t)) {
+      out.fault = ManagerFault::PointMemory;
+      return out;
+    }
+    if (!(p[cut.dim] > cut.cut)) continue;
+    if (!w.write_flags(grant.unit, s, flags, t)) {
+      out.fault = ManagerFault::TreeUnit;
+      return out;
+    }
+    // The node leaves the parent's wavefront and enters the new tree's.
+    table_[parent].open -= 1;
+    table_[nt].open += 1;
+    if (q_.tracker) {
+      moves_.assign({{unsigned(table_[parent].unit), s, -1, t}, {unsigned(grant.unit), s, +1, t}});
+      if (!q_.tracker->track_batch(moves_)) out.tracked = false;
+    }
+    const ManagerWriteIf::Push ps = w.heap_push(grant.unit, front.g[k], s, t);
+    if (ps != ManagerWriteIf::Push::Ok) {
+      out.fault = ps == ManagerWriteIf::Push::HeapFull ? ManagerFault::HeapFull : ManagerFault::TreeUnit;
+      return out;
+    }
+    ++out.moved;
+  }
   return out;
 }
 

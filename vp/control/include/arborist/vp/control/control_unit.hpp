@@ -321,11 +321,9 @@ class ControlUnit : public sc_core::sc_module {
   std::vector<pqr::Origin> origins_;
   std::vector<pqr::IdentifyRequest> id_req_;
   std::vector<pqr::IdentifyResponse> id_resp_;
-  // Arborist's round: the claims and their winners, a heap scan, a tree's wavefront.
+  // Arborist's round: the claims and their winners, a tree's front (a split attempt's).
   std::vector<toolbox::Claim> claims_, winners_;
-  std::vector<SramHeap::Entry> scan_;
-  std::vector<accel::Slot> front_;
-  std::vector<float> front_g_;
+  toolbox::ManagerFront front_;
   // IAFMT*/IABFMT*: the informed batches' candidates, the iteration loop's counters.
   std::vector<kdtree::SampleCandidate> cands_;
   uint64_t point_checks_ = 0, points_invalid_ = 0, paths_improved_ = 0, nodes_sum_ = 0;

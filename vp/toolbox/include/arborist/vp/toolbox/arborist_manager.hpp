@@ -44,13 +44,18 @@ class ArboristManager : public sc_core::sc_module, public ArboristManagerIf {
   void select(ManagerSelection& out, sc_core::sc_time& t) override;
   int64_t wake(sc_core::sc_time& t, bool& ok) override;
   bool reached() const override { return reached_; }
-  ManagerCheck check(float g_goal, sc_core::sc_time& t) override;
+  bool goal_cost(float& g, sc_core::sc_time& t) override;
+  ManagerCheck check(sc_core::sc_time& t) override;
   uint32_t live(sc_core::sc_time& t, bool& ok) override;
   void record_round(const std::vector<ManagerTop>& tops, uint64_t manage_cycles) override;
   bool override_claim(uint32_t winner, uint32_t victim, sc_core::sc_time& t) override;
+  bool track(uint32_t tree, accel::Slot s, int delta, const sc_core::sc_time& t) override;
   bool begin_splits(sc_core::sc_time& t) override;
   bool may_split(uint32_t tree) const override;
   ManagerSplit split(uint32_t parent, sc_core::sc_time& t) override;
+  bool front(uint32_t tree, ManagerFront& out, sc_core::sc_time& t) override;
+  ManagerMigration migrate(uint32_t parent, const ManagerSplit& grant, const ManagerFront& front,
+                           const SplitDecision& cut, sc_core::sc_time& t) override;
 
   Counters& counters() override { return c_; }
   const Counters& counters() const { return c_; }
@@ -88,6 +93,7 @@ class ArboristManager : public sc_core::sc_module, public ArboristManagerIf {
   std::vector<int64_t> unit_owner_;  // per Tree Unit: the tree holding it, -1 free
   std::vector<uint32_t> holders_;
   std::vector<SramHeap::Entry> scan_;
+  std::vector<TrackUpdate> moves_;  // a migrated node's tracking updates
   bool reached_ = false;
   uint32_t live_ = 0;  // the split window's live trees
   Counters c_;
