@@ -13,8 +13,9 @@
 //     or ERROR) within the bound: one still BUSY at the end is a finding;
 //   - STATUS as read: never DONE and ERROR together, neither while BUSY; after a query, exactly
 //     one of them, STATE and FOUND agreeing, ERROR_CODE a known ErrorCode (NONE,
-//     START_WHILE_BUSY or HOST_BUILD_UNEXPECTED with DONE, HOST_BUILD_UNEXPECTED also after
-//     ERROR: a KD_READY while idle); a query waiting in HOST_BUILD is
+//     START_WHILE_BUSY or HOST_BUILD_UNEXPECTED with DONE, never a refused command's after
+//     ERROR: a KD_READY while idle leaves ERROR_CODE alone), CMD_ERROR NONE or a refused
+//     command's code; a query waiting in HOST_BUILD is
 //     ended by CTRL.ABORT; a DONE result's header in RAM agrees with the registers;
 //   - one input in eight that starts a query runs twice in a row and leaves the same registers,
 //     RAM (the counter snapshot included) and bus access count: no state kept across queries.
@@ -422,11 +423,13 @@ void check_end(Platform& p) {
   const bool done = in(status, 1), error = in(status, 2), found = in(status, 3);
   FUZZ_CHECK(done != error, "a query ended with neither DONE nor ERROR: STATUS " + hex(status));
   // A START or KD_READY that came while it ran is reported at the end of a query that completed;
-  // a KD_READY written while idle sets HOST_BUILD_UNEXPECTED after either outcome (docs/control.md).
+  // a KD_READY written while idle is in CMD_ERROR only, ERROR_CODE keeps the query's (docs/control.md).
   const uint32_t swb = static_cast<uint32_t>(rm::ErrorCode::START_WHILE_BUSY);
   const uint32_t hbu = static_cast<uint32_t>(rm::ErrorCode::HOST_BUILD_UNEXPECTED);
+  const uint32_t cmd = r.value(rm::Reg::CMD_ERROR);
+  FUZZ_CHECK(cmd == 0 || cmd == swb || cmd == hbu, "CMD_ERROR " + std::to_string(cmd));
   if (done) FUZZ_CHECK(code == 0 || code == swb || code == hbu, "DONE with ERROR_CODE " + std::to_string(code));
-  if (error) FUZZ_CHECK(code != 0 && code != swb, "ERROR with ERROR_CODE " + std::to_string(code));
+  if (error) FUZZ_CHECK(code != 0 && code != swb && code != hbu, "ERROR with ERROR_CODE " + std::to_string(code));
   if (!done) return;
   FUZZ_CHECK(p.ram.query_ok, "DONE for a configuration the decoder refuses");
   // The result header in RAM agrees with the registers.

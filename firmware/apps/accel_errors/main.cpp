@@ -261,7 +261,8 @@ int main() {
     const ErrorCode during = accel::error_code();
     const uint32_t st = accel::wait();
     expect("start while busy", during == ErrorCode::START_WHILE_BUSY && rm::get<rm::field::STATUS_DONE>(st) &&
-                                   rm::get<rm::field::STATUS_FOUND>(st));
+                                   rm::get<rm::field::STATUS_FOUND>(st) &&
+                                   accel::cmd_error() == ErrorCode::START_WHILE_BUSY);
     accel::ack_irqs();
   }
   // ABORT: the running query ends with ABORTED (an error), the next one runs normally.
@@ -339,23 +340,30 @@ int main() {
   q = host_query(base_query(false));
   q.host_kd = reinterpret_cast<void*>(0x70000000u);
   expect_error("host-build buffer outside RAM", q, ErrorCode::ADDRESS_OUT_OF_RANGE, rm::offset_of(Reg::HOST_KD_ADDR));
+  // KD_READY while idle: refused in CMD_ERROR; the last query's ERROR_CODE and ERROR_REG (the
+  // buffer outside RAM above) stay.
   {
+    const uint32_t code_before = accel::read(Reg::ERROR_CODE), reg_before = accel::read(Reg::ERROR_REG);
+    const bool clean = accel::cmd_error() == ErrorCode::NONE;
     accel::write(Reg::CTRL, rm::make<rm::field::CTRL_KD_READY>(1));
-    const uint32_t er = accel::read(Reg::ERROR_REG);
     const bool flagged = (accel::read(Reg::IRQ_STATUS) & rm::field::IRQ_STATUS_ERROR::mask) != 0;
-    expect("kd ready while idle", accel::error_code() == ErrorCode::HOST_BUILD_UNEXPECTED && flagged && !accel::busy() &&
-                                      rm::get<rm::field::ERROR_REG_OFFSET>(er) == rm::offset_of(Reg::CTRL));
+    expect("kd ready while idle",
+           accel::cmd_error() == ErrorCode::HOST_BUILD_UNEXPECTED && clean && flagged && !accel::busy() &&
+               code_before == static_cast<uint32_t>(ErrorCode::ADDRESS_OUT_OF_RANGE) &&
+               accel::read(Reg::ERROR_CODE) == code_before && accel::read(Reg::ERROR_REG) == reg_before);
     accel::ack_irqs();
   }
   {
     accel::program(base_query(false));
     accel::start();
+    const bool cleared = accel::cmd_error() == ErrorCode::NONE;  // START clears it
     accel::write(Reg::CTRL, rm::make<rm::field::CTRL_KD_READY>(1));
     const uint32_t st = accel::wait();
-    expect("kd ready while not waiting", rm::get<rm::field::STATUS_DONE>(st) && rm::get<rm::field::STATUS_FOUND>(st) &&
-                                             accel::error_code() == ErrorCode::HOST_BUILD_UNEXPECTED &&
-                                             rm::get<rm::field::ERROR_REG_OFFSET>(accel::read(Reg::ERROR_REG)) ==
-                                                 rm::offset_of(Reg::CTRL));
+    expect("kd ready while not waiting",
+           rm::get<rm::field::STATUS_DONE>(st) && rm::get<rm::field::STATUS_FOUND>(st) && cleared &&
+               accel::cmd_error() == ErrorCode::HOST_BUILD_UNEXPECTED &&
+               accel::error_code() == ErrorCode::HOST_BUILD_UNEXPECTED &&
+               rm::get<rm::field::ERROR_REG_OFFSET>(accel::read(Reg::ERROR_REG)) == rm::offset_of(Reg::CTRL));
     accel::ack_irqs();
   }
   {

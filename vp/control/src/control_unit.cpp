@@ -75,23 +75,32 @@ void ControlUnit::kd_ready(const sc_time& delay) {
     host_ev_.notify(delay);
     return;
   }
-  // Not waiting for a host build: the signal is refused with its code; a running query goes on
-  // and reports it at its end, as START_WHILE_BUSY.
-  if (busy_) ready_unexpected_ = true;
-  regs.set_hw(Reg::ERROR_CODE, E(ErrorCode::HOST_BUILD_UNEXPECTED));
-  regs.set_hw(Reg::ERROR_REG, rm::make<rm::field::ERROR_REG_OFFSET>(rm::offset_of(Reg::CTRL)) |
-                                  rm::make<rm::field::ERROR_REG_VALID>(1));
-  regs.set_hw(Reg::IRQ_STATUS, regs.value(Reg::IRQ_STATUS) | rm::field::IRQ_STATUS_ERROR::mask);
-  SC_REPORT_WARNING(kMsg, "CTRL.KD_READY written while no host build was waiting: ignored (ERROR_CODE "
+  // Not waiting for a host build: the command is refused with its code in CMD_ERROR. A running
+  // query goes on and reports it in ERROR_CODE, as START_WHILE_BUSY; while idle ERROR_CODE
+  // keeps the last query's code.
+  refuse(ErrorCode::HOST_BUILD_UNEXPECTED);
+  if (busy_) {
+    ready_unexpected_ = true;
+    regs.set_hw(Reg::ERROR_CODE, E(ErrorCode::HOST_BUILD_UNEXPECTED));
+    regs.set_hw(Reg::ERROR_REG, rm::make<rm::field::ERROR_REG_OFFSET>(rm::offset_of(Reg::CTRL)) |
+                                    rm::make<rm::field::ERROR_REG_VALID>(1));
+  }
+  SC_REPORT_WARNING(kMsg, "CTRL.KD_READY written while no host build was waiting: ignored (CMD_ERROR "
                           "HOST_BUILD_UNEXPECTED)");
+}
+
+void ControlUnit::refuse(ErrorCode code) {
+  AccelRegBlock& regs = *b_.regs;
+  regs.set_hw(Reg::CMD_ERROR, E(code));
+  regs.set_hw(Reg::IRQ_STATUS, regs.value(Reg::IRQ_STATUS) | rm::field::IRQ_STATUS_ERROR::mask);
 }
 
 void ControlUnit::start(const sc_time& delay) {
   AccelRegBlock& regs = *b_.regs;
   if (busy_) {
     start_while_busy_ = true;
+    refuse(ErrorCode::START_WHILE_BUSY);
     regs.set_hw(Reg::ERROR_CODE, E(ErrorCode::START_WHILE_BUSY));
-    regs.set_hw(Reg::IRQ_STATUS, regs.value(Reg::IRQ_STATUS) | rm::field::IRQ_STATUS_ERROR::mask);
     SC_REPORT_WARNING(kMsg, "START written while a query is running: ignored (ERROR_CODE START_WHILE_BUSY)");
     return;
   }
@@ -102,7 +111,7 @@ void ControlUnit::start(const sc_time& delay) {
   if (busy_fn_) busy_fn_(true);
   regs.set_hw(Reg::STATUS, rm::make<rm::field::STATUS_BUSY>(1) |
                                rm::make<rm::field::STATUS_STATE>(static_cast<uint32_t>(rm::State::LOAD)));
-  for (Reg c : {Reg::ERROR_CODE, Reg::ERROR_REG, Reg::PATH_POINTS, Reg::PATH_COST, Reg::RESULT_LENGTH,
+  for (Reg c : {Reg::ERROR_CODE, Reg::ERROR_REG, Reg::CMD_ERROR, Reg::PATH_POINTS, Reg::PATH_COST, Reg::RESULT_LENGTH,
                 Reg::PATH_ITERATION, Reg::CYCLES_LO, Reg::CYCLES_HI, Reg::BUILD_CYCLES_LO, Reg::BUILD_CYCLES_HI,
                 Reg::SEARCH_CYCLES_LO, Reg::SEARCH_CYCLES_HI, Reg::DMA_CYCLES_LO, Reg::DMA_CYCLES_HI, Reg::EXPANSIONS,
                 Reg::NEIGHBOUR_QUERIES, Reg::NEIGHBOURS_RETURNED, Reg::COLLISION_CHECKS, Reg::BANK_CONFLICTS,

@@ -61,6 +61,8 @@ inline uint32_t status() { return read(Reg::STATUS); }
 inline bool busy() { return (status() & field::STATUS_BUSY::mask) != 0; }
 inline bool finished(uint32_t st) { return (st & (field::STATUS_DONE::mask | field::STATUS_ERROR::mask)) != 0; }
 inline ErrorCode error_code() { return static_cast<ErrorCode>(read_field<field::ERROR_CODE_CODE>()); }
+// The last CTRL command the chip refused since START (NONE: none); the query's code stays in ERROR_CODE.
+inline ErrorCode cmd_error() { return static_cast<ErrorCode>(read_field<field::CMD_ERROR_CODE>()); }
 
 inline constexpr uint32_t kDefaultPlannerOpts = regmap::info(Reg::PLANNER_OPTS).reset;
 

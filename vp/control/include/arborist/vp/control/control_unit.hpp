@@ -169,6 +169,7 @@ class ControlUnit : public sc_core::sc_module {
   void thread();
   void start(const sc_core::sc_time& delay);     // CTRL.START
   void kd_ready(const sc_core::sc_time& delay);  // CTRL.KD_READY
+  void refuse(regmap::ErrorCode code);           // a refused command: CMD_ERROR, IRQ_STATUS.ERROR
   // Each returns the error code (NONE = 0) and fills sum_.message.
   uint32_t sample_and_check();
   uint32_t load(sc_core::sc_time& t);
