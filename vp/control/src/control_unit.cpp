@@ -107,6 +107,7 @@ void ControlUnit::start(const sc_time& delay) {
   busy_ = true;
   abort_ = start_while_busy_ = false;
   host_wait_ = host_ready_ = ready_unexpected_ = false;
+  // CYCLES counts from the START write's cycle (the thread wakes then, start_ev_ below).
   start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp() + delay);
   if (busy_fn_) busy_fn_(true);
   regs.set_hw(Reg::STATUS, rm::make<rm::field::STATUS_BUSY>(1) |
@@ -729,7 +730,6 @@ void ControlUnit::thread() {
     sum_ = Summary{};
     result_length_ = 0;
     iterations_ = path_iteration_ = 0;
-    start_cycle_ = cfg_.clock.cycle_of(sc_core::sc_time_stamp());
     sc_time t = sc_core::SC_ZERO_TIME;
     const auto cycles_at = [&](const sc_time& local) { return cfg_.clock.cycle_of(sc_core::sc_time_stamp() + local); };
     const auto set_state = [&](rm::State s) {
