@@ -55,6 +55,7 @@ QueryRecord sample_query() {
   r.workload = "3d-drone";
   r.firmware_exit_code = 0;
   r.samples = 3000;
+  r.kd_build = "host";
   r.error = "NONE";
   r.counters = {{"accel.cycles", 1038514}, {"accel.control.expansions", 412}, {"weird \"name\"", 0}};
   return r;
@@ -146,6 +147,7 @@ TEST(ResultSchema, TheChipResultKeepsItsLayout) {
   r.dma = {0, 0.0};
   r.workload = "2d-city";
   r.samples = 3000;
+  r.kd_build = "chip";
   r.error = "UNFINISHED";
   r.counters = {{"accel.cycles", 400820}, {"accel.build_cycles", 131950}};
   EXPECT_EQ(to_text(r),
@@ -163,6 +165,7 @@ TEST(ResultSchema, TheChipResultKeepsItsLayout) {
             "  \"workload\": \"2d-city\",\n"
             "  \"firmware_exit_code\": null,\n"
             "  \"samples\": 3000,\n"
+            "  \"kd_build\": \"chip\",\n"
             "  \"error\": \"UNFINISHED\",\n"
             "  \"counters\": {\"accel.cycles\": 400820, \"accel.build_cycles\": 131950}\n"
             "}\n");

@@ -469,7 +469,7 @@ int run(int argc, char** argv) {
                    sm.message.c_str());
     }
     if (!json_out.empty())
-      write_json(json_out, to_text(query_record(sm, cycles, names, rb, hz, workload, query.samples.size(), cpu, code)));
+      write_json(json_out, to_text(query_record(sm, cycles, names, rb, hz, workload, query.samples.size(), kd_build, cpu, code)));
     if (!svg_out.empty()) {
       // The chip's trees and path as the firmware left them in RAM (result and trees dump).
       PlanPicture pic;

@@ -94,6 +94,7 @@ const Schema& query_schema() {
                          f("workload", Type::String),
                          f("firmware_exit_code", Type::Integer, true),
                          f("samples", Type::Count),
+                         f("kd_build", Type::String),
                          f("error", Type::String),
                          f("counters", Type::CountMap)}};
   return s;
@@ -390,7 +391,7 @@ bool PlanRecord::operator==(const PlanRecord& o) const {
 bool QueryRecord::operator==(const QueryRecord& o) const {
   const auto t = [](const QueryRecord& r) {
     return std::tie(r.success, r.path_cost, r.path, r.cycles, r.latency_ms, r.build, r.search, r.dma, r.workload,
-                    r.firmware_exit_code, r.samples, r.error, r.counters);
+                    r.firmware_exit_code, r.samples, r.kd_build, r.error, r.counters);
   };
   return t(*this) == t(o);
 }
@@ -502,6 +503,7 @@ void to_json(Json& j, const QueryRecord& r) {
   j["workload"] = r.workload;
   j["firmware_exit_code"] = opt(r.firmware_exit_code);
   j["samples"] = r.samples;
+  j["kd_build"] = r.kd_build;
   j["error"] = r.error;
   Json& c = j["counters"] = Json::object();
   for (const auto& [name, v] : r.counters) {
@@ -522,6 +524,7 @@ void from_json(const Json& j, QueryRecord& r) {
   r.workload = j["workload"].get<std::string>();
   r.firmware_exit_code = opt_get<int64_t>(j["firmware_exit_code"]);
   r.samples = j["samples"].get<uint64_t>();
+  r.kd_build = j["kd_build"].get<std::string>();
   r.error = j["error"].get<std::string>();
   r.counters.clear();
   for (const auto& [name, v] : j["counters"].items()) r.counters.emplace_back(name, v.get<uint64_t>());

@@ -212,8 +212,14 @@ add_test(NAME chip.kd_host.never_answered_wfi COMMAND ${EXPECT} 5 "stopped at .*
          ${VPX} run --workload 2d-city --samples 500 --kd-build host --plan-flags 64 --max-time 3ms)
 add_test(NAME chip.kd_host.bad_flag COMMAND ${EXPECT} 2 "--kd-build cpu: expected chip"
          ${VPX} run --workload 2d-city --samples 500 --kd-build cpu)
+# The result says who built the KD-tree (kd_build, docs/results.md).
+add_test(NAME chip.kd_host.result_field COMMAND sh -c "mkdir -p ${OUT} && \
+         ${VPX} run --workload 2d-city --samples 500 --kd-build host --quiet --json ${OUT}/kdh.json && \
+         ${VPX} run --workload 2d-city --samples 500 --quiet --json ${OUT}/kdc.json && \
+         test \"$(${AJ} get ${OUT}/kdh.json kd_build)\" = host && test \"$(${AJ} get ${OUT}/kdc.json kd_build)\" = chip")
 set_tests_properties(chip.kd_host.abort_while_waiting chip.kd_host.abort_error_code chip.kd_host.never_answered_polling
-                     chip.kd_host.never_answered_wfi chip.kd_host.bad_flag PROPERTIES LABELS "chip" TIMEOUT 300)
+                     chip.kd_host.never_answered_wfi chip.kd_host.bad_flag chip.kd_host.result_field
+                     PROPERTIES LABELS "chip" TIMEOUT 300)
 # A later batch that does not fit: IABFMT*'s two state tables at iteration 2 (CAPACITY_STATE_TABLE
 # naming BATCH_SAMPLES; the first batches ran).
 add_test(NAME chip.error.iabfmt_batch_state_tables COMMAND ${EXPECT} 1

@@ -15,7 +15,7 @@ results::Phase phase(uint64_t cycles, double hz) { return {cycles, cycles / hz *
 
 results::QueryRecord query_record(const ControlUnit::Summary& sm, uint64_t cycles, const CounterList& names,
                                   const PlanReadback& rb, double clock_hz, const std::string& workload,
-                                  size_t samples, CoreRunner& cpu, int exit_code) {
+                                  size_t samples, const std::string& kd_build, CoreRunner& cpu, int exit_code) {
   results::QueryRecord r;
   r.success = rb.found && exit_code == 0;
   if (rb.found) r.path_cost = static_cast<double>(rb.cost);
@@ -28,6 +28,7 @@ results::QueryRecord query_record(const ControlUnit::Summary& sm, uint64_t cycle
   r.workload = workload;
   if (cpu.outcome() == CoreRunner::Outcome::Exited) r.firmware_exit_code = cpu.exit_code();
   r.samples = samples;
+  r.kd_build = kd_build;
   // A run stopped (time or instruction limit, a firmware fault) before its query ended says so.
   r.error = sm.error ? regmap::to_string(static_cast<regmap::ErrorCode>(sm.error)) : sm.done ? "NONE" : "UNFINISHED";
   // The counters as the DMA left them in RAM (the live value where the snapshot has none).

@@ -164,6 +164,7 @@ struct QueryRecord {
   std::string workload;
   std::optional<int64_t> firmware_exit_code;  // null when the firmware did not exit
   uint64_t samples = 0;
+  std::string kd_build;                                   // who built the KD-tree: "chip" or "host"
   std::string error;                                      // NONE, UNFINISHED or the accelerator's error code
   std::vector<std::pair<std::string, uint64_t>> counters;  // the chip's counters, in their order
   bool operator==(const QueryRecord& o) const;

@@ -17,10 +17,11 @@ namespace arborist::vp {
 // The query's result: the control unit's summary (cycles, the error), the path and the counters
 // as the firmware left them in RAM (rb), under the names of the counter window (names), the
 // milliseconds at the accelerator's clock_hz. cycles: the query's, or those run so far when the
-// run stopped before it ended. exit_code is the process's (success needs 0).
+// run stopped before it ended. kd_build: who builds the KD-tree ("chip" or "host"). exit_code is
+// the process's (success needs 0).
 results::QueryRecord query_record(const ControlUnit::Summary& sm, uint64_t cycles, const CounterList& names,
                                   const PlanReadback& rb, double clock_hz, const std::string& workload,
-                                  size_t samples, CoreRunner& cpu, int exit_code);
+                                  size_t samples, const std::string& kd_build, CoreRunner& cpu, int exit_code);
 // How the run of `firmware` ended; the simulated time is sc_time_stamp() now.
 results::RunRecord run_record(const std::string& firmware, CoreRunner& cpu, int exit_code);
 // Writes `text` to out's temporary file and renames it into place (InputError naming --json and
