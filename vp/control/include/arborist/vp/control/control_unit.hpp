@@ -173,6 +173,7 @@ class ControlUnit : public sc_core::sc_module {
   void thread();
   void start(const sc_core::sc_time& delay);     // CTRL.START
   void kd_ready(const sc_core::sc_time& delay);  // CTRL.KD_READY
+  void refuse(regmap::ErrorCode code);           // a refused command: CMD_ERROR, IRQ_STATUS.ERROR
   // Each returns the error code (NONE = 0) and fills sum_.message.
   uint32_t sample_and_check();
   uint32_t load(sc_core::sc_time& t);
@@ -334,11 +335,9 @@ class ControlUnit : public sc_core::sc_module {
   std::vector<pqr::Origin> origins_;
   std::vector<pqr::IdentifyRequest> id_req_;
   std::vector<pqr::IdentifyResponse> id_resp_;
-  // Arborist's round: the claims and their winners, a heap scan, a tree's wavefront.
+  // Arborist's round: the claims and their winners, a tree's front (a split attempt's).
   std::vector<toolbox::Claim> claims_, winners_;
-  std::vector<SramHeap::Entry> scan_;
-  std::vector<accel::Slot> front_;
-  std::vector<float> front_g_;
+  toolbox::ManagerFront front_;
   // IAFMT*/IABFMT*: the informed batches' candidates, the iteration loop's counters.
   std::vector<kdtree::SampleCandidate> cands_;
   uint64_t point_checks_ = 0, points_invalid_ = 0, paths_improved_ = 0, nodes_sum_ = 0;
