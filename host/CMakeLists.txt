@@ -16,4 +16,3 @@ target_link_libraries(arborist_host PUBLIC arborist_workloads Threads::Threads P
 
 add_executable(arborist apps/arborist_main.cpp)
 target_link_libraries(arborist PRIVATE arborist_host arborist_warnings)
-target_compile_definitions(arborist PRIVATE ARBORIST_VERSION="${PROJECT_VERSION}")

@@ -35,4 +35,3 @@ target_link_libraries(arborist_vp_soc
 
 add_executable(arborist-vp apps/arborist_vp_main.cpp)
 target_link_libraries(arborist-vp PRIVATE arborist_vp_soc arborist_warnings)
-target_compile_definitions(arborist-vp PRIVATE ARBORIST_VP_VERSION="${PROJECT_VERSION}")

@@ -15,6 +15,7 @@
 #include "arborist/host/plan_svg.hpp"
 #include "arborist/host/planners.hpp"
 #include "arborist/host/result_json.hpp"
+#include "arborist/workloads/build_info.hpp"
 #include "arborist/workloads/command_line.hpp"
 #include "arborist/workloads/error.hpp"
 #include "arborist/workloads/problem_flags.hpp"
@@ -91,7 +92,7 @@ std::string plan_help() {
 }
 
 int print_version() {
-  std::printf("arborist %s\n", ARBORIST_VERSION);
+  std::printf("arborist %s (commit %s)\n", build_info::version(), build_info::commit());
   return 0;
 }
 

@@ -15,8 +15,9 @@ endfunction()
 cli_test(help 0 "usage:" ${ARB} --help)
 cli_test(no_command 2 "usage:" ${ARB})
 cli_test(plan_help 0 "usage:" ${ARB} plan --help)
-cli_test(version 0 "^arborist ${PROJECT_VERSION}$" ${ARB} --version)
-cli_test(plan_version 0 "^arborist ${PROJECT_VERSION}$" ${ARB} plan --version)
+set(COMMIT "\\(commit ([0-9a-f]+(-dirty)?|unknown)\\)")
+cli_test(version 0 "^arborist ${PROJECT_VERSION} ${COMMIT}$" ${ARB} --version)
+cli_test(plan_version 0 "^arborist ${PROJECT_VERSION} ${COMMIT}$" ${ARB} plan --version)
 cli_test(unknown_option 2 "--frobnicate: unknown option" ${ARB} plan --frobnicate)
 # The command line is parsed with Boost.Program_options from one table per subcommand: --help is
 # printed from it (every option, the defaults, the exit codes), and its errors name the option.

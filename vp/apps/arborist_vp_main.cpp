@@ -31,6 +31,7 @@
 #include "arborist/vp/soc/accel_params.hpp"
 #include "arborist/vp/soc/plan_loader.hpp"
 #include "arborist/vp/soc/run_result.hpp"
+#include "arborist/workloads/build_info.hpp"
 #include "arborist/workloads/command_line.hpp"
 #include "arborist/workloads/plan_svg.hpp"
 #include "arborist/workloads/problem_flags.hpp"
@@ -262,7 +263,8 @@ int run(int argc, char** argv) {
   const std::string cmd = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (cmd == "--version" || cmd == "-V") {
-    std::printf("arborist-vp %s (SystemC %s)\n", ARBORIST_VP_VERSION, sc_core::sc_release());
+    std::printf("arborist-vp %s (SystemC %s, commit %s)\n", build_info::version(), sc_core::sc_release(),
+                build_info::commit());
     return 0;
   }
   // --help answers before anything else is checked.
