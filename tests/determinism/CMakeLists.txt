@@ -44,4 +44,7 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug" AND EXISTS ${DBG}/host/arborist AND EXI
   det_test(debug.arborist_fmt ${ARB} ${HQ} --planner fmt ::: ${DBG}/host/arborist ${HQ} --planner fmt)
   det_test(debug.vp ${VPX} ${VQ} --planner arborist ::: ${DBG}/vp/arborist-vp ${VQ} --planner arborist)
   det_test(debug.vp_fmt ${VPX} ${VQ} ::: ${DBG}/vp/arborist-vp ${VQ})
+  # Two builds: the provenance names each one's commit state and firmware ELF (docs/results.md).
+  set_tests_properties(det.debug.arborist det.debug.arborist_fmt det.debug.vp det.debug.vp_fmt PROPERTIES
+                       ENVIRONMENT "ARBORIST_JSON=${AJ};ARBORIST_SAME_SKIP_PROVENANCE=1")
 endif()

@@ -3,7 +3,8 @@
 # VAR=VALUE ...), @OUT@ in them being DIR/a and DIR/b, and passes when both exit with 0, wrote
 # the same files, at least one JSON result with success true (read through the schema by
 # arborist-json, $ARBORIST_JSON), and every file is byte-identical to its twin once the
-# wall-clock line ("timing_ms", one line: docs/results.md) is left out.
+# wall-clock line ("timing_ms", one line: docs/results.md) is left out; so is the provenance line
+# when ARBORIST_SAME_SKIP_PROVENANCE=1 (two builds: their commit and firmware ELF may differ).
 set -u
 json="${ARBORIST_JSON:?the arborist-json tool (ctest sets ARBORIST_JSON)}"
 dir="$1"; shift
@@ -21,9 +22,11 @@ la=$(cd "$dir/a" && ls -A); lb=$(cd "$dir/b" && ls -A)
 path=no
 for f in "$dir"/a/*.json; do [ "$("$json" get "$f" success)" = true ] && path=yes; done
 [ $path = yes ] || { echo "FAIL: no JSON with a path"; exit 1; }
+skip='"timing_ms"'
+[ "${ARBORIST_SAME_SKIP_PROVENANCE:-0}" = 1 ] && skip='"timing_ms"\|^  "provenance": {'
 for f in $la; do
-  if ! cmp <(grep -v '"timing_ms"' "$dir/a/$f") <(grep -v '"timing_ms"' "$dir/b/$f"); then
-    echo "FAIL: $f differs"; diff <(grep -v '"timing_ms"' "$dir/a/$f") <(grep -v '"timing_ms"' "$dir/b/$f") | head -10
+  if ! cmp <(grep -v "$skip" "$dir/a/$f") <(grep -v "$skip" "$dir/b/$f"); then
+    echo "FAIL: $f differs"; diff <(grep -v "$skip" "$dir/a/$f") <(grep -v "$skip" "$dir/b/$f") | head -10
     exit 1
   fi
 done

@@ -19,6 +19,45 @@ using namespace arborist::results;
 
 namespace {
 
+// Every part filled (the tools leave one or two null), so the table-driven tests reach every field.
+Provenance sample_provenance(const std::string& tool) {
+  Provenance p;
+  p.tool = tool;
+  p.version = "0.1.0";
+  p.commit = "0123456789abcdef0123456789abcdef01234567-dirty";
+  ProblemProvenance& q = p.problem.emplace();
+  q.workload = "2d-maze";
+  q.map_file = "maps/m \"q\".map";
+  q.map_hash = "fnv1a64:00000000deadbeef";
+  q.map_seed = 7;
+  q.scenario = -1;
+  q.seed = 9;
+  q.samples = 2000;
+  q.samples_file = "s.txt";
+  q.samples_hash = "fnv1a64:0123456789abcdef";
+  q.start = {0.5, 1e-300};
+  q.goal = {static_cast<double>(1.1f), 1023.75};
+  q.radius = 0.1 + 0.2;
+  q.edge_check = "discrete:0.25";
+  PlannerProvenance& pl = p.planner.emplace();
+  pl.name = "arborist";
+  pl.max_trees = 8;
+  pl.beta = 0.75;
+  pl.split = "histogram";
+  pl.histogram_bins = 256;
+  pl.parents = "own";
+  pl.heuristic = false;
+  pl.iterations = 4;
+  pl.options = {{"precision", "float32"}, {"bucket_size", "32"}};
+  PlatformProvenance& pf = p.platform.emplace();
+  pf.firmware = "build/fw/plan.elf";
+  pf.firmware_hash = "fnv1a64:1111111111111111";
+  pf.presets = {"asic-tigris", "pqr"};
+  pf.params = {{"accel.clock_hz", "4.5e8"}, {"core.dmi", "false"}};
+  pf.params_hash = "fnv1a64:2222222222222222";
+  return p;
+}
+
 PlanRecord sample_plan() {
   PlanRecord r;
   r.success = true;
@@ -39,6 +78,7 @@ PlanRecord sample_plan() {
   r.cost_history = {2200.5, 2140.9580078125};
   r.fmt_reference = FmtReference{false, std::nullopt, 4000};
   r.timing_ms = {0.037379999999999997, 0.08, 0.11738, 1.5};
+  r.provenance = sample_provenance("arborist");
   return r;
 }
 
@@ -57,6 +97,7 @@ QueryRecord sample_query() {
   r.samples = 3000;
   r.error = "NONE";
   r.counters = {{"accel.cycles", 1038514}, {"accel.control.expansions", 412}, {"weird \"name\"", 0}};
+  r.provenance = sample_provenance("arborist-vp");
   return r;
 }
 
@@ -69,6 +110,7 @@ RunRecord sample_run() {
   r.instructions = 846;
   r.cycles = 2496;
   r.simulated_ps = 4992000;
+  r.provenance = sample_provenance("arborist-vp");
   return r;
 }
 
@@ -148,10 +190,17 @@ TEST(ResultSchema, TheChipResultKeepsItsLayout) {
   r.samples = 3000;
   r.error = "UNFINISHED";
   r.counters = {{"accel.cycles", 400820}, {"accel.build_cycles", 131950}};
+  r.provenance.tool = "arborist-vp";
+  r.provenance.commit = "unknown";
+  r.provenance.platform.emplace();
+  r.provenance.platform->params = {{"core.dmi", "false"}};
   EXPECT_EQ(to_text(r),
             "{\n"
-            "  \"schema_version\": 1,\n"
+            "  \"schema_version\": 2,\n"
             "  \"kind\": \"chip_query\",\n"
+            "  \"provenance\": {\"tool\": \"arborist-vp\", \"version\": \"\", \"commit\": \"unknown\", "
+            "\"problem\": null, \"planner\": null, \"platform\": {\"firmware\": \"\", \"firmware_hash\": \"\", "
+            "\"presets\": [], \"params\": {\"core.dmi\": \"false\"}, \"params_hash\": \"\"}},\n"
             "  \"success\": false,\n"
             "  \"path_cost\": 117.41767883300781,\n"
             "  \"path\": [0, 5, 3],\n"
@@ -286,7 +335,9 @@ TEST(ResultSchema, AnUnknownFieldOrKindOrVersionIsRefused) {
       },
       SchemaError);
   Json v = Json(sample_run());
-  v["schema_version"] = 2;
+  v["schema_version"] = 1;  // before provenance: refused, not read without it
+  EXPECT_THROW(check(v, run_schema()), SchemaError);
+  v["schema_version"] = 3;
   EXPECT_THROW(check(v, run_schema()), SchemaError);
   const std::string run_path = temp_file("kind.json", to_text(sample_run()));
   try {
@@ -361,6 +412,14 @@ TEST(ResultSchema, FindFieldFollowsDotsIntoNamesThatHoldDots) {
 
 namespace {
 
+// A property, or the definition its "$ref" names ("#/$defs/provenance").
+const Json& resolved(const Json& p, const Json& defs) {
+  if (!p.contains("$ref")) return p;
+  const std::string ref = p["$ref"].get<std::string>(), prefix = "#/$defs/";
+  EXPECT_EQ(ref.rfind(prefix, 0), 0u) << ref;
+  return defs.at(ref.substr(prefix.size()));
+}
+
 // "count", "number|null", "array<array<number>>", ... from a JSON Schema property.
 std::string schema_type(const Json& p) {
   std::string t;
@@ -379,14 +438,15 @@ std::string schema_type(const Json& p) {
 }
 
 // name type, one a line, in order: the properties of a JSON Schema object, its members after it.
-void schema_fields(const Json& obj, const std::string& prefix, std::string& out) {
+void schema_fields(const Json& obj, const Json& defs, const std::string& prefix, std::string& out) {
   const Json& props = obj.at("properties");
   std::vector<std::string> required = obj.at("required").get<std::vector<std::string>>();
   std::vector<std::string> names;
-  for (const auto& [k, p] : props.items()) {
+  for (const auto& [k, ref] : props.items()) {
+    const Json& p = resolved(ref, defs);
     names.push_back(k);
     out += prefix + k + " " + schema_type(p) + "\n";
-    if (p.contains("properties")) schema_fields(p, prefix + k + ".", out);
+    if (p.contains("properties")) schema_fields(p, defs, prefix + k + ".", out);
   }
   EXPECT_EQ(required, names) << prefix << ": every property is required";
 }
@@ -403,11 +463,12 @@ TEST(ResultSchema, TheJsonSchemaFileListsTheTablesFields) {
   const std::string path = std::string(ARBORIST_SOURCE_DIR) + "/docs/result.schema.json";
   const Json doc = Json::parse(read_text(path));
   const Json& defs = doc.at("$defs");
-  ASSERT_EQ(defs.size(), all_schemas().size());
+  ASSERT_EQ(defs.size(), all_schemas().size() + 1);  // and the provenance every kind refers to
+  ASSERT_TRUE(defs.contains("provenance"));
   for (const Schema* s : all_schemas()) {
     ASSERT_TRUE(defs.contains(s->kind)) << path << " has no $defs/" << s->kind;
     std::string got;
-    schema_fields(defs[s->kind], "", got);
+    schema_fields(defs[s->kind], defs, "", got);
     EXPECT_EQ(got, table_fields(*s)) << path << ", " << s->kind;
     EXPECT_EQ(defs[s->kind]["properties"]["kind"]["const"], s->kind);
     EXPECT_EQ(defs[s->kind]["properties"]["schema_version"]["const"], kSchemaVersion);
@@ -417,23 +478,35 @@ TEST(ResultSchema, TheJsonSchemaFileListsTheTablesFields) {
 TEST(ResultSchema, TheResultsDocumentListsTheTablesFields) {
   const std::string path = std::string(ARBORIST_SOURCE_DIR) + "/docs/results.md";
   const std::string md = read_text(path);
-  for (const Schema* s : all_schemas()) {
-    // The table after "<!-- fields:KIND -->": "| `name` | type | unit | meaning |" rows.
-    const std::string mark = "<!-- fields:" + s->kind + " -->\n";
+  // The table after "<!-- fields:NAME -->": "| `name` | type | unit | meaning |" rows, as "name type" lines.
+  const auto table = [&](const std::string& name, const std::string& prefix) {
+    const std::string mark = "<!-- fields:" + name + " -->\n";
     const size_t at = md.find(mark);
-    ASSERT_NE(at, std::string::npos) << path << " has no " << mark;
+    EXPECT_NE(at, std::string::npos) << path << " has no " << mark;
+    if (at == std::string::npos) return std::string();
     std::istringstream rows(md.substr(at + mark.size()));
     std::string line, got;
     while (std::getline(rows, line) && line.rfind("|", 0) == 0) {
       if (line.rfind("| `", 0) != 0) continue;  // the header and its rule
       const size_t name_end = line.find("` |", 3);
       const size_t type_end = line.find(" | ", name_end + 3);
-      ASSERT_NE(type_end, std::string::npos) << line;
+      EXPECT_NE(type_end, std::string::npos) << line;
+      if (type_end == std::string::npos) break;
       std::string type = line.substr(name_end + 4, type_end - name_end - 4);
       for (const auto& [from, to] : {std::pair<std::string, std::string>{"\\|", "|"}, {"&lt;", "<"}, {"&gt;", ">"}})
         for (size_t p; (p = type.find(from)) != std::string::npos;) type.replace(p, from.size(), to);
-      got += line.substr(3, name_end - 3) + " " + type + "\n";
+      got += prefix + line.substr(3, name_end - 3) + " " + type + "\n";
     }
+    return got;
+  };
+  // Each kind's table has one row for the provenance object; its members are the Provenance table's.
+  const std::string provenance = table("provenance", "provenance.");
+  for (const Schema* s : all_schemas()) {
+    std::string got = table(s->kind, "");
+    const std::string row = "provenance object\n";
+    const size_t at = got.find(row);
+    ASSERT_NE(at, std::string::npos) << path << ", " << s->kind << " has no provenance row";
+    got.insert(at + row.size(), provenance);
     EXPECT_EQ(got, table_fields(*s)) << path << ", " << s->kind;
   }
 }

@@ -22,13 +22,57 @@ Field f(std::string name, Type t, bool nullable = false, Digits d = Digits::Exac
 const Field kVersion = f("schema_version", Type::Count);
 const Field kKind = f("kind", Type::String);
 
+// The provenance object, the same in every kind: it follows "kind".
+std::vector<Field> with_provenance(std::vector<Field> rest) {
+  std::vector<Field> v = {kVersion,
+                          kKind,
+                          f("provenance", Type::Object),
+                          f("provenance.tool", Type::String),
+                          f("provenance.version", Type::String),
+                          f("provenance.commit", Type::String),
+                          f("provenance.problem", Type::Object, true),
+                          f("provenance.problem.workload", Type::String),
+                          f("provenance.problem.map_file", Type::String),
+                          f("provenance.problem.map_hash", Type::String),
+                          f("provenance.problem.map_generator", Type::String),
+                          f("provenance.problem.map_seed", Type::Count, true),
+                          f("provenance.problem.scenario", Type::Integer),
+                          f("provenance.problem.cfgs_file", Type::String),
+                          f("provenance.problem.cfgs_hash", Type::String),
+                          f("provenance.problem.seed", Type::Count),
+                          f("provenance.problem.samples", Type::Count),
+                          f("provenance.problem.samples_file", Type::String),
+                          f("provenance.problem.samples_hash", Type::String),
+                          f("provenance.problem.start", Type::NumberList),
+                          f("provenance.problem.goal", Type::NumberList),
+                          f("provenance.problem.radius", Type::Number),
+                          f("provenance.problem.edge_check", Type::String),
+                          f("provenance.planner", Type::Object, true),
+                          f("provenance.planner.name", Type::String),
+                          f("provenance.planner.max_trees", Type::Count),
+                          f("provenance.planner.beta", Type::Number),
+                          f("provenance.planner.split", Type::String),
+                          f("provenance.planner.histogram_bins", Type::Count),
+                          f("provenance.planner.parents", Type::String),
+                          f("provenance.planner.termination_check", Type::Boolean),
+                          f("provenance.planner.heuristic", Type::Boolean),
+                          f("provenance.planner.iterations", Type::Count),
+                          f("provenance.planner.options", Type::StringMap),
+                          f("provenance.platform", Type::Object, true),
+                          f("provenance.platform.firmware", Type::String),
+                          f("provenance.platform.firmware_hash", Type::String),
+                          f("provenance.platform.presets", Type::StringList),
+                          f("provenance.platform.params", Type::StringMap),
+                          f("provenance.platform.params_hash", Type::String)};
+  v.insert(v.end(), rest.begin(), rest.end());
+  return v;
+}
+
 }  // namespace
 
 const Schema& plan_schema() {
   static const Schema s{"plan",
-                        {kVersion,
-                         kKind,
-                         f("success", Type::Boolean),
+                        with_provenance({f("success", Type::Boolean),
                          f("path_cost", Type::Number, true),
                          f("path", Type::CountList),
                          f("path_iteration", Type::Integer),
@@ -68,16 +112,14 @@ const Schema& plan_schema() {
                          f("timing_ms.sampling", Type::Number),
                          f("timing_ms.kdtree", Type::Number),
                          f("timing_ms.build", Type::Number),
-                         f("timing_ms.search", Type::Number)}};
+                         f("timing_ms.search", Type::Number)})};
   return s;
 }
 
 const Schema& query_schema() {
   const Digits ms = Digits::Fixed6;
   static const Schema s{"chip_query",
-                        {kVersion,
-                         kKind,
-                         f("success", Type::Boolean),
+                        with_provenance({f("success", Type::Boolean),
                          f("path_cost", Type::Number, true),
                          f("path", Type::CountList),
                          f("cycles", Type::Count),
@@ -95,16 +137,16 @@ const Schema& query_schema() {
                          f("firmware_exit_code", Type::Integer, true),
                          f("samples", Type::Count),
                          f("error", Type::String),
-                         f("counters", Type::CountMap)}};
+                         f("counters", Type::CountMap)})};
   return s;
 }
 
 const Schema& run_schema() {
   static const Schema s{"vp_run",
-                        {kVersion, kKind, f("success", Type::Boolean), f("firmware", Type::String),
-                         f("outcome", Type::String), f("firmware_exit_code", Type::Integer, true),
-                         f("exit_code", Type::Integer), f("instructions", Type::Count), f("cycles", Type::Count),
-                         f("simulated_ps", Type::Count)}};
+                        with_provenance({f("success", Type::Boolean), f("firmware", Type::String),
+                                         f("outcome", Type::String), f("firmware_exit_code", Type::Integer, true),
+                                         f("exit_code", Type::Integer), f("instructions", Type::Count),
+                                         f("cycles", Type::Count), f("simulated_ps", Type::Count)})};
   return s;
 }
 
@@ -122,8 +164,9 @@ const Schema* schema_for_kind(const std::string& kind) {
 
 std::string type_name(const Field& fd) {
   static const char* const names[] = {"boolean",       "integer",  "count",  "number",    "string", "array<count>",
-                                      "array<number>", "array<array<number>>", "object", "map<count>"};
-  static_assert(sizeof names / sizeof *names == static_cast<size_t>(Type::CountMap) + 1, "a name per Type");
+                                      "array<number>", "array<array<number>>", "object", "map<count>",
+                                      "array<string>", "map<string>"};
+  static_assert(sizeof names / sizeof *names == static_cast<size_t>(Type::StringMap) + 1, "a name per Type");
   return std::string(names[static_cast<int>(fd.type)]) + (fd.nullable ? "|null" : "");
 }
 
@@ -215,6 +258,14 @@ void check_value(const Json& v, const Field& fd) {
     case Type::CountMap:
       expect(v.is_object(), n, "an object of non-negative integers" + null, v);
       for (const auto& [k, c] : v.items()) expect(is_count(c), n + "." + k, "a non-negative integer", c);
+      break;
+    case Type::StringList:
+      expect(v.is_array(), n, "an array of strings" + null, v);
+      each(v, "a string", [](const Json& e) { return e.is_string(); });
+      break;
+    case Type::StringMap:
+      expect(v.is_object(), n, "an object of strings" + null, v);
+      for (const auto& [k, s] : v.items()) expect(s.is_string(), n + "." + k, "a string", s);
       break;
   }
 }
@@ -329,7 +380,8 @@ void emit(std::string& out, const Json& v, const std::string& name, const Field*
         if (!first) out += depth == 0 ? ",\n  " : ", ";
         first = false;
         const std::string child = depth == 0 ? k : name + "." + k;
-        const Field* cf = fd && fd->type == Type::CountMap ? fd : s ? field_named(*s, child) : nullptr;
+        const bool map = fd && (fd->type == Type::CountMap || fd->type == Type::StringMap);
+        const Field* cf = map ? fd : s ? field_named(*s, child) : nullptr;
         out += quote(k) + ": ";
         emit(out, m, child, cf, s, depth + 1);
       }
@@ -369,6 +421,33 @@ std::optional<T> opt_get(const Json& v) {
 
 }  // namespace
 
+bool ProblemProvenance::operator==(const ProblemProvenance& o) const {
+  const auto t = [](const ProblemProvenance& p) {
+    return std::tie(p.workload, p.map_file, p.map_hash, p.map_generator, p.map_seed, p.scenario, p.cfgs_file,
+                    p.cfgs_hash, p.seed, p.samples, p.samples_file, p.samples_hash, p.start, p.goal, p.radius,
+                    p.edge_check);
+  };
+  return t(*this) == t(o);
+}
+
+bool PlannerProvenance::operator==(const PlannerProvenance& o) const {
+  const auto t = [](const PlannerProvenance& p) {
+    return std::tie(p.name, p.max_trees, p.beta, p.split, p.parents, p.histogram_bins, p.iterations,
+                    p.termination_check, p.heuristic, p.options);
+  };
+  return t(*this) == t(o);
+}
+
+bool PlatformProvenance::operator==(const PlatformProvenance& o) const {
+  return std::tie(firmware, firmware_hash, presets, params, params_hash) ==
+         std::tie(o.firmware, o.firmware_hash, o.presets, o.params, o.params_hash);
+}
+
+bool Provenance::operator==(const Provenance& o) const {
+  return std::tie(tool, version, commit, problem, planner, platform) ==
+         std::tie(o.tool, o.version, o.commit, o.problem, o.planner, o.platform);
+}
+
 bool PlanCounters::operator==(const PlanCounters& o) const {
   const auto t = [](const PlanCounters& c) {
     return std::tie(c.expansions, c.rounds, c.neighbour_queries, c.neighbours_returned, c.collision_checks, c.splits,
@@ -382,7 +461,7 @@ bool PlanRecord::operator==(const PlanRecord& o) const {
   const auto t = [](const PlanRecord& r) {
     return std::tie(r.success, r.path_cost, r.path, r.path_iteration, r.waypoints, r.counters, r.planner, r.workload,
                     r.map, r.precision, r.rounded_to_float32, r.edge_check, r.seed, r.samples, r.radius,
-                    r.cost_history, r.fmt_reference, r.timing_ms);
+                    r.cost_history, r.fmt_reference, r.timing_ms, r.provenance);
   };
   return t(*this) == t(o);
 }
@@ -390,7 +469,7 @@ bool PlanRecord::operator==(const PlanRecord& o) const {
 bool QueryRecord::operator==(const QueryRecord& o) const {
   const auto t = [](const QueryRecord& r) {
     return std::tie(r.success, r.path_cost, r.path, r.cycles, r.latency_ms, r.build, r.search, r.dma, r.workload,
-                    r.firmware_exit_code, r.samples, r.error, r.counters);
+                    r.firmware_exit_code, r.samples, r.error, r.counters, r.provenance);
   };
   return t(*this) == t(o);
 }
@@ -398,16 +477,126 @@ bool QueryRecord::operator==(const QueryRecord& o) const {
 bool RunRecord::operator==(const RunRecord& o) const {
   const auto t = [](const RunRecord& r) {
     return std::tie(r.success, r.firmware, r.outcome, r.firmware_exit_code, r.exit_code, r.instructions, r.cycles,
-                    r.simulated_ps);
+                    r.simulated_ps, r.provenance);
   };
   return t(*this) == t(o);
 }
+
+namespace {
+
+// {"name": "value", ...} in the pairs' order; a name given twice is refused.
+Json string_map(const std::vector<std::pair<std::string, std::string>>& pairs, const std::string& field) {
+  Json m = Json::object();
+  for (const auto& [k, v] : pairs) {
+    if (m.contains(k)) throw std::invalid_argument("field " + field + ": " + k + " is named twice");
+    m[k] = v;
+  }
+  return m;
+}
+
+std::vector<std::pair<std::string, std::string>> string_pairs(const Json& m) {
+  std::vector<std::pair<std::string, std::string>> v;
+  for (const auto& [k, s] : m.items()) v.emplace_back(k, s.get<std::string>());
+  return v;
+}
+
+Json provenance_json(const Provenance& p) {
+  Json j = Json::object();
+  j["tool"] = p.tool;
+  j["version"] = p.version;
+  j["commit"] = p.commit;
+  j["problem"] = nullptr;
+  if (const auto& q = p.problem) {
+    j["problem"] = Json{{"workload", q->workload},         {"map_file", q->map_file},
+                        {"map_hash", q->map_hash},         {"map_generator", q->map_generator},
+                        {"map_seed", opt(q->map_seed)},    {"scenario", q->scenario},
+                        {"cfgs_file", q->cfgs_file},       {"cfgs_hash", q->cfgs_hash},
+                        {"seed", q->seed},                 {"samples", q->samples},
+                        {"samples_file", q->samples_file}, {"samples_hash", q->samples_hash},
+                        {"start", q->start},               {"goal", q->goal},
+                        {"radius", q->radius},             {"edge_check", q->edge_check}};
+  }
+  j["planner"] = nullptr;
+  if (const auto& pl = p.planner) {
+    j["planner"] = Json{{"name", pl->name},
+                        {"max_trees", pl->max_trees},
+                        {"beta", pl->beta},
+                        {"split", pl->split},
+                        {"histogram_bins", pl->histogram_bins},
+                        {"parents", pl->parents},
+                        {"termination_check", pl->termination_check},
+                        {"heuristic", pl->heuristic},
+                        {"iterations", pl->iterations},
+                        {"options", string_map(pl->options, "provenance.planner.options")}};
+  }
+  j["platform"] = nullptr;
+  if (const auto& pf = p.platform) {
+    j["platform"] = Json{{"firmware", pf->firmware},
+                         {"firmware_hash", pf->firmware_hash},
+                         {"presets", pf->presets},
+                         {"params", string_map(pf->params, "provenance.platform.params")},
+                         {"params_hash", pf->params_hash}};
+  }
+  return j;
+}
+
+Provenance provenance_of(const Json& j) {
+  Provenance p;
+  p.tool = j["tool"].get<std::string>();
+  p.version = j["version"].get<std::string>();
+  p.commit = j["commit"].get<std::string>();
+  if (const Json& q = j["problem"]; !q.is_null()) {
+    ProblemProvenance& o = p.problem.emplace();
+    for (auto [key, dst] : {std::pair{"workload", &o.workload},
+                            {"map_file", &o.map_file},
+                            {"map_hash", &o.map_hash},
+                            {"map_generator", &o.map_generator},
+                            {"cfgs_file", &o.cfgs_file},
+                            {"cfgs_hash", &o.cfgs_hash},
+                            {"samples_file", &o.samples_file},
+                            {"samples_hash", &o.samples_hash},
+                            {"edge_check", &o.edge_check}})
+      *dst = q[key].get<std::string>();
+    o.map_seed = opt_get<uint64_t>(q["map_seed"]);
+    o.scenario = q["scenario"].get<int64_t>();
+    o.seed = q["seed"].get<uint64_t>();
+    o.samples = q["samples"].get<uint64_t>();
+    o.start = q["start"].get<std::vector<double>>();
+    o.goal = q["goal"].get<std::vector<double>>();
+    o.radius = q["radius"].get<double>();
+  }
+  if (const Json& q = j["planner"]; !q.is_null()) {
+    PlannerProvenance& o = p.planner.emplace();
+    o.name = q["name"].get<std::string>();
+    o.max_trees = q["max_trees"].get<uint64_t>();
+    o.beta = q["beta"].get<double>();
+    o.split = q["split"].get<std::string>();
+    o.histogram_bins = q["histogram_bins"].get<uint64_t>();
+    o.parents = q["parents"].get<std::string>();
+    o.termination_check = q["termination_check"].get<bool>();
+    o.heuristic = q["heuristic"].get<bool>();
+    o.iterations = q["iterations"].get<uint64_t>();
+    o.options = string_pairs(q["options"]);
+  }
+  if (const Json& q = j["platform"]; !q.is_null()) {
+    PlatformProvenance& o = p.platform.emplace();
+    o.firmware = q["firmware"].get<std::string>();
+    o.firmware_hash = q["firmware_hash"].get<std::string>();
+    o.presets = q["presets"].get<std::vector<std::string>>();
+    o.params = string_pairs(q["params"]);
+    o.params_hash = q["params_hash"].get<std::string>();
+  }
+  return p;
+}
+
+}  // namespace
 
 void to_json(Json& j, const PlanRecord& r) {
   const PlanCounters& c = r.counters;
   j = Json::object();
   j["schema_version"] = kSchemaVersion;
   j["kind"] = plan_schema().kind;
+  j["provenance"] = provenance_json(r.provenance);
   j["success"] = r.success;
   j["path_cost"] = opt(r.path_cost);
   j["path"] = r.path;
@@ -447,6 +636,7 @@ void to_json(Json& j, const PlanRecord& r) {
 
 void from_json(const Json& j, PlanRecord& r) {
   check(j, plan_schema());
+  r.provenance = provenance_of(j["provenance"]);
   r.success = j["success"].get<bool>();
   r.path_cost = opt_get<double>(j["path_cost"]);
   r.path = j["path"].get<std::vector<uint64_t>>();
@@ -492,6 +682,7 @@ void to_json(Json& j, const QueryRecord& r) {
   j = Json::object();
   j["schema_version"] = kSchemaVersion;
   j["kind"] = query_schema().kind;
+  j["provenance"] = provenance_json(r.provenance);
   j["success"] = r.success;
   j["path_cost"] = opt(r.path_cost);
   j["path"] = r.path;
@@ -512,6 +703,7 @@ void to_json(Json& j, const QueryRecord& r) {
 
 void from_json(const Json& j, QueryRecord& r) {
   check(j, query_schema());
+  r.provenance = provenance_of(j["provenance"]);
   r.success = j["success"].get<bool>();
   r.path_cost = opt_get<double>(j["path_cost"]);
   r.path = j["path"].get<std::vector<uint64_t>>();
@@ -531,6 +723,7 @@ void to_json(Json& j, const RunRecord& r) {
   j = Json::object();
   j["schema_version"] = kSchemaVersion;
   j["kind"] = run_schema().kind;
+  j["provenance"] = provenance_json(r.provenance);
   j["success"] = r.success;
   j["firmware"] = r.firmware;
   j["outcome"] = r.outcome;
@@ -543,6 +736,7 @@ void to_json(Json& j, const RunRecord& r) {
 
 void from_json(const Json& j, RunRecord& r) {
   check(j, run_schema());
+  r.provenance = provenance_of(j["provenance"]);
   r.success = j["success"].get<bool>();
   r.firmware = j["firmware"].get<std::string>();
   r.outcome = j["outcome"].get<std::string>();

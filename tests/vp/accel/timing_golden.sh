@@ -6,7 +6,9 @@
 # the timing was last changed on purpose. A change that moves cycles or counters shows here.
 # When it was meant (a microarchitecture change, a new parameter default), regenerate with
 #   ARBORIST_UPDATE_GOLDEN=1 ctest -R chip.timing_golden
-# and commit the new files with the change that explains them. Only 2D and 3D workloads: their
+# and commit the new files with the change that explains them. The provenance line (the build's
+# commit, the inputs' hashes: docs/results.md) is left out of both: it is not timing, and a new
+# commit must not fail the test. Only 2D and 3D workloads: their
 # arithmetic is IEEE float and integer throughout (the arms' forward kinematics call libm's
 # sin and cos, whose last bit may differ between machines).
 set -u
@@ -14,7 +16,9 @@ vp=$1; out=$2; name=$3; shift 3
 golden="$(dirname "$0")/timing_golden/$name.json"
 mkdir -p "$out"
 got="$out/timing-$name.json"
-"$vp" run "$@" --quiet --json "$got" >"$got.log" 2>&1 || { echo "arborist-vp failed:"; cat "$got.log"; exit 1; }
+"$vp" run "$@" --quiet --json "$got.full" >"$got.log" 2>&1 || { echo "arborist-vp failed:"; cat "$got.log"; exit 1; }
+grep -q '^  "provenance": {' "$got.full" || { echo "no provenance line in $got.full"; exit 1; }
+grep -v '^  "provenance": {' "$got.full" >"$got"
 if [ "${ARBORIST_UPDATE_GOLDEN:-0}" = 1 ]; then
   cp "$got" "$golden" && echo "updated $golden" && exit 0
 fi

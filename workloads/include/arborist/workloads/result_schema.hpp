@@ -7,7 +7,8 @@
 // test keeps the three in step.
 //
 // Every result starts with "schema_version" (kSchemaVersion) and "kind" ("plan", "chip_query",
-// "vp_run"). The text is deterministic: keys in the table's order, one top-level member a line,
+// "vp_run"), then "provenance": where the result came from (the build, the inputs and their
+// hashes, the configuration), the same object in every kind. The text is deterministic: keys in the table's order, one top-level member a line,
 // rows of arrays of arrays one a line, everything else inline; numbers are locale-independent,
 // doubles with 17 significant digits (they read back exactly), the chip's milliseconds with six
 // decimals.
@@ -24,7 +25,7 @@ namespace arborist::results {
 
 using Json = nlohmann::ordered_json;
 
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;  // 2: provenance
 
 // ---- the field tables ----------------------------------------------------------------------
 
@@ -39,6 +40,8 @@ enum class Type {
   NumberRows,  // [[number, ...], ...]
   Object,      // its members are the fields named "this.member"
   CountMap,    // {"any name": count, ...}
+  StringList,  // [string, ...]
+  StringMap,   // {"any name": string, ...}
 };
 
 enum class Digits {
@@ -98,6 +101,51 @@ std::string dump_inline(const Json& v);
 
 // ---- the records ---------------------------------------------------------------------------
 
+// Where a result came from (docs/results.md, "Provenance"): enough to run it again and to tell
+// whether two results had the same inputs. The same object in every kind; a part that does not
+// apply to a kind is null. Hashes are "fnv1a64:" and 16 hex digits of the bytes (file_hash).
+struct ProblemProvenance {  // the planning problem, as resolved (plan, chip_query)
+  std::string workload;
+  std::string map_file, map_hash;  // --map as given and its bytes' hash; "" for a generated map
+  std::string map_generator;       // a generated map: the generator, its size and seed; "" for a file
+  std::optional<uint64_t> map_seed;  // --map-seed of a generated map; null for a file
+  int64_t scenario = -1;             // --scenario as given; -1: the workload's default
+  std::string cfgs_file, cfgs_hash;  // --cfgs (arms) and its hash; "" without
+  uint64_t seed = 0, samples = 0;    // the sampler's seed, N
+  std::string samples_file, samples_hash;  // --samples-in and its hash; "" when drawn
+  std::vector<double> start, goal;
+  double radius = 0.0;
+  std::string edge_check;
+  bool operator==(const ProblemProvenance& o) const;
+};
+
+struct PlannerProvenance {  // the planner and its configuration, defaults applied (plan, chip_query)
+  std::string name;
+  uint64_t max_trees = 0;
+  double beta = 0.0;
+  std::string split, parents;  // gap | histogram, own | all
+  uint64_t histogram_bins = 0, iterations = 0;
+  bool termination_check = true, heuristic = true;
+  std::vector<std::pair<std::string, std::string>> options;  // the tool's own options, name to value
+  bool operator==(const PlannerProvenance& o) const;
+};
+
+struct PlatformProvenance {  // the virtual platform (chip_query, vp_run)
+  std::string firmware, firmware_hash;  // the ELF image as given and its bytes' hash
+  std::vector<std::string> presets;     // --preset, in order
+  std::vector<std::pair<std::string, std::string>> params;  // every parameter not at its default
+  std::string params_hash;  // of every parameter's name and value (params_hash)
+  bool operator==(const PlatformProvenance& o) const;
+};
+
+struct Provenance {
+  std::string tool, version, commit;  // "arborist" or "arborist-vp"; build_info.hpp
+  std::optional<ProblemProvenance> problem;
+  std::optional<PlannerProvenance> planner;
+  std::optional<PlatformProvenance> platform;
+  bool operator==(const Provenance& o) const;
+};
+
 // `arborist plan --json`: the golden planner's result.
 struct PlanCounters {
   uint64_t expansions = 0, rounds = 0, neighbour_queries = 0, neighbours_returned = 0, collision_checks = 0;
@@ -144,6 +192,7 @@ struct PlanRecord {
   std::vector<double> cost_history;
   std::optional<FmtReference> fmt_reference;  // null without --compare-fmt
   PlanTiming timing_ms;
+  Provenance provenance;
   bool operator==(const PlanRecord& o) const;
 };
 
@@ -166,6 +215,7 @@ struct QueryRecord {
   uint64_t samples = 0;
   std::string error;                                      // NONE, UNFINISHED or the accelerator's error code
   std::vector<std::pair<std::string, uint64_t>> counters;  // the chip's counters, in their order
+  Provenance provenance;
   bool operator==(const QueryRecord& o) const;
 };
 
@@ -176,6 +226,7 @@ struct RunRecord {
   std::optional<int64_t> firmware_exit_code;
   int64_t exit_code = 0;
   uint64_t instructions = 0, cycles = 0, simulated_ps = 0;
+  Provenance provenance;
   bool operator==(const RunRecord& o) const;
 };
 
