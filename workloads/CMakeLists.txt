@@ -31,6 +31,7 @@ add_library(arborist_workloads
   src/command_line.cpp
   src/problem_flags.cpp
   src/result_schema.cpp
+  src/provenance.cpp
 )
 target_include_directories(arborist_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arborist_workloads PUBLIC Eigen3::Eigen Boost::program_options nlohmann_json::nlohmann_json

@@ -19,6 +19,7 @@
 #include "arborist/workloads/command_line.hpp"
 #include "arborist/workloads/error.hpp"
 #include "arborist/workloads/problem_flags.hpp"
+#include "arborist/workloads/provenance.hpp"
 #include "arborist/workloads/sampling.hpp"
 #include "arborist/workloads/workload.hpp"
 
@@ -143,6 +144,12 @@ int cmd_plan(const po::variables_map& vm) {
   opt.termination_check = pf.termination_check;
   opt.heuristic = pf.heuristic;
   opt.iterations = pf.iterations;
+  // What ran on what: the problem as resolved, the planner with its defaults, the options that
+  // change the result (--threads changes none: det.threads.*).
+  results::Provenance provenance = build_provenance("arborist");
+  provenance.problem = problem_provenance(flags, problem);
+  provenance.planner = planner_provenance(pf, {{"precision", to_string(opt.precision)},
+                                               {"bucket_size", std::to_string(opt.bucket_size)}});
 
   PlanProblem prob;
   prob.validator = w.validator;
@@ -202,6 +209,7 @@ int cmd_plan(const po::variables_map& vm) {
   info.radius = prob.radius;
   info.sampling_ms = sampling_ms;
   info.fmt_reference = compare ? &fmt_ref : nullptr;
+  info.provenance = std::move(provenance);
   if (samples_out.active())
     samples_out.write(samples_out_text(name, prob.samples, seed));
   if (json_out.active()) json_out.write(result_json(r, info));

@@ -1,8 +1,5 @@
 #include "arborist/host/result_json.hpp"
 
-#include <cstdio>
-
-#include "arborist/workloads/error.hpp"
 #include "arborist/workloads/result_schema.hpp"
 
 namespace arborist {
@@ -33,14 +30,8 @@ std::string result_json(const PlanResult& r, const RunInfo& info) {
     if (f->success) o.fmt_reference->path_cost = f->path_cost;
   }
   o.timing_ms = {info.sampling_ms, r.build_ms, info.sampling_ms + r.build_ms, r.search_ms};
+  o.provenance = info.provenance;
   return results::to_text(o);
-}
-
-void write_text_file(const std::string& path, const std::string& text) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw InputError(path, "cannot open for writing");
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) throw InputError(path, "write failed");
 }
 
 }  // namespace arborist

@@ -35,6 +35,7 @@
 #include "arborist/workloads/command_line.hpp"
 #include "arborist/workloads/plan_svg.hpp"
 #include "arborist/workloads/problem_flags.hpp"
+#include "arborist/workloads/provenance.hpp"
 #include "arborist/workloads/sampling.hpp"
 #include "arborist/workloads/workload.hpp"
 #include "arborist/vp/soc/arborist_soc.hpp"
@@ -302,7 +303,11 @@ int run(int argc, char** argv) {
   const po::options_description desc = run_options();  // parsed_options points at it
   const po::parsed_options parsed = cli::parse(args, desc, " of run (see arborist-vp run --help)");
   const po::variables_map vm = cli::store(parsed);
-  for (const auto& [k, name] : cli::in_order(parsed, {"preset"})) apply_preset(params, name);
+  std::vector<std::string> preset_list;
+  for (const auto& [k, name] : cli::in_order(parsed, {"preset"})) {
+    apply_preset(params, name);
+    preset_list.push_back(name);
+  }
   std::string firmware = text(vm, "firmware"), trace = text(vm, "trace");
   const uint64_t max_instructions = given(vm, "max-instructions") ? parse_count("--max-instructions",
                                                                                 text(vm, "max-instructions"))
@@ -362,6 +367,8 @@ int run(int argc, char** argv) {
 
   g_building = "the firmware image " + firmware;
   const ElfImage image = load_elf(firmware);  // refuses a missing, truncated or non-RISC-V file
+  results::Provenance provenance = build_provenance("arborist-vp");
+  provenance.platform = platform_provenance(firmware, preset_list, params);
   g_building = "the platform from its parameters (see arborist-vp params)";
   ArboristSoc soc("soc", params, uart_out.temp_path());
   const std::vector<MemoryWindow> ram_window = {{soc.ram_base(), static_cast<uint32_t>(soc.ram.size()), soc.ram.data(), "ram"}};
@@ -377,6 +384,9 @@ int run(int argc, char** argv) {
     // The chip computes in float32: the user's points are rounded as `arborist plan --precision
     // float32` rounds them, and the rounding is reported.
     Problem problem = resolve_problem(workload, problem_flags, true);
+    provenance.problem = problem_provenance(problem_flags, problem);
+    provenance.planner = planner_provenance(planner_flags.with_defaults(problem.workload.spec),
+                                            {{"kd_build", kd_build}, {"plan_flags", std::to_string(query.flags)}});
     query.start = problem.start;
     query.goal = problem.goal;
     query.edge = problem.edge;
@@ -471,7 +481,8 @@ int run(int argc, char** argv) {
                    sm.message.c_str());
     }
     if (!json_out.empty())
-      write_json(json_out, to_text(query_record(sm, cycles, names, rb, hz, workload, query.samples.size(), cpu, code)));
+      write_json(json_out, to_text(query_record(sm, cycles, names, rb, hz, workload, query.samples.size(), cpu, code,
+                                                std::move(provenance))));
     if (!svg_out.empty()) {
       // The chip's trees and path as the firmware left them in RAM (result and trees dump).
       PlanPicture pic;
@@ -491,7 +502,7 @@ int run(int argc, char** argv) {
       svg_out.commit();
     }
   }
-  if (!wl && !json_out.empty()) write_json(json_out, to_text(run_record(firmware, cpu, code)));
+  if (!wl && !json_out.empty()) write_json(json_out, to_text(run_record(firmware, cpu, code, std::move(provenance))));
   if (!quiet) {
     // The core's speed over the host time it was awake: while it sleeps in WFI the host
     // simulates the rest of the platform, which says nothing about the core.

@@ -1,11 +1,13 @@
 #include "arborist/vp/soc/run_result.hpp"
 
 #include <fstream>
+#include <utility>
 
 #include <systemc>
 
 #include "arborist/regmap/arborist_regs.hpp"
 #include "arborist/workloads/error.hpp"
+#include "arborist/workloads/provenance.hpp"
 
 namespace arborist::vp {
 
@@ -15,8 +17,9 @@ results::Phase phase(uint64_t cycles, double hz) { return {cycles, cycles / hz *
 
 results::QueryRecord query_record(const ControlUnit::Summary& sm, uint64_t cycles, const CounterList& names,
                                   const PlanReadback& rb, double clock_hz, const std::string& workload,
-                                  size_t samples, CoreRunner& cpu, int exit_code) {
+                                  size_t samples, CoreRunner& cpu, int exit_code, results::Provenance provenance) {
   results::QueryRecord r;
+  r.provenance = std::move(provenance);
   r.success = rb.found && exit_code == 0;
   if (rb.found) r.path_cost = static_cast<double>(rb.cost);
   r.path.assign(rb.path.begin(), rb.path.end());
@@ -37,11 +40,13 @@ results::QueryRecord query_record(const ControlUnit::Summary& sm, uint64_t cycle
   return r;
 }
 
-results::RunRecord run_record(const std::string& firmware, CoreRunner& cpu, int exit_code) {
+results::RunRecord run_record(const std::string& firmware, CoreRunner& cpu, int exit_code,
+                              results::Provenance provenance) {
   // By CoreRunner::Outcome.
   static const char* const kOutcome[] = {"asleep_forever", "exited",   "fault",
                                          "max_instructions", "max_time", "killed"};
   results::RunRecord r;
+  r.provenance = std::move(provenance);
   const bool exited = cpu.outcome() == CoreRunner::Outcome::Exited;
   r.success = exited && cpu.exit_code() == 0;
   r.firmware = firmware;
@@ -52,6 +57,21 @@ results::RunRecord run_record(const std::string& firmware, CoreRunner& cpu, int 
   r.cycles = cpu.core().cycle();
   r.simulated_ps = sc_core::sc_time_stamp().value();
   return r;
+}
+
+results::PlatformProvenance platform_provenance(const std::string& firmware, const std::vector<std::string>& presets,
+                                                const ParamSet& params) {
+  results::PlatformProvenance p;
+  p.firmware = firmware;
+  p.firmware_hash = file_hash(firmware, "--firmware");
+  p.presets = presets;
+  std::vector<std::pair<std::string, std::string>> all;
+  for (const ParamSet::Param& q : params.all()) {
+    all.emplace_back(q.name, q.value);
+    if (q.value != q.default_value) p.params.emplace_back(q.name, q.value);
+  }
+  p.params_hash = params_hash(all);
+  return p;
 }
 
 void write_json(OutputFile& out, const std::string& text) {

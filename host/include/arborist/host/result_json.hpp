@@ -7,6 +7,7 @@
 #include <string>
 
 #include "arborist/host/plan_types.hpp"
+#include "arborist/workloads/result_schema.hpp"
 
 namespace arborist {
 
@@ -25,9 +26,9 @@ struct RunInfo {
   double sampling_ms = 0.0;
   const PlanResult* fmt_reference = nullptr;  // --compare-fmt
   Rounding rounded;
+  results::Provenance provenance;
 };
 
 std::string result_json(const PlanResult& r, const RunInfo& info);
-void write_text_file(const std::string& path, const std::string& text);  // throws InputError
 
 }  // namespace arborist

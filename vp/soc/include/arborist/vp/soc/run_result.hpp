@@ -4,8 +4,10 @@
 // (run --workload) or, without a workload, how the firmware's run ended.
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/control/control_unit.hpp"
 #include "arborist/vp/soc/core_runner.hpp"
 #include "arborist/vp/soc/output_file.hpp"
@@ -20,9 +22,15 @@ namespace arborist::vp {
 // run stopped before it ended. exit_code is the process's (success needs 0).
 results::QueryRecord query_record(const ControlUnit::Summary& sm, uint64_t cycles, const CounterList& names,
                                   const PlanReadback& rb, double clock_hz, const std::string& workload,
-                                  size_t samples, CoreRunner& cpu, int exit_code);
+                                  size_t samples, CoreRunner& cpu, int exit_code, results::Provenance provenance);
 // How the run of `firmware` ended; the simulated time is sc_time_stamp() now.
-results::RunRecord run_record(const std::string& firmware, CoreRunner& cpu, int exit_code);
+results::RunRecord run_record(const std::string& firmware, CoreRunner& cpu, int exit_code,
+                              results::Provenance provenance);
+// The platform's part of the provenance: the ELF image and its hash, the presets in the order
+// applied, every parameter not at its default and the hash of all of them (InputError naming
+// the image when it cannot be read).
+results::PlatformProvenance platform_provenance(const std::string& firmware, const std::vector<std::string>& presets,
+                                                const ParamSet& params);
 // Writes `text` to out's temporary file and renames it into place (InputError naming --json and
 // the path when it cannot be written).
 void write_json(OutputFile& out, const std::string& text);
