@@ -78,12 +78,12 @@ const std::vector<cli::ExitCode> kExitCodes = {
     {kExitKilled, "gdb killed the run (--gdb)"}};
 // Those of the listing commands (params, presets).
 const std::vector<cli::ExitCode> kListExitCodes = {{kExitOk, "listed"},
-                                                   {kExitBadInput, "bad input: an unknown option or preset"}};
+                                                   {kExitBadInput, "bad input: an unknown option, preset or parameter, a bad value or config file"}};
 
 const char* kCommands = R"(usage:
   arborist-vp run --firmware FILE.elf [options]   run a firmware image on the platform
   arborist-vp run --workload NAME [options]       plan on the accelerator: the plan firmware programs it
-  arborist-vp params [--preset NAME]              list every parameter and its default (after a preset)
+  arborist-vp params [options]                    list every parameter and its value (--format cfg: a --config file)
   arborist-vp presets                             list the presets
   arborist-vp --version                           the version of this build
   arborist-vp COMMAND --help                      the options of one command
@@ -161,6 +161,10 @@ po::options_description params_options() {
   po::options_description d("params options", cli::kHelpWidth);
   d.add_options()
       ("preset", values("NAME"), ("apply a preset first (repeatable; " + preset_names() + ")").c_str())
+      ("set", values("NAME=VALUE"), "override a parameter, as run takes it (repeatable)")
+      ("config", values("FILE"), "parameters from a file, as run takes it (repeatable; with --set in order)")
+      ("format", po::value<std::string>()->value_name("F")->default_value("listing"),
+       "listing (value, default, unit, range, description) or cfg (a file --config reads back)")
       ("help,h", "this text");
   return d;
 }
@@ -271,16 +275,24 @@ int run(int argc, char** argv) {
   // --help answers before anything else is checked.
   if (cmd == "params") {
     if (cli::asks_for_help(args))
-      return std::fputs(cli::help_text("usage: arborist-vp params [--preset NAME]\n  Lists every parameter: its value "
-                                       "(after the presets), its default, [unit range] and description.",
+      return std::fputs(cli::help_text("usage: arborist-vp params [--preset NAME] [--set NAME=VALUE] [--config FILE] "
+                                       "[--format listing|cfg]\n  Lists every parameter: its value (after the presets, "
+                                       "--set and --config), its default, [unit range] and description.",
                                        params_options(), kListExitCodes)
                             .c_str(),
                         stdout),
              kExitOk;
     const po::options_description desc = params_options();  // parsed_options points at it
     const po::parsed_options parsed = cli::parse(args, desc, " of params (see arborist-vp params --help)");
+    const po::variables_map vm = cli::store(parsed);
+    const std::string format = text(vm, "format");
+    if (format != "listing" && format != "cfg") throw InputError("--format " + format, "expected listing or cfg");
     for (const auto& [k, name] : cli::in_order(parsed, {"preset"})) apply_preset(params, name);
-    std::fputs(params.listing().c_str(), stdout);
+    for (const auto& [kind, v] : cli::in_order(parsed, {"set", "config"})) {
+      if (kind == "set") params.set_assignment(v, "--set " + v);
+      else params.load_file(v);
+    }
+    std::fputs((format == "cfg" ? params.config_text() : params.listing()).c_str(), stdout);
     return 0;
   }
   if (cmd == "presets") {

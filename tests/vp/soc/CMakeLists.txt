@@ -31,7 +31,7 @@ vp_test(run_quiet_takes_no_value 2 "error: --quiet: takes no value$"
 help_test(vp.run_help_table "${VP} run" "0 1 2 3 4 5 6 7" "--planner NAME \\(=fmt\\)" firmware set config preset
           max-instructions max-time json trace gdb quiet log-level help workload svg plan-flags kd-build
           ${ARBORIST_PROBLEM_FLAGS} ${ARBORIST_PLANNER_FLAGS})
-help_test(vp.params_help_table "${VP} params" "0 2" "" preset help)
+help_test(vp.params_help_table "${VP} params" "0 2" "" preset set config format help)
 help_test(vp.presets_help_table "${VP} presets" "0 2" "" help)
 # --set and --config apply in command-line order, after every --preset: the last one given wins.
 set(_L platform.ram.read_latency)
@@ -164,6 +164,16 @@ vp_test(vcd_trace 0 "mtip" sh -c "${VP} run --firmware ${FW}/timer_irq/timer_irq
 add_test(NAME vp.outputs_checked_first_and_written_whole
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh ${VP} ${CMAKE_CURRENT_BINARY_DIR}/outputs ${FW}/hello/hello.elf)
 set_tests_properties(vp.outputs_checked_first_and_written_whole PROPERTIES LABELS "vp" TIMEOUT 120)
+
+# Provenance: every chip result records it, and a query runs again from it to the same result;
+# params --format cfg reads back through --config to the same configuration.
+add_test(NAME vp.provenance_reproduces
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/provenance.sh ${VP} ${AJ} ${CMAKE_CURRENT_BINARY_DIR}/provenance
+                 ${FW}/hello/hello.elf)
+add_test(NAME vp.params_cfg_round_trip
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/params_cfg.sh ${VP} ${AJ} ${CMAKE_CURRENT_BINARY_DIR}/params_cfg
+                 ${FW}/hello/hello.elf)
+set_tests_properties(vp.provenance_reproduces vp.params_cfg_round_trip PROPERTIES LABELS "vp" TIMEOUT 120)
 
 add_test(NAME vp.log_levels COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/log_levels.sh ${VP} ${FW}/hello/hello.elf)
 set_tests_properties(vp.log_levels PROPERTIES LABELS "vp" TIMEOUT 120)

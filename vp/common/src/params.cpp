@@ -181,6 +181,21 @@ unsigned ParamSet::get_unsigned(const std::string& name, unsigned lo) const {
   return static_cast<unsigned>(v);
 }
 
+std::string ParamSet::config_text() const {
+  std::ostringstream o;
+  o << "# arborist-vp parameters (arborist-vp params --format cfg); read back with --config FILE.\n";
+  size_t w = 0;
+  for (const auto& p : params_) w = std::max(w, p.name.size() + 3 + p.value.size());
+  for (const auto& p : params_) {
+    if (p.value.find_first_of("#\n\r") != std::string::npos || trim(p.value) != p.value)
+      throw InputError(p.name + "=" + printable(p.value),
+                       "a config file cannot hold this value ('#', a line break or blanks at an end)");
+    const std::string line = p.name + " = " + p.value;
+    o << line << std::string(w + 2 - line.size(), ' ') << "# [" << p.unit << "] " << p.description << "\n";
+  }
+  return o.str();
+}
+
 std::string ParamSet::listing() const {
   std::ostringstream o;
   size_t w = 0;

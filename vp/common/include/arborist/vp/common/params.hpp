@@ -65,6 +65,10 @@ class ParamSet {
 
   const std::vector<Param>& all() const { return params_; }
   std::string listing() const;
+  // A config file of every parameter's value (`name = value`, the unit and description in a
+  // comment) that load_file reads back to the same values. A value a config line cannot hold
+  // (a '#', a line break, blanks at either end) is an InputError naming the parameter.
+  std::string config_text() const;
 
  private:
   Param& find(const std::string& name, const std::string& origin);
