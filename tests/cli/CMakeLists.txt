@@ -122,6 +122,21 @@ cli_outputs_test(json_path_is_directory "" 2 "--json .*/out_json_path_is_directo
 cli_outputs_test(outputs_written "p.svg r.json s.txt" 0 "path cost"
                  ${ARB} plan --workload 2d-maze --samples 2000 --seed 2 --samples-out ${O}/out_outputs_written/s.txt
                  --json ${O}/out_outputs_written/r.json --svg ${O}/out_outputs_written/p.svg)
+# Provenance (docs/results.md): a map file's FNV-1a hash (of tests/cli/data/wall16.map's bytes), no
+# generator seed, no platform; the planner's own options; a generated map's generator and seed.
+set(P1 ${ARB} plan --workload 2d-maze --map ${DATA}/wall16.map --samples 200 --planner fmt --seed 7
+       --precision float32 --bucket-size 16 --json ${O}/prov1.json)
+set(P2 ${ARB} plan --workload 2d-maze --map-seed 3 --samples 200 --json ${O}/prov2.json)
+set(G1 provenance.tool provenance.problem.map_hash provenance.problem.map_seed provenance.platform
+       provenance.problem.workload provenance.planner.name provenance.problem.seed provenance.planner.options)
+set(G2 provenance.problem.map_generator provenance.problem.map_seed)
+string(REPLACE ";" " " P1 "${P1}")
+string(REPLACE ";" " " P2 "${P2}")
+string(REPLACE ";" " " G1 "${G1}")
+string(REPLACE ";" " " G2 "${G2}")
+cli_test(provenance_of_a_plan 0 "^arborist fnv1a64:e35de35178bbcc44 null null 2d-maze fmt 7 \\{\"precision\": \
+\"float32\", \"bucket_size\": \"16\"\\} generated maze [^ ]* 31-cell corridors \\(seed 3\\) 3 $"
+         sh -c "${P1} >/dev/null && ${P2} >/dev/null && (${AJ} get ${O}/prov1.json ${G1} && ${AJ} get ${O}/prov2.json ${G2}) | tr '\\n' ' '")
 # A start or goal read from a file is named by the file, its line and its entry.
 cli_test(scenario_start_blocked 2 "scen_blocked.map.scen line 2 \\(scenario 0\\) start 3.5,2.5: lies in an obstacle"
          ${ARB} plan --map ${DATA}/scen_blocked.map --samples 50)

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "arborist/workloads/error.hpp"
+#include "arborist/workloads/provenance.hpp"
 #include "arborist/workloads/result_schema.hpp"
 
 using namespace arborist;
@@ -508,5 +509,22 @@ TEST(ResultSchema, TheResultsDocumentListsTheTablesFields) {
     ASSERT_NE(at, std::string::npos) << path << ", " << s->kind << " has no provenance row";
     got.insert(at + row.size(), provenance);
     EXPECT_EQ(got, table_fields(*s)) << path << ", " << s->kind;
+  }
+}
+
+// FNV-1a's published 64-bit test vectors; a file hashes as its bytes do.
+TEST(Provenance, HashesAreFnv1a64OfTheBytes) {
+  EXPECT_EQ(text_hash(""), "fnv1a64:cbf29ce484222325");
+  EXPECT_EQ(text_hash("a"), "fnv1a64:af63dc4c8601ec8c");
+  EXPECT_EQ(text_hash("foobar"), "fnv1a64:85944171f73967e8");
+  const std::string bytes = std::string("map\0\xff\n", 6) + std::string(70000, 'x');  // beyond one read
+  EXPECT_EQ(file_hash(temp_file("hash.bin", bytes), "--map"), text_hash(bytes));
+  EXPECT_EQ(params_hash({{"a", "1"}, {"b", "2"}}), text_hash("a=1\nb=2\n"));
+  EXPECT_NE(params_hash({{"a", "1"}, {"b", "2"}}), params_hash({{"a", "1"}, {"b", "3"}}));
+  try {
+    file_hash("/no/such.map", "--map");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "--map /no/such.map: cannot read the file to hash it");
   }
 }

@@ -78,11 +78,16 @@ std::string samples_text(const SampleSet& s, const std::string& comment) {
 }
 
 void write_samples(const std::string& path, const SampleSet& s, const std::string& comment) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
+  // A temporary file beside it, renamed into place: the file is whole or not there.
+  const std::string temp = path + ".tmp";
+  std::FILE* f = std::fopen(temp.c_str(), "w");
   if (!f) throw InputError(path, "cannot open for writing");
   const std::string text = samples_text(s, comment);
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) throw InputError(path, "write failed");
+  if (std::fclose(f) != 0 || !ok || std::rename(temp.c_str(), path.c_str()) != 0) {
+    std::remove(temp.c_str());
+    throw InputError(path, "write failed");
+  }
 }
 
 namespace {

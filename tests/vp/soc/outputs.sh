@@ -27,4 +27,11 @@ out="$("$vp" run --workload 2d-city --samples 500 --json "$dir" 2>&1)"; rc=$?
 [ -s "$dir/r.json" ] && [ -s "$dir/t.vcd" ] && grep -q "plan:" "$dir/u3.txt" || fail "outputs missing: $(ls -A "$dir")"
 left="$(ls -A "$dir" | grep -v -x -e r.json -e t.vcd -e u3.txt)"
 [ -z "$left" ] || fail "files left behind: $left"
-echo "ok: outputs checked first, written complete, nothing left behind"
+# A run killed before it ends leaves no JSON at all, never a truncated one: it waits for gdb.
+"$vp" run --firmware "$hello" --gdb 0 --quiet --json "$dir/killed.json" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 50); do ls -A "$dir" | grep -q '^\.killed\.json\..*\.tmp$' && break; sleep 0.1; done
+ls -A "$dir" | grep -q '^\.killed\.json\..*\.tmp$' || fail "no temporary JSON while the run waits"
+kill -KILL $pid; wait $pid 2>/dev/null
+[ -e "$dir/killed.json" ] && fail "a killed run left killed.json"
+echo "ok: outputs checked first, written complete, nothing left behind; a killed run leaves no result"
