@@ -326,7 +326,9 @@ set_tests_properties(chip.firmware_error_codes chip.error.map_memory chip.error.
                      PROPERTIES LABELS "chip" TIMEOUT 300)
 # Speed switches never change simulated time: the whole JSON (cycles, every counter) is the
 # same with a 10 ns quantum and no DMI as with the defaults.
-add_test(NAME chip.timing_independent_of_quantum_and_dmi COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-city --samples 3000 --seed 9 --quiet --json ${OUT}/q1.json && ${VPX} run --workload 2d-city --samples 3000 --seed 9 --quiet --set core.quantum_ns=10 --set core.dmi=false --json ${OUT}/q2.json && ${VPX} run --workload 2d-city --samples 3000 --seed 9 --quiet --set core.quantum_ns=100000 --json ${OUT}/q3.json && cmp ${OUT}/q1.json ${OUT}/q2.json && cmp ${OUT}/q1.json ${OUT}/q3.json")
+# Runs with other speed settings give the same result; only the provenance (it records them) differs.
+set(SAME_RESULT ${CMAKE_CURRENT_SOURCE_DIR}/same_result.sh)
+add_test(NAME chip.timing_independent_of_quantum_and_dmi COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-city --samples 3000 --seed 9 --quiet --json ${OUT}/q1.json && ${VPX} run --workload 2d-city --samples 3000 --seed 9 --quiet --set core.quantum_ns=10 --set core.dmi=false --json ${OUT}/q2.json && ${VPX} run --workload 2d-city --samples 3000 --seed 9 --quiet --set core.quantum_ns=100000 --json ${OUT}/q3.json && ${SAME_RESULT} ${OUT}/q1.json ${OUT}/q2.json ${OUT}/q3.json")
 set_tests_properties(chip.timing_independent_of_quantum_and_dmi PROPERTIES LABELS "chip" TIMEOUT 300)
 # The firmware's side too: polling STATUS while the query runs, and the register-level checks
 # (reads while BUSY, START while busy, ABORT) end with the same instructions, cycles and
@@ -353,7 +355,7 @@ add_test(NAME chip.iafmt_timing_independent_of_quantum
 add_test(NAME chip.iabfmt_interrupt_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 3d-drone --samples 1000 --seed 2 --planner iabfmt --iterations 2 --plan-flags 8"
                  ${SPEED_SETTINGS})
-add_test(NAME chip.iafmt_json_independent_of_quantum_and_dmi COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --json ${OUT}/iq1.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --set core.quantum_ns=10 --set core.dmi=false --json ${OUT}/iq2.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --set core.quantum_ns=100000 --json ${OUT}/iq3.json && cmp ${OUT}/iq1.json ${OUT}/iq2.json && cmp ${OUT}/iq1.json ${OUT}/iq3.json")
+add_test(NAME chip.iafmt_json_independent_of_quantum_and_dmi COMMAND sh -c "mkdir -p ${OUT} && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --json ${OUT}/iq1.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --set core.quantum_ns=10 --set core.dmi=false --json ${OUT}/iq2.json && ${VPX} run --workload 2d-maze --samples 3000 --seed 2 --planner iafmt --iterations 2 --quiet --set core.quantum_ns=100000 --json ${OUT}/iq3.json && ${SAME_RESULT} ${OUT}/iq1.json ${OUT}/iq2.json ${OUT}/iq3.json")
 # The host build's handshake too: the chip's wait for the core, the core's build, its KD_READY.
 add_test(NAME chip.kd_host_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-city --samples 1000 --seed 1 --planner iafmt --iterations 2 --kd-build host"
@@ -388,7 +390,7 @@ add_test(NAME chip.interrupt_mid_burst COMMAND ${EXPECT} 0 "plan: [1-9][0-9]* lo
          ${VPX} run --workload 2d-maze --samples 2000 --seed 4 --plan-flags 8)
 add_test(NAME chip.abort_mid_search_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} "--workload 2d-maze --samples 4000 --seed 7 --plan-flags 16" ${SPEED_SETTINGS})
-add_test(NAME chip.abort_mid_search COMMAND sh -c "mkdir -p ${OUT} && ${EXPECT} 1 'plan: error ABORTED' ${VPX} run --workload 2d-maze --samples 4000 --seed 7 --plan-flags 16 --quiet --json ${OUT}/ab1.json && ${EXPECT} 1 'plan: error ABORTED' ${VPX} run --workload 2d-maze --samples 4000 --seed 7 --plan-flags 16 --quiet --set core.quantum_ns=100000 --json ${OUT}/ab2.json && test \"$(${AJ} get ${OUT}/ab1.json search.cycles)\" -gt 0 && cmp ${OUT}/ab1.json ${OUT}/ab2.json")
+add_test(NAME chip.abort_mid_search COMMAND sh -c "mkdir -p ${OUT} && ${EXPECT} 1 'plan: error ABORTED' ${VPX} run --workload 2d-maze --samples 4000 --seed 7 --plan-flags 16 --quiet --json ${OUT}/ab1.json && ${EXPECT} 1 'plan: error ABORTED' ${VPX} run --workload 2d-maze --samples 4000 --seed 7 --plan-flags 16 --quiet --set core.quantum_ns=100000 --json ${OUT}/ab2.json && test \"$(${AJ} get ${OUT}/ab1.json search.cycles)\" -gt 0 && ${SAME_RESULT} ${OUT}/ab1.json ${OUT}/ab2.json")
 add_test(NAME chip.accel_errors_timing_independent_of_quantum
          COMMAND ${SAME} ${VPX} ${FW_DIR}/accel_errors/accel_errors.elf ${SPEED_SETTINGS})
 set_tests_properties(chip.polling_timing_independent_of_quantum chip.accel_errors_timing_independent_of_quantum
