@@ -77,8 +77,8 @@ const std::vector<cli::ExitCode> kExitCodes = {
     {kExitAsleepForever, "the core sleeps in WFI and nothing can wake it"},
     {kExitKilled, "gdb killed the run (--gdb)"}};
 // Those of the listing commands (params, presets).
-const std::vector<cli::ExitCode> kListExitCodes = {{kExitOk, "listed"},
-                                                   {kExitBadInput, "bad input: an unknown option, preset or parameter, a bad value or config file"}};
+const std::vector<cli::ExitCode> kListExitCodes = {
+    {kExitOk, "listed"}, {kExitBadInput, "bad input: an unknown option, preset or parameter, a bad value or config file"}};
 
 const char* kCommands = R"(usage:
   arborist-vp run --firmware FILE.elf [options]   run a firmware image on the platform

@@ -8,10 +8,10 @@
 //
 // Every result starts with "schema_version" (kSchemaVersion) and "kind" ("plan", "chip_query",
 // "vp_run"), then "provenance": where the result came from (the build, the inputs and their
-// hashes, the configuration), the same object in every kind. The text is deterministic: keys in the table's order, one top-level member a line,
-// rows of arrays of arrays one a line, everything else inline; numbers are locale-independent,
-// doubles with 17 significant digits (they read back exactly), the chip's milliseconds with six
-// decimals.
+// hashes, the configuration), the same object in every kind. The text is deterministic: keys
+// in the table's order, one top-level member a line, rows of arrays of arrays one a line,
+// everything else inline; numbers are locale-independent, doubles with 17 significant digits
+// (they read back exactly), the chip's milliseconds with six decimals.
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
