@@ -31,9 +31,11 @@
 #include "arborist/vp/soc/accel_params.hpp"
 #include "arborist/vp/soc/plan_loader.hpp"
 #include "arborist/vp/soc/run_result.hpp"
+#include "arborist/workloads/build_info.hpp"
 #include "arborist/workloads/command_line.hpp"
 #include "arborist/workloads/plan_svg.hpp"
 #include "arborist/workloads/problem_flags.hpp"
+#include "arborist/workloads/provenance.hpp"
 #include "arborist/workloads/sampling.hpp"
 #include "arborist/workloads/workload.hpp"
 #include "arborist/vp/soc/arborist_soc.hpp"
@@ -75,13 +77,13 @@ const std::vector<cli::ExitCode> kExitCodes = {
     {kExitAsleepForever, "the core sleeps in WFI and nothing can wake it"},
     {kExitKilled, "gdb killed the run (--gdb)"}};
 // Those of the listing commands (params, presets).
-const std::vector<cli::ExitCode> kListExitCodes = {{kExitOk, "listed"},
-                                                   {kExitBadInput, "bad input: an unknown option or preset"}};
+const std::vector<cli::ExitCode> kListExitCodes = {
+    {kExitOk, "listed"}, {kExitBadInput, "bad input: an unknown option, preset or parameter, a bad value or config file"}};
 
 const char* kCommands = R"(usage:
   arborist-vp run --firmware FILE.elf [options]   run a firmware image on the platform
   arborist-vp run --workload NAME [options]       plan on the accelerator: the plan firmware programs it
-  arborist-vp params [--preset NAME]              list every parameter and its default (after a preset)
+  arborist-vp params [options]                    list every parameter and its value (--format cfg: a --config file)
   arborist-vp presets                             list the presets
   arborist-vp --version                           the version of this build
   arborist-vp COMMAND --help                      the options of one command
@@ -159,6 +161,10 @@ po::options_description params_options() {
   po::options_description d("params options", cli::kHelpWidth);
   d.add_options()
       ("preset", values("NAME"), ("apply a preset first (repeatable; " + preset_names() + ")").c_str())
+      ("set", values("NAME=VALUE"), "override a parameter, as run takes it (repeatable)")
+      ("config", values("FILE"), "parameters from a file, as run takes it (repeatable; with --set in order)")
+      ("format", po::value<std::string>()->value_name("F")->default_value("listing"),
+       "listing (value, default, unit, range, description) or cfg (a file --config reads back)")
       ("help,h", "this text");
   return d;
 }
@@ -262,22 +268,31 @@ int run(int argc, char** argv) {
   const std::string cmd = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (cmd == "--version" || cmd == "-V") {
-    std::printf("arborist-vp %s (SystemC %s)\n", ARBORIST_VP_VERSION, sc_core::sc_release());
+    std::printf("arborist-vp %s (SystemC %s, commit %s)\n", build_info::version(), sc_core::sc_release(),
+                build_info::commit());
     return 0;
   }
   // --help answers before anything else is checked.
   if (cmd == "params") {
     if (cli::asks_for_help(args))
-      return std::fputs(cli::help_text("usage: arborist-vp params [--preset NAME]\n  Lists every parameter: its value "
-                                       "(after the presets), its default, [unit range] and description.",
+      return std::fputs(cli::help_text("usage: arborist-vp params [--preset NAME] [--set NAME=VALUE] [--config FILE] "
+                                       "[--format listing|cfg]\n  Lists every parameter: its value (after the presets, "
+                                       "--set and --config), its default, [unit range] and description.",
                                        params_options(), kListExitCodes)
                             .c_str(),
                         stdout),
              kExitOk;
     const po::options_description desc = params_options();  // parsed_options points at it
     const po::parsed_options parsed = cli::parse(args, desc, " of params (see arborist-vp params --help)");
+    const po::variables_map vm = cli::store(parsed);
+    const std::string format = text(vm, "format");
+    if (format != "listing" && format != "cfg") throw InputError("--format " + format, "expected listing or cfg");
     for (const auto& [k, name] : cli::in_order(parsed, {"preset"})) apply_preset(params, name);
-    std::fputs(params.listing().c_str(), stdout);
+    for (const auto& [kind, v] : cli::in_order(parsed, {"set", "config"})) {
+      if (kind == "set") params.set_assignment(v, "--set " + v);
+      else params.load_file(v);
+    }
+    std::fputs((format == "cfg" ? params.config_text() : params.listing()).c_str(), stdout);
     return 0;
   }
   if (cmd == "presets") {
@@ -300,7 +315,11 @@ int run(int argc, char** argv) {
   const po::options_description desc = run_options();  // parsed_options points at it
   const po::parsed_options parsed = cli::parse(args, desc, " of run (see arborist-vp run --help)");
   const po::variables_map vm = cli::store(parsed);
-  for (const auto& [k, name] : cli::in_order(parsed, {"preset"})) apply_preset(params, name);
+  std::vector<std::string> preset_list;
+  for (const auto& [k, name] : cli::in_order(parsed, {"preset"})) {
+    apply_preset(params, name);
+    preset_list.push_back(name);
+  }
   std::string firmware = text(vm, "firmware"), trace = text(vm, "trace");
   const uint64_t max_instructions = given(vm, "max-instructions") ? parse_count("--max-instructions",
                                                                                 text(vm, "max-instructions"))
@@ -360,6 +379,8 @@ int run(int argc, char** argv) {
 
   g_building = "the firmware image " + firmware;
   const ElfImage image = load_elf(firmware);  // refuses a missing, truncated or non-RISC-V file
+  results::Provenance provenance = build_provenance("arborist-vp");
+  provenance.platform = platform_provenance(firmware, preset_list, params);
   g_building = "the platform from its parameters (see arborist-vp params)";
   ArboristSoc soc("soc", params, uart_out.temp_path());
   const std::vector<MemoryWindow> ram_window = {{soc.ram_base(), static_cast<uint32_t>(soc.ram.size()), soc.ram.data(), "ram"}};
@@ -375,6 +396,9 @@ int run(int argc, char** argv) {
     // The chip computes in float32: the user's points are rounded as `arborist plan --precision
     // float32` rounds them, and the rounding is reported.
     Problem problem = resolve_problem(workload, problem_flags, true);
+    provenance.problem = problem_provenance(problem_flags, problem);
+    provenance.planner = planner_provenance(planner_flags.with_defaults(problem.workload.spec),
+                                            {{"kd_build", kd_build}, {"plan_flags", std::to_string(query.flags)}});
     query.start = problem.start;
     query.goal = problem.goal;
     query.edge = problem.edge;
@@ -469,7 +493,8 @@ int run(int argc, char** argv) {
                    sm.message.c_str());
     }
     if (!json_out.empty())
-      write_json(json_out, to_text(query_record(sm, cycles, names, rb, hz, workload, query.samples.size(), kd_build, cpu, code)));
+      write_json(json_out, to_text(query_record(sm, cycles, names, rb, hz, workload, query.samples.size(), kd_build, cpu,
+                                                code, std::move(provenance))));
     if (!svg_out.empty()) {
       // The chip's trees and path as the firmware left them in RAM (result and trees dump).
       PlanPicture pic;
@@ -489,7 +514,7 @@ int run(int argc, char** argv) {
       svg_out.commit();
     }
   }
-  if (!wl && !json_out.empty()) write_json(json_out, to_text(run_record(firmware, cpu, code)));
+  if (!wl && !json_out.empty()) write_json(json_out, to_text(run_record(firmware, cpu, code, std::move(provenance))));
   if (!quiet) {
     // The core's speed over the host time it was awake: while it sleeps in WFI the host
     // simulates the rest of the platform, which says nothing about the core.
