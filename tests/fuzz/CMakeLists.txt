@@ -49,9 +49,11 @@ arborist_fuzz(gdb_server arborist_vp_debug)
 # accelerator's parameters (accel_params.cpp: the instance the target builds).
 add_library(arborist_regmap INTERFACE)
 target_include_directories(arborist_regmap INTERFACE ${CMAKE_SOURCE_DIR}/vp/regmap/include)
-foreach(_d common memory platform kdtree pqr toolbox control accel)
+foreach(_d common memory platform kdtree pqr toolbox control)
   add_subdirectory(${CMAKE_SOURCE_DIR}/vp/${_d} ${CMAKE_CURRENT_BINARY_DIR}/vp/${_d})
 endforeach()
+add_subdirectory(${CMAKE_SOURCE_DIR}/rtl ${CMAKE_CURRENT_BINARY_DIR}/rtl)  # the blocks' RTL models
+add_subdirectory(${CMAKE_SOURCE_DIR}/vp/accel ${CMAKE_CURRENT_BINARY_DIR}/vp/accel)
 add_library(fuzzlib_accel_params STATIC ${CMAKE_SOURCE_DIR}/vp/soc/src/accel_params.cpp)
 target_include_directories(fuzzlib_accel_params PUBLIC ${CMAKE_SOURCE_DIR}/vp/soc/include)
 target_link_libraries(fuzzlib_accel_params PUBLIC arborist_vp_accel PRIVATE arborist_warnings)

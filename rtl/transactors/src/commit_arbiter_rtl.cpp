@@ -135,7 +135,8 @@ void CommitArbiterRtl::resolve(const std::vector<Claim>& claims, std::vector<Cla
     tick();
     m_->with([&](auto& v) { done = v.done; });
   }
-  if (!done) SC_REPORT_ERROR("arborist/rtl/commit_arbiter", (std::string(name()) + ": the RTL never raised done").c_str());
+  if (!done)
+    SC_REPORT_ERROR("arborist/rtl/commit_arbiter", (std::string(name()) + ": the RTL never raised done").c_str());
   bool overflow = false;
   unsigned count = 0;
   m_->with([&](auto& v) {
