@@ -23,3 +23,13 @@ verilate(arborist_rtl PREFIX Vcommit_arbiter_tieflip TOP_MODULE commit_arbiter T
          SOURCES ${ARBORIST_RTL_ARBITER_SOURCES}
          VERILATOR_ARGS ${_common_args} -GDEPTH=${ARBORIST_RTL_ARBITER_DEPTH}
                         -GCOMPARE_CYCLES=${ARBORIST_RTL_ARBITER_COMPARE_CYCLES} -GTIE_FLIP=1)
+
+# The register map as a SystemVerilog package, generated at build time from
+# vp/regmap/arborist_regs.def; rtl/lib/arborist_regs_pkg.sv is its committed copy, as
+# vp/regmap/README.md is the tables' (rtl.regs_pkg.current checks that it is up to date).
+set(ARBORIST_REGS_PKG ${CMAKE_CURRENT_BINARY_DIR}/arborist_regs_pkg.sv)
+add_custom_command(OUTPUT ${ARBORIST_REGS_PKG}
+                   COMMAND arborist_regmap_doc --sv-package ${ARBORIST_REGS_PKG}
+                   DEPENDS arborist_regmap_doc ${PROJECT_SOURCE_DIR}/vp/regmap/arborist_regs.def
+                   COMMENT "Generating arborist_regs_pkg.sv from arborist_regs.def")
+add_custom_target(arborist_regs_pkg ALL DEPENDS ${ARBORIST_REGS_PKG})

@@ -24,3 +24,17 @@ foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp> $<TARGET_FILE:arborist-json> ${wl} arbiter)
   set_tests_properties(chip.rtl.arbiter.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
 endforeach()
+
+# The register package generated from arborist_regs.def: every item with its value (read from
+# the built file), lint-clean, and its committed copy (rtl/lib) up to date.
+set(_regs_pkg ${PROJECT_BINARY_DIR}/rtl/arborist_regs_pkg.sv)
+arborist_test(rtl_regs_pkg_test SOURCES regs_pkg_test.cpp LIBS arborist_regmap LABELS rtl)
+target_compile_definitions(rtl_regs_pkg_test PRIVATE ARBORIST_REGS_PKG="${_regs_pkg}")
+add_dependencies(rtl_regs_pkg_test arborist_regs_pkg)
+add_test(NAME rtl.lint.arborist_regs_pkg COMMAND verilator --lint-only -Wall ${_regs_pkg})
+add_test(NAME rtl.regs_pkg.current
+         COMMAND sh -c "cmp \"$0\" \"$1\" || { echo 'FAIL: rtl/lib/arborist_regs_pkg.sv is out of date: run \
+arborist_regmap_doc --sv-package rtl/lib/arborist_regs_pkg.sv'; exit 1; }"
+                 ${_regs_pkg} ${PROJECT_SOURCE_DIR}/rtl/lib/arborist_regs_pkg.sv)
+set_tests_properties(rtl.lint.arborist_regs_pkg rtl.regs_pkg.current PROPERTIES LABELS rtl)
+

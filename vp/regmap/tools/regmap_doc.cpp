@@ -3,19 +3,33 @@
 //   arborist_regmap_doc                 the listing (one line per register, fields indented)
 //   arborist_regmap_doc --markdown      the generated Markdown section
 //   arborist_regmap_doc --readme FILE   rewrites the generated section of FILE in place
+//   arborist_regmap_doc --sv-package FILE   writes the SystemVerilog package (arborist_regs_pkg.sv)
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "regmap_markdown.hpp"
+#include "regmap_sv.hpp"
 
 namespace doc = arborist::regmap::doc;
 
 static int usage() {
-  std::fprintf(stderr, "usage: arborist_regmap_doc [--markdown | --readme FILE]\n");
+  std::fprintf(stderr, "usage: arborist_regmap_doc [--markdown | --readme FILE | --sv-package FILE]\n");
   return 2;
+}
+
+// Writes `text` to `path`: 0, or 2 with a message.
+static int write_file(const char* path, const std::string& text) {
+  std::ofstream out(path, std::ios::trunc);
+  out << text;
+  if (!out) {
+    std::fprintf(stderr, "arborist_regmap_doc: cannot write %s\n", path);
+    return 2;
+  }
+  return 0;
 }
 
 int main(int argc, char** argv) {
@@ -45,14 +59,17 @@ int main(int argc, char** argv) {
     }
     size_t after = end + std::strlen(doc::kEndMarker);
     if (after < text.size() && text[after] == '\n') ++after;
-    const std::string updated = text.substr(0, begin) + doc::markdown() + text.substr(after);
-    std::ofstream out(argv[2], std::ios::trunc);
-    out << updated;
-    if (!out) {
-      std::fprintf(stderr, "arborist_regmap_doc: cannot write %s\n", argv[2]);
+    return write_file(argv[2], text.substr(0, begin) + doc::markdown() + text.substr(after));
+  }
+  if (argc == 3 && std::strcmp(argv[1], "--sv-package") == 0) {
+    std::string text;
+    try {
+      text = arborist::regmap::sv::package();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "arborist_regmap_doc: %s\n", e.what());
       return 2;
     }
-    return 0;
+    return write_file(argv[2], text);
   }
   return usage();
 }
