@@ -33,3 +33,6 @@ add_custom_command(OUTPUT ${ARBORIST_REGS_PKG}
                    DEPENDS arborist_regmap_doc ${PROJECT_SOURCE_DIR}/vp/regmap/arborist_regs.def
                    COMMENT "Generating arborist_regs_pkg.sv from arborist_regs.def")
 add_custom_target(arborist_regs_pkg ALL DEPENDS ${ARBORIST_REGS_PKG})
+
+# The RTL blocks' waveforms (arborist-vp run --wave): reading an FST file, the GTKWave save file.
+target_sources(arborist_rtl PRIVATE transactors/src/wave.cpp)

@@ -36,4 +36,4 @@ target_link_libraries(arborist_vp_soc
   PRIVATE arborist_warnings)
 
 add_executable(arborist-vp apps/arborist_vp_main.cpp)
-target_link_libraries(arborist-vp PRIVATE arborist_vp_soc arborist_warnings)
+target_link_libraries(arborist-vp PRIVATE arborist_vp_soc arborist_rtl arborist_warnings)

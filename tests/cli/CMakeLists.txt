@@ -226,4 +226,19 @@ if(TARGET arborist-vp)
            ${VP} run --workload 2d-maze --samples 2000 --seed 2 --radius 0.001)
   cli_test(vp_samples_out_needs_workload 2 "--samples-out .*: writes a planning query's samples: it needs --workload"
            ${VP} run --firmware /no/such.elf --samples-out ${SH}/none.txt)
+  # --rtl LIST|all: shorthand for --set accel.BLOCK.model=rtl; a block without RTL is refused,
+  # naming those with RTL. --wave needs a block that runs its RTL.
+  add_test(NAME cli.vp_rtl_is_set_model
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vp_rtl_flag.sh ${VP} ${AJ} ${CMAKE_CURRENT_BINARY_DIR}/rtl_flag arbiter)
+  set_tests_properties(cli.vp_rtl_is_set_model PROPERTIES LABELS cli TIMEOUT 300)
+  cli_test(vp_rtl_unknown_block 2
+           "error: --rtl arbiter,kd: 'kd' has no RTL \\(blocks with RTL: .*arbiter.*. or all\\)$"
+           ${VP} run --workload 2d-maze --rtl arbiter,kd)
+  cli_test(vp_rtl_empty_name 2 "error: --rtl arbiter,: an empty block name \\(blocks with RTL: .*arbiter"
+           ${VP} run --workload 2d-maze --rtl arbiter,)
+  cli_test(vp_wave_needs_rtl 2
+           "error: --wave ${SH}/none.fst: dumps the RTL blocks' signals, and no block runs its RTL: .*--rtl LIST\\|all"
+           ${VP} run --workload 2d-maze --wave ${SH}/none.fst)
+  cli_test(vp_wave_needs_fst 2 "error: --wave ${SH}/none.vcd: expected a file name ending in .fst"
+           ${VP} run --workload 2d-maze --rtl arbiter --wave ${SH}/none.vcd)
 endif()

@@ -38,3 +38,8 @@ arborist_regmap_doc --sv-package rtl/lib/arborist_regs_pkg.sv'; exit 1; }"
                  ${_regs_pkg} ${PROJECT_SOURCE_DIR}/rtl/lib/arborist_regs_pkg.sv)
 set_tests_properties(rtl.lint.arborist_regs_pkg rtl.regs_pkg.current PROPERTIES LABELS rtl)
 
+# --wave: each RTL block's signals in an FST file with a GTKWave save file beside it.
+add_test(NAME rtl.wave.arbiter
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_arbiter arbiter)
+set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)

@@ -1,6 +1,7 @@
 // `arborist-vp`: the virtual chip's front end.
 //   arborist-vp run --firmware FILE.elf [--set key=value ...] [--config FILE] [--max-instructions N]
-//                   [--max-time T] [--trace FILE.vcd] [--gdb PORT] [--json FILE]
+//                   [--max-time T] [--trace FILE.vcd] [--rtl LIST|all] [--wave FILE.fst] [--gdb PORT]
+//                   [--json FILE]
 //   arborist-vp run --workload NAME [...]
 //   arborist-vp params | presets | --version | COMMAND --help
 // Exit codes (kExit* below): 0 the firmware exited with 0, 1 it exited with another code (given
@@ -15,6 +16,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <new>
@@ -27,6 +29,8 @@
 #include <fstream>
 
 #include "arborist/regmap/arborist_regs.hpp"
+#include "arborist/rtl/commit_arbiter_rtl.hpp"
+#include "arborist/rtl/wave.hpp"
 #include "arborist/vp/loader/elf_loader.hpp"
 #include "arborist/vp/soc/accel_params.hpp"
 #include "arborist/vp/soc/plan_loader.hpp"
@@ -105,6 +109,38 @@ std::string preset_names() {
   return names;
 }
 
+// The blocks with an RTL model, comma-separated.
+std::string rtl_names() {
+  std::string names;
+  for (const std::string& b : ArboristAccel::rtl_blocks()) names += (names.empty() ? "" : ", ") + b;
+  return names;
+}
+
+// --rtl LIST|all: the blocks whose RTL replaces their TLM model.
+std::vector<std::string> rtl_list(const std::string& list) {
+  const std::vector<std::string>& known = ArboristAccel::rtl_blocks();
+  if (list == "all") return known;
+  std::vector<std::string> out;
+  size_t from = 0;
+  while (true) {
+    const size_t comma = list.find(',', from);
+    const std::string b = list.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    if (std::find(known.begin(), known.end(), b) == known.end())
+      throw InputError("--rtl " + list, (b.empty() ? std::string("an empty block name") : "'" + b + "' has no RTL") +
+                                            " (blocks with RTL: " + rtl_names() + "; or all)");
+    if (std::find(out.begin(), out.end(), b) == out.end()) out.push_back(b);
+    if (comma == std::string::npos) return out;
+    from = comma + 1;
+  }
+}
+
+// One RTL block's waveform (--wave): its FST file and the GTKWave save file beside it.
+struct Wave {
+  std::string block;
+  OutputFile fst, gtkw;
+  bool kept = false;
+};
+
 std::string exit_code(int code) { return " (exit code " + std::to_string(code) + ")"; }
 
 // The options of `arborist-vp run`: the platform's, the planning query's, and the problem and
@@ -124,6 +160,11 @@ po::options_description run_options() {
       ("json", value("FILE"), "the outcome: firmware_exit_code, instructions, cycles; with --workload the query's "
                               "result: success, path_cost, path, cycles, latency_ms, build/search/dma, counters")
       ("trace", value("FILE.vcd"), "write a VCD of the platform's signals")
+      ("rtl", value("LIST"), ("run these blocks' RTL in place of their TLM models: all, or a comma-separated list "
+                              "of " + rtl_names() + " (each is --set accel.BLOCK.model=rtl, applied after the "
+                              "presets and before --set/--config)").c_str())
+      ("wave", value("FILE.fst"), "dump the RTL blocks' signals to FILE.fst (several blocks: one file each, "
+                                  "FILE.BLOCK.fst), with a GTKWave save file beside each (.gtkw)")
       ("gdb", value("PORT"), ("wait for gdb-multiarch on 127.0.0.1:PORT (0: any free port); after a detach the run "
                               "goes on and the next gdb may attach; a kill ends it" + exit_code(kExitKilled)).c_str())
       ("quiet", po::bool_switch(), "no run summary on stderr")
@@ -346,7 +387,10 @@ int run(int argc, char** argv) {
   const std::string& planner = planner_flags.planner;
   chip_variant(planner);
   log_levels.install();
-  // --set and --config in command-line order, after the presets.
+  // --rtl after the presets; then --set and --config in command-line order.
+  if (given(vm, "rtl"))
+    for (const std::string& b : rtl_list(text(vm, "rtl")))
+      params.set_assignment("accel." + b + ".model=rtl", "--rtl " + text(vm, "rtl"));
   for (const auto& [kind, v] : cli::in_order(parsed, {"set", "config"})) {
     if (kind == "set") params.set_assignment(v, "--set " + v);
     else params.load_file(v);
@@ -374,6 +418,23 @@ int run(int argc, char** argv) {
     std::string path = trace;
     if (path.size() <= 4 || path.substr(path.size() - 4) != ".vcd") path += ".vcd";  // SystemC appends it
     trace_out = OutputFile(path, "--trace", ".vcd");
+  }
+  std::vector<Wave> waves;
+  if (given(vm, "wave")) {
+    const std::string wave = text(vm, "wave");
+    if (wave.size() <= 4 || wave.substr(wave.size() - 4) != ".fst")
+      throw InputError("--wave " + wave, "expected a file name ending in .fst");
+    std::vector<std::string> blocks;
+    for (const std::string& b : ArboristAccel::rtl_blocks())
+      if (params.get("accel." + b + ".model") == "rtl") blocks.push_back(b);
+    if (blocks.empty())
+      throw InputError("--wave " + wave, "dumps the RTL blocks' signals, and no block runs its RTL: choose them with "
+                                         "--rtl LIST|all (blocks with RTL: " + rtl_names() + ")");
+    const std::string stem = wave.substr(0, wave.size() - 4);
+    for (const std::string& b : blocks) {
+      const std::string base = blocks.size() == 1 ? stem : stem + "." + b;
+      waves.push_back({b, OutputFile(base + ".fst", "--wave", ".fst"), OutputFile(base + ".gtkw", "--wave", ".gtkw")});
+    }
   }
   if (params.get("platform.uart.output") != "-") uart_out = OutputFile(params.get("platform.uart.output"), "platform.uart.output");
 
@@ -431,15 +492,36 @@ int run(int argc, char** argv) {
     sc_core::sc_trace(tf, cpu.wfi_sig, "wfi");
   }
 
+  // --wave: each RTL block dumps its signals to its own FST file (its own clock count).
+  const std::vector<ArboristAccel::ActiveRtl> rtl_active = soc.accel->rtl_blocks_active();
+  for (Wave& w : waves)
+    for (const ArboristAccel::ActiveRtl& a : rtl_active)
+      if (a.block == w.block) a.model->trace(w.fst.temp_path());
+
   g_building = "the simulation";
   const auto t0 = std::chrono::steady_clock::now();
-  // Once the firmware has run, its console output and the trace are kept, however the run ends.
+  // Once the firmware has run, its console output and the traces are kept, however the run ends.
   const auto keep_run_outputs = [&] {
     if (tf) sc_core::sc_close_vcd_trace_file(tf);
     tf = nullptr;
     soc.uart->flush();
     uart_out.commit();
     trace_out.commit();
+    for (const ArboristAccel::ActiveRtl& a : rtl_active) a.model->trace("");
+    for (Wave& w : waves) {
+      if (w.kept) continue;
+      const rtl::WaveInfo info = rtl::read_fst(w.fst.temp_path());
+      std::ofstream g(w.gtkw.temp_path());
+      g << rtl::gtkw_text(std::filesystem::absolute(w.fst.path()).string(), w.block, info.signals);
+      g.close();
+      if (!g) throw InputError("--wave " + w.gtkw.path(), "cannot write the GTKWave save file");
+      w.fst.commit();
+      w.gtkw.commit();
+      if (!quiet)
+        std::fprintf(stderr, "arborist-vp: the RTL %s's signals: %s (%zu in GTKWave's %s)\n", w.block.c_str(),
+                     w.fst.path().c_str(), info.signals.size(), w.gtkw.path().c_str());
+      w.kept = true;
+    }
   };
   try {
     sc_core::sc_start();

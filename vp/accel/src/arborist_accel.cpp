@@ -70,6 +70,12 @@ std::map<std::string, std::string> ArboristAccel::read_models(
   return m;
 }
 
+std::vector<ArboristAccel::ActiveRtl> ArboristAccel::rtl_blocks_active() const {
+  std::vector<ActiveRtl> v;
+  if (arbiter_rtl) v.push_back({"arbiter", arbiter_rtl.get()});
+  return v;
+}
+
 ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
   for (const auto& [block, model] : cfg.models)
     if (model != kTlm && !(model == kRtl && has_rtl(block)))

@@ -32,6 +32,7 @@
 
 namespace arborist::rtl {
 class CommitArbiterRtl;
+class RtlBlock;
 }
 
 namespace arborist::vp {
@@ -112,6 +113,13 @@ class ArboristAccel : public sc_core::sc_module {
   void add_counters(CounterList& list) const;
   // Zeroes every block's counters (at START).
   void reset_counters();
+
+  // The blocks that run their RTL (accel.<block>.model=rtl), in rtl_blocks() order.
+  struct ActiveRtl {
+    std::string block;  // as in rtl_blocks()
+    rtl::RtlBlock* model;
+  };
+  std::vector<ActiveRtl> rtl_blocks_active() const;
 
  private:
   void on_write(regmap::Reg r, uint32_t value);
