@@ -23,3 +23,26 @@ verilate(arborist_rtl PREFIX Vcommit_arbiter_tieflip TOP_MODULE commit_arbiter T
          SOURCES ${ARBORIST_RTL_ARBITER_SOURCES}
          VERILATOR_ARGS ${_common_args} -GDEPTH=${ARBORIST_RTL_ARBITER_DEPTH}
                         -GCOMPARE_CYCLES=${ARBORIST_RTL_ARBITER_COMPARE_CYCLES} -GTIE_FLIP=1)
+
+# The Balance FIFO: its lanes (Point Memory banks), depth, input width and round size are
+# fixed when it is Verilated, to the chip's defaults (accel.point_mem.banks,
+# accel.pqr.bfifo.{threshold,in_per_cycle,min_round_lanes}).
+set(ARBORIST_RTL_BFIFO_LANES 32)
+set(ARBORIST_RTL_BFIFO_THRESHOLD 8)
+set(ARBORIST_RTL_BFIFO_IN_PER_CYCLE 8)
+set(ARBORIST_RTL_BFIFO_MIN_ROUND_LANES 0)
+set(_bfifo_params -GLANES=${ARBORIST_RTL_BFIFO_LANES} -GTHRESHOLD=${ARBORIST_RTL_BFIFO_THRESHOLD}
+                  -GIN_PER_CYCLE=${ARBORIST_RTL_BFIFO_IN_PER_CYCLE}
+                  -GMIN_ROUND_LANES=${ARBORIST_RTL_BFIFO_MIN_ROUND_LANES})
+target_sources(arborist_rtl PRIVATE transactors/src/balance_fifo_rtl.cpp)
+target_link_libraries(arborist_rtl PUBLIC arborist_vp_pqr)
+target_compile_definitions(arborist_rtl PRIVATE ARBORIST_RTL_BFIFO_LANES=${ARBORIST_RTL_BFIFO_LANES}
+                                                ARBORIST_RTL_BFIFO_THRESHOLD=${ARBORIST_RTL_BFIFO_THRESHOLD}
+                                                ARBORIST_RTL_BFIFO_IN_PER_CYCLE=${ARBORIST_RTL_BFIFO_IN_PER_CYCLE}
+                                                ARBORIST_RTL_BFIFO_MIN_ROUND_LANES=${ARBORIST_RTL_BFIFO_MIN_ROUND_LANES})
+verilate(arborist_rtl PREFIX Vbalance_fifo TOP_MODULE balance_fifo TRACE_FST
+         SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pqr/balance_fifo.sv VERILATOR_ARGS ${_common_args} ${_bfifo_params})
+# The test-only broken build: rounds packed in descending lane order (the co-verification must
+# catch it).
+verilate(arborist_rtl PREFIX Vbalance_fifo_reversed TOP_MODULE balance_fifo TRACE_FST
+         SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pqr/balance_fifo.sv VERILATOR_ARGS ${_common_args} ${_bfifo_params} -GREVERSE=1)

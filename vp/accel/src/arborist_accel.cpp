@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "arborist/rtl/balance_fifo_rtl.hpp"
 #include "arborist/rtl/commit_arbiter_rtl.hpp"
 #include "arborist/workloads/error.hpp"
 
@@ -54,7 +55,7 @@ const std::vector<std::string>& ArboristAccel::model_blocks() {
 }
 
 const std::vector<std::string>& ArboristAccel::rtl_blocks() {
-  static const std::vector<std::string> b = {"arbiter"};
+  static const std::vector<std::string> b = {"pqr.bfifo", "arbiter"};
   return b;
 }
 
@@ -76,9 +77,10 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
       throw std::invalid_argument("accel." + block + ".model=" + model + ": unknown block model (known: " +
                                   known_models(block) + ")");
   toolbox::CommitArbiterIf* const arb = arbiter_rtl ? static_cast<toolbox::CommitArbiterIf*>(arbiter_rtl.get()) : &arbiter;
+  pqr::BalanceFifoIf* const bf = bfifo_rtl ? static_cast<pqr::BalanceFifoIf*>(bfifo_rtl.get()) : &bfifo;
   std::vector<TreeUnitIf*> units;
   for (TreeUnit& u : trees) units.push_back(&u);
-  return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, &bfifo, &qid,
+  return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, bf,     &qid,
                              units,    &min_connect, &collision,  &manager,    &split,  arb,      &sampler};
 }
 
@@ -96,6 +98,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       sampler("sampler", cfg.sampler),
       ncache("ncache", cfg.ncache),
       bfifo("bfifo", cfg.bfifo),
+      bfifo_rtl(is_rtl(cfg, "pqr.bfifo") ? std::make_unique<rtl::BalanceFifoRtl>("bfifo_rtl", cfg.bfifo) : nullptr),
       qid("qid", cfg.qid),
       trees("tree", cfg.tree_units, [&cfg](const char* n, size_t) { return new TreeUnit(n, cfg.tree); }),
       manager("manager", cfg.manager),
@@ -182,7 +185,8 @@ void ArboristAccel::add_counters(CounterList& l) const {
   dma.add_counters(l, "accel.dma");
   kd.add_counters(l, "accel.kd");
   ncache.add_counters(l, "accel.pqr.ncache");
-  bfifo.add_counters(l, "accel.pqr.bfifo");
+  if (bfifo_rtl) bfifo_rtl->add_counters(l, "accel.pqr.bfifo");
+  else bfifo.add_counters(l, "accel.pqr.bfifo");
   qid.add_counters(l, "accel.pqr.qid");
   std::vector<const TreeUnit*> units;
   for (const TreeUnit& u : trees) units.push_back(&u);
@@ -220,6 +224,7 @@ void ArboristAccel::reset_counters() {
   kd.reset_counters();
   ncache.reset_counters();
   bfifo.reset_counters();
+  if (bfifo_rtl) bfifo_rtl->reset_counters();
   qid.reset_counters();
   for (TreeUnit& u : trees) u.reset_counters();
   manager.reset_counters();

@@ -11,21 +11,12 @@
 
 #include <systemc>
 
+#include "arborist/rtl/rtl_block.hpp"
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/toolbox/commit_arbiter.hpp"
 #include "arborist/vp/toolbox/commit_arbiter_if.hpp"
 
 namespace arborist::rtl {
-
-// The RTL blocks' common side: the TLM model's counters and their reset, and an FST trace.
-class RtlBlock {
- public:
-  virtual ~RtlBlock() = default;
-  virtual void add_counters(vp::CounterList& list, const std::string& prefix) const = 0;
-  virtual void reset_counters() = 0;
-  // Dumps the block's signals to `path` (FST), time stamped in simulated time; "" stops it.
-  virtual void trace(const std::string& path) = 0;
-};
 
 class CommitArbiterRtl : public sc_core::sc_module, public vp::toolbox::CommitArbiterIf, public RtlBlock {
  public:

@@ -32,6 +32,7 @@
 
 namespace arborist::rtl {
 class CommitArbiterRtl;
+class BalanceFifoRtl;
 }
 
 namespace arborist::vp {
@@ -91,6 +92,7 @@ class ArboristAccel : public sc_core::sc_module {
   kdtree::BatchSampler sampler;
   NeighbourCache ncache;
   BalanceFifo bfifo;
+  std::unique_ptr<rtl::BalanceFifoRtl> bfifo_rtl;  // accel.pqr.bfifo.model=rtl: the one the control layer uses
   QueryIdentifier qid;
   sc_core::sc_vector<TreeUnit> trees;  // the Tree Units, sized by Config::tree_units
   toolbox::ArboristManager manager;
