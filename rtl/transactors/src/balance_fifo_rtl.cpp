@@ -5,11 +5,7 @@
 #include <stdexcept>
 #include <type_traits>
 
-// Verilated headers, seeing SystemC, take the kernel's time from a global sc_time_stamp().
-using sc_core::sc_time_stamp;
-#include <verilated.h>
-#include <verilated_fst_c.h>
-
+#include "verilated_pair.hpp"  // first: it sets up the Verilator headers
 #include "Vbalance_fifo.h"
 #include "Vbalance_fifo_reversed.h"
 
@@ -25,17 +21,6 @@ namespace {
 static_assert(ARBORIST_RTL_BFIFO_IN_PER_CYCLE <= 64, "in_valid / in_ready are read as one integer");
 
 constexpr unsigned kLaneBits = ARBORIST_RTL_BFIFO_LANES > 1 ? 64 - __builtin_clzll(ARBORIST_RTL_BFIFO_LANES - 1) : 1;
-
-uint32_t bits(float f) {
-  uint32_t b;
-  std::memcpy(&b, &f, 4);
-  return b;
-}
-float from_bits(uint32_t b) {
-  float f;
-  std::memcpy(&f, &b, 4);
-  return f;
-}
 
 // A port's 32-bit word j and a bit field, whether Verilator made it an integer or a VlWide.
 template <class T>
@@ -65,21 +50,9 @@ unsigned field(const T& v, unsigned lo, unsigned w) {
 }
 }  // namespace
 
-// The two builds have the same ports; one of them runs.
-struct BalanceFifoRtl::Model {
-  std::unique_ptr<VerilatedContext> ctx = std::make_unique<VerilatedContext>();
-  std::unique_ptr<Vbalance_fifo> chip;
-  std::unique_ptr<Vbalance_fifo_reversed> reversed;
-  std::unique_ptr<VerilatedFstC> fst;
-
-  template <class F>
-  void with(F&& f) {
-    if (chip) f(*chip);
-    else f(*reversed);
-  }
-  void eval() {
-    with([](auto& v) { v.eval(); });
-  }
+// The chip's build or the Reversed one.
+struct BalanceFifoRtl::Model : VerilatedPair<Vbalance_fifo, Vbalance_fifo_reversed> {
+  using VerilatedPair::VerilatedPair;
 };
 
 unsigned BalanceFifoRtl::lanes() { return ARBORIST_RTL_BFIFO_LANES; }
@@ -107,12 +80,10 @@ std::string BalanceFifoRtl::config_error(const BalanceFifo::Config& c, const std
 }
 
 BalanceFifoRtl::BalanceFifoRtl(sc_core::sc_module_name name, const BalanceFifo::Config& cfg, Variant variant)
-    : sc_module(name), cfg_(cfg), m_(std::make_unique<Model>()), lane_entries_(cfg_.banks, 0) {
+    : sc_module(name), cfg_(cfg), lane_entries_(cfg_.banks, 0) {
   const std::string e = config_error(cfg_, "accel.pqr.bfifo");
   if (!e.empty()) throw std::invalid_argument(std::string(this->name()) + ": " + e);
-  m_->ctx->traceEverOn(true);
-  if (variant == Variant::Chip) m_->chip = std::make_unique<Vbalance_fifo>(m_->ctx.get(), "balance_fifo");
-  else m_->reversed = std::make_unique<Vbalance_fifo_reversed>(m_->ctx.get(), "balance_fifo");
+  m_ = std::make_unique<Model>(variant == Variant::Chip, "balance_fifo");
   m_->with([&](auto& v) {
     v.rst = 1;
     v.in_valid = 0;
@@ -124,32 +95,16 @@ BalanceFifoRtl::BalanceFifoRtl(sc_core::sc_module_name name, const BalanceFifo::
   trace_last_ = 0;
 }
 
-BalanceFifoRtl::~BalanceFifoRtl() {
-  if (m_->fst) m_->fst->close();
-}
+BalanceFifoRtl::~BalanceFifoRtl() = default;
 
-void BalanceFifoRtl::trace(const std::string& path) {
-  if (m_->fst) {
-    m_->fst->close();
-    m_->fst.reset();
-  }
-  if (path.empty()) return;
-  m_->fst = std::make_unique<VerilatedFstC>();
-  m_->with([&](auto& v) { v.trace(m_->fst.get(), 99); });
-  m_->fst->open(path.c_str());
-}
+void BalanceFifoRtl::trace(const std::string& path) { m_->trace(path); }
 
 // One clock edge at `cycle` of the current list. The trace's time is the chip's cycle (two
 // units a cycle); a list that overlaps an earlier one in time (the lists of one step are
 // independent streams) is stamped after it, the trace's time never going back.
 void BalanceFifoRtl::tick(uint64_t cycle) {
   const uint64_t at = std::max(2 * (trace_base_ + cycle), trace_last_);
-  m_->with([](auto& v) { v.clk = 0; });
-  m_->eval();
-  if (m_->fst) m_->fst->dump(at);
-  m_->with([](auto& v) { v.clk = 1; });
-  m_->eval();
-  if (m_->fst) m_->fst->dump(at + 1);
+  m_->tick(at);
   trace_last_ = at + 2;
 }
 
@@ -205,7 +160,7 @@ void BalanceFifoRtl::balance(const std::vector<NeighbourEntry>& in, const std::v
       v.in_valid = std::remove_reference_t<decltype(v.in_valid)>((uint64_t(1) << m) - 1);
       for (unsigned j = 0; j < ipc; ++j) {
         set_word(v.in_slot, j, j < m ? in[i + j].slot : 0u);
-        set_word(v.in_cost, j, j < m ? bits(in[i + j].cost) : 0u);
+        set_word(v.in_cost, j, j < m ? float_bits(in[i + j].cost) : 0u);
       }
       v.in_end = end_now;
       v.eval();
@@ -224,7 +179,7 @@ void BalanceFifoRtl::balance(const std::vector<NeighbourEntry>& in, const std::v
       if (valid) {
         const sc_time leave = base + clk.cycles(k + 1);
         for (unsigned j = 0; j < count; ++j) {
-          out.push_back({word(v.out_slot, j), from_bits(word(v.out_cost, j))});
+          out.push_back({word(v.out_slot, j), bits_float(word(v.out_cost, j))});
           out_at.push_back(leave);
         }
       }
@@ -280,30 +235,13 @@ void BalanceFifoRtl::balance_batch(const std::vector<BalanceRequest>& in, std::v
 }
 
 void BalanceFifoRtl::add_counters(vp::CounterList& list, const std::string& p) const {
-  // The reachable lanes, as the RTL decodes them from dims.
-  uint32_t reach = 0;
+  // The reachable lanes, as the RTL decodes them from dims (a disabled FIFO's loads are 0).
+  std::vector<bool> reach(cfg_.banks, false);
   m_->with([&](auto& v) {
     v.eval();
-    for (unsigned l = 0; l < lanes() && l < 32; ++l) reach |= uint32_t(field(v.reach_mask, l, 1)) << l;
+    for (unsigned l = 0; l < lanes() && l < cfg_.banks; ++l) reach[l] = field(v.reach_mask, l, 1);
   });
-  uint64_t mx = 0, mn = UINT64_MAX;
-  for (unsigned l = 0; l < cfg_.banks; ++l) {
-    mx = std::max(mx, lane_entries_[l]);
-    if (l < 32 && (reach >> l & 1u)) mn = std::min(mn, lane_entries_[l]);
-  }
-  if (mn == UINT64_MAX) mn = 0;
-  list.add(p + ".entries", c_.entries);
-  list.add(p + ".rounds", c_.rounds);
-  list.add(p + ".full_rounds", c_.full_rounds);
-  list.add(p + ".pressure_rounds", c_.pressure_rounds);
-  list.add(p + ".full_lane_stalls", c_.full_lane_stalls);
-  list.add(p + ".peak_lane_occupancy", c_.peak_lane_occupancy);
-  list.add(p + ".cycles", c_.cycles);
-  list.add(p + ".wide_addresses", c_.wide_addresses);
-  list.add(p + ".lane_entries_max", mx);
-  list.add(p + ".lane_entries_min", mn);
-  list.add(p + ".storage_bytes", cfg_.storage_bytes);
-  list.add(p + ".side_bytes", uint64_t(cfg_.banks) * cfg_.threshold * sizeof(float));
+  BalanceFifo::list_counters(list, p, cfg_, c_, lane_entries_, reach);
 }
 
 void BalanceFifoRtl::reset_counters() {

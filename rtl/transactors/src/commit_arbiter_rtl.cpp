@@ -3,11 +3,7 @@
 #include <cstring>
 #include <stdexcept>
 
-// Verilated headers, seeing SystemC, take the kernel's time from a global sc_time_stamp().
-using sc_core::sc_time_stamp;
-#include <verilated.h>
-#include <verilated_fst_c.h>
-
+#include "verilated_pair.hpp"  // first: it sets up the Verilator headers
 #include "Vcommit_arbiter.h"
 #include "Vcommit_arbiter_tieflip.h"
 
@@ -16,34 +12,9 @@ namespace arborist::rtl {
 using sc_core::sc_time;
 using vp::toolbox::Claim;
 
-namespace {
-uint32_t bits(float f) {
-  uint32_t b;
-  std::memcpy(&b, &f, 4);
-  return b;
-}
-float from_bits(uint32_t b) {
-  float f;
-  std::memcpy(&f, &b, 4);
-  return f;
-}
-}  // namespace
-
-// The two builds have the same ports; one of them runs.
-struct CommitArbiterRtl::Model {
-  std::unique_ptr<VerilatedContext> ctx = std::make_unique<VerilatedContext>();
-  std::unique_ptr<Vcommit_arbiter> chip;
-  std::unique_ptr<Vcommit_arbiter_tieflip> flip;
-  std::unique_ptr<VerilatedFstC> fst;
-
-  template <class F>
-  void with(F&& f) {
-    if (chip) f(*chip);
-    else f(*flip);
-  }
-  void eval() {
-    with([](auto& v) { v.eval(); });
-  }
+// The chip's build or the TieFlip one.
+struct CommitArbiterRtl::Model : VerilatedPair<Vcommit_arbiter, Vcommit_arbiter_tieflip> {
+  using VerilatedPair::VerilatedPair;
 };
 
 unsigned CommitArbiterRtl::depth() { return ARBORIST_RTL_ARBITER_DEPTH; }
@@ -63,12 +34,10 @@ std::string CommitArbiterRtl::config_error(const vp::toolbox::CommitArbiter::Con
 
 CommitArbiterRtl::CommitArbiterRtl(sc_core::sc_module_name name, const vp::toolbox::CommitArbiter::Config& cfg,
                                    Variant variant)
-    : sc_module(name), cfg_(cfg), m_(std::make_unique<Model>()) {
+    : sc_module(name), cfg_(cfg) {
   const std::string e = config_error(cfg_, "accel.arbiter");
   if (!e.empty()) throw std::invalid_argument(std::string(this->name()) + ": " + e);
-  m_->ctx->traceEverOn(true);
-  if (variant == Variant::Chip) m_->chip = std::make_unique<Vcommit_arbiter>(m_->ctx.get(), "commit_arbiter");
-  else m_->flip = std::make_unique<Vcommit_arbiter_tieflip>(m_->ctx.get(), "commit_arbiter");
+  m_ = std::make_unique<Model>(variant == Variant::Chip, "commit_arbiter");
   m_->with([](auto& v) {
     v.rst = 1;
     v.in_valid = 0;
@@ -77,30 +46,13 @@ CommitArbiterRtl::CommitArbiterRtl(sc_core::sc_module_name name, const vp::toolb
   m_->with([](auto& v) { v.rst = 0; });
 }
 
-CommitArbiterRtl::~CommitArbiterRtl() {
-  if (m_->fst) m_->fst->close();
-}
+CommitArbiterRtl::~CommitArbiterRtl() = default;
 
-void CommitArbiterRtl::trace(const std::string& path) {
-  if (m_->fst) {
-    m_->fst->close();
-    m_->fst.reset();
-  }
-  if (path.empty()) return;
-  m_->fst = std::make_unique<VerilatedFstC>();
-  m_->with([&](auto& v) { v.trace(m_->fst.get(), 99); });
-  m_->fst->open(path.c_str());
-}
+void CommitArbiterRtl::trace(const std::string& path) { m_->trace(path); }
 
 void CommitArbiterRtl::tick() {
   // The trace's time: the cycle the block is at, in the clock's periods from time 0.
-  const uint64_t at = trace_base_ + cycle_;
-  m_->with([](auto& v) { v.clk = 0; });
-  m_->eval();
-  if (m_->fst) m_->fst->dump(2 * at);
-  m_->with([](auto& v) { v.clk = 1; });
-  m_->eval();
-  if (m_->fst) m_->fst->dump(2 * at + 1);
+  m_->tick(2 * (trace_base_ + cycle_));
   ++cycle_;
 }
 
@@ -121,7 +73,7 @@ void CommitArbiterRtl::resolve(const std::vector<Claim>& claims, std::vector<Cla
       v.in_last = k + 1 == claims.size();
       v.in_x = c.x;
       v.in_x_id = c.x_id;
-      v.in_cost = bits(c.cost);
+      v.in_cost = float_bits(c.cost);
       v.in_tree = c.tree;
       v.in_parent = c.parent;
       v.in_parent_id = c.parent_id;
@@ -153,7 +105,7 @@ void CommitArbiterRtl::resolve(const std::vector<Claim>& claims, std::vector<Cla
     m_->with([&](auto& v) {
       v.rd_index = i;
       v.eval();
-      w = Claim{v.rd_x, v.rd_x_id, from_bits(v.rd_cost), v.rd_tree, v.rd_parent, v.rd_parent_id};
+      w = Claim{v.rd_x, v.rd_x_id, bits_float(v.rd_cost), v.rd_tree, v.rd_parent, v.rd_parent_id};
     });
     winners.push_back(w);
   }

@@ -195,25 +195,29 @@ void BalanceFifo::run(const std::vector<NeighbourEntry>& in, const std::vector<s
 }
 
 void BalanceFifo::add_counters(CounterList& list, const std::string& prefix) const {
-  const std::vector<bool> reachable = reachable_lanes();
+  list_counters(list, prefix, cfg_, c_, lane_entries_, reachable_lanes());
+}
+
+void BalanceFifo::list_counters(CounterList& list, const std::string& prefix, const Config& cfg, const Counters& c,
+                                const std::vector<uint64_t>& lane_entries, const std::vector<bool>& reachable) {
   uint64_t mx = 0, mn = UINT64_MAX;
-  for (unsigned l = 0; l < cfg_.banks; ++l) {
-    mx = std::max(mx, lane_entries_[l]);
-    if (reachable[l]) mn = std::min(mn, lane_entries_[l]);
+  for (unsigned l = 0; l < cfg.banks; ++l) {
+    mx = std::max(mx, lane_entries[l]);
+    if (reachable[l]) mn = std::min(mn, lane_entries[l]);
   }
   if (mn == UINT64_MAX) mn = 0;
-  list.add(prefix + ".entries", c_.entries);
-  list.add(prefix + ".rounds", c_.rounds);
-  list.add(prefix + ".full_rounds", c_.full_rounds);
-  list.add(prefix + ".pressure_rounds", c_.pressure_rounds);
-  list.add(prefix + ".full_lane_stalls", c_.full_lane_stalls);
-  list.add(prefix + ".peak_lane_occupancy", c_.peak_lane_occupancy);
-  list.add(prefix + ".cycles", c_.cycles);
-  list.add(prefix + ".wide_addresses", c_.wide_addresses);
+  list.add(prefix + ".entries", c.entries);
+  list.add(prefix + ".rounds", c.rounds);
+  list.add(prefix + ".full_rounds", c.full_rounds);
+  list.add(prefix + ".pressure_rounds", c.pressure_rounds);
+  list.add(prefix + ".full_lane_stalls", c.full_lane_stalls);
+  list.add(prefix + ".peak_lane_occupancy", c.peak_lane_occupancy);
+  list.add(prefix + ".cycles", c.cycles);
+  list.add(prefix + ".wide_addresses", c.wide_addresses);
   list.add(prefix + ".lane_entries_max", mx);
   list.add(prefix + ".lane_entries_min", mn);
-  list.add(prefix + ".storage_bytes", cfg_.storage_bytes);
-  list.add(prefix + ".side_bytes", uint64_t(cfg_.banks) * cfg_.threshold * sizeof(float));
+  list.add(prefix + ".storage_bytes", cfg.storage_bytes);
+  list.add(prefix + ".side_bytes", uint64_t(cfg.banks) * cfg.threshold * sizeof(float));
 }
 
 void BalanceFifo::reset_counters() {

@@ -100,6 +100,10 @@ class BalanceFifo : public sc_core::sc_module, public BalanceFifoIf {
   // lane_entries_min is over the lanes the layout can reach (even dims never start a record
   // in an odd bank); side_bytes is the cost side-array the model keeps next to the addresses.
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // That listing from given counts, per-lane loads and reachable lanes (the RTL's transactor
+  // lists its own counts with it).
+  static void list_counters(CounterList& list, const std::string& prefix, const Config& config, const Counters& c,
+                            const std::vector<uint64_t>& lane_entries, const std::vector<bool>& reachable);
   // Zeroes what add_counters lists (at START: the counter window is one query).
   void reset_counters();
 

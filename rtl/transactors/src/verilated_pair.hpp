@@ -1,0 +1,76 @@
+#pragma once
+// A transactor's Verilated model: the chip's build or a test-only broken one (the same ports),
+// one of them running, in its own context, with an optional FST trace. Private to the
+// transactors (it needs the Verilator headers).
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <string>
+
+// Verilated headers, seeing SystemC, take the kernel's time from a global sc_time_stamp().
+#include <systemc>
+using sc_core::sc_time_stamp;
+#include <verilated.h>
+#include <verilated_fst_c.h>
+
+namespace arborist::rtl {
+
+inline uint32_t float_bits(float f) {
+  uint32_t b;
+  std::memcpy(&b, &f, 4);
+  return b;
+}
+inline float bits_float(uint32_t b) {
+  float f;
+  std::memcpy(&f, &b, 4);
+  return f;
+}
+
+template <class Chip, class Broken>
+struct VerilatedPair {
+  std::unique_ptr<VerilatedContext> ctx = std::make_unique<VerilatedContext>();
+  std::unique_ptr<Chip> chip;
+  std::unique_ptr<Broken> broken;
+  std::unique_ptr<VerilatedFstC> fst;
+
+  // `name`: the model's top scope.
+  VerilatedPair(bool use_chip, const char* name) {
+    ctx->traceEverOn(true);
+    if (use_chip) chip = std::make_unique<Chip>(ctx.get(), name);
+    else broken = std::make_unique<Broken>(ctx.get(), name);
+  }
+  ~VerilatedPair() { close(); }
+
+  template <class F>
+  void with(F&& f) {
+    if (chip) f(*chip);
+    else f(*broken);
+  }
+  void eval() {
+    with([](auto& v) { v.eval(); });
+  }
+  // Starts an FST trace of every signal into `path` ("" stops it).
+  void trace(const std::string& path) {
+    close();
+    if (path.empty()) return;
+    fst = std::make_unique<VerilatedFstC>();
+    with([&](auto& v) { v.trace(fst.get(), 99); });
+    fst->open(path.c_str());
+  }
+  void close() {
+    if (!fst) return;
+    fst->close();
+    fst.reset();
+  }
+  // One clock edge: low at trace time `at`, high at at + 1.
+  void tick(uint64_t at) {
+    with([](auto& v) { v.clk = 0; });
+    eval();
+    if (fst) fst->dump(at);
+    with([](auto& v) { v.clk = 1; });
+    eval();
+    if (fst) fst->dump(at + 1);
+  }
+};
+
+}  // namespace arborist::rtl
