@@ -36,13 +36,14 @@ set(_bfifo_params -GLANES=${ARBORIST_RTL_BFIFO_LANES} -GTHRESHOLD=${ARBORIST_RTL
                   -GMIN_ROUND_LANES=${ARBORIST_RTL_BFIFO_MIN_ROUND_LANES})
 target_sources(arborist_rtl PRIVATE transactors/src/balance_fifo_rtl.cpp)
 target_link_libraries(arborist_rtl PUBLIC arborist_vp_pqr)
-target_compile_definitions(arborist_rtl PRIVATE ARBORIST_RTL_BFIFO_LANES=${ARBORIST_RTL_BFIFO_LANES}
-                                                ARBORIST_RTL_BFIFO_THRESHOLD=${ARBORIST_RTL_BFIFO_THRESHOLD}
-                                                ARBORIST_RTL_BFIFO_IN_PER_CYCLE=${ARBORIST_RTL_BFIFO_IN_PER_CYCLE}
-                                                ARBORIST_RTL_BFIFO_MIN_ROUND_LANES=${ARBORIST_RTL_BFIFO_MIN_ROUND_LANES})
+target_compile_definitions(arborist_rtl PRIVATE
+  ARBORIST_RTL_BFIFO_LANES=${ARBORIST_RTL_BFIFO_LANES} ARBORIST_RTL_BFIFO_THRESHOLD=${ARBORIST_RTL_BFIFO_THRESHOLD}
+  ARBORIST_RTL_BFIFO_IN_PER_CYCLE=${ARBORIST_RTL_BFIFO_IN_PER_CYCLE}
+  ARBORIST_RTL_BFIFO_MIN_ROUND_LANES=${ARBORIST_RTL_BFIFO_MIN_ROUND_LANES})
 verilate(arborist_rtl PREFIX Vbalance_fifo TOP_MODULE balance_fifo TRACE_FST
          SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pqr/balance_fifo.sv VERILATOR_ARGS ${_common_args} ${_bfifo_params})
 # The test-only broken build: rounds packed in descending lane order (the co-verification must
 # catch it).
 verilate(arborist_rtl PREFIX Vbalance_fifo_reversed TOP_MODULE balance_fifo TRACE_FST
-         SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pqr/balance_fifo.sv VERILATOR_ARGS ${_common_args} ${_bfifo_params} -GREVERSE=1)
+         SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pqr/balance_fifo.sv
+         VERILATOR_ARGS ${_common_args} ${_bfifo_params} -GREVERSE=1)

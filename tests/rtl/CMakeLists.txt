@@ -29,6 +29,7 @@ endforeach()
 # The same for the Balance FIFO, on the Toolbox preset (which has it on).
 foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
   add_test(NAME chip.rtl.bfifo.${wl}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp> $<TARGET_FILE:arborist-json> ${wl} pqr.bfifo)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
+                   $<TARGET_FILE:arborist-json> ${wl} pqr.bfifo)
   set_tests_properties(chip.rtl.bfifo.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
 endforeach()

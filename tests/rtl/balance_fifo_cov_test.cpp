@@ -112,8 +112,8 @@ std::vector<Tx> make_stream(uint32_t seed, size_t count) {
 
 // Runs the stream through both; "" when they agree, else the first difference, naming the
 // block, the transaction and the cycle (of the chip's clock) the difference is seen in.
-std::string coverify(BalanceFifoIf& tlm, BalanceFifoIf& rtl, const BalanceFifo::Config& cfg, const std::vector<Tx>& txs,
-                     uint64_t* entries_seen) {
+std::string coverify(BalanceFifoIf& tlm, BalanceFifoIf& rtl, const BalanceFifo::Config& cfg,
+                     const std::vector<Tx>& txs, uint64_t* entries_seen) {
   std::vector<NeighbourEntry> ot, orr;
   std::vector<sc_time> at_t, at_r;
   const sc_time period = cfg.clock.period;
@@ -144,15 +144,17 @@ std::string coverify(BalanceFifoIf& tlm, BalanceFifoIf& rtl, const BalanceFifo::
         return at_cycle(at_t[k]) + "entry " + std::to_string(k) + " leaves at " + at_r[k].to_string() + " in RTL, " +
                at_t[k].to_string() + " in the TLM model";
     }
-    if (tt != tr) return at_cycle(tt) + "the list ends at " + tr.to_string() + " in RTL, " + tt.to_string() + " in TLM";
+    if (tt != tr)
+      return at_cycle(tt) + "the list ends at " + tr.to_string() + " in RTL, " + tt.to_string() + " in TLM";
     sc_core::wait(std::max(tt, x.end));  // the next list starts after this one, in simulated time
   }
   return "";
 }
 
-const char* const kCounters[] = {"x.entries",   "x.rounds",         "x.full_rounds",      "x.pressure_rounds",
-                                 "x.full_lane_stalls", "x.peak_lane_occupancy", "x.cycles", "x.wide_addresses",
-                                 "x.lane_entries_max", "x.lane_entries_min", "x.storage_bytes", "x.side_bytes"};
+const char* const kCounters[] = {"x.entries",          "x.rounds",           "x.full_rounds",
+                                 "x.pressure_rounds",  "x.full_lane_stalls", "x.peak_lane_occupancy",
+                                 "x.cycles",           "x.wide_addresses",   "x.lane_entries_max",
+                                 "x.lane_entries_min", "x.storage_bytes",    "x.side_bytes"};
 
 void expect_same_counters(const BalanceFifo& tlm, const BalanceFifoRtl& rtl) {
   arborist::vp::CounterList a, b;

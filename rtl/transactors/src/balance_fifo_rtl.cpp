@@ -5,9 +5,11 @@
 #include <stdexcept>
 #include <type_traits>
 
+// clang-format off
 #include "verilated_pair.hpp"  // first: it sets up the Verilator headers
 #include "Vbalance_fifo.h"
 #include "Vbalance_fifo_reversed.h"
+// clang-format on
 
 namespace arborist::rtl {
 
@@ -25,8 +27,10 @@ constexpr unsigned kLaneBits = ARBORIST_RTL_BFIFO_LANES > 1 ? 64 - __builtin_clz
 // A port's 32-bit word j and a bit field, whether Verilator made it an integer or a VlWide.
 template <class T>
 uint32_t word(const T& v, unsigned j) {
-  if constexpr (std::is_integral_v<T>) return uint32_t(uint64_t(v) >> (32 * j));
-  else return v[j];
+  if constexpr (std::is_integral_v<T>)
+    return uint32_t(uint64_t(v) >> (32 * j));
+  else
+    return v[j];
 }
 template <class T>
 void set_word(T& v, unsigned j, uint32_t x) {
@@ -189,10 +193,10 @@ void BalanceFifoRtl::balance(const std::vector<NeighbourEntry>& in, const std::v
       ++c_.wide_addresses;
       if (!warned_wide_) {
         warned_wide_ = true;
-        SC_REPORT_WARNING(kMsgType, (std::string(name()) + ": slot " + std::to_string(in[i + j].slot) +
-                                     " does not fit a " + std::to_string(cfg_.entry_bytes) +
-                                     "-byte Balance FIFO entry")
-                                        .c_str());
+        SC_REPORT_WARNING(kMsgType,
+                          (std::string(name()) + ": slot " + std::to_string(in[i + j].slot) + " does not fit a " +
+                           std::to_string(cfg_.entry_bytes) + "-byte Balance FIFO entry")
+                              .c_str());
       }
     }
     if (stall) ++c_.full_lane_stalls;
@@ -215,8 +219,10 @@ void BalanceFifoRtl::balance(const std::vector<NeighbourEntry>& in, const std::v
       break;
     }
     // Nothing offered and no round: the state holds until the next arrival or the list's end.
-    if (m == 0 && !valid) k = std::max(k + 1, i < n ? arrival(i) : end_cycle);
-    else ++k;
+    if (m == 0 && !valid)
+      k = std::max(k + 1, i < n ? arrival(i) : end_cycle);
+    else
+      ++k;
   }
   last_cycles_ = k;
   t = base + clk.cycles(k);

@@ -3,9 +3,11 @@
 #include <cstring>
 #include <stdexcept>
 
+// clang-format off
 #include "verilated_pair.hpp"  // first: it sets up the Verilator headers
 #include "Vcommit_arbiter.h"
 #include "Vcommit_arbiter_tieflip.h"
+// clang-format on
 
 namespace arborist::rtl {
 

@@ -36,15 +36,19 @@ struct VerilatedPair {
   // `name`: the model's top scope.
   VerilatedPair(bool use_chip, const char* name) {
     ctx->traceEverOn(true);
-    if (use_chip) chip = std::make_unique<Chip>(ctx.get(), name);
-    else broken = std::make_unique<Broken>(ctx.get(), name);
+    if (use_chip)
+      chip = std::make_unique<Chip>(ctx.get(), name);
+    else
+      broken = std::make_unique<Broken>(ctx.get(), name);
   }
   ~VerilatedPair() { close(); }
 
   template <class F>
   void with(F&& f) {
-    if (chip) f(*chip);
-    else f(*broken);
+    if (chip)
+      f(*chip);
+    else
+      f(*broken);
   }
   void eval() {
     with([](auto& v) { v.eval(); });
