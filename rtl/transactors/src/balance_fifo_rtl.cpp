@@ -229,17 +229,6 @@ void BalanceFifoRtl::balance(const std::vector<NeighbourEntry>& in, const std::v
   c_.cycles += clk.cycles_between(begin, t);
 }
 
-void BalanceFifoRtl::balance_batch(const std::vector<BalanceRequest>& in, std::vector<BalanceResponse>& out) {
-  out.resize(in.size());
-  for (size_t i = 0; i < in.size(); ++i) {
-    BalanceResponse& r = out[i];
-    r.list.clear();
-    r.at.clear();
-    r.done = in[i].issue;
-    balance(*in[i].list, *in[i].at, in[i].end, r.list, r.at, r.done);
-  }
-}
-
 void BalanceFifoRtl::add_counters(vp::CounterList& list, const std::string& p) const {
   // The reachable lanes, as the RTL decodes them from dims (a disabled FIFO's loads are 0).
   std::vector<bool> reach(cfg_.banks, false);

@@ -97,17 +97,6 @@ void BalanceFifo::balance(const std::vector<NeighbourEntry>& in, const std::vect
   run(in, &in_at, end, out, &out_at, t);
 }
 
-void BalanceFifo::balance_batch(const std::vector<BalanceRequest>& in, std::vector<BalanceResponse>& out) {
-  out.resize(in.size());
-  for (size_t i = 0; i < in.size(); ++i) {
-    BalanceResponse& r = out[i];
-    r.list.clear();
-    r.at.clear();
-    r.done = in[i].issue;
-    balance(*in[i].list, *in[i].at, in[i].end, r.list, r.at, r.done);
-  }
-}
-
 void BalanceFifo::run(const std::vector<NeighbourEntry>& in, const std::vector<sc_time>* in_at, const sc_time& end,
                       std::vector<NeighbourEntry>& out, std::vector<sc_time>* out_at, sc_time& t) {
   out.clear();

@@ -45,8 +45,6 @@ class BalanceFifoRtl : public sc_core::sc_module, public vp::pqr::BalanceFifoIf,
   void balance(const std::vector<vp::accel::NeighbourEntry>& in, const std::vector<sc_core::sc_time>& in_at,
                const sc_core::sc_time& end, std::vector<vp::accel::NeighbourEntry>& out,
                std::vector<sc_core::sc_time>& out_at, sc_core::sc_time& t) override;
-  void balance_batch(const std::vector<vp::pqr::BalanceRequest>& in,
-                     std::vector<vp::pqr::BalanceResponse>& out) override;
 
   // The TLM model's counters (BalanceFifo::add_counters), with its names.
   void add_counters(vp::CounterList& list, const std::string& prefix) const override;

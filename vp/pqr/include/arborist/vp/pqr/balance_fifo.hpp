@@ -74,8 +74,6 @@ class BalanceFifo : public sc_core::sc_module, public BalanceFifoIf {
   void balance(const std::vector<accel::NeighbourEntry>& in, const std::vector<sc_core::sc_time>& in_at,
                const sc_core::sc_time& end, std::vector<accel::NeighbourEntry>& out,
                std::vector<sc_core::sc_time>& out_at, sc_core::sc_time& t) override;
-  // The step's lists: the streaming balance per request, in index order.
-  void balance_batch(const std::vector<BalanceRequest>& in, std::vector<BalanceResponse>& out) override;
 
   void set_dims(unsigned dims) override;
   // The lane (Point Memory bank of the record's first word) of a slot.

@@ -32,8 +32,17 @@ class BalanceFifoIf {
                        const sc_core::sc_time& end, std::vector<accel::NeighbourEntry>& out,
                        std::vector<sc_core::sc_time>& out_at, sc_core::sc_time& t) = 0;
   // A step's lists, out[i] answering in[i], in index order: the same as balance per request in
-  // that order.
-  virtual void balance_batch(const std::vector<BalanceRequest>& in, std::vector<BalanceResponse>& out) = 0;
+  // that order (which is what this does; a model that takes a step's lists otherwise overrides it).
+  virtual void balance_batch(const std::vector<BalanceRequest>& in, std::vector<BalanceResponse>& out) {
+    out.resize(in.size());
+    for (size_t i = 0; i < in.size(); ++i) {
+      BalanceResponse& r = out[i];
+      r.list.clear();
+      r.at.clear();
+      r.done = in[i].issue;
+      balance(*in[i].list, *in[i].at, in[i].end, r.list, r.at, r.done);
+    }
+  }
 };
 
 }  // namespace arborist::vp::pqr
