@@ -27,12 +27,15 @@ verilate(arborist_rtl PREFIX Vcommit_arbiter_tieflip TOP_MODULE commit_arbiter T
 # The register map as a SystemVerilog package, generated at build time from
 # vp/regmap/arborist_regs.def; rtl/lib/arborist_regs_pkg.sv is its committed copy, as
 # vp/regmap/README.md is the tables' (rtl.regs_pkg.current checks that it is up to date).
-set(ARBORIST_REGS_PKG ${CMAKE_CURRENT_BINARY_DIR}/arborist_regs_pkg.sv)
-add_custom_command(OUTPUT ${ARBORIST_REGS_PKG}
-                   COMMAND arborist_regmap_doc --sv-package ${ARBORIST_REGS_PKG}
-                   DEPENDS arborist_regmap_doc ${PROJECT_SOURCE_DIR}/vp/regmap/arborist_regs.def
-                   COMMENT "Generating arborist_regs_pkg.sv from arborist_regs.def")
-add_custom_target(arborist_regs_pkg ALL DEPENDS ${ARBORIST_REGS_PKG})
+# (The fuzz build has no register-map tools: it builds the RTL models only.)
+if(TARGET arborist_regmap_doc)
+  set(ARBORIST_REGS_PKG ${CMAKE_CURRENT_BINARY_DIR}/arborist_regs_pkg.sv)
+  add_custom_command(OUTPUT ${ARBORIST_REGS_PKG}
+                     COMMAND arborist_regmap_doc --sv-package ${ARBORIST_REGS_PKG}
+                     DEPENDS arborist_regmap_doc ${PROJECT_SOURCE_DIR}/vp/regmap/arborist_regs.def
+                     COMMENT "Generating arborist_regs_pkg.sv from arborist_regs.def")
+  add_custom_target(arborist_regs_pkg ALL DEPENDS ${ARBORIST_REGS_PKG})
+endif()
 
 # The RTL blocks' waveforms (arborist-vp run --wave): reading an FST file, the GTKWave save file.
 target_sources(arborist_rtl PRIVATE transactors/src/wave.cpp)

@@ -20,7 +20,7 @@ module balance_fifo #(
     parameter int THRESHOLD = 8,
     parameter int IN_PER_CYCLE = 8,
     parameter int MIN_ROUND_LANES = 0,
-    parameter bit REVERSE = 1'b0,
+    parameter int REVERSE = 0,
     localparam int LW = LANES > 1 ? $clog2(LANES) : 1,
     localparam int PW = THRESHOLD > 1 ? $clog2(THRESHOLD) : 1,
     localparam int CW = $clog2(THRESHOLD + 1),
@@ -143,7 +143,7 @@ module balance_fifo #(
     out_slot = '0;
     out_cost = '0;
     for (int n = 0; n < LANES; n++) begin
-      l = LW'(REVERSE ? LANES - 1 - n : n);
+      l = LW'(REVERSE != 0 ? LANES - 1 - n : n);
       h = count_q[l] != 0 ? ring_q[l][head_q[l]] : byp[l];
       if (cnt_a[l] != 0) begin
         out_slot[int'(idx)*32+:32] = h.slot;

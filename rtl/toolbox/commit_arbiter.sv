@@ -11,7 +11,7 @@
 module commit_arbiter #(
     parameter int DEPTH = 512,
     parameter int COMPARE_CYCLES = 1,
-    parameter bit TIE_FLIP = 1'b0
+    parameter int TIE_FLIP = 0
 ) (
     input  logic                     clk,
     input  logic                     rst,
@@ -35,8 +35,6 @@ module commit_arbiter #(
     output logic [31:0]              rd_parent,
     output logic [31:0]              rd_parent_id
 );
-  import arborist_fp32_pkg::*;
-
   typedef struct packed {
     logic [31:0] x;
     logic [31:0] x_id;
@@ -55,16 +53,16 @@ module commit_arbiter #(
   logic done_q, overflow_q;
 
   claim_t in_c;
-  assign in_c = '{x: in_x, x_id: in_x_id, cost: in_cost, tree: in_tree, parent: in_parent, parent_id: in_parent_id};
+  assign in_c = {in_x, in_x_id, in_cost, in_tree, in_parent, in_parent_id};  // the fields in declaration order
 
   // a beats b for the same node (x_id, equal in both, is not compared).
   /* verilator lint_off UNUSEDSIGNAL */
   function automatic logic beats(input claim_t a, input claim_t b);
-    if (!fp32_eq(a.cost, b.cost)) return fp32_lt(a.cost, b.cost);
-    if (a.tree != b.tree) return TIE_FLIP ? a.tree > b.tree : a.tree < b.tree;
-    if (a.parent_id != b.parent_id) return a.parent_id < b.parent_id;
-    if (a.parent != b.parent) return a.parent < b.parent;
-    return a.x < b.x;
+    if (!arborist_fp32_pkg::fp32_eq(a.cost, b.cost)) beats = arborist_fp32_pkg::fp32_lt(a.cost, b.cost);
+    else if (a.tree != b.tree) beats = TIE_FLIP != 0 ? a.tree > b.tree : a.tree < b.tree;
+    else if (a.parent_id != b.parent_id) beats = a.parent_id < b.parent_id;
+    else if (a.parent != b.parent) beats = a.parent < b.parent;
+    else beats = a.x < b.x;
   endfunction
   /* verilator lint_on UNUSEDSIGNAL */
 
@@ -108,7 +106,7 @@ module commit_arbiter #(
         else if (!any_match && !full) count_q <= count_q + 1'b1;
         if (in_last) begin
           if (COMPARE_CYCLES == 0) done_q <= 1'b1;
-          else wait_q <= CW'(COMPARE_CYCLES);
+          else wait_q <= COMPARE_CYCLES[CW-1:0];
         end
       end
     end
@@ -140,11 +138,13 @@ module commit_arbiter #(
   assign done = done_q;
   assign overflow = overflow_q;
   assign count = count_q;
-  assign rd_x = table_q[rd_index].x;
-  assign rd_x_id = table_q[rd_index].x_id;
-  assign rd_cost = table_q[rd_index].cost;
-  assign rd_tree = table_q[rd_index].tree;
-  assign rd_parent = table_q[rd_index].parent;
-  assign rd_parent_id = table_q[rd_index].parent_id;
+  claim_t rd_c;
+  assign rd_c = table_q[rd_index];
+  assign rd_x = rd_c.x;
+  assign rd_x_id = rd_c.x_id;
+  assign rd_cost = rd_c.cost;
+  assign rd_tree = rd_c.tree;
+  assign rd_parent = rd_c.parent;
+  assign rd_parent_id = rd_c.parent_id;
 
 endmodule
