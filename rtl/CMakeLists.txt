@@ -14,6 +14,12 @@ target_link_libraries(arborist_rtl PUBLIC arborist_vp_multitree SystemC::systemc
 target_compile_definitions(arborist_rtl PRIVATE ARBORIST_RTL_ARBITER_DEPTH=${ARBORIST_RTL_ARBITER_DEPTH}
                                                 ARBORIST_RTL_ARBITER_COMPARE_CYCLES=${ARBORIST_RTL_ARBITER_COMPARE_CYCLES})
 set(_common_args -Wall -Wno-fatal --x-assign 0 --x-initial 0)
+# Under the sanitizers and the fuzzer the Verilated models (megabytes of generated C++, which those
+# builds do not set out to check) are compiled without instrumentation or optimisation, to keep
+# those builds short.
+if(ARBORIST_SANITIZE OR ARBORIST_FUZZ)
+  target_compile_options(arborist_rtl PRIVATE -O0 -g0 -fno-sanitize=all)
+endif()
 verilate(arborist_rtl PREFIX Vcommit_arbiter TOP_MODULE commit_arbiter TRACE_FST
          SOURCES ${ARBORIST_RTL_ARBITER_SOURCES}
          VERILATOR_ARGS ${_common_args} -GDEPTH=${ARBORIST_RTL_ARBITER_DEPTH}
