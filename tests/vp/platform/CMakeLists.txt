@@ -13,6 +13,8 @@ target_link_libraries(arborist_vp_testbench PUBLIC SystemC::systemc PRIVATE arbo
 
 arborist_test(vp_multibank_sram_test SOURCES multibank_sram_test.cpp
               LIBS arborist_vp_memory arborist_vp_platform arborist_vp_testbench LABELS unit SC_MAIN)
+arborist_test(vp_mem_port_direct_test SOURCES mem_port_direct_test.cpp
+              LIBS arborist_vp_memory arborist_vp_platform LABELS unit SC_MAIN)
 arborist_test(vp_router_test SOURCES router_test.cpp
               LIBS arborist_vp_platform arborist_vp_memory arborist_vp_testbench LABELS unit SC_MAIN)
 arborist_test(vp_clint_test SOURCES clint_test.cpp

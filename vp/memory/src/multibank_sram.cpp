@@ -90,7 +90,8 @@ MultiBankSram::MultiBankSram(sc_core::sc_module_name name, const Config& config)
   ring_mask_ = window_words_ - 1;
   ring_.assign(window_words_ * columns_, 0);
   full_.assign(window_words_ / 64 * columns_, 0);
-  recip_period_ = ~uint64_t(0) / cfg_.clock_period.value();
+  period_ = cfg_.clock_period.value();
+  recip_period_ = ~uint64_t(0) / period_;
   fast_ = cfg_.interleave == Config::Word && cfg_.ports_per_bank == 1 && width_.shift >= 0 && banks_.shift >= 0;
   socket.bind(*this);
   simc_ = sc_core::sc_get_curr_simcontext();
@@ -317,34 +318,12 @@ uint64_t MultiBankSram::reserve(unsigned bank, uint64_t cycle, uint64_t length) 
   return best;
 }
 
-bool MultiBankSram::capture(const sc_time& delay, uint64_t& x, uint64_t& cycle) {
-  const uint64_t period = cfg_.clock_period.value();
-  const uint64_t now = simc_->time_stamp().value();  // sc_time_stamp(), inline
-  // ceil(x / period) without a division on every access: floor(x / period) from a fixed-point
-  // reciprocal (it may be one short), made exact, then rounded up.
-  x = now + delay.value();
-  cycle = static_cast<uint64_t>((static_cast<unsigned __int128>(x) * recip_period_) >> 64);
-  if ((cycle + 1) * period <= x) ++cycle;
-  if (cycle * period < x) ++cycle;
-  if (now != now_value_) {  // sc_time_stamp() moves once a quantum, not every access
-    now_value_ = now;
-    now_cycle_ = now_value_ / period;
-    // Reservations that ended before the current cycle cannot matter to any later request:
-    // every request is issued at sc_time_stamp() or later.
-    cal_advance(now_cycle_);
-  }
-  return cycle - now_cycle_ <= kMaxLeadCycles;
-}
-
-void MultiBankSram::complete(uint64_t done, uint64_t x, sc_time& delay) {
-  // The delay grows by done * period - x: a handful of values (latency, rounding, stalls), so
-  // the sc_time of the last one is kept rather than built on every access.
-  const uint64_t inc = done * cfg_.clock_period.value() - x;
-  if (inc != last_inc_) {
-    last_inc_ = inc;
-    inc_time_ = sc_time::from_value(inc);
-  }
-  delay += inc_time_;
+void MultiBankSram::advance_to(uint64_t now) {
+  now_value_ = now;
+  now_cycle_ = now_value_ / period_;
+  // Reservations that ended before the current cycle cannot matter to any later request:
+  // every request is issued at sc_time_stamp() or later.
+  cal_advance(now_cycle_);
 }
 
 uint64_t MultiBankSram::time_access_general(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle) {
@@ -526,17 +505,8 @@ void MultiBankSram::b_transport(tlm::tlm_generic_payload& trans, sc_time& delay)
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
 }
 
-tlm::tlm_response_status MultiBankSram::access(bool is_read, uint64_t addr, uint8_t* data, uint64_t len,
-                                               sc_time& delay) {
-  uint64_t x, cycle;
-  if (len != 0 && data && addr < cfg_.size_bytes && len <= cfg_.size_bytes - addr && capture(delay, x, cycle)) {
-    uint8_t* const mem = mem_.get() + addr;
-    if (is_read) std::memcpy(data, mem, len);
-    else std::memcpy(mem, data, len);
-    complete(time_access(is_read, addr, len, len, cycle), x, delay);
-    return tlm::TLM_OK_RESPONSE;
-  }
-  // A bad access: b_transport's checks, warning and response.
+tlm::tlm_response_status MultiBankSram::access_refused(bool is_read, uint64_t addr, uint8_t* data, uint64_t len,
+                                                       sc_time& delay) {
   tlm::tlm_generic_payload p;
   p.set_command(is_read ? tlm::TLM_READ_COMMAND : tlm::TLM_WRITE_COMMAND);
   p.set_address(addr);

@@ -7,9 +7,7 @@ namespace arborist::vp {
 
 PointMemory::PointMemory(sc_core::sc_module_name name, uint64_t capacity_bytes, unsigned record_row_bytes)
     : sc_module(name), socket("socket"), sram("sram"), spill("spill"), capacity_(capacity_bytes), row_(record_row_bytes) {
-  socket.register_b_transport(this, &PointMemory::b_transport);
-  socket.register_transport_dbg(this, &PointMemory::transport_dbg);
-  socket.register_get_direct_mem_ptr(this, &PointMemory::get_direct_mem_ptr);
+  socket.bind(*this);
 }
 
 void PointMemory::end_of_elaboration() { sram_direct_ = MultiBankSram::behind(sram.get_interface()); }
@@ -25,9 +23,9 @@ void PointMemory::set_dims(unsigned dims) {
   record_ = unsigned(bytes);
 }
 
-tlm::tlm_response_status PointMemory::on_chip(tlm::tlm_generic_payload& trans, uint64_t addr, unsigned char* ptr,
-                                              uint32_t len, sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes) {
-  if (row_ == 0) return part(true, trans, addr, ptr, len, delay, debug, dbg_bytes);
+tlm::tlm_response_status PointMemory::on_chip(tlm::tlm_command cmd, uint64_t addr, unsigned char* ptr, uint32_t len,
+                                              sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes) {
+  if (row_ == 0) return part(true, cmd, addr, ptr, len, delay, debug, dbg_bytes);
   // One SRAM access per record the range covers, all issued at the caller's time.
   const sc_core::sc_time issue = delay;
   sc_core::sc_time done = delay;
@@ -37,7 +35,7 @@ tlm::tlm_response_status PointMemory::on_chip(tlm::tlm_generic_payload& trans, u
     const uint64_t r = a / record_, off = a % record_;
     const uint32_t n = uint32_t(std::min<uint64_t>(record_ - off, end - a));
     sc_core::sc_time t = issue;
-    const tlm::tlm_response_status st = part(true, trans, r * row_ + off, ptr + (a - addr), n, t, debug, dbg_bytes);
+    const tlm::tlm_response_status st = part(true, cmd, r * row_ + off, ptr + (a - addr), n, t, debug, dbg_bytes);
     if (st != tlm::TLM_OK_RESPONSE) return st;
     done = std::max(done, t);
     a += n;
@@ -46,10 +44,8 @@ tlm::tlm_response_status PointMemory::on_chip(tlm::tlm_generic_payload& trans, u
   return tlm::TLM_OK_RESPONSE;
 }
 
-tlm::tlm_response_status PointMemory::part(bool on_chip, tlm::tlm_generic_payload& trans, uint64_t addr,
-                                           unsigned char* ptr, uint32_t len, sc_core::sc_time& delay, bool debug,
-                                           unsigned* dbg_bytes) {
-  const tlm::tlm_command cmd = trans.get_command();
+tlm::tlm_response_status PointMemory::part(bool on_chip, tlm::tlm_command cmd, uint64_t addr, unsigned char* ptr,
+                                           uint32_t len, sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes) {
   if (on_chip && !debug && sram_direct_ && (cmd == tlm::TLM_READ_COMMAND || cmd == tlm::TLM_WRITE_COMMAND))
     return sram_direct_->access(cmd == tlm::TLM_READ_COMMAND, addr, ptr, len, delay);  // without the payload
   // One reused payload per side: a payload's construction allocates its extension array.
@@ -78,33 +74,51 @@ tlm::tlm_response_status PointMemory::part(bool on_chip, tlm::tlm_generic_payloa
   return p.get_response_status();
 }
 
-void PointMemory::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
-  const uint64_t addr = trans.get_address();
+tlm::tlm_response_status PointMemory::transfer(tlm::tlm_command cmd, uint64_t addr, unsigned char* ptr, uint32_t len,
+                                               sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes) {
+  const uint64_t split = addr >= capacity_ ? 0 : std::min<uint64_t>(len, capacity_ - addr);
+  tlm::tlm_response_status st = tlm::TLM_OK_RESPONSE;
+  sc_core::sc_time t0 = delay, t1 = delay;
+  if (split > 0) st = on_chip(cmd, addr, ptr, uint32_t(split), t0, debug, dbg_bytes);
+  if ((st == tlm::TLM_OK_RESPONSE || debug) && split < len)
+    st = part(false, cmd, addr + split, ptr + split, uint32_t(len - split), t1, debug, dbg_bytes);
+  delay = std::max(t0, t1);
+  return st;
+}
+
+tlm::tlm_response_status PointMemory::access(bool is_read, uint64_t addr, uint8_t* data, uint64_t len,
+                                             sc_core::sc_time& delay) {
+  if (len == 0 || len > UINT32_MAX) return tlm::TLM_BURST_ERROR_RESPONSE;
+  return transfer(is_read ? tlm::TLM_READ_COMMAND : tlm::TLM_WRITE_COMMAND, addr, data, uint32_t(len), delay, false,
+                  nullptr);
+}
+
+void PointMemory::b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
   const uint32_t len = trans.get_data_length();
   if (trans.get_byte_enable_ptr() || trans.get_streaming_width() != len || len == 0) {
     trans.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
     return;
   }
-  unsigned char* ptr = trans.get_data_ptr();
-  const uint64_t split = addr >= capacity_ ? 0 : std::min<uint64_t>(len, capacity_ - addr);
-  tlm::tlm_response_status st = tlm::TLM_OK_RESPONSE;
-  sc_core::sc_time t0 = delay, t1 = delay;
-  if (split > 0) st = on_chip(trans, addr, ptr, uint32_t(split), t0, false, nullptr);
-  if (st == tlm::TLM_OK_RESPONSE && split < len)
-    st = part(false, trans, addr + split, ptr + split, uint32_t(len - split), t1, false, nullptr);
-  delay = std::max(t0, t1);
-  trans.set_response_status(st);
+  trans.set_response_status(
+      transfer(trans.get_command(), trans.get_address(), trans.get_data_ptr(), len, delay, false, nullptr));
 }
 
-unsigned PointMemory::transport_dbg(int, tlm::tlm_generic_payload& trans) {
-  const uint64_t addr = trans.get_address();
-  const uint32_t len = trans.get_data_length();
-  unsigned char* ptr = trans.get_data_ptr();
-  const uint64_t split = addr >= capacity_ ? 0 : std::min<uint64_t>(len, capacity_ - addr);
+tlm::tlm_sync_enum PointMemory::nb_transport_fw(tlm::tlm_generic_payload& trans, tlm::tlm_phase& phase,
+                                                sc_core::sc_time& delay) {
+  // Loosely timed only: a BEGIN_REQ completes at once, timed as b_transport times it.
+  if (phase != tlm::BEGIN_REQ) {
+    trans.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE);
+    return tlm::TLM_COMPLETED;
+  }
+  b_transport(trans, delay);
+  phase = tlm::BEGIN_RESP;
+  return tlm::TLM_COMPLETED;
+}
+
+unsigned PointMemory::transport_dbg(tlm::tlm_generic_payload& trans) {
   unsigned n = 0;
   sc_core::sc_time t;
-  if (split > 0) on_chip(trans, addr, ptr, uint32_t(split), t, true, &n);
-  if (split < len) part(false, trans, addr + split, ptr + split, uint32_t(len - split), t, true, &n);
+  transfer(trans.get_command(), trans.get_address(), trans.get_data_ptr(), trans.get_data_length(), t, true, &n);
   return n;
 }
 

@@ -2,13 +2,17 @@
 // A block's initiator socket to one memory, with a reused payload: the one way the
 // accelerator's blocks read and write their memories (loosely-timed b_transport with the
 // block's local time as the annotated delay). An error response is returned, never thrown:
-// the block turns it into its error code.
+// the block turns it into its error code. A plain read or write to a target that offers a
+// DirectAccessIf (the project's memories) skips the payload; the target answers it as it
+// answers the payload.
 #include <cstdint>
 #include <string>
 
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
+
+#include "arborist/vp/common/direct_access_if.hpp"
 
 namespace arborist::vp::accel {
 
@@ -21,6 +25,9 @@ class MemPort {
   // convention, repeated every `enable_bytes`) writes only the enabled bytes in one access.
   tlm::tlm_response_status access(tlm::tlm_command cmd, uint64_t address, void* data, uint32_t bytes, sc_core::sc_time& t,
                                   const unsigned char* enables = nullptr, uint32_t enable_bytes = 0) {
+    ++transactions_;
+    if (!enables && (cmd == tlm::TLM_READ_COMMAND || cmd == tlm::TLM_WRITE_COMMAND) && direct_target())
+      return direct_->access(cmd == tlm::TLM_READ_COMMAND, address, static_cast<uint8_t*>(data), bytes, t);
     pl_.set_command(cmd);
     pl_.set_address(address);
     pl_.set_data_ptr(static_cast<unsigned char*>(data));
@@ -31,7 +38,6 @@ class MemPort {
     pl_.set_dmi_allowed(false);
     pl_.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
     socket->b_transport(pl_, t);
-    ++transactions_;
     return pl_.get_response_status();
   }
   tlm::tlm_response_status read(uint64_t address, void* data, uint32_t bytes, sc_core::sc_time& t) {
@@ -59,8 +65,20 @@ class MemPort {
   tlm_utils::simple_initiator_socket<MemPort> socket;
 
  private:
+  // The bound target's DirectAccessIf, looked up at the first access (after elaboration, when
+  // the binding is final).
+  bool direct_target() {
+    if (!resolved_) {
+      resolved_ = true;
+      direct_ = dynamic_cast<DirectAccessIf*>(socket.get_interface());
+    }
+    return direct_ != nullptr;
+  }
+
   tlm::tlm_generic_payload pl_;
   uint64_t transactions_ = 0;
+  DirectAccessIf* direct_ = nullptr;
+  bool resolved_ = false;
 };
 
 }  // namespace arborist::vp::accel

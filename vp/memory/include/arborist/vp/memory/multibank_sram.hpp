@@ -33,6 +33,7 @@
 // never throw and answer a TLM error response.
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,6 +41,7 @@
 #include <systemc>
 #include <tlm>
 #include "arborist/vp/common/counter_list.hpp"
+#include "arborist/vp/common/direct_access_if.hpp"
 
 namespace arborist::vp {
 
@@ -50,7 +52,7 @@ class ParamSet;
 // access. nb_transport_fw completes a request at once (TLM_COMPLETED, timed as b_transport).
 // Any number of initiators bind to `socket` directly (the blocks that share a memory): they
 // meet in the one calendar of its ports, which is where their conflicts come from.
-class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if<> {
+class MultiBankSram final : public sc_core::sc_module, public tlm::tlm_fw_transport_if<>, public DirectAccessIf {
  public:
   struct Config {
     enum Interleave {
@@ -118,7 +120,18 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   // (a cache on its own data array, a front whose socket is bound to it): a read or write of
   // `len` bytes at `addr` (no byte enables, streaming width `len`) issued at local time `delay`
   // gives the same data, time, counters and response (and warning) as that b_transport.
-  tlm::tlm_response_status access(bool is_read, uint64_t addr, uint8_t* data, uint64_t len, sc_core::sc_time& delay);
+  // Inline: the blocks' MemPorts (DirectAccessIf) and the caches call it on every access.
+  tlm::tlm_response_status access(bool is_read, uint64_t addr, uint8_t* data, uint64_t len,
+                                  sc_core::sc_time& delay) override {
+    uint64_t x, cycle;
+    if (len == 0 || !data || addr >= cfg_.size_bytes || len > cfg_.size_bytes - addr || !capture(delay, x, cycle))
+      return access_refused(is_read, addr, data, len, delay);
+    uint8_t* const mem = mem_.get() + addr;
+    if (is_read) std::memcpy(data, mem, len);
+    else std::memcpy(mem, data, len);
+    complete(time_access(is_read, addr, len, len, cycle), x, delay);
+    return tlm::TLM_OK_RESPONSE;
+  }
   // The memory an initiator's socket is bound to when it is this model (not another target, not
   // an interconnect in between), else nullptr: `bound` is the socket's get_interface().
   static MultiBankSram* behind(sc_core::sc_interface* bound) { return dynamic_cast<MultiBankSram*>(bound); }
@@ -180,9 +193,24 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   void cal_set(unsigned column, uint64_t start, uint64_t length);
   // The earliest start >= cycle for `length` cycles on one port of `bank`; reserves it.
   uint64_t reserve(unsigned bank, uint64_t cycle, uint64_t length);
+  // A bad access through access(): b_transport's checks, warning and response.
+  tlm::tlm_response_status access_refused(bool is_read, uint64_t addr, uint8_t* data, uint64_t len,
+                                          sc_core::sc_time& delay);
   // The cycle that captures a request at local time `delay` (x: the request time in time units),
   // the calendar moved on to sc_time_stamp(); false when the request is too far ahead of it.
-  bool capture(const sc_core::sc_time& delay, uint64_t& x, uint64_t& cycle);
+  bool capture(const sc_core::sc_time& delay, uint64_t& x, uint64_t& cycle) {
+    const uint64_t period = period_;
+    const uint64_t now = simc_->time_stamp().value();  // sc_time_stamp(), inline
+    // ceil(x / period) without a division on every access: floor(x / period) from a fixed-point
+    // reciprocal (it may be one short), made exact, then rounded up.
+    x = now + delay.value();
+    cycle = static_cast<uint64_t>((static_cast<unsigned __int128>(x) * recip_period_) >> 64);
+    if ((cycle + 1) * period <= x) ++cycle;
+    if (cycle * period < x) ++cycle;
+    if (now != now_value_) advance_to(now);  // sc_time_stamp() moves once a quantum, not every access
+    return cycle - now_cycle_ <= kMaxLeadCycles;
+  }
+  void advance_to(uint64_t now);
   // The timing and counters of a valid access (the data has moved): the completion cycle.
   // Inline, the usual case: single-ported banks of a power-of-two width and count, one row per
   // bank, no wrap around the banks, all in one calendar word, and no bank of it busy.
@@ -216,7 +244,16 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   }
   uint64_t time_access_general(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle);
   // delay += the completion cycle `done` less the request time x.
-  void complete(uint64_t done, uint64_t x, sc_core::sc_time& delay);
+  void complete(uint64_t done, uint64_t x, sc_core::sc_time& delay) {
+    // The delay grows by done * period - x: a handful of values (latency, rounding, stalls), so
+    // the sc_time of the last one is kept rather than built on every access.
+    const uint64_t inc = done * period_ - x;
+    if (inc != last_inc_) {
+      last_inc_ = inc;
+      inc_time_ = sc_core::sc_time::from_value(inc);
+    }
+    delay += inc_time_;
+  }
   void warn_once(const char* what, const std::string& text);
 
   Config cfg_;
@@ -238,6 +275,7 @@ class MultiBankSram : public sc_core::sc_module, public tlm::tlm_fw_transport_if
   sc_core::sc_simcontext* simc_ = nullptr;     // the kernel this memory was built in
   uint64_t last_inc_ = 0;                       // the last delay increment, in time units,
   sc_core::sc_time inc_time_;                   // and as a time
+  uint64_t period_ = 1;        // the clock period in time units
   uint64_t recip_period_ = 1;  // floor((2^64 - 1) / clock period): the cycle of a request, fast
   // Scratch for one transaction: rows and bytes per bank, and the banks touched.
   std::vector<uint64_t> rows_, bytes_;

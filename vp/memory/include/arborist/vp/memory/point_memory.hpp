@@ -20,17 +20,22 @@
 
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/multi_passthrough_target_socket.h>
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include "arborist/vp/common/direct_access_if.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory_if.hpp"
 
 namespace arborist::vp {
 
-class PointMemory : public sc_core::sc_module, public PointMemoryIf {
+// The target implements the forward interface itself, as MultiBankSram does, and answers a
+// plain read or write without a payload (DirectAccessIf) the way b_transport answers it.
+class PointMemory final : public sc_core::sc_module,
+                          public PointMemoryIf,
+                          public tlm::tlm_fw_transport_if<>,
+                          public DirectAccessIf {
  public:
-  tlm_utils::multi_passthrough_target_socket<PointMemory> socket;  // the blocks
+  tlm::tlm_target_socket<32, tlm::tlm_base_protocol_types, 0> socket;  // the blocks, any number
   tlm_utils::simple_initiator_socket<PointMemory> sram;            // the on-chip MultiBankSram
   tlm_utils::simple_initiator_socket<PointMemory> spill;           // the system bus (spill region)
 
@@ -55,16 +60,24 @@ class PointMemory : public sc_core::sc_module, public PointMemoryIf {
   uint64_t spilled_accesses() const { return spilled_; }
   void reset_counters() { spilled_ = 0; }
 
+  tlm::tlm_response_status access(bool is_read, uint64_t addr, uint8_t* data, uint64_t len,
+                                  sc_core::sc_time& delay) override;
+
  private:
   void end_of_elaboration() override;
-  void b_transport(int id, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
-  unsigned transport_dbg(int id, tlm::tlm_generic_payload& trans);
-  bool get_direct_mem_ptr(int, tlm::tlm_generic_payload&, tlm::tlm_dmi&) { return false; }
-  tlm::tlm_response_status part(bool on_chip, tlm::tlm_generic_payload& trans, uint64_t addr, unsigned char* ptr,
-                                uint32_t len, sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes);
+  void b_transport(tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) override;
+  tlm::tlm_sync_enum nb_transport_fw(tlm::tlm_generic_payload& trans, tlm::tlm_phase& phase,
+                                     sc_core::sc_time& delay) override;
+  unsigned transport_dbg(tlm::tlm_generic_payload& trans) override;
+  bool get_direct_mem_ptr(tlm::tlm_generic_payload&, tlm::tlm_dmi&) override { return false; }
+  // A read or write of [addr, addr + len), split at the capacity; both parts at `delay`.
+  tlm::tlm_response_status transfer(tlm::tlm_command cmd, uint64_t addr, unsigned char* ptr, uint32_t len,
+                                    sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes);
+  tlm::tlm_response_status part(bool on_chip, tlm::tlm_command cmd, uint64_t addr, unsigned char* ptr, uint32_t len,
+                                sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes);
 
   // The on-chip range [addr, addr + len): one access, or one per record with record rows.
-  tlm::tlm_response_status on_chip(tlm::tlm_generic_payload& trans, uint64_t addr, unsigned char* ptr, uint32_t len,
+  tlm::tlm_response_status on_chip(tlm::tlm_command cmd, uint64_t addr, unsigned char* ptr, uint32_t len,
                                    sc_core::sc_time& delay, bool debug, unsigned* dbg_bytes);
 
   uint64_t capacity_, spill_base_ = 0, spill_bytes_ = 0, spilled_ = 0;
