@@ -326,6 +326,37 @@ void MultiBankSram::advance_to(uint64_t now) {
   cal_advance(now_cycle_);
 }
 
+uint64_t MultiBankSram::take_rows(unsigned b0, uint64_t count, uint64_t cycle, uint64_t latency) {
+  const uint64_t word = cycle >> 6, bit = cycle & 63, mask = run_mask(latency, bit);
+  uint64_t* row_words = cal_word(word, 0);
+  uint64_t done = cycle + latency;
+  for (unsigned b = b0; b < b0 + count; ++b) {
+    const uint64_t busy = row_words[b];
+    if (!(busy & mask)) {
+      row_words[b] = busy | mask;
+      continue;
+    }
+    // The first start from `cycle` on with `latency` free cycles: the positions of this word
+    // whose run of latency cycles is free and inside it; if none, the general search (a run
+    // that crosses into the next word, or beyond).
+    uint64_t fits = ~busy & (~uint64_t(0) >> (latency - 1)) & (~uint64_t(0) << bit);
+    for (uint64_t k = 1; k < latency && fits; ++k) fits &= ~busy >> k;
+    uint64_t start;
+    if (fits) {
+      const uint64_t p = static_cast<uint64_t>(__builtin_ctzll(fits));
+      row_words[b] = busy | (mask >> bit << p);
+      start = (word << 6) + p;
+    } else {
+      start = reserve(b, cycle, latency);
+      row_words = cal_word(word, 0);  // reserve may have grown the ring
+    }
+    ++conflicts_[b];
+    stall_cycles_[b] += start - cycle;
+    done = std::max(done, start + latency);
+  }
+  return done;
+}
+
 uint64_t MultiBankSram::time_access_general(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle) {
   const uint64_t latency = is_read ? cfg_.read_latency_cycles : cfg_.write_latency_cycles;
   uint64_t* const rows = is_read ? rows_read_.data() : rows_written_.data();
@@ -354,14 +385,12 @@ uint64_t MultiBankSram::time_access_general(bool is_read, uint64_t addr, uint64_
       ++runs[0];
       --runs[n - n1];
     }
-    uint64_t done = cycle + latency;
-    const uint64_t bit = cycle & 63;
-    if (cfg_.ports_per_bank == 1 && bit + latency <= 64) {
+    if (cfg_.ports_per_bank == 1 && (cycle & 63) + latency <= 64) {
       // Single-ported banks, the whole access in one calendar word: the banks of the access
       // are adjacent words of the ring; test and set in place.
       const uint64_t word = cycle >> 6;
       if (word >= base_word_ + window_words_) cal_reach(word);
-      const uint64_t mask = run_mask(latency, bit);
+      const uint64_t mask = run_mask(latency, cycle & 63);
       uint64_t* row_words = cal_word(word, 0);
       uint64_t hits = 0;
       for (uint64_t i = 0; i < n1; ++i) hits |= row_words[first_bank + i] & mask;
@@ -369,35 +398,12 @@ uint64_t MultiBankSram::time_access_general(bool is_read, uint64_t addr, uint64_
       if (!hits) {  // no bank of the access is busy: the usual case
         for (uint64_t i = 0; i < n1; ++i) row_words[first_bank + i] |= mask;
         for (uint64_t i = 0; i < n - n1; ++i) row_words[i] |= mask;
-        return done;
+        return cycle + latency;
       }
-      unsigned b = first_bank;
-      for (uint64_t r = 0; r < n; ++r) {
-        const uint64_t busy = row_words[b];
-        if (!(busy & mask)) {
-          row_words[b] = busy | mask;
-        } else {
-          // The first start from `cycle` on with `latency` free cycles: the positions of this
-          // word whose run of latency cycles is free and inside it; if none, the general search
-          // (a run that crosses into the next word, or beyond).
-          uint64_t fits = ~busy & (~uint64_t(0) >> (latency - 1)) & (~uint64_t(0) << bit);
-          for (uint64_t k = 1; k < latency && fits; ++k) fits &= ~busy >> k;
-          uint64_t start;
-          if (fits) {
-            const uint64_t p = static_cast<uint64_t>(__builtin_ctzll(fits));
-            row_words[b] = busy | (mask >> bit << p);
-            start = (word << 6) + p;
-          } else {
-            start = reserve(b, cycle, latency);
-            row_words = cal_word(word, 0);  // reserve may have grown the ring
-          }
-          conflict(b, start);
-          done = std::max(done, start + latency);
-        }
-        if (++b == n_banks) b = 0;
-      }
-      return done;
+      const uint64_t done = take_rows(first_bank, n1, cycle, latency);
+      return n1 < n ? std::max(done, take_rows(0, n - n1, cycle, latency)) : done;
     }
+    uint64_t done = cycle + latency;
     unsigned b = first_bank;
     for (uint64_t r = 0; r < n; ++r) {
       const uint64_t start = reserve(b, cycle, latency);

@@ -213,7 +213,7 @@ class MultiBankSram final : public sc_core::sc_module, public tlm::tlm_fw_transp
   void advance_to(uint64_t now);
   // The timing and counters of a valid access (the data has moved): the completion cycle.
   // Inline, the usual case: single-ported banks of a power-of-two width and count, one row per
-  // bank, no wrap around the banks, all in one calendar word, and no bank of it busy.
+  // bank, no wrap around the banks, all in one calendar word.
   uint64_t time_access(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle) {
     if (fast_ && extent == len) {
       const uint64_t latency = is_read ? cfg_.read_latency_cycles : cfg_.write_latency_cycles;
@@ -221,27 +221,30 @@ class MultiBankSram final : public sc_core::sc_module, public tlm::tlm_fw_transp
       const uint64_t first_row = addr >> width_.shift, last_row = (addr + extent - 1) >> width_.shift;
       const uint64_t fb = first_row & (cfg_.banks - 1), n = last_row - first_row + 1;
       if (bit + latency <= 64 && fb + n <= cfg_.banks && word < base_word_ + window_words_) {
+        // Every row carries a bank width of bytes (counted with the rows) but the first and
+        // the last, which may carry part of one; the rows are counted as one bank range.
+        const uint64_t w = cfg_.bank_width_bytes;
+        uint64_t* const bytes = is_read ? bytes_read_.data() : bytes_written_.data();
+        uint64_t* const runs = is_read ? run_diff_read_.data() : run_diff_written_.data();
+        bytes[fb] -= addr - first_row * w;
+        bytes[last_row & (cfg_.banks - 1)] -= (last_row + 1) * w - (addr + extent);
+        ++runs[fb];
+        --runs[fb + n];
         uint64_t* const p = &ring_[(word & ring_mask_) * columns_ + fb];
         const uint64_t mask = (latency == 64 ? ~uint64_t(0) : (uint64_t(1) << latency) - 1) << bit;
         uint64_t hits = 0;
         for (uint64_t i = 0; i < n; ++i) hits |= p[i] & mask;
-        if (!hits) {
-          for (uint64_t i = 0; i < n; ++i) p[i] |= mask;
-          // Every row carries a bank width of bytes (counted with the rows) but the first and
-          // the last, which may carry part of one; the rows are counted as one bank range.
-          const uint64_t w = cfg_.bank_width_bytes;
-          uint64_t* const bytes = is_read ? bytes_read_.data() : bytes_written_.data();
-          uint64_t* const runs = is_read ? run_diff_read_.data() : run_diff_written_.data();
-          bytes[fb] -= addr - first_row * w;
-          bytes[last_row & (cfg_.banks - 1)] -= (last_row + 1) * w - (addr + extent);
-          ++runs[fb];
-          --runs[fb + n];
-          return cycle + latency;
-        }
+        if (hits) return take_rows(unsigned(fb), n, cycle, latency);
+        for (uint64_t i = 0; i < n; ++i) p[i] |= mask;
+        return cycle + latency;
       }
     }
     return time_access_general(is_read, addr, extent, len, cycle);
   }
+  // One row on each of the single-ported banks [b0, b0 + count) from `cycle` on, which lies in
+  // one calendar word with its `latency` cycles; some of the banks are busy then. Each row takes
+  // its bank's first free start (a conflict when later than `cycle`): the completion cycle.
+  uint64_t take_rows(unsigned b0, uint64_t count, uint64_t cycle, uint64_t latency);
   uint64_t time_access_general(bool is_read, uint64_t addr, uint64_t extent, uint64_t len, uint64_t cycle);
   // delay += the completion cycle `done` less the request time x.
   void complete(uint64_t done, uint64_t x, sc_core::sc_time& delay) {
