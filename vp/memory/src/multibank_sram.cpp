@@ -238,8 +238,7 @@ void MultiBankSram::cal_advance(uint64_t now_cycle) {
   base_word_ = word;
 }
 
-void MultiBankSram::cal_reach(uint64_t word) {
-  if (word < base_word_ + window_words_) return;
+void MultiBankSram::cal_grow(uint64_t word) {
   uint64_t w = window_words_;
   while (word >= base_word_ + w) w *= 2;
   std::vector<uint64_t> ring(w * columns_, 0);

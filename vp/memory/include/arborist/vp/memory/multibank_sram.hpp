@@ -184,7 +184,10 @@ class MultiBankSram final : public sc_core::sc_module, public tlm::tlm_fw_transp
   // Drops the words before the one holding `now_cycle` (they can no longer be requested).
   void cal_advance(uint64_t now_cycle);
   // Makes the window reach `word` (grows the ring; the window is never shortened).
-  void cal_reach(uint64_t word);
+  void cal_reach(uint64_t word) {
+    if (word >= base_word_ + window_words_) cal_grow(word);
+  }
+  void cal_grow(uint64_t word);
   // The first cycle >= c at which `length` consecutive cycles of `column` are free.
   uint64_t cal_first_free(unsigned column, uint64_t c, uint64_t length);
   uint64_t* full_group(uint64_t group, unsigned column) {
