@@ -37,3 +37,10 @@ target_link_libraries(arborist_vp_soc
 
 add_executable(arborist-vp apps/arborist_vp_main.cpp)
 target_link_libraries(arborist-vp PRIVATE arborist_vp_soc arborist_rtl arborist_warnings)
+
+# `arborist-vp sweep`: the sweep tool, beside the binary in the build tree (sweep/) and in the
+# install tree (share/arborist-vp/sweep/), where arborist-vp finds it (docs/sweep.md).
+configure_file(apps/sweep/arborist_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/sweep/arborist_sweep.py COPYONLY)
+include(GNUInstallDirs)
+install(TARGETS arborist-vp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT vp)
+install(PROGRAMS apps/sweep/arborist_sweep.py DESTINATION ${CMAKE_INSTALL_DATADIR}/arborist-vp/sweep COMPONENT vp)
