@@ -44,3 +44,5 @@ configure_file(apps/sweep/arborist_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/sweep/ar
 include(GNUInstallDirs)
 install(TARGETS arborist-vp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT vp)
 install(PROGRAMS apps/sweep/arborist_sweep.py DESTINATION ${CMAKE_INSTALL_DATADIR}/arborist-vp/sweep COMPONENT vp)
+# The installed binary finds SystemC where it was linked from (.deps/, not installed).
+set_target_properties(arborist-vp PROPERTIES INSTALL_RPATH "$<TARGET_FILE_DIR:SystemC::systemc>")

@@ -15,11 +15,12 @@ die() { printf '[arborist] error: %s\n' "$*" >&2; exit 1; }
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
 # Debian packages the build needs (the OMPL package is a test-only dependency; clang and
-# libclang-rt-14-dev, libFuzzer and the sanitizer runtimes, build the fuzz preset).
+# libclang-rt-14-dev, libFuzzer and the sanitizer runtimes, build the fuzz preset; python3 runs
+# arborist-vp sweep, slurm-wlm and munge the local Slurm its Slurm backend is tested on).
 PACKAGES=(cmake g++ make libeigen3-dev libboost-dev libgtest-dev verilator
           gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf liboctomap-dev
           libompl-dev gdb-multiarch dpkg-dev locales time clang libclang-rt-14-dev
-          nlohmann-json3-dev libboost-program-options-dev)
+          nlohmann-json3-dev libboost-program-options-dev python3 slurm-wlm munge)
 
 ensure_packages() {
   local missing=()
