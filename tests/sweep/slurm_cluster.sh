@@ -13,6 +13,8 @@ slurm_cluster_stop() {
     kill -9 "$p" 2>/dev/null
   done
   slurm_cluster_pids=()
+  [ -n "${slurm_cluster_sock:-}" ] && rm -rf "$slurm_cluster_sock"
+  slurm_cluster_sock=""
 }
 slurm_cluster_start() {
   local d="$1" t
@@ -20,8 +22,10 @@ slurm_cluster_start() {
     command -v "$t" >/dev/null || PATH="$PATH:/usr/sbin"
     command -v "$t" >/dev/null || { echo "FAIL: $t not found: install slurm-wlm and munge (scripts/lib/common.sh)"; return 1; }
   done
-  # munged wants its key private and the socket's folders open to all (execute).
-  rm -rf "$d"; mkdir -p "$d/state" "$d/spool" "$d/munge" "$d/sock"; chmod 755 "$d" "$d/sock"; chmod 700 "$d/munge"
+  # munged wants its key private and every folder above its socket open to all (execute): the
+  # socket has its own folder in /tmp, whatever DIR's parents allow.
+  rm -rf "$d"; mkdir -p "$d/state" "$d/spool" "$d/munge"; chmod 700 "$d/munge"
+  slurm_cluster_sock="$(mktemp -d /tmp/arborist-munge.XXXXXX)"; chmod 755 "$slurm_cluster_sock"
   local user ports ctl_port node_port host cpus
   user="$(id -un)"; host="$(hostname -s)"; cpus="$(nproc)"
   ports="$(python3 -c 'import socket
@@ -30,7 +34,7 @@ for s in ss: s.bind(("127.0.0.1", 0))
 print(" ".join(str(s.getsockname()[1]) for s in ss))')"
   read -r ctl_port node_port <<<"$ports"
   head -c 1024 /dev/urandom >"$d/munge/munge.key"; chmod 400 "$d/munge/munge.key"
-  munged -F --key-file="$d/munge/munge.key" --socket="$d/sock/munge.socket" --pid-file="$d/munge/munged.pid" \
+  munged -F --key-file="$d/munge/munge.key" --socket="$slurm_cluster_sock/munge.socket" --pid-file="$d/munge/munged.pid" \
     --log-file="$d/munge/munged.log" --seed-file="$d/munge/munged.seed" >"$d/munge/stdout" 2>&1 &
   slurm_cluster_pids+=($!)
   cat >"$d/slurm.conf" <<CONF
@@ -42,7 +46,7 @@ SlurmUser=$user
 SlurmdUser=$user
 AuthType=auth/munge
 CredType=cred/munge
-AuthInfo=socket=$d/sock/munge.socket
+AuthInfo=socket=$slurm_cluster_sock/munge.socket
 StateSaveLocation=$d/state
 SlurmdSpoolDir=$d/spool
 SlurmctldPidFile=$d/slurmctld.pid
@@ -65,8 +69,8 @@ NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
   export SLURM_CONF="$d/slurm.conf"
-  for _ in $(seq 50); do [ -S "$d/sock/munge.socket" ] && break; sleep 0.1; done
-  [ -S "$d/sock/munge.socket" ] || { echo "FAIL: munged did not start: $(cat "$d/munge/stdout" "$d/munge/munged.log")"; return 1; }
+  for _ in $(seq 50); do [ -S "$slurm_cluster_sock/munge.socket" ] && break; sleep 0.1; done
+  [ -S "$slurm_cluster_sock/munge.socket" ] || { echo "FAIL: munged did not start: $(cat "$d/munge/stdout" "$d/munge/munged.log")"; return 1; }
   slurmctld -D -i -f "$SLURM_CONF" >"$d/slurmctld.stdout" 2>&1 &
   slurm_cluster_pids+=($!)
   slurmd -D -N "$host" -f "$SLURM_CONF" >"$d/slurmd.stdout" 2>&1 &
