@@ -86,6 +86,7 @@ add_subdirectory(vp/pqr)
 add_subdirectory(vp/toolbox)
 add_subdirectory(vp/control)
 add_subdirectory(vp/accel)
+add_subdirectory(vp/energy)
 add_subdirectory(rtl)
 add_subdirectory(vp/longrun)
 # OMPL (a test-only dependency) for the equivalence tests and the benchmark. Debian's

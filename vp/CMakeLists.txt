@@ -3,6 +3,8 @@
 # and the SoC top that joins them (the accelerator's blocks follow in the next stage).
 add_subdirectory(regmap)
 add_subdirectory(common)
+# The energy, power and area model (plain C++).
+add_subdirectory(energy)
 add_subdirectory(memory)
 add_subdirectory(platform)
 add_subdirectory(core)
@@ -28,12 +30,17 @@ add_library(arborist_vp_soc
   soc/src/run_result.cpp
   soc/src/output_file.cpp
   soc/src/log_levels.cpp
+  soc/src/energy_params.cpp
 )
 target_include_directories(arborist_vp_soc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/soc/include)
 target_link_libraries(arborist_vp_soc
   PUBLIC arborist_vp_accel arborist_vp_core arborist_vp_memory arborist_vp_platform arborist_vp_debug arborist_vp_loader
-         arborist_regmap arborist_workloads SystemC::systemc
+         arborist_regmap arborist_workloads arborist_energy SystemC::systemc
   PRIVATE arborist_warnings)
 
 add_executable(arborist-vp apps/arborist_vp_main.cpp)
 target_link_libraries(arborist-vp PRIVATE arborist_vp_soc arborist_rtl arborist_warnings)
+
+# The energy table's calibration (vp/energy/tools/energy_calibrate.cpp, docs/energy.md).
+add_executable(arborist-energy-calibrate energy/tools/energy_calibrate.cpp ${PROJECT_SOURCE_DIR}/tests/support/sc_main_stub.cpp)
+target_link_libraries(arborist-energy-calibrate PRIVATE arborist_vp_soc arborist_warnings)

@@ -20,6 +20,7 @@
 #include <iostream>
 #include <memory>
 #include <new>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,7 @@
 #include "arborist/workloads/sampling.hpp"
 #include "arborist/workloads/workload.hpp"
 #include "arborist/vp/soc/arborist_soc.hpp"
+#include "arborist/vp/soc/energy_params.hpp"
 #include "arborist/vp/soc/gdb_bridge.hpp"
 #include "arborist/vp/soc/log_levels.hpp"
 #include "arborist/vp/soc/output_file.hpp"
@@ -158,7 +160,10 @@ po::options_description run_options() {
       ("max-time", value("T"), ("stop at simulated time T, e.g. 10ms, 500us, 2s" + exit_code(kExitTimeLimit) +
                                 "; a time below the resolution (1 ps) is refused").c_str())
       ("json", value("FILE"), "the outcome: firmware_exit_code, instructions, cycles; with --workload the query's "
-                              "result: success, path_cost, path, cycles, latency_ms, build/search/dma, counters")
+                              "result: success, path_cost, path, cycles, latency_ms, build/search/dma, counters, "
+                              "energy")
+      ("baseline", value("FILE"), "with --workload and --json: another chip query's result (e.g. the asic-tigris "
+                                  "preset's on the same problem) to give energy.efficiency against (docs/energy.md)")
       ("trace", value("FILE.vcd"), "write a VCD of the platform's signals")
       ("rtl", value("LIST"), ("run these blocks' RTL in place of their TLM models: all, or a comma-separated list "
                               "of " + rtl_names() + " (each is --set accel.BLOCK.model=rtl, applied after the "
@@ -379,6 +384,11 @@ int run(int argc, char** argv) {
   PlanQuery query;
   query.flags = static_cast<uint32_t>(parse_integer("--plan-flags", text(vm, "plan-flags"), 0, 127));
   const std::string kd_build = text(vm, "kd-build");
+  std::optional<EnergyBaseline> energy_baseline;
+  if (given(vm, "baseline")) {
+    if (workload.empty()) throw InputError("--baseline", "needs --workload (a chip query's result)");
+    energy_baseline = read_energy_baseline(text(vm, "baseline"));
+  }
   if (kd_build != "chip" && kd_build != "host")
     throw InputError("--kd-build " + kd_build, "expected chip (the on-chip constructor) or host (the RV32 core)");
   // The problem and the planner, as `arborist plan` reads them; the planner the chip must run.
@@ -574,9 +584,12 @@ int run(int argc, char** argv) {
                    sm.done || sm.error ? "" : " so far", latency_ms, hz / 1e6, sm.message.empty() ? "" : "; ",
                    sm.message.c_str());
     }
-    if (!json_out.empty())
-      write_json(json_out, to_text(query_record(sm, cycles, names, rb, hz, workload, query.samples.size(), kd_build, cpu,
-                                                code, std::move(provenance))));
+    if (!json_out.empty()) {
+      results::QueryRecord rec = query_record(sm, cycles, names, rb, hz, workload, query.samples.size(), kd_build,
+                                              cpu, code, std::move(provenance));
+      rec.energy = energy_record(params, rec.counters, cycles, energy_baseline);
+      write_json(json_out, to_text(rec));
+    }
     if (!svg_out.empty()) {
       // The chip's trees and path as the firmware left them in RAM (result and trees dump).
       PlanPicture pic;

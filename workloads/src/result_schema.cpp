@@ -138,7 +138,22 @@ const Schema& query_schema() {
                          f("samples", Type::Count),
                          f("kd_build", Type::String),
                          f("error", Type::String),
-                         f("counters", Type::CountMap)})};
+                         f("counters", Type::CountMap),
+                         f("energy", Type::Object),
+                         f("energy.model", Type::String),
+                         f("energy.energy_per_query_uj", Type::Number),
+                         f("energy.dynamic_uj", Type::Number),
+                         f("energy.static_uj", Type::Number),
+                         f("energy.average_power_mw", Type::Number),
+                         f("energy.design_power_mw", Type::Number),
+                         f("energy.area_mm2", Type::Number),
+                         f("energy.backing_area_mm2", Type::Number),
+                         f("energy.backing_dynamic_uj", Type::Number),
+                         f("energy.efficiency", Type::Object, true),
+                         f("energy.efficiency.baseline", Type::String),
+                         f("energy.efficiency.speedup", Type::Number),
+                         f("energy.efficiency.power", Type::Number),
+                         f("energy.efficiency.area", Type::Number)})};
   return s;
 }
 
@@ -470,7 +485,15 @@ bool PlanRecord::operator==(const PlanRecord& o) const {
 bool QueryRecord::operator==(const QueryRecord& o) const {
   const auto t = [](const QueryRecord& r) {
     return std::tie(r.success, r.path_cost, r.path, r.cycles, r.latency_ms, r.build, r.search, r.dma, r.workload,
-                    r.firmware_exit_code, r.samples, r.kd_build, r.error, r.counters, r.provenance);
+                    r.firmware_exit_code, r.samples, r.kd_build, r.error, r.counters, r.energy, r.provenance);
+  };
+  return t(*this) == t(o);
+}
+
+bool EnergyRecord::operator==(const EnergyRecord& o) const {
+  const auto t = [](const EnergyRecord& r) {
+    return std::tie(r.model, r.energy_per_query_uj, r.dynamic_uj, r.static_uj, r.average_power_mw, r.design_power_mw,
+                    r.area_mm2, r.backing_area_mm2, r.backing_dynamic_uj, r.efficiency);
   };
   return t(*this) == t(o);
 }
@@ -701,6 +724,21 @@ void to_json(Json& j, const QueryRecord& r) {
     if (c.contains(name)) throw std::invalid_argument("field counters: the counter " + name + " is named twice");
     c[name] = v;
   }
+  const EnergyRecord& e = r.energy;
+  j["energy"] = Json{{"model", e.model},
+                     {"energy_per_query_uj", e.energy_per_query_uj},
+                     {"dynamic_uj", e.dynamic_uj},
+                     {"static_uj", e.static_uj},
+                     {"average_power_mw", e.average_power_mw},
+                     {"design_power_mw", e.design_power_mw},
+                     {"area_mm2", e.area_mm2},
+                     {"backing_area_mm2", e.backing_area_mm2},
+                     {"backing_dynamic_uj", e.backing_dynamic_uj},
+                     {"efficiency", e.efficiency ? Json{{"baseline", e.efficiency->baseline},
+                                                        {"speedup", e.efficiency->speedup},
+                                                        {"power", e.efficiency->power},
+                                                        {"area", e.efficiency->area}}
+                                                 : Json()}};
 }
 
 void from_json(const Json& j, QueryRecord& r) {
@@ -720,6 +758,23 @@ void from_json(const Json& j, QueryRecord& r) {
   r.error = j["error"].get<std::string>();
   r.counters.clear();
   for (const auto& [name, v] : j["counters"].items()) r.counters.emplace_back(name, v.get<uint64_t>());
+  const Json& e = j["energy"];
+  r.energy = EnergyRecord{};
+  r.energy.model = e["model"].get<std::string>();
+  for (auto [key, dst] : {std::pair{"energy_per_query_uj", &r.energy.energy_per_query_uj},
+                          {"dynamic_uj", &r.energy.dynamic_uj},
+                          {"static_uj", &r.energy.static_uj},
+                          {"average_power_mw", &r.energy.average_power_mw},
+                          {"design_power_mw", &r.energy.design_power_mw},
+                          {"area_mm2", &r.energy.area_mm2},
+                          {"backing_area_mm2", &r.energy.backing_area_mm2},
+                          {"backing_dynamic_uj", &r.energy.backing_dynamic_uj}})
+    *dst = e[key].get<double>();
+  if (!e["efficiency"].is_null()) {
+    const Json& f = e["efficiency"];
+    r.energy.efficiency = EfficiencyRecord{f["baseline"].get<std::string>(), f["speedup"].get<double>(),
+                                           f["power"].get<double>(), f["area"].get<double>()};
+  }
 }
 
 void to_json(Json& j, const RunRecord& r) {

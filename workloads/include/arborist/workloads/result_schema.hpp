@@ -203,6 +203,24 @@ struct Phase {
   bool operator==(const Phase& o) const { return cycles == o.cycles && ms == o.ms; }
 };
 
+// The energy model's figures for a chip query (docs/energy.md); calibrated to the paper's two
+// 16 nm design points, a prediction for every other configuration.
+struct EfficiencyRecord {  // E = speedup x V_baseline / V against --baseline's result
+  std::string baseline;    // --baseline as given
+  double speedup = 0.0, power = 0.0, area = 0.0;
+  bool operator==(const EfficiencyRecord& o) const {
+    return baseline == o.baseline && speedup == o.speedup && power == o.power && area == o.area;
+  }
+};
+
+struct EnergyRecord {
+  std::string model;
+  double energy_per_query_uj = 0.0, dynamic_uj = 0.0, static_uj = 0.0, average_power_mw = 0.0;
+  double design_power_mw = 0.0, area_mm2 = 0.0, backing_area_mm2 = 0.0, backing_dynamic_uj = 0.0;
+  std::optional<EfficiencyRecord> efficiency;  // null without --baseline
+  bool operator==(const EnergyRecord& o) const;
+};
+
 struct QueryRecord {
   bool success = false;
   std::optional<double> path_cost;
@@ -216,6 +234,7 @@ struct QueryRecord {
   std::string kd_build;                                   // who built the KD-tree: "chip" or "host"
   std::string error;                                      // NONE, UNFINISHED or the accelerator's error code
   std::vector<std::pair<std::string, uint64_t>> counters;  // the chip's counters, in their order
+  EnergyRecord energy;
   Provenance provenance;
   bool operator==(const QueryRecord& o) const;
 };
