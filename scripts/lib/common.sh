@@ -14,11 +14,12 @@ die() { printf '[arborist] error: %s\n' "$*" >&2; exit 1; }
 
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
-# Debian packages the build needs (the OMPL package is a test-only dependency; clang and
+# Debian packages the build needs (the OMPL packages are test-only dependencies: ompl-demos has
+# ompl_benchmark_statistics, which reads the planner benchmark's OMPL logs; clang and
 # libclang-rt-14-dev, libFuzzer and the sanitizer runtimes, build the fuzz preset).
 PACKAGES=(cmake g++ make libeigen3-dev libboost-dev libgtest-dev verilator
           gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf liboctomap-dev
-          libompl-dev gdb-multiarch dpkg-dev locales time clang libclang-rt-14-dev
+          libompl-dev ompl-demos gdb-multiarch dpkg-dev locales time clang libclang-rt-14-dev
           nlohmann-json3-dev libboost-program-options-dev)
 
 ensure_packages() {

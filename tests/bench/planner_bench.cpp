@@ -12,6 +12,10 @@
 // ratio of the total to OMPL's FMT* (collision-check cache off: the same work as ours, see
 // tests/ompl/ompl_fmt_bridge.hpp). "ompl-fmt+cc" is OMPL with its cache on (its default).
 //
+// With --ompl-log DIR it also writes each (workload, edge check) experiment as OMPL's benchmark
+// log (ompl::tools::Benchmark::saveResultsToStream's format), DIR/<workload>.<edge>.log, every
+// run of every planner a row, for ompl_benchmark_statistics and Planner Arena (docs/planners.md).
+//
 // A plain program, not a test: it prints a markdown table and exits 0 (2 on bad flags or a --map
 // that cannot be loaded).
 #include <algorithm>
@@ -20,7 +24,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
+#include <fstream>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -28,6 +34,7 @@
 #include <vector>
 
 #include "arborist/host/planners.hpp"
+#include "arborist/workloads/build_info.hpp"
 #include "arborist/workloads/error.hpp"
 #include "arborist/workloads/sampling.hpp"
 #include "arborist/workloads/workload.hpp"
@@ -50,12 +57,13 @@ struct Flags {
   size_t samples = 0;             // 0: the workload's N
   std::vector<std::string> edges;  // empty: the workload's default
   std::string map;                // empty: the workload's generator
+  std::string ompl_log;            // a folder: OMPL benchmark logs; empty: none
 };
 
 [[noreturn]] void usage_error(const std::string& msg) {
   std::fprintf(stderr, "planner_bench: %s\n", msg.c_str());
   std::fprintf(stderr, "usage: planner_bench [--workload NAME|all]... [--map FILE] [--planner NAME]... [--repeat N]\n"
-                       "       [--seed N] [--samples N] [--edge-check MODE]...\n"
+                       "       [--seed N] [--samples N] [--edge-check MODE]... [--ompl-log DIR]\n"
                        "       (planner_bench --help for details)\n");
   std::exit(2);
 }
@@ -75,6 +83,8 @@ void print_help() {
       "  --samples N       number of samples (default: the workload's N)\n"
       "  --edge-check MODE traversal | discrete:RES (repeatable: one table section per mode, on the\n"
       "                    same samples; default: the workload's)\n"
+      "  --ompl-log DIR    also write OMPL benchmark logs, DIR/<workload>.<edge>.log (one experiment\n"
+      "                    each, every run a row), for ompl_benchmark_statistics and Planner Arena\n"
       "Planners: fmt, arborist with 1/2/4 threads, bfmt, iafmt, iabfmt, and OMPL's FMT*\n"
       "(ompl-fmt: collision-check cache off, the reference of the ratio column; ompl-fmt+cc: on).\n");
 }
@@ -131,6 +141,9 @@ Flags parse_flags(int argc, char** argv) {
         usage_error(ex.what());
       }
       if (std::find(f.edges.begin(), f.edges.end(), e) == f.edges.end()) f.edges.push_back(e);
+    } else if (a == "--ompl-log") {
+      f.ompl_log = value(a);
+      if (f.ompl_log.empty()) usage_error("--ompl-log: empty folder name");
     } else if (a == "--map") {
       f.map = value(a);
       if (f.map.empty()) usage_error("--map: empty file name");
@@ -153,6 +166,12 @@ Flags parse_flags(int argc, char** argv) {
   return f;
 }
 
+struct Timing {
+  bool success;
+  double cost, build, search;
+  std::vector<uint32_t> path;
+};
+
 struct Row {
   std::string planner;
   bool ran = false;
@@ -161,12 +180,7 @@ struct Row {
   double cost = 0.0;
   double build = NAN, search = NAN, total = NAN;
   std::vector<uint32_t> path;
-};
-
-struct Timing {
-  bool success;
-  double cost, build, search;
-  std::vector<uint32_t> path;
+  std::vector<Timing> runs;  // every run, in order (the OMPL log's rows)
 };
 
 // Runs `repeat` times and keeps the run with the median total (the lower middle one for an
@@ -182,6 +196,7 @@ Row measure(const std::string& label, int repeat, const std::function<Timing()>&
     row.error = e.what();
     return row;
   }
+  row.runs = runs;
   std::sort(runs.begin(), runs.end(),
             [](const Timing& a, const Timing& b) { return a.build + a.search < b.build + b.search; });
   const Timing& m = runs[(runs.size() - 1) / 2];
@@ -205,6 +220,72 @@ std::string one_line(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '|') c = ' ';
   return s.size() > 90 ? s.substr(0, 87) + "..." : s;
+}
+
+// OMPL's planner names have no blanks: "arborist (2T)" -> "golden_arborist_2T", "ompl-fmt" -> "ompl_FMT".
+std::string ompl_planner_name(const std::string& label) {
+  if (label == "ompl-fmt") return "ompl_FMT";
+  if (label == "ompl-fmt+cc") return "ompl_FMT_collision_cache";
+  std::string out = "golden_";
+  for (char c : label) {
+    if (c == ' ' || c == '(' || c == ')') {
+      if (out.back() != '_') out += '_';
+      continue;
+    }
+    out += c;
+  }
+  while (out.back() == '_') out.pop_back();
+  return out;
+}
+
+std::string ompl_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return "inf";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+// One experiment in OMPL's benchmark log format (ompl::tools::Benchmark::saveResultsToStream):
+// the header, the planners with their common properties, each run's properties a row.
+void write_ompl_log(const std::string& path, const std::string& experiment, const std::string& setup, uint64_t seed,
+                    int repeat, double total_s, const std::vector<Row>& rows) {
+  std::ofstream out(path);
+  const std::time_t now = std::time(nullptr);
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
+  out << "Arborist version " << build_info::version() << "\n";
+  out << "Experiment " << experiment << "\n";
+  out << "0 experiment properties\n";
+  out << "Running on localhost\n";
+  out << "Starting at " << date << "\n";
+  out << "<<<|\n" << setup << "\n|>>>\n";
+  out << "<<<|\n|>>>\n";
+  out << seed << " is the random seed\n";
+  out << "0 seconds per run\n";  // no time limit: each planner runs to its end
+  out << "0 MB per run\n";
+  out << repeat << " runs per planner\n";
+  out << ompl_number(total_s) << " seconds spent to collect the data\n";
+  out << "0 enum types\n";
+  size_t ran = 0;
+  for (const Row& r : rows) ran += r.ran;
+  out << ran << " planners\n";
+  for (const Row& r : rows) {
+    if (!r.ran) continue;
+    out << ompl_planner_name(r.planner) << "\n";
+    out << "1 common properties\n";
+    out << "label = " << r.planner << "\n";
+    out << "6 properties for each run\n";
+    out << "time REAL\nbuild_time REAL\nsearch_time REAL\nsolved BOOLEAN\nbest_cost REAL\npath_states INTEGER\n";
+    out << r.runs.size() << " runs\n";
+    for (const Timing& t : r.runs)
+      out << ompl_number((t.build + t.search) / 1e3) << "; " << ompl_number(t.build / 1e3) << "; "
+          << ompl_number(t.search / 1e3) << "; " << (t.success ? 1 : 0) << "; "
+          << (t.success ? ompl_number(t.cost) : "inf") << "; " << t.path.size() << "; \n";
+    out << ".\n";
+  }
+  out.close();
+  if (!out) throw std::runtime_error("--ompl-log: cannot write " + path);
 }
 
 }  // namespace
@@ -263,6 +344,7 @@ int main(int argc, char** argv) {
                       std::to_string(prob.radius));
 
       std::vector<Row> rows;
+      const auto started = std::chrono::steady_clock::now();
       auto ours = [&](const std::string& planner, int threads) {
         PlannerOptions opt;
         opt.precision = Precision::Float64;
@@ -331,6 +413,17 @@ int main(int argc, char** argv) {
         notes.push_back(buf);
       }
 #endif
+
+      if (!flags.ompl_log.empty()) {
+        std::string edge = mode.str();
+        for (char& c : edge)
+          if (c == ':') c = '-';
+        const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        write_ompl_log(flags.ompl_log + "/" + name + "." + edge + ".log", name + "." + edge,
+                       label + ": " + w.source + ", " + std::to_string(prob.samples.size()) + " samples, radius " +
+                           std::to_string(prob.radius),
+                       flags.seed, flags.repeat, total_s, rows);
+      }
 
       const Row* fmt_row = nullptr;
       for (const Row& r : rows)
