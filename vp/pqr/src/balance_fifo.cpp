@@ -109,31 +109,48 @@ void BalanceFifo::run(const std::vector<NeighbourEntry>& in, const std::vector<s
     return;
   }
   if (in.empty()) return;
-  out.reserve(in.size());
+  const size_t n = in.size();
+  out.reserve(n);
+  if (out_at) out_at->reserve(n);
   const unsigned L = cfg_.banks, depth = cfg_.threshold;
   const uint64_t addr_limit = cfg_.entry_bytes >= 8 ? 0 : (uint64_t(1) << (8 * cfg_.entry_bytes));
-  // Each lane is a FIFO: ring_[l * depth ...] holds its entries, head_[l] the next one out.
+  // Each lane is a FIFO: ring_[l * depth ...] holds its entries, head_[l] the next one out;
+  // mask_ has bit l set while lane l holds an entry.
   std::fill(head_.begin(), head_.end(), 0u);
   std::fill(count_.begin(), count_.end(), 0u);
+  mask_.assign((L + 63) / 64, 0);
   NeighbourEntry* const ring = ring_.data();
+  unsigned* const head = head_.data();
+  unsigned* const count = count_.data();
+  uint64_t* const mask = mask_.data();
   const sc_time begin = t, base = cfg_.clock.edge_offset(t);
-  // The cycle (from base) an entry can first be accepted in.
-  const auto arrival = [&](size_t i) -> uint64_t { return in_at ? cfg_.clock.cycles_between(base, (*in_at)[i]) : 0; };
+  // The cycle (from base) each entry can first be accepted in (Clock::cycles_between, in ticks).
+  const uint64_t period = cfg_.clock.period.value(), base_v = base.value();
+  const auto cycles_from_base = [&](const sc_time& x) -> uint64_t {
+    const uint64_t v = x.value();
+    if (v <= base_v) return 0;
+    const uint64_t d = v - base_v;
+    return d / period + (d % period != 0);
+  };
+  arrival_.resize(n);
+  for (size_t j = 0; j < n; ++j) arrival_[j] = in_at ? cycles_from_base((*in_at)[j]) : 0;
+  const uint64_t* const arrival = arrival_.data();
   const unsigned want = cfg_.min_round_lanes == 0 ? reachable_ : std::min(cfg_.min_round_lanes, reachable_);
-  const uint64_t end_cycle = in_at ? cfg_.clock.cycles_between(base, end) : 0;  // the flush's first cycle
+  const uint64_t end_cycle = in_at ? cycles_from_base(end) : 0;  // the flush's first cycle
+  uint64_t peak = c_.peak_lane_occupancy;
 
   size_t i = 0, held = 0;
   unsigned nonempty = 0;
   uint64_t k = 0;  // the current cycle, from base
-  while (i < in.size() || held > 0) {
+  while (i < n || held > 0) {
     // Nothing can leave before the next entry arrives: skip the idle cycles.
-    if (nonempty < want) k = std::max(k, i < in.size() ? arrival(i) : end_cycle);
+    if (nonempty < want) k = std::max(k, i < n ? arrival[i] : end_cycle);
     // Accept up to in_per_cycle arrived entries, in order, until one meets a full lane.
     unsigned accepted = 0;
     bool stalled = false;
-    while (i < in.size() && accepted < cfg_.in_per_cycle && arrival(i) <= k) {
+    while (i < n && accepted < cfg_.in_per_cycle && arrival[i] <= k) {
       const unsigned l = lane_of(in[i].slot);
-      if (count_[l] >= depth) {
+      if (count[l] >= depth) {
         stalled = true;
         ++c_.full_lane_stalls;
         break;
@@ -147,12 +164,14 @@ void BalanceFifo::run(const std::vector<NeighbourEntry>& in, const std::vector<s
                                           .c_str());
         }
       }
-      if (count_[l] == 0) ++nonempty;
-      unsigned tail = head_[l] + count_[l];
+      if (count[l] == 0) {
+        ++nonempty;
+        mask[l >> 6] |= uint64_t(1) << (l & 63);
+      }
+      unsigned tail = head[l] + count[l];
       if (tail >= depth) tail -= depth;
       ring[size_t(l) * depth + tail] = in[i];
-      ++count_[l];
-      c_.peak_lane_occupancy = std::max<uint64_t>(c_.peak_lane_occupancy, count_[l]);
+      peak = std::max<uint64_t>(peak, ++count[l]);
       ++lane_entries_[l];
       ++i;
       ++accepted;
@@ -161,17 +180,23 @@ void BalanceFifo::run(const std::vector<NeighbourEntry>& in, const std::vector<s
     // Emit a round when it is complete (every lane the layout can reach has an entry), when
     // the input stalled on a full lane, or once the input has ended (flush).
     const bool full = nonempty >= want;
-    if (full || stalled || (i == in.size() && k >= end_cycle)) {
+    if (full || stalled || (i == n && k >= end_cycle)) {
       unsigned taken = 0;
       const sc_time leave = base + cfg_.clock.cycles(k + 1);
-      for (unsigned l = 0; l < L; ++l) {
-        if (count_[l] == 0) continue;
-        out.push_back(ring[size_t(l) * depth + head_[l]]);
-        if (out_at) out_at->push_back(leave);
-        if (++head_[l] == depth) head_[l] = 0;
-        if (--count_[l] == 0) --nonempty;
-        ++taken;
+      // The head of every non-empty lane, in ascending lane order.
+      for (unsigned w = 0; w < mask_.size(); ++w) {
+        for (uint64_t m = mask[w]; m != 0; m &= m - 1) {
+          const unsigned l = w * 64 + unsigned(__builtin_ctzll(m));
+          out.push_back(ring[size_t(l) * depth + head[l]]);
+          if (++head[l] == depth) head[l] = 0;
+          if (--count[l] == 0) {
+            --nonempty;
+            mask[w] &= ~(uint64_t(1) << (l & 63));
+          }
+          ++taken;
+        }
       }
+      if (out_at) out_at->insert(out_at->end(), taken, leave);
       held -= taken;
       ++c_.rounds;
       if (full) ++c_.full_rounds;
@@ -179,6 +204,7 @@ void BalanceFifo::run(const std::vector<NeighbourEntry>& in, const std::vector<s
     }
     ++k;
   }
+  c_.peak_lane_occupancy = peak;
   t = base + cfg_.clock.cycles(k);
   c_.cycles += cfg_.clock.cycles_between(begin, t);
 }

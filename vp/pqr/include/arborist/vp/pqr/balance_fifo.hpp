@@ -112,7 +112,8 @@ class BalanceFifo : public sc_core::sc_module, public BalanceFifoIf {
   // Scratch: one FIFO per lane, a ring of `threshold` entries each (a lane never holds more).
   std::vector<accel::NeighbourEntry> ring_;
   std::vector<unsigned> head_, count_;
-  std::vector<sc_core::sc_time> at_scratch_;
+  std::vector<uint64_t> mask_;     // bit l of word l / 64: lane l holds an entry
+  std::vector<uint64_t> arrival_;  // per entry: its first cycle (from the stream's base)
   void run(const std::vector<accel::NeighbourEntry>& in, const std::vector<sc_core::sc_time>* in_at,
            const sc_core::sc_time& end, std::vector<accel::NeighbourEntry>& out, std::vector<sc_core::sc_time>* out_at,
            sc_core::sc_time& t);
