@@ -210,14 +210,30 @@ bool ControlUnit::near(Slot s, const float* q, std::vector<NeighbourEntry>& out,
 void ControlUnit::merge_by_arrival(const std::vector<NeighbourEntry>& list, const std::vector<sc_time>& list_at,
                                    std::vector<NeighbourEntry>& out, std::vector<sc_time>& out_at) {
   // The Bucket Units' outputs merge in the order they leave them (the search order among equals).
-  order_.resize(list.size());
-  for (uint32_t i = 0; i < list.size(); ++i) order_[i] = {list_at[i], i};
-  std::stable_sort(order_.begin(), order_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  out.resize(list.size());
-  out_at.resize(list.size());
-  for (size_t i = 0; i < order_.size(); ++i) {
-    out[i] = list[order_[i].second];
-    out_at[i] = order_[i].first;
+  const size_t n = list.size();
+  out.resize(n);
+  out_at.resize(n);
+  if (std::is_sorted(list_at.begin(), list_at.end())) {  // already in arrival order
+    std::copy(list.begin(), list.end(), out.begin());
+    std::copy(list_at.begin(), list_at.end(), out_at.begin());
+    return;
+  }
+  order_.resize(n);
+  for (uint32_t i = 0; i < n; ++i) order_[i] = {list_at[i], i};
+  // A stable insertion sort while the lists are nearly in order (equal times never pass each
+  // other), a stable sort of what is left beyond a budget of moves: the stable order either way.
+  const auto earlier = [](const auto& a, const auto& b) { return a.first < b.first; };
+  size_t budget = 8 * n, i = 1;
+  for (; i < n && budget > 0; ++i) {
+    const auto v = order_[i];
+    size_t j = i;
+    for (; j > 0 && v.first < order_[j - 1].first && budget > 0; --j, --budget) order_[j] = order_[j - 1];
+    order_[j] = v;
+  }
+  if (i < n || budget == 0) std::stable_sort(order_.begin(), order_.end(), earlier);
+  for (size_t k = 0; k < n; ++k) {
+    out[k] = list[order_[k].second];
+    out_at[k] = order_[k].first;
   }
 }
 

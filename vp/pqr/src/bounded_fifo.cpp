@@ -46,34 +46,6 @@ void BoundedFifo::begin() {
   last_in_ = sc_core::SC_ZERO_TIME;
 }
 
-sc_time BoundedFifo::push(const sc_time& ready) {
-  const uint32_t n = cfg_.entries;
-  sc_time in = pushed_ == 0 ? ready : std::max(ready, last_in_);
-  if (pushed_ >= n) {
-    const uint64_t ahead = pushed_ - n;  // the entry whose slot this one takes
-    if (popped_ <= ahead) throw std::logic_error("BoundedFifo: push into a full FIFO whose oldest entry never leaves");
-    const sc_time free = out_[ahead % n];
-    if (free > in) {
-      ++c_.stalled;
-      c_.stall_cycles += cfg_.clock.cycles_between(in, free);
-      in = free;
-    }
-  }
-  in_[pushed_ % n] = in;
-  last_in_ = in;
-  ++pushed_;
-  ++c_.entries;
-  c_.peak = std::max(c_.peak, pushed_ - popped_);
-  return in;
-}
-
-void BoundedFifo::pop(const sc_time& t) {
-  if (popped_ == pushed_) throw std::logic_error("BoundedFifo: pop from an empty FIFO");
-  const uint32_t n = cfg_.entries;
-  out_[popped_ % n] = std::max(t, in_[popped_ % n]);
-  ++popped_;
-}
-
 void BoundedFifo::add_counters(CounterList& list, const std::string& prefix) const {
   list.add(prefix + ".entries", c_.entries);
   list.add(prefix + ".stalled", c_.stalled);

@@ -107,11 +107,17 @@ void NeighbourCache::transfer(bool write, uint64_t start, NeighbourEntry* data, 
                               const std::vector<sc_time>* at, std::vector<sc_time>* done_at) {
   const sc_time begin = t;
   sc_time issue = cfg_.clock.edge_offset(t), done = issue;
+  // A burst's entry edge (Clock::edge_offset) in ticks: it moves issue only when it is later.
+  const uint64_t now = sc_core::sc_time_stamp().value(), p = cfg_.clock.period.value();
+  if (done_at) done_at->reserve(done_at->size() + n);
   uint64_t k = 0;
   while (k < n) {
     const uint64_t pos = (start + k) % entries_;
     const uint64_t len = std::min<uint64_t>({cfg_.burst_entries, n - k, entries_ - pos});
-    if (at) issue = std::max(issue, cfg_.clock.edge_offset((*at)[k + len - 1]));  // the burst's last entry is in
+    if (at) {  // the burst's last entry is in
+      const uint64_t v = now + (*at)[k + len - 1].value();
+      if ((v / p + (v % p != 0)) * p - now > issue.value()) issue = cfg_.clock.edge_offset((*at)[k + len - 1]);
+    }
     sc_time tt = issue;
     const auto st = write ? port_.write(pos * kEntryBytes, data + k, uint32_t(len * kEntryBytes), tt)
                           : port_.read(pos * kEntryBytes, data + k, uint32_t(len * kEntryBytes), tt);
@@ -215,10 +221,8 @@ bool NeighbourCache::write(Slot owner, const std::vector<NeighbourEntry>& list, 
     ++c_.evictions;
     ++c_.tag_evictions;
   }
-  if (n > 0) {
-    std::vector<NeighbourEntry> buf(list);  // the write data the port hands to the SRAM
-    transfer(true, start, buf.data(), n, t, at, written);
-  }
+  // The port only reads the write data.
+  if (n > 0) transfer(true, start, const_cast<NeighbourEntry*>(list.data()), n, t, at, written);
   c_.wraps += end / entries_ - start / entries_;
   tail_ = end;
   tags_.push_back(Tag{owner, start, n});

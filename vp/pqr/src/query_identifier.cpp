@@ -118,6 +118,7 @@ void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, const std::ve
     in_at_.resize(list.size());
   }
   size_t pushed = 0;
+  const sc_time never = sc_core::sc_max_time();
   for (size_t g = 0; g < list.size();) {
     // The group: the entries that have arrived by its issue cycle, up to width (at least one).
     size_t m = std::min(cap, list.size() - g);
@@ -133,7 +134,7 @@ void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, const std::ve
         }
     if (bounded)
       for (size_t k = 0; k < m; ++k) list_fifo_.pop(issue);  // read out when the group issues
-    sc_time done = issue, fastest = sc_core::sc_max_time();
+    sc_time done = issue, fastest = never;
     // The whole group is issued in one cycle; the memories serialize what collides.
     for (size_t k = 0; k < m; ++k) {
       const NeighbourEntry& e = list[g + k];

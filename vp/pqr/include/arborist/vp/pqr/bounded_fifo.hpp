@@ -4,7 +4,9 @@
 // enters no earlier than it is ready, than entry i-1 entered (in order) and than entry
 // i - entries left (a free slot): a producer that finds the FIFO full stalls until the consumer
 // takes the oldest entry. Nothing is dropped or reordered, so only times change.
+#include <algorithm>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -63,5 +65,34 @@ class BoundedFifo {
   uint64_t pushed_ = 0, popped_ = 0;
   sc_core::sc_time last_in_;
 };
+
+// Inline: the Query Identifier and the control unit call these once per entry.
+inline sc_core::sc_time BoundedFifo::push(const sc_core::sc_time& ready) {
+  const uint32_t n = cfg_.entries;
+  sc_core::sc_time in = pushed_ == 0 ? ready : std::max(ready, last_in_);
+  if (pushed_ >= n) {
+    const uint64_t ahead = pushed_ - n;  // the entry whose slot this one takes
+    if (popped_ <= ahead) throw std::logic_error("BoundedFifo: push into a full FIFO whose oldest entry never leaves");
+    const sc_core::sc_time free = out_[ahead % n];
+    if (free > in) {
+      ++c_.stalled;
+      c_.stall_cycles += cfg_.clock.cycles_between(in, free);
+      in = free;
+    }
+  }
+  in_[pushed_ % n] = in;
+  last_in_ = in;
+  ++pushed_;
+  ++c_.entries;
+  c_.peak = std::max(c_.peak, pushed_ - popped_);
+  return in;
+}
+
+inline void BoundedFifo::pop(const sc_core::sc_time& t) {
+  if (popped_ == pushed_) throw std::logic_error("BoundedFifo: pop from an empty FIFO");
+  const uint32_t n = cfg_.entries;
+  out_[popped_ % n] = std::max(t, in_[popped_ % n]);
+  ++popped_;
+}
 
 }  // namespace arborist::vp::pqr

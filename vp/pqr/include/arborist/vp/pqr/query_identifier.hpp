@@ -107,7 +107,7 @@ class QueryIdentifier : public sc_core::sc_module, public QueryIdentifierIf {
   Counters c_;
   std::vector<ValidQuery> q_;  // scratch: one group
   std::vector<accel::NodeState> st_;
-  std::vector<bool> ok_;
+  std::vector<uint8_t> ok_;  // per group entry: both reads answered OK
   std::vector<uint32_t> order_;  // identify_batch: the issue order
   BoundedFifo list_fifo_;        // the list storage ahead of the identifier (list_entries > 0)
   std::vector<sc_core::sc_time> in_at_;  // scratch: when each entry is in the list storage
