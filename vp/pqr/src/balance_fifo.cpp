@@ -110,10 +110,47 @@ void BalanceFifo::run(const std::vector<NeighbourEntry>& in, const std::vector<s
   }
   if (in.empty()) return;
   const size_t n = in.size();
-  out.reserve(n);
-  if (out_at) out_at->reserve(n);
-  const unsigned L = cfg_.banks, depth = cfg_.threshold;
+  const unsigned L = cfg_.banks, depth = cfg_.threshold, per_cycle = cfg_.in_per_cycle;
+  const sc_time begin = t, base = cfg_.clock.edge_offset(t);
+  // One pass over the input: each entry's lane and the cycle (from base) it can first be
+  // accepted in (Clock::cycles_between, in ticks). Every entry is accepted once: its lane's
+  // load and the wide-address check are counted here.
+  const uint64_t period = cfg_.clock.period.value(), base_v = base.value();
+  const auto cycles_from_base = [&](const sc_time& x) -> uint64_t {
+    const uint64_t v = x.value();
+    if (v <= base_v) return 0;
+    const uint64_t d = v - base_v;
+    return d / period + (d % period != 0);
+  };
   const uint64_t addr_limit = cfg_.entry_bytes >= 8 ? 0 : (uint64_t(1) << (8 * cfg_.entry_bytes));
+  // The usual layout (word interleave, powers of two) decodes a lane with a shift and a mask.
+  const bool fast_lane = cfg_.interleave == MultiBankSram::Config::Word && width_shift_ >= 0;
+  const uint64_t point_base = cfg_.point_base, record = uint64_t(cfg_.dims) * 4u;
+  const unsigned shift = fast_lane ? unsigned(width_shift_) : 0, lane_mask = L - 1;
+  uint64_t* const lane_entries = lane_entries_.data();
+  arrival_.resize(n);
+  lane_.resize(n);
+  uint64_t* const arrival = arrival_.data();
+  unsigned* const lane = lane_.data();
+  for (size_t j = 0; j < n; ++j) {
+    const Slot slot = in[j].slot;
+    arrival[j] = in_at ? cycles_from_base((*in_at)[j]) : 0;
+    const unsigned l = fast_lane ? unsigned(((point_base + uint64_t(slot) * record) >> shift) & lane_mask) : lane_of(slot);
+    lane[j] = l;
+    ++lane_entries[l];
+    if (addr_limit != 0 && slot >= addr_limit) {
+      ++c_.wide_addresses;
+      if (!warned_wide_) {
+        warned_wide_ = true;
+        SC_REPORT_WARNING(kMsgType, (std::string(name()) + ": slot " + std::to_string(slot) + " does not fit a " +
+                                     std::to_string(cfg_.entry_bytes) + "-byte Balance FIFO entry")
+                                        .c_str());
+      }
+    }
+  }
+  const unsigned want = cfg_.min_round_lanes == 0 ? reachable_ : std::min(cfg_.min_round_lanes, reachable_);
+  const uint64_t end_cycle = in_at ? cycles_from_base(end) : 0;  // the flush's first cycle
+
   // Each lane is a FIFO: ring_[l * depth ...] holds its entries, head_[l] the next one out;
   // mask_ has bit l set while lane l holds an entry.
   std::fill(head_.begin(), head_.end(), 0u);
@@ -123,88 +160,72 @@ void BalanceFifo::run(const std::vector<NeighbourEntry>& in, const std::vector<s
   unsigned* const head = head_.data();
   unsigned* const count = count_.data();
   uint64_t* const mask = mask_.data();
-  const sc_time begin = t, base = cfg_.clock.edge_offset(t);
-  // The cycle (from base) each entry can first be accepted in (Clock::cycles_between, in ticks).
-  const uint64_t period = cfg_.clock.period.value(), base_v = base.value();
-  const auto cycles_from_base = [&](const sc_time& x) -> uint64_t {
-    const uint64_t v = x.value();
-    if (v <= base_v) return 0;
-    const uint64_t d = v - base_v;
-    return d / period + (d % period != 0);
-  };
-  arrival_.resize(n);
-  for (size_t j = 0; j < n; ++j) arrival_[j] = in_at ? cycles_from_base((*in_at)[j]) : 0;
-  const uint64_t* const arrival = arrival_.data();
-  const unsigned want = cfg_.min_round_lanes == 0 ? reachable_ : std::min(cfg_.min_round_lanes, reachable_);
-  const uint64_t end_cycle = in_at ? cycles_from_base(end) : 0;  // the flush's first cycle
-  uint64_t peak = c_.peak_lane_occupancy;
+  const size_t words = mask_.size();
+  out.assign(in.begin(), in.end());  // sized by a copy; every entry is overwritten in output order
+  NeighbourEntry* const o = out.data();
+  if (out_at) out_at->resize(n);
+  sc_time* const o_at = out_at ? out_at->data() : nullptr;
+  unsigned peak = unsigned(std::min<uint64_t>(c_.peak_lane_occupancy, depth));
+  uint64_t full_lane_stalls = 0, rounds = 0, full_rounds = 0, pressure_rounds = 0;
 
-  size_t i = 0, held = 0;
+  size_t i = 0, held = 0, emitted = 0;
   unsigned nonempty = 0;
   uint64_t k = 0;  // the current cycle, from base
   while (i < n || held > 0) {
     // Nothing can leave before the next entry arrives: skip the idle cycles.
     if (nonempty < want) k = std::max(k, i < n ? arrival[i] : end_cycle);
-    // Accept up to in_per_cycle arrived entries, in order, until one meets a full lane.
-    unsigned accepted = 0;
+    // Accept up to per_cycle arrived entries, in order, until one meets a full lane.
+    const size_t stop = std::min<size_t>(n, i + per_cycle);
     bool stalled = false;
-    while (i < n && accepted < cfg_.in_per_cycle && arrival[i] <= k) {
-      const unsigned l = lane_of(in[i].slot);
-      if (count[l] >= depth) {
+    for (; i < stop && arrival[i] <= k; ++i) {
+      const unsigned l = lane[i];
+      const unsigned c = count[l];
+      if (c >= depth) {
         stalled = true;
-        ++c_.full_lane_stalls;
+        ++full_lane_stalls;
         break;
       }
-      if (addr_limit != 0 && in[i].slot >= addr_limit) {
-        ++c_.wide_addresses;
-        if (!warned_wide_) {
-          warned_wide_ = true;
-          SC_REPORT_WARNING(kMsgType, (std::string(name()) + ": slot " + std::to_string(in[i].slot) + " does not fit a " +
-                                       std::to_string(cfg_.entry_bytes) + "-byte Balance FIFO entry")
-                                          .c_str());
-        }
-      }
-      if (count[l] == 0) {
+      if (c == 0) {
         ++nonempty;
         mask[l >> 6] |= uint64_t(1) << (l & 63);
       }
-      unsigned tail = head[l] + count[l];
+      unsigned tail = head[l] + c;
       if (tail >= depth) tail -= depth;
       ring[size_t(l) * depth + tail] = in[i];
-      peak = std::max<uint64_t>(peak, ++count[l]);
-      ++lane_entries_[l];
-      ++i;
-      ++accepted;
+      count[l] = c + 1;
+      peak = std::max(peak, c + 1);
       ++held;
     }
     // Emit a round when it is complete (every lane the layout can reach has an entry), when
     // the input stalled on a full lane, or once the input has ended (flush).
     const bool full = nonempty >= want;
     if (full || stalled || (i == n && k >= end_cycle)) {
-      unsigned taken = 0;
-      const sc_time leave = base + cfg_.clock.cycles(k + 1);
+      const size_t first = emitted;
       // The head of every non-empty lane, in ascending lane order.
-      for (unsigned w = 0; w < mask_.size(); ++w) {
+      for (size_t w = 0; w < words; ++w) {
         for (uint64_t m = mask[w]; m != 0; m &= m - 1) {
-          const unsigned l = w * 64 + unsigned(__builtin_ctzll(m));
-          out.push_back(ring[size_t(l) * depth + head[l]]);
+          const unsigned l = unsigned(w * 64) + unsigned(__builtin_ctzll(m));
+          o[emitted++] = ring[size_t(l) * depth + head[l]];
           if (++head[l] == depth) head[l] = 0;
           if (--count[l] == 0) {
             --nonempty;
             mask[w] &= ~(uint64_t(1) << (l & 63));
           }
-          ++taken;
         }
       }
-      if (out_at) out_at->insert(out_at->end(), taken, leave);
-      held -= taken;
-      ++c_.rounds;
-      if (full) ++c_.full_rounds;
-      if (stalled && !full) ++c_.pressure_rounds;
+      if (o_at) std::fill(o_at + first, o_at + emitted, base + cfg_.clock.cycles(k + 1));
+      held -= emitted - first;
+      ++rounds;
+      if (full) ++full_rounds;
+      if (stalled && !full) ++pressure_rounds;
     }
     ++k;
   }
-  c_.peak_lane_occupancy = peak;
+  c_.peak_lane_occupancy = std::max<uint64_t>(c_.peak_lane_occupancy, peak);
+  c_.full_lane_stalls += full_lane_stalls;
+  c_.rounds += rounds;
+  c_.full_rounds += full_rounds;
+  c_.pressure_rounds += pressure_rounds;
   t = base + cfg_.clock.cycles(k);
   c_.cycles += cfg_.clock.cycles_between(begin, t);
 }

@@ -114,6 +114,7 @@ class BalanceFifo : public sc_core::sc_module, public BalanceFifoIf {
   std::vector<unsigned> head_, count_;
   std::vector<uint64_t> mask_;     // bit l of word l / 64: lane l holds an entry
   std::vector<uint64_t> arrival_;  // per entry: its first cycle (from the stream's base)
+  std::vector<unsigned> lane_;     // per entry: its lane
   void run(const std::vector<accel::NeighbourEntry>& in, const std::vector<sc_core::sc_time>* in_at,
            const sc_core::sc_time& end, std::vector<accel::NeighbourEntry>& out, std::vector<sc_core::sc_time>* out_at,
            sc_core::sc_time& t);
