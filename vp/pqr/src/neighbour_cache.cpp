@@ -109,7 +109,8 @@ void NeighbourCache::transfer(bool write, uint64_t start, NeighbourEntry* data, 
   sc_time issue = cfg_.clock.edge_offset(t), done = issue;
   // A burst's entry edge (Clock::edge_offset) in ticks: it moves issue only when it is later.
   const uint64_t now = sc_core::sc_time_stamp().value(), p = cfg_.clock.period.value();
-  if (done_at) done_at->reserve(done_at->size() + n);
+  const size_t done0 = done_at ? done_at->size() : 0;
+  if (done_at) done_at->resize(done0 + n);
   uint64_t k = 0;
   while (k < n) {
     const uint64_t pos = (start + k) % entries_;
@@ -124,7 +125,7 @@ void NeighbourCache::transfer(bool write, uint64_t start, NeighbourEntry* data, 
     if (st != tlm::TLM_OK_RESPONSE)
       SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": ring SRAM access failed at entry " + std::to_string(pos)).c_str());
     done = std::max(done, tt);
-    if (done_at) done_at->insert(done_at->end(), len, tt);
+    if (done_at) std::fill_n(done_at->begin() + long(done0 + k), len, tt);
     issue += cfg_.clock.period;  // one burst a cycle
     k += len;
   }
