@@ -1,6 +1,7 @@
 #include "arborist/vp/kdtree/line_cache.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 
 #include "arborist/vp/common/counter_list.hpp"
@@ -39,7 +40,7 @@ LineCache::LineCache(sc_core::sc_module_name name, const Config& config)
   if (!err.empty()) throw std::invalid_argument(std::string(this->name()) + ": " + err);
   sets_ = cfg_.size_bytes / (cfg_.line_bytes * cfg_.ways);
   line_shift_ = __builtin_ctzll(cfg_.line_bytes);  // a power of two (checked)
-  set_mask_ = pow2(sets_) ? sets_ - 1 : 0;
+  sets_pow2_ = pow2(sets_);
   tag_time_ = cfg_.clock_period * double(cfg_.tag_cycles);
   sram_ = std::make_unique<MultiBankSram>("array", array_config(cfg_));
   array_.socket.bind(sram_->socket);
@@ -52,7 +53,7 @@ void LineCache::end_of_elaboration() { backing_sram_ = MultiBankSram::behind(bac
 
 void LineCache::invalidate() { std::fill(tag_.begin(), tag_.end(), 0); }
 
-bool LineCache::read(uint64_t address, void* dst, uint32_t bytes, sc_core::sc_time& t) {
+bool LineCache::read_lines(uint64_t address, void* dst, uint32_t bytes, sc_core::sc_time& t) {
   uint8_t* out = static_cast<uint8_t*>(dst);
   while (bytes > 0) {
     const uint64_t line = address >> line_shift_;
@@ -66,23 +67,12 @@ bool LineCache::read(uint64_t address, void* dst, uint32_t bytes, sc_core::sc_ti
   return true;
 }
 
-bool LineCache::read_line(uint64_t line, uint32_t off, uint8_t* dst, uint32_t n, sc_core::sc_time& t) {
+bool LineCache::miss(uint64_t line, uint32_t off, uint8_t* dst, uint32_t n, sc_core::sc_time& t, size_t base) {
   t += tag_time_;
-  const uint32_t set = set_mask_ ? uint32_t(line & set_mask_) : uint32_t(line % sets_);
-  const size_t base = size_t(set) * cfg_.ways;
-  size_t way = cfg_.ways;
-  for (size_t w = 0; w < cfg_.ways; ++w)
-    if (tag_[base + w] == line + 1) way = w;
   ++stamp_;
-  if (way < cfg_.ways) {
-    ++hits_;
-    last_use_[base + way] = stamp_;
-    const uint64_t a = uint64_t(base + way) * cfg_.line_bytes + off;
-    return sram_->access(true, a, dst, n, t) == tlm::TLM_OK_RESPONSE;
-  }
   ++misses_;
   // Victim: an invalid way, else the least recently used one.
-  way = 0;
+  size_t way = 0;
   for (size_t w = 0; w < cfg_.ways; ++w) {
     if (tag_[base + w] == 0) {
       way = w;
@@ -97,7 +87,7 @@ bool LineCache::read_line(uint64_t line, uint32_t off, uint8_t* dst, uint32_t n,
   const tlm::tlm_response_status st = backing_sram_ ? backing_sram_->access(true, line_addr, fill_.data(), len, t)
                                                     : backing.read(line_addr, fill_.data(), len, t);
   if (st != tlm::TLM_OK_RESPONSE) return false;
-  std::copy(fill_.begin() + off, fill_.begin() + off + n, dst);
+  std::memcpy(dst, fill_.data() + off, n);
   // The fill: written into the data array when the line arrived, off the requester's path.
   sc_core::sc_time tf = t;
   if (sram_->access(false, uint64_t(base + way) * cfg_.line_bytes, fill_.data(), len, tf) != tlm::TLM_OK_RESPONSE)

@@ -55,7 +55,12 @@ class LineCache : public sc_core::sc_module {
 
   // Reads `bytes` at backing address `address` into `dst`, line by line, starting at local
   // time t; on return t is when the last byte arrived. False on a backing error response.
-  bool read(uint64_t address, void* dst, uint32_t bytes, sc_core::sc_time& t);
+  // Inline: a read that lies in one line (the usual case); the rest in read_lines.
+  bool read(uint64_t address, void* dst, uint32_t bytes, sc_core::sc_time& t) {
+    const uint32_t off = uint32_t(address) & (cfg_.line_bytes - 1);
+    if (bytes == 0 || uint64_t(off) + bytes > cfg_.line_bytes) return read_lines(address, dst, bytes, t);
+    return read_line(address >> line_shift_, off, static_cast<uint8_t*>(dst), bytes, t);
+  }
   // Bytes of the backing memory the fills may read: a line past it is filled only up to it.
   void set_backing_limit(uint64_t bytes) { limit_ = bytes; }
   void invalidate();  // drops every line (after a rebuild changed the backing memory)
@@ -71,12 +76,32 @@ class LineCache : public sc_core::sc_module {
 
  private:
   void end_of_elaboration() override;
-  bool read_line(uint64_t line, uint32_t offset, uint8_t* dst, uint32_t bytes, sc_core::sc_time& t);
+  // The first tag of the line's set.
+  size_t set_base(uint64_t line) const {
+    const uint64_t set = sets_pow2_ ? line & (sets_ - 1) : line % sets_;
+    return size_t(set) * cfg_.ways;
+  }
+  bool read_lines(uint64_t address, void* dst, uint32_t bytes, sc_core::sc_time& t);
+  // `bytes` at `offset` in `line`: a hit reads the data array, a miss fills the line.
+  bool read_line(uint64_t line, uint32_t offset, uint8_t* dst, uint32_t bytes, sc_core::sc_time& t) {
+    const size_t base = set_base(line);
+    for (size_t w = 0; w < cfg_.ways; ++w) {
+      if (tag_[base + w] != line + 1) continue;
+      t += tag_time_;
+      ++hits_;
+      last_use_[base + w] = ++stamp_;
+      const uint64_t a = uint64_t(base + w) * cfg_.line_bytes + offset;
+      return sram_->access(true, a, dst, bytes, t) == tlm::TLM_OK_RESPONSE;
+    }
+    return miss(line, offset, dst, bytes, t, base);
+  }
+  // A line not in the set at `base`: the fill from the backing memory.
+  bool miss(uint64_t line, uint32_t offset, uint8_t* dst, uint32_t bytes, sc_core::sc_time& t, size_t base);
 
   Config cfg_;
   uint32_t sets_ = 0;
   int line_shift_ = 0;                              // log2(line_bytes)
-  uint32_t set_mask_ = 0;                           // sets_ - 1 when a power of two, else 0
+  bool sets_pow2_ = false;                          // sets_ is a power of two
   sc_core::sc_time tag_time_;                       // tag_cycles of the clock
   std::unique_ptr<MultiBankSram> sram_;
   accel::MemPort array_;            // binds the data array's socket; accesses go to *sram_ directly
