@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <stdexcept>
 
@@ -31,7 +32,9 @@ KdSearch::KdSearch(sc_core::sc_module_name name, const Config& config)
   if (!err.empty()) throw std::invalid_argument(std::string(this->name()) + ": " + err);
   ttus_.reset(cfg_.ttus);
   bus_.reset(cfg_.bus);
-  node_buf_.resize(node_stride(kMaxDims));
+  dispatch_time_ = cycles(cfg_.dispatch_cycles);
+  issue_time_ = cycles(cfg_.line_issue_interval);
+  pipeline_time_ = cycles(cfg_.bu_pipeline_cycles);
   stack_.reserve(256);
 }
 
@@ -70,19 +73,25 @@ bool KdSearch::configure(int dims, const Metric<float>& metric, float radius) {
   r2_ = radius * radius;
   beats_ = (unsigned(dims) + cfg_.dims_per_cycle - 1) / cfg_.dims_per_cycle;
   inner_beats_ = (unsigned(dims) + cfg_.dims_per_cycle) / cfg_.dims_per_cycle;
+  any_wrap_ = std::any_of(metric.wrap.begin(), metric.wrap.end(), [](unsigned char w) { return w != 0; });
+  leaf_time_ = cycles(cfg_.ttu_node_cycles + beats_);
+  inner_time_ = cycles(cfg_.ttu_node_cycles + inner_beats_);
+  point_beats_ = uint64_t(beats_) * cfg_.bu_point_ii;
   return true;
 }
 
 // A lower bound of dist2(q, p) over the box [lo, hi], from the same monotone IEEE operations
 // as the metric; on a periodic axis the circular distance to the nearer box face, scaled by
-// 0.999 to stay safe under rounding (the golden's bound).
+// 0.999 to stay safe under rounding (the golden's bound). D = 0: the runtime D_.
+template <int D>
 float KdSearch::lower_bound(const float* lo, const float* hi, const float* q) const {
+  const int dims = D > 0 ? D : D_;
   float s = 0.0f;
-  for (int d = 0; d < D_; ++d) {
+  for (int d = 0; d < dims; ++d) {
     float diff = 0.0f;
     if (q[d] < lo[d]) diff = lo[d] - q[d];
     else if (q[d] > hi[d]) diff = q[d] - hi[d];
-    if (metric_.wrap[d] && diff > 0.0f)
+    if (any_wrap_ && metric_.wrap[d] && diff > 0.0f)
       diff = std::min(metric_.axis_diff(d, q[d], lo[d]), metric_.axis_diff(d, q[d], hi[d])) * 0.999f;
     s = s + diff * diff;
   }
@@ -106,6 +115,18 @@ void KdSearch::search(const float* q, accel::Slot exclude, std::vector<accel::Ne
     return;
   }
   if (points_ == 0) return;
+  switch (D_) {  // the workloads' D with the loops unrolled
+    case 2: search_tree<2>(q, exclude, out, t); break;
+    case 3: search_tree<3>(q, exclude, out, t); break;
+    case 5: search_tree<5>(q, exclude, out, t); break;
+    case 7: search_tree<7>(q, exclude, out, t); break;
+    default: search_tree<0>(q, exclude, out, t); break;
+  }
+}
+
+template <int D>
+void KdSearch::search_tree(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out, sc_time& t) {
+  const int dims = D > 0 ? D : D_;
   // Unit free times are absolute (the caller synchronises between calls, which moves
   // sc_time_stamp() and rebases t); they are compared in the caller's local frame.
   const sc_time now = sc_core::sc_time_stamp();
@@ -114,38 +135,45 @@ void KdSearch::search(const float* q, accel::Slot exclude, std::vector<accel::Ne
   const sc_time start = std::max(t, free_u > now ? free_u - now : sc_core::SC_ZERO_TIME);
   ttu_stall_ += start - t;
   sc_time tt = start, qdone = start;
-  const uint32_t rec_bytes = uint32_t(sizeof(NodeHead)) + 8u * uint32_t(D_);
+  // The node record as the tree memory holds it: the head, then the box (lo[D], hi[D]).
+  struct Record {
+    NodeHead h;
+    float box[2 * kMaxDims];
+  } rec;
+  static_assert(offsetof(Record, box) == sizeof(NodeHead), "the box follows the head");
+  const uint32_t rec_bytes = uint32_t(sizeof(NodeHead)) + 8u * uint32_t(dims);
+  const uint32_t nodes = std::max<uint32_t>(nodes_, 1);
   stack_.clear();
   stack_.push_back(0);
   while (!stack_.empty()) {
     const uint32_t ni = stack_.back();
     stack_.pop_back();
-    if (ni >= std::max<uint32_t>(nodes_, 1)) {
+    if (ni >= nodes) {
       error("node " + std::to_string(ni) + " outside the tree");
       break;
     }
-    if (!top_cache.read(node_address(ni, D_), node_buf_.data(), rec_bytes, tt)) {
+    if (!top_cache.read(node_address(ni, dims), &rec, rec_bytes, tt)) {
       error("top-tree cache: the tree memory answered an error");
       break;
     }
     ++visited_;
-    NodeHead h;
-    std::memcpy(&h, node_buf_.data(), sizeof h);
-    tt += cycles(cfg_.ttu_node_cycles + (h.left == kNoNode ? beats_ : inner_beats_));
-    float box[2 * kMaxDims];
-    std::memcpy(box, node_buf_.data() + sizeof h, 8u * uint32_t(D_));
-    if (lower_bound(box, box + D_, q) > r2_) {
+    const NodeHead& h = rec.h;
+    const bool leaf = h.left == kNoNode;
+    tt += leaf ? leaf_time_ : inner_time_;
+    float* const flo = rec.box;
+    float* const fhi = rec.box + dims;
+    if (lower_bound<D>(flo, fhi, q) > r2_) {
       ++pruned_;
       continue;
     }
-    if (h.left == kNoNode) {
+    if (leaf) {
       if (h.end > h.begin) {
-        tt += cycles(cfg_.dispatch_cycles);
-        qdone = std::max(qdone, scan_bucket(h.begin, h.end, q, exclude, out, tt));
+        tt += dispatch_time_;
+        qdone = std::max(qdone, scan_bucket<D>(h.begin, h.end, q, exclude, out, tt, now));
       }
       continue;
     }
-    if (h.dim >= uint32_t(D_)) {
+    if (h.dim >= uint32_t(dims)) {
       error("node " + std::to_string(ni) + " has split axis " + std::to_string(h.dim));
       break;
     }
@@ -154,11 +182,9 @@ void KdSearch::search(const float* q, accel::Slot exclude, std::vector<accel::Ne
     // record the TTU holds, before the far child is fetched. On a periodic axis the far side may
     // be near the other way round; the wrapped bound sees it.
     const bool go_left = q[h.dim] - h.split < 0.0f;
-    float* flo = box;
-    float* fhi = box + D_;
     if (go_left) flo[h.dim] = h.split;  // far = right: keys >= split
     else fhi[h.dim] = h.split;          // far = left: keys <= split
-    const bool far_ok = lower_bound(flo, fhi, q) <= r2_;
+    const bool far_ok = lower_bound<D>(flo, fhi, q) <= r2_;
     if (!far_ok) ++far_skipped_;
     if (go_left) {
       if (far_ok) stack_.push_back(h.right);
@@ -173,36 +199,38 @@ void KdSearch::search(const float* q, accel::Slot exclude, std::vector<accel::Ne
   t = std::max(tt, qdone);
 }
 
+template <int D>
 sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, accel::Slot exclude,
-                              std::vector<accel::NeighbourEntry>& out, const sc_time& t) {
-  const sc_time now = sc_core::sc_time_stamp();
+                              std::vector<accel::NeighbourEntry>& out, const sc_time& t, const sc_time& now) {
+  const int dims = D > 0 ? D : D_;
   const size_t v = bus_.earliest();
   const sc_time& free_v = bus_.free_at(v);
   const sc_time s = std::max(t, free_v > now ? free_v - now : sc_core::SC_ZERO_TIME);
   bu_stall_ += s - t;
   ++buckets_;
   const uint32_t cnt = end - begin;
-  const uint64_t rec = uint64_t(D_) * 4;
-  pts_.resize(size_t(cnt) * D_);
+  const uint64_t rec = uint64_t(dims) * 4;
+  if (pts_.size() < size_t(cnt) * dims) pts_.resize(size_t(cnt) * dims);
   uint8_t* buf = reinterpret_cast<uint8_t*>(pts_.data());
-  const uint64_t a0 = point_address(begin, D_), a1 = point_address(end, D_);
+  const uint64_t a0 = point_address(begin, dims), a1 = point_address(end, dims);
   const uint64_t L = bucket_cache.config().line_bytes;
-  sc_time tc = s;
-  uint64_t k = 0, ready = 0;
+  sc_time tc = s, tl0 = s;  // tl0: the issue time of line k
+  uint64_t ready = 0;
   bool ok = true;
-  for (uint64_t c = a0 / L; c <= (a1 - 1) / L; ++c, ++k) {
+  for (uint64_t c = a0 / L; c <= (a1 - 1) / L; ++c, tl0 += issue_time_) {
     const uint64_t cs = std::max(a0, c * L), ce = std::min(a1, (c + 1) * L);
-    sc_time tl = s + cycles(k * cfg_.line_issue_interval);
+    sc_time tl = tl0;
     if (!bucket_cache.read(cs, buf + (cs - a0), uint32_t(ce - cs), tl)) {
       ok = false;
       break;
     }
     // The points whose last byte came with this line enter the distance datapath.
     const uint64_t now_ready = (ce - a0) / rec;
-    tc = std::max(tc, tl) + cycles((now_ready - ready) * beats_ * cfg_.bu_point_ii);
+    tc = std::max(tc, tl);
+    if (now_ready > ready) tc += cycles((now_ready - ready) * point_beats_);
     ready = now_ready;
   }
-  const sc_time done = tc + cycles(cfg_.bu_pipeline_cycles);
+  const sc_time done = tc + pipeline_time_;
   bu_busy_ += done - s;
   bus_.set_free_at(v, now + done);
   if (!ok) {
@@ -210,13 +238,7 @@ sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, acce
     return done;
   }
   tested_ += cnt;
-  switch (D_) {  // the workloads' D with the loop unrolled
-    case 2: test_points<2>(cnt, q, begin, exclude, out); break;
-    case 3: test_points<3>(cnt, q, begin, exclude, out); break;
-    case 5: test_points<5>(cnt, q, begin, exclude, out); break;
-    case 7: test_points<7>(cnt, q, begin, exclude, out); break;
-    default: test_points<0>(cnt, q, begin, exclude, out); break;
-  }
+  test_points<D>(cnt, q, begin, exclude, out);
   if (emit_at_) emit_at_->resize(out.size(), done);  // the bucket's neighbours leave when it is done
   return done;
 }
@@ -232,7 +254,7 @@ void KdSearch::test_points(uint32_t cnt, const float* q, accel::Slot begin, acce
   for (uint32_t i = 0; i < cnt; ++i, p += dims) {
     float d2 = 0.0f;
     for (int d = 0; d < dims; ++d) {
-      const float diff = metric_.axis_diff(d, q[d], p[d]);
+      const float diff = any_wrap_ ? metric_.axis_diff(d, q[d], p[d]) : std::fabs(q[d] - p[d]);
       d2 = d2 + diff * diff;
     }
     const accel::Slot slot = begin + i;

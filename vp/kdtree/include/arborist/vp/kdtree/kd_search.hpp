@@ -93,9 +93,16 @@ class KdSearch : public sc_core::sc_module {
 
  private:
   void search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out, sc_core::sc_time& t);
+  // D = 0: the runtime D_; else D_ == D with the loops unrolled.
+  template <int D>
+  void search_tree(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out, sc_core::sc_time& t);
+  template <int D>
   float lower_bound(const float* lo, const float* hi, const float* q) const;
+  // `now`: sc_time_stamp() of the query.
+  template <int D>
   sc_core::sc_time scan_bucket(uint32_t begin, uint32_t end, const float* q, accel::Slot exclude,
-                               std::vector<accel::NeighbourEntry>& out, const sc_core::sc_time& t);
+                               std::vector<accel::NeighbourEntry>& out, const sc_core::sc_time& t,
+                               const sc_core::sc_time& now);
   template <int D>
   void test_points(uint32_t cnt, const float* q, accel::Slot begin, accel::Slot exclude,
                    std::vector<accel::NeighbourEntry>& out);
@@ -107,11 +114,14 @@ class KdSearch : public sc_core::sc_module {
   int D_ = 0;
   unsigned beats_ = 1;        // ceil(D / dims_per_cycle): a box bound (a bucket)
   unsigned inner_beats_ = 1;  // ceil((D + 1) / dims_per_cycle): the box and the far child's bound
+  uint64_t point_beats_ = 1;  // beats_ * bu_point_ii: BU cycles per point
+  // The per-node, per-bucket and per-line costs as times (configure and the constructor).
+  sc_core::sc_time leaf_time_, inner_time_, dispatch_time_, issue_time_, pipeline_time_;
   Metric<float> metric_;
+  bool any_wrap_ = false;  // a periodic axis
   float r2_ = 0.0f;
   uint32_t points_ = 0, nodes_ = 0;
   accel::UnitPool ttus_, bus_;  // the units' free times (absolute)
-  std::vector<uint8_t> node_buf_;
   std::vector<float> pts_;
   std::vector<uint32_t> stack_;
   std::vector<sc_core::sc_time>* emit_at_ = nullptr;  // radius_search's `at`, during the call
