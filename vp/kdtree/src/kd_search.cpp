@@ -84,7 +84,7 @@ bool KdSearch::configure(int dims, const Metric<float>& metric, float radius) {
 // as the metric; on a periodic axis the circular distance to the nearer box face, scaled by
 // 0.999 to stay safe under rounding (the golden's bound). D = 0: the runtime D_.
 template <int D>
-float KdSearch::lower_bound(const float* lo, const float* hi, const float* q) const {
+[[gnu::always_inline]] inline float KdSearch::lower_bound(const float* lo, const float* hi, const float* q) const {
   const int dims = D > 0 ? D : D_;
   float s = 0.0f;
   for (int d = 0; d < dims; ++d) {
