@@ -210,7 +210,7 @@ TEST(ResultSchema, TheChipResultKeepsItsLayout) {
   r.provenance.platform->params = {{"core.dmi", "false"}};
   EXPECT_EQ(to_text(r),
             "{\n"
-            "  \"schema_version\": 2,\n"
+            "  \"schema_version\": 3,\n"
             "  \"kind\": \"chip_query\",\n"
             "  \"provenance\": {\"tool\": \"arborist-vp\", \"version\": \"\", \"commit\": \"unknown\", "
             "\"problem\": null, \"planner\": null, \"platform\": {\"firmware\": \"\", \"firmware_hash\": \"\", "
@@ -355,7 +355,9 @@ TEST(ResultSchema, AnUnknownFieldOrKindOrVersionIsRefused) {
   Json v = Json(sample_run());
   v["schema_version"] = 1;  // before provenance: refused, not read without it
   EXPECT_THROW(check(v, run_schema()), SchemaError);
-  v["schema_version"] = 3;
+  v["schema_version"] = 2;  // before energy: refused
+  EXPECT_THROW(check(v, run_schema()), SchemaError);
+  v["schema_version"] = 4;
   EXPECT_THROW(check(v, run_schema()), SchemaError);
   const std::string run_path = temp_file("kind.json", to_text(sample_run()));
   try {

@@ -25,7 +25,7 @@ namespace arborist::results {
 
 using Json = nlohmann::ordered_json;
 
-inline constexpr int kSchemaVersion = 2;  // 2: provenance
+inline constexpr int kSchemaVersion = 3;  // 2: provenance; 3: energy in chip results
 
 // ---- the field tables ----------------------------------------------------------------------
 
