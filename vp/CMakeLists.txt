@@ -41,12 +41,17 @@ target_link_libraries(arborist_vp_soc
 add_executable(arborist-vp apps/arborist_vp_main.cpp)
 target_link_libraries(arborist-vp PRIVATE arborist_vp_soc arborist_rtl arborist_warnings)
 
-# `arborist-vp sweep`: the sweep tool, beside the binary in the build tree (sweep/) and in the
-# install tree (share/arborist-vp/sweep/), where arborist-vp finds it (docs/sweep.md).
-configure_file(apps/sweep/arborist_sweep.py ${CMAKE_CURRENT_BINARY_DIR}/sweep/arborist_sweep.py COPYONLY)
+# `arborist-vp sweep|plot|explore`: the Python tools, beside the binary in the build tree (sweep/)
+# and in the install tree (share/arborist-vp/sweep/), where arborist-vp finds them (docs/sweep.md,
+# docs/explore.md). plot and explore import arborist_sweep from their own folder.
+set(ARBORIST_VP_TOOLS apps/sweep/arborist_sweep.py apps/sweep/arborist_plot.py)
+foreach(tool ${ARBORIST_VP_TOOLS})
+  get_filename_component(tool_name ${tool} NAME)
+  configure_file(${tool} ${CMAKE_CURRENT_BINARY_DIR}/sweep/${tool_name} COPYONLY)
+endforeach()
 include(GNUInstallDirs)
 install(TARGETS arborist-vp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT vp)
-install(PROGRAMS apps/sweep/arborist_sweep.py DESTINATION ${CMAKE_INSTALL_DATADIR}/arborist-vp/sweep COMPONENT vp)
+install(PROGRAMS ${ARBORIST_VP_TOOLS} DESTINATION ${CMAKE_INSTALL_DATADIR}/arborist-vp/sweep COMPONENT vp)
 # The installed binary finds SystemC where it was linked from (.deps/, not installed).
 set_target_properties(arborist-vp PROPERTIES INSTALL_RPATH "$<TARGET_FILE_DIR:SystemC::systemc>")
 # The energy table's calibration (vp/energy/tools/energy_calibrate.cpp, docs/energy.md).

@@ -21,7 +21,8 @@ as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 PACKAGES=(cmake g++ make libeigen3-dev libboost-dev libgtest-dev verilator
           gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf liboctomap-dev
           libompl-dev ompl-demos gdb-multiarch dpkg-dev locales time clang libclang-rt-14-dev
-          nlohmann-json3-dev libboost-program-options-dev python3 slurm-wlm munge)
+          nlohmann-json3-dev libboost-program-options-dev python3 slurm-wlm munge
+          python3-matplotlib python3-optuna)
 
 ensure_packages() {
   local missing=()

@@ -4,6 +4,8 @@
 //                   [--json FILE]
 //   arborist-vp run --workload NAME [...]
 //   arborist-vp sweep GRID --store DIR [--jobs N] [--backend local|slurm] [--wait]
+//   arborist-vp plot STORE [--out DIR] [--x AXIS] [--y METRIC]
+//   arborist-vp explore SPEC --study DIR [--trials N] [--jobs N]
 //   arborist-vp params | presets | --version | COMMAND --help
 // Exit codes (kExit* below): 0 the firmware exited with 0, 1 it exited with another code (given
 // in the summary and the JSON), 2 bad input, 3 the core faulted, 4 --max-instructions reached,
@@ -94,6 +96,8 @@ const char* kCommands = R"(usage:
   arborist-vp run --firmware FILE.elf [options]   run a firmware image on the platform
   arborist-vp run --workload NAME [options]       plan on the accelerator: the plan firmware programs it
   arborist-vp sweep GRID --store DIR [options]    run a grid of workload points into a result store
+  arborist-vp plot STORE [options]                draw a store's results (PNG, SVG): axes, Pareto fronts
+  arborist-vp explore SPEC --study DIR [options]  search the parameter space (optuna): the Pareto front
   arborist-vp params [options]                    list every parameter and its value (--format cfg: a --config file)
   arborist-vp presets                             list the presets
   arborist-vp --version                           the version of this build
@@ -306,25 +310,26 @@ void set_planner(PlanQuery& q, const PlannerFlags& p, const po::variables_map& v
   q.iterations = static_cast<uint32_t>(p.iterations);
 }
 
-// `arborist-vp sweep ...`: the sweep tool is Python (vp/apps/sweep/arborist_sweep.py), beside
-// this binary in the build tree (sweep/) and in the install tree (../share/arborist-vp/sweep/).
-// It runs this binary (ARBORIST_VP) for each point. Returns only when the exec failed.
-int exec_sweep(int argc, char** argv) {
+// `arborist-vp sweep|plot|explore ...`: these tools are Python (vp/apps/sweep/arborist_COMMAND.py),
+// beside this binary in the build tree (sweep/) and in the install tree (../share/arborist-vp/sweep/).
+// They run this binary (ARBORIST_VP) for each point. Returns only when the exec failed.
+int exec_tool(int argc, char** argv) {
   namespace fs = std::filesystem;
+  const std::string cmd = argv[1];
+  const std::string file = "arborist_" + cmd + ".py";
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw InputError("sweep", "cannot find this binary (/proc/self/exe): " + ec.message());
+  if (ec) throw InputError(cmd, "cannot find this binary (/proc/self/exe): " + ec.message());
   const fs::path dir = exe.parent_path();
   fs::path script;
-  for (const fs::path& cand : {dir / "sweep" / "arborist_sweep.py", dir / ".." / "share" / "arborist-vp" / "sweep" /
-                                                                        "arborist_sweep.py"})
+  for (const fs::path& cand : {dir / "sweep" / file, dir / ".." / "share" / "arborist-vp" / "sweep" / file})
     if (fs::is_regular_file(cand, ec)) {
       script = cand.lexically_normal();
       break;
     }
   if (script.empty())
-    throw InputError("sweep", "the sweep tool arborist_sweep.py is not installed next to " + exe.string() +
-                                  " (sweep/ or ../share/arborist-vp/sweep/)");
+    throw InputError(cmd, "the " + cmd + " tool " + file + " is not installed next to " + exe.string() +
+                              " (sweep/ or ../share/arborist-vp/sweep/)");
   const char* env_python = std::getenv("ARBORIST_PYTHON");
   const std::string python = env_python && *env_python ? env_python : "python3";
   setenv("ARBORIST_VP", exe.c_str(), 1);
@@ -332,11 +337,13 @@ int exec_sweep(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);
   execvp(python.c_str(), args.data());
-  throw InputError("sweep", "cannot run " + python + " (set ARBORIST_PYTHON): " + std::strerror(errno));
+  throw InputError(cmd, "cannot run " + python + " (set ARBORIST_PYTHON): " + std::strerror(errno));
 }
 
 int run(int argc, char** argv) {
-  if (argc >= 2 && std::string(argv[1]) == "sweep") return exec_sweep(argc, argv);
+  if (argc >= 2 &&
+      (std::string(argv[1]) == "sweep" || std::string(argv[1]) == "plot" || std::string(argv[1]) == "explore"))
+    return exec_tool(argc, argv);
   ParamSet params;
   declare_platform_params(params);
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
@@ -390,7 +397,8 @@ int run(int argc, char** argv) {
     }
     return 0;
   }
-  if (cmd != "run") throw InputError(cmd, "unknown command (run, sweep, params, presets; see arborist-vp --help)");
+  if (cmd != "run")
+    throw InputError(cmd, "unknown command (run, sweep, plot, explore, params, presets; see arborist-vp --help)");
   if (cli::asks_for_help(args)) return std::fputs(run_help().c_str(), stdout), kExitOk;
 
   const po::options_description desc = run_options();  // parsed_options points at it
