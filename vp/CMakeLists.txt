@@ -44,7 +44,7 @@ target_link_libraries(arborist-vp PRIVATE arborist_vp_soc arborist_rtl arborist_
 # `arborist-vp sweep|plot|explore`: the Python tools, beside the binary in the build tree (sweep/)
 # and in the install tree (share/arborist-vp/sweep/), where arborist-vp finds them (docs/sweep.md,
 # docs/explore.md). plot and explore import arborist_sweep from their own folder.
-set(ARBORIST_VP_TOOLS apps/sweep/arborist_sweep.py apps/sweep/arborist_plot.py)
+set(ARBORIST_VP_TOOLS apps/sweep/arborist_sweep.py apps/sweep/arborist_plot.py apps/sweep/arborist_explore.py)
 foreach(tool ${ARBORIST_VP_TOOLS})
   get_filename_component(tool_name ${tool} NAME)
   configure_file(${tool} ${CMAKE_CURRENT_BINARY_DIR}/sweep/${tool_name} COPYONLY)
