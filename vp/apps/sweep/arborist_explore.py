@@ -115,7 +115,10 @@ def load_spec(path, trials=None, sampler_seed=None):
     for name in s["reference"]:
         if name not in s["space"] and "." not in name and name not in sweep.OPTIONS:
             raise SpecError("reference.%s: unknown option (reference values are space or fixed names)" % name)
-    pop = raw.get("population", max(4, min(50, s["budget"] // 4)))
+    # Defaults from the spec file's budget, not --trials: extending a study keeps its sampler.
+    file_budget = raw.get("budget", 20) if is_int(raw.get("budget", 20)) else s["budget"]
+    s["tpe_startup"] = max(2, min(10, file_budget // 3))
+    pop = raw.get("population", max(4, min(50, file_budget // 4)))
     if not is_int(pop) or pop < 2:
         raise SpecError("population: NSGA-II's population size, an integer >= 2, not %s" % json.dumps(pop))
     s["population"] = pop
@@ -274,7 +277,7 @@ def make_sampler(optuna, spec, number):
     if spec["sampler"] == "nsga2":
         return optuna.samplers.NSGAIISampler(population_size=spec["population"], seed=seed)
     if spec["sampler"] == "tpe":
-        return optuna.samplers.TPESampler(seed=seed, n_startup_trials=max(2, min(10, spec["budget"] // 3)))
+        return optuna.samplers.TPESampler(seed=seed, n_startup_trials=spec["tpe_startup"])
     return optuna.samplers.RandomSampler(seed=seed)
 
 
