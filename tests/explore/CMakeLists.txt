@@ -54,3 +54,6 @@ add_test(NAME explore.install_tree COMMAND ${EXPECT} 0 "usage: arborist-vp plot 
                 >/dev/null && (${OUT}/inst/bin/arborist-vp plot --help && ${OUT}/inst/bin/arborist-vp explore --help) \
                 | tr '\\n' ' '")
 set_tests_properties(explore.install_tree PROPERTIES LABELS "plot;explore" TIMEOUT 60)
+add_test(NAME explore.failing_trial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/failing_trial.sh ${VP} ${D}/failing.toml
+         ${OUT}/failing)
+set_tests_properties(explore.failing_trial PROPERTIES LABELS explore TIMEOUT 60)

@@ -443,6 +443,9 @@ def finish(spec, study, TS, ddir, store, ref_values, ref_error, draw):
         print("reference (%s): FAILED: %s" % (ref_label, ref_error))
     else:
         print("reference (%s): %s" % (ref_label, objective_text(spec, ref_values)))
+    for t in failed:
+        print("failed trial %d: %s: %s" % (t.number, " ".join(t.user_attrs.get("set", [])),
+                                           sweep.last_line(t.user_attrs.get("error") or "interrupted")))
     print("Pareto front: %d configurations" % len(front))
     for t in front:
         print("  trial %d: %s" % (t.number, objective_text(spec, t.values)))
