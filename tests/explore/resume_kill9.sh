@@ -40,8 +40,13 @@ for _ in range(3000):
 sys.exit("no trial running after 30 s")
 PY
 wait "$driver" 2>/dev/null
+# The trial seen running may have completed in the moment before the kill landed: the resume must
+# finish an interrupted trial only when the storage holds one.
+running="$("$py" -c 'import sqlite3, sys; c = sqlite3.connect(sys.argv[1]); print(c.execute("select count(*) from trials where state = ?", ("RUNNING",)).fetchone()[0])' "$dir/a/study.db")"
 "$vp" explore "$spec" --study "$dir/a" >"$dir/a.out" 2>"$dir/second.log" || fail "the resume: $(cat "$dir/second.log")"
-grep -q "was interrupted: finishing it" "$dir/second.log" || fail "no interrupted trial resumed: $(head -3 "$dir/second.log")"
+if [ "$running" -gt 0 ]; then
+  grep -q "was interrupted: finishing it" "$dir/second.log" || fail "no interrupted trial resumed: $(head -3 "$dir/second.log")"
+fi
 "$vp" explore "$spec" --study "$dir/b" --no-plot >"$dir/b.out" 2>"$dir/b.log" || fail "the second study: $(cat "$dir/b.log")"
 "$py" - "$dir" "$budget" <<'PY' || fail "study check"
 import json, sqlite3, sys
