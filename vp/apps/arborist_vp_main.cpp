@@ -1,7 +1,7 @@
 // `arborist-vp`: the virtual chip's front end.
 //   arborist-vp run --firmware FILE.elf [--set key=value ...] [--config FILE] [--max-instructions N]
 //                   [--max-time T] [--trace FILE.vcd] [--rtl LIST|all] [--wave FILE.fst] [--gdb PORT]
-//                   [--json FILE]
+//                   [--json FILE] [--timeline FILE.json]
 //   arborist-vp run --workload NAME [...]
 //   arborist-vp sweep GRID --store DIR [--jobs N] [--backend local|slurm] [--wait]
 //   arborist-vp params | presets | --version | COMMAND --help
@@ -52,6 +52,7 @@
 #include "arborist/vp/soc/gdb_bridge.hpp"
 #include "arborist/vp/soc/log_levels.hpp"
 #include "arborist/vp/soc/output_file.hpp"
+#include "arborist/vp/common/timeline.hpp"
 #include "arborist/workloads/error.hpp"
 
 using namespace arborist;
@@ -175,6 +176,9 @@ po::options_description run_options() {
                               "presets and before --set/--config)").c_str())
       ("wave", value("FILE.fst"), "dump the RTL blocks' signals to FILE.fst (several blocks: one file each, "
                                   "FILE.BLOCK.fst), with a GTKWave save file beside each (.gtkw)")
+      ("timeline", value("FILE.json"), ("write the accelerator's busy intervals as a Chrome/Perfetto trace: a track "
+                                        "per block and unit, the phases, counters (docs/cli.md); written after the "
+                                        "result, a file that cannot be written" + exit_code(kExitBadInput)).c_str())
       ("gdb", value("PORT"), ("wait for gdb-multiarch on 127.0.0.1:PORT (0: any free port); after a detach the run "
                               "goes on and the next gdb may attach; a kill ends it" + exit_code(kExitKilled)).c_str())
       ("quiet", po::bool_switch(), "no run summary on stderr")
@@ -523,6 +527,8 @@ int run(int argc, char** argv) {
     layout = place_plan(*wl, query, soc.ram, soc.ram_base());
   }
   cpu.set_limits(max_instructions, max_time);
+  std::unique_ptr<Timeline> timeline;  // --timeline: the blocks record into it; null, they do not
+  if (given(vm, "timeline")) soc.accel->set_timeline((timeline = std::make_unique<Timeline>()).get());
   std::unique_ptr<GdbBridge> gdb;
   if (gdb_port >= 0) gdb = std::make_unique<GdbBridge>(soc, static_cast<uint16_t>(gdb_port));
 
@@ -645,6 +651,14 @@ int run(int argc, char** argv) {
     }
   }
   if (!wl && !json_out.empty()) write_json(json_out, to_text(run_record(firmware, cpu, code, std::move(provenance))));
+  if (timeline) {  // after the result: a timeline that cannot be written loses nothing else
+    timeline->set_end(sc_core::sc_time_stamp());
+    const std::string why = timeline->write(text(vm, "timeline"));
+    if (!why.empty()) {
+      std::fprintf(stderr, "arborist-vp: error: --timeline %s: %s\n", text(vm, "timeline").c_str(), why.c_str());
+      code = kExitBadInput;
+    }
+  }
   if (!quiet) {
     // The core's speed over the host time it was awake: while it sleeps in WFI the host
     // simulates the rest of the platform, which says nothing about the core.

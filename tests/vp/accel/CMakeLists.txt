@@ -410,3 +410,9 @@ set_tests_properties(chip.polling_timing_independent_of_quantum chip.accel_error
                      chip.interrupt_mid_burst_timing_independent_of_quantum chip.interrupt_mid_burst
                      chip.abort_mid_search_timing_independent_of_quantum chip.abort_mid_search
                      PROPERTIES LABELS "chip" TIMEOUT 300)
+
+# --timeline: the trace parses, has a track per block and unit, is deterministic, changes no
+# result, and a path that cannot be written is refused after the result is written.
+add_test(NAME chip.timeline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/timeline.sh ${VPX} ${OUT} --workload 2d-city
+         --samples 1000 --planner arborist --preset asic-tigris+pqr+toolbox)
+set_tests_properties(chip.timeline PROPERTIES LABELS "chip" TIMEOUT 300)

@@ -290,6 +290,7 @@ struct StubTree : TreeUnitIf {
   }
   void begin_heap(uint64_t, uint64_t) override { heap.clear(); }
   bool empty() const override { return heap.empty(); }
+  uint32_t size() const override { return static_cast<uint32_t>(heap.size()); }
   Slot top(sc_time& t) override { return top_entry(t).slot; }
   SramHeap::Entry top_entry(sc_time&) override { return {std::get<0>(*heap.begin()), std::get<2>(*heap.begin())}; }
   Status scan(std::vector<SramHeap::Entry>& out, sc_time& t) override {

@@ -225,6 +225,18 @@ void ArboristAccel::add_counters(CounterList& l) const {
   kd.add_memory_counters(l, "accel.kd");
 }
 
+void ArboristAccel::set_timeline(Timeline* tl) {
+  control.set_timeline(tl);
+  dma.set_timeline(tl);
+  kd.constructor.set_timeline(tl);
+  kd.search.set_timeline(tl);
+  for (size_t u = 0; u < trees.size(); ++u) trees[u].set_timeline(tl, u);
+  min_connect.set_timeline(tl);
+  collision.set_timeline(tl);
+  split.set_timeline(tl);
+  arbiter.set_timeline(tl);
+}
+
 void ArboristAccel::reset_counters() {
   sampler.reset_counters();
   dma.reset_counters();

@@ -266,7 +266,16 @@ ControlUnit::StepX& ControlUnit::add_x(const ValidQuery& v, const MinConnectIf::
   return x;
 }
 
+void ControlUnit::sample_counters(const sc_time& at) {
+  uint64_t open = 0;
+  for (const TreeUnitIf* u : b_.trees) open += u->size();
+  tl_->counter(track_, "expansions", at, expansions_);
+  tl_->counter(track_, "valid queries", at, valid_queries_);
+  tl_->counter(track_, "open nodes", at, open);
+}
+
 uint32_t ControlUnit::execute_step(bool reverse, bool improving_only) {
+  if (tl_) sample_counters(sc_core::sc_time_stamp() + (nx_ ? xs_[0].t : sc_core::SC_ZERO_TIME));
   // The valid-query buffer holds valid_entries x's: x_j enters it when it leaves the query
   // identifier and x_{j - valid_entries} has left (completed; in order), so the step runs in
   // windows of valid_entries x's, each entering as the previous window's x's leave.
@@ -782,7 +791,16 @@ void ControlUnit::thread() {
     };
     uint32_t code = sample_and_check();
     uint64_t c0 = cycles_at(t);
+    // --timeline: a slice per phase, from its begin (`at`) to the control thread's time now.
+    const auto now_at = [&] { return sc_core::sc_time_stamp() + t; };
+    const auto phase_slice = [&](const sc_time& at, const char* what) {
+      if (!tl_) return;
+      tl_->slice(track_, at, now_at(), what);
+      sample_counters(now_at());
+    };
+    sc_time at = now_at();
     if (!code) code = load(t);
+    phase_slice(at, "LOAD");
     uint64_t c1 = cycles_at(t);
     sum_.dma_cycles += c1 - c0;
     // Phase boundaries are exact in kernel time: firmware that polls STATUS.STATE sees each
@@ -791,7 +809,9 @@ void ControlUnit::thread() {
       if (code) return;
       sync_exact(t);
       set_state(s);
+      const sc_time begin = now_at();
       code = (this->*run)(t);
+      phase_slice(begin, rm::to_string(s));
     };
     phase(rm::State::BUILD, &ControlUnit::build);
     uint64_t c2 = cycles_at(t);
@@ -804,14 +824,17 @@ void ControlUnit::thread() {
     // IAFMT*/IABFMT*: the trees dump holds the first search's trees (their ids are the
     // samples'), written before the iterations renumber the nodes; then the iterations.
     if (!code && iterative()) {
+      at = now_at();
       const uint64_t c4 = cycles_at(t);
       if (q_.tree_addr) code = write_trees(t);
       sum_.dma_cycles += cycles_at(t) - c4;
       if (!code) code = run_informed(t);
+      phase_slice(at, "ITERATIONS");
     }
     // CYCLES covers START to the result in RAM; the snapshot's own DMA (below) comes after.
     sum_.cycles = cycles_at(t) - start_cycle_;
     sum_.expansions = expansions_;
+    at = now_at();
     pending_snapshot_ = CounterList{};
     if (collect_) collect_(pending_snapshot_);
     if (code != E(ErrorCode::ABORTED) && q_.counters_addr && q_.counters_bytes) {
@@ -825,6 +848,7 @@ void ControlUnit::thread() {
       const uint32_t e = write_trees(t);
       if (e && !code) code = e;
     }
+    if (tl_) tl_->slice(track_, at, now_at(), "DUMP");
     finish(code, t);
   }
 }

@@ -155,6 +155,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (Z.empty()) continue;
     }
     m.record_round(Z, cycles(round_start, t));
+    if (tl_) tl_->counter(track_, "trees in round", sc_core::sc_time_stamp() + t, Z.size());
     expansions_ += Z.size();
 
     // Expansion: every tree from the round's start, read-only on the state table. Issue:

@@ -55,7 +55,7 @@ KdConstructor::Status KdConstructor::build(uint32_t n, int dims, Result& result,
   next_node_ = 0;
   failed_ = false;
   res_ = &result;
-  const sc_time t_begin = t;
+  const sc_time t_begin = t, begin_at = sc_core::sc_time_stamp() + t;
   synced_ = sc_core::SC_ZERO_TIME;
   {
     const sc_core::sc_process_handle h = sc_core::sc_get_current_process_handle();
@@ -101,6 +101,7 @@ KdConstructor::Status KdConstructor::build(uint32_t n, int dims, Result& result,
   result.nodes = n > 0 ? next_node_ : 0;
   const uint64_t p = cfg_.clock.period.value();
   result.cycles = ((t + synced_ - t_begin).value() + p - 1) / p;
+  if (tl_) tl_->slice(track_, begin_at, sc_core::sc_time_stamp() + t, "build");
   cycles_ += result.cycles;
   res_ = nullptr;
   waiter_ = nullptr;

@@ -195,6 +195,7 @@ void KdSearch::search_tree(const float* q, accel::Slot exclude, std::vector<acce
     }
   }
   ttu_busy_ += tt - start;
+  if (tl_) tl_->slice(ttu_tracks_[u], now + start, now + tt, "walk");
   ttus_.set_free_at(u, now + tt);
   t = std::max(tt, qdone);
 }
@@ -232,6 +233,7 @@ sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, acce
   }
   const sc_time done = tc + pipeline_time_;
   bu_busy_ += done - s;
+  if (tl_) tl_->slice(bu_tracks_[v], now + s, now + done, "bucket");
   bus_.set_free_at(v, now + done);
   if (!ok) {
     error("bucket cache: Point Memory answered an error");
@@ -280,6 +282,15 @@ void KdSearch::add_counters(CounterList& list, const std::string& prefix) const 
   list.add(prefix + ".bucket_units.stall_cycles", to_cycles(bu_stall_));
   top_cache.add_counters(list, prefix + ".top_cache");
   bucket_cache.add_counters(list, prefix + ".bucket_cache");
+}
+
+void KdSearch::set_timeline(Timeline* tl) {
+  tl_ = tl;
+  ttu_tracks_.clear();
+  bu_tracks_.clear();
+  if (!tl) return;
+  for (size_t u = 0; u < ttus_.size(); ++u) ttu_tracks_.push_back(tl->track("kd.search", "TTU " + std::to_string(u)));
+  for (size_t u = 0; u < bus_.size(); ++u) bu_tracks_.push_back(tl->track("kd.search", "BU " + std::to_string(u)));
 }
 
 void KdSearch::reset_counters() {

@@ -27,6 +27,7 @@ bool Dma::copy_in(uint64_t src, accel::MemPort& dst, uint64_t dst_addr, uint64_t
   bytes_in_ += bytes;
   t = std::max(done, read_t);
   busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
+  if (tl_) tl_->slice(track_, sc_core::sc_time_stamp() + t0, sc_core::sc_time_stamp() + t, "copy in");
   return true;
 }
 
@@ -42,6 +43,7 @@ bool Dma::write_out(uint64_t dst, const void* data, uint64_t bytes, sc_time& t) 
   }
   bytes_out_ += bytes;
   busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
+  if (tl_) tl_->slice(track_, sc_core::sc_time_stamp() + t0, sc_core::sc_time_stamp() + t, "write out");
   return true;
 }
 

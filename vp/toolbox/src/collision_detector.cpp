@@ -85,7 +85,7 @@ void CollisionDetector::flush(Job& job) {
   job.pending = 0;
 }
 
-void CollisionDetector::finish(Job& job, uint64_t start_cycle, sc_time& t) {
+void CollisionDetector::finish(Job& job, uint64_t start_cycle, sc_time& t, const char* what) {
   spend(job, cfg_.response_cycles);
   flush(job);
   const sc_time now = sc_core::sc_time_stamp();
@@ -93,6 +93,10 @@ void CollisionDetector::finish(Job& job, uint64_t start_cycle, sc_time& t) {
   job.unit->free_cycle = end;
   job.unit->busy_cycles += end - start_cycle;
   ctr_.busy_cycles += end - start_cycle;
+  if (tl_) {
+    const size_t u = size_t(job.unit - units_.data());
+    tl_->slice(tracks_[u], cfg_.clock.cycles(start_cycle), cfg_.clock.cycles(end), what);
+  }
   t = cfg_.clock.cycles(end) - now;
 }
 
@@ -214,7 +218,7 @@ bool CollisionDetector::edge_valid(const float* a, const float* b, sc_time& t) {
     }
     ok = edge_ok(job, da, db) && usable();
   }
-  finish(job, start, t);
+  finish(job, start, t, "edge");
   ++ctr_.edge_checks;
   ++(ok ? ctr_.edges_valid : ctr_.edges_invalid);
   return ok;
@@ -229,13 +233,20 @@ bool CollisionDetector::state_valid(const float* q, sc_time& t) {
     for (int d = 0; d < geom_.dims; ++d) dq[d] = static_cast<double>(q[d]);
     ok = state_ok(job, dq) && usable();
   }
-  finish(job, start, t);
+  finish(job, start, t, "state");
   ++ctr_.state_checks;
   ++(ok ? ctr_.states_valid : ctr_.states_invalid);
   return ok;
 }
 
 // ---- Counters -----------------------------------------------------------------------------
+
+void CollisionDetector::set_timeline(Timeline* tl) {
+  tl_ = tl;
+  tracks_.clear();
+  if (tl)
+    for (size_t u = 0; u < units_.size(); ++u) tracks_.push_back(tl->track("collision", "unit " + std::to_string(u)));
+}
 
 void CollisionDetector::reset_counters() {
   ctr_ = Counters{};

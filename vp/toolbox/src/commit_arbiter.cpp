@@ -61,6 +61,7 @@ void CommitArbiter::resolve(const std::vector<Claim>& claims, std::vector<Claim>
   conflicts_ += claims.size() - winners.size();
   const sc_time end = start + cfg_.clock.cycles(resolve_cycles(claims.size()));
   busy_cycles_ += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
+  if (tl_) tl_->slice(track_, start, end, "resolve");
   t = end - now;
 }
 

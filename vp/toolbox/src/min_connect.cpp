@@ -78,6 +78,7 @@ MinConnect::Choice MinConnect::find(const std::vector<accel::NeighbourEntry>& ne
   done = std::max(done, slot_t) + cfg_.clock.cycles(cfg_.compare_cycles);
   free_[u] = now + done;
   busy_cycles_ += cfg_.clock.cycle_of(now + done) - cfg_.clock.cycle_of(start);
+  if (tl_) tl_->slice(tracks_[u], start, now + done, "min-connect");
   if (best.parent != accel::kNoSlot) ++found_;
   t = done;
   return best;

@@ -95,6 +95,7 @@ SplitDecision SplitDetector::detect(const SplitRequest& req, sc_time& t, bool& o
       ++read_errors_;
       t = std::max(done, rt);
       busy_cycles_ += cfg_.clock.cycle_of(now + t) - cfg_.clock.cycle_of(start);
+      if (tl_) tl_->slice(track_, start, now + t, "detect");
       return {};
     }
     ++points_read_;
@@ -111,6 +112,7 @@ SplitDecision SplitDetector::detect(const SplitRequest& req, sc_time& t, bool& o
   const uint64_t compute = compute_cycles(count, req.dims, req.mode, req.bins);
   const sc_time end = cfg_.clock.edge(now + done) + cfg_.clock.cycles(compute);
   busy_cycles_ += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
+  if (tl_) tl_->slice(track_, start, end, "detect");
   t = end - now;
   return best;
 }
@@ -215,6 +217,7 @@ SplitDecision SplitDetector::decide_tracked(unsigned unit, float beta, float rad
   const uint64_t scan = tracked_[unit] >= 2 ? div_up(dims, cfg_.axis_pipelines) * div_up(bins, cfg_.lzr_bits_per_cycle) : 0;
   const sc_time end = start + cfg_.clock.cycles(scan);
   busy_cycles_ += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
+  if (tl_) tl_->slice(track_, start, end, "decide");
   t = end - now;
   return best;
 }

@@ -51,6 +51,7 @@ TreeUnit::Status TreeUnit::begin(uint32_t n, uint64_t spill_base, uint64_t spill
     state_writes_ += k;
   }
   busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
+  if (tl_) tl_->slice(track_, sc_core::sc_time_stamp() + t0, sc_core::sc_time_stamp() + t, "begin");
   return Status::Ok;
 }
 
@@ -68,6 +69,7 @@ TreeUnit::Status TreeUnit::scan(std::vector<SramHeap::Entry>& out, sc_time& t) {
   const bool ok = heap_.read_all(out, cfg_.scan_burst, t) && spill_.read_all(out, cfg_.scan_burst, t);
   scanned_ += out.size();
   busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
+  if (tl_) tl_->slice(track_, sc_core::sc_time_stamp() + t0, sc_core::sc_time_stamp() + t, "scan");
   return ok ? Status::Ok : Status::BusError;
 }
 
@@ -95,6 +97,7 @@ TreeUnit::Status TreeUnit::push(float g, Slot s, sc_time& t) {
   }
   max_size_ = std::max<uint64_t>(max_size_, heap_.size() + spill_.size());
   busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
+  if (tl_) tl_->slice(track_, sc_core::sc_time_stamp() + t0, sc_core::sc_time_stamp() + t, "push");
   return ok && !id_error_ ? Status::Ok : Status::BusError;
 }
 
@@ -110,6 +113,7 @@ TreeUnit::Status TreeUnit::pop(sc_time& t) {
     ok = heap_.pop(id_fn_, t);
   }
   busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
+  if (tl_) tl_->slice(track_, sc_core::sc_time_stamp() + t0, sc_core::sc_time_stamp() + t, "pop");
   return ok && !id_error_ ? Status::Ok : Status::BusError;
 }
 

@@ -115,6 +115,11 @@ class ArboristAccel : public sc_core::sc_module {
   void add_counters(CounterList& list) const;
   // Zeroes every block's counters (at START).
   void reset_counters();
+  // Hands `tl` to every block that records its busy intervals (--timeline; null: none): the
+  // control unit's phases, the DMA, the KD constructor and search, the Tree Units, min-connect,
+  // the collision units, the Split Detector and the Commit Arbiter (its TLM model), each a track
+  // per unit. Called once, before the simulation starts.
+  void set_timeline(Timeline* tl);
 
   // The blocks that run their RTL (accel.<block>.model=rtl), in rtl_blocks() order.
   struct ActiveRtl {

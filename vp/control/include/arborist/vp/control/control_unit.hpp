@@ -30,6 +30,7 @@
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/common/waiter.hpp"
 #include "arborist/vp/common/params.hpp"
+#include "arborist/vp/common/timeline.hpp"
 #include "arborist/vp/kdtree/batch_sampler_if.hpp"
 #include "arborist/vp/kdtree/kd_if.hpp"
 #include "arborist/vp/memory/dma_if.hpp"
@@ -124,6 +125,12 @@ class ControlUnit : public sc_core::sc_module {
   // The register block's CTRL hook: START / ABORT written at the initiator's local time.
   void command(regmap::Reg r, uint32_t bits, const sc_core::sc_time& delay);
   bool busy() const { return busy_; }
+  // Records the query's phases on `tl` (null: none), one slice each on the control unit's track,
+  // and samples its counters at each wavefront step and phase end (docs/cli.md, --timeline).
+  void set_timeline(Timeline* tl) {
+    tl_ = tl;
+    if (tl) track_ = tl->track("control", "phases");
+  }
   // The query's cycles: CYCLES once it ended; while it runs, from START to the kernel's now
   // (what a stopped simulation ran of it).
   uint64_t cycles_so_far() const;
@@ -273,6 +280,8 @@ class ControlUnit : public sc_core::sc_module {
   bool read_point(accel::Slot s, float* q, sc_core::sc_time& t);
   void finish(uint32_t code, const sc_core::sc_time& t);
   void sync(sc_core::sc_time& t);
+  // --timeline: the counters at absolute time `at` (expansions, valid queries, open nodes).
+  void sample_counters(const sc_core::sc_time& at);
 
   Config cfg_;
   Blocks b_;
@@ -291,6 +300,8 @@ class ControlUnit : public sc_core::sc_module {
   uint64_t start_cycle_ = 0;
   Summary sum_;
   CounterList snapshot_;
+  Timeline* tl_ = nullptr;
+  Timeline::Track track_ = 0;
   uint64_t neighbour_queries_ = 0, neighbours_returned_ = 0, collision_checks_ = 0, spills_ = 0, expansions_ = 0,
            valid_queries_ = 0, near_hits_ = 0, syncs_ = 0, lists_not_kept_ = 0;
   std::vector<accel::NeighbourEntry> scratch_;  // a radius query's list before the Balance FIFO

@@ -24,6 +24,7 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/waiter.hpp"
 #include "arborist/vp/common/params.hpp"
+#include "arborist/vp/common/timeline.hpp"
 #include "arborist/vp/kdtree/kd_if.hpp"
 #include "arborist/vp/kdtree/kd_layout.hpp"
 
@@ -83,6 +84,11 @@ class KdConstructor : public sc_core::sc_module {
   void add_counters(CounterList& list, const std::string& prefix) const;
   // Zeroes what add_counters lists (at START: the counter window is one query).
   void reset_counters();
+  // Records each build ("build") on `tl` (null: none).
+  void set_timeline(Timeline* tl) {
+    tl_ = tl;
+    if (tl) track_ = tl->track("kd.constructor", "constructor");
+  }
 
  private:
   struct Range {  // one pass's local copy of [lo, hi]
@@ -122,6 +128,8 @@ class KdConstructor : public sc_core::sc_module {
   // Counters.
   uint64_t builds_ = 0, passes_ = 0, leaf_passes_ = 0, compares_ = 0, swaps_ = 0, streamed_ = 0, bursts_ = 0,
            cycles_ = 0, errors_ = 0;
+  Timeline* tl_ = nullptr;
+  Timeline::Track track_ = 0;
 };
 
 }  // namespace arborist::vp::kdtree

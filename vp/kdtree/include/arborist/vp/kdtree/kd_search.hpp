@@ -19,6 +19,7 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/unit_pool.hpp"
 #include "arborist/vp/common/params.hpp"
+#include "arborist/vp/common/timeline.hpp"
 #include "arborist/vp/kdtree/kd_layout.hpp"
 #include "arborist/vp/kdtree/line_cache.hpp"
 #include "arborist/workloads/space.hpp"
@@ -90,6 +91,8 @@ class KdSearch : public sc_core::sc_module {
   void add_counters(CounterList& list, const std::string& prefix) const;
   // Zeroes what add_counters lists (at START: the counter window is one query).
   void reset_counters();
+  // Records each TTU's walk ("walk") and each BU's bucket scan ("bucket") on `tl` (null: none).
+  void set_timeline(Timeline* tl);
 
  private:
   void search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out, sc_core::sc_time& t);
@@ -129,6 +132,8 @@ class KdSearch : public sc_core::sc_module {
   uint64_t queries_ = 0, visited_ = 0, pruned_ = 0, far_skipped_ = 0, buckets_ = 0, tested_ = 0, neighbours_ = 0;
   uint64_t errors_ = 0;
   sc_core::sc_time ttu_busy_, ttu_stall_, bu_busy_, bu_stall_;
+  Timeline* tl_ = nullptr;
+  std::vector<Timeline::Track> ttu_tracks_, bu_tracks_;
 };
 
 }  // namespace arborist::vp::kdtree

@@ -13,6 +13,7 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/common/params.hpp"
+#include "arborist/vp/common/timeline.hpp"
 #include "arborist/vp/memory/dma_if.hpp"
 
 namespace arborist::vp {
@@ -43,8 +44,15 @@ class Dma : public sc_core::sc_module, public DmaIf {
   void add_counters(CounterList& list, const std::string& prefix) const;
   // Zeroes what add_counters lists (at START: the counter window is one query).
   void reset_counters();
+  // Records each transfer ("copy in", "write out") on `tl` (null: none).
+  void set_timeline(Timeline* tl) {
+    tl_ = tl;
+    if (tl) track_ = tl->track("dma", "dma");
+  }
 
  private:
+  Timeline* tl_ = nullptr;
+  Timeline::Track track_ = 0;
   Config cfg_;
   std::vector<uint8_t> buf_;
   uint64_t bytes_in_ = 0, bytes_out_ = 0, bursts_ = 0, transfers_ = 0, busy_cycles_ = 0;

@@ -27,6 +27,7 @@
 #include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/params.hpp"
+#include "arborist/vp/common/timeline.hpp"
 #include "arborist/vp/toolbox/collision_if.hpp"
 #include "arborist/vp/toolbox/map_image.hpp"
 #include "arborist/workloads/collision_semantics.hpp"
@@ -97,6 +98,8 @@ class CollisionDetector : public sc_core::sc_module, public CollisionIf {
   // busy_cycles, stall_cycles}, then per unit prefix.unit<i>.{checks, busy_cycles}.
   void add_counters(CounterList& list, const std::string& prefix) const;
   void reset_counters();
+  // Records each unit's checks ("edge", "state") on `tl` (null: none).
+  void set_timeline(Timeline* tl);
 
   struct Counters {
     uint64_t edge_checks = 0, edges_valid = 0, edges_invalid = 0;
@@ -126,7 +129,7 @@ class CollisionDetector : public sc_core::sc_module, public CollisionIf {
   };
 
   Job begin(sc_core::sc_time& t, uint64_t& start_cycle);
-  void finish(Job& job, uint64_t start_cycle, sc_core::sc_time& t);
+  void finish(Job& job, uint64_t start_cycle, sc_core::sc_time& t, const char* what);
   void spend(Job& job, unsigned cycles) { job.pending += cycles; }
   void flush(Job& job);
 
@@ -145,6 +148,8 @@ class CollisionDetector : public sc_core::sc_module, public CollisionIf {
   Status status_ = Status::BadMap;
   uint64_t error_address_ = 0;
   std::vector<Unit> units_;
+  Timeline* tl_ = nullptr;
+  std::vector<Timeline::Track> tracks_;  // per unit
   std::vector<uint32_t> order_;  // edge_valid_batch: the issue order
   Counters ctr_;
 };

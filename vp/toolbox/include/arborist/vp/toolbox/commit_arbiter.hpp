@@ -17,6 +17,7 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/common/params.hpp"
+#include "arborist/vp/common/timeline.hpp"
 #include "arborist/vp/toolbox/commit_arbiter_if.hpp"
 
 namespace arborist::vp::toolbox {
@@ -52,8 +53,15 @@ class CommitArbiter : public sc_core::sc_module, public CommitArbiterIf {
   void add_counters(CounterList& list, const std::string& prefix) const;
   // Zeroes what add_counters lists (at START: the counter window is one query).
   void reset_counters();
+  // Records each round's resolution ("resolve") on `tl` (null: none).
+  void set_timeline(Timeline* tl) {
+    tl_ = tl;
+    if (tl) track_ = tl->track("arbiter", "arbiter");
+  }
 
  private:
+  Timeline* tl_ = nullptr;
+  Timeline::Track track_ = 0;
   Config cfg_;
   std::vector<Claim> table_;                     // one entry per claimed x, then sorted by x_id
   std::unordered_map<uint32_t, size_t> index_;   // x_id -> its table_ entry

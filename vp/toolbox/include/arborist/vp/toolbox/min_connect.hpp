@@ -18,6 +18,7 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/common/params.hpp"
+#include "arborist/vp/common/timeline.hpp"
 #include "arborist/vp/toolbox/min_connect_if.hpp"
 #include "arborist/workloads/space.hpp"
 
@@ -64,8 +65,18 @@ class MinConnect : public sc_core::sc_module, public MinConnectIf {
   void add_counters(CounterList& list, const std::string& prefix) const;
   // Zeroes what add_counters lists (at START: the counter window is one query).
   void reset_counters();
+  // Records each unit's searches ("min-connect") on `tl` (null: none).
+  void set_timeline(Timeline* tl) {
+    tl_ = tl;
+    tracks_.clear();
+    if (tl)
+      for (unsigned u = 0; u < std::max(1u, cfg_.units); ++u)
+        tracks_.push_back(tl->track("min_connect", "unit " + std::to_string(u)));
+  }
 
  private:
+  Timeline* tl_ = nullptr;
+  std::vector<Timeline::Track> tracks_;  // per unit
   Config cfg_;
   std::vector<sc_core::sc_time> free_;  // absolute time each unit is free
   std::vector<uint32_t> order_;         // find_batch: the issue order

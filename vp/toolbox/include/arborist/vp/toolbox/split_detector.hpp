@@ -18,6 +18,7 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/common/params.hpp"
+#include "arborist/vp/common/timeline.hpp"
 #include "arborist/vp/toolbox/split_detector_if.hpp"
 
 namespace arborist::vp::toolbox {
@@ -75,8 +76,15 @@ class SplitDetector : public sc_core::sc_module, public SplitDetectorIf {
   void add_counters(CounterList& list, const std::string& prefix) const;
   // Zeroes what add_counters lists (at START: the counter window is one query).
   void reset_counters();
+  // Records each detection ("detect") and tracked decision ("decide") on `tl` (null: none).
+  void set_timeline(Timeline* tl) {
+    tl_ = tl;
+    if (tl) track_ = tl->track("split", "split detector");
+  }
 
  private:
+  Timeline* tl_ = nullptr;
+  Timeline::Track track_ = 0;
   // One axis: the Histogram pipeline's occupancy bitset and zero-run scan; the Gap
   // pipeline's sort and gap scan. Updates `best` when the axis wins.
   void histogram_axis(const SplitRequest& req, int d, SplitDecision& best);

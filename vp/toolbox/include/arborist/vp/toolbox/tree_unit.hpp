@@ -17,6 +17,7 @@
 #include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
 #include "arborist/vp/common/params.hpp"
+#include "arborist/vp/common/timeline.hpp"
 #include "arborist/vp/toolbox/sram_heap.hpp"
 #include "arborist/vp/toolbox/tree_unit_if.hpp"
 
@@ -63,7 +64,7 @@ class TreeUnit : public sc_core::sc_module, public TreeUnitIf {
   // Every heap entry, both levels, in array order (the wavefront scan of a split or the
   // cross-tree check): `scan_burst` entries per access.
   Status scan(std::vector<SramHeap::Entry>& out, sc_core::sc_time& t) override;
-  uint32_t size() const { return heap_.size() + spill_.size(); }
+  uint32_t size() const override { return heap_.size() + spill_.size(); }
   Status push(float g, accel::Slot s, sc_core::sc_time& t) override;
   Status pop(sc_core::sc_time& t) override;
 
@@ -78,12 +79,19 @@ class TreeUnit : public sc_core::sc_module, public TreeUnitIf {
   void add_counters(CounterList& list, const std::string& prefix) const;
   // Zeroes what add_counters lists (at START: the counter window is one query).
   void reset_counters();
+  // Records each begin/push/pop/scan on `tl` (null: none) as unit `index` of the Tree Units.
+  void set_timeline(Timeline* tl, size_t index) {
+    tl_ = tl;
+    if (tl) track_ = tl->track("tree", "unit " + std::to_string(index));
+  }
   uint64_t pushes() const { return pushes_; }
   uint64_t busy_cycles() const { return busy_cycles_; }
   // The counters summed over several units under one prefix (max_open: the largest).
   static void add_total_counters(CounterList& list, const std::string& prefix, const std::vector<const TreeUnit*>& units);
 
  private:
+  Timeline* tl_ = nullptr;
+  Timeline::Track track_ = 0;
   uint32_t id_of(accel::Slot s, sc_core::sc_time& t);
   bool top_in_spill(sc_core::sc_time& t);
 

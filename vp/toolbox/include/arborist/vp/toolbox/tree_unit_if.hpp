@@ -32,6 +32,7 @@ class TreeUnitIf {
   virtual Status begin(uint32_t n, uint64_t spill_base, uint64_t spill_bytes, sc_core::sc_time& t) = 0;
   virtual void begin_heap(uint64_t spill_base, uint64_t spill_bytes) = 0;  // the heap only
   virtual bool empty() const = 0;
+  virtual uint32_t size() const = 0;  // open nodes (heap and spill)
   virtual accel::Slot top(sc_core::sc_time& t) = 0;
   virtual SramHeap::Entry top_entry(sc_core::sc_time& t) = 0;
   virtual Status scan(std::vector<SramHeap::Entry>& out, sc_core::sc_time& t) = 0;
