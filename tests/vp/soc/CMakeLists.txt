@@ -211,3 +211,5 @@ set_tests_properties(vp.gdb_steps_while_the_accelerator_runs PROPERTIES LABELS "
 
 # Config-file parsing on its own (the parameter set, no SoC).
 arborist_test(vp_params_test SOURCES params_test.cpp LIBS arborist_vp_soc LABELS unit TIMEOUT 60)
+# The timeline recorder on its own (--timeline's trace text and file; chip.timeline runs the chip).
+arborist_test(vp_timeline_test SOURCES timeline_test.cpp LIBS arborist_vp_common LABELS unit TIMEOUT 60)
