@@ -29,7 +29,8 @@ vp_test(run_quiet_takes_no_value 2 "error: --quiet: takes no value$"
         ${VP} run --firmware ${FW}/hello/hello.elf --quiet=1)
 # --help is printed from the table the parser uses: every option, a default, the exit codes (kExit*).
 help_test(vp.run_help_table "${VP} run" "0 1 2 3 4 5 6 7" "--planner NAME \\(=fmt\\)" firmware set config preset
-          max-instructions max-time json baseline trace rtl wave gdb quiet log-level help workload svg plan-flags kd-build
+          max-instructions max-time json baseline trace rtl wave timeline gdb quiet log-level help workload svg plan-flags
+          kd-build
           ${ARBORIST_PROBLEM_FLAGS} ${ARBORIST_PLANNER_FLAGS})
 help_test(vp.params_help_table "${VP} params" "0 2" "" preset set config format help)
 help_test(vp.presets_help_table "${VP} presets" "0 2" "" help)
@@ -210,3 +211,5 @@ set_tests_properties(vp.gdb_steps_while_the_accelerator_runs PROPERTIES LABELS "
 
 # Config-file parsing on its own (the parameter set, no SoC).
 arborist_test(vp_params_test SOURCES params_test.cpp LIBS arborist_vp_soc LABELS unit TIMEOUT 60)
+# The timeline recorder on its own (--timeline's trace text and file; chip.timeline runs the chip).
+arborist_test(vp_timeline_test SOURCES timeline_test.cpp LIBS arborist_vp_common LABELS unit TIMEOUT 60)
