@@ -559,7 +559,15 @@ def run_local(vp, store, todo, jobs, timeout, worker, replace_failed, progress):
             while queue and len(running) < jobs:
                 key, index, point = queue.pop(0)
                 running.append(Running(vp, key, index, point, tmpdir, "%s:%d" % (worker, len(running))))
-            time.sleep(0.01)
+            # Until a point process ends: blocked in waitid (WNOWAIT leaves it to poll() to reap), or
+            # in short naps when a timeout must be watched; a fixed poll interval idled the workers.
+            if timeout:
+                time.sleep(0.002)
+            else:
+                try:
+                    os.waitid(os.P_ALL, 0, os.WEXITED | os.WNOWAIT)
+                except ChildProcessError:
+                    pass
             for r in list(running):
                 timed_out = None
                 if r.proc.poll() is None:
