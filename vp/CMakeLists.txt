@@ -54,6 +54,7 @@ install(TARGETS arborist-vp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONEN
 install(PROGRAMS ${ARBORIST_VP_TOOLS} DESTINATION ${CMAKE_INSTALL_DATADIR}/arborist-vp/sweep COMPONENT vp)
 # The installed binary finds SystemC where it was linked from (.deps/, not installed).
 set_target_properties(arborist-vp PROPERTIES INSTALL_RPATH "$<TARGET_FILE_DIR:SystemC::systemc>")
-# The energy table's calibration (vp/energy/tools/energy_calibrate.cpp, docs/energy.md).
-add_executable(arborist-energy-calibrate energy/tools/energy_calibrate.cpp ${PROJECT_SOURCE_DIR}/tests/support/sc_main_stub.cpp)
-target_link_libraries(arborist-energy-calibrate PRIVATE arborist_vp_soc arborist_warnings)
+# The energy model's design points of the presets (docs/energy.md; tests/bench/energy_report.sh).
+add_executable(arborist-energy-design-points energy/tools/energy_design_points.cpp
+               ${PROJECT_SOURCE_DIR}/tests/support/sc_main_stub.cpp)
+target_link_libraries(arborist-energy-design-points PRIVATE arborist_vp_soc arborist_warnings)

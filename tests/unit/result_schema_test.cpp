@@ -104,8 +104,8 @@ QueryRecord sample_query() {
   r.energy.dynamic_uj = 10.25;
   r.energy.static_uj = 2.25;
   r.energy.average_power_mw = 6.0185;
-  r.energy.design_power_mw = 379.6;
-  r.energy.area_mm2 = 1.22;
+  r.energy.design_power_mw = 380.5;
+  r.energy.area_mm2 = 1.25;
   r.energy.backing_area_mm2 = 2.25;
   r.energy.backing_dynamic_uj = 0.5;
   r.energy.efficiency = EfficiencyRecord{"base \"x\".json", 8.8, 3.1, 4.6};
@@ -203,7 +203,7 @@ TEST(ResultSchema, TheChipResultKeepsItsLayout) {
   r.kd_build = "chip";
   r.error = "UNFINISHED";
   r.counters = {{"accel.cycles", 400820}, {"accel.build_cycles", 131950}};
-  r.energy = {"m", 1.5, 1.0, 0.5, 1.8712, 134.5, 0.625, 2.0, 0.25, std::nullopt};
+  r.energy = {"m", 1.5, 1.0, 0.5, 1.8712, 140.5, 0.625, 2.0, 0.25, std::nullopt};
   r.provenance.tool = "arborist-vp";
   r.provenance.commit = "unknown";
   r.provenance.platform.emplace();
@@ -230,7 +230,7 @@ TEST(ResultSchema, TheChipResultKeepsItsLayout) {
             "  \"error\": \"UNFINISHED\",\n"
             "  \"counters\": {\"accel.cycles\": 400820, \"accel.build_cycles\": 131950},\n"
             "  \"energy\": {\"model\": \"m\", \"energy_per_query_uj\": 1.5, \"dynamic_uj\": 1, \"static_uj\": 0.5, "
-            "\"average_power_mw\": 1.8712, \"design_power_mw\": 134.5, \"area_mm2\": 0.625, \"backing_area_mm2\": 2, "
+            "\"average_power_mw\": 1.8712, \"design_power_mw\": 140.5, \"area_mm2\": 0.625, \"backing_area_mm2\": 2, "
             "\"backing_dynamic_uj\": 0.25, \"efficiency\": null}\n"
             "}\n");
 }

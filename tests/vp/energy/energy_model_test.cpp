@@ -11,13 +11,8 @@
 namespace arborist::vp::energy {
 namespace {
 
-// A table without calibration: figures are the priors, so the tests read the formulas.
-Table prior() {
-  Table t = kTable;
-  t.area_scale = t.power_scale = 1.0;
-  t.lpe_hqd_area_mm2 = t.lpe_hqd_power_mw = 0.0;
-  return t;
-}
+// The table's estimates: the tests read the formulas.
+Table prior() { return kTable; }
 
 Sram sram(const std::string& name, uint64_t bytes, unsigned banks, unsigned width) {
   Sram s;
@@ -209,13 +204,10 @@ TEST(EnergyModel, DesignPowerIsStaticPlusTheActivityTimesPeak) {
   EXPECT_NEAR(tot.design_power_mw, stat + t.design_activity * peak, 1e-9);
   // Peak of the TTUs: every unit one node a cycle.
   EXPECT_NEAR(block(b, "ttu").peak_mw, 64 * t.ttu_pj_per_node * 1e-12 * 500e6 * 1e3, 1e-9);
-  // The LPE+HQD block is its calibrated constants.
-  Table c = t;
-  c.lpe_hqd_area_mm2 = 0.25;
-  c.lpe_hqd_power_mw = 100;
-  const Totals with = totals(blocks(with_lpe(design(defaults())), c), c);
-  EXPECT_NEAR(with.area_mm2 - tot.area_mm2, 0.25 + 128 * t.reg_um2_per_byte * 1e-6, 1e-12);
-  EXPECT_GT(with.design_power_mw - tot.design_power_mw, 100.0);
+  // The LPE adds its reorder buffer's registers.
+  const Totals with = totals(blocks(with_lpe(design(defaults())), t), t);
+  EXPECT_NEAR(with.area_mm2 - tot.area_mm2, 128 * t.reg_um2_per_byte * 1e-6, 1e-12);
+  EXPECT_GT(with.design_power_mw, tot.design_power_mw);
 }
 
 TEST(EnergyModel, EfficiencyIsSpeedupTimesTheBaselinesCostOverThisOnes) {

@@ -36,7 +36,7 @@ struct Counts {
   }
 };
 
-// A block before calibration: area in um^2, leakage in uW, peak in pJ per cycle, dynamic in pJ.
+// A block in the table's units: area in um^2, leakage in uW, peak in pJ per cycle, dynamic in pJ.
 struct Raw {
   std::string name;
   Group group;
@@ -111,27 +111,17 @@ std::vector<Raw> raw_blocks(const Design& d, const Counts* c, const Table& t) {
   return out;
 }
 
-std::vector<Block> calibrated(const std::vector<Raw>& raw, double hz, unsigned lpe, const Table& t) {
+std::vector<Block> in_units(const std::vector<Raw>& raw, double hz) {
   std::vector<Block> out;
   for (const Raw& r : raw) {
-    const double sa = t.area_scale, sp = t.power_scale;
     Block b;
     b.name = r.name;
     b.group = r.group;
     b.backing = r.backing;
-    b.area_mm2 = sa * r.um2 * 1e-6;
-    b.static_mw = sp * r.leak_uw * 1e-3;
-    b.peak_mw = sp * r.peak_pj_per_cycle * 1e-12 * hz * 1e3;
-    b.dynamic_uj = sp * r.dyn_pj * 1e-6;
-    out.push_back(b);
-  }
-  // The LPE and HQD: calibrated constants (the VP models neither yet).
-  for (unsigned k = 0; k < lpe; ++k) {
-    Block b;
-    b.name = "lpe+hqd";
-    b.group = Group::Arborist;
-    b.area_mm2 = t.lpe_hqd_area_mm2;
-    b.static_mw = t.lpe_hqd_power_mw;
+    b.area_mm2 = r.um2 * 1e-6;
+    b.static_mw = r.leak_uw * 1e-3;
+    b.peak_mw = r.peak_pj_per_cycle * 1e-12 * hz * 1e3;
+    b.dynamic_uj = r.dyn_pj * 1e-6;
     out.push_back(b);
   }
   return out;
@@ -207,13 +197,12 @@ Design design_from_params(const ParamReader& p) {
 }
 
 Design with_lpe(Design d, uint64_t rob_bytes) {
-  d.lpe = 1;
   d.fifo_bytes_arborist += rob_bytes;
   return d;
 }
 
 std::vector<Block> blocks(const Design& d, const Table& t) {
-  return calibrated(raw_blocks(d, nullptr, t), d.clock_hz, d.lpe, t);
+  return in_units(raw_blocks(d, nullptr, t), d.clock_hz);
 }
 
 Totals totals(const std::vector<Block>& bs, const Table& t) {
@@ -236,7 +225,7 @@ RunEnergy run_energy(const Design& d, const Counters& c, uint64_t cycles, const 
   Counts cs;
   for (const auto& [k, v] : c) cs.m.emplace(k, v);
   RunEnergy r;
-  r.blocks = calibrated(raw_blocks(d, &cs, t), d.clock_hz, d.lpe, t);
+  r.blocks = in_units(raw_blocks(d, &cs, t), d.clock_hz);
   r.design = totals(r.blocks, t);
   r.seconds = double(cycles) / d.clock_hz;
   for (const Block& b : r.blocks) (b.backing ? r.backing_dynamic_uj : r.dynamic_uj) += b.dynamic_uj;

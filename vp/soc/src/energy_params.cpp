@@ -24,8 +24,8 @@ results::EnergyRecord energy_record(const ParamSet& p, const std::vector<std::pa
   const energy::RunEnergy e = energy::run_energy(energy_design(p), counters, cycles);
   results::EnergyRecord r;
   r.model =
-      "16 nm per-event model, calibrated to the paper's ASIC w/ Tigris and ArboristAccel design points; "
-      "other configurations are predictions (docs/energy.md)";
+      "16 nm per-event model from literature estimates, not fitted to the paper: every figure is a "
+      "prediction (docs/energy.md)";
   r.energy_per_query_uj = e.energy_uj;
   r.dynamic_uj = e.dynamic_uj;
   r.static_uj = e.static_uj;

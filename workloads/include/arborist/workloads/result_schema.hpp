@@ -203,8 +203,8 @@ struct Phase {
   bool operator==(const Phase& o) const { return cycles == o.cycles && ms == o.ms; }
 };
 
-// The energy model's figures for a chip query (docs/energy.md); calibrated to the paper's two
-// 16 nm design points, a prediction for every other configuration.
+// The energy model's figures for a chip query (docs/energy.md): predictions from 16 nm
+// literature estimates, none fitted to the paper.
 struct EfficiencyRecord {  // E = speedup x V_baseline / V against --baseline's result
   std::string baseline;    // --baseline as given
   double speedup = 0.0, power = 0.0, area = 0.0;

@@ -34,7 +34,6 @@ struct Design {
   unsigned ttus = 0, bus = 0, bu_lanes = 1, min_connect = 0, collision = 0;
   unsigned tree_units = 1, qid_lanes = 1;
   bool toolbox = false;             // Manager, Split Detector, Commit Arbiter (more than one Tree Unit)
-  unsigned lpe = 0;                 // the LPE and HQD (none in the VP yet): the calibrated lpe+hqd block
   unsigned bfifo_in_per_cycle = 0;  // Balance FIFO (0: none)
   bool ncache = false;
 };

@@ -2,20 +2,11 @@
 // THE table of the energy, power and area model (docs/energy.md): every constant the model uses,
 // in one place, with its source. Plain C++: no SystemC.
 //
-// Two kinds of constants:
-//  * Priors: 16 nm estimates of each event's energy, each block's area and leakage, from the
-//    sources named beside them. They set the model's shape: how a block scales with bank width,
-//    capacity and unit count, and the blocks' weights against each other.
-//  * Calibration: two scale factors that multiply the priors (fixed by ASIC w/ Tigris) and the
-//    area and power of the blocks the VP does not model yet (the LPE beside its reorder buffer,
-//    and the Hierarchical Query Distributor: what the full ArboristAccel design point leaves),
-//    so that the model's totals reproduce the paper's two synthesised 16 nm design points. The
-//    table IS calibrated: its totals are fitted, not independent estimates. The four values are
-//    derived, not chosen: `arborist-energy-calibrate` (vp/energy/tools/energy_calibrate.cpp)
-//    recomputes them from the priors and prints the derivation; docs/energy.md shows it;
-//    tests/vp/energy checks the two points.
-//
-// Every other configuration's figures are predictions of this calibrated model.
+// Its constants are 16 nm estimates of each event's energy and each block's area and leakage,
+// from the sources named beside them; nothing in it is fitted to the paper's results. Every
+// figure the model gives is a prediction from these estimates and the configuration's
+// parameters. The paper's synthesised design points stand beside the model's in a report's
+// comparison column only (tests/bench/energy_report.sh, docs/energy.md).
 namespace arborist::vp::energy {
 
 struct Table {
@@ -23,7 +14,7 @@ struct Table {
   // Horowitz, "Computing's energy problem", ISSCC 2014 (45 nm): SRAM 64-bit read 10 pJ (8 KB),
   // 20 pJ (32 KB), 100 pJ (1 MB); fp32 add 0.9 pJ, fp32 mult 3.7 pJ, int32 add 0.1 pJ.
   // Scaled to 16 nm by 0.3 (45 -> 16 nm dynamic energy, order of Stillmaker & Baas, "Scaling
-  // equations ... 180 nm to 7 nm", Integration 2017); the calibration absorbs its error.
+  // equations ... 180 nm to 7 nm", Integration 2017).
   double tech_energy_scale = 0.3;
 
   // ---- SRAM macros (per access; energy ~ width x sqrt(bank capacity), CACTI-like) --------
@@ -83,15 +74,6 @@ struct Table {
   // busy this fraction of the cycles (a common default toggle assumption).
   double design_activity = 0.5;
 
-  // ---- calibration (derived by arborist-energy-calibrate; docs/energy.md) ------------------
-  // ASIC w/ Tigris (the asic-tigris preset) fixes the scales of every modelled block's priors:
-  double area_scale = 0.46975;   // area: calibrated / prior
-  double power_scale = 0.93235;  // leakage, peak and per-event energy: calibrated / prior
-  // The full design (asic-tigris+pqr+toolbox plus the LPE, energy::with_lpe) fixes what the
-  // modelled blocks leave of its totals: the LPE and HQD (the VP has neither yet), as one block
-  // of constant power (counted as static: no counters drive it).
-  double lpe_hqd_area_mm2 = 0.48459;
-  double lpe_hqd_power_mw = 240.41;
 };
 
 inline constexpr Table kTable{};
