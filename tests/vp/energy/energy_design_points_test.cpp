@@ -7,19 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "arborist/vp/energy/energy_model.hpp"
-#include "arborist/vp/soc/accel_params.hpp"
-#include "arborist/vp/soc/arborist_soc.hpp"
 #include "arborist/vp/soc/energy_params.hpp"
 
 namespace arborist::vp {
 namespace {
-
-energy::Design preset_design(const std::string& preset) {
-  ParamSet p;
-  declare_platform_params(p);
-  apply_preset(p, preset);
-  return energy_design(p);
-}
 
 double kib(const energy::Design& d, const std::string& name) {
   double k = 0;
@@ -31,7 +22,7 @@ double kib(const energy::Design& d, const std::string& name) {
 TEST(EnergyDesignPoints, TheToolboxPresetIsThePapersHardwareConfiguration) {
   // 8 heaps of 2 KB, 64 TTUs and 64 BUs, a 2 KB top-tree and 1 KB bucket cache, a 32-bank 256 KB
   // Point Memory, a 16 KB neighbour cache, a 768 B Balance FIFO, 8 min-connect and 8 collision units.
-  const energy::Design toolbox = preset_design("asic-tigris+pqr+toolbox");
+  const energy::Design toolbox = preset_energy_design("asic-tigris+pqr+toolbox");
   EXPECT_EQ(toolbox.tree_units, 8u);
   EXPECT_DOUBLE_EQ(kib(toolbox, "heap"), 16.0);
   EXPECT_EQ(toolbox.ttus, 64u);
@@ -52,13 +43,13 @@ TEST(EnergyDesignPoints, EachAblationStepAddsArea) {
   const char* steps[] = {"asic-tigris", "asic-tigris+pqr", "asic-tigris+pqr+toolbox"};
   energy::Totals last;
   for (const char* s : steps) {
-    const energy::Totals t = energy::totals(energy::blocks(preset_design(s)));
+    const energy::Totals t = energy::totals(energy::blocks(preset_energy_design(s)));
     EXPECT_GT(t.area_mm2, last.area_mm2) << s;
     EXPECT_GT(t.design_power_mw, 0.0) << s;
     last = t;
   }
   const energy::Totals lpe =
-      energy::totals(energy::blocks(energy::with_lpe(preset_design("asic-tigris+pqr+toolbox"))));
+      energy::totals(energy::blocks(energy::with_lpe(preset_energy_design("asic-tigris+pqr+toolbox"))));
   EXPECT_GT(lpe.area_mm2, last.area_mm2);
 }
 

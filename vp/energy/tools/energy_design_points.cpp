@@ -7,24 +7,10 @@
 #include <cstring>
 #include <string>
 
-#include "arborist/vp/common/params.hpp"
 #include "arborist/vp/energy/energy_model.hpp"
-#include "arborist/vp/soc/accel_params.hpp"
-#include "arborist/vp/soc/arborist_soc.hpp"
 #include "arborist/vp/soc/energy_params.hpp"
 
 using namespace arborist::vp;
-
-namespace {
-
-energy::Design preset_design(const std::string& preset) {
-  ParamSet p;
-  declare_platform_params(p);
-  apply_preset(p, preset);
-  return energy_design(p);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   const bool list_blocks = argc > 1 && std::strcmp(argv[1], "--blocks") == 0;
@@ -37,10 +23,10 @@ int main(int argc, char** argv) {
     const char* name;
     energy::Design design;
   } designs[] = {
-      {"asic-tigris", preset_design("asic-tigris")},
-      {"asic-tigris+pqr", preset_design("asic-tigris+pqr")},
-      {"asic-tigris+pqr+toolbox", preset_design("asic-tigris+pqr+toolbox")},
-      {"asic-tigris+pqr+toolbox+lpe-rob", energy::with_lpe(preset_design("asic-tigris+pqr+toolbox"))},
+      {"asic-tigris", preset_energy_design("asic-tigris")},
+      {"asic-tigris+pqr", preset_energy_design("asic-tigris+pqr")},
+      {"asic-tigris+pqr+toolbox", preset_energy_design("asic-tigris+pqr+toolbox")},
+      {"asic-tigris+pqr+toolbox+lpe-rob", energy::with_lpe(preset_energy_design("asic-tigris+pqr+toolbox"))},
   };
   for (const auto& d : designs) {
     const std::vector<energy::Block> bs = energy::blocks(d.design);

@@ -1,5 +1,7 @@
 #include "arborist/vp/soc/energy_params.hpp"
 
+#include "arborist/vp/soc/accel_params.hpp"
+#include "arborist/vp/soc/arborist_soc.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -10,6 +12,13 @@ energy::Design energy_design(const ParamSet& p) {
   r.flag = [&p](const std::string& n) { return p.get_bool(n); };
   r.real = [&p](const std::string& n) { return p.get_double(n); };
   return energy::design_from_params(r);
+}
+
+energy::Design preset_energy_design(const std::string& preset) {
+  ParamSet p;
+  declare_platform_params(p);
+  apply_preset(p, preset);
+  return energy_design(p);
 }
 
 EnergyBaseline read_energy_baseline(const std::string& path) {

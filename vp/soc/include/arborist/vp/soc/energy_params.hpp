@@ -14,6 +14,8 @@
 namespace arborist::vp {
 
 energy::Design energy_design(const ParamSet& p);
+// The design of a preset: the platform's parameters, the preset applied (InputError for an unknown one).
+energy::Design preset_energy_design(const std::string& preset);
 
 // What --baseline FILE gives the efficiency metric: another chip query's latency, design power, area.
 struct EnergyBaseline {
