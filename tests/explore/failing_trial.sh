@@ -2,12 +2,7 @@
 # failing_trial.sh VP SPEC DIR: a trial whose point fails is a FAIL trial with its error, counted
 # against the budget, and the search goes on; --trials extends a finished study. Counted from
 # the storage: 4 trials, numbers 0..3; the failed ones drew the one Tree Unit the planner refuses.
-set -u
-vp="$1"; spec="$2"; dir="$3"
-fail() { echo "FAIL: $*"; exit 1; }
-rm -rf "$dir"; mkdir -p "$dir"
-py="${ARBORIST_PYTHON:-python3}"
-"$py" -c 'import optuna' 2>/dev/null || py=/usr/bin/python3
+source "$(dirname "$0")/common.sh"
 "$vp" explore "$spec" --study "$dir/s" --no-plot >"$dir/first.out" 2>"$dir/first.log" || fail "$(cat "$dir/first.log")"
 "$vp" explore "$spec" --study "$dir/s" --trials 4 --no-plot >"$dir/out" 2>"$dir/log" || fail "$(cat "$dir/log")"
 grep -q "2 of 4 trials done" "$dir/log" || fail "the extension did not resume: $(head -1 "$dir/log")"

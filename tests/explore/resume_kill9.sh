@@ -4,12 +4,7 @@
 # once, all complete, the interrupted trial finished with the parameters it had drawn, no point
 # twice in the store, a non-empty Pareto front. An uninterrupted study of the same spec and
 # sampler seed gives the same trials (parameters and objectives) and the same front.
-set -u
-vp="$1"; spec="$2"; dir="$3"
-fail() { echo "FAIL: $*"; exit 1; }
-rm -rf "$dir"; mkdir -p "$dir"
-py="${ARBORIST_PYTHON:-python3}"
-"$py" -c 'import optuna' 2>/dev/null || py=/usr/bin/python3
+source "$(dirname "$0")/common.sh"
 budget="$(sed -n 's/^budget = \([0-9]*\).*/\1/p' "$spec")"
 
 "$vp" explore "$spec" --study "$dir/a" --no-plot >"$dir/first.log" 2>&1 &
