@@ -15,6 +15,7 @@ add_subdirectory(debug)
 add_subdirectory(kdtree)
 add_subdirectory(pqr)
 add_subdirectory(toolbox)
+add_subdirectory(lpe)
 add_subdirectory(control)
 # The RTL of blocks, Verilated, behind the same interfaces (rtl/).
 add_subdirectory(${PROJECT_SOURCE_DIR}/rtl ${CMAKE_BINARY_DIR}/rtl)

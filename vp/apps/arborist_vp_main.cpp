@@ -201,6 +201,10 @@ po::options_description run_options() {
        "test switches of the plan firmware: 1 poll STATUS instead of WFI, 2 write START twice, 4 program no spill "
        "regions, 8 compute until the interrupt handler runs, 16 ABORT after a delay loop, 32 ABORT at a host "
        "build's interrupt, 64 never answer a host build")
+      ("lookahead", value("L"),
+       "LOOKAHEAD, the Look-ahead Planning Engine's depth: wavefront nodes issued beyond the committed head, 0 to "
+       "CAPS.MAX_LOOKAHEAD (default: the workload's L on a chip with the LPE, accel.lpe.enabled, for a planner it "
+       "runs; else 0)")
       ("kd-build", po::value<std::string>()->value_name("WHO")->default_value("chip"),
        "who builds the KD-tree, at BUILD and at each IAFMT/IABFMT rebuild: chip (the on-chip constructor) or host "
        "(the firmware on the RV32 core, PLANNER_OPTS.KD_HOST_BUILD; its time counts in BUILD)");
@@ -290,6 +294,9 @@ uint32_t chip_variant(const std::string& planner) {
   if (planner == "iabfmt") return static_cast<uint32_t>(regmap::Variant::IABFMT);
   throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist, bfmt, iafmt, iabfmt)");
 }
+
+// The variants the Look-ahead Planning Engine runs (the rest take LOOKAHEAD = 0).
+bool lpe_runs(uint32_t variant) { return variant == static_cast<uint32_t>(regmap::Variant::FMT); }
 
 // The planner flags (those of `arborist plan`, the workload's defaults applied) as the control
 // layer's registers; the chip's own bounds are checked here.
@@ -527,6 +534,14 @@ int run(int argc, char** argv) {
     query.planner_opts =
         regmap::set<regmap::field::PLANNER_OPTS_KD_HOST_BUILD>(query.planner_opts, kd_build == "host" ? 1u : 0u);
     query.kd_bucket_size = static_cast<uint32_t>(params.get_unsigned("accel.kd.bucket_size"));
+    if (given(vm, "lookahead"))
+      query.lookahead = static_cast<uint32_t>(parse_integer("--lookahead", vm["lookahead"].as<std::string>(), 0, 255));
+    else if (params.get_bool("accel.lpe.enabled") && lpe_runs(query.variant))
+      query.lookahead = static_cast<uint32_t>(problem.workload.spec.lookahead);
+    provenance.planner = planner_provenance(planner_flags.with_defaults(problem.workload.spec),
+                                            {{"kd_build", kd_build},
+                                             {"plan_flags", std::to_string(query.flags)},
+                                             {"lookahead", std::to_string(query.lookahead)}});
     if (!quiet && rounded_any(problem))
       std::fprintf(stderr, "arborist-vp: rounded to float32 (the chip's format): %s\n",
                    rounding_summary(problem).c_str());

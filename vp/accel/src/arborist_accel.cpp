@@ -149,7 +149,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   regs.set_hw(rm::Reg::POINT_MEM_BYTES, static_cast<uint32_t>(cfg.point_mem.size_bytes));
   regs.set_hw(rm::Reg::MAP_MEM_BYTES, static_cast<uint32_t>(cfg.map_mem.size_bytes));
   regs.set_hw(rm::Reg::CAPS, rm::make<rm::field::CAPS_MAX_TREES>(cfg.tree_units) | rm::make<rm::field::CAPS_MAX_DIMS>(rm::ARBORIST_MAX_DIMS) |
-                                 rm::make<rm::field::CAPS_MAX_LOOKAHEAD>(0));
+                                 rm::make<rm::field::CAPS_MAX_LOOKAHEAD>(control.decoder_limits().max_lookahead));
   regs.on_command([this](rm::Reg r, uint32_t bits, const sc_core::sc_time& d) { control.command(r, bits, d); });
   regs.on_write([this](rm::Reg r, uint32_t v) { on_write(r, v); });
   // Configuration registers (VARIANT .. HOST_KD_BYTES) are frozen while a query runs.

@@ -48,6 +48,8 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, const Config& cfg, const 
       b_(b),
       valid_fifo_(pqr::BoundedFifo::Config{cfg.valid_entries, cfg.clock}),
       list_entries_(std::max(1u, cfg.list_entries)) {
+  robs_.assign(std::max<size_t>(1, b_.trees.size()), lpe::ReorderBuffer(cfg.lpe));
+  spec_.resize(robs_[0].capacity());
   SC_HAS_PROCESS(ControlUnit);
   SC_THREAD(thread);
 }
@@ -152,7 +154,8 @@ DecoderLimits ControlUnit::decoder_limits() const {
   lim.state_mem_bytes = cfg_.state_mem_bytes;
   lim.map_mem_bytes = cfg_.map_mem_bytes;
   lim.max_trees = cfg_.max_trees;
-  lim.max_lookahead = 0;
+  lim.max_lookahead = lpe::ReorderBuffer::max_lookahead(cfg_.lpe);
+  lim.lookahead_variants_mask = 1u << static_cast<uint32_t>(rm::Variant::FMT);
   lim.max_hist_bins = cfg_.max_hist_bins;
   lim.variants_mask = cfg_.variants_mask;
   lim.kd_bucket_size = cfg_.kd_bucket_size;
@@ -421,6 +424,11 @@ uint32_t ControlUnit::execute_window(size_t b, size_t e, bool reverse, bool impr
   min_connect_window(b, e);
   for (size_t i = b; i < e; ++i)
     if (!xs_[i].ch.ok) return bus_error("the min-connect units");
+  if (defer_edges_) return 0;  // the LPE checks edges at commit
+  return check_edges(b, e, reverse, improving_only);
+}
+
+uint32_t ControlUnit::check_edges(size_t b, size_t e, bool reverse, bool improving_only) {
   // The collision checks of the chosen edges (y*'s point read from Point Memory first).
   cd_req_.clear();
   checks_.clear();
@@ -710,6 +718,38 @@ void ControlUnit::collect_counters(CounterList& list) const {
   list.add("accel.control.list_stalled", list_stalled_);
   list.add("accel.control.list_stall_cycles", list_stall_cycles_);
   valid_fifo_.add_counters(list, "accel.pqr.valid_fifo");
+  if (q_.lookahead > 0) collect_lpe_counters(list);
+}
+
+void ControlUnit::collect_lpe_counters(CounterList& list) const {
+  lpe::ReorderBuffer::Counters sum;
+  for (const lpe::ReorderBuffer& r : robs_) {
+    const auto& c = r.counters();
+    sum.issued += c.issued;
+    sum.committed += c.committed;
+    sum.flushed += c.flushed;
+    sum.order_mismatches += c.order_mismatches;
+    sum.choice_mismatches += c.choice_mismatches;
+    sum.window_full += c.window_full;
+    sum.window_full_cycles += c.window_full_cycles;
+    sum.peak_in_flight = std::max(sum.peak_in_flight, c.peak_in_flight);
+    sum.wraps += c.wraps;
+  }
+  lpe::ReorderBuffer total(cfg_.lpe);
+  total.counters() = sum;
+  total.add_counters(list, "accel.lpe.rob");
+  list.add("accel.lpe.lookahead", q_.lookahead);
+  // Committed entries whose speculation held (no mismatch of either kind), per million committed.
+  const uint64_t bad = sum.order_mismatches + sum.choice_mismatches;
+  list.add("accel.lpe.success_ppm",
+           sum.committed + sum.order_mismatches ? (sum.committed - std::min(sum.committed, sum.choice_mismatches)) *
+                                                      1000000u / (sum.committed + sum.order_mismatches)
+                                                : 0);
+  list.add("accel.lpe.mismatches", bad);
+  list.add("accel.lpe.validated_x", lpe_validated_x_);
+  list.add("accel.lpe.dropped_x", lpe_dropped_x_);
+  list.add("accel.lpe.validation_refetches", lpe_validation_refetches_);
+  list.add("accel.lpe.squashed_after_goal", lpe_goal_squashed_);
 }
 
 void ControlUnit::reset_counters() {
@@ -719,6 +759,8 @@ void ControlUnit::reset_counters() {
   list_chunks_ = list_stalled_ = list_stall_cycles_ = 0;
   host_builds_ = host_wait_cycles_ = host_bytes_out_ = host_bytes_in_ = 0;
   valid_fifo_.reset_counters();
+  for (lpe::ReorderBuffer& r : robs_) r.reset_counters();
+  lpe_validation_refetches_ = lpe_validated_x_ = lpe_dropped_x_ = lpe_goal_squashed_ = 0;
 }
 
 void ControlUnit::finish(uint32_t code, const sc_time& t) {

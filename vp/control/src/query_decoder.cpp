@@ -142,6 +142,11 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
     return fail(ErrorCode::BAD_CONFIG,
                 "LOOKAHEAD " + std::to_string(q.lookahead) + " exceeds CAPS.MAX_LOOKAHEAD " + std::to_string(lim.max_lookahead),
                 off(Reg::LOOKAHEAD));
+  if (q.lookahead > 0 && !(lim.lookahead_variants_mask >> static_cast<uint32_t>(variant) & 1u))
+    return fail(ErrorCode::BAD_CONFIG,
+                std::string("LOOKAHEAD ") + std::to_string(q.lookahead) + ": the Look-ahead Planning Engine does not run " +
+                    rm::to_string(variant) + " (LOOKAHEAD must be 0)",
+                off(Reg::LOOKAHEAD));
   if (uses_trees(variant) && q.split_histogram && (bins_log2 == 0 || q.hist_bins > lim.max_hist_bins))
     return fail(ErrorCode::BAD_CONFIG,
                 "PLANNER_OPTS.HIST_BINS_LOG2 " + std::to_string(bins_log2) + " gives " + std::to_string(q.hist_bins) +

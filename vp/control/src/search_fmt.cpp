@@ -17,6 +17,7 @@ using sc_core::sc_time;
 using TU = TreeUnitIf;
 
 uint32_t ControlUnit::search_fmt(sc_time& t) {
+  if (q_.lookahead > 0) return search_fmt_lpe(t);
   TU& tree = *b_.trees[0];
   const auto tree_error = [this] { return bus_error("the Tree Unit"); };
   // State writes carry only the fields they change (byte enables): no read-modify-write.
@@ -46,27 +47,34 @@ uint32_t ControlUnit::search_fmt(sc_time& t) {
     if (const uint32_t e = execute_step(false, false)) return e;
     // Commit: each connected x becomes New (at its own completion), z leaves the open set,
     // the new nodes enter it.
-    fresh_.clear();
-    for (size_t i = 0; i < nx_; ++i) {
-      StepX& x = xs_[i];
-      if (!x.edge_free) continue;
-      st = NodeState{x.ch.cost, x.ch.parent, 0, static_cast<uint32_t>(NodeSet::New)};
-      if (tree.write_fields(x.v->slot, st, TU::kG | TU::kParent | TU::kFlags, x.t) != TU::Status::Ok)
-        return tree_error();
-      fresh_.push_back({x.v->slot, x.ch.cost, x.ch.parent});
-    }
-    t = step_end(t);
-    if (tree.pop(t) != TU::Status::Ok) return tree_error();
-    if (tree.write_fields(z, set_flags(NodeSet::Closed), TU::kFlags, t) != TU::Status::Ok) return tree_error();
-    for (const Fresh& f : fresh_) {
-      t += cfg_.clock.cycles(cfg_.commit_cycles);
-      if (tree.write_fields(f.slot, set_flags(NodeSet::Open), TU::kFlags, t) != TU::Status::Ok) return tree_error();
-      const TU::Status ps = tree.push(f.g, f.slot, t);
-      if (ps == TU::Status::HeapFull)
-        return error(ErrorCode::CAPACITY_HEAP, "the open set outgrew the heap SRAM and its spill region (HEAP_SPILL_BYTES)");
-      if (ps != TU::Status::Ok) return tree_error();
-    }
+    if (const uint32_t e = commit_fmt_step(tree, z, true, t)) return e;
     sync(t);
+  }
+  return 0;
+}
+
+uint32_t ControlUnit::commit_fmt_step(TreeUnitIf& tree, Slot z, bool pop, sc_time& t) {
+  const auto tree_error = [this] { return bus_error("the Tree Unit"); };
+  const auto set_flags = [](NodeSet s) { return NodeState{0.0f, accel::kNoSlot, 0, static_cast<uint32_t>(s)}; };
+  fresh_.clear();
+  for (size_t i = 0; i < nx_; ++i) {
+    StepX& x = xs_[i];
+    if (!x.edge_free) continue;
+    const NodeState st{x.ch.cost, x.ch.parent, 0, static_cast<uint32_t>(NodeSet::New)};
+    if (tree.write_fields(x.v->slot, st, TU::kG | TU::kParent | TU::kFlags, x.t) != TU::Status::Ok)
+      return tree_error();
+    fresh_.push_back({x.v->slot, x.ch.cost, x.ch.parent});
+  }
+  t = step_end(t);
+  if (pop && tree.pop(t) != TU::Status::Ok) return tree_error();
+  if (tree.write_fields(z, set_flags(NodeSet::Closed), TU::kFlags, t) != TU::Status::Ok) return tree_error();
+  for (const Fresh& f : fresh_) {
+    t += cfg_.clock.cycles(cfg_.commit_cycles);
+    if (tree.write_fields(f.slot, set_flags(NodeSet::Open), TU::kFlags, t) != TU::Status::Ok) return tree_error();
+    const TU::Status ps = tree.push(f.g, f.slot, t);
+    if (ps == TU::Status::HeapFull)
+      return error(ErrorCode::CAPACITY_HEAP, "the open set outgrew the heap SRAM and its spill region (HEAP_SPILL_BYTES)");
+    if (ps != TU::Status::Ok) return tree_error();
   }
   return 0;
 }

@@ -63,6 +63,7 @@ void declare_accel_params(ParamSet& p) {
   CollisionDetector::declare_params(p, "accel.collision");
   Dma::declare_params(p, "accel.dma");
   ControlUnit::declare_params(p, "accel.control");
+  lpe::ReorderBuffer::declare_params(p, "accel.lpe");
   kdtree::BatchSampler::declare_params(p, "accel.sampler");
 }
 
@@ -111,6 +112,7 @@ ArboristAccel::Config accel_config(const ParamSet& p, uint64_t ram_base, uint64_
   c.dma = Dma::read_params(p, "accel.dma", c.clock);
   c.models = ArboristAccel::read_models([&p](const std::string& n) { return p.get(n); });
   c.control = ControlUnit::read_params(p, "accel.control", c.clock);
+  c.control.lpe = lpe::ReorderBuffer::read_params(p, "accel.lpe");
   // The storage a neighbour list in flight has: the ring with the neighbour cache, else the
   // list FIFO; the query identifier and the min-connect path are bounded by it.
   const pqr::BoundedFifo::Config list_fifo = pqr::BoundedFifo::read_params(p, "accel.pqr.list_fifo", c.clock);
@@ -136,6 +138,9 @@ const std::vector<Preset>& presets() {
       {"asic-tigris+pqr+toolbox", "Arborist on Tigris + PQR with the Arborist Toolbox: eight Tree Units, the Manager, the Split Detector and the Commit Arbiter",
        {{"accel.pqr.ncache.enabled", "true"}, {"accel.pqr.bfifo.enabled", "true"}, {"accel.pqr.qid.enabled", "true"},
         {"accel.tree.units", "8"}}},
+      {"arborist-accel", "ArboristAccel as the paper configures it: Arborist on Tigris + PQR, the Arborist Toolbox (eight Tree Units) and the Look-ahead Planning Engine (a 128 B reorder buffer per Tree Unit); L defaults to the workload's",
+       {{"accel.pqr.ncache.enabled", "true"}, {"accel.pqr.bfifo.enabled", "true"}, {"accel.pqr.qid.enabled", "true"},
+        {"accel.tree.units", "8"}, {"accel.lpe.enabled", "true"}}},
   };
   return list;
 }

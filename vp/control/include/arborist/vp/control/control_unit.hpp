@@ -33,6 +33,7 @@
 #include "arborist/vp/common/timeline.hpp"
 #include "arborist/vp/kdtree/batch_sampler_if.hpp"
 #include "arborist/vp/kdtree/kd_if.hpp"
+#include "arborist/vp/lpe/reorder_buffer.hpp"
 #include "arborist/vp/memory/dma_if.hpp"
 #include "arborist/vp/memory/point_memory_if.hpp"
 #include "arborist/vp/pqr/balance_fifo_if.hpp"
@@ -102,6 +103,7 @@ class ControlUnit : public sc_core::sc_module {
     // time has run this far ahead: its own period, not the core's quantum, so when it sees an
     // ABORT (at its first resume after the write) does not depend on core.quantum_ns.
     sc_core::sc_time sync_period = sc_core::sc_time(1, sc_core::SC_US);
+    lpe::ReorderBuffer::Config lpe;  // the Look-ahead Planning Engine's reorder buffer (one per Tree Unit)
   };
 
   // Its own parameters under `prefix` (accel.control), their defaults this Config's; the
@@ -196,6 +198,12 @@ class ControlUnit : public sc_core::sc_module {
   uint32_t search(sc_core::sc_time& t);
   // The variants' policies on the shared datapath, one file each (search_<variant>.cpp).
   uint32_t search_fmt(sc_core::sc_time& t);
+  // FMT* with LOOKAHEAD > 0 (lookahead_fmt.cpp): the Look-ahead Planning Engine's stages on the
+  // first Tree Unit's reorder buffer, a time-ordered scheduler of issue and commit.
+  uint32_t search_fmt_lpe(sc_core::sc_time& t);
+  // FMT*'s commit of the step's x's (xs_[0, nx_)) on `tree`: the connected x's New, z closed
+  // (popped first when `pop`), the new nodes open and pushed. t: from the step's issue to the end.
+  uint32_t commit_fmt_step(TreeUnitIf& tree, accel::Slot z, bool pop, sc_core::sc_time& t);
   uint32_t search_arborist(sc_core::sc_time& t);
   uint32_t search_bfmt(sc_core::sc_time& t);
   // IAFMT*/IABFMT* (search_informed.cpp): the iterations after the first search and its
@@ -272,6 +280,8 @@ class ControlUnit : public sc_core::sc_module {
   uint32_t execute_step(bool reverse, bool improving_only);
   // execute_step on the x's [b, e), at most valid_entries of them (the valid-query buffer).
   uint32_t execute_window(size_t b, size_t e, bool reverse, bool improving_only);
+  // The collision checks of the x's [b, e) chosen edges (x.checked, x.edge_free, x.t).
+  uint32_t check_edges(size_t b, size_t e, bool reverse, bool improving_only);
   // Min-connect of the window's x's. A list longer than list_entries cannot be held whole: it
   // is scanned in chunks of list_entries, chunk k entering the storage as chunk k-1's scan
   // frees it (its producer stalls meanwhile); the chunks' choices combine as one scan's.
@@ -282,6 +292,20 @@ class ControlUnit : public sc_core::sc_module {
   void sync(sc_core::sc_time& t);
   // --timeline: the counters at absolute time `at` (expansions, valid queries, open nodes).
   void sample_counters(const sc_core::sc_time& at);
+
+  // The Look-ahead Planning Engine: a reorder buffer per Tree Unit, and what each entry
+  // computed at issue (the valid-query buffer's x's, their lists and min-connect choices).
+  struct Spec {
+    std::vector<pqr::ValidQuery> valid;
+    std::vector<StepX> xs;
+    size_t nx = 0;
+    std::vector<MinConnectIf::Choice> chosen;  // the choices of the speculation, kept for validation
+  };
+  std::vector<lpe::ReorderBuffer> robs_;
+  std::vector<Spec> spec_;
+  bool defer_edges_ = false;  // execute_window: no collision checks (the LPE checks at commit)
+  uint64_t lpe_validation_refetches_ = 0, lpe_validated_x_ = 0, lpe_dropped_x_ = 0, lpe_goal_squashed_ = 0;
+  void collect_lpe_counters(CounterList& list) const;
 
   Config cfg_;
   Blocks b_;

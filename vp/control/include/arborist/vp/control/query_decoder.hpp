@@ -16,6 +16,7 @@ struct DecoderLimits {
   uint64_t point_mem_bytes = 0, state_mem_bytes = 0, map_mem_bytes = 0;
   uint32_t max_trees = 1;       // Tree Units instantiated (CAPS.MAX_TREES)
   uint32_t max_lookahead = 0;   // CAPS.MAX_LOOKAHEAD
+  uint32_t lookahead_variants_mask = 0;  // the variants the Look-ahead Planning Engine runs (bit per Variant)
   uint32_t max_hist_bins = 1024;  // the Split Detector's bins per axis
   uint32_t variants_mask = 1u << 0;  // the variants this control layer runs (bit per Variant)
   uint32_t kd_bucket_size = 32;      // the KD-tree's leaf bucket size (the host-build buffer's size)
