@@ -148,6 +148,11 @@ void NeighbourCache::read_list(Slot owner, std::vector<NeighbourEntry>& out, std
     return;
   }
   const Tag tag = *it->second;
+  // A list still being written is read once it is in (a hit on an in-flight fill).
+  if (const sc_time at_abs = sc_core::sc_time_stamp() + t; at_abs < tag.ready) {
+    ++c_.fill_waits;
+    t = tag.ready - sc_core::sc_time_stamp();
+  }
   out.resize(tag.length);
   transfer(false, tag.start, out.data(), tag.length, t, nullptr, &at);
   ++c_.lists_read;
@@ -226,7 +231,7 @@ bool NeighbourCache::write(Slot owner, const std::vector<NeighbourEntry>& list, 
   if (n > 0) transfer(true, start, const_cast<NeighbourEntry*>(list.data()), n, t, at, written);
   c_.wraps += end / entries_ - start / entries_;
   tail_ = end;
-  tags_.push_back(Tag{owner, start, n});
+  tags_.push_back(Tag{owner, start, n, sc_core::sc_time_stamp() + t});
   by_owner_[owner] = std::prev(tags_.end());
   last_write_[owner] = {end, n};
   ++c_.lists_written;
@@ -249,6 +254,7 @@ void NeighbourCache::add_counters(CounterList& list, const std::string& prefix) 
   list.add(prefix + ".wraps", c_.wraps);
   list.add(prefix + ".spills", c_.spills);
   list.add(prefix + ".releases", c_.releases);
+  list.add(prefix + ".fill_waits", c_.fill_waits);
   list.add(prefix + ".rereferences", c_.rereferences);
   list.add(prefix + ".reuse_distance_sum", c_.reuse_distance_sum);
   list.add(prefix + ".reuse_within_ring", c_.reuse_within_ring);

@@ -107,6 +107,7 @@ class NeighbourCache : public sc_core::sc_module, public NeighbourCacheIf {
     uint64_t wraps = 0;                // times the tail wrapped from the ring's end to its start
     uint64_t spills = 0;               // lists longer than the ring (not cached)
     uint64_t releases = 0;             // resident lists dropped by release() (never read again)
+    uint64_t fill_waits = 0;           // reads of a list whose write was still in flight (they wait for it)
     // Reuse distance of a re-referenced list: the ring entries written between the end of the
     // owner's last write and its lookup (model bookkeeping, over owners written before).
     uint64_t rereferences = 0;         // lookups of an owner whose list was written before
@@ -128,6 +129,7 @@ class NeighbourCache : public sc_core::sc_module, public NeighbourCacheIf {
     accel::Slot owner;
     uint64_t start;  // absolute (ever-increasing) ring position of the first entry
     uint64_t length;
+    sc_core::sc_time ready;  // absolute: when its last burst is in the ring (a read waits for it)
   };
   void drop(std::list<Tag>::iterator it);
   // Issues the bursts covering [start, start + n) (absolute positions), one a cycle.
