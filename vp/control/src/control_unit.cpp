@@ -49,7 +49,8 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, const Config& cfg, const 
       valid_fifo_(pqr::BoundedFifo::Config{cfg.valid_entries, cfg.clock}),
       list_entries_(std::max(1u, cfg.list_entries)) {
   robs_.assign(std::max<size_t>(1, b_.trees.size()), lpe::ReorderBuffer(cfg.lpe));
-  spec_.resize(robs_[0].capacity());
+  spec_.resize(robs_.size() * robs_[0].capacity());
+  lpe_issue_free_.resize(robs_.size());
   SC_HAS_PROCESS(ControlUnit);
   SC_THREAD(thread);
 }
@@ -155,7 +156,8 @@ DecoderLimits ControlUnit::decoder_limits() const {
   lim.map_mem_bytes = cfg_.map_mem_bytes;
   lim.max_trees = cfg_.max_trees;
   lim.max_lookahead = lpe::ReorderBuffer::max_lookahead(cfg_.lpe);
-  lim.lookahead_variants_mask = 1u << static_cast<uint32_t>(rm::Variant::FMT);
+  lim.lookahead_variants_mask =
+      1u << static_cast<uint32_t>(rm::Variant::FMT) | 1u << static_cast<uint32_t>(rm::Variant::ARBORIST);
   lim.max_hist_bins = cfg_.max_hist_bins;
   lim.variants_mask = cfg_.variants_mask;
   lim.kd_bucket_size = cfg_.kd_bucket_size;
@@ -734,6 +736,7 @@ void ControlUnit::collect_lpe_counters(CounterList& list) const {
     sum.window_full_cycles += c.window_full_cycles;
     sum.peak_in_flight = std::max(sum.peak_in_flight, c.peak_in_flight);
     sum.wraps += c.wraps;
+    sum.hits += c.hits;
   }
   lpe::ReorderBuffer total(cfg_.lpe);
   total.counters() = sum;

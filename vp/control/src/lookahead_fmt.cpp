@@ -84,7 +84,7 @@ uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
       const uint64_t seq = rob.tail_seq();
       rob.allocate(top.slot, top.g, now() + tl);
       issue_free = now() + tl;  // the next issue: after this one's pop
-      Spec& sp = spec_[seq % spec_.size()];
+      Spec& sp = spec_of(0, seq);
       sp.nx = 0;
       if (top.slot == goal_slot_) {
         goal_in_flight = true;
@@ -116,7 +116,7 @@ uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
     const sc_time base = now();
     const uint64_t hseq = rob.head_seq();
     const Rob::Entry head = rob.head();
-    Spec& sp = spec_[hseq % spec_.size()];
+    Spec& sp = spec_of(0, hseq);
     tl += cfg_.clock.cycles(cfg_.lpe.validate_cycles);
     bool ok = true, in_order = true;
     if (!tree.empty()) {

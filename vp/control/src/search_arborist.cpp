@@ -52,12 +52,25 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     ControlUnit& cu;
     const uint64_t spill_share;
     Ports(ControlUnit& c, uint64_t share) : cu(c), spill_share(share) {}
-    bool heap_empty(int unit) const override { return cu.b_.trees[unit]->empty(); }
-    SramHeap::Entry heap_top(int unit, sc_time& t) override { return cu.b_.trees[unit]->top_entry(t); }
-    bool heap_pop(int unit, sc_time& t) override { return cu.b_.trees[unit]->pop(t) == TreeUnitIf::Status::Ok; }
-    bool heap_scan(int unit, std::vector<SramHeap::Entry>& out, sc_time& t) override {
-      return cu.b_.trees[unit]->scan(out, t) == TreeUnitIf::Status::Ok;
+    // With the LPE a tree's open set is its heap and its reorder buffer (lookahead_arborist.cpp).
+    bool lpe() const { return cu.q_.lookahead > 0; }
+    bool heap_empty(int unit) const override {
+      return lpe() ? cu.lpe_empty(unsigned(unit)) : cu.b_.trees[unit]->empty();
     }
+    SramHeap::Entry heap_top(int unit, sc_time& t) override {
+      if (!lpe()) return cu.b_.trees[unit]->top_entry(t);
+      bool ok = true;
+      const SramHeap::Entry e = cu.lpe_top(unsigned(unit), t, ok);
+      if (!ok) faults = true;
+      return e;
+    }
+    bool heap_pop(int unit, sc_time& t) override {
+      return lpe() ? cu.lpe_pop(unsigned(unit), t) : cu.b_.trees[unit]->pop(t) == TreeUnitIf::Status::Ok;
+    }
+    bool heap_scan(int unit, std::vector<SramHeap::Entry>& out, sc_time& t) override {
+      return lpe() ? cu.lpe_scan(unsigned(unit), out, t) : cu.b_.trees[unit]->scan(out, t) == TreeUnitIf::Status::Ok;
+    }
+    bool faults = false;  // a flush or an id read behind heap_top failed
     bool read_state(int unit, Slot s, NodeState& st, sc_time& t) override {
       return cu.b_.trees[unit]->read_state(s, st, t) == TreeUnitIf::Status::Ok;
     }
@@ -69,6 +82,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     void heap_begin(int unit) override {
       const uint64_t base = spill_share ? cu.q_.heap_spill_addr + uint64_t(unit) * spill_share : 0;
       cu.b_.trees[unit]->begin_heap(base, spill_share);
+      cu.robs_[unit].begin(cu.q_.lookahead);
     }
     Push heap_push(int unit, float g, Slot s, sc_time& t) override {
       const TreeUnitIf::Status ps = cu.b_.trees[unit]->push(g, s, t);
@@ -91,6 +105,10 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
   const bool tracking = q_.split_histogram;
   mq.tracker = tracking ? b_.split : nullptr;
   m.begin(mq);
+  for (lpe::ReorderBuffer& r : robs_) r.begin(q_.lookahead);
+  std::fill(lpe_issue_free_.begin(), lpe_issue_free_.end(), sc_core::SC_ZERO_TIME);
+  const bool lpe = q_.lookahead > 0;
+  std::vector<char> lpe_hit(b_.trees.size(), 0), lpe_mismatch(b_.trees.size(), 0);
   for (size_t u = 0; u < b_.trees.size(); ++u)
     if (u < trees_max) ports.heap_begin(int(u));
   NodeState st{};
@@ -154,6 +172,16 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (!status_ok || !sel.ok) return bus();
       if (Z.empty()) continue;
     }
+    if (lpe) {
+      // Each top becomes its buffer's head (a hit: it was issued ahead in an earlier round).
+      bool ok = !ports.faults;
+      for (const toolbox::ManagerTop& z : Z) {
+        const unsigned u = unsigned(m.tree(z.tree).unit);
+        lpe_hit[u] = lpe_adopt(u, SramHeap::Entry{z.g, z.z}, t, ok) ? 1 : 0;
+        if (lpe_hit[u]) ++robs_[u].counters().hits;
+      }
+      if (!ok) return bus();
+    }
     m.record_round(Z, cycles(round_start, t));
     if (tl_) tl_->counter(track_, "trees in round", sc_core::sc_time_stamp() + t, Z.size());
     expansions_ += Z.size();
@@ -195,6 +223,17 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (x.edge_free) claims_.push_back({x.v->slot, x.v->state.id, x.ch.cost, x.who.tree, x.ch.parent, x.ch.parent_id});
     }
     t = step_end(end);
+    if (lpe) {
+      // Validation of the hits (Eq. 1 as the round computed it), then the issue ahead of every
+      // expanded tree from the round's start: beside this round's expansion.
+      for (const toolbox::ManagerTop& z : Z) {
+        const unsigned u = unsigned(m.tree(z.tree).unit);
+        lpe_mismatch[u] = lpe_hit[u] && !lpe_choices_hold(u, z.tree) ? 1 : 0;
+      }
+      for (const toolbox::ManagerTop& z : Z)
+        if (const uint32_t e = lpe_issue_ahead(unsigned(m.tree(z.tree).unit), z.tree, sc_core::sc_time_stamp() + issue))
+          return e;
+    }
     c.expand_cycles += cycles(issue, t);
     const sc_time commit_start = t;
 
@@ -202,7 +241,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     // this round and overridden in the same round reopens in the winner's tree.
     for (const toolbox::ManagerTop& z : Z) {
       TreeUnitIf& u = unit_of(z.tree);
-      if (u.pop(t) != TreeUnitIf::Status::Ok) return bus();
+      if (lpe ? !lpe_pop(unsigned(m.tree(z.tree).unit), t) : u.pop(t) != TreeUnitIf::Status::Ok) return bus();
       st = NodeState{0.0f, accel::kNoSlot, 0, NodeState::make_flags(NodeSet::Closed, z.tree)};
       if (u.write_fields(z.z, st, TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok) return bus();
       track(z.tree, z.z, -1);
@@ -225,6 +264,15 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (ps != TreeUnitIf::Status::Ok) return bus();
     }
 
+    if (lpe) {
+      // A hit whose choices moved: the entries issued after it go back into the heap.
+      for (const toolbox::ManagerTop& z : Z) {
+        const unsigned u = unsigned(m.tree(z.tree).unit);
+        if (!lpe_mismatch[u]) continue;
+        ++robs_[u].counters().choice_mismatches;
+        if (const uint32_t e = lpe_flush(u, robs_[u].head_seq(), t)) return e;
+      }
+    }
     // Step 1: each expanded tree tries a split while fewer than NUM_TREES trees live. The
     // Manager counts the live trees once per round: within the splits no tree dies (a split
     // leaves nodes on both sides of its cut) and each split adds one.

@@ -59,6 +59,7 @@ void ReorderBuffer::add_counters(CounterList& list, const std::string& p) const 
   list.add(p + ".window_full_cycles", c_.window_full_cycles);
   list.add(p + ".peak_in_flight", c_.peak_in_flight);
   list.add(p + ".wraps", c_.wraps);
+  list.add(p + ".hits", c_.hits);
 }
 
 void ReorderBuffer::declare_params(ParamSet& p, const std::string& n) {

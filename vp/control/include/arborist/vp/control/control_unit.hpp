@@ -201,6 +201,24 @@ class ControlUnit : public sc_core::sc_module {
   // FMT* with LOOKAHEAD > 0 (lookahead_fmt.cpp): the Look-ahead Planning Engine's stages on the
   // first Tree Unit's reorder buffer, a time-ordered scheduler of issue and commit.
   uint32_t search_fmt_lpe(sc_core::sc_time& t);
+  // Arborist with LOOKAHEAD > 0 (lookahead_arborist.cpp): each Tree Unit's open set is its heap
+  // and its reorder buffer's entries; the Manager reads and pops through this view.
+  bool lpe_empty(unsigned unit) const;
+  // The view's minimum: the head entry, or, when the heap's top or a younger entry comes first
+  // (an order mismatch), the heap's top once the whole buffer is flushed back into it.
+  SramHeap::Entry lpe_top(unsigned unit, sc_core::sc_time& t, bool& ok);
+  bool lpe_pop(unsigned unit, sc_core::sc_time& t);  // the minimum lpe_top gave
+  bool lpe_scan(unsigned unit, std::vector<SramHeap::Entry>& out, sc_core::sc_time& t);
+  // Entries from `seq` to the tail back into the unit's heap (mismatch handling).
+  uint32_t lpe_flush(unsigned unit, uint64_t seq, sc_core::sc_time& t);
+  // The round's top z of `unit` as its buffer's head (popped from the heap unless it is the head
+  // already, speculated). Returns whether the head had been issued ahead (a speculation hit).
+  bool lpe_adopt(unsigned unit, const SramHeap::Entry& z, sc_core::sc_time& t, bool& ok);
+  // Speculative issue for `tree` on `unit` from absolute time `start`, while its window has room.
+  uint32_t lpe_issue_ahead(unsigned unit, uint32_t tree, const sc_core::sc_time& start);
+  // Whether the round's choices for `tree`'s x's (xs_) equal what its head computed at issue.
+  bool lpe_choices_hold(unsigned unit, uint32_t tree) const;
+  std::vector<sc_core::sc_time> lpe_issue_free_;  // per unit: absolute, after its last speculative pop
   // FMT*'s commit of the step's x's (xs_[0, nx_)) on `tree`: the connected x's New, z closed
   // (popped first when `pop`), the new nodes open and pushed. t: from the step's issue to the end.
   uint32_t commit_fmt_step(TreeUnitIf& tree, accel::Slot z, bool pop, sc_core::sc_time& t);
@@ -302,7 +320,8 @@ class ControlUnit : public sc_core::sc_module {
     std::vector<MinConnectIf::Choice> chosen;  // the choices of the speculation, kept for validation
   };
   std::vector<lpe::ReorderBuffer> robs_;
-  std::vector<Spec> spec_;
+  std::vector<Spec> spec_;  // per unit, per entry: spec_of
+  Spec& spec_of(unsigned unit, uint64_t seq) { return spec_[unit * robs_[0].capacity() + seq % robs_[0].capacity()]; }
   bool defer_edges_ = false;  // execute_window: no collision checks (the LPE checks at commit)
   uint64_t lpe_validation_refetches_ = 0, lpe_validated_x_ = 0, lpe_dropped_x_ = 0, lpe_goal_squashed_ = 0;
   void collect_lpe_counters(CounterList& list) const;

@@ -81,12 +81,13 @@ class ReorderBuffer {
     uint64_t window_full_cycles = 0;
     uint64_t peak_in_flight = 0;
     uint64_t wraps = 0;  // allocations that wrapped the ring's index past its end
+    uint64_t hits = 0;   // Arborist: a round's top that had been issued ahead (its speculation used)
   };
   Counters& counters() { return c_; }
   const Counters& counters() const { return c_; }
   void reset_counters() { c_ = Counters{}; }
   // prefix.{issued,committed,flushed,order_mismatches,choice_mismatches,window_full,
-  // window_full_cycles,peak_in_flight,wraps}
+  // window_full_cycles,peak_in_flight,wraps,hits}
   void add_counters(CounterList& list, const std::string& prefix) const;
 
  private:
