@@ -160,6 +160,10 @@ struct StubCache : pqr::NeighbourCacheIf {  // disabled: every Near() is a query
     }
   }
   void release(Slot) override {}
+  bool pin(Slot) override { return false; }
+  void unpin(Slot) override {}
+  uint64_t pinned_entries() const override { return 0; }
+  uint64_t capacity_entries() const override { return 0; }
   void invalidate_all() override {}
 };
 

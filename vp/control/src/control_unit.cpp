@@ -737,6 +737,7 @@ void ControlUnit::collect_lpe_counters(CounterList& list) const {
     sum.peak_in_flight = std::max(sum.peak_in_flight, c.peak_in_flight);
     sum.wraps += c.wraps;
     sum.hits += c.hits;
+    sum.pin_stalls += c.pin_stalls;
   }
   lpe::ReorderBuffer total(cfg_.lpe);
   total.counters() = sum;

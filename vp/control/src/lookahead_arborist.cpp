@@ -36,6 +36,12 @@ bool entry_before(TU& tu, float ga, Slot a, float gb, Slot b, sc_time& t, bool& 
 }
 }  // namespace
 
+void ControlUnit::lpe_reset(unsigned unit) {
+  lpe::ReorderBuffer& rob = robs_[unit];
+  for (uint64_t s = rob.head_seq(); s < rob.tail_seq(); ++s) lpe_unpin(spec_of(unit, s));
+  rob.begin(q_.lookahead);
+}
+
 bool ControlUnit::lpe_empty(unsigned unit) const { return b_.trees[unit]->empty() && robs_[unit].empty(); }
 
 SramHeap::Entry ControlUnit::lpe_top(unsigned unit, sc_time& t, bool& ok) {
@@ -59,6 +65,7 @@ SramHeap::Entry ControlUnit::lpe_top(unsigned unit, sc_time& t, bool& ok) {
 bool ControlUnit::lpe_pop(unsigned unit, sc_time& t) {
   Rob& rob = robs_[unit];
   if (rob.empty()) return b_.trees[unit]->pop(t) == TU::Status::Ok;
+  lpe_unpin(spec_of(unit, rob.head_seq()));  // the round read its lists
   rob.retire();
   return true;
 }
@@ -74,6 +81,7 @@ uint32_t ControlUnit::lpe_flush(unsigned unit, uint64_t seq, sc_time& t) {
   Rob& rob = robs_[unit];
   TU& tu = *b_.trees[unit];
   for (uint64_t s = seq; s < rob.tail_seq(); ++s) {
+    lpe_unpin(spec_of(unit, s));
     t += cfg_.clock.cycles(cfg_.lpe.flush_cycles);
     const TU::Status ps = tu.push(rob.at(s).g, rob.at(s).z, t);
     if (ps == TU::Status::HeapFull)
@@ -94,6 +102,7 @@ bool ControlUnit::lpe_adopt(unsigned unit, const SramHeap::Entry& z, sc_time& t,
   rob.mark_ready(seq, sc_core::sc_time_stamp() + t);
   spec_of(unit, seq).nx = 0;
   spec_of(unit, seq).chosen.clear();
+  spec_of(unit, seq).pins.clear();
   return false;
 }
 
@@ -117,7 +126,7 @@ uint32_t ControlUnit::lpe_issue_ahead(unsigned unit, uint32_t tree, const sc_tim
   const sc_time now = sc_core::sc_time_stamp();
   sc_time tl = std::max(lpe_issue_free_[unit], start) - now;
   float qz[kMaxDims];
-  while (rob.can_issue() && !tu.empty()) {
+  while (rob.can_issue() && !tu.empty() && lpe_pin_room(rob)) {
     tl += cfg_.clock.cycles(cfg_.issue_cycles);
     const SramHeap::Entry s = tu.top_entry(tl);
     if (tu.pop(tl) != TU::Status::Ok) return bus_error("a Tree Unit");
@@ -149,6 +158,7 @@ uint32_t ControlUnit::lpe_issue_ahead(unsigned unit, uint32_t tree, const sc_tim
     sp.chosen.resize(nx_);
     for (size_t i = 0; i < nx_; ++i) sp.chosen[i] = sp.xs[i].ch;
     nx_ = 0;
+    lpe_pin(sp, s.slot);
   }
   return 0;
 }

@@ -32,10 +32,31 @@ using sc_core::sc_time;
 using TU = TreeUnitIf;
 using Rob = lpe::ReorderBuffer;
 
+// Shared by both policies: an entry's lists stay in the neighbour cache until it commits.
+void ControlUnit::lpe_pin(Spec& sp, Slot z) {
+  sp.pins.clear();
+  if (b_.ncache->pin(z)) sp.pins.push_back(z);
+  for (size_t i = 0; i < sp.nx; ++i)
+    if (b_.ncache->pin(sp.xs[i].v->slot)) sp.pins.push_back(sp.xs[i].v->slot);
+}
+
+void ControlUnit::lpe_unpin(Spec& sp) {
+  for (const Slot s : sp.pins) b_.ncache->unpin(s);
+  sp.pins.clear();
+}
+
+bool ControlUnit::lpe_pin_room(lpe::ReorderBuffer& rob) {
+  const uint64_t cap = b_.ncache->capacity_entries();
+  if (cap == 0 || b_.ncache->pinned_entries() * 100 < cap * cfg_.lpe.pin_share_pct) return true;
+  ++rob.counters().pin_stalls;
+  return false;
+}
+
 uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
   TU& tree = *b_.trees[0];
   Rob& rob = robs_[0];
   rob.begin(q_.lookahead);
+  for (Spec& sp : spec_) sp.pins.clear();  // the cache was emptied for this search
   const auto tree_error = [this] { return bus_error("the Tree Unit"); };
   const auto set_flags = [](NodeSet s) { return NodeState{0.0f, accel::kNoSlot, 0, static_cast<uint32_t>(s)}; };
   const auto now = [] { return sc_core::sc_time_stamp(); };
@@ -60,6 +81,7 @@ uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
       const Rob::Entry& e = rob.at(s);
       tl += cfg_.clock.cycles(cfg_.lpe.flush_cycles);
       if (e.z == goal_slot_) goal_in_flight = false;
+      lpe_unpin(spec_of(0, s));
       const TU::Status ps = tree.push(e.g, e.z, tl);
       if (ps == TU::Status::HeapFull)
         return error(ErrorCode::CAPACITY_HEAP, "the open set outgrew the heap SRAM and its spill region (HEAP_SPILL_BYTES)");
@@ -71,7 +93,7 @@ uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
 
   for (;;) {
     if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");
-    const bool can_issue = !goal_in_flight && !tree.empty() && rob.can_issue();
+    const bool can_issue = !goal_in_flight && !tree.empty() && rob.can_issue() && lpe_pin_room(rob);
     const bool commit_due = !rob.empty();
     const sc_time tc = commit_due ? std::max(rob.head().ready, commit_free) : sc_core::SC_ZERO_TIME;
     if (!commit_due && !can_issue) break;  // no path: a result, not an error
@@ -106,6 +128,7 @@ uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
       sp.nx = nx_;
       sp.chosen.resize(nx_);
       for (size_t i = 0; i < nx_; ++i) sp.chosen[i] = sp.xs[i].ch;
+      lpe_pin(sp, top.slot);
       continue;
     }
     const bool window_full = !goal_in_flight && !tree.empty() && !rob.can_issue();
@@ -135,6 +158,7 @@ uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
     }
     if (head.z == goal_slot_) {
       lpe_goal_squashed_ += rob.tail_seq() - hseq - 1;
+      for (uint64_t s = hseq; s < rob.tail_seq(); ++s) lpe_unpin(spec_of(0, s));
       rob.flush_from(hseq + 1);
       rob.retire();
       sum_.found = true;
@@ -206,6 +230,7 @@ uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
       if (a.parent != s.parent || !(a.cost == s.cost)) differs = true;
     }
     if (const uint32_t e = check_edges(0, nx_, false, false)) return e;
+    lpe_unpin(sp);
     // The sequential step's commit: the connected x's New, z closed, the new nodes open.
     if (const uint32_t e = commit_fmt_step(tree, head.z, false, tl)) return e;
     b_.ncache->release(head.z);  // z's list is never read again

@@ -82,7 +82,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     void heap_begin(int unit) override {
       const uint64_t base = spill_share ? cu.q_.heap_spill_addr + uint64_t(unit) * spill_share : 0;
       cu.b_.trees[unit]->begin_heap(base, spill_share);
-      cu.robs_[unit].begin(cu.q_.lookahead);
+      cu.lpe_reset(unsigned(unit));
     }
     Push heap_push(int unit, float g, Slot s, sc_time& t) override {
       const TreeUnitIf::Status ps = cu.b_.trees[unit]->push(g, s, t);
@@ -106,6 +106,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
   mq.tracker = tracking ? b_.split : nullptr;
   m.begin(mq);
   for (lpe::ReorderBuffer& r : robs_) r.begin(q_.lookahead);
+  for (Spec& sp : spec_) sp.pins.clear();  // the cache was emptied for this search
   std::fill(lpe_issue_free_.begin(), lpe_issue_free_.end(), sc_core::SC_ZERO_TIME);
   const bool lpe = q_.lookahead > 0;
   std::vector<char> lpe_hit(b_.trees.size(), 0), lpe_mismatch(b_.trees.size(), 0);

@@ -60,6 +60,7 @@ void ReorderBuffer::add_counters(CounterList& list, const std::string& p) const 
   list.add(p + ".peak_in_flight", c_.peak_in_flight);
   list.add(p + ".wraps", c_.wraps);
   list.add(p + ".hits", c_.hits);
+  list.add(p + ".pin_stalls", c_.pin_stalls);
 }
 
 void ReorderBuffer::declare_params(ParamSet& p, const std::string& n) {
@@ -74,6 +75,9 @@ void ReorderBuffer::declare_params(ParamSet& p, const std::string& n) {
             "commit: head read and the order check", ParamSet::Range::integer(0, 1u << 16));
   p.declare(n + ".flush_cycles", std::to_string(d.flush_cycles), "cycles", "mismatch handling per flushed entry",
             ParamSet::Range::integer(0, 1u << 16));
+  p.declare(n + ".pin_share", std::to_string(d.pin_share_pct), "percent",
+            "issue stalls while the lists entries pin hold this share of the neighbour cache",
+            ParamSet::Range::integer(1, 100));
 }
 
 ReorderBuffer::Config ReorderBuffer::read_params(const ParamSet& p, const std::string& n) {
@@ -83,6 +87,7 @@ ReorderBuffer::Config ReorderBuffer::read_params(const ParamSet& p, const std::s
   c.entry_bytes = p.get_unsigned(n + ".entry_bytes");
   c.validate_cycles = p.get_unsigned(n + ".validate_cycles", 0);
   c.flush_cycles = p.get_unsigned(n + ".flush_cycles", 0);
+  c.pin_share_pct = p.get_unsigned(n + ".pin_share");
   if (capacity_of(c) < 2)
     throw InputError(n + ".rob_bytes=" + p.get(n + ".rob_bytes"),
                      "holds fewer than two entries of " + std::to_string(c.entry_bytes) + " B: no look-ahead possible");

@@ -64,6 +64,7 @@ NeighbourCache::NeighbourCache(sc_core::sc_module_name name, const Config& confi
 }
 
 void NeighbourCache::drop(std::list<Tag>::iterator it) {
+  if (it->pins) pinned_ -= it->length;
   by_owner_.erase(it->owner);
   tags_.erase(it);
 }
@@ -73,6 +74,20 @@ void NeighbourCache::invalidate_all() {
   by_owner_.clear();
   last_write_.clear();
   tail_ = 0;  // a new query starts at the ring's first entry, whatever the last one left
+  pinned_ = 0;
+}
+
+bool NeighbourCache::pin(Slot owner) {
+  const auto it = by_owner_.find(owner);
+  if (it == by_owner_.end()) return false;
+  if (it->second->pins++ == 0) pinned_ += it->second->length;
+  return true;
+}
+
+void NeighbourCache::unpin(Slot owner) {
+  const auto it = by_owner_.find(owner);
+  if (it == by_owner_.end() || it->second->pins == 0) return;
+  if (--it->second->pins == 0) pinned_ -= it->second->length;
 }
 
 void NeighbourCache::release(Slot owner) {
@@ -214,6 +229,29 @@ bool NeighbourCache::write(Slot owner, const std::vector<NeighbourEntry>& list, 
     last_write_.erase(owner);
     return false;
   }
+  // A pinned list the write would overwrite stays where it is: the older lists before it go,
+  // it becomes the newest list (its absolute position a lap on) and the tail moves past it;
+  // the entries between are given up. A ring too pinned to take the list does not cache it.
+  for (size_t guard = 0; pinned_ > 0; ++guard) {
+    const uint64_t end = tail_ + n;
+    auto it = tags_.begin();
+    while (it != tags_.end() && end > entries_ && it->start < end - entries_ && it->pins == 0) ++it;
+    if (it == tags_.end() || !(end > entries_ && it->start < end - entries_)) break;
+    if (pinned_ + n > entries_ || guard > tags_.size()) {
+      ++c_.pinned_spills;
+      last_write_.erase(owner);
+      return false;
+    }
+    while (tags_.begin() != it) {
+      drop(tags_.begin());
+      ++c_.evictions;
+      ++c_.overwrite_evictions;
+    }
+    it->start += entries_;
+    tags_.splice(tags_.end(), tags_, it);
+    tail_ = it->start + it->length;
+    ++c_.pinned_skips;
+  }
   const uint64_t start = tail_, end = tail_ + n;
   // Entries at absolute positions [start - N, end - N) are overwritten: the lists starting
   // there (the oldest ones, at the front) go.
@@ -223,7 +261,15 @@ bool NeighbourCache::write(Slot owner, const std::vector<NeighbourEntry>& list, 
     ++c_.overwrite_evictions;
   }
   if (tags_.size() >= cfg_.tag_entries) {
-    drop(tags_.begin());
+    // The tag store's oldest unpinned list goes.
+    auto victim = tags_.begin();
+    while (victim != tags_.end() && victim->pins) ++victim;
+    if (victim == tags_.end()) {
+      ++c_.pinned_spills;
+      last_write_.erase(owner);
+      return false;
+    }
+    drop(victim);
     ++c_.evictions;
     ++c_.tag_evictions;
   }
@@ -255,6 +301,8 @@ void NeighbourCache::add_counters(CounterList& list, const std::string& prefix) 
   list.add(prefix + ".spills", c_.spills);
   list.add(prefix + ".releases", c_.releases);
   list.add(prefix + ".fill_waits", c_.fill_waits);
+  list.add(prefix + ".pinned_spills", c_.pinned_spills);
+  list.add(prefix + ".pinned_skips", c_.pinned_skips);
   list.add(prefix + ".rereferences", c_.rereferences);
   list.add(prefix + ".reuse_distance_sum", c_.reuse_distance_sum);
   list.add(prefix + ".reuse_within_ring", c_.reuse_within_ring);

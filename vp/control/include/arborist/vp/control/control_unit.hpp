@@ -204,6 +204,7 @@ class ControlUnit : public sc_core::sc_module {
   // Arborist with LOOKAHEAD > 0 (lookahead_arborist.cpp): each Tree Unit's open set is its heap
   // and its reorder buffer's entries; the Manager reads and pops through this view.
   bool lpe_empty(unsigned unit) const;
+  void lpe_reset(unsigned unit);  // an empty buffer (its pins released), for a new tree or query
   // The view's minimum: the head entry, or, when the heap's top or a younger entry comes first
   // (an order mismatch), the heap's top once the whole buffer is flushed back into it.
   SramHeap::Entry lpe_top(unsigned unit, sc_core::sc_time& t, bool& ok);
@@ -318,7 +319,13 @@ class ControlUnit : public sc_core::sc_module {
     std::vector<StepX> xs;
     size_t nx = 0;
     std::vector<MinConnectIf::Choice> chosen;  // the choices of the speculation, kept for validation
+    std::vector<accel::Slot> pins;             // its lists pinned in the neighbour cache (z's, the x's)
   };
+  // After an entry's execute: its lists pinned; at its commit or flush: released.
+  void lpe_pin(Spec& sp, accel::Slot z);
+  void lpe_unpin(Spec& sp);
+  // Whether the pins leave room for another entry's lists (else issue stalls, counted).
+  bool lpe_pin_room(lpe::ReorderBuffer& rob);
   std::vector<lpe::ReorderBuffer> robs_;
   std::vector<Spec> spec_;  // per unit, per entry: spec_of
   Spec& spec_of(unsigned unit, uint64_t seq) { return spec_[unit * robs_[0].capacity() + seq % robs_[0].capacity()]; }

@@ -30,6 +30,7 @@ class ReorderBuffer {
     uint32_t entry_bytes = 8;     // z's slot (4 B) and g(z) (4 B)
     unsigned validate_cycles = 1;  // commit: the head entry read and the order check's compare
     unsigned flush_cycles = 1;     // mismatch handling: per flushed entry (tail rewind, heap hand-back)
+    unsigned pin_share_pct = 50;   // issue stalls while the pinned lists hold this share of the neighbour cache
   };
   static void declare_params(ParamSet& p, const std::string& prefix);
   // Throws InputError when the entries hold fewer than two (no look-ahead possible).
@@ -82,12 +83,13 @@ class ReorderBuffer {
     uint64_t peak_in_flight = 0;
     uint64_t wraps = 0;  // allocations that wrapped the ring's index past its end
     uint64_t hits = 0;   // Arborist: a round's top that had been issued ahead (its speculation used)
+    uint64_t pin_stalls = 0;  // issue found the neighbour cache's pinned share full
   };
   Counters& counters() { return c_; }
   const Counters& counters() const { return c_; }
   void reset_counters() { c_ = Counters{}; }
   // prefix.{issued,committed,flushed,order_mismatches,choice_mismatches,window_full,
-  // window_full_cycles,peak_in_flight,wraps,hits}
+  // window_full_cycles,peak_in_flight,wraps,hits,pin_stalls}
   void add_counters(CounterList& list, const std::string& prefix) const;
 
  private:

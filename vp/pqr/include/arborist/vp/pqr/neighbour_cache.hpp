@@ -86,6 +86,10 @@ class NeighbourCache : public sc_core::sc_module, public NeighbourCacheIf {
   // Drops owner's list, if resident, because it can never be read again (its owner left the
   // wavefront for good): its tag is free at once, its entries are overwritten in turn. No time.
   void release(accel::Slot owner) override;
+  bool pin(accel::Slot owner) override;
+  void unpin(accel::Slot owner) override;
+  uint64_t pinned_entries() const override { return pinned_; }
+  uint64_t capacity_entries() const override { return cfg_.enabled ? entries_ : 0; }
 
   // Drops every list (the firmware's flush between planning problems); no time.
   void invalidate_all() override;
@@ -108,6 +112,8 @@ class NeighbourCache : public sc_core::sc_module, public NeighbourCacheIf {
     uint64_t spills = 0;               // lists longer than the ring (not cached)
     uint64_t releases = 0;             // resident lists dropped by release() (never read again)
     uint64_t fill_waits = 0;           // reads of a list whose write was still in flight (they wait for it)
+    uint64_t pinned_spills = 0;        // lists not cached: the ring too pinned to take them
+    uint64_t pinned_skips = 0;         // writes whose tail moved past a pinned list
     // Reuse distance of a re-referenced list: the ring entries written between the end of the
     // owner's last write and its lookup (model bookkeeping, over owners written before).
     uint64_t rereferences = 0;         // lookups of an owner whose list was written before
@@ -130,7 +136,9 @@ class NeighbourCache : public sc_core::sc_module, public NeighbourCacheIf {
     uint64_t start;  // absolute (ever-increasing) ring position of the first entry
     uint64_t length;
     sc_core::sc_time ready;  // absolute: when its last burst is in the ring (a read waits for it)
+    uint32_t pins = 0;       // the LPE's pins: never evicted while above 0
   };
+  uint64_t pinned_ = 0;  // entries of the pinned lists
   void drop(std::list<Tag>::iterator it);
   // Issues the bursts covering [start, start + n) (absolute positions), one a cycle.
   // at: when each entry may go (writes; nullptr: all at t); done: per entry, its burst's completion.

@@ -54,6 +54,12 @@ class NeighbourCacheIf {
   // positions and evictions): the same as write_list per request in that order.
   virtual void write_list_batch(const std::vector<ListWriteRequest>& in, std::vector<ListWriteResponse>& out) = 0;
   virtual void release(accel::Slot owner) = 0;  // owner's list is never read again
+  // The Look-ahead Planning Engine's pins: a pinned list is never evicted; a write that would
+  // overwrite one is not cached (it streams on). False: owner's list is not resident.
+  virtual bool pin(accel::Slot owner) = 0;
+  virtual void unpin(accel::Slot owner) = 0;
+  virtual uint64_t pinned_entries() const = 0;   // entries of the pinned lists
+  virtual uint64_t capacity_entries() const = 0;  // the ring's entries (0: the cache is off)
   virtual void invalidate_all() = 0;
 };
 
