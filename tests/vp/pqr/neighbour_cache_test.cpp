@@ -188,6 +188,81 @@ TEST(NeighbourCache, BurstsTakeOneCycleEachIncludingTheSplitAtTheRingEnd) {
   EXPECT_EQ(nc.sram().total().conflicts, 0u);
 }
 
+TEST(NeighbourCache, AReadOfAListStillBeingWrittenWaitsForItsLastBurst) {
+  NeighbourCache nc("nc", small_ring());
+  run_in_thread([&] {
+    // The list's entries arrive at 40 ns: its last burst is in at 42 ns.
+    const std::vector<sc_time> at(6, ns(40));
+    std::vector<sc_time> written;
+    sc_time tw = ns(0);
+    EXPECT_TRUE(nc.write_list(5, make_list(0, 6), at, written, tw));
+    EXPECT_EQ(tw, ns(44));
+    // A read issued at 10 ns (earlier in simulated time) starts when the list is in.
+    sc_time tr = ns(10);
+    EXPECT_TRUE(nc.lookup(5, tr));
+    std::vector<NeighbourEntry> got;
+    std::vector<sc_time> got_at;
+    nc.read_list(5, got, got_at, tr);
+    expect_same(got, make_list(0, 6));
+    ASSERT_EQ(got_at.size(), 6u);
+    EXPECT_GE(got_at[0], ns(44));
+    // A read after the write is not held back.
+    sc_time late = ns(100);
+    nc.read_list(5, got, got_at, late);
+    EXPECT_LT(got_at[0], ns(110));
+  });
+  EXPECT_EQ(nc.counters().fill_waits, 1u);
+}
+
+TEST(NeighbourCache, APinnedListSurvivesTheTailAndTheTagStore) {
+  NeighbourCache nc("nc", small_ring(4));  // 64 entries, 4 tags
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    EXPECT_TRUE(nc.write_list(1, make_list(100, 20), t));
+    EXPECT_TRUE(nc.pin(1));
+    EXPECT_EQ(nc.pinned_entries(), 20u);
+    EXPECT_FALSE(nc.pin(99));  // not resident
+    // Five more lists of 20: without the pin the tail would overwrite list 1 at the third;
+    // with it the tail moves past it, and the tag store evicts the oldest unpinned tag.
+    for (uint32_t k = 2; k <= 6; ++k) EXPECT_TRUE(nc.write_list(k, make_list(10 * k, 20), t)) << k;
+    EXPECT_TRUE(nc.lookup(1, t));
+    std::vector<NeighbourEntry> got;
+    nc.read_list(1, got, t);
+    expect_same(got, make_list(100, 20));
+    EXPECT_TRUE(nc.lookup(6, t));
+    nc.read_list(6, got, t);
+    expect_same(got, make_list(60, 20));
+    EXPECT_GT(nc.counters().pinned_skips, 0u);
+    // Unpinned, it is the oldest list again and goes with the next writes.
+    nc.unpin(1);
+    EXPECT_EQ(nc.pinned_entries(), 0u);
+    for (uint32_t k = 7; k <= 9; ++k) EXPECT_TRUE(nc.write_list(k, make_list(10 * k, 20), t)) << k;
+    EXPECT_FALSE(nc.lookup(1, t));
+  });
+  EXPECT_EQ(nc.counters().pinned_spills, 0u);
+}
+
+TEST(NeighbourCache, ARingTooPinnedForAListDoesNotCacheIt) {
+  NeighbourCache nc("nc", small_ring());
+  run_in_thread([&] {
+    sc_time t = SC_ZERO_TIME;
+    EXPECT_TRUE(nc.write_list(1, make_list(0, 30), t));
+    EXPECT_TRUE(nc.write_list(2, make_list(50, 30), t));
+    EXPECT_TRUE(nc.pin(1));
+    EXPECT_TRUE(nc.pin(2));
+    // 60 of 64 entries pinned: a list of 8 cannot be placed without overwriting a pin.
+    EXPECT_FALSE(nc.write_list(3, make_list(90, 8), t));
+    EXPECT_FALSE(nc.lookup(3, t));
+    EXPECT_TRUE(nc.lookup(1, t));
+    EXPECT_TRUE(nc.lookup(2, t));
+    // Releasing a pinned list drops its pin with it.
+    nc.release(2);
+    EXPECT_EQ(nc.pinned_entries(), 30u);
+    EXPECT_TRUE(nc.write_list(3, make_list(90, 8), t));
+  });
+  EXPECT_EQ(nc.counters().pinned_spills, 1u);
+}
+
 TEST(NeighbourCache, StreamingWriteIssuesEachBurstWhenItsLastEntryArrives) {
   NeighbourCache nc("nc", small_ring());
   run_in_thread([&] {
