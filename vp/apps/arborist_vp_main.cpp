@@ -203,7 +203,12 @@ po::options_description run_options() {
        "build's interrupt, 64 never answer a host build")
       ("kd-build", po::value<std::string>()->value_name("WHO")->default_value("chip"),
        "who builds the KD-tree, at BUILD and at each IAFMT/IABFMT rebuild: chip (the on-chip constructor) or host "
-       "(the firmware on the RV32 core, PLANNER_OPTS.KD_HOST_BUILD; its time counts in BUILD)");
+       "(the firmware on the RV32 core, PLANNER_OPTS.KD_HOST_BUILD; its time counts in BUILD)")
+      ("hqd-sets", value("N"), "HQD_CTRL.SETS: the query distributor's TTU sets for this query; 0 (the default) is "
+                               "accel.kd.hqd.sets; else N divides the Top-Tree Units; needs accel.kd.hqd.enabled "
+                               "(else the chip refuses it: BAD_CONFIG naming HQD_CTRL)")
+      ("discard", value("on|off"), "HQD_CTRL.DISCARD: the Query Filter discards duplicate queries (on, the default) "
+                                   "or is bypassed (off); cycles only, never the plan");
   // The chip's points are float32: the user's are rounded as `arborist plan --precision float32` rounds them.
   po::options_description problem("problem (--workload; as arborist plan takes them, points rounded to float32)",
                                   cli::kHelpWidth);
@@ -436,6 +441,21 @@ int run(int argc, char** argv) {
     if (workload.empty()) throw InputError("--baseline", "needs --workload (a chip query's result)");
     energy_baseline = read_energy_baseline(text(vm, "baseline"));
   }
+  // HQD_CTRL: the query distributor's sets (the chip checks them) and the discard switch.
+  std::vector<std::pair<std::string, std::string>> hqd_options;
+  if (given(vm, "hqd-sets")) {
+    const long long sets = parse_integer("--hqd-sets", text(vm, "hqd-sets"), 0, 65535);
+    query.hqd_ctrl = regmap::set<regmap::field::HQD_CTRL_SETS>(query.hqd_ctrl, static_cast<uint32_t>(sets));
+    hqd_options.emplace_back("hqd_sets", std::to_string(sets));
+  }
+  if (given(vm, "discard")) {
+    const std::string d = text(vm, "discard");
+    if (d != "on" && d != "off") throw InputError("--discard " + d, "expected on or off");
+    query.hqd_ctrl = regmap::set<regmap::field::HQD_CTRL_DISCARD>(query.hqd_ctrl, d == "on" ? 1u : 0u);
+    hqd_options.emplace_back("discard", d);
+  }
+  if ((given(vm, "hqd-sets") || given(vm, "discard")) && workload.empty())
+    throw InputError(given(vm, "hqd-sets") ? "--hqd-sets" : "--discard", "programs a planning query: it needs --workload");
   if (kd_build != "chip" && kd_build != "host")
     throw InputError("--kd-build " + kd_build, "expected chip (the on-chip constructor) or host (the RV32 core)");
   // The problem and the planner, as `arborist plan` reads them; the planner the chip must run.
@@ -517,6 +537,7 @@ int run(int argc, char** argv) {
     provenance.problem = problem_provenance(problem_flags, problem);
     provenance.planner = planner_provenance(planner_flags.with_defaults(problem.workload.spec),
                                             {{"kd_build", kd_build}, {"plan_flags", std::to_string(query.flags)}});
+    provenance.planner->options.insert(provenance.planner->options.end(), hqd_options.begin(), hqd_options.end());
     query.start = problem.start;
     query.goal = problem.goal;
     query.edge = problem.edge;

@@ -32,6 +32,7 @@ void program(const rm::PlanParams& p) {
   accel::write(Reg::SEED_LO, p.seed_lo);
   accel::write(Reg::SEED_HI, p.seed_hi);
   accel::write(Reg::LOOKAHEAD, p.lookahead);
+  accel::write(Reg::HQD_CTRL, p.hqd_ctrl);
   accel::write(Reg::DIMS, p.dims);
   accel::write(Reg::NUM_SAMPLES, p.num_samples);
   accel::write(Reg::RADIUS, p.radius);

@@ -190,7 +190,7 @@ void ArboristAccel::add_counters(CounterList& l) const {
   }
   if (control.host_build_mode()) control.collect_host_build_counters(l);
   dma.add_counters(l, "accel.dma");
-  kd.add_counters(l, "accel.kd");
+  kd.add_counters(l, "accel.kd", s.cycles);
   ncache.add_counters(l, "accel.pqr.ncache");
   if (bfifo_rtl) bfifo_rtl->add_counters(l, "accel.pqr.bfifo");
   else bfifo.add_counters(l, "accel.pqr.bfifo");

@@ -156,6 +156,9 @@ DecoderLimits ControlUnit::decoder_limits() const {
   lim.max_hist_bins = cfg_.max_hist_bins;
   lim.variants_mask = cfg_.variants_mask;
   lim.kd_bucket_size = cfg_.kd_bucket_size;
+  const kdtree::HqdCaps hqd = b_.kd->hqd_caps();
+  lim.kd_ttus = hqd.ttus;
+  lim.hqd_sets = hqd.sets;
   return lim;
 }
 
@@ -561,6 +564,7 @@ uint32_t ControlUnit::prepare_search(uint32_t n, float radius, sc_time& t) {
     return error(ErrorCode::BUS_ERROR, "initialising the node state table got an error response");
   t = std::max(t, t_second);
   b_.kd->configure(int(q.dims), metric_, radius);
+  b_.kd->configure_hqd(q.hqd_sets, q.hqd_discard);  // HQD_CTRL, checked by the decoder
   b_.ncache->invalidate_all();
   b_.bfifo->set_dims(q.dims);
   b_.min_connect->begin();

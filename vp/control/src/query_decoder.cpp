@@ -96,6 +96,9 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
   q.tree_bytes = reg(Reg::TREE_BYTES);
   q.host_kd_addr = reg(Reg::HOST_KD_ADDR);
   q.host_kd_bytes = reg(Reg::HOST_KD_BYTES);
+  const uint32_t hqd = reg(Reg::HQD_CTRL);
+  q.hqd_sets = rm::get<rm::field::HQD_CTRL_SETS>(hqd);
+  q.hqd_discard = rm::get<rm::field::HQD_CTRL_DISCARD>(hqd);
 
   // Reserved bits: a configuration register's bits outside its fields must be 0, so no value is
   // read masked. The error is the one its field gives for a bad value.
@@ -150,6 +153,18 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
   if (iterative(variant) && q.iterations == 0)
     return fail(ErrorCode::BAD_CONFIG, std::string("ITERATIONS is 0 for the iterative variant ") + rm::to_string(variant),
                 off(Reg::ITERATIONS));
+
+  // The query distributor's sets: 0 is the instance's; else a partition of the TTUs.
+  if (q.hqd_sets != 0 && lim.hqd_sets == 0)
+    return fail(ErrorCode::BAD_CONFIG,
+                "HQD_CTRL.SETS " + std::to_string(q.hqd_sets) +
+                    " with no query distributor (accel.kd.hqd.enabled is false): SETS must be 0",
+                off(Reg::HQD_CTRL));
+  if (q.hqd_sets != 0 && (q.hqd_sets > lim.kd_ttus || lim.kd_ttus % q.hqd_sets != 0))
+    return fail(ErrorCode::BAD_CONFIG,
+                "HQD_CTRL.SETS " + std::to_string(q.hqd_sets) + " is not a divisor of the " + std::to_string(lim.kd_ttus) +
+                    " Top-Tree Units (0 selects accel.kd.hqd.sets)",
+                off(Reg::HQD_CTRL));
 
   // The problem.
   if (q.num_samples == 0) return fail(ErrorCode::ZERO_SAMPLES, "NUM_SAMPLES is 0", off(Reg::NUM_SAMPLES));

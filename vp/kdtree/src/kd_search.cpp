@@ -30,7 +30,7 @@ KdSearch::KdSearch(sc_core::sc_module_name name, const Config& config)
       cfg_(config) {
   const std::string err = check(cfg_);
   if (!err.empty()) throw std::invalid_argument(std::string(this->name()) + ": " + err);
-  ttus_.reset(cfg_.ttus);
+  set_ttu_sets(1);
   bus_.reset(cfg_.bus);
   dispatch_time_ = cycles(cfg_.dispatch_cycles);
   issue_time_ = cycles(cfg_.line_issue_interval);
@@ -58,6 +58,14 @@ void KdSearch::set_tree(uint32_t points, uint32_t nodes, int dims) {
   }
   top_cache.invalidate();
   bucket_cache.invalidate();
+}
+
+bool KdSearch::set_ttu_sets(unsigned sets) {
+  if (sets == 0 || sets > cfg_.ttus || cfg_.ttus % sets != 0) return false;
+  ttus_per_set_ = cfg_.ttus / sets;
+  ttu_sets_.assign(sets, accel::UnitPool(ttus_per_set_));
+  if (ttu_set_busy_.size() != sets) ttu_set_busy_.assign(sets, sc_core::SC_ZERO_TIME);  // kept across a query's iterations
+  return true;
 }
 
 bool KdSearch::configure(int dims, const Metric<float>& metric, float radius) {
@@ -99,8 +107,9 @@ template <int D>
 }
 
 bool KdSearch::radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
-                             sc_time& t, std::vector<sc_time>* at) {
+                             sc_time& t, std::vector<sc_time>* at, unsigned set) {
   const uint64_t errors = errors_;
+  set_ = set < ttu_sets_.size() ? set : 0;
   emit_at_ = at;
   if (at) at->resize(out.size(), t);
   search(q, exclude, out, t);
@@ -130,8 +139,9 @@ void KdSearch::search_tree(const float* q, accel::Slot exclude, std::vector<acce
   // Unit free times are absolute (the caller synchronises between calls, which moves
   // sc_time_stamp() and rebases t); they are compared in the caller's local frame.
   const sc_time now = sc_core::sc_time_stamp();
-  const size_t u = ttus_.earliest();
-  const sc_time& free_u = ttus_.free_at(u);
+  accel::UnitPool& ttus = ttu_sets_[set_];
+  const size_t u = ttus.earliest();
+  const sc_time& free_u = ttus.free_at(u);
   const sc_time start = std::max(t, free_u > now ? free_u - now : sc_core::SC_ZERO_TIME);
   ttu_stall_ += start - t;
   sc_time tt = start, qdone = start;
@@ -195,8 +205,9 @@ void KdSearch::search_tree(const float* q, accel::Slot exclude, std::vector<acce
     }
   }
   ttu_busy_ += tt - start;
-  if (tl_) tl_->slice(ttu_tracks_[u], now + start, now + tt, "walk");
-  ttus_.set_free_at(u, now + tt);
+  ttu_set_busy_[set_] += tt - start;
+  if (tl_) tl_->slice(ttu_tracks_[set_ * ttus_per_set_ + u], now + start, now + tt, "walk");
+  ttus.set_free_at(u, now + tt);
   t = std::max(tt, qdone);
 }
 
@@ -289,13 +300,14 @@ void KdSearch::set_timeline(Timeline* tl) {
   ttu_tracks_.clear();
   bu_tracks_.clear();
   if (!tl) return;
-  for (size_t u = 0; u < ttus_.size(); ++u) ttu_tracks_.push_back(tl->track("kd.search", "TTU " + std::to_string(u)));
+  for (size_t u = 0; u < cfg_.ttus; ++u) ttu_tracks_.push_back(tl->track("kd.search", "TTU " + std::to_string(u)));
   for (size_t u = 0; u < bus_.size(); ++u) bu_tracks_.push_back(tl->track("kd.search", "BU " + std::to_string(u)));
 }
 
 void KdSearch::reset_counters() {
   queries_ = visited_ = pruned_ = far_skipped_ = buckets_ = tested_ = neighbours_ = errors_ = 0;
   ttu_busy_ = ttu_stall_ = bu_busy_ = bu_stall_ = sc_core::SC_ZERO_TIME;
+  ttu_set_busy_.assign(ttu_set_busy_.size(), sc_core::SC_ZERO_TIME);
   top_cache.reset_counters();
   bucket_cache.reset_counters();
 }

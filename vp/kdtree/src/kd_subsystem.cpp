@@ -10,7 +10,8 @@ KdSubsystem::KdSubsystem(sc_core::sc_module_name name, const Config& config)
       tree_memory("tree_memory", config.tree_memory),
       index_memory("index_memory", config.index_memory),
       constructor("constructor", config.constructor),
-      search("search", config.search) {
+      search("search", config.search),
+      hqd("hqd", config.hqd, search) {
   constructor.tree_port.socket.bind(tree_memory.socket);
   constructor.index_port.socket.bind(index_memory.socket);
   search.top_cache.backing.socket.bind(tree_memory.socket);
@@ -25,6 +26,7 @@ void KdSubsystem::bind_point_memory(PointMemory& pm) {
 KdConstructor::Status KdSubsystem::build(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t,
                                          accel::Waiter* waiter) {
   const KdConstructor::Status s = constructor.build(n, dims, result, t, waiter);
+  hqd.clear_history();
   search.set_tree(s == KdConstructor::Status::Ok ? n : 0, s == KdConstructor::Status::Ok ? result.nodes : 0, dims);
   return s;
 }
@@ -32,13 +34,34 @@ KdConstructor::Status KdSubsystem::build(uint32_t n, int dims, KdConstructor::Re
 KdConstructor::Status KdSubsystem::rebuild(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t,
                                            accel::Waiter* waiter) {
   const KdConstructor::Status s = constructor.build(n, dims, result, t, waiter, true);
+  hqd.clear_history();
   search.set_tree(s == KdConstructor::Status::Ok ? n : 0, s == KdConstructor::Status::Ok ? result.nodes : 0, dims);
   return s;
+}
+
+bool KdSubsystem::radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
+                                sc_core::sc_time& t, std::vector<sc_core::sc_time>* at) {
+  if (!hqd.enabled()) return search.radius_search(q, exclude, out, t, at);
+  one_in_.assign(1, NearRequest{q, exclude, t});
+  order_.assign(1, 0);
+  hqd.serve(one_in_, order_, one_out_);
+  const NearResponse& r = one_out_[0];
+  if (at) {
+    at->resize(out.size(), t);
+    at->insert(at->end(), r.at.begin(), r.at.end());
+  }
+  out.insert(out.end(), r.list.begin(), r.list.end());
+  t = r.done;
+  return r.ok;
 }
 
 void KdSubsystem::radius_search_batch(const std::vector<NearRequest>& in, std::vector<NearResponse>& out) {
   out.resize(in.size());
   accel::issue_order(in, order_);
+  if (hqd.enabled()) {
+    hqd.serve(in, order_, out);
+    return;
+  }
   for (uint32_t i : order_) {
     NearResponse& r = out[i];
     r.list.clear();
@@ -47,14 +70,16 @@ void KdSubsystem::radius_search_batch(const std::vector<NearRequest>& in, std::v
   }
 }
 
-void KdSubsystem::add_counters(CounterList& list, const std::string& prefix) const {
+void KdSubsystem::add_counters(CounterList& list, const std::string& prefix, uint64_t cycles) const {
   constructor.add_counters(list, prefix + ".constructor");
   search.add_counters(list, prefix + ".search");
+  if (hqd.enabled()) hqd.add_counters(list, prefix + ".hqd", cycles);
 }
 
 void KdSubsystem::reset_counters() {
   constructor.reset_counters();
   search.reset_counters();
+  hqd.reset_counters();
   index_memory.reset_counters();
   tree_memory.reset_counters();
 }
@@ -71,6 +96,7 @@ void KdSubsystem::declare_params(ParamSet& p, const std::string& n) {
   p.declare(n + ".bucket_size", std::to_string(d.constructor.bucket_size), "points", "KD-tree leaf bucket size", ParamSet::Range::integer(1, 65536));
   KdConstructor::declare_params(p, n + ".constructor");
   KdSearch::declare_params(p, n + ".search");
+  QueryDistributor::declare_params(p, n + ".hqd");
 }
 
 KdSubsystem::Config KdSubsystem::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
@@ -81,6 +107,7 @@ KdSubsystem::Config KdSubsystem::read_params(const ParamSet& p, const std::strin
   c.constructor = KdConstructor::read_params(p, n + ".constructor", clock);
   c.constructor.bucket_size = bucket_size;
   c.search = KdSearch::read_params(p, n + ".search", clock);
+  c.hqd = QueryDistributor::read_params(p, n + ".hqd", clock, c.search.ttus);
   return c;
 }
 

@@ -49,6 +49,7 @@ PlanLayout place_plan(const Workload& w, const PlanQuery& q, MultiBankSram& ram,
   p.seed_lo = static_cast<uint32_t>(q.seed);
   p.seed_hi = static_cast<uint32_t>(q.seed >> 32);
   p.lookahead = q.lookahead;
+  p.hqd_ctrl = q.hqd_ctrl;
   p.dims = static_cast<uint32_t>(D);
   p.num_samples = static_cast<uint32_t>(q.samples.size());
   // The radius is the planner's: rounded to float32 as the golden planners' float32 mode does.

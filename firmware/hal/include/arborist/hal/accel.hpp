@@ -73,6 +73,7 @@ struct Query {
   uint32_t num_trees = 8;
   float beta = 0.75f;
   uint32_t lookahead = 0;
+  uint32_t hqd_ctrl = regmap::info(Reg::HQD_CTRL).reset;  // the query distributor's SETS and DISCARD
   uint32_t num_samples = 0;
   uint32_t dims = 2;
   float radius = 0.0f;
@@ -108,6 +109,7 @@ inline void program(const Query& q) {
   write(Reg::NUM_TREES, q.num_trees);
   write_f32(Reg::BETA, q.beta);
   write(Reg::LOOKAHEAD, q.lookahead);
+  write(Reg::HQD_CTRL, q.hqd_ctrl);
   write(Reg::NUM_SAMPLES, q.num_samples);
   write(Reg::DIMS, q.dims);
   write_f32(Reg::RADIUS, q.radius);

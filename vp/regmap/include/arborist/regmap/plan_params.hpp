@@ -8,7 +8,7 @@
 namespace arborist::regmap {
 
 constexpr uint32_t kPlanParamsMagic = 0x4E4C5050u;  // "PPLN"
-constexpr uint32_t kPlanParamsVersion = 4;
+constexpr uint32_t kPlanParamsVersion = 5;
 
 struct PlanParams {
   uint32_t magic;    // kPlanParamsMagic
@@ -42,6 +42,8 @@ struct PlanParams {
   uint32_t seed_lo, seed_hi;  // SEED_LO, SEED_HI
   // Version 4: the host build (planner_opts' PLANNER_OPTS.KD_HOST_BUILD): its buffer.
   uint32_t host_kd_addr, host_kd_bytes;  // HOST_KD_ADDR, HOST_KD_BYTES (0: none)
+  // Version 5: the query distributor's program (SETS, DISCARD).
+  uint32_t hqd_ctrl;  // HQD_CTRL
 };
 
 }  // namespace arborist::regmap

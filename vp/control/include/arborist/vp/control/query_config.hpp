@@ -31,6 +31,9 @@ struct QueryConfig {
   bool overriding = true, termination_check = true, heuristic = true, parents_all_trees = false;
   bool split_histogram = false;
   uint32_t hist_bins = 256;
+  // HQD_CTRL: the query distributor's TTU sets (0: the instance's default) and discard switch.
+  uint32_t hqd_sets = 0;
+  bool hqd_discard = true;
 
   uint32_t nodes() const { return num_samples + 2; }  // start, samples, goal
   uint32_t batch() const { return batch_samples ? batch_samples : num_samples; }  // IAFMT/IABFMT

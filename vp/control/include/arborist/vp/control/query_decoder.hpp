@@ -19,6 +19,8 @@ struct DecoderLimits {
   uint32_t max_hist_bins = 1024;  // the Split Detector's bins per axis
   uint32_t variants_mask = 1u << 0;  // the variants this control layer runs (bit per Variant)
   uint32_t kd_bucket_size = 32;      // the KD-tree's leaf bucket size (the host-build buffer's size)
+  uint32_t kd_ttus = 64;             // Top-Tree Units (HQD_CTRL.SETS must divide them)
+  uint32_t hqd_sets = 0;             // the query distributor's default sets; 0: none (HQD_CTRL.SETS must be 0)
 };
 
 struct DecodeResult {

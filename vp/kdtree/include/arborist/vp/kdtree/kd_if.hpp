@@ -42,6 +42,13 @@ struct NearResponse {
   bool ok = true;                           // false: a memory answered an error (the list may miss some)
 };
 
+// The query distributor an implementation has (HQD-QF, query_distributor.hpp): what the query
+// decoder checks HQD_CTRL against.
+struct HqdCaps {
+  uint32_t ttus = 0;  // Top-Tree Units
+  uint32_t sets = 0;  // the distributor's default set count; 0: no distributor (HQD_CTRL.SETS must be 0)
+};
+
 class KdIf {
  public:
   virtual ~KdIf() = default;
@@ -57,6 +64,11 @@ class KdIf {
   virtual void adopt(uint32_t n, uint32_t nodes, int dims) = 0;
   // At query start: D, the metric, the radius. False if they do not fit the datapath.
   virtual bool configure(int dims, const Metric<float>& metric, float radius) = 0;
+  virtual HqdCaps hqd_caps() const = 0;
+  // At query start, after configure (HQD_CTRL): the TTU sets (0: the default) and whether the
+  // Query Filter discards duplicates. False if the sets do not fit (without a distributor: any
+  // sets but 0); the decoder has checked them.
+  virtual bool configure_hqd(unsigned sets, bool discard) = 0;
   virtual bool radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
                              sc_core::sc_time& t, std::vector<sc_core::sc_time>* at) = 0;
   // A step's queries with their issue times; out[i] answers in[i].

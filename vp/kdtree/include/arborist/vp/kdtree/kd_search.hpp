@@ -80,8 +80,21 @@ class KdSearch : public sc_core::sc_module {
   // memory access answered with an error: the list may then miss neighbours (counted in errors).
   // With `at`, at[i] is when out[i] leaves its Bucket Unit (the bucket's last neighbour out;
   // caller's local time): the stream the PQR write path takes in.
+  // `set`: the TTU set the query runs on (set_ttu_sets; 0 when the TTUs are one pool).
   bool radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
-                     sc_core::sc_time& t, std::vector<sc_core::sc_time>* at = nullptr);
+                     sc_core::sc_time& t, std::vector<sc_core::sc_time>* at = nullptr, unsigned set = 0);
+
+  // The query distributor's partition (query_distributor.hpp): the TTUs as `sets` sets of
+  // ttus / sets units, each a pool of its own (set k: units k * M .. k * M + M - 1), all free.
+  // False (and nothing changes) unless sets divides the TTU count. One set is the one pool.
+  bool set_ttu_sets(unsigned sets);
+  unsigned ttu_sets() const { return unsigned(ttu_sets_.size()); }
+  // When the set's first TTU frees (absolute time).
+  const sc_core::sc_time& ttu_free(unsigned set) const {
+    return ttu_sets_[set].free_at(ttu_sets_[set].earliest());
+  }
+  // TTU busy time of the set since reset_counters (walks on its units).
+  const sc_core::sc_time& ttu_busy(unsigned set) const { return ttu_set_busy_[set]; }
 
   const Config& config() const { return cfg_; }
   uint64_t queries() const { return queries_; }
@@ -124,7 +137,9 @@ class KdSearch : public sc_core::sc_module {
   bool any_wrap_ = false;  // a periodic axis
   float r2_ = 0.0f;
   uint32_t points_ = 0, nodes_ = 0;
-  accel::UnitPool ttus_, bus_;  // the units' free times (absolute)
+  std::vector<accel::UnitPool> ttu_sets_;  // the TTUs' free times (absolute), a pool per set
+  unsigned ttus_per_set_ = 1, set_ = 0;     // set_: the set of the query being searched
+  accel::UnitPool bus_;                     // the BUs' free times (absolute)
   std::vector<float> pts_;
   std::vector<uint32_t> stack_;
   std::vector<sc_core::sc_time>* emit_at_ = nullptr;  // radius_search's `at`, during the call
@@ -132,6 +147,7 @@ class KdSearch : public sc_core::sc_module {
   uint64_t queries_ = 0, visited_ = 0, pruned_ = 0, far_skipped_ = 0, buckets_ = 0, tested_ = 0, neighbours_ = 0;
   uint64_t errors_ = 0;
   sc_core::sc_time ttu_busy_, ttu_stall_, bu_busy_, bu_stall_;
+  std::vector<sc_core::sc_time> ttu_set_busy_;
   Timeline* tl_ = nullptr;
   std::vector<Timeline::Track> ttu_tracks_, bu_tracks_;
 };

@@ -10,6 +10,7 @@
 #include "arborist/vp/kdtree/kd_constructor.hpp"
 #include "arborist/vp/kdtree/kd_if.hpp"
 #include "arborist/vp/kdtree/kd_search.hpp"
+#include "arborist/vp/kdtree/query_distributor.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
 #include "arborist/vp/common/params.hpp"
@@ -21,6 +22,7 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
   struct Config {
     KdConstructor::Config constructor;
     KdSearch::Config search;
+    QueryDistributor::Config hqd;  // off by default: the TTUs are one pool
     MultiBankSram::Config tree_memory = tree_memory_default();    // 128 KiB, 8 banks x 16 B, 2 cycles
     MultiBankSram::Config index_memory = index_memory_default();  // 128 KiB, 8 banks x 16 B, 2 cycles
 
@@ -43,7 +45,7 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
 
   // Its parameters under `prefix` (accel.kd): the index and tree memories (.index_mem,
   // .tree_mem), the leaf bucket size, the constructor's (.constructor) and the search's
-  // (.search); their defaults this Config's.
+  // (.search) and the query distributor's (.hqd); their defaults this Config's.
   static void declare_params(ParamSet& p, const std::string& prefix);
   static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
 
@@ -51,6 +53,7 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
   MultiBankSram index_memory;
   KdConstructor constructor;
   KdSearch search;
+  QueryDistributor hqd;  // in front of search's TTUs when enabled
 
   KdSubsystem(sc_core::sc_module_name name, const Config& config);
 
@@ -60,20 +63,30 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
                               accel::Waiter* waiter = nullptr) override;
   KdConstructor::Status rebuild(uint32_t n, int dims, KdConstructor::Result& result, sc_core::sc_time& t,
                                 accel::Waiter* waiter) override;
-  void adopt(uint32_t n, uint32_t nodes, int dims) override { search.set_tree(n, nodes, dims); }
+  void adopt(uint32_t n, uint32_t nodes, int dims) override {
+    search.set_tree(n, nodes, dims);
+    hqd.clear_history();
+  }
+  // Also forgets the query history (its lists are of another radius or tree).
   bool configure(int dims, const Metric<float>& metric, float radius) override {
+    hqd.clear_history();
     return search.configure(dims, metric, radius);
   }
-  bool radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
-                     sc_core::sc_time& t, std::vector<sc_core::sc_time>* at) override {
-    return search.radius_search(q, exclude, out, t, at);
+  HqdCaps hqd_caps() const override { return {search.config().ttus, hqd.enabled() ? hqd.config().sets : 0}; }
+  bool configure_hqd(unsigned sets, bool discard) override {
+    return hqd.enabled() ? hqd.configure(sets, discard) : sets == 0;
   }
-  // A step's queries, served in issue-time order, each as radius_search at its issue time.
+  // Through the distributor when it is enabled (a batch of one).
+  bool radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
+                     sc_core::sc_time& t, std::vector<sc_core::sc_time>* at) override;
+  // A step's queries, served in issue-time order, each as radius_search at its issue time; with
+  // the distributor enabled, through it (QueryDistributor::serve).
   void radius_search_batch(const std::vector<NearRequest>& in, std::vector<NearResponse>& out) override;
 
-  // The blocks' counters, under their parameters' prefixes: prefix.constructor.* and
-  // prefix.search.*.
-  void add_counters(CounterList& list, const std::string& prefix) const;
+  // The blocks' counters, under their parameters' prefixes: prefix.constructor.*,
+  // prefix.search.* and, when enabled, prefix.hqd.* (with `cycles`, the query's: the TTU sets'
+  // utilisation).
+  void add_counters(CounterList& list, const std::string& prefix, uint64_t cycles = 0) const;
   // Zeroes what add_counters lists (at START: the counter window is one query).
   void reset_counters();
   // The two memories' counters, as prefix + ".index_mem" and prefix + ".tree_mem" (their
@@ -82,6 +95,8 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
 
  private:
   std::vector<uint32_t> order_;  // radius_search_batch: the issue order
+  std::vector<NearRequest> one_in_;  // radius_search through the distributor
+  std::vector<NearResponse> one_out_;
 };
 
 }  // namespace arborist::vp::kdtree

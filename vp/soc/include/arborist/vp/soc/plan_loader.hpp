@@ -22,6 +22,7 @@ struct PlanQuery {
   uint32_t flags = 0;  // PlanParams::flags
   // The control layer's program: the planner and its options (registers of the same names).
   uint32_t variant = 0, num_trees = 1, planner_opts = 0x807, iterations = 4, lookahead = 0;
+  uint32_t hqd_ctrl = 1;  // HQD_CTRL: SETS 0 (the instance's), DISCARD 1 (its reset value)
   uint32_t batch_samples = 0;  // IAFMT/IABFMT: BATCH_SAMPLES (0: as many as the samples)
   uint64_t seed = 1;           // IAFMT/IABFMT: SEED, the batch sampler's
   double beta = 0.75;
