@@ -122,6 +122,28 @@ chip_test(arborist.sweep.heap_latency chip 2d-maze 8 3000 -- --set accel.heap_me
 chip_test(arborist.sweep.state_banks chip 2d-city 6 3000 -- --set accel.state_mem.banks=2 ${AMOVES})
 chip_test(arborist.sweep.quantum_and_dmi chip 2d-maze 8 3000 -- --set core.quantum_ns=10 --set core.dmi=false CHECKS ${ARB})
 
+# The Hierarchical Query Distributor with Query Filter (accel.kd.hqd, HQD_CTRL): the toolbox
+# preset with it on plans the golden's path and cost, with discard (duplicates discarded), with
+# discard off, and with 64 sets of one TTU; on the defaults it moves cycles. Bad HQD_CTRL.SETS
+# values end the query with BAD_CONFIG naming HQD_CTRL (0x0a8); bad flags are refused.
+set(HQD -- --preset asic-tigris+pqr+toolbox --set accel.kd.hqd.enabled=true)
+chip_test(arborist.hqd chip 2d-city 1 2000 ${HQD} CHECKS ${ARB} --counter-positive accel.kd.hqd.discarded)
+chip_test(arborist.hqd_discard_off chip 2d-city 1 2000 ${HQD} --discard off CHECKS ${ARB})
+chip_test(arborist.hqd_64_sets chip 2d-maze 8 3000 ${HQD} --hqd-sets 64 --set accel.kd.hqd.fifo_entries=1
+          CHECKS ${ARB} --counter-positive accel.kd.hqd.set63.issued)
+chip_test(arborist.sweep.hqd chip 2d-city 6 3000 -- --set accel.kd.hqd.enabled=true ${AMOVES})
+chip_test(hqd.fmt chip 3d-drone 2 2000 -- --set accel.kd.hqd.enabled=true --hqd-sets 4 CHECKS --expect-path)
+add_test(NAME chip.hqd.sets_not_a_divisor COMMAND ${EXPECT} 1 "query failed: BAD_CONFIG: HQD_CTRL.SETS 3 is not a divisor"
+         ${VPX} run --workload 2d-city --samples 500 --set accel.kd.hqd.enabled=true --hqd-sets 3)
+add_test(NAME chip.hqd.sets_without_hqd COMMAND ${EXPECT} 1 "query failed: BAD_CONFIG: HQD_CTRL.SETS 8 with no query distributor"
+         ${VPX} run --workload 2d-city --samples 500 --hqd-sets 8)
+add_test(NAME chip.hqd.bad_discard COMMAND ${EXPECT} 2 "--discard maybe: expected on or off"
+         ${VPX} run --workload 2d-city --samples 500 --discard maybe)
+add_test(NAME chip.hqd.bad_sets_parameter COMMAND ${EXPECT} 2 "accel.kd.hqd.sets: 3 does not divide the 64"
+         ${VPX} run --workload 2d-city --samples 500 --set accel.kd.hqd.enabled=true --set accel.kd.hqd.sets=3)
+set_tests_properties(chip.hqd.sets_not_a_divisor chip.hqd.sets_without_hqd chip.hqd.bad_discard
+                     chip.hqd.bad_sets_parameter PROPERTIES LABELS "chip" TIMEOUT 300)
+
 # BFMT* on the chip (two Tree Units, a state table per tree) against the golden BFMT*: the path,
 # the cost, the expansions and collision checks of both trees. Every workload at 10 seeds
 # (planner_seeds).

@@ -354,4 +354,38 @@ TEST(QueryDecoder, RegisterNames) {
   EXPECT_EQ(register_name(static_cast<Reg>(0xFFC)), "?");
 }
 
+// HQD_CTRL: DISCARD (reset 1) and SETS (0: the instance's accel.kd.hqd.sets); a nonzero SETS
+// must divide the Top-Tree Units, and needs the distributor; each error names HQD_CTRL.
+TEST(QueryDecoder, HqdCtrl) {
+  namespace f = rm::field;
+  DecoderLimits hqd = limits();
+  hqd.kd_ttus = 64;
+  hqd.hqd_sets = 8;
+  Regs r;
+  DecodeResult d = decode_query(r.reader(), hqd);
+  ASSERT_TRUE(d.ok()) << d.message;
+  EXPECT_TRUE(d.q.hqd_discard);  // the reset value
+  EXPECT_EQ(d.q.hqd_sets, 0u);
+  for (uint32_t sets : {1u, 2u, 16u, 64u}) {
+    r.set(Reg::HQD_CTRL, rm::make<f::HQD_CTRL_SETS>(sets));
+    d = decode_query(r.reader(), hqd);
+    ASSERT_TRUE(d.ok()) << d.message;
+    EXPECT_EQ(d.q.hqd_sets, sets);
+    EXPECT_FALSE(d.q.hqd_discard);
+  }
+  r.set(Reg::HQD_CTRL, rm::make<f::HQD_CTRL_SETS>(3) | rm::make<f::HQD_CTRL_DISCARD>(1));
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::HQD_CTRL, "HQD_CTRL.SETS 3 is not a divisor of the 64 Top-Tree Units", hqd);
+  r.set(Reg::HQD_CTRL, rm::make<f::HQD_CTRL_SETS>(128));
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::HQD_CTRL, "HQD_CTRL.SETS 128", hqd);
+  r.set(Reg::HQD_CTRL, 0x2);  // a reserved bit
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::HQD_CTRL, "HQD_CTRL 0x2 sets reserved bits 0x2", hqd);
+  // Without the distributor only SETS 0 is valid; DISCARD is then unused.
+  DecoderLimits none = limits();
+  none.hqd_sets = 0;
+  r.set(Reg::HQD_CTRL, rm::make<f::HQD_CTRL_SETS>(8));
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::HQD_CTRL, "no query distributor", none);
+  r.set(Reg::HQD_CTRL, 0);
+  EXPECT_TRUE(decode_query(r.reader(), none).ok());
+}
+
 }  // namespace
