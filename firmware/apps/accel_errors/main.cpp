@@ -200,6 +200,9 @@ int main() {
   q.variant = rm::Variant::IABFMT;
   q.batch_samples = accel::read(Reg::POINT_MEM_BYTES) / 8 - 2;  // fits Point Memory, not two state tables
   expect_error("batch beyond two state tables", q, ErrorCode::CAPACITY_STATE_TABLE, rm::offset_of(Reg::BATCH_SAMPLES));
+  q = base_query(false);
+  q.hqd_ctrl = rm::make<rm::field::HQD_CTRL_SETS>(8);  // the default instance has no query distributor
+  expect_error("query-distributor sets without one", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::HQD_CTRL));
   for (rm::Variant v : kIterative) {
     q = base_query(false);
     q.variant = v;

@@ -334,7 +334,7 @@ endif()
 
 # Register-level behaviour from firmware: good and bad queries, error codes, no path.
 get_property(FW_DIR GLOBAL PROPERTY ARBORIST_FIRMWARE_DIR)
-add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 55 of 55 cases as specified"
+add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 56 of 56 cases as specified"
          ${VPX} run --firmware ${FW_DIR}/accel_errors/accel_errors.elf)
 add_test(NAME chip.error.map_memory COMMAND ${EXPECT} 1 "CAPACITY_MAP_MEMORY" ${VPX} run --workload 2d-city --samples 500 --set accel.map_mem.size=64K)
 add_test(NAME chip.error.state_table COMMAND ${EXPECT} 1 "CAPACITY_STATE_TABLE" ${VPX} run --workload 2d-city --samples 5000 --set accel.state_mem.size=16K)
