@@ -5,9 +5,10 @@
 // tests them with the exact float metric.
 //
 // Loosely timed, one call per query: the caller issues a query at its local time t; the query
-// takes the TTU that is free first (of its set, set_ttu_sets; waiting for it is a TTU stall), each of its buckets takes
-// the BU that is free first when the TTU dispatches it (waiting is a BU stall; the TTU does not
-// wait, the dispatch queue holds the bucket). Units keep a free time each. On return t is when
+// takes the TTU that is free first (of its set: set_ttu_sets; waiting for it is a TTU stall),
+// each of its buckets takes the BU that is free first when the TTU dispatches it (waiting is a
+// BU stall; the TTU does not wait, the dispatch queue holds the bucket). Units keep a free time
+// each. On return t is when
 // the query's last neighbour is out. Timing knobs change cycles only, never results.
 #include <cstdint>
 #include <memory>
