@@ -22,8 +22,8 @@ package arborist_regs_pkg;
   localparam logic [31:0] ARBORIST_ACCEL_SIZE = 32'h00001000;
   // Value of ID: ASCII 'ARBT' (0x41 'A' in bits 31:24)
   localparam logic [31:0] ARBORIST_ACCEL_ID_VALUE = 32'h41524254;
-  // Value of VERSION: register map 1.3.0 (MAJOR 31:16, MINOR 15:8, PATCH 7:0)
-  localparam logic [31:0] ARBORIST_REGMAP_VERSION = 32'h00010300;
+  // Value of VERSION: register map 1.4.0 (MAJOR 31:16, MINOR 15:8, PATCH 7:0)
+  localparam logic [31:0] ARBORIST_REGMAP_VERSION = 32'h00010400;
   // Architectural maximum of DIMS (START0..6, GOAL0..6)
   localparam logic [31:0] ARBORIST_MAX_DIMS = 32'h00000007;
   // Architectural minimum of DIMS
@@ -50,7 +50,7 @@ package arborist_regs_pkg;
 
   // VERSION (RO): Register map version ARBORIST_REGMAP_VERSION
   localparam logic [11:0] VERSION_OFFSET = 12'h004;
-  localparam logic [31:0] VERSION_RESET = 32'h00010300;
+  localparam logic [31:0] VERSION_RESET = 32'h00010400;
   localparam access_e VERSION_ACCESS = ACCESS_RO;
   // PATCH: Patch level: compatible fixes
   localparam int unsigned VERSION_PATCH_LSB = 0;
@@ -415,6 +415,23 @@ package arborist_regs_pkg;
   localparam logic [11:0] SEED_HI_OFFSET = 12'h0A4;
   localparam logic [31:0] SEED_HI_RESET = 32'h00000000;
   localparam access_e SEED_HI_ACCESS = ACCESS_RW;
+
+  // HQD_CTRL (RW): Hierarchical Query Distributor with Query Filter (accel.kd.hqd): the TTU sets
+  // and the duplicate discard of this query; without the distributor SETS must be 0; reserved bits
+  // must be 0; else BAD_CONFIG
+  localparam logic [11:0] HQD_CTRL_OFFSET = 12'h0A8;
+  localparam logic [31:0] HQD_CTRL_RESET = 32'h00000001;
+  localparam access_e HQD_CTRL_ACCESS = ACCESS_RW;
+  // DISCARD: The Query Filter discards a query whose node its set's Query History holds (1) or is
+  // bypassed (0); no effect without the distributor
+  localparam int unsigned HQD_CTRL_DISCARD_LSB = 0;
+  localparam int unsigned HQD_CTRL_DISCARD_WIDTH = 1;
+  localparam logic [31:0] HQD_CTRL_DISCARD_MASK = 32'h00000001;
+  // SETS: N, the TTU sets: 0 = the instance's accel.kd.hqd.sets; else it divides the Top-Tree Units
+  // (at most their count)
+  localparam int unsigned HQD_CTRL_SETS_LSB = 8;
+  localparam int unsigned HQD_CTRL_SETS_WIDTH = 16;
+  localparam logic [31:0] HQD_CTRL_SETS_MASK = 32'h00FFFF00;
 
   // SAMPLES_ADDR (RW): System-RAM address of the samples: NUM_SAMPLES * DIMS float32, sample-major
   // (s0.x0, s0.x1, .., s1.x0, ..); 4-aligned
@@ -813,8 +830,9 @@ package arborist_regs_pkg;
     ERROR_CODE_CAPACITY_NEIGHBOUR_CACHE = 8'h08,
     // MAP_BYTES exceeds MAP_MEM_BYTES
     ERROR_CODE_CAPACITY_MAP_MEMORY = 8'h09,
-    // A configuration register holds an invalid value: NaN/negative/zero float, NUM_TREES or
-    // LOOKAHEAD out of range, RESULT_BYTES too small, a reserved bit set (ERROR_REG names it)
+    // A configuration register holds an invalid value: NaN/negative/zero float, NUM_TREES,
+    // LOOKAHEAD or HQD_CTRL.SETS out of range, RESULT_BYTES too small, a reserved bit set
+    // (ERROR_REG names it)
     ERROR_CODE_BAD_CONFIG = 8'h0A,
     // VARIANT is not a Variant
     ERROR_CODE_BAD_VARIANT = 8'h0B,
