@@ -110,6 +110,7 @@ struct StubKd : kdtree::KdIf {
     return true;
   }
   kdtree::HqdCaps hqd_caps() const override { return {64, 0}; }  // no query distributor
+  uint64_t queries_filtered() const override { return 0; }
   bool configure_hqd(unsigned sets, bool) override { return sets == 0; }
   bool radius_search(const float* q, Slot exclude, std::vector<NeighbourEntry>& out, sc_time& t,
                      std::vector<sc_time>* at) override {

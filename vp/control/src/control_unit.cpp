@@ -119,7 +119,7 @@ void ControlUnit::start(const sc_time& delay) {
                 Reg::PATH_ITERATION, Reg::CYCLES_LO, Reg::CYCLES_HI, Reg::BUILD_CYCLES_LO, Reg::BUILD_CYCLES_HI,
                 Reg::SEARCH_CYCLES_LO, Reg::SEARCH_CYCLES_HI, Reg::DMA_CYCLES_LO, Reg::DMA_CYCLES_HI, Reg::EXPANSIONS,
                 Reg::NEIGHBOUR_QUERIES, Reg::NEIGHBOURS_RETURNED, Reg::COLLISION_CHECKS, Reg::BANK_CONFLICTS,
-                Reg::NEIGHBOUR_CACHE_SPILLS, Reg::ITERATIONS_DONE, Reg::MAX_TREES_ACTIVE})
+                Reg::NEIGHBOUR_CACHE_SPILLS, Reg::ITERATIONS_DONE, Reg::MAX_TREES_ACTIVE, Reg::QUERIES_FILTERED})
     regs.set_hw(c, 0);
   waiter_.resume_at(sc_core::sc_time_stamp() + delay);
   start_ev_.notify(delay);
@@ -811,6 +811,7 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
   r.set_hw(Reg::BANK_CONFLICTS,
            b_.point_sram ? static_cast<uint32_t>(b_.point_sram->total().conflicts) : 0u);
   r.set_hw(Reg::NEIGHBOUR_CACHE_SPILLS, static_cast<uint32_t>(spills_));
+  r.set_hw(Reg::QUERIES_FILTERED, static_cast<uint32_t>(b_.kd->queries_filtered()));
   sum_.iterations = iterations_;
   sum_.path_iteration = found ? path_iteration_ : 0;
   r.set_hw(Reg::ITERATIONS_DONE, iterations_);

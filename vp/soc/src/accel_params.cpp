@@ -138,9 +138,9 @@ const std::vector<Preset>& presets() {
       {"asic-tigris+pqr+toolbox", "Arborist on Tigris + PQR with the Arborist Toolbox: eight Tree Units, the Manager, the Split Detector and the Commit Arbiter",
        {{"accel.pqr.ncache.enabled", "true"}, {"accel.pqr.bfifo.enabled", "true"}, {"accel.pqr.qid.enabled", "true"},
         {"accel.tree.units", "8"}}},
-      {"arborist-accel", "ArboristAccel as the paper configures it: Arborist on Tigris + PQR, the Arborist Toolbox (eight Tree Units) and the Look-ahead Planning Engine (a 128 B reorder buffer per Tree Unit); L defaults to the workload's",
+      {"arborist-accel", "ArboristAccel as the paper configures it: Arborist on Tigris + PQR, the Arborist Toolbox (eight Tree Units), the Look-ahead Planning Engine (a 128 B reorder buffer per Tree Unit) and the Hierarchical Query Distributor with Query Filter (8 sets of 8 TTUs, 64 history entries); L defaults to the workload's",
        {{"accel.pqr.ncache.enabled", "true"}, {"accel.pqr.bfifo.enabled", "true"}, {"accel.pqr.qid.enabled", "true"},
-        {"accel.tree.units", "8"}, {"accel.lpe.enabled", "true"}}},
+        {"accel.tree.units", "8"}, {"accel.lpe.enabled", "true"}, {"accel.kd.hqd.enabled", "true"}}},
   };
   return list;
 }

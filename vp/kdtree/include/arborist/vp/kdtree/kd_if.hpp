@@ -65,6 +65,8 @@ class KdIf {
   // At query start: D, the metric, the radius. False if they do not fit the datapath.
   virtual bool configure(int dims, const Metric<float>& metric, float radius) = 0;
   virtual HqdCaps hqd_caps() const = 0;
+  // Queries the Query Filter discarded since the query started (QUERIES_FILTERED).
+  virtual uint64_t queries_filtered() const = 0;
   // At query start, after configure (HQD_CTRL): the TTU sets (0: the default) and whether the
   // Query Filter discards duplicates. False if the sets do not fit (without a distributor: any
   // sets but 0); the decoder has checked them.

@@ -72,6 +72,7 @@ class KdSubsystem : public sc_core::sc_module, public KdIf {
     hqd.clear_history();
     return search.configure(dims, metric, radius);
   }
+  uint64_t queries_filtered() const override { return hqd.enabled() ? hqd.discarded() : 0; }
   HqdCaps hqd_caps() const override { return {search.config().ttus, hqd.enabled() ? hqd.config().sets : 0}; }
   bool configure_hqd(unsigned sets, bool discard) override {
     return hqd.enabled() ? hqd.configure(sets, discard) : sets == 0;
