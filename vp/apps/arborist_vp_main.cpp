@@ -302,7 +302,8 @@ uint32_t chip_variant(const std::string& planner) {
 
 // The variants the Look-ahead Planning Engine runs (the rest take LOOKAHEAD = 0).
 bool lpe_runs(uint32_t variant) {
-  return variant == static_cast<uint32_t>(regmap::Variant::FMT) || variant == static_cast<uint32_t>(regmap::Variant::ARBORIST);
+  return variant == static_cast<uint32_t>(regmap::Variant::FMT) || variant == static_cast<uint32_t>(regmap::Variant::ARBORIST) ||
+         variant == static_cast<uint32_t>(regmap::Variant::IAFMT);
 }
 
 // The planner flags (those of `arborist plan`, the workload's defaults applied) as the control
