@@ -300,11 +300,8 @@ uint32_t chip_variant(const std::string& planner) {
   throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist, bfmt, iafmt, iabfmt)");
 }
 
-// The variants the Look-ahead Planning Engine runs (the rest take LOOKAHEAD = 0).
-bool lpe_runs(uint32_t variant) {
-  return variant == static_cast<uint32_t>(regmap::Variant::FMT) || variant == static_cast<uint32_t>(regmap::Variant::ARBORIST) ||
-         variant == static_cast<uint32_t>(regmap::Variant::IAFMT);
-}
+// The variants the Look-ahead Planning Engine runs: all of them.
+bool lpe_runs(uint32_t variant) { return variant <= static_cast<uint32_t>(regmap::Variant::IABFMT); }
 
 // The planner flags (those of `arborist plan`, the workload's defaults applied) as the control
 // layer's registers; the chip's own bounds are checked here.

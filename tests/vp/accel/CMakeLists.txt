@@ -439,56 +439,73 @@ add_test(NAME chip.timeline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/timeline.sh ${VP
          --samples 1000 --planner arborist --preset asic-tigris+pqr+toolbox)
 set_tests_properties(chip.timeline PROPERTIES LABELS "chip" TIMEOUT 300)
 
-# The Look-ahead Planning Engine and the HQD on (preset arborist-accel, L the workload's): FMT*
-# and Arborist against their golden planners on the five workloads, every commit the sequential
-# planner's, with speculation really issued (accel.lpe.rob.issued) and flushed somewhere.
-# Default suite: one seed per workload at a small N; chip-long: ten seeds at the paper's N.
-set(LPE_SMALL 2d-city:3000 2d-maze:3000 3d-drone:3000 5d-arm:1500 7d-arm:1000)
+# The Look-ahead Planning Engine and the HQD on (preset arborist-accel, L the workload's): FMT*,
+# Arborist and BFMT* against their golden planners on the five workloads, every commit the
+# sequential planner's, with speculation really issued (accel.lpe.rob.issued). Default suite:
+# one seed per workload at a small N; chip-long: ten seeds at the paper's N.
+set(ACCEL --chip-base --preset=arborist-accel)
+set(LPE_SMALL 2d-city:4000 2d-maze:4000 3d-drone:3000 5d-arm:1500 7d-arm:1000)
 set(LPE_PAPER 2d-city:20000 2d-maze:20000 3d-drone:20000 5d-arm:10000 7d-arm:10000)
-foreach(pl fmt arborist)
+foreach(pl fmt arborist bfmt)
   foreach(wn ${LPE_SMALL})
     string(REPLACE ":" ";" wn ${wn})
     list(GET wn 0 wl)
     list(GET wn 1 n)
-    chip_test(lpe.${pl}.${wl} chip ${wl} 3 ${n} -- --preset arborist-accel
-              CHECKS --planner ${pl} --expect-path --counter-positive accel.lpe.rob.issued)
+    chip_test(lpe.${pl}.${wl} chip ${wl} 3 ${n}
+              CHECKS ${ACCEL} --planner ${pl} --expect-path --counter-positive accel.lpe.rob.issued)
   endforeach()
   foreach(wn ${LPE_PAPER})
     string(REPLACE ":" ";" wn ${wn})
     list(GET wn 0 wl)
     list(GET wn 1 n)
     foreach(seed RANGE 1 10)
-      chip_test(lpe-paper-n.${pl}.${wl}.seed${seed} chip-long ${wl} ${seed} ${n} -- --preset arborist-accel
-                CHECKS --planner ${pl} --expect-path)
+      # BFMT*'s two state tables of 20k nodes outgrow the preset's state memory.
+      chip_test(lpe-paper-n.${pl}.${wl}.seed${seed} chip-long ${wl} ${seed} ${n} -- --set accel.state_mem.size=2M
+                CHECKS ${ACCEL} --planner ${pl} --expect-path)
     endforeach()
   endforeach()
 endforeach()
-# Results are invariant under L (0 is the sequential datapath), the Query Filter's discard,
-# the HQD's sets and the LPE's own knobs; each of these moves cycles.
-foreach(L 0 1 2 5 15)
-  chip_test(lpe.fmt.l${L} chip 2d-maze 4 3000 -- --preset arborist-accel --lookahead ${L} CHECKS --expect-path)
-  chip_test(lpe.arborist.l${L} chip 2d-city 4 3000 -- --preset arborist-accel --lookahead ${L} CHECKS ${ARB})
+# The informed anytime variants on the LPE: each iteration's search speculates.
+foreach(pl iafmt iabfmt)
+  chip_test(lpe.${pl}.2d-maze chip 2d-maze 2 2000 --iterations 2
+            CHECKS ${ACCEL} --planner ${pl} --expect-path --counter-positive accel.lpe.rob.issued)
+  chip_test(lpe.${pl}.3d-drone chip 3d-drone 3 1500 --iterations 2
+            CHECKS ${ACCEL} --planner ${pl} --expect-path --counter-positive accel.lpe.rob.issued)
 endforeach()
-set(LMOVES CHECKS ${ARB} --cycles-differ)
-chip_test(lpe.arborist.discard_off chip 3d-drone 2 2000 -- --preset arborist-accel --discard off ${LMOVES})
-chip_test(lpe.arborist.hqd_one_set chip 2d-city 2 3000 -- --preset arborist-accel --hqd-sets 1 ${LMOVES})
-chip_test(lpe.arborist.hqd_sets_param chip 2d-maze 2 3000 -- --preset arborist-accel --set accel.kd.hqd.sets=16
+# Results are invariant under L (0 is the sequential datapath), the Query Filter's discard,
+# the HQD's sets and the LPE's own knobs; each of these moves cycles against the preset alone.
+foreach(L 0 1 2 15)
+  chip_test(lpe.fmt.l${L} chip 2d-maze 4 4000 -- --lookahead ${L} CHECKS ${ACCEL} --expect-path --cycles-differ)
+  chip_test(lpe.arborist.l${L} chip 2d-city 4 3000 -- --lookahead ${L} CHECKS ${ACCEL} ${ARB} --cycles-differ)
+  chip_test(lpe.bfmt.l${L} chip 2d-maze 4 4000 -- --lookahead ${L} CHECKS ${ACCEL} ${BF} --cycles-differ)
+endforeach()
+# The workload's L is the default: stating it changes nothing.
+chip_test(lpe.arborist.l_default chip 2d-city 4 3000 -- --lookahead 5 CHECKS ${ACCEL} ${ARB} --cycles-same)
+set(LMOVES CHECKS ${ACCEL} ${ARB} --cycles-differ)
+chip_test(lpe.arborist.discard_off chip 3d-drone 2 2000 -- --discard off ${LMOVES})
+chip_test(lpe.arborist.hqd_one_set chip 2d-city 2 3000 -- --hqd-sets 1 ${LMOVES})
+chip_test(lpe.arborist.hqd_sets_param chip 2d-maze 2 3000 -- --set accel.kd.hqd.sets=16
           --set accel.kd.hqd.history_entries=16 ${LMOVES})
-chip_test(lpe.arborist.knobs chip 2d-maze 5 3000 -- --preset arborist-accel --set accel.lpe.validate_cycles=4
+chip_test(lpe.arborist.knobs chip 2d-maze 5 4000 -- --set accel.lpe.validate_cycles=4
           --set accel.lpe.flush_cycles=3 --set accel.control.issue_cycles=2 ${LMOVES})
-chip_test(lpe.arborist.pin_share chip 5d-arm 2 1000 -- --preset arborist-accel --set accel.lpe.pin_share=5
+chip_test(lpe.arborist.pin_share chip 5d-arm 2 1000 -- --set accel.lpe.pin_share=5
           ${LMOVES} --counter-positive accel.lpe.rob.pin_stalls)
-chip_test(lpe.arborist.small_ring chip 2d-city 5 3000 -- --preset arborist-accel --set accel.pqr.ncache.size=1K
+chip_test(lpe.arborist.small_ring chip 2d-city 5 4000 -- --set accel.pqr.ncache.size=1K
           ${LMOVES} --counter-positive accel.pqr.ncache.pinned_skips)
-chip_test(lpe.fmt.small_rob chip 2d-city 5 3000 -- --preset arborist-accel --set accel.lpe.rob_bytes=32
-          --lookahead 3 CHECKS --expect-path --cycles-differ --counter-positive accel.lpe.rob.window_full)
-chip_test(lpe.fmt.substrate chip 3d-drone 3 2000 -- --preset arborist-accel --set accel.kd.search.top_tree_units=8
+chip_test(lpe.fmt.small_rob chip 2d-city 5 4000 -- --set accel.lpe.rob_bytes=32 --lookahead 3
+          CHECKS ${ACCEL} --expect-path --cycles-differ --counter-positive accel.lpe.rob.window_full)
+chip_test(lpe.fmt.substrate chip 3d-drone 3 2000 -- --set accel.kd.search.top_tree_units=8
           --set accel.kd.search.bucket_units=8 --set accel.min_connect.units=2 --set accel.collision.units=2
-          CHECKS --expect-path --cycles-differ)
-chip_test(lpe.arborist.quantum_and_dmi chip 2d-maze 8 3000 -- --preset arborist-accel --set core.quantum_ns=10
-          --set core.dmi=false CHECKS ${ARB} --cycles-same)
-chip_test(lpe.fmt.quantum_and_dmi chip 2d-city 8 3000 -- --preset arborist-accel --set core.quantum_ns=100000
-          CHECKS --expect-path --cycles-same)
+          CHECKS ${ACCEL} --expect-path --cycles-differ)
+chip_test(lpe.bfmt.knobs chip 3d-drone 4 2000 -- --set accel.lpe.validate_cycles=5 --set accel.lpe.pin_share=10
+          CHECKS ${ACCEL} ${BF} --cycles-differ)
+# Quantum and DMI with speculation in flight: the same cycles as the preset alone.
+chip_test(lpe.arborist.quantum_and_dmi chip 2d-maze 8 3000 -- --set core.quantum_ns=10 --set core.dmi=false
+          CHECKS ${ACCEL} ${ARB} --cycles-same)
+chip_test(lpe.fmt.quantum_and_dmi chip 2d-city 8 4000 -- --set core.quantum_ns=100000
+          CHECKS ${ACCEL} --expect-path --cycles-same)
+chip_test(lpe.bfmt.quantum_and_dmi chip 3d-drone 8 2000 -- --set core.quantum_ns=10 --set core.dmi=false
+          CHECKS ${ACCEL} ${BF} --cycles-same)
 # The firmware's timing with speculation in flight: the same instructions, cycles and simulated
 # time whatever the quantum and DMI, polling and by interrupt.
 add_test(NAME chip.lpe_fmt_timing_independent_of_quantum
@@ -502,17 +519,15 @@ set_tests_properties(chip.lpe_fmt_timing_independent_of_quantum chip.lpe_arboris
                      PROPERTIES LABELS "chip" TIMEOUT 600)
 # LOOKAHEAD programmed beyond the reorder buffer, or for a variant the LPE does not run, is
 # refused with BAD_CONFIG naming LOOKAHEAD; a chip without the LPE refuses any L > 0.
+# (A variant outside the LPE's mask: tests/vp/control, QueryDecoder.Lookahead*.)
 add_test(NAME chip.lpe.lookahead_beyond_rob
          COMMAND ${EXPECT} 1 "LOOKAHEAD 16 exceeds CAPS.MAX_LOOKAHEAD 15" ${VPX} run --workload 2d-city --samples 500
                  --preset arborist-accel --lookahead 16)
 add_test(NAME chip.lpe.lookahead_without_lpe
          COMMAND ${EXPECT} 1 "LOOKAHEAD 1 exceeds CAPS.MAX_LOOKAHEAD 0" ${VPX} run --workload 2d-city --samples 500
                  --preset asic-tigris+pqr+toolbox --lookahead 1)
-add_test(NAME chip.lpe.lookahead_bfmt
-         COMMAND ${EXPECT} 1 "the Look-ahead Planning Engine does not run BFMT" ${VPX} run --workload 2d-city
-                 --samples 500 --planner bfmt --preset arborist-accel --lookahead 2)
 add_test(NAME chip.lpe.lookahead_not_a_number
          COMMAND ${EXPECT} 2 "--lookahead x: expected an integer from 0 to 255" ${VPX} run --workload 2d-city
                  --samples 500 --preset arborist-accel --lookahead x)
-set_tests_properties(chip.lpe.lookahead_beyond_rob chip.lpe.lookahead_without_lpe chip.lpe.lookahead_bfmt
-                     chip.lpe.lookahead_not_a_number PROPERTIES LABELS "chip" TIMEOUT 120)
+set_tests_properties(chip.lpe.lookahead_beyond_rob chip.lpe.lookahead_without_lpe chip.lpe.lookahead_not_a_number
+                     PROPERTIES LABELS "chip" TIMEOUT 120)

@@ -16,17 +16,20 @@
 #   --cycles-same        the arborist-vp options must not move cycles: the chip also runs
 #                        without them, and the two cycle counts must be equal
 #   --counter-positive C the chip's counter C (e.g. accel.tree.spill_pushes) is above zero
+#   --chip-base OPT      an arborist-vp option both chip runs take, the baseline of --cycles-differ
+#                        and --cycles-same too (e.g. --preset=arborist-accel); repeatable
 #   --planner P          the planner on both sides (fmt, the default, arborist, bfmt, iafmt or
 #                        iabfmt); the options for both (before --) carry its flags (--max-trees,
 #                        --beta, --split, --iterations, ...). IAFMT*/IABFMT*: also the iterations
 #                        run and the iteration the path comes from
 set -u
-expect_path=0; cycles_differ=0; cycles_same=0; positive=""; planner=fmt
+expect_path=0; cycles_differ=0; cycles_same=0; positive=""; planner=fmt; chip_base=
 while :; do
   case "${1:-}" in
     --expect-path) expect_path=1; shift ;;
     --cycles-differ) cycles_differ=1; shift ;;
     --cycles-same) cycles_same=1; shift ;;
+    --chip-base) chip_base="$chip_base $2"; shift 2 ;;
     --counter-positive) positive="$positive $2"; shift 2 ;;
     --planner) planner=$2; shift 2 ;;
     *) break ;;
@@ -47,7 +50,7 @@ counter() { get "$1" "counters.$2"; }
 # shellcheck disable=SC2086
 "$golden" plan --workload "$wl" $common --planner "$planner" --precision float32 --seed "$seed" --samples "$n" --json "$tag.golden.json" >/dev/null || { echo "golden planner failed"; exit 1; }
 # shellcheck disable=SC2086
-"$vp" run --workload "$wl" $common --planner "$planner" --seed "$seed" --samples "$n" --quiet --json "$tag.chip.json" "$@" >"$tag.chip.log" 2>&1
+"$vp" run --workload "$wl" $common --planner "$planner" --seed "$seed" --samples "$n" --quiet --json "$tag.chip.json" $chip_base "$@" >"$tag.chip.log" 2>&1
 rc=$?
 if [ $rc -ne 0 ]; then echo "arborist-vp exited with $rc"; cat "$tag.chip.log"; exit 1; fi
 "$json" check "$tag.golden.json" "$tag.chip.json" >/dev/null || { echo "a result is not valid (above)"; exit 1; }
@@ -95,7 +98,7 @@ done
 cyc=$(get "$tag.chip.json" cycles)
 if [ $cycles_differ -eq 1 ] || [ $cycles_same -eq 1 ]; then
   # shellcheck disable=SC2086
-  "$vp" run --workload "$wl" $common --planner "$planner" --seed "$seed" --samples "$n" --quiet --json "$tag.base.json" >"$tag.base.log" 2>&1 || { echo "baseline run failed"; cat "$tag.base.log"; exit 1; }
+  "$vp" run --workload "$wl" $common --planner "$planner" --seed "$seed" --samples "$n" --quiet --json "$tag.base.json" $chip_base >"$tag.base.log" 2>&1 || { echo "baseline run failed"; cat "$tag.base.log"; exit 1; }
   base=$(get "$tag.base.json" cycles)
   if [ $cycles_differ -eq 1 ] && [ "$base" = "$cyc" ]; then msg="cycles $cyc equal the defaults' $base: the options changed nothing"; fail "$@"; fi
   if [ $cycles_same -eq 1 ] && [ "$base" != "$cyc" ]; then msg="cycles $cyc differ from the defaults' $base"; fail "$@"; fi

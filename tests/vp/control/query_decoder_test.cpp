@@ -203,6 +203,24 @@ TEST(QueryDecoder, LookaheadAndHistogramBins) {
   EXPECT_TRUE(decode_query(r.reader(), limits()).ok());
 }
 
+TEST(QueryDecoder, LookaheadWithinTheReorderBufferAndForTheVariantsItRuns) {
+  DecoderLimits l = limits();
+  l.max_lookahead = 15;
+  l.lookahead_variants_mask = 1u << static_cast<uint32_t>(rm::Variant::FMT);
+  Regs r;
+  r.set(Reg::LOOKAHEAD, 15);
+  EXPECT_TRUE(decode_query(r.reader(), l).ok());
+  EXPECT_EQ(decode_query(r.reader(), l).q.lookahead, 15u);
+  r.set(Reg::LOOKAHEAD, 16);
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::LOOKAHEAD, "LOOKAHEAD 16 exceeds CAPS.MAX_LOOKAHEAD 15", l);
+  // A variant outside the LPE's mask takes only L = 0.
+  r.set(Reg::VARIANT, static_cast<uint32_t>(rm::Variant::ARBORIST));
+  r.set(Reg::LOOKAHEAD, 2);
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::LOOKAHEAD, "the Look-ahead Planning Engine does not run ARBORIST", l);
+  r.set(Reg::LOOKAHEAD, 0);
+  EXPECT_TRUE(decode_query(r.reader(), l).ok());
+}
+
 TEST(QueryDecoder, IterationBudget) {
   Regs r;
   r.set(Reg::ITERATIONS, 0);

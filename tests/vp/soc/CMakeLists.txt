@@ -30,7 +30,7 @@ vp_test(run_quiet_takes_no_value 2 "error: --quiet: takes no value$"
 # --help is printed from the table the parser uses: every option, a default, the exit codes (kExit*).
 help_test(vp.run_help_table "${VP} run" "0 1 2 3 4 5 6 7" "--planner NAME \\(=fmt\\)" firmware set config preset
           max-instructions max-time json baseline trace rtl wave timeline gdb quiet log-level help workload svg plan-flags
-          kd-build hqd-sets discard
+          kd-build hqd-sets discard lookahead
           ${ARBORIST_PROBLEM_FLAGS} ${ARBORIST_PLANNER_FLAGS})
 help_test(vp.params_help_table "${VP} params" "0 2" "" preset set config format help)
 help_test(vp.presets_help_table "${VP} presets" "0 2" "" help)

@@ -158,7 +158,9 @@ DecoderLimits ControlUnit::decoder_limits() const {
   lim.max_lookahead = lpe::ReorderBuffer::max_lookahead(cfg_.lpe);
   lim.lookahead_variants_mask = 1u << static_cast<uint32_t>(rm::Variant::FMT) |
                                 1u << static_cast<uint32_t>(rm::Variant::ARBORIST) |
-                                1u << static_cast<uint32_t>(rm::Variant::IAFMT);
+                                1u << static_cast<uint32_t>(rm::Variant::IAFMT) |
+                                1u << static_cast<uint32_t>(rm::Variant::BFMT) |
+                                1u << static_cast<uint32_t>(rm::Variant::IABFMT);
   lim.max_hist_bins = cfg_.max_hist_bins;
   lim.variants_mask = cfg_.variants_mask;
   lim.kd_bucket_size = cfg_.kd_bucket_size;

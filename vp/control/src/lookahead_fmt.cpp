@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <limits>
 
 #include "arborist/vp/control/control_unit.hpp"
 
@@ -52,76 +53,89 @@ bool ControlUnit::lpe_pin_room(lpe::ReorderBuffer& rob) {
   return false;
 }
 
-uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
-  TU& tree = *b_.trees[0];
-  Rob& rob = robs_[0];
-  rob.begin(q_.lookahead);
-  for (Spec& sp : spec_) sp.pins.clear();  // the cache was emptied for this search
-  const auto tree_error = [this] { return bus_error("the Tree Unit"); };
-  const auto set_flags = [](NodeSet s) { return NodeState{0.0f, accel::kNoSlot, 0, static_cast<uint32_t>(s)}; };
+uint32_t ControlUnit::search_lpe(bool two, sc_time& t) {
+  const int K = two ? 2 : 1;
+  constexpr int kB = 1;
+  TreeUnitIf* const tree[2] = {b_.trees[0], two ? b_.trees[1] : nullptr};
+  const uint64_t state_base[2] = {tree[0]->state_base(), two ? tree[1]->state_base() : 0};
+  const Slot root[2] = {start_slot_, goal_slot_};
+  const auto tree_error = [this] { return bus_error("a Tree Unit"); };
   const auto now = [] { return sc_core::sc_time_stamp(); };
-  NodeState st = set_flags(NodeSet::Open);
-  if (tree.write_fields(start_slot_, st, TU::kG | TU::kFlags, t) != TU::Status::Ok ||
-      tree.push(0.0f, start_slot_, t) != TU::Status::Ok)
-    return tree_error();
-  // Absolute times: the scheduler's clocks survive the thread's synchronisations.
-  sc_time issue_free = now() + t, commit_free = issue_free;
-  bool goal_in_flight = false;
+  // The roots, open at cost 0 (BFMT*: each tree in its own table, with half the spill region).
+  const uint64_t spill_bytes = q_.heap_spill_addr ? q_.heap_spill_bytes : 0;
+  const uint64_t spill_share = spill_bytes / 2 / 8 * 8;
+  for (int k = 0; k < K; ++k) {
+    if (two) tree[k]->begin_heap(spill_share ? q_.heap_spill_addr + uint64_t(k) * spill_share : 0, spill_share);
+    const NodeState st{0.0f, accel::kNoSlot, 0, NodeState::make_flags(NodeSet::Open, uint32_t(k))};
+    if (tree[k]->write_fields(root[k], st, TU::kG | TU::kFlags, t) != TU::Status::Ok ||
+        tree[k]->push(0.0f, root[k], t) != TU::Status::Ok)
+      return tree_error();
+  }
+  for (int k = 0; k < K; ++k) {
+    robs_[k].begin(q_.lookahead);
+    lpe_issue_free_[k] = now() + t;  // absolute: the scheduler's clocks survive synchronisation
+  }
+  for (Spec& sp : spec_) sp.pins.clear();  // the cache was emptied for this search
+  sc_time commit_free = now() + t;
+  Meeting mt{std::numeric_limits<float>::infinity(), accel::kNoSlot, 0};
+  meet_slot_ = accel::kNoSlot;
+  // FMT*: no issue beyond the goal (while it waits in the buffer; a flush hands it back).
+  const auto goal_in_flight = [&] {
+    if (two) return false;
+    for (uint64_t s = robs_[0].head_seq(); s < robs_[0].tail_seq(); ++s)
+      if (robs_[0].at(s).z == goal_slot_) return true;
+    return false;
+  };
   float qz[kMaxDims];
-  // (g, id) order of two wavefront nodes; ids are read (timed) only on a tie of g.
-  const auto before = [&](float ga, Slot a, float gb, Slot b, sc_time& tl, bool& ok) {
-    if (ga != gb) return ga < gb;
-    NodeState sa{}, sb{};
-    ok = ok && tree.read_state(a, sa, tl) == TU::Status::Ok && tree.read_state(b, sb, tl) == TU::Status::Ok;
-    return sa.id < sb.id;
+  const auto use_table = [&](int k) {
+    if (!two) return;
+    b_.qid->set_state_base(state_base[k]);
+    b_.min_connect->set_state_base(state_base[k]);
   };
-  // Flushed entries from `seq` to the tail: their z's back into the heap.
-  const auto flush = [&](uint64_t seq, sc_time& tl) -> uint32_t {
-    for (uint64_t s = seq; s < rob.tail_seq(); ++s) {
-      const Rob::Entry& e = rob.at(s);
-      tl += cfg_.clock.cycles(cfg_.lpe.flush_cycles);
-      if (e.z == goal_slot_) goal_in_flight = false;
-      lpe_unpin(spec_of(0, s));
-      const TU::Status ps = tree.push(e.g, e.z, tl);
-      if (ps == TU::Status::HeapFull)
-        return error(ErrorCode::CAPACITY_HEAP, "the open set outgrew the heap SRAM and its spill region (HEAP_SPILL_BYTES)");
-      if (ps != TU::Status::Ok) return tree_error();
-    }
-    rob.flush_from(seq);
-    return 0;
+  // Whether tree k may issue: its heap has a node, its window room, and (beyond the head) the
+  // neighbour cache's pins leave room.
+  const auto may_issue = [&](int k) {
+    Rob& r = robs_[k];
+    if (tree[k]->empty() || !r.can_issue() || goal_in_flight()) return false;
+    return r.empty() || lpe_pin_room(r);
   };
-
+  int turn = 0;  // the tree whose head commits next (BFMT*: F and B alternate)
   for (;;) {
     if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");
-    const bool can_issue = !goal_in_flight && !tree.empty() && rob.can_issue() && lpe_pin_room(rob);
+    Rob& rob = robs_[turn];
+    int j = -1;  // the issue due first
+    for (int k = 0; k < K; ++k)
+      if (may_issue(k) && (j < 0 || lpe_issue_free_[k] < lpe_issue_free_[j])) j = k;
     const bool commit_due = !rob.empty();
     const sc_time tc = commit_due ? std::max(rob.head().ready, commit_free) : sc_core::SC_ZERO_TIME;
-    if (!commit_due && !can_issue) break;  // no path: a result, not an error
-    if (can_issue && (!commit_due || issue_free <= tc)) {
-      // ---- issue and execute
-      sc_time tl = issue_free - now();
+    if (j >= 0 && (!commit_due || lpe_issue_free_[j] <= tc)) {
+      // ---- issue and execute on tree j
+      Rob& r = robs_[j];
+      // (Another tree's issue time may lie before a synchronisation its commit did not wait for.)
+      sc_time tl = lpe_issue_free_[j] > now() ? lpe_issue_free_[j] - now() : sc_core::SC_ZERO_TIME;
       tl += cfg_.clock.cycles(cfg_.issue_cycles);
-      const SramHeap::Entry top = tree.top_entry(tl);
-      if (tree.pop(tl) != TU::Status::Ok) return tree_error();
-      const uint64_t seq = rob.tail_seq();
-      rob.allocate(top.slot, top.g, now() + tl);
-      issue_free = now() + tl;  // the next issue: after this one's pop
-      Spec& sp = spec_of(0, seq);
+      const SramHeap::Entry top = tree[j]->top_entry(tl);
+      if (tree[j]->pop(tl) != TU::Status::Ok) return tree_error();
+      const uint64_t seq = r.tail_seq();
+      r.allocate(top.slot, top.g, now() + tl);
+      lpe_issue_free_[j] = now() + tl;  // the next issue: after this one's pop
+      Spec& sp = spec_of(unsigned(j), seq);
       sp.nx = 0;
-      if (top.slot == goal_slot_) {
-        goal_in_flight = true;
-        rob.mark_ready(seq, now() + tl);
+      sp.pins.clear();
+      if (!two && top.slot == goal_slot_) {
+        r.mark_ready(seq, now() + tl);
         continue;
       }
-      // z's list is kept: a flushed z is expanded again.
+      use_table(j);
+      // z's list is kept: a flushed z is expanded again (and BFMT*'s other tree may expand it).
       if (const uint32_t e = identify_z(top.slot, qz, true, tl)) return e;
       begin_step();
       for (const auto& v : valid_) add_x(v, MinConnectIf::Eligibility{0, false});
       defer_edges_ = true;
-      const uint32_t e = execute_step(false, false);
+      const uint32_t e = execute_step(two && j == kB, false);
       defer_edges_ = false;
       if (e) return e;
-      rob.mark_ready(seq, now() + step_end(tl));
+      r.mark_ready(seq, now() + step_end(tl));
       // The entry's x's (and their ValidQuery records) move into its slot.
       valid_.swap(sp.valid);
       xs_.swap(sp.xs);
@@ -131,32 +145,37 @@ uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
       lpe_pin(sp, top.slot);
       continue;
     }
-    const bool window_full = !goal_in_flight && !tree.empty() && !rob.can_issue();
+    // The turn's tree has nothing to commit and cannot issue: its open set is empty (FMT*: no
+    // path; BFMT*: success iff the trees have met).
+    if (!commit_due) break;
+    const bool window_full = !tree[turn]->empty() && !rob.can_issue();
     if (window_full) ++rob.counters().window_full;
-    // ---- commit the head
+    // ---- commit the head of the turn's tree
     sc_time tl = tc - now();
     sync(tl);
     const sc_time base = now();
-    const uint64_t hseq = rob.head_seq();
-    const Rob::Entry head = rob.head();
-    Spec& sp = spec_of(0, hseq);
     tl += cfg_.clock.cycles(cfg_.lpe.validate_cycles);
-    bool ok = true, in_order = true;
-    if (!tree.empty()) {
-      const SramHeap::Entry top = tree.top_entry(tl);
-      if (before(top.g, top.slot, head.g, head.z, tl, ok)) in_order = false;
-    }
-    for (uint64_t s = hseq + 1; in_order && s < rob.tail_seq(); ++s)
-      if (before(rob.at(s).g, rob.at(s).z, head.g, head.z, tl, ok)) in_order = false;
+    // The sequential loop's checks before an expansion: an exhausted tree, the order check
+    // (the head must be its open set's minimum, else the buffer goes back into the heap),
+    // BFMT*'s stop rule on both trees' minima.
+    if (two && lpe_empty(unsigned(1 - turn))) break;
+    bool ok = true;
+    const SramHeap::Entry top = lpe_top(unsigned(turn), tl, ok);
     if (!ok) return tree_error();
-    if (!in_order) {
-      ++rob.counters().order_mismatches;
-      if (const uint32_t e = flush(hseq, tl)) return e;
+    if (rob.empty()) {  // flushed: issue restarts from the heap
       commit_free = base + tl;
-      issue_free = std::max(issue_free, commit_free);
+      lpe_issue_free_[turn] = std::max(lpe_issue_free_[turn], commit_free);
       continue;
     }
-    if (head.z == goal_slot_) {
+    if (two && mt.slot != accel::kNoSlot) {
+      const SramHeap::Entry other = lpe_top(unsigned(1 - turn), tl, ok);
+      if (!ok) return tree_error();
+      if (!(top.g + other.g < mt.best)) break;  // the bidirectional Dijkstra stop rule
+    }
+    const uint64_t hseq = rob.head_seq();
+    const Rob::Entry head = rob.head();
+    Spec& sp = spec_of(unsigned(turn), hseq);
+    if (!two && head.z == goal_slot_) {
       lpe_goal_squashed_ += rob.tail_seq() - hseq - 1;
       for (uint64_t s = hseq; s < rob.tail_seq(); ++s) lpe_unpin(spec_of(0, s));
       rob.flush_from(hseq + 1);
@@ -166,6 +185,7 @@ uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
       return 0;
     }
     ++expansions_;
+    use_table(turn);
     // The x's back from the entry; those an earlier commit connected drop out.
     valid_.swap(sp.valid);
     xs_.swap(sp.xs);
@@ -175,7 +195,7 @@ uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
       std::vector<TU::ReadResponse> rs;
       rq.reserve(nx_);
       for (size_t i = 0; i < nx_; ++i) rq.push_back({xs_[i].v->slot, tl});
-      tree.read_state_batch(rq, rs);
+      tree[turn]->read_state_batch(rq, rs);
       size_t k = 0;
       for (size_t i = 0; i < nx_; ++i) {
         if (rs[i].status != TU::Status::Ok) return tree_error();
@@ -226,33 +246,43 @@ uint32_t ControlUnit::search_fmt_lpe(sc_time& t) {
     for (size_t i = 0; i < nx_; ++i) {
       if (!xs_[i].ch.ok) return bus_error("the min-connect units");
       const MinConnectIf::Choice& a = xs_[i].ch;
-      const MinConnectIf::Choice& s = sp.chosen[i];
-      if (a.parent != s.parent || !(a.cost == s.cost)) differs = true;
+      const MinConnectIf::Choice& c = sp.chosen[i];
+      if (a.parent != c.parent || !(a.cost == c.cost)) differs = true;
     }
-    if (const uint32_t e = check_edges(0, nx_, false, false)) return e;
+    if (const uint32_t e = check_edges(0, nx_, two && turn == kB, false)) return e;
     lpe_unpin(sp);
-    // The sequential step's commit: the connected x's New, z closed, the new nodes open.
-    if (const uint32_t e = commit_fmt_step(tree, head.z, false, tl)) return e;
-    b_.ncache->release(head.z);  // z's list is never read again
+    // The sequential step's commit: the connected x's New, z closed, the new nodes open (BFMT*:
+    // each a meeting when the other tree has it).
+    if (two) {
+      if (const uint32_t e = commit_bfmt_step(turn, head.z, false, mt, tl)) return e;
+    } else {
+      if (const uint32_t e = commit_fmt_step(*tree[0], head.z, false, tl)) return e;
+      b_.ncache->release(head.z);  // z's list is never read again
+    }
     // The entry's storage back to its slot.
     valid_.swap(sp.valid);
     xs_.swap(sp.xs);
     rob.retire();
     if (differs) {
       ++rob.counters().choice_mismatches;
-      if (const uint32_t e = flush(hseq + 1, tl)) return e;
+      if (const uint32_t e = lpe_flush(unsigned(turn), rob.head_seq(), tl)) return e;
     }
     commit_free = base + tl;
-    // An issue due during the commit, or one it blocked (a full window, an empty heap, the
-    // goal in flight), goes at its end.
-    if (!can_issue || issue_free > tc) {
-      if (window_full && issue_free < commit_free)
-        rob.counters().window_full_cycles += cfg_.clock.cycles_between(issue_free, commit_free);
-      issue_free = std::max(issue_free, commit_free);
-    }
+    // The tree's next issue goes at the commit's end: every issue due before the commit's start
+    // ran before it, and a later one waits for the heap the commit pushes into.
+    if (window_full && lpe_issue_free_[turn] < commit_free)
+      rob.counters().window_full_cycles += cfg_.clock.cycles_between(lpe_issue_free_[turn], commit_free);
+    lpe_issue_free_[turn] = std::max(lpe_issue_free_[turn], commit_free);
     t = tl;
+    if (two) turn = 1 - turn;  // the swap strategy: the trees alternate every expansion
   }
-  t = std::max(issue_free, commit_free) - now();
+  if (two) {
+    meet_slot_ = mt.slot;
+    sum_.found = mt.slot != accel::kNoSlot;
+  }
+  sc_time end = commit_free;
+  for (int k = 0; k < K; ++k) end = std::max(end, lpe_issue_free_[k]);
+  t = end - now();
   return 0;
 }
 

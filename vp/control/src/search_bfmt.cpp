@@ -31,6 +31,7 @@ using regmap::ErrorCode;
 using sc_core::sc_time;
 
 uint32_t ControlUnit::search_bfmt(sc_time& t) {
+  if (q_.lookahead > 0) return search_lpe(true, t);
   constexpr int kF = 0, kB = 1;
   TreeUnitIf* const tree[2] = {b_.trees[0], b_.trees[1]};
   const uint64_t state_base[2] = {tree[kF]->state_base(), tree[kB]->state_base()};
@@ -51,7 +52,6 @@ uint32_t ControlUnit::search_bfmt(sc_time& t) {
   uint32_t meet_id = 0;
   meet_slot_ = accel::kNoSlot;
   float qz[kMaxDims];
-  NodeState st{};
   int k = kF;
   for (;;) {
     if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");
@@ -64,7 +64,6 @@ uint32_t ControlUnit::search_bfmt(sc_time& t) {
       top[1 - k] = tree[1 - k]->top_entry(t);
       if (!(top[kF].g + top[kB].g < best)) break;  // the bidirectional Dijkstra stop rule
     }
-    TreeUnitIf& u = *tree[k];
     const Slot z = top[k].slot;
     ++expansions_;
     b_.qid->set_state_base(state_base[k]);
@@ -75,43 +74,57 @@ uint32_t ControlUnit::search_bfmt(sc_time& t) {
     begin_step();
     for (const auto& v : valid_) add_x(v, MinConnectIf::Eligibility{0, false});
     if (const uint32_t e = execute_step(k == kB, false)) return e;
-    fresh_.clear();
-    for (size_t i = 0; i < nx_; ++i) {
-      StepX& x = xs_[i];
-      if (!x.edge_free) continue;
-      st = NodeState{x.ch.cost, x.ch.parent, 0, flags(NodeSet::New, k)};
-      const unsigned fields = TreeUnitIf::kG | TreeUnitIf::kParent | TreeUnitIf::kFlags;
-      if (u.write_fields(x.v->slot, st, fields, x.t) != TreeUnitIf::Status::Ok) return bus();
-      fresh_.push_back({x.v->slot, x.ch.cost, x.ch.parent});
-    }
-    t = step_end(t);
-    // z leaves the open set, the new nodes enter it; each is a meeting if the other tree has it.
-    if (u.pop(t) != TreeUnitIf::Status::Ok) return bus();
-    st = NodeState{0.0f, accel::kNoSlot, 0, flags(NodeSet::Closed, k)};
-    if (u.write_fields(z, st, TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok) return bus();
-    for (const Fresh& f : fresh_) {
-      t += cfg_.clock.cycles(cfg_.commit_cycles);
-      st = NodeState{0.0f, accel::kNoSlot, 0, flags(NodeSet::Open, k)};
-      if (u.write_fields(f.slot, st, TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok) return bus();
-      const TreeUnitIf::Status ps = u.push(f.g, f.slot, t);
-      if (ps == TreeUnitIf::Status::HeapFull)
-        return error(ErrorCode::CAPACITY_HEAP,
-                     "a tree's open set outgrew its heap SRAM and its spill region (HEAP_SPILL_BYTES)");
-      if (ps != TreeUnitIf::Status::Ok) return bus();
-      if (tree[1 - k]->read_state(f.slot, st, t) != TreeUnitIf::Status::Ok) return bus();
-      if (st.set() == NodeSet::Unvisited) continue;
-      const float c = k == kF ? f.g + st.g : st.g + f.g;  // gF(m) + gB(m)
-      if (c < best || (c == best && meet != accel::kNoSlot && st.id < meet_id)) {
-        best = c;
-        meet = f.slot;
-        meet_id = st.id;
-      }
-    }
+    Meeting mt{best, meet, meet_id};
+    if (const uint32_t e = commit_bfmt_step(k, z, true, mt, t)) return e;
+    best = mt.best;
+    meet = mt.slot;
+    meet_id = mt.id;
     k = 1 - k;  // the swap strategy: the trees alternate every expansion
     sync(t);
   }
   meet_slot_ = meet;
   sum_.found = meet != accel::kNoSlot;
+  return 0;
+}
+
+uint32_t ControlUnit::commit_bfmt_step(int k, Slot z, bool pop, Meeting& mt, sc_time& t) {
+  TreeUnitIf* const tree[2] = {b_.trees[0], b_.trees[1]};
+  TreeUnitIf& u = *tree[k];
+  const auto bus = [this] { return bus_error("a Tree Unit"); };
+  const auto flags = [](NodeSet s, int kk) { return NodeState::make_flags(s, uint32_t(kk)); };
+  NodeState st{};
+  fresh_.clear();
+  for (size_t i = 0; i < nx_; ++i) {
+    StepX& x = xs_[i];
+    if (!x.edge_free) continue;
+    st = NodeState{x.ch.cost, x.ch.parent, 0, flags(NodeSet::New, k)};
+    const unsigned fields = TreeUnitIf::kG | TreeUnitIf::kParent | TreeUnitIf::kFlags;
+    if (u.write_fields(x.v->slot, st, fields, x.t) != TreeUnitIf::Status::Ok) return bus();
+    fresh_.push_back({x.v->slot, x.ch.cost, x.ch.parent});
+  }
+  t = step_end(t);
+  // z leaves the open set, the new nodes enter it; each is a meeting if the other tree has it.
+  if (pop && u.pop(t) != TreeUnitIf::Status::Ok) return bus();
+  st = NodeState{0.0f, accel::kNoSlot, 0, flags(NodeSet::Closed, k)};
+  if (u.write_fields(z, st, TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok) return bus();
+  for (const Fresh& f : fresh_) {
+    t += cfg_.clock.cycles(cfg_.commit_cycles);
+    st = NodeState{0.0f, accel::kNoSlot, 0, flags(NodeSet::Open, k)};
+    if (u.write_fields(f.slot, st, TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok) return bus();
+    const TreeUnitIf::Status ps = u.push(f.g, f.slot, t);
+    if (ps == TreeUnitIf::Status::HeapFull)
+      return error(ErrorCode::CAPACITY_HEAP,
+                   "a tree's open set outgrew its heap SRAM and its spill region (HEAP_SPILL_BYTES)");
+    if (ps != TreeUnitIf::Status::Ok) return bus();
+    if (tree[1 - k]->read_state(f.slot, st, t) != TreeUnitIf::Status::Ok) return bus();
+    if (st.set() == NodeSet::Unvisited) continue;
+    const float c = k == 0 ? f.g + st.g : st.g + f.g;  // gF(m) + gB(m)
+    if (c < mt.best || (c == mt.best && mt.slot != accel::kNoSlot && st.id < mt.id)) {
+      mt.best = c;
+      mt.slot = f.slot;
+      mt.id = st.id;
+    }
+  }
   return 0;
 }
 

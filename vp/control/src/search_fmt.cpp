@@ -17,7 +17,7 @@ using sc_core::sc_time;
 using TU = TreeUnitIf;
 
 uint32_t ControlUnit::search_fmt(sc_time& t) {
-  if (q_.lookahead > 0) return search_fmt_lpe(t);
+  if (q_.lookahead > 0) return search_lpe(false, t);
   TU& tree = *b_.trees[0];
   const auto tree_error = [this] { return bus_error("the Tree Unit"); };
   // State writes carry only the fields they change (byte enables): no read-modify-write.

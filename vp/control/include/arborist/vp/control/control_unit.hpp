@@ -198,9 +198,20 @@ class ControlUnit : public sc_core::sc_module {
   uint32_t search(sc_core::sc_time& t);
   // The variants' policies on the shared datapath, one file each (search_<variant>.cpp).
   uint32_t search_fmt(sc_core::sc_time& t);
-  // FMT* with LOOKAHEAD > 0 (lookahead_fmt.cpp): the Look-ahead Planning Engine's stages on the
-  // first Tree Unit's reorder buffer, a time-ordered scheduler of issue and commit.
-  uint32_t search_fmt_lpe(sc_core::sc_time& t);
+  // FMT* (two = false) and BFMT* (two = true) with LOOKAHEAD > 0 (lookahead_fmt.cpp): the
+  // Look-ahead Planning Engine's stages on the Tree Units' reorder buffers, a time-ordered
+  // scheduler of issue and commit.
+  uint32_t search_lpe(bool two, sc_core::sc_time& t);
+  // BFMT*'s best meeting so far: its cost gF + gB, the node, its id (the tie-break).
+  struct Meeting {
+    float best;
+    accel::Slot slot;
+    uint32_t id;
+  };
+  // BFMT*'s commit of the step's x's on tree k (0 F, 1 B): the connected x's New in k's table,
+  // z closed (popped first when `pop`), the new nodes open and pushed, each a meeting when the
+  // other tree has reached it.
+  uint32_t commit_bfmt_step(int k, accel::Slot z, bool pop, Meeting& mt, sc_core::sc_time& t);
   // Arborist with LOOKAHEAD > 0 (lookahead_arborist.cpp): each Tree Unit's open set is its heap
   // and its reorder buffer's entries; the Manager reads and pops through this view.
   bool lpe_empty(unsigned unit) const;
