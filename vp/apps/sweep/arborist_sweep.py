@@ -38,7 +38,7 @@ HEADLINE = ("cycles", "latency_ms", "path_cost", "success")
 # ("int" with a range, "num", "str", "bool" for a switch) or a list of choices.
 OPTIONS = {
     "workload": ["2d-city", "2d-maze", "3d-drone", "5d-arm", "7d-arm"],
-    "planner": ["fmt", "arborist", "bfmt", "iafmt", "iabfmt"],
+    "planner": ["fmt", "arborist", "bfmt", "iafmt", "iabfmt", "arborist-exact"],
     "seed": ("int", 0, 1 << 62),
     "samples": ("int", 1, 100000000),
     "preset": "preset",
@@ -63,6 +63,11 @@ OPTIONS = {
     "max-time": "str",
     "max-instructions": ("int", 1, 1 << 63),
     "plan-flags": ("int", 0, 127),
+    # The Look-ahead Planning Engine's and the query distributor's flags; a VP without them
+    # fails the point with its own message.
+    "lookahead": ("int", 0, 1 << 16),
+    "discard": ["on", "off"],
+    "hqd-sets": ("int", 1, 1 << 16),
 }
 # The CSV's option columns first in this order, then the others by name, then the parameters.
 OPTION_ORDER = ["workload", "planner", "seed", "samples", "preset"]
