@@ -43,6 +43,7 @@ ACCEL = "arborist-accel"
 DEV_ACCEL = "asic-tigris+pqr+toolbox"
 TOOLBOX = "asic-tigris+pqr+toolbox"
 GOLDEN_PLANNERS = ("fmt", "arborist", "bfmt", "iafmt", "iabfmt")
+N_CAUSE = "this mode's N differs from the paper's (see the note): an absolute time compares at --full"
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_MISSING = 0, 1, 2, 3
 
 # The modes: which workloads each section runs, at which N, with which seeds. "paper" is the
@@ -54,10 +55,9 @@ MODES = {
         lookahead=[0, 1, 2], max_trees=[1, 2, 4, 8], ttus=[64, 128], betas=[0.5, 1.0], banks=[8, 16],
         hqd_sets=[1, 8, 16], t4_n=2000, threads=[1, 2], repeats=1),
     "default": dict(
-        seeds=[1], main=WORKLOADS,
-        n={"2d-city": "paper", "2d-maze": "paper", "3d-drone": "paper", "5d-arm": "paper", "7d-arm": 3000},
-        sweep=["2d-city", "2d-maze", "3d-drone", "5d-arm"],
-        sweep_n={"2d-city": "paper", "2d-maze": "paper", "3d-drone": "paper", "5d-arm": "paper"},
+        seeds=[1], main=WORKLOADS, n={w: "paper" for w in WORKLOADS},
+        sweep=WORKLOADS,
+        sweep_n={"2d-city": "paper", "2d-maze": "paper", "3d-drone": "paper", "5d-arm": "paper", "7d-arm": 3000},
         maxtree=["2d-city", "2d-maze"], bf=["2d-city", "3d-drone"], hqd=["2d-city", "3d-drone"],
         lookahead=[0, 1, 2, 5, 10], max_trees=[1, 2, 3, 4, 5, 6, 7, 8], ttus=[64, 128],
         betas=[0.25, 0.5, 0.75, 1.0, 1.5], banks=[4, 8, 16, 32], hqd_sets=[1, 2, 4, 8, 16], t4_n=10000,
@@ -329,14 +329,18 @@ class Rows:
         self.ctx = ctx
         self.rows = {}
 
-    def put(self, rid, chip, note="", uses_accel=False, missing=None):
+    def put(self, rid, chip, note="", uses_accel=False, missing=None, n_differs=False, wall=False):
+        """Row rid: the chip's value (None: missing says why). n_differs: an absolute time at another N than
+        the paper's, whose gap that N explains unless causes.toml says more. wall: a figure from the host's
+        wall clock (the golden planners' timing), which differs between runs."""
         p = self.ctx.paper.get(rid)
         if p is None:
             raise AssertionError("row %s: not in paper_values.csv" % rid)
         notes = [n for n in [note] if n]
         if uses_accel and self.ctx.dev:
             notes.append("DEV: %s ran as %s" % (ACCEL, DEV_ACCEL))
-        self.rows[rid] = dict(paper=p, chip=chip, note="; ".join(notes), missing=missing)
+        self.rows[rid] = dict(paper=p, chip=chip, note="; ".join(notes), missing=missing, n_differs=n_differs,
+                              wall=wall)
 
     def evaluate(self, rid):
         row = self.rows[rid]
@@ -365,6 +369,8 @@ class Rows:
         if ok:
             return ratio, "in band", ""
         cause = self.ctx.causes.get(rid)
+        if not cause and row["n_differs"]:
+            cause = N_CAUSE
         return ratio, "outside band", cause if cause else "cause not yet analysed"
 
 

@@ -125,7 +125,8 @@ class Main(Section):
         ctx, out = self.ctx, []
         wls = self.cfg["main"]
         t3 = ["| workload | N | chip asic-tigris ms | paper | chip %s ms | paper (Ours) | chip speedup | paper "
-              "speedup | golden 1T ms | 2T | 4T | paper CPU 1T | 2T | 4T | 24T | paper GPU GMT* | paper MOPED |" % ACCEL,
+              "speedup | golden 1T ms | 2T | 4T | paper CPU 1T | 2T | 4T | 24T | paper GPU GMT* | paper MOPED |"
+              % ACCEL,
               "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
         speed = {}
         for wl in wls:
@@ -137,13 +138,15 @@ class Main(Section):
             for th in self.cfg["threads"]:
                 v = [cpu_ms(ctx.golden_timed.rec(k)) for k in self.t[(wl, th)]]
                 cpu[th] = None if any(x is None for x in v) else sorted(v)[len(v) // 2]
-            rows.put("t3.tigris." + wl, ms["tigris"], nnote, missing=err["tigris"])
-            rows.put("t3.accel." + wl, ms["accel"], nnote, uses_accel=True, missing=err["accel"])
+            nd = bool(nnote)
+            rows.put("t3.tigris." + wl, ms["tigris"], nnote, missing=err["tigris"], n_differs=nd)
+            rows.put("t3.accel." + wl, ms["accel"], nnote, uses_accel=True, missing=err["accel"], n_differs=nd)
             for th in (1, 2, 4):
                 rows.put("t3.cpu%d.%s" % (th, wl), cpu.get(th),
                          "; ".join(x for x in [nnote, "wall clock of this machine (median of %d)" %
                                                self.cfg["repeats"]] if x),
-                         missing=None if th in cpu else "threads %d not run in this mode" % th)
+                         missing=None if th in cpu else "threads %d not run in this mode" % th, n_differs=nd,
+                         wall=True)
             for th in (24,):
                 rows.put("t3.cpu%d.%s" % (th, wl), None)
             for o in ("gpu", "moped"):
@@ -267,8 +270,9 @@ class MaxTree(Section):
         ms = self.cfg["max_trees"]
         out = ["## MAX_TREE", "",
                "Arborist on %s (inter-tree parallelism alone, as the paper's Fig. (a)) against MAX_TREE; speedup over "
-               "MAX_TREE = 1. Saturation: the smallest MAX_TREE within 5 %% of the best latency (paper: 6-8)." % TOOLBOX,
-               "", "| workload | " + " | ".join("%d" % m for m in ms) + " | saturation |", "|---|" + "---:|" * (len(ms) + 1)]
+               "MAX_TREE = 1. Saturation: the smallest MAX_TREE within 5 %% of the best latency (paper: 6-8)."
+               % TOOLBOX, "", "| workload | " + " | ".join("%d" % m for m in ms) + " | saturation |",
+               "|---|" + "---:|" * (len(ms) + 1)]
         for wl in self.cfg["maxtree"]:
             L = {m: lat(self.chip, self.k[(wl, m)]) for m in ms}
             sat = None
@@ -343,7 +347,8 @@ class Hqd(Section):
         ns = self.cfg["hqd_sets"]
         out += ["Arborist on %s with 128 TTUs in N sets (`--hqd-sets N`, M = 128 / N); speedup over N = 1. Paper: "
                 "(8,16) 35.3 %% faster than N = 1, 1.8 %% slower than N = 16." % ACCEL, "",
-                "| workload | " + " | ".join("(%d,%d)" % (n, 128 // n) for n in ns) + " |", "|---|" + "---:|" * len(ns)]
+                "| workload | " + " | ".join("(%d,%d)" % (n, 128 // n) for n in ns) + " |",
+                "|---|" + "---:|" * len(ns)]
         g1, g16 = [], []
         for wl in self.cfg["hqd"]:
             L = {n: lat(self.chip, self.k[(wl, n)]) for n in ns}
@@ -441,10 +446,27 @@ class BalanceFifo(Section):
                   for b in bs}
             out.append("| %s | %s |" % (wl, " | ".join(fmt(sp[b], 3) for b in bs)))
             at16.append(sp.get(16))
-        rows.put("bf.banks16", None if None in at16 or not at16 else mean(at16), "mean over " + ", ".join(self.cfg["bf"]))
+        rows.put("bf.banks16", None if None in at16 or not at16 else mean(at16),
+                 "mean over " + ", ".join(self.cfg["bf"]))
         for wl in self.cfg["bf"]:
             out += embed(self.figure("bfifo-" + wl, wl, "accel.point_mem.banks"), "latency against banks, " + wl)
         return out
+
+
+def preset_params(ctx, preset, names):
+    """{name: value} of the parameters names after the preset (arborist-vp params --format cfg)."""
+    import subprocess
+    r = subprocess.run([ctx.vp, "params", "--preset", preset, "--format", "cfg"], capture_output=True, text=True)
+    vals = {}
+    for line in r.stdout.splitlines():
+        if "=" in line and not line.lstrip().startswith("#"):
+            k, v = (x.strip() for x in line.split("=", 1))
+            vals[k] = v.split("#")[0].strip()
+    missing = [n for n in names if n not in vals]
+    if r.returncode != 0 or missing:
+        raise SystemExit("scripts/reproduce: error: arborist-vp params --preset %s: %s" % (
+            preset, r.stderr.strip() or "no " + ", ".join(missing)))
+    return {n: vals[n] for n in names}
 
 
 # ---- Table IV ----------------------------------------------------------------------------------
@@ -452,17 +474,24 @@ class BalanceFifo(Section):
 class FmtFamily(Section):
     name = "fmtfamily"
     PLANNERS = ["fmt", "bfmt", "iafmt", "iabfmt"]
+    # IAFMT*/IABFMT* at N = 10k with the golden planners' 4 batches hold about 50k nodes: beyond the
+    # presets' state table (512 KiB, 32768 nodes) and KD memories (CAPACITY_STATE_TABLE,
+    # CAPACITY_KD_MEMORY). Their points get memories that hold them; capacities, not timing knobs.
+    ANYTIME_MEMORY = {"accel.state_mem.size": 2097152, "accel.kd.index_mem.size": 524288,
+                      "accel.kd.tree_mem.size": 524288}
 
     def build(self):
         ctx = self.ctx
         n = self.cfg["t4_n"]
         self.n = n
         self.k, self.t = {}, {}
+        preset_memory = preset_params(ctx, ctx.accel, self.ANYTIME_MEMORY)
         for p in self.PLANNERS:
+            mem = self.ANYTIME_MEMORY if p.startswith("ia") else preset_memory
             for kd in ("chip", "host"):
                 self.k[(p, kd)] = self.seeds_of(lambda s: self.add(
                     dict(problem(ctx, "2d-city", n, s), planner=p, split="histogram", **{"kd-build": kd}), ctx.accel,
-                    check=(kd == "chip")))
+                    mem, check=(kd == "chip")))
             self.t[p] = [ctx.golden_timed.add(golden_args({k: str(v) for k, v in dict(
                 problem(ctx, "2d-city", n, s), planner=p).items()}, 1, "float64"), r)
                 for s in self.cfg["seeds"] for r in range(self.cfg["repeats"])]
@@ -471,7 +500,8 @@ class FmtFamily(Section):
         ctx = self.ctx
         nnote = "" if self.n == 10000 else "N = %d (paper N = 10000)" % self.n
         out = ["## Table IV: the FMT* family on 2d-city, N = %d" % self.n, "",
-               "Build and search of each planner on %s (the chip's phases at 500 MHz; its total is the query's latency, "
+               "Build and search of each planner on %s (the chip's phases at 500 MHz; its total is the query's "
+               "latency, "
                "DMA included) and the golden CPU planner (1 thread, float64, KD-tree build and search, wall clock of "
                "this machine, the median of the repeats). The paper's figures in brackets." % ACCEL, "",
                "| planner | CPU build | CPU search | CPU total | chip build | chip search | chip total | speedup | "
@@ -494,24 +524,27 @@ class FmtFamily(Section):
             kdb.append(ratio(cb, b))
             wall = "; ".join(x for x in [nnote, "CPU: wall clock of this machine"] if x)
             err = first_error(self.chip, self.k[(p, "chip")])
-            rows.put("t4.cpu.build." + p, cb, wall)
-            rows.put("t4.cpu.search." + p, cs, wall)
-            rows.put("t4.cpu.total." + p, ct, wall)
-            rows.put("t4.chip.build." + p, b, nnote, uses_accel=True, missing=err)
-            rows.put("t4.chip.search." + p, s, nnote, uses_accel=True, missing=err)
-            rows.put("t4.chip.total." + p, t, nnote, uses_accel=True, missing=err)
-            rows.put("t4.speedup." + p, sp, wall, uses_accel=True, missing=err)
+            nd = bool(nnote)
+            rows.put("t4.cpu.build." + p, cb, wall, n_differs=nd, wall=True)
+            rows.put("t4.cpu.search." + p, cs, wall, n_differs=nd, wall=True)
+            rows.put("t4.cpu.total." + p, ct, wall, n_differs=nd, wall=True)
+            rows.put("t4.chip.build." + p, b, nnote, uses_accel=True, missing=err, n_differs=nd)
+            rows.put("t4.chip.search." + p, s, nnote, uses_accel=True, missing=err, n_differs=nd)
+            rows.put("t4.chip.total." + p, t, nnote, uses_accel=True, missing=err, n_differs=nd)
+            rows.put("t4.speedup." + p, sp, wall, uses_accel=True, missing=err, wall=True)
             rows.put("t4.hostbuild." + p, ratio(ct, hb), wall, uses_accel=True,
-                     missing=first_error(self.chip, self.k[(p, "host")]))
+                     missing=first_error(self.chip, self.k[(p, "host")]), wall=True)
             P = lambda f: ctx.paper["t4.%s.%s" % (f, p)]["value"]  # noqa: E731
-            out.append("| %s | %s (%s) | %s (%s) | %s (%s) | %s (%s) | %s (%s) | %s (%s) | %s (%s) | %s | %s (%s) |" % (
+            cells = "| %s |" + " %s (%s) |" * 7 + " %s | %s (%s) |"
+            out.append(cells % (
                 p, fmt(cb), fmt(P("cpu.build")), fmt(cs), fmt(P("cpu.search")), fmt(ct), fmt(P("cpu.total")),
                 fmt(b), fmt(P("chip.build")), fmt(s), fmt(P("chip.search")), fmt(t), fmt(P("chip.total")),
                 fmt(sp), fmt(P("speedup")), fmt(hb), fmt(ratio(ct, hb)), fmt(P("hostbuild"))))
         rows.put("t4.speedup.geomean", None if None in sps else geomean(sps), "CPU: wall clock of this machine",
-                 uses_accel=True)
-        rows.put("t4.kdbuild.max", None if None in kdb else max(kdb), "CPU KD build / chip build, the largest planner",
-                 uses_accel=True)
+                 uses_accel=True, wall=True)
+        rows.put("t4.kdbuild.max", None if None in kdb else max(kdb),
+                 "CPU KD build / chip build, the largest planner; CPU: wall clock of this machine", uses_accel=True,
+                 wall=True)
         return out
 
 
@@ -596,7 +629,8 @@ def equality(ctx, secs, problems):
     """Each chip point against its golden twin (float32, the same problem and planner): path and cost."""
     lines = ["## The chip against the golden planners", "",
              "Every chip point whose planner has a golden twin (`arborist plan --precision float32` on the same "
-             "problem, planner, MAX_TREE, beta and split) claims the same path and cost: timing knobs (presets, units, "
+             "problem, planner, MAX_TREE, beta and split) claims the same path and cost: timing knobs (presets, "
+             "units, "
              "banks, FIFOs, L, discard, HQD sets) change cycles, never results.", "",
              "| section | points compared | path and cost equal | differ |", "|---|---:|---:|---|"]
     table = []
@@ -637,14 +671,14 @@ def write_report(ctx, rows, body, eq_lines, eq_csv, problems):
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["id", "what", "unit", "paper", "paper_kind", "paper_lo", "paper_hi", "tex_line", "chip", "ratio",
-                "band", "status", "cause", "note"])
+                "band", "status", "cause", "note", "wall_clock"])
     for rid in order:
         r, (ratio_, st, cause) = rows.rows[rid], evald[rid]
         p = r["paper"]
         w.writerow([rid, p["what"], p["unit"], "" if p["value"] is None else repr(p["value"]), p["kind"],
                     "" if p["lo"] is None else repr(p["lo"]), "" if p["hi"] is None else repr(p["hi"]), p["tex_line"],
                     "" if r["chip"] is None else repr(float(r["chip"])), "" if ratio_ is None else "%.4f" % ratio_,
-                    band_text(p), st, cause, r["note"]])
+                    band_text(p), st, cause, r["note"], "yes" if r["wall"] else ""])
     with open(os.path.join(ctx.out, "report.csv"), "w") as f:
         f.write(buf.getvalue())
     with open(os.path.join(ctx.out, "equality.csv"), "w") as f:
