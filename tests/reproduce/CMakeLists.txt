@@ -18,4 +18,4 @@ add_test(NAME reproduce.bad_jobs COMMAND ${EXPECT} 2 "--jobs 0: at least 1" ${RE
 set_tests_properties(reproduce.bad_section reproduce.bad_jobs PROPERTIES LABELS reproduce TIMEOUT 60)
 add_test(NAME reproduce.missing_features COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/missing_features.sh ${CMAKE_SOURCE_DIR}
                                                  ${BUILD})
-set_tests_properties(reproduce.missing_features PROPERTIES LABELS reproduce TIMEOUT 60 SKIP_RETURN_CODE 77)
+set_tests_properties(reproduce.missing_features PROPERTIES LABELS reproduce TIMEOUT 60)
