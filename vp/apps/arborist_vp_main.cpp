@@ -203,8 +203,7 @@ po::options_description run_options() {
        "build's interrupt, 64 never answer a host build")
       ("lookahead", value("L"),
        "LOOKAHEAD, the Look-ahead Planning Engine's depth: wavefront nodes issued beyond the committed head, 0 to "
-       "CAPS.MAX_LOOKAHEAD (default: the workload's L on a chip with the LPE, accel.lpe.enabled, for a planner it "
-       "runs; else 0)")
+       "CAPS.MAX_LOOKAHEAD (default: the workload's L on a chip with the LPE, accel.lpe.enabled; else 0)")
       ("kd-build", po::value<std::string>()->value_name("WHO")->default_value("chip"),
        "who builds the KD-tree, at BUILD and at each IAFMT/IABFMT rebuild: chip (the on-chip constructor) or host "
        "(the firmware on the RV32 core, PLANNER_OPTS.KD_HOST_BUILD; its time counts in BUILD)")
@@ -299,9 +298,6 @@ uint32_t chip_variant(const std::string& planner) {
   if (planner == "iabfmt") return static_cast<uint32_t>(regmap::Variant::IABFMT);
   throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist, bfmt, iafmt, iabfmt)");
 }
-
-// The variants the Look-ahead Planning Engine runs: all of them.
-bool lpe_runs(uint32_t variant) { return variant <= static_cast<uint32_t>(regmap::Variant::IABFMT); }
 
 // The planner flags (those of `arborist plan`, the workload's defaults applied) as the control
 // layer's registers; the chip's own bounds are checked here.
@@ -461,8 +457,11 @@ int run(int argc, char** argv) {
     query.hqd_ctrl = regmap::set<regmap::field::HQD_CTRL_DISCARD>(query.hqd_ctrl, d == "on" ? 1u : 0u);
     hqd_options.emplace_back("discard", d);
   }
+  if (given(vm, "lookahead") && workload.empty())
+    throw InputError("--lookahead", "programs a planning query: it needs --workload");
   if ((given(vm, "hqd-sets") || given(vm, "discard")) && workload.empty())
-    throw InputError(given(vm, "hqd-sets") ? "--hqd-sets" : "--discard", "programs a planning query: it needs --workload");
+    throw InputError(given(vm, "hqd-sets") ? "--hqd-sets" : "--discard",
+                     "programs a planning query: it needs --workload");
   if (kd_build != "chip" && kd_build != "host")
     throw InputError("--kd-build " + kd_build, "expected chip (the on-chip constructor) or host (the RV32 core)");
   // The problem and the planner, as `arborist plan` reads them; the planner the chip must run.
@@ -542,9 +541,6 @@ int run(int argc, char** argv) {
     // float32` rounds them, and the rounding is reported.
     Problem problem = resolve_problem(workload, problem_flags, true);
     provenance.problem = problem_provenance(problem_flags, problem);
-    provenance.planner = planner_provenance(planner_flags.with_defaults(problem.workload.spec),
-                                            {{"kd_build", kd_build}, {"plan_flags", std::to_string(query.flags)}});
-    provenance.planner->options.insert(provenance.planner->options.end(), hqd_options.begin(), hqd_options.end());
     query.start = problem.start;
     query.goal = problem.goal;
     query.edge = problem.edge;
@@ -557,12 +553,13 @@ int run(int argc, char** argv) {
     query.kd_bucket_size = static_cast<uint32_t>(params.get_unsigned("accel.kd.bucket_size"));
     if (given(vm, "lookahead"))
       query.lookahead = static_cast<uint32_t>(parse_integer("--lookahead", vm["lookahead"].as<std::string>(), 0, 255));
-    else if (params.get_bool("accel.lpe.enabled") && lpe_runs(query.variant))
+    else if (params.get_bool("accel.lpe.enabled"))
       query.lookahead = static_cast<uint32_t>(problem.workload.spec.lookahead);
     provenance.planner = planner_provenance(planner_flags.with_defaults(problem.workload.spec),
                                             {{"kd_build", kd_build},
                                              {"plan_flags", std::to_string(query.flags)},
                                              {"lookahead", std::to_string(query.lookahead)}});
+    provenance.planner->options.insert(provenance.planner->options.end(), hqd_options.begin(), hqd_options.end());
     if (!quiet && rounded_any(problem))
       std::fprintf(stderr, "arborist-vp: rounded to float32 (the chip's format): %s\n",
                    rounding_summary(problem).c_str());

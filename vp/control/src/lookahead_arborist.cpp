@@ -85,7 +85,8 @@ uint32_t ControlUnit::lpe_flush(unsigned unit, uint64_t seq, sc_time& t) {
     t += cfg_.clock.cycles(cfg_.lpe.flush_cycles);
     const TU::Status ps = tu.push(rob.at(s).g, rob.at(s).z, t);
     if (ps == TU::Status::HeapFull)
-      return error(ErrorCode::CAPACITY_HEAP, "a tree's open set outgrew its heap SRAM and its spill region (HEAP_SPILL_BYTES)");
+      return error(ErrorCode::CAPACITY_HEAP,
+                   "a tree's open set outgrew its heap SRAM and its spill region (HEAP_SPILL_BYTES)");
     if (ps != TU::Status::Ok) return bus_error("a Tree Unit");
   }
   rob.flush_from(seq);
