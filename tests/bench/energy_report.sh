@@ -22,5 +22,5 @@ row() {  # row LABEL DESIGN PAPER_AREA PAPER_POWER CAUSE
 # The paper: Hardware Baselines (ASIC w/ Tigris) and Accelerator Power and Area (ArboristAccel).
 row "ASIC w/ Tigris" asic-tigris 0.635 134.5 \
     "the SRAM macro and unit-area estimates of the table (literature, not this process's libraries)"
-row "ArboristAccel" asic-tigris+pqr+toolbox+lpe-rob 1.22 379.6 \
-    "the LPE's logic beyond its reorder buffer and the HQD are not modelled yet (issue 11)"
+row "ArboristAccel" arborist-accel 1.22 379.6 \
+    "the LPE's and the HQD's storage is modelled (reorder buffers, Query History and FIFOs), their control logic is not"

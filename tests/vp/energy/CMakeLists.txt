@@ -6,4 +6,4 @@ arborist_test(energy_design_points_test SOURCES energy_design_points_test.cpp LI
 # The tool lists the four designs, each with a positive area and power.
 add_test(NAME energy.design_points COMMAND arborist-energy-design-points --blocks)
 set_tests_properties(energy.design_points PROPERTIES LABELS energy TIMEOUT 60 PASS_REGULAR_EXPRESSION
-  "asic-tigris area_mm2 [0-9.]+ design_power_mw [0-9.]+.*asic-tigris\\+pqr\\+toolbox\\+lpe-rob area_mm2 [0-9.]+")
+  "asic-tigris area_mm2 [0-9.]+ design_power_mw [0-9.]+.*arborist-accel area_mm2 [0-9.]+")

@@ -40,7 +40,7 @@ TEST(EnergyDesignPoints, TheToolboxPresetIsThePapersHardwareConfiguration) {
 }
 
 TEST(EnergyDesignPoints, EachAblationStepAddsArea) {
-  const char* steps[] = {"asic-tigris", "asic-tigris+pqr", "asic-tigris+pqr+toolbox"};
+  const char* steps[] = {"asic-tigris", "asic-tigris+pqr", "asic-tigris+pqr+toolbox", "arborist-accel"};
   energy::Totals last;
   for (const char* s : steps) {
     const energy::Totals t = energy::totals(energy::blocks(preset_energy_design(s)));
@@ -48,9 +48,13 @@ TEST(EnergyDesignPoints, EachAblationStepAddsArea) {
     EXPECT_GT(t.design_power_mw, 0.0) << s;
     last = t;
   }
-  const energy::Totals lpe =
-      energy::totals(energy::blocks(energy::with_lpe(preset_energy_design("asic-tigris+pqr+toolbox"))));
-  EXPECT_GT(lpe.area_mm2, last.area_mm2);
+}
+
+TEST(EnergyDesignPoints, ArboristAccelIsTheToolboxWithTheLpeAndTheHqd) {
+  // Eight reorder buffers of 128 B, a 64-entry Query History of 8 B, 8 Query FIFOs of 16 x 4 B.
+  const energy::Design toolbox = preset_energy_design("asic-tigris+pqr+toolbox");
+  const energy::Design accel = preset_energy_design("arborist-accel");
+  EXPECT_EQ(accel.fifo_bytes_arborist - toolbox.fifo_bytes_arborist, 8u * 128u + 64u * 8u + 8u * 16u * 4u);
 }
 
 }  // namespace

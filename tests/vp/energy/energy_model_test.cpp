@@ -92,6 +92,8 @@ TEST(EnergyModel, BackingMemoriesStayOutOfTheTotals) {
 // A parameter set as `arborist-vp params` would give it (the defaults that matter here).
 std::map<std::string, std::string> defaults() {
   return {{"accel.clock_hz", "500000000"},
+          {"accel.lpe.enabled", "false"},
+          {"accel.kd.hqd.enabled", "false"},
           {"accel.point_mem.size", "262144"},
           {"accel.point_mem.banks", "32"},
           {"accel.point_mem.bank_width", "4"},

@@ -14,6 +14,8 @@ constexpr double kNcacheTagBytes = 8;         // a tag: node id, ring offset, le
 constexpr double kCacheTagBytes = 4;          // a KD cache line's tag and valid bit
 constexpr double kAddressBytes = 4;           // a neighbour address through a FIFO
 constexpr double kValidFifoEntryBytes = 4;    // a valid query's node id
+constexpr double kHqdHistoryEntryBytes = 8;   // a Query History entry: the node id, the list in flight
+constexpr double kHqdFifoEntryBytes = 4;      // a Query FIFO entry: the query's node id
 constexpr double kListFifoEntryBytes = 8;     // a neighbour entry (accel::NeighbourEntry)
 
 double bank_kib(const Sram& s) { return double(s.bytes) / s.banks / 1024.0; }
@@ -193,6 +195,13 @@ Design design_from_params(const ParamReader& p) {
         uint64_t(p.u64("accel.point_mem.banks") * p.u64("accel.pqr.bfifo.threshold") * kBalanceFifoEntryBytes);
   }
   if (d.ncache) d.fifo_bytes_arborist += uint64_t(p.u64("accel.pqr.ncache.tags") * kNcacheTagBytes);
+  // The LPE's reorder buffers (one per Tree Unit) and the HQD's Query History and Query FIFOs:
+  // registers, as the FIFOs are.
+  if (p.flag("accel.lpe.enabled")) d = with_lpe(d, p.u64("accel.lpe.rob_bytes") * d.tree_units);
+  if (p.flag("accel.kd.hqd.enabled"))
+    d.fifo_bytes_arborist +=
+        uint64_t(p.u64("accel.kd.hqd.history_entries") * kHqdHistoryEntryBytes +
+                 p.u64("accel.kd.hqd.sets") * p.u64("accel.kd.hqd.fifo_entries") * kHqdFifoEntryBytes);
   return d;
 }
 

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
       {"asic-tigris", preset_energy_design("asic-tigris")},
       {"asic-tigris+pqr", preset_energy_design("asic-tigris+pqr")},
       {"asic-tigris+pqr+toolbox", preset_energy_design("asic-tigris+pqr+toolbox")},
-      {"asic-tigris+pqr+toolbox+lpe-rob", energy::with_lpe(preset_energy_design("asic-tigris+pqr+toolbox"))},
+      {"arborist-accel", preset_energy_design("arborist-accel")},
   };
   for (const auto& d : designs) {
     const std::vector<energy::Block> bs = energy::blocks(d.design);
