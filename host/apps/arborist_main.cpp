@@ -114,7 +114,8 @@ int cmd_plan(const po::variables_map& vm) {
   bool planner_known = false;
   for (const auto& p : planner_names()) planner_known = planner_known || p == planner;
   if (!planner_known)
-    throw InputError("--planner " + planner, "unknown planner (fmt, arborist, naive-split, bfmt, iafmt, iabfmt)");
+    throw InputError("--planner " + planner,
+                     "unknown planner (fmt, arborist, naive-split, bfmt, iafmt, iabfmt, arborist-exact)");
   const ProblemFlags flags = read_problem_flags(vm);
   const uint64_t seed = flags.seed;
 

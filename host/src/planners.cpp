@@ -11,7 +11,8 @@
 namespace arborist {
 
 const std::vector<std::string>& planner_names() {
-  static const std::vector<std::string> names = {"fmt", "arborist", "naive-split", "bfmt", "iafmt", "iabfmt"};
+  static const std::vector<std::string> names = {"fmt",   "arborist", "naive-split",
+                                                 "bfmt",  "iafmt",    "iabfmt", "arborist-exact"};
   return names;
 }
 
@@ -30,7 +31,9 @@ PlanResult plan_in(const std::string& name, const PlanProblem& p, const PlannerO
   Roadmap<T> rm(p, opt.bucket_size);
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult r;
-  if (name == "fmt") r = run_fmt(rm, opt);
+  // arborist-exact: FMT*'s expansions in FMT*'s order (the chip speculates them on several Tree
+  // Units and commits them through its reorder buffers: docs/accel/lpe.md), so FMT*'s result.
+  if (name == "fmt" || name == "arborist-exact") r = run_fmt(rm, opt);
   else if (name == "bfmt") r = run_bfmt(rm, opt);
   else r = run_arborist(rm, options_for(name, opt));
   r.search_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -43,7 +46,7 @@ PlanResult plan_in(const std::string& name, const PlanProblem& p, const PlannerO
 PlanResult plan(const std::string& planner, const PlanProblem& p, const PlannerOptions& opt) {
   bool known = false;
   for (const auto& n : planner_names()) known = known || n == planner;
-  if (!known) throw InputError("--planner " + planner, "unknown planner (fmt, arborist, naive-split, bfmt, iafmt, iabfmt)");
+  if (!known) throw InputError("--planner " + planner, "unknown planner (fmt, arborist, naive-split, bfmt, iafmt, iabfmt, arborist-exact)");
   if (!p.validator) throw InputError("problem", "no workload");
   if (p.samples.size() == 0) throw InputError("samples", "N = 0: FMT* needs at least one sample");
   if (!(p.radius > 0.0)) throw InputError("--radius", "the connection radius must be positive");

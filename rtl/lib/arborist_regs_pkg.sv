@@ -22,8 +22,8 @@ package arborist_regs_pkg;
   localparam logic [31:0] ARBORIST_ACCEL_SIZE = 32'h00001000;
   // Value of ID: ASCII 'ARBT' (0x41 'A' in bits 31:24)
   localparam logic [31:0] ARBORIST_ACCEL_ID_VALUE = 32'h41524254;
-  // Value of VERSION: register map 1.4.0 (MAJOR 31:16, MINOR 15:8, PATCH 7:0)
-  localparam logic [31:0] ARBORIST_REGMAP_VERSION = 32'h00010400;
+  // Value of VERSION: register map 1.5.0 (MAJOR 31:16, MINOR 15:8, PATCH 7:0)
+  localparam logic [31:0] ARBORIST_REGMAP_VERSION = 32'h00010500;
   // Architectural maximum of DIMS (START0..6, GOAL0..6)
   localparam logic [31:0] ARBORIST_MAX_DIMS = 32'h00000007;
   // Architectural minimum of DIMS
@@ -50,7 +50,7 @@ package arborist_regs_pkg;
 
   // VERSION (RO): Register map version ARBORIST_REGMAP_VERSION
   localparam logic [11:0] VERSION_OFFSET = 12'h004;
-  localparam logic [31:0] VERSION_RESET = 32'h00010400;
+  localparam logic [31:0] VERSION_RESET = 32'h00010500;
   localparam access_e VERSION_ACCESS = ACCESS_RO;
   // PATCH: Patch level: compatible fixes
   localparam int unsigned VERSION_PATCH_LSB = 0;
@@ -782,7 +782,10 @@ package arborist_regs_pkg;
     // Informed anytime FMT*: FMT* then ITERATIONS informed batches
     VARIANT_IAFMT = 3'h3,
     // Informed anytime bidirectional FMT*
-    VARIANT_IABFMT = 3'h4
+    VARIANT_IABFMT = 3'h4,
+    // Arborist's exact mode: FMT*'s expansions in FMT*'s order, speculated on NUM_TREES Tree Units
+    // (a slab of the space each) and committed through the reorder buffers; needs LOOKAHEAD >= 1
+    VARIANT_ARBORIST_EXACT = 3'h5
   } variant_e;
 
   // State: STATUS.STATE: where the query is

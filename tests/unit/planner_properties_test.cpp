@@ -73,6 +73,23 @@ TEST_P(EveryWorkload, ArboristWithOneTreeIsFmt) {
   }
 }
 
+TEST_P(EveryWorkload, ArboristExactIsFmt) {
+  // The exact mode's golden twin: FMT*'s expansions in FMT*'s order, whatever MAX_TREE.
+  for (Precision p : {Precision::Float64, Precision::Float32}) {
+    auto c = make_case(GetParam(), 5, 3000);
+    c.options.precision = p;
+    c.options.max_trees = 8;
+    const PlanResult f = plan("fmt", c.problem, c.options);
+    const PlanResult e = plan("arborist-exact", c.problem, c.options);
+    EXPECT_EQ(e.planner, "arborist-exact");
+    EXPECT_EQ(f.success, e.success);
+    EXPECT_EQ(f.path, e.path);
+    EXPECT_EQ(f.path_cost, e.path_cost);
+    EXPECT_EQ(f.counters.expansions, e.counters.expansions);
+    EXPECT_EQ(f.parent, e.parent);
+  }
+}
+
 TEST_P(EveryWorkload, PathsAreCollisionFreeAndJoinStartToGoal) {
   auto c = make_case(GetParam(), 5, 4000);
   for (const std::string planner : {"fmt", "arborist", "naive-split", "bfmt", "iafmt", "iabfmt"}) {

@@ -217,7 +217,8 @@ po::options_description run_options() {
                                   cli::kHelpWidth);
   add_problem_options(problem);
   po::options_description planner("planner (--workload; as arborist plan takes them)", cli::kHelpWidth);
-  add_planner_options(planner, {"fmt", "fmt | arborist | bfmt | iafmt | iabfmt: the variant the firmware programs",
+  add_planner_options(planner, {"fmt",
+                                "fmt | arborist | bfmt | iafmt | iabfmt | arborist-exact: the variant the firmware programs",
                                 "at most 255 (the Tree Units)", "a power of two, 2 to 2^15"});
   po::options_description all(cli::kHelpWidth);
   all.add(run).add(planning).add(problem).add(planner);
@@ -296,7 +297,9 @@ uint32_t chip_variant(const std::string& planner) {
   if (planner == "bfmt") return static_cast<uint32_t>(regmap::Variant::BFMT);
   if (planner == "iafmt") return static_cast<uint32_t>(regmap::Variant::IAFMT);
   if (planner == "iabfmt") return static_cast<uint32_t>(regmap::Variant::IABFMT);
-  throw InputError("--planner " + planner, "unknown planner on the chip (fmt, arborist, bfmt, iafmt, iabfmt)");
+  if (planner == "arborist-exact") return static_cast<uint32_t>(regmap::Variant::ARBORIST_EXACT);
+  throw InputError("--planner " + planner,
+                   "unknown planner on the chip (fmt, arborist, bfmt, iafmt, iabfmt, arborist-exact)");
 }
 
 // The planner flags (those of `arborist plan`, the workload's defaults applied) as the control

@@ -183,6 +183,10 @@ int main() {
   q = base_query(false);
   q.lookahead = rm::get<rm::field::CAPS_MAX_LOOKAHEAD>(accel::read(Reg::CAPS)) + 1;
   expect_error("look-ahead beyond the reorder buffer", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::LOOKAHEAD));
+  q = base_query(false);
+  q.variant = rm::Variant::ARBORIST_EXACT;  // commits through the reorder buffers: L >= 1
+  q.lookahead = 0;
+  expect_error("exact mode without look-ahead", q, ErrorCode::BAD_CONFIG, rm::offset_of(Reg::LOOKAHEAD));
   // The iterative variants: no iterations, a batch that cannot fit, and good queries.
   const rm::Variant kIterative[] = {rm::Variant::IAFMT, rm::Variant::IABFMT};
   for (rm::Variant v : kIterative) {

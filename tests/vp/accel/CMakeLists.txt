@@ -334,7 +334,7 @@ endif()
 
 # Register-level behaviour from firmware: good and bad queries, error codes, no path.
 get_property(FW_DIR GLOBAL PROPERTY ARBORIST_FIRMWARE_DIR)
-add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 56 of 56 cases as specified"
+add_test(NAME chip.firmware_error_codes COMMAND ${EXPECT} 0 "accel_errors: 57 of 57 cases as specified"
          ${VPX} run --firmware ${FW_DIR}/accel_errors/accel_errors.elf)
 add_test(NAME chip.error.map_memory COMMAND ${EXPECT} 1 "CAPACITY_MAP_MEMORY" ${VPX} run --workload 2d-city --samples 500 --set accel.map_mem.size=64K)
 add_test(NAME chip.error.state_table COMMAND ${EXPECT} 1 "CAPACITY_STATE_TABLE" ${VPX} run --workload 2d-city --samples 5000 --set accel.state_mem.size=16K)
@@ -465,6 +465,34 @@ foreach(pl fmt arborist bfmt)
     endforeach()
   endforeach()
 endforeach()
+# Arborist's exact mode: FMT*'s expansions on the Tree Units' buffers, equal to golden FMT*'s
+# (the golden arborist-exact is FMT*; tests/unit, ArboristExactIsFmt) on the five workloads;
+# MAX_TREE, L and the knobs move cycles only.
+set(EX --planner arborist-exact --expect-path)
+foreach(wn ${LPE_SMALL})
+  string(REPLACE ":" ";" wn ${wn})
+  list(GET wn 0 wl)
+  list(GET wn 1 n)
+  chip_test(exact.${wl} chip ${wl} 3 ${n} CHECKS ${ACCEL} ${EX} --counter-positive accel.lpe.exact.in_flight_sum)
+endforeach()
+foreach(wn ${LPE_PAPER})
+  string(REPLACE ":" ";" wn ${wn})
+  list(GET wn 0 wl)
+  list(GET wn 1 n)
+  foreach(seed RANGE 1 10)
+    chip_test(exact-paper-n.${wl}.seed${seed} chip-long ${wl} ${seed} ${n} CHECKS ${ACCEL} ${EX})
+  endforeach()
+endforeach()
+chip_test(exact.one_tree chip 2d-maze 4 4000 --max-trees 1 CHECKS ${ACCEL} ${EX})
+chip_test(exact.three_trees_l1 chip 2d-city 4 4000 --max-trees 3 -- --lookahead 1 CHECKS ${ACCEL} ${EX} --cycles-differ)
+chip_test(exact.knobs chip 3d-drone 2 2000 -- --set accel.lpe.validate_cycles=3 --set accel.kd.search.bucket_units=16
+          CHECKS ${ACCEL} ${EX} --cycles-differ)
+chip_test(exact.quantum_and_dmi chip 2d-maze 8 3000 -- --set core.quantum_ns=10 --set core.dmi=false
+          CHECKS ${ACCEL} ${EX} --cycles-same)
+add_test(NAME chip.exact.needs_lookahead
+         COMMAND ${EXPECT} 1 "ARBORIST_EXACT commits through the reorder buffers" ${VPX} run --workload 2d-city
+                 --samples 500 --planner arborist-exact --preset arborist-accel --lookahead 0)
+set_tests_properties(chip.exact.needs_lookahead PROPERTIES LABELS "chip" TIMEOUT 120)
 # The informed anytime variants on the LPE: each iteration's search speculates.
 foreach(pl iafmt iabfmt)
   chip_test(lpe.${pl}.2d-maze chip 2d-maze 2 2000 --iterations 2

@@ -25,7 +25,7 @@ uint32_t bits(float f) {
   return b;
 }
 
-constexpr uint32_t kAll = 0x1Fu;  // every variant enabled
+constexpr uint32_t kAll = 0x3Fu;  // every variant enabled
 
 struct Regs {
   std::map<uint32_t, uint32_t> v;
@@ -127,8 +127,8 @@ TEST(QueryDecoder, ValidConfigurationDecodes) {
 
 TEST(QueryDecoder, Variants) {
   Regs r;
-  r.set(Reg::VARIANT, 5);
-  expect_error(r, ErrorCode::BAD_VARIANT, Reg::VARIANT, "VARIANT 5 is not a Variant");
+  r.set(Reg::VARIANT, 6);
+  expect_error(r, ErrorCode::BAD_VARIANT, Reg::VARIANT, "VARIANT 6 is not a Variant");
   r.set(Reg::VARIANT, static_cast<uint32_t>(rm::Variant::BFMT));
   expect_error(r, ErrorCode::BAD_VARIANT, Reg::VARIANT, "BFMT is not implemented", limits(0x3u));
   EXPECT_TRUE(decode_query(r.reader(), limits(kAll)).ok());
@@ -219,6 +219,23 @@ TEST(QueryDecoder, LookaheadWithinTheReorderBufferAndForTheVariantsItRuns) {
   expect_error(r, ErrorCode::BAD_CONFIG, Reg::LOOKAHEAD, "the Look-ahead Planning Engine does not run ARBORIST", l);
   r.set(Reg::LOOKAHEAD, 0);
   EXPECT_TRUE(decode_query(r.reader(), l).ok());
+}
+
+TEST(QueryDecoder, ExactModeNeedsTreesAndTheReorderBuffers) {
+  DecoderLimits l = limits();
+  l.max_lookahead = 15;
+  l.lookahead_variants_mask = 1u << static_cast<uint32_t>(rm::Variant::ARBORIST_EXACT);
+  Regs r;
+  r.set(Reg::VARIANT, static_cast<uint32_t>(rm::Variant::ARBORIST_EXACT));
+  r.set(Reg::NUM_TREES, 8);
+  r.set(Reg::LOOKAHEAD, 0);
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::LOOKAHEAD, "ARBORIST_EXACT commits through the reorder buffers", l);
+  r.set(Reg::LOOKAHEAD, 1);
+  EXPECT_TRUE(decode_query(r.reader(), l).ok());
+  r.set(Reg::NUM_TREES, 9);
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::NUM_TREES, "NUM_TREES 9 is outside 1..8", l);
+  r.set(Reg::NUM_TREES, 0);
+  expect_error(r, ErrorCode::BAD_CONFIG, Reg::NUM_TREES, "NUM_TREES 0 is outside 1..8", l);
 }
 
 TEST(QueryDecoder, IterationBudget) {

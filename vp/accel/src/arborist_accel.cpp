@@ -26,7 +26,8 @@ ControlUnit::Config control_config(const ArboristAccel::Config& c) {
   k.max_hist_bins = c.split.max_bins;
   k.variants_mask = 1u << static_cast<unsigned>(rm::Variant::FMT) | 1u << static_cast<unsigned>(rm::Variant::ARBORIST) |
                     1u << static_cast<unsigned>(rm::Variant::BFMT) | 1u << static_cast<unsigned>(rm::Variant::IAFMT) |
-                    1u << static_cast<unsigned>(rm::Variant::IABFMT);
+                    1u << static_cast<unsigned>(rm::Variant::IABFMT) |
+                    1u << static_cast<unsigned>(rm::Variant::ARBORIST_EXACT);
   return k;
 }
 MultiBankSram::Config point_sram_config(const ArboristAccel::Config& c) {

@@ -160,7 +160,8 @@ DecoderLimits ControlUnit::decoder_limits() const {
                                 1u << static_cast<uint32_t>(rm::Variant::ARBORIST) |
                                 1u << static_cast<uint32_t>(rm::Variant::IAFMT) |
                                 1u << static_cast<uint32_t>(rm::Variant::BFMT) |
-                                1u << static_cast<uint32_t>(rm::Variant::IABFMT);
+                                1u << static_cast<uint32_t>(rm::Variant::IABFMT) |
+                                1u << static_cast<uint32_t>(rm::Variant::ARBORIST_EXACT);
   lim.max_hist_bins = cfg_.max_hist_bins;
   lim.variants_mask = cfg_.variants_mask;
   lim.kd_bucket_size = cfg_.kd_bucket_size;
@@ -597,6 +598,7 @@ bool ControlUnit::two_trees() const {
 
 uint32_t ControlUnit::search(sc_time& t) {
   if (q_.variant == static_cast<uint32_t>(rm::Variant::ARBORIST)) return search_arborist(t);
+  if (q_.variant == static_cast<uint32_t>(rm::Variant::ARBORIST_EXACT)) return search_exact(t);
   if (two_trees()) return search_bfmt(t);
   return search_fmt(t);
 }
@@ -761,6 +763,14 @@ void ControlUnit::collect_lpe_counters(CounterList& list) const {
   list.add("accel.lpe.dropped_x", lpe_dropped_x_);
   list.add("accel.lpe.validation_refetches", lpe_validation_refetches_);
   list.add("accel.lpe.squashed_after_goal", lpe_goal_squashed_);
+  if (q_.variant == static_cast<uint32_t>(rm::Variant::ARBORIST_EXACT)) {
+    // The exact mode's parallelism: trees with work in flight at a commit, summed over the
+    // commits (over accel.lpe.rob.committed: the average), and commits whose tree differs from
+    // the one before.
+    list.add("accel.lpe.exact.trees", q_.num_trees);
+    list.add("accel.lpe.exact.in_flight_sum", lpe_exact_in_flight_sum_);
+    list.add("accel.lpe.exact.tree_switches", lpe_exact_switches_);
+  }
 }
 
 void ControlUnit::reset_counters() {
@@ -772,6 +782,7 @@ void ControlUnit::reset_counters() {
   valid_fifo_.reset_counters();
   for (lpe::ReorderBuffer& r : robs_) r.reset_counters();
   lpe_validation_refetches_ = lpe_validated_x_ = lpe_dropped_x_ = lpe_goal_squashed_ = 0;
+  lpe_exact_in_flight_sum_ = lpe_exact_switches_ = 0;
 }
 
 void ControlUnit::finish(uint32_t code, const sc_time& t) {

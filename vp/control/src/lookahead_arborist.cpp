@@ -25,16 +25,14 @@ using sc_core::sc_time;
 using TU = TreeUnitIf;
 using Rob = lpe::ReorderBuffer;
 
-namespace {
-// (g, id) order; ids read from the state table on a tie of g.
-bool entry_before(TU& tu, float ga, Slot a, float gb, Slot b, sc_time& t, bool& ok) {
+bool ControlUnit::lpe_before(unsigned unit, float ga, Slot a, float gb, Slot b, sc_time& t, bool& ok) {
   if (ga != gb) return ga < gb;
   if (a == b) return false;
+  TU& tu = *b_.trees[unit];
   NodeState sa{}, sb{};
   ok = ok && tu.read_state(a, sa, t) == TU::Status::Ok && tu.read_state(b, sb, t) == TU::Status::Ok;
   return sa.id < sb.id;
 }
-}  // namespace
 
 void ControlUnit::lpe_reset(unsigned unit) {
   lpe::ReorderBuffer& rob = robs_[unit];
@@ -51,10 +49,10 @@ SramHeap::Entry ControlUnit::lpe_top(unsigned unit, sc_time& t, bool& ok) {
   const Rob::Entry& h = rob.head();
   bool first = true;
   for (uint64_t s = rob.head_seq() + 1; first && s < rob.tail_seq(); ++s)
-    if (entry_before(tu, rob.at(s).g, rob.at(s).z, h.g, h.z, t, ok)) first = false;
+    if (lpe_before(unit, rob.at(s).g, rob.at(s).z, h.g, h.z, t, ok)) first = false;
   if (first && !tu.empty()) {
     const SramHeap::Entry top = tu.top_entry(t);
-    if (entry_before(tu, top.g, top.slot, h.g, h.z, t, ok)) first = false;
+    if (lpe_before(unit, top.g, top.slot, h.g, h.z, t, ok)) first = false;
   }
   if (first) return SramHeap::Entry{h.g, h.z};
   ++rob.counters().order_mismatches;

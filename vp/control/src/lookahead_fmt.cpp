@@ -53,6 +53,114 @@ bool ControlUnit::lpe_pin_room(lpe::ReorderBuffer& rob) {
   return false;
 }
 
+uint32_t ControlUnit::lpe_issue(unsigned j, bool reverse, bool goal_stops) {
+  TreeUnitIf& tree = *b_.trees[j];
+  Rob& r = robs_[j];
+  const sc_time now = sc_core::sc_time_stamp();
+  // (Another tree's issue time may lie before a synchronisation its commit did not wait for.)
+  sc_time tl = lpe_issue_free_[j] > now ? lpe_issue_free_[j] - now : sc_core::SC_ZERO_TIME;
+  tl += cfg_.clock.cycles(cfg_.issue_cycles);
+  const SramHeap::Entry top = tree.top_entry(tl);
+  if (tree.pop(tl) != TU::Status::Ok) return bus_error("a Tree Unit");
+  const uint64_t seq = r.tail_seq();
+  r.allocate(top.slot, top.g, now + tl);
+  lpe_issue_free_[j] = now + tl;  // the next issue: after this one's pop
+  Spec& sp = spec_of(j, seq);
+  sp.nx = 0;
+  sp.pins.clear();
+  if (goal_stops && top.slot == goal_slot_) {
+    r.mark_ready(seq, now + tl);
+    return 0;
+  }
+  float qz[kMaxDims];
+  // z's list is kept: a flushed z is expanded again (and BFMT*'s other tree may expand it).
+  if (const uint32_t e = identify_z(top.slot, qz, true, tl)) return e;
+  begin_step();
+  for (const auto& v : valid_) add_x(v, MinConnectIf::Eligibility{0, false});
+  defer_edges_ = true;
+  const uint32_t e = execute_step(reverse, false);
+  defer_edges_ = false;
+  if (e) return e;
+  r.mark_ready(seq, now + step_end(tl));
+  // The entry's x's (and their ValidQuery records) move into its slot.
+  valid_.swap(sp.valid);
+  xs_.swap(sp.xs);
+  sp.nx = nx_;
+  sp.chosen.resize(nx_);
+  for (size_t i = 0; i < nx_; ++i) sp.chosen[i] = sp.xs[i].ch;
+  lpe_pin(sp, top.slot);
+  return 0;
+}
+
+uint32_t ControlUnit::lpe_validate(unsigned k, Spec& sp, bool reverse, sc_time& tl, bool& differs) {
+  TreeUnitIf& tree = *b_.trees[k];
+  const auto tree_error = [this] { return bus_error("a Tree Unit"); };
+  // The x's back from the entry; those an earlier commit connected drop out.
+  valid_.swap(sp.valid);
+  xs_.swap(sp.xs);
+  nx_ = sp.nx;
+  {
+    std::vector<TU::ReadRequest> rq;
+    std::vector<TU::ReadResponse> rs;
+    rq.reserve(nx_);
+    for (size_t i = 0; i < nx_; ++i) rq.push_back({xs_[i].v->slot, tl});
+    tree.read_state_batch(rq, rs);
+    size_t n = 0;
+    for (size_t i = 0; i < nx_; ++i) {
+      if (rs[i].status != TU::Status::Ok) return tree_error();
+      if (rs[i].state.set() != NodeSet::Unvisited) {
+        ++lpe_dropped_x_;
+        continue;
+      }
+      if (n != i) {
+        std::swap(xs_[n], xs_[i]);
+        std::swap(sp.chosen[n], sp.chosen[i]);
+      }
+      xs_[n].t = rs[i].done;
+      ++n;
+    }
+    nx_ = n;
+  }
+  lpe_validated_x_ += nx_;
+  // Eq. 1 again: each list read back from the neighbour cache (a list evicted since the issue
+  // is searched again), then the min-connect units on the current state table.
+  cache_rd_req_.clear();
+  for (size_t i = 0; i < nx_; ++i) cache_rd_req_.push_back({xs_[i].v->slot, xs_[i].t});
+  b_.ncache->lookup_read_batch(cache_rd_req_, cache_rd_resp_);
+  near_req_.clear();
+  misses_.clear();
+  for (size_t i = 0; i < nx_; ++i) {
+    pqr::ListReadResponse& c = cache_rd_resp_[i];
+    xs_[i].t = c.done;
+    if (c.hit) {
+      xs_[i].near_at.swap(c.at);
+      continue;
+    }
+    near_req_.push_back({xs_[i].v->point.data(), xs_[i].v->slot, xs_[i].t});
+    misses_.push_back(uint32_t(i));
+  }
+  if (!near_req_.empty()) {
+    b_.kd->radius_search_batch(near_req_, near_resp_);
+    for (size_t m = 0; m < misses_.size(); ++m) {
+      if (!near_resp_[m].ok) return bus_error("the KD-tree search");
+      StepX& x = xs_[misses_[m]];
+      ++lpe_validation_refetches_;
+      ++neighbour_queries_;
+      x.t = near_resp_[m].done;
+      x.near_at.assign(x.near.size(), x.t);
+    }
+  }
+  min_connect_window(0, nx_);
+  differs = false;
+  for (size_t i = 0; i < nx_; ++i) {
+    if (!xs_[i].ch.ok) return bus_error("the min-connect units");
+    const MinConnectIf::Choice& a = xs_[i].ch;
+    const MinConnectIf::Choice& c = sp.chosen[i];
+    if (a.parent != c.parent || !(a.cost == c.cost)) differs = true;
+  }
+  return check_edges(0, nx_, reverse, false);
+}
+
 uint32_t ControlUnit::search_lpe(bool two, sc_time& t) {
   const int K = two ? 2 : 1;
   constexpr int kB = 1;
@@ -86,7 +194,6 @@ uint32_t ControlUnit::search_lpe(bool two, sc_time& t) {
       if (robs_[0].at(s).z == goal_slot_) return true;
     return false;
   };
-  float qz[kMaxDims];
   const auto use_table = [&](int k) {
     if (!two) return;
     b_.qid->set_state_base(state_base[k]);
@@ -110,39 +217,8 @@ uint32_t ControlUnit::search_lpe(bool two, sc_time& t) {
     const sc_time tc = commit_due ? std::max(rob.head().ready, commit_free) : sc_core::SC_ZERO_TIME;
     if (j >= 0 && (!commit_due || lpe_issue_free_[j] <= tc)) {
       // ---- issue and execute on tree j
-      Rob& r = robs_[j];
-      // (Another tree's issue time may lie before a synchronisation its commit did not wait for.)
-      sc_time tl = lpe_issue_free_[j] > now() ? lpe_issue_free_[j] - now() : sc_core::SC_ZERO_TIME;
-      tl += cfg_.clock.cycles(cfg_.issue_cycles);
-      const SramHeap::Entry top = tree[j]->top_entry(tl);
-      if (tree[j]->pop(tl) != TU::Status::Ok) return tree_error();
-      const uint64_t seq = r.tail_seq();
-      r.allocate(top.slot, top.g, now() + tl);
-      lpe_issue_free_[j] = now() + tl;  // the next issue: after this one's pop
-      Spec& sp = spec_of(unsigned(j), seq);
-      sp.nx = 0;
-      sp.pins.clear();
-      if (!two && top.slot == goal_slot_) {
-        r.mark_ready(seq, now() + tl);
-        continue;
-      }
       use_table(j);
-      // z's list is kept: a flushed z is expanded again (and BFMT*'s other tree may expand it).
-      if (const uint32_t e = identify_z(top.slot, qz, true, tl)) return e;
-      begin_step();
-      for (const auto& v : valid_) add_x(v, MinConnectIf::Eligibility{0, false});
-      defer_edges_ = true;
-      const uint32_t e = execute_step(two && j == kB, false);
-      defer_edges_ = false;
-      if (e) return e;
-      r.mark_ready(seq, now() + step_end(tl));
-      // The entry's x's (and their ValidQuery records) move into its slot.
-      valid_.swap(sp.valid);
-      xs_.swap(sp.xs);
-      sp.nx = nx_;
-      sp.chosen.resize(nx_);
-      for (size_t i = 0; i < nx_; ++i) sp.chosen[i] = sp.xs[i].ch;
-      lpe_pin(sp, top.slot);
+      if (const uint32_t e = lpe_issue(unsigned(j), two && j == kB, !two)) return e;
       continue;
     }
     // The turn's tree has nothing to commit and cannot issue: its open set is empty (FMT*: no
@@ -186,70 +262,8 @@ uint32_t ControlUnit::search_lpe(bool two, sc_time& t) {
     }
     ++expansions_;
     use_table(turn);
-    // The x's back from the entry; those an earlier commit connected drop out.
-    valid_.swap(sp.valid);
-    xs_.swap(sp.xs);
-    nx_ = sp.nx;
-    {
-      std::vector<TU::ReadRequest> rq;
-      std::vector<TU::ReadResponse> rs;
-      rq.reserve(nx_);
-      for (size_t i = 0; i < nx_; ++i) rq.push_back({xs_[i].v->slot, tl});
-      tree[turn]->read_state_batch(rq, rs);
-      size_t k = 0;
-      for (size_t i = 0; i < nx_; ++i) {
-        if (rs[i].status != TU::Status::Ok) return tree_error();
-        if (rs[i].state.set() != NodeSet::Unvisited) {
-          ++lpe_dropped_x_;
-          continue;
-        }
-        if (k != i) {
-          std::swap(xs_[k], xs_[i]);
-          std::swap(sp.chosen[k], sp.chosen[i]);
-        }
-        xs_[k].t = rs[i].done;
-        ++k;
-      }
-      nx_ = k;
-    }
-    lpe_validated_x_ += nx_;
-    // Eq. 1 again: each list read back from the neighbour cache (a list evicted since the issue
-    // is searched again), then the min-connect units on the current state table.
-    cache_rd_req_.clear();
-    for (size_t i = 0; i < nx_; ++i) cache_rd_req_.push_back({xs_[i].v->slot, xs_[i].t});
-    b_.ncache->lookup_read_batch(cache_rd_req_, cache_rd_resp_);
-    near_req_.clear();
-    misses_.clear();
-    for (size_t i = 0; i < nx_; ++i) {
-      pqr::ListReadResponse& c = cache_rd_resp_[i];
-      xs_[i].t = c.done;
-      if (c.hit) {
-        xs_[i].near_at.swap(c.at);
-        continue;
-      }
-      near_req_.push_back({xs_[i].v->point.data(), xs_[i].v->slot, xs_[i].t});
-      misses_.push_back(uint32_t(i));
-    }
-    if (!near_req_.empty()) {
-      b_.kd->radius_search_batch(near_req_, near_resp_);
-      for (size_t k = 0; k < misses_.size(); ++k) {
-        if (!near_resp_[k].ok) return bus_error("the KD-tree search");
-        StepX& x = xs_[misses_[k]];
-        ++lpe_validation_refetches_;
-        ++neighbour_queries_;
-        x.t = near_resp_[k].done;
-        x.near_at.assign(x.near.size(), x.t);
-      }
-    }
-    min_connect_window(0, nx_);
     bool differs = false;
-    for (size_t i = 0; i < nx_; ++i) {
-      if (!xs_[i].ch.ok) return bus_error("the min-connect units");
-      const MinConnectIf::Choice& a = xs_[i].ch;
-      const MinConnectIf::Choice& c = sp.chosen[i];
-      if (a.parent != c.parent || !(a.cost == c.cost)) differs = true;
-    }
-    if (const uint32_t e = check_edges(0, nx_, two && turn == kB, false)) return e;
+    if (const uint32_t e = lpe_validate(unsigned(turn), sp, two && turn == kB, tl, differs)) return e;
     lpe_unpin(sp);
     // The sequential step's commit: the connected x's New, z closed, the new nodes open (BFMT*:
     // each a meeting when the other tree has it).

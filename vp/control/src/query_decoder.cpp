@@ -120,7 +120,7 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
   }
 
   // The control layer: which planner, and its switches.
-  if (q.variant > static_cast<uint32_t>(rm::Variant::IABFMT))
+  if (q.variant > static_cast<uint32_t>(rm::Variant::ARBORIST_EXACT))
     return fail(ErrorCode::BAD_VARIANT, "VARIANT " + std::to_string(q.variant) + " is not a Variant", off(Reg::VARIANT));
   const auto variant = static_cast<rm::Variant>(q.variant);
   if (!(lim.variants_mask >> q.variant & 1u))
@@ -144,6 +144,15 @@ DecodeResult decode_query(const RegisterRead& reg, const DecoderLimits& lim) {
   if (q.lookahead > lim.max_lookahead)
     return fail(ErrorCode::BAD_CONFIG,
                 "LOOKAHEAD " + std::to_string(q.lookahead) + " exceeds CAPS.MAX_LOOKAHEAD " + std::to_string(lim.max_lookahead),
+                off(Reg::LOOKAHEAD));
+  if (variant == rm::Variant::ARBORIST_EXACT && (q.num_trees == 0 || q.num_trees > lim.max_trees))
+    return fail(ErrorCode::BAD_CONFIG,
+                "NUM_TREES " + std::to_string(q.num_trees) + " is outside 1.." + std::to_string(lim.max_trees) +
+                    " (CAPS.MAX_TREES, the Tree Units)",
+                off(Reg::NUM_TREES));
+  if (variant == rm::Variant::ARBORIST_EXACT && q.lookahead == 0)
+    return fail(ErrorCode::BAD_CONFIG,
+                "LOOKAHEAD 0: ARBORIST_EXACT commits through the reorder buffers and needs LOOKAHEAD >= 1",
                 off(Reg::LOOKAHEAD));
   if (q.lookahead > 0 && !(lim.lookahead_variants_mask >> static_cast<uint32_t>(variant) & 1u))
     return fail(ErrorCode::BAD_CONFIG,

@@ -202,6 +202,16 @@ class ControlUnit : public sc_core::sc_module {
   // Look-ahead Planning Engine's stages on the Tree Units' reorder buffers, a time-ordered
   // scheduler of issue and commit.
   uint32_t search_lpe(bool two, sc_core::sc_time& t);
+  // ARBORIST_EXACT (lookahead_exact.cpp): FMT*'s expansions in FMT*'s order, the open set split
+  // over NUM_TREES Tree Units by slabs of the space, each speculating into its own buffer; the
+  // commit takes the global minimum.
+  uint32_t search_exact(sc_core::sc_time& t);
+  // The LPE's issue on Tree Unit j: its heap's top into its buffer, executed as a step with its
+  // edges held back (reverse: BFMT*'s B tree). goal_stops: the goal is not expanded (FMT*).
+  uint32_t lpe_issue(unsigned j, bool reverse, bool goal_stops);
+  // (g, id) order of two wavefront nodes; ids read from unit's state table on a tie of g.
+  bool lpe_before(unsigned unit, float ga, accel::Slot a, float gb, accel::Slot b, sc_core::sc_time& t, bool& ok);
+  uint64_t lpe_exact_in_flight_sum_ = 0, lpe_exact_switches_ = 0;
   // BFMT*'s best meeting so far: its cost gF + gB, the node, its id (the tie-break).
   struct Meeting {
     float best;
@@ -332,6 +342,10 @@ class ControlUnit : public sc_core::sc_module {
     std::vector<MinConnectIf::Choice> chosen;  // the choices of the speculation, kept for validation
     std::vector<accel::Slot> pins;             // its lists pinned in the neighbour cache (z's, the x's)
   };
+  // The head of unit k's buffer revalidated at commit: its x's still unvisited, their lists back
+  // from the neighbour cache, Eq. 1 on the current state table, the chosen edges checked.
+  // differs: a choice other than the speculation's. Leaves the head's x's in xs_.
+  uint32_t lpe_validate(unsigned k, Spec& sp, bool reverse, sc_core::sc_time& tl, bool& differs);
   // After an entry's execute: its lists pinned; at its commit or flush: released.
   void lpe_pin(Spec& sp, accel::Slot z);
   void lpe_unpin(Spec& sp);
