@@ -49,7 +49,7 @@ arborist_fuzz(gdb_server arborist_vp_debug)
 # accelerator's parameters (accel_params.cpp: the instance the target builds).
 add_library(arborist_regmap INTERFACE)
 target_include_directories(arborist_regmap INTERFACE ${CMAKE_SOURCE_DIR}/vp/regmap/include)
-foreach(_d common memory platform kdtree pqr toolbox control)
+foreach(_d common memory platform kdtree pqr toolbox lpe control)
   add_subdirectory(${CMAKE_SOURCE_DIR}/vp/${_d} ${CMAKE_CURRENT_BINARY_DIR}/vp/${_d})
 endforeach()
 add_subdirectory(${CMAKE_SOURCE_DIR}/rtl ${CMAKE_CURRENT_BINARY_DIR}/rtl)  # the blocks' RTL models
