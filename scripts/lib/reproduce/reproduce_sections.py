@@ -571,9 +571,13 @@ class Exact(Section):
                 rows.put("q.exact." + wl, None, missing="not available: the VP refuses --planner arborist-exact")
             return out + ["Not available: the VP refuses `--planner arborist-exact` (%s)." % self.refused, ""]
         out += ["`--planner arborist-exact` on %s against Arborist on the same chip (the main section's points): "
-                "latency and path cost, each over FMT*'s cost on asic-tigris." % ACCEL, "",
+                "latency and path cost, each over FMT*'s cost on asic-tigris; the exact mode's parallelism (trees "
+                "with work in flight at a commit, `accel.lpe.exact.in_flight_sum` over `accel.lpe.rob.committed`) "
+                "and its speculation success (`accel.lpe.success_ppm`), beside Arborist's trees a round "
+                "(`accel.manager.active_trees_sum` over `accel.manager.rounds`)." % ACCEL, "",
                 "| workload | exact ms | Arborist ms | exact / Arborist latency | exact cost / FMT* | Arborist cost / "
-                "FMT* |", "|---|---:|---:|---:|---:|---:|"]
+                "FMT* | exact: trees in flight a commit | exact: speculation success % | Arborist: trees a round |",
+                "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for wl in self.cfg["main"]:
             e = lat(self.chip, self.k[wl])
             a = lat(main.chip, main.k[(wl, "accel")])
@@ -585,8 +589,15 @@ class Exact(Section):
             cav = None if None in ca else max(ca, key=lambda x: abs(x - 1))
             rows.put("q.exact." + wl, cev, "chip: exact cost / FMT* (asic-tigris) cost", uses_accel=True,
                      missing=first_error(self.chip, self.k[wl]))
-            out.append("| %s | %s | %s | %s | %s | %s |" % (wl, fmt(e), fmt(a), fmt(ratio(e, a), 3), fmt(cev, 6),
-                                                            fmt(cav, 6)))
+            def per(keys, chip, num, den, scale=1.0):
+                vals = [ratio(res(chip.rec(x), "counters", num), res(chip.rec(x), "counters", den)) for x in keys]
+                return None if not vals or None in vals else mean(vals) * scale
+            par = per(self.k[wl], self.chip, "accel.lpe.exact.in_flight_sum", "accel.lpe.rob.committed")
+            succ = mean([res(self.chip.rec(x), "counters", "accel.lpe.success_ppm") for x in self.k[wl]])
+            trees = per(main.k[(wl, "accel")], main.chip, "accel.manager.active_trees_sum", "accel.manager.rounds")
+            out.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                wl, fmt(e), fmt(a), fmt(ratio(e, a), 3), fmt(cev, 6), fmt(cav, 6), fmt(par, 3),
+                fmt(succ / 1e4 if succ is not None else None, 3), fmt(trees, 3)))
         for wl in WORKLOADS:
             if wl not in self.cfg["main"]:
                 rows.put("q.exact." + wl, None, missing="not run in this mode")
