@@ -14,7 +14,6 @@ accel.lpe.*, accel.kd.hqd.*), unless --dev-substitute.
 """
 import argparse
 import csv
-import hashlib
 import json
 import math
 import os
@@ -80,10 +79,6 @@ def die(msg, code=EXIT_BAD_INPUT):
 def say(msg):
     sys.stderr.write("%s: %s\n" % (PROG, msg))
     sys.stderr.flush()
-
-
-def key_of(obj):
-    return hashlib.sha256(json.dumps(obj, sort_keys=True, separators=(",", ":")).encode()).hexdigest()[:16]
 
 
 # ---- inputs: the paper's values, the causes, the workloads -------------------------------------
@@ -270,7 +265,7 @@ class Golden:
 
     def add(self, args, repeat=0):
         """The run of `arborist plan ARGS`; repeat > 0 makes a separate run of the same arguments (timing)."""
-        k = key_of([args, repeat] if repeat else args)
+        k = sweep.point_key([args, repeat] if repeat else args)
         self.todo[k] = args
         return k
 

@@ -286,7 +286,7 @@ void ControlUnit::sample_counters(const sc_time& at) {
   tl_->counter(track_, "open nodes", at, open);
 }
 
-uint32_t ControlUnit::execute_step(bool reverse, bool improving_only) {
+uint32_t ControlUnit::execute_step(bool reverse, bool improving_only, bool edges) {
   if (tl_) sample_counters(sc_core::sc_time_stamp() + (nx_ ? xs_[0].t : sc_core::SC_ZERO_TIME));
   // The valid-query buffer holds valid_entries x's: x_j enters it when it leaves the query
   // identifier and x_{j - valid_entries} has left (completed; in order), so the step runs in
@@ -296,7 +296,7 @@ uint32_t ControlUnit::execute_step(bool reverse, bool improving_only) {
   for (size_t b = 0; b < nx_; b += w) {
     const size_t e = std::min(nx_, b + w);
     for (size_t i = b; i < e; ++i) xs_[i].t = valid_fifo_.push(xs_[i].t);
-    if (const uint32_t code = execute_window(b, e, reverse, improving_only)) return code;
+    if (const uint32_t code = execute_window(b, e, reverse, improving_only, edges)) return code;
     sc_time left = sc_core::SC_ZERO_TIME;
     for (size_t i = b; i < e; ++i) {
       left = std::max(left, xs_[i].t);  // in order: an x leaves no earlier than the one ahead
@@ -379,7 +379,7 @@ void ControlUnit::min_connect_window(size_t b, size_t e) {
   }
 }
 
-uint32_t ControlUnit::execute_window(size_t b, size_t e, bool reverse, bool improving_only) {
+uint32_t ControlUnit::execute_window(size_t b, size_t e, bool reverse, bool improving_only, bool edges) {
   // Near(x): the cache's lookups and hits in one batch, the misses' radius queries in one batch.
   cache_rd_req_.clear();
   for (size_t i = b; i < e; ++i) cache_rd_req_.push_back({xs_[i].v->slot, xs_[i].t});
@@ -433,8 +433,7 @@ uint32_t ControlUnit::execute_window(size_t b, size_t e, bool reverse, bool impr
   min_connect_window(b, e);
   for (size_t i = b; i < e; ++i)
     if (!xs_[i].ch.ok) return bus_error("the min-connect units");
-  if (defer_edges_) return 0;  // the LPE checks edges at commit
-  return check_edges(b, e, reverse, improving_only);
+  return edges ? check_edges(b, e, reverse, improving_only) : 0;
 }
 
 uint32_t ControlUnit::check_edges(size_t b, size_t e, bool reverse, bool improving_only) {
@@ -748,9 +747,7 @@ void ControlUnit::collect_lpe_counters(CounterList& list) const {
     sum.hits += c.hits;
     sum.pin_stalls += c.pin_stalls;
   }
-  lpe::ReorderBuffer total(cfg_.lpe);
-  total.counters() = sum;
-  total.add_counters(list, "accel.lpe.rob");
+  lpe::ReorderBuffer::add_counters(sum, list, "accel.lpe.rob");
   list.add("accel.lpe.lookahead", q_.lookahead);
   // Committed entries whose speculation held (no mismatch of either kind), per million committed.
   const uint64_t bad = sum.order_mismatches + sum.choice_mismatches;

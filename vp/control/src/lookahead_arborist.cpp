@@ -107,7 +107,7 @@ bool ControlUnit::lpe_adopt(unsigned unit, const SramHeap::Entry& z, sc_time& t,
 
 bool ControlUnit::lpe_choices_hold(unsigned unit, uint32_t tree) const {
   const Rob& rob = robs_[unit];
-  const Spec& sp = spec_[unit * robs_[0].capacity() + rob.head_seq() % robs_[0].capacity()];
+  const Spec& sp = spec_of(unit, rob.head_seq());
   for (size_t i = 0; i < nx_; ++i) {
     const StepX& x = xs_[i];
     if (x.who.tree != tree) continue;
@@ -147,10 +147,7 @@ uint32_t ControlUnit::lpe_issue_ahead(unsigned unit, uint32_t tree, const sc_tim
     sp.valid.swap(id_resp_[0].valid);  // the entry's x records live in its slot
     begin_step();
     for (const auto& v : sp.valid) add_x(v, MinConnectIf::Eligibility{tree, !q_.parents_all_trees});
-    defer_edges_ = true;
-    const uint32_t e = execute_step(false, true);
-    defer_edges_ = false;
-    if (e) return e;
+    if (const uint32_t e = execute_step(false, true, false)) return e;
     rob.mark_ready(seq, now + step_end(te));
     xs_.swap(sp.xs);
     sp.nx = nx_;

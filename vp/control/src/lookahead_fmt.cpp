@@ -77,10 +77,7 @@ uint32_t ControlUnit::lpe_issue(unsigned j, bool reverse, bool goal_stops) {
   if (const uint32_t e = identify_z(top.slot, qz, true, tl)) return e;
   begin_step();
   for (const auto& v : valid_) add_x(v, MinConnectIf::Eligibility{0, false});
-  defer_edges_ = true;
-  const uint32_t e = execute_step(reverse, false);
-  defer_edges_ = false;
-  if (e) return e;
+  if (const uint32_t e = execute_step(reverse, false, false)) return e;
   r.mark_ready(seq, now + step_end(tl));
   // The entry's x's (and their ValidQuery records) move into its slot.
   valid_.swap(sp.valid);
@@ -100,11 +97,10 @@ uint32_t ControlUnit::lpe_validate(unsigned k, Spec& sp, bool reverse, sc_time& 
   xs_.swap(sp.xs);
   nx_ = sp.nx;
   {
-    std::vector<TU::ReadRequest> rq;
-    std::vector<TU::ReadResponse> rs;
-    rq.reserve(nx_);
-    for (size_t i = 0; i < nx_; ++i) rq.push_back({xs_[i].v->slot, tl});
-    tree.read_state_batch(rq, rs);
+    std::vector<TU::ReadResponse>& rs = state_rd_resp_;
+    state_rd_req_.clear();
+    for (size_t i = 0; i < nx_; ++i) state_rd_req_.push_back({xs_[i].v->slot, tl});
+    tree.read_state_batch(state_rd_req_, rs);
     size_t n = 0;
     for (size_t i = 0; i < nx_; ++i) {
       if (rs[i].status != TU::Status::Ok) return tree_error();

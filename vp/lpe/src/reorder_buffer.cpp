@@ -49,18 +49,18 @@ uint64_t ReorderBuffer::flush_from(uint64_t seq) {
   return n;
 }
 
-void ReorderBuffer::add_counters(CounterList& list, const std::string& p) const {
-  list.add(p + ".issued", c_.issued);
-  list.add(p + ".committed", c_.committed);
-  list.add(p + ".flushed", c_.flushed);
-  list.add(p + ".order_mismatches", c_.order_mismatches);
-  list.add(p + ".choice_mismatches", c_.choice_mismatches);
-  list.add(p + ".window_full", c_.window_full);
-  list.add(p + ".window_full_cycles", c_.window_full_cycles);
-  list.add(p + ".peak_in_flight", c_.peak_in_flight);
-  list.add(p + ".wraps", c_.wraps);
-  list.add(p + ".hits", c_.hits);
-  list.add(p + ".pin_stalls", c_.pin_stalls);
+void ReorderBuffer::add_counters(const Counters& c, CounterList& list, const std::string& p) {
+  list.add(p + ".issued", c.issued);
+  list.add(p + ".committed", c.committed);
+  list.add(p + ".flushed", c.flushed);
+  list.add(p + ".order_mismatches", c.order_mismatches);
+  list.add(p + ".choice_mismatches", c.choice_mismatches);
+  list.add(p + ".window_full", c.window_full);
+  list.add(p + ".window_full_cycles", c.window_full_cycles);
+  list.add(p + ".peak_in_flight", c.peak_in_flight);
+  list.add(p + ".wraps", c.wraps);
+  list.add(p + ".hits", c.hits);
+  list.add(p + ".pin_stalls", c.pin_stalls);
 }
 
 void ReorderBuffer::declare_params(ParamSet& p, const std::string& n) {

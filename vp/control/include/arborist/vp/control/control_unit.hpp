@@ -317,9 +317,10 @@ class ControlUnit : public sc_core::sc_module {
   StepX& add_x(const pqr::ValidQuery& v, const MinConnectIf::Eligibility& who);
   // reverse: the edge runs x -> y (BFMT*'s backward tree). improving_only: check only a
   // parent that lowers g(x) (Arborist's claims). 0 or the error code.
-  uint32_t execute_step(bool reverse, bool improving_only);
+  // edges = false: no collision checks (the LPE checks the edges at commit).
+  uint32_t execute_step(bool reverse, bool improving_only, bool edges = true);
   // execute_step on the x's [b, e), at most valid_entries of them (the valid-query buffer).
-  uint32_t execute_window(size_t b, size_t e, bool reverse, bool improving_only);
+  uint32_t execute_window(size_t b, size_t e, bool reverse, bool improving_only, bool edges);
   // The collision checks of the x's [b, e) chosen edges (x.checked, x.edge_free, x.t).
   uint32_t check_edges(size_t b, size_t e, bool reverse, bool improving_only);
   // Min-connect of the window's x's. A list longer than list_entries cannot be held whole: it
@@ -354,7 +355,12 @@ class ControlUnit : public sc_core::sc_module {
   std::vector<lpe::ReorderBuffer> robs_;
   std::vector<Spec> spec_;  // per unit, per entry: spec_of
   Spec& spec_of(unsigned unit, uint64_t seq) { return spec_[unit * robs_[0].capacity() + seq % robs_[0].capacity()]; }
-  bool defer_edges_ = false;  // execute_window: no collision checks (the LPE checks at commit)
+  const Spec& spec_of(unsigned unit, uint64_t seq) const {
+    return spec_[unit * robs_[0].capacity() + seq % robs_[0].capacity()];
+  }
+  // lpe_validate's state reads of the head's x's (reused from commit to commit).
+  std::vector<TreeUnitIf::ReadRequest> state_rd_req_;
+  std::vector<TreeUnitIf::ReadResponse> state_rd_resp_;
   uint64_t lpe_validation_refetches_ = 0, lpe_validated_x_ = 0, lpe_dropped_x_ = 0, lpe_goal_squashed_ = 0;
   void collect_lpe_counters(CounterList& list) const;
 

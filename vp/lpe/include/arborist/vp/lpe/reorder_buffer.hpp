@@ -90,7 +90,8 @@ class ReorderBuffer {
   void reset_counters() { c_ = Counters{}; }
   // prefix.{issued,committed,flushed,order_mismatches,choice_mismatches,window_full,
   // window_full_cycles,peak_in_flight,wraps,hits,pin_stalls}
-  void add_counters(CounterList& list, const std::string& prefix) const;
+  void add_counters(CounterList& list, const std::string& prefix) const { add_counters(c_, list, prefix); }
+  static void add_counters(const Counters& c, CounterList& list, const std::string& prefix);
 
  private:
   Config cfg_;
