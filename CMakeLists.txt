@@ -53,6 +53,15 @@ endif()
 add_subdirectory(workloads)
 add_subdirectory(host)
 add_subdirectory(vp)
+# The package for test benches outside the tree: `cmake --install <build> --component dev`.
+include(cmake/ArboristPackage.cmake)
+arborist_install_package(
+  TARGETS arborist_warnings arborist_regmap arborist_build_info arborist_workloads arborist_host arborist_energy
+          arborist_vp_common arborist_vp_memory arborist_vp_platform arborist_vp_core arborist_vp_loader
+          arborist_vp_debug arborist_vp_kdtree arborist_vp_pqr arborist_vp_tree arborist_vp_collision
+          arborist_vp_multitree arborist_vp_lpe arborist_vp_control arborist_vp_accel arborist_rtl arborist_vp_soc
+  OWN_HEADERS arborist_regmap
+  RTL_DIR ${PROJECT_SOURCE_DIR}/rtl)
 # The firmware is cross-compiled for the RV32 host core by its own CMake project.
 include(firmware/ExternalFirmware.cmake)
 arborist_add_firmware()

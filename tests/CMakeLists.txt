@@ -73,6 +73,7 @@ endfunction()
 
 add_subdirectory(cli)
 add_subdirectory(sdk)
+add_subdirectory(install)
 if(TARGET arborist-vp)
   add_subdirectory(corpus)
   add_subdirectory(determinism)

@@ -67,3 +67,6 @@ foreach(_h IN LISTS _regmap_headers)
 endforeach()
 install(FILES ${_regmap_sdk_headers} arborist_regs.def platform.def
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/arborist/regmap COMPONENT sdk)
+# The same for the chip's package (component dev, cmake/ArboristPackage.cmake).
+install(FILES ${_regmap_sdk_headers} arborist_regs.def platform.def
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/arborist/regmap COMPONENT dev)
