@@ -45,18 +45,18 @@ module balance_fifo #(
     output logic [LANES-1:0]           reach_mask,
     output logic                       empty
 );
-  typedef struct packed {
-    logic [31:0] slot;
-    logic [31:0] cost;
-  } entry_t;
-
-  entry_t ring_q [LANES][THRESHOLD];
+  // The rings, lane l's position p at l * THRESHOLD + p: an entry's slot and cost.
+  logic [31:0] ring_slot_q [LANES*THRESHOLD], ring_cost_q [LANES*THRESHOLD];
   logic [PW-1:0] head_q [LANES];
   logic [CW-1:0] count_q [LANES];
 
+  /* verilator lint_off UNUSEDSIGNAL */
   function automatic logic [PW-1:0] wrap(input int p);
-    return PW'(p >= THRESHOLD ? p - THRESHOLD : p);
+    int w;  // the position; only its low PW bits are the ring's
+    w = p >= THRESHOLD ? p - THRESHOLD : p;
+    wrap = w[PW-1:0];
   endfunction
+  /* verilator lint_on UNUSEDSIGNAL */
 
   // The reachable lanes: the trailing zeros of dims, capped at log2 LANES.
   int tz;
@@ -74,28 +74,31 @@ module balance_fifo #(
   end
 
   // The offered entries and their lanes.
-  entry_t in_e [IN_PER_CYCLE];
   logic [LW-1:0] lane [IN_PER_CYCLE];
+  /* verilator lint_off UNUSEDSIGNAL */
   always_comb begin
+    logic [31:0] prod;  // slot * dims; its low LW bits are the lane
     for (int j = 0; j < IN_PER_CYCLE; j++) begin
-      in_e[j] = '{slot: in_slot[j*32+:32], cost: in_cost[j*32+:32]};
-      lane[j] = LANES == 1 ? '0 : LW'(in_slot[j*32+:32] * dims);
+      prod = in_slot[j*32+:32] * dims;
+      lane[j] = LANES == 1 ? '0 : prod[LW-1:0];
       in_lane[j*LW+:LW] = lane[j];
     end
   end
+  /* verilator lint_on UNUSEDSIGNAL */
 
   // Acceptance, in order: cnt_a is each lane's count after this cycle's entries, wpos each
   // accepted entry's ring position; byp is the first entry taken into an empty lane (its head).
   logic [CW-1:0] cnt_a [LANES];
   logic [PW-1:0] wpos [IN_PER_CYCLE];
   logic [LANES-1:0] byp_v;
-  entry_t byp [LANES];
+  logic [31:0] byp_slot [LANES], byp_cost [LANES];
   logic blocked;
   always_comb begin
     for (int l = 0; l < LANES; l++) begin
       cnt_a[l] = count_q[l];
       byp_v[l] = 1'b0;
-      byp[l] = '0;
+      byp_slot[l] = '0;
+      byp_cost[l] = '0;
     end
     blocked = 1'b0;
     stall = 1'b0;
@@ -104,15 +107,16 @@ module balance_fifo #(
       wpos[j] = '0;
       if (!in_valid[j]) blocked = 1'b1;
       if (!blocked) begin
-        if (int'(cnt_a[lane[j]]) >= THRESHOLD) begin
+        if ({{(32 - CW) {1'b0}}, cnt_a[lane[j]]} >= THRESHOLD) begin
           stall = 1'b1;
           blocked = 1'b1;
         end else begin
           in_ready[j] = 1'b1;
-          wpos[j] = wrap(int'(head_q[lane[j]]) + int'(cnt_a[lane[j]]));
+          wpos[j] = wrap({{(32 - PW) {1'b0}}, head_q[lane[j]]} + {{(32 - CW) {1'b0}}, cnt_a[lane[j]]});
           if (count_q[lane[j]] == 0 && !byp_v[lane[j]]) begin
             byp_v[lane[j]] = 1'b1;
-            byp[lane[j]] = in_e[j];
+            byp_slot[lane[j]] = in_slot[j*32+:32];
+            byp_cost[lane[j]] = in_cost[j*32+:32];
           end
           cnt_a[lane[j]] = cnt_a[lane[j]] + 1'b1;
         end
@@ -136,18 +140,18 @@ module balance_fifo #(
   // The round: the heads of the non-empty lanes, packed in lane order.
   always_comb begin
     logic [OW-1:0] idx;
-    logic [LW-1:0] l;
-    entry_t h;
+    int l;
+    logic [31:0] h_slot, h_cost;
     idx = '0;
-    h = '0;
     out_slot = '0;
     out_cost = '0;
     for (int n = 0; n < LANES; n++) begin
-      l = LW'(REVERSE != 0 ? LANES - 1 - n : n);
-      h = count_q[l] != 0 ? ring_q[l][head_q[l]] : byp[l];
+      l = REVERSE != 0 ? LANES - 1 - n : n;
+      h_slot = count_q[l] != 0 ? ring_slot_q[l*THRESHOLD+{{(32 - PW) {1'b0}}, head_q[l]}] : byp_slot[l];
+      h_cost = count_q[l] != 0 ? ring_cost_q[l*THRESHOLD+{{(32 - PW) {1'b0}}, head_q[l]}] : byp_cost[l];
       if (cnt_a[l] != 0) begin
-        out_slot[int'(idx)*32+:32] = h.slot;
-        out_cost[int'(idx)*32+:32] = h.cost;
+        out_slot[idx*32+:32] = h_slot;
+        out_cost[idx*32+:32] = h_cost;
         idx = idx + 1'b1;
       end
     end
@@ -170,13 +174,16 @@ module balance_fifo #(
       for (int l = 0; l < LANES; l++) begin
         if (out_valid && cnt_a[l] != 0) begin
           count_q[l] <= cnt_a[l] - 1'b1;
-          head_q[l] <= wrap(int'(head_q[l]) + 1);
+          head_q[l] <= wrap({{(32 - PW) {1'b0}}, head_q[l]} + 1);
         end else begin
           count_q[l] <= cnt_a[l];
         end
       end
       for (int j = 0; j < IN_PER_CYCLE; j++)
-        if (in_ready[j]) ring_q[lane[j]][wpos[j]] <= in_e[j];
+        if (in_ready[j]) begin
+          ring_slot_q[{{(32 - LW) {1'b0}}, lane[j]}*THRESHOLD+{{(32 - PW) {1'b0}}, wpos[j]}] <= in_slot[j*32+:32];
+          ring_cost_q[{{(32 - LW) {1'b0}}, lane[j]}*THRESHOLD+{{(32 - PW) {1'b0}}, wpos[j]}] <= in_cost[j*32+:32];
+        end
     end
   end
 

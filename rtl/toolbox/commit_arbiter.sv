@@ -35,36 +35,26 @@ module commit_arbiter #(
     output logic [31:0]              rd_parent,
     output logic [31:0]              rd_parent_id
 );
-  typedef struct packed {
-    logic [31:0] x;
-    logic [31:0] x_id;
-    logic [31:0] cost;
-    logic [31:0] tree;
-    logic [31:0] parent;
-    logic [31:0] parent_id;
-  } claim_t;
-
   localparam int CW = $clog2(COMPARE_CYCLES + 1) + 1;
 
-  claim_t table_q [DEPTH];
+  // The table, a field per array (the entry of a claim: x, x_id, cost, tree, parent, parent_id).
+  logic [31:0] x_q [DEPTH], x_id_q [DEPTH], cost_q [DEPTH], tree_q [DEPTH], parent_q [DEPTH], parent_id_q [DEPTH];
   logic [DEPTH-1:0] valid_q;
   logic [$clog2(DEPTH+1)-1:0] count_q;
   logic [CW-1:0] wait_q;
   logic done_q, overflow_q;
 
-  claim_t in_c;
-  assign in_c = {in_x, in_x_id, in_cost, in_tree, in_parent, in_parent_id};  // the fields in declaration order
-
-  // a beats b for the same node (x_id, equal in both, is not compared).
-  /* verilator lint_off UNUSEDSIGNAL */
-  function automatic logic beats(input claim_t a, input claim_t b);
-    if (!arborist_fp32_pkg::fp32_eq(a.cost, b.cost)) beats = arborist_fp32_pkg::fp32_lt(a.cost, b.cost);
-    else if (a.tree != b.tree) beats = TIE_FLIP != 0 ? a.tree > b.tree : a.tree < b.tree;
-    else if (a.parent_id != b.parent_id) beats = a.parent_id < b.parent_id;
-    else if (a.parent != b.parent) beats = a.parent < b.parent;
-    else beats = a.x < b.x;
-  endfunction
-  /* verilator lint_on UNUSEDSIGNAL */
+  // The incoming claim beats entry i for the same node (x_id, equal in both, is not compared).
+  logic [DEPTH-1:0] beats;
+  always_comb begin
+    for (int i = 0; i < DEPTH; i++) begin
+      if (!arborist_fp32_pkg::fp32_eq(in_cost, cost_q[i])) beats[i] = arborist_fp32_pkg::fp32_lt(in_cost, cost_q[i]);
+      else if (in_tree != tree_q[i]) beats[i] = TIE_FLIP != 0 ? in_tree > tree_q[i] : in_tree < tree_q[i];
+      else if (in_parent_id != parent_id_q[i]) beats[i] = in_parent_id < parent_id_q[i];
+      else if (in_parent != parent_q[i]) beats[i] = in_parent < parent_q[i];
+      else beats[i] = in_x < x_q[i];
+    end
+  end
 
   // The table as this claim sees it: empty for a round's first claim.
   logic [DEPTH-1:0] live;
@@ -75,8 +65,8 @@ module commit_arbiter #(
   logic [DEPTH-1:0] match, below;
   always_comb begin
     for (int i = 0; i < DEPTH; i++) begin
-      match[i] = live[i] && table_q[i].x_id == in_x_id;
-      below[i] = live[i] && table_q[i].x_id < in_x_id;
+      match[i] = live[i] && x_id_q[i] == in_x_id;
+      below[i] = live[i] && x_id_q[i] < in_x_id;
     end
   end
   logic any_match;
@@ -123,14 +113,26 @@ module commit_arbiter #(
       assign take_new = !below[g] && below[g-1];
       assign shift_up = !below[g] && !below[g-1];
     end
+    // The entry takes the claim, or the entry below it, or keeps its own.
+    logic load_in, load_below;
+    assign load_in = !rst && in_valid && (any_match ? match[g] && beats[g] : !full && take_new);
+    assign load_below = !rst && in_valid && !any_match && !full && !take_new && shift_up;
+    localparam int B = g == 0 ? 0 : g - 1;
     always_ff @(posedge clk) begin
-      if (!rst && in_valid) begin
-        if (any_match) begin
-          if (match[g] && beats(in_c, table_q[g])) table_q[g] <= in_c;
-        end else if (!full) begin
-          if (take_new) table_q[g] <= in_c;
-          else if (shift_up) table_q[g] <= table_q[g == 0 ? 0 : g - 1];
-        end
+      if (load_in) begin
+        x_q[g] <= in_x;
+        x_id_q[g] <= in_x_id;
+        cost_q[g] <= in_cost;
+        tree_q[g] <= in_tree;
+        parent_q[g] <= in_parent;
+        parent_id_q[g] <= in_parent_id;
+      end else if (load_below) begin
+        x_q[g] <= x_q[B];
+        x_id_q[g] <= x_id_q[B];
+        cost_q[g] <= cost_q[B];
+        tree_q[g] <= tree_q[B];
+        parent_q[g] <= parent_q[B];
+        parent_id_q[g] <= parent_id_q[B];
       end
     end
   end
@@ -138,13 +140,11 @@ module commit_arbiter #(
   assign done = done_q;
   assign overflow = overflow_q;
   assign count = count_q;
-  claim_t rd_c;
-  assign rd_c = table_q[rd_index];
-  assign rd_x = rd_c.x;
-  assign rd_x_id = rd_c.x_id;
-  assign rd_cost = rd_c.cost;
-  assign rd_tree = rd_c.tree;
-  assign rd_parent = rd_c.parent;
-  assign rd_parent_id = rd_c.parent_id;
+  assign rd_x = x_q[rd_index];
+  assign rd_x_id = x_id_q[rd_index];
+  assign rd_cost = cost_q[rd_index];
+  assign rd_tree = tree_q[rd_index];
+  assign rd_parent = parent_q[rd_index];
+  assign rd_parent_id = parent_id_q[rd_index];
 
 endmodule
