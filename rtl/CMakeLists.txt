@@ -14,6 +14,32 @@ target_link_libraries(arborist_rtl PUBLIC arborist_vp_multitree SystemC::systemc
 target_compile_definitions(arborist_rtl PRIVATE ARBORIST_RTL_ARBITER_DEPTH=${ARBORIST_RTL_ARBITER_DEPTH}
                                                 ARBORIST_RTL_ARBITER_COMPARE_CYCLES=${ARBORIST_RTL_ARBITER_COMPARE_CYCLES})
 set(_common_args -Wall -Wno-fatal --x-assign 0 --x-initial 0)
+
+# The synthesis report's manifest (scripts/synth-report): per block, its top module, sources,
+# the chip's Verilog parameters (those it is Verilated with), a small configuration for the
+# quick check and the flip-flops that configuration holds at least (its architectural state),
+# and the energy model's block whose area it sits beside. One JSON line per block in
+# rtl/synth_blocks.jsonl of the build tree.
+set(ARBORIST_RTL_SYNTH_MANIFEST ${CMAKE_CURRENT_BINARY_DIR}/synth_blocks.jsonl)
+file(WRITE ${ARBORIST_RTL_SYNTH_MANIFEST} "")
+function(arborist_rtl_synth)
+  cmake_parse_arguments(A "" "BLOCK;TOP;AREA_BLOCK;SMALL_MIN_FLOPS" "SOURCES;PARAMS;SMALL_PARAMS" ${ARGN})
+  set(q "\"")
+  list(TRANSFORM A_SOURCES PREPEND ${q})
+  list(TRANSFORM A_SOURCES APPEND ${q})
+  list(TRANSFORM A_PARAMS REPLACE "^-G" "")
+  list(TRANSFORM A_PARAMS PREPEND ${q})
+  list(TRANSFORM A_PARAMS APPEND ${q})
+  list(TRANSFORM A_SMALL_PARAMS PREPEND ${q})
+  list(TRANSFORM A_SMALL_PARAMS APPEND ${q})
+  list(JOIN A_SOURCES ", " sources)
+  list(JOIN A_PARAMS ", " params)
+  list(JOIN A_SMALL_PARAMS ", " small)
+  file(APPEND ${ARBORIST_RTL_SYNTH_MANIFEST}
+       "{\"block\": \"${A_BLOCK}\", \"top\": \"${A_TOP}\", \"area_block\": \"${A_AREA_BLOCK}\", "
+       "\"sources\": [${sources}], \"params\": [${params}], \"small_params\": [${small}], "
+       "\"small_min_flops\": ${A_SMALL_MIN_FLOPS}}\n")
+endfunction()
 # Under the sanitizers and the fuzzer the Verilated models (megabytes of generated C++, which those
 # builds do not set out to check) are compiled without instrumentation or optimisation, to keep
 # those builds short.
@@ -24,6 +50,9 @@ verilate(arborist_rtl PREFIX Vcommit_arbiter TOP_MODULE commit_arbiter TRACE_FST
          SOURCES ${ARBORIST_RTL_ARBITER_SOURCES}
          VERILATOR_ARGS ${_common_args} -GDEPTH=${ARBORIST_RTL_ARBITER_DEPTH}
                         -GCOMPARE_CYCLES=${ARBORIST_RTL_ARBITER_COMPARE_CYCLES})
+arborist_rtl_synth(BLOCK arbiter TOP commit_arbiter AREA_BLOCK arbiter SOURCES ${ARBORIST_RTL_ARBITER_SOURCES}
+                   PARAMS -GDEPTH=${ARBORIST_RTL_ARBITER_DEPTH} -GCOMPARE_CYCLES=${ARBORIST_RTL_ARBITER_COMPARE_CYCLES}
+                   SMALL_PARAMS DEPTH=8 SMALL_MIN_FLOPS 1536)  # 8 entries of 6 x 32 bits
 # The test-only broken build: the tree tie-break reversed (the co-verification must catch it).
 verilate(arborist_rtl PREFIX Vcommit_arbiter_tieflip TOP_MODULE commit_arbiter TRACE_FST
          SOURCES ${ARBORIST_RTL_ARBITER_SOURCES}
@@ -64,6 +93,9 @@ target_compile_definitions(arborist_rtl PRIVATE
   ARBORIST_RTL_BFIFO_MIN_ROUND_LANES=${ARBORIST_RTL_BFIFO_MIN_ROUND_LANES})
 verilate(arborist_rtl PREFIX Vbalance_fifo TOP_MODULE balance_fifo TRACE_FST
          SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pqr/balance_fifo.sv VERILATOR_ARGS ${_common_args} ${_bfifo_params})
+arborist_rtl_synth(BLOCK pqr.bfifo TOP balance_fifo AREA_BLOCK fifos.arborist
+                   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pqr/balance_fifo.sv PARAMS ${_bfifo_params}
+                   SMALL_PARAMS LANES=8 THRESHOLD=4 IN_PER_CYCLE=2 SMALL_MIN_FLOPS 2048)  # 8 x 4 entries of 64 bits
 # The test-only broken build: rounds packed in descending lane order (the co-verification must
 # catch it).
 verilate(arborist_rtl PREFIX Vbalance_fifo_reversed TOP_MODULE balance_fifo TRACE_FST

@@ -22,7 +22,7 @@ PACKAGES=(cmake g++ make libeigen3-dev libboost-dev libgtest-dev verilator
           gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf liboctomap-dev
           libompl-dev ompl-demos gdb-multiarch dpkg-dev locales time clang libclang-rt-14-dev
           nlohmann-json3-dev libboost-program-options-dev python3 slurm-wlm munge
-          python3-matplotlib python3-optuna)
+          python3-matplotlib python3-optuna yosys)
 
 ensure_packages() {
   local missing=()

@@ -64,3 +64,9 @@ foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
                    $<TARGET_FILE:arborist-json> ${wl} arbiter,pqr.bfifo)
   set_tests_properties(chip.rtl.all.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
 endforeach()
+
+# The synthesis report (scripts/synth-report) on the blocks' small configurations.
+add_test(NAME rtl.synth_report
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/synth_report.sh $<TARGET_FILE:arborist-vp> ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(rtl.synth_report PROPERTIES LABELS rtl TIMEOUT 600)
