@@ -30,6 +30,7 @@ add_library(arborist_vp_soc
   soc/src/plan_loader.cpp
   soc/src/run_result.cpp
   soc/src/output_file.cpp
+  soc/src/accel_vcd.cpp
   soc/src/log_levels.cpp
   soc/src/energy_params.cpp
 )

@@ -55,6 +55,7 @@
 #include "arborist/vp/soc/log_levels.hpp"
 #include "arborist/vp/soc/output_file.hpp"
 #include "arborist/vp/common/timeline.hpp"
+#include "arborist/vp/soc/accel_vcd.hpp"
 #include "arborist/workloads/error.hpp"
 
 using namespace arborist;
@@ -174,7 +175,8 @@ po::options_description run_options() {
                               "energy")
       ("baseline", value("FILE"), "with --workload and --json: another chip query's result (e.g. the asic-tigris "
                                   "preset's on the same problem) to give energy.efficiency against (docs/energy.md)")
-      ("trace", value("FILE.vcd"), "write a VCD of the platform's signals")
+      ("trace", value("FILE.vcd"),
+       "write a VCD of the platform's signals and the accelerator's phase, busy and per-block busy units")
       ("rtl", value("LIST"), ("run these blocks' RTL in place of their TLM models: all, or a comma-separated list "
                               "of " + rtl_names() + " (each is --set accel.BLOCK.model=rtl, applied after the "
                               "presets and before --set/--config)").c_str())
@@ -571,8 +573,11 @@ int run(int argc, char** argv) {
     layout = place_plan(*wl, query, soc.ram, soc.ram_base());
   }
   cpu.set_limits(max_instructions, max_time);
-  std::unique_ptr<Timeline> timeline;  // --timeline: the blocks record into it; null, they do not
-  if (given(vm, "timeline")) soc.accel->set_timeline((timeline = std::make_unique<Timeline>()).get());
+  // --timeline and --trace: the blocks record into it (the trace's accelerator signals come from
+  // it); null, they do not.
+  std::unique_ptr<Timeline> timeline;
+  if (given(vm, "timeline") || !trace_out.empty())
+    soc.accel->set_timeline((timeline = std::make_unique<Timeline>()).get());
   std::unique_ptr<GdbBridge> gdb;
   if (gdb_port >= 0) gdb = std::make_unique<GdbBridge>(soc, static_cast<uint16_t>(gdb_port));
 
@@ -597,7 +602,11 @@ int run(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   // Once the firmware has run, its console output and the traces are kept, however the run ends.
   const auto keep_run_outputs = [&] {
-    if (tf) sc_core::sc_close_vcd_trace_file(tf);
+    if (tf) {
+      sc_core::sc_close_vcd_trace_file(tf);
+      const std::string why = add_accel_signals(trace_out.temp_path(), *timeline);
+      if (!why.empty()) throw InputError("--trace " + trace_out.path(), why);
+    }
     tf = nullptr;
     soc.uart->flush();
     uart_out.commit();
@@ -695,7 +704,8 @@ int run(int argc, char** argv) {
     }
   }
   if (!wl && !json_out.empty()) write_json(json_out, to_text(run_record(firmware, cpu, code, std::move(provenance))));
-  if (timeline) {  // after the result: a timeline that cannot be written loses nothing else
+  // After the result: a timeline that cannot be written loses nothing else.
+  if (timeline && given(vm, "timeline")) {
     timeline->set_end(sc_core::sc_time_stamp());
     const std::string why = timeline->write(text(vm, "timeline"));
     if (!why.empty()) {

@@ -438,6 +438,10 @@ set_tests_properties(chip.polling_timing_independent_of_quantum chip.accel_error
 add_test(NAME chip.timeline COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/timeline.sh ${VPX} ${OUT} --workload 2d-city
          --samples 1000 --planner arborist --preset asic-tigris+pqr+toolbox)
 set_tests_properties(chip.timeline PROPERTIES LABELS "chip" TIMEOUT 300)
+# --trace: the VCD gains the accelerator's phase, busy and per-block busy units, the result unchanged.
+add_test(NAME chip.trace_accel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_accel.sh ${VPX} ${OUT} --workload 2d-maze
+         --samples 3000 --planner arborist --preset arborist-accel)
+set_tests_properties(chip.trace_accel PROPERTIES LABELS "chip" TIMEOUT 300)
 
 # The Look-ahead Planning Engine and the HQD on (preset arborist-accel, L the workload's): FMT*,
 # Arborist and BFMT* against their golden planners on the five workloads, every commit the

@@ -37,6 +37,15 @@ class Timeline {
   void set_end(const sc_core::sc_time& end) { end_ = end.value(); }
 
   size_t tracks() const { return tracks_.size(); }
+  // Calls f(block, unit, what, begin, end) for every slice, in the order they were recorded
+  // (times in units of the time resolution).
+  template <class F>
+  void for_each_slice(F&& f) const {
+    for (const Slice& s : slices_) {
+      const TrackId& id = tracks_[s.track];
+      f(procs_[id.pid].name, procs_[id.pid].threads[id.tid], s.what, s.begin, s.end);
+    }
+  }
   size_t slices() const { return slices_.size(); }
   // The trace as JSON text (deterministic: the same recording, the same bytes).
   std::string text() const;
