@@ -57,12 +57,26 @@ foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
   set_tests_properties(chip.rtl.bfifo.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
 endforeach()
 
-# Every block with RTL swapped in at once.
+# Every block with RTL swapped in at once (--rtl all), on the embedded workloads and, where the
+# data folder has them, on the paper's real maps.
+set(_real_maps 2d-city=boston_city/Boston_0_1024.map 2d-maze=maze512/maze512-32-9.map
+               3d-drone=octomap_geb079/geb079.bt 5d-arm=rtrbench_arm/Map-C.txt 7d-arm=rtrbench_arm/Map-C.txt)
 foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
   add_test(NAME chip.rtl.all.${wl}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                   $<TARGET_FILE:arborist-json> ${wl} arbiter,pqr.bfifo)
+                   $<TARGET_FILE:arborist-json> ${wl} all)
   set_tests_properties(chip.rtl.all.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
+endforeach()
+foreach(entry ${_real_maps})
+  string(REPLACE "=" ";" entry ${entry})
+  list(GET entry 0 wl)
+  list(GET entry 1 map)
+  if(EXISTS ${ARBORIST_WORKLOAD_DATA}/${map})
+    add_test(NAME chip.rtl.all.real.${wl}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
+                     $<TARGET_FILE:arborist-json> ${wl} all ${ARBORIST_WORKLOAD_DATA}/${map})
+    set_tests_properties(chip.rtl.all.real.${wl} PROPERTIES TIMEOUT 900 LABELS "rtl;chip;real-data")
+  endif()
 endforeach()
 
 # The synthesis report (scripts/synth-report) on the blocks' small configurations.

@@ -1,16 +1,22 @@
 #!/bin/sh
-# chip_with_rtl.sh ARBORIST_VP ARBORIST_JSON WORKLOAD BLOCK[,BLOCK...]: plans the workload with
-# Arborist on the Toolbox preset twice, all-TLM and with the blocks' RTL swapped in
-# (accel.<block>.model=rtl), and requires the same path, cost, cycles and counters. Results
-# are read through the schema (arborist-json), never by matching their text.
+# chip_with_rtl.sh ARBORIST_VP ARBORIST_JSON WORKLOAD BLOCK[,BLOCK...]|all [MAP]: plans the
+# workload (on the real map MAP when given) with Arborist on the Toolbox preset twice, all-TLM
+# and with the blocks' RTL swapped in (accel.<block>.model=rtl; all: --rtl all, every block
+# that has RTL), and requires the same path, cost, cycles and counters. Results are read
+# through the schema (arborist-json), never by matching their text.
 set -u
-vp=$1; json=$2; wl=$3; blocks=$4
+vp=$1; json=$2; wl=$3; blocks=$4; map=${5:-}
 case "$wl" in 5d-*) n=1500 ;; 7d-*) n=600 ;; *) n=3000 ;; esac
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 q="--workload $wl --samples $n --seed 3 --planner arborist --preset asic-tigris+pqr+toolbox --quiet"
+[ -n "$map" ] && q="$q --map $map"
 sets=""
-for b in $(echo "$blocks" | tr ',' ' '); do sets="$sets --set accel.$b.model=rtl"; done
+if [ "$blocks" = all ]; then
+  sets="--rtl all"
+else
+  for b in $(echo "$blocks" | tr ',' ' '); do sets="$sets --set accel.$b.model=rtl"; done
+fi
 # shellcheck disable=SC2086
 "$vp" run $q --json "$tmp/tlm.json" >/dev/null || { echo "FAIL: the all-TLM chip failed on $wl"; exit 1; }
 # shellcheck disable=SC2086
