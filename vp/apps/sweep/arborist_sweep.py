@@ -559,11 +559,15 @@ def run_local(vp, store, todo, jobs, timeout, worker, replace_failed, progress):
     tmpdir = tempfile.mkdtemp(prefix="run.", dir=os.path.join(store.dir, "tmp"))
     queue = list(todo)
     running = []
+
+    def fill():
+        while queue and len(running) < jobs:
+            key, index, point = queue.pop(0)
+            running.append(Running(vp, key, index, point, tmpdir, "%s:%d" % (worker, len(running))))
+
     try:
         while queue or running:
-            while queue and len(running) < jobs:
-                key, index, point = queue.pop(0)
-                running.append(Running(vp, key, index, point, tmpdir, "%s:%d" % (worker, len(running))))
+            fill()
             # Until a point process ends: blocked in waitid (WNOWAIT leaves it to poll() to reap), or
             # in short naps when a timeout must be watched; a fixed poll interval idled the workers.
             if timeout:
@@ -573,6 +577,7 @@ def run_local(vp, store, todo, jobs, timeout, worker, replace_failed, progress):
                     os.waitid(os.P_ALL, 0, os.WEXITED | os.WNOWAIT)
                 except ChildProcessError:
                     pass
+            done = []
             for r in list(running):
                 timed_out = None
                 if r.proc.poll() is None:
@@ -583,6 +588,11 @@ def run_local(vp, store, todo, jobs, timeout, worker, replace_failed, progress):
                     else:
                         continue
                 running.remove(r)
+                done.append((r, timed_out))
+            # The next points start before the finished ones are recorded (their result read,
+            # the store's write synced): a worker does not wait for the driver's bookkeeping.
+            fill()
+            for r, timed_out in done:
                 rec = r.record(timed_out)
                 store.append(rec, replace_failed)
                 if progress:
