@@ -69,3 +69,29 @@ verilate(arborist_rtl PREFIX Vbalance_fifo TOP_MODULE balance_fifo TRACE_FST
 verilate(arborist_rtl PREFIX Vbalance_fifo_reversed TOP_MODULE balance_fifo TRACE_FST
          SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pqr/balance_fifo.sv
          VERILATOR_ARGS ${_common_args} ${_bfifo_params} -GREVERSE=1)
+
+# The Split Detector (histogram mode): its bins, axis pipelines, points binned and occupancy
+# bits scanned per cycle are fixed when it is Verilated, to the chip's defaults
+# (accel.split.{max_bins,axis_pipelines,points_per_cycle,lzr_bits_per_cycle}); it keeps a
+# tracked histogram for each of up to UNITS Tree Units (accel.tree.units).
+set(ARBORIST_RTL_SPLIT_MAX_BINS 1024)
+set(ARBORIST_RTL_SPLIT_AXIS_PIPELINES 4)
+set(ARBORIST_RTL_SPLIT_POINTS_PER_CYCLE 1)
+set(ARBORIST_RTL_SPLIT_LZR_BITS 64)
+set(ARBORIST_RTL_SPLIT_UNITS 8)
+set(_split_params -GMAX_BINS=${ARBORIST_RTL_SPLIT_MAX_BINS} -GAXIS_PIPELINES=${ARBORIST_RTL_SPLIT_AXIS_PIPELINES}
+                  -GPOINTS_PER_CYCLE=${ARBORIST_RTL_SPLIT_POINTS_PER_CYCLE} -GLZR_BITS=${ARBORIST_RTL_SPLIT_LZR_BITS}
+                  -GUNITS=${ARBORIST_RTL_SPLIT_UNITS})
+set(_split_sources ${CMAKE_CURRENT_SOURCE_DIR}/lib/arborist_fp32_pkg.sv
+                   ${CMAKE_CURRENT_SOURCE_DIR}/toolbox/split_detector.sv)
+target_sources(arborist_rtl PRIVATE transactors/src/split_detector_rtl.cpp)
+target_compile_definitions(arborist_rtl PRIVATE
+  ARBORIST_RTL_SPLIT_MAX_BINS=${ARBORIST_RTL_SPLIT_MAX_BINS}
+  ARBORIST_RTL_SPLIT_AXIS_PIPELINES=${ARBORIST_RTL_SPLIT_AXIS_PIPELINES}
+  ARBORIST_RTL_SPLIT_POINTS_PER_CYCLE=${ARBORIST_RTL_SPLIT_POINTS_PER_CYCLE}
+  ARBORIST_RTL_SPLIT_LZR_BITS=${ARBORIST_RTL_SPLIT_LZR_BITS} ARBORIST_RTL_SPLIT_UNITS=${ARBORIST_RTL_SPLIT_UNITS})
+verilate(arborist_rtl PREFIX Vsplit_detector TOP_MODULE split_detector TRACE_FST
+         SOURCES ${_split_sources} VERILATOR_ARGS ${_common_args} ${_split_params})
+# The test-only broken build: every zero run one bin long (the co-verification must catch it).
+verilate(arborist_rtl PREFIX Vsplit_detector_offbyone TOP_MODULE split_detector TRACE_FST
+         SOURCES ${_split_sources} VERILATOR_ARGS ${_common_args} ${_split_params} -GLZR_OFF_BY_ONE=1)

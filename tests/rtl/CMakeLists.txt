@@ -46,7 +46,7 @@ add_test(NAME rtl.wave.arbiter
 set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)
 add_test(NAME rtl.wave.all
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
-                 ${CMAKE_CURRENT_BINARY_DIR}/wave_all arbiter,pqr.bfifo)
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_all arbiter,pqr.bfifo,split "--split histogram")
 set_tests_properties(rtl.wave.all PROPERTIES TIMEOUT 300 LABELS rtl)
 
 # The same for the Balance FIFO, on the Toolbox preset (which has it on).
@@ -61,6 +61,20 @@ endforeach()
 foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
   add_test(NAME chip.rtl.all.${wl}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                   $<TARGET_FILE:arborist-json> ${wl} arbiter,pqr.bfifo)
+                   $<TARGET_FILE:arborist-json> ${wl} arbiter,pqr.bfifo,split "--split histogram")
   set_tests_properties(chip.rtl.all.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
 endforeach()
+
+# The Split Detector (histogram mode: --split histogram, which the RTL implements): co-verification,
+# the whole chip on every workload, and its waveform.
+arborist_test(rtl_split_detector_test SOURCES split_detector_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
+foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
+  add_test(NAME chip.rtl.split.${wl}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
+                   $<TARGET_FILE:arborist-json> ${wl} split "--split histogram")
+  set_tests_properties(chip.rtl.split.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
+endforeach()
+add_test(NAME rtl.wave.split
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_split split "--split histogram")
+set_tests_properties(rtl.wave.split PROPERTIES TIMEOUT 300 LABELS rtl)

@@ -1,14 +1,15 @@
 #!/bin/sh
-# chip_with_rtl.sh ARBORIST_VP ARBORIST_JSON WORKLOAD BLOCK[,BLOCK...]: plans the workload with
+# chip_with_rtl.sh ARBORIST_VP ARBORIST_JSON WORKLOAD BLOCK[,BLOCK...] [FLAGS]: plans the workload with
 # Arborist on the Toolbox preset twice, all-TLM and with the blocks' RTL swapped in
 # (accel.<block>.model=rtl), and requires the same path, cost, cycles and counters. Results
-# are read through the schema (arborist-json), never by matching their text.
+# are read through the schema (arborist-json), never by matching their text. FLAGS (one word
+# list, e.g. "--split histogram") go to both runs.
 set -u
-vp=$1; json=$2; wl=$3; blocks=$4
+vp=$1; json=$2; wl=$3; blocks=$4; flags=${5:-}
 case "$wl" in 5d-*) n=1500 ;; 7d-*) n=600 ;; *) n=3000 ;; esac
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-q="--workload $wl --samples $n --seed 3 --planner arborist --preset asic-tigris+pqr+toolbox --quiet"
+q="--workload $wl --samples $n --seed 3 --planner arborist --preset asic-tigris+pqr+toolbox --quiet $flags"
 sets=""
 for b in $(echo "$blocks" | tr ',' ' '); do sets="$sets --set accel.$b.model=rtl"; done
 # shellcheck disable=SC2086

@@ -1,16 +1,17 @@
 #!/bin/sh
-# wave.sh ARBORIST_VP DIR BLOCK[,BLOCK...]: `--rtl BLOCKS --wave DIR/w.fst` writes each RTL
+# wave.sh ARBORIST_VP DIR BLOCK[,BLOCK...] [FLAGS]: `--rtl BLOCKS --wave DIR/w.fst` writes each RTL
 # block's signals to an FST file (one block: w.fst; several: w.BLOCK.fst each) with a GTKWave
 # save file beside it (.gtkw) that opens that file with the block's signals in a group. The FST
 # file is checked without GTKWave: its header block (type 0, 329 bytes, big-endian) comes first,
 # its end time is past its start, and the save file lists the signals read from its hierarchy;
-# no dump was dropped for a time that went back.
+# no dump was dropped for a time that went back. FLAGS (one word list) go to the run.
 set -u
-vp=$1; dir=$2; blocks=$3
+vp=$1; dir=$2; blocks=$3; flags=${4:-}
 rm -rf "$dir" && mkdir -p "$dir" || exit 1
 n=$(echo "$blocks" | tr ',' '\n' | wc -l)
 out=$("$vp" run --workload 2d-maze --samples 3000 --seed 3 --planner arborist --preset asic-tigris+pqr+toolbox \
-  --quiet --rtl "$blocks" --wave "$dir/w.fst" 2>&1) || { echo "$out"; echo "FAIL: the run with --wave failed"; exit 1; }
+  --quiet $flags --rtl "$blocks" --wave "$dir/w.fst" 2>&1) ||
+  { echo "$out"; echo "FAIL: the run with --wave failed"; exit 1; }
 # Verilator drops (and reports) a dump at a time not past the last one: the trace's time must rise.
 case "$out" in *"dump call ignored"*) echo "$out"; echo "FAIL: a block's trace time went back"; exit 1 ;; esac
 u64() { od -A n -t u1 -j "$2" -N 8 "$1" | awk '{ v = 0; for (i = 1; i <= NF; i++) v = v * 256 + $i; print v }'; }

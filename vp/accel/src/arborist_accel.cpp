@@ -5,6 +5,7 @@
 
 #include "arborist/rtl/balance_fifo_rtl.hpp"
 #include "arborist/rtl/commit_arbiter_rtl.hpp"
+#include "arborist/rtl/split_detector_rtl.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -56,7 +57,7 @@ const std::vector<std::string>& ArboristAccel::model_blocks() {
 }
 
 const std::vector<std::string>& ArboristAccel::rtl_blocks() {
-  static const std::vector<std::string> b = {"pqr.bfifo", "arbiter"};
+  static const std::vector<std::string> b = {"pqr.bfifo", "split", "arbiter"};
   return b;
 }
 
@@ -76,6 +77,7 @@ std::vector<ArboristAccel::ActiveRtl> ArboristAccel::rtl_blocks_active() const {
   std::vector<ActiveRtl> v;
   if (arbiter_rtl) v.push_back({"arbiter", arbiter_rtl.get()});
   if (bfifo_rtl) v.push_back({"pqr.bfifo", bfifo_rtl.get()});
+  if (split_rtl) v.push_back({"split", split_rtl.get()});
   return v;
 }
 
@@ -86,10 +88,11 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
                                   known_models(block) + ")");
   toolbox::CommitArbiterIf* const arb = arbiter_rtl ? static_cast<toolbox::CommitArbiterIf*>(arbiter_rtl.get()) : &arbiter;
   pqr::BalanceFifoIf* const bf = bfifo_rtl ? static_cast<pqr::BalanceFifoIf*>(bfifo_rtl.get()) : &bfifo;
+  toolbox::SplitDetectorIf* const sd = split_rtl ? static_cast<toolbox::SplitDetectorIf*>(split_rtl.get()) : &split;
   std::vector<TreeUnitIf*> units;
   for (TreeUnit& u : trees) units.push_back(&u);
   return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, bf,     &qid,
-                             units,    &min_connect, &collision,  &manager,    &split,  arb,      &sampler};
+                             units,    &min_connect, &collision,  &manager,    sd,      arb,      &sampler};
 }
 
 ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
@@ -111,6 +114,8 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       trees("tree", cfg.tree_units, [&cfg](const char* n, size_t) { return new TreeUnit(n, cfg.tree); }),
       manager("manager", cfg.manager),
       split("split", cfg.split),
+      split_rtl(is_rtl(cfg, "split") ? std::make_unique<rtl::SplitDetectorRtl>("split_rtl", cfg.split, cfg.tree_units)
+                                     : nullptr),
       arbiter("arbiter", cfg.arbiter),
       arbiter_rtl(is_rtl(cfg, "arbiter") ? std::make_unique<rtl::CommitArbiterRtl>("arbiter_rtl", cfg.arbiter) : nullptr),
       min_connect("min_connect", cfg.min_connect),
@@ -138,6 +143,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
     trees[u].index_port.socket.bind(kd.index_memory.socket);
   }
   split.point_port.socket.bind(points.socket);
+  if (split_rtl) split_rtl->point_port.socket.bind(points.socket);
   qid.states.socket.bind(state_mem.socket);
   min_connect.state_port.socket.bind(state_mem.socket);
   min_connect.point_port.socket.bind(points.socket);
@@ -211,7 +217,8 @@ void ArboristAccel::add_counters(CounterList& l) const {
       l.add("accel.tree.unit" + std::to_string(u) + ".utilisation_ppm", ppm(trees[u].busy_cycles(), 1));
     }
   manager.add_counters(l, "accel.manager");
-  split.add_counters(l, "accel.split");
+  if (split_rtl) split_rtl->add_counters(l, "accel.split");
+  else split.add_counters(l, "accel.split");
   if (arbiter_rtl) arbiter_rtl->add_counters(l, "accel.arbiter");
   else arbiter.add_counters(l, "accel.arbiter");
   min_connect.add_counters(l, "accel.min_connect");
@@ -249,6 +256,7 @@ void ArboristAccel::reset_counters() {
   for (TreeUnit& u : trees) u.reset_counters();
   manager.reset_counters();
   split.reset_counters();
+  if (split_rtl) split_rtl->reset_counters();
   arbiter.reset_counters();
   if (arbiter_rtl) arbiter_rtl->reset_counters();
   min_connect.reset_counters();

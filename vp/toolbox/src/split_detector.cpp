@@ -54,15 +54,50 @@ SplitDetector::SplitDetector(sc_core::sc_module_name name, const Config& cfg)
     : sc_module(name), point_port("point_port"), cfg_(checked(name, cfg)) {}
 
 uint64_t SplitDetector::compute_cycles(size_t count, int dims, SplitMode mode, unsigned bins) const {
+  return compute_cycles(cfg_, count, dims, mode, bins);
+}
+
+uint64_t SplitDetector::compute_cycles(const Config& c, size_t count, int dims, SplitMode mode, unsigned bins) {
   if (count < 2) return 0;
-  const uint64_t passes = div_up(uint64_t(dims), cfg_.axis_pipelines);
+  const uint64_t passes = div_up(uint64_t(dims), c.axis_pipelines);
   // Histogram: each pass bins the buffered points, then each pipeline's scanner reads its
   // bitset (the pipelines of a pass scan at once). Gap: each pass sorts (the gap scan runs
   // on the sorter's last merge level).
   const uint64_t per_pass = mode == SplitMode::Histogram
-                                ? div_up(count, cfg_.points_per_cycle) + div_up(bins, cfg_.lzr_bits_per_cycle)
-                                : uint64_t(count) * log2_up(count) * cfg_.sort_cycles_per_point;
+                                ? div_up(count, c.points_per_cycle) + div_up(bins, c.lzr_bits_per_cycle)
+                                : uint64_t(count) * log2_up(count) * c.sort_cycles_per_point;
   return passes * per_pass;
+}
+
+size_t SplitDetector::read_points(accel::MemPort& port, const Config& c, const std::vector<accel::Slot>& front,
+                                  unsigned dims, const sc_time& issue0, std::vector<float>& points, sc_time& done) {
+  // One read issued per cycle, in front order, into the point buffer.
+  points.resize(front.size() * dims);
+  const sc_time cycle = c.clock.cycles(1);
+  sc_time issue = issue0;
+  done = issue0;
+  for (size_t k = 0; k < front.size(); ++k, issue += cycle) {
+    sc_time rt = issue;
+    const uint64_t addr = c.point_base + uint64_t(front[k]) * dims * 4;
+    const bool ok = port.read(addr, &points[k * dims], dims * 4, rt) == tlm::TLM_OK_RESPONSE;
+    done = std::max(done, rt);
+    if (!ok) return k;
+  }
+  return front.size();
+}
+
+int SplitDetector::bin_of(float p, double lo, double w, unsigned bins) {
+  return std::clamp(static_cast<int>((static_cast<double>(p) - lo) / w), 0, int(bins) - 1);
+}
+
+double SplitDetector::threshold_bins(float beta, float radius, double w) {
+  return static_cast<double>(beta) * static_cast<double>(radius) / w;
+}
+
+float SplitDetector::width_of(int run, double w) { return static_cast<float>(run * w); }
+
+float SplitDetector::cut_of(double lo, double w, int first, int run) {
+  return static_cast<float>(lo + (first + run / 2.0) * w);
 }
 
 SplitDecision SplitDetector::detect(const SplitRequest& req, sc_time& t, bool& ok) {
@@ -83,29 +118,22 @@ SplitDecision SplitDetector::detect(const SplitRequest& req, sc_time& t, bool& o
     t = start - now;
     return best;
   }
-  // Point reads: one issued per cycle, in front order, into the point buffer.
-  points_.resize(count * dims);
-  const sc_time cycle = cfg_.clock.cycles(1);
-  sc_time issue = start - now, done = issue;
-  for (size_t k = 0; k < count; ++k, issue += cycle) {
-    sc_time rt = issue;
-    const uint64_t addr = cfg_.point_base + uint64_t(front[k]) * dims * 4;
-    if (point_port.read(addr, &points_[k * dims], dims * 4, rt) != tlm::TLM_OK_RESPONSE) {
-      ok = false;
-      ++read_errors_;
-      t = std::max(done, rt);
-      busy_cycles_ += cfg_.clock.cycle_of(now + t) - cfg_.clock.cycle_of(start);
-      if (tl_) tl_->slice(track_, start, now + t, "detect");
-      return {};
-    }
-    ++points_read_;
-    done = std::max(done, rt);
+  sc_time done;
+  const size_t read = read_points(point_port, cfg_, front, dims, start - now, points_, done);
+  points_read_ += read;
+  if (read < count) {
+    ok = false;
+    ++read_errors_;
+    t = done;
+    busy_cycles_ += cfg_.clock.cycle_of(now + t) - cfg_.clock.cycle_of(start);
+    if (tl_) tl_->slice(track_, start, now + t, "detect");
+    return {};
   }
   passes_ += div_up(dims, cfg_.axis_pipelines);
   const float thresh = req.beta * req.radius;
   for (int d = 0; d < req.dims; ++d) {
     if (req.mode == SplitMode::Histogram) histogram_axis(req, d, best);
-    else gap_axis(req, d, thresh, best);
+    else gap_axis(points_.data(), count, dims, d, thresh, proj_, best);
   }
   best.split = best.dim >= 0;
   splits_ += best.split;
@@ -123,7 +151,7 @@ void SplitDetector::histogram_axis(const SplitRequest& req, int d, SplitDecision
   const double w = req.extent[d] / bins, lo = req.lo[d];
   occ_.assign((bins + 63) / 64, 0);
   for (size_t k = 0; k < count; ++k) {
-    const int b = std::clamp(static_cast<int>((static_cast<double>(points_[k * dims + d]) - lo) / w), 0, int(bins) - 1);
+    const int b = bin_of(points_[k * dims + d], lo, w, bins);
     occ_[unsigned(b) >> 6] |= uint64_t(1) << (unsigned(b) & 63u);
   }
   zero_runs(occ_, d, lo, w, req.beta, req.radius, best);
@@ -143,13 +171,12 @@ void SplitDetector::zero_runs(const std::vector<uint64_t>& occ, int d, double lo
       prev = b;
     }
   if (run == 0) return;
-  // T_h = beta * r_n / w_bin (double, beta and r_n as their float32 registers hold them).
-  const double th = static_cast<double>(beta) * static_cast<double>(radius) / w;
-  const float width = static_cast<float>(run * w);
+  const double th = threshold_bins(beta, radius, w);
+  const float width = width_of(run, w);
   if (run >= th && width > best.width) {
     best.width = width;
     best.dim = d;
-    best.cut = static_cast<float>(lo + (first + run / 2.0) * w);
+    best.cut = cut_of(lo, w, first, run);
     best.lzr = uint32_t(run);
   }
 }
@@ -180,20 +207,14 @@ bool SplitDetector::track(unsigned unit, accel::Slot s, int delta, const sc_time
   std::vector<uint32_t>& c = counts_[unit];
   for (unsigned d = 0; d < dims; ++d) {
     const double w = shape_.extent[d] / bins;
-    const int b = std::clamp(static_cast<int>((static_cast<double>(p[d]) - shape_.lo[d]) / w), 0, int(bins) - 1);
+    const int b = bin_of(p[d], shape_.lo[d], w, bins);
     c[size_t(d) * bins + unsigned(b)] += static_cast<uint32_t>(delta);
   }
   tracked_[unit] += static_cast<uint64_t>(static_cast<int64_t>(delta));
   return true;
 }
 
-bool SplitDetector::track_batch(const std::vector<TrackUpdate>& updates) {
-  // The updates' point reads go out in the order given, each at its issue time, as the
-  // sequential calls issue them (the order decides who wins a contested bank port).
-  bool ok = true;
-  for (const TrackUpdate& u : updates) ok = track(u.unit, u.slot, u.delta, u.issue) && ok;
-  return ok;
-}
+bool SplitDetector::track_batch(const std::vector<TrackUpdate>& updates) { return track_each(*this, updates); }
 
 SplitDecision SplitDetector::decide_tracked(unsigned unit, float beta, float radius, sc_time& t) {
   ++requests_;
@@ -222,17 +243,16 @@ SplitDecision SplitDetector::decide_tracked(unsigned unit, float beta, float rad
   return best;
 }
 
-void SplitDetector::gap_axis(const SplitRequest& req, int d, float thresh, SplitDecision& best) {
-  const unsigned dims = unsigned(req.dims);
-  const size_t count = points_.size() / dims;
-  proj_.resize(count);
-  for (size_t k = 0; k < count; ++k) proj_[k] = points_[k * dims + d];
-  std::sort(proj_.begin(), proj_.end());
+void SplitDetector::gap_axis(const float* points, size_t count, unsigned dims, int d, float thresh,
+                             std::vector<float>& proj, SplitDecision& best) {
+  proj.resize(count);
+  for (size_t k = 0; k < count; ++k) proj[k] = points[k * dims + d];
+  std::sort(proj.begin(), proj.end());
   // The first largest gap of the sorted projections.
   float gap = 0.0f;
   size_t at = 0;
   for (size_t i = 1; i < count; ++i) {
-    const float g = proj_[i] - proj_[i - 1];
+    const float g = proj[i] - proj[i - 1];
     if (g > gap) {
       gap = g;
       at = i;
@@ -242,7 +262,7 @@ void SplitDetector::gap_axis(const SplitRequest& req, int d, float thresh, Split
   if (gap >= thresh && gap > best.width) {
     best.width = gap;
     best.dim = d;
-    best.cut = proj_[at - 1] + gap / 2.0f;
+    best.cut = proj[at - 1] + gap / 2.0f;
     best.lzr = 0;
   }
 }

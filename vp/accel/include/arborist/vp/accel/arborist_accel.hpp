@@ -34,6 +34,7 @@ namespace arborist::rtl {
 class CommitArbiterRtl;
 class RtlBlock;
 class BalanceFifoRtl;
+class SplitDetectorRtl;
 }
 
 namespace arborist::vp {
@@ -98,6 +99,7 @@ class ArboristAccel : public sc_core::sc_module {
   sc_core::sc_vector<TreeUnit> trees;  // the Tree Units, sized by Config::tree_units
   toolbox::ArboristManager manager;
   toolbox::SplitDetector split;
+  std::unique_ptr<rtl::SplitDetectorRtl> split_rtl;  // accel.split.model=rtl: the one the control layer uses
   toolbox::CommitArbiter arbiter;
   std::unique_ptr<rtl::CommitArbiterRtl> arbiter_rtl;  // accel.arbiter.model=rtl: the one the control layer uses
   MinConnect min_connect;

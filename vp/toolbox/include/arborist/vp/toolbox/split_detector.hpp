@@ -70,6 +70,26 @@ class SplitDetector : public sc_core::sc_module, public SplitDetectorIf {
 
   // The cycles a request of `count` nodes takes after its point reads (the passes and scans).
   uint64_t compute_cycles(size_t count, int dims, SplitMode mode, unsigned bins) const;
+  static uint64_t compute_cycles(const Config& c, size_t count, int dims, SplitMode mode, unsigned bins);
+
+  // The arithmetic of the golden's split rule, in the order it computes it (an RTL transactor
+  // shares it): a coordinate's bin on an axis from `lo` in bins of width `w` (double); T_h =
+  // beta * r_n / w_bin (double, beta and r_n as their float32 registers hold them); a run's
+  // width float(run * w); the cut at the middle of the run of `run` bins from bin `first`.
+  // The point reads of a request: each front node's point into `points`, one read issued a
+  // cycle from local time `issue` through `port`. Returns how many were read (all, or up to the
+  // one that got an error response); `done`: when the last of them (or the failed one) returned.
+  static size_t read_points(accel::MemPort& port, const Config& c, const std::vector<accel::Slot>& front,
+                            unsigned dims, const sc_core::sc_time& issue, std::vector<float>& points,
+                            sc_core::sc_time& done);
+  static int bin_of(float p, double lo, double w, unsigned bins);
+  static double threshold_bins(float beta, float radius, double w);
+  static float width_of(int run, double w);
+  static float cut_of(double lo, double w, int first, int run);
+  // Gap mode's test of axis `d` over `count` buffered points (`dims` floats each): updates
+  // `best` when the axis' first largest gap qualifies and is wider. `proj`: scratch.
+  static void gap_axis(const float* points, size_t count, unsigned dims, int d, float thresh,
+                       std::vector<float>& proj, SplitDecision& best);
 
   const Config& config() const { return cfg_; }
   // prefix.{requests,points,passes,splits,busy_cycles,read_errors}.
@@ -91,7 +111,6 @@ class SplitDetector : public sc_core::sc_module, public SplitDetectorIf {
   // The zero-run scan of one axis' occupancy bitset (occ_) and the threshold test.
   static void zero_runs(const std::vector<uint64_t>& occ, int d, double lo, double w, float beta, float radius,
                         SplitDecision& best);
-  void gap_axis(const SplitRequest& req, int d, float thresh, SplitDecision& best);
 
   Config cfg_;
   std::vector<float> points_;     // the point buffer: count * dims floats

@@ -57,4 +57,12 @@ class SplitDetectorIf {
   virtual SplitDecision decide_tracked(unsigned unit, float beta, float radius, sc_core::sc_time& t) = 0;
 };
 
+// track_batch as track() on each update in the order given, each at its issue time (the order
+// decides who wins a contested bank port): the implementations' shared body.
+inline bool track_each(SplitDetectorIf& sd, const std::vector<TrackUpdate>& updates) {
+  bool ok = true;
+  for (const TrackUpdate& u : updates) ok = sd.track(u.unit, u.slot, u.delta, u.issue) && ok;
+  return ok;
+}
+
 }  // namespace arborist::vp::toolbox
