@@ -211,7 +211,7 @@ SplitDecision SplitDetectorRtl::detect(const SplitRequest& req, sc_time& t, bool
       warned_gap_ = true;
       SC_REPORT_WARNING(kMsgType,
                         (std::string(name()) + ": Gap mode has no RTL: its requests run the TLM model's gap test "
-                                               "(PLANNER_OPTS.SPLIT_HISTOGRAM=1, --split histogram, runs the RTL)")
+                                               "(--split histogram, PLANNER_OPTS.SPLIT_HISTOGRAM=1, runs the RTL)")
                             .c_str());
     }
     const float thresh = req.beta * req.radius;
