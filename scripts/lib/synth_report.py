@@ -7,6 +7,7 @@ import concurrent.futures
 import json
 import os
 import re
+import resource
 import subprocess
 import sys
 import tempfile
@@ -46,21 +47,35 @@ def model_areas(build):
 
 
 def parse_stat(text):
-    """Cells and flip-flops of yosys's `stat` of the flattened top."""
-    cells, flops = None, 0
+    """Cells, flip-flops and memory bits of yosys's `stat` of the flattened top."""
+    cells, flops, mem_bits = None, 0, 0
     for line in text.splitlines():
         m = re.match(r"\s*Number of cells:\s+(\d+)", line)
         if m:
             cells = int(m.group(1))
             continue
+        m = re.match(r"\s*Number of memory bits:\s+(\d+)", line)
+        if m:
+            mem_bits = int(m.group(1))
+            continue
         m = re.match(r"\s*(\$_\S+)\s+(\d+)\s*$", line)
         if m and FLOP.match(m.group(1)):
             flops += int(m.group(2))
-    return cells, flops
+    return cells, flops, mem_bits
 
 
-def synthesize(block, params, yosys, workdir):
-    """yosys on one block: (cells, flops, seconds, error)."""
+def limit_memory(gib):
+    """For the yosys child: its address space capped, so that a block too large for this machine
+    fails on its own instead of taking the machine's memory."""
+    def apply():
+        resource.setrlimit(resource.RLIMIT_AS, (gib << 30, gib << 30))
+    return apply
+
+
+def synthesize(block, params, yosys, workdir, timeout, mem_gib):
+    """yosys on one block: (cells, flops, memory bits, seconds, error). Generic synthesis with the
+    memories mapped to flip-flops (yosys 0.23 loses some of the blocks' multi-port arrays when it
+    keeps them as memories); memory bits count what stays a memory."""
     stat = os.path.join(workdir, block["block"] + ".stat")
     chparam = " ".join(f"-set {p.split('=', 1)[0]} {p.split('=', 1)[1]}" for p in params)
     script = (f"read_verilog -defer -sv {' '.join(block['sources'])}; "
@@ -68,16 +83,23 @@ def synthesize(block, params, yosys, workdir):
               + f"hierarchy -check -top {block['top']}; synth -flatten -top {block['top']}; "
               + f"tee -q -o {stat} stat")
     t0 = time.monotonic()
-    r = subprocess.run([yosys, "-q", "-p", script], capture_output=True, text=True, check=False)
+    try:
+        r = subprocess.run([yosys, "-q", "-p", script], capture_output=True, text=True, check=False,
+                           timeout=timeout, preexec_fn=limit_memory(mem_gib))
+    except subprocess.TimeoutExpired:
+        return None, None, None, time.monotonic() - t0, f"yosys took longer than --timeout {timeout} s"
     secs = time.monotonic() - t0
     if r.returncode != 0 or not os.path.isfile(stat):
-        err = next((l for l in (r.stderr + r.stdout).splitlines() if "ERROR" in l), "yosys failed")
-        return None, None, secs, err.strip()
+        text = r.stderr + r.stdout
+        err = next((l for l in text.splitlines() if "ERROR" in l), None)
+        if err is None and ("std::bad_alloc" in text or "out of memory" in text.lower() or r.returncode < 0):
+            err = f"yosys ran out of its {mem_gib} GiB (--memory)"
+        return None, None, None, secs, (err or "yosys failed").strip()
     with open(stat, encoding="utf-8") as f:
-        cells, flops = parse_stat(f.read())
+        cells, flops, mem_bits = parse_stat(f.read())
     if cells is None:
-        return None, None, secs, "no cell count in yosys's stat"
-    return cells, flops, secs, None
+        return None, None, None, secs, "no cell count in yosys's stat"
+    return cells, flops, mem_bits, secs, None
 
 
 def main():
@@ -89,9 +111,13 @@ def main():
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--json", help="also write the rows here")
     ap.add_argument("--yosys", default="yosys")
+    ap.add_argument("--timeout", type=float, default=1800, help="seconds per block (default 1800)")
+    ap.add_argument("--memory", type=int, default=8, help="GiB of address space per yosys (default 8)")
     a = ap.parse_args()
     if a.jobs < 1:
         fail(f"--jobs {a.jobs}: must be at least 1")
+    if a.timeout <= 0 or a.memory < 1:
+        fail("--timeout and --memory must be positive")
     blocks = load_manifest(a.build_dir)
     known = [b["block"] for b in blocks]
     if a.blocks:
@@ -105,33 +131,34 @@ def main():
     areas = model_areas(a.build_dir)
     rows, rc = [], 0
     with tempfile.TemporaryDirectory() as work, concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-        futs = [(b, pool.submit(synthesize, b, b["small_params"] if a.small else b["params"], a.yosys, work))
+        futs = [(b, pool.submit(synthesize, b, b["small_params"] if a.small else b["params"], a.yosys, work, a.timeout,
+                                a.memory))
                 for b in blocks]
         for b, fut in futs:
-            cells, flops, secs, err = fut.result()
+            cells, flops, mem_bits, secs, err = fut.result()
             params = b["small_params"] if a.small else b["params"]
-            row = {"block": b["block"], "top": b["top"], "params": params, "cells": cells, "flip_flops": flops,
+            row = {"block": b["block"], "top": b["top"], "params": params, "cells": cells, "flip_flops": flops, "memory_bits": mem_bits,
                    "model_area_block": b["area_block"], "model_area_mm2": areas.get(b["area_block"]),
                    "yosys_s": round(secs, 1), "error": err}
-            if err is None and a.small and flops < b["small_min_flops"]:
-                row["error"] = (f"{flops} flip-flops, fewer than the {b['small_min_flops']} bits of state this "
-                                f"configuration holds: yosys dropped logic")
+            if err is None and a.small and flops + mem_bits < b["small_min_flops"]:
+                row["error"] = (f"{flops} flip-flops and {mem_bits} memory bits, fewer than the "
+                                f"{b['small_min_flops']} bits of state this configuration holds: yosys dropped logic")
             if row["error"]:
                 rc = 1
             rows.append(row)
     mode = "small configurations" if a.small else "the chip's parameters"
     print(f"# RTL synthesis (yosys, generic gates, {mode})\n")
-    print("| block | top | parameters | cells | flip-flops | model area (energy block) | yosys s |")
-    print("|---|---|---|---:|---:|---|---:|")
+    print("| block | top | parameters | cells | flip-flops | memory bits | model area (energy block) | yosys s |")
+    print("|---|---|---|---:|---:|---:|---|---:|")
     for r in rows:
         area = (f"{r['model_area_mm2']:.5f} mm^2 ({r['model_area_block']})" if r["model_area_mm2"] is not None
                 else f"- ({r['model_area_block']})")
         if r["error"] and r["cells"] is None:
-            print(f"| {r['block']} | {r['top']} | {' '.join(r['params'])} | error: {r['error']} | | {area} | "
+            print(f"| {r['block']} | {r['top']} | {' '.join(r['params'])} | error: {r['error']} | | | {area} | "
                   f"{r['yosys_s']} |")
         else:
             print(f"| {r['block']} | {r['top']} | {' '.join(r['params'])} | {r['cells']} | {r['flip_flops']} | "
-                  f"{area} | {r['yosys_s']} |")
+                  f"{r['memory_bits']} | {area} | {r['yosys_s']} |")
     for r in rows:
         if r["error"]:
             print(f"synth-report: {r['block']}: {r['error']}", file=sys.stderr)

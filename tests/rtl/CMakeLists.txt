@@ -46,7 +46,7 @@ add_test(NAME rtl.wave.arbiter
 set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)
 add_test(NAME rtl.wave.all
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
-                 ${CMAKE_CURRENT_BINARY_DIR}/wave_all arbiter,pqr.bfifo)
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_all arbiter,pqr.bfifo,split "--split histogram")
 set_tests_properties(rtl.wave.all PROPERTIES TIMEOUT 300 LABELS rtl)
 
 # The same for the Balance FIFO, on the Toolbox preset (which has it on).
@@ -64,7 +64,7 @@ set(_real_maps 2d-city=boston_city/Boston_0_1024.map 2d-maze=maze512/maze512-32-
 foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
   add_test(NAME chip.rtl.all.${wl}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                   $<TARGET_FILE:arborist-json> ${wl} all)
+                   $<TARGET_FILE:arborist-json> ${wl} all "--split histogram")
   set_tests_properties(chip.rtl.all.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
 endforeach()
 foreach(entry ${_real_maps})
@@ -74,7 +74,8 @@ foreach(entry ${_real_maps})
   if(EXISTS ${ARBORIST_WORKLOAD_DATA}/${map})
     add_test(NAME chip.rtl.all.real.${wl}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                     $<TARGET_FILE:arborist-json> ${wl} all ${ARBORIST_WORKLOAD_DATA}/${map})
+                     $<TARGET_FILE:arborist-json> ${wl} all
+                     "--split histogram --map ${ARBORIST_WORKLOAD_DATA}/${map}")
     set_tests_properties(chip.rtl.all.real.${wl} PROPERTIES TIMEOUT 900 LABELS "rtl;chip;real-data")
   endif()
 endforeach()
@@ -83,4 +84,19 @@ endforeach()
 add_test(NAME rtl.synth_report
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/synth_report.sh $<TARGET_FILE:arborist-vp> ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(rtl.synth_report PROPERTIES LABELS rtl TIMEOUT 600)
+# Minutes of yosys: label synth, which the default suite leaves out and .ci/run runs on its own.
+set_tests_properties(rtl.synth_report PROPERTIES LABELS "rtl;synth" TIMEOUT 1800)
+
+# The Split Detector (histogram mode: --split histogram, which the RTL implements): co-verification,
+# the whole chip on every workload, and its waveform.
+arborist_test(rtl_split_detector_test SOURCES split_detector_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
+foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
+  add_test(NAME chip.rtl.split.${wl}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
+                   $<TARGET_FILE:arborist-json> ${wl} split "--split histogram")
+  set_tests_properties(chip.rtl.split.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
+endforeach()
+add_test(NAME rtl.wave.split
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_split split "--split histogram")
+set_tests_properties(rtl.wave.split PROPERTIES TIMEOUT 300 LABELS rtl)
