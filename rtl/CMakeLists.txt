@@ -101,3 +101,23 @@ arborist_rtl_synth(BLOCK pqr.bfifo TOP balance_fifo AREA_BLOCK fifos.arborist
 verilate(arborist_rtl PREFIX Vbalance_fifo_reversed TOP_MODULE balance_fifo TRACE_FST
          SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pqr/balance_fifo.sv
          VERILATOR_ARGS ${_common_args} ${_bfifo_params} -GREVERSE=1)
+
+# The Tree Unit heap: its heap SRAM capacity (accel.heap_mem.size / 8 entries) and its top
+# compare stage (accel.tree.compare_cycles) are fixed when it is Verilated, to the chip's
+# defaults; the spill region and the scan burst are its run-time inputs.
+set(ARBORIST_RTL_HEAP_DEPTH 256)
+set(ARBORIST_RTL_HEAP_COMPARE_CYCLES 1)
+set(_heap_sources ${CMAKE_CURRENT_SOURCE_DIR}/lib/arborist_fp32_pkg.sv
+                  ${CMAKE_CURRENT_SOURCE_DIR}/toolbox/tree_unit_heap.sv)
+set(_heap_params -GDEPTH=${ARBORIST_RTL_HEAP_DEPTH} -GCOMPARE_CYCLES=${ARBORIST_RTL_HEAP_COMPARE_CYCLES})
+target_sources(arborist_rtl PRIVATE transactors/src/tree_unit_rtl.cpp)
+target_link_libraries(arborist_rtl PUBLIC arborist_vp_tree)
+target_compile_definitions(arborist_rtl PRIVATE ARBORIST_RTL_HEAP_DEPTH=${ARBORIST_RTL_HEAP_DEPTH}
+                                                ARBORIST_RTL_HEAP_COMPARE_CYCLES=${ARBORIST_RTL_HEAP_COMPARE_CYCLES})
+verilate(arborist_rtl PREFIX Vtree_unit_heap TOP_MODULE tree_unit_heap TRACE_FST
+         SOURCES ${_heap_sources} VERILATOR_ARGS ${_common_args} ${_heap_params})
+arborist_rtl_synth(BLOCK tree TOP tree_unit_heap AREA_BLOCK tree_unit SOURCES ${_heap_sources} PARAMS ${_heap_params}
+                   SMALL_PARAMS DEPTH=16 SMALL_MIN_FLOPS 644)  # every register bit at 16 entries
+# The test-only broken build: the id tie-break reversed (the co-verification must catch it).
+verilate(arborist_rtl PREFIX Vtree_unit_heap_tieflip TOP_MODULE tree_unit_heap TRACE_FST
+         SOURCES ${_heap_sources} VERILATOR_ARGS ${_common_args} ${_heap_params} -GTIE_FLIP=1)

@@ -4,6 +4,7 @@ set_property(DIRECTORY PROPERTY LABELS rtl)
 
 arborist_test(rtl_commit_arbiter_test SOURCES commit_arbiter_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
 arborist_test(rtl_balance_fifo_test SOURCES balance_fifo_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
+arborist_test(rtl_tree_unit_heap_test SOURCES tree_unit_heap_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
 
 # verilator --lint-only -Wall on every RTL file (each module as the top, with the package).
 file(GLOB_RECURSE _rtl_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/rtl/*.sv)
@@ -46,7 +47,7 @@ add_test(NAME rtl.wave.arbiter
 set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)
 add_test(NAME rtl.wave.all
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
-                 ${CMAKE_CURRENT_BINARY_DIR}/wave_all arbiter,pqr.bfifo)
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_all arbiter,pqr.bfifo,tree)
 set_tests_properties(rtl.wave.all PROPERTIES TIMEOUT 300 LABELS rtl)
 
 # The same for the Balance FIFO, on the Toolbox preset (which has it on).
@@ -61,7 +62,7 @@ endforeach()
 foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
   add_test(NAME chip.rtl.all.${wl}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                   $<TARGET_FILE:arborist-json> ${wl} arbiter,pqr.bfifo)
+                   $<TARGET_FILE:arborist-json> ${wl} arbiter,pqr.bfifo,tree)
   set_tests_properties(chip.rtl.all.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
 endforeach()
 
@@ -70,3 +71,11 @@ add_test(NAME rtl.synth_report
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/synth_report.sh $<TARGET_FILE:arborist-vp> ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(rtl.synth_report PROPERTIES LABELS rtl TIMEOUT 600)
+
+# The Tree Units with their heap in RTL (all eight of the Toolbox preset).
+foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
+  add_test(NAME chip.rtl.tree.${wl}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
+                   $<TARGET_FILE:arborist-json> ${wl} tree)
+  set_tests_properties(chip.rtl.tree.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
+endforeach()

@@ -5,6 +5,7 @@
 
 #include "arborist/rtl/balance_fifo_rtl.hpp"
 #include "arborist/rtl/commit_arbiter_rtl.hpp"
+#include "arborist/rtl/tree_unit_rtl.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -56,7 +57,7 @@ const std::vector<std::string>& ArboristAccel::model_blocks() {
 }
 
 const std::vector<std::string>& ArboristAccel::rtl_blocks() {
-  static const std::vector<std::string> b = {"pqr.bfifo", "arbiter"};
+  static const std::vector<std::string> b = {"pqr.bfifo", "arbiter", "tree"};
   return b;
 }
 
@@ -76,6 +77,7 @@ std::vector<ArboristAccel::ActiveRtl> ArboristAccel::rtl_blocks_active() const {
   std::vector<ActiveRtl> v;
   if (arbiter_rtl) v.push_back({"arbiter", arbiter_rtl.get()});
   if (bfifo_rtl) v.push_back({"pqr.bfifo", bfifo_rtl.get()});
+  if (!trees_rtl.empty()) v.push_back({"tree", trees_rtl[0]});  // --wave: unit 0
   return v;
 }
 
@@ -87,7 +89,7 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
   toolbox::CommitArbiterIf* const arb = arbiter_rtl ? static_cast<toolbox::CommitArbiterIf*>(arbiter_rtl.get()) : &arbiter;
   pqr::BalanceFifoIf* const bf = bfifo_rtl ? static_cast<pqr::BalanceFifoIf*>(bfifo_rtl.get()) : &bfifo;
   std::vector<TreeUnitIf*> units;
-  for (TreeUnit& u : trees) units.push_back(&u);
+  for (TreeUnitBase& u : trees) units.push_back(&u);
   return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, bf,     &qid,
                              units,    &min_connect, &collision,  &manager,    &split,  arb,      &sampler};
 }
@@ -108,7 +110,12 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       bfifo("bfifo", cfg.bfifo),
       bfifo_rtl(is_rtl(cfg, "pqr.bfifo") ? std::make_unique<rtl::BalanceFifoRtl>("bfifo_rtl", cfg.bfifo) : nullptr),
       qid("qid", cfg.qid),
-      trees("tree", cfg.tree_units, [&cfg](const char* n, size_t) { return new TreeUnit(n, cfg.tree); }),
+      trees("tree", cfg.tree_units,
+            [this, &cfg](const char* n, size_t) -> TreeUnitBase* {
+              if (!is_rtl(cfg, "tree")) return new TreeUnit(n, cfg.tree);
+              trees_rtl.push_back(new rtl::TreeUnitRtl(n, cfg.tree));
+              return trees_rtl.back();
+            }),
       manager("manager", cfg.manager),
       split("split", cfg.split),
       arbiter("arbiter", cfg.arbiter),
@@ -196,13 +203,13 @@ void ArboristAccel::add_counters(CounterList& l) const {
   if (bfifo_rtl) bfifo_rtl->add_counters(l, "accel.pqr.bfifo");
   else bfifo.add_counters(l, "accel.pqr.bfifo");
   qid.add_counters(l, "accel.pqr.qid");
-  std::vector<const TreeUnit*> units;
-  for (const TreeUnit& u : trees) units.push_back(&u);
+  std::vector<const TreeUnitBase*> units;
+  for (const TreeUnitBase& u : trees) units.push_back(&u);
   TreeUnit::add_total_counters(l, "accel.tree", units);
   // Utilisation: busy cycles per million cycles of the query (CYCLES), rounded down; the total
   // is the units' mean.
   uint64_t busy = 0;
-  for (const TreeUnit& u : trees) busy += u.busy_cycles();
+  for (const TreeUnitBase& u : trees) busy += u.busy_cycles();
   const auto ppm = [&s](uint64_t b, uint64_t n) { return s.cycles && n ? b * 1000000 / (s.cycles * n) : 0; };
   l.add("accel.tree.utilisation_ppm", ppm(busy, trees.size()));
   if (trees.size() > 1)
@@ -246,7 +253,7 @@ void ArboristAccel::reset_counters() {
   bfifo.reset_counters();
   if (bfifo_rtl) bfifo_rtl->reset_counters();
   qid.reset_counters();
-  for (TreeUnit& u : trees) u.reset_counters();
+  for (TreeUnitBase& u : trees) u.reset_counters();
   manager.reset_counters();
   split.reset_counters();
   arbiter.reset_counters();

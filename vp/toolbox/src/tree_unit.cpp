@@ -14,26 +14,32 @@ using accel::NodeState;
 using accel::Slot;
 using sc_core::sc_time;
 
-TreeUnit::TreeUnit(sc_core::sc_module_name name, const Config& cfg)
+TreeUnitBase::TreeUnitBase(sc_core::sc_module_name name, const Config& cfg)
     : sc_module(name),
       heap_port("heap_port"),
       spill_port("spill_port"),
       state_port("state_port"),
       index_port("index_port"),
-      cfg_(cfg),
-      heap_(heap_port, "heap"),
-      spill_(spill_port, "heap spill") {
+      cfg_(cfg) {}
+
+TreeUnit::TreeUnit(sc_core::sc_module_name name, const Config& cfg)
+    : TreeUnitBase(name, cfg), heap_(heap_port, "heap"), spill_(spill_port, "heap spill") {
   id_fn_ = [this](Slot s, sc_time& t) { return id_of(s, t); };
 }
 
-uint32_t TreeUnit::id_of(Slot s, sc_time& t) {
+void TreeUnitBase::account(const sc_time& t0, const sc_time& t, const char* what) {
+  busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
+  if (tl_) tl_->slice(track_, sc_core::sc_time_stamp() + t0, sc_core::sc_time_stamp() + t, what);
+}
+
+uint32_t TreeUnitBase::id_of(Slot s, sc_time& t) {
   ++tie_reads_;
   NodeState st{};
   if (read_state(s, st, t) != Status::Ok) id_error_ = true;
   return st.id;
 }
 
-TreeUnit::Status TreeUnit::begin(uint32_t n, uint64_t spill_base, uint64_t spill_bytes, sc_time& t) {
+TreeUnitBase::Status TreeUnitBase::begin(uint32_t n, uint64_t spill_base, uint64_t spill_bytes, sc_time& t) {
   const sc_time t0 = t;
   n_ = n;
   begin_heap(spill_base, spill_bytes);
@@ -50,8 +56,7 @@ TreeUnit::Status TreeUnit::begin(uint32_t n, uint64_t spill_base, uint64_t spill
       return Status::BusError;
     state_writes_ += k;
   }
-  busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
-  if (tl_) tl_->slice(track_, sc_core::sc_time_stamp() + t0, sc_core::sc_time_stamp() + t, "begin");
+  account(t0, t, "begin");
   return Status::Ok;
 }
 
@@ -68,8 +73,7 @@ TreeUnit::Status TreeUnit::scan(std::vector<SramHeap::Entry>& out, sc_time& t) {
   ++scans_;
   const bool ok = heap_.read_all(out, cfg_.scan_burst, t) && spill_.read_all(out, cfg_.scan_burst, t);
   scanned_ += out.size();
-  busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
-  if (tl_) tl_->slice(track_, sc_core::sc_time_stamp() + t0, sc_core::sc_time_stamp() + t, "scan");
+  account(t0, t, "scan");
   return ok ? Status::Ok : Status::BusError;
 }
 
@@ -96,8 +100,7 @@ TreeUnit::Status TreeUnit::push(float g, Slot s, sc_time& t) {
     return Status::HeapFull;
   }
   max_size_ = std::max<uint64_t>(max_size_, heap_.size() + spill_.size());
-  busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
-  if (tl_) tl_->slice(track_, sc_core::sc_time_stamp() + t0, sc_core::sc_time_stamp() + t, "push");
+  account(t0, t, "push");
   return ok && !id_error_ ? Status::Ok : Status::BusError;
 }
 
@@ -112,12 +115,11 @@ TreeUnit::Status TreeUnit::pop(sc_time& t) {
   } else {
     ok = heap_.pop(id_fn_, t);
   }
-  busy_cycles_ += cfg_.clock.cycle_of(t) - cfg_.clock.cycle_of(t0);
-  if (tl_) tl_->slice(track_, sc_core::sc_time_stamp() + t0, sc_core::sc_time_stamp() + t, "pop");
+  account(t0, t, "pop");
   return ok && !id_error_ ? Status::Ok : Status::BusError;
 }
 
-void TreeUnit::read_state_batch(const std::vector<ReadRequest>& in, std::vector<ReadResponse>& out) {
+void TreeUnitBase::read_state_batch(const std::vector<ReadRequest>& in, std::vector<ReadResponse>& out) {
   out.resize(in.size());
   accel::issue_order(in, order_);
   for (uint32_t i : order_) {
@@ -127,21 +129,21 @@ void TreeUnit::read_state_batch(const std::vector<ReadRequest>& in, std::vector<
   }
 }
 
-TreeUnit::Status TreeUnit::read_state(Slot s, NodeState& st, sc_time& t) {
+TreeUnitBase::Status TreeUnitBase::read_state(Slot s, NodeState& st, sc_time& t) {
   ++state_reads_;
   return state_port.read(state_base_ + uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, t) == tlm::TLM_OK_RESPONSE
              ? Status::Ok
              : Status::BusError;
 }
 
-TreeUnit::Status TreeUnit::write_state(Slot s, const NodeState& st, sc_time& t) {
+TreeUnitBase::Status TreeUnitBase::write_state(Slot s, const NodeState& st, sc_time& t) {
   ++state_writes_;
   return state_port.write(state_base_ + uint64_t(s) * accel::kNodeStateBytes, &st, sizeof st, t) == tlm::TLM_OK_RESPONSE
              ? Status::Ok
              : Status::BusError;
 }
 
-TreeUnit::Status TreeUnit::write_fields(Slot s, const NodeState& st, unsigned fields, sc_time& t) {
+TreeUnitBase::Status TreeUnitBase::write_fields(Slot s, const NodeState& st, unsigned fields, sc_time& t) {
   static_assert(offsetof(NodeState, g) == 0 && offsetof(NodeState, parent) == 4 && offsetof(NodeState, id) == 8 &&
                 offsetof(NodeState, flags) == 12);
   unsigned char en[accel::kNodeStateBytes];
@@ -154,16 +156,17 @@ TreeUnit::Status TreeUnit::write_fields(Slot s, const NodeState& st, unsigned fi
              : Status::BusError;
 }
 
-void TreeUnit::add_counters(CounterList& list, const std::string& p) const {
+void TreeUnitBase::add_counters(CounterList& list, const std::string& p) const {
   list.add(p + ".pushes", pushes_);
   list.add(p + ".pops", pops_);
   list.add(p + ".spill_pushes", spill_pushes_);
   list.add(p + ".spill_pops", spill_pops_);
   list.add(p + ".max_open", max_size_);
-  list.add(p + ".heap_reads", heap_.reads());
-  list.add(p + ".heap_writes", heap_.writes());
-  list.add(p + ".spill_reads", spill_.reads());
-  list.add(p + ".spill_writes", spill_.writes());
+  const Accesses a = accesses();
+  list.add(p + ".heap_reads", a.heap_reads);
+  list.add(p + ".heap_writes", a.heap_writes);
+  list.add(p + ".spill_reads", a.spill_reads);
+  list.add(p + ".spill_writes", a.spill_writes);
   list.add(p + ".state_reads", state_reads_);
   list.add(p + ".state_writes", state_writes_);
   list.add(p + ".tie_id_reads", tie_reads_);
@@ -172,14 +175,14 @@ void TreeUnit::add_counters(CounterList& list, const std::string& p) const {
   list.add(p + ".scanned_entries", scanned_);
 }
 
-void TreeUnit::reset_counters() {
+void TreeUnitBase::reset_counters() {
   pushes_ = pops_ = spill_pushes_ = spill_pops_ = max_size_ = state_reads_ = state_writes_ = tie_reads_ = 0;
   busy_cycles_ = scans_ = scanned_ = 0;
-  heap_.reset_counters();
-  spill_.reset_counters();
+  reset_accesses();
 }
 
-void TreeUnit::add_total_counters(CounterList& list, const std::string& prefix, const std::vector<const TreeUnit*>& units) {
+void TreeUnitBase::add_total_counters(CounterList& list, const std::string& prefix,
+                                      const std::vector<const TreeUnitBase*>& units) {
   CounterList sum;
   for (size_t u = 0; u < units.size(); ++u) {
     CounterList one;
@@ -199,7 +202,7 @@ void TreeUnit::add_total_counters(CounterList& list, const std::string& prefix, 
   for (const auto& e : sum.entries()) list.add(e.first, e.second);
 }
 
-void TreeUnit::declare_params(ParamSet& p, const std::string& n) {
+void TreeUnitBase::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".scan_burst", std::to_string(d.scan_burst), "entries",
             "heap entries a wavefront scan reads per access (split, cross-tree check)", ParamSet::Range::integer(1, 65536));
@@ -208,7 +211,7 @@ void TreeUnit::declare_params(ParamSet& p, const std::string& n) {
             "state entries written per access when the table is initialised", ParamSet::Range::integer(1, 65536));
 }
 
-TreeUnit::Config TreeUnit::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
+TreeUnitBase::Config TreeUnitBase::read_params(const ParamSet& p, const std::string& n, const accel::Clock& clock) {
   Config c;
   c.compare_cycles = p.get_unsigned(n + ".compare_cycles", 0);
   c.init_burst_entries = p.get_unsigned(n + ".init_burst_entries");

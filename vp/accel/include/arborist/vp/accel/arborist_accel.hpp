@@ -34,6 +34,7 @@ namespace arborist::rtl {
 class CommitArbiterRtl;
 class RtlBlock;
 class BalanceFifoRtl;
+class TreeUnitRtl;
 }
 
 namespace arborist::vp {
@@ -44,6 +45,7 @@ using pqr::QueryIdentifier;
 using toolbox::CollisionDetector;
 using toolbox::MinConnect;
 using toolbox::TreeUnit;
+using toolbox::TreeUnitBase;
 
 class ArboristAccel : public sc_core::sc_module {
  public:
@@ -95,7 +97,8 @@ class ArboristAccel : public sc_core::sc_module {
   BalanceFifo bfifo;
   std::unique_ptr<rtl::BalanceFifoRtl> bfifo_rtl;  // accel.pqr.bfifo.model=rtl: the one the control layer uses
   QueryIdentifier qid;
-  sc_core::sc_vector<TreeUnit> trees;  // the Tree Units, sized by Config::tree_units
+  std::vector<rtl::TreeUnitRtl*> trees_rtl;  // accel.tree.model=rtl: the Tree Units (in `trees`), else none
+  sc_core::sc_vector<TreeUnitBase> trees;    // the Tree Units (TreeUnit, or TreeUnitRtl), sized by Config::tree_units
   toolbox::ArboristManager manager;
   toolbox::SplitDetector split;
   toolbox::CommitArbiter arbiter;
