@@ -231,6 +231,11 @@ if(TARGET arborist-vp)
   add_test(NAME cli.vp_rtl_is_set_model
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vp_rtl_flag.sh ${VP} ${AJ} ${CMAKE_CURRENT_BINARY_DIR}/rtl_flag arbiter)
   set_tests_properties(cli.vp_rtl_is_set_model PROPERTIES LABELS cli TIMEOUT 300)
+  add_test(NAME cli.vp_rtl_is_set_model_tree
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vp_rtl_flag.sh ${VP} ${AJ} ${CMAKE_CURRENT_BINARY_DIR}/rtl_flag_tree tree)
+  set_tests_properties(cli.vp_rtl_is_set_model_tree PROPERTIES LABELS cli TIMEOUT 300)
+  cli_test(vp_rtl_tree_refuses_compare_cycles 2 "accel.tree.compare_cycles=2: the RTL Tree Unit heap is built with 1"
+           ${VP} run --workload 2d-maze --samples 300 --rtl tree --set accel.tree.compare_cycles=2)
   cli_test(vp_rtl_unknown_block 2
            "error: --rtl arbiter,kd: 'kd' has no RTL \\(blocks with RTL: .*arbiter.*. or all\\)$"
            ${VP} run --workload 2d-maze --rtl arbiter,kd)
