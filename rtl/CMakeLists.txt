@@ -101,3 +101,27 @@ arborist_rtl_synth(BLOCK pqr.bfifo TOP balance_fifo AREA_BLOCK fifos.arborist
 verilate(arborist_rtl PREFIX Vbalance_fifo_reversed TOP_MODULE balance_fifo TRACE_FST
          SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pqr/balance_fifo.sv
          VERILATOR_ARGS ${_common_args} ${_bfifo_params} -GREVERSE=1)
+
+# The Query Identifier: its lanes (entries a group) and compare stages are fixed when it is
+# Verilated, to the chip's defaults (accel.pqr.qid.{width,check_cycles}); a record is up to the
+# chip's 7 dimensions.
+set(ARBORIST_RTL_QID_WIDTH 32)
+set(ARBORIST_RTL_QID_MAX_DIMS 7)
+set(ARBORIST_RTL_QID_CHECK_CYCLES 1)
+set(ARBORIST_RTL_QID_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/lib/arborist_fp32_pkg.sv
+                             ${CMAKE_CURRENT_SOURCE_DIR}/pqr/query_identifier.sv)
+set(_qid_params -GWIDTH=${ARBORIST_RTL_QID_WIDTH} -GMAX_DIMS=${ARBORIST_RTL_QID_MAX_DIMS}
+                -GCHECK_CYCLES=${ARBORIST_RTL_QID_CHECK_CYCLES})
+target_sources(arborist_rtl PRIVATE transactors/src/query_identifier_rtl.cpp)
+target_compile_definitions(arborist_rtl PRIVATE
+  ARBORIST_RTL_QID_WIDTH=${ARBORIST_RTL_QID_WIDTH} ARBORIST_RTL_QID_MAX_DIMS=${ARBORIST_RTL_QID_MAX_DIMS}
+  ARBORIST_RTL_QID_CHECK_CYCLES=${ARBORIST_RTL_QID_CHECK_CYCLES})
+verilate(arborist_rtl PREFIX Vquery_identifier TOP_MODULE query_identifier TRACE_FST
+         SOURCES ${ARBORIST_RTL_QID_SOURCES} VERILATOR_ARGS ${_common_args} ${_qid_params})
+arborist_rtl_synth(BLOCK pqr.qid TOP query_identifier AREA_BLOCK qid SOURCES ${ARBORIST_RTL_QID_SOURCES}
+                   PARAMS ${_qid_params}
+                   SMALL_PARAMS WIDTH=2 CHECK_CYCLES=2 SMALL_MIN_FLOPS 966)  # 131 group + 835 compare stage bits
+# The test-only broken build: the multi-tree rule takes z's own tree (the co-verification must
+# catch it).
+verilate(arborist_rtl PREFIX Vquery_identifier_treeflip TOP_MODULE query_identifier TRACE_FST
+         SOURCES ${ARBORIST_RTL_QID_SOURCES} VERILATOR_ARGS ${_common_args} ${_qid_params} -GTREE_FLIP=1)

@@ -4,6 +4,7 @@ set_property(DIRECTORY PROPERTY LABELS rtl)
 
 arborist_test(rtl_commit_arbiter_test SOURCES commit_arbiter_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
 arborist_test(rtl_balance_fifo_test SOURCES balance_fifo_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
+arborist_test(rtl_query_identifier_test SOURCES query_identifier_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
 
 # verilator --lint-only -Wall on every RTL file (each module as the top, with the package).
 file(GLOB_RECURSE _rtl_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/rtl/*.sv)
@@ -46,7 +47,7 @@ add_test(NAME rtl.wave.arbiter
 set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)
 add_test(NAME rtl.wave.all
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
-                 ${CMAKE_CURRENT_BINARY_DIR}/wave_all arbiter,pqr.bfifo)
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_all arbiter,pqr.bfifo,pqr.qid)
 set_tests_properties(rtl.wave.all PROPERTIES TIMEOUT 300 LABELS rtl)
 
 # The same for the Balance FIFO, on the Toolbox preset (which has it on).
@@ -55,6 +56,14 @@ foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
                    $<TARGET_FILE:arborist-json> ${wl} pqr.bfifo)
   set_tests_properties(chip.rtl.bfifo.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
+endforeach()
+
+# The same for the Query Identifier.
+foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
+  add_test(NAME chip.rtl.qid.${wl}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
+                   $<TARGET_FILE:arborist-json> ${wl} pqr.qid)
+  set_tests_properties(chip.rtl.qid.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
 endforeach()
 
 # Every block with RTL swapped in at once (--rtl all), on the embedded workloads and, where the

@@ -5,6 +5,7 @@
 
 #include "arborist/rtl/balance_fifo_rtl.hpp"
 #include "arborist/rtl/commit_arbiter_rtl.hpp"
+#include "arborist/rtl/query_identifier_rtl.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -56,7 +57,7 @@ const std::vector<std::string>& ArboristAccel::model_blocks() {
 }
 
 const std::vector<std::string>& ArboristAccel::rtl_blocks() {
-  static const std::vector<std::string> b = {"pqr.bfifo", "arbiter"};
+  static const std::vector<std::string> b = {"pqr.bfifo", "arbiter", "pqr.qid"};
   return b;
 }
 
@@ -76,6 +77,7 @@ std::vector<ArboristAccel::ActiveRtl> ArboristAccel::rtl_blocks_active() const {
   std::vector<ActiveRtl> v;
   if (arbiter_rtl) v.push_back({"arbiter", arbiter_rtl.get()});
   if (bfifo_rtl) v.push_back({"pqr.bfifo", bfifo_rtl.get()});
+  if (qid_rtl) v.push_back({"pqr.qid", qid_rtl.get()});
   return v;
 }
 
@@ -86,9 +88,11 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
                                   known_models(block) + ")");
   toolbox::CommitArbiterIf* const arb = arbiter_rtl ? static_cast<toolbox::CommitArbiterIf*>(arbiter_rtl.get()) : &arbiter;
   pqr::BalanceFifoIf* const bf = bfifo_rtl ? static_cast<pqr::BalanceFifoIf*>(bfifo_rtl.get()) : &bfifo;
+  pqr::QueryIdentifierIf* qi = &qid;
+  if (qid_rtl) qi = qid_rtl.get();
   std::vector<TreeUnitIf*> units;
   for (TreeUnit& u : trees) units.push_back(&u);
-  return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, bf,     &qid,
+  return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, bf,     qi,
                              units,    &min_connect, &collision,  &manager,    &split,  arb,      &sampler};
 }
 
@@ -108,6 +112,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       bfifo("bfifo", cfg.bfifo),
       bfifo_rtl(is_rtl(cfg, "pqr.bfifo") ? std::make_unique<rtl::BalanceFifoRtl>("bfifo_rtl", cfg.bfifo) : nullptr),
       qid("qid", cfg.qid),
+      qid_rtl(is_rtl(cfg, "pqr.qid") ? std::make_unique<rtl::QueryIdentifierRtl>("qid_rtl", cfg.qid) : nullptr),
       trees("tree", cfg.tree_units, [&cfg](const char* n, size_t) { return new TreeUnit(n, cfg.tree); }),
       manager("manager", cfg.manager),
       split("split", cfg.split),
@@ -139,6 +144,10 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   }
   split.point_port.socket.bind(points.socket);
   qid.states.socket.bind(state_mem.socket);
+  if (qid_rtl) {
+    qid_rtl->points.socket.bind(points.socket);
+    qid_rtl->states.socket.bind(state_mem.socket);
+  }
   min_connect.state_port.socket.bind(state_mem.socket);
   min_connect.point_port.socket.bind(points.socket);
   control.state_port.socket.bind(state_mem.socket);
@@ -195,7 +204,8 @@ void ArboristAccel::add_counters(CounterList& l) const {
   ncache.add_counters(l, "accel.pqr.ncache");
   if (bfifo_rtl) bfifo_rtl->add_counters(l, "accel.pqr.bfifo");
   else bfifo.add_counters(l, "accel.pqr.bfifo");
-  qid.add_counters(l, "accel.pqr.qid");
+  if (qid_rtl) qid_rtl->add_counters(l, "accel.pqr.qid");
+  else qid.add_counters(l, "accel.pqr.qid");
   std::vector<const TreeUnit*> units;
   for (const TreeUnit& u : trees) units.push_back(&u);
   TreeUnit::add_total_counters(l, "accel.tree", units);
@@ -246,6 +256,7 @@ void ArboristAccel::reset_counters() {
   bfifo.reset_counters();
   if (bfifo_rtl) bfifo_rtl->reset_counters();
   qid.reset_counters();
+  if (qid_rtl) qid_rtl->reset_counters();
   for (TreeUnit& u : trees) u.reset_counters();
   manager.reset_counters();
   split.reset_counters();

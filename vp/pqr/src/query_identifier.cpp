@@ -157,7 +157,9 @@ void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, const std::ve
     c_.state_reads += m;
     ++c_.groups;
     c_.stall_cycles += cfg_.clock.cycles_between(fastest, done);
-    issue = cfg_.clock.edge_offset(done);  // the next group issues when this one's data is back
+    // The next group issues when this one's data is back, a cycle after its issue at the
+    // earliest (a group whose every read is answered at once, with an error, still takes it).
+    issue = cfg_.clock.edge_offset(std::max(done, issue + cfg_.clock.cycles(1)));
     const sc_time leave = issue + cfg_.clock.cycles(cfg_.check_cycles);  // the group's compare
     for (size_t k = 0; k < m; ++k)
       if (ok_[k] && propagates(st_[k], z)) {
@@ -176,16 +178,20 @@ void QueryIdentifier::run(const std::vector<NeighbourEntry>& list, const std::ve
 }
 
 void QueryIdentifier::add_counters(CounterList& list, const std::string& prefix) const {
-  list.add(prefix + ".entries", c_.entries);
-  list.add(prefix + ".valid", c_.valid);
-  list.add(prefix + ".point_reads", c_.point_reads);
-  list.add(prefix + ".state_reads", c_.state_reads);
-  list.add(prefix + ".groups", c_.groups);
-  list.add(prefix + ".busy_cycles", c_.busy_cycles);
-  list.add(prefix + ".stall_cycles", c_.stall_cycles);
-  list.add(prefix + ".errors", c_.errors);
-  list.add(prefix + ".list_stalled", c_.list_stalled);
-  list.add(prefix + ".list_stall_cycles", c_.list_stall_cycles);
+  list_counters(list, prefix, c_);
+}
+
+void QueryIdentifier::list_counters(CounterList& list, const std::string& prefix, const Counters& c) {
+  list.add(prefix + ".entries", c.entries);
+  list.add(prefix + ".valid", c.valid);
+  list.add(prefix + ".point_reads", c.point_reads);
+  list.add(prefix + ".state_reads", c.state_reads);
+  list.add(prefix + ".groups", c.groups);
+  list.add(prefix + ".busy_cycles", c.busy_cycles);
+  list.add(prefix + ".stall_cycles", c.stall_cycles);
+  list.add(prefix + ".errors", c.errors);
+  list.add(prefix + ".list_stalled", c.list_stalled);
+  list.add(prefix + ".list_stall_cycles", c.list_stall_cycles);
 }
 
 void QueryIdentifier::reset_counters() {

@@ -34,6 +34,7 @@ namespace arborist::rtl {
 class CommitArbiterRtl;
 class RtlBlock;
 class BalanceFifoRtl;
+class QueryIdentifierRtl;
 }
 
 namespace arborist::vp {
@@ -95,6 +96,7 @@ class ArboristAccel : public sc_core::sc_module {
   BalanceFifo bfifo;
   std::unique_ptr<rtl::BalanceFifoRtl> bfifo_rtl;  // accel.pqr.bfifo.model=rtl: the one the control layer uses
   QueryIdentifier qid;
+  std::unique_ptr<rtl::QueryIdentifierRtl> qid_rtl;  // accel.pqr.qid.model=rtl: the one the control layer uses
   sc_core::sc_vector<TreeUnit> trees;  // the Tree Units, sized by Config::tree_units
   toolbox::ArboristManager manager;
   toolbox::SplitDetector split;

@@ -95,6 +95,8 @@ class QueryIdentifier : public sc_core::sc_module, public QueryIdentifierIf {
   // prefix.{entries,valid,point_reads,state_reads,groups,busy_cycles,stall_cycles,errors,
   // list_stalled,list_stall_cycles}.
   void add_counters(CounterList& list, const std::string& prefix) const;
+  // The same for counters `c` (the RTL's transactor lists its own under these names).
+  static void list_counters(CounterList& list, const std::string& prefix, const Counters& c);
   // Zeroes what add_counters lists (at START: the counter window is one query).
   void reset_counters();
 
