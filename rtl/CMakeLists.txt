@@ -118,7 +118,7 @@ target_compile_definitions(arborist_rtl PRIVATE
   ARBORIST_RTL_QID_CHECK_CYCLES=${ARBORIST_RTL_QID_CHECK_CYCLES})
 verilate(arborist_rtl PREFIX Vquery_identifier TOP_MODULE query_identifier TRACE_FST
          SOURCES ${ARBORIST_RTL_QID_SOURCES} VERILATOR_ARGS ${_common_args} ${_qid_params})
-arborist_rtl_synth(BLOCK pqr.qid TOP query_identifier AREA_BLOCK qid SOURCES ${ARBORIST_RTL_QID_SOURCES}
+arborist_rtl_synth(BLOCK pqr.qid TOP query_identifier AREA_BLOCK qid.pqr SOURCES ${ARBORIST_RTL_QID_SOURCES}
                    PARAMS ${_qid_params}
                    SMALL_PARAMS WIDTH=2 CHECK_CYCLES=2 SMALL_MIN_FLOPS 966)  # 131 group + 835 compare stage bits
 # The test-only broken build: the multi-tree rule takes z's own tree (the co-verification must

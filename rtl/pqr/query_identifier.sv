@@ -32,7 +32,7 @@ module query_identifier #(
     input  logic [63:0]          state_base,
     input  logic                 multi,
     input  logic                 overriding,
-    input  logic [23:0]          z_tree,
+    input  logic [31:0]          z_tree,
     input  logic [31:0]          z_g,
     input  logic [WIDTH-1:0]     in_valid,
     input  logic [WIDTH*32-1:0]  in_slot,
@@ -94,7 +94,7 @@ module query_identifier #(
     for (int j = 0; j < WIDTH; j++) begin
       g = rsp_state[j*128+:32];
       flags = rsp_state[j*128+96+:32];
-      other = TREE_FLIP != 0 ? flags[31:8] == z_tree : flags[31:8] != z_tree;
+      other = TREE_FLIP != 0 ? {8'd0, flags[31:8]} == z_tree : {8'd0, flags[31:8]} != z_tree;
       pass[j] = grp_mask_q[j] && rsp_ok[j] &&
                 (flags[1:0] == 2'd0 || (multi && overriding && other && arborist_fp32_pkg::fp32_lt(z_g, g)));
       for (int w = 0; w < MAX_DIMS; w++)

@@ -137,7 +137,8 @@ std::vector<Tx> make_stream(const World& w, uint32_t seed, size_t count) {
     x.dims = int(1 + rng() % 7);
     x.issue = q(rng() % 8);
     x.rule = Rule(rng() % 3);
-    x.z = Origin{rng() % 4, kG[rng() % kNG], x.rule != Rule::OwnOnly};
+    // z's tree: one of the states' four, at times one no 24-bit owner field can hold.
+    x.z = Origin{rng() % 50 == 0 ? (1u << 24) + rng() % 4 : rng() % 4, kG[rng() % kNG], x.rule != Rule::OwnOnly};
     x.table = rng() % 2;
     const Slot on_chip = Slot(std::min<uint64_t>(kSlots, MemoryBench::kPointBytes / (4u * x.dims)));
     const auto cost = [&] { return rng() % 4 == 0 ? -0.0f : 0.125f * float(rng() % 64); };
