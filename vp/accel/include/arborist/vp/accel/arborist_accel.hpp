@@ -36,6 +36,7 @@ class RtlBlock;
 class BalanceFifoRtl;
 class SplitDetectorRtl;
 class TreeUnitRtl;
+class QueryIdentifierRtl;
 }
 
 namespace arborist::vp {
@@ -98,6 +99,7 @@ class ArboristAccel : public sc_core::sc_module {
   BalanceFifo bfifo;
   std::unique_ptr<rtl::BalanceFifoRtl> bfifo_rtl;  // accel.pqr.bfifo.model=rtl: the one the control layer uses
   QueryIdentifier qid;
+  std::unique_ptr<rtl::QueryIdentifierRtl> qid_rtl;  // accel.pqr.qid.model=rtl: the one the control layer uses
   std::vector<rtl::TreeUnitRtl*> trees_rtl;  // accel.tree.model=rtl: the Tree Units (in `trees`), else none
   sc_core::sc_vector<TreeUnitBase> trees;    // the Tree Units (TreeUnit, or TreeUnitRtl), sized by Config::tree_units
   toolbox::ArboristManager manager;
