@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # rtl_bench.sh [BUILD_DIR] [REPEAT]: the host wall time of the whole chip with its RTL blocks
 # swapped in (every block of ArboristAccel::rtl_blocks(), accel.<block>.model=rtl) over the
-# all-TLM chip, on the same Arborist query (2d-city, 20k samples, the Toolbox preset): the
-# median of REPEAT alternating runs, and whether the two results are equal. A benchmark, not a
-# test: it prints, it asserts nothing.
+# all-TLM chip, on the same Arborist query (2d-city, 20k samples, the Toolbox preset, the Split
+# Detector in histogram mode, which its RTL implements): the median of REPEAT alternating runs,
+# and whether the two results are equal. A benchmark, not a test: it prints, it asserts nothing.
 source "$(dirname "$0")/bench_common.sh"
 blocks=$("$vp" params | awk '$1 ~ /^accel\..*\.model$/ && /rtl: its Verilated RTL/ {print $1}')
 sets=()
 for p in $blocks; do sets+=(--set "$p=rtl"); done
-q=(--workload 2d-city --samples 20000 --seed 1 --planner arborist --preset asic-tigris+pqr+toolbox --quiet)
+q=(--workload 2d-city --samples 20000 --seed 1 --planner arborist --preset asic-tigris+pqr+toolbox --split histogram
+   --quiet)
 t_tlm=(); t_rtl=()
 for ((r = 0; r < repeat; ++r)); do
   t0=$(now); "$vp" run "${q[@]}" --json "$tmp/tlm.json" >/dev/null 2>&1; t1=$(now)
