@@ -2,6 +2,122 @@
 // NaN-free operands (the chip never produces a NaN: costs and coordinates are finite).
 package arborist_fp32_pkg;
 
+  // ---- binary32 add and multiply (the Min-Connect Unit's datapath) ----------------------------
+  // IEEE 754 binary32 with round to nearest even, subnormal operands and results, infinities
+  // and overflow to infinity: what the host's float gives in the default FP environment. A NaN
+  // operand gives a quiet NaN (the first NaN operand quieted), inf - inf and 0 * inf the default
+  // NaN 0xFFC00000 (x86's); the chip never makes one, and tests compare NaNs as NaNs only.
+
+  /* verilator lint_off UNUSEDSIGNAL */  // the sign bit
+  function automatic logic fp32_is_nan(input logic [31:0] a);
+    fp32_is_nan = a[30:23] == 8'hFF && a[22:0] != 23'd0;
+  endfunction
+
+  function automatic logic fp32_is_inf(input logic [31:0] a);
+    fp32_is_inf = a[30:23] == 8'hFF && a[22:0] == 23'd0;
+  endfunction
+  /* verilator lint_on UNUSEDSIGNAL */
+
+  // The result of an operation with a NaN operand.
+  function automatic logic [31:0] fp32_nan_of(input logic [31:0] a, input logic [31:0] b);
+    if (fp32_is_nan(a)) fp32_nan_of = a | 32'h0040_0000;
+    else if (fp32_is_nan(b)) fp32_nan_of = b | 32'h0040_0000;
+    else fp32_nan_of = 32'hFFC0_0000;
+  endfunction
+
+  // Shifts m right by d places (capped at 27), the bits shifted out ORed into bit 0 (sticky).
+  function automatic logic [26:0] fp32_shr_sticky(input logic [26:0] m, input int unsigned d);
+    logic [53:0] s;
+    s = {m, 27'd0} >> (d > 27 ? 27 : d);
+    fp32_shr_sticky = {s[53:28], s[27] | (|s[26:0])};
+  endfunction
+
+  // Rounds m to nearest even and packs it: m[26:3] the significand (m[26] the hidden bit, 0 only
+  // for a subnormal, at e == 1), m[2] the guard bit, m[1:0] round and sticky; e the biased
+  // exponent (>= 1). A rounding carry raises the exponent; e >= 255 is an infinity.
+  function automatic logic [31:0] fp32_round(input logic s, input int e, input logic [26:0] m);
+    logic [24:0] r;
+    int eo;
+    r = {1'b0, m[26:3]} + {24'd0, m[2] & (m[3] | m[1] | m[0])};
+    eo = e;
+    if (r[24]) begin
+      r = r >> 1;
+      eo = e + 1;
+    end
+    if (eo >= 255) fp32_round = {s, 8'hFF, 23'd0};
+    else fp32_round = {s, r[23] ? eo[7:0] : 8'd0, r[22:0]};
+  endfunction
+
+  // a + b.
+  function automatic logic [31:0] fp32_add(input logic [31:0] a, input logic [31:0] b);
+    logic [31:0] x, y;       // |x| >= |y|
+    logic [26:0] mx, my, n;  // significands with the hidden bit and three guard bits
+    logic [27:0] sum;
+    int ex, ey, e, lz, sh;
+    if (fp32_is_nan(a) || fp32_is_nan(b)) return fp32_nan_of(a, b);
+    if (fp32_is_inf(a) && fp32_is_inf(b)) return a[31] == b[31] ? a : 32'hFFC0_0000;
+    if (fp32_is_inf(a)) return a;
+    if (fp32_is_inf(b)) return b;
+    if (a[30:0] >= b[30:0]) begin
+      x = a;
+      y = b;
+    end else begin
+      x = b;
+      y = a;
+    end
+    ex = x[30:23] == 8'd0 ? 1 : int'(x[30:23]);
+    ey = y[30:23] == 8'd0 ? 1 : int'(y[30:23]);
+    mx = {x[30:23] != 8'd0, x[22:0], 3'b000};
+    my = fp32_shr_sticky({y[30:23] != 8'd0, y[22:0], 3'b000}, int'(unsigned'(ex - ey)));
+    if (x[31] == y[31]) sum = {1'b0, mx} + {1'b0, my};
+    else sum = {1'b0, mx} - {1'b0, my};
+    if (sum == 28'd0) return {x[31] & y[31], 31'd0};  // exact cancellation: +0 (-0 for -0 + -0)
+    e = ex;
+    if (sum[27]) begin
+      n = {sum[27:2], sum[1] | sum[0]};
+      e = e + 1;
+    end else begin
+      // Normalise left, down to the smallest exponent (a subnormal stays one).
+      n = sum[26:0];
+      lz = 27;
+      for (int i = 0; i < 27; i++)
+        if (n[i]) lz = 26 - i;
+      sh = lz < e - 1 ? lz : e - 1;
+      n = n << sh;
+      e = e - sh;
+    end
+    return fp32_round(x[31], e, n);
+  endfunction
+
+  // a * b.
+  function automatic logic [31:0] fp32_mul(input logic [31:0] a, input logic [31:0] b);
+    logic s;
+    logic [47:0] p;
+    logic [26:0] n;
+    int ea, eb, e, lz;
+    s = a[31] ^ b[31];
+    if (fp32_is_nan(a) || fp32_is_nan(b)) return fp32_nan_of(a, b);
+    if (fp32_is_inf(a) || fp32_is_inf(b))
+      return a[30:0] == 31'd0 || b[30:0] == 31'd0 ? 32'hFFC0_0000 : {s, 8'hFF, 23'd0};
+    if (a[30:0] == 31'd0 || b[30:0] == 31'd0) return {s, 31'd0};
+    ea = a[30:23] == 8'd0 ? 1 : int'(a[30:23]);
+    eb = b[30:23] == 8'd0 ? 1 : int'(b[30:23]);
+    p = {24'd0, a[30:23] != 8'd0, a[22:0]} * {24'd0, b[30:23] != 8'd0, b[22:0]};
+    lz = 48;
+    for (int i = 0; i < 48; i++)
+      if (p[i]) lz = 47 - i;
+    p = p << lz;  // p[47] the hidden bit, of biased exponent e
+    e = ea + eb - 126 - lz;
+    n = {p[47:22], |p[21:0]};
+    if (e < 1) begin  // a subnormal (or zero) result
+      n = fp32_shr_sticky(n, int'(unsigned'(1 - e)));
+      e = 1;
+    end
+    return fp32_round(s, e, n);
+  endfunction
+
+  // ---- end of the binary32 add and multiply ----------------------------------------------------
+
   // a == b as IEEE compares them: +0 equals -0.
   function automatic logic fp32_eq(input logic [31:0] a, input logic [31:0] b);
     fp32_eq = a == b || (a[30:0] == 31'd0 && b[30:0] == 31'd0);

@@ -64,3 +64,15 @@ foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
                    $<TARGET_FILE:arborist-json> ${wl} arbiter,pqr.bfifo)
   set_tests_properties(chip.rtl.all.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
 endforeach()
+
+# The binary32 library against the host's float (its test bench: fp32_lib_tb.sv, lint-checked
+# too; the Verilated model in a library of its own, the tests' warnings not being for generated code).
+add_library(rtl_fp32_lib_tb STATIC)
+verilate(rtl_fp32_lib_tb PREFIX Vfp32_lib_tb TOP_MODULE fp32_lib_tb
+         SOURCES ${PROJECT_SOURCE_DIR}/rtl/lib/arborist_fp32_pkg.sv ${CMAKE_CURRENT_SOURCE_DIR}/fp32_lib_tb.sv
+         VERILATOR_ARGS -Wall -Wno-fatal)
+arborist_test(rtl_fp32_lib_test SOURCES fp32_lib_test.cpp LIBS rtl_fp32_lib_tb LABELS rtl)
+add_test(NAME rtl.lint.fp32_lib_tb
+         COMMAND verilator --lint-only -Wall ${PROJECT_SOURCE_DIR}/rtl/lib/arborist_fp32_pkg.sv
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fp32_lib_tb.sv --top-module fp32_lib_tb)
+set_tests_properties(rtl.lint.fp32_lib_tb PROPERTIES LABELS rtl)
