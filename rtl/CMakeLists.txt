@@ -69,3 +69,32 @@ verilate(arborist_rtl PREFIX Vbalance_fifo TOP_MODULE balance_fifo TRACE_FST
 verilate(arborist_rtl PREFIX Vbalance_fifo_reversed TOP_MODULE balance_fifo TRACE_FST
          SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pqr/balance_fifo.sv
          VERILATOR_ARGS ${_common_args} ${_bfifo_params} -GREVERSE=1)
+
+# The Min-Connect Unit: its issue interval and compare stage are fixed when it is Verilated, to
+# the chip's defaults (accel.min_connect.{ii,compare_cycles}); it takes as many state words a
+# cycle as the state table can return (accel.state_mem.banks x .ports, one a port).
+set(ARBORIST_RTL_MINC_II 1)
+set(ARBORIST_RTL_MINC_COMPARE_CYCLES 1)
+set(ARBORIST_RTL_MINC_LANES 32)
+# The test-only Slow build: the timing calibration's second point.
+set(ARBORIST_RTL_MINC_SLOW_II 2)
+set(ARBORIST_RTL_MINC_SLOW_COMPARE_CYCLES 3)
+set(_minc_sources ${CMAKE_CURRENT_SOURCE_DIR}/lib/arborist_fp32_pkg.sv
+                  ${CMAKE_CURRENT_SOURCE_DIR}/toolbox/min_connect.sv)
+target_sources(arborist_rtl PRIVATE transactors/src/min_connect_rtl.cpp)
+target_link_libraries(arborist_rtl PUBLIC arborist_vp_tree)
+target_compile_definitions(arborist_rtl PRIVATE
+  ARBORIST_RTL_MINC_II=${ARBORIST_RTL_MINC_II} ARBORIST_RTL_MINC_COMPARE_CYCLES=${ARBORIST_RTL_MINC_COMPARE_CYCLES}
+  ARBORIST_RTL_MINC_LANES=${ARBORIST_RTL_MINC_LANES} ARBORIST_RTL_MINC_SLOW_II=${ARBORIST_RTL_MINC_SLOW_II}
+  ARBORIST_RTL_MINC_SLOW_COMPARE_CYCLES=${ARBORIST_RTL_MINC_SLOW_COMPARE_CYCLES})
+verilate(arborist_rtl PREFIX Vmin_connect TOP_MODULE min_connect TRACE_FST SOURCES ${_minc_sources}
+         VERILATOR_ARGS ${_common_args} -GII=${ARBORIST_RTL_MINC_II}
+                        -GCOMPARE_CYCLES=${ARBORIST_RTL_MINC_COMPARE_CYCLES} -GLANES=${ARBORIST_RTL_MINC_LANES})
+# The test-only broken build: equal sums to the higher id (the co-verification must catch it).
+verilate(arborist_rtl PREFIX Vmin_connect_tieflip TOP_MODULE min_connect TRACE_FST SOURCES ${_minc_sources}
+         VERILATOR_ARGS ${_common_args} -GII=${ARBORIST_RTL_MINC_II}
+                        -GCOMPARE_CYCLES=${ARBORIST_RTL_MINC_COMPARE_CYCLES} -GLANES=${ARBORIST_RTL_MINC_LANES}
+                        -GTIE_FLIP=1)
+verilate(arborist_rtl PREFIX Vmin_connect_slow TOP_MODULE min_connect TRACE_FST SOURCES ${_minc_sources}
+         VERILATOR_ARGS ${_common_args} -GII=${ARBORIST_RTL_MINC_SLOW_II}
+                        -GCOMPARE_CYCLES=${ARBORIST_RTL_MINC_SLOW_COMPARE_CYCLES} -GLANES=${ARBORIST_RTL_MINC_LANES})

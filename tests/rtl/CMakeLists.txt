@@ -46,7 +46,7 @@ add_test(NAME rtl.wave.arbiter
 set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)
 add_test(NAME rtl.wave.all
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
-                 ${CMAKE_CURRENT_BINARY_DIR}/wave_all arbiter,pqr.bfifo)
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_all arbiter,pqr.bfifo,min_connect)
 set_tests_properties(rtl.wave.all PROPERTIES TIMEOUT 300 LABELS rtl)
 
 # The same for the Balance FIFO, on the Toolbox preset (which has it on).
@@ -61,7 +61,7 @@ endforeach()
 foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
   add_test(NAME chip.rtl.all.${wl}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                   $<TARGET_FILE:arborist-json> ${wl} arbiter,pqr.bfifo)
+                   $<TARGET_FILE:arborist-json> ${wl} arbiter,pqr.bfifo,min_connect)
   set_tests_properties(chip.rtl.all.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
 endforeach()
 
@@ -76,3 +76,17 @@ add_test(NAME rtl.lint.fp32_lib_tb
          COMMAND verilator --lint-only -Wall ${PROJECT_SOURCE_DIR}/rtl/lib/arborist_fp32_pkg.sv
                  ${CMAKE_CURRENT_SOURCE_DIR}/fp32_lib_tb.sv --top-module fp32_lib_tb)
 set_tests_properties(rtl.lint.fp32_lib_tb PROPERTIES LABELS rtl)
+
+# The Min-Connect Unit: co-verification against its TLM model; the whole chip with its RTL (the
+# lists carry their costs: the Toolbox preset has the neighbour cache on); its waveform alone.
+arborist_test(rtl_min_connect_test SOURCES min_connect_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
+foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
+  add_test(NAME chip.rtl.min_connect.${wl}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
+                   $<TARGET_FILE:arborist-json> ${wl} min_connect)
+  set_tests_properties(chip.rtl.min_connect.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
+endforeach()
+add_test(NAME rtl.wave.min_connect
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_min_connect min_connect)
+set_tests_properties(rtl.wave.min_connect PROPERTIES TIMEOUT 300 LABELS rtl)

@@ -24,22 +24,14 @@ static_assert(ARBORIST_RTL_BFIFO_IN_PER_CYCLE <= 64, "in_valid / in_ready are re
 
 constexpr unsigned kLaneBits = ARBORIST_RTL_BFIFO_LANES > 1 ? 64 - __builtin_clzll(ARBORIST_RTL_BFIFO_LANES - 1) : 1;
 
-// A port's 32-bit word j and a bit field, whether Verilator made it an integer or a VlWide.
+// A port's 32-bit word j and a bit field, whether Verilator made it an integer or a VlWide
+// (set_word: verilated_pair.hpp).
 template <class T>
 uint32_t word(const T& v, unsigned j) {
   if constexpr (std::is_integral_v<T>)
     return uint32_t(uint64_t(v) >> (32 * j));
   else
     return v[j];
-}
-template <class T>
-void set_word(T& v, unsigned j, uint32_t x) {
-  if constexpr (std::is_integral_v<T>) {
-    const uint64_t mask = uint64_t(0xFFFFFFFFu) << (32 * j);
-    v = T((uint64_t(v) & ~mask) | uint64_t(x) << (32 * j));
-  } else {
-    v[j] = x;
-  }
 }
 template <class T>
 unsigned field(const T& v, unsigned lo, unsigned w) {

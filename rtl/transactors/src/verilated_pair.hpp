@@ -6,6 +6,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <type_traits>
 
 // Verilated headers, seeing SystemC, take the kernel's time from a global sc_time_stamp().
 #include <systemc>
@@ -24,6 +25,16 @@ inline float bits_float(uint32_t b) {
   float f;
   std::memcpy(&f, &b, 4);
   return f;
+}
+// Sets 32-bit word j of a port, whether Verilator made it an integer or a VlWide.
+template <class T>
+void set_word(T& v, unsigned j, uint32_t x) {
+  if constexpr (std::is_integral_v<T>) {
+    const uint64_t mask = uint64_t(0xFFFFFFFFu) << (32 * j);
+    v = T((uint64_t(v) & ~mask) | uint64_t(x) << (32 * j));
+  } else {
+    v[j] = x;
+  }
 }
 
 template <class Chip, class Broken>

@@ -5,6 +5,7 @@
 
 #include "arborist/rtl/balance_fifo_rtl.hpp"
 #include "arborist/rtl/commit_arbiter_rtl.hpp"
+#include "arborist/rtl/min_connect_rtl.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -56,7 +57,7 @@ const std::vector<std::string>& ArboristAccel::model_blocks() {
 }
 
 const std::vector<std::string>& ArboristAccel::rtl_blocks() {
-  static const std::vector<std::string> b = {"pqr.bfifo", "arbiter"};
+  static const std::vector<std::string> b = {"pqr.bfifo", "arbiter", "min_connect"};
   return b;
 }
 
@@ -76,6 +77,7 @@ std::vector<ArboristAccel::ActiveRtl> ArboristAccel::rtl_blocks_active() const {
   std::vector<ActiveRtl> v;
   if (arbiter_rtl) v.push_back({"arbiter", arbiter_rtl.get()});
   if (bfifo_rtl) v.push_back({"pqr.bfifo", bfifo_rtl.get()});
+  if (min_connect_rtl) v.push_back({"min_connect", min_connect_rtl.get()});
   return v;
 }
 
@@ -86,10 +88,12 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
                                   known_models(block) + ")");
   toolbox::CommitArbiterIf* const arb = arbiter_rtl ? static_cast<toolbox::CommitArbiterIf*>(arbiter_rtl.get()) : &arbiter;
   pqr::BalanceFifoIf* const bf = bfifo_rtl ? static_cast<pqr::BalanceFifoIf*>(bfifo_rtl.get()) : &bfifo;
+  toolbox::MinConnectIf* const mc =
+      min_connect_rtl ? static_cast<toolbox::MinConnectIf*>(min_connect_rtl.get()) : &min_connect;
   std::vector<TreeUnitIf*> units;
   for (TreeUnit& u : trees) units.push_back(&u);
   return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, bf,     &qid,
-                             units,    &min_connect, &collision,  &manager,    &split,  arb,      &sampler};
+                             units,    mc,       &collision,  &manager,    &split,  arb,      &sampler};
 }
 
 ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
@@ -114,6 +118,9 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       arbiter("arbiter", cfg.arbiter),
       arbiter_rtl(is_rtl(cfg, "arbiter") ? std::make_unique<rtl::CommitArbiterRtl>("arbiter_rtl", cfg.arbiter) : nullptr),
       min_connect("min_connect", cfg.min_connect),
+      min_connect_rtl(is_rtl(cfg, "min_connect")
+                          ? std::make_unique<rtl::MinConnectRtl>("min_connect_rtl", cfg.min_connect, cfg.state_mem)
+                          : nullptr),
       collision("collision", cfg.collision),
       control("control", control_config(cfg), make_blocks(cfg)),
       bus("bus"),
@@ -141,6 +148,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   qid.states.socket.bind(state_mem.socket);
   min_connect.state_port.socket.bind(state_mem.socket);
   min_connect.point_port.socket.bind(points.socket);
+  if (min_connect_rtl) min_connect_rtl->state_port.socket.bind(state_mem.socket);
   control.state_port.socket.bind(state_mem.socket);
   // Map memory: the DMA writes it (through the control unit's port), the collision units read.
   control.map_port.socket.bind(map_mem.socket);
@@ -214,7 +222,8 @@ void ArboristAccel::add_counters(CounterList& l) const {
   split.add_counters(l, "accel.split");
   if (arbiter_rtl) arbiter_rtl->add_counters(l, "accel.arbiter");
   else arbiter.add_counters(l, "accel.arbiter");
-  min_connect.add_counters(l, "accel.min_connect");
+  if (min_connect_rtl) min_connect_rtl->add_counters(l, "accel.min_connect");
+  else min_connect.add_counters(l, "accel.min_connect");
   collision.add_counters(l, "accel.collision");
   // Each memory's counters under its parameters' prefix; Tree Unit u > 0's heap SRAM under .unit<u>.
   l.add("accel.point_mem.spilled_accesses", points.spilled_accesses());
@@ -252,6 +261,7 @@ void ArboristAccel::reset_counters() {
   arbiter.reset_counters();
   if (arbiter_rtl) arbiter_rtl->reset_counters();
   min_connect.reset_counters();
+  if (min_connect_rtl) min_connect_rtl->reset_counters();
   collision.reset_counters();
   points.reset_counters();
   point_sram.reset_counters();

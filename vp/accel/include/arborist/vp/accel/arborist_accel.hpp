@@ -34,6 +34,7 @@ namespace arborist::rtl {
 class CommitArbiterRtl;
 class RtlBlock;
 class BalanceFifoRtl;
+class MinConnectRtl;
 }
 
 namespace arborist::vp {
@@ -101,6 +102,7 @@ class ArboristAccel : public sc_core::sc_module {
   toolbox::CommitArbiter arbiter;
   std::unique_ptr<rtl::CommitArbiterRtl> arbiter_rtl;  // accel.arbiter.model=rtl: the one the control layer uses
   MinConnect min_connect;
+  std::unique_ptr<rtl::MinConnectRtl> min_connect_rtl;  // accel.min_connect.model=rtl: the one the control layer uses
   CollisionDetector collision;
   ControlUnit control;
 

@@ -1,0 +1,208 @@
+// A Min-Connect Unit (docs/accel/toolbox.md, rtl/README.md): for a node x about to join the
+// tree, the open neighbour y with the lowest g(y) + c(y, x) (binary32), ties to the lower id.
+// `start` (cycle 0) gives x's list length, who may be the parent and the state table's base.
+// One list entry is issued every II cycles (cycles 0, II, 2 II, ...): its state word is read at
+// rd_addr = state_base + slot * 16, from the entry the unit names at ent_index. The issue ends
+// at the slot after the last entry (cycle count * II), or at a read refused with rd_err (a bus
+// error: ok falls). State words come back in any order, up to LANES a cycle, each with its
+// request's tag (the entry's index, slot and edge cost); each is added to its edge cost and
+// compared in the cycle it arrives in. An entry is a candidate when its set is Open and, with
+// own_tree_only, its tree is `tree`; the choice is the candidate of the lowest sum, then the
+// lowest id, then the first in the list (a sum of +inf or NaN is never chosen): the sequential
+// scan's result in any arrival order. `done` rises COMPARE_CYCLES cycles after the cycle in
+// which the issue has ended and the last word is in; the outputs hold until the next start.
+// TIE_FLIP (test only, 0 in the chip) gives equal sums to the higher id: the co-verification
+// test must catch it.
+module min_connect #(
+    parameter int II = 1,
+    parameter int COMPARE_CYCLES = 1,
+    parameter int LANES = 32,
+    parameter int TIE_FLIP = 0
+) (
+    input  logic                   clk,
+    input  logic                   rst,
+    // a search
+    input  logic                   start,
+    input  logic [31:0]            count,
+    input  logic                   own_tree_only,
+    input  logic [31:0]            tree,
+    input  logic [63:0]            state_base,
+    // the list entry to issue next
+    output logic [31:0]            ent_index,
+    input  logic [31:0]            ent_slot,
+    // the state read
+    output logic                   rd_valid,
+    output logic [63:0]            rd_addr,
+    input  logic                   rd_err,
+    // state words back, each with its tag
+    input  logic [LANES-1:0]       st_valid,
+    input  logic [LANES-1:0][31:0] st_index,
+    input  logic [LANES-1:0][31:0] st_slot,
+    input  logic [LANES-1:0][31:0] st_cost,
+    input  logic [LANES-1:0][31:0] st_g,
+    input  logic [LANES-1:0][31:0] st_id,
+    input  logic [LANES-1:0][31:0] st_flags,
+    // the choice
+    output logic                   busy,
+    output logic                   done,
+    output logic                   found,
+    output logic                   ok,
+    output logic [31:0]            parent,
+    output logic [31:0]            cost,
+    output logic [31:0]            parent_id,
+    output logic [31:0]            n_entries,
+    output logic [31:0]            n_open
+);
+  localparam int IIW = $clog2(II + 1) + 1;
+  localparam int CW = $clog2(COMPARE_CYCLES + 1) + 1;
+  localparam logic [1:0] kOpen = 2'd2;
+  localparam logic [31:0] kNoSlot = 32'hFFFF_FFFF, kInf = 32'h7F80_0000;
+
+  typedef struct packed {
+    logic [31:0] cost;
+    logic [31:0] id;
+    logic [31:0] index;
+    logic [31:0] slot;
+  } cand_t;
+
+  // a is chosen over b: the lower sum, then the lower id, then the earlier entry.
+  /* verilator lint_off UNUSEDSIGNAL */
+  function automatic logic better(input cand_t a, input cand_t b);
+    if (!arborist_fp32_pkg::fp32_eq(a.cost, b.cost)) better = arborist_fp32_pkg::fp32_lt(a.cost, b.cost);
+    else if (a.id != b.id) better = TIE_FLIP != 0 ? a.id > b.id : a.id < b.id;
+    else better = a.index < b.index;
+  endfunction
+  /* verilator lint_on UNUSEDSIGNAL */
+
+  logic busy_q, issue_end_q, err_q, best_valid_q;
+  logic [31:0] count_q, k_q, tree_q, outstanding_q, n_entries_q, n_open_q;
+  logic own_q;
+  logic [63:0] base_q;
+  logic [IIW-1:0] ii_q;  // cycles to the next issue slot
+  logic [CW-1:0] cd_q;   // the compare stage's countdown to done
+  cand_t best_q;
+
+  // This cycle's search: the start's inputs in cycle 0, the registers after.
+  logic active;
+  logic [31:0] cnt_c, k_c, tree_c;
+  logic own_c;
+  logic [63:0] base_c;
+  assign active = start || busy_q;
+  assign cnt_c = start ? count : count_q;
+  assign k_c = start ? 32'd0 : k_q;
+  assign tree_c = start ? tree : tree_q;
+  assign own_c = start ? own_tree_only : own_q;
+  assign base_c = start ? state_base : base_q;
+
+  // The issue: one entry per slot; the slot after the last entry (or a refused read) ends it.
+  logic slot_now, end_now, issue_over;
+  assign slot_now = start || (busy_q && !issue_end_q && ii_q == 0);
+  assign rd_valid = slot_now && k_c < cnt_c;
+  assign ent_index = k_c;
+  assign rd_addr = base_c + {28'd0, ent_slot, 4'b0000};
+  assign end_now = slot_now && (k_c >= cnt_c || rd_err);
+  assign issue_over = (!start && issue_end_q) || end_now;
+
+  // The words in this cycle: sums, candidates, the best so far.
+  logic [LANES-1:0] cand;
+  cand_t lane_c [LANES];
+  logic [$clog2(LANES+1)-1:0] arrived, opened;
+  cand_t best_c;
+  logic best_valid_c;
+  always_comb begin
+    arrived = '0;
+    opened = '0;
+    best_c = best_q;
+    best_valid_c = best_valid_q && !start;
+    for (int i = 0; i < LANES; i++) begin
+      lane_c[i] = '{cost: arborist_fp32_pkg::fp32_add(st_g[i], st_cost[i]), id: st_id[i], index: st_index[i],
+                    slot: st_slot[i]};
+      cand[i] = st_valid[i] && st_flags[i][1:0] == kOpen && (!own_c || {8'd0, st_flags[i][31:8]} == tree_c);
+      if (st_valid[i]) arrived = arrived + 1'b1;
+      if (cand[i]) opened = opened + 1'b1;
+      if (cand[i] && !arborist_fp32_pkg::fp32_is_nan(lane_c[i].cost) && lane_c[i].cost != kInf &&
+          (!best_valid_c || better(lane_c[i], best_c))) begin
+        best_c = lane_c[i];
+        best_valid_c = 1'b1;
+      end
+    end
+  end
+
+  // Reads in flight after this cycle; the search is complete when none is and the issue is over.
+  logic [31:0] outstanding_c;
+  assign outstanding_c = (start ? 32'd0 : outstanding_q) + {31'd0, rd_valid && !rd_err} - 32'(arrived);
+  logic complete_c;
+  assign complete_c = active && issue_over && outstanding_c == 0;
+
+  always_ff @(posedge clk) begin
+    if (rst) begin
+      busy_q <= 1'b0;
+      issue_end_q <= 1'b0;
+      err_q <= 1'b0;
+      best_valid_q <= 1'b0;
+      cd_q <= '0;
+      n_entries_q <= '0;
+      n_open_q <= '0;
+      outstanding_q <= '0;
+    end else begin
+      if (cd_q != 0) cd_q <= cd_q - 1'b1;
+      if (active) begin
+        count_q <= cnt_c;
+        tree_q <= tree_c;
+        own_q <= own_c;
+        base_q <= base_c;
+        outstanding_q <= outstanding_c;
+        best_q <= best_c;
+        best_valid_q <= best_valid_c;
+        n_open_q <= (start ? 32'd0 : n_open_q) + 32'(opened);
+        n_entries_q <= (start ? 32'd0 : n_entries_q) + {31'd0, rd_valid};
+        err_q <= (!start && err_q) || (rd_valid && rd_err);
+        issue_end_q <= issue_over;
+        if (slot_now && !end_now) begin
+          k_q <= k_c + 1;
+          ii_q <= IIW'(II - 1);
+        end else if (ii_q != 0) begin
+          ii_q <= ii_q - 1'b1;
+        end
+        busy_q <= !complete_c;
+        if (complete_c) cd_q <= CW'(COMPARE_CYCLES);
+      end
+    end
+  end
+
+  // With no compare stage the choice is out in the cycle the search completes.
+  logic done_now;
+  logic [31:0] out_slot, out_cost, out_id;
+  logic out_valid, out_err;
+  logic [31:0] out_entries, out_open;
+  if (COMPARE_CYCLES == 0) begin : g_comb
+    assign done_now = complete_c;
+    assign out_slot = best_c.slot;
+    assign out_cost = best_c.cost;
+    assign out_id = best_c.id;
+    assign out_valid = best_valid_c;
+    assign out_err = (!start && err_q) || (rd_valid && rd_err);
+    assign out_entries = (start ? 32'd0 : n_entries_q) + {31'd0, rd_valid};
+    assign out_open = (start ? 32'd0 : n_open_q) + 32'(opened);
+  end else begin : g_reg
+    assign done_now = cd_q == 1;
+    assign out_slot = best_q.slot;
+    assign out_cost = best_q.cost;
+    assign out_id = best_q.id;
+    assign out_valid = best_valid_q;
+    assign out_err = err_q;
+    assign out_entries = n_entries_q;
+    assign out_open = n_open_q;
+  end
+
+  assign busy = busy_q || cd_q != 0;
+  assign done = done_now;
+  assign found = out_valid;
+  assign ok = !out_err;
+  assign parent = out_valid ? out_slot : kNoSlot;
+  assign cost = out_valid ? out_cost : kInf;
+  assign parent_id = out_valid ? out_id : 32'd0;
+  assign n_entries = out_entries;
+  assign n_open = out_open;
+
+endmodule
