@@ -122,6 +122,10 @@ target_compile_definitions(arborist_rtl PRIVATE
 verilate(arborist_rtl PREFIX Vmin_connect TOP_MODULE min_connect TRACE_FST SOURCES ${_minc_sources}
          VERILATOR_ARGS ${_common_args} -GII=${ARBORIST_RTL_MINC_II}
                         -GCOMPARE_CYCLES=${ARBORIST_RTL_MINC_COMPARE_CYCLES} -GLANES=${ARBORIST_RTL_MINC_LANES})
+arborist_rtl_synth(BLOCK min_connect TOP min_connect AREA_BLOCK min_connect SOURCES ${_minc_sources}
+                   PARAMS -GII=${ARBORIST_RTL_MINC_II} -GCOMPARE_CYCLES=${ARBORIST_RTL_MINC_COMPARE_CYCLES}
+                          -GLANES=${ARBORIST_RTL_MINC_LANES}
+                   SMALL_PARAMS LANES=2 SMALL_MIN_FLOPS 384)  # 12 registers of 32 bits, the base's 64
 # The test-only broken build: equal sums to the higher id (the co-verification must catch it).
 verilate(arborist_rtl PREFIX Vmin_connect_tieflip TOP_MODULE min_connect TRACE_FST SOURCES ${_minc_sources}
          VERILATOR_ARGS ${_common_args} -GII=${ARBORIST_RTL_MINC_II}

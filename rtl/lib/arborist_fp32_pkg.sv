@@ -26,25 +26,22 @@ package arborist_fp32_pkg;
   endfunction
 
   // Shifts m right by d places (capped at 27), the bits shifted out ORed into bit 0 (sticky).
-  function automatic logic [26:0] fp32_shr_sticky(input logic [26:0] m, input int unsigned d);
+  function automatic logic [26:0] fp32_shr_sticky(input logic [26:0] m, input logic [9:0] d);
     logic [53:0] s;
-    s = {m, 27'd0} >> (d > 27 ? 27 : d);
+    s = {m, 27'd0} >> (d > 10'd27 ? 10'd27 : d);
     fp32_shr_sticky = {s[53:28], s[27] | (|s[26:0])};
   endfunction
 
   // Rounds m to nearest even and packs it: m[26:3] the significand (m[26] the hidden bit, 0 only
   // for a subnormal, at e == 1), m[2] the guard bit, m[1:0] round and sticky; e the biased
   // exponent (>= 1). A rounding carry raises the exponent; e >= 255 is an infinity.
-  function automatic logic [31:0] fp32_round(input logic s, input int e, input logic [26:0] m);
+  function automatic logic [31:0] fp32_round(input logic s, input logic [9:0] e, input logic [26:0] m);
     logic [24:0] r;
-    int eo;
+    logic [9:0] eo;
     r = {1'b0, m[26:3]} + {24'd0, m[2] & (m[3] | m[1] | m[0])};
-    eo = e;
-    if (r[24]) begin
-      r = r >> 1;
-      eo = e + 1;
-    end
-    if (eo >= 255) fp32_round = {s, 8'hFF, 23'd0};
+    eo = e + {9'd0, r[24]};
+    if (r[24]) r = r >> 1;
+    if (eo >= 10'd255) fp32_round = {s, 8'hFF, 23'd0};
     else fp32_round = {s, r[23] ? eo[7:0] : 8'd0, r[22:0]};
   endfunction
 
@@ -53,11 +50,8 @@ package arborist_fp32_pkg;
     logic [31:0] x, y;       // |x| >= |y|
     logic [26:0] mx, my, n;  // significands with the hidden bit and three guard bits
     logic [27:0] sum;
-    int ex, ey, e, lz, sh;
-    if (fp32_is_nan(a) || fp32_is_nan(b)) return fp32_nan_of(a, b);
-    if (fp32_is_inf(a) && fp32_is_inf(b)) return a[31] == b[31] ? a : 32'hFFC0_0000;
-    if (fp32_is_inf(a)) return a;
-    if (fp32_is_inf(b)) return b;
+    logic [9:0] ex, ey, e, lz, sh;
+    // |a| >= |b| as magnitudes (NaN-free: the NaN cases are decided first).
     if (a[30:0] >= b[30:0]) begin
       x = a;
       y = b;
@@ -65,28 +59,31 @@ package arborist_fp32_pkg;
       x = b;
       y = a;
     end
-    ex = x[30:23] == 8'd0 ? 1 : int'(x[30:23]);
-    ey = y[30:23] == 8'd0 ? 1 : int'(y[30:23]);
+    ex = {2'b00, x[30:23] == 8'd0 ? 8'd1 : x[30:23]};
+    ey = {2'b00, y[30:23] == 8'd0 ? 8'd1 : y[30:23]};
     mx = {x[30:23] != 8'd0, x[22:0], 3'b000};
-    my = fp32_shr_sticky({y[30:23] != 8'd0, y[22:0], 3'b000}, int'(unsigned'(ex - ey)));
+    my = fp32_shr_sticky({y[30:23] != 8'd0, y[22:0], 3'b000}, ex - ey);
     if (x[31] == y[31]) sum = {1'b0, mx} + {1'b0, my};
     else sum = {1'b0, mx} - {1'b0, my};
-    if (sum == 28'd0) return {x[31] & y[31], 31'd0};  // exact cancellation: +0 (-0 for -0 + -0)
-    e = ex;
     if (sum[27]) begin
       n = {sum[27:2], sum[1] | sum[0]};
-      e = e + 1;
+      e = ex + 10'd1;
     end else begin
       // Normalise left, down to the smallest exponent (a subnormal stays one).
       n = sum[26:0];
-      lz = 27;
+      lz = 10'd27;
       for (int i = 0; i < 27; i++)
-        if (n[i]) lz = 26 - i;
-      sh = lz < e - 1 ? lz : e - 1;
+        if (n[i]) lz = 10'd26 - i[9:0];
+      sh = lz < ex - 10'd1 ? lz : ex - 10'd1;
       n = n << sh;
-      e = e - sh;
+      e = ex - sh;
     end
-    return fp32_round(x[31], e, n);
+    if (fp32_is_nan(a) || fp32_is_nan(b)) fp32_add = fp32_nan_of(a, b);
+    else if (fp32_is_inf(a) && fp32_is_inf(b)) fp32_add = a[31] == b[31] ? a : 32'hFFC0_0000;
+    else if (fp32_is_inf(a)) fp32_add = a;
+    else if (fp32_is_inf(b)) fp32_add = b;
+    else if (sum == 28'd0) fp32_add = {x[31] & y[31], 31'd0};  // exact cancellation: +0 (-0 + -0: -0)
+    else fp32_add = fp32_round(x[31], e, n);
   endfunction
 
   // a * b.
@@ -94,26 +91,29 @@ package arborist_fp32_pkg;
     logic s;
     logic [47:0] p;
     logic [26:0] n;
-    int ea, eb, e, lz;
+    logic [9:0] ea, eb, sum, need, e, lz;
     s = a[31] ^ b[31];
-    if (fp32_is_nan(a) || fp32_is_nan(b)) return fp32_nan_of(a, b);
-    if (fp32_is_inf(a) || fp32_is_inf(b))
-      return a[30:0] == 31'd0 || b[30:0] == 31'd0 ? 32'hFFC0_0000 : {s, 8'hFF, 23'd0};
-    if (a[30:0] == 31'd0 || b[30:0] == 31'd0) return {s, 31'd0};
-    ea = a[30:23] == 8'd0 ? 1 : int'(a[30:23]);
-    eb = b[30:23] == 8'd0 ? 1 : int'(b[30:23]);
+    ea = {2'b00, a[30:23] == 8'd0 ? 8'd1 : a[30:23]};
+    eb = {2'b00, b[30:23] == 8'd0 ? 8'd1 : b[30:23]};
     p = {24'd0, a[30:23] != 8'd0, a[22:0]} * {24'd0, b[30:23] != 8'd0, b[22:0]};
-    lz = 48;
+    lz = 10'd48;
     for (int i = 0; i < 48; i++)
-      if (p[i]) lz = 47 - i;
-    p = p << lz;  // p[47] the hidden bit, of biased exponent e
-    e = ea + eb - 126 - lz;
+      if (p[i]) lz = 10'd47 - i[9:0];
+    p = p << lz;  // p[47] the hidden bit, of biased exponent ea + eb - 126 - lz
     n = {p[47:22], |p[21:0]};
-    if (e < 1) begin  // a subnormal (or zero) result
-      n = fp32_shr_sticky(n, int'(unsigned'(1 - e)));
-      e = 1;
+    sum = ea + eb;
+    need = 10'd127 + lz;
+    if (sum >= need) begin
+      e = sum - 10'd126 - lz;
+    end else begin  // a subnormal (or zero) result: 1 - e places further right, at e = 1
+      n = fp32_shr_sticky(n, need - sum);
+      e = 10'd1;
     end
-    return fp32_round(s, e, n);
+    if (fp32_is_nan(a) || fp32_is_nan(b)) fp32_mul = fp32_nan_of(a, b);
+    else if (fp32_is_inf(a) || fp32_is_inf(b))
+      fp32_mul = a[30:0] == 31'd0 || b[30:0] == 31'd0 ? 32'hFFC0_0000 : {s, 8'hFF, 23'd0};
+    else if (a[30:0] == 31'd0 || b[30:0] == 31'd0) fp32_mul = {s, 31'd0};
+    else fp32_mul = fp32_round(s, e, n);
   endfunction
 
   // ---- end of the binary32 add and multiply ----------------------------------------------------

@@ -19,60 +19,55 @@ module min_connect #(
     parameter int LANES = 32,
     parameter int TIE_FLIP = 0
 ) (
-    input  logic                   clk,
-    input  logic                   rst,
+    input  logic                  clk,
+    input  logic                  rst,
     // a search
-    input  logic                   start,
-    input  logic [31:0]            count,
-    input  logic                   own_tree_only,
-    input  logic [31:0]            tree,
-    input  logic [63:0]            state_base,
+    input  logic                  start,
+    input  logic [31:0]           count,
+    input  logic                  own_tree_only,
+    input  logic [31:0]           tree,
+    input  logic [63:0]           state_base,
     // the list entry to issue next
-    output logic [31:0]            ent_index,
-    input  logic [31:0]            ent_slot,
+    output logic [31:0]           ent_index,
+    input  logic [31:0]           ent_slot,
     // the state read
-    output logic                   rd_valid,
-    output logic [63:0]            rd_addr,
-    input  logic                   rd_err,
-    // state words back, each with its tag
-    input  logic [LANES-1:0]       st_valid,
-    input  logic [LANES-1:0][31:0] st_index,
-    input  logic [LANES-1:0][31:0] st_slot,
-    input  logic [LANES-1:0][31:0] st_cost,
-    input  logic [LANES-1:0][31:0] st_g,
-    input  logic [LANES-1:0][31:0] st_id,
-    input  logic [LANES-1:0][31:0] st_flags,
+    output logic                  rd_valid,
+    output logic [63:0]           rd_addr,
+    input  logic                  rd_err,
+    // state words back (lane i in bits 32 i + 31 .. 32 i), each with its tag
+    input  logic [LANES-1:0]      st_valid,
+    input  logic [LANES*32-1:0]   st_index,
+    input  logic [LANES*32-1:0]   st_slot,
+    input  logic [LANES*32-1:0]   st_cost,
+    input  logic [LANES*32-1:0]   st_g,
+    input  logic [LANES*32-1:0]   st_id,
+    input  logic [LANES*32-1:0]   st_flags,
     // the choice
-    output logic                   busy,
-    output logic                   done,
-    output logic                   found,
-    output logic                   ok,
-    output logic [31:0]            parent,
-    output logic [31:0]            cost,
-    output logic [31:0]            parent_id,
-    output logic [31:0]            n_entries,
-    output logic [31:0]            n_open
+    output logic                  busy,
+    output logic                  done,
+    output logic                  found,
+    output logic                  ok,
+    output logic [31:0]           parent,
+    output logic [31:0]           cost,
+    output logic [31:0]           parent_id,
+    output logic [31:0]           n_entries,
+    output logic [31:0]           n_open
 );
   localparam int IIW = $clog2(II + 1) + 1;
   localparam int CW = $clog2(COMPARE_CYCLES + 1) + 1;
+  localparam int IIM1 = II - 1;
+  localparam int CC = COMPARE_CYCLES;
   localparam logic [1:0] kOpen = 2'd2;
   localparam logic [31:0] kNoSlot = 32'hFFFF_FFFF, kInf = 32'h7F80_0000;
 
-  typedef struct packed {
-    logic [31:0] cost;
-    logic [31:0] id;
-    logic [31:0] index;
-    logic [31:0] slot;
-  } cand_t;
-
-  // a is chosen over b: the lower sum, then the lower id, then the earlier entry.
-  /* verilator lint_off UNUSEDSIGNAL */
-  function automatic logic better(input cand_t a, input cand_t b);
-    if (!arborist_fp32_pkg::fp32_eq(a.cost, b.cost)) better = arborist_fp32_pkg::fp32_lt(a.cost, b.cost);
-    else if (a.id != b.id) better = TIE_FLIP != 0 ? a.id > b.id : a.id < b.id;
-    else better = a.index < b.index;
+  // (a_cost, a_id, a_index) is chosen over (b_cost, b_id, b_index): the lower sum, then the
+  // lower id, then the earlier entry.
+  function automatic logic better(input logic [31:0] a_cost, input logic [31:0] a_id, input logic [31:0] a_index,
+                                  input logic [31:0] b_cost, input logic [31:0] b_id, input logic [31:0] b_index);
+    if (!arborist_fp32_pkg::fp32_eq(a_cost, b_cost)) better = arborist_fp32_pkg::fp32_lt(a_cost, b_cost);
+    else if (a_id != b_id) better = TIE_FLIP != 0 ? a_id > b_id : a_id < b_id;
+    else better = a_index < b_index;
   endfunction
-  /* verilator lint_on UNUSEDSIGNAL */
 
   logic busy_q, issue_end_q, err_q, best_valid_q;
   logic [31:0] count_q, k_q, tree_q, outstanding_q, n_entries_q, n_open_q;
@@ -80,7 +75,7 @@ module min_connect #(
   logic [63:0] base_q;
   logic [IIW-1:0] ii_q;  // cycles to the next issue slot
   logic [CW-1:0] cd_q;   // the compare stage's countdown to done
-  cand_t best_q;
+  logic [31:0] best_cost_q, best_id_q, best_index_q, best_slot_q;
 
   // This cycle's search: the start's inputs in cycle 0, the registers after.
   logic active;
@@ -103,26 +98,32 @@ module min_connect #(
   assign end_now = slot_now && (k_c >= cnt_c || rd_err);
   assign issue_over = (!start && issue_end_q) || end_now;
 
-  // The words in this cycle: sums, candidates, the best so far.
+  // The words in this cycle: their sums, which are candidates, the best so far.
+  logic [31:0] sum;  // lane i's g + c, in the loop
   logic [LANES-1:0] cand;
-  cand_t lane_c [LANES];
-  logic [$clog2(LANES+1)-1:0] arrived, opened;
-  cand_t best_c;
+  logic [31:0] arrived, opened;
+  logic [31:0] best_cost_c, best_id_c, best_index_c, best_slot_c;
   logic best_valid_c;
   always_comb begin
-    arrived = '0;
-    opened = '0;
-    best_c = best_q;
+    arrived = 32'd0;
+    opened = 32'd0;
+    best_cost_c = best_cost_q;
+    best_id_c = best_id_q;
+    best_index_c = best_index_q;
+    best_slot_c = best_slot_q;
     best_valid_c = best_valid_q && !start;
     for (int i = 0; i < LANES; i++) begin
-      lane_c[i] = '{cost: arborist_fp32_pkg::fp32_add(st_g[i], st_cost[i]), id: st_id[i], index: st_index[i],
-                    slot: st_slot[i]};
-      cand[i] = st_valid[i] && st_flags[i][1:0] == kOpen && (!own_c || {8'd0, st_flags[i][31:8]} == tree_c);
-      if (st_valid[i]) arrived = arrived + 1'b1;
-      if (cand[i]) opened = opened + 1'b1;
-      if (cand[i] && !arborist_fp32_pkg::fp32_is_nan(lane_c[i].cost) && lane_c[i].cost != kInf &&
-          (!best_valid_c || better(lane_c[i], best_c))) begin
-        best_c = lane_c[i];
+      sum = arborist_fp32_pkg::fp32_add(st_g[32*i+:32], st_cost[32*i+:32]);
+      cand[i] = st_valid[i] && st_flags[32*i+:2] == kOpen && (!own_c || {8'd0, st_flags[32*i+8+:24]} == tree_c);
+      if (st_valid[i]) arrived = arrived + 32'd1;
+      if (cand[i]) opened = opened + 32'd1;
+      if (cand[i] && !arborist_fp32_pkg::fp32_is_nan(sum) && sum != kInf &&
+          (!best_valid_c || better(sum, st_id[32*i+:32], st_index[32*i+:32], best_cost_c, best_id_c,
+                                   best_index_c))) begin
+        best_cost_c = sum;
+        best_id_c = st_id[32*i+:32];
+        best_index_c = st_index[32*i+:32];
+        best_slot_c = st_slot[32*i+:32];
         best_valid_c = 1'b1;
       end
     end
@@ -130,7 +131,7 @@ module min_connect #(
 
   // Reads in flight after this cycle; the search is complete when none is and the issue is over.
   logic [31:0] outstanding_c;
-  assign outstanding_c = (start ? 32'd0 : outstanding_q) + {31'd0, rd_valid && !rd_err} - 32'(arrived);
+  assign outstanding_c = (start ? 32'd0 : outstanding_q) + {31'd0, rd_valid && !rd_err} - arrived;
   logic complete_c;
   assign complete_c = active && issue_over && outstanding_c == 0;
 
@@ -152,20 +153,23 @@ module min_connect #(
         own_q <= own_c;
         base_q <= base_c;
         outstanding_q <= outstanding_c;
-        best_q <= best_c;
+        best_cost_q <= best_cost_c;
+        best_id_q <= best_id_c;
+        best_index_q <= best_index_c;
+        best_slot_q <= best_slot_c;
         best_valid_q <= best_valid_c;
-        n_open_q <= (start ? 32'd0 : n_open_q) + 32'(opened);
+        n_open_q <= (start ? 32'd0 : n_open_q) + opened;
         n_entries_q <= (start ? 32'd0 : n_entries_q) + {31'd0, rd_valid};
         err_q <= (!start && err_q) || (rd_valid && rd_err);
         issue_end_q <= issue_over;
         if (slot_now && !end_now) begin
           k_q <= k_c + 1;
-          ii_q <= IIW'(II - 1);
+          ii_q <= IIM1[IIW-1:0];
         end else if (ii_q != 0) begin
           ii_q <= ii_q - 1'b1;
         end
         busy_q <= !complete_c;
-        if (complete_c) cd_q <= CW'(COMPARE_CYCLES);
+        if (complete_c) cd_q <= CC[CW-1:0];
       end
     end
   end
@@ -177,18 +181,18 @@ module min_connect #(
   logic [31:0] out_entries, out_open;
   if (COMPARE_CYCLES == 0) begin : g_comb
     assign done_now = complete_c;
-    assign out_slot = best_c.slot;
-    assign out_cost = best_c.cost;
-    assign out_id = best_c.id;
+    assign out_slot = best_slot_c;
+    assign out_cost = best_cost_c;
+    assign out_id = best_id_c;
     assign out_valid = best_valid_c;
     assign out_err = (!start && err_q) || (rd_valid && rd_err);
     assign out_entries = (start ? 32'd0 : n_entries_q) + {31'd0, rd_valid};
-    assign out_open = (start ? 32'd0 : n_open_q) + 32'(opened);
+    assign out_open = (start ? 32'd0 : n_open_q) + opened;
   end else begin : g_reg
     assign done_now = cd_q == 1;
-    assign out_slot = best_q.slot;
-    assign out_cost = best_q.cost;
-    assign out_id = best_q.id;
+    assign out_slot = best_slot_q;
+    assign out_cost = best_cost_q;
+    assign out_id = best_id_q;
     assign out_valid = best_valid_q;
     assign out_err = err_q;
     assign out_entries = n_entries_q;
