@@ -112,10 +112,14 @@ module min_connect #(
     best_index_c = best_index_q;
     best_slot_c = best_slot_q;
     best_valid_c = best_valid_q && !start;
+    sum = 32'd0;
     for (int i = 0; i < LANES; i++) begin
-      sum = arborist_fp32_pkg::fp32_add(st_g[32*i+:32], st_cost[32*i+:32]);
       cand[i] = st_valid[i] && st_flags[32*i+:2] == kOpen && (!own_c || {8'd0, st_flags[32*i+8+:24]} == tree_c);
-      if (st_valid[i]) arrived = arrived + 32'd1;
+      // (Only a valid lane's sum is used: computed under st_valid, a simulator skips the others.)
+      if (st_valid[i]) begin
+        sum = arborist_fp32_pkg::fp32_add(st_g[32*i+:32], st_cost[32*i+:32]);
+        arrived = arrived + 32'd1;
+      end
       if (cand[i]) opened = opened + 32'd1;
       if (cand[i] && !arborist_fp32_pkg::fp32_is_nan(sum) && sum != kInf &&
           (!best_valid_c || better(sum, st_id[32*i+:32], st_index[32*i+:32], best_cost_c, best_id_c,

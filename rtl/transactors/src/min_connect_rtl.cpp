@@ -52,6 +52,27 @@ struct MinConnectRtl::Model {
     else
       slow->tick(at);
   }
+  // One cycle in two halves: the clock low with this cycle's inputs (evaluated, so the outputs
+  // can be read and answered), then the rising edge.
+  template <class F>
+  void low(uint64_t at, F&& f) {
+    with([&](auto& v) {
+      v.clk = 0;
+      f(v);
+    });
+    dump(at);
+  }
+  void high(uint64_t at) {
+    with([](auto& v) {
+      v.clk = 1;
+      v.eval();
+    });
+    dump(at + 1);
+  }
+  void dump(uint64_t at) {
+    VerilatedFstC* f = chip ? chip->fst.get() : slow->fst.get();
+    if (f) f->dump(at);
+  }
 };
 
 unsigned MinConnectRtl::ii(Variant v) { return v == Variant::Slow ? ARBORIST_RTL_MINC_SLOW_II : ARBORIST_RTL_MINC_II; }
@@ -106,15 +127,6 @@ void MinConnectRtl::begin() { free_.assign(std::max(1u, cfg_.units), sc_core::SC
 // The costs come in the lists: the metric and the dimension are not used.
 void MinConnectRtl::configure(int, const Metric<float>&) {}
 
-// One clock edge at `cycle` of the current search. The trace's time is the chip's cycle (two
-// units a cycle); a search that overlaps an earlier one in time (on another unit) is stamped
-// after it, the trace's time never going back.
-void MinConnectRtl::tick(uint64_t cycle) {
-  const uint64_t at = std::max(2 * (trace_base_ + cycle), trace_last_);
-  m_->tick(at);
-  trace_last_ = at + 2;
-}
-
 void MinConnectRtl::find_batch(const std::vector<Request>& in, std::vector<Response>& out) {
   out.resize(in.size());
   vp::accel::issue_order(in, order_);
@@ -153,7 +165,10 @@ MinConnectRtl::Choice MinConnectRtl::find(const std::vector<NeighbourEntry>& nea
     // This cycle's inputs: the start, the entry to issue next, the words that arrive now.
     unsigned m = 0;
     bool overflow = false;
-    m_->with([&](auto& v) {
+    // The trace's time is the chip's cycle (two units a cycle); a search that overlaps an
+    // earlier one in time (on another unit) is stamped after it, the trace's time never going back.
+    const uint64_t at = std::max(2 * (trace_base_ + c), trace_last_);
+    m_->low(at, [&](auto& v) {
       v.start = c == 0;
       v.count = uint32_t(n);
       v.own_tree_only = who.own_tree_only;
@@ -225,7 +240,8 @@ MinConnectRtl::Choice MinConnectRtl::find(const std::vector<NeighbourEntry>& nea
                                     .c_str());
       break;
     }
-    tick(c);
+    m_->high(at);
+    trace_last_ = at + 2;
     if (c > limit) {
       SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": the RTL never raised done in a search of " +
                                  std::to_string(n) + " entries")

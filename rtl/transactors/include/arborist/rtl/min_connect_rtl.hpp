@@ -69,7 +69,6 @@ class MinConnectRtl : public sc_core::sc_module, public vp::toolbox::MinConnectI
 
  private:
   struct Model;
-  void tick(uint64_t cycle);
 
   vp::toolbox::MinConnect::Config cfg_;
   Variant variant_;
