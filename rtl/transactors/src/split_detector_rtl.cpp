@@ -178,7 +178,7 @@ SplitDecision SplitDetectorRtl::detect(const SplitRequest& req, sc_time& t, bool
     SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": " + err).c_str());
     return {};
   }
-  ++requests_;
+  ++c_.requests;
   last_cycles_ = 0;
   const sc_time now = sc_core::sc_time_stamp();
   const sc_time start = cfg_.clock.edge(now + t);
@@ -193,17 +193,17 @@ SplitDecision SplitDetectorRtl::detect(const SplitRequest& req, sc_time& t, bool
   // Point reads: the model's, into the transactor's point buffer.
   sc_time done;
   const size_t read = SplitDetector::read_points(point_port, cfg_, front, dims, start - now, points_, done);
-  points_read_ += read;
+  c_.points += read;
   if (read < count) {
     ok = false;
-    ++read_errors_;
+    ++c_.read_errors;
     t = done;
-    busy_cycles_ += cfg_.clock.cycle_of(now + t) - cfg_.clock.cycle_of(start);
+    c_.busy_cycles += cfg_.clock.cycle_of(now + t) - cfg_.clock.cycle_of(start);
     return {};
   }
   const unsigned P = axis_pipelines(), K = points_per_cycle();
   const uint64_t passes = div_up(dims, P);
-  passes_ += passes;
+  c_.passes += passes;
   const sc_time compute_start = cfg_.clock.edge(now + done);
   uint64_t cycles = 0;
   if (req.mode == SplitMode::Gap) {
@@ -251,9 +251,9 @@ SplitDecision SplitDetectorRtl::detect(const SplitRequest& req, sc_time& t, bool
     cycles = run_scan(c0, cycles, req.lo, req.extent, req.bins, best);
   }
   last_cycles_ = cycles;
-  splits_ += best.split;
+  c_.splits += best.split;
   const sc_time end = compute_start + cfg_.clock.cycles(cycles);
-  busy_cycles_ += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
+  c_.busy_cycles += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
   t = end - now;
   return best;
 }
@@ -300,10 +300,10 @@ bool SplitDetectorRtl::track(unsigned unit, vp::accel::Slot s, int delta, const 
   float p[vp::toolbox::kSplitMaxDims];
   sc_time rt = t;
   if (point_port.read(cfg_.point_base + uint64_t(s) * dims * 4, p, dims * 4, rt) != tlm::TLM_OK_RESPONSE) {
-    ++read_errors_;
+    ++c_.read_errors;
     return false;
   }
-  ++updates_;
+  ++c_.tracked_updates;
   const sc_time arrived = sc_core::sc_time_stamp() + rt;
   updates_done_ = std::max(updates_done_, arrived);
   // The update: the node's bin on every axis, in the cycle its point arrives (off the timed path).
@@ -327,8 +327,8 @@ bool SplitDetectorRtl::track_batch(const std::vector<TrackUpdate>& updates) {
 }
 
 SplitDecision SplitDetectorRtl::decide_tracked(unsigned unit, float beta, float radius, sc_time& t) {
-  ++requests_;
-  ++tracked_decisions_;
+  ++c_.requests;
+  ++c_.tracked_decisions;
   last_cycles_ = 0;
   const sc_time now = sc_core::sc_time_stamp();
   const sc_time start = cfg_.clock.edge(std::max(now + t, updates_done_));
@@ -344,29 +344,20 @@ SplitDecision SplitDetectorRtl::decide_tracked(unsigned unit, float beta, float 
     tick(c0 + cycles++);
     m_->with([](auto& v) { v.dec_start = 0; });
     cycles = run_scan(c0, cycles, shape_.lo, shape_.extent, shape_.bins, best);
-    passes_ += div_up(unsigned(shape_.dims), axis_pipelines());
+    c_.passes += div_up(unsigned(shape_.dims), axis_pipelines());
   }
   last_cycles_ = cycles;
-  splits_ += best.split;
+  c_.splits += best.split;
   const sc_time end = start + cfg_.clock.cycles(cycles);
-  busy_cycles_ += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
+  c_.busy_cycles += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
   t = end - now;
   return best;
 }
 
 void SplitDetectorRtl::add_counters(vp::CounterList& list, const std::string& p) const {
-  list.add(p + ".requests", requests_);
-  list.add(p + ".points", points_read_);
-  list.add(p + ".passes", passes_);
-  list.add(p + ".splits", splits_);
-  list.add(p + ".busy_cycles", busy_cycles_);
-  list.add(p + ".read_errors", read_errors_);
-  list.add(p + ".tracked_updates", updates_);
-  list.add(p + ".tracked_decisions", tracked_decisions_);
+  vp::toolbox::SplitDetector::list_counters(list, p, c_);
 }
 
-void SplitDetectorRtl::reset_counters() {
-  updates_ = tracked_decisions_ = requests_ = points_read_ = passes_ = splits_ = busy_cycles_ = read_errors_ = 0;
-}
+void SplitDetectorRtl::reset_counters() { c_ = vp::toolbox::SplitDetector::Counters{}; }
 
 }  // namespace arborist::rtl

@@ -107,7 +107,7 @@ SplitDecision SplitDetector::detect(const SplitRequest& req, sc_time& t, bool& o
     SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": " + err).c_str());
     return {};
   }
-  ++requests_;
+  ++c_.requests;
   const sc_time now = sc_core::sc_time_stamp();
   const sc_time start = cfg_.clock.edge(now + t);
   const std::vector<accel::Slot>& front = *req.front;
@@ -120,26 +120,26 @@ SplitDecision SplitDetector::detect(const SplitRequest& req, sc_time& t, bool& o
   }
   sc_time done;
   const size_t read = read_points(point_port, cfg_, front, dims, start - now, points_, done);
-  points_read_ += read;
+  c_.points += read;
   if (read < count) {
     ok = false;
-    ++read_errors_;
+    ++c_.read_errors;
     t = done;
-    busy_cycles_ += cfg_.clock.cycle_of(now + t) - cfg_.clock.cycle_of(start);
+    c_.busy_cycles += cfg_.clock.cycle_of(now + t) - cfg_.clock.cycle_of(start);
     if (tl_) tl_->slice(track_, start, now + t, "detect");
     return {};
   }
-  passes_ += div_up(dims, cfg_.axis_pipelines);
+  c_.passes += div_up(dims, cfg_.axis_pipelines);
   const float thresh = req.beta * req.radius;
   for (int d = 0; d < req.dims; ++d) {
     if (req.mode == SplitMode::Histogram) histogram_axis(req, d, best);
     else gap_axis(points_.data(), count, dims, d, thresh, proj_, best);
   }
   best.split = best.dim >= 0;
-  splits_ += best.split;
+  c_.splits += best.split;
   const uint64_t compute = compute_cycles(count, req.dims, req.mode, req.bins);
   const sc_time end = cfg_.clock.edge(now + done) + cfg_.clock.cycles(compute);
-  busy_cycles_ += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
+  c_.busy_cycles += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
   if (tl_) tl_->slice(track_, start, end, "detect");
   t = end - now;
   return best;
@@ -199,10 +199,10 @@ bool SplitDetector::track(unsigned unit, accel::Slot s, int delta, const sc_time
   float p[kSplitMaxDims];
   sc_time rt = t;
   if (point_port.read(cfg_.point_base + uint64_t(s) * dims * 4, p, dims * 4, rt) != tlm::TLM_OK_RESPONSE) {
-    ++read_errors_;
+    ++c_.read_errors;
     return false;
   }
-  ++updates_;
+  ++c_.tracked_updates;
   updates_done_ = std::max(updates_done_, sc_core::sc_time_stamp() + rt);
   std::vector<uint32_t>& c = counts_[unit];
   for (unsigned d = 0; d < dims; ++d) {
@@ -217,8 +217,8 @@ bool SplitDetector::track(unsigned unit, accel::Slot s, int delta, const sc_time
 bool SplitDetector::track_batch(const std::vector<TrackUpdate>& updates) { return track_each(*this, updates); }
 
 SplitDecision SplitDetector::decide_tracked(unsigned unit, float beta, float radius, sc_time& t) {
-  ++requests_;
-  ++tracked_decisions_;
+  ++c_.requests;
+  ++c_.tracked_decisions;
   const sc_time now = sc_core::sc_time_stamp();
   const sc_time start = cfg_.clock.edge(std::max(now + t, updates_done_));
   SplitDecision best;
@@ -231,13 +231,13 @@ SplitDecision SplitDetector::decide_tracked(unsigned unit, float beta, float rad
         if (c[size_t(d) * bins + b]) occ_[b >> 6] |= uint64_t(1) << (b & 63u);
       zero_runs(occ_, int(d), shape_.lo[d], shape_.extent[d] / bins, beta, radius, best);
     }
-    passes_ += div_up(dims, cfg_.axis_pipelines);
+    c_.passes += div_up(dims, cfg_.axis_pipelines);
   }
   best.split = best.dim >= 0;
-  splits_ += best.split;
+  c_.splits += best.split;
   const uint64_t scan = tracked_[unit] >= 2 ? div_up(dims, cfg_.axis_pipelines) * div_up(bins, cfg_.lzr_bits_per_cycle) : 0;
   const sc_time end = start + cfg_.clock.cycles(scan);
-  busy_cycles_ += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
+  c_.busy_cycles += cfg_.clock.cycle_of(end) - cfg_.clock.cycle_of(start);
   if (tl_) tl_->slice(track_, start, end, "decide");
   t = end - now;
   return best;
@@ -267,19 +267,15 @@ void SplitDetector::gap_axis(const float* points, size_t count, unsigned dims, i
   }
 }
 
-void SplitDetector::add_counters(CounterList& list, const std::string& p) const {
-  list.add(p + ".requests", requests_);
-  list.add(p + ".points", points_read_);
-  list.add(p + ".passes", passes_);
-  list.add(p + ".splits", splits_);
-  list.add(p + ".busy_cycles", busy_cycles_);
-  list.add(p + ".read_errors", read_errors_);
-  list.add(p + ".tracked_updates", updates_);
-  list.add(p + ".tracked_decisions", tracked_decisions_);
-}
-
-void SplitDetector::reset_counters() {
-  updates_ = tracked_decisions_ = requests_ = points_read_ = passes_ = splits_ = busy_cycles_ = read_errors_ = 0;
+void SplitDetector::list_counters(CounterList& list, const std::string& p, const Counters& c) {
+  list.add(p + ".requests", c.requests);
+  list.add(p + ".points", c.points);
+  list.add(p + ".passes", c.passes);
+  list.add(p + ".splits", c.splits);
+  list.add(p + ".busy_cycles", c.busy_cycles);
+  list.add(p + ".read_errors", c.read_errors);
+  list.add(p + ".tracked_updates", c.tracked_updates);
+  list.add(p + ".tracked_decisions", c.tracked_decisions);
 }
 
 void SplitDetector::declare_params(ParamSet& p, const std::string& n) {

@@ -82,8 +82,7 @@ class SplitDetectorRtl : public sc_core::sc_module, public vp::toolbox::SplitDet
   unsigned units_ = 0;
   sc_core::sc_time updates_done_;
   bool warned_gap_ = false;
-  uint64_t updates_ = 0, tracked_decisions_ = 0;
-  uint64_t requests_ = 0, points_read_ = 0, passes_ = 0, splits_ = 0, busy_cycles_ = 0, read_errors_ = 0;
+  vp::toolbox::SplitDetector::Counters c_;
 };
 
 }  // namespace arborist::rtl

@@ -93,9 +93,16 @@ class SplitDetector : public sc_core::sc_module, public SplitDetectorIf {
 
   const Config& config() const { return cfg_; }
   // prefix.{requests,points,passes,splits,busy_cycles,read_errors}.
-  void add_counters(CounterList& list, const std::string& prefix) const;
+  void add_counters(CounterList& list, const std::string& prefix) const { list_counters(list, prefix, c_); }
   // Zeroes what add_counters lists (at START: the counter window is one query).
-  void reset_counters();
+  void reset_counters() { c_ = Counters{}; }
+  struct Counters {
+    uint64_t requests = 0, points = 0, passes = 0, splits = 0, busy_cycles = 0, read_errors = 0;
+    uint64_t tracked_updates = 0, tracked_decisions = 0;
+  };
+  // prefix.{requests,points,passes,splits,busy_cycles,read_errors,tracked_updates,tracked_decisions}
+  // (the RTL's transactor lists its counters with the same names).
+  static void list_counters(CounterList& list, const std::string& prefix, const Counters& c);
   // Records each detection ("detect") and tracked decision ("decide") on `tl` (null: none).
   void set_timeline(Timeline* tl) {
     tl_ = tl;
@@ -120,8 +127,7 @@ class SplitDetector : public sc_core::sc_module, public SplitDetectorIf {
   std::vector<std::vector<uint32_t>> counts_;  // per unit: dims * bins counters
   std::vector<uint64_t> tracked_;
   sc_core::sc_time updates_done_;  // absolute: when the last update's point read returned
-  uint64_t updates_ = 0, tracked_decisions_ = 0;
-  uint64_t requests_ = 0, points_read_ = 0, passes_ = 0, splits_ = 0, busy_cycles_ = 0, read_errors_ = 0;
+  Counters c_;
 };
 
 }  // namespace arborist::vp::toolbox
