@@ -2,6 +2,17 @@
 # RTL block swapped in.
 set_property(DIRECTORY PROPERTY LABELS rtl)
 
+# chip.rtl.NAME.<workload>: the five workloads planned all-TLM and with BLOCKS' RTL swapped in
+# (chip_with_rtl.sh; a list, or all), the optional flags going to both runs.
+function(arborist_chip_rtl name blocks)
+  foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
+    add_test(NAME chip.rtl.${name}.${wl}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
+                     $<TARGET_FILE:arborist-json> ${wl} ${blocks} ${ARGN})
+    set_tests_properties(chip.rtl.${name}.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
+  endforeach()
+endfunction()
+
 arborist_test(rtl_commit_arbiter_test SOURCES commit_arbiter_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
 arborist_test(rtl_balance_fifo_test SOURCES balance_fifo_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
 arborist_test(rtl_tree_unit_heap_test SOURCES tree_unit_heap_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
@@ -22,11 +33,7 @@ endforeach()
 
 # The whole chip with the RTL block in place of its TLM model: the same path, cost, cycles
 # and counters, on every workload.
-foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
-  add_test(NAME chip.rtl.arbiter.${wl}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp> $<TARGET_FILE:arborist-json> ${wl} arbiter)
-  set_tests_properties(chip.rtl.arbiter.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
-endforeach()
+arborist_chip_rtl(arbiter arbiter)
 
 # The register package generated from arborist_regs.def: every item with its value (read from
 # the built file), lint-clean, and its committed copy (rtl/lib) up to date.
@@ -48,35 +55,21 @@ add_test(NAME rtl.wave.arbiter
 set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)
 add_test(NAME rtl.wave.all
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
-                 ${CMAKE_CURRENT_BINARY_DIR}/wave_all arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect "--split histogram")
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_all
+                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect "--split histogram")
 set_tests_properties(rtl.wave.all PROPERTIES TIMEOUT 300 LABELS rtl)
 
 # The same for the Balance FIFO, on the Toolbox preset (which has it on).
-foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
-  add_test(NAME chip.rtl.bfifo.${wl}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                   $<TARGET_FILE:arborist-json> ${wl} pqr.bfifo)
-  set_tests_properties(chip.rtl.bfifo.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
-endforeach()
+arborist_chip_rtl(bfifo pqr.bfifo)
 
 # The same for the Query Identifier.
-foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
-  add_test(NAME chip.rtl.qid.${wl}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                   $<TARGET_FILE:arborist-json> ${wl} pqr.qid)
-  set_tests_properties(chip.rtl.qid.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
-endforeach()
+arborist_chip_rtl(qid pqr.qid)
 
 # Every block with RTL swapped in at once (--rtl all), on the embedded workloads and, where the
 # data folder has them, on the paper's real maps.
 set(_real_maps 2d-city=boston_city/Boston_0_1024.map 2d-maze=maze512/maze512-32-9.map
                3d-drone=octomap_geb079/geb079.bt 5d-arm=rtrbench_arm/Map-C.txt 7d-arm=rtrbench_arm/Map-C.txt)
-foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
-  add_test(NAME chip.rtl.all.${wl}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                   $<TARGET_FILE:arborist-json> ${wl} all "--split histogram")
-  set_tests_properties(chip.rtl.all.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
-endforeach()
+arborist_chip_rtl(all all "--split histogram")
 foreach(entry ${_real_maps})
   string(REPLACE "=" ";" entry ${entry})
   list(GET entry 0 wl)
@@ -100,24 +93,14 @@ set_tests_properties(rtl.synth_report PROPERTIES LABELS "rtl;synth" TIMEOUT 1800
 # The Split Detector (histogram mode: --split histogram, which the RTL implements): co-verification,
 # the whole chip on every workload, and its waveform.
 arborist_test(rtl_split_detector_test SOURCES split_detector_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
-foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
-  add_test(NAME chip.rtl.split.${wl}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                   $<TARGET_FILE:arborist-json> ${wl} split "--split histogram")
-  set_tests_properties(chip.rtl.split.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
-endforeach()
+arborist_chip_rtl(split split "--split histogram")
 add_test(NAME rtl.wave.split
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_split split "--split histogram")
 set_tests_properties(rtl.wave.split PROPERTIES TIMEOUT 300 LABELS rtl)
 
 # The Tree Units with their heap in RTL (all eight of the Toolbox preset).
-foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
-  add_test(NAME chip.rtl.tree.${wl}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                   $<TARGET_FILE:arborist-json> ${wl} tree)
-  set_tests_properties(chip.rtl.tree.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
-endforeach()
+arborist_chip_rtl(tree tree)
 
 # The binary32 library against the host's float (its test bench: fp32_lib_tb.sv, lint-checked
 # too; the Verilated model in a library of its own, the tests' warnings not being for generated code).
@@ -134,12 +117,7 @@ set_tests_properties(rtl.lint.fp32_lib_tb PROPERTIES LABELS rtl)
 # The Min-Connect Unit: co-verification against its TLM model; the whole chip with its RTL (the
 # lists carry their costs: the Toolbox preset has the neighbour cache on); its waveform alone.
 arborist_test(rtl_min_connect_test SOURCES min_connect_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
-foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
-  add_test(NAME chip.rtl.min_connect.${wl}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                   $<TARGET_FILE:arborist-json> ${wl} min_connect)
-  set_tests_properties(chip.rtl.min_connect.${wl} PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
-endforeach()
+arborist_chip_rtl(min_connect min_connect)
 add_test(NAME rtl.wave.min_connect
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_min_connect min_connect)
