@@ -92,11 +92,14 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
     if (model != kTlm && !(model == kRtl && has_rtl(block)))
       throw std::invalid_argument("accel." + block + ".model=" + model + ": unknown block model (known: " +
                                   known_models(block) + ")");
-  toolbox::CommitArbiterIf* const arb = arbiter_rtl ? static_cast<toolbox::CommitArbiterIf*>(arbiter_rtl.get()) : &arbiter;
-  pqr::BalanceFifoIf* const bf = bfifo_rtl ? static_cast<pqr::BalanceFifoIf*>(bfifo_rtl.get()) : &bfifo;
-  toolbox::SplitDetectorIf* const sd = split_rtl ? static_cast<toolbox::SplitDetectorIf*>(split_rtl.get()) : &split;
-  toolbox::MinConnectIf* const mc =
-      min_connect_rtl ? static_cast<toolbox::MinConnectIf*>(min_connect_rtl.get()) : &min_connect;
+  toolbox::CommitArbiterIf* arb = &arbiter;
+  if (arbiter_rtl) arb = arbiter_rtl.get();
+  pqr::BalanceFifoIf* bf = &bfifo;
+  if (bfifo_rtl) bf = bfifo_rtl.get();
+  toolbox::SplitDetectorIf* sd = &split;
+  if (split_rtl) sd = split_rtl.get();
+  toolbox::MinConnectIf* mc = &min_connect;
+  if (min_connect_rtl) mc = min_connect_rtl.get();
   pqr::QueryIdentifierIf* qi = &qid;
   if (qid_rtl) qi = qid_rtl.get();
   std::vector<TreeUnitIf*> units;
