@@ -193,6 +193,7 @@ struct Driver : sc_core::sc_module {
   sc_core::sc_event go, idle;
   bool finished = true, started = false;  // the program ran to its end; it started a query
   uint64_t queries = 0, skipped = 0;  // STARTs accepted; STARTs not written (too_much_work)
+  vp::QueryConfig query;               // the last accepted START's configuration, as decoded then
 
   Driver(sc_core::sc_module_name n, vp::ArboristAccel& a, Ram& r)
       : sc_module(n), socket("socket"), accel(a), ram(r) {
@@ -249,6 +250,7 @@ struct Driver : sc_core::sc_module {
     ram.query_ok = d.ok();
     if (!d.ok()) return;
     const vp::QueryConfig& q = d.q;
+    query = q;
     ram.windows.push_back({"samples", q.samples_addr, uint64_t(q.num_samples) * q.dims * 4, true, false});
     ram.windows.push_back({"map", q.map_addr, q.map_bytes, true, false});
     ram.windows.push_back({"result", q.result_addr, q.result_bytes, false, true});
@@ -436,10 +438,12 @@ void check_end(Platform& p) {
   if (error) FUZZ_CHECK(code != 0 && code != swb && code != hbu, "ERROR with ERROR_CODE " + std::to_string(code));
   if (!done) return;
   FUZZ_CHECK(p.ram.query_ok, "DONE for a configuration the decoder refuses");
-  // The result header in RAM agrees with the registers.
-  const uint32_t result_addr = r.value(rm::Reg::RESULT_ADDR), length = r.value(rm::Reg::RESULT_LENGTH);
+  // The result header in RAM agrees with the registers. The configuration is the one the query
+  // started with: the program may rewrite the configuration registers after the query ended.
+  const vp::QueryConfig& q = p.driver.query;
+  const uint32_t result_addr = q.result_addr, length = r.value(rm::Reg::RESULT_LENGTH);
   const uint32_t points = r.value(rm::Reg::PATH_POINTS);
-  FUZZ_CHECK(length >= rm::ARBORIST_RESULT_HEADER_BYTES && length <= r.value(rm::Reg::RESULT_BYTES),
+  FUZZ_CHECK(length >= rm::ARBORIST_RESULT_HEADER_BYTES && length <= q.result_bytes,
              "RESULT_LENGTH " + std::to_string(length) + " outside the header .. RESULT_BYTES");
   uint32_t header[4];
   std::memcpy(header, p.ram.mem.data() + (result_addr - kRamBase), sizeof header);
@@ -450,7 +454,7 @@ void check_end(Platform& p) {
     FUZZ_CHECK(points == 0, "PATH_POINTS without FOUND");
     return;
   }
-  const uint32_t n = r.value(rm::Reg::NUM_SAMPLES), dims = rm::get<rm::field::DIMS_COUNT>(r.value(rm::Reg::DIMS));
+  const uint32_t n = q.num_samples, dims = q.dims;
   FUZZ_CHECK(points >= 2 && points <= n + 2, "a path of " + std::to_string(points) + " states");
   FUZZ_CHECK(length == rm::ARBORIST_RESULT_HEADER_BYTES + uint64_t(points) * 4 * (1 + dims),
              "RESULT_LENGTH differs from the path's size");
