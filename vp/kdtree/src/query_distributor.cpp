@@ -21,12 +21,11 @@ std::string sets_problem(unsigned sets, unsigned ttus) {
 }  // namespace
 
 QueryDistributor::QueryDistributor(sc_core::sc_module_name name, const Config& config, KdSearch& search)
-    : sc_module(name), cfg_(config), search_(search) {
+    : sc_module(name), qf("qf", config.filter()), cfg_(config), search_(search) {
   if (cfg_.fifo_entries == 0) throw std::invalid_argument(std::string(this->name()) + ": fifo_entries must be at least 1");
   if (cfg_.clock.period == sc_core::SC_ZERO_TIME)
     throw std::invalid_argument(std::string(this->name()) + ": clock period must be positive");
   arb_time_ = cfg_.clock.cycles(cfg_.arbiter_cycles);
-  filter_time_ = cfg_.clock.cycles(cfg_.filter_cycles);
   if (!cfg_.enabled) return;
   const std::string err = sets_problem(cfg_.sets, search_.config().ttus);
   if (!err.empty()) throw std::invalid_argument(std::string(this->name()) + ": sets " + err);
@@ -37,11 +36,12 @@ bool QueryDistributor::configure(unsigned sets, bool discard) {
   const unsigned n = sets ? sets : cfg_.sets;
   if (!sets_problem(n, search_.config().ttus).empty()) return false;
   if (n != search_.ttu_sets() && !search_.set_ttu_sets(n)) return false;  // the same partition keeps its units
-  per_set_entries_ = cfg_.history_entries / n;
+  per_set_entries_ = filter_->entries() / n;
   Set s;
   s.popped.assign(cfg_.fifo_entries, sc_core::SC_ZERO_TIME);
   s.history.resize(per_set_entries_);
   sets_.assign(n, s);
+  filter_->configure(n);
   discard_ = discard;
   issuer_free_ = sc_core::SC_ZERO_TIME;
   if (issued_.size() != n) {  // a query's iterations keep their counts
@@ -51,25 +51,18 @@ bool QueryDistributor::configure(unsigned sets, bool discard) {
   return true;
 }
 
-void QueryDistributor::clear_history() {
-  for (Set& s : sets_) s.next = s.used = 0;
+void QueryDistributor::clear_history() { filter_->clear(); }
+
+void QueryDistributor::use_filter(QueryFilterIf& f) {
+  filter_ = &f;
+  if (!sets_.empty()) configure(sets(), discard_);
 }
 
-const QueryDistributor::Entry* QueryDistributor::lookup(const Set& s, accel::Slot key) const {
-  for (size_t k = 0; k < s.used; ++k)
-    if (s.history[k].key == key) return &s.history[k];
-  return nullptr;
-}
-
-void QueryDistributor::record(Set& s, accel::Slot key, const NearResponse& r, const sc_time& now) {
-  Entry& e = s.history[s.next];  // FIFO replacement: the oldest entry goes
-  e.key = key;
+void QueryDistributor::record(Entry& e, const NearResponse& r, const sc_time& now) {
   e.list = r.list;
   e.at.resize(r.at.size());
   for (size_t j = 0; j < r.at.size(); ++j) e.at[j] = now + r.at[j];
   e.done = now + r.done;
-  s.next = (s.next + 1) % s.history.size();
-  s.used = std::min(s.used + 1, s.history.size());
 }
 
 void QueryDistributor::serve(const std::vector<NearRequest>& in, const std::vector<uint32_t>& order,
@@ -99,25 +92,34 @@ void QueryDistributor::serve(const std::vector<NearRequest>& in, const std::vect
     ++s.entered;
     s.arb_free = sel + arb_time_;
     const bool filter = discard_ && key != accel::kNoSlot;  // a query with no node has no key
-    const sc_time checked = filter ? sel + filter_time_ : sel;
-    if (filter)
-      if (const Entry* h = lookup(s, key)) {
-        ++hits_[k];
-        ++discarded_;
-        r.list = h->list;
-        r.at.resize(h->at.size());
-        for (size_t j = 0; j < h->at.size(); ++j) r.at[j] = std::max(h->at[j], checked) - now;
-        r.done = std::max(h->done, checked) - now;
-        r.ok = true;
-        continue;
-      }
+    QueryFilterIf::Lookup f;
+    if (filter) f = filter_->lookup(k, key, sel);
+    const sc_time checked = filter ? sel + cfg_.clock.cycles(f.cycles) : sel;
+    if (f.hit && f.entry >= s.history.size()) {
+      SC_REPORT_ERROR(kMsgType, (std::string(name()) + ": the Query Filter names entry " + std::to_string(f.entry) +
+                                 " of set " + std::to_string(k) + ", which holds " + std::to_string(s.history.size()))
+                                    .c_str());
+      f.hit = false;
+    }
+    if (f.hit) {
+      const Entry& h = s.history[f.entry];
+      ++hits_[k];
+      ++discarded_;
+      r.list = h.list;
+      r.at.resize(h.at.size());
+      for (size_t j = 0; j < h.at.size(); ++j) r.at[j] = std::max(h.at[j], checked) - now;
+      r.done = std::max(h.done, checked) - now;
+      r.ok = true;
+      continue;
+    }
     const sc_time dispatch = std::max(checked, search_.ttu_free(k));
     s.issuer_free = dispatch - (checked - sel);  // the next lookup ends no earlier than this dispatch
     ++issued_[k];
     r.list.clear();
     r.done = dispatch - now;
     r.ok = search_.radius_search(rq.q, rq.exclude, r.list, r.done, &r.at, k);
-    if (filter && r.ok && !s.history.empty()) record(s, key, r, now);  // a lossy list is not kept
+    if (filter && r.ok && !s.history.empty())  // a lossy list is not kept
+      record(s.history[filter_->record(k, key, dispatch)], r, now);
   }
 }
 
@@ -126,6 +128,7 @@ void QueryDistributor::add_counters(CounterList& list, const std::string& prefix
   list.add(prefix + ".discarded", discarded_);
   list.add(prefix + ".fifo_stall_cycles", to_cycles(stall_));
   list.add(prefix + ".sets", sets_.size());
+  filter_->add_counters(list, prefix + ".qf");
   const uint64_t per_set = sets_.empty() ? 0 : search_.config().ttus / sets_.size();
   for (size_t k = 0; k < issued_.size(); ++k) {
     const std::string p = prefix + ".set" + std::to_string(k);
@@ -143,6 +146,7 @@ void QueryDistributor::reset_counters() {
   stall_ = sc_core::SC_ZERO_TIME;
   std::fill(issued_.begin(), issued_.end(), 0);
   std::fill(hits_.begin(), hits_.end(), 0);
+  filter_->reset_counters();
 }
 
 void QueryDistributor::declare_params(ParamSet& p, const std::string& n) {
