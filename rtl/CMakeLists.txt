@@ -204,3 +204,23 @@ verilate(arborist_rtl PREFIX Vmin_connect_tieflip TOP_MODULE min_connect TRACE_F
 verilate(arborist_rtl PREFIX Vmin_connect_slow TOP_MODULE min_connect TRACE_FST SOURCES ${_minc_sources}
          VERILATOR_ARGS ${_common_args} -GII=${ARBORIST_RTL_MINC_SLOW_II}
                         -GCOMPARE_CYCLES=${ARBORIST_RTL_MINC_SLOW_COMPARE_CYCLES} -GLANES=${ARBORIST_RTL_MINC_LANES})
+# The Query Filter (the Hierarchical Query Distributor's Query History): its entries and lookup
+# stages are fixed when it is Verilated, to the chip's defaults (accel.kd.hqd.{history_entries,
+# filter_cycles}); the entries a set holds are its run-time input.
+set(ARBORIST_RTL_QF_ENTRIES 64)
+set(ARBORIST_RTL_QF_CYCLES 1)
+set(_qf_sources ${CMAKE_CURRENT_SOURCE_DIR}/kdtree/query_filter.sv)
+set(_qf_params -GENTRIES=${ARBORIST_RTL_QF_ENTRIES} -GCYCLES=${ARBORIST_RTL_QF_CYCLES})
+target_sources(arborist_rtl PRIVATE transactors/src/query_filter_rtl.cpp)
+target_link_libraries(arborist_rtl PUBLIC arborist_vp_kdtree)
+target_compile_definitions(arborist_rtl PRIVATE ARBORIST_RTL_QF_ENTRIES=${ARBORIST_RTL_QF_ENTRIES}
+                                                ARBORIST_RTL_QF_CYCLES=${ARBORIST_RTL_QF_CYCLES})
+verilate(arborist_rtl PREFIX Vquery_filter TOP_MODULE query_filter TRACE_FST SOURCES ${_qf_sources}
+         VERILATOR_ARGS ${_common_args} ${_qf_params})
+arborist_rtl_synth(BLOCK kd.hqd.qf TOP query_filter AREA_BLOCK fifos.arborist SOURCES ${_qf_sources}
+                   PARAMS ${_qf_params} SMALL_PARAMS ENTRIES=8 CYCLES=2
+                   SMALL_MIN_FLOPS 296)  # 8 ids of 32 bits, their valid bits, 8 set pointers of 4 bits
+# The test-only broken build: a full set's record replaces its newest entry (the co-verification
+# must catch it).
+verilate(arborist_rtl PREFIX Vquery_filter_evictflip TOP_MODULE query_filter TRACE_FST SOURCES ${_qf_sources}
+         VERILATOR_ARGS ${_common_args} ${_qf_params} -GEVICT_FLIP=1)

@@ -242,6 +242,10 @@ if(TARGET arborist-vp)
   cli_test(vp_rtl_min_connect_needs_the_cache 2
            "error: .*min_connect_rtl: accel.pqr.ncache.enabled=false: the RTL Min-Connect Unit takes the edge costs"
            ${VP} run --workload 2d-maze --samples 300 --preset asic-tigris --rtl min_connect)
+  cli_test(vp_rtl_qf_refuses_filter_cycles 2
+           "error: .*qf_rtl: accel.kd.hqd.filter_cycles=2: the RTL Query Filter is built with 1"
+           ${VP} run --workload 2d-maze --samples 300 --set accel.kd.hqd.enabled=true
+           --set accel.kd.hqd.filter_cycles=2 --rtl kd.hqd.qf)
   cli_test(vp_rtl_empty_name 2 "error: --rtl arbiter,: an empty block name \\(blocks with RTL: .*arbiter"
            ${VP} run --workload 2d-maze --rtl arbiter,)
   cli_test(vp_wave_needs_rtl 2

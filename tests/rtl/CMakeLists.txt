@@ -56,7 +56,8 @@ set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)
 add_test(NAME rtl.wave.all
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_all
-                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect "--split histogram")
+                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect,kd.hqd.qf
+                 "--split histogram --set accel.kd.hqd.enabled=true")
 set_tests_properties(rtl.wave.all PROPERTIES TIMEOUT 300 LABELS rtl)
 
 # The same for the Balance FIFO, on the Toolbox preset (which has it on).
@@ -122,3 +123,28 @@ add_test(NAME rtl.wave.min_connect
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_min_connect min_connect)
 set_tests_properties(rtl.wave.min_connect PROPERTIES TIMEOUT 300 LABELS rtl)
+
+# The Query Filter (the Hierarchical Query Distributor's Query History): co-verification against
+# its TLM model; the whole chip with its RTL and the distributor on (the Toolbox preset has it
+# off), its lookups counted; its waveform alone.
+set(_hqd "--set accel.kd.hqd.enabled=true")
+arborist_test(rtl_query_filter_test SOURCES query_filter_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
+arborist_chip_rtl(qf kd.hqd.qf ${_hqd} accel.kd.hqd.qf.lookups)
+# The same on the paper's design point (arborist-accel: the Look-ahead Planning Engine's
+# speculative queries too).
+arborist_chip_rtl(qf_paper kd.hqd.qf "--preset arborist-accel" accel.kd.hqd.qf.lookups)
+# 2d-city at the default seed 3 finds no path (five queries); at seed 1 it plans 3,000 samples.
+add_test(NAME chip.rtl.qf.2d-city.seed1
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
+                 $<TARGET_FILE:arborist-json> 2d-city kd.hqd.qf "--seed 1 ${_hqd}" accel.kd.hqd.qf.hits)
+set_tests_properties(chip.rtl.qf.2d-city.seed1 PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
+# Every block's RTL at once with the distributor on (chip.rtl.all.* has it off: the filter is
+# built there but never looked up).
+add_test(NAME chip.rtl.all_hqd.2d-maze
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
+                 $<TARGET_FILE:arborist-json> 2d-maze all "--split histogram ${_hqd}" accel.kd.hqd.qf.lookups)
+set_tests_properties(chip.rtl.all_hqd.2d-maze PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
+add_test(NAME rtl.wave.kd.hqd.qf
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_qf kd.hqd.qf ${_hqd})
+set_tests_properties(rtl.wave.kd.hqd.qf PROPERTIES TIMEOUT 300 LABELS rtl)

@@ -1,16 +1,17 @@
 #!/bin/sh
-# chip_with_rtl.sh ARBORIST_VP ARBORIST_JSON WORKLOAD BLOCK[,BLOCK...]|all [FLAGS]: plans the
+# chip_with_rtl.sh ARBORIST_VP ARBORIST_JSON WORKLOAD BLOCK[,BLOCK...]|all [FLAGS [COUNTER]]: plans the
 # workload with Arborist on the Toolbox preset twice, all-TLM and with the blocks' RTL swapped
 # in (accel.<block>.model=rtl; all: --rtl all, every block that has RTL), and requires the same
 # path, cost, cycles and counters. Results are read through the schema (arborist-json), never
 # by matching their text. FLAGS (one word list, e.g. "--split histogram --map FILE") go to both
-# runs.
+# runs; a --seed among them replaces the default 3. COUNTER, when given, must be positive in the run with RTL (the RTL was exercised).
 set -u
-vp=$1; json=$2; wl=$3; blocks=$4; flags=${5:-}
+vp=$1; json=$2; wl=$3; blocks=$4; flags=${5:-}; positive=${6:-}
 case "$wl" in 5d-*) n=1500 ;; 7d-*) n=600 ;; *) n=3000 ;; esac
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-q="--workload $wl --samples $n --seed 3 --planner arborist --preset asic-tigris+pqr+toolbox --quiet $flags"
+case " $flags " in *" --seed "*) seed="" ;; *) seed="--seed 3" ;; esac
+q="--workload $wl --samples $n $seed --planner arborist --preset asic-tigris+pqr+toolbox --quiet $flags"
 sets=""
 if [ "$blocks" = all ]; then
   sets="--rtl all"
@@ -30,5 +31,10 @@ for f in path path_cost cycles counters; do
     rc=1
   fi
 done
+if [ -n "$positive" ]; then
+  v=$("$json" get "$tmp/rtl.json" "counters.$positive") || { echo "FAIL: no counter $positive (RTL)"; exit 1; }
+  [ "$v" -gt 0 ] 2>/dev/null || { echo "FAIL: $wl: $positive is $v with the RTL of $blocks: not exercised"; rc=1; }
+  [ "$rc" = 0 ] && echo "$wl: $positive = $v"
+fi
 [ "$rc" = 0 ] && echo "$wl, RTL of $blocks: path, cost $("$json" get "$tmp/rtl.json" path_cost), cycles $("$json" get "$tmp/rtl.json" cycles) and counters equal the all-TLM chip's"
 exit $rc

@@ -2,7 +2,8 @@
 // KdSearch's, answer for answer and time for time; a duplicate is discarded (no TTU, a copy of
 // the recorded list) unless discard is off; the history replaces its oldest entry; a query goes
 // to set (slot mod N) and runs on that set's TTUs; a full FIFO stalls the issuer; sets and
-// discard change times only, never lists; bad parameters are refused naming them.
+// discard change times only, never lists; the filter is asked only through QueryFilterIf; bad
+// parameters are refused naming them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -172,6 +173,56 @@ TEST(QueryDistributor, DuplicateIsDiscardedUnlessSwitchedOff) {
   EXPECT_EQ(discarded[1], 0u);
   EXPECT_EQ(hits[1], 0u);
   EXPECT_EQ(issued[1], 2u);
+}
+
+// The distributor asks the Query Filter only through QueryFilterIf: a filter that never hits
+// and takes 3 cycles a lookup makes every query go to a TTU, 3 cycles after its selection.
+struct NeverHits : arborist::vp::kdtree::QueryFilterIf {
+  std::vector<std::pair<unsigned, Slot>> looked, recorded;
+  unsigned sets = 0, clears = 0;
+  void configure(unsigned n) override { sets = n; }
+  void clear() override { ++clears; }
+  Lookup lookup(unsigned set, Slot key, const sc_time&) override {
+    looked.emplace_back(set, key);
+    return {false, 0, 3};
+  }
+  unsigned record(unsigned set, Slot key, const sc_time&) override {
+    recorded.emplace_back(set, key);
+    return 0;
+  }
+  unsigned entries() const override { return 64; }
+  void add_counters(CounterList& l, const std::string& p) const override { l.add(p + ".lookups", looked.size()); }
+  void reset_counters() override {}
+};
+
+TEST(QueryDistributor, TheFilterIsAskedThroughItsInterface) {
+  NeverHits f;
+  std::vector<NearResponse> alone_stub, alone_model, dup;
+  Bench stub("stub", hqd_config(), [&](Bench& b) {
+    build(b);
+    b.kd.hqd.use_filter(f);
+    EXPECT_EQ(f.sets, 8u);
+    b.kd.radius_search_batch(near_of(b, {6}, {1}), alone_stub);
+    b.kd.radius_search_batch(near_of(b, {77, 6, 77}, {0, 1, 3}), dup);
+    EXPECT_EQ(counter(b, "kd.hqd.discarded"), 0u);
+    EXPECT_EQ(counter(b, "kd.search.queries"), 4u);
+    EXPECT_EQ(counter(b, "kd.hqd.qf.lookups"), 4u);
+  });
+  Bench model("model", hqd_config(), [&](Bench& b) {
+    build(b);
+    b.kd.radius_search_batch(near_of(b, {6}, {1}), alone_model);
+    EXPECT_EQ(counter(b, "kd.hqd.qf.lookups"), 1u);
+    EXPECT_EQ(counter(b, "kd.hqd.qf.records"), 1u);
+  });
+  sc_core::sc_start();
+  const std::vector<std::pair<unsigned, Slot>> want = {{6, 6}, {5, 77}, {6, 6}, {5, 77}};
+  EXPECT_EQ(f.looked, want);
+  EXPECT_EQ(f.recorded, want);
+  // The same search, dispatched 2 cycles later than after the TLM model's 1-cycle lookup.
+  ASSERT_EQ(alone_stub.size(), 1u);
+  EXPECT_EQ(alone_stub[0].done, alone_model[0].done + sc_time(4, SC_NS));
+  EXPECT_EQ(exact(alone_stub[0].list), exact(alone_model[0].list));
+  EXPECT_EQ(exact(dup[2].list), exact(dup[0].list));
 }
 
 TEST(QueryDistributor, HistoryReplacesTheOldestEntry) {

@@ -9,6 +9,7 @@
 #include "arborist/rtl/tree_unit_rtl.hpp"
 #include "arborist/rtl/query_identifier_rtl.hpp"
 #include "arborist/rtl/min_connect_rtl.hpp"
+#include "arborist/rtl/query_filter_rtl.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -54,13 +55,15 @@ bool is_rtl(const ArboristAccel::Config& c, const std::string& block) {
 }  // namespace
 
 const std::vector<std::string>& ArboristAccel::model_blocks() {
-  static const std::vector<std::string> b = {"kd",        "pqr.ncache", "pqr.bfifo", "pqr.qid", "tree",   "min_connect",
-                                             "collision", "split",      "arbiter",   "manager", "dma",    "sampler"};
+  static const std::vector<std::string> b = {"kd",      "kd.hqd.qf",   "pqr.ncache", "pqr.bfifo", "pqr.qid",
+                                             "tree",    "min_connect", "collision",  "split",     "arbiter",
+                                             "manager", "dma",         "sampler"};
   return b;
 }
 
 const std::vector<std::string>& ArboristAccel::rtl_blocks() {
-  static const std::vector<std::string> b = {"pqr.bfifo", "split", "arbiter", "tree", "pqr.qid", "min_connect"};
+  static const std::vector<std::string> b = {"pqr.bfifo", "split",       "arbiter",  "tree",
+                                             "pqr.qid",   "min_connect", "kd.hqd.qf"};
   return b;
 }
 
@@ -84,6 +87,7 @@ std::vector<ArboristAccel::ActiveRtl> ArboristAccel::rtl_blocks_active() const {
   if (!trees_rtl.empty()) v.push_back({"tree", trees_rtl[0]});  // --wave: unit 0
   if (qid_rtl) v.push_back({"pqr.qid", qid_rtl.get()});
   if (min_connect_rtl) v.push_back({"min_connect", min_connect_rtl.get()});
+  if (qf_rtl) v.push_back({"kd.hqd.qf", qf_rtl.get()});
   return v;
 }
 
@@ -102,6 +106,9 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
   if (min_connect_rtl) mc = min_connect_rtl.get();
   pqr::QueryIdentifierIf* qi = &qid;
   if (qid_rtl) qi = qid_rtl.get();
+  kdtree::QueryFilterIf* qf = &kd.hqd.qf;
+  if (qf_rtl) qf = qf_rtl.get();
+  kd.hqd.use_filter(*qf);
   std::vector<TreeUnitIf*> units;
   for (TreeUnitBase& u : trees) units.push_back(&u);
   return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, bf,     qi,
@@ -119,6 +126,8 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       regs("regs", cfg.reg_access_latency),
       dma("dma", cfg.dma),
       kd("kd", cfg.kd),
+      qf_rtl(is_rtl(cfg, "kd.hqd.qf") ? std::make_unique<rtl::QueryFilterRtl>("qf_rtl", cfg.kd.hqd.filter())
+                                      : nullptr),
       sampler("sampler", cfg.sampler),
       ncache("ncache", cfg.ncache),
       bfifo("bfifo", cfg.bfifo),
@@ -136,7 +145,8 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       split_rtl(is_rtl(cfg, "split") ? std::make_unique<rtl::SplitDetectorRtl>("split_rtl", cfg.split, cfg.tree_units)
                                      : nullptr),
       arbiter("arbiter", cfg.arbiter),
-      arbiter_rtl(is_rtl(cfg, "arbiter") ? std::make_unique<rtl::CommitArbiterRtl>("arbiter_rtl", cfg.arbiter) : nullptr),
+      arbiter_rtl(is_rtl(cfg, "arbiter") ? std::make_unique<rtl::CommitArbiterRtl>("arbiter_rtl", cfg.arbiter)
+                                         : nullptr),
       min_connect("min_connect", cfg.min_connect),
       min_connect_rtl(is_rtl(cfg, "min_connect")
                           ? std::make_unique<rtl::MinConnectRtl>("min_connect_rtl", cfg.min_connect, cfg.state_mem)

@@ -38,6 +38,7 @@ class SplitDetectorRtl;
 class TreeUnitRtl;
 class QueryIdentifierRtl;
 class MinConnectRtl;
+class QueryFilterRtl;
 }
 
 namespace arborist::vp {
@@ -95,6 +96,7 @@ class ArboristAccel : public sc_core::sc_module {
   AccelRegBlock regs;
   Dma dma;
   kdtree::KdSubsystem kd;
+  std::unique_ptr<rtl::QueryFilterRtl> qf_rtl;  // accel.kd.hqd.qf.model=rtl: the filter kd.hqd asks
   kdtree::BatchSampler sampler;
   NeighbourCache ncache;
   BalanceFifo bfifo;

@@ -42,7 +42,7 @@ class QueryDistributor : public sc_core::sc_module {
     unsigned arbiter_cycles = 1;   // a set's arbiter takes one query per arbiter_cycles (0: no limit)
     unsigned filter_cycles = 1;    // the history lookup: selected -> discarded or at the local issuer
     accel::Clock clock;
-    QueryFilter::Config filter() const { return {history_entries, filter_cycles}; }
+    QueryFilter::Config filter() const { return {history_entries, filter_cycles, enabled, clock}; }
   };
   static void declare_params(ParamSet& p, const std::string& prefix);
   // Throws InputError naming prefix.sets when it does not divide `ttus` (the enabled HQD only).

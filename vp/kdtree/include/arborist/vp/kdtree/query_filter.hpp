@@ -20,6 +20,8 @@ class QueryFilter : public sc_core::sc_module, public QueryFilterIf {
   struct Config {
     unsigned entries = 64;  // accel.kd.hqd.history_entries
     unsigned cycles = 1;    // accel.kd.hqd.filter_cycles
+    bool used = true;       // the distributor asks it (accel.kd.hqd.enabled)
+    accel::Clock clock;
   };
   struct Counters {
     uint64_t lookups = 0, hits = 0, records = 0, evictions = 0, clears = 0;
