@@ -392,6 +392,7 @@ struct Bench : sc_core::sc_module {
   StubMinConnect min_connect{w};
   StubCollision collision{w};
   std::vector<StubTree> trees;
+  sc_core::sc_vector<lpe::ReorderBuffer> robs;
   toolbox::ArboristManager manager{"manager", toolbox::ArboristManager::Config{}};
   StubSplit split{w};
   toolbox::CommitArbiter arbiter{"arbiter", toolbox::CommitArbiter::Config{}};
@@ -403,7 +404,12 @@ struct Bench : sc_core::sc_module {
   MultiBankSram map_sram{"map_sram", sram_config(4096)};
   std::unique_ptr<ControlUnit> cu;
 
-  Bench(const std::vector<float>& roadmap, unsigned units) : sc_module("bench"), trees(units, StubTree(w)) {
+  Bench(const std::vector<float>& roadmap, unsigned units)
+      : sc_module("bench"), trees(units, StubTree(w)), robs("rob", units, [](const char* n, size_t) {
+          lpe::ReorderBuffer::Config rc;
+          rc.clock = kClock;
+          return new lpe::ReorderBuffer(n, rc);
+        }) {
     w.pts = roadmap;
     regs.irq.bind(irq);
     cpu.socket.bind(regs.socket);
@@ -416,9 +422,10 @@ struct Bench : sc_core::sc_module {
     c.max_trees = units;
     c.variants_mask = 1u << unsigned(rm::Variant::FMT) | 1u << unsigned(rm::Variant::ARBORIST) |
                       1u << unsigned(rm::Variant::BFMT);
-    ControlUnit::Blocks b{&regs,   &dma,     &points,    nullptr,  &kd,    &ncache, &bfifo, &qid,
-                          {},      &min_connect, &collision, &manager, &split, &arbiter, nullptr};
+    ControlUnit::Blocks b{&regs, &dma,         &points,    nullptr,  &kd,    &ncache,  &bfifo,  &qid,
+                          {},    &min_connect, &collision, &manager, &split, &arbiter, nullptr, {}};
     for (StubTree& t : trees) b.trees.push_back(&t);
+    for (lpe::ReorderBuffer& r : robs) b.robs.push_back(&r);
     cu = std::make_unique<ControlUnit>("control", c, b);
     cu->point_port.socket.bind(point_sram.socket);
     cu->pointw_port.socket.bind(point_sram.socket);

@@ -104,8 +104,10 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
   if (qid_rtl) qi = qid_rtl.get();
   std::vector<TreeUnitIf*> units;
   for (TreeUnitBase& u : trees) units.push_back(&u);
-  return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, bf,     qi,
-                             units,    mc,       &collision,  &manager,    sd,      arb,      &sampler};
+  std::vector<lpe::ReorderBufferIf*> rbs;
+  for (lpe::ReorderBufferBase& r : robs) rbs.push_back(&r);
+  return ControlUnit::Blocks{&regs, &dma, &points,    &point_sram, &kd, &ncache, bf,       qi,
+                             units, mc,   &collision, &manager,    sd,  arb,     &sampler, rbs};
 }
 
 ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
@@ -131,6 +133,12 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
               trees_rtl.push_back(new rtl::TreeUnitRtl(n, cfg.tree));
               return trees_rtl.back();
             }),
+      robs("rob", std::max(1u, cfg.tree_units),
+           [this, &cfg](const char* n, size_t) -> lpe::ReorderBufferBase* {
+             lpe::ReorderBufferBase::Config rc = cfg.control.lpe;
+             rc.clock = cfg.clock;
+             return new lpe::ReorderBuffer(n, rc);
+           }),
       manager("manager", cfg.manager),
       split("split", cfg.split),
       split_rtl(is_rtl(cfg, "split") ? std::make_unique<rtl::SplitDetectorRtl>("split_rtl", cfg.split, cfg.tree_units)

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/control/accel_reg_block.hpp"
@@ -48,8 +49,16 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, const Config& cfg, const 
       b_(b),
       valid_fifo_(pqr::BoundedFifo::Config{cfg.valid_entries, cfg.clock}),
       list_entries_(std::max(1u, cfg.list_entries)) {
-  robs_.assign(std::max<size_t>(1, b_.trees.size()), lpe::ReorderBuffer(cfg.lpe));
-  spec_.resize(robs_.size() * robs_[0].capacity());
+  const size_t units = std::max<size_t>(1, b_.trees.size());
+  if (b_.robs.size() < units)
+    throw std::invalid_argument(std::string(this->name()) + ": " + std::to_string(b_.robs.size()) +
+                                " reorder buffers for " + std::to_string(units) + " Tree Units");
+  robs_.assign(b_.robs.begin(), b_.robs.begin() + std::ptrdiff_t(units));
+  rob_cap_ = robs_[0]->capacity();
+  for (const lpe::ReorderBufferIf* r : robs_)
+    if (r->capacity() != rob_cap_) throw std::invalid_argument(std::string(this->name()) + ": reorder buffers differ");
+  lpe_c_.resize(robs_.size());
+  spec_.resize(robs_.size() * rob_cap_);
   lpe_issue_free_.resize(robs_.size());
   SC_HAS_PROCESS(ControlUnit);
   SC_THREAD(thread);
@@ -732,29 +741,31 @@ void ControlUnit::collect_counters(CounterList& list) const {
 }
 
 void ControlUnit::collect_lpe_counters(CounterList& list) const {
-  lpe::ReorderBuffer::Counters sum;
-  for (const lpe::ReorderBuffer& r : robs_) {
-    const auto& c = r.counters();
+  lpe::ReorderBufferIf::Counters sum;
+  lpe::ScheduleCounters use;
+  for (size_t u = 0; u < robs_.size(); ++u) {
+    const auto& c = robs_[u]->counters();
     sum.issued += c.issued;
     sum.committed += c.committed;
     sum.flushed += c.flushed;
-    sum.order_mismatches += c.order_mismatches;
-    sum.choice_mismatches += c.choice_mismatches;
-    sum.window_full += c.window_full;
-    sum.window_full_cycles += c.window_full_cycles;
     sum.peak_in_flight = std::max(sum.peak_in_flight, c.peak_in_flight);
     sum.wraps += c.wraps;
-    sum.hits += c.hits;
-    sum.pin_stalls += c.pin_stalls;
+    const lpe::ScheduleCounters& s = lpe_c_[u];
+    use.order_mismatches += s.order_mismatches;
+    use.choice_mismatches += s.choice_mismatches;
+    use.window_full += s.window_full;
+    use.window_full_cycles += s.window_full_cycles;
+    use.hits += s.hits;
+    use.pin_stalls += s.pin_stalls;
   }
-  lpe::ReorderBuffer::add_counters(sum, list, "accel.lpe.rob");
+  lpe::ReorderBufferBase::add_counters(sum, use, list, "accel.lpe.rob");
   list.add("accel.lpe.lookahead", q_.lookahead);
   // Committed entries whose speculation held (no mismatch of either kind), per million committed.
-  const uint64_t bad = sum.order_mismatches + sum.choice_mismatches;
-  list.add("accel.lpe.success_ppm",
-           sum.committed + sum.order_mismatches ? (sum.committed - std::min(sum.committed, sum.choice_mismatches)) *
-                                                      1000000u / (sum.committed + sum.order_mismatches)
-                                                : 0);
+  const uint64_t bad = use.order_mismatches + use.choice_mismatches;
+  list.add("accel.lpe.success_ppm", sum.committed + use.order_mismatches
+                                        ? (sum.committed - std::min(sum.committed, use.choice_mismatches)) * 1000000u /
+                                              (sum.committed + use.order_mismatches)
+                                        : 0);
   list.add("accel.lpe.mismatches", bad);
   list.add("accel.lpe.validated_x", lpe_validated_x_);
   list.add("accel.lpe.dropped_x", lpe_dropped_x_);
@@ -777,7 +788,8 @@ void ControlUnit::reset_counters() {
   list_chunks_ = list_stalled_ = list_stall_cycles_ = 0;
   host_builds_ = host_wait_cycles_ = host_bytes_out_ = host_bytes_in_ = 0;
   valid_fifo_.reset_counters();
-  for (lpe::ReorderBuffer& r : robs_) r.reset_counters();
+  for (lpe::ReorderBufferIf* r : robs_) r->reset_counters();
+  std::fill(lpe_c_.begin(), lpe_c_.end(), lpe::ScheduleCounters{});
   lpe_validation_refetches_ = lpe_validated_x_ = lpe_dropped_x_ = lpe_goal_squashed_ = 0;
   lpe_exact_in_flight_sum_ = lpe_exact_switches_ = 0;
 }

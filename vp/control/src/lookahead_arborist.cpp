@@ -23,7 +23,7 @@ using accel::Slot;
 using regmap::ErrorCode;
 using sc_core::sc_time;
 using TU = TreeUnitIf;
-using Rob = lpe::ReorderBuffer;
+using Rob = lpe::ReorderBufferIf;
 
 bool ControlUnit::lpe_before(unsigned unit, float ga, Slot a, float gb, Slot b, sc_time& t, bool& ok) {
   if (ga != gb) return ga < gb;
@@ -34,71 +34,92 @@ bool ControlUnit::lpe_before(unsigned unit, float ga, Slot a, float gb, Slot b, 
   return sa.id < sb.id;
 }
 
-void ControlUnit::lpe_reset(unsigned unit) {
-  lpe::ReorderBuffer& rob = robs_[unit];
-  for (uint64_t s = rob.head_seq(); s < rob.tail_seq(); ++s) lpe_unpin(spec_of(unit, s));
-  rob.begin(q_.lookahead);
+Rob::Entry ControlUnit::rob_entry(unsigned unit, uint64_t seq) const {
+  Rob::Entry e;
+  robs_[unit]->read(seq, e);  // the callers keep to [h_seq, t_seq)
+  return e;
 }
 
-bool ControlUnit::lpe_empty(unsigned unit) const { return b_.trees[unit]->empty() && robs_[unit].empty(); }
+// A transaction the buffer refused: the scheduler left the protocol (a model error).
+uint32_t ControlUnit::rob_error(unsigned unit, const char* what) {
+  SC_REPORT_ERROR("arborist/lpe",
+                  (std::string(name()) + ": reorder buffer " + std::to_string(unit) + " refused " + what).c_str());
+  return bus_error("a reorder buffer");
+}
+
+void ControlUnit::lpe_reset(unsigned unit) {
+  const Rob::Occupancy o = rob_occ(unit);
+  for (uint64_t s = o.head; s < o.tail; ++s) lpe_unpin(spec_of(unit, s));
+  robs_[unit]->begin(q_.lookahead);
+}
+
+bool ControlUnit::lpe_empty(unsigned unit) const { return b_.trees[unit]->empty() && rob_occ(unit).empty(); }
 
 SramHeap::Entry ControlUnit::lpe_top(unsigned unit, sc_time& t, bool& ok) {
   TU& tu = *b_.trees[unit];
-  Rob& rob = robs_[unit];
-  if (rob.empty()) return tu.top_entry(t);
-  const Rob::Entry& h = rob.head();
+  const Rob::Occupancy o = rob_occ(unit);
+  if (o.empty()) return tu.top_entry(t);
+  const Rob::Entry h = rob_entry(unit, o.head);
   bool first = true;
-  for (uint64_t s = rob.head_seq() + 1; first && s < rob.tail_seq(); ++s)
-    if (lpe_before(unit, rob.at(s).g, rob.at(s).z, h.g, h.z, t, ok)) first = false;
+  for (uint64_t s = o.head + 1; first && s < o.tail; ++s) {
+    const Rob::Entry e = rob_entry(unit, s);
+    if (lpe_before(unit, e.g, e.z, h.g, h.z, t, ok)) first = false;
+  }
   if (first && !tu.empty()) {
     const SramHeap::Entry top = tu.top_entry(t);
     if (lpe_before(unit, top.g, top.slot, h.g, h.z, t, ok)) first = false;
   }
   if (first) return SramHeap::Entry{h.g, h.z};
-  ++rob.counters().order_mismatches;
-  if (lpe_flush(unit, rob.head_seq(), t) != 0) ok = false;
+  ++lpe_c_[unit].order_mismatches;
+  if (lpe_flush(unit, o.head, t) != 0) ok = false;
   return tu.top_entry(t);
 }
 
 bool ControlUnit::lpe_pop(unsigned unit, sc_time& t) {
-  Rob& rob = robs_[unit];
-  if (rob.empty()) return b_.trees[unit]->pop(t) == TU::Status::Ok;
-  lpe_unpin(spec_of(unit, rob.head_seq()));  // the round read its lists
-  rob.retire();
-  return true;
+  const Rob::Occupancy o = rob_occ(unit);
+  if (o.empty()) return b_.trees[unit]->pop(t) == TU::Status::Ok;
+  lpe_unpin(spec_of(unit, o.head));  // the round read its lists
+  return robs_[unit]->commit(o.head);
 }
 
 bool ControlUnit::lpe_scan(unsigned unit, std::vector<SramHeap::Entry>& out, sc_time& t) {
   if (b_.trees[unit]->scan(out, t) != TU::Status::Ok) return false;
-  const Rob& rob = robs_[unit];
-  for (uint64_t s = rob.head_seq(); s < rob.tail_seq(); ++s) out.push_back({rob.at(s).g, rob.at(s).z});
+  const Rob::Occupancy o = rob_occ(unit);
+  for (uint64_t s = o.head; s < o.tail; ++s) {
+    const Rob::Entry e = rob_entry(unit, s);
+    out.push_back({e.g, e.z});
+  }
   return true;
 }
 
 uint32_t ControlUnit::lpe_flush(unsigned unit, uint64_t seq, sc_time& t) {
-  Rob& rob = robs_[unit];
   TU& tu = *b_.trees[unit];
-  for (uint64_t s = seq; s < rob.tail_seq(); ++s) {
-    lpe_unpin(spec_of(unit, s));
-    t += cfg_.clock.cycles(cfg_.lpe.flush_cycles);
-    const TU::Status ps = tu.push(rob.at(s).g, rob.at(s).z, t);
+  uint32_t err = 0;
+  // Each flushed entry's node back into its heap, its lists unpinned.
+  const auto back = [&](const Rob::Entry& e, sc_time& te) {
+    lpe_unpin(spec_of(unit, e.seq));
+    const TU::Status ps = tu.push(e.g, e.z, te);
     if (ps == TU::Status::HeapFull)
-      return error(ErrorCode::CAPACITY_HEAP,
-                   "a tree's open set outgrew its heap SRAM and its spill region (HEAP_SPILL_BYTES)");
-    if (ps != TU::Status::Ok) return bus_error("a Tree Unit");
-  }
-  rob.flush_from(seq);
-  return 0;
+      err = error(ErrorCode::CAPACITY_HEAP,
+                  "a tree's open set outgrew its heap SRAM and its spill region (HEAP_SPILL_BYTES)");
+    else if (ps != TU::Status::Ok)
+      err = bus_error("a Tree Unit");
+    return err == 0;
+  };
+  const Rob::FlushResult f = robs_[unit]->flush(seq, back, t);
+  if (err) return err;
+  return f.ok ? 0 : rob_error(unit, "a flush");
 }
 
 bool ControlUnit::lpe_adopt(unsigned unit, const SramHeap::Entry& z, sc_time& t, bool& ok) {
-  Rob& rob = robs_[unit];
-  if (!rob.empty() && rob.head().z == z.slot) return true;
+  const Rob::Occupancy o = rob_occ(unit);
+  if (!o.empty() && rob_entry(unit, o.head).z == z.slot) return true;
   // lpe_top flushed the buffer unless its head was the minimum: it is empty here.
   if (b_.trees[unit]->pop(t) != TU::Status::Ok) ok = false;
-  const uint64_t seq = rob.tail_seq();
-  rob.allocate(z.slot, z.g, sc_core::sc_time_stamp() + t);
-  rob.mark_ready(seq, sc_core::sc_time_stamp() + t);
+  uint64_t seq = 0;
+  if (!robs_[unit]->allocate(z.slot, z.g, sc_core::sc_time_stamp() + t, seq) ||
+      !robs_[unit]->mark_ready(seq, sc_core::sc_time_stamp() + t))
+    ok = false;
   spec_of(unit, seq).nx = 0;
   spec_of(unit, seq).chosen.clear();
   spec_of(unit, seq).pins.clear();
@@ -106,8 +127,7 @@ bool ControlUnit::lpe_adopt(unsigned unit, const SramHeap::Entry& z, sc_time& t,
 }
 
 bool ControlUnit::lpe_choices_hold(unsigned unit, uint32_t tree) const {
-  const Rob& rob = robs_[unit];
-  const Spec& sp = spec_of(unit, rob.head_seq());
+  const Spec& sp = spec_of(unit, rob_occ(unit).head);
   for (size_t i = 0; i < nx_; ++i) {
     const StepX& x = xs_[i];
     if (x.who.tree != tree) continue;
@@ -121,16 +141,15 @@ bool ControlUnit::lpe_choices_hold(unsigned unit, uint32_t tree) const {
 
 uint32_t ControlUnit::lpe_issue_ahead(unsigned unit, uint32_t tree, const sc_time& start) {
   TU& tu = *b_.trees[unit];
-  Rob& rob = robs_[unit];
   const sc_time now = sc_core::sc_time_stamp();
   sc_time tl = std::max(lpe_issue_free_[unit], start) - now;
   float qz[kMaxDims];
-  while (rob.can_issue() && !tu.empty() && lpe_pin_room(rob)) {
+  while (rob_occ(unit).can_issue && !tu.empty() && lpe_pin_room(unit)) {
     tl += cfg_.clock.cycles(cfg_.issue_cycles);
     const SramHeap::Entry s = tu.top_entry(tl);
     if (tu.pop(tl) != TU::Status::Ok) return bus_error("a Tree Unit");
-    const uint64_t seq = rob.tail_seq();
-    rob.allocate(s.slot, s.g, now + tl);
+    uint64_t seq = 0;
+    if (!robs_[unit]->allocate(s.slot, s.g, now + tl, seq)) return rob_error(unit, "an issue");
     lpe_issue_free_[unit] = now + tl;
     Spec& sp = spec_of(unit, seq);
     sp.nx = 0;
@@ -148,7 +167,7 @@ uint32_t ControlUnit::lpe_issue_ahead(unsigned unit, uint32_t tree, const sc_tim
     begin_step();
     for (const auto& v : sp.valid) add_x(v, MinConnectIf::Eligibility{tree, !q_.parents_all_trees});
     if (const uint32_t e = execute_step(false, true, false)) return e;
-    rob.mark_ready(seq, now + step_end(te));
+    if (!robs_[unit]->mark_ready(seq, now + step_end(te))) return rob_error(unit, "a completion");
     xs_.swap(sp.xs);
     sp.nx = nx_;
     sp.chosen.resize(nx_);

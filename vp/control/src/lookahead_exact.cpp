@@ -21,7 +21,7 @@ using accel::Slot;
 using regmap::ErrorCode;
 using sc_core::sc_time;
 using TU = TreeUnitIf;
-using Rob = lpe::ReorderBuffer;
+using Rob = lpe::ReorderBufferIf;
 
 uint32_t ControlUnit::search_exact(sc_time& t) {
   const unsigned K = q_.num_trees;
@@ -43,7 +43,7 @@ uint32_t ControlUnit::search_exact(sc_time& t) {
   const uint64_t spill_share = spill_bytes / K / 8 * 8;
   for (unsigned u = 0; u < K; ++u) {
     b_.trees[u]->begin_heap(spill_share ? q_.heap_spill_addr + uint64_t(u) * spill_share : 0, spill_share);
-    robs_[u].begin(q_.lookahead);
+    robs_[u]->begin(q_.lookahead);
     lpe_issue_free_[u] = now() + t;
   }
   for (Spec& sp : spec_) sp.pins.clear();  // the cache was emptied for this search
@@ -54,14 +54,15 @@ uint32_t ControlUnit::search_exact(sc_time& t) {
       b_.trees[slab(qs)]->push(0.0f, start_slot_, t) != TU::Status::Ok)
     return bus();
   const auto goal_in = [&](unsigned u) {
-    for (uint64_t s = robs_[u].head_seq(); s < robs_[u].tail_seq(); ++s)
-      if (robs_[u].at(s).z == goal_slot_) return true;
+    const Rob::Occupancy o = rob_occ(u);
+    for (uint64_t s = o.head; s < o.tail; ++s)
+      if (rob_entry(u, s).z == goal_slot_) return true;
     return false;
   };
   const auto may_issue = [&](unsigned u) {
-    Rob& r = robs_[u];
-    if (b_.trees[u]->empty() || !r.can_issue() || goal_in(u)) return false;
-    return r.empty() || lpe_pin_room(r);
+    const Rob::Occupancy o = rob_occ(u);
+    if (b_.trees[u]->empty() || !o.can_issue || goal_in(u)) return false;
+    return o.empty() || lpe_pin_room(u);
   };
   sc_time commit_free = now() + t;
   std::vector<unsigned> fresh_slab;  // each new node's slab (its heap)
@@ -77,7 +78,15 @@ uint32_t ControlUnit::search_exact(sc_time& t) {
       sc_time tl = commit_free - now();
       sync(tl);
       const sc_time base = now();
-      tl += cfg_.clock.cycles(cfg_.lpe.validate_cycles);
+      // Every tree's head read at once (a buffer without one takes the same cycles).
+      sc_time tv = tl;
+      for (unsigned u = 0; u < K; ++u) {
+        sc_time tu = tl;
+        Rob::Entry h;
+        robs_[u]->validate(h, tu);
+        tv = std::max(tv, tu);
+      }
+      tl = tv;
       bool ok = true;
       SramHeap::Entry best{};
       for (unsigned u = 0; u < K; ++u) {
@@ -90,15 +99,15 @@ uint32_t ControlUnit::search_exact(sc_time& t) {
       }
       if (!ok) return bus();
       commit_free = base + tl;
-      if (robs_[decided].empty()) {  // the minimum is still in its heap: issue it now
+      if (rob_occ(unsigned(decided)).empty()) {  // the minimum is still in its heap: issue it now
         lpe_issue_free_[decided] = std::max(lpe_issue_free_[decided], commit_free);
         if (const uint32_t e = lpe_issue(unsigned(decided), false, true)) return e;
       }
       continue;
     }
     const unsigned k = unsigned(decided);
-    Rob& rob = robs_[k];
-    const sc_time tc = std::max(rob.head().ready, commit_free);
+    Rob& rob = *robs_[k];
+    const sc_time tc = std::max(rob_entry(k, rob.occupancy().head).ready, commit_free);
     // ---- issues due before the commit (they only move nodes from a heap into its buffer)
     int j = -1;
     for (unsigned u = 0; u < K; ++u)
@@ -111,16 +120,17 @@ uint32_t ControlUnit::search_exact(sc_time& t) {
     sc_time tl = tc - now();
     sync(tl);
     const sc_time base = now();
-    const uint64_t hseq = rob.head_seq();
-    const Rob::Entry head = rob.head();
+    const uint64_t hseq = rob.occupancy().head;
+    const Rob::Entry head = rob_entry(k, hseq);
     Spec& sp = spec_of(k, hseq);
-    for (unsigned u = 0; u < K; ++u) lpe_exact_in_flight_sum_ += robs_[u].empty() ? 0 : 1;
+    for (unsigned u = 0; u < K; ++u) lpe_exact_in_flight_sum_ += rob_occ(u).empty() ? 0 : 1;
     if (head.z == goal_slot_) {
       for (unsigned u = 0; u < K; ++u) {
-        lpe_goal_squashed_ += robs_[u].in_flight() - (u == k ? 1 : 0);
-        for (uint64_t s = robs_[u].head_seq(); s < robs_[u].tail_seq(); ++s) lpe_unpin(spec_of(u, s));
+        const Rob::Occupancy o = rob_occ(u);
+        lpe_goal_squashed_ += o.in_flight() - (u == k ? 1 : 0);
+        for (uint64_t s = o.head; s < o.tail; ++s) lpe_unpin(spec_of(u, s));
       }
-      rob.retire();
+      if (!rob.commit(hseq)) return rob_error(k, "the goal's commit");
       sum_.found = true;
       t = tl;
       return 0;
@@ -157,10 +167,10 @@ uint32_t ControlUnit::search_exact(sc_time& t) {
     // The entry's storage back to its slot.
     valid_.swap(sp.valid);
     xs_.swap(sp.xs);
-    rob.retire();
+    if (!rob.commit(hseq)) return rob_error(k, "a commit");
     if (differs) {
-      ++rob.counters().choice_mismatches;
-      if (const uint32_t e = lpe_flush(k, rob.head_seq(), tl)) return e;
+      ++lpe_c_[k].choice_mismatches;
+      if (const uint32_t e = lpe_flush(k, rob.occupancy().head, tl)) return e;
     }
     commit_free = base + tl;
     // A commit may push into any tree's heap: every tree's next issue goes at its end.

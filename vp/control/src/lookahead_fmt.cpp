@@ -31,7 +31,7 @@ using accel::Slot;
 using regmap::ErrorCode;
 using sc_core::sc_time;
 using TU = TreeUnitIf;
-using Rob = lpe::ReorderBuffer;
+using Rob = lpe::ReorderBufferIf;
 
 // Shared by both policies: an entry's lists stay in the neighbour cache until it commits.
 void ControlUnit::lpe_pin(Spec& sp, Slot z) {
@@ -46,39 +46,36 @@ void ControlUnit::lpe_unpin(Spec& sp) {
   sp.pins.clear();
 }
 
-bool ControlUnit::lpe_pin_room(lpe::ReorderBuffer& rob) {
+bool ControlUnit::lpe_pin_room(unsigned unit) {
   const uint64_t cap = b_.ncache->capacity_entries();
   if (cap == 0 || b_.ncache->pinned_entries() * 100 < cap * cfg_.lpe.pin_share_pct) return true;
-  ++rob.counters().pin_stalls;
+  ++lpe_c_[unit].pin_stalls;
   return false;
 }
 
 uint32_t ControlUnit::lpe_issue(unsigned j, bool reverse, bool goal_stops) {
   TreeUnitIf& tree = *b_.trees[j];
-  Rob& r = robs_[j];
+  Rob& r = *robs_[j];
   const sc_time now = sc_core::sc_time_stamp();
   // (Another tree's issue time may lie before a synchronisation its commit did not wait for.)
   sc_time tl = lpe_issue_free_[j] > now ? lpe_issue_free_[j] - now : sc_core::SC_ZERO_TIME;
   tl += cfg_.clock.cycles(cfg_.issue_cycles);
   const SramHeap::Entry top = tree.top_entry(tl);
   if (tree.pop(tl) != TU::Status::Ok) return bus_error("a Tree Unit");
-  const uint64_t seq = r.tail_seq();
-  r.allocate(top.slot, top.g, now + tl);
+  uint64_t seq = 0;
+  if (!r.allocate(top.slot, top.g, now + tl, seq)) return rob_error(j, "an issue");
   lpe_issue_free_[j] = now + tl;  // the next issue: after this one's pop
   Spec& sp = spec_of(j, seq);
   sp.nx = 0;
   sp.pins.clear();
-  if (goal_stops && top.slot == goal_slot_) {
-    r.mark_ready(seq, now + tl);
-    return 0;
-  }
+  if (goal_stops && top.slot == goal_slot_) return r.mark_ready(seq, now + tl) ? 0 : rob_error(j, "a completion");
   float qz[kMaxDims];
   // z's list is kept: a flushed z is expanded again (and BFMT*'s other tree may expand it).
   if (const uint32_t e = identify_z(top.slot, qz, true, tl)) return e;
   begin_step();
   for (const auto& v : valid_) add_x(v, MinConnectIf::Eligibility{0, false});
   if (const uint32_t e = execute_step(reverse, false, false)) return e;
-  r.mark_ready(seq, now + step_end(tl));
+  if (!r.mark_ready(seq, now + step_end(tl))) return rob_error(j, "a completion");
   // The entry's x's (and their ValidQuery records) move into its slot.
   valid_.swap(sp.valid);
   xs_.swap(sp.xs);
@@ -176,7 +173,7 @@ uint32_t ControlUnit::search_lpe(bool two, sc_time& t) {
       return tree_error();
   }
   for (int k = 0; k < K; ++k) {
-    robs_[k].begin(q_.lookahead);
+    robs_[k]->begin(q_.lookahead);
     lpe_issue_free_[k] = now() + t;  // absolute: the scheduler's clocks survive synchronisation
   }
   for (Spec& sp : spec_) sp.pins.clear();  // the cache was emptied for this search
@@ -186,8 +183,9 @@ uint32_t ControlUnit::search_lpe(bool two, sc_time& t) {
   // FMT*: no issue beyond the goal (while it waits in the buffer; a flush hands it back).
   const auto goal_in_flight = [&] {
     if (two) return false;
-    for (uint64_t s = robs_[0].head_seq(); s < robs_[0].tail_seq(); ++s)
-      if (robs_[0].at(s).z == goal_slot_) return true;
+    const Rob::Occupancy o = rob_occ(0);
+    for (uint64_t s = o.head; s < o.tail; ++s)
+      if (rob_entry(0, s).z == goal_slot_) return true;
     return false;
   };
   const auto use_table = [&](int k) {
@@ -198,19 +196,21 @@ uint32_t ControlUnit::search_lpe(bool two, sc_time& t) {
   // Whether tree k may issue: its heap has a node, its window room, and (beyond the head) the
   // neighbour cache's pins leave room.
   const auto may_issue = [&](int k) {
-    Rob& r = robs_[k];
-    if (tree[k]->empty() || !r.can_issue() || goal_in_flight()) return false;
-    return r.empty() || lpe_pin_room(r);
+    const Rob::Occupancy o = rob_occ(unsigned(k));
+    if (tree[k]->empty() || !o.can_issue || goal_in_flight()) return false;
+    return o.empty() || lpe_pin_room(unsigned(k));
   };
   int turn = 0;  // the tree whose head commits next (BFMT*: F and B alternate)
   for (;;) {
     if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");
-    Rob& rob = robs_[turn];
+    Rob& rob = *robs_[turn];
     int j = -1;  // the issue due first
     for (int k = 0; k < K; ++k)
       if (may_issue(k) && (j < 0 || lpe_issue_free_[k] < lpe_issue_free_[j])) j = k;
-    const bool commit_due = !rob.empty();
-    const sc_time tc = commit_due ? std::max(rob.head().ready, commit_free) : sc_core::SC_ZERO_TIME;
+    const Rob::Occupancy occ = rob.occupancy();
+    const bool commit_due = !occ.empty();
+    const sc_time tc =
+        commit_due ? std::max(rob_entry(unsigned(turn), occ.head).ready, commit_free) : sc_core::SC_ZERO_TIME;
     if (j >= 0 && (!commit_due || lpe_issue_free_[j] <= tc)) {
       // ---- issue and execute on tree j
       use_table(j);
@@ -220,13 +220,15 @@ uint32_t ControlUnit::search_lpe(bool two, sc_time& t) {
     // The turn's tree has nothing to commit and cannot issue: its open set is empty (FMT*: no
     // path; BFMT*: success iff the trees have met).
     if (!commit_due) break;
-    const bool window_full = !tree[turn]->empty() && !rob.can_issue();
-    if (window_full) ++rob.counters().window_full;
+    const bool window_full = !tree[turn]->empty() && !occ.can_issue;
+    lpe::ScheduleCounters& sc = lpe_c_[unsigned(turn)];
+    if (window_full) ++sc.window_full;
     // ---- commit the head of the turn's tree
     sc_time tl = tc - now();
     sync(tl);
     const sc_time base = now();
-    tl += cfg_.clock.cycles(cfg_.lpe.validate_cycles);
+    Rob::Entry validated;
+    rob.validate(validated, tl);  // the head's read (the buffer holds one: commit_due)
     // The sequential loop's checks before an expansion: an exhausted tree, the order check
     // (the head must be its open set's minimum, else the buffer goes back into the heap),
     // BFMT*'s stop rule on both trees' minima.
@@ -234,7 +236,7 @@ uint32_t ControlUnit::search_lpe(bool two, sc_time& t) {
     bool ok = true;
     const SramHeap::Entry top = lpe_top(unsigned(turn), tl, ok);
     if (!ok) return tree_error();
-    if (rob.empty()) {  // flushed: issue restarts from the heap
+    if (rob.occupancy().empty()) {  // flushed: issue restarts from the heap
       commit_free = base + tl;
       lpe_issue_free_[turn] = std::max(lpe_issue_free_[turn], commit_free);
       continue;
@@ -244,14 +246,17 @@ uint32_t ControlUnit::search_lpe(bool two, sc_time& t) {
       if (!ok) return tree_error();
       if (!(top.g + other.g < mt.best)) break;  // the bidirectional Dijkstra stop rule
     }
-    const uint64_t hseq = rob.head_seq();
-    const Rob::Entry head = rob.head();
+    const Rob::Occupancy ho = rob.occupancy();
+    const uint64_t hseq = ho.head;
+    const Rob::Entry head = rob_entry(unsigned(turn), hseq);
     Spec& sp = spec_of(unsigned(turn), hseq);
     if (!two && head.z == goal_slot_) {
-      lpe_goal_squashed_ += rob.tail_seq() - hseq - 1;
-      for (uint64_t s = hseq; s < rob.tail_seq(); ++s) lpe_unpin(spec_of(0, s));
-      rob.flush_from(hseq + 1);
-      rob.retire();
+      lpe_goal_squashed_ += ho.tail - hseq - 1;
+      for (uint64_t s = hseq; s < ho.tail; ++s) lpe_unpin(spec_of(0, s));
+      // The younger entries are dropped, not handed back: the search ends here.
+      const Rob::HandBack drop = [](const Rob::Entry&, sc_time&) { return true; };
+      sc_time tf = sc_core::SC_ZERO_TIME;
+      if (!rob.flush(hseq + 1, drop, tf).ok || !rob.commit(hseq)) return rob_error(0, "the goal's commit");
       sum_.found = true;
       t = tl;
       return 0;
@@ -272,16 +277,16 @@ uint32_t ControlUnit::search_lpe(bool two, sc_time& t) {
     // The entry's storage back to its slot.
     valid_.swap(sp.valid);
     xs_.swap(sp.xs);
-    rob.retire();
+    if (!rob.commit(hseq)) return rob_error(unsigned(turn), "a commit");
     if (differs) {
-      ++rob.counters().choice_mismatches;
-      if (const uint32_t e = lpe_flush(unsigned(turn), rob.head_seq(), tl)) return e;
+      ++sc.choice_mismatches;
+      if (const uint32_t e = lpe_flush(unsigned(turn), rob.occupancy().head, tl)) return e;
     }
     commit_free = base + tl;
     // The tree's next issue goes at the commit's end: every issue due before the commit's start
     // ran before it, and a later one waits for the heap the commit pushes into.
     if (window_full && lpe_issue_free_[turn] < commit_free)
-      rob.counters().window_full_cycles += cfg_.clock.cycles_between(lpe_issue_free_[turn], commit_free);
+      sc.window_full_cycles += cfg_.clock.cycles_between(lpe_issue_free_[turn], commit_free);
     lpe_issue_free_[turn] = std::max(lpe_issue_free_[turn], commit_free);
     t = tl;
     if (two) turn = 1 - turn;  // the swap strategy: the trees alternate every expansion

@@ -105,7 +105,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
   const bool tracking = q_.split_histogram;
   mq.tracker = tracking ? b_.split : nullptr;
   m.begin(mq);
-  for (lpe::ReorderBuffer& r : robs_) r.begin(q_.lookahead);
+  for (lpe::ReorderBufferIf* r : robs_) r->begin(q_.lookahead);
   for (Spec& sp : spec_) sp.pins.clear();  // the cache was emptied for this search
   std::fill(lpe_issue_free_.begin(), lpe_issue_free_.end(), sc_core::SC_ZERO_TIME);
   const bool lpe = q_.lookahead > 0;
@@ -179,7 +179,7 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       for (const toolbox::ManagerTop& z : Z) {
         const unsigned u = unsigned(m.tree(z.tree).unit);
         lpe_hit[u] = lpe_adopt(u, SramHeap::Entry{z.g, z.z}, t, ok) ? 1 : 0;
-        if (lpe_hit[u]) ++robs_[u].counters().hits;
+        if (lpe_hit[u]) ++lpe_c_[u].hits;
       }
       if (!ok) return bus();
     }
@@ -270,8 +270,8 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       for (const toolbox::ManagerTop& z : Z) {
         const unsigned u = unsigned(m.tree(z.tree).unit);
         if (!lpe_mismatch[u]) continue;
-        ++robs_[u].counters().choice_mismatches;
-        if (const uint32_t e = lpe_flush(u, robs_[u].head_seq(), t)) return e;
+        ++lpe_c_[u].choice_mismatches;
+        if (const uint32_t e = lpe_flush(u, rob_occ(u).head, t)) return e;
       }
     }
     // Step 1: each expanded tree tries a split while fewer than NUM_TREES trees live. The

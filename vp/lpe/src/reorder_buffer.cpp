@@ -7,7 +7,8 @@
 
 namespace arborist::vp::lpe {
 
-ReorderBuffer::ReorderBuffer(const Config& c) : cfg_(c), ring_(std::max<uint32_t>(1, capacity_of(c))) {}
+ReorderBuffer::ReorderBuffer(sc_core::sc_module_name name, const Config& c)
+    : ReorderBufferBase(name, c), ring_(capacity()) {}
 
 void ReorderBuffer::begin(uint32_t lookahead) {
   lookahead_ = std::min<uint32_t>(lookahead, capacity() - 1);
@@ -15,55 +16,78 @@ void ReorderBuffer::begin(uint32_t lookahead) {
   for (Entry& e : ring_) e = Entry{};
 }
 
-ReorderBuffer::Entry& ReorderBuffer::allocate(accel::Slot z, float g, const sc_core::sc_time& t) {
-  Entry& e = at(t_seq_);
-  e.seq = t_seq_;
+ReorderBufferIf::Occupancy ReorderBuffer::occupancy() { return Occupancy{h_seq_, t_seq_, can_issue()}; }
+
+bool ReorderBuffer::read(uint64_t seq, Entry& out) {
+  if (!held(seq)) return false;
+  out = ring_[seq % ring_.size()];
+  return true;
+}
+
+bool ReorderBuffer::allocate(accel::Slot z, float g, const sc_core::sc_time& at, uint64_t& seq) {
+  if (!can_issue()) return false;
+  Entry& e = ring_[t_seq_ % ring_.size()];
+  e.seq = seq = t_seq_;
   e.z = z;
   e.g = g;
   e.state = State::Issued;
-  e.issued = e.ready = t;
+  e.issued = e.ready = at;
   if (t_seq_ > 0 && t_seq_ % ring_.size() == 0) ++c_.wraps;
   ++t_seq_;
   ++c_.issued;
   c_.peak_in_flight = std::max<uint64_t>(c_.peak_in_flight, t_seq_ - h_seq_);
-  return e;
+  return true;
 }
 
-void ReorderBuffer::mark_ready(uint64_t seq, const sc_core::sc_time& t) {
-  Entry& e = at(seq);
+bool ReorderBuffer::mark_ready(uint64_t seq, const sc_core::sc_time& at) {
+  if (!held(seq)) return false;
+  Entry& e = ring_[seq % ring_.size()];
   e.state = State::Ready;
-  e.ready = t;
+  e.ready = at;
+  return true;
 }
 
-void ReorderBuffer::retire() {
-  head().state = State::Free;
+bool ReorderBuffer::validate(Entry& head, sc_core::sc_time& t) {
+  t += cfg_.clock.cycles(cfg_.validate_cycles);
+  return read(h_seq_, head);
+}
+
+bool ReorderBuffer::commit(uint64_t seq) {
+  if (seq != h_seq_ || !held(seq) || ring_[seq % ring_.size()].state != State::Ready) return false;
   ++h_seq_;
   ++c_.committed;
+  return true;
 }
 
-uint64_t ReorderBuffer::flush_from(uint64_t seq) {
-  const uint64_t n = t_seq_ > seq ? t_seq_ - seq : 0;
-  for (uint64_t s = seq; s < t_seq_; ++s) at(s).state = State::Free;
-  if (n) t_seq_ = seq;
+ReorderBufferIf::FlushResult ReorderBuffer::flush(uint64_t from, const HandBack& back, sc_core::sc_time& t) {
+  if (from < h_seq_ || from > t_seq_) return FlushResult{};
+  for (uint64_t s = from; s < t_seq_; ++s) {
+    t += cfg_.clock.cycles(cfg_.flush_cycles);
+    const Entry e = ring_[s % ring_.size()];
+    if (!back(e, t)) return FlushResult{};
+  }
+  const uint64_t n = t_seq_ - from;
+  t_seq_ = from;
   c_.flushed += n;
-  return n;
+  return FlushResult{true, n};
 }
 
-void ReorderBuffer::add_counters(const Counters& c, CounterList& list, const std::string& p) {
+void ReorderBufferBase::add_counters(const Counters& c, const ScheduleCounters& s, CounterList& list,
+                                     const std::string& p) {
   list.add(p + ".issued", c.issued);
   list.add(p + ".committed", c.committed);
   list.add(p + ".flushed", c.flushed);
-  list.add(p + ".order_mismatches", c.order_mismatches);
-  list.add(p + ".choice_mismatches", c.choice_mismatches);
-  list.add(p + ".window_full", c.window_full);
-  list.add(p + ".window_full_cycles", c.window_full_cycles);
+  list.add(p + ".order_mismatches", s.order_mismatches);
+  list.add(p + ".choice_mismatches", s.choice_mismatches);
+  list.add(p + ".window_full", s.window_full);
+  list.add(p + ".window_full_cycles", s.window_full_cycles);
   list.add(p + ".peak_in_flight", c.peak_in_flight);
   list.add(p + ".wraps", c.wraps);
-  list.add(p + ".hits", c.hits);
-  list.add(p + ".pin_stalls", c.pin_stalls);
+  list.add(p + ".hits", s.hits);
+  list.add(p + ".pin_stalls", s.pin_stalls);
 }
 
-void ReorderBuffer::declare_params(ParamSet& p, const std::string& n) {
+void ReorderBufferBase::declare_params(ParamSet& p, const std::string& n) {
   const Config d;
   p.declare(n + ".enabled", d.enabled ? "true" : "false", "bool",
             "Look-ahead Planning Engine: a reorder buffer per Tree Unit (CAPS.MAX_LOOKAHEAD > 0)");
@@ -80,7 +104,7 @@ void ReorderBuffer::declare_params(ParamSet& p, const std::string& n) {
             ParamSet::Range::integer(1, 100));
 }
 
-ReorderBuffer::Config ReorderBuffer::read_params(const ParamSet& p, const std::string& n) {
+ReorderBufferBase::Config ReorderBufferBase::read_params(const ParamSet& p, const std::string& n) {
   Config c;
   c.enabled = p.get_bool(n + ".enabled");
   c.rob_bytes = p.get_unsigned(n + ".rob_bytes");

@@ -17,6 +17,7 @@
 #include "arborist/vp/memory/dma.hpp"
 #include "arborist/vp/kdtree/batch_sampler.hpp"
 #include "arborist/vp/kdtree/kd_subsystem.hpp"
+#include "arborist/vp/lpe/reorder_buffer.hpp"
 #include "arborist/vp/memory/memory_front.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
@@ -38,6 +39,7 @@ class SplitDetectorRtl;
 class TreeUnitRtl;
 class QueryIdentifierRtl;
 class MinConnectRtl;
+class ReorderBufferRtl;
 }
 
 namespace arborist::vp {
@@ -103,6 +105,10 @@ class ArboristAccel : public sc_core::sc_module {
   std::unique_ptr<rtl::QueryIdentifierRtl> qid_rtl;  // accel.pqr.qid.model=rtl: the one the control layer uses
   std::vector<rtl::TreeUnitRtl*> trees_rtl;  // accel.tree.model=rtl: the Tree Units (in `trees`), else none
   sc_core::sc_vector<TreeUnitBase> trees;    // the Tree Units (TreeUnit, or TreeUnitRtl), sized by Config::tree_units
+  // The LPE's reorder buffers, one per Tree Unit (ReorderBuffer, or ReorderBufferRtl with
+  // accel.lpe.rob.model=rtl, then also in robs_rtl).
+  std::vector<rtl::ReorderBufferRtl*> robs_rtl;
+  sc_core::sc_vector<lpe::ReorderBufferBase> robs;
   toolbox::ArboristManager manager;
   toolbox::SplitDetector split;
   std::unique_ptr<rtl::SplitDetectorRtl> split_rtl;  // accel.split.model=rtl: the one the control layer uses

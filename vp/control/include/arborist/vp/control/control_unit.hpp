@@ -78,6 +78,8 @@ class ControlUnit : public sc_core::sc_module {
     toolbox::SplitDetectorIf* split;
     toolbox::CommitArbiterIf* arbiter;
     kdtree::BatchSamplerIf* sampler;  // IAFMT*/IABFMT*: re-sampling between iterations
+    // The reorder buffers, one per Tree Unit (at least one), all of Config::lpe's capacity.
+    std::vector<lpe::ReorderBufferIf*> robs;
   };
   struct Config {
     accel::Clock clock;
@@ -351,13 +353,18 @@ class ControlUnit : public sc_core::sc_module {
   void lpe_pin(Spec& sp, accel::Slot z);
   void lpe_unpin(Spec& sp);
   // Whether the pins leave room for another entry's lists (else issue stalls, counted).
-  bool lpe_pin_room(lpe::ReorderBuffer& rob);
-  std::vector<lpe::ReorderBuffer> robs_;
+  bool lpe_pin_room(unsigned unit);
+  // Unit `unit`'s buffer entry `seq` (a copy; h_seq <= seq < t_seq) and its occupancy.
+  lpe::ReorderBufferIf::Entry rob_entry(unsigned unit, uint64_t seq) const;
+  lpe::ReorderBufferIf::Occupancy rob_occ(unsigned unit) const { return robs_[unit]->occupancy(); }
+  // A transaction unit's buffer refused (the scheduler left its protocol): reported, a bus error.
+  uint32_t rob_error(unsigned unit, const char* what);
+  std::vector<lpe::ReorderBufferIf*> robs_;
+  std::vector<lpe::ScheduleCounters> lpe_c_;  // per unit
+  uint32_t rob_cap_ = 1;
   std::vector<Spec> spec_;  // per unit, per entry: spec_of
-  Spec& spec_of(unsigned unit, uint64_t seq) { return spec_[unit * robs_[0].capacity() + seq % robs_[0].capacity()]; }
-  const Spec& spec_of(unsigned unit, uint64_t seq) const {
-    return spec_[unit * robs_[0].capacity() + seq % robs_[0].capacity()];
-  }
+  Spec& spec_of(unsigned unit, uint64_t seq) { return spec_[unit * rob_cap_ + seq % rob_cap_]; }
+  const Spec& spec_of(unsigned unit, uint64_t seq) const { return spec_[unit * rob_cap_ + seq % rob_cap_]; }
   // lpe_validate's state reads of the head's x's (reused from commit to commit).
   std::vector<TreeUnitIf::ReadRequest> state_rd_req_;
   std::vector<TreeUnitIf::ReadResponse> state_rd_resp_;
