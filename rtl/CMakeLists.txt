@@ -204,3 +204,37 @@ verilate(arborist_rtl PREFIX Vmin_connect_tieflip TOP_MODULE min_connect TRACE_F
 verilate(arborist_rtl PREFIX Vmin_connect_slow TOP_MODULE min_connect TRACE_FST SOURCES ${_minc_sources}
          VERILATOR_ARGS ${_common_args} -GII=${ARBORIST_RTL_MINC_SLOW_II}
                         -GCOMPARE_CYCLES=${ARBORIST_RTL_MINC_SLOW_COMPARE_CYCLES} -GLANES=${ARBORIST_RTL_MINC_LANES})
+# The LPE's reorder buffer (one per Tree Unit): its entries and its validate and per-entry flush
+# cycles are fixed when it is Verilated, to the chip's defaults
+# (accel.lpe.{rob_bytes / entry_bytes, validate_cycles, flush_cycles}).
+set(ARBORIST_RTL_ROB_DEPTH 16)
+set(ARBORIST_RTL_ROB_VALIDATE_CYCLES 1)
+set(ARBORIST_RTL_ROB_FLUSH_CYCLES 1)
+# The test-only Small build: a ring of five (not a power of two) and slower stages, the
+# calibration's second point.
+set(ARBORIST_RTL_ROB_SMALL_DEPTH 5)
+set(ARBORIST_RTL_ROB_SMALL_VALIDATE_CYCLES 2)
+set(ARBORIST_RTL_ROB_SMALL_FLUSH_CYCLES 3)
+set(_rob_sources ${CMAKE_CURRENT_SOURCE_DIR}/lpe/reorder_buffer.sv)
+set(_rob_params -GDEPTH=${ARBORIST_RTL_ROB_DEPTH} -GVALIDATE_CYCLES=${ARBORIST_RTL_ROB_VALIDATE_CYCLES}
+                -GFLUSH_CYCLES=${ARBORIST_RTL_ROB_FLUSH_CYCLES})
+target_sources(arborist_rtl PRIVATE transactors/src/reorder_buffer_rtl.cpp)
+target_link_libraries(arborist_rtl PUBLIC arborist_vp_lpe)
+target_compile_definitions(arborist_rtl PRIVATE
+  ARBORIST_RTL_ROB_DEPTH=${ARBORIST_RTL_ROB_DEPTH} ARBORIST_RTL_ROB_VALIDATE_CYCLES=${ARBORIST_RTL_ROB_VALIDATE_CYCLES}
+  ARBORIST_RTL_ROB_FLUSH_CYCLES=${ARBORIST_RTL_ROB_FLUSH_CYCLES} ARBORIST_RTL_ROB_SMALL_DEPTH=${ARBORIST_RTL_ROB_SMALL_DEPTH}
+  ARBORIST_RTL_ROB_SMALL_VALIDATE_CYCLES=${ARBORIST_RTL_ROB_SMALL_VALIDATE_CYCLES}
+  ARBORIST_RTL_ROB_SMALL_FLUSH_CYCLES=${ARBORIST_RTL_ROB_SMALL_FLUSH_CYCLES})
+verilate(arborist_rtl PREFIX Vreorder_buffer TOP_MODULE reorder_buffer TRACE_FST
+         SOURCES ${_rob_sources} VERILATOR_ARGS ${_common_args} ${_rob_params})
+arborist_rtl_synth(BLOCK lpe.rob TOP reorder_buffer AREA_BLOCK fifos.arborist SOURCES ${_rob_sources}
+                   PARAMS ${_rob_params}
+                   SMALL_PARAMS DEPTH=4 SMALL_MIN_FLOPS 332)  # 4 x 65 entry bits, the 64-bit head, count, L, index
+# The test-only broken build: issue allows L + 1 entries beyond the head (the co-verification must
+# catch it).
+verilate(arborist_rtl PREFIX Vreorder_buffer_offbyone TOP_MODULE reorder_buffer TRACE_FST
+         SOURCES ${_rob_sources} VERILATOR_ARGS ${_common_args} ${_rob_params} -GOFF_BY_ONE=1)
+verilate(arborist_rtl PREFIX Vreorder_buffer_small TOP_MODULE reorder_buffer TRACE_FST
+         SOURCES ${_rob_sources} VERILATOR_ARGS ${_common_args} -GDEPTH=${ARBORIST_RTL_ROB_SMALL_DEPTH}
+                        -GVALIDATE_CYCLES=${ARBORIST_RTL_ROB_SMALL_VALIDATE_CYCLES}
+                        -GFLUSH_CYCLES=${ARBORIST_RTL_ROB_SMALL_FLUSH_CYCLES})

@@ -242,6 +242,9 @@ if(TARGET arborist-vp)
   cli_test(vp_rtl_min_connect_needs_the_cache 2
            "error: .*min_connect_rtl: accel.pqr.ncache.enabled=false: the RTL Min-Connect Unit takes the edge costs"
            ${VP} run --workload 2d-maze --samples 300 --preset asic-tigris --rtl min_connect)
+  cli_test(vp_rtl_rob_refuses_another_ring 2
+           "error: .*rob_0: accel.lpe.rob_bytes=256: the RTL reorder buffer is built with 16 entries"
+           ${VP} run --workload 2d-maze --samples 300 --rtl lpe.rob --set accel.lpe.rob_bytes=256)
   cli_test(vp_rtl_empty_name 2 "error: --rtl arbiter,: an empty block name \\(blocks with RTL: .*arbiter"
            ${VP} run --workload 2d-maze --rtl arbiter,)
   cli_test(vp_wave_needs_rtl 2

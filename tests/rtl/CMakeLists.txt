@@ -56,7 +56,7 @@ set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)
 add_test(NAME rtl.wave.all
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_all
-                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect "--split histogram")
+                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect,lpe.rob "--split histogram")
 set_tests_properties(rtl.wave.all PROPERTIES TIMEOUT 300 LABELS rtl)
 
 # The same for the Balance FIFO, on the Toolbox preset (which has it on).
@@ -122,3 +122,21 @@ add_test(NAME rtl.wave.min_connect
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_min_connect min_connect)
 set_tests_properties(rtl.wave.min_connect PROPERTIES TIMEOUT 300 LABELS rtl)
+
+# The LPE's reorder buffer: co-verification against its TLM model; the whole chip with its RTL on
+# the five workloads with the LPE on (the Toolbox preset has it off: there the buffers only start
+# queries; map seed 2, on which each workload finds its path at these N), with Arborist and, on the
+# LPE's other schedulers, FMT*, BFMT* and the exact mode (the commit stage's head reads are theirs),
+# each run required to have issued, committed and flushed through the RTL; its waveform alone.
+arborist_test(rtl_reorder_buffer_test SOURCES reorder_buffer_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
+foreach(planner arborist fmt bfmt arborist-exact)
+  arborist_chip_rtl(rob.${planner} lpe.rob "--set accel.lpe.enabled=true --map-seed 2")
+  foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
+    set_property(TEST chip.rtl.rob.${planner}.${wl} PROPERTY ENVIRONMENT ARBORIST_CHIP_PLANNER=${planner}
+                 "ARBORIST_CHIP_NONZERO=accel.lpe.rob.issued accel.lpe.rob.committed accel.lpe.rob.flushed")
+  endforeach()
+endforeach()
+add_test(NAME rtl.wave.lpe.rob
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_rob lpe.rob "--set accel.lpe.enabled=true")
+set_tests_properties(rtl.wave.lpe.rob PROPERTIES TIMEOUT 300 LABELS rtl)

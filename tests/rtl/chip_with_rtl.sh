@@ -4,13 +4,14 @@
 # in (accel.<block>.model=rtl; all: --rtl all, every block that has RTL), and requires the same
 # path, cost, cycles and counters. Results are read through the schema (arborist-json), never
 # by matching their text. FLAGS (one word list, e.g. "--split histogram --map FILE") go to both
-# runs.
+# runs. ARBORIST_CHIP_PLANNER, when set, is the planner instead of Arborist; ARBORIST_CHIP_NONZERO,
+# a list of counters (accel.lpe.rob.issued ...) the RTL run must have made non-zero (the block ran).
 set -u
 vp=$1; json=$2; wl=$3; blocks=$4; flags=${5:-}
 case "$wl" in 5d-*) n=1500 ;; 7d-*) n=600 ;; *) n=3000 ;; esac
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-q="--workload $wl --samples $n --seed 3 --planner arborist --preset asic-tigris+pqr+toolbox --quiet $flags"
+q="--workload $wl --samples $n --seed 3 --planner ${ARBORIST_CHIP_PLANNER:-arborist} --preset asic-tigris+pqr+toolbox --quiet $flags"
 sets=""
 if [ "$blocks" = all ]; then
   sets="--rtl all"
@@ -29,6 +30,10 @@ for f in path path_cost cycles counters; do
     echo "FAIL: $wl: $f differs with the RTL of $blocks"
     rc=1
   fi
+done
+for c in ${ARBORIST_CHIP_NONZERO:-}; do
+  v=$("$json" get "$tmp/rtl.json" "counters.$c") || { echo "FAIL: counter $c unreadable"; exit 1; }
+  [ "$v" -gt 0 ] || { echo "FAIL: $wl: $c is $v: the RTL of $blocks was not exercised"; rc=1; }
 done
 [ "$rc" = 0 ] && echo "$wl, RTL of $blocks: path, cost $("$json" get "$tmp/rtl.json" path_cost), cycles $("$json" get "$tmp/rtl.json" cycles) and counters equal the all-TLM chip's"
 exit $rc

@@ -9,6 +9,7 @@
 #include "arborist/rtl/tree_unit_rtl.hpp"
 #include "arborist/rtl/query_identifier_rtl.hpp"
 #include "arborist/rtl/min_connect_rtl.hpp"
+#include "arborist/rtl/reorder_buffer_rtl.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -55,12 +56,14 @@ bool is_rtl(const ArboristAccel::Config& c, const std::string& block) {
 
 const std::vector<std::string>& ArboristAccel::model_blocks() {
   static const std::vector<std::string> b = {"kd",        "pqr.ncache", "pqr.bfifo", "pqr.qid", "tree",   "min_connect",
-                                             "collision", "split",      "arbiter",   "manager", "dma",    "sampler"};
+                                             "collision", "split",      "arbiter",   "manager", "dma",    "sampler",
+                                             "lpe.rob"};
   return b;
 }
 
 const std::vector<std::string>& ArboristAccel::rtl_blocks() {
-  static const std::vector<std::string> b = {"pqr.bfifo", "split", "arbiter", "tree", "pqr.qid", "min_connect"};
+  static const std::vector<std::string> b = {"pqr.bfifo", "split",       "arbiter", "tree",
+                                             "pqr.qid",   "min_connect", "lpe.rob"};
   return b;
 }
 
@@ -84,6 +87,7 @@ std::vector<ArboristAccel::ActiveRtl> ArboristAccel::rtl_blocks_active() const {
   if (!trees_rtl.empty()) v.push_back({"tree", trees_rtl[0]});  // --wave: unit 0
   if (qid_rtl) v.push_back({"pqr.qid", qid_rtl.get()});
   if (min_connect_rtl) v.push_back({"min_connect", min_connect_rtl.get()});
+  if (!robs_rtl.empty()) v.push_back({"lpe.rob", robs_rtl[0]});  // --wave: unit 0
   return v;
 }
 
@@ -137,7 +141,9 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
            [this, &cfg](const char* n, size_t) -> lpe::ReorderBufferBase* {
              lpe::ReorderBufferBase::Config rc = cfg.control.lpe;
              rc.clock = cfg.clock;
-             return new lpe::ReorderBuffer(n, rc);
+             if (!is_rtl(cfg, "lpe.rob")) return new lpe::ReorderBuffer(n, rc);
+             robs_rtl.push_back(new rtl::ReorderBufferRtl(n, rc));
+             return robs_rtl.back();
            }),
       manager("manager", cfg.manager),
       split("split", cfg.split),
