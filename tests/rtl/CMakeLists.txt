@@ -69,6 +69,8 @@ arborist_chip_rtl(qid pqr.qid)
 # data folder has them, on the paper's real maps.
 set(_real_maps 2d-city=boston_city/Boston_0_1024.map 2d-maze=maze512/maze512-32-9.map
                3d-drone=octomap_geb079/geb079.bt 5d-arm=rtrbench_arm/Map-C.txt 7d-arm=rtrbench_arm/Map-C.txt)
+# The real maze's corridors need more samples than the default 3000 for a path (seed 1).
+set(_real_n_2d-maze "--samples 10000")
 arborist_chip_rtl(all all "--split histogram")
 foreach(entry ${_real_maps})
   string(REPLACE "=" ";" entry ${entry})
@@ -78,7 +80,7 @@ foreach(entry ${_real_maps})
     add_test(NAME chip.rtl.all.real.${wl}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
                      $<TARGET_FILE:arborist-json> ${wl} all
-                     "--split histogram --map ${ARBORIST_WORKLOAD_DATA}/${map}")
+                     "--split histogram --map ${ARBORIST_WORKLOAD_DATA}/${map} ${_real_n_${wl}}")
     set_tests_properties(chip.rtl.all.real.${wl} PROPERTIES TIMEOUT 900 LABELS "rtl;chip;real-data")
   endif()
 endforeach()
