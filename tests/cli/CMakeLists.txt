@@ -246,6 +246,9 @@ if(TARGET arborist-vp)
            "error: .*qf_rtl: accel.kd.hqd.filter_cycles=2: the RTL Query Filter is built with 1"
            ${VP} run --workload 2d-maze --samples 300 --set accel.kd.hqd.enabled=true
            --set accel.kd.hqd.filter_cycles=2 --rtl kd.hqd.qf)
+  cli_test(vp_rtl_rob_refuses_another_ring 2
+           "error: .*rob_0: accel.lpe.rob_bytes=256: the RTL reorder buffer is built with 16 entries"
+           ${VP} run --workload 2d-maze --samples 300 --rtl lpe.rob --set accel.lpe.rob_bytes=256)
   cli_test(vp_rtl_empty_name 2 "error: --rtl arbiter,: an empty block name \\(blocks with RTL: .*arbiter"
            ${VP} run --workload 2d-maze --rtl arbiter,)
   cli_test(vp_wave_needs_rtl 2

@@ -56,7 +56,7 @@ set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)
 add_test(NAME rtl.wave.all
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_all
-                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect,kd.hqd.qf
+                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect,lpe.rob,kd.hqd.qf
                  "--split histogram --set accel.kd.hqd.enabled=true")
 set_tests_properties(rtl.wave.all PROPERTIES TIMEOUT 300 LABELS rtl)
 
@@ -70,6 +70,8 @@ arborist_chip_rtl(qid pqr.qid)
 # data folder has them, on the paper's real maps.
 set(_real_maps 2d-city=boston_city/Boston_0_1024.map 2d-maze=maze512/maze512-32-9.map
                3d-drone=octomap_geb079/geb079.bt 5d-arm=rtrbench_arm/Map-C.txt 7d-arm=rtrbench_arm/Map-C.txt)
+# The real maze's corridors need more samples than the default 3000 for a path (seed 1).
+set(_real_n_2d-maze "--samples 10000")
 arborist_chip_rtl(all all "--split histogram")
 foreach(entry ${_real_maps})
   string(REPLACE "=" ";" entry ${entry})
@@ -79,7 +81,7 @@ foreach(entry ${_real_maps})
     add_test(NAME chip.rtl.all.real.${wl}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
                      $<TARGET_FILE:arborist-json> ${wl} all
-                     "--split histogram --map ${ARBORIST_WORKLOAD_DATA}/${map}")
+                     "--split histogram --map ${ARBORIST_WORKLOAD_DATA}/${map} ${_real_n_${wl}}")
     set_tests_properties(chip.rtl.all.real.${wl} PROPERTIES TIMEOUT 900 LABELS "rtl;chip;real-data")
   endif()
 endforeach()
@@ -124,26 +126,42 @@ add_test(NAME rtl.wave.min_connect
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_min_connect min_connect)
 set_tests_properties(rtl.wave.min_connect PROPERTIES TIMEOUT 300 LABELS rtl)
 
+# The LPE's reorder buffer: co-verification against its TLM model; the whole chip with its RTL on
+# the five workloads with the LPE on (the Toolbox preset has it off: there the buffers only start
+# queries; map seed 2, on which each workload finds its path at these N), with Arborist and, on the
+# LPE's other schedulers, FMT*, BFMT* and the exact mode (the commit stage's head reads are theirs),
+# each run required to have issued, committed and flushed through the RTL; its waveform alone.
+arborist_test(rtl_reorder_buffer_test SOURCES reorder_buffer_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
+foreach(planner arborist fmt bfmt arborist-exact)
+  arborist_chip_rtl(rob.${planner} lpe.rob "--set accel.lpe.enabled=true --map-seed 2")
+  foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
+    set_property(TEST chip.rtl.rob.${planner}.${wl} PROPERTY ENVIRONMENT ARBORIST_CHIP_PLANNER=${planner}
+                 "ARBORIST_CHIP_NONZERO=accel.lpe.rob.issued accel.lpe.rob.committed accel.lpe.rob.flushed")
+  endforeach()
+endforeach()
+add_test(NAME rtl.wave.lpe.rob
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_rob lpe.rob "--set accel.lpe.enabled=true")
+set_tests_properties(rtl.wave.lpe.rob PROPERTIES TIMEOUT 300 LABELS rtl)
+
 # The Query Filter (the Hierarchical Query Distributor's Query History): co-verification against
 # its TLM model; the whole chip with its RTL and the distributor on (the Toolbox preset has it
-# off), its lookups counted; its waveform alone.
+# off), on the Toolbox preset and on the paper's design point (arborist-accel: the Look-ahead
+# Planning Engine's speculative queries too), alone and with every RTL block (chip.rtl.all.* has
+# the distributor off: the filter is only cleared there), each run required to have looked up,
+# hit and recorded through the RTL; its waveform alone.
 set(_hqd "--set accel.kd.hqd.enabled=true")
+set(_qf_nonzero "ARBORIST_CHIP_NONZERO=accel.kd.hqd.qf.lookups accel.kd.hqd.qf.hits accel.kd.hqd.qf.records")
 arborist_test(rtl_query_filter_test SOURCES query_filter_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
-arborist_chip_rtl(qf kd.hqd.qf ${_hqd} accel.kd.hqd.qf.lookups)
-# The same on the paper's design point (arborist-accel: the Look-ahead Planning Engine's
-# speculative queries too).
-arborist_chip_rtl(qf_paper kd.hqd.qf "--preset arborist-accel" accel.kd.hqd.qf.lookups)
-# 2d-city at the default seed 3 finds no path (five queries); at seed 1 it plans 3,000 samples.
-add_test(NAME chip.rtl.qf.2d-city.seed1
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                 $<TARGET_FILE:arborist-json> 2d-city kd.hqd.qf "--seed 1 ${_hqd}" accel.kd.hqd.qf.hits)
-set_tests_properties(chip.rtl.qf.2d-city.seed1 PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
-# Every block's RTL at once with the distributor on (chip.rtl.all.* has it off: the filter is
-# built there but never looked up).
+arborist_chip_rtl(qf kd.hqd.qf ${_hqd})
+arborist_chip_rtl(qf_paper kd.hqd.qf "--preset arborist-accel")
+foreach(wl 2d-city 2d-maze 3d-drone 5d-arm 7d-arm)
+  set_property(TEST chip.rtl.qf.${wl} chip.rtl.qf_paper.${wl} PROPERTY ENVIRONMENT ${_qf_nonzero})
+endforeach()
 add_test(NAME chip.rtl.all_hqd.2d-maze
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chip_with_rtl.sh $<TARGET_FILE:arborist-vp>
-                 $<TARGET_FILE:arborist-json> 2d-maze all "--split histogram ${_hqd}" accel.kd.hqd.qf.lookups)
-set_tests_properties(chip.rtl.all_hqd.2d-maze PROPERTIES TIMEOUT 600 LABELS "rtl;chip")
+                 $<TARGET_FILE:arborist-json> 2d-maze all "--split histogram ${_hqd}")
+set_tests_properties(chip.rtl.all_hqd.2d-maze PROPERTIES TIMEOUT 600 LABELS "rtl;chip" ENVIRONMENT ${_qf_nonzero})
 add_test(NAME rtl.wave.kd.hqd.qf
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_qf kd.hqd.qf ${_hqd})

@@ -10,6 +10,7 @@
 #include "arborist/rtl/query_identifier_rtl.hpp"
 #include "arborist/rtl/min_connect_rtl.hpp"
 #include "arborist/rtl/query_filter_rtl.hpp"
+#include "arborist/rtl/reorder_buffer_rtl.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -57,13 +58,13 @@ bool is_rtl(const ArboristAccel::Config& c, const std::string& block) {
 const std::vector<std::string>& ArboristAccel::model_blocks() {
   static const std::vector<std::string> b = {"kd",      "kd.hqd.qf",   "pqr.ncache", "pqr.bfifo", "pqr.qid",
                                              "tree",    "min_connect", "collision",  "split",     "arbiter",
-                                             "manager", "dma",         "sampler"};
+                                             "manager", "dma",         "sampler",    "lpe.rob"};
   return b;
 }
 
 const std::vector<std::string>& ArboristAccel::rtl_blocks() {
-  static const std::vector<std::string> b = {"pqr.bfifo", "split",       "arbiter",  "tree",
-                                             "pqr.qid",   "min_connect", "kd.hqd.qf"};
+  static const std::vector<std::string> b = {"pqr.bfifo", "split",       "arbiter", "tree",
+                                             "pqr.qid",   "min_connect", "lpe.rob", "kd.hqd.qf"};
   return b;
 }
 
@@ -87,6 +88,7 @@ std::vector<ArboristAccel::ActiveRtl> ArboristAccel::rtl_blocks_active() const {
   if (!trees_rtl.empty()) v.push_back({"tree", trees_rtl[0]});  // --wave: unit 0
   if (qid_rtl) v.push_back({"pqr.qid", qid_rtl.get()});
   if (min_connect_rtl) v.push_back({"min_connect", min_connect_rtl.get()});
+  if (!robs_rtl.empty()) v.push_back({"lpe.rob", robs_rtl[0]});  // --wave: unit 0
   if (qf_rtl) v.push_back({"kd.hqd.qf", qf_rtl.get()});
   return v;
 }
@@ -111,8 +113,10 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
   kd.hqd.use_filter(*qf);
   std::vector<TreeUnitIf*> units;
   for (TreeUnitBase& u : trees) units.push_back(&u);
-  return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, bf,     qi,
-                             units,    mc,       &collision,  &manager,    sd,      arb,      &sampler};
+  std::vector<lpe::ReorderBufferIf*> rbs;
+  for (lpe::ReorderBufferBase& r : robs) rbs.push_back(&r);
+  return ControlUnit::Blocks{&regs, &dma, &points,    &point_sram, &kd, &ncache, bf,       qi,
+                             units, mc,   &collision, &manager,    sd,  arb,     &sampler, rbs};
 }
 
 ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
@@ -140,6 +144,14 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
               trees_rtl.push_back(new rtl::TreeUnitRtl(n, cfg.tree));
               return trees_rtl.back();
             }),
+      robs("rob", std::max(1u, cfg.tree_units),
+           [this, &cfg](const char* n, size_t) -> lpe::ReorderBufferBase* {
+             lpe::ReorderBufferBase::Config rc = cfg.control.lpe;
+             rc.clock = cfg.clock;
+             if (!is_rtl(cfg, "lpe.rob")) return new lpe::ReorderBuffer(n, rc);
+             robs_rtl.push_back(new rtl::ReorderBufferRtl(n, rc));
+             return robs_rtl.back();
+           }),
       manager("manager", cfg.manager),
       split("split", cfg.split),
       split_rtl(is_rtl(cfg, "split") ? std::make_unique<rtl::SplitDetectorRtl>("split_rtl", cfg.split, cfg.tree_units)
