@@ -18,12 +18,12 @@ set(_common_args -Wall -Wno-fatal --x-assign 0 --x-initial 0)
 # The synthesis report's manifest (scripts/synth-report): per block, its top module, sources,
 # the chip's Verilog parameters (those it is Verilated with), a small configuration for the
 # quick check and the flip-flops that configuration holds at least (its architectural state),
-# and the energy model's block whose area it sits beside. One JSON line per block in
-# rtl/synth_blocks.jsonl of the build tree.
+# and the energy model's block whose area it sits beside; SYNTH_FLAGS, options of yosys's
+# `synth` the block needs. One JSON line per block in rtl/synth_blocks.jsonl of the build tree.
 set(ARBORIST_RTL_SYNTH_MANIFEST ${CMAKE_CURRENT_BINARY_DIR}/synth_blocks.jsonl)
 file(WRITE ${ARBORIST_RTL_SYNTH_MANIFEST} "")
 function(arborist_rtl_synth)
-  cmake_parse_arguments(A "" "BLOCK;TOP;AREA_BLOCK;SMALL_MIN_FLOPS" "SOURCES;PARAMS;SMALL_PARAMS" ${ARGN})
+  cmake_parse_arguments(A "" "BLOCK;TOP;AREA_BLOCK;SMALL_MIN_FLOPS;SYNTH_FLAGS" "SOURCES;PARAMS;SMALL_PARAMS" ${ARGN})
   set(q "\"")
   list(TRANSFORM A_SOURCES PREPEND ${q})
   list(TRANSFORM A_SOURCES APPEND ${q})
@@ -38,7 +38,7 @@ function(arborist_rtl_synth)
   file(APPEND ${ARBORIST_RTL_SYNTH_MANIFEST}
        "{\"block\": \"${A_BLOCK}\", \"top\": \"${A_TOP}\", \"area_block\": \"${A_AREA_BLOCK}\", "
        "\"sources\": [${sources}], \"params\": [${params}], \"small_params\": [${small}], "
-       "\"small_min_flops\": ${A_SMALL_MIN_FLOPS}}\n")
+       "\"small_min_flops\": ${A_SMALL_MIN_FLOPS}, \"synth_flags\": \"${A_SYNTH_FLAGS}\"}\n")
 endfunction()
 # Under the sanitizers and the fuzzer the Verilated models (megabytes of generated C++, which those
 # builds do not set out to check) are compiled without instrumentation or optimisation, to keep
@@ -204,3 +204,42 @@ verilate(arborist_rtl PREFIX Vmin_connect_tieflip TOP_MODULE min_connect TRACE_F
 verilate(arborist_rtl PREFIX Vmin_connect_slow TOP_MODULE min_connect TRACE_FST SOURCES ${_minc_sources}
          VERILATOR_ARGS ${_common_args} -GII=${ARBORIST_RTL_MINC_SLOW_II}
                         -GCOMPARE_CYCLES=${ARBORIST_RTL_MINC_SLOW_COMPARE_CYCLES} -GLANES=${ARBORIST_RTL_MINC_LANES})
+# The Bucket Unit's distance datapath: its lanes, cycles a beat and pipeline stages are fixed
+# when it is Verilated, to the chip's defaults (accel.kd.search.{dims_per_cycle,
+# bucket_unit_point_ii,bucket_unit_pipeline_cycles}); a record is up to the chip's 7 dimensions.
+set(ARBORIST_RTL_BU_DIMS_PER_CYCLE 4)
+set(ARBORIST_RTL_BU_POINT_II 1)
+set(ARBORIST_RTL_BU_PIPELINE 4)
+set(ARBORIST_RTL_BU_MAX_DIMS 7)
+# The test-only Slow build: the timing calibration's second point.
+set(ARBORIST_RTL_BU_SLOW_DIMS_PER_CYCLE 2)
+set(ARBORIST_RTL_BU_SLOW_POINT_II 3)
+set(ARBORIST_RTL_BU_SLOW_PIPELINE 6)
+set(_bu_sources ${CMAKE_CURRENT_SOURCE_DIR}/lib/arborist_fp32_pkg.sv ${CMAKE_CURRENT_SOURCE_DIR}/kdtree/bucket_datapath.sv)
+set(_bu_params -GDIMS_PER_CYCLE=${ARBORIST_RTL_BU_DIMS_PER_CYCLE} -GPOINT_II=${ARBORIST_RTL_BU_POINT_II}
+               -GPIPELINE=${ARBORIST_RTL_BU_PIPELINE} -GMAX_DIMS=${ARBORIST_RTL_BU_MAX_DIMS})
+target_sources(arborist_rtl PRIVATE transactors/src/bucket_datapath_rtl.cpp)
+target_link_libraries(arborist_rtl PUBLIC arborist_vp_kdtree)
+target_compile_definitions(arborist_rtl PRIVATE
+  ARBORIST_RTL_BU_DIMS_PER_CYCLE=${ARBORIST_RTL_BU_DIMS_PER_CYCLE} ARBORIST_RTL_BU_POINT_II=${ARBORIST_RTL_BU_POINT_II}
+  ARBORIST_RTL_BU_PIPELINE=${ARBORIST_RTL_BU_PIPELINE} ARBORIST_RTL_BU_MAX_DIMS=${ARBORIST_RTL_BU_MAX_DIMS}
+  ARBORIST_RTL_BU_SLOW_DIMS_PER_CYCLE=${ARBORIST_RTL_BU_SLOW_DIMS_PER_CYCLE}
+  ARBORIST_RTL_BU_SLOW_POINT_II=${ARBORIST_RTL_BU_SLOW_POINT_II}
+  ARBORIST_RTL_BU_SLOW_PIPELINE=${ARBORIST_RTL_BU_SLOW_PIPELINE})
+verilate(arborist_rtl PREFIX Vbucket_datapath TOP_MODULE bucket_datapath TRACE_FST SOURCES ${_bu_sources}
+         VERILATOR_ARGS ${_common_args} ${_bu_params})
+# Without yosys's SAT-based resource sharing: its proofs over the lanes' chained float operations
+# exhaust 8 GiB even at one lane (sharing would only merge exclusive operators, which the lanes,
+# all used every beat, hardly have).
+arborist_rtl_synth(BLOCK kd.search.bucket_datapath TOP bucket_datapath AREA_BLOCK bu SOURCES ${_bu_sources}
+                   PARAMS ${_bu_params} SYNTH_FLAGS -noshare
+                   SMALL_PARAMS DIMS_PER_CYCLE=1 MAX_DIMS=2 PIPELINE=2
+                   SMALL_MIN_FLOPS 620)  # configuration 170, bucket 192, point 134, 2 stages 131, end 4
+# The test-only broken build: d2 < r2, points exactly at the radius dropped (the co-verification
+# must catch it).
+verilate(arborist_rtl PREFIX Vbucket_datapath_leflip TOP_MODULE bucket_datapath TRACE_FST SOURCES ${_bu_sources}
+         VERILATOR_ARGS ${_common_args} ${_bu_params} -GLE_FLIP=1)
+verilate(arborist_rtl PREFIX Vbucket_datapath_slow TOP_MODULE bucket_datapath TRACE_FST SOURCES ${_bu_sources}
+         VERILATOR_ARGS ${_common_args} -GDIMS_PER_CYCLE=${ARBORIST_RTL_BU_SLOW_DIMS_PER_CYCLE}
+                        -GPOINT_II=${ARBORIST_RTL_BU_SLOW_POINT_II} -GPIPELINE=${ARBORIST_RTL_BU_SLOW_PIPELINE}
+                        -GMAX_DIMS=${ARBORIST_RTL_BU_MAX_DIMS})

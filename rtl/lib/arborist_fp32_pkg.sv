@@ -131,6 +131,56 @@ package arborist_fp32_pkg;
     else fp32_lt = a[30:0] > b[30:0];             // both negative: reversed
   endfunction
 
+  // a <= b as IEEE compares them.
+  function automatic logic fp32_le(input logic [31:0] a, input logic [31:0] b);
+    fp32_le = fp32_lt(a, b) || fp32_eq(a, b);
+  endfunction
+
+  // sqrt(a), correctly rounded, as the host's sqrtf: the significand (a subnormal's normalised)
+  // shifted to an even exponent and 50 bits, its integer square root digit by digit (25 bits:
+  // the 24 of the result and one more), rounded up when that bit is 1 (a square root is never a
+  // tie). +-0 and +inf are themselves, a NaN is quieted, a negative operand gives the default
+  // NaN 0xFFC00000; the result of a finite operand is always normal.
+  /* verilator lint_off UNUSEDSIGNAL */  // e127[9]: the exponent fits 9 bits
+  function automatic logic [31:0] fp32_sqrt(input logic [31:0] a);
+    logic [23:0] m;
+    logic [9:0] lz, e127;  // e127: the biased exponent plus 127
+    logic [49:0] n;
+    logic [27:0] rem, trial;
+    logic [24:0] root;
+    lz = 10'd0;
+    for (int i = 0; i < 23; i++)
+      if (a[i]) lz = 10'd22 - i[9:0];
+    if (a[30:23] != 8'd0) begin
+      m = {1'b1, a[22:0]};
+      e127 = {2'b00, a[30:23]} + 10'd127;
+    end else begin
+      m = {1'b0, a[22:0]} << (lz + 10'd1);
+      e127 = 10'd127 - lz;
+    end
+    // An odd biased exponent (e127 even) keeps one place more of the significand.
+    if (!e127[0]) n = {1'b0, m, 25'd0};
+    else n = {m, 26'd0};
+    rem = 28'd0;
+    root = 25'd0;
+    for (int k = 0; k < 25; k++) begin
+      rem = {rem[25:0], n[2*(24-k)+1], n[2*(24-k)]};
+      trial = {1'b0, root, 2'b01};
+      if (rem >= trial) begin
+        rem = rem - trial;
+        root = {root[23:0], 1'b1};
+      end else begin
+        root = {root[23:0], 1'b0};
+      end
+    end
+    if (fp32_is_nan(a)) fp32_sqrt = a | 32'h0040_0000;
+    else if (a[30:0] == 31'd0) fp32_sqrt = a;
+    else if (a[31]) fp32_sqrt = 32'hFFC0_0000;
+    else if (fp32_is_inf(a)) fp32_sqrt = a;
+    else fp32_sqrt = {1'b0, e127[8:1], root[23:1]} + {31'd0, root[0]};
+  endfunction
+  /* verilator lint_on UNUSEDSIGNAL */
+
   // The index of the highest set bit of m (0 when m is 0).
   function automatic int fp_msb85(input logic [84:0] m);
     fp_msb85 = 0;

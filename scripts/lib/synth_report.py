@@ -80,7 +80,8 @@ def synthesize(block, params, yosys, workdir, timeout, mem_gib):
     chparam = " ".join(f"-set {p.split('=', 1)[0]} {p.split('=', 1)[1]}" for p in params)
     script = (f"read_verilog -defer -sv {' '.join(block['sources'])}; "
               + (f"chparam {chparam} {block['top']}; " if params else "")
-              + f"hierarchy -check -top {block['top']}; synth -flatten -top {block['top']}; "
+              + f"hierarchy -check -top {block['top']}; "
+              + f"synth -flatten {block.get('synth_flags', '')} -top {block['top']}; "
               + f"tee -q -o {stat} stat")
     t0 = time.monotonic()
     try:

@@ -56,7 +56,7 @@ set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)
 add_test(NAME rtl.wave.all
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_all
-                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect "--split histogram")
+                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect,kd.search.bucket_datapath "--split histogram")
 set_tests_properties(rtl.wave.all PROPERTIES TIMEOUT 300 LABELS rtl)
 
 # The same for the Balance FIFO, on the Toolbox preset (which has it on).
@@ -122,3 +122,12 @@ add_test(NAME rtl.wave.min_connect
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_min_connect min_connect)
 set_tests_properties(rtl.wave.min_connect PROPERTIES TIMEOUT 300 LABELS rtl)
+
+# The Bucket Unit's distance datapath: co-verification against its TLM model; the whole chip with
+# its RTL in every Bucket Unit; its waveform alone.
+arborist_test(rtl_bucket_datapath_test SOURCES bucket_datapath_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
+arborist_chip_rtl(bucket_datapath kd.search.bucket_datapath)
+add_test(NAME rtl.wave.bucket_datapath
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_bucket_datapath kd.search.bucket_datapath)
+set_tests_properties(rtl.wave.bucket_datapath PROPERTIES TIMEOUT 300 LABELS rtl)

@@ -1,10 +1,12 @@
-// The binary32 library (rtl/lib/arborist_fp32_pkg.sv: fp32_add, fp32_mul, fp32_lt, fp32_eq),
+// The binary32 library (rtl/lib/arborist_fp32_pkg.sv: fp32_add, fp32_mul, fp32_lt, fp32_eq,
+// fp32_le, fp32_sqrt),
 // Verilated, against the host's float bit for bit: corner-case operands pairwise (zeros of both
 // signs, subnormals, the normal/subnormal boundary, max finite, infinities, rounding ties,
 // cancellation) and a million random operand pairs each from four distributions (any bits, NaNs
 // among them; close exponents, for cancellation; the subnormal range; near overflow). A NaN
-// result is compared as a NaN (its payload is the host's business); fp32_lt and fp32_eq are
-// compared on NaN-free operands (the chip's).
+// result is compared as a NaN (its payload is the host's business); fp32_lt, fp32_eq and fp32_le
+// are compared on NaN-free operands (the chip's). fp32_sqrt is checked on the first operand of
+// each pair, and on every exponent with random and extreme significands.
 #include <gtest/gtest.h>
 
 #include <cfenv>
@@ -54,15 +56,18 @@ struct Lib {
     v.eval();
     ++checked;
     const float fa = from(a), fb = from(b);
-    const float s = fa + fb, p = fa * fb;
+    const float s = fa + fb, p = fa * fb, r = std::sqrt(fa);
     const std::string ops = hex(a) + " (" + std::to_string(fa) + "), " + hex(b) + " (" + std::to_string(fb) + ")";
     if (std::isnan(s) ? !std::isnan(from(v.sum)) : v.sum != bits(s))
       return "fp32_add(" + ops + ") = " + hex(v.sum) + ", host " + hex(bits(s));
     if (std::isnan(p) ? !std::isnan(from(v.prod)) : v.prod != bits(p))
       return "fp32_mul(" + ops + ") = " + hex(v.prod) + ", host " + hex(bits(p));
+    if (std::isnan(r) ? !std::isnan(from(v.root)) : v.root != bits(r))
+      return "fp32_sqrt(" + hex(a) + " (" + std::to_string(fa) + ")) = " + hex(v.root) + ", host " + hex(bits(r));
     if (!std::isnan(fa) && !std::isnan(fb)) {
       if (bool(v.lt) != (fa < fb)) return "fp32_lt(" + ops + ") = " + std::to_string(v.lt);
       if (bool(v.eq) != (fa == fb)) return "fp32_eq(" + ops + ") = " + std::to_string(v.eq);
+      if (bool(v.le) != (fa <= fb)) return "fp32_le(" + ops + ") = " + std::to_string(v.le);
     }
     return "";
   }
@@ -170,6 +175,27 @@ TEST(Fp32Lib, RandomOperandsEqualTheHost) {
   }
   EXPECT_GE(lib.checked, 4u * n);
   std::cout << "[ fp32 library ] " << lib.checked << " random operand pairs\n";
+}
+
+// Square roots on every exponent (subnormals: every leading-zero count), with the significand
+// all zeros, all ones, one bit, and random; and the squares of random floats and their
+// neighbours (results exactly on and next to a representable root).
+TEST(Fp32Lib, SquareRootsOnEveryExponentEqualTheHost) {
+  Lib lib;
+  std::mt19937 gen(12);
+  for (uint32_t e = 0; e < 256; ++e) {
+    std::vector<uint32_t> frac = {0, 1, 0x7FFFFF, 0x400000, 0x3FFFFF};
+    for (int b = 0; b < 23; ++b) frac.push_back(1u << b);
+    for (int k = 0; k < 200; ++k) frac.push_back(uint32_t(gen()) & 0x7FFFFF);
+    for (uint32_t f : frac)
+      for (uint32_t s : {0u, 0x80000000u}) ASSERT_EQ(lib.check(s | e << 23 | f, 0), "");
+  }
+  for (int k = 0; k < 200000; ++k) {
+    const float x = from(uint32_t(gen()) & 0x5FFFFFFFu);  // squares stay finite
+    const uint32_t sq = bits(x * x);
+    for (uint32_t d : {sq - 1, sq, sq + 1}) ASSERT_EQ(lib.check(d, sq), "");
+  }
+  std::cout << "[ fp32 library ] " << lib.checked << " square roots\n";
 }
 
 }  // namespace

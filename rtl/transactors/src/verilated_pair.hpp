@@ -88,4 +88,60 @@ struct VerilatedPair {
   }
 };
 
+// A transactor's Verilated model with a timing variant: the chip's build or a test-only broken
+// one (a VerilatedPair), or a test-only build of other timing parameters (the timing
+// calibration's second point), clocked in two halves.
+template <class Chip, class Broken, class Slow>
+struct VerilatedTrio {
+  std::unique_ptr<VerilatedPair<Chip, Broken>> chip;
+  std::unique_ptr<VerilatedPair<Slow, Slow>> slow;
+  enum Which { kChip, kBroken, kSlow };
+  VerilatedTrio(Which w, const char* name) {
+    if (w == kSlow)
+      slow = std::make_unique<VerilatedPair<Slow, Slow>>(true, name);
+    else
+      chip = std::make_unique<VerilatedPair<Chip, Broken>>(w == kChip, name);
+  }
+  template <class F>
+  void with(F&& f) {
+    if (chip)
+      chip->with(f);
+    else
+      slow->with(f);
+  }
+  void trace(const std::string& path) {
+    if (chip)
+      chip->trace(path);
+    else
+      slow->trace(path);
+  }
+  void tick(uint64_t at) {
+    if (chip)
+      chip->tick(at);
+    else
+      slow->tick(at);
+  }
+  // One cycle in two halves: the clock low with this cycle's inputs (evaluated, so the outputs
+  // can be read and answered), then the rising edge.
+  template <class F>
+  void low(uint64_t at, F&& f) {
+    with([&](auto& v) {
+      v.clk = 0;
+      f(v);
+    });
+    dump(at);
+  }
+  void high(uint64_t at) {
+    with([](auto& v) {
+      v.clk = 1;
+      v.eval();
+    });
+    dump(at + 1);
+  }
+  void dump(uint64_t at) {
+    VerilatedFstC* f = chip ? chip->fst.get() : slow->fst.get();
+    if (f) f->dump(at);
+  }
+};
+
 }  // namespace arborist::rtl

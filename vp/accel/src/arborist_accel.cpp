@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "arborist/rtl/balance_fifo_rtl.hpp"
+#include "arborist/rtl/bucket_datapath_rtl.hpp"
 #include "arborist/rtl/commit_arbiter_rtl.hpp"
 #include "arborist/rtl/split_detector_rtl.hpp"
 #include "arborist/rtl/tree_unit_rtl.hpp"
@@ -54,13 +55,19 @@ bool is_rtl(const ArboristAccel::Config& c, const std::string& block) {
 }  // namespace
 
 const std::vector<std::string>& ArboristAccel::model_blocks() {
-  static const std::vector<std::string> b = {"kd",        "pqr.ncache", "pqr.bfifo", "pqr.qid", "tree",   "min_connect",
-                                             "collision", "split",      "arbiter",   "manager", "dma",    "sampler"};
+  static const std::vector<std::string> b = {"kd",          "kd.search.bucket_datapath",
+                                             "pqr.ncache",  "pqr.bfifo",
+                                             "pqr.qid",     "tree",
+                                             "min_connect", "collision",
+                                             "split",       "arbiter",
+                                             "manager",     "dma",
+                                             "sampler"};
   return b;
 }
 
 const std::vector<std::string>& ArboristAccel::rtl_blocks() {
-  static const std::vector<std::string> b = {"pqr.bfifo", "split", "arbiter", "tree", "pqr.qid", "min_connect"};
+  static const std::vector<std::string> b = {
+      "pqr.bfifo", "split", "arbiter", "tree", "pqr.qid", "min_connect", "kd.search.bucket_datapath"};
   return b;
 }
 
@@ -84,6 +91,7 @@ std::vector<ArboristAccel::ActiveRtl> ArboristAccel::rtl_blocks_active() const {
   if (!trees_rtl.empty()) v.push_back({"tree", trees_rtl[0]});  // --wave: unit 0
   if (qid_rtl) v.push_back({"pqr.qid", qid_rtl.get()});
   if (min_connect_rtl) v.push_back({"min_connect", min_connect_rtl.get()});
+  if (bu_rtl) v.push_back({"kd.search.bucket_datapath", bu_rtl.get()});
   return v;
 }
 
@@ -102,6 +110,9 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
   if (min_connect_rtl) mc = min_connect_rtl.get();
   pqr::QueryIdentifierIf* qi = &qid;
   if (qid_rtl) qi = qid_rtl.get();
+  kdtree::BucketDatapathIf* bd = &kd.search.bucket_datapath;
+  if (bu_rtl) bd = bu_rtl.get();
+  kd.search.set_bucket_datapath(bd);
   std::vector<TreeUnitIf*> units;
   for (TreeUnitBase& u : trees) units.push_back(&u);
   return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, bf,     qi,
@@ -119,6 +130,9 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       regs("regs", cfg.reg_access_latency),
       dma("dma", cfg.dma),
       kd("kd", cfg.kd),
+      bu_rtl(is_rtl(cfg, "kd.search.bucket_datapath")
+                 ? std::make_unique<rtl::BucketDatapathRtl>("bu_rtl", kdtree::KdSearch::datapath_config(cfg.kd.search))
+                 : nullptr),
       sampler("sampler", cfg.sampler),
       ncache("ncache", cfg.ncache),
       bfifo("bfifo", cfg.bfifo),

@@ -27,6 +27,7 @@ KdSearch::KdSearch(sc_core::sc_module_name name, const Config& config)
     : sc_module(name),
       top_cache("top_cache", config.top_cache),
       bucket_cache("bucket_cache", config.bucket_cache),
+      bucket_datapath(datapath_config(config)),
       cfg_(config) {
   const std::string err = check(cfg_);
   if (!err.empty()) throw std::invalid_argument(std::string(this->name()) + ": " + err);
@@ -34,8 +35,16 @@ KdSearch::KdSearch(sc_core::sc_module_name name, const Config& config)
   bus_.reset(cfg_.bus);
   dispatch_time_ = cycles(cfg_.dispatch_cycles);
   issue_time_ = cycles(cfg_.line_issue_interval);
-  pipeline_time_ = cycles(cfg_.bu_pipeline_cycles);
   stack_.reserve(256);
+}
+
+BucketDatapath::Config KdSearch::datapath_config(const Config& c) {
+  BucketDatapath::Config d;
+  d.dims_per_cycle = c.dims_per_cycle;
+  d.point_ii = c.bu_point_ii;
+  d.pipeline_cycles = c.bu_pipeline_cycles;
+  d.clock = c.clock;
+  return d;
 }
 
 void KdSearch::error(const std::string& what) {
@@ -84,7 +93,7 @@ bool KdSearch::configure(int dims, const Metric<float>& metric, float radius) {
   any_wrap_ = std::any_of(metric.wrap.begin(), metric.wrap.end(), [](unsigned char w) { return w != 0; });
   leaf_time_ = cycles(cfg_.ttu_node_cycles + beats_);
   inner_time_ = cycles(cfg_.ttu_node_cycles + inner_beats_);
-  point_beats_ = uint64_t(beats_) * cfg_.bu_point_ii;
+  dp_->configure(dims, metric, r2_);
   return true;
 }
 
@@ -226,9 +235,9 @@ sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, acce
   uint8_t* buf = reinterpret_cast<uint8_t*>(pts_.data());
   const uint64_t a0 = point_address(begin, dims), a1 = point_address(end, dims);
   const uint64_t L = bucket_cache.config().line_bytes;
-  sc_time tc = s, tl0 = s;  // tl0: the issue time of line k
-  uint64_t ready = 0;
+  sc_time tl0 = s;  // the issue time of line k
   bool ok = true;
+  lines_.clear();
   for (uint64_t c = a0 / L; c <= (a1 - 1) / L; ++c, tl0 += issue_time_) {
     const uint64_t cs = std::max(a0, c * L), ce = std::min(a1, (c + 1) * L);
     sc_time tl = tl0;
@@ -237,12 +246,11 @@ sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, acce
       break;
     }
     // The points whose last byte came with this line enter the distance datapath.
-    const uint64_t now_ready = (ce - a0) / rec;
-    tc = std::max(tc, tl);
-    if (now_ready > ready) tc += cycles((now_ready - ready) * point_beats_);
-    ready = now_ready;
+    lines_.push_back({tl, uint32_t((ce - a0) / rec)});
   }
-  const sc_time done = tc + pipeline_time_;
+  const size_t before = out.size();
+  const BucketScan scan{q, pts_.data(), begin, exclude, lines_.data(), uint32_t(lines_.size()), s};
+  const sc_time done = dp_->scan(scan, ok ? &out : nullptr);
   bu_busy_ += done - s;
   if (tl_) tl_->slice(bu_tracks_[v], now + s, now + done, "bucket");
   bus_.set_free_at(v, now + done);
@@ -251,31 +259,9 @@ sc_time KdSearch::scan_bucket(uint32_t begin, uint32_t end, const float* q, acce
     return done;
   }
   tested_ += cnt;
-  test_points<D>(cnt, q, begin, exclude, out);
+  neighbours_ += out.size() - before;
   if (emit_at_) emit_at_->resize(out.size(), done);  // the bucket's neighbours leave when it is done
   return done;
-}
-
-// The bucket's points against the query: dist2 as Metric<float>::dist2 computes it (the same
-// operations in the same order, so the same bits), kept when <= r2 and not the query itself.
-// D = 0: the runtime D_.
-template <int D>
-void KdSearch::test_points(uint32_t cnt, const float* q, accel::Slot begin, accel::Slot exclude,
-                           std::vector<accel::NeighbourEntry>& out) {
-  const int dims = D > 0 ? D : D_;
-  const float* p = pts_.data();
-  for (uint32_t i = 0; i < cnt; ++i, p += dims) {
-    float d2 = 0.0f;
-    for (int d = 0; d < dims; ++d) {
-      const float diff = any_wrap_ ? metric_.axis_diff(d, q[d], p[d]) : std::fabs(q[d] - p[d]);
-      d2 = d2 + diff * diff;
-    }
-    const accel::Slot slot = begin + i;
-    if (d2 <= r2_ && slot != exclude) {
-      out.push_back({slot, std::sqrt(d2)});
-      ++neighbours_;
-    }
-  }
 }
 
 void KdSearch::add_counters(CounterList& list, const std::string& prefix) const {

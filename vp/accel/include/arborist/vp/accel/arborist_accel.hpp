@@ -38,6 +38,7 @@ class SplitDetectorRtl;
 class TreeUnitRtl;
 class QueryIdentifierRtl;
 class MinConnectRtl;
+class BucketDatapathRtl;
 }
 
 namespace arborist::vp {
@@ -95,6 +96,8 @@ class ArboristAccel : public sc_core::sc_module {
   AccelRegBlock regs;
   Dma dma;
   kdtree::KdSubsystem kd;
+  // accel.kd.search.bucket_datapath.model=rtl: the Bucket Units' datapath kd.search uses
+  std::unique_ptr<rtl::BucketDatapathRtl> bu_rtl;
   kdtree::BatchSampler sampler;
   NeighbourCache ncache;
   BalanceFifo bfifo;

@@ -21,6 +21,8 @@
 #include "arborist/vp/common/unit_pool.hpp"
 #include "arborist/vp/common/params.hpp"
 #include "arborist/vp/common/timeline.hpp"
+#include "arborist/vp/kdtree/bucket_datapath.hpp"
+#include "arborist/vp/kdtree/bucket_datapath_if.hpp"
 #include "arborist/vp/kdtree/kd_layout.hpp"
 #include "arborist/vp/kdtree/line_cache.hpp"
 #include "arborist/workloads/space.hpp"
@@ -67,9 +69,16 @@ class KdSearch : public sc_core::sc_module {
 
   LineCache top_cache;     // bind top_cache.backing.socket to the tree memory
   LineCache bucket_cache;  // bind bucket_cache.backing.socket to Point Memory
+  BucketDatapath bucket_datapath;  // the Bucket Units' distance datapath, TLM model
 
   // Throws std::invalid_argument on a bad configuration (elaboration-time parameter error).
   KdSearch(sc_core::sc_module_name name, const Config& config);
+
+  // The datapath the Bucket Units test points with (null: bucket_datapath, the TLM model); it
+  // gets configure() at query start. Before the first query.
+  void set_bucket_datapath(BucketDatapathIf* dp) { dp_ = dp ? dp : &bucket_datapath; }
+  // The datapath's configuration from the search's (dims_per_cycle, bu_point_ii, bu_pipeline_cycles).
+  static BucketDatapath::Config datapath_config(const Config& c);
 
   // The tree the constructor built (its done registers): point count and node records.
   void set_tree(uint32_t points, uint32_t nodes, int dims);
@@ -120,9 +129,6 @@ class KdSearch : public sc_core::sc_module {
   sc_core::sc_time scan_bucket(uint32_t begin, uint32_t end, const float* q, accel::Slot exclude,
                                std::vector<accel::NeighbourEntry>& out, const sc_core::sc_time& t,
                                const sc_core::sc_time& now);
-  template <int D>
-  void test_points(uint32_t cnt, const float* q, accel::Slot begin, accel::Slot exclude,
-                   std::vector<accel::NeighbourEntry>& out);
   sc_core::sc_time cycles(uint64_t n) const { return cfg_.clock.cycles(n); }
   uint64_t to_cycles(const sc_core::sc_time& t) const { return t.value() / cfg_.clock.period.value(); }
   void error(const std::string& what);
@@ -131,9 +137,8 @@ class KdSearch : public sc_core::sc_module {
   int D_ = 0;
   unsigned beats_ = 1;        // ceil(D / dims_per_cycle): a box bound (a bucket)
   unsigned inner_beats_ = 1;  // ceil((D + 1) / dims_per_cycle): the box and the far child's bound
-  uint64_t point_beats_ = 1;  // beats_ * bu_point_ii: BU cycles per point
   // The per-node, per-bucket and per-line costs as times (configure and the constructor).
-  sc_core::sc_time leaf_time_, inner_time_, dispatch_time_, issue_time_, pipeline_time_;
+  sc_core::sc_time leaf_time_, inner_time_, dispatch_time_, issue_time_;
   Metric<float> metric_;
   bool any_wrap_ = false;  // a periodic axis
   float r2_ = 0.0f;
@@ -141,7 +146,9 @@ class KdSearch : public sc_core::sc_module {
   std::vector<accel::UnitPool> ttu_sets_;  // the TTUs' free times (absolute), a pool per set
   unsigned ttus_per_set_ = 1, set_ = 0;     // set_: the set of the query being searched
   accel::UnitPool bus_;                     // the BUs' free times (absolute)
+  BucketDatapathIf* dp_ = &bucket_datapath;
   std::vector<float> pts_;
+  std::vector<BucketLine> lines_;  // scan_bucket: the bucket's lines as they came in
   std::vector<uint32_t> stack_;
   std::vector<sc_core::sc_time>* emit_at_ = nullptr;  // radius_search's `at`, during the call
   bool warned_ = false;
