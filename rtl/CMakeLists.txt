@@ -234,7 +234,8 @@ verilate(arborist_rtl PREFIX Vbucket_datapath TOP_MODULE bucket_datapath TRACE_F
 arborist_rtl_synth(BLOCK kd.search.bucket_datapath TOP bucket_datapath AREA_BLOCK bu SOURCES ${_bu_sources}
                    PARAMS ${_bu_params} SYNTH_FLAGS -noshare
                    SMALL_PARAMS DIMS_PER_CYCLE=1 MAX_DIMS=2 PIPELINE=2
-                   SMALL_MIN_FLOPS 620)  # configuration 170, bucket 192, point 134, 2 stages 131, end 4
+                   SMALL_MIN_FLOPS 590)  # configuration 170, bucket 192, point 135, 2 stages 100, end 4
+                                         # (601, at one lane a few constant or equal)
 # The test-only broken build: d2 < r2, points exactly at the radius dropped (the co-verification
 # must catch it).
 verilate(arborist_rtl PREFIX Vbucket_datapath_leflip TOP_MODULE bucket_datapath TRACE_FST SOURCES ${_bu_sources}

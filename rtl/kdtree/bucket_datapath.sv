@@ -8,13 +8,15 @@
 // j takes axis beat * DIMS_PER_CYCLE + j (below D): diff = |q - p| (fp32_add, sign cleared), on
 // a periodic axis period - diff when diff > half period (Metric::axis_diff), then
 // d2 = d2 + diff * diff lane after lane (the model's order, from d2 = +0). The end of its last
-// beat puts it in a pipeline of PIPELINE stages (stage 1 the radius compare, fp32_le, and the
-// square root, fp32_sqrt): its result is out (`out_valid`, `out_keep`, `out_slot`,
-// `out_dist`) PIPELINE - 1 cycles after the cycle its beats end in. The bucket ends in the
+// beat puts its d2 in stage 1 of a pipeline of PIPELINE stages; stage 2 takes stage 1's radius
+// compare (fp32_le), exclude compare and square root (fp32_sqrt), the others carry them: its
+// result is out (`out_valid`, `out_keep`, `out_slot`, `out_dist`) PIPELINE - 1 cycles after the
+// cycle its beats end in. The bucket ends in the
 // first cycle in which every point has been through its beats and `in_end` is high (its last
 // line is in: a line may bring no point); `done` is high PIPELINE - 1 cycles after that cycle,
 // with the last result when that line was in before the last point's beats ended.
-// LE_FLIP (test only, 0 in the chip) compares d2 < r2: the co-verification test must catch it.
+// PIPELINE is at least 2. LE_FLIP (test only, 0 in the chip) compares d2 < r2: the
+// co-verification test must catch it.
 module bucket_datapath #(
     parameter int DIMS_PER_CYCLE = 4,
     parameter int MAX_DIMS = 7,
@@ -73,11 +75,12 @@ module bucket_datapath #(
   logic [31:0] slot_q, d2_q;
   logic [3:0] beat_q;
   logic [IW-1:0] ii_q;
-  // The pipeline: stage k (1..P) in bit k - 1 (word k - 1); stage 1 holds d2, the others the
-  // distance and the keep bit.
+  // The pipeline: stage k (1..P) in bit k - 1 (slot: word k - 1); stage 1's d2 is d2_q, the
+  // others hold the keep bit and the distance (word k - 2).
   logic [P-1:0] sv_q, skeep_q;
   logic sexcl_q;  // stage 1: the point is the excluded slot
-  logic [P*32-1:0] sslot_q, sval_q;
+  logic [P*32-1:0] sslot_q;
+  logic [(P-1)*32-1:0] sdist_q;
   logic marked_q;       // the bucket has ended
   logic [CW-1:0] cd_q;  // from the bucket's end: the countdown to done
 
@@ -101,47 +104,31 @@ module bucket_datapath #(
   assign excl_pt_c = take ? slot_c == excl_c : excl_pt_q;
   assign working = take || act_q;
 
-  // This beat's lanes: the axes beat * L .. beat * L + L - 1 below D, added to d2 in order.
-  logic [31:0] acc, diff, qa, pa;
-  logic [3:0] axis;
-  logic [15:0] wrap16;
-  assign wrap16 = {{(16 - MAX_DIMS) {1'b0}}, wrap_q};
-  always_comb begin
-    acc = beat_c == 4'd0 ? 32'd0 : d2_q;
+  // A beat's lanes: the axes beat * L .. beat * L + L - 1 below D, added to acc in order.
+  function automatic logic [31:0] beat_sum(input logic [3:0] beat, input logic [31:0] acc0,
+                                           input logic [MAX_DIMS*32-1:0] qv, input logic [MAX_DIMS*32-1:0] pv,
+                                           input logic [3:0] dims, input logic [15:0] wrap,
+                                           input logic [MAX_DIMS*32-1:0] per, input logic [MAX_DIMS*32-1:0] half);
+    logic [31:0] acc, diff;
+    logic [3:0] axis;
+    acc = acc0;
     diff = 32'd0;
-    qa = 32'd0;
-    pa = 32'd0;
-    axis = 4'd0;
-    // (Only a working beat's sums are used: computed under `working`, a simulator skips them.)
     for (int j = 0; j < L; j++) begin
-      axis = beat_c * L[3:0] + j[3:0];
-      if (working && axis < dims_q) begin
-        qa = q_c[32*axis+:32];
-        pa = pt_c[32*axis+:32];
-        diff = arborist_fp32_pkg::fp32_add(qa, pa ^ kSign) & ~kSign;
-        if (wrap16[axis] && arborist_fp32_pkg::fp32_lt(half_q[32*axis+:32], diff))
-          diff = arborist_fp32_pkg::fp32_add(period_q[32*axis+:32], diff ^ kSign);
+      axis = beat * L[3:0] + j[3:0];
+      if (axis < dims) begin
+        diff = arborist_fp32_pkg::fp32_add(qv[32*axis+:32], pv[32*axis+:32] ^ kSign) & ~kSign;
+        if (wrap[axis] && arborist_fp32_pkg::fp32_lt(half[32*axis+:32], diff))
+          diff = arborist_fp32_pkg::fp32_add(per[32*axis+:32], diff ^ kSign);
         acc = arborist_fp32_pkg::fp32_add(acc, arborist_fp32_pkg::fp32_mul(diff, diff));
       end
     end
-  end
+    beat_sum = acc;
+  endfunction
+  logic [15:0] wrap16;
+  assign wrap16 = {{(16 - MAX_DIMS) {1'b0}}, wrap_q};
   logic beat_end, point_end;
   assign beat_end = working && ii_c == IIM1[IW-1:0];
   assign point_end = beat_end && beat_c == beats_q - 4'd1;
-
-  // Stage 1's results: the radius and exclude compares, the distance.
-  // (Only a valid stage's result is used: computed under its valid bit, a simulator skips it.)
-  logic keep1;
-  logic [31:0] dist1;
-  always_comb begin
-    keep1 = 1'b0;
-    dist1 = 32'd0;
-    if (sv_q[0]) begin
-      keep1 = (LE_FLIP != 0 ? arborist_fp32_pkg::fp32_lt(sval_q[31:0], r2_q)
-                            : arborist_fp32_pkg::fp32_le(sval_q[31:0], r2_q)) && !sexcl_q;
-      dist1 = arborist_fp32_pkg::fp32_sqrt(sval_q[31:0]);
-    end
-  end
 
   // The bucket's end: every point through its beats, its last line in.
   logic end_now;
@@ -192,40 +179,39 @@ module bucket_datapath #(
         end else if (!point_end) begin
           ii_q <= '0;
           beat_q <= beat_c + 4'd1;
-          d2_q <= acc;
           act_q <= 1'b1;
         end else begin
           act_q <= 1'b0;
         end
       end
-      // The pipeline: stage 1 from the beats, stage 2 from stage 1's results, then a shift.
+      // A beat's sum at its end (computed in the edge's process: a simulator evaluates it once a
+      // beat): the next beat's start, and after the last beat stage 1's d2.
+      if (beat_end)
+        d2_q <= beat_sum(beat_c, beat_c == 4'd0 ? 32'd0 : d2_q, q_c, pt_c, dims_q, wrap16, period_q, half_q);
+      // The pipeline: stage 1 from the beats (its d2 in d2_q), stage 2 from stage 1's radius and
+      // exclude compares and square root, then a shift.
       sv_q[0] <= point_end;
       skeep_q[0] <= 1'b0;
       sexcl_q <= excl_pt_c;
       sslot_q[31:0] <= slot_c;
-      sval_q[31:0] <= acc;
+      if (sv_q[0]) begin
+        skeep_q[1] <= (LE_FLIP != 0 ? arborist_fp32_pkg::fp32_lt(d2_q, r2_q) : arborist_fp32_pkg::fp32_le(d2_q, r2_q))
+                      && !sexcl_q;
+        sdist_q[31:0] <= arborist_fp32_pkg::fp32_sqrt(d2_q);
+      end
       for (int k = 1; k < P; k++) begin
         sv_q[k] <= sv_q[k-1];
         sslot_q[32*k+:32] <= sslot_q[32*(k-1)+:32];
-        if (k == 1) begin
-          skeep_q[k] <= keep1;
-          sval_q[32*k+:32] <= dist1;
-        end else begin
+        if (k >= 2) begin
           skeep_q[k] <= skeep_q[k-1];
-          sval_q[32*k+:32] <= sval_q[32*(k-1)+:32];
+          sdist_q[32*(k-1)+:32] <= sdist_q[32*(k-2)+:32];
         end
       end
     end
   end
 
-  // The last stage's result (stage 1's own with one stage).
-  if (P == 1) begin : g_one
-    assign out_keep = keep1;
-    assign out_dist = dist1;
-  end else begin : g_many
-    assign out_keep = skeep_q[P-1];
-    assign out_dist = sval_q[32*(P-1)+:32];
-  end
+  assign out_keep = skeep_q[P-1];
+  assign out_dist = sdist_q[32*(P-2)+:32];
   assign out_valid = sv_q[P-1];
   assign out_slot = sslot_q[32*(P-1)+:32];
   assign done = cd_c == {{(CW - 1) {1'b0}}, 1'b1};

@@ -242,6 +242,10 @@ if(TARGET arborist-vp)
   cli_test(vp_rtl_min_connect_needs_the_cache 2
            "error: .*min_connect_rtl: accel.pqr.ncache.enabled=false: the RTL Min-Connect Unit takes the edge costs"
            ${VP} run --workload 2d-maze --samples 300 --preset asic-tigris --rtl min_connect)
+  cli_test(vp_rtl_bucket_datapath_refuses_dims_per_cycle 2
+           "error: .*bu_rtl: accel.kd.search.dims_per_cycle=2: the RTL Bucket Unit datapath is built with 4"
+           ${VP} run --workload 2d-maze --samples 300 --rtl kd.search.bucket_datapath
+           --set accel.kd.search.dims_per_cycle=2)
   cli_test(vp_rtl_empty_name 2 "error: --rtl arbiter,: an empty block name \\(blocks with RTL: .*arbiter"
            ${VP} run --workload 2d-maze --rtl arbiter,)
   cli_test(vp_wave_needs_rtl 2
