@@ -249,6 +249,10 @@ if(TARGET arborist-vp)
   cli_test(vp_rtl_rob_refuses_another_ring 2
            "error: .*rob_0: accel.lpe.rob_bytes=256: the RTL reorder buffer is built with 16 entries"
            ${VP} run --workload 2d-maze --samples 300 --rtl lpe.rob --set accel.lpe.rob_bytes=256)
+  cli_test(vp_rtl_bucket_datapath_refuses_dims_per_cycle 2
+           "error: .*bu_rtl: accel.kd.search.dims_per_cycle=2: the RTL Bucket Unit datapath is built with 4"
+           ${VP} run --workload 2d-maze --samples 300 --rtl kd.search.bucket_datapath
+           --set accel.kd.search.dims_per_cycle=2)
   cli_test(vp_rtl_empty_name 2 "error: --rtl arbiter,: an empty block name \\(blocks with RTL: .*arbiter"
            ${VP} run --workload 2d-maze --rtl arbiter,)
   cli_test(vp_wave_needs_rtl 2

@@ -56,7 +56,7 @@ set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)
 add_test(NAME rtl.wave.all
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_all
-                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect,lpe.rob,kd.hqd.qf
+                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect,lpe.rob,kd.hqd.qf,kd.search.bucket_datapath
                  "--split histogram --set accel.kd.hqd.enabled=true")
 set_tests_properties(rtl.wave.all PROPERTIES TIMEOUT 300 LABELS rtl)
 
@@ -166,3 +166,11 @@ add_test(NAME rtl.wave.kd.hqd.qf
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_qf kd.hqd.qf ${_hqd})
 set_tests_properties(rtl.wave.kd.hqd.qf PROPERTIES TIMEOUT 300 LABELS rtl)
+# The Bucket Unit's distance datapath: co-verification against its TLM model; the whole chip with
+# its RTL in every Bucket Unit; its waveform alone.
+arborist_test(rtl_bucket_datapath_test SOURCES bucket_datapath_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
+arborist_chip_rtl(bucket_datapath kd.search.bucket_datapath)
+add_test(NAME rtl.wave.bucket_datapath
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_bucket_datapath kd.search.bucket_datapath)
+set_tests_properties(rtl.wave.bucket_datapath PROPERTIES TIMEOUT 300 LABELS rtl)

@@ -5,6 +5,7 @@ add_library(arborist_vp_kdtree STATIC
   src/kd_constructor.cpp
   src/kd_search.cpp
   src/query_filter.cpp
+  src/bucket_datapath.cpp
   src/query_distributor.cpp
   src/kd_subsystem.cpp
   src/batch_sampler.cpp

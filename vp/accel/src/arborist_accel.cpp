@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "arborist/rtl/balance_fifo_rtl.hpp"
+#include "arborist/rtl/bucket_datapath_rtl.hpp"
 #include "arborist/rtl/commit_arbiter_rtl.hpp"
 #include "arborist/rtl/split_detector_rtl.hpp"
 #include "arborist/rtl/tree_unit_rtl.hpp"
@@ -56,15 +57,20 @@ bool is_rtl(const ArboristAccel::Config& c, const std::string& block) {
 }  // namespace
 
 const std::vector<std::string>& ArboristAccel::model_blocks() {
-  static const std::vector<std::string> b = {"kd",      "kd.hqd.qf",   "pqr.ncache", "pqr.bfifo", "pqr.qid",
-                                             "tree",    "min_connect", "collision",  "split",     "arbiter",
-                                             "manager", "dma",         "sampler",    "lpe.rob"};
+  static const std::vector<std::string> b = {"kd",          "kd.search.bucket_datapath",
+                                             "kd.hqd.qf",   "pqr.ncache",
+                                             "pqr.bfifo",   "pqr.qid",
+                                             "tree",        "min_connect",
+                                             "collision",   "split",
+                                             "arbiter",     "manager",
+                                             "dma",         "sampler",
+                                             "lpe.rob"};
   return b;
 }
 
 const std::vector<std::string>& ArboristAccel::rtl_blocks() {
-  static const std::vector<std::string> b = {"pqr.bfifo", "split",       "arbiter", "tree",
-                                             "pqr.qid",   "min_connect", "lpe.rob", "kd.hqd.qf"};
+  static const std::vector<std::string> b = {"pqr.bfifo",   "split",   "arbiter",   "tree", "pqr.qid",
+                                             "min_connect", "lpe.rob", "kd.hqd.qf", "kd.search.bucket_datapath"};
   return b;
 }
 
@@ -90,6 +96,7 @@ std::vector<ArboristAccel::ActiveRtl> ArboristAccel::rtl_blocks_active() const {
   if (min_connect_rtl) v.push_back({"min_connect", min_connect_rtl.get()});
   if (!robs_rtl.empty()) v.push_back({"lpe.rob", robs_rtl[0]});  // --wave: unit 0
   if (qf_rtl) v.push_back({"kd.hqd.qf", qf_rtl.get()});
+  if (bu_rtl) v.push_back({"kd.search.bucket_datapath", bu_rtl.get()});
   return v;
 }
 
@@ -111,6 +118,9 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
   kdtree::QueryFilterIf* qf = &kd.hqd.qf;
   if (qf_rtl) qf = qf_rtl.get();
   kd.hqd.use_filter(*qf);
+  kdtree::BucketDatapathIf* bd = &kd.search.bucket_datapath;
+  if (bu_rtl) bd = bu_rtl.get();
+  kd.search.set_bucket_datapath(bd);
   std::vector<TreeUnitIf*> units;
   for (TreeUnitBase& u : trees) units.push_back(&u);
   std::vector<lpe::ReorderBufferIf*> rbs;
@@ -132,6 +142,9 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
       kd("kd", cfg.kd),
       qf_rtl(is_rtl(cfg, "kd.hqd.qf") ? std::make_unique<rtl::QueryFilterRtl>("qf_rtl", cfg.kd.hqd.filter())
                                       : nullptr),
+      bu_rtl(is_rtl(cfg, "kd.search.bucket_datapath")
+                 ? std::make_unique<rtl::BucketDatapathRtl>("bu_rtl", kdtree::KdSearch::datapath_config(cfg.kd.search))
+                 : nullptr),
       sampler("sampler", cfg.sampler),
       ncache("ncache", cfg.ncache),
       bfifo("bfifo", cfg.bfifo),

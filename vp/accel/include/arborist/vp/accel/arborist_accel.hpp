@@ -41,6 +41,7 @@ class QueryIdentifierRtl;
 class MinConnectRtl;
 class QueryFilterRtl;
 class ReorderBufferRtl;
+class BucketDatapathRtl;
 }
 
 namespace arborist::vp {
@@ -99,6 +100,8 @@ class ArboristAccel : public sc_core::sc_module {
   Dma dma;
   kdtree::KdSubsystem kd;
   std::unique_ptr<rtl::QueryFilterRtl> qf_rtl;  // accel.kd.hqd.qf.model=rtl: the filter kd.hqd asks
+  // accel.kd.search.bucket_datapath.model=rtl: the Bucket Units' datapath kd.search uses
+  std::unique_ptr<rtl::BucketDatapathRtl> bu_rtl;
   kdtree::BatchSampler sampler;
   NeighbourCache ncache;
   BalanceFifo bfifo;
