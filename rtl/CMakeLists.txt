@@ -204,3 +204,48 @@ verilate(arborist_rtl PREFIX Vmin_connect_tieflip TOP_MODULE min_connect TRACE_F
 verilate(arborist_rtl PREFIX Vmin_connect_slow TOP_MODULE min_connect TRACE_FST SOURCES ${_minc_sources}
          VERILATOR_ARGS ${_common_args} -GII=${ARBORIST_RTL_MINC_SLOW_II}
                         -GCOMPARE_CYCLES=${ARBORIST_RTL_MINC_SLOW_COMPARE_CYCLES} -GLANES=${ARBORIST_RTL_MINC_LANES})
+# The 2D Collision Detection Unit: its line buffer (accel.collision.line_bytes, the map memory's
+# bank width) and stage cycles (accel.collision.{request,response,state_check,traversal_setup,
+# cell_step}_cycles) are fixed when it is Verilated, to the chip's defaults.
+set(ARBORIST_RTL_CDU_LINE_BYTES 8)
+set(ARBORIST_RTL_CDU_REQUEST_CYCLES 1)
+set(ARBORIST_RTL_CDU_RESPONSE_CYCLES 1)
+set(ARBORIST_RTL_CDU_STATE_CHECK_CYCLES 1)
+set(ARBORIST_RTL_CDU_SETUP_CYCLES 4)
+set(ARBORIST_RTL_CDU_STEP_CYCLES 1)
+# The test-only Slow build: the timing calibration's second point (a two-row line buffer too).
+set(ARBORIST_RTL_CDU_SLOW_LINE_BYTES 16)
+set(ARBORIST_RTL_CDU_SLOW_REQUEST_CYCLES 2)
+set(ARBORIST_RTL_CDU_SLOW_RESPONSE_CYCLES 3)
+set(ARBORIST_RTL_CDU_SLOW_STATE_CHECK_CYCLES 2)
+set(ARBORIST_RTL_CDU_SLOW_SETUP_CYCLES 6)
+set(ARBORIST_RTL_CDU_SLOW_STEP_CYCLES 2)
+set(_cdu_sources ${CMAKE_CURRENT_SOURCE_DIR}/lib/arborist_fp64_pkg.sv
+                 ${CMAKE_CURRENT_SOURCE_DIR}/toolbox/collision_unit_2d.sv)
+set(_cdu_params -GLINE_BYTES=${ARBORIST_RTL_CDU_LINE_BYTES} -GREQUEST_CYCLES=${ARBORIST_RTL_CDU_REQUEST_CYCLES}
+                -GRESPONSE_CYCLES=${ARBORIST_RTL_CDU_RESPONSE_CYCLES}
+                -GSTATE_CHECK_CYCLES=${ARBORIST_RTL_CDU_STATE_CHECK_CYCLES}
+                -GSETUP_CYCLES=${ARBORIST_RTL_CDU_SETUP_CYCLES} -GSTEP_CYCLES=${ARBORIST_RTL_CDU_STEP_CYCLES})
+set(_cdu_slow_params -GLINE_BYTES=${ARBORIST_RTL_CDU_SLOW_LINE_BYTES}
+                     -GREQUEST_CYCLES=${ARBORIST_RTL_CDU_SLOW_REQUEST_CYCLES}
+                     -GRESPONSE_CYCLES=${ARBORIST_RTL_CDU_SLOW_RESPONSE_CYCLES}
+                     -GSTATE_CHECK_CYCLES=${ARBORIST_RTL_CDU_SLOW_STATE_CHECK_CYCLES}
+                     -GSETUP_CYCLES=${ARBORIST_RTL_CDU_SLOW_SETUP_CYCLES}
+                     -GSTEP_CYCLES=${ARBORIST_RTL_CDU_SLOW_STEP_CYCLES})
+target_sources(arborist_rtl PRIVATE transactors/src/collision_rtl.cpp)
+target_link_libraries(arborist_rtl PUBLIC arborist_vp_collision)
+foreach(v LINE_BYTES REQUEST_CYCLES RESPONSE_CYCLES STATE_CHECK_CYCLES SETUP_CYCLES STEP_CYCLES)
+  target_compile_definitions(arborist_rtl PRIVATE ARBORIST_RTL_CDU_${v}=${ARBORIST_RTL_CDU_${v}}
+                                                  ARBORIST_RTL_CDU_SLOW_${v}=${ARBORIST_RTL_CDU_SLOW_${v}})
+endforeach()
+verilate(arborist_rtl PREFIX Vcollision_unit_2d TOP_MODULE collision_unit_2d TRACE_FST SOURCES ${_cdu_sources}
+         VERILATOR_ARGS ${_common_args} ${_cdu_params})
+arborist_rtl_synth(BLOCK collision TOP collision_unit_2d AREA_BLOCK collision SOURCES ${_cdu_sources}
+                   PARAMS ${_cdu_params}
+                   SMALL_PARAMS LINE_BYTES=2 SMALL_MIN_FLOPS 1100)
+# The test-only broken build: a corner crossed without its two side cells (the co-verification
+# must catch it).
+verilate(arborist_rtl PREFIX Vcollision_unit_2d_nosc TOP_MODULE collision_unit_2d TRACE_FST SOURCES ${_cdu_sources}
+         VERILATOR_ARGS ${_common_args} ${_cdu_params} -GNO_SUPERCOVER=1)
+verilate(arborist_rtl PREFIX Vcollision_unit_2d_slow TOP_MODULE collision_unit_2d TRACE_FST SOURCES ${_cdu_sources}
+         VERILATOR_ARGS ${_common_args} ${_cdu_slow_params})

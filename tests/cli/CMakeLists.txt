@@ -242,6 +242,9 @@ if(TARGET arborist-vp)
   cli_test(vp_rtl_min_connect_needs_the_cache 2
            "error: .*min_connect_rtl: accel.pqr.ncache.enabled=false: the RTL Min-Connect Unit takes the edge costs"
            ${VP} run --workload 2d-maze --samples 300 --preset asic-tigris --rtl min_connect)
+  cli_test(vp_rtl_collision_refuses_other_cycles 2
+           "error: .*collision_rtl: accel.collision.cell_step_cycles=2: the RTL Collision Detection Unit is built with 1"
+           ${VP} run --workload 2d-maze --samples 300 --rtl collision --set accel.collision.cell_step_cycles=2)
   cli_test(vp_rtl_empty_name 2 "error: --rtl arbiter,: an empty block name \\(blocks with RTL: .*arbiter"
            ${VP} run --workload 2d-maze --rtl arbiter,)
   cli_test(vp_wave_needs_rtl 2

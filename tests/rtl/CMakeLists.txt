@@ -26,8 +26,8 @@ foreach(sv ${_rtl_files})
     continue()
   endif()
   add_test(NAME rtl.lint.${mod}
-           COMMAND verilator --lint-only -Wall ${PROJECT_SOURCE_DIR}/rtl/lib/arborist_fp32_pkg.sv ${sv}
-                   --top-module ${mod})
+           COMMAND verilator --lint-only -Wall ${PROJECT_SOURCE_DIR}/rtl/lib/arborist_fp32_pkg.sv
+                   ${PROJECT_SOURCE_DIR}/rtl/lib/arborist_fp64_pkg.sv ${sv} --top-module ${mod})
   set_tests_properties(rtl.lint.${mod} PROPERTIES LABELS rtl)
 endforeach()
 
@@ -56,7 +56,7 @@ set_tests_properties(rtl.wave.arbiter PROPERTIES TIMEOUT 300 LABELS rtl)
 add_test(NAME rtl.wave.all
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_all
-                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect "--split histogram")
+                 arbiter,pqr.bfifo,split,tree,pqr.qid,min_connect,collision "--split histogram")
 set_tests_properties(rtl.wave.all PROPERTIES TIMEOUT 300 LABELS rtl)
 
 # The same for the Balance FIFO, on the Toolbox preset (which has it on).
@@ -102,17 +102,22 @@ set_tests_properties(rtl.wave.split PROPERTIES TIMEOUT 300 LABELS rtl)
 # The Tree Units with their heap in RTL (all eight of the Toolbox preset).
 arborist_chip_rtl(tree tree)
 
-# The binary32 library against the host's float (its test bench: fp32_lib_tb.sv, lint-checked
-# too; the Verilated model in a library of its own, the tests' warnings not being for generated code).
-add_library(rtl_fp32_lib_tb STATIC)
-verilate(rtl_fp32_lib_tb PREFIX Vfp32_lib_tb TOP_MODULE fp32_lib_tb
-         SOURCES ${PROJECT_SOURCE_DIR}/rtl/lib/arborist_fp32_pkg.sv ${CMAKE_CURRENT_SOURCE_DIR}/fp32_lib_tb.sv
-         VERILATOR_ARGS -Wall -Wno-fatal)
-arborist_test(rtl_fp32_lib_test SOURCES fp32_lib_test.cpp LIBS rtl_fp32_lib_tb LABELS rtl)
-add_test(NAME rtl.lint.fp32_lib_tb
-         COMMAND verilator --lint-only -Wall ${PROJECT_SOURCE_DIR}/rtl/lib/arborist_fp32_pkg.sv
-                 ${CMAKE_CURRENT_SOURCE_DIR}/fp32_lib_tb.sv --top-module fp32_lib_tb)
-set_tests_properties(rtl.lint.fp32_lib_tb PROPERTIES LABELS rtl)
+# A float library against the host (arborist_float_lib_test(fp32): rtl/lib/arborist_fp32_pkg.sv,
+# its test bench fp32_lib_tb.sv, lint-checked too, and fp32_lib_test.cpp; the Verilated model in a
+# library of its own, the tests' warnings not being for generated code).
+function(arborist_float_lib_test fp)
+  set(pkg ${PROJECT_SOURCE_DIR}/rtl/lib/arborist_${fp}_pkg.sv)
+  set(tb ${CMAKE_CURRENT_SOURCE_DIR}/${fp}_lib_tb.sv)
+  add_library(rtl_${fp}_lib_tb STATIC)
+  verilate(rtl_${fp}_lib_tb PREFIX V${fp}_lib_tb TOP_MODULE ${fp}_lib_tb SOURCES ${pkg} ${tb}
+           VERILATOR_ARGS -Wall -Wno-fatal)
+  arborist_test(rtl_${fp}_lib_test SOURCES ${fp}_lib_test.cpp LIBS rtl_${fp}_lib_tb LABELS rtl)
+  add_test(NAME rtl.lint.${fp}_lib_tb COMMAND verilator --lint-only -Wall ${pkg} ${tb} --top-module ${fp}_lib_tb)
+  set_tests_properties(rtl.lint.${fp}_lib_tb PROPERTIES LABELS rtl)
+endfunction()
+
+# The binary32 library against the host's float.
+arborist_float_lib_test(fp32)
 
 # The Min-Connect Unit: co-verification against its TLM model; the whole chip with its RTL (the
 # lists carry their costs: the Toolbox preset has the neighbour cache on); its waveform alone.
@@ -122,3 +127,15 @@ add_test(NAME rtl.wave.min_connect
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
                  ${CMAKE_CURRENT_BINARY_DIR}/wave_min_connect min_connect)
 set_tests_properties(rtl.wave.min_connect PROPERTIES TIMEOUT 300 LABELS rtl)
+
+# The binary64 library against the host's double.
+arborist_float_lib_test(fp64)
+
+# The 2D Collision Detection Unit: co-verification against its TLM model; the whole chip with its
+# RTL (the 2D workloads on the RTL, the others on the TLM model's rules); its waveform alone.
+arborist_test(rtl_collision_test SOURCES collision_cov_test.cpp LIBS arborist_rtl LABELS rtl SC_MAIN)
+arborist_chip_rtl(collision collision)
+add_test(NAME rtl.wave.collision
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wave.sh $<TARGET_FILE:arborist-vp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/wave_collision collision)
+set_tests_properties(rtl.wave.collision PROPERTIES TIMEOUT 300 LABELS rtl)

@@ -24,55 +24,8 @@ static_assert(ARBORIST_RTL_MINC_LANES <= 64, "st_valid is read as one integer");
 }  // namespace
 
 // The chip's build or the TieFlip one; or the Slow one.
-struct MinConnectRtl::Model {
-  std::unique_ptr<VerilatedPair<Vmin_connect, Vmin_connect_tieflip>> chip;
-  std::unique_ptr<VerilatedPair<Vmin_connect_slow, Vmin_connect_slow>> slow;
-  explicit Model(Variant v) {
-    if (v == Variant::Slow)
-      slow = std::make_unique<VerilatedPair<Vmin_connect_slow, Vmin_connect_slow>>(true, "min_connect");
-    else
-      chip = std::make_unique<VerilatedPair<Vmin_connect, Vmin_connect_tieflip>>(v == Variant::Chip, "min_connect");
-  }
-  template <class F>
-  void with(F&& f) {
-    if (chip)
-      chip->with(f);
-    else
-      slow->with(f);
-  }
-  void trace(const std::string& path) {
-    if (chip)
-      chip->trace(path);
-    else
-      slow->trace(path);
-  }
-  void tick(uint64_t at) {
-    if (chip)
-      chip->tick(at);
-    else
-      slow->tick(at);
-  }
-  // One cycle in two halves: the clock low with this cycle's inputs (evaluated, so the outputs
-  // can be read and answered), then the rising edge.
-  template <class F>
-  void low(uint64_t at, F&& f) {
-    with([&](auto& v) {
-      v.clk = 0;
-      f(v);
-    });
-    dump(at);
-  }
-  void high(uint64_t at) {
-    with([](auto& v) {
-      v.clk = 1;
-      v.eval();
-    });
-    dump(at + 1);
-  }
-  void dump(uint64_t at) {
-    VerilatedFstC* f = chip ? chip->fst.get() : slow->fst.get();
-    if (f) f->dump(at);
-  }
+struct MinConnectRtl::Model : VerilatedVariants<Vmin_connect, Vmin_connect_tieflip, Vmin_connect_slow> {
+  explicit Model(Variant v) : VerilatedVariants(v == Variant::Chip, v == Variant::Slow, "min_connect") {}
 };
 
 unsigned MinConnectRtl::ii(Variant v) { return v == Variant::Slow ? ARBORIST_RTL_MINC_SLOW_II : ARBORIST_RTL_MINC_II; }

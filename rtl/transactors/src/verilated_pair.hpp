@@ -88,4 +88,58 @@ struct VerilatedPair {
   }
 };
 
+// A transactor's model with a third build of other parameters (test-only: the timing
+// calibration's second point): the chip's or the broken build (VerilatedPair), or that one.
+// Its cycles run in two halves: low() with the cycle's inputs, evaluated so that the outputs
+// can be read and answered, then high(), the rising edge; each dumped at its trace time.
+template <class Chip, class Broken, class Other>
+struct VerilatedVariants {
+  std::unique_ptr<VerilatedPair<Chip, Broken>> chip;
+  std::unique_ptr<VerilatedPair<Other, Other>> other;
+  VerilatedVariants(bool use_chip, bool use_other, const char* name) {
+    if (use_other)
+      other = std::make_unique<VerilatedPair<Other, Other>>(true, name);
+    else
+      chip = std::make_unique<VerilatedPair<Chip, Broken>>(use_chip, name);
+  }
+  template <class F>
+  void with(F&& f) {
+    if (chip)
+      chip->with(f);
+    else
+      other->with(f);
+  }
+  void trace(const std::string& path) {
+    if (chip)
+      chip->trace(path);
+    else
+      other->trace(path);
+  }
+  void tick(uint64_t at) {
+    if (chip)
+      chip->tick(at);
+    else
+      other->tick(at);
+  }
+  template <class F>
+  void low(uint64_t at, F&& f) {
+    with([&](auto& v) {
+      v.clk = 0;
+      f(v);
+    });
+    dump(at);
+  }
+  void high(uint64_t at) {
+    with([](auto& v) {
+      v.clk = 1;
+      v.eval();
+    });
+    dump(at + 1);
+  }
+  void dump(uint64_t at) {
+    VerilatedFstC* f = chip ? chip->fst.get() : other->fst.get();
+    if (f) f->dump(at);
+  }
+};
+
 }  // namespace arborist::rtl

@@ -9,6 +9,7 @@
 #include "arborist/rtl/tree_unit_rtl.hpp"
 #include "arborist/rtl/query_identifier_rtl.hpp"
 #include "arborist/rtl/min_connect_rtl.hpp"
+#include "arborist/rtl/collision_rtl.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -60,7 +61,8 @@ const std::vector<std::string>& ArboristAccel::model_blocks() {
 }
 
 const std::vector<std::string>& ArboristAccel::rtl_blocks() {
-  static const std::vector<std::string> b = {"pqr.bfifo", "split", "arbiter", "tree", "pqr.qid", "min_connect"};
+  static const std::vector<std::string> b = {"pqr.bfifo", "split",       "arbiter",  "tree",
+                                             "pqr.qid",   "min_connect", "collision"};
   return b;
 }
 
@@ -84,6 +86,7 @@ std::vector<ArboristAccel::ActiveRtl> ArboristAccel::rtl_blocks_active() const {
   if (!trees_rtl.empty()) v.push_back({"tree", trees_rtl[0]});  // --wave: unit 0
   if (qid_rtl) v.push_back({"pqr.qid", qid_rtl.get()});
   if (min_connect_rtl) v.push_back({"min_connect", min_connect_rtl.get()});
+  if (collision_rtl) v.push_back({"collision", collision_rtl.get()});
   return v;
 }
 
@@ -100,12 +103,14 @@ ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
   if (split_rtl) sd = split_rtl.get();
   toolbox::MinConnectIf* mc = &min_connect;
   if (min_connect_rtl) mc = min_connect_rtl.get();
+  toolbox::CollisionIf* cd = &collision;
+  if (collision_rtl) cd = collision_rtl.get();
   pqr::QueryIdentifierIf* qi = &qid;
   if (qid_rtl) qi = qid_rtl.get();
   std::vector<TreeUnitIf*> units;
   for (TreeUnitBase& u : trees) units.push_back(&u);
   return ControlUnit::Blocks{&regs,    &dma,      &points,     &point_sram, &kd,     &ncache, bf,     qi,
-                             units,    mc,       &collision,  &manager,    sd,      arb,      &sampler};
+                             units,    mc,       cd,          &manager,    sd,      arb,      &sampler};
 }
 
 ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
@@ -142,6 +147,9 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
                           ? std::make_unique<rtl::MinConnectRtl>("min_connect_rtl", cfg.min_connect, cfg.state_mem)
                           : nullptr),
       collision("collision", cfg.collision),
+      collision_rtl(is_rtl(cfg, "collision")
+                        ? std::make_unique<rtl::CollisionRtl>("collision_rtl", cfg.collision, collision)
+                        : nullptr),
       control("control", control_config(cfg), make_blocks(cfg)),
       bus("bus"),
       cfg_(cfg) {
@@ -178,6 +186,7 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
   // Map memory: the DMA writes it (through the control unit's port), the collision units read.
   control.map_port.socket.bind(map_mem.socket);
   collision.map_port.socket.bind(map_mem.socket);
+  if (collision_rtl) collision_rtl->map_port.socket.bind(map_mem.socket);
   dma.bus.socket.bind(bus.socket);
 
   regs.set_hw(rm::Reg::POINT_MEM_BYTES, static_cast<uint32_t>(cfg.point_mem.size_bytes));
@@ -251,7 +260,8 @@ void ArboristAccel::add_counters(CounterList& l) const {
   else arbiter.add_counters(l, "accel.arbiter");
   if (min_connect_rtl) min_connect_rtl->add_counters(l, "accel.min_connect");
   else min_connect.add_counters(l, "accel.min_connect");
-  collision.add_counters(l, "accel.collision");
+  if (collision_rtl) collision_rtl->add_counters(l, "accel.collision");
+  else collision.add_counters(l, "accel.collision");
   // Each memory's counters under its parameters' prefix; Tree Unit u > 0's heap SRAM under .unit<u>.
   l.add("accel.point_mem.spilled_accesses", points.spilled_accesses());
   vp::add_counters(l, "accel.point_mem", point_sram);
@@ -292,6 +302,7 @@ void ArboristAccel::reset_counters() {
   min_connect.reset_counters();
   if (min_connect_rtl) min_connect_rtl->reset_counters();
   collision.reset_counters();
+  if (collision_rtl) collision_rtl->reset_counters();
   points.reset_counters();
   point_sram.reset_counters();
   state_mem.reset_counters();

@@ -128,16 +128,21 @@ bool CollisionDetector::blocked(Job& job, long x, long y, long z) {
     ++ctr_.map_read_errors;
     status_ = Status::MapReadError;
     error_address_ = row;
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  ": map read of %u bytes at 0x%llx answered TLM response %d (does the map fit the map memory?); "
-                  "this and every check until the next configure() answer invalid",
-                  bytes, static_cast<unsigned long long>(row), static_cast<int>(rs));
-    SC_REPORT_WARNING(kMsgType, (std::string(name()) + buf).c_str());
+    SC_REPORT_WARNING(kMsgType, read_error_message(name(), bytes, row, rs).c_str());
     return true;
   }
   u.line_tag = row;
   return u.line[index - row] != 0;
+}
+
+std::string CollisionDetector::read_error_message(const std::string& who, uint32_t bytes, uint64_t row,
+                                                  tlm::tlm_response_status rs) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                ": map read of %u bytes at 0x%llx answered TLM response %d (does the map fit the map memory?); "
+                "this and every check until the next configure() answer invalid",
+                bytes, static_cast<unsigned long long>(row), static_cast<int>(rs));
+  return who + buf;
 }
 
 // ---- The checks (collision_semantics.hpp, as the golden validators) ------------------------
@@ -260,26 +265,37 @@ bool CollisionDetector::inside_space(const float* q) const {
   return space_.dims <= 7 && space_.inside(p);
 }
 
+std::vector<CollisionDetector::UnitCounters> CollisionDetector::unit_counters() const {
+  std::vector<UnitCounters> v;
+  for (const Unit& u : units_) v.push_back({u.checks, u.busy_cycles});
+  return v;
+}
+
 void CollisionDetector::add_counters(CounterList& list, const std::string& prefix) const {
+  list_counters(list, prefix, ctr_, unit_counters());
+}
+
+void CollisionDetector::list_counters(CounterList& list, const std::string& prefix, const Counters& c,
+                                      const std::vector<UnitCounters>& units) {
   const std::string p = prefix + ".";
-  list.add(p + "checks", ctr_.edge_checks + ctr_.state_checks);
-  list.add(p + "edge_checks", ctr_.edge_checks);
-  list.add(p + "edges_valid", ctr_.edges_valid);
-  list.add(p + "edges_invalid", ctr_.edges_invalid);
-  list.add(p + "state_checks", ctr_.state_checks);
-  list.add(p + "states_valid", ctr_.states_valid);
-  list.add(p + "states_invalid", ctr_.states_invalid);
-  list.add(p + "cells_read", ctr_.cells_read);
-  list.add(p + "cells_outside", ctr_.cells_outside);
-  list.add(p + "line_hits", ctr_.line_hits);
-  list.add(p + "map_reads", ctr_.map_reads);
-  list.add(p + "map_read_errors", ctr_.map_read_errors);
-  list.add(p + "busy_cycles", ctr_.busy_cycles);
-  list.add(p + "stall_cycles", ctr_.stall_cycles);
-  for (size_t i = 0; i < units_.size(); ++i) {
+  list.add(p + "checks", c.edge_checks + c.state_checks);
+  list.add(p + "edge_checks", c.edge_checks);
+  list.add(p + "edges_valid", c.edges_valid);
+  list.add(p + "edges_invalid", c.edges_invalid);
+  list.add(p + "state_checks", c.state_checks);
+  list.add(p + "states_valid", c.states_valid);
+  list.add(p + "states_invalid", c.states_invalid);
+  list.add(p + "cells_read", c.cells_read);
+  list.add(p + "cells_outside", c.cells_outside);
+  list.add(p + "line_hits", c.line_hits);
+  list.add(p + "map_reads", c.map_reads);
+  list.add(p + "map_read_errors", c.map_read_errors);
+  list.add(p + "busy_cycles", c.busy_cycles);
+  list.add(p + "stall_cycles", c.stall_cycles);
+  for (size_t i = 0; i < units.size(); ++i) {
     const std::string u = p + "unit" + std::to_string(i) + ".";
-    list.add(u + "checks", units_[i].checks);
-    list.add(u + "busy_cycles", units_[i].busy_cycles);
+    list.add(u + "checks", units[i].checks);
+    list.add(u + "busy_cycles", units[i].busy_cycles);
   }
 }
 

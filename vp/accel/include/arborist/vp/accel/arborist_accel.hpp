@@ -38,6 +38,7 @@ class SplitDetectorRtl;
 class TreeUnitRtl;
 class QueryIdentifierRtl;
 class MinConnectRtl;
+class CollisionRtl;
 }
 
 namespace arborist::vp {
@@ -111,6 +112,7 @@ class ArboristAccel : public sc_core::sc_module {
   MinConnect min_connect;
   std::unique_ptr<rtl::MinConnectRtl> min_connect_rtl;  // accel.min_connect.model=rtl: the one the control layer uses
   CollisionDetector collision;
+  std::unique_ptr<rtl::CollisionRtl> collision_rtl;  // accel.collision.model=rtl: the one the control layer uses
   ControlUnit control;
 
   // The accelerator's masters towards the system bus (DMA, point spill, heap spill) meet in

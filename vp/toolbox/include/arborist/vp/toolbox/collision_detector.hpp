@@ -91,6 +91,9 @@ class CollisionDetector : public sc_core::sc_module, public CollisionIf {
 
   Status status() const { return status_; }
   uint64_t error_address() const { return error_address_; }  // MapReadError: the row it failed on
+  // The warning of a map read that answered `rs`, from `who`.
+  static std::string read_error_message(const std::string& who, uint32_t bytes, uint64_t row,
+                                        tlm::tlm_response_status rs);
   const MapGeometry& geometry() const { return geom_; }
 
   // prefix.{checks, edge_checks, edges_valid, edges_invalid, state_checks, states_valid,
@@ -113,6 +116,13 @@ class CollisionDetector : public sc_core::sc_module, public CollisionIf {
     uint64_t stall_cycles = 0;  // summed over the requests: issue .. a unit takes it
   };
   const Counters& counters() const { return ctr_; }
+  struct UnitCounters {
+    uint64_t checks = 0, busy_cycles = 0;
+  };
+  std::vector<UnitCounters> unit_counters() const;
+  // The counters add_counters lists, from `c` and `units` (those of the RTL too: CollisionRtl).
+  static void list_counters(CounterList& list, const std::string& prefix, const Counters& c,
+                            const std::vector<UnitCounters>& units);
 
  private:
   struct Unit {
