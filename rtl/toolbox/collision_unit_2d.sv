@@ -123,81 +123,52 @@ module collision_unit_2d #(
   end
 
   // ---- The state check: inside [0, W) x [0, H), the cell floor(q) -----------------------------
+  // (Each datapath is an operation on its stage's operands, in continuous assignments; the stages
+  // choose what they take of it.)
   logic [63:0] qx, qy, fx, fy, wd, hd;
   logic in_space;
   assign wd = arborist_fp64_pkg::fp64_of_i64({32'd0, dimx_q});
   assign hd = arborist_fp64_pkg::fp64_of_i64({32'd0, dimy_q});
-  always_comb begin
-    qx = arborist_fp64_pkg::fp64_of_fp32(ph_q == pA ? ax_q : bx_q);
-    qy = arborist_fp64_pkg::fp64_of_fp32(ph_q == pA ? ay_q : by_q);
-    in_space = 1'b0;
-    fx = 64'd0;
-    fy = 64'd0;
-    if (st_q == sCheck) begin
-      in_space = arborist_fp64_pkg::fp64_le(kZero, qx) && arborist_fp64_pkg::fp64_lt(qx, wd) &&
-               arborist_fp64_pkg::fp64_le(kZero, qy) && arborist_fp64_pkg::fp64_lt(qy, hd);
-      fx = arborist_fp64_pkg::fp64_floor_i64(qx);
-      fy = arborist_fp64_pkg::fp64_floor_i64(qy);
-    end
-  end
+  assign qx = arborist_fp64_pkg::fp64_of_fp32(ph_q == pA ? ax_q : bx_q);
+  assign qy = arborist_fp64_pkg::fp64_of_fp32(ph_q == pA ? ay_q : by_q);
+  assign in_space = arborist_fp64_pkg::fp64_le(kZero, qx) && arborist_fp64_pkg::fp64_lt(qx, wd) &&
+                    arborist_fp64_pkg::fp64_le(kZero, qy) && arborist_fp64_pkg::fp64_lt(qy, hd);
+  assign fx = arborist_fp64_pkg::fp64_floor_i64(qx);
+  assign fy = arborist_fp64_pkg::fp64_floor_i64(qy);
 
-  // ---- The setup: one axis's 1 / delta or t_max a cycle (x then y) ------------------------------
+  // ---- The setup: one axis's 1 / delta or t_max a cycle (x then y), on one divider --------------
   logic [15:0] ss;  // the setup's cycle
   logic axis_y, pos, neg;
-  logic [63:0] ua, ub, uc, delta, cf, num, den, setup_val;
+  logic [63:0] ua, ub, uc, delta, cf, cf1, num_t, num, den, quot, setup_val;
   assign ss = SU[15:0] - cnt_q;
   assign axis_y = ss[1];
-  always_comb begin
-    ua = arborist_fp64_pkg::fp64_of_fp32(axis_y ? ay_q : ax_q);
-    ub = arborist_fp64_pkg::fp64_of_fp32(axis_y ? by_q : bx_q);
-    uc = axis_y ? cy_q : cx_q;
-    delta = 64'd0;
-    pos = 1'b0;
-    neg = 1'b0;
-    cf = 64'd0;
-    num = 64'd0;
-    den = 64'd0;
-    setup_val = kInf;
-    if (st_q == sSetup && ss < 16'd4) begin
-      delta = arborist_fp64_pkg::fp64_sub(ub, ua);
-      pos = arborist_fp64_pkg::fp64_lt(kZero, delta);
-      neg = arborist_fp64_pkg::fp64_lt(delta, kZero);
-      if (!ss[0]) begin  // t_delta = 1 / delta, or -1 / delta
-        num = pos ? kOne : kMinusOne;
-        den = delta;
-      end else begin     // t_max = (cell + 1 - a) / delta, or (a - cell) / -delta
-        cf = arborist_fp64_pkg::fp64_of_i64(uc);
-        num = pos ? arborist_fp64_pkg::fp64_sub(arborist_fp64_pkg::fp64_add(cf, kOne), ua)
-                  : arborist_fp64_pkg::fp64_sub(ua, cf);
-        den = pos ? delta : arborist_fp64_pkg::fp64_neg(delta);
-      end
-      if (pos || neg) setup_val = arborist_fp64_pkg::fp64_div(num, den);
-    end
-  end
+  assign ua = arborist_fp64_pkg::fp64_of_fp32(axis_y ? ay_q : ax_q);
+  assign ub = arborist_fp64_pkg::fp64_of_fp32(axis_y ? by_q : bx_q);
+  assign uc = axis_y ? cy_q : cx_q;
+  assign delta = arborist_fp64_pkg::fp64_sub(ub, ua);
+  assign pos = arborist_fp64_pkg::fp64_lt(kZero, delta);
+  assign neg = arborist_fp64_pkg::fp64_lt(delta, kZero);
+  assign cf = arborist_fp64_pkg::fp64_of_i64(uc);
+  assign cf1 = arborist_fp64_pkg::fp64_add(cf, kOne);
+  // t_max = (cell + 1 - a) / delta, or (a - cell) / -delta; t_delta = 1 / delta, or -1 / delta
+  assign num_t = arborist_fp64_pkg::fp64_sub(pos ? cf1 : ua, pos ? ua : cf);
+  assign num = ss[0] ? num_t : pos ? kOne : kMinusOne;
+  assign den = ss[0] && !pos ? arborist_fp64_pkg::fp64_neg(delta) : delta;
+  assign quot = arborist_fp64_pkg::fp64_div(num, den);
+  assign setup_val = pos || neg ? quot : kInf;
 
   // ---- The traversal's next cell: the lowest t_max, the axes tied at it -------------------------
   logic [63:0] sx, sy, t1, t, tmx_add, tmy_add;
   logic in_range, tie_x, tie_y;
   assign sx = px_q ? 64'd1 : nx_q ? {64{1'b1}} : 64'd0;
   assign sy = py_q ? 64'd1 : ny_q ? {64{1'b1}} : 64'd0;
-  always_comb begin
-    t1 = kInf;
-    t = kInf;
-    in_range = 1'b0;
-    tie_x = 1'b0;
-    tie_y = 1'b0;
-    tmx_add = tmx_q;
-    tmy_add = tmy_q;
-    if (decided && (ph_q == pFirst || ph_q == pCell || ph_q == pSide2)) begin
-      t1 = arborist_fp64_pkg::fp64_lt(tmx_q, kInf) ? tmx_q : kInf;  // std::min(inf, t_max[0])
-      t = arborist_fp64_pkg::fp64_lt(tmy_q, t1) ? tmy_q : t1;       // std::min(t, t_max[1])
-      in_range = arborist_fp64_pkg::fp64_le(t, kOne);
-      tie_x = arborist_fp64_pkg::fp64_eq(tmx_q, t) && cx_q != lx_q;
-      tie_y = arborist_fp64_pkg::fp64_eq(tmy_q, t) && cy_q != ly_q;
-      tmx_add = arborist_fp64_pkg::fp64_add(tmx_q, tdx_q);
-      tmy_add = arborist_fp64_pkg::fp64_add(tmy_q, tdy_q);
-    end
-  end
+  assign t1 = arborist_fp64_pkg::fp64_lt(tmx_q, kInf) ? tmx_q : kInf;  // std::min(inf, t_max[0])
+  assign t = arborist_fp64_pkg::fp64_lt(tmy_q, t1) ? tmy_q : t1;       // std::min(t, t_max[1])
+  assign in_range = arborist_fp64_pkg::fp64_le(t, kOne);
+  assign tie_x = arborist_fp64_pkg::fp64_eq(tmx_q, t) && cx_q != lx_q;
+  assign tie_y = arborist_fp64_pkg::fp64_eq(tmy_q, t) && cy_q != ly_q;
+  assign tmx_add = arborist_fp64_pkg::fp64_add(tmx_q, tdx_q);
+  assign tmy_add = arborist_fp64_pkg::fp64_add(tmy_q, tdy_q);
 
   function automatic logic [63:0] absdiff(input logic [63:0] x, input logic [63:0] y);
     absdiff = $signed(x) >= $signed(y) ? x - y : y - x;
