@@ -23,7 +23,7 @@ set(_common_args -Wall -Wno-fatal --x-assign 0 --x-initial 0)
 set(ARBORIST_RTL_SYNTH_MANIFEST ${CMAKE_CURRENT_BINARY_DIR}/synth_blocks.jsonl)
 file(WRITE ${ARBORIST_RTL_SYNTH_MANIFEST} "")
 function(arborist_rtl_synth)
-  cmake_parse_arguments(A "" "BLOCK;TOP;AREA_BLOCK;SMALL_MIN_FLOPS" "SOURCES;PARAMS;SMALL_PARAMS" ${ARGN})
+  cmake_parse_arguments(A "NO_SHARE" "BLOCK;TOP;AREA_BLOCK;SMALL_MIN_FLOPS" "SOURCES;PARAMS;SMALL_PARAMS" ${ARGN})
   set(q "\"")
   list(TRANSFORM A_SOURCES PREPEND ${q})
   list(TRANSFORM A_SOURCES APPEND ${q})
@@ -35,10 +35,14 @@ function(arborist_rtl_synth)
   list(JOIN A_SOURCES ", " sources)
   list(JOIN A_PARAMS ", " params)
   list(JOIN A_SMALL_PARAMS ", " small)
+  set(share "")
+  if(A_NO_SHARE)
+    set(share ", \"share\": false")  # synthesized without yosys's `share` pass (scripts/lib/synth_report.py)
+  endif()
   file(APPEND ${ARBORIST_RTL_SYNTH_MANIFEST}
        "{\"block\": \"${A_BLOCK}\", \"top\": \"${A_TOP}\", \"area_block\": \"${A_AREA_BLOCK}\", "
        "\"sources\": [${sources}], \"params\": [${params}], \"small_params\": [${small}], "
-       "\"small_min_flops\": ${A_SMALL_MIN_FLOPS}}\n")
+       "\"small_min_flops\": ${A_SMALL_MIN_FLOPS}${share}}\n")
 endfunction()
 # Under the sanitizers and the fuzzer the Verilated models (megabytes of generated C++, which those
 # builds do not set out to check) are compiled without instrumentation or optimisation, to keep
@@ -242,7 +246,7 @@ verilate(arborist_rtl PREFIX Vcollision_unit_2d TOP_MODULE collision_unit_2d TRA
          VERILATOR_ARGS ${_common_args} ${_cdu_params})
 arborist_rtl_synth(BLOCK collision TOP collision_unit_2d AREA_BLOCK collision SOURCES ${_cdu_sources}
                    PARAMS ${_cdu_params}
-                   SMALL_PARAMS LINE_BYTES=2 SMALL_MIN_FLOPS 1100)
+                   SMALL_PARAMS LINE_BYTES=2 SMALL_MIN_FLOPS 1100 NO_SHARE)  # the registers' 1,103 bits
 # The test-only broken build: a corner crossed without its two side cells (the co-verification
 # must catch it).
 verilate(arborist_rtl PREFIX Vcollision_unit_2d_nosc TOP_MODULE collision_unit_2d TRACE_FST SOURCES ${_cdu_sources}

@@ -78,9 +78,17 @@ def synthesize(block, params, yosys, workdir, timeout, mem_gib):
     keeps them as memories); memory bits count what stays a memory."""
     stat = os.path.join(workdir, block["block"] + ".stat")
     chparam = " ".join(f"-set {p.split('=', 1)[0]} {p.split('=', 1)[1]}" for p in params)
+    top = block["top"]
+    synth = f"synth -flatten -top {top}"
+    if not block.get("share", True):
+        # synth's coarse steps without `share` (its SAT-based resource sharing), which runs out of
+        # memory on deep binary64 datapaths in yosys 0.23; then the rest of synth.
+        synth = (f"synth -flatten -top {top} -run begin:coarse; proc; flatten; opt_expr; opt_clean; check; "
+                 f"opt -nodffe -nosdff; fsm; opt; wreduce; peepopt; opt_clean; alumacc; opt; memory -nomap; "
+                 f"opt_clean; synth -flatten -top {top} -run fine:")
     script = (f"read_verilog -defer -sv {' '.join(block['sources'])}; "
-              + (f"chparam {chparam} {block['top']}; " if params else "")
-              + f"hierarchy -check -top {block['top']}; synth -flatten -top {block['top']}; "
+              + (f"chparam {chparam} {top}; " if params else "")
+              + f"hierarchy -check -top {top}; {synth}; "
               + f"tee -q -o {stat} stat")
     t0 = time.monotonic()
     try:
