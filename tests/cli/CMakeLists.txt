@@ -253,6 +253,9 @@ if(TARGET arborist-vp)
            "error: .*bu_rtl: accel.kd.search.dims_per_cycle=2: the RTL Bucket Unit datapath is built with 4"
            ${VP} run --workload 2d-maze --samples 300 --rtl kd.search.bucket_datapath
            --set accel.kd.search.dims_per_cycle=2)
+  cli_test(vp_rtl_collision_refuses_other_cycles 2
+           "error: .*collision_rtl: accel.collision.cell_step_cycles=2: the RTL Collision Detection Unit is built with 1"
+           ${VP} run --workload 2d-maze --samples 300 --rtl collision --set accel.collision.cell_step_cycles=2)
   cli_test(vp_rtl_empty_name 2 "error: --rtl arbiter,: an empty block name \\(blocks with RTL: .*arbiter"
            ${VP} run --workload 2d-maze --rtl arbiter,)
   cli_test(vp_wave_needs_rtl 2
