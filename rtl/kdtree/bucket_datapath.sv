@@ -136,6 +136,10 @@ module bucket_datapath #(
   assign end_now = in_end && !act_q && taken_c == count_c && (start || !marked_q);
   assign cd_c = end_now ? P[CW-1:0] : cd_q;
 
+  logic keep1;  // stage 1's point is a neighbour: within the radius, not the excluded slot
+  assign keep1 = (LE_FLIP != 0 ? arborist_fp32_pkg::fp32_lt(d2_q, r2_q) : arborist_fp32_pkg::fp32_le(d2_q, r2_q)) &&
+                 !sexcl_q;
+
   always_ff @(posedge clk) begin
     if (rst) begin
       act_q <= 1'b0;
@@ -194,10 +198,11 @@ module bucket_datapath #(
       skeep_q[0] <= 1'b0;
       sexcl_q <= excl_pt_c;
       sslot_q[31:0] <= slot_c;
+      // The square root takes only a kept point (its operand isolated otherwise: a dropped point's
+      // distance is 0, and nobody reads it).
       if (sv_q[0]) begin
-        skeep_q[1] <= (LE_FLIP != 0 ? arborist_fp32_pkg::fp32_lt(d2_q, r2_q) : arborist_fp32_pkg::fp32_le(d2_q, r2_q))
-                      && !sexcl_q;
-        sdist_q[31:0] <= arborist_fp32_pkg::fp32_sqrt(d2_q);
+        skeep_q[1] <= keep1;
+        sdist_q[31:0] <= keep1 ? arborist_fp32_pkg::fp32_sqrt(d2_q) : 32'd0;
       end
       for (int k = 1; k < P; k++) begin
         sv_q[k] <= sv_q[k-1];

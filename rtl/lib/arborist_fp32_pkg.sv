@@ -45,6 +45,34 @@ package arborist_fp32_pkg;
     else fp32_round = {s, r[23] ? eo[7:0] : 8'd0, r[22:0]};
   endfunction
 
+  // Leading zeros of a 27- and a 48-bit value (27 and 48 for zero): a binary search, halving the
+  // window each step (the usual leading-zero counter, and few operations for a simulator).
+  function automatic logic [9:0] fp32_lzc27(input logic [26:0] v);
+    logic [31:0] t;
+    logic [9:0] z;
+    t = {v, 5'd0};
+    z = 10'd0;
+    if (t[31:16] == 16'd0) begin z = z + 10'd16; t = t << 16; end
+    if (t[31:24] == 8'd0) begin z = z + 10'd8; t = t << 8; end
+    if (t[31:28] == 4'd0) begin z = z + 10'd4; t = t << 4; end
+    if (t[31:30] == 2'd0) begin z = z + 10'd2; t = t << 2; end
+    if (!t[31]) z = z + 10'd1;
+    fp32_lzc27 = v == 27'd0 ? 10'd27 : z;
+  endfunction
+  function automatic logic [9:0] fp32_lzc48(input logic [47:0] v);
+    logic [63:0] t;
+    logic [9:0] z;
+    t = {v, 16'd0};
+    z = 10'd0;
+    if (t[63:32] == 32'd0) begin z = z + 10'd32; t = t << 32; end
+    if (t[63:48] == 16'd0) begin z = z + 10'd16; t = t << 16; end
+    if (t[63:56] == 8'd0) begin z = z + 10'd8; t = t << 8; end
+    if (t[63:60] == 4'd0) begin z = z + 10'd4; t = t << 4; end
+    if (t[63:62] == 2'd0) begin z = z + 10'd2; t = t << 2; end
+    if (!t[63]) z = z + 10'd1;
+    fp32_lzc48 = v == 48'd0 ? 10'd48 : z;
+  endfunction
+
   // a + b.
   function automatic logic [31:0] fp32_add(input logic [31:0] a, input logic [31:0] b);
     logic [31:0] x, y;       // |x| >= |y|
@@ -52,28 +80,20 @@ package arborist_fp32_pkg;
     logic [27:0] sum;
     logic [9:0] ex, ey, e, lz, sh;
     // |a| >= |b| as magnitudes (NaN-free: the NaN cases are decided first).
-    if (a[30:0] >= b[30:0]) begin
-      x = a;
-      y = b;
-    end else begin
-      x = b;
-      y = a;
-    end
+    x = a[30:0] >= b[30:0] ? a : b;
+    y = a[30:0] >= b[30:0] ? b : a;
     ex = {2'b00, x[30:23] == 8'd0 ? 8'd1 : x[30:23]};
     ey = {2'b00, y[30:23] == 8'd0 ? 8'd1 : y[30:23]};
     mx = {x[30:23] != 8'd0, x[22:0], 3'b000};
     my = fp32_shr_sticky({y[30:23] != 8'd0, y[22:0], 3'b000}, ex - ey);
-    if (x[31] == y[31]) sum = {1'b0, mx} + {1'b0, my};
-    else sum = {1'b0, mx} - {1'b0, my};
+    sum = x[31] == y[31] ? {1'b0, mx} + {1'b0, my} : {1'b0, mx} - {1'b0, my};
     if (sum[27]) begin
       n = {sum[27:2], sum[1] | sum[0]};
       e = ex + 10'd1;
     end else begin
       // Normalise left, down to the smallest exponent (a subnormal stays one).
       n = sum[26:0];
-      lz = 10'd27;
-      for (int i = 0; i < 27; i++)
-        if (n[i]) lz = 10'd26 - i[9:0];
+      lz = fp32_lzc27(n);
       sh = lz < ex - 10'd1 ? lz : ex - 10'd1;
       n = n << sh;
       e = ex - sh;
@@ -96,9 +116,7 @@ package arborist_fp32_pkg;
     ea = {2'b00, a[30:23] == 8'd0 ? 8'd1 : a[30:23]};
     eb = {2'b00, b[30:23] == 8'd0 ? 8'd1 : b[30:23]};
     p = {24'd0, a[30:23] != 8'd0, a[22:0]} * {24'd0, b[30:23] != 8'd0, b[22:0]};
-    lz = 10'd48;
-    for (int i = 0; i < 48; i++)
-      if (p[i]) lz = 10'd47 - i[9:0];
+    lz = fp32_lzc48(p);
     p = p << lz;  // p[47] the hidden bit, of biased exponent ea + eb - 126 - lz
     n = {p[47:22], |p[21:0]};
     sum = ea + eb;
@@ -148,6 +166,7 @@ package arborist_fp32_pkg;
     logic [49:0] n;
     logic [27:0] rem, trial;
     logic [24:0] root;
+    logic ge;
     lz = 10'd0;
     for (int i = 0; i < 23; i++)
       if (a[i]) lz = 10'd22 - i[9:0];
@@ -163,15 +182,13 @@ package arborist_fp32_pkg;
     else n = {m, 26'd0};
     rem = 28'd0;
     root = 25'd0;
+    // Each digit without a branch: the trial subtracted under a mask of the compare's bit.
     for (int k = 0; k < 25; k++) begin
       rem = {rem[25:0], n[2*(24-k)+1], n[2*(24-k)]};
       trial = {1'b0, root, 2'b01};
-      if (rem >= trial) begin
-        rem = rem - trial;
-        root = {root[23:0], 1'b1};
-      end else begin
-        root = {root[23:0], 1'b0};
-      end
+      ge = rem >= trial;
+      rem = rem - (trial & {28{ge}});
+      root = {root[23:0], ge};
     end
     if (fp32_is_nan(a)) fp32_sqrt = a | 32'h0040_0000;
     else if (a[30:0] == 31'd0) fp32_sqrt = a;

@@ -47,11 +47,20 @@ package arborist_fp64_pkg;
     else fp64_round = {s, r[52] ? eo[10:0] : 11'd0, r[51:0]};
   endfunction
 
-  // The number of leading zeros of m (56 when m is 0).
+  // The number of leading zeros of m (56 when m is 0): a binary search, halving the window each
+  // step (the usual leading-zero counter, and few operations for a simulator).
   function automatic logic [12:0] fp64_lz56(input logic [55:0] m);
-    fp64_lz56 = 13'd56;
-    for (int i = 0; i < 56; i++)
-      if (m[i]) fp64_lz56 = 13'd55 - i[12:0];
+    logic [63:0] t;
+    logic [12:0] z;
+    t = {m, 8'd0};
+    z = 13'd0;
+    if (t[63:32] == 32'd0) begin z = z + 13'd32; t = t << 32; end
+    if (t[63:48] == 16'd0) begin z = z + 13'd16; t = t << 16; end
+    if (t[63:56] == 8'd0) begin z = z + 13'd8; t = t << 8; end
+    if (t[63:60] == 4'd0) begin z = z + 13'd4; t = t << 4; end
+    if (t[63:62] == 2'd0) begin z = z + 13'd2; t = t << 2; end
+    if (!t[63]) z = z + 13'd1;
+    fp64_lz56 = m == 56'd0 ? 13'd56 : z;
   endfunction
 
   // a + b.
@@ -131,14 +140,10 @@ package arborist_fp64_pkg;
     ma = fp64_norm_mant(a);
     mb = fp64_norm_mant(b);
     rem = {2'b00, ma};
+    // Each quotient bit without a branch: the divisor subtracted under a mask of the compare's bit.
     for (int i = 56; i >= 0; i--) begin
-      if (rem >= {2'b00, mb}) begin
-        q[i] = 1'b1;
-        rem = rem - {2'b00, mb};
-      end else begin
-        q[i] = 1'b0;
-      end
-      rem = rem << 1;
+      q[i] = rem >= {2'b00, mb};
+      rem = (rem - ({2'b00, mb} & {55{q[i]}})) << 1;
     end
     // q = floor(ma / mb * 2^56), in [2^55, 2^57).
     e = fp64_norm_exp(a) - fp64_norm_exp(b) + 1023;

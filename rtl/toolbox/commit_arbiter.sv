@@ -44,30 +44,42 @@ module commit_arbiter #(
   logic [CW-1:0] wait_q;
   logic done_q, overflow_q;
 
-  // The incoming claim beats entry i for the same node (x_id, equal in both, is not compared).
-  logic [DEPTH-1:0] beats;
-  always_comb begin
-    for (int i = 0; i < DEPTH; i++) begin
-      if (!arborist_fp32_pkg::fp32_eq(in_cost, cost_q[i])) beats[i] = arborist_fp32_pkg::fp32_lt(in_cost, cost_q[i]);
-      else if (in_tree != tree_q[i]) beats[i] = TIE_FLIP != 0 ? in_tree > tree_q[i] : in_tree < tree_q[i];
-      else if (in_parent_id != parent_id_q[i]) beats[i] = in_parent_id < parent_id_q[i];
-      else if (in_parent != parent_q[i]) beats[i] = in_parent < parent_q[i];
-      else beats[i] = in_x < x_q[i];
-    end
-  end
-
   // The table as this claim sees it: empty for a round's first claim.
   logic [DEPTH-1:0] live;
   assign live = in_first ? '0 : valid_q;
 
   // Per entry: it holds this claim's node; its node is below this claim's (the insertion point
-  // is the number of those, the entries being in ascending x_id).
+  // is the number of those, the entries being in ascending x_id). The matching entry (at most
+  // one: a node has one entry) is muxed out to a single comparator.
   logic [DEPTH-1:0] match, below;
+  logic [31:0] m_x, m_cost, m_tree, m_parent, m_parent_id;
   always_comb begin
+    m_x = '0;
+    m_cost = '0;
+    m_tree = '0;
+    m_parent = '0;
+    m_parent_id = '0;
     for (int i = 0; i < DEPTH; i++) begin
       match[i] = live[i] && x_id_q[i] == in_x_id;
       below[i] = live[i] && x_id_q[i] < in_x_id;
+      if (match[i]) begin
+        m_x = x_q[i];
+        m_cost = cost_q[i];
+        m_tree = tree_q[i];
+        m_parent = parent_q[i];
+        m_parent_id = parent_id_q[i];
+      end
     end
+  end
+
+  // The incoming claim beats the matching entry (x_id, equal in both, is not compared).
+  logic beats;
+  always_comb begin
+    if (!arborist_fp32_pkg::fp32_eq(in_cost, m_cost)) beats = arborist_fp32_pkg::fp32_lt(in_cost, m_cost);
+    else if (in_tree != m_tree) beats = TIE_FLIP != 0 ? in_tree > m_tree : in_tree < m_tree;
+    else if (in_parent_id != m_parent_id) beats = in_parent_id < m_parent_id;
+    else if (in_parent != m_parent) beats = in_parent < m_parent;
+    else beats = in_x < m_x;
   end
   logic any_match;
   assign any_match = |match;
@@ -115,7 +127,7 @@ module commit_arbiter #(
     end
     // The entry takes the claim, or the entry below it, or keeps its own.
     logic load_in, load_below;
-    assign load_in = !rst && in_valid && (any_match ? match[g] && beats[g] : !full && take_new);
+    assign load_in = !rst && in_valid && (any_match ? match[g] && beats : !full && take_new);
     assign load_below = !rst && in_valid && !any_match && !full && !take_new && shift_up;
     localparam int B = g == 0 ? 0 : g - 1;
     always_ff @(posedge clk) begin
