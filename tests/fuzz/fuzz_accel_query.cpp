@@ -29,10 +29,10 @@
 #include <string>
 #include <vector>
 
-#include <systemc>
-#include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
+#include <systemc>
+#include <tlm>
 
 #include "arborist/vp/accel/arborist_accel.hpp"
 #include "arborist/vp/control/query_decoder.hpp"
@@ -42,8 +42,8 @@
 
 using namespace arborist;
 namespace rm = arborist::regmap;
-using sc_core::sc_time;
 using sc_core::SC_NS;
+using sc_core::sc_time;
 
 int sc_main(int, char**) { return 0; }  // libsystemc's main is not used: libFuzzer's is
 
@@ -112,8 +112,10 @@ struct Ram : sc_core::sc_module {
     const unsigned bel = t.get_byte_enable_length();
     for (unsigned k = 0; k < n; ++k) {
       if (be && bel && !be[k % bel]) continue;
-      if (t.is_read()) t.get_data_ptr()[k] = p[k];
-      else p[k] = t.get_data_ptr()[k];
+      if (t.is_read())
+        t.get_data_ptr()[k] = p[k];
+      else
+        p[k] = t.get_data_ptr()[k];
     }
     delay += sc_time(2, SC_NS) * double(1 + n / 8);
     t.set_response_status(tlm::TLM_OK_RESPONSE);
@@ -122,8 +124,10 @@ struct Ram : sc_core::sc_module {
     check(t);
     const unsigned n = t.get_data_length();
     uint8_t* p = mem.data() + (t.get_address() - kRamBase);
-    if (t.is_read()) std::memcpy(t.get_data_ptr(), p, n);
-    else std::memcpy(p, t.get_data_ptr(), n);
+    if (t.is_read())
+      std::memcpy(t.get_data_ptr(), p, n);
+    else
+      std::memcpy(p, t.get_data_ptr(), n);
     return n;
   }
 };
@@ -132,17 +136,28 @@ vp::ArboristAccel::Config small_config() {
   vp::ParamSet p;
   vp::declare_accel_params(p);
   const char* settings[][2] = {
-      {"accel.tree.units", "3"},                    {"accel.point_mem.size", "1024"},
-      {"accel.point_mem.banks", "4"},               {"accel.state_mem.size", "2048"},
-      {"accel.state_mem.banks", "4"},               {"accel.heap_mem.size", "64"},
-      {"accel.map_mem.size", "4096"},               {"accel.map_mem.banks", "2"},
-      {"accel.kd.index_mem.size", "1024"},          {"accel.kd.index_mem.banks", "2"},
-      {"accel.kd.tree_mem.size", "1024"},           {"accel.kd.tree_mem.banks", "2"},
-      {"accel.kd.bucket_size", "8"},                {"accel.kd.search.top_tree_units", "4"},
-      {"accel.kd.search.bucket_units", "4"},        {"accel.kd.search.top_cache.size", "256"},
-      {"accel.kd.search.bucket_cache.size", "256"}, {"accel.pqr.ncache.size", "256"},
-      {"accel.pqr.ncache.tags", "8"},               {"accel.pqr.qid.width", "4"},
-      {"accel.min_connect.units", "2"},             {"accel.collision.units", "2"},
+      {"accel.tree.units", "3"},
+      {"accel.point_mem.size", "1024"},
+      {"accel.point_mem.banks", "4"},
+      {"accel.state_mem.size", "2048"},
+      {"accel.state_mem.banks", "4"},
+      {"accel.heap_mem.size", "64"},
+      {"accel.map_mem.size", "4096"},
+      {"accel.map_mem.banks", "2"},
+      {"accel.kd.index_mem.size", "1024"},
+      {"accel.kd.index_mem.banks", "2"},
+      {"accel.kd.tree_mem.size", "1024"},
+      {"accel.kd.tree_mem.banks", "2"},
+      {"accel.kd.bucket_size", "8"},
+      {"accel.kd.search.top_tree_units", "4"},
+      {"accel.kd.search.bucket_units", "4"},
+      {"accel.kd.search.top_cache.size", "256"},
+      {"accel.kd.search.bucket_cache.size", "256"},
+      {"accel.pqr.ncache.size", "256"},
+      {"accel.pqr.ncache.tags", "8"},
+      {"accel.pqr.qid.width", "4"},
+      {"accel.min_connect.units", "2"},
+      {"accel.collision.units", "2"},
       {"accel.split.max_bins", "64"},
   };
   for (const auto& s : settings) p.set(s[0], s[1], "fuzz_accel_query");
@@ -192,11 +207,10 @@ struct Driver : sc_core::sc_module {
   std::vector<Op> ops;
   sc_core::sc_event go, idle;
   bool finished = true, started = false;  // the program ran to its end; it started a query
-  uint64_t queries = 0, skipped = 0;  // STARTs accepted; STARTs not written (too_much_work)
-  vp::QueryConfig query;               // the last accepted START's configuration, as decoded then
+  uint64_t queries = 0, skipped = 0;      // STARTs accepted; STARTs not written (too_much_work)
+  vp::QueryConfig query;                  // the last accepted START's configuration, as decoded then
 
-  Driver(sc_core::sc_module_name n, vp::ArboristAccel& a, Ram& r)
-      : sc_module(n), socket("socket"), accel(a), ram(r) {
+  Driver(sc_core::sc_module_name n, vp::ArboristAccel& a, Ram& r) : sc_module(n), socket("socket"), accel(a), ram(r) {
     lim = accel.control.decoder_limits();
     SC_HAS_PROCESS(Driver);
     SC_THREAD(run);
@@ -214,8 +228,10 @@ struct Driver : sc_core::sc_module {
     const bool discrete = q.edge_mode == static_cast<uint32_t>(rm::EdgeMode::DISCRETE);
     const double res = q.edge_res;
     double states = 0;
-    if (discrete) states = edge_step_count(q.radius, res);
-    else if (arm) states = edge_step_count(std::min<double>(M_PI, q.radius), res > 0.0 ? res : M_PI / 180.0);
+    if (discrete)
+      states = edge_step_count(q.radius, res);
+    else if (arm)
+      states = edge_step_count(std::min<double>(M_PI, q.radius), res > 0.0 ? res : M_PI / 180.0);
     return states > kMaxEdgeStates && states <= kMaxSteppedStates;
   }
 
@@ -309,13 +325,17 @@ struct Driver : sc_core::sc_module {
             access(true, op.offset, v);
             break;
           }
-          case Op::Read: checked_read(op.offset); break;
+          case Op::Read:
+            checked_read(op.offset);
+            break;
           case Op::Wait:
             if (waited + op.wait > kProgramTime) break;
             waited += op.wait;
             wait(op.wait);
             break;
-          case Op::WaitIdle: wait_idle(); break;
+          case Op::WaitIdle:
+            wait_idle();
+            break;
         }
       }
       wait_idle();  // the end of the last query
@@ -354,15 +374,18 @@ Platform& platform() {
 // A register write's value: raw, an address in RAM, a small float, a small integer.
 uint32_t value(fuzz::Bytes& in, unsigned mode) {
   switch (mode & 3) {
-    case 0: return in.u32();
-    case 1: return static_cast<uint32_t>(kRamBase + (in.u16() & ~3u));
+    case 0:
+      return in.u32();
+    case 1:
+      return static_cast<uint32_t>(kRamBase + (in.u16() & ~3u));
     case 2: {
       const float f = static_cast<float>(static_cast<int16_t>(in.u16())) / 16.0f;
       uint32_t b;
       std::memcpy(&b, &f, 4);
       return b;
     }
-    default: return in.u8();
+    default:
+      return in.u8();
   }
 }
 
@@ -406,7 +429,9 @@ std::vector<Op> parse(fuzz::Bytes& in, std::vector<uint8_t>& mem) {
         op.kind = Op::Wait;
         op.wait = cycle * double(uint64_t(in.u16()) << (b >> 5));
         break;
-      case 6: op.kind = Op::WaitIdle; break;
+      case 6:
+        op.kind = Op::WaitIdle;
+        break;
       default:
         op.kind = b & 8 ? Op::Read : Op::Write;
         op.offset = in.u16();

@@ -122,7 +122,8 @@ struct StubKd : kdtree::KdIf {
     if (at) at->assign(out.size(), t);
     return w.fail != "kd";
   }
-  void radius_search_batch(const std::vector<kdtree::NearRequest>& in, std::vector<kdtree::NearResponse>& out) override {
+  void radius_search_batch(const std::vector<kdtree::NearRequest>& in,
+                           std::vector<kdtree::NearResponse>& out) override {
     out.resize(in.size());
     for (size_t i = 0; i < in.size(); ++i) {
       out[i].list.clear();
@@ -197,8 +198,7 @@ struct StubQid : pqr::QueryIdentifierIf {
     t += kCycle;
     for (const NeighbourEntry& e : list) {
       const NodeState& st = w.states[e.slot];
-      const bool ok = st.set() == NodeSet::Unvisited ||
-                      (z && z->overriding && st.tree() != z->tree && st.g > z->g);
+      const bool ok = st.set() == NodeSet::Unvisited || (z && z->overriding && st.tree() != z->tree && st.g > z->g);
       if (!ok) continue;
       pqr::ValidQuery v{e.slot, e.cost, {}, st, t};
       std::memcpy(v.point.data(), w.point(e.slot), sizeof(float) * w.dims);
@@ -214,7 +214,8 @@ struct StubQid : pqr::QueryIdentifierIf {
                 std::vector<pqr::ValidQuery>& out, sc_time& t) override {
     return run(l, at, &z, out, t);
   }
-  void identify_batch(const std::vector<pqr::IdentifyRequest>& in, int, std::vector<pqr::IdentifyResponse>& out) override {
+  void identify_batch(const std::vector<pqr::IdentifyRequest>& in, int,
+                      std::vector<pqr::IdentifyResponse>& out) override {
     out.resize(in.size());
     for (size_t i = 0; i < in.size(); ++i) {
       out[i].valid.clear();
@@ -269,7 +270,8 @@ struct StubCollision : toolbox::CollisionIf {
     t += kCycle;
     return !blocked(a, b) && !blocked(b, a);
   }
-  void edge_valid_batch(const std::vector<toolbox::EdgeRequest>& in, std::vector<toolbox::EdgeResponse>& out) override {
+  void edge_valid_batch(const std::vector<toolbox::EdgeRequest>& in,
+                        std::vector<toolbox::EdgeResponse>& out) override {
     out.resize(in.size());
     for (size_t i = 0; i < in.size(); ++i) {
       out[i].done = in[i].issue;
@@ -289,8 +291,7 @@ struct StubTree : TreeUnitIf {
   uint64_t state_base() const override { return 0; }
   Status begin(uint32_t n, uint64_t, uint64_t, sc_time& t) override {
     w.states.assign(n, NodeState{});
-    for (Slot s = 0; s < n; ++s)
-      w.states[s] = NodeState{std::numeric_limits<float>::infinity(), accel::kNoSlot, s, 0};
+    for (Slot s = 0; s < n; ++s) w.states[s] = NodeState{std::numeric_limits<float>::infinity(), accel::kNoSlot, s, 0};
     heap.clear();
     t += kCycle;
     return Status::Ok;
@@ -420,8 +421,8 @@ struct Bench : sc_core::sc_module {
     c.state_mem_bytes = state_sram.size();
     c.map_mem_bytes = map_sram.size();
     c.max_trees = units;
-    c.variants_mask = 1u << unsigned(rm::Variant::FMT) | 1u << unsigned(rm::Variant::ARBORIST) |
-                      1u << unsigned(rm::Variant::BFMT);
+    c.variants_mask =
+        1u << unsigned(rm::Variant::FMT) | 1u << unsigned(rm::Variant::ARBORIST) | 1u << unsigned(rm::Variant::BFMT);
     ControlUnit::Blocks b{&regs, &dma,         &points,    nullptr,  &kd,    &ncache,  &bfifo,  &qid,
                           {},    &min_connect, &collision, &manager, &split, &arbiter, nullptr, {}};
     for (StubTree& t : trees) b.trees.push_back(&t);
@@ -532,8 +533,8 @@ TEST(ControlStubs, ArboristSplitsATwoClusterRoadmapOnce) {
   b.set(Reg::VARIANT, uint32_t(rm::Variant::ARBORIST));
   b.set(Reg::NUM_TREES, 2);
   b.set(Reg::BETA, bits(0.5f));
-  b.set(Reg::PLANNER_OPTS, rm::make<rm::field::PLANNER_OPTS_OVERRIDING>(1) |
-                               rm::make<rm::field::PLANNER_OPTS_TERMINATION_CHECK>(1));
+  b.set(Reg::PLANNER_OPTS,
+        rm::make<rm::field::PLANNER_OPTS_OVERRIDING>(1) | rm::make<rm::field::PLANNER_OPTS_TERMINATION_CHECK>(1));
   const ControlUnit::Summary& s = b.run();
   ASSERT_TRUE(s.done) << s.message;
   EXPECT_TRUE(s.found);

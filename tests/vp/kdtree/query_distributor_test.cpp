@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <cstring>
-#include <random>
 #include <memory>
+#include <random>
 #include <stdexcept>
 
 #include "arborist/vp/common/counter_list.hpp"
@@ -28,8 +28,8 @@ using arborist::vp::accel::Slot;
 using arborist::vp::kdtree::KdConstructor;
 using arborist::vp::kdtree::NearRequest;
 using arborist::vp::kdtree::NearResponse;
-using sc_core::sc_time;
 using sc_core::SC_NS;
+using sc_core::sc_time;
 
 constexpr int D = 2;
 constexpr uint32_t kPoints = 2000;
@@ -59,7 +59,8 @@ void build(Bench& b) {
 // Near(s) of each slot, issued at the given cycle.
 std::vector<NearRequest> near_of(Bench& b, const std::vector<Slot>& slots, const std::vector<unsigned>& issue) {
   std::vector<NearRequest> in;
-  for (size_t i = 0; i < slots.size(); ++i) in.push_back({b.slot_point(slots[i], D), slots[i], sc_time(2.0 * issue[i], SC_NS)});
+  for (size_t i = 0; i < slots.size(); ++i)
+    in.push_back({b.slot_point(slots[i], D), slots[i], sc_time(2.0 * issue[i], SC_NS)});
   return in;
 }
 
@@ -109,7 +110,8 @@ TEST(QueryDistributor, DisabledIsThePlainSearch) {
         got[k].resize(in.size());
         for (uint32_t i : order) {
           got[k][i].done = in[i].issue;
-          got[k][i].ok = b.kd.search.radius_search(in[i].q, in[i].exclude, got[k][i].list, got[k][i].done, &got[k][i].at);
+          got[k][i].ok =
+              b.kd.search.radius_search(in[i].q, in[i].exclude, got[k][i].list, got[k][i].done, &got[k][i].at);
         }
       } else {
         b.kd.radius_search_batch(in, got[k]);
@@ -323,7 +325,7 @@ TEST(QueryDistributor, ListsInvariantUnderSetsAndDiscard) {
     unsigned sets;
     bool discard;
   };
-  const std::vector<Case> cases = {{false, 0, true}, {true, 1, true}, {true, 8, true},
+  const std::vector<Case> cases = {{false, 0, true}, {true, 1, true},  {true, 8, true},
                                    {true, 8, false}, {true, 16, true}, {true, 64, true}};
   std::vector<std::vector<NearResponse>> got(cases.size());
   std::vector<uint64_t> discarded(cases.size(), 0);

@@ -16,8 +16,8 @@ namespace {
 using arborist::vp::CounterList;
 using arborist::vp::ParamSet;
 using arborist::vp::lpe::ReorderBuffer;
-using sc_core::sc_time;
 using sc_core::SC_NS;
+using sc_core::sc_time;
 
 ReorderBuffer::Config cfg(uint32_t bytes = 128) {
   ReorderBuffer::Config c;

@@ -5,14 +5,14 @@
 
 #include "arborist/rtl/balance_fifo_rtl.hpp"
 #include "arborist/rtl/bucket_datapath_rtl.hpp"
+#include "arborist/rtl/collision_rtl.hpp"
 #include "arborist/rtl/commit_arbiter_rtl.hpp"
-#include "arborist/rtl/split_detector_rtl.hpp"
-#include "arborist/rtl/tree_unit_rtl.hpp"
-#include "arborist/rtl/query_identifier_rtl.hpp"
 #include "arborist/rtl/min_connect_rtl.hpp"
 #include "arborist/rtl/query_filter_rtl.hpp"
-#include "arborist/rtl/collision_rtl.hpp"
+#include "arborist/rtl/query_identifier_rtl.hpp"
 #include "arborist/rtl/reorder_buffer_rtl.hpp"
+#include "arborist/rtl/split_detector_rtl.hpp"
+#include "arborist/rtl/tree_unit_rtl.hpp"
 #include "arborist/workloads/error.hpp"
 
 namespace arborist::vp {
@@ -32,10 +32,10 @@ ControlUnit::Config control_config(const ArboristAccel::Config& c) {
   k.kd_bucket_size = c.kd.constructor.bucket_size;
   k.max_trees = c.tree_units;
   k.max_hist_bins = c.split.max_bins;
-  k.variants_mask = 1u << static_cast<unsigned>(rm::Variant::FMT) | 1u << static_cast<unsigned>(rm::Variant::ARBORIST) |
-                    1u << static_cast<unsigned>(rm::Variant::BFMT) | 1u << static_cast<unsigned>(rm::Variant::IAFMT) |
-                    1u << static_cast<unsigned>(rm::Variant::IABFMT) |
-                    1u << static_cast<unsigned>(rm::Variant::ARBORIST_EXACT);
+  k.variants_mask =
+      1u << static_cast<unsigned>(rm::Variant::FMT) | 1u << static_cast<unsigned>(rm::Variant::ARBORIST) |
+      1u << static_cast<unsigned>(rm::Variant::BFMT) | 1u << static_cast<unsigned>(rm::Variant::IAFMT) |
+      1u << static_cast<unsigned>(rm::Variant::IABFMT) | 1u << static_cast<unsigned>(rm::Variant::ARBORIST_EXACT);
   return k;
 }
 MultiBankSram::Config point_sram_config(const ArboristAccel::Config& c) {
@@ -58,20 +58,21 @@ bool is_rtl(const ArboristAccel::Config& c, const std::string& block) {
 }  // namespace
 
 const std::vector<std::string>& ArboristAccel::model_blocks() {
-  static const std::vector<std::string> b = {"kd",          "kd.search.bucket_datapath",
-                                             "kd.hqd.qf",   "pqr.ncache",
-                                             "pqr.bfifo",   "pqr.qid",
-                                             "tree",        "min_connect",
-                                             "collision",   "split",
-                                             "arbiter",     "manager",
-                                             "dma",         "sampler",
+  static const std::vector<std::string> b = {"kd",        "kd.search.bucket_datapath",
+                                             "kd.hqd.qf", "pqr.ncache",
+                                             "pqr.bfifo", "pqr.qid",
+                                             "tree",      "min_connect",
+                                             "collision", "split",
+                                             "arbiter",   "manager",
+                                             "dma",       "sampler",
                                              "lpe.rob"};
   return b;
 }
 
 const std::vector<std::string>& ArboristAccel::rtl_blocks() {
-  static const std::vector<std::string> b = {"pqr.bfifo", "split",     "arbiter",   "tree", "pqr.qid", "min_connect",
-                                             "lpe.rob",   "kd.hqd.qf", "collision", "kd.search.bucket_datapath"};
+  static const std::vector<std::string> b = {
+      "pqr.bfifo",   "split",   "arbiter",   "tree",      "pqr.qid",
+      "min_connect", "lpe.rob", "kd.hqd.qf", "collision", "kd.search.bucket_datapath"};
   return b;
 }
 
@@ -105,8 +106,8 @@ std::vector<ArboristAccel::ActiveRtl> ArboristAccel::rtl_blocks_active() const {
 ControlUnit::Blocks ArboristAccel::make_blocks(const Config& cfg) {
   for (const auto& [block, model] : cfg.models)
     if (model != kTlm && !(model == kRtl && has_rtl(block)))
-      throw std::invalid_argument("accel." + block + ".model=" + model + ": unknown block model (known: " +
-                                  known_models(block) + ")");
+      throw std::invalid_argument("accel." + block + ".model=" + model +
+                                  ": unknown block model (known: " + known_models(block) + ")");
   toolbox::CommitArbiterIf* arb = &arbiter;
   if (arbiter_rtl) arb = arbiter_rtl.get();
   pqr::BalanceFifoIf* bf = &bfifo;
@@ -225,7 +226,8 @@ ArboristAccel::ArboristAccel(sc_core::sc_module_name name, const Config& cfg)
 
   regs.set_hw(rm::Reg::POINT_MEM_BYTES, static_cast<uint32_t>(cfg.point_mem.size_bytes));
   regs.set_hw(rm::Reg::MAP_MEM_BYTES, static_cast<uint32_t>(cfg.map_mem.size_bytes));
-  regs.set_hw(rm::Reg::CAPS, rm::make<rm::field::CAPS_MAX_TREES>(cfg.tree_units) | rm::make<rm::field::CAPS_MAX_DIMS>(rm::ARBORIST_MAX_DIMS) |
+  regs.set_hw(rm::Reg::CAPS, rm::make<rm::field::CAPS_MAX_TREES>(cfg.tree_units) |
+                                 rm::make<rm::field::CAPS_MAX_DIMS>(rm::ARBORIST_MAX_DIMS) |
                                  rm::make<rm::field::CAPS_MAX_LOOKAHEAD>(control.decoder_limits().max_lookahead));
   regs.on_command([this](rm::Reg r, uint32_t bits, const sc_core::sc_time& d) { control.command(r, bits, d); });
   regs.on_write([this](rm::Reg r, uint32_t v) { on_write(r, v); });
@@ -269,10 +271,14 @@ void ArboristAccel::add_counters(CounterList& l) const {
   dma.add_counters(l, "accel.dma");
   kd.add_counters(l, "accel.kd", s.cycles);
   ncache.add_counters(l, "accel.pqr.ncache");
-  if (bfifo_rtl) bfifo_rtl->add_counters(l, "accel.pqr.bfifo");
-  else bfifo.add_counters(l, "accel.pqr.bfifo");
-  if (qid_rtl) qid_rtl->add_counters(l, "accel.pqr.qid");
-  else qid.add_counters(l, "accel.pqr.qid");
+  if (bfifo_rtl)
+    bfifo_rtl->add_counters(l, "accel.pqr.bfifo");
+  else
+    bfifo.add_counters(l, "accel.pqr.bfifo");
+  if (qid_rtl)
+    qid_rtl->add_counters(l, "accel.pqr.qid");
+  else
+    qid.add_counters(l, "accel.pqr.qid");
   std::vector<const TreeUnitBase*> units;
   for (const TreeUnitBase& u : trees) units.push_back(&u);
   TreeUnit::add_total_counters(l, "accel.tree", units);
@@ -288,20 +294,29 @@ void ArboristAccel::add_counters(CounterList& l) const {
       l.add("accel.tree.unit" + std::to_string(u) + ".utilisation_ppm", ppm(trees[u].busy_cycles(), 1));
     }
   manager.add_counters(l, "accel.manager");
-  if (split_rtl) split_rtl->add_counters(l, "accel.split");
-  else split.add_counters(l, "accel.split");
-  if (arbiter_rtl) arbiter_rtl->add_counters(l, "accel.arbiter");
-  else arbiter.add_counters(l, "accel.arbiter");
-  if (min_connect_rtl) min_connect_rtl->add_counters(l, "accel.min_connect");
-  else min_connect.add_counters(l, "accel.min_connect");
-  if (collision_rtl) collision_rtl->add_counters(l, "accel.collision");
-  else collision.add_counters(l, "accel.collision");
+  if (split_rtl)
+    split_rtl->add_counters(l, "accel.split");
+  else
+    split.add_counters(l, "accel.split");
+  if (arbiter_rtl)
+    arbiter_rtl->add_counters(l, "accel.arbiter");
+  else
+    arbiter.add_counters(l, "accel.arbiter");
+  if (min_connect_rtl)
+    min_connect_rtl->add_counters(l, "accel.min_connect");
+  else
+    min_connect.add_counters(l, "accel.min_connect");
+  if (collision_rtl)
+    collision_rtl->add_counters(l, "accel.collision");
+  else
+    collision.add_counters(l, "accel.collision");
   // Each memory's counters under its parameters' prefix; Tree Unit u > 0's heap SRAM under .unit<u>.
   l.add("accel.point_mem.spilled_accesses", points.spilled_accesses());
   vp::add_counters(l, "accel.point_mem", point_sram);
   vp::add_counters(l, "accel.state_mem", state_mem);
   for (size_t u = 0; u < heap_mems.size(); ++u)
-    vp::add_counters(l, u == 0 ? std::string("accel.heap_mem") : "accel.heap_mem.unit" + std::to_string(u), heap_mems[u]);
+    vp::add_counters(l, u == 0 ? std::string("accel.heap_mem") : "accel.heap_mem.unit" + std::to_string(u),
+                     heap_mems[u]);
   vp::add_counters(l, "accel.map_mem", map_mem);
   kd.add_memory_counters(l, "accel.kd");
 }

@@ -7,9 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/control/accel_reg_block.hpp"
 #include "arborist/vp/control/query_decoder.hpp"
+#include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/workloads/collision_semantics.hpp"
 #include "arborist/workloads/space.hpp"
 
@@ -20,10 +20,10 @@ using accel::NeighbourEntry;
 using accel::NodeSet;
 using accel::NodeState;
 using accel::Slot;
+using pqr::ValidQuery;
 using rm::ErrorCode;
 using rm::Reg;
 using sc_core::sc_time;
-using pqr::ValidQuery;
 using toolbox::MapGeometry;
 
 namespace {
@@ -97,8 +97,9 @@ void ControlUnit::kd_ready(const sc_time& delay) {
     regs.set_hw(Reg::ERROR_REG, rm::make<rm::field::ERROR_REG_OFFSET>(rm::offset_of(Reg::CTRL)) |
                                     rm::make<rm::field::ERROR_REG_VALID>(1));
   }
-  SC_REPORT_WARNING(kMsg, "CTRL.KD_READY written while no host build was waiting: ignored (CMD_ERROR "
-                          "HOST_BUILD_UNEXPECTED)");
+  SC_REPORT_WARNING(kMsg,
+                    "CTRL.KD_READY written while no host build was waiting: ignored (CMD_ERROR "
+                    "HOST_BUILD_UNEXPECTED)");
 }
 
 void ControlUnit::refuse(ErrorCode code) {
@@ -124,11 +125,14 @@ void ControlUnit::start(const sc_time& delay) {
   if (busy_fn_) busy_fn_(true);
   regs.set_hw(Reg::STATUS, rm::make<rm::field::STATUS_BUSY>(1) |
                                rm::make<rm::field::STATUS_STATE>(static_cast<uint32_t>(rm::State::LOAD)));
-  for (Reg c : {Reg::ERROR_CODE, Reg::ERROR_REG, Reg::CMD_ERROR, Reg::PATH_POINTS, Reg::PATH_COST, Reg::RESULT_LENGTH,
-                Reg::PATH_ITERATION, Reg::CYCLES_LO, Reg::CYCLES_HI, Reg::BUILD_CYCLES_LO, Reg::BUILD_CYCLES_HI,
-                Reg::SEARCH_CYCLES_LO, Reg::SEARCH_CYCLES_HI, Reg::DMA_CYCLES_LO, Reg::DMA_CYCLES_HI, Reg::EXPANSIONS,
-                Reg::NEIGHBOUR_QUERIES, Reg::NEIGHBOURS_RETURNED, Reg::COLLISION_CHECKS, Reg::BANK_CONFLICTS,
-                Reg::NEIGHBOUR_CACHE_SPILLS, Reg::ITERATIONS_DONE, Reg::MAX_TREES_ACTIVE, Reg::QUERIES_FILTERED})
+  for (Reg c : {Reg::ERROR_CODE,       Reg::ERROR_REG,         Reg::CMD_ERROR,
+                Reg::PATH_POINTS,      Reg::PATH_COST,         Reg::RESULT_LENGTH,
+                Reg::PATH_ITERATION,   Reg::CYCLES_LO,         Reg::CYCLES_HI,
+                Reg::BUILD_CYCLES_LO,  Reg::BUILD_CYCLES_HI,   Reg::SEARCH_CYCLES_LO,
+                Reg::SEARCH_CYCLES_HI, Reg::DMA_CYCLES_LO,     Reg::DMA_CYCLES_HI,
+                Reg::EXPANSIONS,       Reg::NEIGHBOUR_QUERIES, Reg::NEIGHBOURS_RETURNED,
+                Reg::COLLISION_CHECKS, Reg::BANK_CONFLICTS,    Reg::NEIGHBOUR_CACHE_SPILLS,
+                Reg::ITERATIONS_DONE,  Reg::MAX_TREES_ACTIVE,  Reg::QUERIES_FILTERED})
     regs.set_hw(c, 0);
   waiter_.resume_at(sc_core::sc_time_stamp() + delay);
   start_ev_.notify(delay);
@@ -143,9 +147,10 @@ uint64_t ControlUnit::cycles_so_far() const {
 uint32_t ControlUnit::error(ErrorCode code, const std::string& what, int reg_offset) {
   std::string text = std::string(rm::to_string(code)) + ": " + what;
   sum_.message = text;
-  error_reg_ = reg_offset >= 0 ? (rm::make<rm::field::ERROR_REG_OFFSET>(uint32_t(reg_offset)) |
-                                  rm::make<rm::field::ERROR_REG_VALID>(1))
-                               : 0;
+  error_reg_ =
+      reg_offset >= 0
+          ? (rm::make<rm::field::ERROR_REG_OFFSET>(uint32_t(reg_offset)) | rm::make<rm::field::ERROR_REG_VALID>(1))
+          : 0;
   SC_REPORT_WARNING(kMsg, text.c_str());
   return E(code);
 }
@@ -165,12 +170,10 @@ DecoderLimits ControlUnit::decoder_limits() const {
   lim.map_mem_bytes = cfg_.map_mem_bytes;
   lim.max_trees = cfg_.max_trees;
   lim.max_lookahead = lpe::ReorderBuffer::max_lookahead(cfg_.lpe);
-  lim.lookahead_variants_mask = 1u << static_cast<uint32_t>(rm::Variant::FMT) |
-                                1u << static_cast<uint32_t>(rm::Variant::ARBORIST) |
-                                1u << static_cast<uint32_t>(rm::Variant::IAFMT) |
-                                1u << static_cast<uint32_t>(rm::Variant::BFMT) |
-                                1u << static_cast<uint32_t>(rm::Variant::IABFMT) |
-                                1u << static_cast<uint32_t>(rm::Variant::ARBORIST_EXACT);
+  lim.lookahead_variants_mask =
+      1u << static_cast<uint32_t>(rm::Variant::FMT) | 1u << static_cast<uint32_t>(rm::Variant::ARBORIST) |
+      1u << static_cast<uint32_t>(rm::Variant::IAFMT) | 1u << static_cast<uint32_t>(rm::Variant::BFMT) |
+      1u << static_cast<uint32_t>(rm::Variant::IABFMT) | 1u << static_cast<uint32_t>(rm::Variant::ARBORIST_EXACT);
   lim.max_hist_bins = cfg_.max_hist_bins;
   lim.variants_mask = cfg_.variants_mask;
   lim.kd_bucket_size = cfg_.kd_bucket_size;
@@ -542,8 +545,9 @@ uint32_t ControlUnit::build(sc_time& t) {
   for (uint32_t d = 0; d < q.dims; ++d) {
     // The box the samples lie in, from the map registers (arm joints: [0, 2 pi)).
     space_lo_[d] = arm ? 0.0 : (g.kind == rm::MapKind::VOXEL3D ? double(q.map_origin[d]) : 0.0);
-    space_extent_[d] = arm ? 2.0 * M_PI
-                           : (g.kind == rm::MapKind::VOXEL3D ? double(q.map_dim[d]) * double(q.map_res) : double(q.map_dim[d]));
+    space_extent_[d] =
+        arm ? 2.0 * M_PI
+            : (g.kind == rm::MapKind::VOXEL3D ? double(q.map_dim[d]) * double(q.map_res) : double(q.map_dim[d]));
   }
   if (const uint32_t e = build_kd(n, false, 0, t)) return e;
   if (const uint32_t e = prepare_search(n, q.radius, t)) return e;
@@ -553,9 +557,9 @@ uint32_t ControlUnit::build(sc_time& t) {
     su.dims = int(q.dims);
     su.metric = metric;
     const Space box = arm ? arm_space(int(q.dims))
-                          : g.kind == rm::MapKind::VOXEL3D
-                                ? voxel_space(g.origin, g.res, int(g.dim[0]), int(g.dim[1]), int(g.dim[2]))
-                                : grid_space(int(g.dim[0]), int(g.dim[1]));
+                      : g.kind == rm::MapKind::VOXEL3D
+                          ? voxel_space(g.origin, g.res, int(g.dim[0]), int(g.dim[1]), int(g.dim[2]))
+                          : grid_space(int(g.dim[0]), int(g.dim[1]));
     for (uint32_t d = 0; d < q.dims; ++d) {
       su.start[d] = q.start[d];
       su.goal[d] = q.goal[d];
@@ -565,8 +569,10 @@ uint32_t ControlUnit::build(sc_time& t) {
     su.seed = q.seed;
     b_.sampler->configure(su);
   }
-  if (!b_.collision->state_valid(q.start.data(), t)) return error(ErrorCode::START_INVALID, "the start state is outside the space or in collision");
-  if (!b_.collision->state_valid(q.goal.data(), t)) return error(ErrorCode::GOAL_INVALID, "the goal state is outside the space or in collision");
+  if (!b_.collision->state_valid(q.start.data(), t))
+    return error(ErrorCode::START_INVALID, "the start state is outside the space or in collision");
+  if (!b_.collision->state_valid(q.goal.data(), t))
+    return error(ErrorCode::GOAL_INVALID, "the goal state is outside the space or in collision");
   return 0;
 }
 
@@ -581,7 +587,8 @@ uint32_t ControlUnit::prepare_search(uint32_t n, float radius, sc_time& t) {
   const bool two_tables = two_trees();
   if (two_tables) b_.trees[1]->set_state_base(uint64_t(n) * accel::kNodeStateBytes);
   sc_time t_second = t;
-  if (b_.trees[0]->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) != TreeUnitIf::Status::Ok ||
+  if (b_.trees[0]->begin(n, q.heap_spill_addr, q.heap_spill_addr ? q.heap_spill_bytes : 0, t) !=
+          TreeUnitIf::Status::Ok ||
       (two_tables && b_.trees[1]->begin(n, 0, 0, t_second) != TreeUnitIf::Status::Ok))
     return error(ErrorCode::BUS_ERROR, "initialising the node state table got an error response");
   t = std::max(t, t_second);
@@ -656,8 +663,8 @@ uint32_t ControlUnit::read_path(PathRead& p, sc_time& t) {
   // keep the costs they were claimed at, and BFMT*'s path joins two trees, so the cost is the
   // sum of the path's edges (in order, in float32: the golden planners' path cost), from the
   // states read for the result.
-  const bool sum_edges = q.variant != static_cast<uint32_t>(rm::Variant::FMT) &&
-                         q.variant != static_cast<uint32_t>(rm::Variant::IAFMT);
+  const bool sum_edges =
+      q.variant != static_cast<uint32_t>(rm::Variant::FMT) && q.variant != static_cast<uint32_t>(rm::Variant::IAFMT);
   if (!p.overflow || sum_edges) {
     p.states.resize(size_t(points) * q.dims);
     for (uint32_t k = 0; k < points; ++k)
@@ -687,15 +694,17 @@ uint32_t ControlUnit::write_result(const PathRead& p, sc_time& t) {
   if (!overflow) {
     out.resize(rm::ARBORIST_RESULT_HEADER_BYTES + body);
     if (points) std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES, p.ids.data(), points * 4);
-    if (points) std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES + points * 4, p.states.data(), p.states.size() * 4);
+    if (points)
+      std::memcpy(out.data() + rm::ARBORIST_RESULT_HEADER_BYTES + points * 4, p.states.data(), p.states.size() * 4);
   }
   if (!b_.dma->write_out(q.result_addr, out.data(), out.size(), t))
     return error(ErrorCode::BUS_ERROR, "DMA of the result to RESULT_ADDR got an error response");
   result_length_ = static_cast<uint32_t>(out.size());
   if (overflow)
-    return error(ErrorCode::RESULT_OVERFLOW, "the path of " + std::to_string(points) + " states needs " +
-                                                 std::to_string(rm::ARBORIST_RESULT_HEADER_BYTES + body) + " bytes, RESULT_BYTES is " +
-                                                 std::to_string(q.result_bytes),
+    return error(ErrorCode::RESULT_OVERFLOW,
+                 "the path of " + std::to_string(points) + " states needs " +
+                     std::to_string(rm::ARBORIST_RESULT_HEADER_BYTES + body) + " bytes, RESULT_BYTES is " +
+                     std::to_string(q.result_bytes),
                  static_cast<int>(rm::offset_of(Reg::RESULT_BYTES)));
   return 0;
 }
@@ -807,14 +816,15 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
   const bool found = code == 0 && sum_.found;
   r.set_hw(Reg::STATUS, rm::make<rm::field::STATUS_DONE>(code == 0) | rm::make<rm::field::STATUS_ERROR>(code != 0) |
                             rm::make<rm::field::STATUS_FOUND>(found) |
-                            rm::make<rm::field::STATUS_STATE>(static_cast<uint32_t>(code == 0 ? rm::State::DONE : rm::State::ERROR)));
+                            rm::make<rm::field::STATUS_STATE>(
+                                static_cast<uint32_t>(code == 0 ? rm::State::DONE : rm::State::ERROR)));
   // A refused command during a successful query stays visible: START_WHILE_BUSY, else
   // HOST_BUILD_UNEXPECTED (naming CTRL).
-  const uint32_t notice = start_while_busy_ ? E(ErrorCode::START_WHILE_BUSY)
+  const uint32_t notice = start_while_busy_   ? E(ErrorCode::START_WHILE_BUSY)
                           : ready_unexpected_ ? E(ErrorCode::HOST_BUILD_UNEXPECTED)
                                               : 0;
-  const uint32_t ctrl_reg = rm::make<rm::field::ERROR_REG_OFFSET>(rm::offset_of(Reg::CTRL)) |
-                            rm::make<rm::field::ERROR_REG_VALID>(1);
+  const uint32_t ctrl_reg =
+      rm::make<rm::field::ERROR_REG_OFFSET>(rm::offset_of(Reg::CTRL)) | rm::make<rm::field::ERROR_REG_VALID>(1);
   r.set_hw(Reg::ERROR_CODE, code != 0 ? code : notice);
   r.set_hw(Reg::ERROR_REG, code != 0 ? error_reg_ : !start_while_busy_ && ready_unexpected_ ? ctrl_reg : 0);
   r.set_hw(Reg::PATH_POINTS, found ? static_cast<uint32_t>(sum_.path_ids.size()) : 0);
@@ -831,8 +841,7 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
   r.set_hw(Reg::NEIGHBOUR_QUERIES, static_cast<uint32_t>(neighbour_queries_));
   r.set_hw(Reg::NEIGHBOURS_RETURNED, static_cast<uint32_t>(neighbours_returned_));
   r.set_hw(Reg::COLLISION_CHECKS, static_cast<uint32_t>(collision_checks_));
-  r.set_hw(Reg::BANK_CONFLICTS,
-           b_.point_sram ? static_cast<uint32_t>(b_.point_sram->total().conflicts) : 0u);
+  r.set_hw(Reg::BANK_CONFLICTS, b_.point_sram ? static_cast<uint32_t>(b_.point_sram->total().conflicts) : 0u);
   r.set_hw(Reg::NEIGHBOUR_CACHE_SPILLS, static_cast<uint32_t>(spills_));
   r.set_hw(Reg::QUERIES_FILTERED, static_cast<uint32_t>(b_.kd->queries_filtered()));
   sum_.iterations = iterations_;
@@ -841,10 +850,12 @@ void ControlUnit::finish(uint32_t code, const sc_time& t) {
   r.set_hw(Reg::PATH_ITERATION, sum_.path_iteration);
   const bool multi = q_.variant == static_cast<uint32_t>(rm::Variant::ARBORIST);
   const uint32_t fixed_trees = two_trees() ? 2 : 1;
-  r.set_hw(Reg::MAX_TREES_ACTIVE,
-           code != 0 ? 0 : multi ? static_cast<uint32_t>(b_.manager->counters().peak_active) : fixed_trees);
+  r.set_hw(Reg::MAX_TREES_ACTIVE, code != 0 ? 0
+                                  : multi   ? static_cast<uint32_t>(b_.manager->counters().peak_active)
+                                            : fixed_trees);
   r.set_hw(Reg::COUNTER_COUNT, static_cast<uint32_t>(snapshot_.entries().size()));
-  r.set_hw(Reg::IRQ_STATUS, r.value(Reg::IRQ_STATUS) | (code == 0 ? rm::field::IRQ_STATUS_DONE::mask : rm::field::IRQ_STATUS_ERROR::mask));
+  r.set_hw(Reg::IRQ_STATUS, r.value(Reg::IRQ_STATUS) |
+                                (code == 0 ? rm::field::IRQ_STATUS_DONE::mask : rm::field::IRQ_STATUS_ERROR::mask));
   busy_ = false;
   if (busy_fn_) busy_fn_(false);
   if (code != 0) SC_REPORT_INFO_VERB(kMsg, ("query failed: " + sum_.message).c_str(), sc_core::SC_MEDIUM);
@@ -861,7 +872,8 @@ void ControlUnit::thread() {
     sc_time t = sc_core::SC_ZERO_TIME;
     const auto cycles_at = [&](const sc_time& local) { return cfg_.clock.cycle_of(sc_core::sc_time_stamp() + local); };
     const auto set_state = [&](rm::State s) {
-      b_.regs->set_hw(Reg::STATUS, rm::set<rm::field::STATUS_STATE>(b_.regs->value(Reg::STATUS), static_cast<uint32_t>(s)));
+      b_.regs->set_hw(Reg::STATUS,
+                      rm::set<rm::field::STATUS_STATE>(b_.regs->value(Reg::STATUS), static_cast<uint32_t>(s)));
     };
     uint32_t code = sample_and_check();
     uint64_t c0 = cycles_at(t);

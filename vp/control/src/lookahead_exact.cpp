@@ -28,7 +28,8 @@ uint32_t ControlUnit::search_exact(sc_time& t) {
   const auto now = [] { return sc_core::sc_time_stamp(); };
   const auto bus = [this] { return bus_error("a Tree Unit"); };
   const auto heap_full = [this] {
-    return error(ErrorCode::CAPACITY_HEAP, "a tree's open set outgrew its heap SRAM and its spill region (HEAP_SPILL_BYTES)");
+    return error(ErrorCode::CAPACITY_HEAP,
+                 "a tree's open set outgrew its heap SRAM and its spill region (HEAP_SPILL_BYTES)");
   };
   // The slabs: K equal parts of the space box's longest axis.
   unsigned axis = 0;
@@ -66,7 +67,7 @@ uint32_t ControlUnit::search_exact(sc_time& t) {
   };
   sc_time commit_free = now() + t;
   std::vector<unsigned> fresh_slab;  // each new node's slab (its heap)
-  int decided = -1;  // the tree whose head is the global minimum (an issue never moves it)
+  int decided = -1;                  // the tree whose head is the global minimum (an issue never moves it)
   unsigned last = K;
   for (;;) {
     if (abort_) return error(ErrorCode::ABORTED, "CTRL.ABORT");

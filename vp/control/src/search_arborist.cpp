@@ -40,7 +40,8 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
   auto& c = m.counters();
   const auto bus = [this] { return bus_error("a Tree Unit (or the Split Detector's tracking)"); };
   const auto heap_full = [this] {
-    return error(ErrorCode::CAPACITY_HEAP, "a tree's open set outgrew its heap SRAM and its spill region (HEAP_SPILL_BYTES)");
+    return error(ErrorCode::CAPACITY_HEAP,
+                 "a tree's open set outgrew its heap SRAM and its spill region (HEAP_SPILL_BYTES)");
   };
   const uint32_t trees_max = q_.num_trees;
   const uint64_t spill_bytes = q_.heap_spill_addr ? q_.heap_spill_bytes : 0;
@@ -221,7 +222,8 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
     claims_.clear();
     for (size_t i = 0; i < nx_; ++i) {
       const StepX& x = xs_[i];
-      if (x.edge_free) claims_.push_back({x.v->slot, x.v->state.id, x.ch.cost, x.who.tree, x.ch.parent, x.ch.parent_id});
+      if (x.edge_free)
+        claims_.push_back({x.v->slot, x.v->state.id, x.ch.cost, x.who.tree, x.ch.parent, x.ch.parent_id});
     }
     t = step_end(end);
     if (lpe) {
@@ -232,7 +234,8 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
         lpe_mismatch[u] = lpe_hit[u] && !lpe_choices_hold(u, z.tree) ? 1 : 0;
       }
       for (const toolbox::ManagerTop& z : Z)
-        if (const uint32_t e = lpe_issue_ahead(unsigned(m.tree(z.tree).unit), z.tree, sc_core::sc_time_stamp() + issue))
+        if (const uint32_t e =
+                lpe_issue_ahead(unsigned(m.tree(z.tree).unit), z.tree, sc_core::sc_time_stamp() + issue))
           return e;
     }
     c.expand_cycles += cycles(issue, t);
@@ -258,7 +261,8 @@ uint32_t ControlUnit::search_arborist(sc_time& t) {
       if (st.set() == NodeSet::Open) track(st.tree(), w.x, -1);
       track(w.tree, w.x, +1);
       const NodeState claim{w.cost, w.parent, 0, NodeState::make_flags(NodeSet::Open, w.tree)};
-      if (u.write_fields(w.x, claim, TreeUnitIf::kG | TreeUnitIf::kParent | TreeUnitIf::kFlags, t) != TreeUnitIf::Status::Ok)
+      if (u.write_fields(w.x, claim, TreeUnitIf::kG | TreeUnitIf::kParent | TreeUnitIf::kFlags, t) !=
+          TreeUnitIf::Status::Ok)
         return bus();
       const TreeUnitIf::Status ps = u.push(w.cost, w.x, t);
       if (ps == TreeUnitIf::Status::HeapFull) return heap_full();

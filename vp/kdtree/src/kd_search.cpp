@@ -73,15 +73,16 @@ bool KdSearch::set_ttu_sets(unsigned sets) {
   if (sets == 0 || sets > cfg_.ttus || cfg_.ttus % sets != 0) return false;
   ttus_per_set_ = cfg_.ttus / sets;
   ttu_sets_.assign(sets, accel::UnitPool(ttus_per_set_));
-  if (ttu_set_busy_.size() != sets) ttu_set_busy_.assign(sets, sc_core::SC_ZERO_TIME);  // kept across a query's iterations
+  if (ttu_set_busy_.size() != sets)
+    ttu_set_busy_.assign(sets, sc_core::SC_ZERO_TIME);  // kept across a query's iterations
   return true;
 }
 
 bool KdSearch::configure(int dims, const Metric<float>& metric, float radius) {
   if (dims < kMinDims || dims > kMaxDims || metric.dims != dims || int(metric.wrap.size()) != dims ||
       int(metric.period.size()) != dims || int(metric.half_period.size()) != dims) {
-    SC_REPORT_WARNING(kMsgType, (std::string(name()) + ": configure: D = " + std::to_string(dims) +
-                                 " is outside 1.." + std::to_string(kMaxDims) + " or does not match the metric")
+    SC_REPORT_WARNING(kMsgType, (std::string(name()) + ": configure: D = " + std::to_string(dims) + " is outside 1.." +
+                                 std::to_string(kMaxDims) + " or does not match the metric")
                                     .c_str());
     return false;
   }
@@ -106,8 +107,10 @@ template <int D>
   float s = 0.0f;
   for (int d = 0; d < dims; ++d) {
     float diff = 0.0f;
-    if (q[d] < lo[d]) diff = lo[d] - q[d];
-    else if (q[d] > hi[d]) diff = q[d] - hi[d];
+    if (q[d] < lo[d])
+      diff = lo[d] - q[d];
+    else if (q[d] > hi[d])
+      diff = q[d] - hi[d];
     if (any_wrap_ && metric_.wrap[d] && diff > 0.0f)
       diff = std::min(metric_.axis_diff(d, q[d], lo[d]), metric_.axis_diff(d, q[d], hi[d])) * 0.999f;
     s = s + diff * diff;
@@ -115,8 +118,8 @@ template <int D>
   return s;
 }
 
-bool KdSearch::radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
-                             sc_time& t, std::vector<sc_time>* at, unsigned set) {
+bool KdSearch::radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out, sc_time& t,
+                             std::vector<sc_time>* at, unsigned set) {
   const uint64_t errors = errors_;
   set_ = set < ttu_sets_.size() ? set : 0;
   emit_at_ = at;
@@ -134,11 +137,21 @@ void KdSearch::search(const float* q, accel::Slot exclude, std::vector<accel::Ne
   }
   if (points_ == 0) return;
   switch (D_) {  // the workloads' D with the loops unrolled
-    case 2: search_tree<2>(q, exclude, out, t); break;
-    case 3: search_tree<3>(q, exclude, out, t); break;
-    case 5: search_tree<5>(q, exclude, out, t); break;
-    case 7: search_tree<7>(q, exclude, out, t); break;
-    default: search_tree<0>(q, exclude, out, t); break;
+    case 2:
+      search_tree<2>(q, exclude, out, t);
+      break;
+    case 3:
+      search_tree<3>(q, exclude, out, t);
+      break;
+    case 5:
+      search_tree<5>(q, exclude, out, t);
+      break;
+    case 7:
+      search_tree<7>(q, exclude, out, t);
+      break;
+    default:
+      search_tree<0>(q, exclude, out, t);
+      break;
   }
 }
 
@@ -201,8 +214,10 @@ void KdSearch::search_tree(const float* q, accel::Slot exclude, std::vector<acce
     // record the TTU holds, before the far child is fetched. On a periodic axis the far side may
     // be near the other way round; the wrapped bound sees it.
     const bool go_left = q[h.dim] - h.split < 0.0f;
-    if (go_left) flo[h.dim] = h.split;  // far = right: keys >= split
-    else fhi[h.dim] = h.split;          // far = left: keys <= split
+    if (go_left)
+      flo[h.dim] = h.split;  // far = right: keys >= split
+    else
+      fhi[h.dim] = h.split;  // far = left: keys <= split
     const bool far_ok = lower_bound<D>(flo, fhi, q) <= r2_;
     if (!far_ok) ++far_skipped_;
     if (go_left) {
@@ -304,7 +319,8 @@ void KdSearch::declare_params(ParamSet& p, const std::string& n) {
   p.declare(n + ".bucket_units", std::to_string(d.bus), "count", "Bucket Units");
   p.declare(n + ".dims_per_cycle", std::to_string(d.dims_per_cycle), "count",
             "distance datapath width (time-multiplexed above)");
-  p.declare(n + ".bucket_unit_point_ii", std::to_string(d.bu_point_ii), "cycles", "BU cycles per datapath beat", ParamSet::Range::integer(1, 65536));
+  p.declare(n + ".bucket_unit_point_ii", std::to_string(d.bu_point_ii), "cycles", "BU cycles per datapath beat",
+            ParamSet::Range::integer(1, 65536));
   p.declare(n + ".top_tree_unit_node_cycles", std::to_string(d.ttu_node_cycles), "cycles",
             "TTU cycles per top-tree node", ParamSet::Range::integer(1, 65536));
   p.declare(n + ".bucket_unit_pipeline_cycles", std::to_string(d.bu_pipeline_cycles), "cycles",

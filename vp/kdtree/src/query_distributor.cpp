@@ -22,7 +22,8 @@ std::string sets_problem(unsigned sets, unsigned ttus) {
 
 QueryDistributor::QueryDistributor(sc_core::sc_module_name name, const Config& config, KdSearch& search)
     : sc_module(name), qf("qf", config.filter()), cfg_(config), search_(search) {
-  if (cfg_.fifo_entries == 0) throw std::invalid_argument(std::string(this->name()) + ": fifo_entries must be at least 1");
+  if (cfg_.fifo_entries == 0)
+    throw std::invalid_argument(std::string(this->name()) + ": fifo_entries must be at least 1");
   if (cfg_.clock.period == sc_core::SC_ZERO_TIME)
     throw std::invalid_argument(std::string(this->name()) + ": clock period must be positive");
   arb_time_ = cfg_.clock.cycles(cfg_.arbiter_cycles);

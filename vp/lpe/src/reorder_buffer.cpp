@@ -113,12 +113,13 @@ ReorderBufferBase::Config ReorderBufferBase::read_params(const ParamSet& p, cons
   c.flush_cycles = p.get_unsigned(n + ".flush_cycles", 0);
   c.pin_share_pct = p.get_unsigned(n + ".pin_share");
   if (capacity_of(c) < 2)
-    throw InputError(n + ".rob_bytes=" + p.get(n + ".rob_bytes"),
-                     "holds fewer than two entries of " + std::to_string(c.entry_bytes) + " B: no look-ahead possible");
+    throw InputError(
+        n + ".rob_bytes=" + p.get(n + ".rob_bytes"),
+        "holds fewer than two entries of " + std::to_string(c.entry_bytes) + " B: no look-ahead possible");
   if (capacity_of(c) > 256)
-    throw InputError(n + ".rob_bytes=" + p.get(n + ".rob_bytes"),
-                     "holds more than 256 entries of " + std::to_string(c.entry_bytes) +
-                         " B (CAPS.MAX_LOOKAHEAD is 8 bits)");
+    throw InputError(
+        n + ".rob_bytes=" + p.get(n + ".rob_bytes"),
+        "holds more than 256 entries of " + std::to_string(c.entry_bytes) + " B (CAPS.MAX_LOOKAHEAD is 8 bits)");
   return c;
 }
 

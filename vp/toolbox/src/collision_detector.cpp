@@ -34,7 +34,8 @@ void CollisionDetector::configure(const MapGeometry& g) {
   }
   const auto bad = [&](const std::string& what) {
     status_ = Status::BadMap;
-    SC_REPORT_WARNING(kMsgType, (std::string(name()) + ": bad map geometry: " + what + "; every check answers invalid").c_str());
+    SC_REPORT_WARNING(kMsgType,
+                      (std::string(name()) + ": bad map geometry: " + what + "; every check answers invalid").c_str());
   };
   if (g.dim[0] == 0 || g.dim[1] == 0 || g.dim[2] == 0) return bad("a MAP_DIM is 0");
   const bool discrete = g.edge_mode == regmap::EdgeMode::DISCRETE;
@@ -56,7 +57,8 @@ void CollisionDetector::configure(const MapGeometry& g) {
       if (g.dims < 1 || g.dims > kMaxDims) return bad("an arm has 1 to " + std::to_string(kMaxDims) + " links");
       if (g.dim[2] != 1) return bad("an arm map has MAP_DIM2 = 1");
       space_ = arm_space(g.dims);
-      arm_ = ArmGeometry{g.dims, g.link_length, g.base_x, g.base_y, static_cast<long>(g.dim[0]), static_cast<long>(g.dim[1])};
+      arm_ = ArmGeometry{
+          g.dims, g.link_length, g.base_x, g.base_y, static_cast<long>(g.dim[0]), static_cast<long>(g.dim[1])};
       joint_step_ = g.edge_res > 0.0 ? g.edge_res : ArmValidator::kDefaultJointStep;
       break;
     default:
@@ -111,8 +113,8 @@ bool CollisionDetector::blocked(Job& job, long x, long y, long z) {
     return true;
   }
   ++ctr_.cells_read;
-  const uint64_t index = (static_cast<uint64_t>(z) * geom_.dim[1] + static_cast<uint64_t>(y)) * geom_.dim[0] +
-                         static_cast<uint64_t>(x);
+  const uint64_t index =
+      (static_cast<uint64_t>(z) * geom_.dim[1] + static_cast<uint64_t>(y)) * geom_.dim[0] + static_cast<uint64_t>(x);
   Unit& u = *job.unit;
   const uint32_t bytes = cfg_.line_bytes ? cfg_.line_bytes : 1u;
   const uint64_t row = index & ~static_cast<uint64_t>(bytes - 1);

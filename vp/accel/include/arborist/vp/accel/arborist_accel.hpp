@@ -7,27 +7,27 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include <systemc>
 
 #include "arborist/vp/control/accel_reg_block.hpp"
 #include "arborist/vp/control/control_unit.hpp"
-#include "arborist/vp/memory/dma.hpp"
 #include "arborist/vp/kdtree/batch_sampler.hpp"
 #include "arborist/vp/kdtree/kd_subsystem.hpp"
 #include "arborist/vp/lpe/reorder_buffer.hpp"
+#include "arborist/vp/memory/dma.hpp"
 #include "arborist/vp/memory/memory_front.hpp"
 #include "arborist/vp/memory/multibank_sram.hpp"
 #include "arborist/vp/memory/point_memory.hpp"
 #include "arborist/vp/pqr/balance_fifo.hpp"
 #include "arborist/vp/pqr/neighbour_cache.hpp"
 #include "arborist/vp/pqr/query_identifier.hpp"
-#include "arborist/vp/toolbox/collision_detector.hpp"
-#include "arborist/vp/toolbox/min_connect.hpp"
 #include "arborist/vp/toolbox/arborist_manager.hpp"
+#include "arborist/vp/toolbox/collision_detector.hpp"
 #include "arborist/vp/toolbox/commit_arbiter.hpp"
+#include "arborist/vp/toolbox/min_connect.hpp"
 #include "arborist/vp/toolbox/split_detector.hpp"
 #include "arborist/vp/toolbox/tree_unit.hpp"
 
@@ -43,7 +43,7 @@ class QueryFilterRtl;
 class ReorderBufferRtl;
 class BucketDatapathRtl;
 class CollisionRtl;
-}
+}  // namespace arborist::rtl
 
 namespace arborist::vp {
 
@@ -65,7 +65,7 @@ class ArboristAccel : public sc_core::sc_module {
     // Point Memory with one record per row of point_mem.bank_width_bytes (PointMemory's record
     // rows); point_mem.size_bytes stays the records' capacity.
     bool point_record_rows = false;
-    kdtree::KdSubsystem::Config kd;  // its tree and index memories, the constructor, the search
+    kdtree::KdSubsystem::Config kd;        // its tree and index memories, the constructor, the search
     kdtree::BatchSampler::Config sampler;  // IAFMT*/IABFMT*: re-sampling Point Memory
     NeighbourCache::Config ncache;
     BalanceFifo::Config bfifo;
@@ -109,8 +109,8 @@ class ArboristAccel : public sc_core::sc_module {
   std::unique_ptr<rtl::BalanceFifoRtl> bfifo_rtl;  // accel.pqr.bfifo.model=rtl: the one the control layer uses
   QueryIdentifier qid;
   std::unique_ptr<rtl::QueryIdentifierRtl> qid_rtl;  // accel.pqr.qid.model=rtl: the one the control layer uses
-  std::vector<rtl::TreeUnitRtl*> trees_rtl;  // accel.tree.model=rtl: the Tree Units (in `trees`), else none
-  sc_core::sc_vector<TreeUnitBase> trees;    // the Tree Units (TreeUnit, or TreeUnitRtl), sized by Config::tree_units
+  std::vector<rtl::TreeUnitRtl*> trees_rtl;          // accel.tree.model=rtl: the Tree Units (in `trees`), else none
+  sc_core::sc_vector<TreeUnitBase> trees;  // the Tree Units (TreeUnit, or TreeUnitRtl), sized by Config::tree_units
   // The LPE's reorder buffers, one per Tree Unit (ReorderBuffer, or ReorderBufferRtl with
   // accel.lpe.rob.model=rtl, then also in robs_rtl).
   std::vector<rtl::ReorderBufferRtl*> robs_rtl;

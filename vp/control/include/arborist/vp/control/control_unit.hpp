@@ -21,16 +21,16 @@
 
 #include <systemc>
 
-#include "arborist/vp/common/limits.hpp"
 #include "arborist/regmap/arborist_regs.hpp"
-#include "arborist/vp/common/mem_port.hpp"
-#include "arborist/vp/control/query_config.hpp"
-#include "arborist/vp/control/query_decoder.hpp"
-#include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/counter_list.hpp"
-#include "arborist/vp/common/waiter.hpp"
+#include "arborist/vp/common/limits.hpp"
+#include "arborist/vp/common/mem_port.hpp"
 #include "arborist/vp/common/params.hpp"
 #include "arborist/vp/common/timeline.hpp"
+#include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/waiter.hpp"
+#include "arborist/vp/control/query_config.hpp"
+#include "arborist/vp/control/query_decoder.hpp"
 #include "arborist/vp/kdtree/batch_sampler_if.hpp"
 #include "arborist/vp/kdtree/kd_if.hpp"
 #include "arborist/vp/lpe/reorder_buffer.hpp"
@@ -88,11 +88,11 @@ class ControlUnit : public sc_core::sc_module {
     uint64_t kd_index_bytes = UINT64_MAX;  // the KD index memory (slot -> id, 4 B per node)
     uint64_t kd_tree_bytes = UINT64_MAX;   // the KD tree memory (header and node records)
     uint32_t kd_bucket_size = 32;          // the KD-tree's leaf bucket size (the host build's request)
-    uint32_t max_trees = 1;         // Tree Units instantiated (CAPS.MAX_TREES)
-    uint32_t max_hist_bins = 1024;  // the Split Detector's bins per axis
-    uint32_t variants_mask = 1u;    // the variants the control layer runs (bit per regmap::Variant)
-    unsigned issue_cycles = 1;   // control-unit cycles to dispatch one step of the loop
-    unsigned commit_cycles = 1;  // per committed node: the state write and heap hand-off
+    uint32_t max_trees = 1;                // Tree Units instantiated (CAPS.MAX_TREES)
+    uint32_t max_hist_bins = 1024;         // the Split Detector's bins per axis
+    uint32_t variants_mask = 1u;           // the variants the control layer runs (bit per regmap::Variant)
+    unsigned issue_cycles = 1;             // control-unit cycles to dispatch one step of the loop
+    unsigned commit_cycles = 1;            // per committed node: the state write and heap hand-off
     // IAFMT*/IABFMT*: the radius unit's latency for r_k (a binary64 log, divide and pow).
     unsigned radius_cycles = 64;
     // The storage a neighbour list in flight has between the KD-tree subsystem and min-connect
@@ -117,8 +117,8 @@ class ControlUnit : public sc_core::sc_module {
   // and the state table (reading the path back).
   accel::MemPort point_port;
   accel::MemPort state_port;
-  accel::MemPort map_port;    // the DMA's write side into map memory
-  accel::MemPort pointw_port; // the DMA's write side into Point Memory
+  accel::MemPort map_port;     // the DMA's write side into map memory
+  accel::MemPort pointw_port;  // the DMA's write side into Point Memory
   // The host build (kd_host_build.cpp): reading the ids out of the KD index memory, and the
   // DMA's write side into it and into the KD tree memory.
   accel::MemPort kd_index_port;
@@ -383,7 +383,7 @@ class ControlUnit : public sc_core::sc_module {
   uint64_t host_builds_ = 0, host_wait_cycles_ = 0, host_bytes_out_ = 0, host_bytes_in_ = 0;
   uint32_t error_reg_ = 0;
   accel::Slot start_slot_ = 0, goal_slot_ = 0;
-  uint32_t nodes_ = 0;  // the node set the search runs on (NUM_SAMPLES + 2, then each batch's)
+  uint32_t nodes_ = 0;                      // the node set the search runs on (NUM_SAMPLES + 2, then each batch's)
   accel::Slot meet_slot_ = accel::kNoSlot;  // BFMT*: the best meeting node (the path runs through it)
   uint64_t start_cycle_ = 0;
   Summary sum_;
@@ -392,8 +392,8 @@ class ControlUnit : public sc_core::sc_module {
   Timeline::Track track_ = 0;
   uint64_t neighbour_queries_ = 0, neighbours_returned_ = 0, collision_checks_ = 0, spills_ = 0, expansions_ = 0,
            valid_queries_ = 0, near_hits_ = 0, syncs_ = 0, lists_not_kept_ = 0;
-  std::vector<accel::NeighbourEntry> scratch_;  // a radius query's list before the Balance FIFO
-  std::vector<sc_core::sc_time> scratch_at_;    // ... and when each entry left its Bucket Unit
+  std::vector<accel::NeighbourEntry> scratch_;                // a radius query's list before the Balance FIFO
+  std::vector<sc_core::sc_time> scratch_at_;                  // ... and when each entry left its Bucket Unit
   std::vector<std::pair<sc_core::sc_time, uint32_t>> order_;  // scratch: arrival order
   struct Fresh {  // a node connected in this step: it enters the open set at the commit
     accel::Slot slot;
@@ -420,10 +420,10 @@ class ControlUnit : public sc_core::sc_module {
   std::vector<pqr::ListWriteResponse> cache_wr_resp_;
   std::vector<MinConnectIf::Request> mc_req_;
   std::vector<MinConnectIf::Response> mc_resp_;
-  std::vector<uint32_t> mc_x_;                                // the request's x (chunked scans)
-  std::vector<std::vector<accel::NeighbourEntry>> chunks_;    // scratch: one chunk per long list
-  pqr::BoundedFifo valid_fifo_;  // the valid-query buffer
-  uint32_t list_entries_;         // a list in flight's storage (Config::list_entries, at least 1)
+  std::vector<uint32_t> mc_x_;                              // the request's x (chunked scans)
+  std::vector<std::vector<accel::NeighbourEntry>> chunks_;  // scratch: one chunk per long list
+  pqr::BoundedFifo valid_fifo_;                             // the valid-query buffer
+  uint32_t list_entries_;  // a list in flight's storage (Config::list_entries, at least 1)
   uint64_t list_chunks_ = 0, list_stalled_ = 0, list_stall_cycles_ = 0;  // chunked scans of long lists
   std::vector<uint32_t> checks_;
   std::vector<toolbox::EdgeRequest> cd_req_;
@@ -441,7 +441,7 @@ class ControlUnit : public sc_core::sc_module {
   std::vector<kdtree::SampleCandidate> cands_;
   uint64_t point_checks_ = 0, points_invalid_ = 0, paths_improved_ = 0, nodes_sum_ = 0;
   uint32_t iterations_ = 0, path_iteration_ = 0;
-  Metric<float> metric_;                          // the datapath's metric of this query's space
+  Metric<float> metric_;                                          // the datapath's metric of this query's space
   double space_lo_[kMaxDims] = {}, space_extent_[kMaxDims] = {};  // the space box (the Split Detector's bins)
   std::function<void(CounterList&)> collect_;
   std::function<void()> reset_counters_;
@@ -450,9 +450,9 @@ class ControlUnit : public sc_core::sc_module {
   // the interrupt horizon (when the control thread next resumes).
   accel::Waiter waiter_;
   void wait_local(const sc_core::sc_time& t) { waiter_.wait(t); }
-  void sync_exact(sc_core::sc_time& t);        // wait to the local time now: a phase boundary firmware sees
-  uint32_t result_length_ = 0;                 // RESULT_LENGTH, set at the end of the query
-  CounterList pending_snapshot_;               // the counter window's next contents, shown at the end
+  void sync_exact(sc_core::sc_time& t);  // wait to the local time now: a phase boundary firmware sees
+  uint32_t result_length_ = 0;           // RESULT_LENGTH, set at the end of the query
+  CounterList pending_snapshot_;         // the counter window's next contents, shown at the end
 };
 
 }  // namespace arborist::vp

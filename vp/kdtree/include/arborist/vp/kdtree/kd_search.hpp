@@ -17,10 +17,10 @@
 
 #include <systemc>
 
-#include "arborist/vp/common/types.hpp"
-#include "arborist/vp/common/unit_pool.hpp"
 #include "arborist/vp/common/params.hpp"
 #include "arborist/vp/common/timeline.hpp"
+#include "arborist/vp/common/types.hpp"
+#include "arborist/vp/common/unit_pool.hpp"
 #include "arborist/vp/kdtree/bucket_datapath.hpp"
 #include "arborist/vp/kdtree/bucket_datapath_if.hpp"
 #include "arborist/vp/kdtree/kd_layout.hpp"
@@ -36,15 +36,15 @@ namespace arborist::vp::kdtree {
 class KdSearch : public sc_core::sc_module {
  public:
   struct Config {
-    unsigned ttus = 64;               // Top-Tree Units
-    unsigned bus = 64;                // Bucket Units
-    unsigned dims_per_cycle = 4;      // coordinates the distance/bound datapath handles per cycle
-    unsigned bu_point_ii = 1;         // cycles per datapath beat of a BU: a point costs ceil(D/dims_per_cycle) beats
-    unsigned bu_pipeline_cycles = 4;  // BU pipeline depth: last point in -> last neighbour out
-    unsigned ttu_node_cycles = 1;     // TTU control cycles per node (stack, child select), plus the bound's beats
-                                      // (an inner node: D + 1 axis terms, the far child's bound too)
-    unsigned dispatch_cycles = 1;     // TTU -> BU hand-over of a bucket
-    unsigned line_issue_interval = 1; // cycles between the bucket-cache line requests of a BU
+    unsigned ttus = 64;                // Top-Tree Units
+    unsigned bus = 64;                 // Bucket Units
+    unsigned dims_per_cycle = 4;       // coordinates the distance/bound datapath handles per cycle
+    unsigned bu_point_ii = 1;          // cycles per datapath beat of a BU: a point costs ceil(D/dims_per_cycle) beats
+    unsigned bu_pipeline_cycles = 4;   // BU pipeline depth: last point in -> last neighbour out
+    unsigned ttu_node_cycles = 1;      // TTU control cycles per node (stack, child select), plus the bound's beats
+                                       // (an inner node: D + 1 axis terms, the far child's bound too)
+    unsigned dispatch_cycles = 1;      // TTU -> BU hand-over of a bucket
+    unsigned line_issue_interval = 1;  // cycles between the bucket-cache line requests of a BU
     LineCache::Config top_cache = top_cache_default();
     LineCache::Config bucket_cache = bucket_cache_default();
     accel::Clock clock;  // 2 ns (500 MHz)
@@ -67,8 +67,8 @@ class KdSearch : public sc_core::sc_module {
   static Config read_params(const ParamSet& p, const std::string& prefix, const accel::Clock& clock);
   static constexpr const char* kMsgType = "arborist/vp/kdtree/search";
 
-  LineCache top_cache;     // bind top_cache.backing.socket to the tree memory
-  LineCache bucket_cache;  // bind bucket_cache.backing.socket to Point Memory
+  LineCache top_cache;             // bind top_cache.backing.socket to the tree memory
+  LineCache bucket_cache;          // bind bucket_cache.backing.socket to Point Memory
   BucketDatapath bucket_datapath;  // the Bucket Units' distance datapath, TLM model
 
   // Throws std::invalid_argument on a bad configuration (elaboration-time parameter error).
@@ -91,8 +91,8 @@ class KdSearch : public sc_core::sc_module {
   // With `at`, at[i] is when out[i] leaves its Bucket Unit (the bucket's last neighbour out;
   // caller's local time): the stream the PQR write path takes in.
   // `set`: the TTU set the query runs on (set_ttu_sets; 0 when the TTUs are one pool).
-  bool radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out,
-                     sc_core::sc_time& t, std::vector<sc_core::sc_time>* at = nullptr, unsigned set = 0);
+  bool radius_search(const float* q, accel::Slot exclude, std::vector<accel::NeighbourEntry>& out, sc_core::sc_time& t,
+                     std::vector<sc_core::sc_time>* at = nullptr, unsigned set = 0);
 
   // The query distributor's partition (query_distributor.hpp): the TTUs as `sets` sets of
   // ttus / sets units, each a pool of its own (set k: units k * M .. k * M + M - 1), all free.
@@ -100,9 +100,7 @@ class KdSearch : public sc_core::sc_module {
   bool set_ttu_sets(unsigned sets);
   unsigned ttu_sets() const { return unsigned(ttu_sets_.size()); }
   // When the set's first TTU frees (absolute time).
-  const sc_core::sc_time& ttu_free(unsigned set) const {
-    return ttu_sets_[set].free_at(ttu_sets_[set].earliest());
-  }
+  const sc_core::sc_time& ttu_free(unsigned set) const { return ttu_sets_[set].free_at(ttu_sets_[set].earliest()); }
   // TTU busy time of the set since reset_counters (walks on its units).
   const sc_core::sc_time& ttu_busy(unsigned set) const { return ttu_set_busy_[set]; }
 
@@ -144,8 +142,8 @@ class KdSearch : public sc_core::sc_module {
   float r2_ = 0.0f;
   uint32_t points_ = 0, nodes_ = 0;
   std::vector<accel::UnitPool> ttu_sets_;  // the TTUs' free times (absolute), a pool per set
-  unsigned ttus_per_set_ = 1, set_ = 0;     // set_: the set of the query being searched
-  accel::UnitPool bus_;                     // the BUs' free times (absolute)
+  unsigned ttus_per_set_ = 1, set_ = 0;    // set_: the set of the query being searched
+  accel::UnitPool bus_;                    // the BUs' free times (absolute)
   BucketDatapathIf* dp_ = &bucket_datapath;
   std::vector<float> pts_;
   std::vector<BucketLine> lines_;  // scan_bucket: the bucket's lines as they came in

@@ -35,12 +35,12 @@ namespace arborist::vp::kdtree {
 class QueryDistributor : public sc_core::sc_module {
  public:
   struct Config {
-    bool enabled = false;          // off: KdSearch's one pool, issue order, no filter (the Tigris baseline)
-    unsigned sets = 8;             // N: the paper's 64 TTUs as 8 sets of 8
-    unsigned history_entries = 64; // the Query History in all; a set holds history_entries / N
-    unsigned fifo_entries = 16;    // per set's Query FIFO
-    unsigned arbiter_cycles = 1;   // a set's arbiter takes one query per arbiter_cycles (0: no limit)
-    unsigned filter_cycles = 1;    // the history lookup: selected -> discarded or at the local issuer
+    bool enabled = false;           // off: KdSearch's one pool, issue order, no filter (the Tigris baseline)
+    unsigned sets = 8;              // N: the paper's 64 TTUs as 8 sets of 8
+    unsigned history_entries = 64;  // the Query History in all; a set holds history_entries / N
+    unsigned fifo_entries = 16;     // per set's Query FIFO
+    unsigned arbiter_cycles = 1;    // a set's arbiter takes one query per arbiter_cycles (0: no limit)
+    unsigned filter_cycles = 1;     // the history lookup: selected -> discarded or at the local issuer
     accel::Clock clock;
     QueryFilter::Config filter() const { return {history_entries, filter_cycles, enabled, clock}; }
   };
@@ -84,11 +84,11 @@ class QueryDistributor : public sc_core::sc_module {
     sc_core::sc_time done;             // absolute
   };
   struct Set {
-    sc_core::sc_time arb_free;     // the arbiter's next selection, at the earliest
-    sc_core::sc_time issuer_free;  // the next selection whose lookup ends when the local issuer is free
+    sc_core::sc_time arb_free;             // the arbiter's next selection, at the earliest
+    sc_core::sc_time issuer_free;          // the next selection whose lookup ends when the local issuer is free
     std::vector<sc_core::sc_time> popped;  // ring: when the queries in the FIFO's slots leave it
     uint64_t entered = 0;
-    std::vector<Entry> history;    // at the filter's entries of the set
+    std::vector<Entry> history;  // at the filter's entries of the set
   };
   void record(Entry& e, const NearResponse& r, const sc_core::sc_time& now);
   uint64_t to_cycles(const sc_core::sc_time& t) const { return t.value() / cfg_.clock.period.value(); }

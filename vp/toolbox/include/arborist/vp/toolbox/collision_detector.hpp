@@ -25,9 +25,9 @@
 
 #include "arborist/vp/common/limits.hpp"
 #include "arborist/vp/common/mem_port.hpp"
-#include "arborist/vp/common/types.hpp"
 #include "arborist/vp/common/params.hpp"
 #include "arborist/vp/common/timeline.hpp"
+#include "arborist/vp/common/types.hpp"
 #include "arborist/vp/toolbox/collision_if.hpp"
 #include "arborist/vp/toolbox/map_image.hpp"
 #include "arborist/workloads/collision_semantics.hpp"
@@ -126,7 +126,7 @@ class CollisionDetector : public sc_core::sc_module, public CollisionIf {
 
  private:
   struct Unit {
-    uint64_t free_cycle = 0;  // absolute cycle the unit can take the next request
+    uint64_t free_cycle = 0;    // absolute cycle the unit can take the next request
     uint64_t line_tag = ~0ull;  // map-memory address of the buffered row (~0: none)
     std::vector<uint8_t> line;
     uint64_t checks = 0, busy_cycles = 0;
@@ -160,7 +160,7 @@ class CollisionDetector : public sc_core::sc_module, public CollisionIf {
   std::vector<Unit> units_;
   Timeline* tl_ = nullptr;
   std::vector<Timeline::Track> tracks_;  // per unit
-  std::vector<uint32_t> order_;  // edge_valid_batch: the issue order
+  std::vector<uint32_t> order_;          // edge_valid_batch: the issue order
   Counters ctr_;
 };
 
