@@ -45,24 +45,12 @@ package arborist_fp32_pkg;
     else fp32_round = {s, r[23] ? eo[7:0] : 8'd0, r[22:0]};
   endfunction
 
-  // Leading zeros of a 27- and a 48-bit value (27 and 48 for zero): a binary search, halving the
-  // window each step (the usual leading-zero counter, and few operations for a simulator).
-  function automatic logic [9:0] fp32_lzc27(input logic [26:0] v);
-    logic [31:0] t;
-    logic [9:0] z;
-    t = {v, 5'd0};
-    z = 10'd0;
-    if (t[31:16] == 16'd0) begin z = z + 10'd16; t = t << 16; end
-    if (t[31:24] == 8'd0) begin z = z + 10'd8; t = t << 8; end
-    if (t[31:28] == 4'd0) begin z = z + 10'd4; t = t << 4; end
-    if (t[31:30] == 2'd0) begin z = z + 10'd2; t = t << 2; end
-    if (!t[31]) z = z + 10'd1;
-    fp32_lzc27 = v == 27'd0 ? 10'd27 : z;
-  endfunction
-  function automatic logic [9:0] fp32_lzc48(input logic [47:0] v);
+  // Leading zeros of a left-aligned value (64 for zero): a binary search, halving the window
+  // each step (the usual leading-zero counter, and few operations for a simulator).
+  function automatic logic [9:0] fp32_lzc64(input logic [63:0] v);
     logic [63:0] t;
     logic [9:0] z;
-    t = {v, 16'd0};
+    t = v;
     z = 10'd0;
     if (t[63:32] == 32'd0) begin z = z + 10'd32; t = t << 32; end
     if (t[63:48] == 16'd0) begin z = z + 10'd16; t = t << 16; end
@@ -70,7 +58,7 @@ package arborist_fp32_pkg;
     if (t[63:60] == 4'd0) begin z = z + 10'd4; t = t << 4; end
     if (t[63:62] == 2'd0) begin z = z + 10'd2; t = t << 2; end
     if (!t[63]) z = z + 10'd1;
-    fp32_lzc48 = v == 48'd0 ? 10'd48 : z;
+    fp32_lzc64 = v == 64'd0 ? 10'd64 : z;
   endfunction
 
   // a + b.
@@ -93,7 +81,7 @@ package arborist_fp32_pkg;
     end else begin
       // Normalise left, down to the smallest exponent (a subnormal stays one).
       n = sum[26:0];
-      lz = fp32_lzc27(n);
+      lz = n == 27'd0 ? 10'd27 : fp32_lzc64({n, 37'd0});
       sh = lz < ex - 10'd1 ? lz : ex - 10'd1;
       n = n << sh;
       e = ex - sh;
@@ -116,7 +104,7 @@ package arborist_fp32_pkg;
     ea = {2'b00, a[30:23] == 8'd0 ? 8'd1 : a[30:23]};
     eb = {2'b00, b[30:23] == 8'd0 ? 8'd1 : b[30:23]};
     p = {24'd0, a[30:23] != 8'd0, a[22:0]} * {24'd0, b[30:23] != 8'd0, b[22:0]};
-    lz = fp32_lzc48(p);
+    lz = p == 48'd0 ? 10'd48 : fp32_lzc64({p, 16'd0});
     p = p << lz;  // p[47] the hidden bit, of biased exponent ea + eb - 126 - lz
     n = {p[47:22], |p[21:0]};
     sum = ea + eb;
