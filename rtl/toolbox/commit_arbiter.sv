@@ -2,8 +2,9 @@
 // claims. Claims stream in one a cycle (in_first marks a round's first, in_last its last) into
 // a comparator table kept in ascending x_id: a claim for a node already in the table replaces
 // its entry when it beats it (lower cost, then tree, parent_id, parent slot, x slot); a claim
-// for a new node is inserted in order, the entries above it shifting up a place. COMPARE_CYCLES
-// after the last claim `done` rises for one cycle; the winners are then read out in ascending
+// for a new node is inserted in order, the entries above it shifting up a place. A claim is
+// staged a cycle (its inputs registered) and meets the table in the next, the first of the
+// COMPARE_CYCLES (at least 1): COMPARE_CYCLES after the last claim `done` rises for one cycle; the winners are then read out in ascending
 // x_id at rd_index (entries 0 .. count - 1). More distinct nodes in a round than DEPTH raise
 // `overflow` (sticky until the next round) and drop the claim.
 // TIE_FLIP (test only, 0 in the chip) reverses the tree tie-break: the co-verification test
@@ -44,13 +45,18 @@ module commit_arbiter #(
   logic [CW-1:0] wait_q;
   logic done_q, overflow_q;
 
-  // The table as this claim sees it: empty for a round's first claim.
-  logic [DEPTH-1:0] live;
-  assign live = in_first ? '0 : valid_q;
+  // The claim stage: the claim taken in the previous cycle, compared against the table in this
+  // one (the first of the COMPARE_CYCLES: the table holds it at this cycle's end).
+  logic c_valid_q, c_first_q, c_last_q;
+  logic [31:0] c_x_q, c_x_id_q, c_cost_q, c_tree_q, c_parent_q, c_parent_id_q;
 
-  // Per entry: it holds this claim's node; its node is below this claim's (the insertion point
-  // is the number of those, the entries being in ascending x_id). The matching entry (at most
-  // one: a node has one entry) is muxed out to a single comparator.
+  // The table as the staged claim sees it: empty for a round's first claim.
+  logic [DEPTH-1:0] live;
+  assign live = c_first_q ? '0 : valid_q;
+
+  // Per entry: it holds the claim's node; its node is below the claim's (the insertion point is
+  // the number of those, the entries being in ascending x_id). The matching entry (at most one:
+  // a node has one entry) is muxed out to a single comparator.
   logic [DEPTH-1:0] match, below;
   logic [31:0] m_x, m_cost, m_tree, m_parent, m_parent_id;
   always_comb begin
@@ -60,8 +66,8 @@ module commit_arbiter #(
     m_parent = '0;
     m_parent_id = '0;
     for (int i = 0; i < DEPTH; i++) begin
-      match[i] = live[i] && x_id_q[i] == in_x_id;
-      below[i] = live[i] && x_id_q[i] < in_x_id;
+      match[i] = live[i] && x_id_q[i] == c_x_id_q;
+      below[i] = live[i] && x_id_q[i] < c_x_id_q;
       if (match[i]) begin
         m_x = x_q[i];
         m_cost = cost_q[i];
@@ -72,14 +78,14 @@ module commit_arbiter #(
     end
   end
 
-  // The incoming claim beats the matching entry (x_id, equal in both, is not compared).
+  // The staged claim beats the matching entry (x_id, equal in both, is not compared).
   logic beats;
   always_comb begin
-    if (!arborist_fp32_pkg::fp32_eq(in_cost, m_cost)) beats = arborist_fp32_pkg::fp32_lt(in_cost, m_cost);
-    else if (in_tree != m_tree) beats = TIE_FLIP != 0 ? in_tree > m_tree : in_tree < m_tree;
-    else if (in_parent_id != m_parent_id) beats = in_parent_id < m_parent_id;
-    else if (in_parent != m_parent) beats = in_parent < m_parent;
-    else beats = in_x < m_x;
+    if (!arborist_fp32_pkg::fp32_eq(c_cost_q, m_cost)) beats = arborist_fp32_pkg::fp32_lt(c_cost_q, m_cost);
+    else if (c_tree_q != m_tree) beats = TIE_FLIP != 0 ? c_tree_q > m_tree : c_tree_q < m_tree;
+    else if (c_parent_id_q != m_parent_id) beats = c_parent_id_q < m_parent_id;
+    else if (c_parent_q != m_parent) beats = c_parent_q < m_parent;
+    else beats = c_x_q < m_x;
   end
   logic any_match;
   assign any_match = |match;
@@ -89,65 +95,84 @@ module commit_arbiter #(
   always_ff @(posedge clk) begin
     done_q <= 1'b0;
     if (rst) begin
+      c_valid_q <= 1'b0;
       valid_q <= '0;
       count_q <= '0;
       wait_q <= '0;
       overflow_q <= 1'b0;
     end else begin
+      c_valid_q <= in_valid;
+      if (in_valid) begin
+        c_first_q <= in_first;
+        c_last_q <= in_last;
+        c_x_q <= in_x;
+        c_x_id_q <= in_x_id;
+        c_cost_q <= in_cost;
+        c_tree_q <= in_tree;
+        c_parent_q <= in_parent;
+        c_parent_id_q <= in_parent_id;
+      end
       if (wait_q != 0) begin
         wait_q <= wait_q - 1'b1;
         if (wait_q == 1) done_q <= 1'b1;
       end
-      if (in_valid) begin
-        if (in_first) overflow_q <= 1'b0;
+      if (c_valid_q) begin
+        if (c_first_q) overflow_q <= 1'b0;
         if (!any_match) begin
           if (full) overflow_q <= 1'b1;
           else valid_q <= {live[DEPTH-2:0], 1'b1};
         end
-        if (in_first) count_q <= 1;
+        if (c_first_q) count_q <= 1;
         else if (!any_match && !full) count_q <= count_q + 1'b1;
-        if (in_last) begin
-          if (COMPARE_CYCLES == 0) done_q <= 1'b1;
-          else wait_q <= COMPARE_CYCLES[CW-1:0];
+        if (c_last_q) begin
+          if (COMPARE_CYCLES == 1) done_q <= 1'b1;
+          else wait_q <= COMPARE_CYCLES[CW-1:0] - 1'b1;
         end
       end
     end
   end
 
-  // The entries: a claim for a node in the table replaces that entry when it beats it; a new
-  // node is inserted where the entries below it end, the ones above shifting up a place.
-  for (genvar g = 0; g < DEPTH; g++) begin : g_entry
-    logic take_new, shift_up;
-    if (g == 0) begin : g_first
-      assign take_new = !below[0];
-      assign shift_up = 1'b0;
-    end else begin : g_rest
-      assign take_new = !below[g] && below[g-1];
-      assign shift_up = !below[g] && !below[g-1];
-    end
-    // The entry takes the claim, or the entry below it, or keeps its own.
-    logic load_in, load_below;
-    assign load_in = !rst && in_valid && (any_match ? match[g] && beats : !full && take_new);
-    assign load_below = !rst && in_valid && !any_match && !full && !take_new && shift_up;
-    localparam int B = g == 0 ? 0 : g - 1;
-    always_ff @(posedge clk) begin
-      if (load_in) begin
-        x_q[g] <= in_x;
-        x_id_q[g] <= in_x_id;
-        cost_q[g] <= in_cost;
-        tree_q[g] <= in_tree;
-        parent_q[g] <= in_parent;
-        parent_id_q[g] <= in_parent_id;
-      end else if (load_below) begin
-        x_q[g] <= x_q[B];
-        x_id_q[g] <= x_id_q[B];
-        cost_q[g] <= cost_q[B];
-        tree_q[g] <= tree_q[B];
-        parent_q[g] <= parent_q[B];
-        parent_id_q[g] <= parent_id_q[B];
+  // The entries: the staged claim replaces the entry of its node when it beats it; a new node is
+  // inserted at the first entry not below it, the ones above shifting up a place.
+  logic [DEPTH-1:0] load_in, load_below;
+  always_comb begin
+    load_in = '0;
+    load_below = '0;
+    if (c_valid_q) begin
+      if (any_match) begin
+        if (beats) load_in = match;
+      end else if (!full) begin
+        load_in = ~below & {below[DEPTH-2:0], 1'b1};
+        load_below = ~below & ~{below[DEPTH-2:0], 1'b1};
       end
     end
   end
+  // Each entry takes the claim, or the entry below it, or keeps its own. (The entries are
+  // written in one process, top down, each before the one below it changes: the flip-flops of
+  // a parallel shift, with a simulator's work in the loop and not in a process per entry.)
+  /* verilator lint_off BLKSEQ */
+  always_ff @(posedge clk) begin
+    if (!rst && c_valid_q) begin
+      for (int g = DEPTH - 1; g >= 0; g--) begin
+        if (load_in[g]) begin
+          x_q[g] = c_x_q;
+          x_id_q[g] = c_x_id_q;
+          cost_q[g] = c_cost_q;
+          tree_q[g] = c_tree_q;
+          parent_q[g] = c_parent_q;
+          parent_id_q[g] = c_parent_id_q;
+        end else if (load_below[g]) begin
+          x_q[g] = x_q[g == 0 ? 0 : g - 1];
+          x_id_q[g] = x_id_q[g == 0 ? 0 : g - 1];
+          cost_q[g] = cost_q[g == 0 ? 0 : g - 1];
+          tree_q[g] = tree_q[g == 0 ? 0 : g - 1];
+          parent_q[g] = parent_q[g == 0 ? 0 : g - 1];
+          parent_id_q[g] = parent_id_q[g == 0 ? 0 : g - 1];
+        end
+      end
+    end
+  end
+  /* verilator lint_on BLKSEQ */
 
   assign done = done_q;
   assign overflow = overflow_q;
