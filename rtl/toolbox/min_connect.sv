@@ -6,11 +6,12 @@
 // at the slot after the last entry (cycle count * II), or at a read refused with rd_err (a bus
 // error: ok falls). State words come back in any order, up to LANES a cycle, each with its
 // request's tag (the entry's index, slot and edge cost); each is added to its edge cost and
-// compared in the cycle it arrives in. An entry is a candidate when its set is Open and, with
-// own_tree_only, its tree is `tree`; the choice is the candidate of the lowest sum, then the
-// lowest id, then the first in the list (a sum of +inf or NaN is never chosen): the sequential
-// scan's result in any arrival order. `done` rises COMPARE_CYCLES cycles after the cycle in
-// which the issue has ended and the last word is in; the outputs hold until the next start.
+// compared at the end of the cycle it arrives in (into the compare stage's registers). An
+// entry is a candidate when its set is Open and, with own_tree_only, its tree is `tree`; the
+// choice is the candidate of the lowest sum, then the lowest id, then the first in the list (a
+// sum of +inf or NaN is never chosen): the sequential scan's result in any arrival order.
+// `done` rises COMPARE_CYCLES (at least 1) cycles after the cycle in which the issue has ended
+// and the last word is in; the outputs hold until the next start.
 // TIE_FLIP (test only, 0 in the chip) gives equal sums to the higher id: the co-verification
 // test must catch it.
 module min_connect #(
@@ -98,39 +99,12 @@ module min_connect #(
   assign end_now = slot_now && (k_c >= cnt_c || rd_err);
   assign issue_over = (!start && issue_end_q) || end_now;
 
-  // The words in this cycle: their sums, which are candidates, the best so far.
-  logic [31:0] sum;  // lane i's g + c, in the loop
-  logic [LANES-1:0] cand;
-  logic [31:0] arrived, opened;
-  logic [31:0] best_cost_c, best_id_c, best_index_c, best_slot_c;
-  logic best_valid_c;
+  // The words in this cycle.
+  logic [31:0] arrived;
   always_comb begin
     arrived = 32'd0;
-    opened = 32'd0;
-    best_cost_c = best_cost_q;
-    best_id_c = best_id_q;
-    best_index_c = best_index_q;
-    best_slot_c = best_slot_q;
-    best_valid_c = best_valid_q && !start;
-    sum = 32'd0;
-    for (int i = 0; i < LANES; i++) begin
-      cand[i] = st_valid[i] && st_flags[32*i+:2] == kOpen && (!own_c || {8'd0, st_flags[32*i+8+:24]} == tree_c);
-      // (Only a valid lane's sum is used: computed under st_valid, a simulator skips the others.)
-      if (st_valid[i]) begin
-        sum = arborist_fp32_pkg::fp32_add(st_g[32*i+:32], st_cost[32*i+:32]);
-        arrived = arrived + 32'd1;
-      end
-      if (cand[i]) opened = opened + 32'd1;
-      if (cand[i] && !arborist_fp32_pkg::fp32_is_nan(sum) && sum != kInf &&
-          (!best_valid_c || better(sum, st_id[32*i+:32], st_index[32*i+:32], best_cost_c, best_id_c,
-                                   best_index_c))) begin
-        best_cost_c = sum;
-        best_id_c = st_id[32*i+:32];
-        best_index_c = st_index[32*i+:32];
-        best_slot_c = st_slot[32*i+:32];
-        best_valid_c = 1'b1;
-      end
-    end
+    for (int i = 0; i < LANES; i++)
+      if (st_valid[i]) arrived = arrived + 32'd1;
   end
 
   // Reads in flight after this cycle; the search is complete when none is and the issue is over.
@@ -144,10 +118,8 @@ module min_connect #(
       busy_q <= 1'b0;
       issue_end_q <= 1'b0;
       err_q <= 1'b0;
-      best_valid_q <= 1'b0;
       cd_q <= '0;
       n_entries_q <= '0;
-      n_open_q <= '0;
       outstanding_q <= '0;
     end else begin
       if (cd_q != 0) cd_q <= cd_q - 1'b1;
@@ -157,12 +129,6 @@ module min_connect #(
         own_q <= own_c;
         base_q <= base_c;
         outstanding_q <= outstanding_c;
-        best_cost_q <= best_cost_c;
-        best_id_q <= best_id_c;
-        best_index_q <= best_index_c;
-        best_slot_q <= best_slot_c;
-        best_valid_q <= best_valid_c;
-        n_open_q <= (start ? 32'd0 : n_open_q) + opened;
         n_entries_q <= (start ? 32'd0 : n_entries_q) + {31'd0, rd_valid};
         err_q <= (!start && err_q) || (rd_valid && rd_err);
         issue_end_q <= issue_over;
@@ -178,39 +144,54 @@ module min_connect #(
     end
   end
 
-  // With no compare stage the choice is out in the cycle the search completes.
-  logic done_now;
-  logic [31:0] out_slot, out_cost, out_id;
-  logic out_valid, out_err;
-  logic [31:0] out_entries, out_open;
-  if (COMPARE_CYCLES == 0) begin : g_comb
-    assign done_now = complete_c;
-    assign out_slot = best_slot_c;
-    assign out_cost = best_cost_c;
-    assign out_id = best_id_c;
-    assign out_valid = best_valid_c;
-    assign out_err = (!start && err_q) || (rd_valid && rd_err);
-    assign out_entries = (start ? 32'd0 : n_entries_q) + {31'd0, rd_valid};
-    assign out_open = (start ? 32'd0 : n_open_q) + opened;
-  end else begin : g_reg
-    assign done_now = cd_q == 1;
-    assign out_slot = best_slot_q;
-    assign out_cost = best_cost_q;
-    assign out_id = best_id_q;
-    assign out_valid = best_valid_q;
-    assign out_err = err_q;
-    assign out_entries = n_entries_q;
-    assign out_open = n_open_q;
+  // The compare stage: the words of this cycle, each a candidate when its set is Open (and, with
+  // own_tree_only, its tree is the search's), its sum g + c against the best so far, at the
+  // clock edge (the stage's registers; a simulator evaluates it once a cycle).
+  always_ff @(posedge clk) begin : p_compare
+    logic bv;
+    logic [31:0] bc, bi, bx, bs, sum, n;
+    if (rst) begin
+      best_valid_q <= 1'b0;
+      n_open_q <= '0;
+    end else if (active) begin
+      bv = best_valid_q && !start;
+      bc = best_cost_q;
+      bi = best_id_q;
+      bx = best_index_q;
+      bs = best_slot_q;
+      n = start ? 32'd0 : n_open_q;
+      for (int i = 0; i < LANES; i++) begin
+        if (st_valid[i] && st_flags[32*i+:2] == kOpen && (!own_c || {8'd0, st_flags[32*i+8+:24]} == tree_c)) begin
+          n = n + 32'd1;
+          sum = arborist_fp32_pkg::fp32_add(st_g[32*i+:32], st_cost[32*i+:32]);
+          if (!arborist_fp32_pkg::fp32_is_nan(sum) && sum != kInf &&
+              (!bv || better(sum, st_id[32*i+:32], st_index[32*i+:32], bc, bi, bx))) begin
+            bv = 1'b1;
+            bc = sum;
+            bi = st_id[32*i+:32];
+            bx = st_index[32*i+:32];
+            bs = st_slot[32*i+:32];
+          end
+        end
+      end
+      best_valid_q <= bv;
+      best_cost_q <= bc;
+      best_id_q <= bi;
+      best_index_q <= bx;
+      best_slot_q <= bs;
+      n_open_q <= n;
+    end
   end
 
+  // The choice is out COMPARE_CYCLES (at least 1) cycles after the cycle the search completes in.
   assign busy = busy_q || cd_q != 0;
-  assign done = done_now;
-  assign found = out_valid;
-  assign ok = !out_err;
-  assign parent = out_valid ? out_slot : kNoSlot;
-  assign cost = out_valid ? out_cost : kInf;
-  assign parent_id = out_valid ? out_id : 32'd0;
-  assign n_entries = out_entries;
-  assign n_open = out_open;
+  assign done = cd_q == 1;
+  assign found = best_valid_q;
+  assign ok = !err_q;
+  assign parent = best_valid_q ? best_slot_q : kNoSlot;
+  assign cost = best_valid_q ? best_cost_q : kInf;
+  assign parent_id = best_valid_q ? best_id_q : 32'd0;
+  assign n_entries = n_entries_q;
+  assign n_open = n_open_q;
 
 endmodule
