@@ -104,26 +104,6 @@ module bucket_datapath #(
   assign excl_pt_c = take ? slot_c == excl_c : excl_pt_q;
   assign working = take || act_q;
 
-  // A beat's lanes: the axes beat * L .. beat * L + L - 1 below D, added to acc in order.
-  function automatic logic [31:0] beat_sum(input logic [3:0] beat, input logic [31:0] acc0,
-                                           input logic [MAX_DIMS*32-1:0] qv, input logic [MAX_DIMS*32-1:0] pv,
-                                           input logic [3:0] dims, input logic [15:0] wrap,
-                                           input logic [MAX_DIMS*32-1:0] per, input logic [MAX_DIMS*32-1:0] half);
-    logic [31:0] acc, diff;
-    logic [3:0] axis;
-    acc = acc0;
-    diff = 32'd0;
-    for (int j = 0; j < L; j++) begin
-      axis = beat * L[3:0] + j[3:0];
-      if (axis < dims) begin
-        diff = arborist_fp32_pkg::fp32_add(qv[32*axis+:32], pv[32*axis+:32] ^ kSign) & ~kSign;
-        if (wrap[axis] && arborist_fp32_pkg::fp32_lt(half[32*axis+:32], diff))
-          diff = arborist_fp32_pkg::fp32_add(per[32*axis+:32], diff ^ kSign);
-        acc = arborist_fp32_pkg::fp32_add(acc, arborist_fp32_pkg::fp32_mul(diff, diff));
-      end
-    end
-    beat_sum = acc;
-  endfunction
   logic [15:0] wrap16;
   assign wrap16 = {{(16 - MAX_DIMS) {1'b0}}, wrap_q};
   logic beat_end, point_end;
@@ -188,10 +168,6 @@ module bucket_datapath #(
           act_q <= 1'b0;
         end
       end
-      // A beat's sum at its end (computed in the edge's process: a simulator evaluates it once a
-      // beat): the next beat's start, and after the last beat stage 1's d2.
-      if (beat_end)
-        d2_q <= beat_sum(beat_c, beat_c == 4'd0 ? 32'd0 : d2_q, q_c, pt_c, dims_q, wrap16, period_q, half_q);
       // The pipeline: stage 1 from the beats (its d2 in d2_q), stage 2 from stage 1's radius and
       // exclude compares and square root, then a shift.
       sv_q[0] <= point_end;
@@ -200,10 +176,9 @@ module bucket_datapath #(
       sslot_q[31:0] <= slot_c;
       // The square root takes only a kept point (its operand isolated otherwise: a dropped point's
       // distance is 0, and nobody reads it).
-      if (sv_q[0]) begin
-        skeep_q[1] <= keep1;
-        sdist_q[31:0] <= keep1 ? arborist_fp32_pkg::fp32_sqrt(d2_q) : 32'd0;
-      end
+      if (sv_q[0]) skeep_q[1] <= keep1;
+      if (sv_q[0] && keep1) sdist_q[31:0] <= arborist_fp32_pkg::fp32_sqrt(d2_q);
+      if (sv_q[0] && !keep1) sdist_q[31:0] <= 32'd0;
       for (int k = 1; k < P; k++) begin
         sv_q[k] <= sv_q[k-1];
         sslot_q[32*k+:32] <= sslot_q[32*(k-1)+:32];
@@ -212,6 +187,28 @@ module bucket_datapath #(
           sdist_q[32*(k-1)+:32] <= sdist_q[32*(k-2)+:32];
         end
       end
+    end
+  end
+
+  // A beat's sum at its end: the next beat's start, and after the last beat stage 1's d2. Lane j
+  // takes axis beat * L + j (below D) and adds its square to the sum in lane order. (Computed
+  // in the edge's process, the lanes reading the registers in place: a simulator evaluates it
+  // once a beat, and only the lanes below D.)
+  always_ff @(posedge clk) begin : p_beat
+    logic [31:0] acc, diff;
+    logic [3:0] axis;
+    if (!rst && beat_end) begin
+      acc = beat_c == 4'd0 ? 32'd0 : d2_q;
+      for (int j = 0; j < L; j++) begin
+        axis = beat_c * L[3:0] + j[3:0];
+        if (axis < dims_q) begin
+          diff = arborist_fp32_pkg::fp32_add(q_c[32*axis+:32], pt_c[32*axis+:32] ^ kSign) & ~kSign;
+          if (wrap16[axis] && arborist_fp32_pkg::fp32_lt(half_q[32*axis+:32], diff))
+            diff = arborist_fp32_pkg::fp32_add(period_q[32*axis+:32], diff ^ kSign);
+          acc = arborist_fp32_pkg::fp32_add(acc, arborist_fp32_pkg::fp32_mul(diff, diff));
+        end
+      end
+      d2_q <= acc;
     end
   end
 

@@ -155,9 +155,7 @@ package arborist_fp32_pkg;
     logic [27:0] rem, trial;
     logic [24:0] root;
     logic ge;
-    lz = 10'd0;
-    for (int i = 0; i < 23; i++)
-      if (a[i]) lz = 10'd22 - i[9:0];
+    lz = a[22:0] == 23'd0 ? 10'd0 : fp32_lzc64({a[22:0], 41'd0});  // a subnormal's leading zeros
     if (a[30:23] != 8'd0) begin
       m = {1'b1, a[22:0]};
       e127 = {2'b00, a[30:23]} + 10'd127;
