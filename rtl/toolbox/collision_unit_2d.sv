@@ -122,59 +122,30 @@ module collision_unit_2d #(
     end
   end
 
-  // ---- The state check: inside [0, W) x [0, H), the cell floor(q) -----------------------------
-  // (Each datapath is an operation on its stage's operands, in continuous assignments; the stages
-  // choose what they take of it.)
-  logic [63:0] qx, qy, fx, fy, wd, hd;
-  logic in_space;
-  assign wd = arborist_fp64_pkg::fp64_of_i64({32'd0, dimx_q});
-  assign hd = arborist_fp64_pkg::fp64_of_i64({32'd0, dimy_q});
-  assign qx = arborist_fp64_pkg::fp64_of_fp32(ph_q == pA ? ax_q : bx_q);
-  assign qy = arborist_fp64_pkg::fp64_of_fp32(ph_q == pA ? ay_q : by_q);
-  assign in_space = arborist_fp64_pkg::fp64_le(kZero, qx) && arborist_fp64_pkg::fp64_lt(qx, wd) &&
-                    arborist_fp64_pkg::fp64_le(kZero, qy) && arborist_fp64_pkg::fp64_lt(qy, hd);
-  assign fx = arborist_fp64_pkg::fp64_floor_i64(qx);
-  assign fy = arborist_fp64_pkg::fp64_floor_i64(qy);
-
-  // ---- The setup: one axis's 1 / delta or t_max a cycle (x then y), on one divider --------------
-  logic [15:0] ss;  // the setup's cycle
-  logic axis_y, pos, neg;
-  logic [63:0] ua, ub, uc, delta, cf, cf1, num_t, num, den, quot, setup_val;
-  assign ss = SU[15:0] - cnt_q;
-  assign axis_y = ss[1];
-  assign ua = arborist_fp64_pkg::fp64_of_fp32(axis_y ? ay_q : ax_q);
-  assign ub = arborist_fp64_pkg::fp64_of_fp32(axis_y ? by_q : bx_q);
-  assign uc = axis_y ? cy_q : cx_q;
-  assign delta = arborist_fp64_pkg::fp64_sub(ub, ua);
-  assign pos = arborist_fp64_pkg::fp64_lt(kZero, delta);
-  assign neg = arborist_fp64_pkg::fp64_lt(delta, kZero);
-  assign cf = arborist_fp64_pkg::fp64_of_i64(uc);
-  assign cf1 = arborist_fp64_pkg::fp64_add(cf, kOne);
-  // t_max = (cell + 1 - a) / delta, or (a - cell) / -delta; t_delta = 1 / delta, or -1 / delta
-  assign num_t = arborist_fp64_pkg::fp64_sub(pos ? cf1 : ua, pos ? ua : cf);
-  assign num = ss[0] ? num_t : pos ? kOne : kMinusOne;
-  assign den = ss[0] && !pos ? arborist_fp64_pkg::fp64_neg(delta) : delta;
-  assign quot = arborist_fp64_pkg::fp64_div(num, den);
-  assign setup_val = pos || neg ? quot : kInf;
-
-  // ---- The traversal's next cell: the lowest t_max, the axes tied at it -------------------------
-  logic [63:0] sx, sy, t1, t, tmx_add, tmy_add;
-  logic in_range, tie_x, tie_y;
+  // The steps of each axis, and the setup's cycle.
+  logic [63:0] sx, sy;
   assign sx = px_q ? 64'd1 : nx_q ? {64{1'b1}} : 64'd0;
   assign sy = py_q ? 64'd1 : ny_q ? {64{1'b1}} : 64'd0;
-  assign t1 = arborist_fp64_pkg::fp64_lt(tmx_q, kInf) ? tmx_q : kInf;  // std::min(inf, t_max[0])
-  assign t = arborist_fp64_pkg::fp64_lt(tmy_q, t1) ? tmy_q : t1;       // std::min(t, t_max[1])
-  assign in_range = arborist_fp64_pkg::fp64_le(t, kOne);
-  assign tie_x = arborist_fp64_pkg::fp64_eq(tmx_q, t) && cx_q != lx_q;
-  assign tie_y = arborist_fp64_pkg::fp64_eq(tmy_q, t) && cy_q != ly_q;
-  assign tmx_add = arborist_fp64_pkg::fp64_add(tmx_q, tdx_q);
-  assign tmy_add = arborist_fp64_pkg::fp64_add(tmy_q, tdy_q);
+  logic [15:0] ss;
+  assign ss = SU[15:0] - cnt_q;
 
   function automatic logic [63:0] absdiff(input logic [63:0] x, input logic [63:0] y);
     absdiff = $signed(x) >= $signed(y) ? x - y : y - x;
   endfunction
 
-  always_ff @(posedge clk) begin
+  // The datapaths are operations on their stage's registers, computed in the stage's branch of
+  // the clock process (a simulator evaluates each only in the cycles its stage uses it):
+  // - the state check: inside [0, W) x [0, H), the cell floor(q);
+  // - the setup: one axis's 1 / delta or t_max a cycle (x then y), on one divider: t_max =
+  //   (cell + 1 - a) / delta, or (a - cell) / -delta; t_delta = 1 / delta, or -1 / delta;
+  // - the traversal's next cell: the lowest t_max, the axes tied at it.
+  always_ff @(posedge clk) begin : p_unit
+    logic [63:0] qx, qy, fx, fy, wd, hd;
+    logic in_space;
+    logic axis_y, pos, neg;
+    logic [63:0] ua, ub, uc, delta, cf, cf1, num_t, num, den, setup_val;
+    logic [63:0] t1, t, tmx_add, tmy_add;
+    logic in_range, tie_x, tie_y;
     if (rst) begin
       st_q <= sIdle;
       cnt_q <= 16'd0;
@@ -206,6 +177,19 @@ module collision_unit_2d #(
       end else begin
         // The setup's results, in its cycles.
         if (st_q == sSetup) begin
+          axis_y = ss[1];
+          ua = arborist_fp64_pkg::fp64_of_fp32(axis_y ? ay_q : ax_q);
+          ub = arborist_fp64_pkg::fp64_of_fp32(axis_y ? by_q : bx_q);
+          uc = axis_y ? cy_q : cx_q;
+          delta = arborist_fp64_pkg::fp64_sub(ub, ua);
+          pos = arborist_fp64_pkg::fp64_lt(kZero, delta);
+          neg = arborist_fp64_pkg::fp64_lt(delta, kZero);
+          cf = arborist_fp64_pkg::fp64_of_i64(uc);
+          cf1 = arborist_fp64_pkg::fp64_add(cf, kOne);
+          num_t = arborist_fp64_pkg::fp64_sub(pos ? cf1 : ua, pos ? ua : cf);
+          num = ss[0] ? num_t : pos ? kOne : kMinusOne;
+          den = ss[0] && !pos ? arborist_fp64_pkg::fp64_neg(delta) : delta;
+          setup_val = pos || neg ? arborist_fp64_pkg::fp64_div(num, den) : kInf;
           case (ss)
             16'd0: begin
               tdx_q <= setup_val;
@@ -250,6 +234,14 @@ module collision_unit_2d #(
           end
         end
         if (event_now && st_q == sCheck) begin
+          wd = arborist_fp64_pkg::fp64_of_i64({32'd0, dimx_q});
+          hd = arborist_fp64_pkg::fp64_of_i64({32'd0, dimy_q});
+          qx = arborist_fp64_pkg::fp64_of_fp32(ph_q == pA ? ax_q : bx_q);
+          qy = arborist_fp64_pkg::fp64_of_fp32(ph_q == pA ? ay_q : by_q);
+          in_space = arborist_fp64_pkg::fp64_le(kZero, qx) && arborist_fp64_pkg::fp64_lt(qx, wd) &&
+                     arborist_fp64_pkg::fp64_le(kZero, qy) && arborist_fp64_pkg::fp64_lt(qy, hd);
+          fx = arborist_fp64_pkg::fp64_floor_i64(qx);
+          fy = arborist_fp64_pkg::fp64_floor_i64(qy);
           if (in_space) begin
             st_q <= sStep;
             cnt_q <= ST[15:0];
@@ -311,6 +303,13 @@ module collision_unit_2d #(
                 cnt_q <= RS[15:0];
               end
               default: begin  // pFirst, pCell: the loop's next step; pSide2: the corner's diagonal
+                t1 = arborist_fp64_pkg::fp64_lt(tmx_q, kInf) ? tmx_q : kInf;  // std::min(inf, t_max[0])
+                t = arborist_fp64_pkg::fp64_lt(tmy_q, t1) ? tmy_q : t1;       // std::min(t, t_max[1])
+                in_range = arborist_fp64_pkg::fp64_le(t, kOne);
+                tie_x = arborist_fp64_pkg::fp64_eq(tmx_q, t) && cx_q != lx_q;
+                tie_y = arborist_fp64_pkg::fp64_eq(tmy_q, t) && cy_q != ly_q;
+                tmx_add = arborist_fp64_pkg::fp64_add(tmx_q, tdx_q);
+                tmy_add = arborist_fp64_pkg::fp64_add(tmy_q, tdy_q);
                 if (ph_q == pSide2 || (rem_q != 64'd0 && in_range && tie_x && tie_y && NO_SUPERCOVER != 0)) begin
                   cx_q <= cx_q + sx;
                   cy_q <= cy_q + sy;
