@@ -137,22 +137,28 @@ module balance_fifo #(
     out_valid = nonempty != 0 && (out_full || stall || in_end);
   end
 
-  // The round: the heads of the non-empty lanes, packed in lane order.
+  // The round: the heads of the non-empty lanes, packed in lane order (all zero in a cycle
+  // without a round).
   always_comb begin
     logic [OW-1:0] idx;
     int l;
     logic [31:0] h_slot, h_cost;
     idx = '0;
+    l = 0;
+    h_slot = '0;
+    h_cost = '0;
     out_slot = '0;
     out_cost = '0;
-    for (int n = 0; n < LANES; n++) begin
-      l = REVERSE != 0 ? LANES - 1 - n : n;
-      h_slot = count_q[l] != 0 ? ring_slot_q[l*THRESHOLD+{{(32 - PW) {1'b0}}, head_q[l]}] : byp_slot[l];
-      h_cost = count_q[l] != 0 ? ring_cost_q[l*THRESHOLD+{{(32 - PW) {1'b0}}, head_q[l]}] : byp_cost[l];
-      if (cnt_a[l] != 0) begin
-        out_slot[idx*32+:32] = h_slot;
-        out_cost[idx*32+:32] = h_cost;
-        idx = idx + 1'b1;
+    if (out_valid) begin
+      for (int n = 0; n < LANES; n++) begin
+        l = REVERSE != 0 ? LANES - 1 - n : n;
+        h_slot = count_q[l] != 0 ? ring_slot_q[l*THRESHOLD+{{(32 - PW) {1'b0}}, head_q[l]}] : byp_slot[l];
+        h_cost = count_q[l] != 0 ? ring_cost_q[l*THRESHOLD+{{(32 - PW) {1'b0}}, head_q[l]}] : byp_cost[l];
+        if (cnt_a[l] != 0) begin
+          out_slot[idx*32+:32] = h_slot;
+          out_cost[idx*32+:32] = h_cost;
+          idx = idx + 1'b1;
+        end
       end
     end
     out_count = idx;
