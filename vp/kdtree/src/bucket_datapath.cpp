@@ -14,6 +14,12 @@ void BucketDatapath::configure(int dims, const Metric<float>& metric, float r2) 
   metric_ = metric;
   r2_ = r2;
   any_wrap_ = std::any_of(metric.wrap.begin(), metric.wrap.end(), [](unsigned char w) { return w != 0; });
+  for (int d = 0; d < kAxes; ++d) {
+    const bool in = d < dims && size_t(d) < metric.wrap.size();
+    wrap_[d] = in && metric.wrap[size_t(d)] != 0;
+    period_[d] = in ? metric.period[size_t(d)] : 0.0f;
+    half_[d] = in ? metric.half_period[size_t(d)] : 0.0f;
+  }
   point_time_ = cfg_.clock.cycles(point_cycles(cfg_, dims));
 }
 
@@ -53,6 +59,28 @@ sc_time BucketDatapath::scan(const BucketScan& b, std::vector<accel::NeighbourEn
 // same bits), kept when <= r2 and not the excluded slot.
 template <int D>
 void BucketDatapath::test_points(const BucketScan& b, uint32_t cnt, std::vector<accel::NeighbourEntry>& out) const {
+  if constexpr (D > 0) {
+    static_assert(D <= kAxes);
+    // Metric::axis_diff without its branch: P - diff is computed on every axis and taken where
+    // the axis is periodic and diff > P / 2 (the same operations on the values kept).
+    float q[D];
+    for (int d = 0; d < D; ++d) q[d] = b.q[d];
+    const float* p = b.points;
+    for (uint32_t i = 0; i < cnt; ++i, p += D) {
+      float d2 = 0.0f;
+      for (int d = 0; d < D; ++d) {
+        float diff = std::fabs(q[d] - p[d]);
+        if (any_wrap_) {
+          const float other = period_[d] - diff;
+          diff = wrap_[d] && diff > half_[d] ? other : diff;
+        }
+        d2 = d2 + diff * diff;
+      }
+      const accel::Slot slot = b.begin + i;
+      if (d2 <= r2_ && slot != b.exclude) out.push_back({slot, std::sqrt(d2)});
+    }
+    return;
+  }
   const int dims = D > 0 ? D : D_;
   const float* q = b.q;
   const float* p = b.points;
