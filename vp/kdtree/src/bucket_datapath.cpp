@@ -2,10 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 namespace arborist::vp::kdtree {
 
 using sc_core::sc_time;
+
+namespace {
+// c ? a : b on the bits, without a branch.
+inline float select(bool c, float a, float b) {
+  uint32_t x, y;
+  std::memcpy(&x, &a, 4);
+  std::memcpy(&y, &b, 4);
+  const uint32_t m = 0u - uint32_t(c);
+  const uint32_t r = (x & m) | (y & ~m);
+  float f;
+  std::memcpy(&f, &r, 4);
+  return f;
+}
+}  // namespace
 
 BucketDatapath::BucketDatapath(const Config& c) : cfg_(c), pipeline_time_(c.clock.cycles(c.pipeline_cycles)) {}
 
@@ -15,10 +31,9 @@ void BucketDatapath::configure(int dims, const Metric<float>& metric, float r2) 
   r2_ = r2;
   any_wrap_ = std::any_of(metric.wrap.begin(), metric.wrap.end(), [](unsigned char w) { return w != 0; });
   for (int d = 0; d < kAxes; ++d) {
-    const bool in = d < dims && size_t(d) < metric.wrap.size();
-    wrap_[d] = in && metric.wrap[size_t(d)] != 0;
-    period_[d] = in ? metric.period[size_t(d)] : 0.0f;
-    half_[d] = in ? metric.half_period[size_t(d)] : 0.0f;
+    const bool wrap = d < dims && size_t(d) < metric.wrap.size() && metric.wrap[size_t(d)] != 0;
+    period_[d] = wrap ? metric.period[size_t(d)] : 0.0f;
+    wrap_above_[d] = wrap ? metric.half_period[size_t(d)] : std::numeric_limits<float>::infinity();
   }
   point_time_ = cfg_.clock.cycles(point_cycles(cfg_, dims));
 }
@@ -63,17 +78,19 @@ void BucketDatapath::test_points(const BucketScan& b, uint32_t cnt, std::vector<
     static_assert(D <= kAxes);
     // Metric::axis_diff without its branch: P - diff is computed on every axis and taken where
     // the axis is periodic and diff > P / 2 (the same operations on the values kept).
-    float q[D];
-    for (int d = 0; d < D; ++d) q[d] = b.q[d];
+    float q[D], per[D], above[D];
+    for (int d = 0; d < D; ++d) {
+      q[d] = b.q[d];
+      per[d] = period_[d];
+      above[d] = wrap_above_[d];
+    }
+    const bool wrap = any_wrap_;
     const float* p = b.points;
     for (uint32_t i = 0; i < cnt; ++i, p += D) {
       float d2 = 0.0f;
       for (int d = 0; d < D; ++d) {
         float diff = std::fabs(q[d] - p[d]);
-        if (any_wrap_) {
-          const float other = period_[d] - diff;
-          diff = wrap_[d] && diff > half_[d] ? other : diff;
-        }
+        if (wrap) diff = select(diff > above[d], per[d] - diff, diff);
         d2 = d2 + diff * diff;
       }
       const accel::Slot slot = b.begin + i;

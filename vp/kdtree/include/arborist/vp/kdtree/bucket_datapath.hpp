@@ -44,10 +44,10 @@ class BucketDatapath : public BucketDatapathIf {
   sc_core::sc_time point_time_, pipeline_time_;
   Metric<float> metric_;
   bool any_wrap_ = false;  // a periodic axis
-  // The metric's axes in place, for the workloads' D (test_points<D>): periodic, P, P / 2.
+  // The metric's axes in place, for the workloads' D (test_points<D>): P, and the diff above
+  // which P - diff is taken (P / 2 on a periodic axis, +inf on another: never).
   static constexpr int kAxes = 7;
-  bool wrap_[kAxes] = {};
-  float period_[kAxes] = {}, half_[kAxes] = {};
+  float period_[kAxes] = {}, wrap_above_[kAxes] = {};
   float r2_ = 0.0f;
 };
 
