@@ -175,7 +175,8 @@ module bucket_datapath #(
       sexcl_q <= excl_pt_c;
       sslot_q[31:0] <= slot_c;
       // The square root takes only a kept point (its operand isolated otherwise: a dropped point's
-      // distance is 0, and nobody reads it).
+      // distance is 0, and nobody reads it). Two conditions, not an if/else: Verilator folds
+      // that into a root computed for every point.
       if (sv_q[0]) skeep_q[1] <= keep1;
       if (sv_q[0] && keep1) sdist_q[31:0] <= arborist_fp32_pkg::fp32_sqrt(d2_q);
       if (sv_q[0] && !keep1) sdist_q[31:0] <= 32'd0;

@@ -1,12 +1,12 @@
-// The Commit Arbiter (docs/accel/toolbox.md): the atomic min over one round's relaxation
-// claims. Claims stream in one a cycle (in_first marks a round's first, in_last its last) into
-// a comparator table kept in ascending x_id: a claim for a node already in the table replaces
-// its entry when it beats it (lower cost, then tree, parent_id, parent slot, x slot); a claim
-// for a new node is inserted in order, the entries above it shifting up a place. A claim is
-// staged a cycle (its inputs registered) and meets the table in the next, the first of the
-// COMPARE_CYCLES (at least 1): COMPARE_CYCLES after the last claim `done` rises for one
-// cycle; the winners are then read out in ascending x_id at rd_index (entries 0 .. count - 1). More distinct nodes in a round than DEPTH raise
-// `overflow` (sticky until the next round) and drop the claim.
+// The Commit Arbiter (docs/accel/toolbox.md): the atomic min over one round's relaxation claims.
+// Claims stream in one a cycle (in_first marks a round's first, in_last its last) into a
+// comparator table kept in ascending x_id: a claim for a node already in the table replaces its
+// entry when it beats it (lower cost, then tree, parent_id, parent slot, x slot); a claim for a
+// new node is inserted in order, the entries above it shifting up a place. A claim is staged a
+// cycle (its inputs registered) and meets the table in the next, the first of the COMPARE_CYCLES
+// (at least 1): COMPARE_CYCLES after the last claim `done` rises for one cycle; the winners are
+// then read out in ascending x_id at rd_index (entries 0 .. count - 1). More distinct nodes in a
+// round than DEPTH raise `overflow` (sticky until the next round) and drop the claim.
 // TIE_FLIP (test only, 0 in the chip) reverses the tree tie-break: the co-verification test
 // must catch it.
 module commit_arbiter #(
